@@ -1,0 +1,119 @@
+"""The command line: thin wrappers over the library.
+
+Exit codes: 0 success (and, for validate, every check passed); 1 a validated workbook has
+failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import sys
+from typing import Any
+
+import click
+
+from .params import THRUST_CUTOFFS, Inputs
+
+EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE = 0, 1, 2
+
+
+def _fail(message: str) -> "click.exceptions.Exit":
+    """One line on stderr and exit code 2."""
+    click.echo(f"Error: {message}", err=True)
+    return click.exceptions.Exit(EXIT_UNUSABLE)
+
+
+def input_options(*, skip: tuple[str, ...] = ()):
+    """One ``--NAME`` option per physical input, plus --preset and --config."""
+    def decorate(func):
+        for f in reversed(dataclasses.fields(Inputs)):
+            if f.name in skip:
+                continue
+            cli, unit, doc = f.metadata["cli"], f.metadata["unit"], f.metadata["doc"]
+            if f.name == "thrust_cutoff":
+                kind: Any = click.Choice(THRUST_CUTOFFS)
+            elif isinstance(f.default, str):
+                kind = str
+            else:
+                kind = float
+            unit_text = f" [{unit}]" if unit not in ("", "1") else ""
+            func = click.option(f"--{cli}", f.name, type=kind, default=None,
+                                help=f"Override: {doc}{unit_text}.")(func)
+        func = click.option("--config", "config", type=click.Path(dir_okay=False),
+                            help="A TOML file of inputs (same form as a scenario preset).")(func)
+        func = click.option("--preset", "preset", default=None,
+                            help="A scenario preset (see `rocketsheet presets`).")(func)
+        return func
+    return decorate
+
+
+def _scenario(preset, config, overrides):
+    from .presets import PresetError, resolve_scenario
+    try:
+        return resolve_scenario(preset, config, {k: v for k, v in overrides.items()
+                                                 if v is not None})
+    except PresetError as e:
+        raise _fail(str(e)) from None
+
+
+def _split_overrides(kwargs: dict) -> dict:
+    names = set(Inputs.field_names())
+    return {k: kwargs.pop(k) for k in list(kwargs) if k in names}
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="rocketsheet")
+def cli() -> None:
+    """Build, solve and grade the model-rocket apogee spreadsheets of the paper."""
+
+
+@cli.command()
+@input_options(skip=("burn_time_s",))
+@click.option("--burn-time", "burn_times", type=float, multiple=True,
+              help="Burn time Bt [s]; repeat for several columns (e.g. 2.16 and 1.65).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+def solve(preset, config, burn_times, as_json, **kwargs):
+    """Print a Table 2 style comparison of every method's apogee."""
+    from . import report
+    from .compare import solve_all
+    overrides = _split_overrides(kwargs)
+    for bt in burn_times:
+        if not bt > 0:
+            raise _fail(f"--burn-time must be > 0 s, not {bt:g}")
+    columns = []
+    for bt in burn_times or (None,):
+        extra = dict(overrides, burn_time_s=bt) if bt is not None else overrides
+        scenario = _scenario(preset, config, extra)
+        try:
+            columns.append((bt, solve_all(scenario)))
+        except ValueError as e:
+            raise _fail(str(e)) from None
+    if as_json:
+        click.echo(json.dumps(report.solve_json(columns), indent=2))
+    else:
+        click.echo(report.solve_table(columns))
+
+
+@cli.command()
+def presets():
+    """List the presets shipped in templates/."""
+    from .presets import list_presets
+    for kind in ("scenarios", "engines", "rockets", "payloads"):
+        click.echo(f"{kind}: {', '.join(list_presets(kind))}")
+
+
+@cli.command()
+def inputs():
+    """List every input with its option, unit and meaning."""
+    for name, opt, unit, doc in Inputs.describe():
+        click.echo(f"--{opt:<20} {name:<24} {unit:<8} {doc}")
+
+
+def main() -> None:  # pragma: no cover - the console script
+    try:
+        cli.main(prog_name="rocketsheet", standalone_mode=True)
+    except KeyboardInterrupt:
+        click.echo("interrupted", err=True)
+        sys.exit(130)

@@ -1,0 +1,162 @@
+"""Physical inputs of every method, as frozen dataclasses in SI units.
+
+One field per physical input. Every field's docstring (``Inputs.describe``) states its unit. The
+constructor validates the values and raises :class:`InvalidInputs` with a one-line message.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+THRUST_CUTOFFS = ("through", "before")
+
+
+class InvalidInputs(ValueError):
+    """The inputs describe no flight that the methods can compute."""
+
+
+def _input(default: Any, unit: str, doc: str, cli: str, *, minimum: float | None = None,
+           maximum: float | None = None, strict: bool = True) -> Any:
+    """A field with its unit, help text and CLI option name kept as metadata."""
+    return field(default=default, metadata={
+        "unit": unit, "doc": doc, "cli": cli, "minimum": minimum, "maximum": maximum,
+        "strict": strict})
+
+
+@dataclass(frozen=True)
+class Inputs:
+    """Every physical input of the paper's methods, in SI units.
+
+    Field names carry their unit (``_kg``, ``_s``, ``_m``); ``describe()`` lists them with their
+    units and meanings.
+    """
+
+    engine_name: str = _input("D12-5", "", "engine designation", "engine-name")
+    total_impulse_ns: float = _input(17.0, "N*s", "total impulse I", "total-impulse", minimum=0)
+    burn_time_s: float = _input(1.65, "s", "thrust duration (burn time) Bt", "burn-time", minimum=0)
+    delay_time_s: float = _input(5.0, "s", "ejection delay after burnout", "delay-time",
+                                 minimum=0, strict=False)
+    engine_mass_kg: float = _input(0.0471, "kg", "loaded engine mass (Figure 22, informative)",
+                                   "engine-mass", minimum=0, strict=False)
+    propellant_mass_kg: float = _input(0.021, "kg", "propellant mass mp", "propellant-mass",
+                                       minimum=0)
+    rocket_name: str = _input("B&D", "", "model rocket name", "rocket-name")
+    rest_mass_kg: float = _input(0.235, "kg", "model mass at rest, incl. loaded engine, no payload",
+                                 "rest-mass", minimum=0)
+    payload_mass_kg: float = _input(0.011, "kg", "payload (altimeter + wires)", "payload-mass",
+                                    minimum=0, strict=False)
+    diameter_m: float = _input(0.051, "m", "body tube diameter", "diameter", minimum=0)
+    drag_coefficient: float = _input(0.95, "1", "drag coefficient Cd", "drag-coefficient",
+                                     minimum=0, strict=False)
+    air_density_kgm3: float = _input(1.22, "kg/m^3", "air density rho (at the pad)",
+                                     "air-density", minimum=0, strict=False)
+    g_mps2: float = _input(9.81, "m/s^2", "acceleration of gravity g", "g", minimum=0)
+    drag_factor_d: float = _input(0.5, "1", "drag effect factor d of Figure 22 (0 < d <= 1)",
+                                  "drag-factor", minimum=0, maximum=1)
+    dt_s: float = _input(0.05, "s", "time step Delta t of the numerical sheets", "dt",
+                         minimum=0, maximum=1)
+    thrust_cutoff: str = _input("through", "", "thrust on while t <= Bt ('through') or "
+                                "t < Bt ('before')", "thrust-cutoff")
+    density_scale_height_m: float = _input(9500.0, "m", "scale height H of rho = rho0*exp(-y/H) "
+                                           "(Figure 31)", "scale-height", minimum=0)
+    parachute_diameter_m: float = _input(0.30, "m", "parachute diameter (Figure 31, informative)",
+                                         "parachute-diameter", minimum=0, strict=False)
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.type == "str" or isinstance(f.default, str):
+                if not isinstance(value, str):
+                    raise InvalidInputs(f"{f.name} must be text, not {value!r}")
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise InvalidInputs(f"{f.name} must be a number, not {value!r}")
+            if not math.isfinite(value):
+                raise InvalidInputs(f"{f.name} must be a finite number, not {value!r}")
+            object.__setattr__(self, f.name, float(value))
+            lo, hi, strict = f.metadata["minimum"], f.metadata["maximum"], f.metadata["strict"]
+            unit = f.metadata["unit"]
+            shown = f"{f.name} = {value:g}{' ' + unit if unit not in ('', '1') else ''}"
+            if lo is not None and (value <= lo if strict else value < lo):
+                raise InvalidInputs(f"{shown}: it must be {'>' if strict else '>='} {lo:g}")
+            if hi is not None and value > hi:
+                raise InvalidInputs(f"{shown}: it must be <= {hi:g}")
+        if self.thrust_cutoff not in THRUST_CUTOFFS:
+            raise InvalidInputs(f"thrust_cutoff must be one of {', '.join(THRUST_CUTOFFS)}, "
+                                f"not {self.thrust_cutoff!r}")
+        if self.dt_s > self.burn_time_s:
+            raise InvalidInputs(f"dt_s = {self.dt_s:g} s is longer than the burn time "
+                                f"{self.burn_time_s:g} s")
+        if self.propellant_mass_kg >= self.launch_mass_kg:
+            raise InvalidInputs(f"propellant mass {self.propellant_mass_kg:g} kg is not less than "
+                                f"the launch mass {self.launch_mass_kg:g} kg")
+        weight_n = self.launch_mass_kg * self.g_mps2
+        if self.thrust_n <= weight_n:
+            raise InvalidInputs(f"the rocket does not leave the pad: thrust {self.thrust_n:.4g} N "
+                                f"< weight {weight_n:.4g} N")
+
+    # Derived quantities, each the formula the sheets use.
+    @property
+    def launch_mass_kg(self) -> float:
+        """Lift-off mass mo = rest mass + payload, kg."""
+        return self.rest_mass_kg + self.payload_mass_kg
+
+    @property
+    def burnout_mass_kg(self) -> float:
+        """Mass after burnout mb = mo - mp, kg (numerical sheet, Figure 23)."""
+        return self.launch_mass_kg - self.propellant_mass_kg
+
+    @property
+    def thrust_n(self) -> float:
+        """Average thrust T = I / Bt, N."""
+        return self.total_impulse_ns / self.burn_time_s
+
+    @property
+    def area_m2(self) -> float:
+        """Frontal area A = pi*(d/2)^2, m^2."""
+        return math.pi * (self.diameter_m / 2) ** 2
+
+    @property
+    def drag_constant_kg_per_m(self) -> float:
+        """k = 1/2 * rho * Cd * A, kg/m, so that drag = k*V^2."""
+        return 0.5 * self.air_density_kgm3 * self.drag_coefficient * self.area_m2
+
+    def replace(self, **changes: Any) -> "Inputs":
+        """A copy with some fields changed, validated again."""
+        return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def field_names(cls) -> list[str]:
+        return [f.name for f in dataclasses.fields(cls)]
+
+    @classmethod
+    def describe(cls) -> list[tuple[str, str, str, str]]:
+        """(field name, CLI option, unit, meaning) for every input."""
+        return [(f.name, f.metadata["cli"], f.metadata["unit"], f.metadata["doc"])
+                for f in dataclasses.fields(cls)]
+
+    def as_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """The inputs of each method. The paper gives each figure its own inputs."""
+
+    name: str
+    simplified: Inputs
+    numerical: Inputs
+    web_numerical: Inputs
+
+    @classmethod
+    def uniform(cls, name: str, inputs: Inputs) -> "Scenario":
+        """One set of inputs applied to every method (a preset or a config file)."""
+        return cls(name, inputs, inputs, inputs)
+
+    def map(self, change) -> "Scenario":
+        """Apply ``change(inputs) -> inputs`` to every method's inputs."""
+        return Scenario(self.name, change(self.simplified), change(self.numerical),
+                        change(self.web_numerical))

@@ -1,0 +1,47 @@
+"""Shared test helpers. Expected numbers come from ../shared/REFERENCE.md, cited by figure."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+SHARED = HERE.parent.parent / "shared"
+PAPER = SHARED / "paper" / "000_7ec55084cef29009.txt"
+
+
+def soffice_path() -> str | None:
+    return shutil.which("soffice") or shutil.which("libreoffice")
+
+
+@pytest.fixture(scope="session")
+def soffice() -> str:
+    """LibreOffice, or a skip; a failure when ROCKETSHEET_REQUIRE_LIBREOFFICE=1 (CI)."""
+    exe = soffice_path()
+    if exe is None:
+        if os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
+            pytest.fail("LibreOffice (soffice) is required here but is not installed")
+        pytest.skip("LibreOffice (soffice) is not installed")
+    return exe
+
+
+def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
+    """Run the installed console script in a subprocess."""
+    beside = Path(sys.executable).parent / "rocketsheet"
+    exe = str(beside) if beside.exists() else shutil.which("rocketsheet")
+    assert exe, "the rocketsheet console script is not on PATH"
+    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def shown(x: float, places: int) -> float:
+    """The value a spreadsheet displays with ``places`` decimals: 15 significant digits first,
+    then half-up rounding (Excel shows 0.2335 as 0.234; Python's round gives 0.233)."""
+    from decimal import ROUND_HALF_UP, Decimal
+    d = Decimal(f"{x:.15g}").quantize(Decimal(1).scaleb(-places), rounding=ROUND_HALF_UP)
+    return float(d)
