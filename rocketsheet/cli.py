@@ -97,6 +97,35 @@ def solve(preset, config, burn_times, as_json, **kwargs):
 
 
 @cli.command()
+@input_options()
+@click.option("--student", is_flag=True,
+              help="Write the student template: results left empty and shaded.")
+@click.option("-o", "--output", "output", type=click.Path(), default=None,
+              help="Output file [default: output/rocketsheet.xlsx, or "
+                   "output/rocketsheet-student.xlsx with --student].")
+@click.option("--force", is_flag=True, help="Overwrite an existing output file.")
+def build(preset, config, student, output, force, **kwargs):
+    """Write the workbook: answer key (default) or student template."""
+    from .builder import build_workbook, write_workbook
+    from .errors import RocketsheetError
+    scenario = _scenario(preset, config, _split_overrides(kwargs))
+    if output is None:
+        output = "output/rocketsheet-student.xlsx" if student else "output/rocketsheet.xlsx"
+        from pathlib import Path
+        Path("output").mkdir(exist_ok=True)
+    try:
+        wb = build_workbook(scenario, student=student)
+        path = write_workbook(wb, output, force=force)
+    except (RocketsheetError, ValueError) as e:
+        raise _fail(str(e)) from None
+    except OSError as e:
+        raise _fail(f"cannot write {output}: {e.strerror}") from None
+    what = "student template" if student else "answer key"
+    click.echo(f"wrote {path} ({what}, scenario {scenario.name}, "
+               f"dt = {scenario.numerical.dt_s:g} s)")
+
+
+@cli.command()
 def presets():
     """List the presets shipped in templates/."""
     from .presets import list_presets

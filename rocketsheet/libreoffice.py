@@ -1,0 +1,78 @@
+"""LibreOffice, headless: the real spreadsheet engine we check against, and the .ods reader.
+
+Each call runs ``soffice`` with a private, throw-away user profile whose settings force a full
+recalculation of every formula on load (OOXML and ODF), so the values read back are
+LibreOffice's own, never the cached values stored in the file.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+_RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
+<oor:items xmlns:oor="http://openoffice.org/2001/registry"
+ xmlns:xs="http://www.w3.org/2001/XMLSchema" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="OOXMLRecalcMode" oor:op="fuse"><value>0</value></prop></item>
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="ODFRecalcMode" oor:op="fuse"><value>0</value></prop></item>
+</oor:items>
+"""
+
+
+class LibreOfficeMissing(RuntimeError):
+    """LibreOffice (soffice) is not installed."""
+
+
+def soffice() -> str:
+    exe = shutil.which("soffice") or shutil.which("libreoffice")
+    if exe is None:
+        raise LibreOfficeMissing("LibreOffice (soffice) is not installed; on Debian: "
+                                 "apt-get install libreoffice-calc-nogui")
+    return exe
+
+
+def convert(src: str | Path, outdir: str | Path, to: str = "xlsx", timeout_s: float = 180) -> Path:
+    """Open ``src`` in LibreOffice, recalculate everything, and save it as ``to`` in ``outdir``."""
+    src = Path(src).resolve()
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="rocketsheet-lo-") as profile:
+        user = Path(profile) / "user"
+        user.mkdir()
+        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
+        # Convert a copy under a neutral name, so that an output of the same stem as the
+        # input can never overwrite the input.
+        work = Path(profile) / "in"
+        work.mkdir()
+        copy = work / ("book" + src.suffix.lower())
+        shutil.copyfile(src, copy)
+        cmd = [soffice(), f"-env:UserInstallation={Path(profile).as_uri()}", "--headless",
+               "--norestore", "--nolockcheck", "--convert-to", to, "--outdir", str(work / "out"),
+               str(copy)]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
+        produced = work / "out" / f"book.{to.split(':')[0]}"
+        if proc.returncode != 0 or not produced.exists():
+            raise RuntimeError(f"LibreOffice could not convert {src.name}: "
+                               f"{(proc.stderr or proc.stdout).strip()[:200]}")
+        target = outdir / f"{src.stem}.recalc.{to.split(':')[0]}"
+        shutil.move(str(produced), target)
+    return target
+
+
+def recalculated_values(src: str | Path, workdir: str | Path) -> dict[str, dict[str, object]]:
+    """Every cell value after LibreOffice's recalculation: {sheet: {"B6": value}}."""
+    from openpyxl import load_workbook
+    out = convert(src, workdir, "xlsx")
+    wb = load_workbook(out, data_only=True, read_only=True)
+    values: dict[str, dict[str, object]] = {}
+    for ws in wb.worksheets:
+        sheet: dict[str, object] = {}
+        for row in ws.iter_rows():
+            for c in row:
+                if c.value is not None and hasattr(c, "coordinate"):
+                    sheet[c.coordinate] = c.value
+        values[ws.title] = sheet
+    wb.close()
+    return values
