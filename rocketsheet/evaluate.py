@@ -1,0 +1,488 @@
+"""Headless evaluation of a workbook's formulas. The only module that imports ``formulas``.
+
+Two engines give the same values:
+
+* ``fast`` (default): every formula is parsed by the ``formulas`` parser once per relative
+  (R1C1) shape, turned into a plain tree, compiled by :mod:`rocketsheet.fastcalc` and evaluated
+  in dependency order;
+* ``formulas``: ``formulas.ExcelModel``, the reference, much slower.
+
+``auto`` runs ``fast`` and falls back to ``formulas`` for a workbook the fast engine cannot
+prove it handles. In both, numeric comparisons follow Excel and LibreOffice: two numbers that
+agree to about 15 significant digits are equal. External references are never followed: the
+cell holding one evaluates to #REF! and is reported.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass, field
+
+from . import fastcalc
+from .fastcalc import Cycle, Unsupported, XlErr, excel_equal
+from .workbook import WorkbookData, resolve_name
+
+ENGINES = ("auto", "fast", "formulas")
+
+
+class EvaluationError(Exception):
+    """The workbook's formulas cannot be evaluated (one line says why)."""
+
+
+@dataclass
+class Evaluation:
+    """Recomputed values of every cell: ``values[sheet][(row, col)]``."""
+
+    values: dict
+    engine: str
+    external_refs: list = field(default_factory=list)   #: (sheet, cell, target text)
+    notes: list = field(default_factory=list)
+
+    def get(self, sheet: str, row: int, col: int):
+        return self.values.get(sheet, {}).get((row, col))
+
+
+# ------------------------------------------------------------------------------------------
+# Excel comparisons inside formulas.ExcelModel
+
+
+@functools.lru_cache(maxsize=1)
+def _install_excel_comparisons() -> None:
+    """Make formulas' comparison operators compare numbers at 15 significant digits."""
+    from formulas.functions import operators as ops
+
+    def cmp(test):
+        def f(x, y):
+            (tx, vx), (ty, vy) = x, y
+            if tx == ty == 0 and not isinstance(vx, bool) and not isinstance(vy, bool):
+                a, b = float(vx), float(vy)
+                eq = excel_equal(a, b)
+                return test(eq, a < b and not eq)
+            return test(x == y, x < y)
+        return f
+
+    tests = {
+        "=": lambda eq, lt: eq, "<>": lambda eq, lt: not eq, "<": lambda eq, lt: lt,
+        "<=": lambda eq, lt: lt or eq, ">": lambda eq, lt: not lt and not eq,
+        ">=": lambda eq, lt: not lt,
+    }
+    for sym, test in tests.items():
+        ops.LOGIC_OPERATORS[sym] = cmp(test)
+        ops.OPERATORS[sym] = ops.logic_wrap(ops.LOGIC_OPERATORS[sym])
+
+
+# ------------------------------------------------------------------------------------------
+# Shapes and parsing
+
+_SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
+_CELL = re.compile(r"(?<![A-Za-z0-9_.$:!\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])"
+                   r"|(?<=[:!])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
+
+
+def _col_num(letters: str) -> int:
+    n = 0
+    for ch in letters:
+        n = n * 26 + ord(ch) - 64
+    return n
+
+
+def shape_of(formula: str, row: int, col: int) -> tuple[str, list]:
+    """The formula in relative R1C1 form, and its A1 references' ($row, row, $col, col)."""
+    refs = []
+    parts = _SPLIT.split(formula)
+    out = []
+    for i, part in enumerate(parts):
+        if i % 2:  # a string literal or a quoted sheet name
+            out.append(part)
+            continue
+
+        def sub(m):
+            g = m.groups()
+            ca, cl, ra, rw = g[0:4] if g[1] else g[4:8]
+            c, r = _col_num(cl), int(rw)
+            refs.append((bool(ra), r, bool(ca), c))
+            rs = f"R{r}" if ra else f"R[{r - row}]"
+            cs = f"C{c}" if ca else f"C[{c - col}]"
+            return rs + cs
+        out.append(_CELL.sub(sub, part))
+    return "".join(out), refs
+
+
+def _strip_id(node_id: str) -> str:
+    return re.sub(r"<\d+>$", "", node_id)
+
+
+class _structure_only:
+    """While parsing for the fast engine, give formulas placeholder functions.
+
+    Only the parse tree is used (each function is ours), so importing the whole formulas
+    function library, about 2 s on first use, is not needed here.
+    """
+
+    def __enter__(self):
+        import formulas.functions as fns
+        self._fns, self._real = fns, fns.get_functions
+        fns.get_functions = _placeholder_functions
+        return self
+
+    def __exit__(self, *exc):
+        self._fns.get_functions = self._real
+        return False
+
+
+def _placeholder(*args):  # never called: the fast engine compiles its own functions
+    raise Unsupported("placeholder function called")
+
+
+@functools.lru_cache(maxsize=1)
+def _placeholder_functions():
+    import collections
+    return collections.defaultdict(lambda: _placeholder)
+
+
+@functools.lru_cache(maxsize=4096)
+def parse(formula: str):
+    """A formula as a plain tree (see fastcalc), parsed by the formulas package.
+
+    Range leaves carry absolute coordinates; relative flags are added by the caller.
+    """
+    from formulas import Parser
+    from formulas.errors import FormulaError
+    try:
+        with _structure_only():
+            tokens, builder = Parser().ast(formula)
+            builder.finish()
+    except FormulaError:
+        raise EvaluationError(f"not a valid formula: {formula[:60]}") from None
+    except Exception as e:
+        raise Unsupported(f"parser: {type(e).__name__}") from None
+    leaves = {}
+    for t in tokens:
+        kind = type(t).__name__
+        if kind == "Range":
+            leaves[t.name] = ("range", t.attr)
+        elif kind in ("Number", "String", "Error"):
+            pass
+        elif kind not in ("Function", "Parenthesis", "Separator", "OperatorToken", "Operator"):
+            raise Unsupported(f"token {kind}")
+    dsp = builder.dsp
+    defaults = dsp.default_values
+    producers = {}
+    for nid, node in dsp.nodes.items():
+        if node["type"] == "function":
+            for o in node["outputs"]:
+                producers[o] = (nid, node)
+
+    def build(data_id):
+        if data_id in producers:
+            nid, node = producers[data_id]
+            name = _strip_id(nid)
+            ins = [i for i in node["inputs"] if type(i) is str]
+            kids = [build(i) for i in ins]
+            if name in ("u-", "u+", "%"):
+                return ("un", name, kids[0])
+            if name in fastcalc.BINARY and len(kids) == 2 and not name.isalpha():
+                return ("op", name, kids[0], kids[1])
+            if not re.match(r"^[A-Z_][A-Z0-9_.]*$", name):
+                raise Unsupported(f"operator {name!r}")
+            return ("fn", name, tuple(kids))
+        if data_id in defaults:
+            v = defaults[data_id]["value"]
+            if isinstance(v, bool):
+                return ("bool", v)
+            if isinstance(v, (int, float)):
+                return ("num", float(v))
+            if isinstance(v, str):
+                return ("str", v)
+            if type(v).__name__ == "XlError":
+                return ("err", str(v))
+            if v is None or type(v).__name__ in ("Token", "EMPTY"):
+                return ("empty",)
+            raise Unsupported(f"constant {type(v).__name__}")
+        if data_id in leaves:
+            attr = leaves[data_id][1]
+            if attr.get("r1") is None:
+                return ("name", attr.get("name") or data_id)
+            if attr.get("filename") or attr.get("directory") or "[" in data_id:
+                return ("external", data_id)
+            r1, r2 = int(attr["r1"]), int(attr["r2"])
+            c1, c2 = int(attr["n1"]), int(attr["n2"])
+            if r1 < 1 or c1 < 1:
+                raise Unsupported("whole-row or whole-column reference")
+            return ("ref", attr.get("sheet"), r1, c1, r2, c2)
+        raise Unsupported(f"node {data_id!r}")
+
+    outputs = [o for o in producers if o not in
+               {i for _, n in producers.values() for i in n["inputs"] if isinstance(i, str)}]
+    if not outputs:  # a bare reference or constant
+        ids = [d for d, n in dsp.nodes.items() if n["type"] == "data"]
+        if len(ids) != 1:
+            raise Unsupported("formula with no single output")
+        return build(ids[0])
+    if len(outputs) != 1:
+        raise Unsupported("formula with several outputs")
+    return build(outputs[0])
+
+
+def _attach_flags(tree, refs, book_names, wb, row, col):
+    """Add $-flags to reference leaves, resolve defined names, mark external references."""
+    by_coord: dict = {}
+    for ra, r, ca, c in refs:
+        by_coord.setdefault((r, c), set()).add((ra, ca))
+
+    def flags(r, c):
+        s = by_coord.get((r, c))
+        if not s:
+            return (True, True)        # from a name or a literal: fixed
+        if len(s) > 1:
+            raise _Ambiguous()
+        return next(iter(s))
+
+    def walk(n):
+        k = n[0]
+        if k == "ref":
+            _, sh, r1, c1, r2, c2 = n
+            ar1, ac1 = flags(r1, c1)
+            ar2, ac2 = flags(r2, c2)
+            return ("ref", sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2))
+        if k == "name":
+            target = resolve_name(wb, n[1])
+            if target is None:
+                text = wb.names.get(n[1].upper())
+                if text and "[" in text:
+                    return ("external", text)
+                return ("err", fastcalc.NAME)
+            sh, r1, c1, r2, c2 = target
+            return ("ref", sh, r1, c1, r2, c2, (True, True, True, True))
+        if k == "external":
+            return n
+        if k == "op":
+            return ("op", n[1], walk(n[2]), walk(n[3]))
+        if k == "un":
+            return ("un", n[1], walk(n[2]))
+        if k == "fn":
+            return ("fn", n[1], tuple(walk(a) for a in n[2]))
+        return n
+    return walk(tree)
+
+
+class _Ambiguous(Exception):
+    pass
+
+
+def _externals_in(tree) -> list:
+    out, stack = [], [tree]
+    while stack:
+        n = stack.pop()
+        if n[0] == "external":
+            out.append(n[1])
+        elif n[0] == "op":
+            stack += [n[2], n[3]]
+        elif n[0] == "un":
+            stack.append(n[2])
+        elif n[0] == "fn":
+            stack += list(n[2])
+    return out
+
+
+def _replace_externals(n):
+    k = n[0]
+    if k == "external":
+        return ("err", fastcalc.REF)
+    if k == "op":
+        return ("op", n[1], _replace_externals(n[2]), _replace_externals(n[3]))
+    if k == "un":
+        return ("un", n[1], _replace_externals(n[2]))
+    if k == "fn":
+        return ("fn", n[1], tuple(_replace_externals(a) for a in n[2]))
+    return n
+
+
+_EXTERNAL_TEXT = re.compile(r"\[[^\]]*\]")
+
+
+def _cell_name(sheet, r, c) -> str:
+    from openpyxl.utils import get_column_letter
+    return f"{sheet}!{get_column_letter(c)}{r}"
+
+
+def evaluate_fast(wb: WorkbookData) -> Evaluation:
+    """The fast engine (raises Unsupported for what it cannot handle)."""
+    constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
+    formulas = {t: s.formulas for t, s in wb.sheets.items()}
+    book = fastcalc.Book(constants, formulas)
+    compiled: dict = {}
+    cells: dict = {}     # (sheet, r, c) -> (closure, dr, dc)
+    deps: dict = {}
+    externals = []
+    for title, sheet in wb.sheets.items():
+        if sheet.array_formulas:
+            raise Unsupported("array formulas")
+        for (r, c), text in sheet.formulas.items():
+            shape, refs = shape_of(text, r, c)
+            key = (title, shape)
+            entry = compiled.get(key)
+            if entry is None:
+                quoted_external = "[" in "".join(_SPLIT.split(text)[0::2])
+                try:
+                    tree = _attach_flags(parse(text), refs, None, wb, r, c)
+                    shared = True
+                except _Ambiguous:
+                    key = (title, shape, r, c)
+                    tree = _attach_flags_each(parse(text), wb)
+                    shared = False
+                ext = _externals_in(tree)
+                if quoted_external and not ext:
+                    ext = _EXTERNAL_TEXT.findall(text)
+                if ext:
+                    tree = _replace_externals(tree)
+                fn = fastcalc.compile_tree(tree, book, title)
+                leaves = fastcalc.refs_of(tree)
+                entry = (fn, leaves, r, c, bool(ext), shared)
+                compiled[key] = entry
+            fn, leaves, r0, c0, has_ext, _ = entry
+            dr, dc = r - r0, c - c0
+            if has_ext:
+                externals.append((title, _cell_name(title, r, c).split("!")[1], text))
+            cells[(title, r, c)] = (fn, dr, dc)
+            d = []
+            for leaf in leaves:
+                _, sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) = leaf
+                sh = book.canonical(sh) if sh and book.has_sheet(sh) else (title if not sh else None)
+                if sh is None:
+                    continue
+                a, b = (r1 if ar1 else r1 + dr), (c1 if ac1 else c1 + dc)
+                e, f = (r2 if ar2 else r2 + dr), (c2 if ac2 else c2 + dc)
+                if a == e and b == f:
+                    if (a, b) in formulas[sh]:
+                        d.append((sh, a, b))
+                else:
+                    d.extend(book.formula_cells_in(sh, a, b, e, f))
+            deps[(title, r, c)] = d
+    try:
+        sequence = fastcalc.order(book, deps)
+    except Cycle as cyc:
+        names = ", ".join(_cell_name(*x) for x in cyc.cells[:12])
+        raise EvaluationError(f"circular reference: {names}") from None
+    values = book.values
+    for key in sequence:
+        fn, dr, dc = cells[key]
+        sh, r, c = key
+        try:
+            v = fn(dr, dc)
+        except RecursionError:
+            raise Unsupported("formula nested too deeply") from None
+        if type(v) is fastcalc.Range:
+            v = fastcalc._scalar(v)
+        if v is None:
+            v = 0.0
+        elif type(v) is XlErr and v.origin is None:
+            v = XlErr(v.code, _cell_name(sh, r, c))
+        values[sh][(r, c)] = v
+    return Evaluation(values, "fast", externals)
+
+
+def _attach_flags_each(tree, wb):
+    """A tree compiled for one cell only: every reference fixed."""
+    def walk(n):
+        k = n[0]
+        if k == "ref":
+            return n + ((True, True, True, True),)
+        if k == "name":
+            return _attach_flags(n, [], None, wb, 0, 0)
+        if k == "op":
+            return ("op", n[1], walk(n[2]), walk(n[3]))
+        if k == "un":
+            return ("un", n[1], walk(n[2]))
+        if k == "fn":
+            return ("fn", n[1], tuple(walk(a) for a in n[2]))
+        return n
+    return walk(tree)
+
+
+# ------------------------------------------------------------------------------------------
+# The reference engine
+
+
+def evaluate_formulas(wb: WorkbookData) -> Evaluation:
+    """formulas.ExcelModel on the file, with Excel comparisons; never follows external links."""
+    import os
+    import warnings
+
+    import formulas
+    import numpy as np
+    from openpyxl.utils import column_index_from_string
+    for sheet in wb.sheets.values():
+        for text in sheet.formulas.values():
+            if "[" in "".join(_SPLIT.split(text)[0::2]):
+                raise EvaluationError("the workbook has external references, which the "
+                                      "formulas engine would follow; use --engine fast")
+    if wb.external_links:
+        raise EvaluationError("the workbook has external links, which the formulas engine "
+                              "would follow; use --engine fast")
+    _install_excel_comparisons()
+    with warnings.catch_warnings(), open(os.devnull, "w") as devnull:
+        warnings.simplefilter("ignore")
+        import contextlib
+        with contextlib.redirect_stderr(devnull):
+            try:
+                model = formulas.ExcelModel().loads(str(wb.path)).finish(circular=True)
+                solution = model.calculate()
+            except Exception as e:
+                raise EvaluationError(f"formulas could not evaluate the workbook: "
+                                      f"{type(e).__name__}: {str(e)[:100]}") from None
+    canon = {t.upper(): t for t in wb.sheets}
+    values = {t: dict(s.constants) for t, s in wb.sheets.items()}
+    ref_re = re.compile(r"^'?\[[^\]]+\](.+?)'?!\$?([A-Z]+)\$?(\d+)$")
+    for key, rng in solution.items():
+        m = ref_re.match(str(key))
+        if not m:
+            continue
+        sheet = canon.get(m.group(1).replace("''", "'").upper())
+        if sheet is None:
+            continue
+        r, c = int(m.group(3)), column_index_from_string(m.group(2))
+        if (r, c) not in wb.sheets[sheet].formulas:
+            continue
+        v = getattr(rng, "value", rng)
+        v = np.asarray(v, dtype=object)
+        v = v.ravel()[0] if v.size else None
+        values[sheet][(r, c)] = _from_formulas(v, _cell_name(sheet, r, c))
+    for title, sheet in wb.sheets.items():   # cells formulas did not return
+        for k in sheet.formulas:
+            if k not in values[title] or k in sheet.constants:
+                values[title].setdefault(k, None)
+    return Evaluation(values, "formulas")
+
+
+def _from_formulas(v, origin):
+    import numpy as np
+    if type(v).__name__ == "XlError":
+        return XlErr(str(v), origin)
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        return float(v)
+    if isinstance(v, str):
+        return v
+    if v is None or type(v).__name__ in ("Token", "EMPTY"):
+        return 0.0
+    return v
+
+
+def evaluate(wb: WorkbookData, engine: str = "auto") -> Evaluation:
+    """Every formula of ``wb`` recomputed, by the named engine."""
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {ENGINES}")
+    if engine in ("auto", "fast"):
+        try:
+            return evaluate_fast(wb)
+        except Unsupported as e:
+            if engine == "fast":
+                raise EvaluationError(f"the fast engine cannot evaluate this workbook: {e}") \
+                    from None
+            ev = evaluate_formulas(wb)
+            ev.notes.append(f"fast engine: {e}; evaluated with formulas.ExcelModel")
+            return ev
+    return evaluate_formulas(wb)
