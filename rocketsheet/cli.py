@@ -125,6 +125,82 @@ def build(preset, config, student, output, force, **kwargs):
                f"dt = {scenario.numerical.dt_s:g} s)")
 
 
+def tolerance_options(func):
+    from .validate import ABS_TOL, REL_TOL, SCHEME_REL_TOL
+    func = click.option("--scheme-tol", type=click.FloatRange(0, 1), default=SCHEME_REL_TOL,
+                        show_default=True,
+                        help="Apogee tolerance (fraction) for the paper teams' scheme "
+                             "variants ('before' cut-off, explicit Euler).")(func)
+    func = click.option("--abs-tol", type=click.FloatRange(0), default=ABS_TOL,
+                        show_default=True, help="Absolute tolerance of a value check.")(func)
+    func = click.option("--rel-tol", type=click.FloatRange(0), default=REL_TOL,
+                        show_default=True, help="Relative tolerance of a value check.")(func)
+    func = click.option("--engine", type=click.Choice(("auto", "fast", "formulas")),
+                        default="auto", show_default=True,
+                        help="Evaluation engine: fast, formulas.ExcelModel, or fast with "
+                             "fallback.")(func)
+    func = click.option("--convert-ods", is_flag=True,
+                        help="Read an .ods file by converting it with LibreOffice first.")(func)
+    return func
+
+
+@cli.command()
+@click.argument("path", type=click.Path())
+@tolerance_options
+@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
+def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
+    """Check one submitted workbook against the reference solver.
+
+    Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
+    evaluated.
+    """
+    from . import report
+    from .grade import check_file
+    from .validate import Tolerances
+    rep, error = check_file(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
+                            convert_ods=convert_ods)
+    if error:
+        if as_json:
+            click.echo(json.dumps({"file": path, "passed": False, "checks": [],
+                                   "apogee_m": {"found": None, "expected": None},
+                                   "errors": [error]}, indent=2))
+        raise _fail(error)
+    click.echo(json.dumps(report.validation_json(rep), indent=2) if as_json
+               else report.validation_text(rep))
+    raise click.exceptions.Exit(EXIT_OK if rep.passed else EXIT_FAILED)
+
+
+@cli.command()
+@click.argument("paths", nargs=-1, required=True, type=click.Path())
+@click.option("-o", "--output", default="grades.csv", show_default=True,
+              type=click.Path(dir_okay=False), help="The grade sheet (CSV).")
+@tolerance_options
+@click.option("--jobs", "-j", type=click.IntRange(1, 64), default=None,
+              help="Files graded at once [default: the number of CPUs].")
+@click.option("--timeout", type=click.FloatRange(1), default=60.0, show_default=True,
+              help="Seconds one file may take.")
+@click.option("--memory-mb", type=click.IntRange(200), default=2048, show_default=True,
+              help="Memory one file may use, MB.")
+@click.option("--weights", type=click.Path(dir_okay=False),
+              help="TOML file with a [weights] table of score weights per check category.")
+@click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")
+def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
+          memory_mb, weights, regrade):
+    """Grade every workbook in PATHS (files or folders) into one CSV, one row per file."""
+    from .grade import GradeError, grade_files, load_weights
+    from .validate import Tolerances
+    try:
+        w = load_weights(weights) if weights else None
+        summary = grade_files(paths, output, engine=engine,
+                              tol=Tolerances(rel_tol, abs_tol, scheme_tol), jobs=jobs,
+                              timeout_s=timeout, memory_mb=memory_mb, weights=w,
+                              regrade=regrade, convert_ods=convert_ods,
+                              progress=sys.stderr.isatty())
+    except GradeError as e:
+        raise _fail(str(e)) from None
+    click.echo(summary)
+
+
 @cli.command()
 def presets():
     """List the presets shipped in templates/."""
