@@ -155,13 +155,13 @@ def _arith(op: str) -> Callable:
             return _finite(a / b)
         # "^"
         if a == 0 and b < 0:
-            raise Unsupported("0 raised to a negative power")
+            return XlErr(DIV0)               # Excel: =0^-1 is #DIV/0!
         if a < 0 and b != int(b):
             return XlErr(NUM)
         try:
             return _finite(float(a ** b))
-        except OverflowError:
-            raise Unsupported("overflow in ^") from None
+        except OverflowError:                # Excel: a result beyond 1.8E308 is #NUM!
+            return XlErr(NUM)
     return f
 
 

@@ -688,10 +688,7 @@ def validate_workbook(wb: WorkbookData, ev: Evaluation, tol: Tolerances = Tolera
     if wb.macros:
         rep.notes.append("the file contains macros (VBA); they were not run")
     ctx = _Context(wb, ev, tol, rep)
-    prog = ctx.loc.by_name("ProgrammerName") or _programmer_by_label(ctx)
-    if prog is not None:
-        v = ctx.value(prog)
-        rep.programmer = "" if v is None or isinstance(v, XlErr) else str(v).strip()
+    rep.programmer = _programmer(ctx)
     base = base or Inputs()
     _check_simplified(ctx, base)
     _check_numerical(ctx, base)
@@ -702,18 +699,23 @@ def validate_workbook(wb: WorkbookData, ev: Evaluation, tol: Tolerances = Tolera
     return rep
 
 
-def _programmer_by_label(ctx) -> Found | None:
-    for t in ctx.wb.sheets:
-        idx = ctx.loc._labels.get(t, {})
-        for (r, c) in idx.get("programmer name", []):
-            sd = ctx.wb.sheets[t]
+def _programmer(ctx) -> str:
+    """PROGRAMMER NAME: by defined name, else the cell right of the label, else the label's
+    own text after the colon ("PROGRAMMER NAME: Z. CLARKE", as in Figure 22)."""
+    f = ctx.loc.by_name("ProgrammerName")
+    if f is not None:
+        v = ctx.value(f)
+        return "" if v is None or isinstance(v, XlErr) else str(v).strip()
+    for t, sd in ctx.wb.sheets.items():
+        for (r, c) in ctx.loc._labels.get(t, {}).get("programmer name", []):
             text = sd.constants.get((r, c))
             if isinstance(text, str) and ":" in text and text.split(":", 1)[1].strip():
-                return None
+                return text.split(":", 1)[1].strip()
             for cc in range(c + 1, c + 4):
-                if (r, cc) in sd.constants or (r, cc) in sd.formulas:
-                    return Found(t, r, cc, "label")
-    return None
+                v = sd.constants.get((r, cc))
+                if isinstance(v, str) and v.strip():
+                    return v.strip()
+    return ""
 
 
 def validate(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances()) -> Report:

@@ -1,0 +1,255 @@
+"""The built workbook: the paper's sheets, live formulas, names, student template, CLI."""
+
+from __future__ import annotations
+
+import hashlib
+import subprocess
+import sys
+
+import pytest
+from openpyxl import load_workbook
+
+from conftest import run_cli, shown
+from rocketsheet import layout
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.errors import OutputExists
+from rocketsheet.evaluate import evaluate
+from rocketsheet.presets import paper_scenario
+from rocketsheet.workbook import read_workbook
+
+
+@pytest.fixture(scope="module")
+def key_path(tmp_path_factory):
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("key") / "key.xlsx")
+
+
+@pytest.fixture(scope="module")
+def key_values(key_path):
+    return evaluate(read_workbook(key_path), "fast")
+
+
+@pytest.fixture(scope="module")
+def student_path(tmp_path_factory):
+    return write_workbook(build_workbook(paper_scenario(), student=True),
+                          tmp_path_factory.mktemp("student") / "student.xlsx")
+
+
+def _v(ev, sheet, ref):
+    from openpyxl.utils.cell import coordinate_from_string, column_index_from_string
+    c, r = coordinate_from_string(ref)
+    return ev.get(sheet, r, column_index_from_string(c))
+
+
+def test_simplified_sheet_shows_figure22(key_path, key_values):
+    """Figure 22's labels, equation numbers, inputs in blue and results at printed precision."""
+    ws = load_workbook(key_path)["Simplified"]
+    assert ws["A1"].value == "Altitude Prediction Program"
+    assert ws["A2"].value == "PROGRAMMER NAME:" and ws["A3"].value == "Inputs are in blue"
+    assert ws["A4"].value == "ENGINE DATA" and ws["A13"].value == "MODEL DATA"
+    assert ws["E23"].value == "Model rockets can go very fast. Be careful!"
+    assert "like the moon with no air" in ws["E32"].value
+    assert [ws[f"B{r}"].value for r in (19, 20, 21, 22, 23, 24, 26, 29, 32, 35)] == \
+        [f"Eq {i}" for i in range(1, 11)]
+    assert ws["B17"].value == "=$B$15+$B$16"         # lift-off mass is a formula
+    for r in (6, 7, 8, 9, 10, 11, 12, 15, 16):
+        assert ws[f"B{r}"].font.color.rgb.endswith("0000FF"), r
+    printed = {"C19": (0.234, 3), "C20": (2.291, 3), "C21": (10.303, 3), "C22": (56.62, 2),
+               "C24": (28.31, 2), "C26": (46.71, 2), "C29": (163.39, 2), "C32": (210.10, 2),
+               "C35": (105.05, 2)}
+    for ref, (want, places) in printed.items():
+        assert shown(_v(key_values, "Simplified", ref), places) == want, ref
+    # Eq 5 uses the exact mph factor (REFERENCE.md: 126.65, the paper's 127.39 used 2.25)
+    assert shown(_v(key_values, "Simplified", "C23"), 2) == 126.65
+
+
+FIGURE23 = [  # Figure 23 rows t = 0.00 ... 0.45: thrust, drag, net, a, V, H, H ft
+    (10.303, 0.000, 7.890, 32.072, 0.000, 0.000, 0.000),
+    (10.303, 0.000, 7.890, 32.072, 1.604, 0.080, 0.263),
+    (10.303, -0.003, 7.887, 32.060, 3.207, 0.241, 0.789),
+    (10.303, -0.012, 7.878, 32.023, 4.808, 0.481, 1.578),
+    (10.303, -0.027, 7.862, 31.961, 6.406, 0.801, 2.629),
+    (10.303, -0.049, 7.841, 31.875, 8.000, 1.201, 3.941),
+    (10.303, -0.076, 7.814, 31.764, 9.588, 1.681, 5.514),
+    (10.303, -0.109, 7.781, 31.630, 11.169, 2.239, 7.346),
+    (10.303, -0.148, 7.742, 31.472, 12.743, 2.876, 9.436),
+    (10.303, -0.192, 7.698, 31.291, 14.307, 3.592, 11.783),
+]
+
+
+def test_numerical_sheet_first_rows_match_figure23(key_values):
+    t = layout.NUMERICAL_TABLE
+    keys = ("thrust", "drag", "net", "acc", "speed", "height", "feet")
+    for n, row in enumerate(FIGURE23):
+        r = t.first_row + n
+        for key, want in zip(keys, row):
+            got = _v(key_values, "Numerical", f"{t.col_letter(key)}{r}")
+            assert abs(shown(got, 3) - want) < 1e-9, (n, key, got, want)
+    assert round(_v(key_values, "Numerical", "I9"), 3) == 114.283      # REFERENCE.md
+    assert _v(key_values, "Numerical", "I12") == "OK"
+
+
+def test_web_and_fm_sheets_match_their_figures(key_values):
+    """Figure 31: apogee 100.347 m at 5.05 s; method 3: 120.97 m (REFERENCE.md, Table 2)."""
+    assert abs(_v(key_values, "Web Numerical", "I6") - 100.347) < 0.01
+    assert round(_v(key_values, "Web Numerical", "I7"), 2) == 5.05
+    assert round(_v(key_values, "Fehskens-Malewicki", "B26"), 2) == 120.97
+    assert round(_v(key_values, "Fehskens-Malewicki", "B25"), 2) == 3.72
+
+
+def test_field_log_statistics(key_path, key_values):
+    """Table 1 statistics (REFERENCE.md): apogee 97.67 +/- 8.63 m, thrust time 2.153 +/- 0.202 s,
+    launch mass n = 26 (the '?' stays blank, not 0)."""
+    wb = load_workbook(key_path)
+    names = wb.defined_names
+
+    def stat(name):
+        dest = names[name].attr_text.split("!")[1].replace("$", "")
+        return _v(key_values, "Field Log", dest)
+    assert round(stat("FieldLog_apogee_m_mean"), 2) == 97.67
+    assert round(stat("FieldLog_apogee_m_stdev"), 2) == 8.63
+    assert stat("FieldLog_apogee_m_count") == 27
+    assert (stat("FieldLog_apogee_m_minimum"), stat("FieldLog_apogee_m_maximum")) == (80, 113)
+    assert round(stat("FieldLog_thrust_time_s_mean"), 3) == 2.153
+    assert round(stat("FieldLog_thrust_time_s_stdev"), 3) == 0.202
+    assert stat("FieldLog_launch_mass_kg_count") == 26
+    ws = wb["Field Log"]
+    row1 = [c.value for c in ws[layout.FIELD_LOG_HEADER_ROW + 1]]
+    assert row1[3] is None and row1[4] == "?"        # launch 1, launch mass "?"
+    row7 = [c.value for c in ws[layout.FIELD_LOG_HEADER_ROW + 7]]
+    assert row7[5] == 82 and row7[6] == "C"
+
+
+def test_comparison_links_every_method(key_path, key_values):
+    ws = load_workbook(key_path)["Comparison"]
+    assert ws["B6"].value == "='Numerical'!$I$9"
+    assert round(_v(key_values, "Comparison", "B5"), 2) == 105.05
+    assert round(_v(key_values, "Comparison", "C5"), 2) == 97.67
+    assert round(_v(key_values, "Comparison", "E6"), 2) == round(114.283 - 97.667, 2)
+
+
+def test_names_validation_and_properties(key_path):
+    wb = load_workbook(key_path)
+    for name in ("TotalImpulse", "BurnTime", "Deltat", "Apogee_Numerical", "Apogee_Simplified",
+                 "Apogee_FM", "Apogee_Web", "LaunchMass", "Simplified_TotalImpulse"):
+        assert name in wb.defined_names, name
+    assert wb.defined_names["BurnTime"].attr_text == "'Numerical'!$B$20"
+    assert wb.calculation.fullCalcOnLoad
+    assert "answer key" in wb.properties.title
+    ws = wb["Numerical"]
+    rules = {str(dv.sqref): dv.formula1 for dv in ws.data_validations.dataValidation}
+    assert rules["B18"] == "AND(ISNUMBER(B18),B18>0,B18<=1)"     # dt in (0, 1]
+    assert rules["B6"] == "AND(ISNUMBER(B6),B6>0)"              # mass > 0
+    assert ws.freeze_panes == f"A{layout.NUMERICAL_TABLE.first_row}"
+    assert ws.sheet_properties.pageSetUpPr.fitToPage and ws.page_setup.fitToWidth == 1
+    assert len(ws._charts) == 2
+
+
+def test_every_computed_cell_is_a_formula(key_path):
+    """Each layout result cell holds a formula; the table is formulas from row 0 to the end."""
+    wb = load_workbook(key_path)
+    for sheet in layout.SHEETS:
+        ws = wb[sheet.title]
+        for c in sheet.results():
+            assert str(ws[c.ref].value).startswith("="), (sheet.title, c.ref)
+        if sheet.table:
+            t = sheet.table
+            for col in t.columns:
+                letter = t.col_letter(col.key)
+                values = [ws[f"{letter}{r}"].value for r in range(t.first_row, ws.max_row + 1)]
+                assert all(str(v).startswith("=") for v in values), (sheet.title, col.key)
+
+
+def test_table_runs_past_apogee_with_margin(key_values):
+    """The builder sizes the table from the solver: to a negative speed, plus a margin."""
+    t = layout.NUMERICAL_TABLE
+    speeds = []
+    r = t.first_row
+    while (v := _v(key_values, "Numerical", f"{t.col_letter('speed')}{r}")) is not None:
+        speeds.append(v)
+        r += 1
+    assert min(speeds) < 0 and speeds[-1] < 0 and sum(s < 0 for s in speeds) >= 20
+
+
+def test_before_cutoff_build(tmp_path):
+    """--thrust-cutoff before writes t < Bt formulas: the paper's max speed 45.684 m/s."""
+    from rocketsheet.params import Scenario
+    p = paper_scenario().numerical.replace(thrust_cutoff="before")
+    path = write_workbook(build_workbook(Scenario.uniform("x", p)), tmp_path / "b.xlsx")
+    ev = evaluate(read_workbook(path), "fast")
+    assert round(_v(ev, "Numerical", "I8"), 3) == 45.684
+    assert round(_v(ev, "Numerical", "I9"), 3) == 109.582
+
+
+def test_student_template(student_path, key_path):
+    """No formula or answer in the cells students program; inputs and names intact."""
+    s = load_workbook(student_path)
+    k = load_workbook(key_path)
+    assert set(s.defined_names) == set(k.defined_names)
+    for sheet in layout.SHEETS:
+        ws, wk = s[sheet.title], k[sheet.title]
+        assert ws["B2"].value is None                       # blank PROGRAMMER NAME
+        for c in sheet.results():
+            assert ws[c.ref].value is None, (sheet.title, c.ref)
+            assert ws[c.ref].fill.fgColor.rgb.endswith("FFF2CC")
+            assert ws[c.label_cell()].value == wk[c.label_cell()].value
+        for c in sheet.inputs():
+            if c.param:
+                assert ws[c.ref].value == wk[c.ref].value, (sheet.title, c.ref)
+        if sheet.table:
+            t = sheet.table
+            for r in range(t.first_row, ws.max_row + 1):
+                for col in t.columns:
+                    assert ws[f"{t.col_letter(col.key)}{r}"].value is None
+    fl = s["Field Log"]
+    assert not any(str(c.value).startswith("=") for row in fl.iter_rows() for c in row)
+
+
+def test_build_never_overwrites(tmp_path):
+    out = tmp_path / "book.xlsx"
+    r = run_cli("build", "--dt", "0.05", "-o", str(out), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    before = hashlib.sha256(out.read_bytes()).hexdigest()
+    r = run_cli("build", "--dt", "0.05", "-o", str(out), cwd=tmp_path)
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"Error: {out} exists; use --force to overwrite it"
+    assert hashlib.sha256(out.read_bytes()).hexdigest() == before
+    r = run_cli("build", "--dt", "0.01", "-o", str(out), "--force", cwd=tmp_path)
+    assert r.returncode == 0 and hashlib.sha256(out.read_bytes()).hexdigest() != before
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".rocketsheet-")]
+    with pytest.raises(OutputExists):
+        write_workbook(build_workbook(paper_scenario()), out)
+
+
+def test_build_default_output_from_any_folder(tmp_path):
+    r = run_cli("build", "--dt", "0.05", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "output" / "rocketsheet.xlsx").is_file()
+    r = run_cli("build", "--student", cwd=tmp_path)
+    assert (tmp_path / "output" / "rocketsheet-student.xlsx").is_file()
+
+
+@pytest.mark.parametrize("args, message", [
+    (("--dt", "-1"), "Error: dt_s = -1 s: it must be > 0"),
+    (("--burn-time", "0.01"), "Error: dt_s = 0.05 s is longer than the burn time 0.01 s"),
+    (("--preset", "figure99"), "Error: no scenario preset 'figure99'"),
+    (("--rest-mass", "5"), "Error: the rocket does not leave the pad"),
+    (("-o", "/nonexistent/dir/x.xlsx"), "Error: folder /nonexistent/dir does not exist"),
+])
+def test_build_bad_input_one_line_exit_2(tmp_path, args, message):
+    r = run_cli("build", *args, cwd=tmp_path)
+    assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_build_and_solve_do_not_import_formulas():
+    code = ("import sys\nfrom rocketsheet.cli import cli\n"
+            "try:\n    cli.main(['build', '--dt', '0.05', '-o', sys.argv[1], '--force'],"
+            " standalone_mode=False)\nexcept SystemExit:\n    pass\n"
+            "cli.main(['solve'], standalone_mode=False)\n"
+            "print('LOADED', 'formulas' in sys.modules)")
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        out = subprocess.run([sys.executable, "-c", code, f"{d}/x.xlsx"], capture_output=True,
+                             text=True, check=True)
+    assert out.stdout.strip().endswith("LOADED False")
