@@ -1,0 +1,54 @@
+"""`rocketsheet grade`: a class in one command."""
+
+from __future__ import annotations
+
+import csv
+
+from conftest import run_cli
+from handmade import team_workbook
+
+MIX = [dict(), dict(mistakes=["feet"]), dict(cutoff="<"), dict(mistakes=["drag_sign"]),
+       dict(time_style="n_dt"), dict(mistakes=["no_mass_drop"])]
+
+
+def make_class(folder, n=30):
+    folder.mkdir(exist_ok=True)
+    paths = []
+    for i in range(n):
+        kw = MIX[i % len(MIX)]
+        paths.append(team_workbook(folder / f"team{i:02d}.xlsx", programmer=f"Team {i}", **kw))
+    return paths
+
+
+def test_class_of_30_into_csv(tmp_path):
+    make_class(tmp_path / "subs")
+    out = tmp_path / "grades.csv"
+    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--jobs", "2", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) == 30
+    assert [row["file"].rsplit("/", 1)[1] for row in rows] == [f"team{i:02d}.xlsx"
+                                                              for i in range(30)]
+    for i, row in enumerate(rows):
+        assert row["programmer"] == f"Team {i}"
+        want = "pass" if i % len(MIX) in (0, 2, 4) else "fail"
+        assert row["verdict"] == want, (i, row)
+        assert round(float(row["apogee_expected_m"]), 3) == 114.283
+    assert rows[1]["failed_checks"] and "Apogee" in rows[1]["failed_checks"]
+    assert round(float(rows[2]["apogee_found_m"]), 3) == 109.582        # 'before' cut-off
+    assert float(rows[0]["score"]) == 100 and float(rows[3]["score"]) < 50
+    assert "graded 30 file(s)" in r.stdout and "15 pass, 15 fail" in r.stdout
+
+
+def test_weights_from_toml(tmp_path):
+    make_class(tmp_path / "subs", n=2)
+    w = tmp_path / "w.toml"
+    w.write_text("[weights]\nnumerical = 0\nsummary = 0\n")
+    out = tmp_path / "g.csv"
+    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--weights", str(w))
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(out.open()))
+    assert float(rows[1]["score"]) > 80     # the feet mistake hits only zero-weight checks
+    w.write_text("[weights]\nbogus = 1\n")
+    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--weights", str(w))
+    assert r.returncode == 2 and "unknown category 'bogus'" in r.stderr

@@ -1,0 +1,280 @@
+"""The validator on our key, a filled-in template, and workbooks laid out by hand."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from openpyxl import load_workbook
+
+from conftest import run_cli
+from handmade import team_workbook
+from rocketsheet import layout
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.presets import paper_scenario
+from rocketsheet.validate import validate
+
+
+@pytest.fixture(scope="module")
+def key(tmp_path_factory):
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("v") / "key.xlsx")
+
+
+def test_key_passes(key):
+    rep = validate(key)
+    assert rep.passed, [c.message for c in rep.failed]
+    assert round(rep.apogee_found_m, 3) == 114.283 == round(rep.apogee_expected_m, 3)
+    assert rep.score() == 100 and len(rep.checks) > 100
+
+
+def _fill_template(path):
+    """Program the student template the way a student would: own formula style, cell refs,
+    the time column as 'previous + dt', thrust IF(t <= Bt) with no tolerance, weight cells."""
+    wb = load_workbook(path)
+    s = wb["Simplified"]
+    s["B2"] = "Team 7"
+    s["B17"] = "=B15+B16"
+    s["C19"] = "=B17-(B10/2)"
+    s["C20"] = "=C19*B11"
+    s["C21"] = "=B6/B7"
+    s["C22"] = "=((C21/C20)-1)*B11*B7"
+    s["C23"] = "=C22*2.23693629"
+    s["C24"] = "=C22/2"
+    s["C26"] = "=C24*B7"
+    s["C27"] = "=C26*3.2808399"
+    s["C29"] = "=(C22^2)/(2*B11)"
+    s["C30"] = "=C29*3.2808399"
+    s["C32"] = "=C26+C29"
+    s["C35"] = "=C32*B12"
+    n = wb["Numerical"]
+    n["B2"] = "Team 7"
+    n["B8"], n["B10"] = "=B6+B7", "=B8-B9"
+    n["B12"] = "=3.14159265358979*(B11/2)^2"
+    n["B16"], n["B17"], n["B21"] = "=-(B8*B14)", "=-(B10*B14)", "=B19/B20"
+    t = layout.NUMERICAL_TABLE
+    first = t.first_row
+    last = first + 125
+    for r in range(first, last + 1):
+        p = r - 1
+        n[f"A{r}"] = r - first
+        n[f"B{r}"] = 0 if r == first else f"=B{p}+$B$18"
+        n[f"C{r}"] = f"=IF(B{r}<=$B$20,$B$21,0)"
+        n[f"D{r}"] = 0 if r == first else f"=-0.5*$B$15*$B$13*$B$12*(H{p}*H{p})"
+        n[f"E{r}"] = f"=IF(C{r}>0,$B$8,$B$10)"
+        n[f"F{r}"] = f"=C{r}+IF(C{r}>0,$B$16,$B$17)+D{r}"
+        n[f"G{r}"] = f"=F{r}/E{r}"
+        n[f"H{r}"] = 0 if r == first else f"=H{p}+G{r}*$B$18"
+        n[f"I{r}"] = 0 if r == first else f"=I{p}+H{r}*$B$18"
+        n[f"J{r}"] = f"=I{r}*3.28084"
+    rng = lambda c: f"{c}{first}:{c}{last}"  # noqa: E731
+    n["I6"], n["I7"] = f"=MAX({rng('G')})", "=I6/B14"
+    n["I8"], n["I9"] = f"=MAX({rng('H')})", f"=MAX({rng('I')})"
+    n["I10"] = "=I9*3.28084"
+    n["I11"] = f"=INDEX({rng('B')},MATCH(I9,{rng('I')},0))"
+    n["I12"] = f'=IF(MIN({rng("H")})<0,"OK","extend")'
+    f = wb["Fehskens-Malewicki"]
+    f["B15"], f["B16"], f["B17"] = "=B5+B6", "=B15-B7/2", "=B15-B7"
+    f["B18"], f["B19"], f["B20"] = "=PI()*B10^2/4", "=B11*B12*B18/2", "=B8/B9"
+    f["B21"] = "=(B19*(B20-B16*B13))^0.5"
+    f["B22"] = "=((B20-B16*B13)/B19)^0.5*TANH(B9*B21/B16)"
+    f["B23"] = "=(B16/B19)*LN(COSH(B9*B21/B16))"
+    f["B24"] = "=(B17/(2*B19))*LN(1+B19*B22^2/(B17*B13))"
+    f["B25"] = "=SQRT(B17/(B13*B19))*ATAN(B22*SQRT(B19/(B13*B17)))"
+    f["B26"], f["B27"] = "=B23+B24", "=B9+B25"
+    w = wb["Web Numerical"]
+    w["B7"], w["B9"], w["B12"], w["B13"] = "=B5+B6", "=B7-B8", "=B10/B11", "=B8/B11"
+    w["B15"] = "=PI()*(B14/2)^2"
+    tw = layout.WEB_TABLE
+    wf, wl = tw.first_row, tw.first_row + 120
+    for r in range(wf, wl + 1):
+        p = r - 1
+        first_row = r == wf
+        w[f"A{r}"] = r - wf
+        w[f"B{r}"] = 0 if first_row else f"=B{p}+$B$20"
+        w[f"C{r}"] = "=$B$16" if first_row else f"=$B$16*EXP(-J{p}/$B$17)"
+        w[f"D{r}"] = 0 if first_row else f"=0.5*$B$18*C{r}*$B$15*I{p}*ABS(I{p})"
+        w[f"E{r}"] = f"=IF(B{r}<$B$11,$B$12,0)"
+        w[f"F{r}"] = f"=MAX($B$7-$B$13*B{r},$B$9)"
+        w[f"G{r}"] = f"=E{r}-F{r}*$B$19-D{r}"
+        w[f"H{r}"] = f"=G{r}/F{r}"
+        w[f"I{r}"] = f"=H{r}*$B$20" if first_row else f"=I{p}+H{r}*$B$20"
+        w[f"J{r}"] = (f"=I{r}*$B$20+0.5*H{r}*$B$20^2" if first_row
+                      else f"=J{p}+I{r}*$B$20+0.5*H{r}*$B$20^2")
+    w["I6"] = f"=MAX(J{wf}:J{wl})"
+    w["I7"] = f"=INDEX(B{wf}:B{wl},MATCH(I6,J{wf}:J{wl},0))"
+    w["I8"] = f"=MAX(I{wf}:I{wl})"
+    w["I9"] = f'=IF(MIN(I{wf}:I{wl})<0,"OK","no")'
+    fl = wb["Field Log"]
+    hr = layout.FIELD_LOG_HEADER_ROW
+    for j in range(11):
+        col = chr(ord("D") + 2 * j)
+        for k, fn in enumerate(("COUNT", "AVERAGE", "STDEV", "MIN", "MAX")):
+            fl[f"{col}{hr + 29 + k}"] = f"={fn}({col}{hr + 1}:{col}{hr + 27})"
+    wb.save(path)
+    return path
+
+
+def test_filled_student_template_passes(tmp_path):
+    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
+    rep = validate(path)
+    assert not rep.passed                       # the empty template does not pass
+    assert any("not programmed yet" in c.message for c in rep.failed)
+    rep = validate(_fill_template(path))
+    assert rep.passed, [c.message for c in rep.failed][:5]
+    assert rep.programmer == "Team 7"
+    assert round(rep.apogee_found_m, 3) == 114.283       # REFERENCE.md, 1.65 s, through
+
+
+LAYOUTS = {
+    # name: (keyword arguments of team_workbook, sheet title)
+    "A": (dict(params_at=(3, 1), table_at=(20, 1)), "Numerical"),
+    "B": (dict(params_at=(2, 8), table_at=(30, 2),
+               columns=("time", "speed", "height", "acc", "net", "drag", "thrust"),
+               labels={"rest": "Mass at rest (m)", "payload": "Altimeter + wires",
+                       "dt": "Delta t", "impulse": "Engine impulse", "bt": "Burn time",
+                       "cd": "C (drag coefficient)", "rho": "rho (air density)",
+                       "g": "Gravity Acceleration"},
+               summary_at=(2, 12)), "Sheet1"),
+    "C": (dict(params_at=(5, 4), table_at=(40, 1),
+               columns=("time", "thrust", "drag", "mass", "net", "acc", "speed", "height"),
+               headers={"time": "t", "thrust": "Thrust Force", "drag": "Drag",
+                        "mass": "Mass", "net": "Net Force", "acc": "a", "speed": "V",
+                        "height": "Altitude"}, summary_at=(5, 8)), "Rocket calc"),
+    "D": (dict(params_at=(30, 1), table_at=(2, 6), summary_at=(50, 1),
+               labels={"m0": "Liftoff mass", "mb": "Mass after Burnout", "d": "Rocket diameter",
+                       "area": "Frontal area", "g": "g", "cd": "Drag Coefficient",
+                       "dt": "dt", "bt": "Thrust Duration", "impulse": "Total Impulse"},
+               headers={"time": "TIME [s]", "speed": "SPEED [m/s]", "height": "HEIGHT [m]",
+                        "feet": "HEIGHT [ft]", "acc": "ACCELERATION", "net": "NET FORCE",
+                        "drag": "DRAG FORCE", "thrust": "ENGINE THRUST"}), "Team 4"),
+    "E": (dict(params_at=(1, 10), table_at=(12, 1), time_style="n_dt",
+               columns=("time", "thrust", "drag", "net", "acc", "speed", "height")), "Calc"),
+    "F": (dict(params_at=(4, 2), table_at=(22, 2)), "numerical"),
+}
+
+MISTAKES = [
+    # layout, workbook options, the words the diagnosis must contain
+    ("A", dict(mistakes=["feet"]), "in feet: the cell holds feet"),
+    ("B", dict(mistakes=["drag_sign"]), "The drag has the wrong sign"),
+    ("C", dict(mistakes=["diameter_as_radius"]), "diameter is used as the radius"),
+    ("D", dict(mistakes=["no_mass_drop"]), "mass is not reduced at burnout"),
+    ("E", dict(mistakes=["fig22_burnout"]), "Figure 22 (mo - mp/2)"),
+    ("F", dict(hard_code_apogee=True), "hard-coded"),
+    ("A", dict(mistakes=["no_drag"]), "The drag is left out"),
+    ("C", dict(mistakes=["grams"]), "grams entered as kilograms"),
+]
+
+
+@pytest.mark.parametrize("name", sorted(LAYOUTS))
+def test_handmade_layout_passes_when_right(tmp_path, name):
+    kw, title = LAYOUTS[name]
+    rep = validate(team_workbook(tmp_path / f"{name}.xlsx", title=title, **kw))
+    assert rep.passed, [c.message for c in rep.failed]
+    assert round(rep.apogee_found_m, 3) == 114.283
+
+
+@pytest.mark.parametrize("name, options, words", MISTAKES)
+def test_handmade_layout_fails_with_diagnosis(tmp_path, name, options, words):
+    kw, title = LAYOUTS[name]
+    rep = validate(team_workbook(tmp_path / f"{name}.xlsx", title=title, **kw, **options))
+    assert not rep.passed
+    messages = [c.message for c in rep.failed]
+    assert any(words in m for m in messages), messages
+
+
+def test_feet_message_reads_like_a_teaching_assistant(tmp_path):
+    kw, title = LAYOUTS["A"]
+    rep = validate(team_workbook(tmp_path / "a.xlsx", title=title, **kw, mistakes=["feet"]))
+    apogee = next(c for c in rep.failed if c.name == "Numerical: Apogee")
+    assert apogee.message == ("Apogee (Numerical!E3) is 374.945; expected 114.283 m. 374.945 is "
+                              "114.283 m in feet: the cell holds feet, not metres.")
+    assert apogee.cell == "E3" and apogee.sheet == "Numerical"
+
+
+def test_accumulated_time_gets_libreoffices_apogee(tmp_path):
+    """REFERENCE.md, the floating-point trap: 'previous + dt' times, IF(t<=Bt): LibreOffice
+    and Excel give 114.283 m; strict IEEE would give 109.582 m."""
+    rep = validate(team_workbook(tmp_path / "acc.xlsx", time_style="accumulate"))
+    assert rep.passed and round(rep.apogee_found_m, 3) == 114.283
+    rep = validate(team_workbook(tmp_path / "acc2.xlsx", time_style="accumulate"),
+                   engine="formulas")
+    assert round(rep.apogee_found_m, 3) == 114.283
+
+
+@pytest.mark.parametrize("cutoff, mistakes, scheme", [
+    ("<", [], "before"), ("<=", ["height_explicit"], "explicit Euler")])
+def test_paper_team_schemes_are_named_and_judged_on_apogee(tmp_path, cutoff, mistakes, scheme):
+    rep = validate(team_workbook(tmp_path / "s.xlsx", cutoff=cutoff, mistakes=mistakes))
+    assert rep.passed, [c.message for c in rep.failed]
+    assert scheme in rep.scheme and any(scheme in n for n in rep.notes)
+    if cutoff == "<":
+        assert round(rep.apogee_found_m, 3) == 109.582        # REFERENCE.md
+
+
+def test_table_too_short_says_extend(tmp_path):
+    rep = validate(team_workbook(tmp_path / "short.xlsx", rows=60))
+    assert any("extend the table" in c.message for c in rep.failed)
+
+
+def test_nonuniform_time_step(tmp_path):
+    path = team_workbook(tmp_path / "t.xlsx", time_style="accumulate")
+    wb = load_workbook(path)
+    wb["Numerical"]["A60"] = "=A59+0.06"
+    wb.save(path)
+    rep = validate(path)
+    msg = next(c.message for c in rep.failed if c.name == "Numerical: uniform time step")
+    assert "Numerical!A60 is 0.06 s after the row above; Deltat is 0.05 s" in msg
+
+
+def test_error_value_names_its_cell_and_source(tmp_path):
+    path = team_workbook(tmp_path / "e.xlsx")
+    wb = load_workbook(path)
+    wb["Numerical"]["B15"] = 0      # burn time 0: thrust = impulse / 0
+    wb.save(path)
+    rep = validate(path)
+    errors = [c for c in rep.failed if c.name == "error value"]
+    assert errors and errors[0].cell == "B16"
+    assert "#DIV/0!" in errors[0].message and "Numerical!B16" in errors[0].message
+
+
+def test_cached_value_tampering_is_caught(tmp_path, key):
+    import shutil
+
+    from test_libreoffice import _tamper_cached
+    path = tmp_path / "tampered.xlsx"
+    shutil.copy(key, path)
+    _tamper_cached(path, "B17", 0.5)        # Simplified!B17 is the first sheet's formula
+    rep = validate(path)
+    c = next(c for c in rep.failed if c.name == "cached values")
+    assert c.sheet == "Simplified" and c.cell == "B17"
+    assert "stored 0.5, recomputed 0.246" in c.message and "edited by hand" in c.message
+
+
+def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
+    r = run_cli("validate", str(key), "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert set(d) >= {"passed", "checks", "apogee_m", "errors"}
+    assert d["passed"] is True and d["errors"] == []
+    assert set(d["apogee_m"]) == {"found", "expected"}
+    assert set(d["checks"][0]) >= {"name", "sheet", "cell", "expected", "found", "passed",
+                                   "message"}
+    kw, title = LAYOUTS["B"]
+    bad = team_workbook(tmp_path / "b.xlsx", title=title, **kw, mistakes=["drag_sign"])
+    r = run_cli("validate", str(bad))
+    assert r.returncode == 1
+    lines = r.stdout.splitlines()
+    assert lines[0].startswith("b.xlsx: FAIL")
+    assert "Failed:" in r.stdout and "Passed:" in r.stdout
+    assert r.stdout.index("Failed:") < r.stdout.index("Passed:")
+    r = run_cli("validate", str(tmp_path / "nope.xlsx"))
+    assert r.returncode == 2 and r.stderr.strip() == f"Error: {tmp_path / 'nope.xlsx'}: no such file"
+
+
+def test_tolerance_options(tmp_path):
+    kw, title = LAYOUTS["A"]
+    path = team_workbook(tmp_path / "c.xlsx", title=title, **kw, cutoff="<")
+    assert run_cli("validate", str(path)).returncode == 0
+    # 'before' is 4.1 % off the reference apogee: a 1 % scheme tolerance fails it
+    assert run_cli("validate", str(path), "--scheme-tol", "0.01").returncode == 1
