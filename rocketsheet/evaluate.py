@@ -300,11 +300,41 @@ def _replace_externals(n):
 
 
 _EXTERNAL_TEXT = re.compile(r"\[[^\]]*\]")
+_DQ = re.compile(r'("(?:[^"]|"")*")')
+
+
+def has_external_text(formula: str) -> bool:
+    """Whether a formula names another file: "[" outside string literals (sheet names cannot
+    contain brackets, so a bracket in a quoted sheet name is a file name)."""
+    return "[" in "".join(_DQ.split(formula)[0::2])
 
 
 def _cell_name(sheet, r, c) -> str:
     from openpyxl.utils import get_column_letter
     return f"{sheet}!{get_column_letter(c)}{r}"
+
+
+#: Excel's own limits: 8192 characters in a formula, 64 levels of nested functions. Deeper
+#: parentheses than MAX_DEPTH are refused before parsing.
+MAX_FORMULA_CHARS = 8192
+MAX_DEPTH = 128
+
+
+def _check_limits(text: str, where: str) -> None:
+    if len(text) > MAX_FORMULA_CHARS:
+        raise EvaluationError(f"formula in {where} is longer than Excel allows "
+                              f"({len(text)} > {MAX_FORMULA_CHARS} characters)")
+    depth = deepest = 0
+    for part in _DQ.split(text)[0::2]:
+        for ch in part:
+            if ch == "(":
+                depth += 1
+                deepest = max(deepest, depth)
+            elif ch == ")":
+                depth -= 1
+    if deepest > MAX_DEPTH:
+        raise EvaluationError(f"formula in {where} is nested too deeply ({deepest} levels of "
+                              f"parentheses; Excel allows 64 nested functions)")
 
 
 def evaluate_fast(wb: WorkbookData) -> Evaluation:
@@ -324,7 +354,8 @@ def evaluate_fast(wb: WorkbookData) -> Evaluation:
             key = (title, shape)
             entry = compiled.get(key)
             if entry is None:
-                quoted_external = "[" in "".join(_SPLIT.split(text)[0::2])
+                _check_limits(text, _cell_name(title, r, c))
+                quoted_external = has_external_text(text)
                 try:
                     tree = _attach_flags(parse(text), refs, None, wb, r, c)
                     shared = True
@@ -337,7 +368,11 @@ def evaluate_fast(wb: WorkbookData) -> Evaluation:
                     ext = _EXTERNAL_TEXT.findall(text)
                 if ext:
                     tree = _replace_externals(tree)
-                fn = fastcalc.compile_tree(tree, book, title)
+                try:
+                    fn = fastcalc.compile_tree(tree, book, title)
+                except Unsupported as e:
+                    e.where = _cell_name(title, r, c)
+                    raise
                 leaves = fastcalc.refs_of(tree)
                 entry = (fn, leaves, r, c, bool(ext), shared)
                 compiled[key] = entry
@@ -413,9 +448,10 @@ def evaluate_formulas(wb: WorkbookData) -> Evaluation:
     import formulas
     import numpy as np
     from openpyxl.utils import column_index_from_string
-    for sheet in wb.sheets.values():
-        for text in sheet.formulas.values():
-            if "[" in "".join(_SPLIT.split(text)[0::2]):
+    for title, sheet in wb.sheets.items():
+        for (r, c), text in sheet.formulas.items():
+            _check_limits(text, _cell_name(title, r, c))
+            if has_external_text(text):
                 raise EvaluationError("the workbook has external references, which the "
                                       "formulas engine would follow; use --engine fast")
     if wb.external_links:
@@ -471,6 +507,13 @@ def _from_formulas(v, origin):
     return v
 
 
+def _formulas_implements(name: str) -> bool:
+    from formulas.functions import get_functions, not_implemented
+    f = get_functions().get(name.upper())
+    return f is not None and f is not not_implemented and \
+        getattr(f, "__name__", "") != "not_implemented"
+
+
 def evaluate(wb: WorkbookData, engine: str = "auto") -> Evaluation:
     """Every formula of ``wb`` recomputed, by the named engine."""
     if engine not in ENGINES:
@@ -479,6 +522,13 @@ def evaluate(wb: WorkbookData, engine: str = "auto") -> Evaluation:
         try:
             return evaluate_fast(wb)
         except Unsupported as e:
+            where = getattr(e, "where", None)
+            func = re.match(r"function (\S+)\(\)", str(e))
+            if func and not _formulas_implements(func.group(1)):
+                raise EvaluationError(f"cannot evaluate {func.group(1)}() in {where}: "
+                                      "no spreadsheet engine here implements it") from None
+            if where:
+                e = Unsupported(f"{e} in {where}")
             if engine == "fast":
                 raise EvaluationError(f"the fast engine cannot evaluate this workbook: {e}") \
                     from None

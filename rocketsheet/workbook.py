@@ -206,7 +206,12 @@ def read_workbook(path: str | Path) -> WorkbookData:
         raise
     except Exception as e:  # openpyxl raises many kinds for damaged parts
         name = type(e).__name__
-        if "DTDForbidden" in name or "EntitiesForbidden" in name or "ExternalReference" in name:
+        chain, x = [], e
+        while x is not None and len(chain) < 10:   # openpyxl wraps defusedxml's refusal
+            chain.append(type(x).__name__)
+            x = x.__cause__ or x.__context__
+        if any(n in ("DTDForbidden", "EntitiesForbidden", "ExternalReferenceForbidden",
+                     "NotSupportedError") for n in chain):
             raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
                                      "for safety); save the workbook again from Excel") from None
         raise UnreadableWorkbook(f"{path.name} cannot be read as a workbook ({name}: "
