@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 import zipfile
+from xml.parsers import expat
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -152,73 +153,293 @@ _REF_RE = re.compile(r"^'?(.*?)'?!\$?([A-Z]{1,3})\$?(\d+)(?::\$?([A-Z]{1,3})\$?(
 
 def read_workbook(path: str | Path) -> WorkbookData:
     """Formulas, constants and cached values of every sheet, after the safety checks."""
-    import warnings
-
-    from openpyxl import load_workbook
-    from openpyxl.worksheet.formula import ArrayFormula
-
     path = Path(path)
     entries = check_zip(path)
     externals = [n for n in entries if n.startswith("xl/externalLinks/") and n.endswith(".xml")]
     macros = any(n.lower().endswith("vbaproject.bin") for n in entries)
-    sheets: dict[str, SheetData] = {}
-    cells = 0
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            wb_f = load_workbook(path, read_only=True, data_only=False, keep_links=False)
-            wb_v = load_workbook(path, read_only=True, data_only=True, keep_links=False)
-        try:
-            names = {}
-            for name, dn in wb_f.defined_names.items():
-                names[name.upper()] = dn.attr_text
-            for ws_f, ws_v in zip(wb_f.worksheets, wb_v.worksheets):
-                if not hasattr(ws_f, "iter_rows"):
-                    continue  # a chartsheet
-                sd = SheetData(ws_f.title)
-                for row_f, row_v in zip(ws_f.iter_rows(), ws_v.iter_rows()):
-                    for cf, cv in zip(row_f, row_v):
-                        v = cf.value
-                        if v is None or not hasattr(cf, "row"):
-                            continue
-                        cells += 1
-                        if cells > MAX_CELLS:
-                            raise UnreadableWorkbook(f"{path.name} is too large: more than "
-                                                     f"{MAX_CELLS} cells")
-                        key = (cf.row, cf.column)
-                        if isinstance(v, ArrayFormula):
-                            sd.formulas[key] = v.text if v.text.startswith("=") else "=" + v.text
-                            sd.array_formulas.add(key)
-                            sd.cached[key] = cv.value
-                        elif isinstance(v, str) and v.startswith("=") and len(v) > 1 \
-                                and cf.data_type == "f":
-                            sd.formulas[key] = v
-                            sd.cached[key] = cv.value
-                        else:
-                            sd.constants[key] = v
-                        sd.max_row = max(sd.max_row, cf.row)
-                        sd.max_col = max(sd.max_col, cf.column)
-                sheets[ws_f.title] = sd
-        finally:
-            wb_f.close()
-            wb_v.close()
+        sheets, names = _read_ooxml(path, set(entries))
     except UnreadableWorkbook:
         raise
-    except Exception as e:  # openpyxl raises many kinds for damaged parts
-        name = type(e).__name__
-        chain, x = [], e
-        while x is not None and len(chain) < 10:   # openpyxl wraps defusedxml's refusal
-            chain.append(type(x).__name__)
-            x = x.__cause__ or x.__context__
-        if any(n in ("DTDForbidden", "EntitiesForbidden", "ExternalReferenceForbidden",
-                     "NotSupportedError") for n in chain):
-            raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
-                                     "for safety); save the workbook again from Excel") from None
-        raise UnreadableWorkbook(f"{path.name} cannot be read as a workbook ({name}: "
-                                 f"{str(e)[:120]}); save it again as .xlsx") from None
+    except _Refused:
+        raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
+                                 "for safety); save the workbook again from Excel") from None
+    except (expat.ExpatError, KeyError, ValueError, IndexError, zipfile.BadZipFile,
+            OSError, EOFError, UnicodeDecodeError) as e:
+        raise UnreadableWorkbook(f"{path.name} cannot be read as a workbook "
+                                 f"({type(e).__name__}: {str(e)[:100]}); save it again as "
+                                 ".xlsx") from None
     if not sheets:
         raise UnreadableWorkbook(f"{path.name} has no worksheets")
     return WorkbookData(path, sheets, names, macros, externals)
+
+
+# ------------------------------------------------------------------------------------------
+# A streaming OOXML reader on expat: one pass per sheet gives formulas, constants and cached
+# values. Document type declarations are refused outright (OOXML has none), which rules out
+# entity expansion and external entities, as defusedxml does.
+
+
+class _Refused(Exception):
+    pass
+
+
+def _refuse(*args):
+    raise _Refused()
+
+
+def _parser(start, end=None, text=None):
+    p = expat.ParserCreate()
+    p.StartDoctypeDeclHandler = _refuse
+    p.EntityDeclHandler = _refuse
+    p.UnparsedEntityDeclHandler = _refuse
+    p.ExternalEntityRefHandler = _refuse
+    p.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
+    p.buffer_text = True
+    p.StartElementHandler = start
+    if end:
+        p.EndElementHandler = end
+    if text:
+        p.CharacterDataHandler = text
+    return p
+
+
+def _local(name: str) -> str:
+    return name.rsplit(":", 1)[-1]
+
+
+def _parse_part(z: zipfile.ZipFile, name: str, start, end=None, text=None) -> None:
+    p = _parser(start, end, text)
+    with z.open(name) as f:
+        p.ParseFile(f)
+
+
+def _rels(z: zipfile.ZipFile, part: str, names: set) -> dict[str, tuple[str, str]]:
+    """Relationship id -> (type suffix, target part) of one part."""
+    folder, _, base = part.rpartition("/")
+    rels_name = f"{folder}/_rels/{base}.rels" if folder else f"_rels/{base}.rels"
+    out: dict = {}
+    if rels_name not in names:
+        return out
+
+    def start(tag, a):
+        if _local(tag) == "Relationship":
+            target = a.get("Target", "")
+            if a.get("TargetMode") == "External":
+                out[a.get("Id")] = (a.get("Type", "").rsplit("/", 1)[-1], "external:" + target)
+                return
+            if target.startswith("/"):
+                full = target.lstrip("/")
+            else:
+                parts = (folder.split("/") if folder else []) + target.split("/")
+                stack: list = []
+                for x in parts:
+                    if x == "..":
+                        if stack:
+                            stack.pop()
+                    elif x not in ("", "."):
+                        stack.append(x)
+                full = "/".join(stack)
+            out[a.get("Id")] = (a.get("Type", "").rsplit("/", 1)[-1], full)
+    _parse_part(z, rels_name, start)
+    return out
+
+
+def _col_index(letters: str) -> int:
+    n = 0
+    for ch in letters:
+        n = n * 26 + ord(ch) - 64
+    return n
+
+
+_CELL_REF = re.compile(r"^\$?([A-Z]{1,3})\$?(\d+)$")
+_ERRORS = {"#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A",
+           "#GETTING_DATA"}
+
+
+def _read_ooxml(path: Path, names: set):
+    from openpyxl.formula.translate import Translator
+    with zipfile.ZipFile(path) as z:
+        root = _rels(z, "", names)
+        wb_part = next((t for kind, t in root.values() if kind == "officeDocument"),
+                       "xl/workbook.xml")
+        if wb_part not in names:
+            raise UnreadableWorkbook(f"{path.name} has no workbook part; save it again as "
+                                     ".xlsx")
+        rels = _rels(z, wb_part, names)
+        sheet_list: list[tuple[str, str]] = []
+        defined: dict[str, str] = {}
+        state = {"name": None, "buf": []}
+
+        def wb_start(tag, a):
+            t = _local(tag)
+            if t == "sheet":
+                rid = next((v for k, v in a.items() if _local(k) == "id"), None)
+                kind, target = rels.get(rid, ("", ""))
+                if kind == "worksheet" and target in names:
+                    sheet_list.append((a.get("name", ""), target))
+            elif t == "definedName" and "localSheetId" not in a:
+                state["name"], state["buf"] = a.get("name", ""), []
+
+        def wb_end(tag):
+            if _local(tag) == "definedName" and state["name"] is not None:
+                defined[state["name"].upper()] = "".join(state["buf"]).strip()
+                state["name"] = None
+
+        def wb_text(data):
+            if state["name"] is not None:
+                state["buf"].append(data)
+        _parse_part(z, wb_part, wb_start, wb_end, wb_text)
+
+        shared: list[str] = []
+        sst = next((t for kind, t in rels.values() if kind == "sharedStrings"), None)
+        if sst and sst in names:
+            cur = {"in_si": False, "in_t": False, "skip": 0, "buf": []}
+
+            def s_start(tag, a):
+                t = _local(tag)
+                if t == "si":
+                    cur["in_si"], cur["buf"] = True, []
+                elif t in ("rPh", "phoneticPr"):
+                    cur["skip"] += 1
+                elif t == "t" and cur["in_si"] and not cur["skip"]:
+                    cur["in_t"] = True
+
+            def s_end(tag):
+                t = _local(tag)
+                if t == "si":
+                    shared.append("".join(cur["buf"]))
+                    cur["in_si"] = False
+                elif t in ("rPh", "phoneticPr"):
+                    cur["skip"] -= 1
+                elif t == "t":
+                    cur["in_t"] = False
+
+            def s_text(data):
+                if cur["in_t"]:
+                    cur["buf"].append(data)
+            _parse_part(z, sst, s_start, s_end, s_text)
+
+        sheets: dict[str, SheetData] = {}
+        total = [0]
+        for title, part in sheet_list:
+            sheets[title] = _read_sheet(z, part, title, shared, total, path, Translator)
+    return sheets, defined
+
+
+def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
+    sd = SheetData(title)
+    st = {"row": 0, "col": 0, "t": "n", "key": None, "in": None, "f": None, "ftype": None,
+          "si": None, "v": None, "buf": []}
+    masters: dict[str, tuple[str, int, int]] = {}
+
+    def start(tag, a):
+        t = _local(tag)
+        if t == "c":
+            ref = a.get("r")
+            if ref:
+                m = _CELL_REF.match(ref)
+                if not m:
+                    raise ValueError(f"bad cell reference {ref!r}")
+                st["col"], st["row"] = _col_index(m.group(1)), int(m.group(2))
+            else:
+                st["col"] += 1
+            st["t"] = a.get("t", "n")
+            st["key"] = (st["row"], st["col"])
+            st["f"] = st["v"] = st["ftype"] = st["si"] = None
+        elif t == "row":
+            r = a.get("r")
+            st["row"] = int(r) if r else st["row"] + 1
+            st["col"] = 0
+        elif t == "f":
+            st["in"], st["buf"] = "f", []
+            st["ftype"], st["si"] = a.get("t"), a.get("si")
+        elif t == "v":
+            st["in"], st["buf"] = "v", []
+        elif t == "t" and st["key"] is not None:
+            st["in"], st["buf"] = "is", st["buf"] if st["in"] == "is" else []
+
+    def text(data):
+        if st["in"]:
+            st["buf"].append(data)
+
+    def end(tag):
+        t = _local(tag)
+        if t == "f":
+            st["f"] = "".join(st["buf"])
+            st["in"] = None
+        elif t == "v":
+            st["v"] = "".join(st["buf"])
+            st["in"] = None
+        elif t == "t" and st["in"] == "is":
+            st["v"] = "".join(st["buf"])
+            st["in"] = "done"
+        elif t == "c":
+            _store(sd, st, shared, masters, Translator)
+            st["key"] = None
+            st["in"] = None
+            total[0] += 1
+            if total[0] > MAX_CELLS:
+                raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} "
+                                         "cells")
+    _parse_part(z, part, start, end, text)
+    return sd
+
+
+def _value(kind: str, v: str | None, shared: list):
+    if v is None or (v == "" and kind not in ("str", "inlineStr", "s")):
+        return None
+    if kind == "s":
+        return shared[int(v)]
+    if kind in ("str", "inlineStr"):
+        return v
+    if kind == "b":
+        return v.strip() in ("1", "true")
+    if kind == "e":
+        return v.strip()
+    if kind == "d":
+        return v
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> None:
+    key = st["key"]
+    r, c = key
+    ftype, ftext = st["ftype"], st["f"]
+    is_formula = ftext is not None or ftype == "shared"
+    if is_formula:
+        text = ftext or ""
+        if ftype == "shared":
+            si = st["si"]
+            if text:
+                masters[si] = (text, r, c)
+            elif si in masters:
+                mtext, mr, mc = masters[si]
+                from openpyxl.utils import get_column_letter
+                text = Translator("=" + mtext, f"{get_column_letter(mc)}{mr}").translate_formula(
+                    f"{get_column_letter(c)}{r}")[1:]
+            else:
+                raise ValueError("a shared formula before its master cell")
+        if not text.strip():
+            is_formula = False
+        else:
+            sd.formulas[key] = "=" + text
+            if ftype == "array":
+                sd.array_formulas.add(key)
+            elif ftype not in (None, "normal", "shared"):
+                sd.array_formulas.add(key)        # data tables: not evaluated by the fast engine
+            cached = _value(st["t"], st["v"], shared)
+            sd.cached[key] = cached
+    if not is_formula:
+        v = _value(st["t"], st["v"], shared)
+        if v is None or v == "":
+            return
+        sd.constants[key] = v
+    sd.max_row = max(sd.max_row, r)
+    sd.max_col = max(sd.max_col, c)
 
 
 def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:

@@ -134,7 +134,7 @@ def _tamper_cached(path, ref, value):
             data = zin.read(item.filename)
             if item.filename == "xl/worksheets/sheet1.xml":
                 text = data.decode()
-                text = re.sub(rf'(<c r="{ref}"[^>]*>\s*<f>[^<]*</f>)(\s*<v>[^<]*</v>)?',
+                text = re.sub(rf'(<c r="{ref}"[^>]*>\s*<f>[^<]*</f>)(\s*<v>[^<]*</v>|\s*<v\s*/>)?',
                               rf"\1<v>{value}</v>", text)
                 data = text.encode()
             zout.writestr(item, data)
