@@ -76,10 +76,10 @@ def _install_excel_comparisons() -> None:
 # Shapes and parsing
 
 _SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
-_CELL = re.compile(r"(?<![A-Za-z0-9_.$:!\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])"
-                   r"|(?<=[:!])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
+_CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
 
 
+@functools.lru_cache(maxsize=None)
 def _col_num(letters: str) -> int:
     n = 0
     for ch in letters:
@@ -87,26 +87,40 @@ def _col_num(letters: str) -> int:
     return n
 
 
-def shape_of(formula: str, row: int, col: int) -> tuple[str, list]:
-    """The formula in relative R1C1 form, and its A1 references' ($row, row, $col, col)."""
-    refs = []
-    parts = _SPLIT.split(formula)
-    out = []
-    for i, part in enumerate(parts):
-        if i % 2:  # a string literal or a quoted sheet name
-            out.append(part)
-            continue
+def _refs(part: str) -> list:
+    return [(ra == "$", int(rw), ca == "$", _col_num(cl))
+            for ca, cl, ra, rw in _CELL.findall(part)]
 
-        def sub(m):
-            g = m.groups()
-            ca, cl, ra, rw = g[0:4] if g[1] else g[4:8]
-            c, r = _col_num(cl), int(rw)
-            refs.append((bool(ra), r, bool(ca), c))
-            rs = f"R{r}" if ra else f"R[{r - row}]"
-            cs = f"C{c}" if ca else f"C[{c - col}]"
-            return rs + cs
-        out.append(_CELL.sub(sub, part))
-    return "".join(out), refs
+
+def shape_key(formula: str, row: int, col: int) -> tuple:
+    """The formula's relative (R1C1) shape, as a key: two cells share it exactly when one's
+    formula is the other's copied to its position."""
+    if '"' in formula or "'" in formula:
+        parts = _SPLIT.split(formula)
+        found = []
+        for i in range(0, len(parts), 2):
+            found.extend(_CELL.findall(parts[i]))
+            parts[i] = _CELL.sub("\x00", parts[i])
+        skeleton = "".join(parts)
+    else:
+        found = _CELL.findall(formula)
+        skeleton = _CELL.sub("\x00", formula)
+    cn = _col_num
+    return (skeleton, tuple((ca, cn(cl) if ca else cn(cl) - col, ra,
+                             int(rw) if ra else int(rw) - row)
+                            for ca, cl, ra, rw in found))
+
+
+def shape_of(formula: str, row: int, col: int) -> tuple[tuple, list]:
+    """(shape key, A1 references as ($row, row, $col, col))."""
+    if '"' in formula or "'" in formula:
+        refs = []
+        for i, part in enumerate(_SPLIT.split(formula)):
+            if not i % 2:
+                refs.extend(_refs(part))
+    else:
+        refs = _refs(formula)
+    return shape_key(formula, row, col), refs
 
 
 def _strip_id(node_id: str) -> str:
@@ -338,62 +352,66 @@ def _check_limits(text: str, where: str) -> None:
 
 
 def evaluate_fast(wb: WorkbookData) -> Evaluation:
-    """The fast engine (raises Unsupported for what it cannot handle)."""
+    """The fast engine (raises Unsupported for what it cannot handle).
+
+    Cells are computed in sheet and row order, each precedent on demand when it is met
+    before its own turn. A workbook whose on-demand chain runs too deep (a long chain of
+    references to cells further down) is evaluated again in a full dependency order; that
+    pass also names the cells of a circular reference.
+    """
     constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
     formulas = {t: s.formulas for t, s in wb.sheets.items()}
     book = fastcalc.Book(constants, formulas)
     compiled: dict = {}
-    cells: dict = {}     # (sheet, r, c) -> (closure, dr, dc)
-    deps: dict = {}
+    cells: dict = {}     # sheet -> {(r, c): (closure, dr, dc, singles, ranges)}
     externals = []
     for title, sheet in wb.sheets.items():
         if sheet.array_formulas:
             raise Unsupported("array formulas")
+        mine = cells[title] = {}
         for (r, c), text in sheet.formulas.items():
-            shape, refs = shape_of(text, r, c)
-            key = (title, shape)
+            key = (title, shape_key(text, r, c))
             entry = compiled.get(key)
             if entry is None:
-                _check_limits(text, _cell_name(title, r, c))
-                quoted_external = has_external_text(text)
-                try:
-                    tree = _attach_flags(parse(text), refs, None, wb, r, c)
-                    shared = True
-                except _Ambiguous:
-                    key = (title, shape, r, c)
-                    tree = _attach_flags_each(parse(text), wb)
-                    shared = False
-                ext = _externals_in(tree)
-                if quoted_external and not ext:
-                    ext = _EXTERNAL_TEXT.findall(text)
-                if ext:
-                    tree = _replace_externals(tree)
-                try:
-                    fn = fastcalc.compile_tree(tree, book, title)
-                except Unsupported as e:
-                    e.where = _cell_name(title, r, c)
-                    raise
-                leaves = fastcalc.refs_of(tree)
-                entry = (fn, leaves, r, c, bool(ext), shared)
-                compiled[key] = entry
-            fn, leaves, r0, c0, has_ext, _ = entry
-            dr, dc = r - r0, c - c0
+                entry = _compile_shape(wb, book, title, text, r, c)
+                compiled[key if entry[5] else (key, r, c)] = entry
+            fn, singles, ranges, r0, c0, _, has_ext = entry
             if has_ext:
                 externals.append((title, _cell_name(title, r, c).split("!")[1], text))
-            cells[(title, r, c)] = (fn, dr, dc)
+            mine[(r, c)] = (fn, r - r0, c - c0, singles, ranges)
+    try:
+        values = fastcalc.evaluate_on_demand(book, cells, _cell_name)
+    except (RecursionError, Cycle):
+        values = _evaluate_in_order(wb, constants, formulas, cells)
+    return Evaluation(values, "fast", externals)
+
+
+def _evaluate_in_order(wb, constants, formulas, cells):
+    """Full dependency order, then one pass (the path for long forward chains and cycles)."""
+    book = fastcalc.Book(constants, formulas)
+    compiled: dict = {}
+    deps: dict = {}
+    run: dict = {}
+    for title, sheet in wb.sheets.items():
+        for (r, c), text in sheet.formulas.items():
+            key = (title, shape_key(text, r, c))
+            entry = compiled.get(key)
+            if entry is None:
+                entry = _compile_shape(wb, book, title, text, r, c)
+                compiled[key if entry[5] else (key, r, c)] = entry
+            fn, singles, ranges, r0, c0, _, _ = entry
+            dr, dc = r - r0, c - c0
+            run[(title, r, c)] = (fn, dr, dc)
             d = []
-            for leaf in leaves:
-                _, sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) = leaf
-                sh = book.canonical(sh) if sh and book.has_sheet(sh) else (title if not sh else None)
-                if sh is None:
-                    continue
-                a, b = (r1 if ar1 else r1 + dr), (c1 if ac1 else c1 + dc)
-                e, f = (r2 if ar2 else r2 + dr), (c2 if ac2 else c2 + dc)
-                if a == e and b == f:
-                    if (a, b) in formulas[sh]:
-                        d.append((sh, a, b))
-                else:
-                    d.extend(book.formula_cells_in(sh, a, b, e, f))
+            for sh, fsh, r1, c1, ar1, ac1 in singles:
+                a = r1 if ar1 else r1 + dr
+                b = c1 if ac1 else c1 + dc
+                if (a, b) in fsh:
+                    d.append((sh, a, b))
+            for sh, r1, c1, r2, c2, ar1, ac1, ar2, ac2 in ranges:
+                d.extend(book.formula_cells_in(
+                    sh, r1 if ar1 else r1 + dr, c1 if ac1 else c1 + dc,
+                    r2 if ar2 else r2 + dr, c2 if ac2 else c2 + dc))
             deps[(title, r, c)] = d
     try:
         sequence = fastcalc.order(book, deps)
@@ -402,20 +420,51 @@ def evaluate_fast(wb: WorkbookData) -> Evaluation:
         raise EvaluationError(f"circular reference: {names}") from None
     values = book.values
     for key in sequence:
-        fn, dr, dc = cells[key]
-        sh, r, c = key
+        fn, dr, dc = run[key]
         try:
             v = fn(dr, dc)
         except RecursionError:
             raise Unsupported("formula nested too deeply") from None
-        if type(v) is fastcalc.Range:
-            v = fastcalc._scalar(v)
-        if v is None:
-            v = 0.0
-        elif type(v) is XlErr and v.origin is None:
-            v = XlErr(v.code, _cell_name(sh, r, c))
-        values[sh][(r, c)] = v
-    return Evaluation(values, "fast", externals)
+        values[key[0]][key[1:]] = fastcalc.stored(v, key, _cell_name)
+    return values
+
+
+def _compile_shape(wb, book, title, text, r, c):
+    """Compile the shape of one cell: (closure, single-cell deps, range deps, row, col,
+    shared, has external refs)."""
+    _check_limits(text, _cell_name(title, r, c))
+    _, refs = shape_of(text, r, c)
+    quoted_external = has_external_text(text)
+    try:
+        tree = _attach_flags(parse(text), refs, None, wb, r, c)
+        shared = True
+    except _Ambiguous:
+        tree = _attach_flags_each(parse(text), wb)
+        shared = False
+    ext = _externals_in(tree)
+    if quoted_external and not ext:
+        ext = _EXTERNAL_TEXT.findall(text)
+    if ext:
+        tree = _replace_externals(tree)
+    try:
+        fn = fastcalc.compile_tree(tree, book, title)
+    except Unsupported as e:
+        e.where = _cell_name(title, r, c)
+        raise
+    singles, ranges = [], []
+    for leaf in fastcalc.refs_of(tree):
+        _, sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) = leaf
+        if sh:
+            if not book.has_sheet(sh):
+                continue
+            sh = book.canonical(sh)
+        else:
+            sh = title
+        if r1 == r2 and c1 == c2 and ar1 == ar2 and ac1 == ac2:
+            singles.append((sh, book.formulas[sh], r1, c1, ar1, ac1))
+        else:
+            ranges.append((sh, r1, c1, r2, c2, ar1, ac1, ar2, ac2))
+    return (fn, tuple(singles), tuple(ranges), r, c, shared, bool(ext))
 
 
 def _attach_flags_each(tree, wb):

@@ -609,6 +609,8 @@ def compile_tree(node, book, sheet: str, in_range_arg: bool = False):
 class Book:
     """Cell values of a workbook while it is evaluated."""
 
+    pending = None          #: sheet -> {(r, c): compiled cell} still to compute (on demand)
+
     def __init__(self, sheets: dict[str, dict], formulas: dict[str, dict]):
         # sheets: title -> {(r, c): constant}; formulas: title -> {(r, c): compiled info}
         self._canon = {t.upper(): t for t in sheets}
@@ -634,10 +636,29 @@ class Book:
         return self._canon[name.upper()]
 
     def get(self, sheet: str, r: int, c: int):
-        return self.values[sheet].get((r, c))
+        v = self.values[sheet].get((r, c), _MISSING)
+        if v is _MISSING:
+            pending = self.pending
+            if pending is None:
+                return None
+            cell = pending[sheet].pop((r, c), None)
+            if cell is None:
+                if (sheet, r, c) in self.computing:
+                    raise Cycle([(sheet, r, c)])
+                return None
+            return self._compute(sheet, r, c, cell)
+        return v
+
+    def _compute(self, sheet, r, c, cell):
+        key = (sheet, r, c)
+        self.computing.add(key)
+        v = stored(cell[0](cell[1], cell[2]), key, self.cell_name)
+        self.computing.discard(key)
+        self.values[sheet][(r, c)] = v
+        return v
 
     def populated(self, sheet, r1, c1, r2, c2):
-        vals = self.values[sheet]
+        vals = self.values[sheet] if self.pending is None else _Lazy(self, sheet)
         cols = self._cols[sheet]
         keys = sorted(c for c in cols if c1 <= c <= c2)
         if len(keys) == 1:
@@ -663,14 +684,73 @@ class Book:
                     yield (sheet, r, c)
 
 
+_MISSING = object()
+
+
+class _Lazy:
+    """values.get for one sheet that computes pending formula cells on demand."""
+
+    __slots__ = ("book", "sheet")
+
+    def __init__(self, book, sheet):
+        self.book, self.sheet = book, sheet
+
+    def get(self, key):
+        return self.book.get(self.sheet, key[0], key[1])
+
+
+def stored(v, key, cell_name):
+    """A computed value as a cell holds it: empty -> 0, an error with its origin cell."""
+    t = type(v)
+    if t is float:
+        return v
+    if v is None:
+        return 0.0
+    if t is Range:
+        return _scalar(v)
+    if t is XlErr and v.origin is None:
+        return XlErr(v.code, cell_name(*key))
+    return v
+
+
+def evaluate_on_demand(book: Book, cells: dict, cell_name) -> dict:
+    """Compute every formula cell in sheet and row order, precedents on demand.
+
+    Raises RecursionError for an on-demand chain deeper than Python's stack, and Cycle for a
+    circular reference; the caller then evaluates in full dependency order.
+    """
+    book.pending = {t: dict(cs) for t, cs in cells.items()}
+    book.computing = set()
+    book.cell_name = cell_name
+    try:
+        for sheet, pend in book.pending.items():
+            for key in list(pend):
+                cell = pend.pop(key, None)
+                if cell is not None:
+                    book._compute(sheet, key[0], key[1], cell)
+    finally:
+        book.pending = None
+    return book.values
+
+
 def order(book: Book, deps: dict) -> list:
-    """Cells in dependency order (iterative depth-first); raises Cycle with the cycle."""
-    state: dict = {}
+    """Cells in dependency order; raises Cycle with the cells of a cycle.
+
+    Cells come in sheet and row order; one whose precedents are all done is taken at once,
+    others by an iterative depth-first search (no recursion, so 100 000 chained cells are
+    fine).
+    """
+    state: dict = {}          # 1 = on the search path, 2 = done
     out = []
-    for start in deps:
-        if start in state:
+    append = out.append
+    for start, ds in deps.items():
+        if state.get(start) == 2:
             continue
-        stack = [(start, iter(deps[start]))]
+        if all(state.get(d) == 2 or d not in deps for d in ds):
+            state[start] = 2
+            append(start)
+            continue
+        stack = [(start, iter(ds))]
         state[start] = 1
         path = [start]
         while stack:
@@ -690,5 +770,5 @@ def order(book: Book, deps: dict) -> list:
                 stack.pop()
                 path.pop()
                 state[node] = 2
-                out.append(node)
+                append(node)
     return out

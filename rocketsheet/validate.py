@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -398,6 +399,16 @@ def _time_step_checks(ctx, ft, dt: float, title: str, ref_result) -> None:
                 "the speed turns negative within the table", category="structure")
 
 
+def _given_as_input(sheet_layout: layout.SheetLayout, c: layout.Cell, found: dict) -> bool:
+    """A derived cell (launch mass, area, ...) whose sources the workbook does not have: the
+    student typed it as an input, which is fine; its value is read as an input."""
+    if not c.formula:
+        return False
+    keys = {x.key for x in sheet_layout.cells}
+    sources = [k for k in re.findall(r"\{(\w+)\}", c.formula) if k in keys]
+    return any(k not in found for k in sources)
+
+
 def _derived(p: Inputs) -> dict:
     """The parameter-block quantities every sheet derives from its inputs."""
     return {"launch_mass_kg": p.launch_mass_kg, "burnout_mass_kg": p.burnout_mass_kg,
@@ -443,7 +454,7 @@ def _check_numerical(ctx, base: Inputs) -> None:
     # Derived parameter-block cells
     derived = _derived(p)
     for c in L.results():
-        if c.result in derived and c.key in found:
+        if c.result in derived and c.key in found and not _given_as_input(L, c, found):
             _check_value(ctx, "Numerical", c.label, found[c.key], derived[c.result], c.unit,
                          "numerical")
     # Rows: the reference scheme, else the variants the paper's teams used
@@ -537,7 +548,8 @@ def _check_simplified(ctx, base: Inputs) -> None:
         if c.result is None:
             continue
         f = found.get(c.key)
-        if f is None and c.key == "mo" and "model_mass" not in found:
+        if (f is None and c.key == "mo" and "model_mass" not in found) or \
+                (f is not None and _given_as_input(L, c, found)):
             continue
         expected = values[c.result]
         diag = []
@@ -566,7 +578,7 @@ def _check_fm(ctx, base: Inputs) -> None:
         return
     values = dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg, "area_m2": p.area_m2}
     for c in L.results():
-        if c.result and c.key in found:
+        if c.result and c.key in found and not _given_as_input(L, c, found):
             _check_value(ctx, "Fehskens-Malewicki", c.label, found[c.key], values[c.result],
                          c.unit, "fm")
 
@@ -586,7 +598,8 @@ def _check_web(ctx, base: Inputs) -> None:
     values = _derived(p) | {k: v for k, v in dataclasses.asdict(ref).items()
                             if not isinstance(v, np.ndarray)}
     for c in L.results():
-        if c.result and c.key in found and c.result in values:
+        if c.result and c.key in found and c.result in values and \
+                not _given_as_input(L, c, found):
             _check_value(ctx, "Web Numerical", c.label.rstrip(":"), found[c.key],
                          values[c.result], c.unit, "web")
 

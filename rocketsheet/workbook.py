@@ -257,8 +257,13 @@ _ERRORS = {"#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A",
            "#GETTING_DATA"}
 
 
+def _translator(*args):
+    from openpyxl.formula.translate import Translator   # only for shared formulas
+    return Translator(*args)
+
+
 def _read_ooxml(path: Path, names: set):
-    from openpyxl.formula.translate import Translator
+    Translator = _translator
     with zipfile.ZipFile(path) as z:
         root = _rels(z, "", names)
         wb_part = next((t for kind, t in root.values() if kind == "officeDocument"),
@@ -327,7 +332,95 @@ def _read_ooxml(path: Path, names: set):
     return sheets, defined
 
 
+_RX_CELL = re.compile(r"<(?:\w+:)?c\s([^>]*?)(?:/>|>(.*?)</(?:\w+:)?c>)", re.S)
+_RX_ATTR = re.compile(r'\b(r|t)="([^"]*)"')
+_RX_F = re.compile(r"<(?:\w+:)?f\b([^>]*?)(?:/>|>(.*?)</(?:\w+:)?f>)", re.S)
+_RX_FATTR = re.compile(r'\b(t|si)="([^"]*)"')
+_RX_V = re.compile(r"<(?:\w+:)?v>(.*?)</(?:\w+:)?v>", re.S)
+_RX_T = re.compile(r"<(?:\w+:)?t\b[^>]*>(.*?)</(?:\w+:)?t>", re.S)
+_RX_ENTITY = re.compile(r"&(#x[0-9A-Fa-f]+|#[0-9]+|lt|gt|amp|quot|apos);")
+_NAMED = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
+
+
+def _unescape(text: str) -> str:
+    if "&" not in text:
+        return text
+
+    def sub(m):
+        e = m.group(1)
+        if e[0] == "#":
+            return chr(int(e[2:], 16) if e[1] in "xX" else int(e[1:]))
+        return _NAMED[e]
+    return _RX_ENTITY.sub(sub, text)
+
+
+class _Fallback(Exception):
+    """The regular-expression reader met something only a real XML parser should read."""
+
+
+def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, total, path):
+    """The common case, read with regular expressions: every cell has its r="A1" address and
+    the part has no DOCTYPE, comment or CDATA section (the caller checked for "<!")."""
+    formulas, constants, cached = sd.formulas, sd.constants, sd.cached
+    cell_ref, col_index, unescape = _CELL_REF.match, _col_index, _unescape
+    max_row = max_col = 0
+    count = 0
+    for m in _RX_CELL.finditer(data):
+        attrs, inner = m.groups()
+        a = dict(_RX_ATTR.findall(attrs))
+        cm = cell_ref(a.get("r", ""))
+        if cm is None:
+            raise _Fallback()
+        r, c = int(cm.group(2)), col_index(cm.group(1))
+        kind = a.get("t", "n")
+        count += 1
+        if not inner:
+            continue
+        fm = _RX_F.search(inner) if "f" in inner else None
+        if kind == "inlineStr":
+            v = unescape("".join(_RX_T.findall(inner)))
+        else:
+            vm = _RX_V.search(inner)
+            v = unescape(vm.group(1)) if vm else None
+        if fm is not None:
+            fattrs = fm.group(1)
+            if "t=" in fattrs or fm.group(2) is None:       # shared, array, data table
+                fa = dict(_RX_FATTR.findall(fattrs))
+                st = {"key": (r, c), "t": kind, "f": unescape(fm.group(2))
+                      if fm.group(2) is not None else ("" if fa.get("t") != "shared" else None),
+                      "ftype": fa.get("t"), "si": fa.get("si"), "v": v}
+                _store(sd, st, shared, masters, Translator)
+                continue
+            text = unescape(fm.group(2))
+            if text.strip():
+                formulas[(r, c)] = "=" + text
+                cached[(r, c)] = _value(kind, v, shared)
+                max_row, max_col = max(max_row, r), max(max_col, c)
+                continue
+        value = _value(kind, v, shared)
+        if value is None or value == "":
+            continue
+        constants[(r, c)] = value
+        max_row, max_col = max(max_row, r), max(max_col, c)
+    sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
+    total[0] += count
+    if total[0] > MAX_CELLS:
+        raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} cells")
+
+
 def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
+    raw = z.read(part)
+    if b"<!" not in raw:
+        sd = SheetData(title)
+        try:
+            _read_sheet_fast(raw.decode("utf-8"), sd, shared, {}, Translator, total, path)
+            return sd
+        except _Fallback:
+            pass
+    return _read_sheet_xml(z, part, title, shared, total, path, Translator)
+
+
+def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetData:
     sd = SheetData(title)
     st = {"row": 0, "col": 0, "t": "n", "key": None, "in": None, "f": None, "ftype": None,
           "si": None, "v": None, "buf": []}

@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Side-by-side timing: the fast engine, formulas.ExcelModel and LibreOffice.
+
+Builds the workbooks, then for each one measures whole-process wall time and peak memory of
+  * `rocketsheet validate FILE --engine fast`   (Python start-up included),
+  * `rocketsheet validate FILE --engine formulas` (formulas.ExcelModel),
+  * LibreOffice headless recalculation (`soffice --convert-to xlsx`, forced recalculation),
+each the median of --runs runs, and a batch: `rocketsheet grade` of 30 dt = 0.05 submissions.
+Prints a table of ratios against the fast engine. Every figure is measured in this run, on
+this machine: the ratios are the claim, not the seconds.
+
+    python benchmarks/bench_eval.py            # everything (ExcelModel at dt=0.001: minutes)
+    python benchmarks/bench_eval.py --quick    # ExcelModel only where it takes seconds
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+MEASURE = r"""
+import json, resource, subprocess, sys, time
+t = time.monotonic()
+p = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
+                  "maxrss_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
+                  "err": p.stderr.decode()[-300:]}))
+"""
+
+
+def measure(cmd: list[str], runs: int) -> dict | None:
+    """Median wall time and peak RSS of a whole process over ``runs`` runs (None: failed)."""
+    results = []
+    for _ in range(runs):
+        out = subprocess.run([sys.executable, "-c", MEASURE, *cmd], capture_output=True,
+                             text=True)
+        r = json.loads(out.stdout)
+        if r["rc"] not in (0, 1):
+            print(f"  {Path(cmd[0]).name} {' '.join(cmd[1:2])}... failed: "
+                  f"{r['err'].strip().splitlines()[-1] if r['err'].strip() else r['rc']}",
+                  file=sys.stderr)
+            return None
+        results.append(r)
+    return {"seconds": statistics.median(r["seconds"] for r in results),
+            "maxrss_mb": max(r["maxrss_mb"] for r in results), "runs": runs}
+
+
+def student_style(path: Path, dt: float, end_s: float = 6.0) -> Path:
+    """A plain numerical sheet as a student writes it: 7 formula columns, rows to ``end_s``,
+    the time column as 'previous + dt', parameters in named cells of column B."""
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    params = [("Launch mass (kg)", 0.246), ("Mass after burnout (kg)", 0.225),
+              ("Area (m^2)", 0.0020428206229968), ("rho (air density)", 1.22),
+              ("Gravity Acceleration", 9.81), ("C (drag coefficient)", 0.95),
+              ("Deltat", dt), ("Engine impulse", 17.0), ("Burn time", 1.65)]
+    for i, (label, value) in enumerate(params, start=1):
+        ws.cell(i, 1, label)
+        ws.cell(i, 2, value)
+    ws["A10"], ws["B10"] = "Thrust (N)", "=B8/B9"
+    ws["D1"] = "Apogee (m)"
+    head = ["Time (s)", "Thrust (N)", "Drag (N)", "Net force (N)", "Acceleration (m/s^2)",
+            "Speed (m/s)", "Height (m)"]
+    top = 15
+    for j, h in enumerate(head, start=1):
+        ws.cell(top, j, h)
+    n = int(round(end_s / dt)) + 1
+    first, last = top + 1, top + n
+    for k in range(n):
+        r = first + k
+        p = r - 1
+        ws[f"A{r}"] = 0 if k == 0 else f"=A{p}+$B$7"
+        ws[f"B{r}"] = f"=IF(A{r}<=$B$9,$B$10,0)"
+        ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{p}^2"
+        ws[f"D{r}"] = f"=B{r}-IF(B{r}>0,$B$1,$B$2)*$B$5+C{r}"
+        ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
+        ws[f"F{r}"] = 0 if k == 0 else f"=F{p}+E{r}*$B$7"
+        ws[f"G{r}"] = 0 if k == 0 else f"=G{p}+F{r}*$B$7"
+    ws["E1"] = f"=MAX(G{first}:G{last})"
+    wb.save(path)
+    return path
+
+
+def lo_profile(folder: Path) -> str:
+    from rocketsheet.libreoffice import _RECALC_ALWAYS
+    user = folder / "lo-profile" / "user"
+    user.mkdir(parents=True, exist_ok=True)
+    (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
+    return (folder / "lo-profile").as_uri()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--quick", action="store_true",
+                    help="skip formulas.ExcelModel at dt = 0.001 (about 200 s a run)")
+    ap.add_argument("--json", type=Path, help="also write the results here")
+    args = ap.parse_args()
+    exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
+    soffice = shutil.which("soffice")
+    work = Path(tempfile.mkdtemp(prefix="rocketsheet-bench-"))
+    profile = lo_profile(work) if soffice else None
+    books = []
+    for dt in (0.05, 0.01, 0.001):
+        key = work / f"key_dt{dt}.xlsx"
+        subprocess.run([exe, "build", "--dt", str(dt), "-o", str(key)], check=True,
+                       stdout=subprocess.DEVNULL)
+        books.append((f"key, dt = {dt}", key, dt))
+        books.append((f"student-style, dt = {dt}", student_style(work / f"student_dt{dt}.xlsx",
+                                                                dt), dt))
+    from rocketsheet.evaluate import evaluate
+    from rocketsheet.workbook import read_workbook
+    rows = []
+    for label, path, dt in books:
+        cells = read_workbook(path).formula_count
+        row = {"workbook": label, "formula_cells": cells}
+        row["fast"] = measure([exe, "validate", str(path), "--engine", "fast"], args.runs)
+        if not (args.quick and dt == 0.001):
+            runs = 1 if dt == 0.001 else args.runs
+            row["formulas"] = measure([exe, "validate", str(path), "--engine", "formulas"],
+                                      runs)
+        else:
+            row["formulas_skipped"] = True
+        if soffice:
+            outdir = work / "lo-out"
+            row["libreoffice"] = measure(
+                [soffice, f"-env:UserInstallation={profile}", "--headless", "--norestore",
+                 "--convert-to", "xlsx", "--outdir", str(outdir), str(path)], args.runs)
+        ev = evaluate(read_workbook(path), "fast")     # the engines agree (differential test)
+        row["engine"] = ev.engine
+        rows.append(row)
+        print(_line(row), flush=True)
+    # batch: 30 dt = 0.05 student-style submissions, graded on all cores
+    subs = work / "class"
+    subs.mkdir()
+    for i in range(30):
+        student_style(subs / f"team{i:02d}.xlsx", 0.05)
+    batch = measure([exe, "grade", str(subs), "-o", str(work / "grades.csv"), "--regrade"],
+                    args.runs)
+    result = {"machine": machine(), "rows": rows, "batch_30_dt0.05": batch}
+    print()
+    print(table(result))
+    if args.json:
+        args.json.write_text(json.dumps(result, indent=2))
+    shutil.rmtree(work, ignore_errors=True)
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    lo = ""
+    if shutil.which("soffice"):
+        lo = subprocess.run(["soffice", "--version"], capture_output=True, text=True).stdout
+    return (f"{cpu}, {os.cpu_count()} CPUs, Python {platform.python_version()}, "
+            f"{lo.strip() or 'no LibreOffice'}")
+
+
+def _fmt(m: dict | None) -> str:
+    return "failed" if m is None else f"{m['seconds']:.2f} s / {m['maxrss_mb']:.0f} MB"
+
+
+def _ratio(a: dict | None, b: dict | None) -> str:
+    return "-" if not a or not b else f"{a['seconds'] / b['seconds']:.1f}x"
+
+
+def _fmt_formulas(row) -> str:
+    return "not run (--quick)" if row.get("formulas_skipped") else _fmt(row.get("formulas"))
+
+
+def _line(row) -> str:
+    return (f"{row['workbook']:<26} {row['formula_cells']:>7} cells  fast {_fmt(row['fast'])}"
+            f"  formulas {_fmt_formulas(row)}  LibreOffice {_fmt(row.get('libreoffice'))}")
+
+
+def table(result: dict) -> str:
+    lines = [f"Machine: {result['machine']}", "",
+             "| workbook | formula cells | fast engine (whole process) | formulas.ExcelModel "
+             "| LibreOffice recalculation | ExcelModel / fast | LibreOffice / fast |",
+             "|---|---|---|---|---|---|---|"]
+    for r in result["rows"]:
+        lines.append(f"| {r['workbook']} | {r['formula_cells']} | {_fmt(r['fast'])} | "
+                     f"{_fmt_formulas(r)} | {_fmt(r.get('libreoffice'))} | "
+                     f"{_ratio(r.get('formulas'), r['fast'])} | "
+                     f"{_ratio(r.get('libreoffice'), r['fast'])} |")
+    b = result["batch_30_dt0.05"]
+    lines += ["", f"Batch: `rocketsheet grade` of 30 student-style dt = 0.05 workbooks on "
+              f"{os.cpu_count()} cores: {b['seconds']:.2f} s (median of {b['runs']})."]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
