@@ -194,6 +194,8 @@ def parse(formula: str):
             name = _strip_id(nid)
             ins = [i for i in node["inputs"] if type(i) is str]
             kids = [build(i) for i in ins]
+            if name == "bypass":          # formulas' copy of a repeated sub-expression
+                return kids[0]
             if name in ("u-", "u+", "%"):
                 return ("un", name, kids[0])
             if name in fastcalc.BINARY and len(kids) == 2 and not name.isalpha():
@@ -227,8 +229,10 @@ def parse(formula: str):
             return ("ref", attr.get("sheet"), r1, c1, r2, c2)
         raise Unsupported(f"node {data_id!r}")
 
-    outputs = [o for o in producers if o not in
-               {i for _, n in producers.values() for i in n["inputs"] if isinstance(i, str)}]
+    consumed = {i for _, n in producers.values() for i in n["inputs"]}
+    # "bypass" nodes copy a repeated sub-expression; an unused copy is not an output
+    outputs = [o for o in producers if type(o) is str and o not in consumed
+               and _strip_id(producers[o][0]) != "bypass"]
     if not outputs:  # a bare reference or constant
         ids = [d for d, n in dsp.nodes.items() if n["type"] == "data"]
         if len(ids) != 1:

@@ -137,10 +137,15 @@ def _finite(x: float):
 
 def _arith(op: str) -> Callable:
     def f(a, b):
-        a = _num(_scalar(a))
+        a, b = _scalar(a), _scalar(b)
+        if type(a) is XlErr:          # an error operand wins over a conversion error, as in
+            return a                  # formulas: "x"^#N/A is #N/A
+        if type(b) is XlErr:
+            return b
+        a = _num(a)
         if type(a) is XlErr:
             return a
-        b = _num(_scalar(b))
+        b = _num(b)
         if type(b) is XlErr:
             return b
         if op == "+":
@@ -244,6 +249,7 @@ def _pct(a):
     return a if type(a) is XlErr else a / 100.0
 
 
+#: formulas reads "--x" as "+x" (no conversion): --TRUE stays TRUE there, 1 in Excel.
 UNARY = {"u-": _neg, "%": _pct, "u+": lambda a: _scalar(a)}
 
 
@@ -475,7 +481,7 @@ FUNCTIONS: dict[str, Callable] = {
     "SUM": _f_sum, "MAX": _f_max, "MIN": _f_min, "AVERAGE": _f_average,
     "STDEV": _f_stdev, "STDEV.S": _f_stdev, "_XLFN.STDEV.S": _f_stdev, "COUNT": _f_count,
     "IF": _f_if, "PI": _f_pi, "SIGN": _f_sign, "ROUND": _f_round,
-    "INDEX": _f_index, "MATCH": _f_match, "AND": _f_and, "OR": _f_or, "NOT": _f_not,
+    "INDEX": _f_index, "MATCH": _f_match, "NA": lambda: XlErr(NA), "AND": _f_and, "OR": _f_or, "NOT": _f_not,
     "ISNUMBER": _f_isnumber, "ISERROR": _f_iserror,
     "ABS": _unary_math(abs),
     "SQRT": _unary_math(math.sqrt, lambda x: x >= 0),

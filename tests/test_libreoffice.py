@@ -139,3 +139,11 @@ def _tamper_cached(path, ref, value):
                 data = text.encode()
             zout.writestr(item, data)
     shutil.move(tmp, path)
+
+
+def test_whole_sheet_range_in_libreoffice(soffice, tmp_path):
+    """=SUM(Data!A1:XFD1048576) over 1..10: LibreOffice and the fast engine give 55."""
+    import hostile
+    path = hostile.whole_sheet_range(tmp_path)
+    assert recalculated_values(path, tmp_path / "lo")["Sum"]["A1"] == 55
+    assert evaluate(read_workbook(path), "fast").get("Sum", 1, 1) == 55.0

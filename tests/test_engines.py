@@ -1,0 +1,132 @@
+"""Differential test: the fast engine and formulas.ExcelModel agree on every cell.
+
+Over the workbooks the other tests build (the key, a filled template, hand layouts with and
+without mistakes, pathological files) and over seeded random formula grids, both engines give
+the same value: identical, or within 1e-12 relative.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+import hostile
+from handmade import team_workbook
+from randomgrid import random_grid
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.evaluate import evaluate, evaluate_fast, evaluate_formulas
+from rocketsheet.fastcalc import XlErr, excel_equal
+from rocketsheet.presets import paper_scenario
+from rocketsheet.workbook import read_workbook
+
+
+def assert_same(path, overflow_ok: bool = False):
+    """Every formula cell equal under both engines. ``overflow_ok``: a number beyond 1.8E308
+    is #NUM! in Excel, LibreOffice and the fast engine, but #VALUE! in formulas (Python's
+    OverflowError); only that pair of errors is then accepted."""
+    wb = read_workbook(path)
+    fast = evaluate_fast(wb)
+    ref = evaluate_formulas(wb)
+    n = 0
+    for title, sheet in wb.sheets.items():
+        for key, text in sheet.formulas.items():
+            a, b = fast.get(title, *key), ref.get(title, *key)
+            if isinstance(a, XlErr) or isinstance(b, XlErr):
+                assert isinstance(a, XlErr) and isinstance(b, XlErr), (title, key, text, a, b)
+                assert a.code == b.code or (overflow_ok and (a.code, b.code) ==
+                                            ("#NUM!", "#VALUE!")), (title, key, text, a, b)
+            elif isinstance(a, float) and isinstance(b, float):
+                assert a == b or abs(a - b) <= 1e-12 * max(abs(a), abs(b)), \
+                    (title, key, text, a, b)
+            else:
+                assert a == b and type(a) is type(b), (title, key, text, a, b)
+            n += 1
+    return n
+
+
+@pytest.mark.parametrize("seed", list(range(40)) + [73])
+def test_random_grids(tmp_path, seed):
+    assert assert_same(random_grid(tmp_path / f"g{seed}.xlsx", seed)) == 24
+
+
+def _test_suite_workbooks(d):
+    from test_validate import _fill_template
+    yield write_workbook(build_workbook(paper_scenario()), d / "key.xlsx")
+    scenario = paper_scenario().map(lambda p: p.replace(burn_time_s=2.16,
+                                                        thrust_cutoff="before"))
+    yield write_workbook(build_workbook(scenario), d / "key216.xlsx")
+    yield _fill_template(write_workbook(build_workbook(paper_scenario(), student=True),
+                                        d / "filled.xlsx"))
+    for i, kw in enumerate([dict(), dict(mistakes=["feet"]), dict(mistakes=["drag_sign"]),
+                            dict(mistakes=["diameter_as_radius", "no_mass_drop"]),
+                            dict(cutoff="<", time_style="n_dt"), dict(hard_code_apogee=True),
+                            dict(mistakes=["fig22_burnout", "height_explicit"])]):
+        yield team_workbook(d / f"team{i}.xlsx", **kw)
+    yield hostile.external_reference(d)[0]
+    # Left out: hostile.whole_sheet_range, where formulas.ExcelModel sums Data!A1:XFD1048576
+    # to 1 (Excel, LibreOffice and the fast engine: 55; test_libreoffice checks LibreOffice).
+
+
+def test_every_test_workbook(tmp_path):
+    """formulas.ExcelModel refuses workbooks with external references (it would open the
+    file), so that one is compared on its other cells by the fast engine alone."""
+    count = 0
+    for path in _test_suite_workbooks(tmp_path):
+        if path.name == "copycat.xlsx":
+            ev = evaluate(read_workbook(path), "fast")
+            assert isinstance(ev.get("Numerical", 3, 5), XlErr)
+            continue
+        count += assert_same(path, overflow_ok=path.name == "team2.xlsx")  # drag sign: V blows up
+    assert count > 3000
+
+
+def test_excel_equality():
+    """REFERENCE.md: 33 x 0.05 and an accumulated 1.6500000000000008 equal 1.65 in Excel and
+    LibreOffice (15 significant digits); 1.6500001 does not."""
+    t = 0.0
+    for _ in range(33):
+        t += 0.05
+    assert t != 1.65 and excel_equal(t, 1.65) and excel_equal(33 * 0.05, 1.65)
+    assert not excel_equal(1.6500001, 1.65) and not excel_equal(0.0, 1e-300)
+
+
+def test_engine_option_and_report(tmp_path):
+    path = team_workbook(tmp_path / "t.xlsx")
+    exe = shutil.which("rocketsheet") or str(__import__("pathlib").Path(sys.executable).parent
+                                             / "rocketsheet")
+    for engine in ("fast", "formulas"):
+        out = subprocess.run([exe, "validate", str(path), "--engine", engine],
+                             capture_output=True, text=True)
+        assert out.returncode == 0, out.stderr
+        assert f"(engine: {engine})" in out.stdout.splitlines()[0]
+
+
+def test_fallback_names_the_engine(tmp_path):
+    """A construct the fast engine does not handle (here ROW()) falls back to ExcelModel,
+    and the report says so."""
+    from openpyxl import Workbook
+    wb = Workbook()
+    wb.active["A1"] = "=ROW()*2"
+    wb.save(tmp_path / "row.xlsx")
+    ev = evaluate(read_workbook(tmp_path / "row.xlsx"))
+    assert ev.engine == "formulas" and ev.get("Sheet", 1, 1) == 2.0
+    assert any("ROW()" in n for n in ev.notes)
+
+
+def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
+    code = ("import sys\nfrom rocketsheet.evaluate import evaluate\n"
+            "from rocketsheet.workbook import read_workbook\n"
+            "from rocketsheet.builder import build_workbook, write_workbook\n"
+            "from rocketsheet.presets import paper_scenario\nimport tempfile, os\n"
+            "d = tempfile.mkdtemp()\np = write_workbook(build_workbook(paper_scenario()),"
+            " os.path.join(d, 'k.xlsx'))\nevaluate(read_workbook(p))\n"
+            "print(sorted(m for m in sys.modules if m.startswith('formulas.functions.')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    loaded = eval(out.stdout.strip())
+    assert "formulas.functions.math" not in loaded and "formulas.functions.stat" not in loaded
+    assert math.isfinite(1.0)
