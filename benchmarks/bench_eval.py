@@ -103,7 +103,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--quick", action="store_true",
-                    help="skip formulas.ExcelModel at dt = 0.001 (about 200 s a run)")
+                    help="formulas.ExcelModel at dt = 0.05 only")
+    ap.add_argument("--full", action="store_true",
+                    help="also formulas.ExcelModel on the dt = 0.001 key (far over 30 min)")
     ap.add_argument("--json", type=Path, help="also write the results here")
     args = ap.parse_args()
     exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
@@ -125,10 +127,13 @@ def main() -> None:
         cells = read_workbook(path).formula_count
         row = {"workbook": label, "formula_cells": cells}
         row["fast"] = measure([exe, "validate", str(path), "--engine", "fast"], args.runs)
-        if not (args.quick and dt == 0.001):
-            runs = 1 if dt == 0.001 else args.runs
+        # formulas.ExcelModel: 3 runs where a run takes seconds, 1 where it takes minutes
+        slow = dt == 0.001 or (dt == 0.01 and label.startswith("key"))
+        skip = (args.quick and dt < 0.05) or (dt == 0.001 and label.startswith("key")
+                                              and not args.full)
+        if not skip:
             row["formulas"] = measure([exe, "validate", str(path), "--engine", "formulas"],
-                                      runs)
+                                      1 if slow else args.runs)
         else:
             row["formulas_skipped"] = True
         if soffice:
@@ -180,7 +185,10 @@ def _ratio(a: dict | None, b: dict | None) -> str:
 
 
 def _fmt_formulas(row) -> str:
-    return "not run (--quick)" if row.get("formulas_skipped") else _fmt(row.get("formulas"))
+    if row.get("formulas_skipped"):
+        return "not run"
+    m = row.get("formulas")
+    return _fmt(m) + (" (1 run)" if m and m["runs"] == 1 else "")
 
 
 def _line(row) -> str:

@@ -168,11 +168,22 @@ def _chart(ws, sheet, rows: int, y_key: str, title: str, y_title: str, anchor: s
     ws.add_chart(chart, anchor)
 
 
-def _fit(ws, max_width: int = 48):
-    """Column widths that fit the labels (text cells), and a page-wide printout."""
+def _fit(ws, max_width: int = 48, ignore: set = frozenset(), header_row: int | None = None,
+         header_width: int = 14):
+    """Column widths that fit the labels, and a page-wide printout.
+
+    Notes (``ignore``) spill over empty cells and set no width; a wrapped table header row
+    counts for at most ``header_width``.
+    """
     widths: dict[str, float] = {}
     for row in ws.iter_rows():
         for c in row:
+            if c.coordinate in ignore:
+                continue
+            if c.row == header_row and isinstance(c.value, str):
+                widths[c.column_letter] = max(widths.get(c.column_letter, 8),
+                                              min(len(c.value) + 2, header_width))
+                continue
             if isinstance(c.value, str) and not c.value.startswith("="):
                 letter = c.column_letter
                 widths[letter] = max(widths.get(letter, 8), min(len(c.value) + 2, max_width))
@@ -220,7 +231,8 @@ def _build_simple_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool)
     _write_cells(ws, sheet, p, student, rows)
     if sheet.table:
         _write_table(ws, sheet, rows, student)
-    _fit(ws)
+    _fit(ws, ignore={ref for ref, _ in sheet.notes} | {"A1"},
+         header_row=sheet.table.header_row if sheet.table else None)
     ws.column_dimensions["A"].width = max(ws.column_dimensions["A"].width or 0, 24)
     _define_names(wb, ws, sheet)
     return ws, rows

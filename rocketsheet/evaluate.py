@@ -495,9 +495,6 @@ def _attach_flags_each(tree, wb):
 
 def evaluate_formulas(wb: WorkbookData) -> Evaluation:
     """formulas.ExcelModel on the file, with Excel comparisons; never follows external links."""
-    import os
-    import warnings
-
     import formulas
     import numpy as np
     from openpyxl.utils import column_index_from_string
@@ -511,16 +508,7 @@ def evaluate_formulas(wb: WorkbookData) -> Evaluation:
         raise EvaluationError("the workbook has external links, which the formulas engine "
                               "would follow; use --engine fast")
     _install_excel_comparisons()
-    with warnings.catch_warnings(), open(os.devnull, "w") as devnull:
-        warnings.simplefilter("ignore")
-        import contextlib
-        with contextlib.redirect_stderr(devnull):
-            try:
-                model = formulas.ExcelModel().loads(str(wb.path)).finish(circular=True)
-                solution = model.calculate()
-            except Exception as e:
-                raise EvaluationError(f"formulas could not evaluate the workbook: "
-                                      f"{type(e).__name__}: {str(e)[:100]}") from None
+    solution = _deep_stack(lambda: _excel_model(formulas, wb.path))
     canon = {t.upper(): t for t in wb.sheets}
     values = {t: dict(s.constants) for t, s in wb.sheets.items()}
     ref_re = re.compile(r"^'?\[[^\]]+\](.+?)'?!\$?([A-Z]+)\$?(\d+)$")
@@ -543,6 +531,54 @@ def evaluate_formulas(wb: WorkbookData) -> Evaluation:
             if k not in values[title] or k in sheet.constants:
                 values[title].setdefault(k, None)
     return Evaluation(values, "formulas")
+
+
+def _excel_model(formulas, path):
+    import contextlib
+    import os
+    import warnings
+    with warnings.catch_warnings(), open(os.devnull, "w") as devnull:
+        warnings.simplefilter("ignore")
+        with contextlib.redirect_stderr(devnull):
+            try:
+                model = formulas.ExcelModel().loads(str(path)).finish(circular=True)
+                return model.calculate()
+            except Exception as e:
+                raise EvaluationError(f"formulas could not evaluate the workbook: "
+                                      f"{type(e).__name__}: {str(e)[:100]}") from None
+
+
+#: formulas.ExcelModel recurses once per precedent in a chain: a dt = 0.01 table needs a
+#: deeper stack than Python's default. It runs in a thread with this much stack.
+DEEP_STACK_BYTES = 512 * 2**20
+DEEP_RECURSION_LIMIT = 200_000
+
+
+def _deep_stack(fn):
+    """Run ``fn`` in a thread with a large stack and a high recursion limit."""
+    import sys
+    import threading
+    result: dict = {}
+
+    def run():
+        try:
+            result["value"] = fn()
+        except BaseException as e:  # re-raised in the caller's thread
+            result["error"] = e
+    old_limit = sys.getrecursionlimit()
+    old_size = threading.stack_size()
+    try:
+        threading.stack_size(DEEP_STACK_BYTES)
+        sys.setrecursionlimit(max(old_limit, DEEP_RECURSION_LIMIT))
+        t = threading.Thread(target=run, name="formulas-excelmodel")
+        t.start()
+        t.join()
+    finally:
+        threading.stack_size(old_size)
+        sys.setrecursionlimit(old_limit)
+    if "error" in result:
+        raise result["error"]
+    return result["value"]
 
 
 def _from_formulas(v, origin):
