@@ -257,7 +257,7 @@ def _attach_flags(tree, refs, book_names, wb, row, col):
             raise _Ambiguous()
         return next(iter(s))
 
-    def walk(n):
+    def leaf(n):
         k = n[0]
         if k == "ref":
             _, sh, r1, c1, r2, c2 = n
@@ -273,16 +273,8 @@ def _attach_flags(tree, refs, book_names, wb, row, col):
                 return ("err", fastcalc.NAME)
             sh, r1, c1, r2, c2 = target
             return ("ref", sh, r1, c1, r2, c2, (True, True, True, True))
-        if k == "external":
-            return n
-        if k == "op":
-            return ("op", n[1], walk(n[2]), walk(n[3]))
-        if k == "un":
-            return ("un", n[1], walk(n[2]))
-        if k == "fn":
-            return ("fn", n[1], tuple(walk(a) for a in n[2]))
         return n
-    return walk(tree)
+    return fastcalc.map_leaves(tree, leaf)
 
 
 class _Ambiguous(Exception):
@@ -290,31 +282,13 @@ class _Ambiguous(Exception):
 
 
 def _externals_in(tree) -> list:
-    out, stack = [], [tree]
-    while stack:
-        n = stack.pop()
-        if n[0] == "external":
-            out.append(n[1])
-        elif n[0] == "op":
-            stack += [n[2], n[3]]
-        elif n[0] == "un":
-            stack.append(n[2])
-        elif n[0] == "fn":
-            stack += list(n[2])
-    return out
+    return [n[1] for n in fastcalc.leaves(tree) if n[0] == "external"]
 
 
-def _replace_externals(n):
-    k = n[0]
-    if k == "external":
-        return ("err", fastcalc.REF)
-    if k == "op":
-        return ("op", n[1], _replace_externals(n[2]), _replace_externals(n[3]))
-    if k == "un":
-        return ("un", n[1], _replace_externals(n[2]))
-    if k == "fn":
-        return ("fn", n[1], tuple(_replace_externals(a) for a in n[2]))
-    return n
+def _replace_externals(tree):
+    """A reference to another file evaluates to #REF!: it is never opened."""
+    return fastcalc.map_leaves(tree, lambda n: ("err", fastcalc.REF) if n[0] == "external"
+                               else n)
 
 
 _EXTERNAL_TEXT = re.compile(r"\[[^\]]*\]")
@@ -363,16 +337,30 @@ def evaluate_fast(wb: WorkbookData) -> Evaluation:
     references to cells further down) is evaluated again in a full dependency order; that
     pass also names the cells of a circular reference.
     """
+    for sheet in wb.sheets.values():
+        if sheet.array_formulas:
+            raise Unsupported("array formulas")
     constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
     formulas = {t: s.formulas for t, s in wb.sheets.items()}
     book = fastcalc.Book(constants, formulas)
-    compiled: dict = {}
-    cells: dict = {}     # sheet -> {(r, c): (closure, dr, dc, singles, ranges)}
+    cells: dict = {t: {} for t in wb.sheets}   # sheet -> {(r, c): compiled cell}
     externals = []
+    for title, r, c, text, cell, has_ext in _compiled_cells(wb, book):
+        if has_ext:
+            externals.append((title, _cell_name(title, r, c).split("!")[1], text))
+        cells[title][(r, c)] = cell
+    try:
+        values = fastcalc.evaluate_on_demand(book, cells, _cell_name)
+    except (RecursionError, Cycle):
+        values = _evaluate_in_order(wb, constants, formulas)
+    return Evaluation(values, "fast", externals)
+
+
+def _compiled_cells(wb, book):
+    """(sheet, row, col, text, (closure, dr, dc, singles, ranges), has external refs) of
+    every formula cell, each shape compiled once."""
+    compiled: dict = {}
     for title, sheet in wb.sheets.items():
-        if sheet.array_formulas:
-            raise Unsupported("array formulas")
-        mine = cells[title] = {}
         for (r, c), text in sheet.formulas.items():
             key = (title, shape_key(text, r, c))
             entry = compiled.get(key)
@@ -380,43 +368,27 @@ def evaluate_fast(wb: WorkbookData) -> Evaluation:
                 entry = _compile_shape(wb, book, title, text, r, c)
                 compiled[key if entry[5] else (key, r, c)] = entry
             fn, singles, ranges, r0, c0, _, has_ext = entry
-            if has_ext:
-                externals.append((title, _cell_name(title, r, c).split("!")[1], text))
-            mine[(r, c)] = (fn, r - r0, c - c0, singles, ranges)
-    try:
-        values = fastcalc.evaluate_on_demand(book, cells, _cell_name)
-    except (RecursionError, Cycle):
-        values = _evaluate_in_order(wb, constants, formulas, cells)
-    return Evaluation(values, "fast", externals)
+            yield title, r, c, text, (fn, r - r0, c - c0, singles, ranges), has_ext
 
 
-def _evaluate_in_order(wb, constants, formulas, cells):
+def _evaluate_in_order(wb, constants, formulas):
     """Full dependency order, then one pass (the path for long forward chains and cycles)."""
     book = fastcalc.Book(constants, formulas)
-    compiled: dict = {}
     deps: dict = {}
     run: dict = {}
-    for title, sheet in wb.sheets.items():
-        for (r, c), text in sheet.formulas.items():
-            key = (title, shape_key(text, r, c))
-            entry = compiled.get(key)
-            if entry is None:
-                entry = _compile_shape(wb, book, title, text, r, c)
-                compiled[key if entry[5] else (key, r, c)] = entry
-            fn, singles, ranges, r0, c0, _, _ = entry
-            dr, dc = r - r0, c - c0
-            run[(title, r, c)] = (fn, dr, dc)
-            d = []
-            for sh, fsh, r1, c1, ar1, ac1 in singles:
-                a = r1 if ar1 else r1 + dr
-                b = c1 if ac1 else c1 + dc
-                if (a, b) in fsh:
-                    d.append((sh, a, b))
-            for sh, r1, c1, r2, c2, ar1, ac1, ar2, ac2 in ranges:
-                d.extend(book.formula_cells_in(
-                    sh, r1 if ar1 else r1 + dr, c1 if ac1 else c1 + dc,
-                    r2 if ar2 else r2 + dr, c2 if ac2 else c2 + dc))
-            deps[(title, r, c)] = d
+    for title, r, c, _, (fn, dr, dc, singles, ranges), _ in _compiled_cells(wb, book):
+        run[(title, r, c)] = (fn, dr, dc)
+        d = []
+        for sh, fsh, r1, c1, ar1, ac1 in singles:
+            a = r1 if ar1 else r1 + dr
+            b = c1 if ac1 else c1 + dc
+            if (a, b) in fsh:
+                d.append((sh, a, b))
+        for sh, r1, c1, r2, c2, ar1, ac1, ar2, ac2 in ranges:
+            d.extend(book.formula_cells_in(
+                sh, r1 if ar1 else r1 + dr, c1 if ac1 else c1 + dc,
+                r2 if ar2 else r2 + dr, c2 if ac2 else c2 + dc))
+        deps[(title, r, c)] = d
     try:
         sequence = fastcalc.order(book, deps)
     except Cycle as cyc:
@@ -473,20 +445,9 @@ def _compile_shape(wb, book, title, text, r, c):
 
 def _attach_flags_each(tree, wb):
     """A tree compiled for one cell only: every reference fixed."""
-    def walk(n):
-        k = n[0]
-        if k == "ref":
-            return n + ((True, True, True, True),)
-        if k == "name":
-            return _attach_flags(n, [], None, wb, 0, 0)
-        if k == "op":
-            return ("op", n[1], walk(n[2]), walk(n[3]))
-        if k == "un":
-            return ("un", n[1], walk(n[2]))
-        if k == "fn":
-            return ("fn", n[1], tuple(walk(a) for a in n[2]))
-        return n
-    return walk(tree)
+    return fastcalc.map_leaves(
+        tree, lambda n: n + ((True, True, True, True),) if n[0] == "ref"
+        else _attach_flags(n, [], None, wb, 0, 0) if n[0] == "name" else n)
 
 
 # ------------------------------------------------------------------------------------------

@@ -503,22 +503,39 @@ RANGE_FUNCTIONS = {"SUM", "MAX", "MIN", "AVERAGE", "STDEV", "STDEV.S", "_XLFN.ST
 # Compilation of one shape.
 
 
-def refs_of(node) -> list:
-    """Every ("ref", ...) leaf of a tree."""
+def leaves(node) -> list:
+    """Every leaf of a tree (constants, references, names)."""
     out = []
     stack = [node]
     while stack:
         n = stack.pop()
         k = n[0]
-        if k == "ref":
-            out.append(n)
-        elif k == "op":
+        if k == "op":
             stack += [n[2], n[3]]
         elif k == "un":
             stack.append(n[2])
         elif k == "fn":
             stack += list(n[2])
+        else:
+            out.append(n)
     return out
+
+
+def refs_of(node) -> list:
+    """Every ("ref", ...) leaf of a tree."""
+    return [n for n in leaves(node) if n[0] == "ref"]
+
+
+def map_leaves(node, fn):
+    """The tree with every leaf replaced by ``fn(leaf)``."""
+    k = node[0]
+    if k == "op":
+        return ("op", node[1], map_leaves(node[2], fn), map_leaves(node[3], fn))
+    if k == "un":
+        return ("un", node[1], map_leaves(node[2], fn))
+    if k == "fn":
+        return ("fn", node[1], tuple(map_leaves(a, fn) for a in node[2]))
+    return fn(node)
 
 
 def compile_tree(node, book, sheet: str, in_range_arg: bool = False):
