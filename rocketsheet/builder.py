@@ -22,6 +22,7 @@ from . import __version__, layout, solver
 from .errors import OutputExists, RocketsheetError
 from .fieldlog import COLUMNS as LOG_COLUMNS
 from .fieldlog import read_field_log
+from .layout import field_log_name
 from .params import Inputs, Scenario
 
 BLUE = Font(color="0000FF")
@@ -285,11 +286,6 @@ def _build_field_log(wb, student: bool):
     return ws
 
 
-def field_log_name(key: str, attr: str) -> str:
-    """Defined name of one field-log statistic, e.g. FieldLog_apogee_m_mean."""
-    return f"FieldLog_{key}_{attr}"
-
-
 def field_log_position(key: str, attr: str, n_launches: int = 27) -> str:
     """Address of one statistic on the Field Log sheet."""
     j = [k for k, _, _ in LOG_COLUMNS].index(key)
@@ -321,8 +317,8 @@ def _build_comparison(wb, scenario: Scenario):
         ws.cell(r, 4, f"={sd_ref}").number_format = "0.00"
         ws.cell(r, 5, f"=B{r}-C{r}").number_format = "+0.00;-0.00;0.00"
         ws.cell(r, 6, f"=E{r}/D{r}").number_format = "+0.00;-0.00;0.00"
-        ws.cell(r, 7, t216)
-        ws.cell(r, 8, t165)
+        ws.cell(r, 7, t216).alignment = Alignment(horizontal="right")
+        ws.cell(r, 8, t165).alignment = Alignment(horizontal="right")
         cname = "Comparison_" + name
         wb.defined_names[cname] = DefinedName(cname, attr_text=f"'{ws.title}'!$B${r}")
     r = 5 + len(layout.COMPARISON_ROWS) + 1

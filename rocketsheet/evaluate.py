@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 from . import fastcalc
 from .fastcalc import Cycle, Unsupported, XlErr, excel_equal
+from .refs import cell_ref, col_index
 from .workbook import WorkbookData, resolve_name
 
 ENGINES = ("auto", "fast", "formulas")
@@ -79,16 +80,8 @@ _SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
 _CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
 
 
-@functools.lru_cache(maxsize=None)
-def _col_num(letters: str) -> int:
-    n = 0
-    for ch in letters:
-        n = n * 26 + ord(ch) - 64
-    return n
-
-
 def _refs(part: str) -> list:
-    return [(ra == "$", int(rw), ca == "$", _col_num(cl))
+    return [(ra == "$", int(rw), ca == "$", col_index(cl))
             for ca, cl, ra, rw in _CELL.findall(part)]
 
 
@@ -105,7 +98,7 @@ def shape_key(formula: str, row: int, col: int) -> tuple:
     else:
         found = _CELL.findall(formula)
         skeleton = _CELL.sub("\x00", formula)
-    cn = _col_num
+    cn = col_index
     return (skeleton, tuple((ca, cn(cl) if ca else cn(cl) - col, ra,
                              int(rw) if ra else int(rw) - row)
                             for ca, cl, ra, rw in found))
@@ -205,14 +198,14 @@ def parse(formula: str):
             return ("fn", name, tuple(kids))
         if data_id in defaults:
             v = defaults[data_id]["value"]
+            if type(v).__name__ == "XlError":      # a str subclass: test it first
+                return ("err", str(v))
             if isinstance(v, bool):
                 return ("bool", v)
             if isinstance(v, (int, float)):
                 return ("num", float(v))
             if isinstance(v, str):
                 return ("str", v)
-            if type(v).__name__ == "XlError":
-                return ("err", str(v))
             if v is None or type(v).__name__ in ("Token", "EMPTY"):
                 return ("empty",)
             raise Unsupported(f"constant {type(v).__name__}")
@@ -302,8 +295,7 @@ def has_external_text(formula: str) -> bool:
 
 
 def _cell_name(sheet, r, c) -> str:
-    from openpyxl.utils import get_column_letter
-    return f"{sheet}!{get_column_letter(c)}{r}"
+    return f"{sheet}!{cell_ref(r, c)}"
 
 
 #: Excel's own limits: 8192 characters in a formula, 64 levels of nested functions. Deeper
@@ -458,7 +450,6 @@ def evaluate_formulas(wb: WorkbookData) -> Evaluation:
     """formulas.ExcelModel on the file, with Excel comparisons; never follows external links."""
     import formulas
     import numpy as np
-    from openpyxl.utils import column_index_from_string
     for title, sheet in wb.sheets.items():
         for (r, c), text in sheet.formulas.items():
             _check_limits(text, _cell_name(title, r, c))
@@ -480,7 +471,7 @@ def evaluate_formulas(wb: WorkbookData) -> Evaluation:
         sheet = canon.get(m.group(1).replace("''", "'").upper())
         if sheet is None:
             continue
-        r, c = int(m.group(3)), column_index_from_string(m.group(2))
+        r, c = int(m.group(3)), col_index(m.group(2))
         if (r, c) not in wb.sheets[sheet].formulas:
             continue
         v = getattr(rng, "value", rng)

@@ -481,7 +481,9 @@ FUNCTIONS: dict[str, Callable] = {
     "SUM": _f_sum, "MAX": _f_max, "MIN": _f_min, "AVERAGE": _f_average,
     "STDEV": _f_stdev, "STDEV.S": _f_stdev, "_XLFN.STDEV.S": _f_stdev, "COUNT": _f_count,
     "IF": _f_if, "PI": _f_pi, "SIGN": _f_sign, "ROUND": _f_round,
-    "INDEX": _f_index, "MATCH": _f_match, "NA": lambda: XlErr(NA), "AND": _f_and, "OR": _f_or, "NOT": _f_not,
+    "INDEX": _f_index, "MATCH": _f_match, "NA": lambda: XlErr(NA),
+    # LibreOffice saves a typed TRUE or FALSE as the formula =TRUE() or =FALSE()
+    "TRUE": lambda: True, "FALSE": lambda: False, "AND": _f_and, "OR": _f_or, "NOT": _f_not,
     "ISNUMBER": _f_isnumber, "ISERROR": _f_iserror,
     "ABS": _unary_math(abs),
     "SQRT": _unary_math(math.sqrt, lambda x: x >= 0),

@@ -73,9 +73,9 @@ class Table:
         return self.header_row + 1
 
     def col_letter(self, key: str) -> str:
-        from openpyxl.utils import column_index_from_string, get_column_letter
+        from .refs import col_index, col_letter
         i = [c.key for c in self.columns].index(key)
-        return get_column_letter(column_index_from_string(self.first_col) + i)
+        return col_letter(col_index(self.first_col) + i)
 
 
 @dataclass(frozen=True)
@@ -496,3 +496,8 @@ COMPARISON_ROWS = (
 )
 
 SHEETS = (SIMPLIFIED, NUMERICAL, FEHSKENS_MALEWICKI, WEB_NUMERICAL)
+
+
+def field_log_name(key: str, attr: str) -> str:
+    """Defined name of one field-log statistic, e.g. FieldLog_apogee_m_mean."""
+    return f"FieldLog_{key}_{attr}"

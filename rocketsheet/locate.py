@@ -11,9 +11,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from openpyxl.utils import get_column_letter
-
 from . import layout
+from .refs import cell_ref as _cell_ref
 from .workbook import SheetData, WorkbookData, resolve_name
 
 _FEET = re.compile(r"\b(ft|feet|foot)\b")
@@ -46,7 +45,7 @@ def _words(text: str) -> str:
 
 
 def cell_ref(row: int, col: int) -> str:
-    return f"{get_column_letter(col)}{row}"
+    return _cell_ref(row, col)
 
 
 @dataclass

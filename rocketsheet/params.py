@@ -142,6 +142,12 @@ class Inputs:
         return dataclasses.asdict(self)
 
 
+Inputs.__doc__ += "\n    Fields:\n\n" + "\n".join(
+    f"    * ``{f.name}``: {f.metadata['doc']}"
+    + (f", in {f.metadata['unit']}" if f.metadata["unit"] not in ("", "1") else "")
+    for f in dataclasses.fields(Inputs))
+
+
 @dataclass(frozen=True)
 class Scenario:
     """The inputs of each method. The paper gives each figure its own inputs."""

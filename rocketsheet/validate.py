@@ -8,6 +8,7 @@ explains it (found by running the reference with that mistake applied).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import re
 from dataclasses import dataclass, field
@@ -22,6 +23,7 @@ from .fieldlog import COLUMNS as LOG_COLUMNS
 from .fieldlog import column_stats
 from .locate import Found, Locator, cell_ref
 from .params import Inputs, InvalidInputs
+from .refs import parse_ref
 from .units import FT_PER_M, MPH_PER_MPS, MPH_PER_MPS_FIGURE22
 from .workbook import WorkbookData, read_workbook
 
@@ -250,7 +252,7 @@ def _check_value(ctx, title: str, label: str, f: Found | None, expected, unit: s
         return rep.add(name, f.sheet, f.ref, expected, found, True,
                        f"{label} ({f.where}) = {fmt(found, unit)}", category=category)
     msg = f"{label} ({f.where}) is {fmt(found)}; expected {fmt(expected, unit)}."
-    why = _diagnose(found, expected, unit, diagnoses)
+    why = _diagnose(found, expected, unit, diagnoses() if callable(diagnoses) else diagnoses)
     if why:
         msg += " " + why
     return rep.add(name, f.sheet, f.ref, expected, found, False, msg, category=category)
@@ -330,8 +332,9 @@ def _check_table(ctx, title: str, ft, ref_result, sheet_table: layout.Table, cat
         where = f"{ft.sheet}!{cell_ref(r, col)}"
         msg = (f"{label}: {len(bad)} of {len(ft.rows)} rows differ; first at {where} (t = "
                f"{fmt(float(ref_result.time_s[i]))} s): {fmt(v)}, expected {fmt(exp, unit)}.")
+        ms = mistakes() if callable(mistakes) else mistakes
         why = _diagnose(v, exp, unit, [(text, float(getattr(m, attr)[i]))
-                                       for text, m in mistakes if i < len(getattr(m, attr))])
+                                       for text, m in ms if i < len(getattr(m, attr))])
         if why:
             msg += " " + why
         rep.add(f"{title}: {label}", ft.sheet, cell_ref(r, col), exp, v, False, msg,
@@ -363,9 +366,7 @@ def _hardcoded_and_errors(ctx, ft, sheet_table: layout.Table, title: str):
 
 
 def _rc(ref: str) -> tuple[int, int]:
-    from openpyxl.utils.cell import coordinate_from_string, column_index_from_string
-    c, r = coordinate_from_string(ref)
-    return r, column_index_from_string(c)
+    return parse_ref(ref)
 
 
 def _time_step_checks(ctx, ft, dt: float, title: str, ref_result) -> None:
@@ -462,7 +463,10 @@ def _check_numerical(ctx, base: Inputs) -> None:
     scheme_ref = ref
     trial = Report(rep.path)
     trial_ctx = _Context(ctx.wb, ctx.ev, ctx.tol, trial)
-    if not _check_table(trial_ctx, "Numerical", ft, ref, layout.NUMERICAL_TABLE, "numerical"):
+    mistakes = functools.lru_cache(maxsize=1)(lambda: _mistakes_numerical(p, rows))
+    follows_reference = _check_table(trial_ctx, "Numerical", ft, ref, layout.NUMERICAL_TABLE,
+                                     "numerical")
+    if not follows_reference:
         for name, kw, q in (
                 ("the 'before' thrust cut-off (t < Bt), as the paper's own sheet", {},
                  p.replace(thrust_cutoff="before")),
@@ -479,12 +483,14 @@ def _check_numerical(ctx, base: Inputs) -> None:
                 rep.notes.append(f"Numerical sheet follows {name}; judged on its apogee "
                                  f"(within {ctx.tol.scheme_rel:.0%} of the reference).")
                 break
-    _check_table(ctx, "Numerical", ft, scheme_ref, layout.NUMERICAL_TABLE, "numerical",
-                 _mistakes_numerical(p, rows) if scheme_ref is ref else (), scheme_note)
+    if follows_reference:
+        rep.checks.extend(trial.checks)
+    else:
+        _check_table(ctx, "Numerical", ft, scheme_ref, layout.NUMERICAL_TABLE, "numerical",
+                     mistakes if scheme_ref is ref else (), scheme_note)
     _hardcoded_and_errors(ctx, ft, layout.NUMERICAL_TABLE, "Numerical")
     _time_step_checks(ctx, ft, p.dt_s, "Numerical", ref)
     # Summary cells
-    mistakes = _mistakes_numerical(p, rows)
     summary = {"apogee": ("apogee_m", "m"), "apogee_time": ("apogee_time_s", "s"),
                "max_speed": ("max_speed_mps", "m/s"),
                "max_acc": ("max_acceleration_mps2", "m/s^2")}
@@ -493,7 +499,8 @@ def _check_numerical(ctx, base: Inputs) -> None:
         c = L.cell(key)
         f = found.get(key)
         expected = getattr(ref, attr)
-        diag = [(text, getattr(m, attr)) for text, m in mistakes]
+        diag = functools.partial(lambda a: [(text, getattr(m, a)) for text, m in mistakes()],
+                                 attr)
         if key == "apogee":
             apogee_cell = f
             if f is None and "height" in ft.columns:
@@ -606,7 +613,7 @@ def _check_web(ctx, base: Inputs) -> None:
 
 def _check_field_log(ctx) -> None:
     """Each statistic against the same statistic of the sheet's own data column."""
-    from .builder import field_log_name
+    from .layout import field_log_name
     sheet = ctx.loc.sheet_for(None, layout.FIELD_LOG_TITLE, ("field data", "launch data",
                                                              "table 1"))
     if sheet is None:

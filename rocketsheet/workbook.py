@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import UnreadableWorkbook
+from .refs import cell_ref, col_index
 
 #: Limits, generous for real coursework (a dt = 0.001 key is about 4 MB unpacked).
 MAX_FILE_BYTES = 50 * 1024 * 1024
@@ -245,13 +246,6 @@ def _rels(z: zipfile.ZipFile, part: str, names: set) -> dict[str, tuple[str, str
     return out
 
 
-def _col_index(letters: str) -> int:
-    n = 0
-    for ch in letters:
-        n = n * 26 + ord(ch) - 64
-    return n
-
-
 _CELL_REF = re.compile(r"^\$?([A-Z]{1,3})\$?(\d+)$")
 _ERRORS = {"#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A",
            "#GETTING_DATA"}
@@ -333,7 +327,8 @@ def _read_ooxml(path: Path, names: set):
 
 
 _RX_CELL = re.compile(r"<(?:\w+:)?c\s([^>]*?)(?:/>|>(.*?)</(?:\w+:)?c>)", re.S)
-_RX_ATTR = re.compile(r'\b(r|t)="([^"]*)"')
+_RX_R = re.compile(r'(?:^|\s)r="([A-Z]{1,3})([0-9]+)"')
+_RX_T_ATTR = re.compile(r'(?:^|\s)t="(\w+)"')
 _RX_F = re.compile(r"<(?:\w+:)?f\b([^>]*?)(?:/>|>(.*?)</(?:\w+:)?f>)", re.S)
 _RX_FATTR = re.compile(r'\b(t|si)="([^"]*)"')
 _RX_V = re.compile(r"<(?:\w+:)?v>(.*?)</(?:\w+:)?v>", re.S)
@@ -362,17 +357,17 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
     """The common case, read with regular expressions: every cell has its r="A1" address and
     the part has no DOCTYPE, comment or CDATA section (the caller checked for "<!")."""
     formulas, constants, cached = sd.formulas, sd.constants, sd.cached
-    cell_ref, col_index, unescape = _CELL_REF.match, _col_index, _unescape
+    unescape = _unescape
     max_row = max_col = 0
     count = 0
+    find_r, find_t = _RX_R.search, _RX_T_ATTR.search
     for m in _RX_CELL.finditer(data):
         attrs, inner = m.groups()
-        a = dict(_RX_ATTR.findall(attrs))
-        cm = cell_ref(a.get("r", ""))
+        cm = find_r(attrs)
         if cm is None:
             raise _Fallback()
         r, c = int(cm.group(2)), col_index(cm.group(1))
-        kind = a.get("t", "n")
+        kind = find_t(attrs).group(1) if 't="' in attrs else "n"
         count += 1
         if not inner:
             continue
@@ -395,13 +390,19 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             if text.strip():
                 formulas[(r, c)] = "=" + text
                 cached[(r, c)] = _value(kind, v, shared)
-                max_row, max_col = max(max_row, r), max(max_col, c)
+                if r > max_row:
+                    max_row = r
+                if c > max_col:
+                    max_col = c
                 continue
         value = _value(kind, v, shared)
         if value is None or value == "":
             continue
         constants[(r, c)] = value
-        max_row, max_col = max(max_row, r), max(max_col, c)
+        if r > max_row:
+            max_row = r
+        if c > max_col:
+            max_col = c
     sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
     total[0] += count
     if total[0] > MAX_CELLS:
@@ -434,7 +435,7 @@ def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetDat
                 m = _CELL_REF.match(ref)
                 if not m:
                     raise ValueError(f"bad cell reference {ref!r}")
-                st["col"], st["row"] = _col_index(m.group(1)), int(m.group(2))
+                st["col"], st["row"] = col_index(m.group(1)), int(m.group(2))
             else:
                 st["col"] += 1
             st["t"] = a.get("t", "n")
@@ -512,9 +513,8 @@ def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> 
                 masters[si] = (text, r, c)
             elif si in masters:
                 mtext, mr, mc = masters[si]
-                from openpyxl.utils import get_column_letter
-                text = Translator("=" + mtext, f"{get_column_letter(mc)}{mr}").translate_formula(
-                    f"{get_column_letter(c)}{r}")[1:]
+                text = Translator("=" + mtext, cell_ref(mr, mc)).translate_formula(
+                    cell_ref(r, c))[1:]
             else:
                 raise ValueError("a shared formula before its master cell")
         if not text.strip():
@@ -538,7 +538,6 @@ def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> 
 
 def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:
     """A defined name's target: (sheet, row1, col1, row2, col2), or None if not a plain ref."""
-    from openpyxl.utils import column_index_from_string
     text = wb.names.get(name.upper())
     if not text:
         return None
@@ -548,4 +547,4 @@ def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] 
     sheet, c1, r1, c2, r2 = m.groups()
     sheet = sheet.replace("''", "'")
     c2, r2 = c2 or c1, r2 or r1
-    return (sheet, int(r1), column_index_from_string(c1), int(r2), column_index_from_string(c2))
+    return (sheet, int(r1), col_index(c1), int(r2), col_index(c2))

@@ -116,7 +116,8 @@ def numerical_sheet(ws, *, params_at=(1, 1), table_at=(20, 1),
     ws[f"{sl}{sr}"] = "Apogee (m)"
     ws[f"{sv}{sr}"] = 999.0 if hard_code_apogee else f"=MAX({col['height']}{first}:{col['height']}{last})"
     ws[f"{sl}{sr + 1}"] = "Max speed (m/s)"
-    ws[f"{sv}{sr + 1}"] = f"=MAX({col['speed']}{first}:{col['speed']}{last})"
+    mph = "*2.23694" if "mph" in mistakes else ""
+    ws[f"{sv}{sr + 1}"] = f"=MAX({col['speed']}{first}:{col['speed']}{last}){mph}"
     addr["apogee"] = f"{sv}{sr}"
     addr["table"] = f"{col['time']}{tr}"
     addr["height_col"] = col["height"]

@@ -12,7 +12,7 @@ AGG = ["MAX", "MIN", "SUM", "AVERAGE", "STDEV", "COUNT"]
 OPS = ["+", "-", "*", "/", "<", "<=", "=", "<>", ">", ">="]
 
 
-def _const(rng: random.Random):
+def _const(rng: random.Random, booleans: bool = True):
     k = rng.random()
     if k < 0.55:
         return round(rng.uniform(-50, 50), rng.choice([0, 1, 3, 6]))
@@ -23,7 +23,7 @@ def _const(rng: random.Random):
     if k < 0.80:
         return rng.choice(["x", "abc"])
     if k < 0.88:
-        return rng.choice([True, False])
+        return rng.choice([True, False]) if booleans else rng.choice([2.5, -1.0])
     return rng.choice(["#N/A", "#DIV/0!", "#VALUE!"])   # typed error values
 
 
@@ -40,11 +40,12 @@ def _expr(rng, depth, rows, cols, before):
             return _ref(rng, rows, cols, before)
         if k < 0.9:
             return repr(round(rng.uniform(-5, 5), rng.choice([0, 2])))
-        return rng.choice(["PI()", "TRUE", "FALSE", '"x"'])
+        return rng.choice(["PI()", "TRUE", "FALSE", '"x"'] if BOOLEANS[0] else ["PI()", '"x"'])
     k = rng.random()
     sub = lambda: _expr(rng, depth - 1, rows, cols, before)  # noqa: E731
     if k < 0.35:
-        return f"({sub()}{rng.choice(OPS)}{sub()})"
+        ops = OPS if BOOLEANS[0] else OPS[:4]
+        return f"({sub()}{rng.choice(ops)}{sub()})"
     if k < 0.4:
         return f"-{sub()}"
     if k < 0.45:
@@ -68,24 +69,29 @@ def _expr(rng, depth, rows, cols, before):
 
 
 FILLED: set = set()
+BOOLEANS = [True]
 
 
-def random_grid(path: Path, seed: int, rows: int = 8, cols: int = 4, n_formulas: int = 24) -> Path:
+def random_grid(path: Path, seed: int, rows: int = 8, cols: int = 4, n_formulas: int = 24,
+                booleans: bool = True) -> Path:
     """A grid of constants (numbers, empty cells, text, booleans, typed errors) and formulas
     over them and over earlier formulas.
 
     Left out, because formulas.ExcelModel departs there from Excel and LibreOffice (which the
     fast engine follows): numeric text inside ranges (formulas counts it), a negative number
     to a fractional power (formulas returns a complex number), 0^0, "--x" of a boolean, and
-    MATCH of an empty cell."""
+    MATCH of an empty cell. ``booleans=False`` leaves out TRUE, FALSE and the comparison
+    operators, whose results LibreOffice treats as the numbers 1 and 0 (Excel and formulas
+    keep booleans a separate type, so TRUE > 5 is TRUE there and FALSE in LibreOffice)."""
     rng = random.Random(seed)
     wb = Workbook()
     ws = wb.active
     ws.title = "Grid"
     FILLED.clear()
+    BOOLEANS[0] = booleans
     for r in range(1, rows + 1):
         for c in range(cols):
-            v = _const(rng)
+            v = _const(rng, booleans)
             if v is not None:
                 ws.cell(r, c + 1, v)
                 FILLED.add((r, c + 1))

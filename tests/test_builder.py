@@ -97,6 +97,24 @@ def test_web_and_fm_sheets_match_their_figures(key_values):
     assert round(_v(key_values, "Fehskens-Malewicki", "B25"), 2) == 3.72
 
 
+def test_web_numerical_rows_match_figure31(key_values):
+    """Figure 31's first printed rows, to 5 decimals: t, Fd, Ft, F, M, a, V, Y, rho."""
+    t = layout.WEB_TABLE
+    printed = [
+        (0.00, 0.00000, 10.21, 7.36604, 0.29020, 25.38263, 1.26913, 0.09518, 1.22000),
+        (0.05, 0.00191, 10.21, 7.37034, 0.28957, 25.45303, 2.54178, 0.25409, 1.21999),
+        (0.10, 0.00765, 10.21, 7.37081, 0.28893, 25.51047, 3.81731, 0.47684, 1.21997),
+        (0.15, 0.01725, 10.21, 7.36742, 0.28830, 25.55477, 5.09505, 0.76354, 1.21994),
+        (0.35, 0.09449, 10.21, 7.31502, 0.28576, 25.59806, 10.21478, 2.55046, 1.21974),
+    ]
+    keys = ("time", "drag", "thrust", "net", "mass", "acc", "speed", "alt", "rho")
+    for row in printed:
+        r = t.first_row + round(row[0] / 0.05)
+        for key, want in zip(keys, row):
+            got = _v(key_values, "Web Numerical", f"{t.col_letter(key)}{r}")
+            assert shown(got, 5) == want, (row[0], key, got, want)
+
+
 def test_field_log_statistics(key_path, key_values):
     """Table 1 statistics (REFERENCE.md): apogee 97.67 +/- 8.63 m, thrust time 2.153 +/- 0.202 s,
     launch mass n = 26 (the '?' stays blank, not 0)."""

@@ -130,3 +130,59 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
     loaded = eval(out.stdout.strip())
     assert "formulas.functions.math" not in loaded and "formulas.functions.stat" not in loaded
     assert math.isfinite(1.0)
+
+
+def _read_both(path):
+    from rocketsheet import workbook as W
+    fast = W.read_workbook(path)
+    original = W._read_sheet
+    W._read_sheet = W._read_sheet_xml
+    try:
+        slow = W.read_workbook(path)
+    finally:
+        W._read_sheet = original
+    return fast, slow
+
+
+def _assert_same_cells(a, b):
+    assert list(a.sheets) == list(b.sheets) and a.names == b.names
+    for title in a.sheets:
+        x, y = a.sheets[title], b.sheets[title]
+        assert x.formulas == y.formulas, title
+        assert x.constants == y.constants, title
+        assert x.cached == y.cached, title
+        assert (x.max_row, x.max_col) == (y.max_row, y.max_col), title
+
+
+def test_regex_reader_matches_xml_reader(tmp_path):
+    """The fast sheet reader (regular expressions) and the expat reader read the same cells."""
+    for path in [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
+                 team_workbook(tmp_path / "t.xlsx"), hostile.xlsm(tmp_path),
+                 random_grid(tmp_path / "g.xlsx", 5)]:
+        _assert_same_cells(*_read_both(path))
+
+
+@pytest.mark.libreoffice
+def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path):
+    """LibreOffice writes shared formulas, cached values and its own attribute order; its
+    cached values agree with our recomputed ones. (Random grids without booleans: LibreOffice
+    treats TRUE and FALSE as numbers. Error codes may differ: LN(-1) is #NUM! in Excel and
+    here, #VALUE! in LibreOffice's xlsx export; both are errors.)"""
+    from rocketsheet.libreoffice import convert
+    for src in [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
+                team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
+                *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]:
+        out = convert(src, tmp_path / "lo", "xlsx")
+        fast, slow = _read_both(out)
+        _assert_same_cells(fast, slow)
+        assert any(v is not None for s in fast.sheets.values() for v in s.cached.values())
+        ev = evaluate(fast, "fast")           # and the recomputed values match LibreOffice's
+        for title, sheet in fast.sheets.items():
+            for key, cached in sheet.cached.items():
+                v = ev.get(title, *key)
+                if isinstance(cached, XlErr) or isinstance(v, XlErr):
+                    assert isinstance(cached, XlErr) and isinstance(v, XlErr), (key, cached, v)
+                elif isinstance(cached, float) and isinstance(v, float):
+                    assert abs(cached - v) <= 1e-9 * max(1.0, abs(v)), (title, key, cached, v)
+                else:
+                    assert cached == v, (title, key, cached, v)

@@ -163,6 +163,7 @@ MISTAKES = [
     ("F", dict(hard_code_apogee=True), "hard-coded"),
     ("A", dict(mistakes=["no_drag"]), "The drag is left out"),
     ("C", dict(mistakes=["grams"]), "grams entered as kilograms"),
+    ("B", dict(mistakes=["mph"]), "in mph: the cell holds mph, not m/s"),
 ]
 
 
