@@ -5,8 +5,8 @@ from __future__ import annotations
 from .compare import METHODS, MethodResults, field_apogee_m
 
 
-def _key(bt: float | None) -> str:
-    return f"{bt:g}"
+#: Which of a scenario's inputs each method runs on.
+_INPUTS_OF = {"simplified": "simplified", "web_numerical": "web_numerical"}
 
 
 def solve_json(columns: list[tuple[float | None, MethodResults]]) -> dict:
@@ -16,16 +16,14 @@ def solve_json(columns: list[tuple[float | None, MethodResults]]) -> dict:
         per = {}
         for bt, res in columns:
             d = res.scalars(key)
+            p = getattr(res.scenario, _INPUTS_OF.get(key, "numerical"))
             if key == "numerical":
                 d["discretisation_error_m"] = res.discretisation_error_m
-                d["dt_s"] = res.scenario.numerical.dt_s
-                d["thrust_cutoff"] = res.scenario.numerical.thrust_cutoff
-            d["burn_time_s"] = getattr(res.scenario, "simplified" if key == "simplified" else
-                                       "web_numerical" if key == "web_numerical"
-                                       else "numerical").burn_time_s
-            per[_key(bt) if bt is not None else ""] = d
-        out[key] = per[""] if len(columns) == 1 and "" in per else (
-            next(iter(per.values())) if len(columns) == 1 else per)
+                d["dt_s"] = p.dt_s
+                d["thrust_cutoff"] = p.thrust_cutoff
+            d["burn_time_s"] = p.burn_time_s
+            per[f"{bt:g}" if bt is not None else ""] = d
+        out[key] = next(iter(per.values())) if len(columns) == 1 else per
     mean, sd, n = field_apogee_m()
     out["field_log"] = {"apogee_mean_m": mean, "apogee_sd_m": sd, "launches": n}
     return out

@@ -494,50 +494,48 @@ def _check_numerical(ctx, base: Inputs) -> None:
     summary = {"apogee": ("apogee_m", "m"), "apogee_time": ("apogee_time_s", "s"),
                "max_speed": ("max_speed_mps", "m/s"),
                "max_acc": ("max_acceleration_mps2", "m/s^2")}
-    apogee_cell = None
     for key, (attr, unit) in summary.items():
-        c = L.cell(key)
+        label = "Apogee" if key == "apogee" else L.cell(key).label.rstrip(":")
         f = found.get(key)
         expected = getattr(ref, attr)
-        diag = functools.partial(lambda a: [(text, getattr(m, a)) for text, m in mistakes()],
-                                 attr)
         if key == "apogee":
-            apogee_cell = f
-            if f is None and "height" in ft.columns:
-                # no summary cell: the table's largest height is the apogee it shows
-                hs = [ctx.ev.get(sheet, r, ft.columns["height"]) for r in ft.rows]
-                hs = [h for h in hs if _is_num(h)]
-                rep.apogee_found_m = max(hs) if hs else None
             rep.apogee_expected_m = ref.apogee_m
-        if scheme_ref is not ref:
+            rep.apogee_found_m = _apogee_shown(ctx, f, ft)
             if f is None:
+                rep.add("Numerical: Apogee", sheet, None, expected, rep.apogee_found_m, False,
+                        "no apogee cell found: looked for the defined name Apogee_Numerical "
+                        f"and a label such as 'Apogee' on sheet {sheet!r}; the table's largest "
+                        f"height is {fmt(rep.apogee_found_m, 'm')}", category="summary")
                 continue
-            found_v = ctx.value(f)
-            ok_scheme = ctx.tol.close(found_v, getattr(scheme_ref, attr))
-            within = _is_num(found_v) and abs(found_v - expected) <= \
-                ctx.tol.scheme_rel * abs(expected)
-            if key == "apogee":
-                rep.apogee_found_m = found_v if _is_num(found_v) else None
-                rep.add("Numerical: " + c.label.rstrip(":"), f.sheet, f.ref, expected, found_v,
-                        ok_scheme and within,
-                        f"Apogee ({f.where}) is {fmt(found_v, 'm')}{scheme_note}; the reference "
-                        f"scheme gives {fmt(expected, 'm')}, "
-                        f"{abs(found_v - expected) / expected:.1%} apart"
-                        if _is_num(found_v) else f"Apogee ({f.where}) is {fmt(found_v)}",
-                        category="summary")
-            else:
-                _check_value(ctx, "Numerical", c.label.rstrip(":"), f,
-                             getattr(scheme_ref, attr), unit, "summary")
+        elif f is None:
             continue
-        chk = _check_value(ctx, "Numerical", c.label.rstrip(":") if key != "apogee"
-                           else "Apogee", f, expected, unit, "summary", diag) \
-            if f is not None or key == "apogee" else None
-        if key == "apogee" and f is not None:
-            v = ctx.value(f)
-            rep.apogee_found_m = float(v) if _is_num(v) else None
-    if apogee_cell is None:
-        rep.notes.append("no apogee summary cell found; the apogee is the table's largest "
-                         "height")
+        if scheme_ref is ref:
+            diag = functools.partial(lambda a: [(text, getattr(m, a)) for text, m in mistakes()],
+                                     attr)
+            _check_value(ctx, "Numerical", label, f, expected, unit, "summary", diag)
+        elif key != "apogee":
+            _check_value(ctx, "Numerical", label, f, getattr(scheme_ref, attr), unit, "summary")
+        else:
+            found_v = ctx.value(f)
+            ok = ctx.tol.close(found_v, scheme_ref.apogee_m) and \
+                abs(found_v - expected) <= ctx.tol.scheme_rel * abs(expected)
+            rep.add("Numerical: Apogee", f.sheet, f.ref, expected, found_v, ok,
+                    f"Apogee ({f.where}) is {fmt(found_v, 'm')}{scheme_note}; the reference "
+                    f"scheme gives {fmt(expected, 'm')}, "
+                    f"{abs(found_v - expected) / expected:.1%} apart" if _is_num(found_v)
+                    else f"Apogee ({f.where}) is {fmt(found_v)}", category="summary")
+
+
+def _apogee_shown(ctx, f, ft) -> float | None:
+    """The apogee the workbook shows: its apogee cell, else the table's largest height."""
+    if f is not None:
+        v = ctx.value(f)
+        return float(v) if _is_num(v) else None
+    if "height" not in ft.columns:
+        return None
+    hs = [ctx.ev.get(ft.sheet, r, ft.columns["height"]) for r in ft.rows]
+    hs = [h for h in hs if _is_num(h)]
+    return max(hs) if hs else None
 
 
 def _check_simplified(ctx, base: Inputs) -> None:
