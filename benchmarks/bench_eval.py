@@ -29,20 +29,30 @@ from pathlib import Path
 MEASURE = r"""
 import json, resource, subprocess, sys, time
 t = time.monotonic()
-p = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+limit = float(sys.argv[1])
+try:
+    p = subprocess.run(sys.argv[2:], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                       timeout=limit)
+except subprocess.TimeoutExpired:
+    print(json.dumps({"rc": "timeout", "seconds": limit, "maxrss_mb": 0,
+                      "err": f"stopped after {limit:g} s"}))
+    raise SystemExit
 print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
                   "maxrss_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
                   "err": p.stderr.decode()[-300:]}))
 """
 
 
-def measure(cmd: list[str], runs: int) -> dict | None:
-    """Median wall time and peak RSS of a whole process over ``runs`` runs (None: failed)."""
+def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
+    """Median wall time and peak RSS of a whole process over ``runs`` runs (None: failed or
+    stopped after ``limit_s``)."""
     results = []
     for _ in range(runs):
-        out = subprocess.run([sys.executable, "-c", MEASURE, *cmd], capture_output=True,
-                             text=True)
+        out = subprocess.run([sys.executable, "-c", MEASURE, str(limit_s), *cmd],
+                             capture_output=True, text=True)
         r = json.loads(out.stdout)
+        if r["rc"] == "timeout":
+            return {"seconds": limit_s, "maxrss_mb": 0, "runs": 1, "stopped": True}
         if r["rc"] not in (0, 1):
             print(f"  {Path(cmd[0]).name} {' '.join(cmd[1:2])}... failed: "
                   f"{r['err'].strip().splitlines()[-1] if r['err'].strip() else r['rc']}",
@@ -107,6 +117,8 @@ def main() -> None:
     ap.add_argument("--full", action="store_true",
                     help="also formulas.ExcelModel on the dt = 0.001 key (far over 30 min)")
     ap.add_argument("--json", type=Path, help="also write the results here")
+    ap.add_argument("--formulas-limit", type=float, default=900,
+                    help="stop one formulas.ExcelModel run after this many seconds")
     args = ap.parse_args()
     exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
     soffice = shutil.which("soffice")
@@ -133,7 +145,7 @@ def main() -> None:
                                               and not args.full)
         if not skip:
             row["formulas"] = measure([exe, "validate", str(path), "--engine", "formulas"],
-                                      1 if slow else args.runs)
+                                      1 if slow else args.runs, args.formulas_limit)
         else:
             row["formulas_skipped"] = True
         if soffice:
@@ -177,11 +189,15 @@ def machine() -> str:
 
 
 def _fmt(m: dict | None) -> str:
+    if m and m.get("stopped"):
+        return f"stopped after {m['seconds']:.0f} s"
     return "failed" if m is None else f"{m['seconds']:.2f} s / {m['maxrss_mb']:.0f} MB"
 
 
 def _ratio(a: dict | None, b: dict | None) -> str:
-    return "-" if not a or not b else f"{a['seconds'] / b['seconds']:.1f}x"
+    if not a or not b:
+        return "-"
+    return f"{'> ' if a.get('stopped') else ''}{a['seconds'] / b['seconds']:.1f}x"
 
 
 def _fmt_formulas(row) -> str:
