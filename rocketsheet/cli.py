@@ -179,8 +179,8 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
               help="Files graded at once [default: the number of CPUs].")
 @click.option("--timeout", type=click.FloatRange(1), default=60.0, show_default=True,
               help="Seconds one file may take.")
-@click.option("--memory-mb", type=click.IntRange(200), default=2048, show_default=True,
-              help="Memory one file may use, MB.")
+@click.option("--memory-mb", type=click.IntRange(64), default=2048, show_default=True,
+              help="Resident memory one file may use, MB.")
 @click.option("--weights", type=click.Path(dir_okay=False),
               help="TOML file with a [weights] table of score weights per check category.")
 @click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")

@@ -147,10 +147,15 @@ def _row_for(path: Path, digest: str, rep, error: str | None, weights) -> dict:
 
 def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int,
             weights, convert_ods: bool, conn) -> None:
-    """Run in a child process: limit memory, check the file, send back one CSV row."""
+    """Run in a child process: limit memory, check the file, send back one CSV row.
+
+    The parent watches the worker's resident memory and stops it past ``memory_mb``; the
+    address-space limit here is only a backstop, well above that, because code that meets a
+    failed allocation may hang rather than fail.
+    """
     try:
         import resource
-        limit = memory_mb * 2**20
+        limit = (memory_mb + BACKSTOP_MB) * 2**20
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     except (ImportError, ValueError, OSError):
         pass
@@ -165,6 +170,19 @@ def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int
         conn.send(row)
     finally:
         conn.close()
+
+
+#: Address space a worker may take beyond its resident-memory limit (a backstop).
+BACKSTOP_MB = 1024
+
+
+def _rss_mb(pid: int) -> float:
+    """Resident memory of a process, MB (0 where /proc is not there)."""
+    try:
+        with open(f"/proc/{pid}/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError, IndexError):
+        return 0.0
 
 
 def _read_previous(output: Path) -> dict[str, dict]:
@@ -279,6 +297,12 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                     proc.join()
                     row = _row_for(files[i], digests[i], None,
                                    f"timed out after {timeout_s:g} s", weights)
+                elif _rss_mb(proc.pid) > memory_mb:
+                    proc.kill()
+                    proc.join()
+                    row = _row_for(files[i], digests[i], None,
+                                   f"{files[i].name} is too large: it needed more than "
+                                   f"{memory_mb} MB of memory", weights)
                 if row is None:
                     continue
                 recv.close()
