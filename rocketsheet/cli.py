@@ -7,7 +7,6 @@ failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or
 from __future__ import annotations
 
 import dataclasses
-import functools
 import json
 import sys
 from typing import Any

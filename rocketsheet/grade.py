@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import csv
 import hashlib
-import io
 import multiprocessing as mp
 import os
 import signal
@@ -324,8 +323,3 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                                                   "too large") if verdicts.count(v)]
     return (f"graded {len(final)} file(s) into {output}: {', '.join(parts)}"
             + (f" ({skipped} already graded, skipped)" if skipped else ""))
-
-
-def read_grades(output: str | Path) -> list[dict]:
-    with open(output, newline="", encoding="utf-8") as f:
-        return list(csv.DictReader(io.StringIO(f.read())))

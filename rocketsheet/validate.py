@@ -157,8 +157,8 @@ class _Context:
         return (f.row, f.col) in self.wb.sheets[f.sheet].formulas
 
 
-def _read_inputs(ctx: _Context, sheet: str, sheet_layout: layout.SheetLayout, base: Inputs,
-                 category: str) -> tuple[Inputs | None, dict]:
+def _read_inputs(ctx: _Context, sheet: str, sheet_layout: layout.SheetLayout,
+                 base: Inputs) -> tuple[Inputs | None, dict]:
     """The method's inputs as the workbook holds them, checked for plausibility."""
     found: dict[str, Found] = {}
     for c in sheet_layout.cells:
@@ -342,8 +342,8 @@ def _check_table(ctx, title: str, ft, ref_result, sheet_table: layout.Table, cat
     return all_ok
 
 
-def _hardcoded_and_errors(ctx, ft, sheet_table: layout.Table, title: str):
-    """Typed numbers in computed columns (beyond the initial row), and error values."""
+def _hardcoded_cells(ctx, ft, title: str):
+    """Typed numbers in the table's computed columns (beyond the initial row)."""
     rep = ctx.report
     sd = ctx.wb.sheets[ft.sheet]
     typed = []
@@ -369,7 +369,7 @@ def _rc(ref: str) -> tuple[int, int]:
     return parse_ref(ref)
 
 
-def _time_step_checks(ctx, ft, dt: float, title: str, ref_result) -> None:
+def _time_step_checks(ctx, ft, dt: float, title: str) -> None:
     rep = ctx.report
     t = [ctx.ev.get(ft.sheet, r, ft.columns["time"]) for r in ft.rows]
     nums = [x for x in t if _is_num(x)]
@@ -423,7 +423,6 @@ def _check_numerical(ctx, base: Inputs) -> None:
     rep = ctx.report
     L = layout.NUMERICAL
     sheet = ctx.loc.sheet_for(L, "Numerical", ("numerical method", "numerical analytical"))
-    tables = []
     if sheet is None:
         for t in ctx.wb.sheets:
             ft = ctx.loc.table(t, layout.NUMERICAL_TABLE)
@@ -442,7 +441,7 @@ def _check_numerical(ctx, base: Inputs) -> None:
                 f"no time-step table on sheet {sheet!r}: looked for a header row with Time, "
                 "Speed and Apogee (meters) columns, in any order", category="numerical")
         return
-    p, found = _read_inputs(ctx, sheet, L, base, "inputs")
+    p, found = _read_inputs(ctx, sheet, L, base)
     if p is None:
         return
     if "dt_s" not in {c.param for c in L.inputs() if c.key in found}:
@@ -488,8 +487,8 @@ def _check_numerical(ctx, base: Inputs) -> None:
     else:
         _check_table(ctx, "Numerical", ft, scheme_ref, layout.NUMERICAL_TABLE, "numerical",
                      mistakes if scheme_ref is ref else (), scheme_note)
-    _hardcoded_and_errors(ctx, ft, layout.NUMERICAL_TABLE, "Numerical")
-    _time_step_checks(ctx, ft, p.dt_s, "Numerical", ref)
+    _hardcoded_cells(ctx, ft, "Numerical")
+    _time_step_checks(ctx, ft, p.dt_s, "Numerical")
     # Summary cells
     summary = {"apogee": ("apogee_m", "m"), "apogee_time": ("apogee_time_s", "s"),
                "max_speed": ("max_speed_mps", "m/s"),
@@ -544,7 +543,7 @@ def _check_simplified(ctx, base: Inputs) -> None:
                                                  "simple analytical", "analytical"))
     if sheet is None:
         return
-    p, found = _read_inputs(ctx, sheet, L, base, "inputs")
+    p, found = _read_inputs(ctx, sheet, L, base)
     if p is None:
         return
     r = solver.simplified(p)
@@ -574,7 +573,7 @@ def _check_fm(ctx, base: Inputs) -> None:
     sheet = ctx.loc.sheet_for(L, "Fehskens-Malewicki", ("fehskens", "malewicki", "method 3"))
     if sheet is None:
         return
-    p, found = _read_inputs(ctx, sheet, L, base, "inputs")
+    p, found = _read_inputs(ctx, sheet, L, base)
     if p is None:
         return
     try:
@@ -594,12 +593,12 @@ def _check_web(ctx, base: Inputs) -> None:
     if sheet is None:
         return
     ft = ctx.loc.table(sheet, layout.WEB_TABLE, required=("time", "speed", "alt"))
-    p, found = _read_inputs(ctx, sheet, L, base, "inputs")
+    p, found = _read_inputs(ctx, sheet, L, base)
     if p is None or ft is None or len(ft.rows) < 2:
         return
     ref = solver.web_numerical(p, len(ft.rows))
     _check_table(ctx, "Web Numerical", ft, ref, layout.WEB_TABLE, "web")
-    _hardcoded_and_errors(ctx, ft, layout.WEB_TABLE, "Web Numerical")
+    _hardcoded_cells(ctx, ft, "Web Numerical")
     values = _derived(p) | {k: v for k, v in dataclasses.asdict(ref).items()
                             if not isinstance(v, np.ndarray)}
     for c in L.results():

@@ -38,9 +38,6 @@ class SheetData:
     max_row: int = 0
     max_col: int = 0
 
-    def value_cells(self):
-        return {**self.constants, **{k: None for k in self.formulas}}
-
 
 @dataclass
 class WorkbookData:

@@ -5,7 +5,6 @@ Each maker writes one file into a folder and returns its path.
 
 from __future__ import annotations
 
-import io
 import zipfile
 from pathlib import Path
 
@@ -240,4 +239,4 @@ def make(name: str, d: Path) -> Path:
 
 
 __all__ = ["ALL", "make", "external_reference", "xlsm", "whole_sheet_range", "chain",
-           "distinct_formulas", "io"]
+           "distinct_formulas"]
