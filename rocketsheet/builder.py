@@ -50,8 +50,10 @@ def _fill(template: str, names: dict[str, str]) -> str:
     return re.sub(r"\{(\w+)\}", sub, template)
 
 
-def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None) -> dict:
-    """Template substitutions of a sheet: cell keys, and table columns for row ``row``."""
+def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None,
+               cutoff: str = "through") -> dict:
+    """Template substitutions of a sheet: cell keys, and table columns for row ``row`` with
+    its engine-on test for the thrust ``cutoff``."""
     names = {c.key: _abs(c.ref) for c in sheet.cells}
     t = sheet.table
     if t is not None:
@@ -62,13 +64,9 @@ def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None)
             if row is not None:
                 names[f"{col.key}_r"] = f"{letter}{row}"
                 names[f"{col.key}_p"] = f"{letter}{row - 1}"
+        if row is not None:
+            names["thrust_on"] = _fill(layout.THRUST_ON[sheet.cutoff or cutoff], names)
     return names
-
-
-def table_formula(sheet: layout.SheetLayout, column: layout.Column, n: int, rows: int) -> str:
-    """The formula of table row n (0-based) of ``column``."""
-    row = sheet.table.first_row + n
-    return _fill(column.first if n == 0 else column.formula, cell_names(sheet, rows, row))
 
 
 def _input_value(cell: layout.Cell, p: Inputs, student: bool):
@@ -127,22 +125,25 @@ def _write_cells(ws, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: 
             ws.add_data_validation(dv)
 
 
-def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool):
+def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool, cutoff: str):
     t = sheet.table
-    for col in t.columns:
-        letter = t.col_letter(col.key)
+    letters = [t.col_letter(col.key) for col in t.columns]
+    for col, letter in zip(t.columns, letters):
         h = ws[f"{letter}{t.header_row}"]
         h.value = col.header
         h.font = BOLD
         h.fill = HEADER_FILL
         h.alignment = Alignment(wrap_text=True, horizontal="center")
-        for n in range(rows):
-            cell = ws[f"{letter}{t.first_row + n}"]
+    for n in range(rows):
+        row = t.first_row + n
+        names = None if student else cell_names(sheet, rows, row, cutoff)
+        for col, letter in zip(t.columns, letters):
+            cell = ws[f"{letter}{row}"]
             cell.number_format = col.number_format
             if student:
                 cell.fill = STUDENT_FILL
             else:
-                cell.value = table_formula(sheet, col, n, rows)
+                cell.value = _fill(col.first if n == 0 else col.formula, names)
     ws.freeze_panes = f"A{t.first_row}"
     ws.print_title_rows = f"{t.header_row}:{t.header_row}"
 
@@ -213,25 +214,12 @@ def table_rows(sheet: layout.SheetLayout, p: Inputs) -> int:
     return rows
 
 
-def _numerical_layout(p: Inputs) -> layout.SheetLayout:
-    """The Numerical sheet, with the "before" thrust cut-off if the inputs ask for it."""
-    if p.thrust_cutoff == "through":
-        return layout.NUMERICAL
-    import dataclasses
-    cols = tuple(
-        dataclasses.replace(c, first=c.first.replace("<={burn_time}+", "<{burn_time}-"),
-                            formula=c.formula.replace("<={burn_time}+", "<{burn_time}-"))
-        if c.key == "thrust" else c for c in layout.NUMERICAL_TABLE.columns)
-    table = dataclasses.replace(layout.NUMERICAL_TABLE, columns=cols)
-    return dataclasses.replace(layout.NUMERICAL, table=table)
-
-
 def _build_simple_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool):
     ws = wb.create_sheet(sheet.title)
     rows = table_rows(sheet, p) if sheet.table else 0
     _write_cells(ws, sheet, p, student, rows)
     if sheet.table:
-        _write_table(ws, sheet, rows, student)
+        _write_table(ws, sheet, rows, student, p.thrust_cutoff)
     _fit(ws, ignore={ref for ref, _ in sheet.notes} | {"A1"},
          header_row=sheet.table.header_row if sheet.table else None)
     ws.column_dimensions["A"].width = max(ws.column_dimensions["A"].width or 0, 24)
@@ -334,12 +322,11 @@ def build_workbook(scenario: Scenario, student: bool = False) -> Workbook:
     wb = Workbook()
     wb.remove(wb.active)
     _build_simple_sheet(wb, layout.SIMPLIFIED, scenario.simplified, student)
-    num_layout = _numerical_layout(scenario.numerical)
-    ws, rows = _build_simple_sheet(wb, num_layout, scenario.numerical, student)
+    ws, rows = _build_simple_sheet(wb, layout.NUMERICAL, scenario.numerical, student)
     if not student:
-        _chart(ws, num_layout, rows, "height", "Altitude vs. time (Figure 27)", "Apogee (meters)",
+        _chart(ws, layout.NUMERICAL, rows, "height", "Altitude vs. time (Figure 27)", "Apogee (meters)",
                "L14")
-        _chart(ws, num_layout, rows, "speed", "Speed vs. time (Figure 28)", "Speed (m/s)", "L30")
+        _chart(ws, layout.NUMERICAL, rows, "speed", "Speed vs. time (Figure 28)", "Speed (m/s)", "L30")
     _build_field_log(wb, student)
     _build_simple_sheet(wb, layout.FEHSKENS_MALEWICKI, scenario.numerical, student)
     _build_simple_sheet(wb, layout.WEB_NUMERICAL, scenario.web_numerical, student)

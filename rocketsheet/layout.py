@@ -10,7 +10,7 @@ Each sheet carries the inputs of its own figure.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from .units import M_PER_FT, MPS_PER_MPH
 
@@ -85,7 +85,9 @@ class SheetLayout:
     cells: tuple[Cell, ...]
     notes: tuple[tuple[str, str], ...] = ()      #: (ref, text) written as plain text
     table: Table | None = None
-    widths: dict = field(default_factory=dict)   #: column letter -> width override
+    #: The thrust cut-off the sheet's own figure fixes (Figure 31: "before"); None takes the
+    #: inputs' ``thrust_cutoff``.
+    cutoff: str | None = None
 
     def cell(self, key: str) -> Cell:
         for c in self.cells:
@@ -114,6 +116,9 @@ FT = f"{M_PER_FT:g}"          # 0.3048 m per ft
 MPH = f"{MPS_PER_MPH:g}"      # 0.44704 m/s per mph
 #: the burn-time comparison tolerance, as a fraction of dt (solver.TIME_TOLERANCE_PER_DT)
 TOL = "1E-6"
+#: The engine-on test of a table row, by thrust cut-off (as solver.thrust_on decides it).
+THRUST_ON = {"through": "{time_r}<={burn_time}+{dt}*" + TOL,
+             "before": "{time_r}<{burn_time}-{dt}*" + TOL}
 
 # ---------------------------------------------------------------------------------------------
 # Figure 22: simplified analytical method. Values in B (inputs) and C (results), units beside.
@@ -202,8 +207,7 @@ NUMERICAL_TABLE = Table(
         Column("time", "Time (sec)", "s", "0.00", "={step_r}*{dt}", "={step_r}*{dt}", "time_s",
                aliases=("Time", "t")),
         Column("thrust", "Engine Thrust (N)", "N", "0.000",
-               "=IF({time_r}<={burn_time}+{dt}*" + TOL + ",{thrust_n},0)",
-               "=IF({time_r}<={burn_time}+{dt}*" + TOL + ",{thrust_n},0)", "thrust_n",
+               "=IF({thrust_on},{thrust_n},0)", "=IF({thrust_on},{thrust_n},0)", "thrust_n",
                aliases=("Thrust", "Engine Thrust", "Thrust Force")),
         Column("drag", "Drag Force (N)", "N", "0.000", "=0",
                "=-0.5*{cd}*{rho}*{area}*{speed_p}^2", "drag_n", aliases=("Drag", "Drag Force")),
@@ -389,8 +393,7 @@ WEB_TABLE = Table(
                "=0.5*{cd}*{rho_r}*{area}*{speed_p}*ABS({speed_p})", "drag_n",
                aliases=("Fd", "Drag")),
         Column("thrust", "Thrust Ft", "N", "0.00",
-               "=IF({time_r}<{burn_time}-{dt}*" + TOL + ",{thrust_n},0)",
-               "=IF({time_r}<{burn_time}-{dt}*" + TOL + ",{thrust_n},0)", "thrust_n",
+               "=IF({thrust_on},{thrust_n},0)", "=IF({thrust_on},{thrust_n},0)", "thrust_n",
                aliases=("Ft", "Thrust")),
         Column("mass", "Mass M", "kg", "0.00000", "=MAX({m0}-{dec}*{time_r},{mb})",
                "=MAX({m0}-{dec}*{time_r},{mb})", "mass_kg", aliases=("M", "Mass")),
@@ -468,6 +471,7 @@ WEB_NUMERICAL = SheetLayout(
         ("D13", "M = MAX(mo - decrement * t, mo - mp)"),
     ),
     table=WEB_TABLE,
+    cutoff="before",
 )
 
 # ---------------------------------------------------------------------------------------------

@@ -148,27 +148,23 @@ def xlsm(d: Path) -> Path:
     return p
 
 
-def unknown_function(d: Path) -> Path:
+def _one_sheet(path: Path, title: str, cells: dict) -> Path:
+    """A workbook of one sheet holding ``cells`` ({"A1": value or formula})."""
     wb = Workbook()
     ws = wb.active
-    ws.title = "Sheet"
-    ws["B7"] = 3
-    ws["C7"] = "=FOOBARIZE(B7)"
-    p = d / "unknown.xlsx"
-    wb.save(p)
-    return p
+    ws.title = title
+    for ref, value in cells.items():
+        ws[ref] = value
+    wb.save(path)
+    return path
+
+
+def unknown_function(d: Path) -> Path:
+    return _one_sheet(d / "unknown.xlsx", "Sheet", {"B7": 3, "C7": "=FOOBARIZE(B7)"})
 
 
 def circular(d: Path) -> Path:
-    wb = Workbook()
-    ws = wb.active
-    ws.title = "Loop"
-    ws["A1"] = "=B1+1"
-    ws["B1"] = "=C1*2"
-    ws["C1"] = "=A1"
-    p = d / "circular.xlsx"
-    wb.save(p)
-    return p
+    return _one_sheet(d / "circular.xlsx", "Loop", {"A1": "=B1+1", "B1": "=C1*2", "C1": "=A1"})
 
 
 def whole_sheet_range(d: Path) -> Path:
@@ -196,12 +192,7 @@ def chain(d: Path, n: int = 100_000) -> Path:
 
 
 def deep_nesting(d: Path, depth: int = 1200) -> Path:
-    wb = Workbook()
-    ws = wb.active
-    ws["A1"] = "=" + "ABS(" * depth + "1" + ")" * depth
-    p = d / "deep.xlsx"
-    wb.save(p)
-    return p
+    return _one_sheet(d / "deep.xlsx", "Sheet", {"A1": "=" + "ABS(" * depth + "1" + ")" * depth})
 
 
 def distinct_formulas(d: Path, n: int = 30_000) -> Path:
