@@ -1,5 +1,6 @@
 """LibreOffice, the real spreadsheet engine, recalculates our files: every formula cell must
-equal the NumPy reference and our evaluation (fast engine; formulas.ExcelModel at dt = 0.05)."""
+equal the NumPy reference, our evaluation (the fast engine; test_engines holds it to
+formulas.ExcelModel) and the value cached in the file (within 1e-12)."""
 
 from __future__ import annotations
 
@@ -38,8 +39,7 @@ def test_libreoffice_agrees_with_reference_and_evaluator(soffice, tmp_path, dt, 
     lo = recalculated_values(path, tmp_path / "lo")
     wb = read_workbook(path)
     engines = [evaluate(wb, "fast")]
-    if dt == 0.05:
-        engines.append(evaluate(wb, "formulas"))
+    assert_cache_is_libreoffices(path, lo)
     checked = 0
     for title, sheet in wb.sheets.items():
         for (r, c) in sheet.formulas:
@@ -95,6 +95,43 @@ def test_libreoffice_agrees_with_reference_and_evaluator(soffice, tmp_path, dt, 
     if bt == 1.65:
         expected = {0.05: 114.283, 0.01: 114.244}[dt]
         assert round(lo["Numerical"]["I9"], 3) == expected
+
+
+def assert_cache_is_libreoffices(path, lo) -> int:
+    """Every formula cell's cached value equals LibreOffice's recalculation within 1e-12
+    (relative above 1); a cell LibreOffice leaves empty is empty here too."""
+    from openpyxl import load_workbook
+    formulas = load_workbook(path)
+    cached = load_workbook(path, data_only=True)
+    n = 0
+    for ws in formulas.worksheets:
+        for row in ws.iter_rows():
+            for c in row:
+                ours = cached[ws.title][c.coordinate].value
+                theirs = lo[ws.title].get(c.coordinate)
+                if not (isinstance(c.value, str) and c.value.startswith("=")):
+                    assert ours == c.value or ours is None and c.value is None, c.coordinate
+                    continue
+                n += 1
+                if isinstance(ours, float) or isinstance(theirs, float):
+                    assert isinstance(ours, (int, float)) and isinstance(theirs, (int, float)), \
+                        (ws.title, c.coordinate, ours, theirs)
+                    assert abs(ours - theirs) <= 1e-12 * max(1.0, abs(theirs)), \
+                        (ws.title, c.coordinate, ours, theirs)
+                else:
+                    assert ours == theirs, (ws.title, c.coordinate, ours, theirs)
+    return n
+
+
+def test_template_cache_is_libreoffices(soffice, tmp_path):
+    """The student template: its few formulas (the Comparison links) cached as LibreOffice
+    computes them, and every cell a student programs empty."""
+    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
+    lo = recalculated_values(path, tmp_path / "lo")
+    assert assert_cache_is_libreoffices(path, lo) > 0
+    for sheet in layout.SHEETS:
+        for c in sheet.results():
+            assert lo[sheet.title].get(c.ref) is None, (sheet.title, c.ref)
 
 
 def test_accumulated_time_trap_in_libreoffice(soffice, tmp_path):

@@ -23,7 +23,9 @@ from . import layout
 from ..errors import OutputExists, RocketsheetError
 from ..fieldlog import COLUMNS as LOG_COLUMNS
 from ..fieldlog import read_field_log
+from ..xlsx.cache import write_cached_values
 from .layout import field_log_name
+from .values import workbook_values
 from ..params import Inputs, Scenario
 
 BLUE = Font(color="0000FF")
@@ -345,8 +347,13 @@ def build_workbook(scenario: Scenario, student: bool = False) -> Workbook:
     return wb
 
 
-def write_workbook(wb: Workbook, path: str | Path, force: bool = False) -> Path:
+def write_workbook(wb: Workbook, path: str | Path, force: bool = False,
+                   cached_values: bool = True) -> Path:
     """Save atomically: to a temporary file beside ``path``, then renamed into place.
+
+    With ``cached_values`` each formula cell also holds its value, computed by the fast
+    engine's compiler (:mod:`rocketsheet.sheets.values`), so that readers which do not
+    recalculate see the numbers; the file still asks for a full recalculation on load.
 
     Without ``force`` an existing file is never replaced (the final step is a hard link, which
     fails if the name exists, so even a race cannot overwrite it).
@@ -365,7 +372,10 @@ def write_workbook(wb: Workbook, path: str | Path, force: bool = False) -> Path:
     os.umask(umask)
     os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a workbook is an ordinary file
     try:
+        values = workbook_values(wb) if cached_values else None
         wb.save(tmp)
+        if values is not None:
+            write_cached_values(tmp, values)
         if force:
             os.replace(tmp, path)
         else:

@@ -1,0 +1,128 @@
+"""Cached values: every formula cell of a built file also holds its value, as Excel writes it.
+
+The numbers asserted come from the paper (REFERENCE.md: 114.283 m at dt = 0.05 s) and from
+LibreOffice's own recalculation (test_libreoffice.py compares every cell within 1e-12).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import zipfile
+
+import pytest
+from openpyxl import Workbook, load_workbook
+
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.presets import paper_scenario
+from rocketsheet.sheets.values import FormulaSubsetError, compute, parse
+from rocketsheet.xlsx.cache import write_cached_values, xml_value
+
+
+@pytest.fixture(scope="module")
+def key_path(tmp_path_factory):
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("cache") / "key.xlsx")
+
+
+def test_data_only_reader_sees_the_apogee(key_path):
+    """openpyxl with data_only=True (no recalculation) reads Figure 26's 114.283 m."""
+    wb = load_workbook(key_path, data_only=True)
+    assert round(wb["Numerical"]["I9"].value, 3) == 114.283
+    assert wb["Numerical"]["I12"].value == "OK"
+    assert round(wb["Web Numerical"]["I6"].value, 3) == 100.347      # Figure 31
+    assert round(wb["Fehskens-Malewicki"]["B26"].value, 2) == 120.97  # Table 2, method 3
+
+
+def test_every_formula_cell_keeps_its_formula_and_has_a_value(key_path):
+    formulas = load_workbook(key_path)
+    values = load_workbook(key_path, data_only=True)
+    n = 0
+    for ws in formulas.worksheets:
+        for row in ws.iter_rows():
+            for c in row:
+                if isinstance(c.value, str) and c.value.startswith("="):
+                    v = values[ws.title][c.coordinate].value
+                    assert v is not None, (ws.title, c.coordinate)
+                    n += 1
+    assert n > 2500
+    with zipfile.ZipFile(key_path) as z:
+        book = z.read("xl/workbook.xml").decode()
+        sheet = z.read("xl/worksheets/sheet2.xml").decode()
+    assert 'fullCalcOnLoad="1"' in book
+    assert "<v />" not in sheet and "<v/>" not in sheet
+    assert re.search(r'<c r="I12"[^>]* t="str"><f>', sheet)
+
+
+def test_value_types_as_excel_stores_them(tmp_path):
+    """Text t="str", booleans t="b" as 0/1, errors t="e", numbers round-trip exactly."""
+    class Err:
+        code = "#DIV/0!"
+    assert xml_value(0.1 + 0.2) == (None, "0.30000000000000004")
+    assert xml_value(27.0) == (None, "27")
+    assert xml_value(True) == ("b", "1") and xml_value(False) == ("b", "0")
+    assert xml_value("a < b & c") == ("str", "a &lt; b &amp; c")
+    assert xml_value(Err()) == ("e", "#DIV/0!")
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "S p'q"
+    ws["A1"], ws["A2"], ws["A3"], ws["A4"] = 3, "=A1/0", "=A1>2", '="x"&"y"'
+    ws["A5"] = "=-A1^2+MAX(A1,4)*10%"
+    path = tmp_path / "t.xlsx"
+    values = compute({"S p'q": {(1, 1): 3.0}},
+                     {"S p'q": {(2, 1): "=A1/0", (3, 1): "=A1>2", (4, 1): '="x"&"y"',
+                                (5, 1): "=-A1^2+MAX(A1,4)*10%"}})
+    assert values["S p'q"][(5, 1)] == 9.4          # Excel: (-3)^2 + 0.4
+    wb.save(path)
+    assert write_cached_values(path, values) == 4
+    got = load_workbook(path, data_only=True).active
+    assert got["A2"].value == "#DIV/0!" and got["A3"].value is True
+    assert got["A4"].value == "xy" and math.isclose(got["A5"].value, 9.4)
+    assert load_workbook(path).active["A2"].value == "=A1/0"
+
+
+def test_parser_reads_references_and_refuses_what_it_does_not_know():
+    assert parse("='Field Log'!$D$33", 5, 3) == \
+        ("ref", "Field Log", 33, 4, 33, 4, (True, True, True, True))
+    # a relative reference is an offset: the same shape one row down
+    assert parse("=H26*2", 27, 1) == parse("=H27*2", 28, 1)
+    for bad in ("=MyName*2", "={1,2}", "=A1:"):
+        with pytest.raises(FormulaSubsetError):
+            parse(bad, 1, 1)
+
+
+def test_template_result_cells_stay_empty(tmp_path):
+    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
+    wb = load_workbook(path, data_only=True)
+    from rocketsheet import layout
+    for sheet in layout.SHEETS:
+        for c in sheet.results():
+            assert wb[sheet.title][c.ref].value is None, (sheet.title, c.ref)
+
+
+def test_validator_reports_a_stale_cache_on_our_own_file(key_path, tmp_path):
+    """Our cached values agree with the recomputed ones; an edited one is reported."""
+    import shutil
+
+    from rocketsheet.validate import validate
+    rep = validate(key_path)
+    cached = [c for c in rep.checks if c.name == "cached values"]
+    assert cached and cached[0].passed, cached
+    edited = tmp_path / "edited.xlsx"
+    shutil.copy(key_path, edited)
+    _replace_member(edited, "xl/worksheets/sheet2.xml",
+                    lambda s: re.sub(r'(<c r="I9"[^>]*><f>[^<]*</f><v>)[^<]*', r"\g<1>150", s))
+    rep = validate(edited)
+    stale = [c for c in rep.checks if c.name == "cached values"]
+    assert stale and not stale[0].passed and "Numerical!I9" in stale[0].message
+
+
+def _replace_member(path, member, change):
+    tmp = path.with_suffix(".tmp")
+    with zipfile.ZipFile(path) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
+        for item in zin.infolist():
+            data = zin.read(item.filename)
+            if item.filename == member:
+                data = change(data.decode()).encode()
+            zout.writestr(item, data)
+    tmp.replace(path)
