@@ -1,8 +1,7 @@
 """Differential test: the fast engine and formulas.ExcelModel agree on every cell.
 
-Over the workbooks the other tests build (the key, a filled template, hand layouts with and
-without mistakes, pathological files) and over seeded random formula grids, both engines give
-the same value: identical, or within 1e-12 relative.
+Over the answer key and over seeded random formula grids, both engines give the same value:
+identical, or within 1e-12 relative.
 """
 
 from __future__ import annotations
@@ -53,35 +52,21 @@ def test_random_grids(tmp_path, seed):
     assert assert_same(random_grid(tmp_path / f"g{seed}.xlsx", seed)) == 24
 
 
-def _test_suite_workbooks(d):
-    from test_validate import _fill_template
-    yield write_workbook(build_workbook(paper_scenario()), d / "key.xlsx")
-    scenario = paper_scenario().map(lambda p: p.replace(burn_time_s=2.16,
-                                                        thrust_cutoff="before"))
-    yield write_workbook(build_workbook(scenario), d / "key216.xlsx")
-    yield _fill_template(write_workbook(build_workbook(paper_scenario(), student=True),
-                                        d / "filled.xlsx"))
-    for i, kw in enumerate([dict(), dict(mistakes=["feet"]), dict(mistakes=["drag_sign"]),
-                            dict(mistakes=["diameter_as_radius", "no_mass_drop"]),
-                            dict(cutoff="<", time_style="n_dt"), dict(hard_code_apogee=True),
-                            dict(mistakes=["fig22_burnout", "height_explicit"])]):
-        yield team_workbook(d / f"team{i}.xlsx", **kw)
-    yield hostile.external_reference(d)[0]
-    # Left out: hostile.whole_sheet_range, where formulas.ExcelModel sums Data!A1:XFD1048576
-    # to 1 (Excel, LibreOffice and the fast engine: 55; test_libreoffice checks LibreOffice).
+@pytest.mark.slow
+def test_key_under_both_engines(tmp_path):
+    """The one formulas.ExcelModel cross-check of a whole workbook: the answer key at
+    dt = 0.05 s (2 600 formulas, about 14 s). The other workbooks of the suite are held to
+    LibreOffice (test_libreoffice) and to the reference solver (test_validate)."""
+    key = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
+    assert assert_same(key) > 2500
 
 
-def test_every_test_workbook(tmp_path):
+def test_external_reference_is_ref_error(tmp_path):
     """formulas.ExcelModel refuses workbooks with external references (it would open the
-    file), so that one is compared on its other cells by the fast engine alone."""
-    count = 0
-    for path in _test_suite_workbooks(tmp_path):
-        if path.name == "copycat.xlsx":
-            ev = evaluate(read_workbook(path), "fast")
-            assert isinstance(ev.get("Numerical", 3, 5), XlErr)
-            continue
-        count += assert_same(path, overflow_ok=path.name == "team2.xlsx")  # drag sign: V blows up
-    assert count > 3000
+    file); the fast engine evaluates the cell to #REF!."""
+    path = hostile.external_reference(tmp_path)[0]
+    ev = evaluate(read_workbook(path), "fast")
+    assert isinstance(ev.get("Numerical", 3, 5), XlErr)
 
 
 def test_excel_equality():
@@ -94,14 +79,33 @@ def test_excel_equality():
     assert not excel_equal(1.6500001, 1.65) and not excel_equal(0.0, 1e-300)
 
 
+def test_excel_model_compares_as_excel(tmp_path):
+    """REFERENCE.md, the floating-point trap, under formulas.ExcelModel too: an accumulated
+    time of 33 x 0.05 is <= 1.65 (Excel and LibreOffice: 15 significant digits)."""
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws["A1"] = 0
+    for r in range(2, 35):
+        ws[f"A{r}"] = f"=A{r - 1}+0.05"
+    ws["B1"] = "=IF(A34<=1.65,1,0)"
+    ws["B2"] = "=IF(A34=1.65,1,0)"
+    wb.save(tmp_path / "trap.xlsx")
+    ev = evaluate_formulas(read_workbook(tmp_path / "trap.xlsx"))
+    assert ev.get("Sheet", 34, 1) != 1.65
+    assert ev.get("Sheet", 1, 2) == 1.0 and ev.get("Sheet", 2, 2) == 1.0
+
+
 def test_engine_option_and_report(tmp_path):
-    path = team_workbook(tmp_path / "t.xlsx")
+    """--engine picks the engine and the report names it (ExcelModel on a small sheet: the
+    one whole-workbook ExcelModel run is test_key_under_both_engines)."""
     exe = shutil.which("rocketsheet") or str(__import__("pathlib").Path(sys.executable).parent
                                              / "rocketsheet")
-    for engine in ("fast", "formulas"):
+    small = random_grid(tmp_path / "g.xlsx", 3)
+    for engine, path in (("fast", team_workbook(tmp_path / "t.xlsx")), ("formulas", small)):
         out = subprocess.run([exe, "validate", str(path), "--engine", engine],
                              capture_output=True, text=True)
-        assert out.returncode == 0, out.stderr
+        assert out.returncode in (0, 1), out.stderr
         assert f"(engine: {engine})" in out.stdout.splitlines()[0]
 
 

@@ -198,9 +198,7 @@ def test_accumulated_time_gets_libreoffices_apogee(tmp_path):
     and Excel give 114.283 m; strict IEEE would give 109.582 m."""
     rep = validate(team_workbook(tmp_path / "acc.xlsx", time_style="accumulate"))
     assert rep.passed and round(rep.apogee_found_m, 3) == 114.283
-    rep = validate(team_workbook(tmp_path / "acc2.xlsx", time_style="accumulate"),
-                   engine="formulas")
-    assert round(rep.apogee_found_m, 3) == 114.283
+    # formulas.ExcelModel takes the same branch: test_engines.test_excel_model_compares_as_excel
 
 
 @pytest.mark.parametrize("cutoff, mistakes, scheme", [
