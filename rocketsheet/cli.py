@@ -54,7 +54,7 @@ def _scenario(preset, config, overrides):
         return resolve_scenario(preset, config, {k: v for k, v in overrides.items()
                                                  if v is not None})
     except PresetError as e:
-        raise _fail(str(e)) from None
+        raise _fail(e.inputs_error.for_cli() if e.inputs_error else str(e)) from None
 
 
 def _split_overrides(kwargs: dict) -> dict:
@@ -113,7 +113,8 @@ def build(preset, config, student, output, force, **kwargs):
         from pathlib import Path
         Path("output").mkdir(exist_ok=True)
     try:
-        wb = build_workbook(scenario, student=student)
+        wb = build_workbook(scenario, student=student,
+                            progress=lambda m: click.echo(f"build: {m}", err=True))
         path = write_workbook(wb, output, force=force)
     except (RocketsheetError, ValueError) as e:
         raise _fail(str(e)) from None

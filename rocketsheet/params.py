@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,7 +16,25 @@ THRUST_CUTOFFS = ("through", "before")
 
 
 class InvalidInputs(ValueError):
-    """The inputs describe no flight that the methods can compute."""
+    """The inputs describe no flight that the methods can compute.
+
+    The message names each input as ``{field_name}`` in :attr:`template`; ``str()`` shows the
+    field names (as a config file spells them), :meth:`naming` another spelling, e.g. the
+    command-line options (``--dt``).
+    """
+
+    def __init__(self, template: str):
+        self.template = template
+        super().__init__(self.naming(lambda name: name))
+
+    def naming(self, spell) -> str:
+        """The message with each input named by ``spell(field_name)``."""
+        return re.sub(r"\{\{|\}\}|\{(\w+)\}",
+                      lambda m: spell(m.group(1)) if m.group(1) else m.group(0)[0], self.template)
+
+    def for_cli(self) -> str:
+        """The message with each input named by its command-line option (``--dt``)."""
+        return self.naming(lambda name: "--" + _CLI_NAMES.get(name, name))
 
 
 def _input(default: Any, unit: str, doc: str, cli: str, *, minimum: float | None = None,
@@ -49,10 +68,11 @@ class Inputs:
     payload_mass_kg: float = _input(0.011, "kg", "payload (altimeter + wires)", "payload-mass",
                                     minimum=0, strict=False)
     diameter_m: float = _input(0.051, "m", "body tube diameter", "diameter", minimum=0)
+    #: Cd and rho must be > 0: the Fehskens-Malewicki equations divide by k = 1/2 rho Cd A.
     drag_coefficient: float = _input(0.95, "1", "drag coefficient Cd", "drag-coefficient",
-                                     minimum=0, strict=False)
+                                     minimum=0)
     air_density_kgm3: float = _input(1.22, "kg/m^3", "air density rho (at the pad)",
-                                     "air-density", minimum=0, strict=False)
+                                     "air-density", minimum=0)
     g_mps2: float = _input(9.81, "m/s^2", "acceleration of gravity g", "g", minimum=0)
     drag_factor_d: float = _input(0.5, "1", "drag effect factor d of Figure 22 (0 < d <= 1)",
                                   "drag-factor", minimum=0, maximum=1)
@@ -68,28 +88,30 @@ class Inputs:
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
+            name = "{" + f.name + "}"
             if f.type == "str" or isinstance(f.default, str):
                 if not isinstance(value, str):
-                    raise InvalidInputs(f"{f.name} must be text, not {value!r}")
+                    raise InvalidInputs(f"{name} must be text, not {_braces(value)}")
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise InvalidInputs(f"{f.name} must be a number, not {value!r}")
+                raise InvalidInputs(f"{name} must be a number, not {_braces(value)}")
             if not math.isfinite(value):
-                raise InvalidInputs(f"{f.name} must be a finite number, not {value!r}")
+                raise InvalidInputs(f"{name} must be a finite number, not {value!r}")
             object.__setattr__(self, f.name, float(value))
             lo, hi, strict = f.metadata["minimum"], f.metadata["maximum"], f.metadata["strict"]
             unit = f.metadata["unit"]
-            shown = f"{f.name} = {value:g}{' ' + unit if unit not in ('', '1') else ''}"
+            shown = f"{name} = {value:g}{' ' + unit if unit not in ('', '1') else ''}"
             if lo is not None and (value <= lo if strict else value < lo):
-                raise InvalidInputs(f"{shown}: it must be {'>' if strict else '>='} {lo:g}")
+                why = _WHY_POSITIVE.get(f.name, "") if lo == 0 and strict else ""
+                raise InvalidInputs(f"{shown}: it must be {'>' if strict else '>='} {lo:g}{why}")
             if hi is not None and value > hi:
                 raise InvalidInputs(f"{shown}: it must be <= {hi:g}")
         if self.thrust_cutoff not in THRUST_CUTOFFS:
-            raise InvalidInputs(f"thrust_cutoff must be one of {', '.join(THRUST_CUTOFFS)}, "
-                                f"not {self.thrust_cutoff!r}")
+            raise InvalidInputs(f"{{thrust_cutoff}} must be one of {', '.join(THRUST_CUTOFFS)}, "
+                                f"not {_braces(self.thrust_cutoff)}")
         if self.dt_s > self.burn_time_s:
-            raise InvalidInputs(f"dt_s = {self.dt_s:g} s is longer than the burn time "
-                                f"{self.burn_time_s:g} s")
+            raise InvalidInputs(f"{{dt_s}} = {self.dt_s:g} s is longer than "
+                                f"{{burn_time_s}} = {self.burn_time_s:g} s")
         if self.propellant_mass_kg >= self.launch_mass_kg:
             raise InvalidInputs(f"propellant mass {self.propellant_mass_kg:g} kg is not less than "
                                 f"the launch mass {self.launch_mass_kg:g} kg")
@@ -142,6 +164,22 @@ class Inputs:
         return dataclasses.asdict(self)
 
 
+_CLI_NAMES = {f.name: f.metadata["cli"] for f in dataclasses.fields(Inputs)}
+
+#: Why an input must be positive, where it is not obvious.
+_WHY_POSITIVE = {
+    "air_density_kgm3": " (the Fehskens-Malewicki equations divide by k = 1/2 rho Cd A; for "
+                        "an almost drag-free flight give a tiny value such as 1e-9)",
+    "drag_coefficient": " (the Fehskens-Malewicki equations divide by k = 1/2 rho Cd A; for "
+                        "an almost drag-free flight give a tiny value such as 1e-9)",
+}
+
+
+def _braces(value: Any) -> str:
+    """A value shown in a message template: braces doubled so they stay literal."""
+    return repr(value).replace("{", "{{").replace("}", "}}")
+
+
 Inputs.__doc__ += "\n    Fields:\n\n" + "\n".join(
     f"    * ``{f.name}``: {f.metadata['doc']}"
     + (f", in {f.metadata['unit']}" if f.metadata["unit"] not in ("", "1") else "")
@@ -150,19 +188,31 @@ Inputs.__doc__ += "\n    Fields:\n\n" + "\n".join(
 
 @dataclass(frozen=True)
 class Scenario:
-    """The inputs of each method. The paper gives each figure its own inputs."""
+    """The inputs of each method. The paper gives each figure its own inputs.
+
+    ``sources`` names where each method's inputs came from (simplified, numerical, web
+    numerical), e.g. ``("figure22", "figure23", "figure31")``; empty means ``name`` for all.
+    """
 
     name: str
     simplified: Inputs
     numerical: Inputs
     web_numerical: Inputs
+    sources: tuple[str, ...] = ()
 
     @classmethod
     def uniform(cls, name: str, inputs: Inputs) -> "Scenario":
         """One set of inputs applied to every method (a preset or a config file)."""
         return cls(name, inputs, inputs, inputs)
 
+    def source(self, method: str) -> str:
+        """Where the inputs of ``method`` ("simplified", "numerical", "web_numerical") came
+        from."""
+        if not self.sources:
+            return self.name
+        return self.sources[("simplified", "numerical", "web_numerical").index(method)]
+
     def map(self, change) -> "Scenario":
         """Apply ``change(inputs) -> inputs`` to every method's inputs."""
         return Scenario(self.name, change(self.simplified), change(self.numerical),
-                        change(self.web_numerical))
+                        change(self.web_numerical), self.sources)

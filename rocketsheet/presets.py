@@ -18,7 +18,15 @@ PARTS = {"engine": "engines", "rocket": "rockets", "payload": "payloads"}
 
 
 class PresetError(ValueError):
-    """A preset or config file that cannot be used."""
+    """A preset or config file that cannot be used.
+
+    ``inputs_error`` is the :class:`InvalidInputs` behind an override that was refused, so
+    that the command line can name its own options.
+    """
+
+    def __init__(self, message: str, inputs_error: InvalidInputs | None = None):
+        super().__init__(message)
+        self.inputs_error = inputs_error
 
 
 def _templates():
@@ -104,7 +112,7 @@ def load_config(path: str | Path) -> Inputs:
 def paper_scenario() -> Scenario:
     """The paper's own inputs: Figure 22, Figure 23 and Figure 31 for their methods."""
     return Scenario("paper", load_preset("figure22"), load_preset("figure23"),
-                    load_preset("figure31"))
+                    load_preset("figure31"), ("figure22", "figure23", "figure31"))
 
 
 def resolve_scenario(preset: str | None = None, config: str | Path | None = None,
@@ -123,7 +131,7 @@ def resolve_scenario(preset: str | None = None, config: str | Path | None = None
             try:
                 return p.replace(**overrides)
             except InvalidInputs as e:
-                raise PresetError(str(e)) from None
+                raise PresetError(str(e), e) from None
         scenario = scenario.map(apply)
     return scenario
 

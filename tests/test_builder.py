@@ -45,7 +45,7 @@ def test_simplified_sheet_shows_figure22(key_path, key_values):
     """Figure 22's labels, equation numbers, inputs in blue and results at printed precision."""
     ws = load_workbook(key_path)["Simplified"]
     assert ws["A1"].value == "Altitude Prediction Program"
-    assert ws["A2"].value == "PROGRAMMER NAME:" and ws["A3"].value == "Inputs are in blue"
+    assert ws["A2"].value == "PROGRAMMER NAME:" and ws["A3"].value == layout.INPUT_LEGEND
     assert ws["A4"].value == "ENGINE DATA" and ws["A13"].value == "MODEL DATA"
     assert ws["E23"].value == "Model rockets can go very fast. Be careful!"
     assert "like the moon with no air" in ws["E32"].value
@@ -54,6 +54,8 @@ def test_simplified_sheet_shows_figure22(key_path, key_values):
     assert ws["B17"].value == "=$B$15+$B$16"         # lift-off mass is a formula
     for r in (6, 7, 8, 9, 10, 11, 12, 15, 16):
         assert ws[f"B{r}"].font.color.rgb.endswith("0000FF"), r
+        assert ws[f"B{r}"].fill.fgColor.rgb.endswith("DDEBF7"), r     # and filled, boxed:
+        assert ws[f"B{r}"].border.left.style == "thin", r            # black-and-white safe
     printed = {"C19": (0.234, 3), "C20": (2.291, 3), "C21": (10.303, 3), "C22": (56.62, 2),
                "C24": (28.31, 2), "C26": (46.71, 2), "C29": (163.39, 2), "C32": (210.10, 2),
                "C35": (105.05, 2)}
@@ -140,7 +142,9 @@ def test_field_log_statistics(key_path, key_values):
 
 def test_comparison_links_every_method(key_path, key_values):
     ws = load_workbook(key_path)["Comparison"]
-    assert ws["B6"].value == "='Numerical'!$I$9"
+    assert ws["B6"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"
+    assert [ws[f"G{r}"].value for r in range(5, 9)] == [96, 106, 118, None]   # numbers
+    assert [ws[f"H{r}"].value for r in range(5, 9)] == [105, 110, 122, 100]
     assert round(_v(key_values, "Comparison", "B5"), 2) == 105.05
     assert round(_v(key_values, "Comparison", "C5"), 2) == 97.67
     assert round(_v(key_values, "Comparison", "E6"), 2) == round(114.283 - 97.667, 2)
@@ -159,8 +163,10 @@ def test_names_validation_and_properties(key_path):
     assert rules["B18"] == "AND(ISNUMBER(B18),B18>0,B18<=1)"     # dt in (0, 1]
     assert rules["B6"] == "AND(ISNUMBER(B6),B6>0)"              # mass > 0
     assert ws.freeze_panes == f"A{layout.NUMERICAL_TABLE.first_row}"
-    assert ws.sheet_properties.pageSetUpPr.fitToPage and ws.page_setup.fitToWidth == 1
+    assert not ws.sheet_properties.pageSetUpPr.fitToPage and ws.page_setup.scale >= 90
     assert len(ws._charts) == 2
+    assert len(wb["Web Numerical"]._charts) == 2          # Figure 32
+    assert len(wb["Comparison"]._charts) == 1 and len(wb["Field Log"]._charts) == 1
 
 
 def test_every_computed_cell_is_a_formula(key_path):
@@ -220,7 +226,22 @@ def test_student_template(student_path, key_path):
                 for col in t.columns:
                     assert ws[f"{t.col_letter(col.key)}{r}"].value is None
     fl = s["Field Log"]
-    assert not any(str(c.value).startswith("=") for row in fl.iter_rows() for c in row)
+    stats_last = layout.FIELD_LOG_HEADER_ROW + 27 + 1 + len(layout.FIELD_LOG_STATS)
+    assert not any(str(c.value).startswith("=") for row in fl.iter_rows(max_row=stats_last)
+                   for c in row)                   # the statistics are the student's
+    for sheet in layout.SHEETS:                    # PROGRAMMER NAME is an input, marked so
+        b2 = s[sheet.title]["B2"]
+        assert b2.font.color.rgb.endswith("0000FF") and b2.border.left.style == "thin"
+    # the charts stay, to fill in as the students program
+    assert len(s["Numerical"]._charts) == 2 and len(s["Web Numerical"]._charts) == 2
+    assert len(s["Comparison"]._charts) == 1 and len(s["Field Log"]._charts) == 1
+    # no error value shows before the template is filled (cached values, no recalculation)
+    shown = load_workbook(student_path, data_only=True)
+    errors = [(ws.title, c.coordinate, c.value) for ws in shown.worksheets
+              for row in ws.iter_rows() for c in row
+              if isinstance(c.value, str) and c.value.startswith("#")
+              and not (ws.title == "Field Log" and c.row > stats_last and c.value == "#N/A")]
+    assert errors == []
 
 
 def test_build_never_overwrites(tmp_path):
@@ -248,8 +269,12 @@ def test_build_default_output_from_any_folder(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (("--dt", "-1"), "Error: dt_s = -1 s: it must be > 0"),
-    (("--burn-time", "0.01"), "Error: dt_s = 0.05 s is longer than the burn time 0.01 s"),
+    (("--dt", "-1"), "Error: --dt = -1 s: it must be > 0"),
+    (("--burn-time", "0.01"), "Error: --dt = 0.05 s is longer than --burn-time = 0.01 s"),
+    (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be > 0 (the "
+                             "Fehskens-Malewicki equations divide by k"),
+    (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be > 0"),
+    (("--dt", "1e-5"), "Error: --dt 1e-05 s needs"),
     (("--preset", "figure99"), "Error: no scenario preset 'figure99'"),
     (("--rest-mass", "5"), "Error: the rocket does not leave the pad"),
     (("-o", "/nonexistent/dir/x.xlsx"), "Error: folder /nonexistent/dir does not exist"),
@@ -271,3 +296,30 @@ def test_build_and_solve_do_not_import_formulas():
         out = subprocess.run([sys.executable, "-c", code, f"{d}/x.xlsx"], capture_output=True,
                              text=True, check=True)
     assert out.stdout.strip().endswith("LOADED False")
+
+
+def test_build_refuses_a_table_validate_would_refuse(tmp_path):
+    """--dt 1e-5 would write over 2 000 000 cells (validate's limit, workbook.MAX_CELLS):
+    refused at once with the limit and a usable --dt, and nothing written."""
+    import time
+    t = time.monotonic()
+    r = run_cli("build", "--dt", "1e-5", "-o", str(tmp_path / "big.xlsx"), cwd=tmp_path)
+    assert r.returncode == 2 and time.monotonic() - t < 30
+    assert "more than the 2,000,000 cells `rocketsheet validate` reads; use --dt" in r.stderr
+    assert not list(tmp_path.iterdir())
+
+
+def test_long_build_reports_progress(tmp_path, monkeypatch):
+    """A build over PROGRESS_MIN_CELLS table cells says what it is doing, step by step."""
+    from rocketsheet.sheets import builder
+    monkeypatch.setattr(builder, "PROGRESS_MIN_CELLS", 0)
+    seen = []
+    wb = build_workbook(paper_scenario(), progress=seen.append)
+    write_workbook(wb, tmp_path / "k.xlsx")
+    assert "writing sheet 1 of 6" in seen and "computing the cached values" in seen
+    assert any(m.startswith("Numerical: row ") for m in seen)
+    assert seen[-1] == "saving k.xlsx"
+    seen.clear()
+    monkeypatch.setattr(builder, "PROGRESS_MIN_CELLS", 10**9)
+    write_workbook(build_workbook(paper_scenario(), progress=seen.append), tmp_path / "q.xlsx")
+    assert seen == []                                  # a short build stays quiet

@@ -15,33 +15,66 @@ def test_solve_from_any_folder(tmp_path):
     assert "discretisation error +0.0499 m" in r.stdout
 
 
+def _methods(d, heading):
+    return next(c["methods"] for c in d["columns"] if c["heading"] == heading)
+
+
 def test_solve_json_two_burn_times(tmp_path):
     r = run_cli("solve", "--burn-time", "2.16", "--burn-time", "1.65", "--json", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
-    assert set(d) >= {"simplified", "numerical", "fehskens_malewicki", "web_numerical",
-                      "converged"}
-    assert round(d["simplified"]["2.16"]["apogee_m"], 2) == 95.77     # Table 2 method 1
-    assert round(d["numerical"]["2.16"]["apogee_m"], 3) == 108.998    # REFERENCE.md
-    assert round(d["numerical"]["1.65"]["apogee_m"], 3) == 114.283
-    assert round(d["fehskens_malewicki"]["1.65"]["coast_time_s"], 2) == 3.72
+    m216, m165 = _methods(d, "Bt 2.16 s"), _methods(d, "Bt 1.65 s")
+    assert set(m216) == {"simplified", "numerical", "fehskens_malewicki", "web_numerical",
+                         "converged"}
+    assert round(m216["simplified"]["apogee_m"], 2) == 95.77     # Table 2 method 1
+    assert round(m216["numerical"]["apogee_m"], 3) == 108.998    # REFERENCE.md
+    assert round(m165["numerical"]["apogee_m"], 3) == 114.283
+    assert round(m165["fehskens_malewicki"]["coast_time_s"], 2) == 3.72
+    assert m216["simplified"]["inputs"]["source"] == "figure22"
+    assert m216["simplified"]["inputs"]["propellant_mass_kg"] == 0.025   # Figure 22's own
 
 
-def test_solve_json_single(tmp_path):
-    d = json.loads(run_cli("solve", "--json", "--thrust-cutoff", "before", cwd=tmp_path).stdout)
-    assert round(d["numerical"]["apogee_m"], 3) == 109.582
-    assert round(d["numerical"]["max_speed_mps"], 3) == 45.684
-    assert abs(d["web_numerical"]["apogee_m"] - 100.347) < 0.01
+def test_solve_json_has_one_shape(tmp_path):
+    """One burn time or several: the same keys at every level."""
+    one = json.loads(run_cli("solve", "--json", "--thrust-cutoff", "before", cwd=tmp_path).stdout)
+    two = json.loads(run_cli("solve", "--json", "--burn-time", "2.16", "--burn-time", "1.65",
+                             cwd=tmp_path).stdout)
+    assert set(one) == set(two) == {"scenario", "columns", "field_log"}
+    assert len(one["columns"]) == 1 and len(two["columns"]) == 2
+    for c in one["columns"] + two["columns"]:
+        assert set(c) == {"heading", "burn_time_s", "methods"}
+    m = one["columns"][0]["methods"]
+    assert set(m) == set(two["columns"][0]["methods"])
+    for key in m:
+        assert set(m[key]) == set(two["columns"][0]["methods"][key]), key
+    assert round(m["numerical"]["apogee_m"], 3) == 109.582
+    assert round(m["numerical"]["max_speed_mps"], 3) == 45.684
+    assert abs(m["web_numerical"]["apogee_m"] - 100.347) < 0.01
 
 
 def test_solve_preset_applies_to_every_method(tmp_path):
+    """--preset figure26 gives every method Figure 26's inputs, so method 1 runs on mp = 0.021
+    kg (93.82 m), not Figure 22's 0.025 kg (95.77 m, Table 2's 96): the report says so."""
     d = json.loads(run_cli("solve", "--preset", "figure26", "--json", cwd=tmp_path).stdout)
-    assert all(d[k]["burn_time_s"] == 2.16 for k in ("simplified", "numerical", "web_numerical"))
+    m = d["columns"][0]["methods"]
+    assert all(m[k]["inputs"]["burn_time_s"] == 2.16 for k in m)
+    assert {m[k]["inputs"]["source"] for k in m} == {"figure26"}
+    text = run_cli("solve", "--preset", "figure26", cwd=tmp_path).stdout
+    assert "own figure" not in text.splitlines()[1]
+    assert "Bt 2.16 s" in text.splitlines()[1]
+    assert "method 1: figure26: Bt 2.16 s, I 17 N s, mo 0.246 kg, mp 0.021 kg" in text
+    default = run_cli("solve", "--burn-time", "2.16", cwd=tmp_path).stdout
+    assert "method 1: figure22 with --burn-time 2.16: Bt 2.16 s" in default
+    assert "mp 0.025 kg" in default and "95.77" in default
 
 
 def test_solve_bad_options_exit_2(tmp_path):
     for args, msg in [
-        (("--dt", "0"), "Error: dt_s = 0 s: it must be > 0"),
+        (("--dt", "0"), "Error: --dt = 0 s: it must be > 0"),
+        (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be > 0"),
+        (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be > 0"),
+        (("--dt", "0.05", "--burn-time", "0.01"), "Error: --dt = 0.05 s is longer than "
+                                                    "--burn-time = 0.01 s"),
         (("--burn-time", "-1"), "Error: --burn-time must be > 0 s, not -1"),
         (("--preset", "nope"), "Error: no scenario preset 'nope'"),
         (("--rest-mass", "3"), "Error: the rocket does not leave the pad"),

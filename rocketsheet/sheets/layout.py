@@ -112,6 +112,10 @@ def _out(key, ref, label, formula, unit="", fmt="0.000", name=None, result=None,
                 number_format=fmt, result=result, **kw)
 
 
+#: The legend of every sheet: inputs are marked by colour, fill and border (black-and-white
+#: printers keep the last two).
+INPUT_LEGEND = "Inputs: blue, on a pale blue boxed cell"
+
 FT = f"{M_PER_FT:g}"          # 0.3048 m per ft
 MPH = f"{MPS_PER_MPH:g}"      # 0.44704 m/s per mph
 #: the burn-time comparison tolerance, as a fraction of dt (solver.TIME_TOLERANCE_PER_DT)
@@ -185,7 +189,7 @@ SIMPLIFIED = SheetLayout(
              result="apogee_m", eq="Eq 10", aliases=("S", "expected apogee")),
     ),
     notes=(
-        ("E1", "ENGN 110"), ("A3", "Inputs are in blue"), ("A4", "ENGINE DATA"),
+        ("E1", "ENGN 110"), ("A3", INPUT_LEGEND), ("A4", "ENGINE DATA"),
         ("D4", "Units"), ("D6", "metric"), ("D9", "metric"), ("D10", "metric"),
         ("A13", "MODEL DATA"), ("A18", "(including the engine & altimeter)"),
         ("E23", "Model rockets can go very fast. Be careful!"), ("E26", "above ground"),
@@ -294,18 +298,22 @@ NUMERICAL = SheetLayout(
              "", fmt="General", name="TableCheck_Numerical", label_ref="H12"),
     ),
     notes=(
-        ("A3", "Inputs are in blue"), ("C4", "5.1 cm DIA"), ("B5", "Amount"), ("C5", "UNITS"),
+        ("A3", INPUT_LEGEND), ("C4", "5.1 cm DIA"), ("B5", "Amount"), ("C5", "UNITS"),
         ("D6", "Incl. engine"), ("D7", "Payload"), ("D8", "Incl. Payload"),
-        ("D15", ".77 + 25% (lug effect)"),
-        ("E14", "Thrust Force = Impulse/Burn Time (UP or positive)"),
-        ("E15", "Weight Force = Mass * Gravity Acceleration (DOWN or Negative)"),
-        ("E16", "Drag Force = -0.5 Drag Coeff * Air Density * Area * Speed^2 (DOWN or Negative)"),
-        ("E17", "Acceleration = (Thrust - Weight - Drag)/Mass or NET FORCE/MASS"),
-        ("E18", "Speed(t) = Speed(t-1) + a * Delta t"),
-        ("E19", "Height(t) = Height(t-1) + Speed(t) * Delta t"),
-        ("E20", "It is NOT a free fall after apogee."),
-        ("E21", "Engine on while t <= Burn time (t = n * Deltat, compared within Deltat*1E-6)"),
-        ("E22", "Mass and weight change on the first row with no thrust (engine stop)"),
+        ("D15", "0.77 + 25% (lug effect)"),
+        # Signed forces, so that a literal reading gives the right sign: up is positive, the
+        # weight and the drag (while climbing) are negative numbers, and the net force is
+        # their plain sum.
+        ("F14", "Thrust = Impulse / Burn Time: up, a positive number"),
+        ("F15", "Weight = - Mass * g: down, a negative number (B16, B17)"),
+        ("F16", "Drag = -0.5 * Cd * rho * Area * Speed^2: down, a negative number"),
+        ("F17", "Net force = Thrust + Weight + Drag (add the signed forces); "
+                "Acceleration = Net force / Mass"),
+        ("F18", "Speed(t) = Speed(t-1) + a * Delta t"),
+        ("F19", "Height(t) = Height(t-1) + Speed(t) * Delta t"),
+        ("F20", "It is NOT a free fall after apogee."),
+        ("F21", "Engine on while t <= Burn time (t = n * Deltat, compared within Deltat*1E-6)"),
+        ("F22", "Mass and weight change on the first row with no thrust (engine stop)"),
     ),
     table=NUMERICAL_TABLE,
 )
@@ -369,7 +377,7 @@ FEHSKENS_MALEWICKI = SheetLayout(
              fmt="0.00", name="ApogeeTime_FM", result="apogee_time_s"),
     ),
     notes=(
-        ("A3", "Inputs are in blue"),
+        ("A3", INPUT_LEGEND),
         ("D22", "vb = SQRT((F - m g)/k) * TANH(tb/m * SQRT(k (F - m g)))"),
         ("D23", "yb = m/k * LN(COSH(tb/m * SQRT(k (F - m g))))"),
         ("D24", "yc = mb/(2k) * LN(k vb^2/(mb g) + 1)"),
@@ -427,17 +435,17 @@ WEB_NUMERICAL = SheetLayout(
              name="Web_BurnoutMass", result="burnout_mass_kg"),
         _in("impulse", "B10", "Impulse", "total_impulse_ns", "N-s", fmt="0.00",
             name="Web_TotalImpulse", aliases=("Total Impulse", "Engine impulse")),
-        _in("burn_time", "B11", "Burn Time", "burn_time_s", "s", fmt="0.0000000000000",
+        _in("burn_time", "B11", "Burn Time", "burn_time_s", "s", fmt="0.0000",
             name="Web_BurnTime", aliases=("Thrust Duration",)),
         _out("thrust_n", "B12", "Thrust = Impulse / Burn Time", "={impulse}/{burn_time}", "N",
              fmt="0.00", name="Web_Thrust", result="thrust_n", aliases=("Thrust",)),
         _out("dec", "B13", "Mass Decrement = Propellant / Burn Time", "={mp}/{burn_time}", "kg/s",
-             fmt="0.000000000000000", name="Web_MassDecrement", result="mass_decrement_kgps",
+             fmt="0.000000", name="Web_MassDecrement", result="mass_decrement_kgps",
              aliases=("Mass Decrement",)),
         _in("diameter", "B14", "Rocket Diameter", "diameter_m", "m", fmt="0.000",
             name="Web_Diameter", aliases=("Diameter",)),
         _out("area", "B15", "Area of Rocket", "=PI()*({diameter}/2)^2", "m^2",
-             fmt="0.0000000000000000", name="Web_Area", result="area_m2", aliases=("Area",)),
+             fmt="0.0000000", name="Web_Area", result="area_m2", aliases=("Area",)),
         _in("rho0", "B16", "Air Density", "air_density_kgm3", "kg/m^3", fmt="0.00",
             name="Web_AirDensity", aliases=("rho", "rho0")),
         _in("scale", "B17", "Density scale height", "density_scale_height_m", "m", fmt="0",
@@ -464,7 +472,7 @@ WEB_NUMERICAL = SheetLayout(
              "", fmt="General", name="TableCheck_Web", label_ref="H9"),
     ),
     notes=(
-        ("A3", "Inputs are in blue"),
+        ("A3", INPUT_LEGEND),
         ("D5", "Figure 31: dry 0.245 kg + casing 0.0241 kg + propellant 0.0211 kg"),
         ("D17", "rho = rho0 * EXP(-Y/H), Y of the previous row"),
         ("D12", "Thrust on while t < Burn Time"),
@@ -491,12 +499,12 @@ FIELD_LOG_STATS = (  # label, spreadsheet function, ColumnStats attribute
 # Table 2: the comparison sheet.
 
 COMPARISON_TITLE = "Comparison"
-#: (method label, sheet layout or None, defined name of its apogee, Table 2 at 2.16 s, at 1.65 s)
+#: (method label, defined name of its apogee, Table 2 at 2.16 s, at 1.65 s: numbers, m)
 COMPARISON_ROWS = (
-    ("1 Simple Analytical", "Apogee_Simplified", "96", "105"),
-    ("2 Numerical Analytical", "Apogee_Numerical", "106", "110"),
-    ("3 Web Based Calculator (Fehskens-Malewicki)", "Apogee_FM", "118", "122"),
-    ("4 Web Based Numerical", "Apogee_Web", "N/A", "100"),
+    ("1 Simple Analytical", "Apogee_Simplified", 96, 105),
+    ("2 Numerical Analytical", "Apogee_Numerical", 106, 110),
+    ("3 Web Based Calculator (Fehskens-Malewicki)", "Apogee_FM", 118, 122),
+    ("4 Web Based Numerical", "Apogee_Web", None, 100),      # Table 2: N/A at 2.16 s
 )
 
 SHEETS = (SIMPLIFIED, NUMERICAL, FEHSKENS_MALEWICKI, WEB_NUMERICAL)

@@ -1,0 +1,223 @@
+"""The four method sheets (Figures 22-31), written from their layouts.
+
+Each sheet: the figure's labelled inputs and results, its notes, the time-step table where it
+has one (header repeated on every printed page), its charts in an area of their own (their
+own print range: a page of charts), and a print setup that keeps body type at 9 pt or more.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+
+from openpyxl.utils import column_index_from_string, get_column_letter
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.worksheet.datavalidation import DataValidation
+
+from ..params import Inputs
+from . import charts, layout, style
+
+#: Charts of each sheet with a table: (column key, title, y axis title).
+CHARTS = {
+    "Numerical": (("height", "Altitude vs. time (Figure 27)", "Apogee (meters)"),
+                  ("speed", "Speed vs. time (Figure 28)", "Speed (m/s)")),
+    "Web Numerical": (("alt", "Altitude vs. time (Figure 32)", "Altitude Y (m)"),
+                      ("speed", "Velocity vs. time (Figure 32)", "Velocity V (m/s)")),
+}
+#: Rows of the chart area: two charts stacked (8 cm each) fit one landscape page.
+CHART_ROWS = 40
+CHART_ROWS_EACH = 19
+
+
+def abs_ref(ref: str) -> str:
+    col, row = re.match(r"([A-Z]+)(\d+)", ref).groups()
+    return f"${col}${row}"
+
+
+def fill_template(template: str, names: dict[str, str]) -> str:
+    def sub(m: re.Match) -> str:
+        key = m.group(1)
+        if key not in names:
+            raise KeyError(f"formula template names unknown key {key!r}: {template}")
+        return names[key]
+    return re.sub(r"\{(\w+)\}", sub, template)
+
+
+def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None,
+               cutoff: str = "through") -> dict:
+    """Template substitutions of a sheet: cell keys, and table columns for row ``row`` with
+    its engine-on test for the thrust ``cutoff``."""
+    names = {c.key: abs_ref(c.ref) for c in sheet.cells}
+    t = sheet.table
+    if t is not None:
+        last = t.first_row + rows - 1
+        for col in t.columns:
+            letter = t.col_letter(col.key)
+            names[f"{col.key}_col"] = f"${letter}${t.first_row}:${letter}${last}"
+            if row is not None:
+                names[f"{col.key}_r"] = f"{letter}{row}"
+                names[f"{col.key}_p"] = f"{letter}{row - 1}"
+        if row is not None:
+            names["thrust_on"] = fill_template(layout.THRUST_ON[sheet.cutoff or cutoff], names)
+    return names
+
+
+def _input_value(cell: layout.Cell, p: Inputs, student: bool):
+    if cell.param is None:
+        return None if student else "Answer key"
+    return getattr(p, cell.param)
+
+
+def _validation_formula(cell: layout.Cell) -> str | None:
+    f = {x.name: x for x in dataclasses.fields(Inputs)}.get(cell.param or "")
+    if f is None or isinstance(f.default, str):
+        return None
+    ref = cell.ref
+    parts = [f"ISNUMBER({ref})"]
+    lo, hi, strict = f.metadata["minimum"], f.metadata["maximum"], f.metadata["strict"]
+    if lo is not None:
+        parts.append(f"{ref}{'>' if strict else '>='}{lo:g}")
+    if hi is not None:
+        parts.append(f"{ref}<={hi:g}")
+    return f"AND({','.join(parts)})"
+
+
+def _write_cells(ws, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: int):
+    ws["A1"] = sheet.heading
+    ws["A1"].font = style.TITLE
+    names = cell_names(sheet, rows)
+    for ref, text in sheet.notes:
+        ws[ref] = text
+    for c in sheet.cells:
+        ws[c.label_cell()] = c.label
+        if c.eq:
+            ws[c.eq_ref or f"B{c.row}"] = c.eq
+        unit_ref = c.unit_ref or f"{get_column_letter(column_index_from_string(c.column) + 1)}{c.row}"
+        if c.unit:
+            ws[unit_ref] = c.unit
+        target = ws[c.ref]
+        target.number_format = c.number_format
+        if c.kind == "result":
+            target.font = style.BLACK
+            if student:
+                style.style_student(target)
+            else:
+                target.value = fill_template(c.formula, names)
+        else:
+            style.style_input(target)
+            target.value = _input_value(c, p, student)
+            if c.kind == "text-input":
+                target.number_format = "@"
+    for c in sheet.cells:
+        if c.kind == "input" and (rule := _validation_formula(c)):
+            dv = DataValidation(type="custom", formula1=rule, allow_blank=False,
+                                showErrorMessage=True, errorTitle="Invalid input",
+                                error=f"{c.label}: enter a number ({rule[4:-1]})")
+            dv.add(c.ref)
+            ws.add_data_validation(dv)
+
+
+def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool, cutoff: str,
+                 progress=None):
+    t = sheet.table
+    letters = [t.col_letter(col.key) for col in t.columns]
+    for col, letter in zip(t.columns, letters):
+        h = ws[f"{letter}{t.header_row}"]
+        h.value = col.header
+        style.style_header(h)
+    ws.row_dimensions[t.header_row].height = 2 * style.LINE_PT + 4
+    step = max(rows // 10, 1)
+    for n in range(rows):
+        row = t.first_row + n
+        names = None if student else cell_names(sheet, rows, row, cutoff)
+        for col, letter in zip(t.columns, letters):
+            cell = ws[f"{letter}{row}"]
+            cell.number_format = col.number_format
+            if student:
+                style.style_student(cell)
+            else:
+                cell.value = fill_template(col.first if n == 0 else col.formula, names)
+        if progress and n % step == 0 and n:
+            progress(f"{sheet.title}: row {n} of {rows}")
+    ws.freeze_panes = f"A{t.first_row}"
+
+
+def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
+    """Columns wide enough for their labels, units and numbers (notes excluded: they spill
+    or wrap); table headers wrap over two lines."""
+    widths = {i: 6.0 for i in range(1, last_col + 1)}
+    notes = {ref for ref, _ in sheet.notes} | {"A1"}
+    header_row = sheet.table.header_row if sheet.table else None
+    for row in ws.iter_rows(min_row=1, max_row=header_row or ws.max_row, max_col=last_col):
+        for c in row:
+            if c.coordinate in notes or c.value is None:
+                continue
+            if c.row == header_row:
+                w = max(style.text_width(word) for word in str(c.value).split()) + 1.5
+                w = max(w, style.text_width(str(c.value)) / 2 + 1.5)
+            elif isinstance(c.value, str) and not c.value.startswith("="):
+                w = style.text_width(c.value) + 1.5
+            else:
+                continue
+            widths[c.column] = max(widths[c.column], w)
+    for c in sheet.cells:                       # room for the printed numbers
+        decimals = len(c.number_format.split(".")[1]) if "." in c.number_format else 0
+        i = column_index_from_string(c.column)
+        widths[i] = max(widths[i], 6 + decimals + 1.5)
+    if sheet.table:
+        for col in sheet.table.columns:
+            decimals = len(col.number_format.split(".")[1]) if "." in col.number_format else 0
+            i = column_index_from_string(sheet.table.col_letter(col.key))
+            widths[i] = max(widths[i], 5 + decimals + 1.5)
+    for i, w in widths.items():
+        ws.column_dimensions[get_column_letter(i)].width = round(min(w, 44), 1)
+
+
+def _define_names(wb, ws, sheet: layout.SheetLayout):
+    for c in sheet.cells:
+        if c.name:
+            wb.defined_names[c.name] = DefinedName(c.name,
+                                                   attr_text=f"'{ws.title}'!{abs_ref(c.ref)}")
+
+
+def _last_column(sheet: layout.SheetLayout) -> int:
+    refs = [c.ref for c in sheet.cells] + [c.label_cell() for c in sheet.cells] + \
+        [c.unit_ref for c in sheet.cells if c.unit_ref]
+    last = max(column_index_from_string(re.sub(r"\d+", "", r)) for r in refs)
+    if sheet.table:
+        last = max(last, column_index_from_string(sheet.table.col_letter(
+            sheet.table.columns[-1].key)))
+    return max(last, 5)
+
+
+def build_method_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: int,
+                       progress=None):
+    """One method sheet: cells, table, charts, widths, print setup, defined names."""
+    ws = wb.create_sheet(sheet.title)
+    _write_cells(ws, sheet, p, student, rows)
+    if sheet.table:
+        _write_table(ws, sheet, rows, student, p.thrust_cutoff, progress)
+    last = _last_column(sheet)
+    _widths(ws, sheet, last)
+    style.fit_notes(ws, sheet.notes + (("A1", sheet.heading),), last)
+    ws["A1"].font = style.TITLE
+    area = f"A1:{get_column_letter(last)}{ws.max_row}"
+    areas = [area]
+    if sheet.table and sheet.title in CHARTS:
+        t = sheet.table
+        first_chart_col = last + 2
+        x_col = column_index_from_string(t.col_letter("time"))
+        for i, (key, title, y_title) in enumerate(CHARTS[sheet.title]):
+            chart = charts.time_chart(ws, x_col, column_index_from_string(t.col_letter(key)),
+                                      t.header_row, t.first_row, t.first_row + rows - 1,
+                                      title, y_title)
+            ws.add_chart(chart, f"{get_column_letter(first_chart_col)}{2 + i * CHART_ROWS_EACH}")
+        chart_last = first_chart_col + 9
+        for i in range(first_chart_col, chart_last + 1):
+            ws.column_dimensions[get_column_letter(i)].width = 10
+        areas.append(f"{get_column_letter(first_chart_col)}1:"
+                     f"{get_column_letter(chart_last)}{CHART_ROWS}")
+    title_rows = f"{sheet.table.header_row}:{sheet.table.header_row}" if sheet.table else None
+    style.print_setup(ws, last, print_area=",".join(areas), title_rows=title_rows)
+    _define_names(wb, ws, sheet)
+    return ws
