@@ -30,6 +30,17 @@ def soffice() -> str:
     return exe
 
 
+@pytest.fixture(scope="session")
+def poppler() -> None:
+    """poppler-utils (pdftoppm, pdftotext), or a skip; a failure when
+    ROCKETSHEET_REQUIRE_LIBREOFFICE=1 (CI)."""
+    missing = [t for t in ("pdftoppm", "pdftotext") if shutil.which(t) is None]
+    if missing:
+        if os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
+            pytest.fail(f"poppler-utils ({', '.join(missing)}) are required here")
+        pytest.skip(f"poppler-utils ({', '.join(missing)}) are not installed")
+
+
 def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
     """Run the installed console script in a subprocess."""
     beside = Path(sys.executable).parent / "rocketsheet"

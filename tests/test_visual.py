@@ -1,36 +1,142 @@
-"""The picture pipeline of the README: LibreOffice renders the built key to PDF, and the
-rendered page shows the paper's labels and numbers (read back with pdftotext)."""
+"""What a person sees: LibreOffice prints the key and the template to PDF, and the pages are
+read back (pdftotext): the paper's labels and numbers, no '###', body type of 9 pt or more on
+paper, every chart whole on one page, no text cut at a cell edge."""
 
 from __future__ import annotations
 
-import shutil
+import re
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
+sys.path.insert(0, str(Path(__file__).parent / "visual"))
+from render import page_texts, render, sheet_of  # noqa: E402
+
+from rocketsheet import layout  # noqa: E402
+from rocketsheet.builder import build_workbook, write_workbook  # noqa: E402
+from rocketsheet.presets import paper_scenario  # noqa: E402
+
 pytestmark = pytest.mark.libreoffice
 
+#: pdftotext's word box is 1.301 x the printed size for Liberation Sans (Arial): a 10 pt word
+#: at a 90 % print scale is 11.71 pt tall (measured).
+BOX_PER_PT = 1.301
+MIN_PT = 9.0
+CHART_WORDS = {  # each chart's title and axis titles: all on one page
+    "Altitude vs. time (Figure 27)": ("Time (sec)", "Apogee (meters)"),
+    "Speed vs. time (Figure 28)": ("Time (sec)", "Speed (m/s)"),
+    "Altitude vs. time (Figure 32)": ("Time (sec)", "Altitude Y (m)"),
+    "Velocity vs. time (Figure 32)": ("Time (sec)", "Velocity V (m/s)"),
+}
 
-def test_rendered_sheets_show_the_paper(soffice, tmp_path):
-    if not shutil.which("pdftoppm") or not shutil.which("pdftotext"):
-        pytest.fail("poppler-utils (pdftoppm, pdftotext) are needed to render the pictures")
-    sys.path.insert(0, str(Path(__file__).parent / "visual"))
-    from render import render
 
-    from rocketsheet.builder import build_workbook, write_workbook
-    from rocketsheet.presets import paper_scenario
-    key = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
-    pictures = render(key, tmp_path / "png")
+@pytest.fixture(scope="module")
+def printed(soffice, poppler, tmp_path_factory):
+    """(xlsx, pdf) of the key and of the template."""
+    from rocketsheet.libreoffice import convert
+    d = tmp_path_factory.mktemp("print")
+    out = {}
+    for name, student in (("key", False), ("template", True)):
+        book = write_workbook(build_workbook(paper_scenario(), student=student),
+                              d / f"{name}.xlsx")
+        out[name] = (book, convert(book, d / "pdf", "pdf"))
+    return out
+
+
+def _words(pdf):
+    """(page, height of the line of type, text) of every word."""
+    xml = subprocess.run(["pdftotext", "-bbox", str(pdf), "-"], capture_output=True,
+                         text=True, check=True).stdout
+    page = 0
+    for line in xml.splitlines():
+        if "<page " in line:
+            page += 1
+        m = re.search(r'xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">'
+                      r'(.*)</word>', line)
+        if m:
+            x0, y0, x1, y1 = map(float, m.group(1, 2, 3, 4))
+            word = m.group(5)
+            # a word of one or two letters may be turned (an axis title): take its longer side
+            yield page, (max(y1 - y0, x1 - x0) if len(word) <= 2 else y1 - y0), word
+
+
+def test_key_pages_show_the_paper(printed):
+    text = "\n".join(page_texts(printed["key"][1]))
+    for words in ("Altitude Prediction Program", "105.05", "Model rockets can go very fast",
+                  "114.283", "Table 1. Fall 2015 Launch Data", "97.667", "120.97", "100.34689",
+                  "Altitude vs. time (Figure 27)", "Velocity vs. time (Figure 32)",
+                  "Apogee by method, and the field mean ± SD",
+                  "Measured apogees (Table 1) and the"):
+        assert words in text, words
+
+
+@pytest.mark.parametrize("which", ["key", "template"])
+def test_no_hashes_and_type_at_least_9pt(printed, which):
+    """No number too wide for its column ('###'); every word, cells, charts and footers,
+    printed at 9 pt or more."""
+    pdf = printed[which][1]
+    pages = page_texts(pdf)
+    for i, page in enumerate(pages, start=1):
+        assert "###" not in page, (which, i, sheet_of(page))
+    small = [(p, round(h / BOX_PER_PT, 2), w) for p, h, w in _words(pdf)
+             if h / BOX_PER_PT < MIN_PT - 0.05]
+    assert small == [], small[:10]
+
+
+def test_every_chart_is_whole_on_one_page(printed):
+    """A chart's title and its axis titles print on the same page, and no page holds a
+    strip of a chart alone (every page has the sheet's own words, at least 10)."""
+    pages = page_texts(printed["key"][1])
+    for title, axes in CHART_WORDS.items():
+        on = [i for i, p in enumerate(pages) if title in p]
+        assert len(on) == 1, (title, on)
+        for axis in axes:
+            assert axis in pages[on[0]], (title, axis)
+    for which in ("key", "template"):
+        for i, page in enumerate(page_texts(printed[which][1]), start=1):
+            assert sheet_of(page), (which, i)
+            assert len(page.split()) >= 10, (which, i, page[:200])
+
+
+@pytest.mark.parametrize("which", ["key", "template"])
+def test_no_text_cut_at_a_cell_edge(printed, which):
+    """Each text cell fits its column, or spills over empty cells, or wraps (merged notes)."""
+    from openpyxl import load_workbook
+
+    from rocketsheet.sheets.style import text_width
+    wb = load_workbook(printed[which][0])
+    cut = []
+    for ws in wb.worksheets:
+        merged = {m.start_cell.coordinate: m for m in ws.merged_cells.ranges}
+        for row in ws.iter_rows():
+            for c in row:
+                if not isinstance(c.value, str) or c.value.startswith("=") or \
+                        (c.alignment and c.alignment.wrap_text):
+                    continue
+                room = 0.0
+                col = c.column
+                span = merged.get(c.coordinate)
+                last = span.max_col if span else None
+                while True:
+                    room += ws.column_dimensions[ws.cell(1, col).column_letter].width or 8.43
+                    col += 1
+                    if last is not None:
+                        if col > last:
+                            break
+                    elif ws.cell(c.row, col).value is not None or col > 60:
+                        break
+                if text_width(c.value) > room + 0.5:
+                    cut.append((ws.title, c.coordinate, c.value[:40]))
+    assert cut == []
+
+
+def test_rendered_pictures(printed, tmp_path):
+    """The README's pictures: the first page of each sheet."""
+    pictures = render(printed["key"][0], tmp_path / "png", pdf=printed["key"][1])
     assert [p.name for p in pictures] == ["simplified.png", "numerical.png", "field-log.png",
                                           "fehskens-malewicki.png", "web-numerical.png",
                                           "comparison.png"]
     assert all(p.stat().st_size > 5000 for p in pictures)
-    from rocketsheet.libreoffice import convert
-    pdf = convert(key, tmp_path / "pdf", "pdf")
-    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True,
-                          text=True, check=True).stdout
-    for words in ("Altitude Prediction Program", "105.05", "Model rockets can go very fast",
-                  "114.283", "Table 1. Fall 2015 Launch Data", "97.667", "120.97", "100.34689"):
-        assert words in text, words
+    assert len(layout.SHEETS) == 4

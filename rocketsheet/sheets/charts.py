@@ -49,7 +49,7 @@ def _finish(chart, x_title: str, y_title: str, x_format: str = "0", y_format: st
     chart.y_axis.number_format = y_format
     for axis in (chart.x_axis, chart.y_axis):
         axis.delete = False
-        axis.txPr = _text(9)
+        axis.txPr = _text(10)
         axis.numFmt.sourceLinked = False
     chart.height, chart.width = HEIGHT_CM, WIDTH_CM
     return chart
@@ -125,6 +125,6 @@ def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
             s.graphicalProperties.line.dashStyle = "dash"
         chart.series.append(s)
     chart.legend.position = "r"
-    chart.legend.txPr = _text(9)
+    chart.legend.txPr = _text(10)
     chart.y_axis.majorUnit = 5
     return _finish(chart, "Apogee (m)", "Launch sequence")

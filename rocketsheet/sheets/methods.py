@@ -173,6 +173,27 @@ def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
         ws.column_dimensions[get_column_letter(i)].width = round(min(w, 44), 1)
 
 
+def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
+    """The print area's last column wide enough for the notes that start in it."""
+    letter = get_column_letter(last)
+    longest = max((style.text_width(text) + 1 for ref, text in sheet.notes
+                   if re.sub(r"\d+", "", ref) == letter), default=0)
+    dim = ws.column_dimensions[letter]
+    dim.width = max(dim.width or 8.43, min(longest, 44))
+
+
+def _wrap_long_labels(ws, sheet: layout.SheetLayout) -> None:
+    """A label longer than its column wraps, on a taller row."""
+    from openpyxl.styles import Alignment
+    for c in sheet.cells:
+        cell = ws[c.label_cell()]
+        width = ws.column_dimensions[cell.column_letter].width or 8.43
+        if style.text_width(c.label) > width:
+            cell.alignment = Alignment(wrap_text=True, vertical="top")
+            lines = -(-style.text_width(c.label) // (width - 1))
+            ws.row_dimensions[cell.row].height = lines * style.LINE_PT
+
+
 def _define_names(wb, ws, sheet: layout.SheetLayout):
     for c in sheet.cells:
         if c.name:
@@ -182,7 +203,7 @@ def _define_names(wb, ws, sheet: layout.SheetLayout):
 
 def _last_column(sheet: layout.SheetLayout) -> int:
     refs = [c.ref for c in sheet.cells] + [c.label_cell() for c in sheet.cells] + \
-        [c.unit_ref for c in sheet.cells if c.unit_ref]
+        [c.unit_ref for c in sheet.cells if c.unit_ref] + [ref for ref, _ in sheet.notes]
     last = max(column_index_from_string(re.sub(r"\d+", "", r)) for r in refs)
     if sheet.table:
         last = max(last, column_index_from_string(sheet.table.col_letter(
@@ -199,6 +220,8 @@ def build_method_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool, 
         _write_table(ws, sheet, rows, student, p.thrust_cutoff, progress)
     last = _last_column(sheet)
     _widths(ws, sheet, last)
+    _room_for_notes(ws, sheet, last)
+    _wrap_long_labels(ws, sheet)
     style.fit_notes(ws, sheet.notes + (("A1", sheet.heading),), last)
     ws["A1"].font = style.TITLE
     area = f"A1:{get_column_letter(last)}{ws.max_row}"

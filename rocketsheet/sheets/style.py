@@ -129,7 +129,7 @@ def print_setup(ws, last_col: int, print_area: str | None = None,
     ws.page_margins.header = ws.page_margins.footer = 0.3
     ws.print_options.gridLines = False
     ws.oddFooter.center.text = "&A, page &P of &N"
-    ws.oddFooter.center.size = 9
+    ws.oddFooter.center.size = 10
     ws.oddFooter.center.font = FONT_NAME
     if print_area:
         ws.print_area = print_area

@@ -4,12 +4,14 @@
     python tests/visual/render.py [WORKBOOK] [OUTDIR]
 
 Without arguments it builds the answer key and writes tests/visual/<sheet>.png, the pictures
-in the README. Each sheet is rendered on its own: the others are hidden, which LibreOffice's
-PDF export leaves out, while their formulas still compute.
+in the README. LibreOffice prints the whole workbook once, as a user would; each page's footer
+names its sheet ("Numerical, page 3 of 22"), and the first page of each sheet becomes its
+picture.
 """
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import sys
@@ -19,7 +21,21 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 
 
-def render(workbook: Path, outdir: Path, dpi: int = 80) -> list[Path]:
+def page_texts(pdf: Path) -> list[str]:
+    """The text of each page (pdftotext -layout), in order."""
+    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True,
+                          text=True, check=True).stdout
+    return text.split("\f")[:-1] if text.endswith("\f") else text.split("\f")
+
+
+def sheet_of(page_text: str) -> str | None:
+    m = re.search(r"(\S[^\n]*?), page \d+ of \d+\s*$", page_text.rstrip())
+    return m.group(1).strip() if m else None
+
+
+def render(workbook: Path, outdir: Path, dpi: int = 80, pdf: Path | None = None) -> list[Path]:
+    """The first page of each sheet as PNG (``pdf``: LibreOffice's print of ``workbook``,
+    made here when not given)."""
     from openpyxl import load_workbook
 
     from rocketsheet.libreoffice import convert
@@ -29,17 +45,15 @@ def render(workbook: Path, outdir: Path, dpi: int = 80) -> list[Path]:
     titles = load_workbook(workbook, read_only=True).sheetnames
     pictures = []
     with tempfile.TemporaryDirectory() as tmp:
-        for i, title in enumerate(titles):
-            wb = load_workbook(workbook)
-            for ws in wb.worksheets:
-                ws.sheet_state = "visible" if ws.title == title else "hidden"
-            wb.active = i
-            single = Path(tmp) / f"sheet{i}.xlsx"
-            wb.save(single)
-            pdf = convert(single, tmp, "pdf")
+        pdf = pdf or convert(workbook, tmp, "pdf")
+        first = {}
+        for i, text in enumerate(page_texts(pdf), start=1):
+            first.setdefault(sheet_of(text), i)
+        for title in titles:
+            page = first[title]
             stem = outdir / title.lower().replace(" ", "-")
-            subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-f", "1", "-l", "1",
-                            "-singlefile", str(pdf), str(stem)], check=True)
+            subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-f", str(page), "-l",
+                            str(page), "-singlefile", str(pdf), str(stem)], check=True)
             pictures.append(stem.with_suffix(".png"))
     return pictures
 
