@@ -186,7 +186,9 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
 @click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")
 def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
           memory_mb, weights, regrade):
-    """Grade every workbook in PATHS (files or folders) into one CSV, one row per file."""
+    """Grade workbooks (files or folders) into one CSV, a row per file.
+
+    Every workbook in PATHS is graded; a folder's files in name order."""
     from .grade import GradeError, grade_files, load_weights
     from .validate import Tolerances
     try:
@@ -211,9 +213,9 @@ def presets():
 
 @cli.command()
 def inputs():
-    """List every input with its option, unit and meaning."""
-    for name, opt, unit, doc in Inputs.describe():
-        click.echo(f"--{opt:<20} {name:<24} {unit:<8} {doc}")
+    """List every input with its option, unit, default and meaning."""
+    from .presets import input_defaults
+    click.echo(input_defaults())
 
 
 def main() -> None:  # pragma: no cover - the console script

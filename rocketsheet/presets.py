@@ -139,3 +139,28 @@ def resolve_scenario(preset: str | None = None, config: str | Path | None = None
 def field_log_text() -> str:
     """Table 1 as shipped: ``templates/fall2015_field_log.csv``."""
     return (_templates() / "fall2015_field_log.csv").read_text(encoding="utf-8")
+
+
+def input_defaults() -> str:
+    """The `inputs` table: each input's option, field, unit, the value each method uses by
+    default (its own figure's), and its meaning, under a header."""
+    import dataclasses
+    paper = paper_scenario()
+    rows = [("option", "field", "unit", "default", "meaning")]
+    for f in dataclasses.fields(Inputs):
+        values = [getattr(p, f.name) for p in (paper.simplified, paper.numerical,
+                                               paper.web_numerical)]
+        shown = [f"{v:g}" if isinstance(v, float) else str(v) for v in values]
+        if len(set(shown)) == 1:
+            default = shown[0]
+        else:
+            default = " / ".join(shown)
+        unit = f.metadata["unit"] if f.metadata["unit"] not in ("", "1") else ""
+        rows.append((f"--{f.metadata['cli']}", f.name, unit, default, f.metadata["doc"]))
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    lines = ["Inputs, SI units. Defaults: each method's own figure (Figure 22 / Figure 23 / "
+             "Figure 31 where they differ); --preset or --config replaces them for every "
+             "method."]
+    for r in rows:
+        lines.append("  ".join(f"{r[i]:<{widths[i]}}" for i in range(4)) + "  " + r[4])
+    return "\n".join(lines)

@@ -47,3 +47,29 @@ def test_every_input_has_an_option():
     r = CliRunner().invoke(cli, ["build", "--help"])
     for _name, opt, _unit, _doc in Inputs.describe():
         assert f"--{opt}" in r.output, opt
+
+
+def test_readme_needs_nothing_outside_the_repository():
+    """A user of the repository has no ../shared: the README neither links nor cites it."""
+    assert "../shared" not in readme() and "REFERENCE.md" not in readme()
+
+
+def test_top_level_help_shows_every_command_line_whole():
+    r = CliRunner().invoke(cli, ["--help"], terminal_width=80)
+    lines = {ln.split()[0]: ln for ln in r.output.split("Commands:")[1].splitlines()
+             if ln.strip()}
+    assert set(lines) == set(cli.commands)
+    for name, line in lines.items():
+        assert not line.rstrip().endswith("..."), line
+    assert "Grade workbooks (files or folders) into one CSV, a row per file." in lines["grade"]
+
+
+def test_inputs_lists_defaults_under_a_header():
+    """Figure 23's values as the defaults of methods 2 and 3; Figure 22's 0.025 kg and Figure
+    31's 0.0211 kg of propellant beside them."""
+    out = CliRunner().invoke(cli, ["inputs"]).output.splitlines()
+    assert out[0].startswith("Inputs, SI units. Defaults:")
+    assert out[1].split() == ["option", "field", "unit", "default", "meaning"]
+    row = next(ln for ln in out if ln.startswith("--propellant-mass"))
+    assert "0.025 / 0.021 / 0.0211" in row and "kg" in row
+    assert next(ln for ln in out if ln.startswith("--dt")).split()[3] == "0.05"
