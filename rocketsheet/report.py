@@ -37,7 +37,7 @@ def _heading(bt: float | None, res: MethodResults) -> str:
         return f"Bt {bt:g} s"
     s = res.scenario
     times = {s.simplified.burn_time_s, s.numerical.burn_time_s, s.web_numerical.burn_time_s}
-    return f"Bt {times.pop():g} s" if len(times) == 1 else s.name
+    return f"Bt {times.pop():g} s" if len(times) == 1 else ("own figures" if s.sources else s.name)
 
 
 def _used(p, which: str) -> dict:

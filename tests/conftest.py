@@ -30,15 +30,19 @@ def soffice() -> str:
     return exe
 
 
-@pytest.fixture(scope="session")
-def poppler() -> None:
-    """poppler-utils (pdftoppm, pdftotext), or a skip; a failure when
-    ROCKETSHEET_REQUIRE_LIBREOFFICE=1 (CI)."""
-    missing = [t for t in ("pdftoppm", "pdftotext") if shutil.which(t) is None]
+def require_tools(tools: tuple[str, ...], package: str) -> None:
+    """Skip when a tool is missing; fail instead when ROCKETSHEET_REQUIRE_LIBREOFFICE=1 (CI)."""
+    missing = [t for t in tools if shutil.which(t) is None]
     if missing:
         if os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
-            pytest.fail(f"poppler-utils ({', '.join(missing)}) are required here")
-        pytest.skip(f"poppler-utils ({', '.join(missing)}) are not installed")
+            pytest.fail(f"{package} ({', '.join(missing)}) is required here but missing")
+        pytest.skip(f"{package} ({', '.join(missing)}) is not installed")
+
+
+@pytest.fixture(scope="session")
+def poppler() -> None:
+    """poppler-utils (pdftoppm, pdftotext, pdffonts), or a skip (a failure in CI)."""
+    require_tools(("pdftoppm", "pdftotext", "pdffonts"), "poppler-utils")
 
 
 def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:

@@ -323,3 +323,23 @@ def test_long_build_reports_progress(tmp_path, monkeypatch):
     monkeypatch.setattr(builder, "PROGRESS_MIN_CELLS", 10**9)
     write_workbook(build_workbook(paper_scenario(), progress=seen.append), tmp_path / "q.xlsx")
     assert seen == []                                  # a short build stays quiet
+
+
+def test_force_notes_give_the_drag_sign_read_literally(key_path, key_values):
+    """The notes once said "Acceleration = (Thrust - Weight - Drag)/Mass" beside weight and
+    drag "(DOWN or Negative)": read together, drag was added twice over with the wrong sign
+    (the validator's "wrong sign of drag"). Now the forces are signed and simply added, as the
+    sheet computes them."""
+    ws = load_workbook(key_path)["Numerical"]
+    notes = " ".join(str(ws[ref].value) for ref, _ in layout.NUMERICAL.notes)
+    assert "- Weight - Drag" not in notes and "DOWN or Negative" not in notes
+    assert "Net force = Thrust + Weight + Drag" in notes
+    assert "Weight = - Mass * g: down, a negative number" in notes
+    assert "Drag = -0.5 * Cd * rho * Area * Speed^2: down, a negative number" in notes
+    t = layout.NUMERICAL_TABLE
+    r = t.first_row + 10                                   # climbing, engine on
+    get = {k: _v(key_values, "Numerical", f"{t.col_letter(k)}{r}")
+           for k in ("thrust", "drag", "mass", "net")}
+    weight = -get["mass"] * 9.81                           # Figure 23: g = 9.81
+    assert get["drag"] < 0
+    assert abs(get["net"] - (get["thrust"] + weight + get["drag"])) < 1e-12

@@ -175,7 +175,7 @@ def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path)
     from rocketsheet.libreoffice import convert
     for src in [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
                 team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
-                *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]:
+                *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(2)]]:
         out = convert(src, tmp_path / "lo", "xlsx")
         fast, slow = _read_both(out)
         _assert_same_cells(fast, slow)

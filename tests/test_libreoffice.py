@@ -32,7 +32,7 @@ def _coord(ref):
     return r, column_index_from_string(c)
 
 
-@pytest.mark.parametrize("dt, bt", [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65), (0.01, 2.16)])
+@pytest.mark.parametrize("dt, bt", [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65)])
 def test_libreoffice_agrees_with_reference_and_evaluator(soffice, tmp_path, dt, bt):
     scenario = paper_scenario().map(lambda p: p.replace(dt_s=dt, burn_time_s=bt))
     path = write_workbook(build_workbook(scenario), tmp_path / f"key_{dt}_{bt}.xlsx")

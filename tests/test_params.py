@@ -16,7 +16,7 @@ from rocketsheet.presets import PresetError, list_presets, load_config, load_pre
     ({"rest_mass_kg": -1.0}, "rest_mass_kg = -1 kg: it must be > 0"),
     ({"dt_s": 0.0}, "dt_s = 0 s: it must be > 0"),
     ({"dt_s": 2.0, "burn_time_s": 3.0}, "dt_s = 2 s: it must be <= 1"),
-    ({"dt_s": 0.5, "burn_time_s": 0.3, "total_impulse_ns": 3}, "dt_s = 0.5 s is longer than the burn time 0.3 s"),
+    ({"dt_s": 0.5, "burn_time_s": 0.3, "total_impulse_ns": 3}, "dt_s = 0.5 s is longer than burn_time_s = 0.3 s"),
     ({"burn_time_s": 0.0}, "burn_time_s = 0 s: it must be > 0"),
     ({"total_impulse_ns": 1.98}, "the rocket does not leave the pad: thrust 1.2 N < weight 2.413 N"),
     ({"propellant_mass_kg": 0.3}, "propellant mass 0.3 kg is not less than the launch mass 0.246 kg"),
@@ -28,6 +28,26 @@ def test_invalid_inputs_have_clear_messages(changes, message):
     with pytest.raises(InvalidInputs) as e:
         Inputs(**changes)
     assert str(e.value) == message
+
+
+def test_messages_name_the_option_on_the_command_line():
+    """A config file spells an input dt_s; the command line --dt."""
+    with pytest.raises(InvalidInputs) as e:
+        Inputs(dt_s=0.5, burn_time_s=0.3, total_impulse_ns=3)
+    assert e.value.for_cli() == "--dt = 0.5 s is longer than --burn-time = 0.3 s"
+    with pytest.raises(InvalidInputs) as e:
+        Inputs(rocket_name=3)
+    assert e.value.for_cli() == "--rocket-name must be text, not 3"
+
+
+@pytest.mark.parametrize("field", ["air_density_kgm3", "drag_coefficient"])
+def test_zero_drag_is_refused_with_the_reason(field):
+    """The Fehskens-Malewicki equations divide by k = 1/2 rho Cd A: rho = 0 or Cd = 0 was a
+    ZeroDivisionError traceback in solve and four #DIV/0! in a built key."""
+    with pytest.raises(InvalidInputs, match="must be > 0 .the Fehskens-Malewicki equations "
+                                            "divide by k"):
+        Inputs(**{field: 0.0})
+    Inputs(**{field: 1e-9})           # almost drag-free is fine
 
 
 def test_inputs_are_frozen_and_documented():

@@ -34,13 +34,19 @@ CHART_WORDS = {  # each chart's title and axis titles: all on one page
 
 @pytest.fixture(scope="module")
 def printed(soffice, poppler, tmp_path_factory):
-    """(xlsx, pdf) of the key and of the template."""
+    """(xlsx, pdf) of the key and of the template on US Letter, and of the key on A4."""
     from rocketsheet.libreoffice import convert
+    from rocketsheet.sheets import style
     d = tmp_path_factory.mktemp("print")
     out = {}
-    for name, student in (("key", False), ("template", True)):
-        book = write_workbook(build_workbook(paper_scenario(), student=student),
-                              d / f"{name}.xlsx")
+    for name, student, paper in (("key", False, 1), ("template", True, 1),
+                                 ("key-a4", False, 9)):
+        style.PAPER_SIZE = paper
+        try:
+            book = write_workbook(build_workbook(paper_scenario(), student=student),
+                                  d / f"{name}.xlsx")
+        finally:
+            style.PAPER_SIZE = None
         out[name] = (book, convert(book, d / "pdf", "pdf"))
     return out
 
@@ -72,7 +78,15 @@ def test_key_pages_show_the_paper(printed):
         assert words in text, words
 
 
-@pytest.mark.parametrize("which", ["key", "template"])
+def test_paper_sizes(printed):
+    """Letter is 792 x 612 pt landscape, A4 842 x 595."""
+    for which, size in (("key", "792 x 612 pts (letter)"), ("key-a4", "pts (A4)")):
+        info = subprocess.run(["pdfinfo", str(printed[which][1])], capture_output=True,
+                              text=True).stdout
+        assert size in info, (which, info)
+
+
+@pytest.mark.parametrize("which", ["key", "template", "key-a4"])
 def test_no_hashes_and_type_at_least_9pt(printed, which):
     """No number too wide for its column ('###'); every word, cells, charts and footers,
     printed at 9 pt or more."""
@@ -94,7 +108,7 @@ def test_every_chart_is_whole_on_one_page(printed):
         assert len(on) == 1, (title, on)
         for axis in axes:
             assert axis in pages[on[0]], (title, axis)
-    for which in ("key", "template"):
+    for which in ("key", "template", "key-a4"):
         for i, page in enumerate(page_texts(printed[which][1]), start=1):
             assert sheet_of(page), (which, i)
             assert len(page.split()) >= 10, (which, i, page[:200])
@@ -130,6 +144,14 @@ def test_no_text_cut_at_a_cell_edge(printed, which):
                 if text_width(c.value) > room + 0.5:
                     cut.append((ws.title, c.coordinate, c.value[:40]))
     assert cut == []
+
+
+def test_one_font_family(printed):
+    """Cells, charts and footers all in Liberation Sans (Arial's metrics)."""
+    out = subprocess.run(["pdffonts", str(printed["key"][1])], capture_output=True, text=True,
+                         check=True).stdout.splitlines()[2:]
+    families = {line.split()[0].split("+")[-1].split("-")[0] for line in out}
+    assert families == {"LiberationSans"}, families
 
 
 def test_rendered_pictures(printed, tmp_path):

@@ -39,9 +39,9 @@ def _title(text: str, size_pt: float):
     return Title(tx=Text(rich=RichText(p=[para])), overlay=False)
 
 
-def _finish(chart, x_title: str, y_title: str, x_format: str = "0", y_format: str = "0"):
-    if isinstance(chart.title, str):
-        chart.title = _title(chart.title, 12)
+def _finish(chart, title: str, x_title: str, y_title: str, x_format: str = "0",
+            y_format: str = "0"):
+    chart.title = _title(title, 12)
     if x_title:
         chart.x_axis.title = _title(x_title, 10)
     chart.y_axis.title = _title(y_title, 10)
@@ -59,7 +59,6 @@ def time_chart(ws, x_col: int, y_col: int, header_row: int, first_row: int, last
                title: str, y_title: str):
     """A line of one table column against time (Figures 27, 28 and 32)."""
     chart = ScatterChart()
-    chart.title = title
     chart.style = 13
     chart.legend = None
     xs = Reference(ws, min_col=x_col, min_row=first_row, max_row=last_row)
@@ -69,7 +68,7 @@ def time_chart(ws, x_col: int, y_col: int, header_row: int, first_row: int, last
     series.smooth = False
     series.graphicalProperties.line.width = 22000
     chart.series.append(series)
-    return _finish(chart, "Time (sec)", y_title)
+    return _finish(chart, title, "Time (sec)", y_title)
 
 
 def apogee_bars(ws, label_col: int, value_col: int, sd_col: int, first_row: int,
@@ -78,7 +77,6 @@ def apogee_bars(ws, label_col: int, value_col: int, sd_col: int, first_row: int,
     error bar (``sd_col`` holds 0 for the methods and the SD for the field mean)."""
     chart = BarChart()
     chart.type = "bar"
-    chart.title = title
     chart.style = 10
     chart.legend = None
     data = Reference(ws, min_col=value_col, min_row=first_row, max_row=last_row)
@@ -94,7 +92,7 @@ def apogee_bars(ws, label_col: int, value_col: int, sd_col: int, first_row: int,
     chart.series[0].graphicalProperties.solidFill = "5B9BD5"
     chart.y_axis.scaling.min = 0
     chart.gapWidth = 60
-    return _finish(chart, "", "Apogee (m)")
+    return _finish(chart, title, "", "Apogee (m)")
 
 
 def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
@@ -103,7 +101,6 @@ def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
     a vertical line: ``marks`` holds (name, x column, y column, first row) of two-point
     series (the same x twice, y from 0 to the number of launches)."""
     chart = ScatterChart()
-    chart.title = title
     chart.style = 13
     xs = Reference(ws, min_col=x_col, min_row=first_row, max_row=last_row)
     ys = Reference(ws, min_col=y_col, min_row=first_row, max_row=last_row)
@@ -127,4 +124,4 @@ def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
     chart.legend.position = "r"
     chart.legend.txPr = _text(10)
     chart.y_axis.majorUnit = 5
-    return _finish(chart, "Apogee (m)", "Launch sequence")
+    return _finish(chart, title, "Apogee (m)", "Launch sequence")

@@ -23,6 +23,9 @@ PAGE_WIDTH_PT = 720.0        #: Letter landscape, 0.5 in margins
 PAGE_HEIGHT_PT = 523.0       #: A4 landscape, 0.5 in margins, minus header and footer
 POINTS_PER_CHAR = 5.6        #: one width unit (Arial 10 "0"); +3.75 pt of padding per column
 LINE_PT = 13.0               #: one line of body type
+#: paper size code written into each sheet's page setup (None: the printer's own, Letter or
+#: A4; 1 = Letter, 9 = A4). The layout fits both.
+PAPER_SIZE: int | None = None
 
 BLUE = Font(name=FONT_NAME, size=BODY_PT, color="0000FF")
 BLACK = Font(name=FONT_NAME, size=BODY_PT, color="000000")
@@ -119,6 +122,8 @@ def print_setup(ws, last_col: int, print_area: str | None = None,
     the columns are too wide even at MIN_SCALE, the sheet prints several pages wide
     (``title_cols`` repeated). Returns the scale."""
     ws.page_setup.orientation = "landscape"
+    if PAPER_SIZE is not None:
+        ws.page_setup.paperSize = PAPER_SIZE
     ws.sheet_properties.pageSetUpPr.fitToPage = False
     width = width_pt(ws, 1, last_col)
     scale = 100 if not fit_width else min(100, int(100 * PAGE_WIDTH_PT / width))
