@@ -61,6 +61,57 @@ def convert(src: str | Path, outdir: str | Path, to: str = "xlsx", timeout_s: fl
     return target
 
 
+def convert_many(srcs: list, outdir: str | Path, to: str = "xlsx",
+                 timeout_s: float = 600) -> list[Path]:
+    """:func:`convert` for several files in one LibreOffice run (one start-up, not one per
+    file); outputs in ``outdir`` as ``<stem>.recalc.<ext>``, in the order of ``srcs``."""
+    srcs = [Path(s).resolve() for s in srcs]
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    ext = to.split(":")[0]
+    with tempfile.TemporaryDirectory(prefix="rocketsheet-lo-") as profile:
+        user = Path(profile) / "user"
+        user.mkdir()
+        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
+        work = Path(profile) / "in"
+        work.mkdir()
+        copies = []
+        for i, src in enumerate(srcs):
+            copy = work / f"book{i}{src.suffix.lower()}"
+            shutil.copyfile(src, copy)
+            copies.append(copy)
+        cmd = [soffice(), f"-env:UserInstallation={Path(profile).as_uri()}", "--headless",
+               "--norestore", "--nolockcheck", "--convert-to", to, "--outdir", str(work / "out"),
+               *map(str, copies)]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
+        targets = []
+        for i, src in enumerate(srcs):
+            produced = work / "out" / f"book{i}.{ext}"
+            if proc.returncode != 0 or not produced.exists():
+                raise RuntimeError(f"LibreOffice could not convert {src.name}: "
+                                   f"{(proc.stderr or proc.stdout).strip()[:200]}")
+            target = outdir / f"{src.stem}.recalc.{ext}"
+            shutil.move(str(produced), target)
+            targets.append(target)
+    return targets
+
+
+def values_of(converted: str | Path) -> dict[str, dict[str, object]]:
+    """Every cell value of a file LibreOffice saved: {sheet: {"B6": value}}."""
+    from openpyxl import load_workbook
+    wb = load_workbook(converted, data_only=True, read_only=True)
+    values: dict[str, dict[str, object]] = {}
+    for ws in wb.worksheets:
+        sheet: dict[str, object] = {}
+        for row in ws.iter_rows():
+            for c in row:
+                if c.value is not None and hasattr(c, "coordinate"):
+                    sheet[c.coordinate] = c.value
+        values[ws.title] = sheet
+    wb.close()
+    return values
+
+
 def recalculated_values(src: str | Path, workdir: str | Path) -> dict[str, dict[str, object]]:
     """Every cell value after LibreOffice's recalculation: {sheet: {"B6": value}}."""
     from openpyxl import load_workbook

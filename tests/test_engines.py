@@ -172,11 +172,11 @@ def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path)
     cached values agree with our recomputed ones. (Random grids without booleans: LibreOffice
     treats TRUE and FALSE as numbers. Error codes may differ: LN(-1) is #NUM! in Excel and
     here, #VALUE! in LibreOffice's xlsx export; both are errors.)"""
-    from rocketsheet.libreoffice import convert
-    for src in [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
-                team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
-                *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(2)]]:
-        out = convert(src, tmp_path / "lo", "xlsx")
+    from rocketsheet.libreoffice import convert_many
+    srcs = [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
+            team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
+            *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]
+    for out in convert_many(srcs, tmp_path / "lo", "xlsx"):    # one LibreOffice run
         fast, slow = _read_both(out)
         _assert_same_cells(fast, slow)
         assert any(v is not None for s in fast.sheets.values() for v in s.cached.values())

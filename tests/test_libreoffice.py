@@ -12,7 +12,7 @@ from rocketsheet import layout, solver
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate
 from rocketsheet.fastcalc import XlErr
-from rocketsheet.libreoffice import recalculated_values
+from rocketsheet.libreoffice import convert_many, values_of
 from rocketsheet.presets import paper_scenario
 from rocketsheet.workbook import read_workbook
 
@@ -32,11 +32,43 @@ def _coord(ref):
     return r, column_index_from_string(c)
 
 
-@pytest.mark.parametrize("dt, bt", [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65)])
-def test_libreoffice_agrees_with_reference_and_evaluator(soffice, tmp_path, dt, bt):
-    scenario = paper_scenario().map(lambda p: p.replace(dt_s=dt, burn_time_s=bt))
-    path = write_workbook(build_workbook(scenario), tmp_path / f"key_{dt}_{bt}.xlsx")
-    lo = recalculated_values(path, tmp_path / "lo")
+CONFIGS = [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65)]
+
+
+def _scenario(dt, bt):
+    return paper_scenario().map(lambda p: p.replace(dt_s=dt, burn_time_s=bt))
+
+
+@pytest.fixture(scope="module")
+def lo(soffice, tmp_path_factory):
+    """Every workbook of this module, recalculated by LibreOffice in one run (one start-up):
+    name -> (our file, LibreOffice's values)."""
+    import hostile
+    from handmade import team_workbook
+    from openpyxl import Workbook
+    d = tmp_path_factory.mktemp("lo")
+    books = {}
+    for dt, bt in CONFIGS:
+        books[f"key_{dt}_{bt}"] = write_workbook(build_workbook(_scenario(dt, bt)),
+                                                 d / f"key_{dt}_{bt}.xlsx")
+    books["template"] = write_workbook(build_workbook(paper_scenario(), student=True),
+                                       d / "template.xlsx")
+    books["accumulate"] = team_workbook(d / "acc.xlsx", time_style="accumulate")
+    wb = Workbook()
+    wb.active["A1"] = 2
+    wb.active["A2"] = "=A1*21"
+    wb.save(d / "stale.xlsx")
+    _tamper_cached(d / "stale.xlsx", "A2", 5)
+    books["stale"] = d / "stale.xlsx"
+    books["whole"] = hostile.whole_sheet_range(d)
+    outs = convert_many(list(books.values()), d / "out")
+    return {name: (path, values_of(out)) for (name, path), out in zip(books.items(), outs)}
+
+
+@pytest.mark.parametrize("dt, bt", CONFIGS)
+def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
+    scenario = _scenario(dt, bt)
+    path, lo = lo[f"key_{dt}_{bt}"]
     wb = read_workbook(path)
     engines = [evaluate(wb, "fast")]
     assert_cache_is_libreoffices(path, lo)
@@ -123,24 +155,21 @@ def assert_cache_is_libreoffices(path, lo) -> int:
     return n
 
 
-def test_template_cache_is_libreoffices(soffice, tmp_path):
+def test_template_cache_is_libreoffices(lo):
     """The student template: its few formulas (the Comparison links) cached as LibreOffice
     computes them, and every cell a student programs empty."""
-    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
-    lo = recalculated_values(path, tmp_path / "lo")
+    path, lo = lo["template"]
     assert assert_cache_is_libreoffices(path, lo) > 0
     for sheet in layout.SHEETS:
         for c in sheet.results():
             assert lo[sheet.title].get(c.ref) is None, (sheet.title, c.ref)
 
 
-def test_accumulated_time_trap_in_libreoffice(soffice, tmp_path):
+def test_accumulated_time_trap_in_libreoffice(lo):
     """REFERENCE.md, the floating-point trap: a time column of 'previous + dt' with IF(t<=Bt)
     gives 114.283 m in LibreOffice (15-digit equality); strict IEEE would give 109.582 m.
     Our evaluator must take LibreOffice's branch."""
-    from handmade import team_workbook
-    path = team_workbook(tmp_path / "acc.xlsx", time_style="accumulate")
-    lo = recalculated_values(path, tmp_path / "lo")
+    path, lo = lo["accumulate"]
     assert round(lo["Numerical"]["E3"], 3) == 114.283
     ev = evaluate(read_workbook(path), "fast")
     assert round(ev.get("Numerical", 3, 5), 3) == 114.283
@@ -148,16 +177,10 @@ def test_accumulated_time_trap_in_libreoffice(soffice, tmp_path):
     assert t33 != 1.65 and math.isclose(t33, 1.65)     # the trap really is there
 
 
-def test_recalculation_is_forced(soffice, tmp_path):
-    """A stale cached value in the file is not what LibreOffice reports: it recalculates."""
-    from openpyxl import Workbook
-    wb = Workbook()
-    wb.active["A1"] = 2
-    wb.active["A2"] = "=A1*21"
-    path = tmp_path / "s.xlsx"
-    wb.save(path)
-    _tamper_cached(path, "A2", 5)
-    assert recalculated_values(path, tmp_path / "lo")["Sheet"]["A2"] == 42
+def test_recalculation_is_forced(lo):
+    """A stale cached value in the file (5) is not what LibreOffice reports: it recalculates."""
+    path, lo = lo["stale"]
+    assert lo["Sheet"]["A2"] == 42
 
 
 def _tamper_cached(path, ref, value):
@@ -178,9 +201,8 @@ def _tamper_cached(path, ref, value):
     shutil.move(tmp, path)
 
 
-def test_whole_sheet_range_in_libreoffice(soffice, tmp_path):
+def test_whole_sheet_range_in_libreoffice(lo):
     """=SUM(Data!A1:XFD1048576) over 1..10: LibreOffice and the fast engine give 55."""
-    import hostile
-    path = hostile.whole_sheet_range(tmp_path)
-    assert recalculated_values(path, tmp_path / "lo")["Sum"]["A1"] == 55
+    path, lo = lo["whole"]
+    assert lo["Sum"]["A1"] == 55
     assert evaluate(read_workbook(path), "fast").get("Sum", 1, 1) == 55.0

@@ -35,20 +35,20 @@ CHART_WORDS = {  # each chart's title and axis titles: all on one page
 @pytest.fixture(scope="module")
 def printed(soffice, poppler, tmp_path_factory):
     """(xlsx, pdf) of the key and of the template on US Letter, and of the key on A4."""
-    from rocketsheet.libreoffice import convert
+    from rocketsheet.libreoffice import convert_many
     from rocketsheet.sheets import style
     d = tmp_path_factory.mktemp("print")
-    out = {}
+    books = {}
     for name, student, paper in (("key", False, 1), ("template", True, 1),
                                  ("key-a4", False, 9)):
         style.PAPER_SIZE = paper
         try:
-            book = write_workbook(build_workbook(paper_scenario(), student=student),
-                                  d / f"{name}.xlsx")
+            books[name] = write_workbook(build_workbook(paper_scenario(), student=student),
+                                         d / f"{name}.xlsx")
         finally:
             style.PAPER_SIZE = None
-        out[name] = (book, convert(book, d / "pdf", "pdf"))
-    return out
+    pdfs = convert_many(list(books.values()), d / "pdf", "pdf")     # one LibreOffice run
+    return {name: (book, pdf) for (name, book), pdf in zip(books.items(), pdfs)}
 
 
 def _words(pdf):
