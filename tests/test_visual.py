@@ -25,10 +25,10 @@ pytestmark = pytest.mark.libreoffice
 BOX_PER_PT = 1.301
 MIN_PT = 9.0
 CHART_WORDS = {  # each chart's title and axis titles: all on one page
-    "Altitude vs. time (Figure 27)": ("Time (sec)", "Apogee (meters)"),
-    "Speed vs. time (Figure 28)": ("Time (sec)", "Speed (m/s)"),
-    "Altitude vs. time (Figure 32)": ("Time (sec)", "Altitude Y (m)"),
-    "Velocity vs. time (Figure 32)": ("Time (sec)", "Velocity V (m/s)"),
+    "Altitude vs. time (Figure 27)": ("Time (sec)", "Apogee, meters"),
+    "Speed vs. time (Figure 28)": ("Time (sec)", "Speed, m/s"),
+    "Altitude vs. time (Figure 32)": ("Time (sec)", "Altitude Y, m"),
+    "Velocity vs. time (Figure 32)": ("Time (sec)", "Velocity V, m/s"),
 }
 
 
@@ -108,6 +108,11 @@ def test_every_chart_is_whole_on_one_page(printed):
         assert len(on) == 1, (title, on)
         for axis in axes:
             assert axis in pages[on[0]], (title, axis)
+    for i, page in enumerate(pages):           # an axis title without its chart's title:
+        for title, axes in CHART_WORDS.items():   # a strip of a chart
+            if axes[1] in page and not any(t in page for t, a in CHART_WORDS.items()
+                                           if a[1] == axes[1]):
+                raise AssertionError(f"page {i + 1}: a fragment of {title!r}")
     for which in ("key", "template", "key-a4"):
         for i, page in enumerate(page_texts(printed[which][1]), start=1):
             assert sheet_of(page), (which, i)

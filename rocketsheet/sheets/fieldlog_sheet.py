@@ -13,7 +13,7 @@ from . import charts, layout, style
 from .layout import field_log_name
 
 #: Widths: a value column, a flag column (C, S, P, ?, n/a).
-VALUE_WIDTH, FLAG_WIDTH = 10.5, 4.5
+VALUE_WIDTH, FLAG_WIDTH = 13, 4.5
 #: The methods marked on the dot plot: (label, defined name of the apogee's sheet cell).
 MARKS = (("1 Simplified", "Apogee_Simplified"), ("2 Numerical", "Apogee_Numerical"),
          ("3 Fehskens-Malewicki", "Apogee_FM"), ("4 Web numerical", "Apogee_Web"))
@@ -77,7 +77,7 @@ def build_field_log(wb, student: bool):
     for j in range(len(LOG_COLUMNS)):
         ws.column_dimensions[get_column_letter(4 + 2 * j)].width = VALUE_WIDTH
         ws.column_dimensions[get_column_letter(5 + 2 * j)].width = FLAG_WIDTH
-    ws.row_dimensions[hr].height = 4 * style.LINE_PT
+    ws.row_dimensions[hr].height = 2 * style.LINE_PT + 4
     last_col = 3 + 2 * len(LOG_COLUMNS)
     style.fit_notes(ws, (("A2", ws["A2"].value),), 13)
 
@@ -106,7 +106,7 @@ def build_field_log(wb, student: bool):
     chart_row = helper_last + 2
     ws.add_chart(chart, f"A{chart_row}")
     chart_end = chart_row + 21
-    style.print_setup(ws, last_col, fit_width=False, title_cols="A:B",
+    style.print_setup(ws, last_col, fit_width=False, title_cols="A:B", one_page_rows=last_stat,
                       print_area=f"A1:{get_column_letter(last_col)}{last_stat},"
                                  f"A{top}:P{chart_end}")
     return ws

@@ -19,14 +19,11 @@ from . import charts, layout, style
 
 #: Charts of each sheet with a table: (column key, title, y axis title).
 CHARTS = {
-    "Numerical": (("height", "Altitude vs. time (Figure 27)", "Apogee (meters)"),
-                  ("speed", "Speed vs. time (Figure 28)", "Speed (m/s)")),
-    "Web Numerical": (("alt", "Altitude vs. time (Figure 32)", "Altitude Y (m)"),
-                      ("speed", "Velocity vs. time (Figure 32)", "Velocity V (m/s)")),
+    "Numerical": (("height", "Altitude vs. time (Figure 27)", "Apogee, meters"),
+                  ("speed", "Speed vs. time (Figure 28)", "Speed, m/s")),
+    "Web Numerical": (("alt", "Altitude vs. time (Figure 32)", "Altitude Y, m"),
+                      ("speed", "Velocity vs. time (Figure 32)", "Velocity V, m/s")),
 }
-#: Rows of the chart area: two charts stacked (8 cm each) fit one landscape page.
-CHART_ROWS = 40
-CHART_ROWS_EACH = 19
 
 
 def abs_ref(ref: str) -> str:
@@ -194,6 +191,42 @@ def _wrap_long_labels(ws, sheet: layout.SheetLayout) -> None:
             ws.row_dimensions[cell.row].height = lines * style.LINE_PT
 
 
+def _table_page_breaks(ws, t: layout.Table, rows: int, scale: int) -> None:
+    """The parameter block on a page of its own, then the table in equal pages (as many rows
+    as A4, the shorter page, holds), so no last page holds a few stray rows."""
+    from openpyxl.worksheet.pagebreak import Break
+    header = ws.row_dimensions[t.header_row].height or style.ROW_PT
+    capacity = int((style.PAGE_HEIGHT_PT * 100 / scale - header) / style.ROW_PT)
+    pages = -(-rows // capacity)
+    per = -(-rows // pages)
+    ws.row_breaks.append(Break(id=t.header_row - 1))
+    for k in range(1, pages):
+        ws.row_breaks.append(Break(id=t.first_row - 1 + k * per))
+    return per
+
+
+def _charts_beside_the_table(ws, sheet: layout.SheetLayout, rows: int, last: int, per: int,
+                             area: str) -> None:
+    """The sheet's two charts to the right of the table's first page, stacked, each half its
+    height: their own print range, which the table's page breaks never cut."""
+    t = sheet.table
+    first_col = last + 2
+    x_col = column_index_from_string(t.col_letter("time"))
+    half_rows = per // 2
+    height_cm = (half_rows - 1) * style.ROW_PT / 28.35
+    for i, (key, title, y_title) in enumerate(CHARTS[sheet.title]):
+        chart = charts.time_chart(ws, x_col, column_index_from_string(t.col_letter(key)),
+                                  t.header_row, t.first_row, t.first_row + rows - 1,
+                                  title, y_title)
+        chart.height = min(chart.height, height_cm)
+        ws.add_chart(chart, f"{get_column_letter(first_col)}{t.first_row + i * half_rows}")
+    chart_last = first_col + 9
+    for i in range(first_col, chart_last + 1):
+        ws.column_dimensions[get_column_letter(i)].width = 10
+    ws.print_area = [area, f"{get_column_letter(first_col)}{t.header_row}:"
+                           f"{get_column_letter(chart_last)}{t.first_row - 1 + per}"]
+
+
 def _define_names(wb, ws, sheet: layout.SheetLayout):
     for c in sheet.cells:
         if c.name:
@@ -225,22 +258,13 @@ def build_method_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool, 
     style.fit_notes(ws, sheet.notes + (("A1", sheet.heading),), last)
     ws["A1"].font = style.TITLE
     area = f"A1:{get_column_letter(last)}{ws.max_row}"
-    areas = [area]
-    if sheet.table and sheet.title in CHARTS:
-        t = sheet.table
-        first_chart_col = last + 2
-        x_col = column_index_from_string(t.col_letter("time"))
-        for i, (key, title, y_title) in enumerate(CHARTS[sheet.title]):
-            chart = charts.time_chart(ws, x_col, column_index_from_string(t.col_letter(key)),
-                                      t.header_row, t.first_row, t.first_row + rows - 1,
-                                      title, y_title)
-            ws.add_chart(chart, f"{get_column_letter(first_chart_col)}{2 + i * CHART_ROWS_EACH}")
-        chart_last = first_chart_col + 9
-        for i in range(first_chart_col, chart_last + 1):
-            ws.column_dimensions[get_column_letter(i)].width = 10
-        areas.append(f"{get_column_letter(first_chart_col)}1:"
-                     f"{get_column_letter(chart_last)}{CHART_ROWS}")
     title_rows = f"{sheet.table.header_row}:{sheet.table.header_row}" if sheet.table else None
-    style.print_setup(ws, last, print_area=",".join(areas), title_rows=title_rows)
+    scale = style.print_setup(ws, last, print_area=area, title_rows=title_rows,
+                              one_page_rows=(sheet.table.header_row - 1) if sheet.table
+                              else ws.max_row)
+    if sheet.table:
+        per = _table_page_breaks(ws, sheet.table, rows, scale)
+        if sheet.title in CHARTS:
+            _charts_beside_the_table(ws, sheet, rows, last, per, area)
     _define_names(wb, ws, sheet)
     return ws

@@ -20,7 +20,8 @@ MIN_PRINTED_PT = 9.0         #: body type on paper, at least
 #: the smallest print scale that keeps body type at MIN_PRINTED_PT
 MIN_SCALE = math.ceil(100 * MIN_PRINTED_PT / BODY_PT)
 PAGE_WIDTH_PT = 720.0        #: Letter landscape, 0.5 in margins
-PAGE_HEIGHT_PT = 523.0       #: A4 landscape, 0.5 in margins, minus header and footer
+PAGE_HEIGHT_PT = 420.0       #: A4 landscape, 0.5 in margins, less the footer, with room
+ROW_PT = 12.8                #: the height LibreOffice gives a row of body type
 POINTS_PER_CHAR = 5.6        #: one width unit (Arial 10 "0"); +3.75 pt of padding per column
 LINE_PT = 13.0               #: one line of body type
 #: paper size code written into each sheet's page setup (None: the printer's own, Letter or
@@ -114,9 +115,14 @@ def text_width(text: str) -> float:
     return 0.5 * narrow + 1.2 * wide + 0.95 * (len(text) - narrow - wide)
 
 
+def rows_pt(ws, first: int, last: int) -> float:
+    """Printed height of rows first..last at 100 %, in points."""
+    return sum(ws.row_dimensions[r].height or ROW_PT for r in range(first, last + 1))
+
+
 def print_setup(ws, last_col: int, print_area: str | None = None,
                 title_rows: str | None = None, title_cols: str | None = None,
-                fit_width: bool = True) -> int:
+                fit_width: bool = True, one_page_rows: int | None = None) -> int:
     """Landscape pages at one fixed scale: the largest (<= 100 %) that fits columns
     1..last_col on one page width, never below MIN_SCALE. With ``fit_width`` False, or where
     the columns are too wide even at MIN_SCALE, the sheet prints several pages wide
@@ -127,11 +133,13 @@ def print_setup(ws, last_col: int, print_area: str | None = None,
     ws.sheet_properties.pageSetUpPr.fitToPage = False
     width = width_pt(ws, 1, last_col)
     scale = 100 if not fit_width else min(100, int(100 * PAGE_WIDTH_PT / width))
+    if one_page_rows:           # rows 1..one_page_rows on one page, if a scale >= MIN_SCALE can
+        scale = min(scale, int(100 * PAGE_HEIGHT_PT / rows_pt(ws, 1, one_page_rows)))
     scale = max(scale, MIN_SCALE)
     ws.page_setup.scale = scale
     ws.page_margins.left = ws.page_margins.right = 0.5
-    ws.page_margins.top = ws.page_margins.bottom = 0.6
-    ws.page_margins.header = ws.page_margins.footer = 0.3
+    ws.page_margins.top = ws.page_margins.bottom = 0.5
+    ws.page_margins.header = ws.page_margins.footer = 0.25
     ws.print_options.gridLines = False
     ws.oddFooter.center.text = "&A, page &P of &N"
     ws.oddFooter.center.size = 10
