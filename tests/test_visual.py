@@ -131,8 +131,15 @@ def test_no_text_cut_at_a_cell_edge(printed, which):
         merged = {m.start_cell.coordinate: m for m in ws.merged_cells.ranges}
         for row in ws.iter_rows():
             for c in row:
-                if not isinstance(c.value, str) or c.value.startswith("=") or \
-                        (c.alignment and c.alignment.wrap_text):
+                if not isinstance(c.value, str) or c.value.startswith("="):
+                    continue
+                if c.alignment and c.alignment.wrap_text:      # wraps: each word must fit
+                    span = merged.get(c.coordinate)
+                    cols = range(span.min_col, span.max_col + 1) if span else [c.column]
+                    room = sum(ws.column_dimensions[ws.cell(1, i).column_letter].width or 8.43
+                               for i in cols)
+                    if max(text_width(w) for w in c.value.split()) > room - 1:
+                        cut.append((ws.title, c.coordinate, c.value[:40]))
                     continue
                 room = 0.0
                 col = c.column

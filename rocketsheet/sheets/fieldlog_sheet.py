@@ -71,7 +71,7 @@ def build_field_log(wb, student: bool):
                 name, attr_text=f"'{ws.title}'!${letter}${r}")
     last_stat = stats_first + len(layout.FIELD_LOG_STATS) - 1
     ws.freeze_panes = f"C{first}"
-    ws.column_dimensions["A"].width = 8.5
+    ws.column_dimensions["A"].width = 10.5
     ws.column_dimensions["B"].width = 10
     ws.column_dimensions["C"].width = FLAG_WIDTH
     for j in range(len(LOG_COLUMNS)):

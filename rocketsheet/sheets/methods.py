@@ -171,12 +171,17 @@ def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
 
 
 def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
-    """The print area's last column wide enough for the notes that start in it."""
+    """The print area's last column wide enough (up to 50) that each note fits on one line
+    from its own column to the last, if the cells between are free."""
     letter = get_column_letter(last)
-    longest = max((style.text_width(text) + 1 for ref, text in sheet.notes
-                   if re.sub(r"\d+", "", ref) == letter), default=0)
     dim = ws.column_dimensions[letter]
-    dim.width = max(dim.width or 8.43, min(longest, 44))
+    for ref, text in sheet.notes:
+        start = column_index_from_string(re.sub(r"\d+", "", ref))
+        room = sum(ws.column_dimensions[get_column_letter(i)].width or 8.43
+                   for i in range(start, last + 1))
+        need = style.text_width(text) + 1 - room
+        if need > 0:
+            dim.width = min((dim.width or 8.43) + need, 50)
 
 
 def _wrap_long_labels(ws, sheet: layout.SheetLayout) -> None:
@@ -253,7 +258,8 @@ def build_method_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool, 
         _write_table(ws, sheet, rows, student, p.thrust_cutoff, progress)
     last = _last_column(sheet)
     _widths(ws, sheet, last)
-    _room_for_notes(ws, sheet, last)
+    if not sheet.table:                  # table sheets: the notes wrap over the table's width
+        _room_for_notes(ws, sheet, last)
     _wrap_long_labels(ws, sheet)
     style.fit_notes(ws, sheet.notes + (("A1", sheet.heading),), last)
     ws["A1"].font = style.TITLE
