@@ -279,9 +279,13 @@ def test_build_default_output_from_any_folder(tmp_path):
     (("--rest-mass", "5"), "Error: the rocket does not leave the pad"),
     (("-o", "/nonexistent/dir/x.xlsx"), "Error: folder /nonexistent/dir does not exist"),
 ])
-def test_build_bad_input_one_line_exit_2(tmp_path, args, message):
-    r = run_cli("build", *args, cwd=tmp_path)
-    assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr
+def test_build_bad_input_one_line_exit_2(tmp_path, args, message, monkeypatch):
+    from click.testing import CliRunner
+
+    from rocketsheet.cli import cli
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(cli, ["build", *args])
+    assert r.exit_code == 2 and message in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
 
 

@@ -4,11 +4,25 @@ from __future__ import annotations
 
 import json
 
-from conftest import run_cli
+from click.testing import CliRunner
+
+from conftest import run_cli as run_process
+from rocketsheet.cli import cli
+
+
+class _Result:
+    def __init__(self, r):
+        self.returncode, self.stdout, self.stderr = r.exit_code, r.stdout, r.stderr
+
+
+def run_cli(*args, cwd=None):
+    """In-process (no interpreter start-up per call); test_solve_from_any_folder runs the
+    installed script as a user would."""
+    return _Result(CliRunner().invoke(cli, list(args)))
 
 
 def test_solve_from_any_folder(tmp_path):
-    r = run_cli("solve", cwd=tmp_path)
+    r = run_process("solve", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert "105.05" in r.stdout and "114.28" in r.stdout and "120.97" in r.stdout
     assert "100.35" in r.stdout and "97.67 ± 8.63" in r.stdout
