@@ -26,6 +26,10 @@ CHARTS = {
 }
 
 
+#: Excel holds at most 1026 manual page breaks in a sheet.
+MAX_PAGE_BREAKS = 1000
+
+
 def abs_ref(ref: str) -> str:
     col, row = re.match(r"([A-Z]+)(\d+)", ref).groups()
     return f"${col}${row}"
@@ -205,9 +209,10 @@ def _table_page_breaks(ws, t: layout.Table, rows: int, scale: int) -> None:
     pages = -(-rows // capacity)
     per = -(-rows // pages)
     ws.row_breaks.append(Break(id=t.header_row - 1))
-    for k in range(1, pages):
-        ws.row_breaks.append(Break(id=t.first_row - 1 + k * per))
-    return per
+    if pages <= MAX_PAGE_BREAKS:         # beyond Excel's limit, the spreadsheet paginates
+        for k in range(1, pages):
+            ws.row_breaks.append(Break(id=t.first_row - 1 + k * per))
+    return min(per, capacity)
 
 
 def _charts_beside_the_table(ws, sheet: layout.SheetLayout, rows: int, last: int, per: int,
