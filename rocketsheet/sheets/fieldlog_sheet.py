@@ -46,14 +46,15 @@ def build_field_log(wb, student: bool):
     launches = read_field_log()
     first, last = hr + 1, hr + len(launches)
     for r, ln in enumerate(launches, start=first):
-        ws.cell(r, 1, ln.sequence).font = style.BLUE
-        ws.cell(r, 2, ln.rocket_id).font = style.BLUE
-        ws.cell(r, 3, ln.rocket_id_flag or None).font = style.BLUE
+        cells = [ws.cell(r, 1, ln.sequence), ws.cell(r, 2, ln.rocket_id),
+                 ws.cell(r, 3, ln.rocket_id_flag or None)]
         for j, (key, _, _) in enumerate(LOG_COLUMNS):
-            ws.cell(r, 4 + 2 * j, ln.values[key]).font = style.BLUE
+            cells.append(ws.cell(r, 4 + 2 * j, ln.values[key]))
             f = ws.cell(r, 5 + 2 * j, ln.flags[key] or None)
-            f.font = style.BLUE
             f.alignment = Alignment(horizontal="center")
+            cells.append(f)
+        for c in cells:                      # Table 1's data are inputs: blue on pale blue
+            c.font, c.fill = style.BLUE, style.INPUT_FILL
     stats_first = last + 2
     for s, (label, func, attr) in enumerate(layout.FIELD_LOG_STATS):
         r = stats_first + s
