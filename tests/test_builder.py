@@ -260,11 +260,15 @@ def test_build_never_overwrites(tmp_path):
         write_workbook(build_workbook(paper_scenario()), out)
 
 
-def test_build_default_output_from_any_folder(tmp_path):
-    r = run_cli("build", "--dt", "0.05", cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
+def test_build_default_output_from_any_folder(tmp_path, monkeypatch):
+    from click.testing import CliRunner
+
+    from rocketsheet.cli import cli
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(cli, ["build", "--dt", "0.05"])
+    assert r.exit_code == 0, r.output
     assert (tmp_path / "output" / "rocketsheet.xlsx").is_file()
-    r = run_cli("build", "--student", cwd=tmp_path)
+    r = CliRunner().invoke(cli, ["build", "--student"])
     assert (tmp_path / "output" / "rocketsheet-student.xlsx").is_file()
 
 

@@ -171,6 +171,7 @@ def test_rendered_pictures(printed, tmp_path):
     pictures = render(printed["key"][0], tmp_path / "png", pdf=printed["key"][1])
     assert [p.name for p in pictures] == ["simplified.png", "numerical.png", "field-log.png",
                                           "fehskens-malewicki.png", "web-numerical.png",
-                                          "comparison.png"]
+                                          "comparison.png", "numerical-charts.png",
+                                          "field-log-charts.png", "web-numerical-charts.png"]
     assert all(p.stat().st_size > 5000 for p in pictures)
     assert len(layout.SHEETS) == 4

@@ -55,6 +55,7 @@ def build_field_log(wb, student: bool):
             cells.append(f)
         for c in cells:                      # Table 1's data are inputs: blue on pale blue
             c.font, c.fill = style.BLUE, style.INPUT_FILL
+        cells[1].alignment = Alignment(horizontal="left", indent=1)
     stats_first = last + 2
     for s, (label, func, attr) in enumerate(layout.FIELD_LOG_STATS):
         r = stats_first + s

@@ -6,7 +6,7 @@
 Without arguments it builds the answer key and writes tests/visual/<sheet>.png, the pictures
 in the README. LibreOffice prints the whole workbook once, as a user would; each page's footer
 names its sheet ("Numerical, page 3 of 22"), and the first page of each sheet becomes its
-picture.
+picture, and a sheet's first page of charts another (<sheet>-charts.png).
 """
 
 from __future__ import annotations
@@ -19,6 +19,8 @@ import tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+#: Words on a page of charts (its titles): such a page of a sheet gets a picture of its own.
+CHART_MARKERS = ("vs. time (Figure", "Measured apogees (Table 1)")
 
 
 def page_texts(pdf: Path) -> list[str]:
@@ -46,12 +48,17 @@ def render(workbook: Path, outdir: Path, dpi: int = 80, pdf: Path | None = None)
     pictures = []
     with tempfile.TemporaryDirectory() as tmp:
         pdf = pdf or convert(workbook, tmp, "pdf")
-        first = {}
+        first, charts = {}, {}
         for i, text in enumerate(page_texts(pdf), start=1):
-            first.setdefault(sheet_of(text), i)
-        for title in titles:
-            page = first[title]
-            stem = outdir / title.lower().replace(" ", "-")
+            sheet = sheet_of(text)
+            first.setdefault(sheet, i)
+            if any(marker in text for marker in CHART_MARKERS) and i != first[sheet]:
+                charts.setdefault(sheet, i)
+        pages = [(title.lower().replace(" ", "-"), first[title]) for title in titles]
+        pages += [(title.lower().replace(" ", "-") + "-charts", charts[title])
+                  for title in titles if title in charts]
+        for name, page in pages:
+            stem = outdir / name
             subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-f", str(page), "-l",
                             str(page), "-singlefile", str(pdf), str(stem)], check=True)
             pictures.append(stem.with_suffix(".png"))
