@@ -253,7 +253,7 @@ def test_build_never_overwrites(tmp_path):
     assert r.returncode == 2
     assert r.stderr.strip() == f"Error: {out} exists; use --force to overwrite it"
     assert hashlib.sha256(out.read_bytes()).hexdigest() == before
-    r = run_cli("build", "--dt", "0.01", "-o", str(out), "--force", cwd=tmp_path)
+    r = run_cli("build", "--student", "-o", str(out), "--force", cwd=tmp_path)
     assert r.returncode == 0 and hashlib.sha256(out.read_bytes()).hexdigest() != before
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".rocketsheet-")]
     with pytest.raises(OutputExists):
