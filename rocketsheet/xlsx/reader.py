@@ -15,18 +15,11 @@ from xml.parsers import expat
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import UnreadableWorkbook
-from .refs import cell_ref, col_index
-
-#: Limits, generous for real coursework (a dt = 0.001 key is about 4 MB unpacked).
-MAX_FILE_BYTES = 50 * 1024 * 1024
-MAX_ZIP_ENTRIES = 2_000
-MAX_UNCOMPRESSED_BYTES = 300 * 1024 * 1024
-MAX_COMPRESSION_RATIO = 200          # per entry, for entries over 1 MB uncompressed
-MAX_CELLS = 2_000_000
-
-OLE_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"   # legacy .xls, and encrypted OOXML
-
+from ..errors import UnreadableWorkbook
+from ..refs import cell_ref, col_index
+from .limits import (MAX_CELLS, MAX_COMPRESSION_RATIO, MAX_FILE_BYTES,  # noqa: F401
+                     MAX_UNCOMPRESSED_BYTES, MAX_ZIP_ENTRIES, OLE_MAGIC, _check_path,
+                     check_zip, sniff)
 
 @dataclass
 class SheetData:
@@ -56,94 +49,6 @@ class WorkbookData:
     @property
     def formula_count(self) -> int:
         return sum(len(s.formulas) for s in self.sheets.values())
-
-
-def sniff(path: Path, head: bytes) -> str | None:
-    """What a file that is not an OOXML zip is, for the error message."""
-    if not head:
-        return "an empty file"
-    if head.startswith(OLE_MAGIC):
-        return "ole"
-    if head.startswith(b"%PDF"):
-        return "a PDF document"
-    if head[:5].lower() in (b"<?xml", b"<html") or head[:9].lower() == b"<!doctype":
-        return "an XML or HTML file"
-    try:
-        text = head.decode("utf-8")
-        if "," in text or ";" in text or "\t" in text:
-            return "a text (CSV) file"
-        return "a text file"
-    except UnicodeDecodeError:
-        return None
-
-
-def _check_path(path: Path) -> None:
-    if not path.exists():
-        raise UnreadableWorkbook(f"{path}: no such file")
-    if path.is_dir():
-        raise UnreadableWorkbook(f"{path} is a directory; give a .xlsx file (use "
-                                 "`rocketsheet grade` for a folder)")
-    if not path.is_file():
-        raise UnreadableWorkbook(f"{path} is not a regular file")
-    size = path.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise UnreadableWorkbook(f"{path.name} is too large: {size / 2**20:.0f} MB > "
-                                 f"{MAX_FILE_BYTES / 2**20:.0f} MB")
-
-
-def check_zip(path: Path) -> list[str]:
-    """Check the file is a sane OOXML zip before parsing; return its entry names."""
-    _check_path(path)
-    with open(path, "rb") as f:
-        head = f.read(512)
-    if not zipfile.is_zipfile(path):
-        kind = sniff(path, head)
-        if kind == "ole":
-            if path.suffix.lower() == ".xls":
-                raise UnreadableWorkbook(f"{path.name} is a legacy Excel 97-2003 .xls file; "
-                                         "save it as .xlsx (Excel Workbook) and submit again")
-            raise UnreadableWorkbook(f"{path.name} is password-protected (encrypted) or a "
-                                     "legacy .xls; remove the password and save as .xlsx")
-        if kind == "an empty file":
-            raise UnreadableWorkbook(f"{path.name} is an empty file; submit the saved .xlsx")
-        if kind:
-            raise UnreadableWorkbook(f"{path.name} is {kind}, not an Excel workbook; submit "
-                                     "the .xlsx file")
-        if head.startswith(b"PK"):
-            raise UnreadableWorkbook(f"{path.name} is a truncated or damaged zip; save the "
-                                     "workbook again and resubmit")
-        raise UnreadableWorkbook(f"{path.name} is not an Excel workbook (.xlsx)")
-    try:
-        with zipfile.ZipFile(path) as z:
-            infos = z.infolist()
-    except (zipfile.BadZipFile, OSError, ValueError) as e:
-        raise UnreadableWorkbook(f"{path.name} is a damaged zip ({e}); save the workbook "
-                                 "again and resubmit") from None
-    if len(infos) > MAX_ZIP_ENTRIES:
-        raise UnreadableWorkbook(f"{path.name} is too large: {len(infos)} zip entries > "
-                                 f"{MAX_ZIP_ENTRIES}")
-    total = 0
-    for info in infos:
-        total += info.file_size
-        if info.file_size > 2**20 and info.compress_size and \
-                info.file_size / info.compress_size > MAX_COMPRESSION_RATIO:
-            raise UnreadableWorkbook(
-                f"{path.name} is too large: entry {info.filename} expands "
-                f"{info.file_size / info.compress_size:.0f}:1 (a zip bomb?), limit "
-                f"{MAX_COMPRESSION_RATIO}:1")
-    if total > MAX_UNCOMPRESSED_BYTES:
-        raise UnreadableWorkbook(f"{path.name} is too large: {total / 2**20:.0f} MB "
-                                 f"uncompressed > {MAX_UNCOMPRESSED_BYTES / 2**20:.0f} MB")
-    names = [i.filename for i in infos]
-    if "content.xml" in names and "mimetype" in names:
-        raise UnreadableWorkbook(f"{path.name} is an OpenDocument spreadsheet (.ods); save "
-                                 "it as .xlsx, or grade it with --convert-ods")
-    if "[Content_Types].xml" not in names or not any(n.startswith("xl/") for n in names):
-        if "EncryptionInfo" in names:
-            raise UnreadableWorkbook(f"{path.name} is password-protected; remove the "
-                                     "password and save again")
-        raise UnreadableWorkbook(f"{path.name} is a zip file but not an Excel workbook")
-    return names
 
 
 _REF_RE = re.compile(r"^'?(.*?)'?!\$?([A-Z]{1,3})\$?(\d+)(?::\$?([A-Z]{1,3})\$?(\d+))?$")
@@ -194,7 +99,8 @@ def _parser(start, end=None, text=None):
     p.ExternalEntityRefHandler = _refuse
     p.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     p.buffer_text = True
-    p.StartElementHandler = start
+    if start:
+        p.StartElementHandler = start
     if end:
         p.EndElementHandler = end
     if text:
@@ -323,67 +229,137 @@ def _read_ooxml(path: Path, names: set):
     return sheets, defined
 
 
-_RX_CELL = re.compile(r"<(?:\w+:)?c\s([^>]*?)(?:/>|>(.*?)</(?:\w+:)?c>)", re.S)
-_RX_R = re.compile(r'(?:^|\s)r="([A-Z]{1,3})([0-9]+)"')
-_RX_T_ATTR = re.compile(r'(?:^|\s)t="(\w+)"')
-_RX_F = re.compile(r"<(?:\w+:)?f\b([^>]*?)(?:/>|>(.*?)</(?:\w+:)?f>)", re.S)
-_RX_FATTR = re.compile(r'\b(t|si)="([^"]*)"')
-_RX_V = re.compile(r"<(?:\w+:)?v>(.*?)</(?:\w+:)?v>", re.S)
-_RX_T = re.compile(r"<(?:\w+:)?t\b[^>]*>(.*?)</(?:\w+:)?t>", re.S)
+# ------------------------------------------------------------------------------------------
+# Sheet parts. Two readers give the same cells (tests/test_xlsx_reader.py holds them to it on
+# crafted parts): a fast one on regular expressions for the common, well-formed case, and the
+# expat one for everything else. Every pattern of the fast reader stops at the next "<", so its
+# work is linear in the size of the part; it hands the part to the expat reader whenever it
+# does not account for every "<c" tag, every attribute and every child of a cell.
+
+_NS = r"(?:[\w.-]+:)?"
+#: One cell: attributes (no "<" or ">" inside), then "/>" or a body that holds no other cell.
+_RX_CELL = re.compile(
+    rf"<{_NS}c(\s[^<>]*?)?(?:/>|>([^<]*+(?:<(?!/?{_NS}c[\s/>])[^<]*+)*+)</{_NS}c\s*>)")
+#: Every start of a cell tag, to prove the cell pattern met each one.
+_RX_CELL_START = re.compile(rf"<{_NS}c[\s/>]")
+_RX_ATTRS = re.compile(r'(?:\s+[\w:.-]+="[^"<]*")*\s*')
+_RX_ATTR = re.compile(r'([\w:.-]+)="([^"<]*)"')
+#: A cell's children, in schema order: f?, v?, is? (anything else: the expat reader).
+_RX_INNER = re.compile(
+    rf"\s*(?:<{_NS}f(\s[^<>]*?)?(/>|>([^<]*)</{_NS}f\s*>)\s*)?"
+    rf"(?:(?:<{_NS}v\s*/>()|<{_NS}v\s*>([^<]*)</{_NS}v\s*>)\s*)?"
+    rf"(?:<{_NS}is\s*>(?:<{_NS}t(?:\s[^<>]*?)?>([^<]*)</{_NS}t\s*>|(.*?))</{_NS}is\s*>\s*)?",
+    re.S)
+_RX_R = re.compile(r'\sr="([A-Z]{1,3})([0-9]+)"')
+_RX_T_ATTR = re.compile(r'\st="(\w*)"')
+#: The pieces of an inline string: text runs, run properties and phonetic runs (skipped).
+_RX_IS_TOKEN = re.compile(
+    rf"\s+|<{_NS}t(?:\s[^<>]*?)?(?:/>|>([^<]*)</{_NS}t\s*>)"
+    rf"|<{_NS}r\s*>|</{_NS}r\s*>|<{_NS}rPr\s*>(?:\s*<[\w:.-]+(?:\s[^<>]*?)?/>)*\s*</{_NS}rPr\s*>"
+    rf"|<{_NS}rPh(?:\s[^<>]*?)?>\s*<{_NS}t(?:\s[^<>]*?)?>[^<]*</{_NS}t\s*>\s*</{_NS}rPh\s*>"
+    rf"|<{_NS}phoneticPr(?:\s[^<>]*?)?/>")
 _RX_ENTITY = re.compile(r"&(#x[0-9A-Fa-f]+|#[0-9]+|lt|gt|amp|quot|apos);")
 _NAMED = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
-
-
-def _unescape(text: str) -> str:
-    if "&" not in text:
-        return text
-
-    def sub(m):
-        e = m.group(1)
-        if e[0] == "#":
-            return chr(int(e[2:], 16) if e[1] in "xX" else int(e[1:]))
-        return _NAMED[e]
-    return _RX_ENTITY.sub(sub, text)
 
 
 class _Fallback(Exception):
     """The regular-expression reader met something only a real XML parser should read."""
 
 
+def _unescape(text: str) -> str:
+    """XML text as a parser gives it: line ends normalised, the five entities and character
+    references replaced; anything else with "&" is left to the parser."""
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    if "&" not in text:
+        return text
+    if text.count("&") != len(_RX_ENTITY.findall(text)):
+        raise _Fallback()
+
+    def sub(m):
+        e = m.group(1)
+        if e[0] == "#":
+            try:
+                return chr(int(e[2:], 16) if e[1] in "xX" else int(e[1:]))
+            except (ValueError, OverflowError):
+                raise _Fallback() from None
+        return _NAMED[e]
+    return _RX_ENTITY.sub(sub, text)
+
+
+def _inline_text(body: str) -> str:
+    """The text of an <is> element: every run's <t>, phonetic runs left out."""
+    out, pos, depth = [], 0, 0
+    match = _RX_IS_TOKEN.match
+    while pos < len(body):
+        m = match(body, pos)
+        if m is None:
+            raise _Fallback()
+        tok = m.group(0)
+        if m.group(1) is not None:
+            out.append(m.group(1))
+        elif tok.lstrip().startswith("</"):
+            depth -= 1
+        elif tok.startswith("<") and _local(tok[1:].split(">", 1)[0].split()[0]) == "r":
+            depth += 1
+        if depth not in (0, 1):
+            raise _Fallback()
+        pos = m.end()
+    if depth:
+        raise _Fallback()
+    return _unescape("".join(out))
+
+
 def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, total, path):
-    """The common case, read with regular expressions: every cell has its r="A1" address and
-    the part has no DOCTYPE, comment or CDATA section (the caller checked for "<!")."""
+    """The common case, read with regular expressions. The caller checked the part is
+    well-formed XML with no DOCTYPE, comment or CDATA section (no "<!")."""
     formulas, constants, cached = sd.formulas, sd.constants, sd.cached
     unescape = _unescape
     max_row = max_col = 0
     count = 0
+    attrs_ok, inner_of = _RX_ATTRS.fullmatch, _RX_INNER.fullmatch
     find_r, find_t = _RX_R.search, _RX_T_ATTR.search
     for m in _RX_CELL.finditer(data):
         attrs, inner = m.groups()
+        if not attrs or attrs_ok(attrs) is None:
+            raise _Fallback()
         cm = find_r(attrs)
         if cm is None:
             raise _Fallback()
         r, c = int(cm.group(2)), col_index(cm.group(1))
-        kind = find_t(attrs).group(1) if 't="' in attrs else "n"
-        count += 1
-        if not inner:
-            continue
-        fm = _RX_F.search(inner) if "f" in inner else None
-        if kind == "inlineStr":
-            v = unescape("".join(_RX_T.findall(inner)))
+        if 't="' in attrs:
+            tm = find_t(attrs)
+            kind = tm.group(1) if tm else "n"
         else:
-            vm = _RX_V.search(inner)
-            v = unescape(vm.group(1)) if vm else None
-        if fm is not None:
-            fattrs = fm.group(1)
-            if "t=" in fattrs or fm.group(2) is None:       # shared, array, data table
-                fa = dict(_RX_FATTR.findall(fattrs))
-                st = {"key": (r, c), "t": kind, "f": unescape(fm.group(2))
-                      if fm.group(2) is not None else ("" if fa.get("t") != "shared" else None),
+            kind = "n"
+        count += 1
+        if not inner or inner.isspace():
+            continue
+        im = inner_of(inner)
+        if im is None:
+            raise _Fallback()
+        fattrs, fclose, ftext, vempty, vtext, isplain, isrich = im.groups()
+        if vempty is not None:
+            vtext = ""
+        if kind == "inlineStr" and isplain is not None:
+            v = unescape(isplain)
+        elif kind == "inlineStr" and isrich is not None:
+            v = _inline_text(isrich)
+        else:
+            v = unescape(vtext) if vtext is not None else None
+        if fclose is not None:
+            fa = {}
+            if fattrs:
+                if attrs_ok(fattrs) is None:
+                    raise _Fallback()
+                fa = dict(_RX_ATTR.findall(fattrs))
+            if "t" in fa or ftext is None:       # shared, array, data table, or <f/>
+                st = {"key": (r, c), "t": kind, "f": unescape(ftext)
+                      if ftext is not None else ("" if fa.get("t") != "shared" else None),
                       "ftype": fa.get("t"), "si": fa.get("si"), "v": v}
                 _store(sd, st, shared, masters, Translator)
                 continue
-            text = unescape(fm.group(2))
+            text = unescape(ftext)
             if text.strip():
                 formulas[(r, c)] = "=" + text
                 cached[(r, c)] = _value(kind, v, shared)
@@ -400,28 +376,53 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             max_row = r
         if c > max_col:
             max_col = c
+    if count != len(_RX_CELL_START.findall(data)):
+        raise _Fallback()               # some "<c" tag the pattern did not account for
     sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
     total[0] += count
     if total[0] > MAX_CELLS:
         raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} cells")
 
 
-def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
-    raw = z.read(part)
-    if b"<!" not in raw:
+def _well_formed(raw: bytes) -> None:
+    """Parse with no handlers (C speed): raise ExpatError on malformed XML, so the fast
+    reader never reads a part the expat reader would refuse."""
+    _parser(None).Parse(raw, True)
+
+
+def parse_sheet(raw: bytes, title: str, shared: list, total: list | None = None,
+                path: Path = Path("sheet.xml"), Translator=None, reader: str = "auto"):
+    """One worksheet part's cells. ``reader``: "auto" (fast, else expat), "fast" or "xml"."""
+    Translator = Translator or _translator
+    total = [0] if total is None else total
+    if reader != "xml" and b"<!" not in raw:
+        _well_formed(raw)
         sd = SheetData(title)
+        before = total[0]
         try:
             _read_sheet_fast(raw.decode("utf-8"), sd, shared, {}, Translator, total, path)
             return sd
-        except _Fallback:
-            pass
-    return _read_sheet_xml(z, part, title, shared, total, path, Translator)
+        except (_Fallback, UnicodeDecodeError):
+            total[0] = before
+            if reader == "fast":
+                raise _Fallback() from None
+    elif reader == "fast":
+        raise _Fallback()
+    return _parse_sheet_xml(raw, title, shared, total, path, Translator)
+
+
+def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
+    return parse_sheet(z.read(part), title, shared, total, path, Translator)
 
 
 def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetData:
+    return _parse_sheet_xml(z.read(part), title, shared, total, path, Translator)
+
+
+def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> SheetData:
     sd = SheetData(title)
     st = {"row": 0, "col": 0, "t": "n", "key": None, "in": None, "f": None, "ftype": None,
-          "si": None, "v": None, "buf": []}
+          "si": None, "v": None, "is": None, "skip": 0, "buf": []}
     masters: dict[str, tuple[str, int, int]] = {}
 
     def start(tag, a):
@@ -431,41 +432,55 @@ def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetDat
             if ref:
                 m = _CELL_REF.match(ref)
                 if not m:
-                    raise ValueError(f"bad cell reference {ref!r}")
+                    raise ValueError(f"bad cell reference {ref[:20]!r}")
                 st["col"], st["row"] = col_index(m.group(1)), int(m.group(2))
             else:
                 st["col"] += 1
             st["t"] = a.get("t", "n")
             st["key"] = (st["row"], st["col"])
-            st["f"] = st["v"] = st["ftype"] = st["si"] = None
-        elif t == "row":
-            r = a.get("r")
-            st["row"] = int(r) if r else st["row"] + 1
-            st["col"] = 0
+            st["f"] = st["v"] = st["ftype"] = st["si"] = st["is"] = None
+            st["in"], st["skip"] = None, 0
+        elif st["key"] is None:
+            if t == "row":
+                r = a.get("r")
+                st["row"] = int(r) if r else st["row"] + 1
+                st["col"] = 0
         elif t == "f":
             st["in"], st["buf"] = "f", []
             st["ftype"], st["si"] = a.get("t"), a.get("si")
         elif t == "v":
             st["in"], st["buf"] = "v", []
-        elif t == "t" and st["key"] is not None:
-            st["in"], st["buf"] = "is", st["buf"] if st["in"] == "is" else []
+        elif t == "is":
+            st["in"], st["buf"] = "is", []
+        elif t in ("rPh", "phoneticPr"):
+            st["skip"] += 1
+        elif t == "t" and st["in"] == "is" and not st["skip"]:
+            st["in"] = "is-t"
 
     def text(data):
-        if st["in"]:
+        if st["in"] in ("f", "v", "is-t"):
             st["buf"].append(data)
 
     def end(tag):
         t = _local(tag)
-        if t == "f":
+        if st["key"] is None:
+            return
+        if t == "f" and st["in"] == "f":
             st["f"] = "".join(st["buf"])
             st["in"] = None
-        elif t == "v":
+        elif t == "v" and st["in"] == "v":
             st["v"] = "".join(st["buf"])
             st["in"] = None
-        elif t == "t" and st["in"] == "is":
-            st["v"] = "".join(st["buf"])
-            st["in"] = "done"
+        elif t == "t" and st["in"] == "is-t":
+            st["in"] = "is"
+        elif t in ("rPh", "phoneticPr"):
+            st["skip"] -= 1
+        elif t == "is" and st["in"] == "is":
+            st["is"] = "".join(st["buf"])
+            st["in"] = None
         elif t == "c":
+            if st["t"] == "inlineStr" and st["is"] is not None:
+                st["v"] = st["is"]
             _store(sd, st, shared, masters, Translator)
             st["key"] = None
             st["in"] = None
@@ -473,7 +488,8 @@ def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetDat
             if total[0] > MAX_CELLS:
                 raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} "
                                          "cells")
-    _parse_part(z, part, start, end, text)
+    p = _parser(start, end, text)
+    p.Parse(raw, True)
     return sd
 
 
@@ -487,7 +503,7 @@ def _value(kind: str, v: str | None, shared: list):
     if kind == "b":
         return v.strip() in ("1", "true")
     if kind == "e":
-        from .fastcalc import XlErr      # a typed error value, e.g. #N/A
+        from ..fastcalc import XlErr      # a typed error value, e.g. #N/A
         return XlErr(v.strip())
     if kind == "d":
         return v
