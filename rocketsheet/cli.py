@@ -1,7 +1,11 @@
 """The command line: thin wrappers over the library.
 
 Exit codes: 0 success (and, for validate, every check passed); 1 a validated workbook has
-failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated.
+failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated;
+3 an internal error (an exception inside rocketsheet itself while checking a file).
+
+Every line printed here passes through rocketsheet.safetext (no escape sequences or control
+characters from a student's file reach the terminal).
 """
 
 from __future__ import annotations
@@ -15,13 +19,20 @@ import click
 
 from .params import THRUST_CUTOFFS, Inputs
 
-EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_INTERNAL = 0, 1, 2, 3
 
 
-def _fail(message: str) -> "click.exceptions.Exit":
-    """One line on stderr and exit code 2."""
-    click.echo(f"Error: {message}", err=True)
-    return click.exceptions.Exit(EXIT_UNUSABLE)
+def _fail(message: str, code: int = EXIT_UNUSABLE) -> "click.exceptions.Exit":
+    """One line on stderr (control characters removed, length capped) and exit code 2."""
+    from .safetext import terminal
+    click.echo(f"Error: {terminal(message, 1000)}", err=True)
+    return click.exceptions.Exit(code)
+
+
+def _echo(text: str) -> None:
+    """Print text we laid out, which may quote a student's strings: no control characters."""
+    from .safetext import terminal_block
+    click.echo(terminal_block(text))
 
 
 def input_options(*, skip: tuple[str, ...] = ()):
@@ -143,30 +154,46 @@ def tolerance_options(func):
     return func
 
 
+def limit_options(func):
+    func = click.option("--memory-mb", type=click.IntRange(64), default=2048,
+                        show_default=True, help="Resident memory one file may use, MB.")(func)
+    func = click.option("--timeout", type=click.FloatRange(1), default=60.0,
+                        show_default=True, help="Seconds one file may take.")(func)
+    return func
+
+
 @cli.command()
 @click.argument("path", type=click.Path())
 @tolerance_options
+@limit_options
 @click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
-def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
+def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, memory_mb,
+             as_json):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
-    evaluated.
+    evaluated (or took too long or too much memory); 3: an internal error (a bug).
     """
     from . import report
-    from .grade import check_file
+    from .grading.batch import validate_isolated
     from .validate import Tolerances
-    rep, error = check_file(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
-                            convert_ods=convert_ods)
-    if error:
+
+    def render(rep):
+        return rep.passed, (json.dumps(report.validation_json(rep), indent=2) if as_json
+                            else report.validation_text(rep))
+    out = validate_isolated(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
+                            convert_ods, timeout_s=timeout, memory_mb=memory_mb,
+                            render=render)
+    if out.kind != "ok":
         if as_json:
             click.echo(json.dumps({"file": path, "passed": False, "checks": [],
                                    "apogee_m": {"found": None, "expected": None},
-                                   "errors": [error]}, indent=2))
-        raise _fail(error)
-    click.echo(json.dumps(report.validation_json(rep), indent=2) if as_json
-               else report.validation_text(rep))
-    raise click.exceptions.Exit(EXIT_OK if rep.passed else EXIT_FAILED)
+                                   "errors": [out.message], "kind": out.kind}, indent=2))
+        internal = out.kind == "internal" or (out.kind == "died" and out.exitcode != -9)
+        raise _fail(out.message, EXIT_INTERNAL if internal else EXIT_UNUSABLE)
+    passed, text = out.value
+    _echo(text)
+    raise click.exceptions.Exit(EXIT_OK if passed else EXIT_FAILED)
 
 
 @cli.command()
@@ -176,28 +203,41 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
 @tolerance_options
 @click.option("--jobs", "-j", type=click.IntRange(1, 64), default=None,
               help="Files graded at once [default: the number of CPUs].")
-@click.option("--timeout", type=click.FloatRange(1), default=60.0, show_default=True,
-              help="Seconds one file may take.")
-@click.option("--memory-mb", type=click.IntRange(64), default=2048, show_default=True,
-              help="Resident memory one file may use, MB.")
+@limit_options
 @click.option("--weights", type=click.Path(dir_okay=False),
               help="TOML file with a [weights] table of score weights per check category.")
 @click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")
 def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
           memory_mb, weights, regrade):
-    """Grade every workbook in PATHS (files or folders) into one CSV, one row per file."""
-    from .grade import GradeError, grade_files, load_weights
+    """Grade every workbook in PATHS (files or folders, with their sub-folders) into one
+    CSV, one row per file. Exit code 3 when a file met an internal error (a bug)."""
+    from .grading.batch import GradeError, grade_batch, load_weights
     from .validate import Tolerances
+    bar = click.progressbar(length=1, label="grading") if sys.stderr.isatty() else None
+
+    def progress(done, total):
+        bar.length = max(total, 1)
+        bar.update(done - bar.pos)
     try:
         w = load_weights(weights) if weights else None
-        summary = grade_files(paths, output, engine=engine,
-                              tol=Tolerances(rel_tol, abs_tol, scheme_tol), jobs=jobs,
-                              timeout_s=timeout, memory_mb=memory_mb, weights=w,
-                              regrade=regrade, convert_ods=convert_ods,
-                              progress=sys.stderr.isatty())
+        if bar is not None:
+            bar.__enter__()
+        result = grade_batch(paths, output, engine=engine,
+                             tol=Tolerances(rel_tol, abs_tol, scheme_tol), jobs=jobs,
+                             timeout_s=timeout, memory_mb=memory_mb, weights=w,
+                             regrade=regrade, convert_ods=convert_ods,
+                             on_progress=progress if bar is not None else None)
     except GradeError as e:
         raise _fail(str(e)) from None
-    click.echo(summary)
+    finally:
+        if bar is not None:
+            bar.__exit__(None, None, None)
+    _echo(result.summary())
+    bugs = result.internal_errors
+    if bugs:
+        raise _fail(f"internal error (a bug in rocketsheet) while checking {len(bugs)} "
+                    f"file(s): {', '.join(bugs[:3])}{', ...' if len(bugs) > 3 else ''}; see "
+                    f"the error column of {output}", EXIT_INTERNAL)
 
 
 @cli.command()

@@ -70,33 +70,35 @@ def validation_json(rep) -> dict:
 
 
 def validation_text(rep) -> str:
-    """Summary line first, then each failed check, then the passed checks in brief."""
+    """Summary line first, then each failed check, then the passed checks in brief. Every
+    string from the file goes through safetext.terminal (one line, no control characters)."""
     from collections import Counter
 
+    from .safetext import terminal as t
     from .validate import fmt
     failed = rep.failed
-    name = rep.path.name
+    name = t(rep.path.name)
     apogee = ""
     if rep.apogee_expected_m is not None:
-        apogee = (f"; apogee {fmt(rep.apogee_found_m, 'm')} found, "
+        apogee = (f"; apogee {t(fmt(rep.apogee_found_m, 'm'))} found, "
                   f"{fmt(rep.apogee_expected_m, 'm')} expected")
     verdict = "PASS" if rep.passed else "FAIL"
     lines = [f"{name}: {verdict}, {len(rep.checks) - len(failed)} of {len(rep.checks)} checks "
              f"passed, score {rep.score():g}{apogee} (engine: {rep.engine})"]
     if rep.programmer:
-        lines.append(f"programmer: {rep.programmer}")
+        lines.append(f"programmer: {t(rep.programmer)}")
     for note in rep.notes:
-        lines.append(f"note: {note}")
+        lines.append(f"note: {t(note, 1000)}")
     if failed:
         lines.append("")
         lines.append("Failed:")
         for c in failed:
             where = f"{c.sheet}!{c.cell}" if c.sheet and c.cell else (c.sheet or "-")
-            lines.append(f"  x {c.name} [{where}]")
-            lines.append(f"      {c.message}")
+            lines.append(f"  x {t(c.name)} [{t(where)}]")
+            lines.append(f"      {t(c.message, 1000)}")
     passed = [c for c in rep.checks if c.passed]
     if passed:
         by = Counter(c.name.split(":")[0] if ":" in c.name else "Structure" for c in passed)
         lines.append("")
-        lines.append("Passed: " + ", ".join(f"{k} {v}" for k, v in by.items()))
+        lines.append("Passed: " + ", ".join(f"{t(k)} {v}" for k, v in by.items()))
     return "\n".join(lines)

@@ -78,12 +78,15 @@ def test_directory_and_missing_path(tmp_path):
 
 
 _AUDIT = r"""
-import sys
+import os, sys
 target = sys.argv[1]
 opened = []
 def hook(event, args):
+    # validate checks the file in a forked worker, which inherits this hook: it reports each
+    # open on file descriptor 2 (shared by both processes), not only in a list of its own.
     if event == "open" and args and isinstance(args[0], (str, bytes)) and "alice" in str(args[0]):
         opened.append(str(args[0]))
+        os.write(2, ("OPENED-IN-PID %d %s\n" % (os.getpid(), args[0])).encode())
 sys.addaudithook(hook)
 from rocketsheet.cli import cli
 try:
@@ -103,6 +106,7 @@ def test_external_reference_is_reported_never_opened(tmp_path, engine):
     out = subprocess.run([sys.executable, "-c", _AUDIT, str(target), str(sub)],
                          capture_output=True, text=True, timeout=120)
     assert out.stdout.strip().splitlines()[-1] == "OPENED []", out.stdout + out.stderr
+    assert "OPENED-IN-PID" not in out.stderr, out.stderr
     report = json.loads(out.stdout[:out.stdout.rindex("OPENED")])
     assert "12345.678" not in out.stdout
     ext = [c for c in report["checks"] if c["name"] == "external reference"]

@@ -1,30 +1,43 @@
 """Grading a class: every file in its own worker, with a time and a memory limit.
 
-Each result is written as it finishes: the whole CSV, in input order, goes to a temporary file
-that is renamed over the old one, so an interrupt leaves a valid CSV of everything done so
-far. Rerunning with the same output skips files already graded (keyed by content hash) unless
-``regrade`` is asked for. Input files are opened read-only and never modified.
+Everything that reads a submission (its hash included) runs in the worker; the parent only
+lists folders (without following symbolic links) and writes the CSV. Each result is written as
+it finishes: the whole CSV, in input order, goes to a temporary file that is renamed over the
+old one, so an interrupt leaves a valid CSV of everything done so far. Rerunning with the same
+output skips files already graded with the same settings (keyed by content hash and by every
+setting that changes a grade) unless ``regrade`` is asked for. Input files are opened read-only
+and never modified. Every field of the CSV goes through :func:`rocketsheet.safetext.csv_field`.
 """
 
 from __future__ import annotations
 
 import csv
+import dataclasses
+import errno
 import hashlib
-import multiprocessing as mp
+import json
 import os
-import signal
+import stat
 import tempfile
-import time
 import tomllib
+from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import RocketsheetError, UnreadableWorkbook
-from .validate import DEFAULT_WEIGHTS, Tolerances
+from .. import __version__, safetext
+from ..errors import RocketsheetError
+from ..validate import DEFAULT_WEIGHTS, Tolerances
+from ..xlsx.limits import MAX_FILE_BYTES, file_kind
+from . import worker
+from .collect import Item, expand
+from .worker import Outcome, internal_message
 
 CSV_FIELDS = ("file", "sha256", "programmer", "verdict", "score", "failed_checks",
-              "apogee_found_m", "apogee_expected_m", "engine", "error")
-#: What a folder contributes: every regular file but hidden ones and lock files (~$...).
-SKIP_PREFIXES = (".", "~$")
+              "apogee_found_m", "apogee_expected_m", "engine", "settings", "error")
+#: Longest text kept per CSV field, characters (anything else: safetext.MAX_CSV_CHARS).
+FIELD_CHARS = {"programmer": 200, "failed_checks": 300, "error": 1000}
+#: Verdict of a row, by kind of outcome.
+VERDICTS = {"unusable": "error", "died": "error", "too large": "too large",
+            "timed out": "timed out", "internal": "internal error"}
 
 
 class GradeError(RocketsheetError):
@@ -49,32 +62,48 @@ def load_weights(path: str | Path) -> dict:
     return {k: float(v) for k, v in w.items()}
 
 
-def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-               convert_ods: bool = False):
-    """(report, None) for a file that was evaluated, or (None, one-line error)."""
-    from .evaluate import EvaluationError
-    from .validate import validate
+# ------------------------------------------------------------------------------------------
+# One file, in this process
+
+
+def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+                  convert_ods: bool = False) -> Outcome:
+    """Validate one file: Outcome "ok" with the report, "unusable" or "too large" with a
+    one-line reason, or "internal" for an exception inside our own code (a bug)."""
+    from ..evaluate import EvaluationError
+    from ..validate import validate
     p = Path(path)
     try:
         if convert_ods and p.suffix.lower() == ".ods":
-            return _check_ods(p, engine, tol)
-        return validate(p, engine, tol), None
-    except (UnreadableWorkbook, EvaluationError) as e:
-        return None, str(e)
+            return Outcome("ok", _check_ods(p, engine, tol))
+        return Outcome("ok", validate(p, engine, tol))
+    except (RocketsheetError, EvaluationError) as e:
+        return Outcome("unusable", message=str(e))
     except RecursionError:
-        return None, f"{p.name}: formulas nested too deeply to evaluate"
+        return Outcome("unusable", message=f"{p.name}: formulas nested too deeply to evaluate")
     except MemoryError:
-        return None, f"{p.name} is too large: it needs more memory than allowed"
-    except Exception as e:  # the last guard: a bad file must never crash a batch
-        return None, f"{p.name} could not be checked ({type(e).__name__}: {str(e)[:100]})"
+        return Outcome("too large",
+                       message=f"{p.name} is too large: it needs more memory than allowed")
+    except OSError as e:
+        return Outcome("unusable", message=f"{p.name}: cannot be read ({e.strerror or e})")
+    except Exception as e:                     # noqa: BLE001 - our bug, reported as one
+        return Outcome("internal", message=internal_message(p, e))
+
+
+def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+               convert_ods: bool = False):
+    """(report, None) for a file that was evaluated, or (None, one-line error)."""
+    out = check_outcome(path, engine, tol, convert_ods)
+    return (out.value, None) if out.kind == "ok" else (None, out.message)
 
 
 def _check_ods(p: Path, engine: str, tol: Tolerances):
     import zipfile
 
-    from . import libreoffice
-    from .validate import validate
-    from .workbook import MAX_UNCOMPRESSED_BYTES, _check_path
+    from .. import libreoffice
+    from ..errors import UnreadableWorkbook
+    from ..validate import validate
+    from ..xlsx.limits import MAX_UNCOMPRESSED_BYTES, _check_path
     _check_path(p)
     if not zipfile.is_zipfile(p):
         raise UnreadableWorkbook(f"{p.name} is not an OpenDocument spreadsheet")
@@ -87,113 +116,144 @@ def _check_ods(p: Path, engine: str, tol: Tolerances):
             rep = validate(out, engine, tol)
             rep.path = p
             rep.notes.append("converted from .ods with LibreOffice")
-            return rep, None
+            return rep
     except libreoffice.LibreOfficeMissing as e:
         raise UnreadableWorkbook(f"{p.name}: {e}") from None
     except (RuntimeError, OSError) as e:
         raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it ({e})") from None
 
 
-def sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
+def _validate_work(note, path, engine, tol, convert_ods, render) -> Outcome:
+    out = check_outcome(path, engine, tol, convert_ods)
+    if out.kind != "ok":
+        return out
+    try:
+        return Outcome("ok", render(out.value))
+    except Exception as e:                     # noqa: BLE001
+        return Outcome("internal", message=internal_message(path, e))
+
+
+def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+                      convert_ods: bool = False, *, timeout_s: float = 60.0,
+                      memory_mb: int = 2048, render=lambda rep: rep) -> Outcome:
+    """Validate one file in a limited worker; ``render(report)`` runs in the worker and its
+    return value (which must pickle) is the Outcome's value."""
+    return worker.run_limited(_validate_work, (str(path), engine, tol, convert_ods, render),
+                              label=Path(path).name, timeout_s=timeout_s,
+                              memory_mb=memory_mb)
+
+
+# ------------------------------------------------------------------------------------------
+# One file of a batch, in a worker
+
+
+def settings_key(engine: str, tol: Tolerances, weights: dict | None, convert_ods: bool,
+                 extra: dict | None = None) -> str:
+    """A short digest of every setting that changes a grade (and of the version)."""
+    tol_data = dataclasses.asdict(tol) if dataclasses.is_dataclass(tol) else repr(tol)
+    data = {"engine": engine, "tol": tol_data,
+            "weights": dict(sorted(dict(DEFAULT_WEIGHTS, **(weights or {})).items())),
+            "convert_ods": convert_ods, "version": __version__, **(extra or {})}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()
+                          ).hexdigest()[:16]
+
+
+def _open_and_hash(path: Path) -> tuple[str, Outcome | None]:
+    """(sha256, None) of a regular file, opened without following a symbolic link and
+    without blocking; or ("", the Outcome that says why it is not one)."""
+    flags = (os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0)
+             | getattr(os, "O_CLOEXEC", 0))
+    try:
+        fd = os.open(path, flags)
+    except FileNotFoundError:
+        return "", Outcome("unusable", message=f"{path}: no such file")
+    except OSError as e:
+        if e.errno == errno.ELOOP:
+            return "", Outcome("unusable", message=f"{path} is a symbolic link; links are "
+                                                   "not followed")
+        return "", Outcome("unusable", message=f"{path}: cannot be read ({e.strerror})")
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            return "", Outcome("unusable", message=f"{path} is {file_kind(st.st_mode)}, "
+                                                   "not a workbook file")
+        if st.st_size > MAX_FILE_BYTES:
+            return "", Outcome("too large", message=(
+                f"{path.name} is too large: {st.st_size / 2**20:.0f} MB > "
+                f"{MAX_FILE_BYTES / 2**20:.0f} MB"))
+        h = hashlib.sha256()
+        while block := os.read(fd, 1 << 20):
             h.update(block)
-    return h.hexdigest()
+        return h.hexdigest(), None
+    finally:
+        os.close(fd)
 
 
-def expand(paths, output: Path) -> list[Path]:
-    """Files to grade, in order: each file as given, each folder's files sorted by name."""
-    out: list[Path] = []
-    seen = set()
-    for raw in paths:
-        p = Path(raw)
-        if p.is_dir():
-            items = sorted(x for x in p.iterdir()
-                           if x.is_file() and not x.name.startswith(SKIP_PREFIXES))
-        else:
-            items = [p]
-        for x in items:
-            try:
-                same = x.exists() and output.exists() and x.samefile(output)
-            except OSError:
-                same = False
-            key = str(x.resolve()) if x.exists() else str(x)
-            if same or key in seen:
-                continue
-            seen.add(key)
-            out.append(x)
-    return out
+def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_ods) -> Outcome:
+    p = Path(path)
+    digest, problem = _open_and_hash(p)
+    note(digest)
+    if problem is not None:
+        return Outcome("ok", _row(p, digest, problem, weights, key))
+    if (digest, key) in previous_keys:
+        return Outcome("ok", None)             # graded before with these settings
+    return Outcome("ok", _row(p, digest, check_outcome(p, engine, tol, convert_ods), weights,
+                              key))
 
 
-def _row_for(path: Path, digest: str, rep, error: str | None, weights) -> dict:
-    if error:
-        verdict = "timed out" if error.startswith("timed out") else \
-            "too large" if "too large" in error else "error"
-        return {"file": str(path), "sha256": digest, "programmer": "", "verdict": verdict,
-                "score": 0, "failed_checks": "", "apogee_found_m": "",
-                "apogee_expected_m": "", "engine": "", "error": error}
+def cap_names(names: list[str], limit: int = FIELD_CHARS["failed_checks"]) -> str:
+    """Names joined by "; " up to about ``limit`` characters, then how many more."""
+    out: list[str] = []
+    used = 0
+    for i, name in enumerate(names):
+        if out and used + 2 + len(name) > limit - 30:
+            return "; ".join(out) + f"; … and {len(names) - i} more ({len(names)} failed)"
+        out.append(safetext.cap(name, limit - 30))
+        used += len(out[-1]) + (2 if i else 0)
+    return "; ".join(out)
+
+
+def _row(path: Path, digest: str, out: Outcome, weights, key: str) -> dict:
+    if out.kind != "ok":
+        return {"file": str(path), "sha256": digest, "programmer": "",
+                "verdict": VERDICTS.get(out.kind, "error"), "score": f"{0:.1f}",
+                "failed_checks": "", "apogee_found_m": "", "apogee_expected_m": "",
+                "engine": "", "settings": key, "error": out.message}
+    rep = out.value
     return {
         "file": str(path), "sha256": digest, "programmer": rep.programmer,
-        "verdict": "pass" if rep.passed else "fail", "score": rep.score(weights),
-        "failed_checks": "; ".join(c.name for c in rep.failed),
+        "verdict": "pass" if rep.passed else "fail", "score": f"{rep.score(weights):.1f}",
+        "failed_checks": cap_names([c.name for c in rep.failed]),
         "apogee_found_m": "" if rep.apogee_found_m is None else f"{rep.apogee_found_m:.6f}",
         "apogee_expected_m": "" if rep.apogee_expected_m is None
         else f"{rep.apogee_expected_m:.6f}",
-        "engine": rep.engine, "error": "",
+        "engine": rep.engine, "settings": key, "error": "",
     }
 
 
-def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int,
-            weights, convert_ods: bool, conn) -> None:
-    """Run in a child process: limit memory, check the file, send back one CSV row.
-
-    The parent watches the worker's resident memory and stops it past ``memory_mb``; the
-    address-space limit here is only a backstop, well above that, because code that meets a
-    failed allocation may hang rather than fail.
-    """
-    try:
-        import resource
-        limit = (memory_mb + BACKSTOP_MB) * 2**20
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-    except (ImportError, ValueError, OSError):
-        pass
-    try:
-        rep, error = check_file(path, engine, tol, convert_ods)
-        row = _row_for(Path(path), digest, rep, error, weights)
-    except MemoryError:
-        row = _row_for(Path(path), digest, None,
-                       f"{Path(path).name} is too large: over the {memory_mb} MB memory limit",
-                       weights)
-    try:
-        conn.send(row)
-    finally:
-        conn.close()
+# ------------------------------------------------------------------------------------------
+# The CSV
 
 
-#: Address space a worker may take beyond its resident-memory limit (a backstop).
-BACKSTOP_MB = 1024
-
-
-def _rss_mb(pid: int) -> float:
-    """Resident memory of a process, MB (0 where /proc is not there)."""
-    try:
-        with open(f"/proc/{pid}/statm") as f:
-            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
-    except (OSError, ValueError, IndexError):
-        return 0.0
-
-
-def _read_previous(output: Path) -> dict[str, dict]:
+def _read_previous(output: Path) -> list[dict]:
+    """The rows of an earlier run, or [] when there is none; GradeError when the file is
+    there but is not a grade sheet this program can read (it is never overwritten then)."""
     if not output.exists():
-        return {}
+        return []
+    old = csv.field_size_limit(safetext.CSV_FIELD_SIZE_LIMIT)
     try:
         with open(output, newline="", encoding="utf-8") as f:
-            rows = list(csv.DictReader(f))
-    except (OSError, UnicodeDecodeError, csv.Error):
-        return {}
-    return {r["sha256"]: r for r in rows if r.get("sha256") and r.get("verdict")
-            not in ("timed out",)}
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            header = reader.fieldnames or []
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise GradeError(f"{output} exists but cannot be read as a grade sheet ({e}); give "
+                         "another -o, or --regrade to replace it") from None
+    finally:
+        csv.field_size_limit(old)
+    if header and not {"sha256", "verdict"} <= set(header):
+        raise GradeError(f"{output} exists and is not a grade sheet; give another -o")
+    return rows
 
 
 def _write_atomic(output: Path, rows: list[dict]) -> None:
@@ -201,9 +261,11 @@ def _write_atomic(output: Path, rows: list[dict]) -> None:
     fd, tmp = tempfile.mkstemp(prefix=".grades-", suffix=".csv.part", dir=parent)
     try:
         with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
-            w = csv.DictWriter(f, CSV_FIELDS)
+            w = csv.DictWriter(f, CSV_FIELDS, extrasaction="ignore")
             w.writeheader()
-            w.writerows(rows)
+            for row in rows:
+                w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
+                    k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
@@ -213,113 +275,121 @@ def _write_atomic(output: Path, rows: list[dict]) -> None:
             os.unlink(tmp)
 
 
+# ------------------------------------------------------------------------------------------
+# The batch
+
+
 def _warm_up() -> None:
     """Import what every worker needs once, before forking, so no child pays for it."""
-    from . import evaluate, solver, validate  # noqa: F401
+    from .. import evaluate, solver, validate  # noqa: F401
     evaluate.parse("=IF(A1<=B1,SUM(C1:C2),0)")
 
 
-def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
+@dataclass
+class BatchResult:
+    output: Path
+    rows: list = field(default_factory=list)
+    skipped_done: int = 0                      #: graded before with the same settings
+    skipped_other: dict = field(default_factory=dict)   #: suffix -> files not spreadsheets
+
+    @property
+    def internal_errors(self) -> list[str]:
+        return [r["file"] for r in self.rows if r["verdict"] == "internal error"]
+
+    def summary(self) -> str:
+        verdicts = [r["verdict"] for r in self.rows]
+        parts = [f"{verdicts.count(v)} {v}" for v in ("pass", "fail", "error", "timed out",
+                                                      "too large", "internal error")
+                 if verdicts.count(v)]
+        text = (f"graded {len(self.rows)} file(s) into {self.output}: {', '.join(parts)}"
+                + (f" ({self.skipped_done} already graded, skipped)"
+                   if self.skipped_done else ""))
+        if self.skipped_other:
+            n = sum(self.skipped_other.values())
+            kinds = ", ".join(f"{k} {s}" for s, k in sorted(self.skipped_other.items()))
+            text += (f"\nskipped {n} file(s) that are not spreadsheets ({kinds}); name a file "
+                     "to grade it anyway")
+        return text
+
+
+def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
                 jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
-                weights: dict | None = None, regrade: bool = False, convert_ods: bool = False,
-                progress: bool = False) -> str:
-    """Grade every file; returns the closing summary. The CSV is kept valid throughout."""
+                weights: dict | None = None, regrade: bool = False,
+                convert_ods: bool = False, settings_extra: dict | None = None,
+                on_progress=None) -> BatchResult:
+    """Grade every file; the CSV is kept valid throughout. ``on_progress(done, total)`` is
+    called as files finish."""
     output = Path(output)
     if output.is_dir():
         raise GradeError(f"{output} is a directory; give a CSV file name")
     if not (output.parent if str(output.parent) else Path(".")).is_dir():
         raise GradeError(f"folder {output.parent} does not exist")
-    files = expand(paths, output)
-    if not files:
-        raise GradeError("no files to grade in " + ", ".join(map(str, paths)))
-    previous = {} if regrade else _read_previous(output)
-    digests: list[str] = []
-    for f in files:
-        try:
-            digests.append(sha256(f) if f.is_file() else "")
-        except OSError:
-            digests.append("")
-    rows: list[dict | None] = [None] * len(files)
+    items, skipped_other = expand(paths, output)
+    if not items:
+        raise GradeError("no files to grade in " + ", ".join(map(str, paths))
+                         + ("" if not skipped_other else " (only files that are not "
+                            "spreadsheets; name one to grade it)"))
+    previous_rows = _read_previous(output)
+    if regrade:
+        previous_rows = []
+    key = settings_key(engine, tol, weights, convert_ods, settings_extra)
+    previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
+                if r.get("sha256") and r.get("verdict") not in ("timed out", "internal error")}
+    result = BatchResult(output, skipped_other=skipped_other)
+    rows: list[dict | None] = [None] * len(items)
     todo = []
-    skipped = 0
-    for i, (f, d) in enumerate(zip(files, digests)):
-        if d and d in previous:
-            rows[i] = dict(previous[d], file=str(f))
-            skipped += 1
-        elif not d:
-            _, err = check_file(f)   # missing, a directory, unreadable: a one-line error
-            rows[i] = _row_for(f, "", None, err or f"{f}: cannot be read", weights)
+    for i, item in enumerate(items):
+        if item.problem:
+            rows[i] = _row(item.path, "", Outcome("unusable", message=item.problem), weights,
+                           key)
         else:
             todo.append(i)
     _write_atomic(output, [r for r in rows if r is not None])
     jobs = jobs or os.cpu_count() or 1
     _warm_up()
-    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
-    running: dict[int, tuple] = {}
+    keys = frozenset(previous)
+    running: dict[int, worker.Job] = {}
     queue = list(todo)
     done = 0
-    bar = None
-    if progress:
-        import click
-        bar = click.progressbar(length=len(todo), label="grading", file=None)
-        bar.__enter__()
-    try:
-        while queue or running:
-            while queue and len(running) < jobs:
-                i = queue.pop(0)
-                recv, send = ctx.Pipe(duplex=False)
-                proc = ctx.Process(target=_worker, args=(
-                    str(files[i]), digests[i], engine, tol, memory_mb, weights, convert_ods,
-                    send), daemon=True)
-                proc.start()
-                send.close()
-                running[i] = (proc, recv, time.monotonic())
-            time.sleep(0.01)
-            for i in list(running):
-                proc, recv, started = running[i]
-                row = None
-                if recv.poll():
-                    try:
-                        row = recv.recv()
-                    except (EOFError, OSError):
-                        row = None
-                    proc.join(5)
-                elif not proc.is_alive():
-                    proc.join()
-                    code = proc.exitcode
-                    why = (f"{files[i].name} is too large: the worker ran out of memory"
-                           if code in (-signal.SIGKILL, -signal.SIGSEGV, 1) else
-                           f"{files[i].name}: the worker stopped (exit code {code})")
-                    row = _row_for(files[i], digests[i], None, why, weights)
-                elif time.monotonic() - started > timeout_s:
-                    proc.kill()
-                    proc.join()
-                    row = _row_for(files[i], digests[i], None,
-                                   f"timed out after {timeout_s:g} s", weights)
-                elif _rss_mb(proc.pid) > memory_mb:
-                    proc.kill()
-                    proc.join()
-                    row = _row_for(files[i], digests[i], None,
-                                   f"{files[i].name} is too large: it needed more than "
-                                   f"{memory_mb} MB of memory", weights)
-                if row is None:
-                    continue
-                recv.close()
-                del running[i]
-                rows[i] = row
-                done += 1
-                _write_atomic(output, [r for r in rows if r is not None])
-                if bar is not None:
-                    bar.update(1)
-    finally:
-        for proc, recv, _ in running.values():
-            proc.kill()
-            proc.join()
-        if bar is not None:
-            bar.__exit__(None, None, None)
-    final = [r for r in rows if r is not None]
-    verdicts = [r["verdict"] for r in final]
-    parts = [f"{verdicts.count(v)} {v}" for v in ("pass", "fail", "error", "timed out",
-                                                  "too large") if verdicts.count(v)]
-    return (f"graded {len(final)} file(s) into {output}: {', '.join(parts)}"
-            + (f" ({skipped} already graded, skipped)" if skipped else ""))
+    with worker.stop_on_sigterm():
+        try:
+            while queue or running:
+                while queue and len(running) < jobs:
+                    i = queue.pop(0)
+                    running[i] = worker.Job(
+                        _grade_work, (str(items[i].path), keys, key, engine, tol, weights,
+                                      convert_ods),
+                        label=items[i].path.name, timeout_s=timeout_s, memory_mb=memory_mb)
+                worker.wait_any(running.values())
+                for i in list(running):
+                    out = running[i].poll()
+                    if out is None:
+                        continue
+                    del running[i]
+                    digest = out.notes[0] if out.notes else ""
+                    if out.kind == "ok" and out.value is None:
+                        rows[i] = dict(previous[(digest, key)], file=str(items[i].path))
+                        result.skipped_done += 1
+                    elif out.kind == "ok":
+                        rows[i] = out.value
+                    else:
+                        rows[i] = _row(items[i].path, digest, out, weights, key)
+                    done += 1
+                    _write_atomic(output, [r for r in rows if r is not None])
+                    if on_progress is not None:
+                        on_progress(done, len(todo))
+        finally:
+            for job in running.values():
+                job.kill()
+    result.rows = [r for r in rows if r is not None]
+    return result
+
+
+def grade_files(paths, output, *, progress: bool = False, **kw) -> str:
+    """Grade every file; returns the closing summary (see :func:`grade_batch`)."""
+    return grade_batch(paths, output, **kw).summary()
+
+
+__all__ = ["grade_batch", "grade_files", "check_file", "check_outcome", "validate_isolated",
+           "load_weights", "settings_key", "cap_names", "GradeError", "BatchResult",
+           "CSV_FIELDS", "Item", "expand"]
