@@ -38,6 +38,8 @@ FIELD_CHARS = {"programmer": 200, "failed_checks": 300, "error": 1000}
 #: Verdict of a row, by kind of outcome.
 VERDICTS = {"unusable": "error", "died": "error", "too large": "too large",
             "timed out": "timed out", "internal": "internal error"}
+#: Verdicts a rerun does not reuse: they depend on the limits or on a bug, not on the file.
+NOT_KEPT = ("timed out", "too large", "internal error")
 
 
 class GradeError(RocketsheetError):
@@ -334,7 +336,8 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
         previous_rows = []
     key = settings_key(engine, tol, weights, convert_ods, settings_extra)
     previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
-                if r.get("sha256") and r.get("verdict") not in ("timed out", "internal error")}
+                if r.get("sha256") and r.get("verdict") not in NOT_KEPT
+                and not r.get("error", "").startswith(worker.DIED)}
     result = BatchResult(output, skipped_other=skipped_other)
     rows: list[dict | None] = [None] * len(items)
     todo = []

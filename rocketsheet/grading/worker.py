@@ -30,6 +30,8 @@ BACKSTOP_MB = 1024
 #: How often the parent looks at the clock and at resident memory, seconds.
 TICK_S = 0.05
 PR_SET_PDEATHSIG = 1
+#: How the message of a worker that died without a result begins.
+DIED = "the worker checking"
 
 
 @dataclass(frozen=True)
@@ -188,7 +190,7 @@ class Job:
         hint = (" (the kernel does this when memory runs out)" if code == -signal.SIGKILL
                 else "")
         return Outcome("died", exitcode=code, message=(
-            f"the worker checking {self.label} stopped without a result: {why}{hint}"))
+            f"{DIED} {self.label} stopped without a result: {why}{hint}"))
 
     def kill(self) -> None:
         """SIGKILL the child's whole process group, then reap the child."""
