@@ -37,7 +37,7 @@ def test_readme_starts_with_the_two_setup_commands():
 
 def test_exit_codes_documented():
     text = readme()
-    for code in ("| 0 |", "| 1 |", "| 2 |"):
+    for code in ("| 0 |", "| 1 |", "| 2 |", "| 3 |"):
         assert code in text
     assert "Grading untrusted files" in text
 
