@@ -311,3 +311,29 @@ def test_terminal_and_html():
     assert safetext.terminal("x" * 500) == "x" * 299 + "…"
     assert safetext.terminal_block("a\x1b[2J\nb\tc\r\n") == "a\nb c\n"
     assert safetext.html('<script>"&\'') == "&lt;script&gt;&quot;&amp;&#x27;"
+
+
+def test_an_existing_output_that_is_not_a_grade_sheet_is_never_overwritten(tmp_path):
+    from conftest import run_cli
+    team_workbook(tmp_path / "team.xlsx")
+    roster = tmp_path / "roster.csv"
+    roster.write_text("student,email\nAda,ada@example.org\n")
+    r = run_cli("grade", str(tmp_path / "team.xlsx"), "-o", str(roster), "--regrade")
+    assert r.returncode == 2 and "is not a grade sheet; give another -o" in r.stderr
+    assert roster.read_text() == "student,email\nAda,ada@example.org\n"
+    sheet = tmp_path / "g.csv"                 # a grade sheet edited by hand past the limit
+    sheet.write_text("file,sha256,verdict\nx," + "a" * 200_000 + ",pass\n")
+    r = run_cli("grade", str(tmp_path / "team.xlsx"), "-o", str(sheet))
+    assert r.returncode == 2 and "cannot be read as a grade sheet" in r.stderr, r.stderr
+    assert sheet.stat().st_size > 200_000
+
+
+def test_failed_checks_capped_with_a_count():
+    from rocketsheet.grading.batch import FIELD_CHARS, cap_names
+    names = [f"Numerical: column {i}" for i in range(40)]
+    text = cap_names(names)
+    listed, _, rest = text.partition("; … and ")
+    shown = listed.split("; ")
+    assert shown == names[:len(shown)] and len(text) <= FIELD_CHARS["failed_checks"]
+    assert rest == f"{40 - len(shown)} more (40 failed)"
+    assert cap_names(names[:2]) == "Numerical: column 0; Numerical: column 1"
