@@ -1,0 +1,380 @@
+"""Reading one worksheet part: two readers held to the same cells.
+
+A fast reader on regular expressions for the common, well-formed case, and a streaming one on
+expat for everything else (tests/test_xlsx_reader.py holds them to the same cells on crafted
+parts). Document type declarations are refused outright (OOXML has none), which rules out
+entity expansion and external entities, as defusedxml does.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from xml.parsers import expat
+
+from ..errors import UnreadableWorkbook
+from ..refs import cell_ref, col_index
+from .limits import MAX_CELLS
+
+
+@dataclass
+class SheetData:
+    title: str
+    formulas: dict = field(default_factory=dict)   #: (row, col) -> formula text "=..."
+    constants: dict = field(default_factory=dict)  #: (row, col) -> typed value
+    cached: dict = field(default_factory=dict)     #: (row, col) -> cached value of formulas
+    array_formulas: set = field(default_factory=set)  #: cells holding array formulas
+    max_row: int = 0
+    max_col: int = 0
+
+
+class _Refused(Exception):
+    pass
+
+
+def _refuse(*args):
+    raise _Refused()
+
+
+def _parser(start, end=None, text=None):
+    p = expat.ParserCreate()
+    p.StartDoctypeDeclHandler = _refuse
+    p.EntityDeclHandler = _refuse
+    p.UnparsedEntityDeclHandler = _refuse
+    p.ExternalEntityRefHandler = _refuse
+    p.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
+    p.buffer_text = True
+    if start:
+        p.StartElementHandler = start
+    if end:
+        p.EndElementHandler = end
+    if text:
+        p.CharacterDataHandler = text
+    return p
+
+
+def _local(name: str) -> str:
+    return name.rsplit(":", 1)[-1]
+
+
+_CELL_REF = re.compile(r"^\$?([A-Z]{1,3})\$?(\d+)$")
+_ERRORS = {"#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A",
+           "#GETTING_DATA"}
+
+
+def _translator(*args):
+    from openpyxl.formula.translate import Translator   # only for shared formulas
+    return Translator(*args)
+
+
+# ------------------------------------------------------------------------------------------
+# Sheet parts. Two readers give the same cells (tests/test_xlsx_reader.py holds them to it on
+# crafted parts): a fast one on regular expressions for the common, well-formed case, and the
+# expat one for everything else. Every pattern of the fast reader stops at the next "<", so its
+# work is linear in the size of the part; it hands the part to the expat reader whenever it
+# does not account for every "<c" tag, every attribute and every child of a cell.
+
+_NS = r"(?:[\w.-]+:)?"
+#: One cell: attributes (no "<" or ">" inside), then "/>" or a body that holds no other cell.
+_RX_CELL = re.compile(
+    rf"<{_NS}c(\s[^<>]*?)?(?:/>|>([^<]*+(?:<(?!/?{_NS}c[\s/>])[^<]*+)*+)</{_NS}c\s*>)")
+#: Every start of a cell tag, to prove the cell pattern met each one.
+_RX_CELL_START = re.compile(rf"<{_NS}c[\s/>]")
+_RX_ATTRS = re.compile(r'(?:\s+[\w:.-]+="[^"<]*")*\s*')
+_RX_ATTR = re.compile(r'([\w:.-]+)="([^"<]*)"')
+#: A cell's children, in schema order: f?, v?, is? (anything else: the expat reader).
+_RX_INNER = re.compile(
+    rf"\s*(?:<{_NS}f(\s[^<>]*?)?(/>|>([^<]*)</{_NS}f\s*>)\s*)?"
+    rf"(?:(?:<{_NS}v\s*/>()|<{_NS}v\s*>([^<]*)</{_NS}v\s*>)\s*)?"
+    rf"(?:<{_NS}is\s*>(?:<{_NS}t(?:\s[^<>]*?)?>([^<]*)</{_NS}t\s*>|(.*?))</{_NS}is\s*>\s*)?",
+    re.S)
+_RX_R = re.compile(r'\sr="([A-Z]{1,3})([0-9]+)"')
+_RX_T_ATTR = re.compile(r'\st="(\w*)"')
+#: The pieces of an inline string: text runs, run properties and phonetic runs (skipped).
+_RX_IS_TOKEN = re.compile(
+    rf"\s+|<{_NS}t(?:\s[^<>]*?)?(?:/>|>([^<]*)</{_NS}t\s*>)"
+    rf"|<{_NS}r\s*>|</{_NS}r\s*>|<{_NS}rPr\s*>(?:\s*<[\w:.-]+(?:\s[^<>]*?)?/>)*\s*</{_NS}rPr\s*>"
+    rf"|<{_NS}rPh(?:\s[^<>]*?)?>\s*<{_NS}t(?:\s[^<>]*?)?>[^<]*</{_NS}t\s*>\s*</{_NS}rPh\s*>"
+    rf"|<{_NS}phoneticPr(?:\s[^<>]*?)?/>")
+_RX_ENTITY = re.compile(r"&(#x[0-9A-Fa-f]+|#[0-9]+|lt|gt|amp|quot|apos);")
+_NAMED = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
+
+
+class _Fallback(Exception):
+    """The regular-expression reader met something only a real XML parser should read."""
+
+
+def _unescape(text: str) -> str:
+    """XML text as a parser gives it: line ends normalised, the five entities and character
+    references replaced; anything else with "&" is left to the parser."""
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    if "&" not in text:
+        return text
+    if text.count("&") != len(_RX_ENTITY.findall(text)):
+        raise _Fallback()
+
+    def sub(m):
+        e = m.group(1)
+        if e[0] == "#":
+            try:
+                return chr(int(e[2:], 16) if e[1] in "xX" else int(e[1:]))
+            except (ValueError, OverflowError):
+                raise _Fallback() from None
+        return _NAMED[e]
+    return _RX_ENTITY.sub(sub, text)
+
+
+def _inline_text(body: str) -> str:
+    """The text of an <is> element: every run's <t>, phonetic runs left out."""
+    out, pos, depth = [], 0, 0
+    match = _RX_IS_TOKEN.match
+    while pos < len(body):
+        m = match(body, pos)
+        if m is None:
+            raise _Fallback()
+        tok = m.group(0)
+        if m.group(1) is not None:
+            out.append(m.group(1))
+        elif tok.lstrip().startswith("</"):
+            depth -= 1
+        elif tok.startswith("<") and _local(tok[1:].split(">", 1)[0].split()[0]) == "r":
+            depth += 1
+        if depth not in (0, 1):
+            raise _Fallback()
+        pos = m.end()
+    if depth:
+        raise _Fallback()
+    return _unescape("".join(out))
+
+
+def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, total, path):
+    """The common case, read with regular expressions. The caller checked the part is
+    well-formed XML with no DOCTYPE, comment or CDATA section (no "<!")."""
+    formulas, constants, cached = sd.formulas, sd.constants, sd.cached
+    unescape = _unescape
+    max_row = max_col = 0
+    count = 0
+    attrs_ok, inner_of = _RX_ATTRS.fullmatch, _RX_INNER.fullmatch
+    find_r, find_t = _RX_R.search, _RX_T_ATTR.search
+    for m in _RX_CELL.finditer(data):
+        attrs, inner = m.groups()
+        if not attrs or attrs_ok(attrs) is None:
+            raise _Fallback()
+        cm = find_r(attrs)
+        if cm is None:
+            raise _Fallback()
+        r, c = int(cm.group(2)), col_index(cm.group(1))
+        if 't="' in attrs:
+            tm = find_t(attrs)
+            kind = tm.group(1) if tm else "n"
+        else:
+            kind = "n"
+        count += 1
+        if not inner or inner.isspace():
+            continue
+        im = inner_of(inner)
+        if im is None:
+            raise _Fallback()
+        fattrs, fclose, ftext, vempty, vtext, isplain, isrich = im.groups()
+        if vempty is not None:
+            vtext = ""
+        if kind == "inlineStr" and isplain is not None:
+            v = unescape(isplain)
+        elif kind == "inlineStr" and isrich is not None:
+            v = _inline_text(isrich)
+        else:
+            v = unescape(vtext) if vtext is not None else None
+        if fclose is not None:
+            fa = {}
+            if fattrs:
+                if attrs_ok(fattrs) is None:
+                    raise _Fallback()
+                fa = dict(_RX_ATTR.findall(fattrs))
+            if "t" in fa or ftext is None:       # shared, array, data table, or <f/>
+                st = {"key": (r, c), "t": kind, "f": unescape(ftext)
+                      if ftext is not None else ("" if fa.get("t") != "shared" else None),
+                      "ftype": fa.get("t"), "si": fa.get("si"), "v": v}
+                _store(sd, st, shared, masters, Translator)
+                continue
+            text = unescape(ftext)
+            if text.strip():
+                formulas[(r, c)] = "=" + text
+                cached[(r, c)] = _value(kind, v, shared)
+                if r > max_row:
+                    max_row = r
+                if c > max_col:
+                    max_col = c
+                continue
+        value = _value(kind, v, shared)
+        if value is None or value == "":
+            continue
+        constants[(r, c)] = value
+        if r > max_row:
+            max_row = r
+        if c > max_col:
+            max_col = c
+    if count != len(_RX_CELL_START.findall(data)):
+        raise _Fallback()               # some "<c" tag the pattern did not account for
+    sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
+    total[0] += count
+    if total[0] > MAX_CELLS:
+        raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} cells")
+
+
+def _well_formed(raw: bytes) -> None:
+    """Parse with no handlers (C speed): raise ExpatError on malformed XML, so the fast
+    reader never reads a part the expat reader would refuse."""
+    _parser(None).Parse(raw, True)
+
+
+def parse_sheet(raw: bytes, title: str, shared: list, total: list | None = None,
+                path: Path = Path("sheet.xml"), Translator=None, reader: str = "auto"):
+    """One worksheet part's cells. ``reader``: "auto" (fast, else expat), "fast" or "xml"."""
+    Translator = Translator or _translator
+    total = [0] if total is None else total
+    if reader != "xml" and b"<!" not in raw:
+        _well_formed(raw)
+        sd = SheetData(title)
+        before = total[0]
+        try:
+            _read_sheet_fast(raw.decode("utf-8"), sd, shared, {}, Translator, total, path)
+            return sd
+        except (_Fallback, UnicodeDecodeError):
+            total[0] = before
+            if reader == "fast":
+                raise _Fallback() from None
+    elif reader == "fast":
+        raise _Fallback()
+    return _parse_sheet_xml(raw, title, shared, total, path, Translator)
+
+
+def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> SheetData:
+    sd = SheetData(title)
+    st = {"row": 0, "col": 0, "t": "n", "key": None, "in": None, "f": None, "ftype": None,
+          "si": None, "v": None, "is": None, "skip": 0, "buf": []}
+    masters: dict[str, tuple[str, int, int]] = {}
+
+    def start(tag, a):
+        t = _local(tag)
+        if t == "c":
+            ref = a.get("r")
+            if ref:
+                m = _CELL_REF.match(ref)
+                if not m:
+                    raise ValueError(f"bad cell reference {ref[:20]!r}")
+                st["col"], st["row"] = col_index(m.group(1)), int(m.group(2))
+            else:
+                st["col"] += 1
+            st["t"] = a.get("t", "n")
+            st["key"] = (st["row"], st["col"])
+            st["f"] = st["v"] = st["ftype"] = st["si"] = st["is"] = None
+            st["in"], st["skip"] = None, 0
+        elif st["key"] is None:
+            if t == "row":
+                r = a.get("r")
+                st["row"] = int(r) if r else st["row"] + 1
+                st["col"] = 0
+        elif t == "f":
+            st["in"], st["buf"] = "f", []
+            st["ftype"], st["si"] = a.get("t"), a.get("si")
+        elif t == "v":
+            st["in"], st["buf"] = "v", []
+        elif t == "is":
+            st["in"], st["buf"] = "is", []
+        elif t in ("rPh", "phoneticPr"):
+            st["skip"] += 1
+        elif t == "t" and st["in"] == "is" and not st["skip"]:
+            st["in"] = "is-t"
+
+    def text(data):
+        if st["in"] in ("f", "v", "is-t"):
+            st["buf"].append(data)
+
+    def end(tag):
+        t = _local(tag)
+        if st["key"] is None:
+            return
+        if t == "f" and st["in"] == "f":
+            st["f"] = "".join(st["buf"])
+            st["in"] = None
+        elif t == "v" and st["in"] == "v":
+            st["v"] = "".join(st["buf"])
+            st["in"] = None
+        elif t == "t" and st["in"] == "is-t":
+            st["in"] = "is"
+        elif t in ("rPh", "phoneticPr"):
+            st["skip"] -= 1
+        elif t == "is" and st["in"] == "is":
+            st["is"] = "".join(st["buf"])
+            st["in"] = None
+        elif t == "c":
+            if st["t"] == "inlineStr" and st["is"] is not None:
+                st["v"] = st["is"]
+            _store(sd, st, shared, masters, Translator)
+            st["key"] = None
+            st["in"] = None
+            total[0] += 1
+            if total[0] > MAX_CELLS:
+                raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} "
+                                         "cells")
+    p = _parser(start, end, text)
+    p.Parse(raw, True)
+    return sd
+
+
+def _value(kind: str, v: str | None, shared: list):
+    if v is None or (v == "" and kind not in ("str", "inlineStr", "s")):
+        return None
+    if kind == "s":
+        return shared[int(v)]
+    if kind in ("str", "inlineStr"):
+        return v
+    if kind == "b":
+        return v.strip() in ("1", "true")
+    if kind == "e":
+        from ..fastcalc import XlErr      # a typed error value, e.g. #N/A
+        return XlErr(v.strip())
+    if kind == "d":
+        return v
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> None:
+    key = st["key"]
+    r, c = key
+    ftype, ftext = st["ftype"], st["f"]
+    is_formula = ftext is not None or ftype == "shared"
+    if is_formula:
+        text = ftext or ""
+        if ftype == "shared":
+            si = st["si"]
+            if text:
+                masters[si] = (text, r, c)
+            elif si in masters:
+                mtext, mr, mc = masters[si]
+                text = Translator("=" + mtext, cell_ref(mr, mc)).translate_formula(
+                    cell_ref(r, c))[1:]
+            else:
+                raise ValueError("a shared formula before its master cell")
+        if not text.strip():
+            is_formula = False
+        else:
+            sd.formulas[key] = "=" + text
+            if ftype == "array":
+                sd.array_formulas.add(key)
+            elif ftype not in (None, "normal", "shared"):
+                sd.array_formulas.add(key)        # data tables: not evaluated by the fast engine
+            cached = _value(st["t"], st["v"], shared)
+            sd.cached[key] = cached
+    if not is_formula:
+        v = _value(st["t"], st["v"], shared)
+        if v is None or v == "":
+            return
+        sd.constants[key] = v
+    sd.max_row = max(sd.max_row, r)
+    sd.max_col = max(sd.max_col, c)
