@@ -262,8 +262,10 @@ def test_validate_limits_and_internal_errors(tmp_path):
     assert r.returncode == 2 and r.stderr.decode() == "Error: timed out after 1 s\n"
     r = driver("validate", str(tmp_path / "hog.xlsx"), "--memory-mb", "300")
     assert r.returncode == 2
-    assert r.stderr.decode() == ("Error: hog.xlsx is too large: it needed more than 300 MB "
-                                 "of memory\n")
+    # the parent's watch on resident memory, or the address-space backstop, whichever first
+    assert r.stderr.decode() in ("Error: hog.xlsx is too large: it needed more than 300 MB "
+                                 "of memory\n",
+                                 "Error: hog.xlsx is too large: over the 300 MB memory limit\n")
     r = driver("validate", str(tmp_path / "bug.xlsx"))
     assert r.returncode == 3, r.stderr
     assert r.stderr.decode().startswith("Error: internal error while checking bug.xlsx: "
@@ -337,3 +339,13 @@ def test_failed_checks_capped_with_a_count():
     assert shown == names[:len(shown)] and len(text) <= FIELD_CHARS["failed_checks"]
     assert rest == f"{40 - len(shown)} more (40 failed)"
     assert cap_names(names[:2]) == "Numerical: column 0; Numerical: column 1"
+
+
+def test_validate_refuses_a_fifo_without_blocking(tmp_path):
+    from conftest import run_cli
+    os.mkfifo(tmp_path / "pipe.xlsx")
+    os.symlink(tmp_path / "pipe.xlsx", tmp_path / "link.xlsx")
+    for name in ("pipe.xlsx", "link.xlsx"):
+        r = run_cli("validate", str(tmp_path / name), "--timeout", "5", timeout=30)
+        assert r.returncode == 2
+        assert r.stderr == f"Error: {tmp_path / name} is a FIFO (named pipe), not a workbook file\n"
