@@ -189,8 +189,7 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
             click.echo(json.dumps({"file": path, "passed": False, "checks": [],
                                    "apogee_m": {"found": None, "expected": None},
                                    "errors": [out.message], "kind": out.kind}, indent=2))
-        internal = out.kind == "internal" or (out.kind == "died" and out.exitcode != -9)
-        raise _fail(out.message, EXIT_INTERNAL if internal else EXIT_UNUSABLE)
+        raise _fail(out.message, EXIT_INTERNAL if out.is_bug else EXIT_UNUSABLE)
     passed, text = out.value
     _echo(text)
     raise click.exceptions.Exit(EXIT_OK if passed else EXIT_FAILED)

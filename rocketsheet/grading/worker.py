@@ -42,6 +42,13 @@ class Outcome:
     notes: tuple = ()          #: what the work sent on the way (e.g. the file's sha256)
     exitcode: int | None = None
 
+    @property
+    def is_bug(self) -> bool:
+        """An exception inside our code, or a worker that crashed (not one the kernel killed
+        for memory, which SIGKILL usually means)."""
+        return self.kind == "internal" or (self.kind == "died"
+                                           and self.exitcode != -signal.SIGKILL)
+
 
 def internal_message(path: str | Path, exc: BaseException) -> str:
     """A short line for an exception inside our own code: the file, the exception and the
