@@ -28,7 +28,7 @@ from ..errors import RocketsheetError
 from ..validate import DEFAULT_WEIGHTS, Tolerances
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
-from .collect import Item, expand
+from .collect import Item, collect
 from .worker import Outcome, internal_message
 
 CSV_FIELDS = ("file", "sha256", "programmer", "verdict", "score", "failed_checks",
@@ -326,7 +326,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
         raise GradeError(f"{output} is a directory; give a CSV file name")
     if not (output.parent if str(output.parent) else Path(".")).is_dir():
         raise GradeError(f"folder {output.parent} does not exist")
-    items, skipped_other = expand(paths, output)
+    items, skipped_other = collect(paths, output)
     if not items:
         raise GradeError("no files to grade in " + ", ".join(map(str, paths))
                          + ("" if not skipped_other else " (only files that are not "
@@ -388,6 +388,19 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
     return result
 
 
+def expand(paths, output) -> list[Path]:
+    """The paths a batch would grade, in order (see collect.collect for the items)."""
+    return [item.path for item in collect(paths, Path(output))[0]]
+
+
+def sha256(path: str | Path) -> str:
+    """SHA-256 of a regular file, hex (opened without following a link or blocking)."""
+    digest, problem = _open_and_hash(Path(path))
+    if problem is not None:
+        raise OSError(problem.message)
+    return digest
+
+
 def grade_files(paths, output, *, progress: bool = False, **kw) -> str:
     """Grade every file; returns the closing summary (see :func:`grade_batch`)."""
     return grade_batch(paths, output, **kw).summary()
@@ -395,4 +408,4 @@ def grade_files(paths, output, *, progress: bool = False, **kw) -> str:
 
 __all__ = ["grade_batch", "grade_files", "check_file", "check_outcome", "validate_isolated",
            "load_weights", "settings_key", "cap_names", "GradeError", "BatchResult",
-           "CSV_FIELDS", "Item", "expand"]
+           "CSV_FIELDS", "Item", "collect", "expand", "sha256"]

@@ -47,7 +47,7 @@ def _not_a_file(path: Path, st: os.stat_result) -> str | None:
     return None
 
 
-def expand(paths, output: Path) -> tuple[list[Item], dict[str, int]]:
+def collect(paths, output: Path) -> tuple[list[Item], dict[str, int]]:
     """Items to grade, in order (each path as given, each folder walked in name order), and
     the files skipped for not being spreadsheets, counted by suffix."""
     items: list[Item] = []
