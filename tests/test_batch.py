@@ -181,6 +181,8 @@ def test_skipped_files_are_graded_when_named(graded):
 
 
 def _workers_of(pid: int) -> list[int]:
+    """Children of ``pid`` that lead their own process group: its workers (a short-lived
+    helper process a library may start at import time does not count)."""
     kids = []
     for d in os.listdir("/proc"):
         if d.isdigit():
@@ -189,7 +191,7 @@ def _workers_of(pid: int) -> list[int]:
                     fields = f.read().rsplit(")", 1)[1].split()
             except OSError:
                 continue
-            if int(fields[1]) == pid:
+            if int(fields[1]) == pid and int(fields[2]) == int(d):
                 kids.append(int(d))
     return kids
 

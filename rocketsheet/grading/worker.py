@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import ctypes
 import multiprocessing as mp
+import multiprocessing.popen_fork  # noqa: F401 - imported now, not lazily in a signal window
 import os
 import signal
 import time
@@ -79,13 +80,13 @@ def die_with_parent(parent_pid: int) -> None:
 
 
 def _child(fn, args, label: str, memory_mb: int, conn, parent_pid: int) -> None:
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)     # not the parent's handler
+    signal.signal(signal.SIGINT, signal.SIG_IGN)      # the parent decides when we stop
     try:
         os.setpgid(0, 0)
     except OSError:
         pass
     die_with_parent(parent_pid)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)      # the parent decides when we stop
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
         import resource
         limit = (memory_mb + BACKSTOP_MB) * 2**20
