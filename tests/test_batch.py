@@ -1,6 +1,9 @@
 """Issue 14, sections 2 and 3, and issue 9's class-scale grading: a hostile class folder graded
 with `--timeout 10 --memory-mb 300` gets exactly one row per file, no formula in the CSV, no
-control character on the terminal, and workers that die with their parent."""
+control character on the terminal, and workers that die with their parent.
+
+The corpus is built and graded once per module (about 6 s on an idle machine: one file goes
+through the formulas engine); the tests marked slow read that run or start the CLI again."""
 
 from __future__ import annotations
 
@@ -89,6 +92,7 @@ def graded(tmp_path_factory):
             "seconds": time.monotonic() - t}
 
 
+@pytest.mark.slow
 def test_every_file_gets_exactly_one_row(graded):
     r, subs = graded["run"], graded["subs"]
     rows = list(csv.DictReader(graded["out"].open(newline="", encoding="utf-8")))
@@ -120,6 +124,7 @@ def test_every_file_gets_exactly_one_row(graded):
     assert graded["seconds"] < 60, graded["seconds"]
 
 
+@pytest.mark.slow
 def test_no_csv_field_is_a_formula(graded):
     fields = [f for row in raw_fields(graded["out"]) for f in row]
     bad = [f for f in fields if f.startswith(safetext.FORMULA_START) and not NUMBER.fullmatch(f)]
@@ -141,6 +146,7 @@ def test_no_csv_field_is_a_formula(graded):
     assert len(huge) == 200 and huge.endswith("…")
 
 
+@pytest.mark.slow
 def test_no_control_character_reaches_the_terminal(graded):
     r = graded["run"]
     out = assert_terminal_safe(r.stdout)
@@ -155,6 +161,7 @@ def test_no_control_character_reaches_the_terminal(graded):
     assert "PASS" not in out
 
 
+@pytest.mark.slow
 def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     """The 1 MB name no longer breaks reading the CSV back: a rerun skips what was graded;
     a rerun with another tolerance grades everything again."""
@@ -171,6 +178,7 @@ def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     assert len(rows) == 2 and rows[0]["settings"] != before[0]["settings"]
 
 
+@pytest.mark.slow
 def test_skipped_files_are_graded_when_named(graded):
     subs = graded["subs"]
     out = graded["root"] / "named.csv"
@@ -204,6 +212,7 @@ def _alive(pid: int) -> bool:
         return False
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux")
 def test_killing_the_parent_kills_its_workers(tmp_path):
     """One parent is SIGKILLed (nothing of ours runs: PR_SET_PDEATHSIG), the other SIGTERMed
@@ -255,6 +264,7 @@ def test_worker_never_blocks_on_a_fifo(tmp_path):
         signal.alarm(0)
 
 
+@pytest.mark.slow
 def test_validate_limits_and_internal_errors(tmp_path):
     team_workbook(tmp_path / "sleep.xlsx")
     team_workbook(tmp_path / "hog.xlsx")
