@@ -340,6 +340,8 @@ def test_an_existing_output_that_is_not_a_grade_sheet_is_never_overwritten(tmp_p
     r = run_cli("grade", str(tmp_path / "team.xlsx"), "-o", str(sheet))
     assert r.returncode == 2 and "cannot be read as a grade sheet" in r.stderr, r.stderr
     assert sheet.stat().st_size > 200_000
+    r = run_cli("grade", str(tmp_path / "team.xlsx"), "-o", str(sheet), "--regrade")
+    assert r.returncode == 0 and len(list(csv.DictReader(sheet.open()))) == 1, r.stderr
 
 
 def test_failed_checks_capped_with_a_count():

@@ -237,25 +237,27 @@ def _row(path: Path, digest: str, out: Outcome, weights, key: str) -> dict:
 # The CSV
 
 
-def _read_previous(output: Path) -> list[dict]:
-    """The rows of an earlier run, or [] when there is none; GradeError when the file is
-    there but is not a grade sheet this program can read (it is never overwritten then)."""
+def _read_previous(output: Path, regrade: bool = False) -> list[dict]:
+    """The rows of an earlier run ([] when there is none, or with ``regrade``). GradeError
+    when the file is there but is not a grade sheet (it is never overwritten then), or when
+    its rows cannot be read back and ``regrade`` was not asked for."""
     if not output.exists():
         return []
     old = csv.field_size_limit(safetext.CSV_FIELD_SIZE_LIMIT)
     try:
         with open(output, newline="", encoding="utf-8") as f:
-            reader = csv.DictReader(f)
-            rows = list(reader)
-            header = reader.fieldnames or []
+            header = next(csv.reader([f.readline(64 * 1024)]), [])
+            if header and not {"sha256", "verdict"} <= set(header):
+                raise GradeError(f"{output} exists and is not a grade sheet; give another -o")
+            if regrade:
+                return []
+            f.seek(0)
+            return list(csv.DictReader(f))
     except (OSError, UnicodeDecodeError, csv.Error) as e:
         raise GradeError(f"{output} exists but cannot be read as a grade sheet ({e}); give "
                          "another -o, or --regrade to replace it") from None
     finally:
         csv.field_size_limit(old)
-    if header and not {"sha256", "verdict"} <= set(header):
-        raise GradeError(f"{output} exists and is not a grade sheet; give another -o")
-    return rows
 
 
 def _write_atomic(output: Path, rows: list[dict]) -> None:
@@ -331,9 +333,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
         raise GradeError("no files to grade in " + ", ".join(map(str, paths))
                          + ("" if not skipped_other else " (only files that are not "
                             "spreadsheets; name one to grade it)"))
-    previous_rows = _read_previous(output)
-    if regrade:
-        previous_rows = []
+    previous_rows = _read_previous(output, regrade)
     key = settings_key(engine, tol, weights, convert_ods, settings_extra)
     previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
                 if r.get("sha256") and r.get("verdict") not in NOT_KEPT
