@@ -20,7 +20,7 @@ from openpyxl import Workbook
 from .. import __version__, solver
 from ..errors import OutputExists, RocketsheetError
 from ..params import Inputs, Scenario
-from ..workbook import MAX_CELLS, MAX_FILE_BYTES
+from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from ..xlsx.cache import write_cached_values
 from . import layout, style
 from .comparison import build_comparison

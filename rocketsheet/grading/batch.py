@@ -1,0 +1,411 @@
+"""Grading a class: every file in its own worker, with a time and a memory limit.
+
+Everything that reads a submission (its hash included) runs in the worker; the parent only
+lists folders (without following symbolic links) and writes the CSV. Each result is written as
+it finishes: the whole CSV, in input order, goes to a temporary file that is renamed over the
+old one, so an interrupt leaves a valid CSV of everything done so far. Rerunning with the same
+output skips files already graded with the same settings (keyed by content hash and by every
+setting that changes a grade) unless ``regrade`` is asked for. Input files are opened read-only
+and never modified. Every field of the CSV goes through :func:`rocketsheet.safetext.csv_field`.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import errno
+import hashlib
+import json
+import os
+import stat
+import tempfile
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .. import __version__, safetext
+from ..errors import RocketsheetError
+from ..validate import DEFAULT_WEIGHTS, Tolerances
+from ..xlsx.limits import MAX_FILE_BYTES, file_kind
+from . import worker
+from .collect import Item, collect
+from .worker import Outcome, internal_message
+
+CSV_FIELDS = ("file", "sha256", "programmer", "verdict", "score", "failed_checks",
+              "apogee_found_m", "apogee_expected_m", "engine", "settings", "error")
+#: Longest text kept per CSV field, characters (anything else: safetext.MAX_CSV_CHARS).
+FIELD_CHARS = {"programmer": 200, "failed_checks": 300, "error": 1000}
+#: Verdict of a row, by kind of outcome.
+VERDICTS = {"unusable": "error", "died": "error", "too large": "too large",
+            "timed out": "timed out", "internal": "internal error"}
+#: Verdicts a rerun does not reuse: they depend on the limits or on a bug, not on the file.
+NOT_KEPT = ("timed out", "too large", "internal error")
+
+
+class GradeError(RocketsheetError):
+    """The grading run cannot start."""
+
+
+def load_weights(path: str | Path) -> dict:
+    try:
+        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as e:
+        raise GradeError(f"cannot read weights {path}: {e}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise GradeError(f"weights {path} is not valid TOML: {e}") from None
+    w = data.get("weights", data)
+    unknown = sorted(set(w) - set(DEFAULT_WEIGHTS))
+    if unknown:
+        raise GradeError(f"weights {path}: unknown category {unknown[0]!r}; categories are "
+                         f"{', '.join(DEFAULT_WEIGHTS)}")
+    for k, v in w.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or v < 0:
+            raise GradeError(f"weights {path}: {k} must be a number >= 0")
+    return {k: float(v) for k, v in w.items()}
+
+
+# ------------------------------------------------------------------------------------------
+# One file, in this process
+
+
+def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+                  convert_ods: bool = False) -> Outcome:
+    """Validate one file: Outcome "ok" with the report, "unusable" or "too large" with a
+    one-line reason, or "internal" for an exception inside our own code (a bug)."""
+    from ..evaluate import EvaluationError
+    from ..validate import validate
+    p = Path(path)
+    try:
+        if convert_ods and p.suffix.lower() == ".ods":
+            return Outcome("ok", _check_ods(p, engine, tol))
+        return Outcome("ok", validate(p, engine, tol))
+    except (RocketsheetError, EvaluationError) as e:
+        return Outcome("unusable", message=str(e))
+    except RecursionError:
+        return Outcome("unusable", message=f"{p.name}: formulas nested too deeply to evaluate")
+    except MemoryError:
+        return Outcome("too large",
+                       message=f"{p.name} is too large: it needs more memory than allowed")
+    except OSError as e:
+        return Outcome("unusable", message=f"{p.name}: cannot be read ({e.strerror or e})")
+    except Exception as e:                     # noqa: BLE001 - our bug, reported as one
+        return Outcome("internal", message=internal_message(p, e))
+
+
+def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+               convert_ods: bool = False):
+    """(report, None) for a file that was evaluated, or (None, one-line error)."""
+    out = check_outcome(path, engine, tol, convert_ods)
+    return (out.value, None) if out.kind == "ok" else (None, out.message)
+
+
+def _check_ods(p: Path, engine: str, tol: Tolerances):
+    import zipfile
+
+    from .. import libreoffice
+    from ..errors import UnreadableWorkbook
+    from ..validate import validate
+    from ..xlsx.limits import MAX_UNCOMPRESSED_BYTES, _check_path
+    _check_path(p)
+    if not zipfile.is_zipfile(p):
+        raise UnreadableWorkbook(f"{p.name} is not an OpenDocument spreadsheet")
+    with zipfile.ZipFile(p) as z:
+        if sum(i.file_size for i in z.infolist()) > MAX_UNCOMPRESSED_BYTES:
+            raise UnreadableWorkbook(f"{p.name} is too large")
+    try:
+        with tempfile.TemporaryDirectory(prefix="rocketsheet-ods-") as tmp:
+            out = libreoffice.convert(p, tmp, "xlsx")
+            rep = validate(out, engine, tol)
+            rep.path = p
+            rep.notes.append("converted from .ods with LibreOffice")
+            return rep
+    except libreoffice.LibreOfficeMissing as e:
+        raise UnreadableWorkbook(f"{p.name}: {e}") from None
+    except (RuntimeError, OSError) as e:
+        raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it ({e})") from None
+
+
+def _validate_work(note, path, engine, tol, convert_ods, render) -> Outcome:
+    out = check_outcome(path, engine, tol, convert_ods)
+    if out.kind != "ok":
+        return out
+    try:
+        return Outcome("ok", render(out.value))
+    except Exception as e:                     # noqa: BLE001
+        return Outcome("internal", message=internal_message(path, e))
+
+
+def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+                      convert_ods: bool = False, *, timeout_s: float = 60.0,
+                      memory_mb: int = 2048, render=lambda rep: rep) -> Outcome:
+    """Validate one file in a limited worker; ``render(report)`` runs in the worker and its
+    return value (which must pickle) is the Outcome's value."""
+    return worker.run_limited(_validate_work, (str(path), engine, tol, convert_ods, render),
+                              label=Path(path).name, timeout_s=timeout_s,
+                              memory_mb=memory_mb)
+
+
+# ------------------------------------------------------------------------------------------
+# One file of a batch, in a worker
+
+
+def settings_key(engine: str, tol: Tolerances, weights: dict | None, convert_ods: bool,
+                 extra: dict | None = None) -> str:
+    """A short digest of every setting that changes a grade (and of the version)."""
+    tol_data = dataclasses.asdict(tol) if dataclasses.is_dataclass(tol) else repr(tol)
+    data = {"engine": engine, "tol": tol_data,
+            "weights": dict(sorted(dict(DEFAULT_WEIGHTS, **(weights or {})).items())),
+            "convert_ods": convert_ods, "version": __version__, **(extra or {})}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()
+                          ).hexdigest()[:16]
+
+
+def _open_and_hash(path: Path) -> tuple[str, Outcome | None]:
+    """(sha256, None) of a regular file, opened without following a symbolic link and
+    without blocking; or ("", the Outcome that says why it is not one)."""
+    flags = (os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0)
+             | getattr(os, "O_CLOEXEC", 0))
+    try:
+        fd = os.open(path, flags)
+    except FileNotFoundError:
+        return "", Outcome("unusable", message=f"{path}: no such file")
+    except OSError as e:
+        if e.errno == errno.ELOOP:
+            return "", Outcome("unusable", message=f"{path} is a symbolic link; links are "
+                                                   "not followed")
+        return "", Outcome("unusable", message=f"{path}: cannot be read ({e.strerror})")
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            return "", Outcome("unusable", message=f"{path} is {file_kind(st.st_mode)}, "
+                                                   "not a workbook file")
+        if st.st_size > MAX_FILE_BYTES:
+            return "", Outcome("too large", message=(
+                f"{path.name} is too large: {st.st_size / 2**20:.0f} MB > "
+                f"{MAX_FILE_BYTES / 2**20:.0f} MB"))
+        h = hashlib.sha256()
+        while block := os.read(fd, 1 << 20):
+            h.update(block)
+        return h.hexdigest(), None
+    finally:
+        os.close(fd)
+
+
+def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_ods) -> Outcome:
+    p = Path(path)
+    digest, problem = _open_and_hash(p)
+    note(digest)
+    if problem is not None:
+        return Outcome("ok", _row(p, digest, problem, weights, key))
+    if (digest, key) in previous_keys:
+        return Outcome("ok", None)             # graded before with these settings
+    return Outcome("ok", _row(p, digest, check_outcome(p, engine, tol, convert_ods), weights,
+                              key))
+
+
+def cap_names(names: list[str], limit: int = FIELD_CHARS["failed_checks"]) -> str:
+    """Names joined by "; " up to about ``limit`` characters, then how many more."""
+    out: list[str] = []
+    used = 0
+    for i, name in enumerate(names):
+        if out and used + 2 + len(name) > limit - 30:
+            return "; ".join(out) + f"; … and {len(names) - i} more ({len(names)} failed)"
+        out.append(safetext.cap(name, limit - 30))
+        used += len(out[-1]) + (2 if i else 0)
+    return "; ".join(out)
+
+
+def _row(path: Path, digest: str, out: Outcome, weights, key: str) -> dict:
+    if out.kind != "ok":
+        return {"file": str(path), "sha256": digest, "programmer": "",
+                "verdict": VERDICTS.get(out.kind, "error"), "score": f"{0:.1f}",
+                "failed_checks": "", "apogee_found_m": "", "apogee_expected_m": "",
+                "engine": "", "settings": key, "error": out.message}
+    rep = out.value
+    return {
+        "file": str(path), "sha256": digest, "programmer": rep.programmer,
+        "verdict": "pass" if rep.passed else "fail", "score": f"{rep.score(weights):.1f}",
+        "failed_checks": cap_names([c.name for c in rep.failed]),
+        "apogee_found_m": "" if rep.apogee_found_m is None else f"{rep.apogee_found_m:.6f}",
+        "apogee_expected_m": "" if rep.apogee_expected_m is None
+        else f"{rep.apogee_expected_m:.6f}",
+        "engine": rep.engine, "settings": key, "error": "",
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# The CSV
+
+
+def _read_previous(output: Path, regrade: bool = False) -> list[dict]:
+    """The rows of an earlier run ([] when there is none, or with ``regrade``). GradeError
+    when the file is there but is not a grade sheet (it is never overwritten then), or when
+    its rows cannot be read back and ``regrade`` was not asked for."""
+    if not output.exists():
+        return []
+    old = csv.field_size_limit(safetext.CSV_FIELD_SIZE_LIMIT)
+    try:
+        with open(output, newline="", encoding="utf-8") as f:
+            header = next(csv.reader([f.readline(64 * 1024)]), [])
+            if header and not {"sha256", "verdict"} <= set(header):
+                raise GradeError(f"{output} exists and is not a grade sheet; give another -o")
+            if regrade:
+                return []
+            f.seek(0)
+            return list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise GradeError(f"{output} exists but cannot be read as a grade sheet ({e}); give "
+                         "another -o, or --regrade to replace it") from None
+    finally:
+        csv.field_size_limit(old)
+
+
+def _write_atomic(output: Path, rows: list[dict]) -> None:
+    parent = output.parent if str(output.parent) else Path(".")
+    fd, tmp = tempfile.mkstemp(prefix=".grades-", suffix=".csv.part", dir=parent)
+    try:
+        with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
+            w = csv.DictWriter(f, CSV_FIELDS, extrasaction="ignore")
+            w.writeheader()
+            for row in rows:
+                w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
+                    k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, output)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+# ------------------------------------------------------------------------------------------
+# The batch
+
+
+def _warm_up() -> None:
+    """Import what every worker needs once, before forking, so no child pays for it."""
+    from .. import evaluate, solver, validate  # noqa: F401
+    evaluate.parse("=IF(A1<=B1,SUM(C1:C2),0)")
+
+
+@dataclass
+class BatchResult:
+    output: Path
+    rows: list = field(default_factory=list)
+    skipped_done: int = 0                      #: graded before with the same settings
+    skipped_other: dict = field(default_factory=dict)   #: suffix -> files not spreadsheets
+
+    @property
+    def internal_errors(self) -> list[str]:
+        return [r["file"] for r in self.rows if r["verdict"] == "internal error"]
+
+    def summary(self) -> str:
+        verdicts = [r["verdict"] for r in self.rows]
+        parts = [f"{verdicts.count(v)} {v}" for v in ("pass", "fail", "error", "timed out",
+                                                      "too large", "internal error")
+                 if verdicts.count(v)]
+        text = (f"graded {len(self.rows)} file(s) into {self.output}: {', '.join(parts)}"
+                + (f" ({self.skipped_done} already graded, skipped)"
+                   if self.skipped_done else ""))
+        if self.skipped_other:
+            n = sum(self.skipped_other.values())
+            kinds = ", ".join(f"{k} {s}" for s, k in sorted(self.skipped_other.items()))
+            text += (f"\nskipped {n} file(s) that are not spreadsheets ({kinds}); name a file "
+                     "to grade it anyway")
+        return text
+
+
+def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
+                jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
+                weights: dict | None = None, regrade: bool = False,
+                convert_ods: bool = False, settings_extra: dict | None = None,
+                on_progress=None) -> BatchResult:
+    """Grade every file; the CSV is kept valid throughout. ``on_progress(done, total)`` is
+    called as files finish."""
+    output = Path(output)
+    if output.is_dir():
+        raise GradeError(f"{output} is a directory; give a CSV file name")
+    if not (output.parent if str(output.parent) else Path(".")).is_dir():
+        raise GradeError(f"folder {output.parent} does not exist")
+    items, skipped_other = collect(paths, output)
+    if not items:
+        raise GradeError("no files to grade in " + ", ".join(map(str, paths))
+                         + ("" if not skipped_other else " (only files that are not "
+                            "spreadsheets; name one to grade it)"))
+    previous_rows = _read_previous(output, regrade)
+    key = settings_key(engine, tol, weights, convert_ods, settings_extra)
+    previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
+                if r.get("sha256") and r.get("verdict") not in NOT_KEPT
+                and not r.get("error", "").startswith(worker.DIED)}
+    result = BatchResult(output, skipped_other=skipped_other)
+    rows: list[dict | None] = [None] * len(items)
+    todo = []
+    for i, item in enumerate(items):
+        if item.problem:
+            rows[i] = _row(item.path, "", Outcome("unusable", message=item.problem), weights,
+                           key)
+        else:
+            todo.append(i)
+    _write_atomic(output, [r for r in rows if r is not None])
+    jobs = jobs or os.cpu_count() or 1
+    _warm_up()
+    keys = frozenset(previous)
+    running: dict[int, worker.Job] = {}
+    queue = list(todo)
+    done = 0
+    with worker.stop_on_sigterm():
+        try:
+            while queue or running:
+                while queue and len(running) < jobs:
+                    i = queue.pop(0)
+                    running[i] = worker.Job(
+                        _grade_work, (str(items[i].path), keys, key, engine, tol, weights,
+                                      convert_ods),
+                        label=items[i].path.name, timeout_s=timeout_s, memory_mb=memory_mb)
+                worker.wait_any(running.values())
+                for i in list(running):
+                    out = running[i].poll()
+                    if out is None:
+                        continue
+                    del running[i]
+                    digest = out.notes[0] if out.notes else ""
+                    if out.kind == "ok" and out.value is None:
+                        rows[i] = dict(previous[(digest, key)], file=str(items[i].path))
+                        result.skipped_done += 1
+                    elif out.kind == "ok":
+                        rows[i] = out.value
+                    else:
+                        rows[i] = _row(items[i].path, digest, out, weights, key)
+                    done += 1
+                    _write_atomic(output, [r for r in rows if r is not None])
+                    if on_progress is not None:
+                        on_progress(done, len(todo))
+        finally:
+            for job in running.values():
+                job.kill()
+    result.rows = [r for r in rows if r is not None]
+    return result
+
+
+def expand(paths, output) -> list[Path]:
+    """The paths a batch would grade, in order (see collect.collect for the items)."""
+    return [item.path for item in collect(paths, Path(output))[0]]
+
+
+def sha256(path: str | Path) -> str:
+    """SHA-256 of a regular file, hex (opened without following a link or blocking)."""
+    digest, problem = _open_and_hash(Path(path))
+    if problem is not None:
+        raise OSError(problem.message)
+    return digest
+
+
+def grade_files(paths, output, *, progress: bool = False, **kw) -> str:
+    """Grade every file; returns the closing summary (see :func:`grade_batch`)."""
+    return grade_batch(paths, output, **kw).summary()
+
+
+__all__ = ["grade_batch", "grade_files", "check_file", "check_outcome", "validate_isolated",
+           "load_weights", "settings_key", "cap_names", "GradeError", "BatchResult",
+           "CSV_FIELDS", "Item", "collect", "expand", "sha256"]

@@ -1,0 +1,197 @@
+"""Reading a submitted workbook safely: limits first, then our own XML readers.
+
+Every file is untrusted. Before anything parses it, the zip's central directory is checked
+(xlsx.limits). The parts are parsed with expat, document type declarations refused (so entity
+expansion and external entities fail safely), and each worksheet by xlsx.sheet. Nothing but the
+given file is ever opened: external references are recorded, never followed.
+"""
+
+from __future__ import annotations
+
+import re
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from xml.parsers import expat
+
+from ..errors import UnreadableWorkbook
+from ..refs import col_index
+from .limits import (MAX_CELLS, MAX_COMPRESSION_RATIO, MAX_FILE_BYTES,  # noqa: F401
+                     MAX_UNCOMPRESSED_BYTES, MAX_ZIP_ENTRIES, OLE_MAGIC, _check_path,
+                     check_zip, sniff)
+from .sheet import (SheetData, _Fallback, _parse_sheet_xml, _parser,  # noqa: F401
+                    _read_sheet_fast, _Refused, _translator, parse_sheet, _local)
+
+
+@dataclass
+class WorkbookData:
+    path: Path
+    sheets: dict                        #: title -> SheetData, in workbook order
+    names: dict                         #: defined name (upper case) -> "'Sheet'!$B$6" text
+    macros: bool = False                #: the file carries a VBA project (never run)
+    external_links: list = field(default_factory=list)  #: parts under xl/externalLinks/
+
+    def sheet(self, title: str) -> SheetData | None:
+        for t, s in self.sheets.items():
+            if t.lower() == title.lower():
+                return s
+        return None
+
+    @property
+    def formula_count(self) -> int:
+        return sum(len(s.formulas) for s in self.sheets.values())
+
+
+_REF_RE = re.compile(r"^'?(.*?)'?!\$?([A-Z]{1,3})\$?(\d+)(?::\$?([A-Z]{1,3})\$?(\d+))?$")
+
+
+def read_workbook(path: str | Path) -> WorkbookData:
+    """Formulas, constants and cached values of every sheet, after the safety checks."""
+    path = Path(path)
+    entries = check_zip(path)
+    externals = [n for n in entries if n.startswith("xl/externalLinks/") and n.endswith(".xml")]
+    macros = any(n.lower().endswith("vbaproject.bin") for n in entries)
+    try:
+        sheets, names = _read_ooxml(path, set(entries))
+    except UnreadableWorkbook:
+        raise
+    except _Refused:
+        raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
+                                 "for safety); save the workbook again from Excel") from None
+    except (expat.ExpatError, KeyError, ValueError, IndexError, zipfile.BadZipFile,
+            OSError, EOFError, UnicodeDecodeError) as e:
+        raise UnreadableWorkbook(f"{path.name} cannot be read as a workbook "
+                                 f"({type(e).__name__}: {str(e)[:100]}); save it again as "
+                                 ".xlsx") from None
+    if not sheets:
+        raise UnreadableWorkbook(f"{path.name} has no worksheets")
+    return WorkbookData(path, sheets, names, macros, externals)
+
+
+def _parse_part(z: zipfile.ZipFile, name: str, start, end=None, text=None) -> None:
+    p = _parser(start, end, text)
+    with z.open(name) as f:
+        p.ParseFile(f)
+
+
+def _rels(z: zipfile.ZipFile, part: str, names: set) -> dict[str, tuple[str, str]]:
+    """Relationship id -> (type suffix, target part) of one part."""
+    folder, _, base = part.rpartition("/")
+    rels_name = f"{folder}/_rels/{base}.rels" if folder else f"_rels/{base}.rels"
+    out: dict = {}
+    if rels_name not in names:
+        return out
+
+    def start(tag, a):
+        if _local(tag) == "Relationship":
+            target = a.get("Target", "")
+            if a.get("TargetMode") == "External":
+                out[a.get("Id")] = (a.get("Type", "").rsplit("/", 1)[-1], "external:" + target)
+                return
+            if target.startswith("/"):
+                full = target.lstrip("/")
+            else:
+                parts = (folder.split("/") if folder else []) + target.split("/")
+                stack: list = []
+                for x in parts:
+                    if x == "..":
+                        if stack:
+                            stack.pop()
+                    elif x not in ("", "."):
+                        stack.append(x)
+                full = "/".join(stack)
+            out[a.get("Id")] = (a.get("Type", "").rsplit("/", 1)[-1], full)
+    _parse_part(z, rels_name, start)
+    return out
+
+
+def _read_ooxml(path: Path, names: set):
+    Translator = _translator
+    with zipfile.ZipFile(path) as z:
+        root = _rels(z, "", names)
+        wb_part = next((t for kind, t in root.values() if kind == "officeDocument"),
+                       "xl/workbook.xml")
+        if wb_part not in names:
+            raise UnreadableWorkbook(f"{path.name} has no workbook part; save it again as "
+                                     ".xlsx")
+        rels = _rels(z, wb_part, names)
+        sheet_list: list[tuple[str, str]] = []
+        defined: dict[str, str] = {}
+        state = {"name": None, "buf": []}
+
+        def wb_start(tag, a):
+            t = _local(tag)
+            if t == "sheet":
+                rid = next((v for k, v in a.items() if _local(k) == "id"), None)
+                kind, target = rels.get(rid, ("", ""))
+                if kind == "worksheet" and target in names:
+                    sheet_list.append((a.get("name", ""), target))
+            elif t == "definedName" and "localSheetId" not in a:
+                state["name"], state["buf"] = a.get("name", ""), []
+
+        def wb_end(tag):
+            if _local(tag) == "definedName" and state["name"] is not None:
+                defined[state["name"].upper()] = "".join(state["buf"]).strip()
+                state["name"] = None
+
+        def wb_text(data):
+            if state["name"] is not None:
+                state["buf"].append(data)
+        _parse_part(z, wb_part, wb_start, wb_end, wb_text)
+
+        shared: list[str] = []
+        sst = next((t for kind, t in rels.values() if kind == "sharedStrings"), None)
+        if sst and sst in names:
+            cur = {"in_si": False, "in_t": False, "skip": 0, "buf": []}
+
+            def s_start(tag, a):
+                t = _local(tag)
+                if t == "si":
+                    cur["in_si"], cur["buf"] = True, []
+                elif t in ("rPh", "phoneticPr"):
+                    cur["skip"] += 1
+                elif t == "t" and cur["in_si"] and not cur["skip"]:
+                    cur["in_t"] = True
+
+            def s_end(tag):
+                t = _local(tag)
+                if t == "si":
+                    shared.append("".join(cur["buf"]))
+                    cur["in_si"] = False
+                elif t in ("rPh", "phoneticPr"):
+                    cur["skip"] -= 1
+                elif t == "t":
+                    cur["in_t"] = False
+
+            def s_text(data):
+                if cur["in_t"]:
+                    cur["buf"].append(data)
+            _parse_part(z, sst, s_start, s_end, s_text)
+
+        sheets: dict[str, SheetData] = {}
+        total = [0]
+        for title, part in sheet_list:
+            sheets[title] = _read_sheet(z, part, title, shared, total, path, Translator)
+    return sheets, defined
+
+
+def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
+    return parse_sheet(z.read(part), title, shared, total, path, Translator)
+
+
+def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetData:
+    return _parse_sheet_xml(z.read(part), title, shared, total, path, Translator)
+
+
+def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:
+    """A defined name's target: (sheet, row1, col1, row2, col2), or None if not a plain ref."""
+    text = wb.names.get(name.upper())
+    if not text:
+        return None
+    m = _REF_RE.match(text.strip())
+    if not m or "[" in text:
+        return None
+    sheet, c1, r1, c2, r2 = m.groups()
+    sheet = sheet.replace("''", "'")
+    c2, r2 = c2 or c1, r2 or r1
+    return (sheet, int(r1), col_index(c1), int(r2), col_index(c2))
