@@ -1,0 +1,235 @@
+"""The class roster: one row per team, its own inputs, and a workbook per team.
+
+A roster is a CSV with a ``team`` column (the id, also the file name) and a ``name`` column,
+and optionally any input as a column named by its option (``rest-mass``, ``burn-time``, ... as
+``rocketsheet inputs`` lists them, in the same SI units) that overrides the assignment's value
+for that team; an empty cell keeps the assignment's value. ``members``, ``email``, ``section``
+and ``student_ids`` (LMS ids, separated by ``;``) are informative columns.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import RocketsheetError
+from ..params import Inputs, InvalidInputs, Scenario
+from . import integrity
+
+#: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.
+TEAM_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,39}$")
+INFO_COLUMNS = ("members", "email", "section", "student_ids")
+MAX_ROSTER_BYTES = 5 * 2**20
+MAX_TEAMS = 5000
+#: Inputs field name by CLI option name (``rest-mass`` -> ``rest_mass_kg``).
+OPTION_FIELDS = {f.metadata["cli"]: f for f in dataclasses.fields(Inputs)}
+
+
+class RosterError(RocketsheetError):
+    """The roster cannot be used."""
+
+
+@dataclass(frozen=True)
+class Team:
+    team: str                     #: the id
+    name: str
+    overrides: dict               #: Inputs field name -> value, in SI units
+    student_ids: tuple = ()
+    info: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Roster:
+    teams: tuple                  #: Team, in roster order
+    base: Scenario                #: the assignment's scenario
+    assignment: str               #: signed into every token
+
+    def get(self, team_id: str | None) -> Team | None:
+        if team_id is None:
+            return None
+        for t in self.teams:
+            if t.team.lower() == str(team_id).lower():
+                return t
+        return None
+
+    def scenario(self, team: Team) -> Scenario:
+        """The assignment's scenario with the team's overrides applied to every method."""
+        if not team.overrides:
+            return Scenario(f"{self.base.name}, team {team.team}", self.base.simplified,
+                            self.base.numerical, self.base.web_numerical)
+        s = self.base.map(lambda p: p.replace(**team.overrides))
+        return Scenario(f"{self.base.name}, team {team.team}", s.simplified, s.numerical,
+                        s.web_numerical)
+
+    def signed_inputs(self, team: Team) -> dict:
+        s = self.scenario(team)
+        return {"simplified": s.simplified.as_dict(), "numerical": s.numerical.as_dict(),
+                "web_numerical": s.web_numerical.as_dict()}
+
+    def token(self, secret: bytes, team: Team) -> str:
+        return integrity.make_token(secret, team.team, self.signed_inputs(team), self.assignment)
+
+    def team_for_token(self, secret: bytes, token: str | None) -> Team | None:
+        """The team whose token this is, if any."""
+        for t in self.teams:
+            if integrity.tokens_equal(self.token(secret, t), token):
+                return t
+        return None
+
+
+def _convert(f: dataclasses.Field, text: str, where: str):
+    if isinstance(f.default, str):
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise RosterError(f"{where}: {f.metadata['cli']} must be a number in "
+                          f"{f.metadata['unit'] or 'no unit'}, not {text[:40]!r}") from None
+
+
+def parse_roster(text: str, base: Scenario, assignment: str | None = None,
+                 where: str = "roster") -> Roster:
+    """A roster from CSV text; every team's inputs are validated here."""
+    rows = list(csv.reader(io.StringIO(text.lstrip("\ufeff"))))
+    rows = [r for r in rows if any(c.strip() for c in r)]
+    if not rows:
+        raise RosterError(f"{where} is empty: it needs a header with team and name columns")
+    head = [h.strip().lower() for h in rows[0]]
+    for need in ("team", "name"):
+        if need not in head:
+            raise RosterError(f"{where} has no {need!r} column (the header is "
+                              f"{', '.join(head)[:120]})")
+    for h in head:
+        if h not in ("team", "name") + INFO_COLUMNS and h not in OPTION_FIELDS:
+            raise RosterError(f"{where}: unknown column {h[:40]!r}; an input column is named by "
+                              "its option (see `rocketsheet inputs`), e.g. rest-mass")
+    if len(set(head)) != len(head):
+        raise RosterError(f"{where}: a column appears twice in the header")
+    if len(rows) - 1 > MAX_TEAMS:
+        raise RosterError(f"{where} has {len(rows) - 1} teams, more than {MAX_TEAMS}")
+    teams, seen = [], set()
+    for n, row in enumerate(rows[1:], start=2):
+        cells = {h: (row[i].strip() if i < len(row) else "") for i, h in enumerate(head)}
+        tid = cells["team"]
+        here = f"{where} line {n}"
+        if not TEAM_ID.match(tid):
+            raise RosterError(f"{here}: team id {tid[:40]!r} must be 1-40 letters, digits, "
+                              "'.', '_' or '-' (it names the team's files)")
+        if tid.lower() in seen:
+            raise RosterError(f"{here}: team {tid} appears twice")
+        seen.add(tid.lower())
+        overrides = {}
+        for h, v in cells.items():
+            if h in OPTION_FIELDS and v:
+                f = OPTION_FIELDS[h]
+                overrides[f.name] = _convert(f, v, f"{here}, team {tid}")
+        ids = tuple(x.strip() for x in cells.get("student_ids", "").split(";") if x.strip())
+        team = Team(tid, cells["name"], overrides, ids,
+                    {h: cells[h] for h in INFO_COLUMNS if h in cells and h != "student_ids"})
+        teams.append(team)
+    if not teams:
+        raise RosterError(f"{where} lists no teams")
+    roster = Roster(tuple(teams), base, assignment or base.name)
+    for t in teams:
+        try:
+            roster.scenario(t)
+        except InvalidInputs as e:
+            raise RosterError(f"{where}, team {t.team}: {e}") from None
+    return roster
+
+
+def load_roster(path: str | Path, base: Scenario, assignment: str | None = None) -> Roster:
+    p = Path(path)
+    try:
+        if p.stat().st_size > MAX_ROSTER_BYTES:
+            raise RosterError(f"roster {p.name} is too large (over {MAX_ROSTER_BYTES >> 20} MB)")
+        data = p.read_bytes()
+    except OSError as e:
+        raise RosterError(f"cannot read roster {path}: {e.strerror}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise RosterError(f"roster {p.name} is not UTF-8 text (save it as CSV UTF-8)") from None
+    return parse_roster(text, base, assignment, where=f"roster {p.name}")
+
+
+# ------------------------------------------------------------------------------------------
+# Building
+
+
+@dataclass(frozen=True)
+class Built:
+    team: str
+    template: Path
+    key: Path | None
+
+
+def roster_targets(roster: Roster, outdir: Path, keys: bool) -> list[tuple[Team, Path, Path | None]]:
+    """Where each team's files go: DIR/<team>.xlsx, and DIR/keys/<team>.xlsx for keys."""
+    return [(t, outdir / f"{t.team}.xlsx", (outdir / "keys" / f"{t.team}.xlsx") if keys else None)
+            for t in roster.teams]
+
+
+def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool = False,
+                 force: bool = False, progress=None) -> list[Built]:
+    """One stamped student template (and answer key) per team, written atomically.
+
+    Every target is checked before the first file is written, so a refused run leaves
+    nothing half done.
+    """
+    from ..builder import build_workbook, write_workbook
+    from ..errors import OutputExists
+    outdir = Path(outdir)
+    targets = roster_targets(roster, outdir, keys)
+    if not force:
+        for _, tpl, key in targets:
+            for p in (tpl, key):
+                if p is not None and p.exists():
+                    raise OutputExists(f"{p} exists; use --force to overwrite it")
+    outdir.mkdir(parents=True, exist_ok=True)
+    if keys:
+        (outdir / "keys").mkdir(exist_ok=True)
+    out = []
+    for team, tpl, key in targets:
+        scenario = roster.scenario(team)
+        token = roster.token(secret, team)
+        for student, path in ((True, tpl), (False, key)):
+            if path is None:
+                continue
+            wb = build_workbook(scenario, student=student)
+            integrity.stamp_workbook(wb, team.team, token)
+            wb.properties.title = (wb.properties.title or "") + f" - team {team.team}"
+            write_workbook(wb, path, force=force)
+        out.append(Built(team.team, tpl, key))
+        if progress:
+            progress(team.team)
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# Whose submission is this?
+
+
+def team_from_name(roster: Roster, filename: str, student_id: str | None = None) -> Team | None:
+    """The team a submitted file name points to: the stem is a team id, contains exactly one
+    team id as a word, or carries an LMS student id listed in the roster."""
+    stem = Path(filename).stem
+    exact = roster.get(stem)
+    if exact:
+        return exact
+    if student_id:
+        for t in roster.teams:
+            if student_id in t.student_ids:
+                return t
+    hits = []
+    for t in roster.teams:
+        if re.search(rf"(?<![A-Za-z0-9]){re.escape(t.team)}(?![A-Za-z0-9])", stem, re.I):
+            hits.append(t)
+    if len(hits) > 1:   # "team1" and "team10": keep the longest id that matched
+        longest = max(len(t.team) for t in hits)
+        hits = [t for t in hits if len(t.team) == longest]
+    return hits[0] if len(hits) == 1 else None

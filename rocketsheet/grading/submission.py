@@ -1,0 +1,269 @@
+"""One submission, checked for the course: validation, its team, token and copy evidence.
+
+:func:`check_submission` is what a grading worker runs for a file when course features are on:
+the validator's report, plus the checks against the team's own inputs and token (with a
+roster), plus what the batch-level features need later (the altitude and speed series for the
+feedback chart, a fingerprint of formulas and numbers, and the document metadata).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from .. import layout, solver
+from ..params import Inputs, InvalidInputs
+from . import integrity
+from .roster import Roster, Team, team_from_name
+
+#: Each method sheet and the scenario inputs its figure uses (as the builder writes them).
+SHEET_METHODS = ((layout.SIMPLIFIED, "simplified"), (layout.NUMERICAL, "numerical"),
+                 (layout.FEHSKENS_MALEWICKI, "numerical"), (layout.WEB_NUMERICAL, "web_numerical"))
+#: Points of a chart series kept (longer tables are thinned evenly).
+MAX_SERIES_POINTS = 400
+#: Relative difference under which a number typed in a file is the team's value.
+INPUT_REL_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class CourseOptions:
+    """What the course features need of each file."""
+
+    roster: Roster | None = None
+    secret: bytes | None = None
+    team: str | None = None          #: the team the file belongs to (else from its name)
+    student_id: str | None = None    #: an LMS id from the file name, to match roster student_ids
+
+
+def _num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _fmt(v) -> str:
+    return f"{v:.6g}" if _num(v) else ("empty" if v is None else repr(v)[:60])
+
+
+def read_file_inputs(wb, ev) -> list[tuple]:
+    """(sheet layout, method, layout cell, Found, value) of every input the file shows."""
+    from ..locate import Locator
+    loc = Locator(wb)
+    out = []
+    for L, method in SHEET_METHODS:
+        sheet = loc.sheet_for(L, L.title)
+        if sheet is None:
+            continue
+        for c in L.inputs():
+            if c.param is None:
+                continue
+            f = loc.cell(sheet, c)
+            if f is not None:
+                out.append((L, method, c, f, ev.get(f.sheet, f.row, f.col)))
+    return out
+
+
+def _same(found, expected) -> bool:
+    if isinstance(expected, str):
+        return isinstance(found, str) and found.strip().lower() == expected.strip().lower()
+    return _num(found) and abs(found - expected) <= max(1e-12, INPUT_REL_TOL * abs(expected))
+
+
+_TOKENS: dict = {}
+
+
+def _tokens(roster: Roster, secret: bytes) -> dict[str, str]:
+    """Every team's token, computed once per roster and secret."""
+    key = (id(roster), secret)
+    if key not in _TOKENS:
+        _TOKENS.clear()
+        _TOKENS[key] = {t.team: roster.token(secret, t) for t in roster.teams}
+    return _TOKENS[key]
+
+
+def token_status(roster: Roster, secret: bytes, team: Team,
+                 stamp: integrity.Stamp) -> tuple[str, str | None]:
+    """("ok" | "missing" | "other team" | "altered", the team the token belongs to)."""
+    tokens = _tokens(roster, secret)
+    values = [v for v in (stamp.token_property, stamp.token_name) if v]
+    if not values:
+        return "missing", None
+    owners = []
+    for v in values:
+        owners.append(next((tid for tid, tok in tokens.items()
+                            if integrity.tokens_equal(tok, v)), None))
+    if all(o == team.team for o in owners) and stamp.consistent:
+        return "ok", team.team
+    other = next((o for o in owners if o and o != team.team), None)
+    if other:
+        return "other team", other
+    return "altered", None
+
+
+def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roster,
+                  secret: bytes, team: Team | None, how: str) -> dict:
+    """Add the token check and one input check per sheet against the team's values."""
+    if team is None:
+        claim = f"team id {stamp.team!r}" if stamp.team else "no team id"
+        rep.add("Roster: team", None, None, None, stamp.team, False,
+                f"not matched to any roster team: the file name names none and the file carries "
+                f"{claim}", category="structure")
+        return {"team": None, "token": "not checked", "token_team": None, "input_changes": []}
+    status, owner = token_status(roster, secret, team, stamp)
+    t = team.team
+    msg = {
+        "ok": f"integrity token of team {t}",
+        "missing": (f"no integrity token (document property {integrity.PROP_TOKEN}, hidden "
+                    f"name {integrity.NAME_TOKEN}): not built from team {t}'s template, or the "
+                    "token was removed"),
+        "other team": (f"the integrity token belongs to team {owner}, not team {t}: the "
+                       f"workbook was built for team {owner}"),
+        "altered": ("the integrity token is altered: it matches no team of the roster (or the "
+                    "roster's inputs changed since the files were built)"),
+    }[status]
+    rep.add("Roster: integrity token", None, None, f"team {t}",
+            f"team {owner}" if owner else status, status == "ok", msg, category="structure")
+    scenario = roster.scenario(team)
+    changes = []
+    by_sheet: dict = {}
+    for L, method, c, f, value in inputs_found:
+        expected = getattr(getattr(scenario, method), c.param)
+        by_sheet.setdefault(L.title, [])
+        if not _same(value, expected):
+            unit = f" {c.unit}" if c.unit and not isinstance(expected, str) else ""
+            text = (f"{c.label} ({f.where}) is {_fmt(value)}; team {t}'s value is "
+                    f"{_fmt(expected)}{unit}")
+            by_sheet[L.title].append((f, value, expected, text))
+            changes.append({"sheet": f.sheet, "cell": f.ref, "input": c.param,
+                            "found": value if _num(value) or isinstance(value, str) else None,
+                            "expected": expected})
+    for title, bad in by_sheet.items():
+        if not bad:
+            rep.add(f"{title}: team inputs", None, None, None, None, True,
+                    f"the inputs are team {t}'s", category="inputs")
+            continue
+        f, value, expected, _ = bad[0]
+        rep.add(f"{title}: team inputs", f.sheet, f.ref, expected, value, False,
+                f"{len(bad)} input(s) changed from team {t}'s values: "
+                + "; ".join(b[3] for b in bad), category="inputs")
+    return {"team": t, "team_from": how, "token": status, "token_team": owner,
+            "input_changes": changes}
+
+
+def _thin(xs: list, n: int = MAX_SERIES_POINTS) -> list:
+    if len(xs) <= n:
+        return xs
+    step = (len(xs) - 1) / (n - 1)
+    return [xs[round(i * step)] for i in range(n)]
+
+
+def flight_series(wb, ev, reference: Inputs | None) -> dict:
+    """The file's altitude and speed by time (Numerical table) and the reference's."""
+    from ..locate import Locator
+    out: dict = {}
+    loc = Locator(wb)
+    sheet = loc.sheet_for(layout.NUMERICAL, layout.NUMERICAL.title)
+    ft = loc.table(sheet, layout.NUMERICAL_TABLE) if sheet else None
+    if ft is not None and "time" in ft.columns:
+        pts = []
+        for r in ft.rows:
+            t = ev.get(ft.sheet, r, ft.columns["time"])
+            h = ev.get(ft.sheet, r, ft.columns["height"]) if "height" in ft.columns else None
+            v = ev.get(ft.sheet, r, ft.columns["speed"]) if "speed" in ft.columns else None
+            if _num(t):
+                pts.append((float(t), float(h) if _num(h) else None,
+                            float(v) if _num(v) else None))
+        pts = _thin(pts)
+        out["found"] = {"time_s": [p[0] for p in pts], "height_m": [p[1] for p in pts],
+                        "speed_mps": [p[2] for p in pts]}
+    if reference is not None:
+        try:
+            r = solver.numerical(reference)
+        except (ValueError, ZeroDivisionError, OverflowError):
+            r = None
+        if r is not None:
+            idx = _thin(list(range(len(r.time_s))))
+            out["reference"] = {"time_s": [float(r.time_s[i]) for i in idx],
+                                "height_m": [float(r.height_m[i]) for i in idx],
+                                "speed_mps": [float(r.speed_mps[i]) for i in idx],
+                                "apogee_m": float(r.apogee_m)}
+    return out
+
+
+def fingerprint(wb) -> dict:
+    """Short hashes of each formula cell and each number cell, by sheet position (not title).
+
+    Text cells (labels, names) are left out, so renaming labels changes nothing; sheet titles
+    are replaced by the sheet's position for the same reason.
+    """
+    def h(*parts) -> str:
+        return hashlib.blake2b("\x1f".join(map(str, parts)).encode("utf-8"),
+                               digest_size=8).hexdigest()
+    formulas, numbers = [], []
+    titles = list(wb.sheets)
+    for i, (title, sd) in enumerate(wb.sheets.items()):
+        for (r, c), text in sd.formulas.items():
+            norm = "".join(str(text).split()).upper()
+            for j, other in enumerate(titles):
+                norm = norm.replace(f"'{other.upper()}'!", f"#{j}!").replace(
+                    f"{other.upper()}!", f"#{j}!")
+            formulas.append(h("f", i, r, c, norm))
+        for (r, c), v in sd.constants.items():
+            if _num(v):
+                numbers.append(h("n", i, r, c, repr(float(v))))
+    return {"formulas": sorted(formulas), "numbers": sorted(numbers)}
+
+
+def _file_reference(inputs_found: list) -> Inputs | None:
+    """The Numerical sheet's inputs as the file holds them (as the validator reads them)."""
+    changes = {c.param: float(v) for L, m, c, f, v in inputs_found
+               if L is layout.NUMERICAL and _num(v)}
+    try:
+        return Inputs().replace(**changes)
+    except (InvalidInputs, TypeError):
+        return None
+
+
+def check_submission(path: str | Path, engine: str = "auto", tol=None,
+                     options: CourseOptions = CourseOptions()):
+    """(report, course extras) of one file. Raises what the validator raises."""
+    from ..evaluate import evaluate
+    from ..validate import Tolerances, validate_workbook
+    from ..workbook import read_workbook
+    path = Path(path)
+    wb = read_workbook(path)
+    ev = evaluate(wb, engine)
+    rep = validate_workbook(wb, ev, tol or Tolerances())
+    stamp, meta = integrity.read_stamp_and_metadata(path, wb.names)
+    inputs_found = read_file_inputs(wb, ev)
+    extras: dict = {"stamp": {"team": stamp.team}, "metadata": dataclasses.asdict(meta)}
+    reference = _file_reference(inputs_found)
+    roster = options.roster
+    if roster is not None and options.secret is not None:
+        if options.team is not None:
+            team, how = roster.get(options.team), "given"
+        else:
+            team, how = team_from_name(roster, path.name, options.student_id), "file name"
+            if team is None and stamp.team:
+                team, how = roster.get(stamp.team), "the file's team id"
+        extras["roster"] = roster_checks(rep, inputs_found, stamp, roster, options.secret,
+                                         team, how)
+        if team is not None:
+            reference = roster.scenario(team).numerical
+            extras["roster"]["name"] = team.name
+            try:
+                extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
+            except (ValueError, ZeroDivisionError, OverflowError):
+                pass
+    extras["series"] = flight_series(wb, ev, reference)
+    extras["fingerprint"] = fingerprint(wb)
+    return rep, extras
+
+
+def submission_json(rep, extras: dict) -> dict:
+    """The validate --json dict with the course extras under "course"."""
+    from ..report import validation_json
+    d = validation_json(rep)
+    d["course"] = extras
+    return d
