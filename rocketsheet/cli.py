@@ -103,11 +103,45 @@ def solve(preset, config, burn_times, as_json, **kwargs):
               help="Output file [default: output/rocketsheet.xlsx, or "
                    "output/rocketsheet-student.xlsx with --student].")
 @click.option("--force", is_flag=True, help="Overwrite an existing output file.")
-def build(preset, config, student, output, force, **kwargs):
-    """Write the workbook: answer key (default) or student template."""
+@click.option("--roster", type=click.Path(dir_okay=False),
+              help="A roster CSV: one stamped student template per team (see README).")
+@click.option("--outdir", type=click.Path(file_okay=False), default="output/roster",
+              show_default=True, help="With --roster: the folder of the team files.")
+@click.option("--key", "keys", is_flag=True,
+              help="With --roster: also one answer key per team, in OUTDIR/keys/.")
+@click.option("--secret-file", type=click.Path(dir_okay=False),
+              help="The course secret of the integrity tokens [default: $ROCKETSHEET_SECRET].")
+@click.option("--assignment", default=None,
+              help="Assignment name signed into the tokens [default: the scenario name].")
+def build(preset, config, student, output, force, roster, outdir, keys, secret_file,
+          assignment, **kwargs):
+    """Write the workbook: answer key (default) or student template.
+
+    With --roster: one student template per team (and with --key one answer key), each
+    stamped with the team id and an integrity token.
+    """
     from .builder import build_workbook, write_workbook
     from .errors import RocketsheetError
     scenario = _scenario(preset, config, _split_overrides(kwargs))
+    # -- course: a workbook per roster team (rocketsheet/grading/roster.py) ----------------
+    if roster:
+        from .grading.integrity import load_secret
+        from .grading.roster import build_roster, load_roster
+        if output or student:
+            raise _fail("--roster writes one file per team into --outdir; leave out "
+                        "-o/--output and --student")
+        try:
+            r = load_roster(roster, scenario, assignment)
+            built = build_roster(r, outdir, load_secret(secret_file), keys=keys, force=force)
+        except (RocketsheetError, ValueError) as e:
+            raise _fail(str(e)) from None
+        except OSError as e:
+            raise _fail(f"cannot write into {outdir}: {e.strerror}") from None
+        click.echo(f"wrote {len(built)} team template(s)"
+                   + (f" and {len(built)} answer key(s)" if keys else "")
+                   + f" into {outdir} (assignment {r.assignment!r})")
+        return
+    # ---------------------------------------------------------------------------------------
     if output is None:
         output = "output/rocketsheet-student.xlsx" if student else "output/rocketsheet.xlsx"
         from pathlib import Path
@@ -143,11 +177,50 @@ def tolerance_options(func):
     return func
 
 
+def roster_options(func):
+    """--roster, --secret-file, --assignment and the assignment's --preset/--config."""
+    func = click.option("--config", "config", type=click.Path(dir_okay=False),
+                        help="With --roster: the assignment's TOML inputs.")(func)
+    func = click.option("--preset", "preset", default=None,
+                        help="With --roster: the assignment's scenario preset.")(func)
+    func = click.option("--assignment", default=None,
+                        help="With --roster: the assignment name signed into the tokens.")(func)
+    func = click.option("--secret-file", type=click.Path(dir_okay=False),
+                        help="With --roster: the course secret [default: "
+                             "$ROCKETSHEET_SECRET].")(func)
+    func = click.option("--roster", type=click.Path(dir_okay=False),
+                        help="The roster CSV: check each file against its team's inputs "
+                             "and integrity token.")(func)
+    return func
+
+
+def _course_options(roster, secret_file, assignment, preset, config, team=None):
+    """The course options of validate/grade, or exit 2 with one line."""
+    from .errors import RocketsheetError
+    from .grading.integrity import load_secret
+    from .grading.roster import load_roster
+    from .grading.submission import CourseOptions
+    scenario = _scenario(preset, config, {})
+    try:
+        r = load_roster(roster, scenario, assignment)
+        secret = load_secret(secret_file)
+    except RocketsheetError as e:
+        raise _fail(str(e)) from None
+    if team is not None and r.get(team) is None:
+        raise _fail(f"--team {team}: no such team in the roster")
+    return CourseOptions(r, secret, r.get(team).team if team else None)
+
+
 @cli.command()
 @click.argument("path", type=click.Path())
 @tolerance_options
 @click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
-def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
+@roster_options
+@click.option("--team", default=None,
+              help="With --roster: the team the file belongs to [default: from its name, "
+                   "else the team id it carries].")
+def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json, roster,
+             secret_file, assignment, preset, config, team):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
@@ -156,6 +229,18 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
     from . import report
     from .grade import check_file
     from .validate import Tolerances
+    # -- course: against the team's own inputs and token (rocketsheet/grading/) ------------
+    if roster:
+        from .grading.submission import validate_cli
+        course = _course_options(roster, secret_file, assignment, preset, config, team)
+        text, passed, error = validate_cli(path, engine, Tolerances(rel_tol, abs_tol,
+                                                                     scheme_tol), course,
+                                           as_json)
+        if error:
+            raise _fail(error)
+        click.echo(text)
+        raise click.exceptions.Exit(EXIT_OK if passed else EXIT_FAILED)
+    # ---------------------------------------------------------------------------------------
     rep, error = check_file(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
                             convert_ods=convert_ods)
     if error:
@@ -170,7 +255,7 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
 
 
 @cli.command()
-@click.argument("paths", nargs=-1, required=True, type=click.Path())
+@click.argument("paths", nargs=-1, type=click.Path())
 @click.option("-o", "--output", default="grades.csv", show_default=True,
               type=click.Path(dir_okay=False), help="The grade sheet (CSV).")
 @tolerance_options
@@ -183,19 +268,76 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
 @click.option("--weights", type=click.Path(dir_okay=False),
               help="TOML file with a [weights] table of score weights per check category.")
 @click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")
+@roster_options
+@click.option("--feedback", "feedback_dir", type=click.Path(file_okay=False),
+              help="Write one HTML and one text feedback page per file, and summary.html.")
+@click.option("--no-expected", is_flag=True,
+              help="Feedback without the expected values.")
+@click.option("--gradescope", is_flag=True,
+              help="Autograder mode: grade the newest workbook of --submission-dir and write "
+                   "Gradescope's results.json.")
+@click.option("--submission-dir", type=click.Path(file_okay=False),
+              default="/autograder/submission", show_default=True,
+              help="With --gradescope: the folder of the submission.")
+@click.option("--results", "results_path", type=click.Path(dir_okay=False),
+              default="/autograder/results/results.json", show_default=True,
+              help="With --gradescope: where results.json goes.")
+@click.option("--lms", type=click.Choice(("canvas", "moodle")),
+              help="Read student ids from Canvas/Moodle file names; write its gradebook CSV.")
+@click.option("--lms-output", type=click.Path(dir_okay=False),
+              help="With --lms: the gradebook CSV [default: canvas-grades.csv or "
+                   "moodle-grades.csv beside the grade sheet].")
+@click.option("--lms-column", default="Rocket apogee", show_default=True,
+              help="With --lms canvas: the assignment column, e.g. 'Rocket apogee (12345)'.")
+@click.option("--points", type=click.FloatRange(0, min_open=True), default=100.0,
+              show_default=True, help="With --lms: the assignment's points possible.")
+@click.option("--copies/--no-copies", default=True, show_default=True,
+              help="Report possible copies in the summary and similar.csv.")
 def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
-          memory_mb, weights, regrade):
+          memory_mb, weights, regrade, roster, secret_file, assignment, preset, config,
+          feedback_dir, no_expected, gradescope, submission_dir, results_path, lms, lms_output,
+          lms_column, points, copies):
     """Grade every workbook in PATHS (files or folders) into one CSV, one row per file."""
+    from pathlib import Path
+
     from .grade import GradeError, grade_files, load_weights
     from .validate import Tolerances
+    tol = Tolerances(rel_tol, abs_tol, scheme_tol)
+    # -- course: roster, feedback, Gradescope, LMS, copies (rocketsheet/grading/) ----------
+    course = after = None
+    if roster:
+        course = _course_options(roster, secret_file, assignment, preset, config)
+    if gradescope:
+        from .grading.lms import run_gradescope
+        if paths:
+            raise _fail("--gradescope reads --submission-dir; give no PATHS")
+        click.echo(run_gradescope(submission_dir, results_path, engine, tol, course,
+                                  no_expected))
+        return
+    if not paths:
+        raise _fail("give the files or folders to grade (or --gradescope)")
+    if feedback_dir or lms or copies or course:
+        import dataclasses
+
+        from .grading.course import BatchOutputs
+        from .grading.submission import CourseOptions
+        course = dataclasses.replace(course or CourseOptions(), lms=lms,
+                                     regrade_all=bool(feedback_dir or lms or roster))
+        beside = Path(output).parent
+        after = BatchOutputs(Path(feedback_dir) if feedback_dir else None, no_expected, lms,
+                             Path(lms_output) if lms_output else
+                             (beside / f"{lms}-grades.csv" if lms else None), lms_column,
+                             points, beside / "similar.csv" if copies else None, course.roster)
+    # ---------------------------------------------------------------------------------------
     try:
         w = load_weights(weights) if weights else None
-        summary = grade_files(paths, output, engine=engine,
-                              tol=Tolerances(rel_tol, abs_tol, scheme_tol), jobs=jobs,
+        summary = grade_files(paths, output, engine=engine, tol=tol, jobs=jobs,
                               timeout_s=timeout, memory_mb=memory_mb, weights=w,
                               regrade=regrade, convert_ods=convert_ods,
-                              progress=sys.stderr.isatty())
+                              progress=sys.stderr.isatty(), course=course, after=after)
     except GradeError as e:
+        raise _fail(str(e)) from None
+    except (OSError, ValueError) as e:   # course outputs that cannot be written
         raise _fail(str(e)) from None
     click.echo(summary)
 

@@ -145,7 +145,7 @@ def _row_for(path: Path, digest: str, rep, error: str | None, weights) -> dict:
 
 
 def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int,
-            weights, convert_ods: bool, conn) -> None:
+            weights, convert_ods: bool, conn, course=None) -> None:
     """Run in a child process: limit memory, check the file, send back one CSV row.
 
     The parent watches the worker's resident memory and stops it past ``memory_mb``; the
@@ -158,15 +158,21 @@ def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     except (ImportError, ValueError, OSError):
         pass
+    extras = None
     try:
-        rep, error = check_file(path, engine, tol, convert_ods)
+        if course is not None:   # course features: rocketsheet/grading/submission.py
+            from .grading.submission import safe_check, submission_json
+            rep, extras, error = safe_check(path, engine, tol, course.for_file(path))
+            extras = submission_json(rep, extras) if rep is not None else None
+        else:
+            rep, error = check_file(path, engine, tol, convert_ods)
         row = _row_for(Path(path), digest, rep, error, weights)
     except MemoryError:
         row = _row_for(Path(path), digest, None,
                        f"{Path(path).name} is too large: over the {memory_mb} MB memory limit",
                        weights)
     try:
-        conn.send(row)
+        conn.send(row if course is None else (row, extras))
     finally:
         conn.close()
 
@@ -222,7 +228,7 @@ def _warm_up() -> None:
 def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
                 jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
                 weights: dict | None = None, regrade: bool = False, convert_ods: bool = False,
-                progress: bool = False) -> str:
+                progress: bool = False, course=None, after=None) -> str:
     """Grade every file; returns the closing summary. The CSV is kept valid throughout."""
     output = Path(output)
     if output.is_dir():
@@ -232,7 +238,9 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
     files = expand(paths, output)
     if not files:
         raise GradeError("no files to grade in " + ", ".join(map(str, paths)))
-    previous = {} if regrade else _read_previous(output)
+    previous = {} if regrade or (course is not None and course.regrade_all) \
+        else _read_previous(output)
+    reports: list = [None] * len(files)   # validate --json dicts, with course features
     digests: list[str] = []
     for f in files:
         try:
@@ -270,7 +278,7 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                 recv, send = ctx.Pipe(duplex=False)
                 proc = ctx.Process(target=_worker, args=(
                     str(files[i]), digests[i], engine, tol, memory_mb, weights, convert_ods,
-                    send), daemon=True)
+                    send, course), daemon=True)
                 proc.start()
                 send.close()
                 running[i] = (proc, recv, time.monotonic())
@@ -281,6 +289,8 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                 if recv.poll():
                     try:
                         row = recv.recv()
+                        if course is not None:
+                            row, reports[i] = row
                     except (EOFError, OSError):
                         row = None
                     proc.join(5)
@@ -321,5 +331,8 @@ def grade_files(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
     verdicts = [r["verdict"] for r in final]
     parts = [f"{verdicts.count(v)} {v}" for v in ("pass", "fail", "error", "timed out",
                                                   "too large") if verdicts.count(v)]
+    extra = ""
+    if after is not None:   # batch-level course outputs (feedback, LMS, copies)
+        extra = after(files, rows, reports)
     return (f"graded {len(final)} file(s) into {output}: {', '.join(parts)}"
-            + (f" ({skipped} already graded, skipped)" if skipped else ""))
+            + (f" ({skipped} already graded, skipped)" if skipped else "") + extra)

@@ -4,7 +4,8 @@ A roster is a CSV with a ``team`` column (the id, also the file name) and a ``na
 and optionally any input as a column named by its option (``rest-mass``, ``burn-time``, ... as
 ``rocketsheet inputs`` lists them, in the same SI units) that overrides the assignment's value
 for that team; an empty cell keeps the assignment's value. ``members``, ``email``, ``section``
-and ``student_ids`` (LMS ids, separated by ``;``) are informative columns.
+``student_ids`` (LMS ids, separated by ``;``) and ``rocket_id`` (the team's rocket in the
+field log, Table 1, for its measured apogee) are informative columns.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from . import integrity
 
 #: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.
 TEAM_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,39}$")
-INFO_COLUMNS = ("members", "email", "section", "student_ids")
+INFO_COLUMNS = ("members", "email", "section", "student_ids", "rocket_id")
 MAX_ROSTER_BYTES = 5 * 2**20
 MAX_TEAMS = 5000
 #: Inputs field name by CLI option name (``rest-mass`` -> ``rest_mass_kg``).

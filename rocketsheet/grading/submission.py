@@ -36,6 +36,15 @@ class CourseOptions:
     secret: bytes | None = None
     team: str | None = None          #: the team the file belongs to (else from its name)
     student_id: str | None = None    #: an LMS id from the file name, to match roster student_ids
+    lms: str | None = None           #: "canvas" or "moodle": how file names carry student ids
+    regrade_all: bool = True         #: every file needs its report (feedback, LMS, roster)
+
+    def for_file(self, path) -> "CourseOptions":
+        """These options for one file: its LMS student id read from its name."""
+        if self.lms is None:
+            return self
+        from .lms import parse_name
+        return dataclasses.replace(self, student_id=parse_name(self.lms, str(path)).student_id)
 
 
 def _num(v) -> bool:
@@ -132,7 +141,8 @@ def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roste
         by_sheet.setdefault(L.title, [])
         if not _same(value, expected):
             unit = f" {c.unit}" if c.unit and not isinstance(expected, str) else ""
-            text = (f"{c.label} ({f.where}) is {_fmt(value)}; team {t}'s value is "
+            text = (f"{c.label} ({f.where}) is {_fmt(value)}{unit if _num(value) else ''}; "
+                    f"team {t}'s value is "
                     f"{_fmt(expected)}{unit}")
             by_sheet[L.title].append((f, value, expected, text))
             changes.append({"sheet": f.sheet, "cell": f.ref, "input": c.param,
@@ -215,6 +225,17 @@ def fingerprint(wb) -> dict:
     return {"formulas": sorted(formulas), "numbers": sorted(numbers)}
 
 
+def measured_apogee_m(rocket_id: str) -> float | None:
+    """Mean apogee of the field log's launches of one rocket (Table 1), m; None if none."""
+    from ..fieldlog import read_field_log
+    if not rocket_id:
+        return None
+    hits = [ln.values["apogee_m"] for ln in read_field_log()
+            if ln.rocket_id.strip().lower() == rocket_id.strip().lower()
+            and ln.values["apogee_m"] is not None]
+    return sum(hits) / len(hits) if hits else None
+
+
 def _file_reference(inputs_found: list) -> Inputs | None:
     """The Numerical sheet's inputs as the file holds them (as the validator reads them)."""
     changes = {c.param: float(v) for L, m, c, f, v in inputs_found
@@ -252,6 +273,9 @@ def check_submission(path: str | Path, engine: str = "auto", tol=None,
         if team is not None:
             reference = roster.scenario(team).numerical
             extras["roster"]["name"] = team.name
+            measured = measured_apogee_m(team.info.get("rocket_id", ""))
+            if measured is not None:
+                extras["roster"]["measured_apogee_m"] = measured
             try:
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
             except (ValueError, ZeroDivisionError, OverflowError):
@@ -267,3 +291,43 @@ def submission_json(rep, extras: dict) -> dict:
     d = validation_json(rep)
     d["course"] = extras
     return d
+
+
+def safe_check(path: str | Path, engine: str = "auto", tol=None,
+               options: CourseOptions = CourseOptions()):
+    """(report, extras, None) for a file that was checked, or (None, None, one-line error)."""
+    from ..errors import UnreadableWorkbook
+    from ..evaluate import EvaluationError
+    p = Path(path)
+    try:
+        rep, extras = check_submission(p, engine, tol, options)
+        return rep, extras, None
+    except (UnreadableWorkbook, EvaluationError) as e:
+        return None, None, str(e)
+    except RecursionError:
+        return None, None, f"{p.name}: formulas nested too deeply to evaluate"
+    except MemoryError:
+        return None, None, f"{p.name} is too large: it needs more memory than allowed"
+    except Exception as e:  # the last guard: a bad file must never crash a batch
+        return None, None, f"{p.name} could not be checked ({type(e).__name__}: {str(e)[:100]})"
+
+
+def validate_cli(path, engine, tol, options: CourseOptions, as_json: bool):
+    """(text to print, passed, error) of `validate --roster`."""
+    import json
+
+    from ..report import validation_text
+    rep, extras, error = safe_check(path, engine, tol, options)
+    if error:
+        return "", False, error
+    if as_json:
+        d = submission_json(rep, extras)
+        d["course"] = {k: v for k, v in extras.items() if k in ("roster", "stamp")}
+        return json.dumps(d, indent=2), rep.passed, None
+    text = validation_text(rep)
+    r = extras.get("roster") or {}
+    if r.get("team"):
+        text += (f"\nteam {r['team']} (from {r.get('team_from')}): token {r.get('token')}"
+                 + (f", {len(r['input_changes'])} input(s) changed from the team's values"
+                    if r.get("input_changes") else ", inputs are the team's"))
+    return text, rep.passed, None

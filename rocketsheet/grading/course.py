@@ -1,0 +1,112 @@
+"""The batch-level course outputs, run once after a class is graded.
+
+:class:`BatchOutputs` is called by the grader with the file list, the CSV rows and the
+``validate --json`` dicts of the files (None for a file that could not be checked). It writes
+the feedback pages and the class summary, the LMS gradebook, and ``similar.csv``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import feedback
+from .similarity import find_pairs, write_similar_csv
+
+
+def _unique_names(files: list[Path]) -> list[str]:
+    """A feedback base name per file: its name, with -2, -3 ... where two names collide."""
+    seen: dict[str, int] = {}
+    out = []
+    for f in files:
+        n = f.name
+        k = seen.get(n.lower(), 0) + 1
+        seen[n.lower()] = k
+        out.append(n if k == 1 else f"{f.stem}-{k}{f.suffix}")
+    return out
+
+
+def _write_ours(path: Path, text: str) -> bool:
+    """Write a page unless a file that is not one of ours is there (then False)."""
+    if path.exists():
+        try:
+            head = path.read_text(encoding="utf-8", errors="replace")[:200]
+        except OSError:
+            return False
+        if feedback.MARKER not in head:
+            return False
+    tmp = path.with_name("." + path.name + ".part")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+    return True
+
+
+@dataclass
+class BatchOutputs:
+    feedback_dir: Path | None = None
+    no_expected: bool = False
+    lms: str | None = None
+    lms_output: Path | None = None
+    lms_column: str = "Rocket apogee"
+    points: float = 100.0
+    similar_csv: Path | None = None
+    roster: object = None
+
+    def __call__(self, files: list[Path], rows: list, reports: list) -> str:
+        from .lms import canvas_csv, moodle_csv, pick_newest
+        ds = []
+        for f, row, r in zip(files, rows, reports):
+            if r is None:
+                r = feedback.error_report(str(f), (row or {}).get("error") or "not checked")
+            ds.append(r)
+        lines = []
+        superseded: list[str] = []
+        counted = list(range(len(files)))
+        chosen: dict = {}
+        if self.lms:
+            chosen, superseded, unknown = pick_newest(self.lms, list(files))
+            keep = {str(f) for f in chosen.values()}
+            counted = [i for i, f in enumerate(files) if str(f) in keep]
+            for f in unknown:
+                superseded.append(f"{f.name}: no {self.lms} student id in the file name; "
+                                  "not in the gradebook")
+        entries = [{"file": str(f), "sha256": (row or {}).get("sha256", ""), "report": d}
+                   for f, row, d in zip(files, rows, ds)]
+        pairs = find_pairs(entries, self.roster)
+        if self.similar_csv is not None:
+            write_similar_csv(self.similar_csv, pairs)
+            lines.append(f"{len(pairs)} pair(s) of possible copies"
+                         + (": see " + str(self.similar_csv) if pairs else "")
+                         + (" (evidence to judge, not a penalty)" if pairs else ""))
+        if self.feedback_dir is not None:
+            self.feedback_dir.mkdir(parents=True, exist_ok=True)
+            skipped = 0
+            for name, d in zip(_unique_names(list(files)), ds):
+                ok1 = _write_ours(self.feedback_dir / f"{name}.html",
+                                  feedback.feedback_html(d, self.no_expected))
+                ok2 = _write_ours(self.feedback_dir / f"{name}.txt",
+                                  feedback.feedback_text(d, self.no_expected))
+                skipped += (not ok1) + (not ok2)
+            counted_ds = [ds[i] for i in counted]
+            _write_ours(self.feedback_dir / "summary.html",
+                        feedback.summary_html(counted_ds, pairs, superseded))
+            _write_ours(self.feedback_dir / "summary.txt",
+                        feedback.summary_text(counted_ds, pairs, superseded))
+            lines.append(f"feedback: {len(files)} page(s) and summary.html in "
+                         f"{self.feedback_dir}"
+                         + (f"; {skipped} existing file(s) not ours, not overwritten"
+                            if skipped else ""))
+        if self.lms:
+            by_file = {str(f): d for f, d in zip(files, ds)}
+            text = (canvas_csv(chosen, by_file, self.lms_column, self.points)
+                    if self.lms == "canvas" else moodle_csv(chosen, by_file, self.points))
+            out = self.lms_output or Path(f"{self.lms}-grades.csv")
+            tmp = out.with_name("." + out.name + ".part")
+            tmp.write_text(text, encoding="utf-8")
+            tmp.replace(out)
+            lines.append(f"{self.lms} gradebook: {len(chosen)} student(s) in {out}"
+                         + (f"; {len(superseded)} file(s) not counted (listed in the summary)"
+                            if superseded else ""))
+            for s in superseded:
+                lines.append(f"  not counted: {feedback.plain(s)}")
+        return "".join("\n" + x for x in lines)
