@@ -85,7 +85,7 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
     ys = [p[1] for p in pts_all]
     xt = nice_ticks(min(xs), max(xs))
     yt = nice_ticks(min(0.0, min(ys)), max(ys))
-    left, right, top, bottom = 64, 16, 36, 48
+    left, right, top, bottom = 64, 16, 52, 48
     pw, ph = width - left - right, height - top - bottom
 
     def X(x):
@@ -129,10 +129,10 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
         for run in runs:
             out.append(f'<polyline fill="none" stroke="{s["color"]}" stroke-width="2"{dash} '
                        f'points="{" ".join(run)}"/>')
-        ly = top + 8 + 16 * k
-        out.append(f'<line x1="{left + pw - 150}" x2="{left + pw - 126}" y1="{ly + 4}" '
-                   f'y2="{ly + 4}" stroke="{s["color"]}" stroke-width="2"{dash}/>')
-        out.append(f'<text x="{left + pw - 120}" y="{ly + 8}" font-size="12">'
+        lx = left + 8 + 140 * k       # the legend, in a row between the title and the plot
+        out.append(f'<line x1="{lx}" x2="{lx + 24}" y1="{top - 12}" y2="{top - 12}" '
+                   f'stroke="{s["color"]}" stroke-width="2"{dash}/>')
+        out.append(f'<text x="{lx + 30}" y="{top - 8}" font-size="12">'
                    f'{esc(s["name"])}</text>')
     out.append("</svg>")
     return "\n".join(out)
@@ -255,6 +255,18 @@ def _parts(d: dict) -> list[tuple[str, int, int]]:
     return [(k, p, t) for k, (p, t) in tally.items()]
 
 
+def _apogees(d: dict) -> dict:
+    """The sheet's apogee and the reference: for the team's inputs when a roster gave them,
+    else for the inputs in the file."""
+    ap = d.get("apogee_m") or {}
+    r = (d.get("course") or {}).get("roster") or {}
+    if r.get("reference_apogee_m") is not None:
+        return {"found": ap.get("found"), "expected": r["reference_apogee_m"],
+                "basis": f"for team {r.get('team')}'s inputs"}
+    return {"found": ap.get("found"), "expected": ap.get("expected"),
+            "basis": "for the inputs in your sheet"}
+
+
 def _team_line(d: dict) -> str:
     r = (d.get("course") or {}).get("roster") or {}
     if not r.get("team"):
@@ -276,11 +288,12 @@ def feedback_html(d: dict, no_expected: bool = False) -> str:
     body.append(f'<p><span class="verdict {verdict}">{verdict.upper()}</span> '
                 f'score <strong>{esc(show(score) if score is not None else "-")}</strong> '
                 "of 100</p>")
-    ap = d.get("apogee_m") or {}
-    if ap.get("found") is not None or ap.get("expected") is not None:
-        line = f"Your apogee: <strong>{esc(show(ap.get('found')))} m</strong>"
-        if not no_expected and ap.get("expected") is not None:
-            line += f"; the reference: {esc(show(ap.get('expected')))} m"
+    ap = _apogees(d)
+    if ap["found"] is not None or ap["expected"] is not None:
+        line = ("Your apogee: " + (f"<strong>{esc(show(ap['found']))} m</strong>"
+                                   if _num(ap["found"]) else "<strong>not found</strong>"))
+        if not no_expected and ap["expected"] is not None:
+            line += f"; the reference {ap['basis']}: {esc(show(ap['expected']))} m"
         body.append(f"<p>{line}</p>")
     for e in d.get("errors") or []:
         body.append(f"<p><strong>Could not be checked:</strong> {esc(e)}</p>")
@@ -329,11 +342,11 @@ def feedback_text(d: dict, no_expected: bool = False) -> str:
     score = d.get("score")
     lines.append(f"verdict: {verdict.upper()}, score {show(score) if score is not None else '-'} "
                  "of 100")
-    ap = d.get("apogee_m") or {}
-    if ap.get("found") is not None or ap.get("expected") is not None:
-        lines.append(f"your apogee: {show(ap.get('found'))} m"
-                     + ("" if no_expected or ap.get("expected") is None
-                        else f"; the reference: {show(ap.get('expected'))} m"))
+    ap = _apogees(d)
+    if ap["found"] is not None or ap["expected"] is not None:
+        lines.append(f"your apogee: {show(ap['found']) + ' m' if _num(ap['found']) else 'not found'}"
+                     + ("" if no_expected or ap["expected"] is None
+                        else f"; the reference {ap['basis']}: {show(ap['expected'])} m"))
     for e in d.get("errors") or []:
         lines.append(f"could not be checked: {plain(e)}")
     rows = mistakes(d, no_expected)
@@ -376,14 +389,24 @@ def score_histogram(scores: list[float]) -> list[int]:
 
 
 def check_pass_rates(reports: list[dict]) -> list[tuple[str, int, int]]:
-    """(check name, passed, files that have it), most often failed first."""
-    passed, total = Counter(), Counter()
+    """(check name, files that passed it, files), most often failed first.
+
+    Every file counts in every check's denominator: a file without the check (its sheet was
+    not found, or the file could not be read) failed it. A check that occurs several times
+    in one file passes there only if every occurrence passed.
+    """
+    names: dict[str, None] = {}
+    per_file = []
     for d in reports:
+        ok: dict[str, bool] = {}
         for c in d.get("checks") or []:
-            total[c.get("name", "")] += 1
-            passed[c.get("name", "")] += bool(c.get("passed"))
-    return sorted(((n, passed[n], total[n]) for n in total),
-                  key=lambda x: (x[1] / x[2], x[0]))
+            n = c.get("name", "")
+            names.setdefault(n)
+            ok[n] = ok.get(n, True) and bool(c.get("passed"))
+        per_file.append(ok)
+    total = len(reports)
+    rates = [(n, sum(1 for ok in per_file if ok.get(n)), total) for n in names]
+    return sorted(rates, key=lambda x: (x[1] / max(x[2], 1), x[0]))
 
 
 def apogee_rows(reports: list[dict]) -> list[dict]:
@@ -415,13 +438,22 @@ def summary_html(reports: list[dict], pairs: list | None = None,
                               "Submissions"))
     rates = check_pass_rates(reports)
     if rates:
+        failing = [r for r in rates if r[1] < r[2]]
         body.append("<h2>Pass rate of each check</h2><p>Most often failed first: the common "
-                    "mistakes.</p><table><thead><tr><th>Check</th><th>Passed</th>"
-                    "<th>Files</th><th>Pass rate</th></tr></thead><tbody>")
-        for n, p, t in rates:
-            body.append(f'<tr><td>{esc(n)}</td><td class="num">{p}</td><td class="num">{t}</td>'
-                        f'<td class="num">{100 * p / t:.0f}%</td></tr>')
-        body.append("</tbody></table>")
+                    "mistakes. A file without the check counts as failing it.</p>")
+        if failing:
+            body.append("<table><thead><tr><th>Check</th><th>Passed</th><th>Files</th>"
+                        "<th>Pass rate</th></tr></thead><tbody>")
+            for n, p, t in failing:
+                body.append(f'<tr><td>{esc(n)}</td><td class="num">{p}</td>'
+                            f'<td class="num">{t}</td><td class="num">{100 * p / t:.0f}%</td>'
+                            "</tr>")
+            body.append("</tbody></table>")
+        passing = [r[0] for r in rates if r[1] == r[2]]
+        if passing:
+            body.append(f"<details><summary>{len(passing)} check(s) every file passed"
+                        "</summary><ul>" + "".join(f"<li>{esc(n)}</li>" for n in passing)
+                        + "</ul></details>")
     rows = apogee_rows(reports)
     if rows:
         body.append("<h2>Predicted apogee against the reference and the field</h2><table>"

@@ -1,0 +1,414 @@
+"""Issue 11: per-team workbooks, integrity tokens, feedback pages, LMS grades, copies.
+
+Expected numbers are computed here independently (HMAC with hashlib, apogee ordering by mass)
+or come from the documented formats of Gradescope, Canvas and Moodle.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import hmac
+import io
+import json
+import shutil
+import subprocess
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+from course_files import SECRET, patch_zip, roster_text
+from rocketsheet.grading import feedback, integrity, lms, similarity
+from rocketsheet.grading.roster import RosterError, build_roster, parse_roster
+from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
+from rocketsheet.presets import paper_scenario
+
+BASE = paper_scenario()
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """Three teams: templates and keys."""
+    out = tmp_path_factory.mktemp("roster3")
+    roster = parse_roster(roster_text(3), BASE)
+    build_roster(roster, out, SECRET, keys=True)
+    return roster, out
+
+
+# -- tokens and roster ------------------------------------------------------------------------
+
+def test_token_is_hmac_sha256_of_team_inputs_and_assignment():
+    inputs = {"numerical": {"rest_mass_kg": 0.235}}
+    msg = json.dumps({"v": 1, "team": "t01", "assignment": "a1", "inputs": inputs},
+                     sort_keys=True, separators=(",", ":")).encode()
+    expected = "rs1:" + hmac.new(SECRET, msg, hashlib.sha256).hexdigest()
+    assert integrity.make_token(SECRET, "t01", inputs, "a1") == expected
+    assert integrity.make_token(SECRET, "t02", inputs, "a1") != expected
+    assert integrity.make_token(SECRET, "t01", inputs, "a2") != expected
+    assert integrity.make_token(SECRET, "t01", {"numerical": {"rest_mass_kg": 0.236}},
+                                "a1") != expected
+
+
+def test_secret_from_file_or_environment(tmp_path):
+    f = tmp_path / "secret"
+    f.write_bytes(SECRET + b"\n")
+    assert integrity.load_secret(f) == SECRET
+    assert integrity.load_secret(None, {"ROCKETSHEET_SECRET": "x" * 20}) == b"x" * 20
+    with pytest.raises(integrity.SecretError, match="a course secret is needed"):
+        integrity.load_secret(None, {})
+    with pytest.raises(integrity.SecretError, match="too short: 5 bytes"):
+        integrity.load_secret(None, {"ROCKETSHEET_SECRET": "short"})
+
+
+@pytest.mark.parametrize("text, message", [
+    ("team,name,rest_mass\nt1,A,0.2\n", "unknown column 'rest_mass'"),
+    ("team\nt1\n", "no 'name' column"),
+    ("team,name\n../x,A\n", "team id '../x' must be"),
+    ("team,name\nt1,A\nT1,B\n", "team T1 appears twice"),
+    ("team,name,rest-mass\nt1,A,heavy\n", "rest-mass must be a number in kg"),
+    ("team,name,rest-mass\nt1,A,5\n", "does not leave the pad"),
+])
+def test_bad_rosters_say_why(text, message):
+    with pytest.raises(RosterError, match=message.replace("(", r"\(").replace(".", r"\.")):
+        parse_roster(text, BASE)
+
+
+def test_roster_overrides_every_method(small):
+    roster, _ = small
+    s = roster.scenario(roster.get("t02"))
+    assert s.simplified.rest_mass_kg == s.numerical.rest_mass_kg == 0.206
+    assert s.web_numerical.drag_coefficient == 0.82
+    # what the roster does not override stays the paper's (Figure 22: 17 N-s, Bt 1.65 s)
+    assert s.simplified.total_impulse_ns == BASE.simplified.total_impulse_ns
+
+
+def test_each_key_is_100_against_its_own_team(small):
+    roster, out = small
+    for t in roster.teams:
+        rep, extras = check_submission(out / "keys" / f"{t.team}.xlsx",
+                                       options=CourseOptions(roster, SECRET))
+        assert rep.score() == 100.0, [c.message for c in rep.failed]
+        assert extras["roster"]["token"] == "ok"
+        assert extras["roster"]["team_from"] == "file name"
+
+
+def test_another_teams_key_reports_the_input_changes_and_token(small):
+    roster, out = small
+    rep, extras = check_submission(out / "keys" / "t01.xlsx",
+                                   options=CourseOptions(roster, SECRET, team="t02"))
+    assert rep.score() < 100
+    changes = {(c["sheet"], c["input"]): (c["found"], c["expected"])
+               for c in extras["roster"]["input_changes"]}
+    assert changes[("Numerical", "rest_mass_kg")] == (0.203, 0.206)
+    assert changes[("Numerical", "drag_coefficient")] == (0.81, 0.82)
+    assert extras["roster"]["token"] == "other team"
+    token = next(c for c in rep.checks if c.name == "Roster: integrity token")
+    assert not token.passed and "belongs to team t01, not team t02" in token.message
+
+
+def test_swapped_altered_and_missing_tokens(small, tmp_path):
+    roster, out = small
+    key = out / "keys" / "t01.xlsx"
+    own, other = roster.token(SECRET, roster.get("t01")), roster.token(SECRET, roster.get("t02"))
+    swapped = patch_zip(key, tmp_path / "t01.xlsx", parts={
+        "docProps/custom.xml": (own, other), "xl/workbook.xml": (own, other)})
+    _, ex = check_submission(swapped, options=CourseOptions(roster, SECRET))
+    assert (ex["roster"]["token"], ex["roster"]["token_team"]) == ("other team", "t02")
+    altered_token = own[:-1] + ("0" if own[-1] != "0" else "1")
+    altered = patch_zip(key, tmp_path / "a" / "t01.xlsx" if (tmp_path / "a").mkdir() is None
+                        else None, parts={"docProps/custom.xml": (own, altered_token)})
+    _, ex = check_submission(altered, options=CourseOptions(roster, SECRET))
+    assert ex["roster"]["token"] == "altered"
+    (tmp_path / "m").mkdir()
+    missing = patch_zip(key, tmp_path / "m" / "t01.xlsx", parts={
+        "docProps/custom.xml": (own, ""), "xl/workbook.xml": (f'"{own}"', '""')})
+    rep, ex = check_submission(missing, options=CourseOptions(roster, SECRET))
+    assert ex["roster"]["token"] == "missing"
+    assert any("no integrity token" in c.message for c in rep.failed)
+
+
+def test_template_carries_team_and_token_where_students_do_not_edit(small):
+    from openpyxl import load_workbook
+    roster, out = small
+    wb = load_workbook(out / "t03.xlsx")
+    assert wb.custom_doc_props[integrity.PROP_TEAM].value == "t03"
+    assert wb.custom_doc_props[integrity.PROP_TOKEN].value == roster.token(SECRET,
+                                                                           roster.get("t03"))
+    assert wb.defined_names[integrity.NAME_TOKEN].hidden
+
+
+def test_build_refuses_to_overwrite(small):
+    from rocketsheet.errors import OutputExists
+    roster, out = small
+    with pytest.raises(OutputExists, match="use --force"):
+        build_roster(roster, out, SECRET, keys=True)
+
+
+# -- feedback pages ---------------------------------------------------------------------------
+
+class _Tags(HTMLParser):
+    VOID = {"meta", "br", "hr", "img", "input", "link", "line", "rect", "polyline", "path"}
+
+    def __init__(self):
+        super().__init__()
+        self.stack, self.tags, self.errors, self.text = [], [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+        if tag not in self.VOID:
+            self.stack.append(tag)
+
+    def handle_startendtag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+
+    def handle_endtag(self, tag):
+        if tag in self.VOID:
+            return
+        if not self.stack or self.stack[-1] != tag:
+            self.errors.append(f"unbalanced </{tag}> (open: {self.stack[-3:]})")
+        else:
+            self.stack.pop()
+
+    def handle_data(self, data):
+        self.text.append(data)
+
+
+def parse_page(text: str) -> _Tags:
+    p = _Tags()
+    p.feed(text)
+    p.close()
+    assert not p.errors and not p.stack, (p.errors, p.stack)
+    return p
+
+
+HOSTILE = '<script>alert(1)</script><img src=x onerror=alert(2)>=HYPERLINK("http://x")'
+
+
+def _report(small, tmp_path, name="t02.xlsx", hostile=True):
+    roster, out = small
+    f = tmp_path / name
+    patch_zip(out / "keys" / "t01.xlsx", f,
+              strings={"Answer key": HOSTILE.replace("&", "&amp;").replace("<", "&lt;")
+                       .replace(">", "&gt;")} if hostile else None)
+    rep, extras = check_submission(f, options=CourseOptions(roster, SECRET))
+    return submission_json(rep, extras)
+
+
+def test_feedback_page_is_self_contained_escaped_and_has_the_charts(small, tmp_path):
+    d = _report(small, tmp_path)
+    assert d["programmer"] == HOSTILE
+    page = feedback.feedback_html(d)
+    p = parse_page(page)
+    names = [t for t, _ in p.tags]
+    assert "script" not in names and "img" not in names
+    assert HOSTILE in "".join(p.text)          # shown as text, not run
+    assert names.count("svg") == 2 and names.count("polyline") >= 4
+    for tag, attrs in p.tags:                   # nothing to fetch
+        assert not any(k in ("src", "href") for k in attrs), (tag, attrs)
+    csp = [a for t, a in p.tags if t == "meta" and a.get("http-equiv")]
+    assert "default-src 'none'" in csp[0]["content"]
+    text = "".join(p.text)
+    assert "FAIL" in text and "belongs to team t01, not team t02" in text
+    assert "Numerical!B6" in text and "0.206" in text   # the team's own value, expected
+
+
+def test_no_expected_hides_expected_values(small, tmp_path):
+    d = _report(small, tmp_path, hostile=False)
+    page = feedback.feedback_html(d, no_expected=True)
+    text = "".join(parse_page(page).text)
+    assert "Expected" not in text and "0.206" not in text
+    assert "0.203" in text                              # what was found stays
+    plain = feedback.feedback_text(d, no_expected=True)
+    assert "0.206" not in plain and "expected" not in plain.lower().replace("expected.", "")
+
+
+def test_svg_chart_scales_points_into_the_plot():
+    svg = feedback.svg_line_chart("t", "x", "y", [
+        {"name": "a", "xs": [0, 1, 2], "ys": [0, 50, 100], "color": "#000"}], 600, 300)
+    pts = svg.split('points="')[1].split('"')[0].split()
+    xs = [float(p.split(",")[0]) for p in pts]
+    ys = [float(p.split(",")[1]) for p in pts]
+    assert xs[0] == 64 and xs[-1] == 600 - 16          # left and right edges of the plot
+    assert ys[0] == 300 - 48 and ys[-1] == 52           # bottom and top
+    assert feedback.nice_ticks(0, 107) == [0, 25, 50, 75, 100, 125]
+
+
+def test_class_pass_rates_count_every_file():
+    reports = [{"checks": [{"name": "A", "passed": True}, {"name": "B", "passed": False}]},
+               {"checks": [{"name": "A", "passed": True}]},           # B missing: failed
+               {"checks": [], "errors": ["unreadable"]}]
+    assert feedback.check_pass_rates(reports) == [("B", 0, 3), ("A", 2, 3)]
+
+
+@pytest.mark.slow
+def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
+    from click.testing import CliRunner
+
+    from rocketsheet.cli import cli
+    roster, out = small
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    shutil.copy(out / "keys" / "t01.xlsx", sub / "t01.xlsx")
+    shutil.copy(out / "t02.xlsx", sub / "t02.xlsx")              # the blank template
+    (sub / "t03.xlsx").write_text("not a workbook")
+    patch_zip(out / "keys" / "t03.xlsx", sub / "t03 <b onclick=x>final.xlsx",
+              strings={"Answer key": "&lt;i&gt;Eve&lt;/i&gt;"})
+    rfile = tmp_path / "teams.csv"
+    rfile.write_text(roster_text(3))
+    sfile = tmp_path / "secret"
+    sfile.write_bytes(SECRET)
+    fb = tmp_path / "fb"
+    res = CliRunner().invoke(cli, ["grade", str(sub), "-o", str(tmp_path / "grades.csv"),
+                                   "--roster", str(rfile), "--secret-file", str(sfile),
+                                   "--feedback", str(fb), "-j", "2"])
+    assert res.exit_code == 0, res.output
+    files = sorted(x.name for x in fb.iterdir())
+    assert files == sorted([f"{n}.{e}" for n in ("t01.xlsx", "t02.xlsx", "t03.xlsx",
+                                                 "t03 <b onclick=x>final.xlsx")
+                            for e in ("html", "txt")] + ["summary.html", "summary.txt"])
+    for f in fb.glob("*.html"):
+        parse_page(f.read_text(encoding="utf-8"))
+    summary = "".join(parse_page((fb / "summary.html").read_text()).text)
+    assert "Score distribution" in summary and "Pass rate of each check" in summary
+    # t01 flew rocket W1 in Table 1 (paper): its measured apogee is shown
+    assert "t01" in summary
+    assert (tmp_path / "similar.csv").exists()
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None or shutil.which("pdftotext") is None:
+        pytest.skip("chromium or pdftotext is not installed")
+    for page, words in (("t01.xlsx.html", ["Feedback: t01.xlsx", "Altitude against time",
+                                           "Speed against time", "reference"]),
+                        ("summary.html", ["Class summary", "Score distribution"])):
+        pdf = tmp_path / (page + ".pdf")
+        subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu",
+                        f"--print-to-pdf={pdf}", "--no-pdf-header-footer",
+                        (fb / page).as_uri()], capture_output=True, timeout=120)
+        text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
+                              timeout=60).stdout
+        for w in words:
+            assert w in text, (page, w)
+
+
+# -- LMS --------------------------------------------------------------------------------------
+
+def _fake_report(file, score, passed=False):
+    return {"file": file, "score": score, "passed": passed, "checks": [
+        {"name": "Numerical: Apogee", "category": "summary", "passed": passed,
+         "found": 100.0, "expected": 106.5, "message": "Apogee is 100; expected 106.5 m."},
+        {"name": "Simplified: Eq 3 Thrust (T)", "category": "simplified", "passed": True}]}
+
+
+def test_gradescope_results_have_the_documented_fields():
+    d = _fake_report("rocket.xlsx", 33.3)
+    r = lms.gradescope_results(d)
+    assert set(r) >= {"score", "output", "tests"} and isinstance(r["score"], float)
+    for t in r["tests"]:
+        assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
+        assert t["status"] in ("passed", "failed") and t["visibility"] == "visible"
+        assert isinstance(t["score"], float) and isinstance(t["max_score"], float)
+    # weights 2 (summary) and 1 (simplified): parts worth 66.67 and 33.33 of 100
+    by = {t["name"]: t for t in r["tests"]}
+    assert by["Numerical"]["max_score"] == 66.67 and by["Numerical"]["score"] == 0
+    assert by["Simplified"]["score"] == by["Simplified"]["max_score"] == 33.33
+    assert "expected 106.5" in by["Numerical"]["output"]
+    hidden = lms.gradescope_results(d, no_expected=True)
+    assert "106.5" not in json.dumps(hidden)
+
+
+def test_gradescope_mode_reads_the_submission_folder(small, tmp_path):
+    roster, out = small
+    sub = tmp_path / "submission"
+    sub.mkdir()
+    shutil.copy(out / "keys" / "t02.xlsx", sub / "rocket.xlsx")
+    results = tmp_path / "results" / "results.json"
+    lms.run_gradescope(sub, results)
+    r = json.loads(results.read_text())
+    assert r["score"] == 100.0 and all(t["status"] == "passed" for t in r["tests"])
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    lms.run_gradescope(empty, results)
+    r = json.loads(results.read_text())
+    assert r["score"] == 0 and r["tests"][0]["status"] == "failed"
+
+
+def test_canvas_names_newest_counts_and_gradebook_columns(tmp_path):
+    import os
+    files = []
+    for name, mtime in (("smithjane_1001_5001_rocket.xlsx", 1), ("smithjane_LATE_1001_5009_rocket-1.xlsx", 2),
+                        ("doejohn_1002_5003_rocket.xlsx", 1), ("readme.txt", 1)):
+        f = tmp_path / name
+        f.write_text("x")
+        os.utime(f, (mtime, mtime))
+        files.append(f)
+    chosen, notes, unknown = lms.pick_newest("canvas", files)
+    assert chosen["1001"].name == "smithjane_LATE_1001_5009_rocket-1.xlsx"
+    assert notes == ["smithjane_1001_5001_rocket.xlsx: superseded by "
+                     "smithjane_LATE_1001_5009_rocket-1.xlsx (student 1001)"]
+    assert [f.name for f in unknown] == ["readme.txt"]
+    by_file = {str(chosen["1001"]): {"score": 80.0}, str(chosen["1002"]): {"score": 55.5}}
+    text = lms.canvas_csv(chosen, by_file, "Rocket apogee (12345)", points=10)
+    rows = list(csv.DictReader(io.StringIO(text)))
+    # Canvas's import: Student, ID, SIS User ID, SIS Login ID, Section, then assignments
+    assert list(rows[0]) == ["Student", "ID", "SIS User ID", "SIS Login ID", "Section",
+                             "Rocket apogee (12345)"]
+    assert [(r["ID"], r["Rocket apogee (12345)"]) for r in rows] == [("1001", "8.00"),
+                                                                      ("1002", "5.55")]
+
+
+def test_moodle_names_and_grading_worksheet(tmp_path):
+    f = tmp_path / "=cmd Jane_4567_assignsubmission_file_rocket.xlsx"
+    f.write_text("x")
+    s = lms.parse_name("moodle", str(f))
+    assert s.student_id == "4567" and s.name == "=cmd Jane"
+    text = lms.moodle_csv({"4567": f}, {str(f): {"score": 90.0}}, points=20)
+    rows = list(csv.reader(io.StringIO(text)))
+    assert rows[0] == ["Identifier", "Full name", "Grade", "Maximum Grade", "Feedback comments"]
+    assert rows[1][:4] == ["Participant 4567", "'=cmd Jane", "18.00", "20"]
+
+
+def test_csv_cells_are_neutralised():
+    for bad in ("=1+1", "+1", "-1", "@SUM(A1)", "\t=1", "  =1", "\r=1"):
+        assert similarity.csv_cell(bad).startswith("'"), bad
+    assert similarity.csv_cell("Jane") == "Jane"
+
+
+# -- copies -----------------------------------------------------------------------------------
+
+@pytest.mark.slow
+def test_three_planted_copies_in_a_class_of_thirty(tmp_path):
+    import time
+    roster = parse_roster(roster_text(30), BASE)
+    built = tmp_path / "built"
+    t0 = time.perf_counter()
+    build_roster(roster, built, SECRET, keys=True)
+    print(f"30 templates + 30 keys built in {time.perf_counter() - t0:.1f} s")
+    cls = tmp_path / "class"
+    cls.mkdir()
+    for i in range(1, 28):   # honest students: their own work, saved by themselves
+        patch_zip(built / "keys" / f"t{i:02d}.xlsx", cls / f"t{i:02d}.xlsx",
+                  strings={"Answer key": f"Student {i}"}, last_by=f"student{i}",
+                  modified=f"2026-11-{i:02d}T10:{i:02d}:00Z")
+    shutil.copy(cls / "t01.xlsx", cls / "t28.xlsx")                     # byte-identical
+    patch_zip(cls / "t02.xlsx", cls / "t29.xlsx",                        # labels, name changed
+              strings={"Student 2": "Student 29", "Mass at rest (m)": "Rest mass",
+                       "Propellant": "Fuel"}, last_by="student29",
+              modified="2026-11-29T09:00:00Z")
+    patch_zip(built / "keys" / "t30.xlsx", cls / "t30.xlsx",            # t03's metadata
+              strings={"Answer key": "Student 30"}, last_by="student3",
+              modified="2026-11-03T10:03:00Z")
+    files = sorted(cls.iterdir())
+    entries = []
+    for f in files:
+        rep, extras = check_submission(f, options=CourseOptions(roster, SECRET))
+        entries.append({"file": f.name, "sha256": hashlib.sha256(f.read_bytes()).hexdigest(),
+                        "report": submission_json(rep, extras)})
+    pairs = similarity.find_pairs(entries, roster)
+    found = {(p.a, p.b): p.kinds for p in pairs}
+    assert set(found) == {("t01.xlsx", "t28.xlsx"), ("t02.xlsx", "t29.xlsx"),
+                          ("t03.xlsx", "t30.xlsx")}, found
+    assert "identical file" in found[("t01.xlsx", "t28.xlsx")]
+    assert {"same formulas and numbers", "same token"} <= set(found[("t02.xlsx", "t29.xlsx")])
+    assert {"same last saved by", "same save time"} == set(found[("t03.xlsx", "t30.xlsx")])
+    # a similarity is no penalty: the honest t30's own key still scores 100
+    assert next(e for e in entries if e["file"] == "t30.xlsx")["report"]["score"] == 100.0
