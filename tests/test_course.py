@@ -412,3 +412,43 @@ def test_three_planted_copies_in_a_class_of_thirty(tmp_path):
     assert {"same last saved by", "same save time"} == set(found[("t03.xlsx", "t30.xlsx")])
     # a similarity is no penalty: the honest t30's own key still scores 100
     assert next(e for e in entries if e["file"] == "t30.xlsx")["report"]["score"] == 100.0
+
+
+# -- the CLI ----------------------------------------------------------------------------------
+
+def test_cli_build_validate_and_grade_for_lms(small, tmp_path, monkeypatch):
+    from click.testing import CliRunner
+
+    from rocketsheet.cli import cli
+    roster, out = small
+    run = CliRunner().invoke
+    rfile = tmp_path / "teams.csv"
+    rfile.write_text(roster_text(3))
+    monkeypatch.delenv("ROCKETSHEET_SECRET", raising=False)
+    r = run(cli, ["build", "--roster", str(rfile), "--outdir", str(tmp_path / "o")])
+    assert r.exit_code == 2 and "a course secret is needed" in r.output
+    monkeypatch.setenv("ROCKETSHEET_SECRET", SECRET.decode())
+    r = run(cli, ["build", "--roster", str(rfile), "--outdir", str(tmp_path / "o")])
+    assert r.exit_code == 0 and "wrote 3 team template(s)" in r.output
+    r = run(cli, ["build", "--roster", str(rfile), "--outdir", str(tmp_path / "o")])
+    assert r.exit_code == 2 and "exists; use --force" in r.output
+    key = out / "keys" / "t01.xlsx"
+    r = run(cli, ["validate", str(key), "--roster", str(rfile)])
+    assert r.exit_code == 0, r.output
+    r = run(cli, ["validate", str(key), "--roster", str(rfile), "--team", "t02", "--json"])
+    assert r.exit_code == 1
+    d = json.loads(r.output)
+    assert d["course"]["roster"]["token"] == "other team"
+    r = run(cli, ["validate", str(key), "--roster", str(rfile), "--team", "nope"])
+    assert r.exit_code == 2 and "no such team" in r.output
+    sub = tmp_path / "canvas"
+    sub.mkdir()
+    shutil.copy(out / "keys" / "t01.xlsx", sub / "smithjane_1001_5001_t01.xlsx")
+    shutil.copy(out / "t01.xlsx", sub / "smithjane_1001_5000_t01.xlsx")      # the older one
+    shutil.copy(out / "t02.xlsx", sub / "doejohn_LATE_1002_5003_t02.xlsx")
+    r = run(cli, ["grade", str(sub), "-o", str(tmp_path / "g.csv"), "--lms", "canvas",
+                  "--roster", str(rfile), "-j", "2"])
+    assert r.exit_code == 0, r.output
+    rows = list(csv.DictReader(open(tmp_path / "canvas-grades.csv", encoding="utf-8")))
+    assert [(x["ID"], x["Rocket apogee"]) for x in rows][0] == ("1001", "100.00")
+    assert "smithjane_1001_5000_t01.xlsx: superseded by smithjane_1001_5001_t01.xlsx" in r.output
