@@ -160,12 +160,14 @@ def _worker(path: str, digest: str, engine: str, tol: Tolerances, memory_mb: int
         pass
     extras = None
     try:
-        if course is not None:   # course features: rocketsheet/grading/submission.py
-            from .grading.submission import safe_check, submission_json
+        if course is not None and not (convert_ods and path.lower().endswith(".ods")):
+            from .grading.submission import safe_check   # course: rocketsheet/grading/
             rep, extras, error = safe_check(path, engine, tol, course.for_file(path))
-            extras = submission_json(rep, extras) if rep is not None else None
         else:
             rep, error = check_file(path, engine, tol, convert_ods)
+        if course is not None and rep is not None:
+            from .grading.submission import submission_json
+            extras = submission_json(rep, extras or {})
         row = _row_for(Path(path), digest, rep, error, weights)
     except MemoryError:
         row = _row_for(Path(path), digest, None,

@@ -271,8 +271,10 @@ def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
         parse_page(f.read_text(encoding="utf-8"))
     summary = "".join(parse_page((fb / "summary.html").read_text()).text)
     assert "Score distribution" in summary and "Pass rate of each check" in summary
-    # t01 flew rocket W1 in Table 1 (paper): its measured apogee is shown
-    assert "t01" in summary
+    # t01 flew rocket W1: Table 1 gives its apogee as 96 m (launch 25)
+    import re
+    txt = (fb / "summary.txt").read_text()
+    assert re.search(r"t01\.xlsx t01: [\d.]+ / [\d.]+ / 96\n", txt), txt
     assert (tmp_path / "similar.csv").exists()
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None or shutil.which("pdftotext") is None:

@@ -20,6 +20,8 @@ def _unique_names(files: list[Path]) -> list[str]:
     out = []
     for f in files:
         n = f.name
+        if len(n.encode("utf-8")) > 200:      # room for "-N.html" within a 255-byte name
+            n = n.encode("utf-8")[:200].decode("utf-8", "ignore")
         k = seen.get(n.lower(), 0) + 1
         seen[n.lower()] = k
         out.append(n if k == 1 else f"{f.stem}-{k}{f.suffix}")

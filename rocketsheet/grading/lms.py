@@ -219,8 +219,8 @@ def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None,
     found = []
     if folder.is_dir():
         for p in folder.rglob("*"):
-            if p.is_file() and p.suffix.lower() in WORKBOOK_SUFFIXES and \
-                    not p.name.startswith((".", "~$")):
+            if p.is_file() and not p.is_symlink() and p.suffix.lower() in WORKBOOK_SUFFIXES \
+                    and not p.name.startswith((".", "~$")):
                 found.append(p)
     found.sort(key=lambda p: (p.stat().st_mtime, p.name))
     if not found:

@@ -55,10 +55,10 @@ def _fmt(v) -> str:
     return f"{v:.6g}" if _num(v) else ("empty" if v is None else repr(v)[:60])
 
 
-def read_file_inputs(wb, ev) -> list[tuple]:
+def read_file_inputs(wb, ev, loc=None) -> list[tuple]:
     """(sheet layout, method, layout cell, Found, value) of every input the file shows."""
     from ..locate import Locator
-    loc = Locator(wb)
+    loc = loc or Locator(wb)
     out = []
     for L, method in SHEET_METHODS:
         sheet = loc.sheet_for(L, L.title)
@@ -168,11 +168,11 @@ def _thin(xs: list, n: int = MAX_SERIES_POINTS) -> list:
     return [xs[round(i * step)] for i in range(n)]
 
 
-def flight_series(wb, ev, reference: Inputs | None) -> dict:
+def flight_series(wb, ev, reference: Inputs | None, loc=None) -> dict:
     """The file's altitude and speed by time (Numerical table) and the reference's."""
     from ..locate import Locator
     out: dict = {}
-    loc = Locator(wb)
+    loc = loc or Locator(wb)
     sheet = loc.sheet_for(layout.NUMERICAL, layout.NUMERICAL.title)
     ft = loc.table(sheet, layout.NUMERICAL_TABLE) if sheet else None
     if ft is not None and "time" in ft.columns:
@@ -257,7 +257,9 @@ def check_submission(path: str | Path, engine: str = "auto", tol=None,
     ev = evaluate(wb, engine)
     rep = validate_workbook(wb, ev, tol or Tolerances())
     stamp, meta = integrity.read_stamp_and_metadata(path, wb.names)
-    inputs_found = read_file_inputs(wb, ev)
+    from ..locate import Locator
+    loc = Locator(wb)
+    inputs_found = read_file_inputs(wb, ev, loc)
     extras: dict = {"stamp": {"team": stamp.team}, "metadata": dataclasses.asdict(meta)}
     reference = _file_reference(inputs_found)
     roster = options.roster
@@ -280,7 +282,7 @@ def check_submission(path: str | Path, engine: str = "auto", tol=None,
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
             except (ValueError, ZeroDivisionError, OverflowError):
                 pass
-    extras["series"] = flight_series(wb, ev, reference)
+    extras["series"] = flight_series(wb, ev, reference, loc)
     extras["fingerprint"] = fingerprint(wb)
     return rep, extras
 
