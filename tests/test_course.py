@@ -138,6 +138,29 @@ def test_template_carries_team_and_token_where_students_do_not_edit(small):
     assert wb.defined_names[integrity.NAME_TOKEN].hidden
 
 
+def test_reused_workbook_is_the_fresh_build_byte_for_byte(tmp_path):
+    """Two teams whose tables have the same length: the workbook built once and given the
+    second team's inputs is what a fresh build of that team writes (parts compared, the save
+    time aside)."""
+    import zipfile
+
+    from rocketsheet.grading.roster import plan_builds, table_lengths
+    roster = parse_roster("team,name,payload-mass,drag-coefficient\nt1,A,0.011,0.95\n"
+                          "t2,B,0.0111,0.951\n", BASE)
+    a, b = (table_lengths(roster.scenario(t)) for t in roster.teams)
+    assert a == b and set(plan_builds(roster).values()) == {"t1"}
+    build_roster(roster, tmp_path / "reused", SECRET, keys=True)
+    build_roster(roster, tmp_path / "fresh", SECRET, keys=True, reuse=False)
+    for rel in ("t2.xlsx", "keys/t2.xlsx"):
+        with zipfile.ZipFile(tmp_path / "reused" / rel) as x, \
+                zipfile.ZipFile(tmp_path / "fresh" / rel) as y:
+            assert x.namelist() == y.namelist()
+            for n in x.namelist():
+                if n != "docProps/core.xml":   # openpyxl's second save adds a default
+                    got = x.read(n).replace(b' outlineLevelCol="0"', b"")
+                    assert got == y.read(n), (rel, n)
+
+
 def test_build_refuses_to_overwrite(small):
     from rocketsheet.errors import OutputExists
     roster, out = small
@@ -412,8 +435,12 @@ def test_three_planted_copies_in_a_class_of_thirty(tmp_path):
     assert "identical file" in found[("t01.xlsx", "t28.xlsx")]
     assert {"same formulas and numbers", "same token"} <= set(found[("t02.xlsx", "t29.xlsx")])
     assert {"same last saved by", "same save time"} == set(found[("t03.xlsx", "t30.xlsx")])
-    # a similarity is no penalty: the honest t30's own key still scores 100
-    assert next(e for e in entries if e["file"] == "t30.xlsx")["report"]["score"] == 100.0
+    # a similarity is no penalty: every file with its own team's work still scores 100,
+    # t30's included (its tables may be longer than a lone build's: one workbook per class)
+    scores = {e["file"]: e["report"]["score"] for e in entries}
+    assert all(v == 100.0 for k, v in scores.items() if k not in ("t28.xlsx", "t29.xlsx")), \
+        scores
+    assert scores["t28.xlsx"] < 100 and scores["t29.xlsx"] < 100   # t01's and t02's work
 
 
 # -- the CLI ----------------------------------------------------------------------------------

@@ -58,13 +58,11 @@ class Roster:
         return None
 
     def scenario(self, team: Team) -> Scenario:
-        """The assignment's scenario with the team's overrides applied to every method."""
+        """The assignment's scenario (same name) with the team's overrides applied to every
+        method."""
         if not team.overrides:
-            return Scenario(f"{self.base.name}, team {team.team}", self.base.simplified,
-                            self.base.numerical, self.base.web_numerical)
-        s = self.base.map(lambda p: p.replace(**team.overrides))
-        return Scenario(f"{self.base.name}, team {team.team}", s.simplified, s.numerical,
-                        s.web_numerical)
+            return self.base
+        return self.base.map(lambda p: p.replace(**team.overrides))
 
     def signed_inputs(self, team: Team) -> dict:
         s = self.scenario(team)
@@ -175,12 +173,72 @@ def roster_targets(roster: Roster, outdir: Path, keys: bool) -> list[tuple[Team,
             for t in roster.teams]
 
 
+def _sheet_methods():
+    """Each method sheet and the scenario inputs its figure uses (as the builder writes them)."""
+    from .. import layout
+    return ((layout.SIMPLIFIED, "simplified"), (layout.NUMERICAL, "numerical"),
+            (layout.FEHSKENS_MALEWICKI, "numerical"), (layout.WEB_NUMERICAL, "web_numerical"))
+
+
+def structure_key(scenario: Scenario, student: bool) -> tuple:
+    """What a built workbook depends on besides its input cells and its table lengths: the
+    kind, the time steps and thrust cut-offs (formulas, keywords) and the text inputs (column
+    widths)."""
+    texts = tuple(getattr(getattr(scenario, m), f.name) for m in ("simplified", "numerical",
+                                                                   "web_numerical")
+                  for f in dataclasses.fields(Inputs) if isinstance(f.default, str))
+    return (student, scenario.numerical.dt_s, scenario.web_numerical.dt_s, texts)
+
+
+def table_lengths(scenario: Scenario) -> tuple[int, int]:
+    """Rows of the Numerical and Web Numerical tables the builder gives a scenario."""
+    from .. import layout
+    from ..builder import table_rows
+    return (table_rows(layout.NUMERICAL, scenario.numerical),
+            table_rows(layout.WEB_NUMERICAL, scenario.web_numerical))
+
+
+def plan_builds(roster: Roster) -> dict[str, str]:
+    """Team id -> the team whose built workbook it reuses.
+
+    Teams of one structure share the workbook of the team with the longest tables, as long as
+    both its tables are at least as long as theirs: a longer table only runs further past
+    apogee (the validator checks every row, whatever the length).
+    """
+    groups: dict = {}
+    for t in roster.teams:
+        s = roster.scenario(t)
+        groups.setdefault(structure_key(s, False), []).append((table_lengths(s), t.team))
+    plan: dict[str, str] = {}
+    for members in groups.values():
+        leaders: list = []
+        for lengths, tid in sorted(members, key=lambda m: m[0], reverse=True):
+            lead = next((lt for lt in leaders if lt[0][0] >= lengths[0] and
+                         lt[0][1] >= lengths[1]), None)
+            if lead is None:
+                leaders.append((lengths, tid))
+                lead = leaders[-1]
+            plan[tid] = lead[1]
+    return plan
+
+
+def set_inputs(wb, scenario: Scenario) -> None:
+    """Write a scenario's inputs into the input cells of a built workbook."""
+    for L, method in _sheet_methods():
+        ws = wb[L.title]
+        p = getattr(scenario, method)
+        for c in L.inputs():
+            if c.param is not None:
+                ws[c.ref].value = getattr(p, c.param)
+
+
 def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool = False,
-                 force: bool = False, progress=None) -> list[Built]:
+                 force: bool = False, progress=None, reuse: bool = True) -> list[Built]:
     """One stamped student template (and answer key) per team, written atomically.
 
     Every target is checked before the first file is written, so a refused run leaves
-    nothing half done.
+    nothing half done. With ``reuse``, one workbook is built per kind and table structure
+    (:func:`structure_key`) and only its input cells change from team to team.
     """
     from ..builder import build_workbook, write_workbook
     from ..errors import OutputExists
@@ -195,15 +253,27 @@ def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool =
     if keys:
         (outdir / "keys").mkdir(exist_ok=True)
     out = []
+    plan = plan_builds(roster) if reuse else {}
+    built: dict = {}          # (leader team, student) -> (workbook, its own title)
     for team, tpl, key in targets:
         scenario = roster.scenario(team)
         token = roster.token(secret, team)
         for student, path in ((True, tpl), (False, key)):
             if path is None:
                 continue
-            wb = build_workbook(scenario, student=student)
+            if reuse:
+                lead = (plan[team.team], student)
+                if lead not in built:
+                    wb = build_workbook(roster.scenario(roster.get(plan[team.team])),
+                                        student=student)
+                    built[lead] = (wb, wb.properties.title or "")
+                wb, title = built[lead]
+                set_inputs(wb, scenario)
+            else:
+                wb = build_workbook(scenario, student=student)
+                title = wb.properties.title or ""
             integrity.stamp_workbook(wb, team.team, token)
-            wb.properties.title = (wb.properties.title or "") + f" - team {team.team}"
+            wb.properties.title = title + f" - team {team.team}"
             write_workbook(wb, path, force=force)
         out.append(Built(team.team, tpl, key))
         if progress:

@@ -19,9 +19,10 @@ from ..params import Inputs, InvalidInputs
 from . import integrity
 from .roster import Roster, Team, team_from_name
 
+from .roster import _sheet_methods
+
 #: Each method sheet and the scenario inputs its figure uses (as the builder writes them).
-SHEET_METHODS = ((layout.SIMPLIFIED, "simplified"), (layout.NUMERICAL, "numerical"),
-                 (layout.FEHSKENS_MALEWICKI, "numerical"), (layout.WEB_NUMERICAL, "web_numerical"))
+SHEET_METHODS = _sheet_methods()
 #: Points of a chart series kept (longer tables are thinned evenly).
 MAX_SERIES_POINTS = 400
 #: Relative difference under which a number typed in a file is the team's value.
