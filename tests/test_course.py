@@ -302,9 +302,10 @@ def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None or shutil.which("pdftotext") is None:
         pytest.skip("chromium or pdftotext is not installed")
-    for page, words in (("t01.xlsx.html", ["Feedback: t01.xlsx", "Altitude against time",
-                                           "Speed against time", "reference"]),
-                        ("summary.html", ["Class summary", "Score distribution"])):
+    for page, words, colour in (
+            ("t01.xlsx.html", ["Feedback: t01.xlsx", "Altitude against time",
+                               "Speed against time", "reference"], (0xd9, 0x48, 0x0f)),
+            ("summary.html", ["Class summary", "Score distribution"], (0x4a, 0x7e, 0xbb))):
         pdf = tmp_path / (page + ".pdf")
         subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu",
                         f"--print-to-pdf={pdf}", "--no-pdf-header-footer",
@@ -313,6 +314,25 @@ def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
                               timeout=60).stdout
         for w in words:
             assert w in text, (page, w)
+        # the chart is drawn: pixels of its line (your sheet) or bar colour on the pages
+        subprocess.run(["pdftoppm", "-r", "40", str(pdf), str(tmp_path / page)],
+                       capture_output=True, timeout=60)
+        assert _count_colour(sorted(tmp_path.glob(page + "*.ppm")), colour) > 50, page
+
+
+def _count_colour(ppms, rgb, tol=40) -> int:
+    """Pixels near ``rgb`` in binary PPM (P6) images."""
+    n = 0
+    for f in ppms:
+        data = f.read_bytes()
+        parts = data.split(maxsplit=4)
+        assert parts[0] == b"P6"
+        w, h = int(parts[1]), int(parts[2])
+        px = parts[4][:w * h * 3] if parts[3] == b"255" else b""
+        for i in range(0, len(px), 3):
+            if all(abs(px[i + k] - rgb[k]) <= tol for k in range(3)):
+                n += 1
+    return n
 
 
 # -- LMS --------------------------------------------------------------------------------------
@@ -390,6 +410,19 @@ def test_moodle_names_and_grading_worksheet(tmp_path):
     rows = list(csv.reader(io.StringIO(text)))
     assert rows[0] == ["Identifier", "Full name", "Grade", "Maximum Grade", "Feedback comments"]
     assert rows[1][:4] == ["Participant 4567", "'=cmd Jane", "18.00", "20"]
+
+
+def test_moodle_folders_and_newest_of_several(tmp_path):
+    import os
+    d = tmp_path / "Jane Smith_4567_assignsubmission_file_"
+    d.mkdir()
+    old, new = d / "rocket.xlsx", d / "rocket v2.xlsx"
+    for f, t in ((old, 1), (new, 2)):
+        f.write_text("x")
+        os.utime(f, (t, t))
+    chosen, notes, unknown = lms.pick_newest("moodle", [old, new])
+    assert chosen == {"4567": new} and not unknown
+    assert notes == ["rocket.xlsx: superseded by rocket v2.xlsx (student 4567)"]
 
 
 def test_csv_cells_are_neutralised():
@@ -470,6 +503,13 @@ def test_cli_build_validate_and_grade_for_lms(small, tmp_path, monkeypatch):
     assert d["course"]["roster"]["token"] == "other team"
     r = run(cli, ["validate", str(key), "--roster", str(rfile), "--team", "nope"])
     assert r.exit_code == 2 and "no such team" in r.output
+    gs = tmp_path / "gs"
+    gs.mkdir()
+    shutil.copy(key, gs / "whatever.xlsx")
+    r = run(cli, ["grade", "--gradescope", "--submission-dir", str(gs), "--results",
+                  str(tmp_path / "results.json"), "--roster", str(rfile)])
+    assert r.exit_code == 0 and json.loads((tmp_path / "results.json").read_text())["score"] \
+        == 100.0, r.output    # the token names team t01, whatever the file is called
     sub = tmp_path / "canvas"
     sub.mkdir()
     shutil.copy(out / "keys" / "t01.xlsx", sub / "smithjane_1001_5001_t01.xlsx")
@@ -481,3 +521,18 @@ def test_cli_build_validate_and_grade_for_lms(small, tmp_path, monkeypatch):
     rows = list(csv.DictReader(open(tmp_path / "canvas-grades.csv", encoding="utf-8")))
     assert [(x["ID"], x["Rocket apogee"]) for x in rows][0] == ("1001", "100.00")
     assert "smithjane_1001_5000_t01.xlsx: superseded by smithjane_1001_5001_t01.xlsx" in r.output
+
+
+def test_newest_file_of_a_team_counts_in_the_summary(tmp_path):
+    import os
+
+    from rocketsheet.grading.course import newest_per_team
+    files = [tmp_path / "t01.xlsx", tmp_path / "t01 v2.xlsx", tmp_path / "t02.xlsx"]
+    for t, f in enumerate(files):
+        f.write_text("x")
+        os.utime(f, (t, t))
+    reports = [{"course": {"roster": {"team": t, "team_from": "file name"}}}
+               for t in ("t01", "t01", "t02")]
+    counted, notes = newest_per_team(files, reports)
+    assert counted == [1, 2]
+    assert notes == ["t01.xlsx: superseded by t01 v2.xlsx (team t01)"]

@@ -43,6 +43,31 @@ def _write_ours(path: Path, text: str) -> bool:
     return True
 
 
+def newest_per_team(files: list[Path], reports: list[dict]) -> tuple[list[int], list[str]]:
+    """(indexes of the files that count, notes on the others): of several files matched to one
+    roster team by their names, the newest (modification time) counts in the summary."""
+    by_team: dict[str, list[int]] = {}
+    counted = []
+    for i, d in enumerate(reports):
+        r = (d.get("course") or {}).get("roster") or {}
+        if r.get("team") and r.get("team_from") == "file name":
+            by_team.setdefault(r["team"], []).append(i)
+        else:
+            counted.append(i)
+    notes = []
+    for team, idx in by_team.items():
+        def mtime(i):
+            try:
+                return (files[i].stat().st_mtime, files[i].name)
+            except OSError:
+                return (0.0, files[i].name)
+        idx = sorted(idx, key=mtime)
+        counted.append(idx[-1])
+        notes += [f"{files[i].name}: superseded by {files[idx[-1]].name} (team {team})"
+                  for i in idx[:-1]]
+    return sorted(counted), notes
+
+
 @dataclass
 class BatchOutputs:
     feedback_dir: Path | None = None
@@ -72,6 +97,9 @@ class BatchOutputs:
             for f in unknown:
                 superseded.append(f"{f.name}: no {self.lms} student id in the file name; "
                                   "not in the gradebook")
+        elif self.roster is not None:
+            counted, more = newest_per_team(list(files), ds)
+            superseded += more
         entries = [{"file": str(f), "sha256": (row or {}).get("sha256", ""), "report": d}
                    for f, row, d in zip(files, rows, ds)]
         pairs = find_pairs(entries, self.roster)
