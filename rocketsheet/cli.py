@@ -300,6 +300,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     """Grade every workbook in PATHS (files or folders) into one CSV, one row per file."""
     from pathlib import Path
 
+    from .errors import RocketsheetError
     from .grade import GradeError, grade_files, load_weights
     from .validate import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
@@ -328,6 +329,12 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
                              Path(lms_output) if lms_output else
                              (beside / f"{lms}-grades.csv" if lms else None), lms_column,
                              points, beside / "similar.csv" if copies else None, course.roster)
+        if copies:
+            from .grading.similarity import check_similar_target
+            try:
+                check_similar_target(beside / "similar.csv")
+            except RocketsheetError as e:
+                raise _fail(str(e)) from None
     # ---------------------------------------------------------------------------------------
     try:
         w = load_weights(weights) if weights else None
@@ -337,7 +344,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
                               progress=sys.stderr.isatty(), course=course, after=after)
     except GradeError as e:
         raise _fail(str(e)) from None
-    except (OSError, ValueError) as e:   # course outputs that cannot be written
+    except (OSError, ValueError, RocketsheetError) as e:   # course outputs not writable
         raise _fail(str(e)) from None
     click.echo(summary)
 

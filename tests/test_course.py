@@ -536,3 +536,16 @@ def test_newest_file_of_a_team_counts_in_the_summary(tmp_path):
     counted, notes = newest_per_team(files, reports)
     assert counted == [1, 2]
     assert notes == ["t01.xlsx: superseded by t01 v2.xlsx (team t01)"]
+
+
+def test_grade_never_replaces_a_foreign_similar_csv(small, tmp_path):
+    from click.testing import CliRunner
+
+    from rocketsheet.cli import cli
+    _, out = small
+    (tmp_path / "similar.csv").write_text("my,own,notes\n")
+    r = CliRunner().invoke(cli, ["grade", str(out / "t01.xlsx"), "-o",
+                                 str(tmp_path / "grades.csv")])
+    assert r.exit_code == 2 and "is not a similar.csv written by rocketsheet" in r.output
+    assert (tmp_path / "similar.csv").read_text() == "my,own,notes\n"
+    assert not (tmp_path / "grades.csv").exists()

@@ -146,10 +146,8 @@ def csv_cell(value) -> str:
     return text
 
 
-def write_similar_csv(path: str | Path, pairs: list[Pair]) -> Path:
-    """similar.csv: one row per pair; never replaces a file that is not a similar.csv of ours."""
-    import os
-    import tempfile
+def check_similar_target(path: str | Path) -> None:
+    """Raise OutputExists unless ``path`` is free or a similar.csv of ours."""
     path = Path(path)
     if path.exists():
         try:
@@ -161,6 +159,14 @@ def write_similar_csv(path: str | Path, pairs: list[Pair]) -> Path:
             from ..errors import OutputExists
             raise OutputExists(f"{path} exists and is not a similar.csv written by rocketsheet; "
                                "move it away")
+
+
+def write_similar_csv(path: str | Path, pairs: list[Pair]) -> Path:
+    """similar.csv: one row per pair; never replaces a file that is not a similar.csv of ours."""
+    import os
+    import tempfile
+    path = Path(path)
+    check_similar_target(path)
     parent = path.parent if str(path.parent) else Path(".")
     fd, tmp = tempfile.mkstemp(prefix=".similar-", suffix=".csv.part", dir=parent)
     try:
