@@ -258,10 +258,11 @@ def test_svg_chart_scales_points_into_the_plot():
 
 
 def test_class_pass_rates_count_every_file():
-    reports = [{"checks": [{"name": "A", "passed": True}, {"name": "B", "passed": False}]},
-               {"checks": [{"name": "A", "passed": True}]},           # B missing: failed
-               {"checks": [], "errors": ["unreadable"]}]
-    assert feedback.check_pass_rates(reports) == [("B", 0, 3), ("A", 2, 3)]
+    reports = [{"checks": [{"name": "A", "passed": True}, {"name": "B", "passed": False},
+                           {"name": "B", "passed": True}]},
+               {"checks": [{"name": "A", "passed": True}]},           # B not reached
+               {"checks": [], "errors": ["unreadable"]}]              # fails everything
+    assert feedback.check_pass_rates(reports) == [("B", 0, 2, 1), ("A", 2, 1, 0)]
 
 
 @pytest.mark.slow

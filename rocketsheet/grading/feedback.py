@@ -388,12 +388,14 @@ def score_histogram(scores: list[float]) -> list[int]:
     return [sum(lo <= s < hi for s in scores) for lo, hi in SCORE_BINS]
 
 
-def check_pass_rates(reports: list[dict]) -> list[tuple[str, int, int]]:
-    """(check name, files that passed it, files), most often failed first.
+def check_pass_rates(reports: list[dict]) -> list[tuple[str, int, int, int]]:
+    """(check name, files that passed it, files that failed it, files it did not reach),
+    most often failed first.
 
-    Every file counts in every check's denominator: a file without the check (its sheet was
-    not found, or the file could not be read) failed it. A check that occurs several times
-    in one file passes there only if every occurrence passed.
+    A file that could not be checked at all failed every check. A file that was checked but
+    does not have a check was stopped earlier by another one (no table found: no column
+    checks), which it failed: "not reached". A check occurring several times in one file
+    passes there only if every occurrence passed.
     """
     names: dict[str, None] = {}
     per_file = []
@@ -403,10 +405,13 @@ def check_pass_rates(reports: list[dict]) -> list[tuple[str, int, int]]:
             n = c.get("name", "")
             names.setdefault(n)
             ok[n] = ok.get(n, True) and bool(c.get("passed"))
-        per_file.append(ok)
-    total = len(reports)
-    rates = [(n, sum(1 for ok in per_file if ok.get(n)), total) for n in names]
-    return sorted(rates, key=lambda x: (x[1] / max(x[2], 1), x[0]))
+        per_file.append(ok if d.get("checks") else None)
+    rates = []
+    for n in names:
+        passed = sum(1 for ok in per_file if ok is not None and ok.get(n) is True)
+        failed = sum(1 for ok in per_file if ok is None or ok.get(n) is False)
+        rates.append((n, passed, failed, len(reports) - passed - failed))
+    return sorted(rates, key=lambda x: (-x[2], x[1], x[0]))
 
 
 def apogee_rows(reports: list[dict]) -> list[dict]:
@@ -438,20 +443,22 @@ def summary_html(reports: list[dict], pairs: list | None = None,
                               "Submissions"))
     rates = check_pass_rates(reports)
     if rates:
-        failing = [r for r in rates if r[1] < r[2]]
+        failing = [r for r in rates if r[2]]
         body.append("<h2>Pass rate of each check</h2><p>Most often failed first: the common "
-                    "mistakes. A file without the check counts as failing it.</p>")
+                    "mistakes. A file that could not be read fails every check; \u201cnot "
+                    "reached\u201d counts files another check stopped first (no table found: "
+                    "no column checks).</p>")
         if failing:
-            body.append("<table><thead><tr><th>Check</th><th>Passed</th><th>Files</th>"
-                        "<th>Pass rate</th></tr></thead><tbody>")
-            for n, p, t in failing:
-                body.append(f'<tr><td>{esc(n)}</td><td class="num">{p}</td>'
-                            f'<td class="num">{t}</td><td class="num">{100 * p / t:.0f}%</td>'
-                            "</tr>")
+            body.append("<table><thead><tr><th>Check</th><th>Failed in</th><th>Passed in</th>"
+                        "<th>Not reached</th><th>Pass rate</th></tr></thead><tbody>")
+            for n, p, f, nr in failing:
+                body.append(f'<tr><td>{esc(n)}</td><td class="num">{f}</td>'
+                            f'<td class="num">{p}</td><td class="num">{nr}</td>'
+                            f'<td class="num">{100 * p / (p + f):.0f}%</td></tr>')
             body.append("</tbody></table>")
-        passing = [r[0] for r in rates if r[1] == r[2]]
+        passing = [r[0] for r in rates if not r[2]]
         if passing:
-            body.append(f"<details><summary>{len(passing)} check(s) every file passed"
+            body.append(f"<details><summary>{len(passing)} check(s) no file failed"
                         "</summary><ul>" + "".join(f"<li>{esc(n)}</li>" for n in passing)
                         + "</ul></details>")
     rows = apogee_rows(reports)
@@ -463,11 +470,10 @@ def summary_html(reports: list[dict], pairs: list | None = None,
         for r in rows:
             diff = (r["predicted"] - r["reference"]) if _num(r["predicted"]) and \
                 _num(r["reference"]) else None
+            cells = [show(v) if _num(v) else "-" for v in (r["predicted"], r["reference"],
+                                                            diff, r["measured"])]
             body.append(f"<tr><td>{esc(r['file'])}</td><td>{esc(r['team'])}</td>"
-                        f'<td class="num">{esc(show(r["predicted"]))}</td>'
-                        f'<td class="num">{esc(show(r["reference"]))}</td>'
-                        f'<td class="num">{esc(show(diff)) if diff is not None else "-"}</td>'
-                        f'<td class="num">{esc(show(r["measured"])) if r["measured"] is not None else "-"}</td></tr>')
+                        + "".join(f'<td class="num">{esc(c)}</td>' for c in cells) + "</tr>")
         body.append("</tbody></table>")
     body.append("<h2>Possible copies</h2>")
     if pairs:
@@ -492,14 +498,14 @@ def summary_text(reports: list[dict], pairs: list | None = None,
     lines.append("score distribution: " + ", ".join(
         f"{lo:g}-{min(hi, 100):.0f}: {n}" for (lo, hi), n in zip(SCORE_BINS,
                                                                   score_histogram(scores))))
-    lines += ["", "pass rate of each check (most often failed first):"]
-    for n, p, t in check_pass_rates(reports):
-        lines.append(f"  {100 * p / t:5.0f}%  {p}/{t}  {plain(n)}")
+    lines += ["", "each check: failed in / passed in / not reached (most often failed first):"]
+    for n, p, f, nr in check_pass_rates(reports):
+        lines.append(f"  {f:4d} {p:4d} {nr:4d}  {plain(n)}")
     lines += ["", "predicted apogee / reference / measured (m):"]
     for r in apogee_rows(reports):
-        lines.append(f"  {plain(r['file'])} {plain(r['team'])}: {show(r['predicted'])} / "
-                     f"{show(r['reference'])} / "
-                     f"{show(r['measured']) if r['measured'] is not None else '-'}")
+        a, b, c = (show(v) if _num(v) else "-" for v in (r["predicted"], r["reference"],
+                                                          r["measured"]))
+        lines.append(f"  {plain(r['file'])} {plain(r['team'])}: {a} / {b} / {c}")
     lines += ["", "possible copies (evidence for a person to judge, no grade penalty):"]
     for p in pairs or []:
         lines.append(f"  {plain(p.a)} ~ {plain(p.b)}: {plain('; '.join(p.evidence))}")
