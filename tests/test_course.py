@@ -550,3 +550,15 @@ def test_grade_never_replaces_a_foreign_similar_csv(small, tmp_path):
     assert r.exit_code == 2 and "is not a similar.csv written by rocketsheet" in r.output
     assert (tmp_path / "similar.csv").read_text() == "my,own,notes\n"
     assert not (tmp_path / "grades.csv").exists()
+
+
+@pytest.mark.parametrize("d", [{}, {"file": "x.xlsx", "checks": [{"passed": False}]},
+                               {"file": "y.xlsx", "passed": True, "score": 100, "checks": [
+                                   {"name": "N: a", "passed": True, "part": "Numerical",
+                                    "diagnosis": "fine"}], "warnings": ["w"]},
+                               feedback.error_report("z.xlsx", "z.xlsx is an empty file")])
+def test_feedback_renders_any_report_shape(d):
+    parse_page(feedback.feedback_html(d))
+    assert feedback.feedback_text(d).startswith(feedback.MARKER)
+    parse_page(feedback.summary_html([d]))
+    lms.gradescope_results(d)
