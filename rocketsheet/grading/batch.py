@@ -69,15 +69,23 @@ def load_weights(path: str | Path) -> dict:
 
 
 def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-                  convert_ods: bool = False) -> Outcome:
+                  convert_ods: bool = False, course=None) -> Outcome:
     """Validate one file: Outcome "ok" with the report, "unusable" or "too large" with a
-    one-line reason, or "internal" for an exception inside our own code (a bug)."""
+    one-line reason, or "internal" for an exception inside our own code (a bug).
+
+    With ``course`` (grading.submission.CourseOptions) the value is (report, course extras):
+    the file is also checked against its team's inputs and integrity token."""
     from ..evaluate import EvaluationError
     from ..validate import validate
     p = Path(path)
+    tol = tol or Tolerances()
     try:
         if convert_ods and p.suffix.lower() == ".ods":
-            return Outcome("ok", _check_ods(p, engine, tol))
+            rep = _check_ods(p, engine, tol)
+            return Outcome("ok", rep if course is None else (rep, {}))
+        if course is not None:
+            from .submission import check_submission
+            return Outcome("ok", check_submission(p, engine, tol, course.for_file(p)))
         return Outcome("ok", validate(p, engine, tol))
     except (RocketsheetError, EvaluationError) as e:
         return Outcome("unusable", message=str(e))
@@ -191,16 +199,26 @@ def _open_and_hash(path: Path) -> tuple[str, Outcome | None]:
         os.close(fd)
 
 
-def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_ods) -> Outcome:
+def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_ods,
+                course=None) -> Outcome:
+    """One file's CSV row; with ``course``, (row, the report as validate --json with the
+    course extras, or None) for the batch-level outputs (grading/course.py)."""
     p = Path(path)
     digest, problem = _open_and_hash(p)
     note(digest)
     if problem is not None:
-        return Outcome("ok", _row(p, digest, problem, weights, key))
+        row = _row(p, digest, problem, weights, key)
+        return Outcome("ok", row if course is None else (row, None))
     if (digest, key) in previous_keys:
         return Outcome("ok", None)             # graded before with these settings
-    return Outcome("ok", _row(p, digest, check_outcome(p, engine, tol, convert_ods), weights,
-                              key))
+    out = check_outcome(p, engine, tol, convert_ods, course)
+    if course is None or out.kind != "ok":
+        row = _row(p, digest, out, weights, key)
+        return Outcome("ok", row if course is None else (row, None))
+    from .submission import submission_json
+    rep, extras = out.value
+    return Outcome("ok", (_row(p, digest, Outcome("ok", rep), weights, key),
+                          submission_json(rep, extras)))
 
 
 def cap_names(names: list[str], limit: int = FIELD_CHARS["failed_checks"]) -> str:
@@ -295,6 +313,7 @@ class BatchResult:
     rows: list = field(default_factory=list)
     skipped_done: int = 0                      #: graded before with the same settings
     skipped_other: dict = field(default_factory=dict)   #: suffix -> files not spreadsheets
+    extra: str = ""                            #: the course outputs' line (grading/course.py)
 
     @property
     def internal_errors(self) -> list[str]:
@@ -313,16 +332,19 @@ class BatchResult:
             kinds = ", ".join(f"{k} {s}" for s, k in sorted(self.skipped_other.items()))
             text += (f"\nskipped {n} file(s) that are not spreadsheets ({kinds}); name a file "
                      "to grade it anyway")
-        return text
+        return text + self.extra
 
 
 def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
                 jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
                 weights: dict | None = None, regrade: bool = False,
                 convert_ods: bool = False, settings_extra: dict | None = None,
-                on_progress=None) -> BatchResult:
+                on_progress=None, course=None, after=None) -> BatchResult:
     """Grade every file; the CSV is kept valid throughout. ``on_progress(done, total)`` is
-    called as files finish."""
+    called as files finish. ``course`` (grading.submission.CourseOptions) checks each file
+    against its team; ``after(files, rows, reports)`` writes the batch-level outputs
+    (grading.course.BatchOutputs: feedback pages, LMS gradebook, copies) and returns a line
+    for the summary."""
     output = Path(output)
     if output.is_dir():
         raise GradeError(f"{output} is a directory; give a CSV file name")
@@ -333,13 +355,15 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
         raise GradeError("no files to grade in " + ", ".join(map(str, paths))
                          + ("" if not skipped_other else " (only files that are not "
                             "spreadsheets; name one to grade it)"))
-    previous_rows = _read_previous(output, regrade)
+    previous_rows = _read_previous(output, regrade or (course is not None
+                                                       and course.regrade_all))
     key = settings_key(engine, tol, weights, convert_ods, settings_extra)
     previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
                 if r.get("sha256") and r.get("verdict") not in NOT_KEPT
                 and not r.get("error", "").startswith(worker.DIED)}
     result = BatchResult(output, skipped_other=skipped_other)
     rows: list[dict | None] = [None] * len(items)
+    reports: list[dict | None] = [None] * len(items)   # with course: validate --json dicts
     todo = []
     for i, item in enumerate(items):
         if item.problem:
@@ -361,7 +385,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                     i = queue.pop(0)
                     running[i] = worker.Job(
                         _grade_work, (str(items[i].path), keys, key, engine, tol, weights,
-                                      convert_ods),
+                                      convert_ods, course),
                         label=items[i].path.name, timeout_s=timeout_s, memory_mb=memory_mb)
                 worker.wait_any(running.values())
                 for i in list(running):
@@ -373,6 +397,8 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                     if out.kind == "ok" and out.value is None:
                         rows[i] = dict(previous[(digest, key)], file=str(items[i].path))
                         result.skipped_done += 1
+                    elif out.kind == "ok" and course is not None:
+                        rows[i], reports[i] = out.value
                     elif out.kind == "ok":
                         rows[i] = out.value
                     else:
@@ -385,6 +411,8 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
             for job in running.values():
                 job.kill()
     result.rows = [r for r in rows if r is not None]
+    if after is not None:
+        result.extra = after([item.path for item in items], rows, reports)
     return result
 
 
