@@ -46,6 +46,8 @@ class WorkbookData:
     names: dict                         #: defined name (upper case) -> "'Sheet'!$B$6" text
     macros: bool = False                #: the file carries a VBA project (never run)
     external_links: list = field(default_factory=list)  #: parts under xl/externalLinks/
+    #: names defined for one sheet (localSheetId): (sheet title, NAME upper case) -> text
+    local_names: dict = field(default_factory=dict)
 
     def sheet(self, title: str) -> SheetData | None:
         for t, s in self.sheets.items():
@@ -156,7 +158,7 @@ def read_workbook(path: str | Path) -> WorkbookData:
     externals = [n for n in entries if n.startswith("xl/externalLinks/") and n.endswith(".xml")]
     macros = any(n.lower().endswith("vbaproject.bin") for n in entries)
     try:
-        sheets, names = _read_ooxml(path, set(entries))
+        sheets, names, local_names = _read_ooxml(path, set(entries))
     except UnreadableWorkbook:
         raise
     except _Refused:
@@ -169,7 +171,7 @@ def read_workbook(path: str | Path) -> WorkbookData:
                                  ".xlsx") from None
     if not sheets:
         raise UnreadableWorkbook(f"{path.name} has no worksheets")
-    return WorkbookData(path, sheets, names, macros, externals)
+    return WorkbookData(path, sheets, names, macros, externals, local_names)
 
 
 # ------------------------------------------------------------------------------------------
@@ -265,21 +267,29 @@ def _read_ooxml(path: Path, names: set):
         rels = _rels(z, wb_part, names)
         sheet_list: list[tuple[str, str]] = []
         defined: dict[str, str] = {}
-        state = {"name": None, "buf": []}
+        local: dict = {}                  # (localSheetId, NAME) -> text
+        every_sheet: list[str] = []       # localSheetId indexes every <sheet>, in order
+        state = {"name": None, "buf": [], "local": None}
 
         def wb_start(tag, a):
             t = _local(tag)
             if t == "sheet":
+                every_sheet.append(a.get("name", ""))
                 rid = next((v for k, v in a.items() if _local(k) == "id"), None)
                 kind, target = rels.get(rid, ("", ""))
                 if kind == "worksheet" and target in names:
                     sheet_list.append((a.get("name", ""), target))
-            elif t == "definedName" and "localSheetId" not in a:
+            elif t == "definedName":
                 state["name"], state["buf"] = a.get("name", ""), []
+                state["local"] = a.get("localSheetId")
 
         def wb_end(tag):
             if _local(tag) == "definedName" and state["name"] is not None:
-                defined[state["name"].upper()] = "".join(state["buf"]).strip()
+                text = "".join(state["buf"]).strip()
+                if state["local"] is None:
+                    defined[state["name"].upper()] = text
+                else:
+                    local[(state["local"], state["name"].upper())] = text
                 state["name"] = None
 
         def wb_text(data):
@@ -320,7 +330,11 @@ def _read_ooxml(path: Path, names: set):
         total = [0]
         for title, part in sheet_list:
             sheets[title] = _read_sheet(z, part, title, shared, total, path, Translator)
-    return sheets, defined
+    local_names = {}
+    for (index, name), text in local.items():
+        if index.isdigit() and int(index) < len(every_sheet):
+            local_names[(every_sheet[int(index)], name)] = text
+    return sheets, defined, local_names
 
 
 _RX_CELL = re.compile(r"<(?:\w+:)?c\s([^>]*?)(?:/>|>(.*?)</(?:\w+:)?c>)", re.S)

@@ -1,0 +1,338 @@
+"""Evaluate a workbook: the fast engine, per-shape fallback, and what the report needs.
+
+``evaluate(wb, engine)``:
+
+* ``auto`` (default): the fast engine compiles every formula shape it can; the cells of a
+  shape it cannot compile are evaluated one by one by the ``formulas`` package, fed with the
+  fast engine's own cell values (so it reads nothing else), or are #NAME? with a note when no
+  engine here knows the function;
+* ``fast``: the fast engine alone (a shape it cannot compile is an error);
+* ``formulas``: formulas.ExcelModel on the whole file, the independent reference (slow).
+
+All three run inside :func:`rocketsheet.engine.guard.only_this_file`, and all report the same
+things on the :class:`Evaluation`: references to other files (never followed), cycles, and
+which cells and functions fell back.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from ..refs import cell_ref, col_index
+from . import guard, reference
+from .compile import Compiler
+from .names import Names
+from .parse import FormulaError, parse
+from .schedule import Book, evaluate_on_demand, order, stored
+from .values import NAME, REF, VALUE, Cycle, Unsupported, XlErr
+
+ENGINES = ("auto", "fast", "formulas")
+
+
+class EvaluationError(Exception):
+    """The workbook's formulas cannot be evaluated (one line says why)."""
+
+
+@dataclass
+class Evaluation:
+    """Recomputed values of every cell: ``values[sheet][(row, col)]``, and what happened."""
+
+    values: dict
+    engine: str
+    #: (sheet, cell or None, target text) of every reference outside the file: references
+    #: to other files, INDIRECT texts naming one, defined names, external link parts, and
+    #: functions that would reach out (WEBSERVICE, ...). None was followed or executed.
+    external_refs: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+    #: "Sheet!A1" of the cells the reference engine (formulas) evaluated, one by one
+    fallback_cells: list = field(default_factory=list)
+    #: what sent them there: function names ("GCD()") or constructs ("array formula")
+    fallback_functions: list = field(default_factory=list)
+    #: "Sheet!A1" of cells set to #NAME? because no engine here knows their function
+    unknown_cells: list = field(default_factory=list)
+    #: "Sheet!A1" of cells using volatile functions (INDIRECT, OFFSET)
+    volatile_cells: list = field(default_factory=list)
+    #: files the guard refused to open during evaluation (should always be empty)
+    blocked_files: list = field(default_factory=list)
+
+    def get(self, sheet: str, row: int, col: int):
+        return self.values.get(sheet, {}).get((row, col))
+
+    @property
+    def fell_back(self) -> bool:
+        return bool(self.fallback_cells or self.unknown_cells)
+
+
+def cell_name(sheet, r, c) -> str:
+    return f"{sheet}!{cell_ref(r, c)}"
+
+
+# ------------------------------------------------------------------------------------------
+# Shapes: two cells share one when one's formula is the other's copied to its position.
+
+_SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
+_CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
+
+
+def shape_key(formula: str, row: int, col: int) -> tuple:
+    """The formula's relative (R1C1) shape, as a key."""
+    if '"' in formula or "'" in formula:
+        parts = _SPLIT.split(formula)
+        found = []
+        for i in range(0, len(parts), 2):
+            found.extend(_CELL.findall(parts[i]))
+            parts[i] = _CELL.sub("\x00", parts[i])
+        skeleton = "".join(parts)
+    else:
+        found = _CELL.findall(formula)
+        skeleton = _CELL.sub("\x00", formula)
+    cn = col_index
+    return (skeleton, tuple((ca, cn(cl) if ca else cn(cl) - col, ra,
+                             int(rw) if ra else int(rw) - row)
+                            for ca, cl, ra, rw in found))
+
+
+# ------------------------------------------------------------------------------------------
+
+
+def evaluate(wb, engine: str = "auto") -> Evaluation:
+    """Every formula of ``wb`` recomputed by the named engine, with no other file opened."""
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {ENGINES}")
+    with guard.only_this_file(wb.path) as blocked:
+        if engine == "formulas":
+            ev = reference.evaluate_formulas(wb, EvaluationError, _static_checks)
+        else:
+            ev = evaluate_fast(wb, fallback=engine == "auto")
+    if blocked:
+        ev.blocked_files = list(blocked)
+        for path in blocked:
+            ev.external_refs.append((None, None, f"{path} (opening refused)"))
+    return ev
+
+
+def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
+    """The fast engine. Without ``fallback`` a shape it cannot compile raises Unsupported."""
+    names = Names(wb)
+    constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
+    formulas = {t: s.formulas for t, s in wb.sheets.items()}
+    book = Book(constants, formulas, names.resolve_reference)
+    compiler = Compiler(book, names.tree)
+    run = _Run(wb, book, compiler, fallback)
+    cells = run.compile_all()
+    try:
+        values = evaluate_on_demand(book, cells, cell_name)
+    except (RecursionError, Cycle):
+        values = _evaluate_in_order(book, constants, cells, run.deps())
+    ev = Evaluation(values, "fast")
+    run.report(ev)
+    for sheet, r, c, text in book.external_hits:
+        ev.external_refs.append((sheet, cell_ref(r, c), text))
+    return ev
+
+
+def _evaluate_in_order(book, constants, cells, deps):
+    """Full dependency order, then one pass (long forward chains, and cycles named)."""
+    try:
+        sequence = order(deps)
+    except Cycle as cyc:
+        names = ", ".join(cell_name(*x) for x in cyc.cells[:12])
+        raise EvaluationError(f"circular reference: {names}") from None
+    book.values = {t: dict(v) for t, v in constants.items()}
+    book.external_hits.clear()
+    try:
+        return evaluate_on_demand(book, cells, cell_name, sequence)
+    except Cycle as cyc:               # through INDIRECT or OFFSET, known only when run
+        names = ", ".join(cell_name(*x) for x in cyc.cells[:12])
+        raise EvaluationError(f"circular reference (through INDIRECT or OFFSET): "
+                              f"{names}") from None
+    except RecursionError:
+        raise EvaluationError("a chain of INDIRECT or OFFSET references is too deep to "
+                              "evaluate") from None
+
+
+class _Run:
+    """Compiles every formula cell of one workbook, shape by shape."""
+
+    def __init__(self, wb, book, compiler, fallback):
+        self.wb, self.book, self.compiler, self.fallback = wb, book, compiler, fallback
+        self.entries: dict = {}           # (sheet, shape key) -> compiled shape
+        self.cell_entry: dict = {}        # (sheet, r, c) -> entry
+        self.externals: list = []         # (sheet, "A1", text)
+        self.fallback_cells: list = []
+        self.fallback_why: list = []
+        self.unknown: list = []
+        self.volatile: list = []
+        self.notes: list = []
+
+    def compile_all(self) -> dict:
+        cells: dict = {t: {} for t in self.wb.sheets}
+        entries = self.entries
+        for title, sheet in self.wb.sheets.items():
+            arrays = sheet.array_formulas
+            out = cells[title]
+            for (r, c), text in sheet.formulas.items():
+                if arrays and (r, c) in arrays:
+                    entry = self._fallback_entry(title, r, c, text, "an array formula")
+                else:
+                    key = (title, shape_key(text, r, c))
+                    entry = entries.get(key)
+                    if entry is None:
+                        entry = self._compile_shape(title, r, c, text)
+                        entries[key] = entry
+                    if entry[0] is None:         # a shape that falls back: cell by cell
+                        entry = self._fallback_entry(title, r, c, text, entry[6])
+                fn, refs, r0, c0, outside, volatile, _ = entry
+                self.cell_entry[(title, r, c)] = entry
+                if outside:
+                    ref = cell_ref(r, c)
+                    for t in outside:
+                        self.externals.append((title, ref, t))
+                if volatile:
+                    self.volatile.append(cell_name(title, r, c))
+                out[(r, c)] = (fn, r - r0, c - c0)
+        return cells
+
+    def _tree(self, title, r, c, text):
+        try:
+            return parse(text)
+        except FormulaError as e:
+            raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
+
+    def _compile_shape(self, title, r, c, text):
+        tree = self._tree(title, r, c, text)
+        compiler = self.compiler
+        mark = len(compiler.outside)
+        try:
+            fn, refs = compiler.compile(tree, title, r, c)
+        except Unsupported as e:
+            del compiler.outside[mark:]
+            if not self.fallback:
+                e.where = cell_name(title, r, c)
+                raise Unsupported(f"{e} in {e.where}") from None
+            return (None, (), r, c, (), False, str(e))
+        outside = tuple(t for *_, t in compiler.outside[mark:])
+        del compiler.outside[mark:]
+        return (fn, tuple(refs), r, c, outside, compiler.volatile, None)
+
+    def _fallback_entry(self, title, r, c, text, why):
+        """One cell evaluated by the formulas package, fed with our values."""
+        where = cell_name(title, r, c)
+        if not self.fallback:
+            raise Unsupported(f"{why} in {where}")
+        fn, refs, outside = reference.fallback_cell(self.book, title, r, c, text)
+        if fn is None:
+            self.unknown.append(where)
+            self.notes.append(f"{where}: {refs} (no engine here evaluates it): #NAME?")
+            return (lambda dr, dc: XlErr(NAME), (), r, c, outside, False, why)
+        self.fallback_cells.append(where)
+        if why not in self.fallback_why:
+            self.fallback_why.append(why)
+        return (fn, tuple(refs), r, c, outside, False, why)
+
+    def deps(self) -> dict:
+        book = self.book
+        deps: dict = {}
+        for (title, r, c), entry in self.cell_entry.items():
+            _, refs, r0, c0, *_ = entry
+            dr, dc = r - r0, c - c0
+            d = []
+            for sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) in refs:
+                a = r1 if ar1 else r1 + dr
+                b = c1 if ac1 else c1 + dc
+                e = r2 if ar2 else r2 + dr
+                f = c2 if ac2 else c2 + dc
+                if a > e:
+                    a, e = e, a
+                if b > f:
+                    b, f = f, b
+                if a == e and b == f:
+                    if (a, b) in book.formulas.get(sh, ()):
+                        d.append((sh, a, b))
+                else:
+                    d.extend(book.formula_cells_in(sh, a, b, e, f))
+            deps[(title, r, c)] = d
+        return deps
+
+    def report(self, ev: Evaluation) -> None:
+        ev.external_refs.extend(self.externals)
+        for scope, name, text in Names(self.wb).externals():
+            ev.external_refs.append((scope, None, f"defined name {name} = {text}"))
+        for part in getattr(self.wb, "external_links", []) or []:
+            ev.external_refs.append((None, None, f"external link part {part}"))
+        ev.fallback_cells = self.fallback_cells
+        ev.fallback_functions = self.fallback_why
+        ev.unknown_cells = self.unknown
+        ev.volatile_cells = self.volatile
+        ev.notes.extend(self.notes)
+        if self.fallback_cells:
+            shown = ", ".join(self.fallback_cells[:5])
+            more = f" and {len(self.fallback_cells) - 5} more" if len(self.fallback_cells) > 5 \
+                else ""
+            ev.notes.append(f"{len(self.fallback_cells)} cell(s) evaluated by formulas, not the "
+                            f"fast engine ({'; '.join(self.fallback_why)}): {shown}{more}")
+            ev.engine = "fast+formulas"
+
+
+def _static_checks(wb):
+    """What the whole-file reference engine must not be given: (external targets, uses of
+    INDIRECT/OFFSET, a cycle or None), from our own parse of every formula."""
+    names = Names(wb)
+    externals, dynamic = [], []
+    deps: dict = {}
+    book = Book({t: s.constants for t, s in wb.sheets.items()},
+                {t: s.formulas for t, s in wb.sheets.items()})
+    for title, sheet in wb.sheets.items():
+        for (r, c), text in sheet.formulas.items():
+            try:
+                tree = parse(text)
+            except FormulaError as e:
+                raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
+            d = []
+            for leaf in _walk(tree):
+                k = leaf[0]
+                if k in ("external", "outside"):
+                    externals.append((title, cell_ref(r, c), leaf[1]))
+                elif k == "fn" and leaf[1] in ("INDIRECT", "OFFSET"):
+                    dynamic.append(cell_name(title, r, c))
+                elif k == "fn":
+                    from .functions import OUTSIDE
+                    if leaf[1] in OUTSIDE:
+                        externals.append((title, cell_ref(r, c), leaf[1] + "()"))
+                elif k == "ref":
+                    _, sh, r1, c1, r2, c2, _ = leaf
+                    sh = sh or title
+                    if not book.has_sheet(sh):
+                        continue
+                    d.extend(book.formula_cells_in(book.canonical(sh), min(r1, r2),
+                                                   min(c1, c2), max(r1, r2), max(c1, c2)))
+            deps[(title, r, c)] = d
+    for scope, name, text in names.externals():
+        externals.append((scope, None, f"defined name {name} = {text}"))
+    cycle = None
+    try:
+        order(deps)
+    except Cycle as cyc:
+        cycle = ", ".join(cell_name(*x) for x in cyc.cells[:12])
+    return externals, dynamic, cycle
+
+
+def _walk(tree):
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        yield n
+        k = n[0]
+        if k == "op":
+            stack += [n[2], n[3]]
+        elif k == "chain":
+            stack += list(n[2])
+        elif k == "un":
+            stack.append(n[2])
+        elif k == "fn":
+            stack += list(n[2])
+
+
+__all__ = ["evaluate", "evaluate_fast", "Evaluation", "EvaluationError", "ENGINES",
+           "shape_key", "stored", "REF", "VALUE"]

@@ -1,0 +1,262 @@
+"""Math and trigonometry: ABS ... FLOOR, SUM, SUMPRODUCT, SUMIF, Excel's rounding."""
+
+from __future__ import annotations
+
+import math
+from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalContext, Decimal
+
+from ..values import (DIV0, NUM, VALUE, Array, Range, XlErr, excel_equal, finite, to_number)
+from . import function, fsum, numbers
+from .criteria import matcher
+
+CAT = "math"
+
+
+def _unary(name, fn, domain=None, aliases=()):
+    def impl(x):
+        if domain is not None and not domain(x):
+            return XlErr(NUM)
+        try:
+            return finite(float(fn(x)))
+        except (OverflowError, ValueError):
+            return XlErr(NUM)
+    impl.__name__ = name
+    function(name, "number", aliases=aliases, category=CAT)(impl)
+
+
+_unary("ABS", abs)
+_unary("SQRT", math.sqrt, lambda x: x >= 0)
+_unary("EXP", math.exp)
+_unary("LN", math.log, lambda x: x > 0)
+_unary("LOG10", math.log10, lambda x: x > 0)
+_unary("SIN", math.sin)
+_unary("COS", math.cos)
+_unary("TAN", math.tan)
+_unary("ASIN", math.asin, lambda x: -1 <= x <= 1)
+_unary("ACOS", math.acos, lambda x: -1 <= x <= 1)
+_unary("ATAN", math.atan)
+_unary("SINH", math.sinh)
+_unary("COSH", math.cosh)
+_unary("TANH", math.tanh)
+_unary("DEGREES", math.degrees)
+_unary("RADIANS", math.radians)
+_unary("INT", math.floor)
+_unary("SIGN", lambda x: (x > 0) - (x < 0))
+
+
+@function("PI", category=CAT)
+def pi():
+    return math.pi
+
+
+@function("LOG", "number", "number", category=CAT)
+def log(x, base=10.0):
+    if x <= 0 or base <= 0:
+        return XlErr(NUM)
+    if base == 1:
+        return XlErr(DIV0)
+    return math.log(x) / math.log(base)
+
+
+def power(a: float, b: float):
+    """a ** b as Excel computes it: 0^0 and 0^negative, (-8)^(1/3) are errors."""
+    if a == 0:
+        if b == 0:
+            return XlErr(NUM)
+        if b < 0:
+            return XlErr(DIV0)
+        return 0.0
+    if a < 0 and b != int(b):
+        return XlErr(NUM)
+    try:
+        return finite(float(a ** b))
+    except (OverflowError, ZeroDivisionError):
+        return XlErr(NUM)
+
+
+function("POWER", "number", "number", category=CAT)(power)
+
+
+@function("ATAN2", "number", "number", category=CAT)
+def atan2(x, y):
+    """Excel's argument order: ATAN2(x, y) is the angle of the point (x, y)."""
+    if x == 0 and y == 0:
+        return XlErr(DIV0)
+    return math.atan2(y, x)
+
+
+@function("MOD", "number", "number", category=CAT)
+def mod(a, b):
+    if b == 0:
+        return XlErr(DIV0)
+    return a % b            # exact, with the sign of the divisor, as Excel's MOD
+
+
+# ------------------------------------------------------------------------------------------
+# Rounding: Excel first rounds the value to 15 significant digits (what it displays), then
+# rounds that decimal: ROUND(1.005, 2) is 1.01 and ROUND(0.285, 2) is 0.29, half away from 0.
+
+_CTX = _DecimalContext(prec=800)
+
+
+def _decimal_round(x: float, digits: float, mode) -> float:
+    d = int(digits)                     # num_digits is truncated toward zero
+    if x == 0 or not math.isfinite(x):
+        return x
+    if d > 330:
+        return x
+    if d < -330:
+        return 0.0
+    q = Decimal(f"{x:.15g}").quantize(Decimal(1).scaleb(-d), rounding=mode, context=_CTX)
+    return float(q)
+
+
+@function("ROUND", "number", "number", category=CAT)
+def round_(x, digits):
+    return _decimal_round(x, digits, ROUND_HALF_UP)
+
+
+@function("ROUNDUP", "number", "number", category=CAT)
+def roundup(x, digits):
+    return _decimal_round(x, digits, ROUND_UP)
+
+
+@function("ROUNDDOWN", "number", "number", category=CAT)
+def rounddown(x, digits):
+    return _decimal_round(x, digits, ROUND_DOWN)
+
+
+@function("TRUNC", "number", "number", category=CAT)
+def trunc(x, digits=0.0):
+    return _decimal_round(x, digits, ROUND_DOWN)
+
+
+def _snapped_quotient(x, s):
+    q = x / s
+    r = round(q)
+    return float(r) if excel_equal(q, r) else q
+
+
+@function("CEILING", "number", "number", category=CAT)
+def ceiling(x, significance):
+    """Excel's CEILING: a multiple of significance, away from 0 for negative significance."""
+    if x == 0 or significance == 0:
+        return 0.0
+    if x > 0 and significance < 0:
+        return XlErr(NUM)
+    return math.ceil(_snapped_quotient(x, significance)) * significance
+
+
+@function("FLOOR", "number", "number", category=CAT)
+def floor(x, significance):
+    if significance == 0:
+        return XlErr(DIV0) if x != 0 else 0.0
+    if x > 0 and significance < 0:
+        return XlErr(NUM)
+    return math.floor(_snapped_quotient(x, significance)) * significance
+
+
+@function("CEILING.MATH", "number", "number", "number", category=CAT)
+def ceiling_math(x, significance=1.0, mode=0.0):
+    if significance == 0:
+        return 0.0
+    s = abs(significance)
+    q = _snapped_quotient(x, s)
+    return (math.floor(q) if (x < 0 and mode != 0) else math.ceil(q)) * s
+
+
+@function("FLOOR.MATH", "number", "number", "number", category=CAT)
+def floor_math(x, significance=1.0, mode=0.0):
+    if significance == 0:
+        return 0.0
+    s = abs(significance)
+    q = _snapped_quotient(x, s)
+    return (math.ceil(q) if (x < 0 and mode != 0) else math.floor(q)) * s
+
+
+# ------------------------------------------------------------------------------------------
+# Sums.
+
+
+@function("SUM", "ref", min_args=1, max_args=None, category=CAT)
+def sum_(*args):
+    xs = numbers(args)
+    return xs if type(xs) is XlErr else finite(fsum(xs))
+
+
+@function("SUMPRODUCT", "array", min_args=1, max_args=None, category=CAT)
+def sumproduct(*arrays):
+    """Products of the arrays' elements, summed; text, blanks and logicals count as 0."""
+    grids = []
+    for a in arrays:
+        if type(a) is XlErr:
+            return a
+        if type(a) is Range:
+            grids.append(a.rows())
+        elif type(a) is Array:
+            grids.append(a.rows)
+        else:
+            grids.append([[a]])
+    shape = (len(grids[0]), len(grids[0][0]))
+    if any((len(g), len(g[0])) != shape for g in grids):
+        return XlErr(VALUE)
+    terms = []
+    for i in range(shape[0]):
+        for j in range(shape[1]):
+            p = 1.0
+            for g in grids:
+                v = g[i][j]
+                if type(v) is XlErr:
+                    return v
+                p *= v if type(v) is float else 0.0
+            terms.append(p)
+    return finite(fsum(terms))
+
+
+def _criteria_cells(rng, criterion, other):
+    """Values of ``other`` (a range the shape of ``rng`` from its corner) where ``rng``
+    meets the criterion."""
+    match = matcher(criterion)
+    if type(match) is XlErr:
+        return match
+    if type(rng) is not Range:
+        return XlErr(VALUE)
+    nr, nc = rng.shape
+    out = []
+    test_blank = match(None)
+    if test_blank:
+        grid = rng.rows()
+        for i in range(nr):
+            for j in range(nc):
+                if match(grid[i][j]):
+                    out.append(other(i, j))
+        return out
+    for r, c, v in rng.cells():
+        if v is not None and match(v):
+            out.append(other(r - rng.r1, c - rng.c1))
+    return out
+
+
+def criteria_values(rng, criterion, target=None):
+    if target is None:
+        target = rng
+    if type(target) is not Range:
+        return XlErr(VALUE)
+    return _criteria_cells(rng, criterion, target.get)
+
+
+@function("SUMIF", "ref", "value", "ref", category=CAT)
+def sumif(rng, criterion, sum_range=None):
+    vs = criteria_values(rng, criterion, sum_range)
+    if type(vs) is XlErr:
+        return vs
+    xs = []
+    for v in vs:
+        if type(v) is XlErr:
+            return v
+        if type(v) is float:
+            xs.append(v)
+    return finite(fsum(xs))
+
+
+__all__ = ["power", "to_number"]

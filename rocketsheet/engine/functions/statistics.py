@@ -1,0 +1,143 @@
+"""Statistics: COUNT ... RANK, with Excel's rules for what a reference contributes."""
+
+from __future__ import annotations
+
+import math
+
+from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, excel_equal, finite, text_to_number
+from . import fsum, function, mean, numbers
+from .math import criteria_values
+
+CAT = "statistics"
+
+
+@function("COUNT", "ref", min_args=1, max_args=None, category=CAT)
+def count(*args):
+    n = 0
+    for a in args:
+        t = type(a)
+        if t is Range:
+            n += sum(1 for v in a.values() if type(v) is float)
+        elif t is float or t is bool:
+            n += 1
+        elif t is str and type(text_to_number(a)) is float:
+            n += 1
+    return float(n)
+
+
+@function("COUNTA", "ref", min_args=1, max_args=None, category=CAT)
+def counta(*args):
+    n = 0
+    for a in args:
+        if type(a) is Range:
+            n += sum(1 for v in a.values() if v is not None)
+        else:
+            n += 1
+    return float(n)
+
+
+@function("COUNTBLANK", "ref", category=CAT)
+def countblank(rng):
+    if type(rng) is not Range:
+        return XlErr(VALUE)
+    filled = sum(1 for v in rng.values() if v is not None and v != "")
+    return float(rng.size - filled)
+
+
+@function("COUNTIF", "ref", "value", category=CAT)
+def countif(rng, criterion):
+    vs = criteria_values(rng, criterion)
+    return vs if type(vs) is XlErr else float(len(vs))
+
+
+@function("AVERAGEIF", "ref", "value", "ref", category=CAT)
+def averageif(rng, criterion, average_range=None):
+    vs = criteria_values(rng, criterion, average_range)
+    if type(vs) is XlErr:
+        return vs
+    xs = []
+    for v in vs:
+        if type(v) is XlErr:
+            return v
+        if type(v) is float:
+            xs.append(v)
+    return mean(xs)
+
+
+def _agg(name, body, aliases=(), **rules):
+    def impl(*args):
+        xs = numbers(args, **rules)
+        return xs if type(xs) is XlErr else body(xs)
+    impl.__name__ = name
+    function(name, "ref", min_args=1, max_args=None, aliases=aliases, category=CAT)(impl)
+
+
+def _var(xs, ddof):
+    n = len(xs)
+    if n - ddof < 1:
+        return XlErr(DIV0)
+    m = fsum(xs) / n
+    return fsum([(x - m) * (x - m) for x in xs]) / (n - ddof)
+
+
+def _sqrt(v):
+    return v if type(v) is XlErr else math.sqrt(v)
+
+
+def _median(xs):
+    if not xs:
+        return XlErr(NUM)
+    s = sorted(xs)
+    n = len(s)
+    return s[n // 2] if n % 2 else (s[n // 2 - 1] + s[n // 2]) / 2
+
+
+_agg("AVERAGE", mean)
+_agg("MAX", lambda xs: max(xs) if xs else 0.0)
+_agg("MIN", lambda xs: min(xs) if xs else 0.0)
+_agg("MEDIAN", _median)
+_agg("STDEV", lambda xs: _sqrt(_var(xs, 1)), aliases=("STDEV.S",))
+_agg("STDEV.P", lambda xs: _sqrt(_var(xs, 0)), aliases=("STDEVP",))
+_agg("VAR", lambda xs: _var(xs, 1), aliases=("VAR.S",))
+_agg("VAR.P", lambda xs: _var(xs, 0), aliases=("VARP",))
+_agg("STDEVA", lambda xs: _sqrt(_var(xs, 1)), refs_text_as_zero=True, refs_bools=True)
+_agg("VARA", lambda xs: _var(xs, 1), refs_text_as_zero=True, refs_bools=True)
+_agg("AVERAGEA", mean, refs_text_as_zero=True, refs_bools=True)
+
+
+def _kth(rng, k, largest):
+    xs = numbers([rng])
+    if type(xs) is XlErr:
+        return xs
+    k = math.ceil(k)
+    if not 1 <= k <= len(xs):
+        return XlErr(NUM)
+    xs.sort(reverse=largest)
+    return xs[k - 1]
+
+
+@function("LARGE", "ref", "number", category=CAT)
+def large(rng, k):
+    return _kth(rng, k, True)
+
+
+@function("SMALL", "ref", "number", category=CAT)
+def small(rng, k):
+    return _kth(rng, k, False)
+
+
+@function("RANK", "number", "ref", "number", aliases=("RANK.EQ",), category=CAT)
+def rank(x, rng, order=0.0):
+    if type(rng) is not Range:
+        return XlErr(VALUE)
+    xs = numbers([rng])
+    if type(xs) is XlErr:
+        return xs
+    if not any(excel_equal(v, x) for v in xs):
+        return XlErr(NA)
+    if order == 0:
+        return float(1 + sum(1 for v in xs if v > x and not excel_equal(v, x)))
+    return float(1 + sum(1 for v in xs if v < x and not excel_equal(v, x)))
+
+
+__all__ = ["finite"]

@@ -1,0 +1,190 @@
+"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT.
+
+Every text result is held to Excel's 32 767 characters (#VALUE! beyond)."""
+
+from __future__ import annotations
+
+import re
+from decimal import ROUND_HALF_UP, Decimal
+
+from ..values import VALUE, Range, XlErr, number_text, text_result, text_to_number, to_text
+from . import function
+
+CAT = "text"
+
+
+@function("VALUE", "value", category=CAT)
+def value(v):
+    if type(v) is float:
+        return v
+    if type(v) is bool:
+        return XlErr(VALUE)
+    if v is None:
+        return 0.0
+    return text_to_number(v)
+
+
+@function("CONCATENATE", "text", min_args=1, max_args=None, category=CAT)
+def concatenate(*parts):
+    return text_result("".join(parts))
+
+
+@function("CONCAT", "ref", min_args=1, max_args=None, category=CAT)
+def concat(*args):
+    out = []
+    for a in args:
+        vals = a.rows() if type(a) is Range else [[a]]
+        for row in vals:
+            for v in row:
+                s = to_text(v)
+                if type(s) is XlErr:
+                    return s
+                out.append(s)
+    return text_result("".join(out))
+
+
+@function("LEN", "text", category=CAT)
+def len_(s):
+    return float(len(s))
+
+
+@function("LEFT", "text", "number", category=CAT)
+def left(s, n=1.0):
+    if n < 0:
+        return XlErr(VALUE)
+    return s[:int(n)]
+
+
+@function("RIGHT", "text", "number", category=CAT)
+def right(s, n=1.0):
+    if n < 0:
+        return XlErr(VALUE)
+    n = int(n)
+    return s[len(s) - n:] if n else ""
+
+
+@function("MID", "text", "number", "number", category=CAT)
+def mid(s, start, n):
+    if start < 1 or n < 0:
+        return XlErr(VALUE)
+    return s[int(start) - 1:int(start) - 1 + int(n)]
+
+
+@function("TRIM", "text", category=CAT)
+def trim(s):
+    return " ".join(s.split(" ")).strip(" ") if "  " not in s else re.sub(" +", " ", s).strip(" ")
+
+
+@function("UPPER", "text", category=CAT)
+def upper(s):
+    return s.upper()
+
+
+@function("LOWER", "text", category=CAT)
+def lower(s):
+    return s.lower()
+
+
+@function("EXACT", "text", "text", category=CAT)
+def exact(a, b):
+    return a == b
+
+
+@function("REPT", "text", "number", category=CAT)
+def rept(s, n):
+    if n < 0:
+        return XlErr(VALUE)
+    if len(s) * int(n) > 32_767:
+        return XlErr(VALUE)
+    return s * int(n)
+
+
+# ------------------------------------------------------------------------------------------
+# TEXT(value, format): the number formats an engineering sheet uses. A format this engine does
+# not understand (dates, fractions, colours) is refused when compiled (see SUPPORTED_FORMAT),
+# so those cells go to the reference engine instead of getting a wrong text.
+
+_NUMERIC = re.compile(r'^(?P<pre>(?:"[^"]*"|\\.|[^0#?.,%Ee"\\])*)(?P<int>[0#?,]*)'
+                      r'(?:\.(?P<frac>[0#?]*))?(?P<exp>[Ee][+-]0+)?(?P<pct>%?)'
+                      r'(?P<post>(?:"[^"]*"|\\.|[^0#?.,Ee"\\])*)$')
+
+
+def supported_format(fmt: str) -> bool:
+    if fmt.upper() in ("GENERAL", "@", ""):
+        return True
+    if ";" in fmt or "[" in fmt or "/" in fmt:
+        return False
+    m = _NUMERIC.match(fmt)
+    if not m or not (m.group("int") or m.group("frac") is not None):
+        return False
+    literal = re.sub(r'"[^"]*"|\\.', "", m.group("pre") + m.group("post"))
+    return not re.search(r"[A-Za-z]", literal)
+
+
+def _literal(s: str) -> str:
+    return re.sub(r'"([^"]*)"|\\(.)', lambda m: m.group(1) if m.group(1) is not None
+                  else m.group(2), s)
+
+
+def format_number(x: float, fmt: str):
+    if fmt.upper() in ("GENERAL", ""):
+        return number_text(x)
+    m = _NUMERIC.match(fmt)
+    if m is None or not supported_format(fmt):
+        return XlErr(VALUE)
+    ints, frac = m.group("int") or "", m.group("frac") or ""
+    decimals = len(frac)
+    if m.group("pct"):
+        x *= 100.0
+    neg = x < 0
+    x = abs(x)
+    exp_text = ""
+    if m.group("exp"):
+        width = len(m.group("exp")) - 2
+        if x == 0:
+            e = 0
+        else:
+            d = Decimal(f"{x:.15g}")
+            e = d.adjusted()
+            mant = d.scaleb(-e).quantize(Decimal(1).scaleb(-decimals), rounding=ROUND_HALF_UP)
+            if mant >= 10:
+                e += 1
+        x = float(Decimal(f"{x:.15g}").scaleb(-e)) if x else 0.0
+        exp_text = m.group("exp")[:2].replace("-", "") + f"{abs(e):0{width}d}"
+        if e < 0:
+            exp_text = m.group("exp")[0] + "-" + f"{abs(e):0{width}d}"
+    q = Decimal(f"{x:.15g}").quantize(Decimal(1).scaleb(-decimals), rounding=ROUND_HALF_UP)
+    whole, _, fraction = f"{q:f}".partition(".")
+    min_int = ints.replace(",", "").count("0")
+    whole = whole.lstrip("0")
+    if len(whole) < min_int:
+        whole = whole.rjust(min_int, "0")
+    if "," in ints and whole:
+        whole = f"{int(whole):,}"
+    out = whole
+    if decimals:
+        fraction = fraction.ljust(decimals, "0")
+        optional = decimals - len(frac.rstrip("#?"))      # trailing # drop trailing zeros
+        while optional and fraction.endswith("0"):
+            fraction, optional = fraction[:-1], optional - 1
+        out += "." + fraction
+    if neg and any(ch != "0" for ch in out if ch.isdigit()):
+        out = "-" + out
+    return text_result(_literal(m.group("pre")) + out + exp_text + ("%" if m.group("pct") else "")
+                       + _literal(m.group("post")))
+
+
+@function("TEXT", "value", "text", category=CAT)
+def text(v, fmt):
+    if type(v) is str:
+        x = text_to_number(v)
+        if type(x) is XlErr:
+            return v if fmt in ("@", "") or fmt.upper() == "GENERAL" else v
+        v = x
+    if v is None:
+        v = 0.0
+    if type(v) is bool:
+        return "TRUE" if v else "FALSE"
+    if fmt == "@":
+        return number_text(v)
+    return format_number(v, fmt)

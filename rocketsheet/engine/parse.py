@@ -1,0 +1,460 @@
+"""Formula text to a plain tree, and the only module that imports ``formulas``.
+
+The fast engine's parser is here (a small Pratt parser of Excel's grammar, no ``formulas``):
+it reads every construct a workbook holds (scientific literals, whole-column and reversed
+ranges, sheet-qualified and quoted references, ``_xlfn.`` names, empty arguments, ``--x``)
+and marks what it does not compile (structured references, array constants, 3-D references,
+unions and intersections) as ``("unsupported", why)``, so those shapes go to the reference
+engine. The reference engine's entry points (compiling one formula, or running
+``formulas.ExcelModel`` on a whole file) are at the end.
+
+Tree nodes: ``("num", x)`` ``("str", s)`` ``("bool", b)`` ``("err", code)`` ``("empty",)``
+``("ref", sheet|None, r1, c1, r2, c2, (r1abs, c1abs, r2abs, c2abs))`` ``("name", NAME, sheet)``
+``("external", text)`` ``("op", sym, a, b)`` ``("chain", syms, operands)`` (a run of one
+precedence level, left to right) ``("un", "u-"|"u+"|"%", a)`` ``("fn", NAME, args)``
+``("unsupported", why)``.
+
+Excel's limits are checked here: 8 192 characters, 64 levels of nested functions, and (ours)
+128 levels of parentheses. A long run of operators (an 8 000-character ``1+1+...``) is one
+flat node, not a deep tree.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+
+from .values import ERROR_CODES, MAX_COL, MAX_ROW
+
+MAX_FORMULA_CHARS = 8192
+MAX_FUNCTION_NESTING = 64
+MAX_DEPTH = 128
+
+
+class FormulaError(Exception):
+    """Formula text that is not a valid formula, or past Excel's limits (message says)."""
+
+
+_TOKEN = re.compile(r"""
+  (?P<ws>\s+)
+| (?P<str>"(?:[^"]|"")*")
+| (?P<rows>\$?\d+:\$?\d+)(?![A-Za-z0-9_.(\[])
+| (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+| (?P<err>\#(?:DIV/0!|N/A|NAME\?|NULL!|NUM!|REF!|VALUE!|GETTING_DATA|SPILL!|CALC!))
+| (?P<ref>(?:(?P<sheet>'(?:[^']|'')+'|[A-Za-z0-9_.\\\[\]]+(?::[A-Za-z0-9_.]+)?)!)?
+      (?P<body>\$?[A-Za-z]{1,3}\$?\d+(?::\$?[A-Za-z]{1,3}\$?\d+)?(?![A-Za-z0-9_.(\[])
+       |\$?[A-Za-z]{1,3}:\$?[A-Za-z]{1,3}(?![A-Za-z0-9_.(\[])
+       |\$?\d+:\$?\d+(?![A-Za-z0-9_.(\[])
+       |[A-Za-z_\\][A-Za-z0-9_.\\?]*
+       |\#REF!))
+| (?P<op><=|>=|<>|[-+*/^&%=<>:(),;{}|@\[\]!])
+""", re.X)
+
+_CELL = re.compile(r"(\$?)([A-Za-z]{1,3})(\$?)(\d+)$")
+_COLS = re.compile(r"(\$?)([A-Za-z]{1,3}):(\$?)([A-Za-z]{1,3})$")
+_ROWS = re.compile(r"(\$?)(\d+):(\$?)(\d+)$")
+
+BINARY_POWER = {"=": 1, "<>": 1, "<": 1, "<=": 1, ">": 1, ">=": 1, "&": 2, "+": 3, "-": 3,
+                "*": 4, "/": 4, "^": 5}
+PREFIX_POWER = 6
+
+
+def _col(letters: str) -> int:
+    n = 0
+    for ch in letters.upper():
+        n = n * 26 + ord(ch) - 64
+    return n
+
+
+def _sheet_name(raw: str | None):
+    if raw is None:
+        return None
+    if raw.startswith("'"):
+        return raw[1:-1].replace("''", "'")
+    return raw
+
+
+def _reference(sheet_raw, body):
+    """A reference token as a tree leaf."""
+    sheet = _sheet_name(sheet_raw)
+    if sheet is not None and ("[" in sheet or "]" in sheet):
+        return ("external", (sheet_raw or "") + "!" + body)
+    if sheet is not None and ":" in sheet and not sheet_raw.startswith("'"):
+        return ("unsupported", "a 3-D reference")
+    if body.upper() == "#REF!":
+        return ("err", "#REF!")
+    a, _, b = body.partition(":")
+    m1 = _CELL.match(a)
+    if m1 and (not b or _CELL.match(b)):
+        m2 = _CELL.match(b) if b else m1
+        r1, c1 = int(m1.group(4)), _col(m1.group(2))
+        r2, c2 = int(m2.group(4)), _col(m2.group(2))
+        if max(c1, c2) <= MAX_COL and max(r1, r2) <= MAX_ROW and min(r1, r2) >= 1:
+            flags = (m1.group(3) == "$", m1.group(1) == "$", m2.group(3) == "$",
+                     m2.group(1) == "$")
+            return ("ref", sheet, r1, c1, r2, c2, flags)
+        if b:
+            return ("err", "#REF!")
+    m = _COLS.match(body)
+    if m:
+        c1, c2 = _col(m.group(2)), _col(m.group(4))
+        return ("ref", sheet, 1, c1, MAX_ROW, c2, (True, m.group(1) == "$", True,
+                                                    m.group(3) == "$"))
+    m = _ROWS.match(body)
+    if m:
+        r1, r2 = int(m.group(2)), int(m.group(4))
+        if min(r1, r2) < 1 or max(r1, r2) > MAX_ROW:
+            return ("err", "#REF!")
+        return ("ref", sheet, r1, 1, r2, MAX_COL, (m.group(1) == "$", True, m.group(3) == "$",
+                                                    True))
+    return ("name", body.upper(), sheet)
+
+
+def tokens(text: str):
+    """(kind, value, extra) tokens of formula text (without the leading "=")."""
+    out = []
+    pos, n = 0, len(text)
+    match = _TOKEN.match
+    while pos < n:
+        m = match(text, pos)
+        if m is None:
+            raise FormulaError(f"not a valid formula: unexpected {text[pos:pos + 10]!r}")
+        kind = m.lastgroup
+        if kind in ("sheet", "body"):
+            kind = "ref"
+        pos = m.end()
+        if kind == "rows":
+            out.append(("leaf", _reference(None, m.group("rows")), None))
+            continue
+        if kind == "ws":
+            out.append(("ws", None, None))
+        elif kind == "str":
+            out.append(("str", m.group("str")[1:-1].replace('""', '"'), None))
+        elif kind == "num":
+            out.append(("num", float(m.group("num")), None))
+        elif kind == "err":
+            out.append(("err", m.group("err").upper(), None))
+        elif kind == "ref":
+            body = m.group("body")
+            after = text[pos:pos + 1]
+            if after == "(" and m.group("sheet") is None and not body.startswith("$"):
+                out.append(("func", body, None))
+            elif after == "[" and m.group("sheet") is None:
+                out.append(("unsupported", "a structured reference", None))
+                depth = 0
+                while pos < n:           # skip Table1[[#This Row],[Col]]
+                    ch = text[pos]
+                    depth += ch == "["
+                    depth -= ch == "]"
+                    pos += 1
+                    if depth == 0:
+                        break
+            elif m.group("sheet") is None and body.upper() in ("TRUE", "FALSE"):
+                out.append(("bool", body.upper() == "TRUE", None))
+            else:
+                out.append(("leaf", _reference(m.group("sheet"), body), None))
+        else:
+            out.append(("op", m.group("op"), None))
+    return out
+
+
+class _Parser:
+    def __init__(self, toks):
+        self.toks = [t for t in toks]
+        self.i = 0
+        self.depth = 0
+        self.fdepth = 0
+
+    def peek(self, skip_ws=True):
+        i = self.i
+        while skip_ws and i < len(self.toks) and self.toks[i][0] == "ws":
+            i += 1
+        return self.toks[i] if i < len(self.toks) else ("end", None, None)
+
+    def next(self):
+        while self.i < len(self.toks) and self.toks[self.i][0] == "ws":
+            self.i += 1
+        t = self.toks[self.i] if self.i < len(self.toks) else ("end", None, None)
+        self.i += 1
+        return t
+
+    def expect(self, op):
+        t = self.next()
+        if t[0] != "op" or t[1] != op:
+            raise FormulaError(f"not a valid formula: expected {op!r}")
+
+    def _enter(self, function: bool):
+        self.depth += 1
+        if function:
+            self.fdepth += 1
+        if self.fdepth > MAX_FUNCTION_NESTING:
+            raise FormulaError(f"nested too deeply (more than {MAX_FUNCTION_NESTING} levels "
+                               "of nested functions; Excel allows 64)")
+        if self.depth > MAX_DEPTH:
+            raise FormulaError(f"nested too deeply (more than {MAX_DEPTH} levels of "
+                               "parentheses)")
+
+    def _leave(self, function: bool):
+        self.depth -= 1
+        if function:
+            self.fdepth -= 1
+
+    def expression(self, min_power=0):
+        lhs = self.prefix()
+        level, items, ops = None, [lhs], []
+        while True:
+            t = self.peek()
+            if t[0] == "op" and t[1] == "%":
+                self.next()
+                items[-1] = ("un", "%", items[-1])
+                continue
+            if t[0] == "op" and t[1] == ":":
+                self.next()
+                rhs = self.prefix(range_operand=True)
+                items[-1] = ("fn", ":", (items[-1], rhs))
+                continue
+            if t[0] == "ws" or (t[0] in ("leaf", "func") and self._after_ref(items[-1])):
+                return self._fold(items, ops)  # pragma: no cover - defensive
+            if t[0] != "op" or t[1] not in BINARY_POWER:
+                break
+            power = BINARY_POWER[t[1]]
+            if power < min_power:
+                break
+            self.next()
+            rhs = self.expression(power + 1)
+            if level is None or power == level:
+                level = power
+                items.append(rhs)
+                ops.append(t[1])
+            else:                            # a lower level: fold what we have first
+                items = [self._fold(items, ops), rhs]
+                ops = [t[1]]
+                level = power
+        return self._fold(items, ops)
+
+    @staticmethod
+    def _after_ref(node):
+        return node[0] == "ref"
+
+    @staticmethod
+    def _fold(items, ops):
+        if not ops:
+            return items[0]
+        if len(ops) == 1:
+            return ("op", ops[0], items[0], items[1])
+        return ("chain", tuple(ops), tuple(items))
+
+    def prefix(self, range_operand=False):
+        t = self.next()
+        kind, v, _ = t
+        if kind == "op" and v in ("-", "+"):
+            operand = self.expression(PREFIX_POWER)
+            return ("un", "u-" if v == "-" else "u+", operand)
+        if kind == "op" and v == "(":
+            self._enter(False)
+            inner = self.expression()
+            if self.peek()[0] == "op" and self.peek()[1] == ",":
+                raise _Unsupported("a union of references")
+            self.expect(")")
+            self._leave(False)
+            return inner
+        if kind == "op" and v == "{":
+            raise _Unsupported("an array constant")
+        if kind == "op" and v == "@":
+            return self.prefix()             # implicit intersection: our default anyway
+        if kind == "num":
+            return ("num", v)
+        if kind == "str":
+            return ("str", v)
+        if kind == "bool":
+            return ("bool", v)
+        if kind == "err":
+            return ("err", v)
+        if kind == "leaf":
+            return v
+        if kind == "unsupported":
+            raise _Unsupported(v)
+        if kind == "func":
+            return self.call(v)
+        raise FormulaError("not a valid formula: unexpected "
+                           f"{'end' if kind == 'end' else repr(v)}")
+
+    def call(self, name):
+        self.expect("(")
+        self._enter(True)
+        args = []
+        if self.peek()[0] == "op" and self.peek()[1] == ")":
+            self.next()
+        else:
+            while True:
+                t = self.peek()
+                if t[0] == "op" and t[1] in (",", ")"):
+                    args.append(("empty",))
+                else:
+                    args.append(self.expression())
+                t = self.next()
+                if t[0] == "op" and t[1] == ",":
+                    continue
+                if t[0] == "op" and t[1] == ")":
+                    break
+                raise FormulaError("not a valid formula: expected ',' or ')' in "
+                                   f"{name}()")
+        self._leave(True)
+        from .functions import canonical_name
+        return ("fn", canonical_name(name), tuple(args))
+
+
+class _Unsupported(Exception):
+    pass
+
+
+def _strings_removed(text: str) -> str:
+    return re.sub(r'"(?:[^"]|"")*"', '""', text)
+
+
+@functools.lru_cache(maxsize=8192)
+def parse(formula: str):
+    """A formula (``"=..."``) as a tree. Raises FormulaError for invalid text or a formula
+    past Excel's limits; a construct the fast engine does not compile is a node
+    ``("unsupported", why)`` (the whole tree, when it is the parser that cannot go on)."""
+    if len(formula) > MAX_FORMULA_CHARS:
+        raise FormulaError(f"longer than Excel allows ({len(formula)} > {MAX_FORMULA_CHARS} "
+                           "characters)")
+    text = formula[1:] if formula.startswith("=") else formula
+    bare = _strings_removed(text)
+    if "|" in bare:
+        return ("outside", "DDE " + text[:80])         # =App|Topic!Item: a DDE link
+    toks = tokens(text)
+    # whitespace matters only between two references (Excel's intersection operator)
+    cleaned = []
+    for i, t in enumerate(toks):
+        if t[0] == "ws":
+            prev = next((x for x in reversed(toks[:i]) if x[0] != "ws"), None)
+            nxt = next((x for x in toks[i + 1:] if x[0] != "ws"), None)
+            if prev and nxt and prev[0] == "leaf" and nxt[0] in ("leaf", "func"):
+                return ("unsupported", "an intersection of references")
+            continue
+        cleaned.append(t)
+    p = _Parser(cleaned)
+    try:
+        tree = p.expression()
+    except _Unsupported as e:
+        return ("unsupported", str(e))
+    except RecursionError:
+        raise FormulaError("nested too deeply") from None
+    if p.peek()[0] != "end":
+        t = p.peek()
+        if t[0] == "op" and t[1] == ",":
+            return ("unsupported", "a union of references")
+        raise FormulaError(f"not a valid formula: unexpected {t[1]!r}")
+    return tree
+
+
+def reference_text(text: str, a1: bool = True):
+    """What INDIRECT's text names: ("ref", sheet, r1, c1, r2, c2), ("name", NAME, sheet),
+    ("external", text) for another file, or None when it is no reference."""
+    text = text.strip()
+    if not a1:
+        m = re.fullmatch(r"(?:('(?:[^']|'')+'|[^!]+)!)?[Rr](\d+)[Cc](\d+)", text)
+        if not m:
+            return ("external", text) if "[" in text else None
+        r, c = int(m.group(2)), int(m.group(3))
+        return ("ref", _sheet_name(m.group(1)), r, c, r, c)
+    if "[" in _strings_removed(text):
+        return ("external", text)
+    try:
+        toks = [t for t in tokens(text) if t[0] != "ws"]
+    except FormulaError:
+        return None
+    if len(toks) != 1 or toks[0][0] != "leaf":
+        return None
+    leaf = toks[0][1]
+    if leaf[0] == "ref":
+        _, sh, r1, c1, r2, c2, _ = leaf
+        return ("ref", sh, min(r1, r2), min(c1, c2), max(r1, r2), max(c1, c2))
+    if leaf[0] in ("name", "external"):
+        return leaf[:2] if leaf[0] == "external" else leaf
+    return None
+
+
+# ------------------------------------------------------------------------------------------
+# The reference engine: the formulas package. Nothing below runs unless a formula shape is
+# one the fast engine does not compile, or the formulas engine is asked for.
+
+
+def formulas_compile(text: str):
+    """One formula compiled by the formulas package: (function, input reference texts).
+    Raises ValueError when formulas cannot parse or compile it."""
+    return _formulas_compile(text)
+
+
+@functools.lru_cache(maxsize=2048)
+def _formulas_compile(text: str):
+    import formulas
+    try:
+        fn = formulas.Parser().ast(text)[1].compile()
+    except Exception as e:   # formulas raises many kinds for what it cannot read
+        raise ValueError(f"{type(e).__name__}: {str(e)[:80]}") from None
+    return fn, list(fn.inputs)
+
+
+def formulas_implements(name: str) -> bool:
+    """Whether the formulas package has a working implementation of a function."""
+    from formulas.functions import get_functions, not_implemented
+    f = get_functions().get(name.upper())
+    return f is not None and f is not not_implemented and \
+        getattr(f, "__name__", "") != "not_implemented"
+
+
+def formulas_empty():
+    """formulas' marker of a blank input."""
+    import schedula
+    return schedula.EMPTY
+
+
+def formulas_error(code: str):
+    from formulas.tokens.operand import XlError
+    return XlError(code)
+
+
+@functools.lru_cache(maxsize=1)
+def install_excel_comparisons() -> None:
+    """Make formulas' comparison operators compare numbers at 15 significant digits."""
+    from formulas.functions import operators as ops
+
+    from .values import excel_equal
+
+    def cmp(test):
+        def f(x, y):
+            (tx, vx), (ty, vy) = x, y
+            if tx == ty == 0 and not isinstance(vx, bool) and not isinstance(vy, bool):
+                a, b = float(vx), float(vy)
+                eq = excel_equal(a, b)
+                return test(eq, a < b and not eq)
+            return test(x == y, x < y)
+        return f
+
+    tests = {
+        "=": lambda eq, lt: eq, "<>": lambda eq, lt: not eq, "<": lambda eq, lt: lt,
+        "<=": lambda eq, lt: lt or eq, ">": lambda eq, lt: not lt and not eq,
+        ">=": lambda eq, lt: not lt,
+    }
+    for sym, test in tests.items():
+        ops.LOGIC_OPERATORS[sym] = cmp(test)
+        ops.OPERATORS[sym] = ops.logic_wrap(ops.LOGIC_OPERATORS[sym])
+
+
+def excel_model(path):
+    """formulas.ExcelModel's solution of a whole file (the caller has checked the file
+    reaches nothing outside itself)."""
+    import contextlib
+    import os
+    import warnings
+
+    import formulas
+    install_excel_comparisons()
+    with warnings.catch_warnings(), open(os.devnull, "w") as devnull:
+        warnings.simplefilter("ignore")
+        with contextlib.redirect_stderr(devnull):
+            model = formulas.ExcelModel().loads(str(path)).finish(circular=True)
+            return model.calculate()

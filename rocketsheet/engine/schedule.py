@@ -1,0 +1,199 @@
+"""The book of cell values while a workbook is evaluated, and the order of evaluation.
+
+Cells are computed in sheet and row order, each precedent on demand when it is met before its
+own turn (so INDIRECT and OFFSET, whose precedents are known only when they run, need no
+separate pass). A chain of on-demand precedents deeper than Python's stack, or a circular
+reference, sends the book to :func:`order`: a full dependency order by an iterative search,
+which also names the cells of a cycle.
+"""
+
+from __future__ import annotations
+
+import bisect
+
+from .values import Cycle, Range, XlErr, scalar
+
+_MISSING = object()
+
+
+class Book:
+    """Cell values of a workbook while it is evaluated.
+
+    ``constants``: title -> {(r, c): value}; ``formulas``: title -> {(r, c): text}.
+    ``external_hits`` collects (sheet, row, col, text) of references to other files met while
+    evaluating (INDIRECT's text): they are #REF!, never opened."""
+
+    pending = None          #: title -> {(r, c): compiled cell} still to compute (on demand)
+
+    def __init__(self, constants: dict, formulas: dict, names=None):
+        self._canon = {t.upper(): t for t in constants}
+        self.values: dict = {t: dict(v) for t, v in constants.items()}
+        self.formulas = formulas
+        self.external_hits: list = []
+        self.resolve_name = names or (lambda name, sheet: None)
+        self.computing: set = set()
+        self._cols: dict = {}
+        for t in constants:
+            cols: dict = {}
+            for (r, c) in list(constants[t]) + list(formulas.get(t, {})):
+                cols.setdefault(c, set()).add(r)
+            self._cols[t] = {c: sorted(rs) for c, rs in cols.items()}
+        self._fcols: dict = {}
+        for t, fs in formulas.items():
+            cols = {}
+            for (r, c) in fs:
+                cols.setdefault(c, []).append(r)
+            self._fcols[t] = {c: sorted(rs) for c, rs in cols.items()}
+
+    def has_sheet(self, name: str) -> bool:
+        return name.upper() in self._canon
+
+    def canonical(self, name: str) -> str:
+        return self._canon[name.upper()]
+
+    def get(self, sheet: str, r: int, c: int):
+        v = self.values[sheet].get((r, c), _MISSING)
+        if v is _MISSING:
+            pending = self.pending
+            if pending is None:
+                return None
+            cell = pending[sheet].pop((r, c), None)
+            if cell is None:
+                if (sheet, r, c) in self.computing:
+                    raise Cycle([(sheet, r, c)])
+                return None
+            return self._compute(sheet, r, c, cell)
+        return v
+
+    def _compute(self, sheet, r, c, cell):
+        key = (sheet, r, c)
+        self.computing.add(key)
+        try:
+            v = stored(cell[0](cell[1], cell[2]), key, self.cell_name)
+        except BaseException:
+            self.pending[sheet][(r, c)] = cell      # put back: the ordered pass redoes it
+            raise
+        finally:
+            self.computing.discard(key)
+        self.values[sheet][(r, c)] = v
+        return v
+
+    def populated(self, sheet, r1, c1, r2, c2):
+        vals = self.values[sheet] if self.pending is None else _Lazy(self, sheet)
+        cols = self._cols[sheet]
+        if c1 == c2:
+            rows = cols.get(c1)
+            if rows:
+                for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
+                    yield r, c1, vals.get((r, c1))
+            return
+        keys = sorted(c for c in cols if c1 <= c <= c2)
+        cells = []
+        for c in keys:
+            rows = cols[c]
+            for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
+                cells.append((r, c))
+        cells.sort()
+        for r, c in cells:
+            yield r, c, vals.get((r, c))
+
+    def formula_cells_in(self, sheet, r1, c1, r2, c2):
+        cols = self._fcols.get(sheet, {})
+        for c, rows in cols.items():
+            if c1 <= c <= c2:
+                for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
+                    yield (sheet, r, c)
+
+
+class _Lazy:
+    """values.get for one sheet that computes pending formula cells on demand."""
+
+    __slots__ = ("book", "sheet")
+
+    def __init__(self, book, sheet):
+        self.book, self.sheet = book, sheet
+
+    def get(self, key):
+        return self.book.get(self.sheet, key[0], key[1])
+
+
+def stored(v, key, cell_name):
+    """A computed value as a cell holds it: blank -> 0, an error with its origin cell."""
+    t = type(v)
+    if t is float:
+        return v
+    if v is None:
+        return 0.0
+    if t is Range:
+        v = scalar(v, key[1], key[2])
+        return 0.0 if v is None else v
+    if t is XlErr and v.origin is None:
+        return XlErr(v.code, cell_name(*key))
+    if t is int:
+        return float(v)
+    return v
+
+
+def evaluate_on_demand(book: Book, cells: dict, cell_name, sequence=None) -> dict:
+    """Compute every formula cell, in ``sequence`` (default: sheet and row order), any
+    precedent not yet computed on demand. Raises RecursionError for an on-demand chain deeper
+    than the stack, and Cycle for a circular reference."""
+    book.pending = {t: dict(cs) for t, cs in cells.items()}
+    book.computing = set()
+    book.cell_name = cell_name
+    try:
+        if sequence is None:
+            for sheet, pend in book.pending.items():
+                for key in list(pend):
+                    cell = pend.pop(key, None)
+                    if cell is not None:
+                        book._compute(sheet, key[0], key[1], cell)
+        else:
+            pending = book.pending
+            for sheet, r, c in sequence:
+                cell = pending[sheet].pop((r, c), None)
+                if cell is not None:
+                    book._compute(sheet, r, c, cell)
+    finally:
+        book.pending = None
+    return book.values
+
+
+def order(deps: dict) -> list:
+    """Cells in dependency order; raises Cycle with the cells of a cycle.
+
+    Cells come in sheet and row order; one whose precedents are all done is taken at once,
+    others by an iterative depth-first search (no recursion: 100 000 chained cells are fine).
+    """
+    state: dict = {}          # 1 = on the search path, 2 = done
+    out = []
+    append = out.append
+    for start, ds in deps.items():
+        if state.get(start) == 2:
+            continue
+        if all(state.get(d) == 2 or d not in deps for d in ds):
+            state[start] = 2
+            append(start)
+            continue
+        stack = [(start, iter(ds))]
+        state[start] = 1
+        path = [start]
+        while stack:
+            node, it = stack[-1]
+            for d in it:
+                s = state.get(d)
+                if s is None:
+                    if d not in deps:
+                        continue
+                    state[d] = 1
+                    stack.append((d, iter(deps[d])))
+                    path.append(d)
+                    break
+                if s == 1:
+                    raise Cycle(path[path.index(d):])
+            else:
+                stack.pop()
+                path.pop()
+                state[node] = 2
+                append(node)
+    return out
