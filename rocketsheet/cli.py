@@ -201,6 +201,55 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
 
 
 @cli.command()
+@click.argument("path", type=click.Path())
+@click.option("--json", "as_json", is_flag=True, help="Print {\"Sheet!A1\": value} as JSON.")
+@click.option("--csv", "as_csv", is_flag=True, help="Print sheet,cell,value as CSV.")
+@click.option("--sheet", default=None, help="Only the formula cells of this sheet.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), default=None,
+              help="Write a copy of the workbook with the recomputed values cached.")
+@click.option("--force", is_flag=True, help="Overwrite an existing --output file.")
+@click.option("--engine", type=click.Choice(("auto", "fast", "formulas")), default="auto",
+              show_default=True, help="Evaluation engine.")
+def calc(path, as_json, as_csv, sheet, output, force, engine):
+    """Recalculate a workbook headlessly and print every formula cell's value.
+
+    Errors print as their Excel text (#DIV/0!), booleans as TRUE/FALSE (JSON: true/false).
+    Exit code 0: done; 2: the file cannot be read or evaluated, or a bad option.
+    """
+    from pathlib import Path
+    from .engine import calc as C
+    from .engine.core import EvaluationError
+    from .errors import RocketsheetError
+    from .workbook import read_workbook
+    if as_json and as_csv:
+        raise _fail("give --json or --csv, not both")
+    try:
+        wb = read_workbook(path)
+        ev, values = C.calculate(wb, sheet, engine)
+        if output:
+            C.write_with_cached_values(Path(path), wb, ev, Path(output), force=force)
+    except (RocketsheetError, EvaluationError) as e:
+        raise _fail(str(e)) from None
+    except OSError as e:
+        raise _fail(f"cannot write {output}: {e.strerror}") from None
+    except Exception as e:  # an internal bug: a short line, exit code 3
+        click.echo(f"Error: internal error while calculating {Path(path).name}: "
+                   f"{type(e).__name__}", err=True)
+        raise click.exceptions.Exit(3) from None
+    if as_json:
+        click.echo(C.as_json(values))
+    elif as_csv:
+        click.echo(C.as_csv(values), nl=False)
+    elif not output:
+        click.echo(C.as_text(values))
+    for note in ev.notes:
+        click.echo(f"note: {C._printable(note)}", err=True)
+    if output:
+        click.echo(f"wrote {output} ({len(values)} formula cells recalculated)", err=as_json
+                   or as_csv)
+
+
+@cli.command()
 def presets():
     """List the presets shipped in templates/."""
     from .presets import list_presets

@@ -160,6 +160,7 @@ def _one_sheet(path: Path, title: str, cells: dict) -> Path:
 
 
 def unknown_function(d: Path) -> Path:
+    """A function no engine knows: the cell is #NAME? with a note (not a file error)."""
     return _one_sheet(d / "unknown.xlsx", "Sheet", {"B7": 3, "C7": "=FOOBARIZE(B7)"})
 
 
@@ -219,7 +220,6 @@ ALL = {  # name: (maker, expected exit code, words the one-line message must con
     "entries": (many_entries, 2, "is too large: 2501 zip entries"),
     "laughs": (billion_laughs, 2, "contains XML entity declarations (refused for safety)"),
     "xxe": (external_entity, 2, "contains XML entity declarations (refused for safety)"),
-    "unknown": (unknown_function, 2, "cannot evaluate FOOBARIZE() in Sheet!C7"),
     "circular": (circular, 2, "circular reference: Loop!A1, Loop!B1, Loop!C1"),
     "deep": (deep_nesting, 2, "nested too deeply"),
 }

@@ -173,7 +173,7 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
         team_workbook(subs / f"good{i:02d}.xlsx", programmer=f"Team {i}",
                       **({"mistakes": ["feet"]} if i % 3 == 1 else {}))
     names = ["empty", "truncated", "pdf", "csv", "xls", "encrypted", "zipbomb", "laughs",
-             "unknown", "circular"]
+             "deep", "circular"]
     for name in names:
         d = tmp_path / f"h_{name}"
         d.mkdir()
