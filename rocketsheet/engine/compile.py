@@ -356,6 +356,8 @@ class Compiler:
                 raise Unsupported(f'TEXT format "{args[1][1][:20]}"')
         if spec.lazy:
             return self.lazy(spec, args, mode)
+        if mode == "array" and all(spec.kind(i) in _SCALAR_KINDS for i in range(len(args))):
+            return self.elementwise(spec, args)
         compiled = []
         kinds = []
         for i, a in enumerate(args):
@@ -377,6 +379,22 @@ class Compiler:
         if mode == "value" and name in RETURNS_REFERENCE:
             return self._scalarised(f)
         return f
+
+    def elementwise(self, spec, args):
+        """A function of single values applied to each element of array arguments."""
+        compiled = [self.node(a, "array") for a in args]
+        coerce = [_COERCE[spec.kind(i)] for i in range(len(args))]
+        impl = spec.impl
+
+        def one(*vals):
+            out = []
+            for v, c in zip(vals, coerce):
+                v = c(v)
+                if type(v) is XlErr:
+                    return v
+                out.append(v)
+            return impl(*out)
+        return lambda dr, dc: _elementwise(one, *[a(dr, dc) for a in compiled])
 
     def lazy(self, spec, args, mode):
         inner = "ref" if mode == "ref" else "value"
@@ -447,6 +465,7 @@ def _c_raw(v):
 
 _COERCE = {"number": _c_number, "text": _c_text, "logical": _c_logical, "value": _c_value,
            "any": _c_value, "ref": _c_raw, "array": _c_raw}
+_SCALAR_KINDS = ("number", "text", "logical", "value")
 _STOPS_AT_ERROR = {_c_number, _c_text, _c_logical, _c_value}
 
 

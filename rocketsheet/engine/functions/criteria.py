@@ -54,6 +54,10 @@ def matcher(criterion):
             (lambda v: False)
     if num is not None:
         def cmp_num(v, op=op, num=num):
+            if type(v) is str and op in ("", "=", "<>"):   # "=3" also matches the text "3"
+                x = text_to_number(v)
+                if type(x) is float:
+                    return excel_equal(x, num) != (op == "<>")
             if type(v) is not float:
                 return op == "<>"
             eq = excel_equal(v, num)

@@ -133,11 +133,11 @@ def rank(x, rng, order=0.0):
     xs = numbers([rng])
     if type(xs) is XlErr:
         return xs
-    if not any(excel_equal(v, x) for v in xs):
+    if x not in xs:                     # RANK compares exactly (LibreOffice does too)
         return XlErr(NA)
     if order == 0:
-        return float(1 + sum(1 for v in xs if v > x and not excel_equal(v, x)))
-    return float(1 + sum(1 for v in xs if v < x and not excel_equal(v, x)))
+        return float(1 + sum(1 for v in xs if v > x))
+    return float(1 + sum(1 for v in xs if v < x))
 
 
 __all__ = ["finite"]
