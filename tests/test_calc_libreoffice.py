@@ -79,5 +79,7 @@ def test_calc_agrees_with_libreoffice(soffice, tmp_path):
     # and the grid really holds the cases: the trap, blanks, errors, names
     where = {f: f"{s}!{c}" for s, c, f in cells}
     assert ours[where["D!A1-D!A2"]] == 0 and ours[where["IF(D!A1-D!A2>=0,1,2)"]] == 1
-    assert ours[where["Local+1"]] == 1.5 and ours[where["Rate*2"]] == 24691.356
+    local = where["Local+1"]           # Calc's own Local is D!A12 (2.5), Calc2's D!A13 (100)
+    assert ours[local] == (3.5 if local.startswith("Calc!") else 101)
+    assert ours[where["Rate*2"]] == 24691.356
     assert ours[where["SUM(D!A2:A1)"]] == 1.65 + 1.6500000000000008
