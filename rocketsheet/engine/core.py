@@ -104,7 +104,11 @@ def evaluate(wb, engine: str = "auto") -> Evaluation:
         if engine == "formulas":
             ev = reference.evaluate_formulas(wb, EvaluationError, _static_checks)
         else:
-            ev = evaluate_fast(wb, fallback=engine == "auto")
+            try:
+                ev = evaluate_fast(wb, fallback=engine == "auto")
+            except Unsupported as e:
+                raise EvaluationError(f"the fast engine cannot evaluate this workbook: {e}; "
+                                      "use --engine auto") from None
     if blocked:
         ev.blocked_files = list(blocked)
         for path in blocked:
