@@ -83,10 +83,26 @@ def random_grid(path: Path, seed: int, rows: int = 8, cols: int = 4, n_formulas:
     MATCH of an empty cell. ``booleans=False`` leaves out TRUE, FALSE and the comparison
     operators, whose results LibreOffice treats as the numbers 1 and 0 (Excel and formulas
     keep booleans a separate type, so TRUE > 5 is TRUE there and FALSE in LibreOffice)."""
-    rng = random.Random(seed)
     wb = Workbook()
     ws = wb.active
     ws.title = "Grid"
+    _fill(ws, seed, rows, cols, n_formulas, booleans)
+    wb.save(path)
+    return path
+
+
+def random_grids(path: Path, seeds, **kw) -> Path:
+    """Many grids in one workbook, one sheet per seed (one load for formulas.ExcelModel)."""
+    wb = Workbook()
+    wb.remove(wb.active)
+    for seed in seeds:
+        _fill(wb.create_sheet(f"Grid{seed}"), seed, **kw)
+    wb.save(path)
+    return path
+
+
+def _fill(ws, seed, rows=8, cols=4, n_formulas=24, booleans=True):
+    rng = random.Random(seed)
     FILLED.clear()
     BOOLEANS[0] = booleans
     for r in range(1, rows + 1):
@@ -101,5 +117,3 @@ def random_grid(path: Path, seed: int, rows: int = 8, cols: int = 4, n_formulas:
         ref = f"{col}{1 + i % rows}"
         ws[ref] = "=" + _expr(rng, 3, rows, cols, before)
         before.append(ref)
-    wb.save(path)
-    return path

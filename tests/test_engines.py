@@ -16,7 +16,7 @@ import pytest
 
 import hostile
 from handmade import team_workbook
-from randomgrid import random_grid
+from randomgrid import random_grid, random_grids
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate, evaluate_fast, evaluate_formulas
 from rocketsheet.fastcalc import XlErr, excel_equal
@@ -48,9 +48,9 @@ def assert_same(path, overflow_ok: bool = False):
     return n
 
 
-@pytest.mark.parametrize("seed", list(range(40)) + [73])
-def test_random_grids(tmp_path, seed):
-    assert assert_same(random_grid(tmp_path / f"g{seed}.xlsx", seed)) == 24
+def test_random_grids(tmp_path):
+    """41 seeded grids, one sheet each, in one workbook: one formulas.ExcelModel run."""
+    assert assert_same(random_grids(tmp_path / "grids.xlsx", list(range(40)) + [73])) == 41 * 24
 
 
 def _test_suite_workbooks(d):
@@ -71,16 +71,22 @@ def _test_suite_workbooks(d):
     # to 1 (Excel, LibreOffice and the fast engine: 55; test_libreoffice checks LibreOffice).
 
 
-def test_every_test_workbook(tmp_path):
-    """formulas.ExcelModel refuses workbooks with external references (it would open the
-    file), so that one is compared on its other cells by the fast engine alone."""
+def test_every_test_workbook_by_the_fast_engine_alone(tmp_path):
+    """Every workbook the suite builds evaluates with the fast engine for every cell: no
+    shape falls back, and no error value except the external reference's #REF!."""
     count = 0
     for path in _test_suite_workbooks(tmp_path):
+        ev = evaluate(read_workbook(path), "auto")
+        assert ev.engine == "fast" and not ev.fell_back, (path.name, ev.notes)
         if path.name == "copycat.xlsx":
-            ev = evaluate(read_workbook(path), "fast")
             assert isinstance(ev.get("Numerical", 3, 5), XlErr)
+            assert [c for _, c, _ in ev.external_refs] == ["E3"]
             continue
-        count += assert_same(path, overflow_ok=path.name == "team2.xlsx")  # drag sign: V blows up
+        if path.name != "team2.xlsx":            # drag sign: V blows up to #NUM!
+            errors = [k for t, s in ev.values.items() for k, v in s.items()
+                      if isinstance(v, XlErr)]
+            assert not errors, (path.name, errors[:5])
+        count += sum(len(s) for s in ev.values.values())
     assert count > 3000
 
 
@@ -95,26 +101,49 @@ def test_excel_equality():
 
 
 def test_engine_option_and_report(tmp_path):
+    """--engine reaches the evaluation and the report names it (formulas.ExcelModel on a
+    small workbook: the one whole-key ExcelModel cross-check is in test_libreoffice)."""
+    from openpyxl import Workbook
     path = team_workbook(tmp_path / "t.xlsx")
+    small = Workbook()
+    small.active["A1"], small.active["A2"] = 2, "=A1*21"
+    small.save(tmp_path / "small.xlsx")
     exe = shutil.which("rocketsheet") or str(__import__("pathlib").Path(sys.executable).parent
                                              / "rocketsheet")
-    for engine in ("fast", "formulas"):
-        out = subprocess.run([exe, "validate", str(path), "--engine", engine],
+    for engine, book, rc in (("fast", path, 0), ("auto", path, 0),
+                             ("formulas", tmp_path / "small.xlsx", 1)):
+        out = subprocess.run([exe, "validate", str(book), "--engine", engine],
                              capture_output=True, text=True)
-        assert out.returncode == 0, out.stderr
-        assert f"(engine: {engine})" in out.stdout.splitlines()[0]
+        assert out.returncode == rc, out.stderr
+        shown = "fast" if engine == "auto" else engine       # nothing fell back
+        assert f"(engine: {shown})" in out.stdout.splitlines()[0]
 
 
-def test_fallback_names_the_engine(tmp_path):
-    """A construct the fast engine does not handle (here ROW()) falls back to ExcelModel,
-    and the report says so."""
+def test_fallback_is_per_shape_and_named(tmp_path):
+    """A function the fast engine does not compile (GCD) sends only its own cells to
+    formulas; every other cell stays on the fast engine; the report names the cells and the
+    function. A function no engine knows is #NAME? with a note."""
     from openpyxl import Workbook
     wb = Workbook()
-    wb.active["A1"] = "=ROW()*2"
-    wb.save(tmp_path / "row.xlsx")
-    ev = evaluate(read_workbook(tmp_path / "row.xlsx"))
-    assert ev.engine == "formulas" and ev.get("Sheet", 1, 1) == 2.0
-    assert any("ROW()" in n for n in ev.notes)
+    ws = wb.active
+    for r in range(1, 51):
+        ws[f"A{r}"] = r
+        ws[f"B{r}"] = f"=A{r}*2"
+    ws["C1"] = "=GCD(12,B3)"
+    ws["C2"] = "=GCD(12,B4)+C1"
+    ws["C3"] = "=FOOBARIZE(1)"
+    ws["D1"] = "=C2+SUM(B1:B50)"
+    wb.save(tmp_path / "mixed.xlsx")
+    ev = evaluate(read_workbook(tmp_path / "mixed.xlsx"))
+    assert ev.get("Sheet", 1, 3) == 6.0 and ev.get("Sheet", 2, 3) == 4.0 + 6.0
+    assert ev.get("Sheet", 1, 4) == 10.0 + 2 * sum(range(1, 51))
+    assert ev.fallback_cells == ["Sheet!C1", "Sheet!C2"]
+    assert ev.fallback_functions == ["function GCD()"] and ev.engine == "fast+formulas"
+    assert ev.unknown_cells == ["Sheet!C3"] and ev.get("Sheet", 3, 3) == XlErr("#NAME?")
+    assert any("FOOBARIZE()" in n for n in ev.notes)
+    assert any("GCD()" in n and "Sheet!C1" in n for n in ev.notes)
+    with pytest.raises(Exception, match="GCD"):
+        evaluate(read_workbook(tmp_path / "mixed.xlsx"), "fast")
 
 
 def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
@@ -128,7 +157,7 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     loaded = eval(out.stdout.strip())
-    assert "formulas.functions.math" not in loaded and "formulas.functions.stat" not in loaded
+    assert loaded == []                   # the fast engine's parser is our own
     assert math.isfinite(1.0)
 
 

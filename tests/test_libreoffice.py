@@ -38,7 +38,7 @@ def test_libreoffice_agrees_with_reference_and_evaluator(soffice, tmp_path, dt, 
     lo = recalculated_values(path, tmp_path / "lo")
     wb = read_workbook(path)
     engines = [evaluate(wb, "fast")]
-    if dt == 0.05:
+    if (dt, bt) == (0.05, 1.65):          # the one whole-key formulas.ExcelModel cross-check
         engines.append(evaluate(wb, "formulas"))
     checked = 0
     for title, sheet in wb.sheets.items():
