@@ -63,9 +63,13 @@ def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
             "maxrss_mb": max(r["maxrss_mb"] for r in results), "runs": runs}
 
 
-def student_style(path: Path, dt: float, end_s: float = 6.0) -> Path:
+def student_style(path: Path, dt: float, end_s: float = 6.0, functions: bool = False) -> Path:
     """A plain numerical sheet as a student writes it: 7 formula columns, rows to ``end_s``,
-    the time column as 'previous + dt', parameters in named cells of column B."""
+    the time column as 'previous + dt', parameters in named cells of column B.
+
+    ``functions``: the drag squares the speed with POWER, the acceleration is guarded by
+    IFERROR, and there are ROUNDUP, _xlfn.STDEV.S and "text" & number cells (issue 10: each of
+    these once sent a whole workbook to formulas.ExcelModel)."""
     from openpyxl import Workbook
     wb = Workbook()
     ws = wb.active
@@ -91,12 +95,20 @@ def student_style(path: Path, dt: float, end_s: float = 6.0) -> Path:
         p = r - 1
         ws[f"A{r}"] = 0 if k == 0 else f"=A{p}+$B$7"
         ws[f"B{r}"] = f"=IF(A{r}<=$B$9,$B$10,0)"
-        ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{p}^2"
+        if functions:
+            ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*POWER(F{p},2)"
+            ws[f"E{r}"] = f"=IFERROR(D{r}/IF(B{r}>0,$B$1,$B$2),0)"
+            ws[f"H{r}"] = f"=ROUNDUP(G{r},2)"
+        else:
+            ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{p}^2"
+            ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
         ws[f"D{r}"] = f"=B{r}-IF(B{r}>0,$B$1,$B$2)*$B$5+C{r}"
-        ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
         ws[f"F{r}"] = 0 if k == 0 else f"=F{p}+E{r}*$B$7"
         ws[f"G{r}"] = 0 if k == 0 else f"=G{p}+F{r}*$B$7"
     ws["E1"] = f"=MAX(G{first}:G{last})"
+    if functions:
+        ws["G1"] = f"=_xlfn.STDEV.S(F{first}:F{last})"
+        ws["G2"] = '="Apogee: "&ROUND(E1,1)&" m"'
     wb.save(path)
     return path
 
@@ -132,6 +144,10 @@ def main() -> None:
         books.append((f"key, dt = {dt}", key, dt))
         books.append((f"student-style, dt = {dt}", student_style(work / f"student_dt{dt}.xlsx",
                                                                 dt), dt))
+        if dt == 0.01:
+            books.append(("student, POWER IFERROR ROUNDUP STDEV.S &, dt = 0.01",
+                          student_style(work / "functions_dt0.01.xlsx", dt, functions=True),
+                          dt))
     from rocketsheet.evaluate import evaluate
     from rocketsheet.workbook import read_workbook
     rows = []
