@@ -176,6 +176,66 @@ def _elementwise(fn, *vals):
     return Array(rows)
 
 
+def _fast_add(a, b, slow):
+    tol = EXCEL_EQ_TOL
+
+    def f(dr, dc):
+        x = a(dr, dc)
+        y = b(dr, dc)
+        if type(x) is float and type(y) is float:
+            s = x + y
+            if ((x < 0.0 < y) or (y < 0.0 < x)) and abs(s) < abs(x) * tol:
+                return 0.0
+            if s - s == 0.0:
+                return s
+        return slow(x, y)
+    return f
+
+
+def _fast_sub(a, b, slow):
+    tol = EXCEL_EQ_TOL
+
+    def f(dr, dc):
+        x = a(dr, dc)
+        y = b(dr, dc)
+        if type(x) is float and type(y) is float:
+            s = x - y
+            if ((x < 0.0 and y < 0.0) or (x > 0.0 and y > 0.0)) and abs(s) < abs(x) * tol:
+                return 0.0
+            if s - s == 0.0:
+                return s
+        return slow(x, y)
+    return f
+
+
+def _fast_mul(a, b, slow):
+    def f(dr, dc):
+        x = a(dr, dc)
+        y = b(dr, dc)
+        if type(x) is float and type(y) is float:
+            s = x * y
+            if s - s == 0.0:
+                return s
+        return slow(x, y)
+    return f
+
+
+def _fast_div(a, b, slow):
+    def f(dr, dc):
+        x = a(dr, dc)
+        y = b(dr, dc)
+        if type(x) is float and type(y) is float and y != 0.0:
+            s = x / y
+            if s - s == 0.0:
+                return s
+        return slow(x, y)
+    return f
+
+
+_FAST = {"+": _fast_add, "-": _fast_sub, "*": _fast_mul, "/": _fast_div}
+_MISSING = object()
+
+
 #: Functions whose result may be a reference (a Range): in a single-value place it is met
 #: with the formula's row or column.
 RETURNS_REFERENCE = {"INDEX", "OFFSET", "INDIRECT"}
@@ -247,13 +307,31 @@ class Compiler:
         single = r1 == r2 and c1 == c2 and ar1 == ar2 and ac1 == ac2
         get = book.get
         if single and mode == "value":
+            # the sheet's value dict first (a computed cell), the book for the rest
+            vget = book.values[sh].get
+            M = _MISSING
             if ar1 and ac1:
-                return lambda dr, dc: get(sh, r1, c1)
+                key = (r1, c1)
+
+                def fixed(dr, dc):
+                    v = vget(key, M)
+                    return get(sh, r1, c1) if v is M else v
+                return fixed
             if ac1:
-                return lambda dr, dc: get(sh, r1 + dr, c1)
+                def col_fixed(dr, dc):
+                    v = vget((r1 + dr, c1), M)
+                    return get(sh, r1 + dr, c1) if v is M else v
+                return col_fixed
             if ar1:
-                return lambda dr, dc: get(sh, r1, c1 + dc)
-            return lambda dr, dc: get(sh, r1 + dr, c1 + dc)
+                def row_fixed(dr, dc):
+                    v = vget((r1, c1 + dc), M)
+                    return get(sh, r1, c1 + dc) if v is M else v
+                return row_fixed
+
+            def relative(dr, dc):
+                v = vget((r1 + dr, c1 + dc), M)
+                return get(sh, r1 + dr, c1 + dc) if v is M else v
+            return relative
 
         def rng(dr, dc):
             a = r1 if ar1 else r1 + dr
@@ -304,6 +382,9 @@ class Compiler:
         if f is None:
             raise Unsupported(f"operator {sym!r}")
         a, b = self.node(n[2], "value"), self.node(n[3], "value")
+        fast = _FAST.get(sym)
+        if fast is not None:
+            return fast(a, b, f)
         return lambda dr, dc: f(a(dr, dc), b(dr, dc))
 
     def chain(self, n, mode):

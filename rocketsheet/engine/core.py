@@ -75,22 +75,48 @@ _SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
 _CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
 
 
+_COLS: dict = {}
+_FLAGS = {("", ""): "cr", ("$", ""): "Cr", ("", "$"): "cR", ("$", "$"): "CR"}
+
+
+def _col_number(letters: str) -> int:
+    n = _COLS.get(letters)
+    if n is None:
+        n = _COLS[letters] = col_index(letters)
+    return n
+
+
 def shape_key(formula: str, row: int, col: int) -> tuple:
-    """The formula's relative (R1C1) shape, as a key."""
+    """The formula's relative (R1C1) shape, as a key: the text between cell references, and
+    each reference as ($col, col or offset, $row, row or offset)."""
     if '"' in formula or "'" in formula:
         parts = _SPLIT.split(formula)
-        found = []
-        for i in range(0, len(parts), 2):
-            found.extend(_CELL.findall(parts[i]))
-            parts[i] = _CELL.sub("\x00", parts[i])
-        skeleton = "".join(parts)
+        pieces = [""]
+        for i, part in enumerate(parts):
+            if i % 2:                       # a string literal or quoted sheet name: text
+                pieces[-1] += part
+            else:
+                more = _CELL.split(part)
+                pieces[-1] += more[0]
+                pieces.extend(more[1:])
     else:
-        found = _CELL.findall(formula)
-        skeleton = _CELL.sub("\x00", formula)
-    cn = col_index
-    return (skeleton, tuple((ca, cn(cl) if ca else cn(cl) - col, ra,
-                             int(rw) if ra else int(rw) - row)
-                            for ca, cl, ra, rw in found))
+        pieces = _CELL.split(formula)
+    # pieces: text, then 4 groups per reference ($, column, $, row), then text, ...
+    key = []
+    append = key.append
+    skeleton = [pieces[0]]
+    text = skeleton.append
+    cn = _COLS.get
+    i, n = 1, len(pieces)
+    while i < n:
+        ca, cl, ra, rw = pieces[i], pieces[i + 1], pieces[i + 2], pieces[i + 3]
+        c = cn(cl) or _col_number(cl)
+        append(c if ca else c - col)
+        append(int(rw) if ra else int(rw) - row)
+        text(_FLAGS[ca, ra])
+        text(pieces[i + 4])
+        i += 5
+    return "\x00".join(skeleton), tuple(key)
 
 
 # ------------------------------------------------------------------------------------------
@@ -143,7 +169,9 @@ def _evaluate_in_order(book, constants, cells, deps):
     except Cycle as cyc:
         names = ", ".join(cell_name(*x) for x in cyc.cells[:12])
         raise EvaluationError(f"circular reference: {names}") from None
-    book.values = {t: dict(v) for t, v in constants.items()}
+    for t, v in constants.items():        # in place: compiled closures hold these dicts
+        book.values[t].clear()
+        book.values[t].update(v)
     book.external_hits.clear()
     try:
         return evaluate_on_demand(book, cells, cell_name, sequence)

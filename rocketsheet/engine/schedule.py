@@ -52,6 +52,7 @@ class Book:
         return self._canon[name.upper()]
 
     def get(self, sheet: str, r: int, c: int):
+        """A cell's value (None when blank); a pending formula cell is computed first."""
         v = self.values[sheet].get((r, c), _MISSING)
         if v is _MISSING:
             pending = self.pending
