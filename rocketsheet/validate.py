@@ -680,8 +680,9 @@ def _structure(ctx) -> None:
         rep.add("cached values", None, None, None, None, True,
                 "cached values agree with the recomputed ones", category="structure")
     for sheet, ref, text in ctx.ev.external_refs:
+        where = f"{sheet}!{ref}" if sheet and ref else "the workbook"   # names, link parts
         rep.add("external reference", sheet, ref, None, text, False,
-                f"{sheet}!{ref} refers to another file ({text[:80]}); it was not opened and "
+                f"{where} refers to another file ({text[:80]}); it was not opened and "
                 "evaluates to #REF!", category="structure")
     if ctx.wb.external_links and not ctx.ev.external_refs:
         rep.add("external links", None, None, None, len(ctx.wb.external_links), False,

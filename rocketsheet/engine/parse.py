@@ -24,7 +24,7 @@ from __future__ import annotations
 import functools
 import re
 
-from .values import ERROR_CODES, MAX_COL, MAX_ROW
+from .values import MAX_COL, MAX_ROW
 
 MAX_FORMULA_CHARS = 8192
 MAX_FUNCTION_NESTING = 64

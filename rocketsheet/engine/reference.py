@@ -16,7 +16,7 @@ import re
 
 from ..refs import col_index
 from . import parse as P
-from .values import NA, REF, VALUE, Range, XlErr
+from .values import REF, VALUE, Range, XlErr
 
 #: The largest block fed to formulas for one range input; a whole column is cut to the
 #: sheet's used rows.
@@ -53,7 +53,6 @@ def fallback_cell(book, sheet, row, col, text):
     """(closure f(dr, dc), references, outside texts) of one cell for formulas, or
     (None, why, outside texts) when formulas cannot evaluate it either."""
     import numpy as np
-    m = re.search(r"([A-Za-z_][A-Za-z0-9_.]*)\(", _no_strings(text))
     unknown = [f for f in re.findall(r"([A-Za-z_][A-Za-z0-9_.]*)\(", _no_strings(text))
                if not _known(f)]
     if unknown:
@@ -62,7 +61,6 @@ def fallback_cell(book, sheet, row, col, text):
         fn, inputs = P.formulas_compile(text)
     except ValueError as e:
         return None, f"formulas cannot read it ({e})", ()
-    del m
     outside, refs, readers = [], [], []
     empty = P.formulas_empty()
     for name in inputs:
@@ -94,14 +92,12 @@ def fallback_cell(book, sheet, row, col, text):
             return np.array([[_formulas_value(v, empty) for v in row] for row in grid],
                             dtype=object)
         readers.append(read)
-    origin = f"{sheet}!{text[:0]}"
 
     def run(dr, dc):
         try:
             return from_formulas(fn(*[r() for r in readers]))
         except Exception:          # formulas raises for what it cannot compute
             return XlErr(VALUE)
-    del origin
     return run, refs, tuple(outside)
 
 
@@ -194,5 +190,3 @@ def _deep_stack(fn):
         raise result["error"]
     return result["value"]
 
-
-__all__ = ["NA"]

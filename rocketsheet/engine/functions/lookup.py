@@ -7,7 +7,7 @@ file (``"[alice.xlsx]Numerical!M50"``) is #REF!, and the target is recorded on t
 
 from __future__ import annotations
 
-from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare, scalar,
+from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare,
                       type_rank, to_bool, to_number)
 from . import function
 from .criteria import _wildcard
@@ -265,5 +265,3 @@ def columns(ref):
         return float(ref.shape[1])
     return XlErr(ref.code) if type(ref) is XlErr else 1.0
 
-
-__all__ = ["scalar"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalContext, Decimal
 
-from ..values import (DIV0, NUM, VALUE, Array, Range, XlErr, excel_equal, finite, to_number)
+from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, excel_equal, finite
 from . import function, fsum, numbers
 from .criteria import matcher
 
@@ -258,5 +258,3 @@ def sumif(rng, criterion, sum_range=None):
             xs.append(v)
     return finite(fsum(xs))
 
-
-__all__ = ["power", "to_number"]

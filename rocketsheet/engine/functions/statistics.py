@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, excel_equal, finite, text_to_number
+from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, text_to_number
 from . import fsum, function, mean, numbers
 from .math import criteria_values
 
@@ -139,5 +139,3 @@ def rank(x, rng, order=0.0):
         return float(1 + sum(1 for v in xs if v > x))
     return float(1 + sum(1 for v in xs if v < x))
 
-
-__all__ = ["finite"]

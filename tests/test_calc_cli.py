@@ -1,0 +1,74 @@
+"""`rocketsheet calc`: values as JSON, CSV or text, a copy with cached values, exit codes."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+
+from openpyxl import Workbook, load_workbook
+
+from conftest import run_cli
+
+
+def _book(path):
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Sheet"
+    ws["A1"], ws["A2"], ws["A3"] = 2, "x", 1.6500000000000008
+    ws["B1"] = "=A1*21"
+    ws["B2"] = "=1/0"
+    ws["B3"] = "=A1>1"
+    ws["B4"] = '=A2&"y"'
+    ws["B5"] = "=1.65-A3"
+    ws["B6"] = '="=HYPERLINK(1)"'
+    other = wb.create_sheet("Other")
+    other["A1"] = "=Sheet!B1+1"
+    wb.save(path)
+    return path
+
+
+def test_json(tmp_path):
+    r = run_cli("calc", str(_book(tmp_path / "b.xlsx")), "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == {"Sheet!B1": 42, "Sheet!B2": "#DIV/0!", "Sheet!B3": True,
+                                    "Sheet!B4": "xy", "Sheet!B5": 0, "Sheet!B6": "=HYPERLINK(1)",
+                                    "Other!A1": 43}
+
+
+def test_csv_one_sheet_neutralises_formula_text(tmp_path):
+    r = run_cli("calc", str(_book(tmp_path / "b.xlsx")), "--csv", "--sheet", "sheet")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.reader(io.StringIO(r.stdout)))
+    assert rows[0] == ["sheet", "cell", "value"] and len(rows) == 7
+    assert rows[1] == ["Sheet", "B1", "42"] and rows[3] == ["Sheet", "B3", "TRUE"]
+    assert rows[6] == ["Sheet", "B6", "'=HYPERLINK(1)"]
+
+
+def test_output_copy_with_cached_values(tmp_path):
+    src = _book(tmp_path / "b.xlsx")
+    before = src.read_bytes()
+    out = tmp_path / "out.xlsx"
+    r = run_cli("calc", str(src), "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    ws = load_workbook(out, data_only=True)["Sheet"]
+    assert ws["B1"].value == 42 and ws["B2"].value == "#DIV/0!" and ws["B3"].value is True
+    assert ws["B4"].value == "xy" and ws["B5"].value == 0
+    assert load_workbook(out)["Sheet"]["B1"].value == "=A1*21"      # formulas kept
+    assert src.read_bytes() == before
+    r = run_cli("calc", str(src), "-o", str(out))                   # never over a file
+    assert r.returncode == 2 and "exists; use --force" in r.stderr
+    r = run_cli("calc", str(src), "-o", str(src), "--force")        # nor over the input
+    assert r.returncode == 2 and "is the input workbook" in r.stderr
+    assert src.read_bytes() == before
+    assert run_cli("calc", str(src), "-o", str(out), "--force").returncode == 0
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_errors(tmp_path):
+    r = run_cli("calc", str(tmp_path / "missing.xlsx"))
+    assert r.returncode == 2 and r.stderr.startswith("Error: ") and "no such file" in r.stderr
+    r = run_cli("calc", str(_book(tmp_path / "b.xlsx")), "--sheet", "Nope")
+    assert r.returncode == 2 and "no sheet named 'Nope'" in r.stderr
+    r = run_cli("calc", str(tmp_path / "b.xlsx"), "--json", "--csv")
+    assert r.returncode == 2
