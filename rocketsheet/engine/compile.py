@@ -18,6 +18,7 @@ from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, Unsupported, 
                      approx_add, approx_sub, compare, excel_equal, scalar, text_result,
                      to_bool, to_number, to_text)
 from .functions.math import power
+from .schedule import _MISSING     # absent, or being computed: ask the book
 
 
 # ------------------------------------------------------------------------------------------
@@ -233,7 +234,6 @@ def _fast_div(a, b, slow):
 
 
 _FAST = {"+": _fast_add, "-": _fast_sub, "*": _fast_mul, "/": _fast_div}
-_MISSING = object()
 
 
 #: Functions whose result may be a reference (a Range): in a single-value place it is met

@@ -28,22 +28,23 @@ class Book:
     def __init__(self, constants: dict, formulas: dict, names=None):
         self._canon = {t.upper(): t for t in constants}
         self.values: dict = {t: dict(v) for t, v in constants.items()}
+        self.constants = constants
         self.formulas = formulas
         self.external_hits: list = []
         self.resolve_name = names or (lambda name, sheet: None)
-        self.computing: set = set()
-        self._cols: dict = {}
-        for t in constants:
-            cols: dict = {}
-            for (r, c) in list(constants[t]) + list(formulas.get(t, {})):
-                cols.setdefault(c, set()).add(r)
-            self._cols[t] = {c: sorted(rs) for c, rs in cols.items()}
-        self._fcols: dict = {}
-        for t, fs in formulas.items():
-            cols = {}
-            for (r, c) in fs:
-                cols.setdefault(c, []).append(r)
-            self._fcols[t] = {c: sorted(rs) for c, rs in cols.items()}
+        self._col_index: dict = {}       # sheet -> {col: sorted rows of populated cells}
+        self._fcol_index: dict = {}      # sheet -> {col: sorted rows of formula cells}
+
+    def _cols(self, sheet):
+        cols = self._col_index.get(sheet)
+        if cols is None:
+            found: dict = {}
+            for (r, c) in self.constants[sheet]:
+                found.setdefault(c, []).append(r)
+            for (r, c) in self.formulas.get(sheet, {}):
+                found.setdefault(c, []).append(r)
+            cols = self._col_index[sheet] = {c: sorted(set(rs)) for c, rs in found.items()}
+        return cols
 
     def has_sheet(self, name: str) -> bool:
         return name.upper() in self._canon
@@ -53,35 +54,33 @@ class Book:
 
     def get(self, sheet: str, r: int, c: int):
         """A cell's value (None when blank); a pending formula cell is computed first."""
-        v = self.values[sheet].get((r, c), _MISSING)
+        vals = self.values[sheet]
+        v = vals.get((r, c), _MISSING)
         if v is _MISSING:
             pending = self.pending
             if pending is None:
                 return None
             cell = pending[sheet].pop((r, c), None)
             if cell is None:
-                if (sheet, r, c) in self.computing:
+                if (r, c) in vals:              # marked as being computed: a cycle
                     raise Cycle([(sheet, r, c)])
                 return None
             return self._compute(sheet, r, c, cell)
         return v
 
     def _compute(self, sheet, r, c, cell):
-        key = (sheet, r, c)
-        self.computing.add(key)
-        try:
-            v = stored(cell[0](cell[1], cell[2]), key, self.cell_name)
-        except BaseException:
-            self.pending[sheet][(r, c)] = cell      # put back: the ordered pass redoes it
-            raise
-        finally:
-            self.computing.discard(key)
-        self.values[sheet][(r, c)] = v
+        vals = self.values[sheet]
+        key = (r, c)
+        vals[key] = _MISSING                     # being computed
+        v = cell[0](cell[1], cell[2])
+        if type(v) is not float:
+            v = stored(v, (sheet, r, c), self.cell_name)
+        vals[key] = v
         return v
 
     def populated(self, sheet, r1, c1, r2, c2):
         vals = self.values[sheet] if self.pending is None else _Lazy(self, sheet)
-        cols = self._cols[sheet]
+        cols = self._col_index.get(sheet) or self._cols(sheet)
         if c1 == c2:
             rows = cols.get(c1)
             if rows:
@@ -99,7 +98,12 @@ class Book:
             yield r, c, vals.get((r, c))
 
     def formula_cells_in(self, sheet, r1, c1, r2, c2):
-        cols = self._fcols.get(sheet, {})
+        cols = self._fcol_index.get(sheet)
+        if cols is None:
+            found: dict = {}
+            for (r, c) in self.formulas.get(sheet, {}):
+                found.setdefault(c, []).append(r)
+            cols = self._fcol_index[sheet] = {c: sorted(rs) for c, rs in found.items()}
         for c, rows in cols.items():
             if c1 <= c <= c2:
                 for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
@@ -140,15 +144,21 @@ def evaluate_on_demand(book: Book, cells: dict, cell_name, sequence=None) -> dic
     precedent not yet computed on demand. Raises RecursionError for an on-demand chain deeper
     than the stack, and Cycle for a circular reference."""
     book.pending = {t: dict(cs) for t, cs in cells.items()}
-    book.computing = set()
     book.cell_name = cell_name
     try:
         if sequence is None:
             for sheet, pend in book.pending.items():
+                vals = book.values[sheet]
+                pop = pend.pop
                 for key in list(pend):
-                    cell = pend.pop(key, None)
-                    if cell is not None:
-                        book._compute(sheet, key[0], key[1], cell)
+                    cell = pop(key, None)
+                    if cell is None:
+                        continue
+                    vals[key] = _MISSING         # being computed
+                    v = cell[0](cell[1], cell[2])
+                    if type(v) is not float:
+                        v = stored(v, (sheet,) + key, cell_name)
+                    vals[key] = v
         else:
             pending = book.pending
             for sheet, r, c in sequence:
