@@ -454,3 +454,31 @@ def test_formula_limits():
     parse("=" + "ABS(" * 64 + "1" + ")" * 64)
     with pytest.raises(FormulaError, match="longer than Excel allows"):
         parse("=" + "1+" * 4100 + "1")
+
+
+ISSUE_10_FUNCTIONS = """ABS SQRT EXP LN LOG LOG10 POWER PI SIN COS TAN ASIN ACOS ATAN ATAN2 SINH
+COSH TANH DEGREES RADIANS SIGN INT TRUNC MOD ROUND ROUNDUP ROUNDDOWN CEILING FLOOR SUM
+SUMPRODUCT SUMIF COUNT COUNTA COUNTBLANK COUNTIF AVERAGE AVERAGEIF MIN MAX MEDIAN STDEV STDEV.S
+STDEV.P STDEVA VAR VAR.S VAR.P LARGE SMALL RANK IF IFS IFERROR IFNA AND OR NOT XOR TRUE FALSE
+CHOOSE INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP OFFSET ROW ROWS COLUMN COLUMNS ISNUMBER
+ISBLANK ISERROR ISNA ISTEXT NA TEXT VALUE CONCAT CONCATENATE LEFT RIGHT LEN""".split()
+
+
+def test_every_function_of_issue_10_is_in_the_registry_with_its_category():
+    from rocketsheet.engine.functions import find
+    for name in ISSUE_10_FUNCTIONS:
+        for spelled in (name, "_xlfn." + name, "_xlws." + name.lower()):
+            spec = find(spelled)
+            assert spec is not None, spelled
+        assert spec.category in ("math", "statistics", "logic", "lookup", "text",
+                                 "information"), name
+        assert all(k in ("number", "text", "logical", "value", "any", "ref", "array")
+                   for k in spec.kinds), name
+
+
+def test_outside_functions_are_errors_never_run():
+    for formula in ['WEBSERVICE("http://x")', 'FILTERXML("<a/>","//a")', 'CALL("k","f")',
+                    'REGISTER.ID("k","f")', 'RTD("p",,"t")', 'INFO("directory")',
+                    'CELL("filename")', "Excel|'[data.xlsx]S'!A1"]:
+        assert calc(formula) == XlErr("#REF!"), formula
+    assert calc('CELL("row",B7)') == 7.0
