@@ -57,7 +57,8 @@ class Evaluation:
     blocked_files: list = field(default_factory=list)
 
     def get(self, sheet: str, row: int, col: int):
-        return self.values.get(sheet, {}).get((row, col))
+        vals = self.values.get(sheet)
+        return None if vals is None else vals.get((row, col))
 
     @property
     def fell_back(self) -> bool:
@@ -189,8 +190,7 @@ class _Run:
 
     def __init__(self, wb, book, compiler, fallback):
         self.wb, self.book, self.compiler, self.fallback = wb, book, compiler, fallback
-        self.entries: dict = {}           # (sheet, shape key) -> compiled shape
-        self.cell_entry: dict = {}        # (sheet, r, c) -> entry
+        self.entries: dict = {}           # sheet -> {shape key: compiled shape}
         self.externals: list = []         # (sheet, "A1", text)
         self.fallback_cells: list = []
         self.fallback_why: list = []
@@ -200,30 +200,34 @@ class _Run:
 
     def compile_all(self) -> dict:
         cells: dict = {t: {} for t in self.wb.sheets}
-        entries = self.entries
+        key_of = shape_key
+        refs_of = self.refs_of = {}          # closure -> its shape's references
         for title, sheet in self.wb.sheets.items():
             arrays = sheet.array_formulas
             out = cells[title]
+            entries = self.entries.setdefault(title, {})
+            get = entries.get
             for (r, c), text in sheet.formulas.items():
                 if arrays and (r, c) in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
-                    key = (title, shape_key(text, r, c))
-                    entry = entries.get(key)
+                    key = key_of(text, r, c)
+                    entry = get(key)
                     if entry is None:
-                        entry = self._compile_shape(title, r, c, text)
-                        entries[key] = entry
+                        entry = entries[key] = self._compile_shape(title, r, c, text)
                     if entry[0] is None:         # a shape that falls back: cell by cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
                 fn, refs, r0, c0, outside, volatile, _ = entry
-                self.cell_entry[(title, r, c)] = entry
-                if outside:
-                    ref = cell_ref(r, c)
-                    for t in outside:
-                        self.externals.append((title, ref, t))
-                if volatile:
-                    self.volatile.append(cell_name(title, r, c))
+                if outside or volatile or fn not in refs_of:
+                    refs_of[fn] = (refs, r0, c0)
+                    if outside:
+                        ref = cell_ref(r, c)
+                        for t in outside:
+                            self.externals.append((title, ref, t))
+                    if volatile:
+                        self.volatile.append(cell_name(title, r, c))
                 out[(r, c)] = (fn, r - r0, c - c0)
+        self.cells = cells
         return cells
 
     def _tree(self, title, r, c, text):
@@ -266,25 +270,25 @@ class _Run:
     def deps(self) -> dict:
         book = self.book
         deps: dict = {}
-        for (title, r, c), entry in self.cell_entry.items():
-            _, refs, r0, c0, *_ = entry
-            dr, dc = r - r0, c - c0
-            d = []
-            for sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) in refs:
-                a = r1 if ar1 else r1 + dr
-                b = c1 if ac1 else c1 + dc
-                e = r2 if ar2 else r2 + dr
-                f = c2 if ac2 else c2 + dc
-                if a > e:
-                    a, e = e, a
-                if b > f:
-                    b, f = f, b
-                if a == e and b == f:
-                    if (a, b) in book.formulas.get(sh, ()):
-                        d.append((sh, a, b))
-                else:
-                    d.extend(book.formula_cells_in(sh, a, b, e, f))
-            deps[(title, r, c)] = d
+        for title, cells in self.cells.items():
+            for (r, c), (fn, dr, dc) in cells.items():
+                refs = self.refs_of[fn][0]
+                d = []
+                for sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) in refs:
+                    a = r1 if ar1 else r1 + dr
+                    b = c1 if ac1 else c1 + dc
+                    e = r2 if ar2 else r2 + dr
+                    f = c2 if ac2 else c2 + dc
+                    if a > e:
+                        a, e = e, a
+                    if b > f:
+                        b, f = f, b
+                    if a == e and b == f:
+                        if (a, b) in book.formulas.get(sh, ()):
+                            d.append((sh, a, b))
+                    else:
+                        d.extend(book.formula_cells_in(sh, a, b, e, f))
+                deps[(title, r, c)] = d
         return deps
 
     def report(self, ev: Evaluation) -> None:
