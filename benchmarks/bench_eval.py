@@ -11,6 +11,10 @@ this machine: the ratios are the claim, not the seconds.
 
     python benchmarks/bench_eval.py            # everything (ExcelModel at dt=0.001: minutes)
     python benchmarks/bench_eval.py --quick    # ExcelModel only where it takes seconds
+
+Each time is the median of the runs, as wall time and as CPU time (user + system of the
+process and its children): on a machine shared with other work the CPU times are the
+steadier comparison.
 """
 
 from __future__ import annotations
@@ -37,8 +41,10 @@ except subprocess.TimeoutExpired:
     print(json.dumps({"rc": "timeout", "seconds": limit, "maxrss_mb": 0,
                       "err": f"stopped after {limit:g} s"}))
     raise SystemExit
+ru = resource.getrusage(resource.RUSAGE_CHILDREN)
 print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
-                  "maxrss_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
+                  "cpu_s": ru.ru_utime + ru.ru_stime,
+                  "maxrss_mb": ru.ru_maxrss / 1024,
                   "err": p.stderr.decode()[-300:]}))
 """
 
@@ -60,6 +66,7 @@ def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
             return None
         results.append(r)
     return {"seconds": statistics.median(r["seconds"] for r in results),
+            "cpu_s": statistics.median(r["cpu_s"] for r in results),
             "maxrss_mb": max(r["maxrss_mb"] for r in results), "runs": runs}
 
 
@@ -207,13 +214,22 @@ def machine() -> str:
 def _fmt(m: dict | None) -> str:
     if m and m.get("stopped"):
         return f"stopped after {m['seconds']:.0f} s"
-    return "failed" if m is None else f"{m['seconds']:.2f} s / {m['maxrss_mb']:.0f} MB"
+    if m is None:
+        return "failed"
+    return f"{m['seconds']:.2f} s ({m.get('cpu_s', 0):.2f} s CPU) / {m['maxrss_mb']:.0f} MB"
 
 
-def _ratio(a: dict | None, b: dict | None) -> str:
-    if not a or not b:
+def _ratio(a: dict | None, b: dict | None, key: str = "seconds") -> str:
+    if not a or not b or not b.get(key):
         return "-"
-    return f"{'> ' if a.get('stopped') else ''}{a['seconds'] / b['seconds']:.1f}x"
+    return f"{'> ' if a.get('stopped') else ''}{a[key] / b[key]:.1f}x"
+
+
+def _share(a: dict | None, b: dict | None, key: str) -> str:
+    """a's time as a fraction of b's (fast engine / LibreOffice)."""
+    if not a or not b or not b.get(key):
+        return "-"
+    return f"{a[key] / b[key]:.2f}"
 
 
 def _fmt_formulas(row) -> str:
@@ -231,13 +247,16 @@ def _line(row) -> str:
 def table(result: dict) -> str:
     lines = [f"Machine: {result['machine']}", "",
              "| workbook | formula cells | fast engine (whole process) | formulas.ExcelModel "
-             "| LibreOffice recalculation | ExcelModel / fast | LibreOffice / fast |",
-             "|---|---|---|---|---|---|---|"]
+             "| LibreOffice recalculation | ExcelModel / fast | LibreOffice / fast "
+             "| fast / LibreOffice, wall | fast / LibreOffice, CPU |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
+        lo = r.get("libreoffice")
         lines.append(f"| {r['workbook']} | {r['formula_cells']} | {_fmt(r['fast'])} | "
-                     f"{_fmt_formulas(r)} | {_fmt(r.get('libreoffice'))} | "
+                     f"{_fmt_formulas(r)} | {_fmt(lo)} | "
                      f"{_ratio(r.get('formulas'), r['fast'])} | "
-                     f"{_ratio(r.get('libreoffice'), r['fast'])} |")
+                     f"{_ratio(lo, r['fast'])} | {_share(r['fast'], lo, 'seconds')} | "
+                     f"{_share(r['fast'], lo, 'cpu_s')} |")
     b = result["batch_30_dt0.05"]
     lines += ["", f"Batch: `rocketsheet grade` of 30 student-style dt = 0.05 workbooks on "
               f"{os.cpu_count()} cores: {b['seconds']:.2f} s (median of {b['runs']})."]
