@@ -156,7 +156,7 @@ def test_grade_limits_time_and_memory(tmp_path):
     assert r.returncode == 0, r.stderr
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "timed out" and row["error"] == "timed out after 2 s"
-    r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "100", "--regrade")
+    r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "64", "--regrade")
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "too large" and "too large" in row["error"], row
 
