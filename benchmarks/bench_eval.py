@@ -11,6 +11,10 @@ this machine: the ratios are the claim, not the seconds.
 
     python benchmarks/bench_eval.py            # everything (ExcelModel at dt=0.001: minutes)
     python benchmarks/bench_eval.py --quick    # ExcelModel only where it takes seconds
+
+Each time is the median of the runs, as wall time and as CPU time (user + system of the
+process and its children): on a machine shared with other work the CPU times are the
+steadier comparison.
 """
 
 from __future__ import annotations
@@ -37,8 +41,10 @@ except subprocess.TimeoutExpired:
     print(json.dumps({"rc": "timeout", "seconds": limit, "maxrss_mb": 0,
                       "err": f"stopped after {limit:g} s"}))
     raise SystemExit
+ru = resource.getrusage(resource.RUSAGE_CHILDREN)
 print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
-                  "maxrss_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
+                  "cpu_s": ru.ru_utime + ru.ru_stime,
+                  "maxrss_mb": ru.ru_maxrss / 1024,
                   "err": p.stderr.decode()[-300:]}))
 """
 
@@ -60,12 +66,17 @@ def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
             return None
         results.append(r)
     return {"seconds": statistics.median(r["seconds"] for r in results),
+            "cpu_s": statistics.median(r["cpu_s"] for r in results),
             "maxrss_mb": max(r["maxrss_mb"] for r in results), "runs": runs}
 
 
-def student_style(path: Path, dt: float, end_s: float = 6.0) -> Path:
+def student_style(path: Path, dt: float, end_s: float = 6.0, functions: bool = False) -> Path:
     """A plain numerical sheet as a student writes it: 7 formula columns, rows to ``end_s``,
-    the time column as 'previous + dt', parameters in named cells of column B."""
+    the time column as 'previous + dt', parameters in named cells of column B.
+
+    ``functions``: the drag squares the speed with POWER, the acceleration is guarded by
+    IFERROR, and there are ROUNDUP, _xlfn.STDEV.S and "text" & number cells (issue 10: each of
+    these once sent a whole workbook to formulas.ExcelModel)."""
     from openpyxl import Workbook
     wb = Workbook()
     ws = wb.active
@@ -91,12 +102,20 @@ def student_style(path: Path, dt: float, end_s: float = 6.0) -> Path:
         p = r - 1
         ws[f"A{r}"] = 0 if k == 0 else f"=A{p}+$B$7"
         ws[f"B{r}"] = f"=IF(A{r}<=$B$9,$B$10,0)"
-        ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{p}^2"
+        if functions:
+            ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*POWER(F{p},2)"
+            ws[f"E{r}"] = f"=IFERROR(D{r}/IF(B{r}>0,$B$1,$B$2),0)"
+            ws[f"H{r}"] = f"=ROUNDUP(G{r},2)"
+        else:
+            ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{p}^2"
+            ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
         ws[f"D{r}"] = f"=B{r}-IF(B{r}>0,$B$1,$B$2)*$B$5+C{r}"
-        ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
         ws[f"F{r}"] = 0 if k == 0 else f"=F{p}+E{r}*$B$7"
         ws[f"G{r}"] = 0 if k == 0 else f"=G{p}+F{r}*$B$7"
     ws["E1"] = f"=MAX(G{first}:G{last})"
+    if functions:
+        ws["G1"] = f"=_xlfn.STDEV.S(F{first}:F{last})"
+        ws["G2"] = '="Apogee: "&ROUND(E1,1)&" m"'
     wb.save(path)
     return path
 
@@ -132,6 +151,10 @@ def main() -> None:
         books.append((f"key, dt = {dt}", key, dt))
         books.append((f"student-style, dt = {dt}", student_style(work / f"student_dt{dt}.xlsx",
                                                                 dt), dt))
+        if dt == 0.01:
+            books.append(("student, POWER IFERROR ROUNDUP STDEV.S &, dt = 0.01",
+                          student_style(work / "functions_dt0.01.xlsx", dt, functions=True),
+                          dt))
     from rocketsheet.evaluate import evaluate
     from rocketsheet.workbook import read_workbook
     rows = []
@@ -191,13 +214,22 @@ def machine() -> str:
 def _fmt(m: dict | None) -> str:
     if m and m.get("stopped"):
         return f"stopped after {m['seconds']:.0f} s"
-    return "failed" if m is None else f"{m['seconds']:.2f} s / {m['maxrss_mb']:.0f} MB"
+    if m is None:
+        return "failed"
+    return f"{m['seconds']:.2f} s ({m.get('cpu_s', 0):.2f} s CPU) / {m['maxrss_mb']:.0f} MB"
 
 
-def _ratio(a: dict | None, b: dict | None) -> str:
-    if not a or not b:
+def _ratio(a: dict | None, b: dict | None, key: str = "seconds") -> str:
+    if not a or not b or not b.get(key):
         return "-"
-    return f"{'> ' if a.get('stopped') else ''}{a['seconds'] / b['seconds']:.1f}x"
+    return f"{'> ' if a.get('stopped') else ''}{a[key] / b[key]:.1f}x"
+
+
+def _share(a: dict | None, b: dict | None, key: str) -> str:
+    """a's time as a fraction of b's (fast engine / LibreOffice)."""
+    if not a or not b or not b.get(key):
+        return "-"
+    return f"{a[key] / b[key]:.2f}"
 
 
 def _fmt_formulas(row) -> str:
@@ -215,13 +247,16 @@ def _line(row) -> str:
 def table(result: dict) -> str:
     lines = [f"Machine: {result['machine']}", "",
              "| workbook | formula cells | fast engine (whole process) | formulas.ExcelModel "
-             "| LibreOffice recalculation | ExcelModel / fast | LibreOffice / fast |",
-             "|---|---|---|---|---|---|---|"]
+             "| LibreOffice recalculation | ExcelModel / fast | LibreOffice / fast "
+             "| fast / LibreOffice, wall | fast / LibreOffice, CPU |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
+        lo = r.get("libreoffice")
         lines.append(f"| {r['workbook']} | {r['formula_cells']} | {_fmt(r['fast'])} | "
-                     f"{_fmt_formulas(r)} | {_fmt(r.get('libreoffice'))} | "
+                     f"{_fmt_formulas(r)} | {_fmt(lo)} | "
                      f"{_ratio(r.get('formulas'), r['fast'])} | "
-                     f"{_ratio(r.get('libreoffice'), r['fast'])} |")
+                     f"{_ratio(lo, r['fast'])} | {_share(r['fast'], lo, 'seconds')} | "
+                     f"{_share(r['fast'], lo, 'cpu_s')} |")
     b = result["batch_30_dt0.05"]
     lines += ["", f"Batch: `rocketsheet grade` of 30 student-style dt = 0.05 workbooks on "
               f"{os.cpu_count()} cores: {b['seconds']:.2f} s (median of {b['runs']})."]

@@ -160,7 +160,7 @@ def test_grade_limits_time_and_memory(tmp_path):
     assert r.returncode == 0, r.stderr
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "timed out" and row["error"] == "timed out after 2 s"
-    r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "100", "--regrade")
+    r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "64", "--regrade")
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "too large" and "too large" in row["error"], row
 
@@ -177,7 +177,7 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
         team_workbook(subs / f"good{i:02d}.xlsx", programmer=f"Team {i}",
                       **({"mistakes": ["feet"]} if i % 3 == 1 else {}))
     names = ["empty", "truncated", "pdf", "csv", "xls", "encrypted", "zipbomb", "laughs",
-             "unknown", "circular"]
+             "deep", "circular"]
     for name in names:
         d = tmp_path / f"h_{name}"
         d.mkdir()

@@ -72,6 +72,8 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     wb = read_workbook(path)
     engines = [evaluate(wb, "fast")]
     assert_cache_is_libreoffices(path, lo)
+    if (dt, bt) == (0.05, 1.65):          # the one whole-key formulas.ExcelModel cross-check
+        engines.append(evaluate(wb, "formulas"))
     checked = 0
     for title, sheet in wb.sheets.items():
         for (r, c) in sheet.formulas:
