@@ -72,8 +72,11 @@ def cli() -> None:
 @input_options(skip=("burn_time_s",))
 @click.option("--burn-time", "burn_times", type=float, multiple=True,
               help="Burn time Bt [s]; repeat for several columns (e.g. 2.16 and 1.65).")
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Also fly a RASP thrust curve (a .eng file or a preset such as "
+                   "Estes_D12) beside the constant thrust.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-def solve(preset, config, burn_times, as_json, **kwargs):
+def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
     """Print a Table 2 style comparison of every method's apogee."""
     from . import report
     from .compare import solve_all
@@ -89,10 +92,27 @@ def solve(preset, config, burn_times, as_json, **kwargs):
             columns.append((bt, solve_all(scenario)))
         except ValueError as e:
             raise _fail(str(e)) from None
+    motor_columns = None
+    if motor_spec:  # issue 12: the thrust curve beside the constant thrust
+        from . import report_flights
+        from .errors import RocketsheetError
+        from .model.curve import compare_motor
+        from .model.motors import load_motor
+        try:
+            motor = load_motor(motor_spec)
+            motor_columns = compare_motor(columns[-1][1].scenario.numerical, motor)
+        except (RocketsheetError, ValueError) as e:
+            raise _fail(str(e)) from None
     if as_json:
-        click.echo(json.dumps(report.solve_json(columns), indent=2))
+        out = report.solve_json(columns)
+        if motor_columns:
+            out["motor"] = report_flights.motor_json(motor_columns, motor)
+        click.echo(json.dumps(out, indent=2))
     else:
         click.echo(report.solve_table(columns))
+        if motor_columns:
+            click.echo(report_flights.motor_table(motor_columns, motor,
+                                                  columns[-1][1].scenario.numerical.dt_s))
 
 
 @cli.command()
@@ -198,6 +218,48 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     except GradeError as e:
         raise _fail(str(e)) from None
     click.echo(summary)
+
+
+@cli.command()
+@click.option("--cd", type=click.FloatRange(0, min_open=True), default=None,
+              help="Drag coefficient Cd [default: the rocket's, 0.95].")
+@click.option("--fit", type=click.Choice(["cd"]), default=None,
+              help="Fit Cd to minimise the RMS apogee residual, and report it there.")
+@click.option("--model", "model_name", type=click.Choice(["numerical", "fm"]),
+              default="numerical", show_default=True,
+              help="numerical: the numerical method's physics, exact (mass mo while burning); "
+                   "fm: the appendix's Fehskens-Malewicki equations (mo - mp/2).")
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Fly a RASP thrust curve, stretched to each launch's thrust time.")
+@click.option("--monte-carlo", "samples", type=click.IntRange(1, 10_000_000), default=None,
+              metavar="N", help="Draw N sets of inputs and report the apogee distribution.")
+@click.option("--seed", type=int, default=1, show_default=True,
+              help="Seed of the Monte Carlo generator.")
+@click.option("--cd-range", nargs=2, type=click.FloatRange(0, min_open=True), default=None,
+              metavar="LO HI", help="Monte Carlo Cd range [default: 0.77 0.95].")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
+    """The model against the flights of Table 1: predicted beside measured, residuals."""
+    from . import report_flights
+    from .errors import RocketsheetError
+    from .model import flights as fl
+    from .presets import load_preset
+    if cd_range and not cd_range[0] <= cd_range[1]:
+        raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
+    try:
+        motor = None
+        if motor_spec:
+            from .model.motors import load_motor
+            motor = load_motor(motor_spec)
+        model = fl.FlightModel(load_preset("figure23"), model_name, motor)
+        cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
+                                 tuple(cd_range) if cd_range else fl.CD_RANGE)
+    except (RocketsheetError, ValueError) as e:
+        raise _fail(str(e)) from None
+    if as_json:
+        click.echo(json.dumps(report_flights.flights_json(cmp, result, mc), indent=2))
+    else:
+        click.echo(report_flights.flights_text(cmp, result, mc))
 
 
 @cli.command()

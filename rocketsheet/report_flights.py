@@ -1,0 +1,129 @@
+"""Presenting issue 12's results: `solve --motor` and `flights`, as text and JSON."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from .model.flights import QUANTITIES, CdFit, Comparison, MonteCarlo
+
+
+def _num(x):
+    """A JSON number, or null for NaN."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def motor_json(columns, motor) -> dict:
+    return {
+        "motor": {"name": motor.name, "maker": motor.maker, "source": motor.source,
+                  "total_impulse_ns": motor.total_impulse_ns, "burn_time_s": motor.burn_time_s,
+                  "peak_thrust_n": motor.peak_thrust_n,
+                  "propellant_mass_kg": motor.propellant_mass_kg,
+                  "total_mass_kg": motor.total_mass_kg, "points": len(motor.time_s)},
+        "columns": [dataclasses.asdict(c) for c in columns],
+    }
+
+
+def motor_table(columns, motor, dt_s: float) -> str:
+    width = 34
+    lines = ["", f"Constant thrust and the thrust curve side by side ({motor.describe()})",
+             f"{'':<{width}}" + "".join(f"{c.label:>26}" for c in columns)]
+    rows = (("impulse, N*s", "total_impulse_ns", "{:.3f}"),
+            ("burn time, s", "burn_time_s", "{:.3f}"),
+            ("propellant, kg", "propellant_mass_kg", "{:.4f}"),
+            (f"2 Numerical (dt {dt_s:g} s) apogee, m", "numerical_apogee_m", "{:.3f}"),
+            ("  max speed, m/s", "numerical_max_speed_mps", "{:.3f}"),
+            ("  time of apogee, s", "numerical_apogee_time_s", "{:.2f}"),
+            ("2* converged apogee, m", "converged_apogee_m", "{:.3f}"),
+            ("  time of apogee, s", "converged_apogee_time_s", "{:.3f}"))
+    for label, attr, f in rows:
+        lines.append(f"{label:<{width}}" + "".join(
+            f"{f.format(getattr(c, attr)):>26}" for c in columns))
+    lines.append("Curve: thrust interpolated linearly, propellant burned in proportion to the "
+                 "impulse delivered, the rocket held on the pad until thrust exceeds weight.")
+    return "\n".join(lines)
+
+
+def _stats_json(st) -> dict:
+    return {k: _num(v) for k, v in dataclasses.asdict(st).items()}
+
+
+def flights_json(cmp: Comparison, fit: CdFit | None = None, mc: MonteCarlo | None = None) -> dict:
+    f = cmp.field
+    launches = []
+    for i, ln in enumerate(f.launches):
+        row = {"launch": ln.sequence, "rocket_id": ln.rocket_id,
+               "launch_mass_kg": float(f.launch_mass_kg[i]),
+               "thrust_time_s": float(f.thrust_time_s[i])}
+        for key, _, _ in QUANTITIES:
+            measured = float(getattr(f, key)[i])
+            predicted = float(cmp.predicted[key][i])
+            row[key] = {"measured": _num(measured), "predicted": predicted,
+                        "residual": _num(predicted - measured)}
+        flags = {k: v for k, v in ln.flags.items() if v}
+        if flags:
+            row["flags"] = flags
+        launches.append(row)
+    out = {"model": cmp.model.describe(), "drag_coefficient": cmp.cd,
+           "residual": "predicted - measured", "launches": launches,
+           "statistics": {key: _stats_json(cmp.stats[key]) for key, _, _ in QUANTITIES}}
+    if fit is not None:
+        out["fit"] = {k: _num(v) for k, v in dataclasses.asdict(fit).items()}
+    if mc is not None:
+        d = dataclasses.asdict(mc)
+        d.pop("apogee_m")
+        out["monte_carlo"] = d
+    return out
+
+
+def flights_text(cmp: Comparison, fit: CdFit | None = None, mc: MonteCarlo | None = None) -> str:
+    f = cmp.field
+    lines = [f"Table 1's flights against the model, Cd = {cmp.cd:.6g}",
+             f"model: {cmp.model.describe()}",
+             "each launch's own launch mass and thrust time; residual = predicted - measured",
+             "",
+             f"{'launch':>6} {'rocket':<7}{'mass kg':>8}{'thrust s':>9}   "
+             f"{'apogee m: meas':>14}{'pred':>8}{'resid':>8}   "
+             f"{'speed m/s: meas':>15}{'pred':>7}{'resid':>7}   "
+             f"{'t apogee s: meas':>16}{'pred':>6}{'resid':>7}"]
+    for i, ln in enumerate(f.launches):
+        flag = ln.flags["apogee_m"]
+        meas_a = f"{f.apogee_m[i]:.0f}{' ' + flag if flag else ''}"
+        t_meas = f.apogee_time_s[i]
+        lines.append(
+            f"{ln.sequence:>6} {ln.rocket_id[:6]:<7}{f.launch_mass_kg[i]:>8.3f}"
+            f"{f.thrust_time_s[i]:>9.2f}   {meas_a:>14}{cmp.predicted['apogee_m'][i]:>8.2f}"
+            f"{cmp.residuals('apogee_m')[i]:>+8.2f}   {f.max_speed_mps[i]:>15.0f}"
+            f"{cmp.predicted['max_speed_mps'][i]:>7.2f}{cmp.residuals('max_speed_mps')[i]:>+7.2f}"
+            f"   {('?' if math.isnan(t_meas) else f'{t_meas:.2f}'):>16}"
+            f"{cmp.predicted['apogee_time_s'][i]:>6.2f}"
+            + (f"{cmp.residuals('apogee_time_s')[i]:>+7.2f}" if not math.isnan(t_meas)
+               else f"{'':>7}"))
+    lines += ["", f"{'':<18}{'n':>4}{'mean resid':>12}{'RMS':>9}{'SD':>9}{'r':>8}"
+              f"{'mean meas':>11}{'mean pred':>11}"]
+    for key, label, unit in QUANTITIES:
+        s = cmp.stats[key]
+        lines.append(f"{label + ', ' + unit:<16}{s.count:>4}{s.mean_residual:>+12.3f}"
+                     f"{s.rms_residual:>9.3f}{s.sd_residual:>9.3f}{s.correlation:>8.3f}"
+                     f"{s.mean_measured:>11.3f}{s.mean_predicted:>11.3f}")
+    if fit is not None:
+        lines += ["", f"Fit: Cd = {fit.cd:.4f} ± {fit.uncertainty:.4f} minimises the RMS apogee "
+                  f"residual, {fit.rms_residual_m:.3f} m (mean residual "
+                  f"{fit.mean_residual_m:+.3f} m, r = {fit.correlation:.3f}); "
+                  f"the mean residual is 0 at Cd = {fit.cd_zero_mean:.4f}.",
+                  f"  method: {fit.method}; {fit.iterations} golden-section steps, final "
+                  f"bracket {fit.bracket_width:.1e}.",
+                  "  ± is 1 sigma: the residuals' spread s = sqrt(sum r^2/(n-1)) over "
+                  "sqrt(sum (d apogee/d Cd)^2)."]
+    if mc is not None:
+        lines += ["", f"Monte Carlo: {mc.samples} draws, seed {mc.seed} (NumPy PCG64)"]
+        for key, text in mc.distributions.items():
+            lines.append(f"  {key}: {text}")
+        lines.append(f"  predicted apogee: mean {mc.mean_m:.3f} m, SD {mc.sd_m:.3f} m, "
+                     f"5-95 % {mc.p5_m:.3f}-{mc.p95_m:.3f} m (median {mc.p50_m:.3f} m)")
+        lines.append(f"  measured (Table 1): {mc.measured_mean_m:.2f} ± {mc.measured_sd_m:.2f} "
+                     f"m; {100 * mc.below_measured_mean:.1f} % of the predictions are below "
+                     "the measured mean")
+    return "\n".join(lines)
