@@ -317,20 +317,31 @@ def _build_comparison(wb, scenario: Scenario):
     return ws
 
 
-def build_workbook(scenario: Scenario, student: bool = False) -> Workbook:
-    """The whole workbook for a scenario: the answer key, or the student template."""
+def build_workbook(scenario: Scenario, student: bool = False, motor=None) -> Workbook:
+    """The whole workbook for a scenario: the answer key, or the student template.
+
+    ``motor`` (a :class:`rocketsheet.model.motors.Motor`) flies the Numerical sheet on its
+    thrust curve (issue 12, rocketsheet/sheets/motor.py)."""
     wb = Workbook()
     wb.remove(wb.active)
     _build_simple_sheet(wb, layout.SIMPLIFIED, scenario.simplified, student)
-    ws, rows = _build_simple_sheet(wb, layout.NUMERICAL, scenario.numerical, student)
-    if not student:
-        _chart(ws, layout.NUMERICAL, rows, "height", "Altitude vs. time (Figure 27)", "Apogee (meters)",
-               "L14")
-        _chart(ws, layout.NUMERICAL, rows, "speed", "Speed vs. time (Figure 28)", "Speed (m/s)", "L30")
+    flights_inputs = scenario.numerical
+    if motor is not None:  # issue 12: the Numerical sheet on a thrust curve
+        from .sheets.motor import build_numerical_curve
+        scenario = build_numerical_curve(wb, scenario, motor, student)
+    else:
+        ws, rows = _build_simple_sheet(wb, layout.NUMERICAL, scenario.numerical, student)
+        if not student:
+            _chart(ws, layout.NUMERICAL, rows, "height", "Altitude vs. time (Figure 27)",
+                   "Apogee (meters)", "L14")
+            _chart(ws, layout.NUMERICAL, rows, "speed", "Speed vs. time (Figure 28)",
+                   "Speed (m/s)", "L30")
     _build_field_log(wb, student)
     _build_simple_sheet(wb, layout.FEHSKENS_MALEWICKI, scenario.numerical, student)
     _build_simple_sheet(wb, layout.WEB_NUMERICAL, scenario.web_numerical, student)
     _build_comparison(wb, scenario)
+    from .sheets.flights import build_flights  # issue 12: the model against Table 1
+    build_flights(wb, flights_inputs, student)
     wb.calculation.fullCalcOnLoad = True
     wb.calculation.calcMode = "auto"
     props = wb.properties

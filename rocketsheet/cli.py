@@ -123,17 +123,27 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
               help="Output file [default: output/rocketsheet.xlsx, or "
                    "output/rocketsheet-student.xlsx with --student].")
 @click.option("--force", is_flag=True, help="Overwrite an existing output file.")
-def build(preset, config, student, output, force, **kwargs):
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Fly the Numerical sheet on a RASP thrust curve (a .eng file or a preset "
+                   "such as Estes_D12).")
+def build(preset, config, student, output, force, motor_spec, **kwargs):
     """Write the workbook: answer key (default) or student template."""
     from .builder import build_workbook, write_workbook
     from .errors import RocketsheetError
     scenario = _scenario(preset, config, _split_overrides(kwargs))
+    motor = None
+    if motor_spec:  # issue 12
+        from .model.motors import load_motor
+        try:
+            motor = load_motor(motor_spec)
+        except RocketsheetError as e:
+            raise _fail(str(e)) from None
     if output is None:
         output = "output/rocketsheet-student.xlsx" if student else "output/rocketsheet.xlsx"
         from pathlib import Path
         Path("output").mkdir(exist_ok=True)
     try:
-        wb = build_workbook(scenario, student=student)
+        wb = build_workbook(scenario, student=student, motor=motor)
         path = write_workbook(wb, output, force=force)
     except (RocketsheetError, ValueError) as e:
         raise _fail(str(e)) from None

@@ -105,7 +105,7 @@ def flights_text(cmp: Comparison, fit: CdFit | None = None, mc: MonteCarlo | Non
               f"{'mean meas':>11}{'mean pred':>11}"]
     for key, label, unit in QUANTITIES:
         s = cmp.stats[key]
-        lines.append(f"{label + ', ' + unit:<16}{s.count:>4}{s.mean_residual:>+12.3f}"
+        lines.append(f"{label + ', ' + unit:<18}{s.count:>4}{s.mean_residual:>+12.3f}"
                      f"{s.rms_residual:>9.3f}{s.sd_residual:>9.3f}{s.correlation:>8.3f}"
                      f"{s.mean_measured:>11.3f}{s.mean_predicted:>11.3f}")
     if fit is not None:

@@ -51,7 +51,7 @@ class CurveNumericalResult:
     """Every column of the curve Numerical sheet, and its summary cells."""
 
     time_s: np.ndarray
-    curve_point: np.ndarray      #: i(n) + 1, the 1-based curve row MATCH returns
+    curve_point: np.ndarray      #: the 1-based curve row MATCH(t, CurveTime, 1) returns
     thrust_n: np.ndarray
     impulse_ns: np.ndarray
     drag_n: np.ndarray
@@ -82,7 +82,6 @@ def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None) -> CurveNu
     if rows is None:
         rows = curve_rows_needed(p, motor)
     t = np.arange(rows) * p.dt_s
-    seg = motor.segment(t)
     thrust = motor.thrust_at(t)
     impulse = motor.impulse_at(t)
     total = motor.total_impulse_ns
@@ -116,7 +115,7 @@ def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None) -> CurveNu
     neg = np.flatnonzero(v < 0)
     top = int(np.argmax(h))
     return CurveNumericalResult(
-        time_s=t, curve_point=seg + 1, thrust_n=thrust, impulse_ns=impulse, drag_n=drag,
+        time_s=t, curve_point=np.searchsorted(motor.times, t, side="right"), thrust_n=thrust, impulse_ns=impulse, drag_n=drag,
         mass_kg=mass, net_force_n=net, acceleration_mps2=acc, speed_mps=v, height_m=h,
         height_ft=h * FT_PER_M, apogee_m=float(h[top]), apogee_time_s=float(t[top]),
         apogee_row=top, first_negative_row=int(neg[0]) if neg.size else -1,

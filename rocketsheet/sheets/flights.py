@@ -1,0 +1,338 @@
+"""The Flights sheet: the model against the launches of Table 1, live (issue 12).
+
+Per launch: the measured values linked from the Field Log sheet, the Fehskens-Malewicki
+closed form on that launch's own launch mass and thrust time (one row of formulas), the
+residuals (predicted - measured), and their statistics; a chart of predicted against measured
+apogee with the line y = x. The sheet's Cd and the share f of the propellant counted as burned
+while thrusting are blue inputs: f = 0 is the numerical method's physics solved exactly (what
+`rocketsheet flights` computes by default), f = 0.5 the appendix's m = mo - mp/2
+(`rocketsheet flights --model fm`).
+
+The layout is data, here: the inputs, the table columns and the statistics are defined once and
+read by the builder below, by :func:`reference_values` and by the tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from openpyxl.chart import Reference, ScatterChart, Series
+from openpyxl.chart.shapes import GraphicalProperties
+from openpyxl.styles import Alignment, Font, PatternFill
+from openpyxl.utils import get_column_letter
+from openpyxl.workbook.defined_name import DefinedName
+
+from .. import layout
+from ..fieldlog import COLUMNS as LOG_COLUMNS
+from ..params import Inputs
+
+TITLE = "Flights"
+BLUE = Font(color="0000FF")
+BLACK = Font(color="000000")
+BOLD = Font(bold=True)
+HEADING = Font(bold=True, size=14)
+STUDENT_FILL = PatternFill("solid", fgColor="FFF2CC")
+HEADER_FILL = PatternFill("solid", fgColor="D9E1F2")
+
+
+@dataclass(frozen=True)
+class FlightInput:
+    key: str
+    ref: str
+    label: str
+    unit: str
+    name: str
+    param: str | None = None      #: Inputs field the value comes from
+    value: float | None = None    #: or a fixed default
+    formula: str | None = None    #: a result (black) instead of an input
+    number_format: str = "0.000"
+
+
+INPUTS = (
+    FlightInput("cd", "B4", "C (drag coefficient)", "no unit", "Flights_Cd", "drag_coefficient",
+                number_format="0.00"),
+    FlightInput("f", "B5", "Share f of propellant counted burned while thrusting", "",
+                "Flights_PropellantShare", value=0.0, number_format="0.00"),
+    FlightInput("impulse", "B6", "Engine impulse", "N-s", "Flights_Impulse", "total_impulse_ns",
+                number_format="0.00"),
+    FlightInput("mp", "B7", "Propellant", "kg", "Flights_PropellantMass", "propellant_mass_kg"),
+    FlightInput("diameter", "B8", "Diameter", "m", "Flights_Diameter", "diameter_m"),
+    FlightInput("rho", "B9", "rho (air density)", "kg/m^3", "Flights_AirDensity",
+                "air_density_kgm3", number_format="0.00"),
+    FlightInput("g", "B10", "Gravity Acceleration", "m/sec^2", "Flights_Gravity", "g_mps2",
+                number_format="0.00"),
+    FlightInput("area", "B11", "Area", "m^2", "Flights_Area", formula="=PI()*({diameter}/2)^2",
+                number_format="0.0000000"),
+    FlightInput("k", "B12", "k = 1/2 rho Cd A", "kg/m", "Flights_k",
+                formula="=0.5*{rho}*{cd}*{area}", number_format="0.0000000"),
+)
+
+
+@dataclass(frozen=True)
+class FlightColumn:
+    key: str
+    header: str
+    formula: str                  #: template: {key} of an input, {col} of this row
+    number_format: str = "0.000"
+    measured: bool = False        #: linked from the Field Log (given, not programmed)
+
+
+HEADER_ROW = 15
+FIRST_COL = 1
+#: (key of the Field Log column, key here) linked per launch
+LINKS = (("launch_mass_kg", "mass"), ("thrust_time_s", "bt"), ("apogee_m", "apogee_meas"),
+         ("max_speed_mps", "speed_meas"), ("coast_time_s", "coast_meas"))
+
+COLUMNS = (
+    FlightColumn("launch", "Launch", "{log:launch}", "0", True),
+    FlightColumn("rocket", "Rocket ID", "{log:rocket}", "General", True),
+    FlightColumn("mass", "Launch mass mo (kg)", "{log:launch_mass_kg}", "0.000", True),
+    FlightColumn("bt", "Thrust time tb (s)", "{log:thrust_time_s}", "0.00", True),
+    FlightColumn("apogee_meas", "Measured apogee (m)", "{log:apogee_m}", "0", True),
+    FlightColumn("speed_meas", "Measured max speed (m/s)", "{log:max_speed_mps}", "0", True),
+    FlightColumn("coast_meas", "Measured coast time (s)", '=IF(ISNUMBER({log_ref:coast_time_s}),'
+                 '{log_ref:coast_time_s},"")', "0.00", True),
+    FlightColumn("time_meas", "Measured time to apogee (s)",
+                 '=IF(ISNUMBER({coast_meas}),{bt}+{coast_meas},"")', "0.00", True),
+    FlightColumn("thrust", "Thrust F = I/tb (N)", "={impulse}/{bt}"),
+    FlightColumn("m", "Thrusting mass m = mo - f mp (kg)", "={mass}-{f}*{mp}", "0.0000"),
+    FlightColumn("mb", "Burnout mass mb (kg)", "={mass}-{mp}", "0.0000"),
+    FlightColumn("q", "q = SQRT(k (F - m g))", "=SQRT({k}*({thrust}-{m}*{g}))", "0.00000"),
+    FlightColumn("vb", "Predicted max speed vb (m/s)",
+                 "=SQRT(({thrust}-{m}*{g})/{k})*TANH({bt}/{m}*{q})", "0.00"),
+    FlightColumn("yb", "Burnout altitude yb (m)", "={m}/{k}*LN(COSH({bt}/{m}*{q}))", "0.00"),
+    FlightColumn("yc", "Coast altitude yc (m)", "={mb}/(2*{k})*LN({k}*{vb}^2/({mb}*{g})+1)",
+                 "0.00"),
+    FlightColumn("tc", "Coast time tc (s)",
+                 "=SQRT({mb}/({g}*{k}))*ATAN({vb}*SQRT({k}/({g}*{mb})))", "0.00"),
+    FlightColumn("apogee", "Predicted apogee (m)", "={yb}+{yc}", "0.00"),
+    FlightColumn("time", "Predicted time to apogee (s)", "={bt}+{tc}", "0.00"),
+    FlightColumn("res_apogee", "Apogee residual (m)", "={apogee}-{apogee_meas}", "+0.00;-0.00"),
+    FlightColumn("res_speed", "Max speed residual (m/s)", "={vb}-{speed_meas}", "+0.00;-0.00"),
+    FlightColumn("res_time", "Time residual (s)", '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"")',
+                 "+0.00;-0.00"),
+    FlightColumn("time_paired", "Predicted time, launches with a coast time (s)",
+                 '=IF(ISNUMBER({time_meas}),{time},"")', "0.00"),
+    FlightColumn("sq_apogee", "Apogee residual^2", "={res_apogee}^2", "0.00"),
+    FlightColumn("xy_apogee", "Predicted x measured apogee", "={apogee}*{apogee_meas}", "0.0"),
+    FlightColumn("sq_speed", "Speed residual^2", "={res_speed}^2", "0.00"),
+    FlightColumn("xy_speed", "Predicted x measured speed", "={vb}*{speed_meas}", "0.0"),
+    FlightColumn("sq_time", "Time residual^2", '=IF(ISNUMBER({res_time}),{res_time}^2,"")',
+                 "0.0000"),
+    FlightColumn("xy_time", "Predicted x measured time",
+                 '=IF(ISNUMBER({res_time}),{time_paired}*{time_meas},"")', "0.000"),
+)
+
+#: quantity key of model.flights.QUANTITIES -> (label, predicted, measured, residual, sq, xy)
+STAT_QUANTITIES = (
+    ("apogee_m", "Apogee (m)", "apogee", "apogee_meas", "res_apogee", "sq_apogee", "xy_apogee"),
+    ("max_speed_mps", "Max speed (m/s)", "vb", "speed_meas", "res_speed", "sq_speed", "xy_speed"),
+    ("apogee_time_s", "Time to apogee (s)", "time_paired", "time_meas", "res_time", "sq_time",
+     "xy_time"),
+)
+STATS_HEADER_ROW = 3
+STATS_FIRST_COL = 5   # E
+#: (Statistics attribute, header, formula template over {p} {m} {r} {sq} {xy} ranges, {n} cell)
+STATS = (
+    ("count", "n", "=COUNT({r})"),
+    ("mean_residual", "Mean residual", "=AVERAGE({r})"),
+    ("rms_residual", "RMS residual", "=SQRT(SUM({sq})/{n})"),
+    ("sd_residual", "SD of residuals", "=STDEV({r})"),
+    ("correlation", "Correlation r (pred, meas)",
+     "=(AVERAGE({xy})-AVERAGE({p})*AVERAGE({m}))*{n}/({n}-1)/(STDEV({p})*STDEV({m}))"),
+    ("mean_measured", "Mean measured", "=AVERAGE({m})"),
+    ("mean_predicted", "Mean predicted", "=AVERAGE({p})"),
+)
+LINE_ROWS = (9, 10)   #: the two points of the y = x line, in E:F
+CHART_AXIS_M = (60, 140)  #: both axes of the chart, m (Cd from about 0.7 to 3 stays inside)
+
+
+def column_letter(key: str) -> str:
+    return get_column_letter(FIRST_COL + [c.key for c in COLUMNS].index(key))
+
+
+def stat_ref(quantity: str, attr: str) -> str:
+    """Address of one statistic, e.g. stat_ref("apogee_m", "rms_residual") -> "G4"."""
+    row = STATS_HEADER_ROW + 1 + [q[0] for q in STAT_QUANTITIES].index(quantity)
+    col = STATS_FIRST_COL + 1 + [s[0] for s in STATS].index(attr)
+    return f"{get_column_letter(col)}{row}"
+
+
+def stat_name(quantity: str, attr: str) -> str:
+    return f"Flights_{quantity}_{attr}"
+
+
+def launch_rows(launches) -> list[tuple[int, object]]:
+    """(Field Log row, launch) of each launch the sheet predicts: those with a launch mass and
+    a thrust time, as ``rocketsheet flights`` takes them."""
+    out = []
+    for i, ln in enumerate(launches):
+        if ln.values["launch_mass_kg"] is not None and ln.values["thrust_time_s"] is not None:
+            out.append((layout.FIELD_LOG_HEADER_ROW + 1 + i, ln))
+    return out
+
+
+def _log_ref(key: str, log_row: int) -> str:
+    if key == "launch":
+        letter = "A"
+    elif key == "rocket":
+        letter = "B"
+    else:
+        letter = get_column_letter(4 + 2 * [k for k, _, _ in LOG_COLUMNS].index(key))
+    return f"'{layout.FIELD_LOG_TITLE}'!{letter}{log_row}"
+
+
+def _fill(template: str, row: int, log_row: int) -> str:
+    import re
+    inputs = {c.key: f"${c.ref[0]}${c.ref[1:]}" for c in INPUTS}
+
+    def sub(m):
+        key = m.group(1)
+        if key.startswith("log:"):
+            return "=" + _log_ref(key[4:], log_row)
+        if key.startswith("log_ref:"):
+            return _log_ref(key[8:], log_row)
+        if key in inputs:
+            return inputs[key]
+        return f"{column_letter(key)}{row}"
+    return re.sub(r"\{([\w:]+)\}", sub, template)
+
+
+def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None):
+    """Add the Flights sheet; ``p`` gives the rocket's inputs (Figure 23's by default)."""
+    from ..fieldlog import read_field_log
+    ws = wb.create_sheet(TITLE)
+    ws["A1"] = "Flights: the model against the launches of Table 1"
+    ws["A1"].font = HEADING
+    ws["A2"] = ("Inputs are in blue. Each row: Fehskens-Malewicki closed form on that launch's "
+                "own launch mass and thrust time. Residual = predicted - measured.")
+    ws["A3"] = "MODEL INPUTS"
+    ws["A3"].font = BOLD
+    for c in INPUTS:
+        ws[f"A{c.ref[1:]}"] = c.label
+        ws[f"C{c.ref[1:]}"] = c.unit or None
+        cell = ws[c.ref]
+        cell.number_format = c.number_format
+        if c.formula:
+            cell.font = BLACK
+            if student:
+                cell.fill = STUDENT_FILL
+            else:
+                cell.value = _fill(c.formula, 0, 0)
+        else:
+            cell.font = BLUE
+            cell.value = getattr(p, c.param) if c.param else c.value
+        wb.defined_names[c.name] = DefinedName(c.name, attr_text=f"'{TITLE}'!${c.ref[0]}${c.ref[1:]}")
+    ws["A13"] = ("f = 0: mass mo while thrusting, the Numerical sheet's physics solved exactly "
+                 "(rocketsheet flights); f = 0.5: the appendix's mo - mp/2 (--model fm).")
+    if note:
+        ws["A14"] = note
+    rows = launch_rows(read_field_log())
+    first, last = HEADER_ROW + 1, HEADER_ROW + len(rows)
+    for j, col in enumerate(COLUMNS):
+        h = ws.cell(HEADER_ROW, FIRST_COL + j, col.header)
+        h.font, h.fill = BOLD, HEADER_FILL
+        h.alignment = Alignment(wrap_text=True, horizontal="center", vertical="top")
+    for n, (log_row, _ln) in enumerate(rows):
+        r = first + n
+        for j, col in enumerate(COLUMNS):
+            cell = ws.cell(r, FIRST_COL + j)
+            cell.number_format = col.number_format
+            if student and not col.measured:
+                cell.fill = STUDENT_FILL
+            else:
+                cell.value = _fill(col.formula, r, log_row)
+    # statistics
+    ws.cell(STATS_HEADER_ROW, STATS_FIRST_COL, "STATISTICS").font = BOLD
+    for s, (_attr, head, _f) in enumerate(STATS, start=1):
+        h = ws.cell(STATS_HEADER_ROW, STATS_FIRST_COL + s, head)
+        h.font, h.fill = BOLD, HEADER_FILL
+        h.alignment = Alignment(wrap_text=True, horizontal="center")
+    for quantity, label, pk, mk, rk, sqk, xyk in STAT_QUANTITIES:
+        rng = {k: f"${column_letter(v)}${first}:${column_letter(v)}${last}"
+               for k, v in (("p", pk), ("m", mk), ("r", rk), ("sq", sqk), ("xy", xyk))}
+        ref = stat_ref(quantity, "count")
+        ws.cell(int(ref[1:]), STATS_FIRST_COL, label).font = BOLD
+        rng["n"] = f"${ref[0]}${ref[1:]}"
+        for attr, _h, template in STATS:
+            ref = stat_ref(quantity, attr)
+            cell = ws[ref]
+            cell.number_format = "0" if attr == "count" else "0.000"
+            if student:
+                cell.fill = STUDENT_FILL
+            else:
+                cell.value = template.format(**rng)
+            name = stat_name(quantity, attr)
+            wb.defined_names[name] = DefinedName(name, attr_text=f"'{TITLE}'!${ref[0]}${ref[1:]}")
+    meas = f"${column_letter('apogee_meas')}${first}:${column_letter('apogee_meas')}${last}"
+    pred = f"${column_letter('apogee')}${first}:${column_letter('apogee')}${last}"
+    ws.cell(LINE_ROWS[0] - 1, STATS_FIRST_COL, "Line y = x (chart), m").font = BOLD
+    for r, func, pad in ((LINE_ROWS[0], "MIN", "-2"), (LINE_ROWS[1], "MAX", "+2")):
+        for col in (STATS_FIRST_COL, STATS_FIRST_COL + 1):
+            ws.cell(r, col, f"={func}({meas},{pred}){pad}").number_format = "0.0"
+    if not student:
+        _chart(ws, first, last)
+    ws.freeze_panes = ws.cell(first, 3)
+    for j in range(1, len(COLUMNS) + 1):
+        ws.column_dimensions[get_column_letter(j)].width = 11
+    ws.column_dimensions["A"].width = 44
+    ws.column_dimensions[get_column_letter(STATS_FIRST_COL)].width = 18
+    ws.row_dimensions[HEADER_ROW].height = 80
+    ws.row_dimensions[STATS_HEADER_ROW].height = 45
+    ws.page_setup.orientation = "landscape"
+    ws.page_setup.fitToWidth = 1
+    ws.page_setup.fitToHeight = 0
+    ws.sheet_properties.pageSetUpPr.fitToPage = True
+    return ws
+
+
+def _chart(ws, first: int, last: int):
+    chart = ScatterChart()
+    chart.title = "Predicted against measured apogee"
+    chart.style = 13
+    chart.x_axis.title = "Measured apogee (m)"
+    chart.y_axis.title = "Predicted apogee (m)"
+    mx = FIRST_COL + [c.key for c in COLUMNS].index("apogee_meas")
+    py = FIRST_COL + [c.key for c in COLUMNS].index("apogee")
+    xs = Reference(ws, min_col=mx, min_row=first, max_row=last)
+    ys = Reference(ws, min_col=py, min_row=first, max_row=last)
+    pts = Series(ys, xs, title="Launches")
+    pts.marker.symbol = "circle"
+    pts.marker.size = 7
+    pts.marker.graphicalProperties = GraphicalProperties(solidFill="1F4E79")
+    pts.marker.graphicalProperties.line.solidFill = "1F4E79"
+    pts.graphicalProperties.line.noFill = True
+    line = Series(Reference(ws, min_col=STATS_FIRST_COL + 1, min_row=LINE_ROWS[0],
+                            max_row=LINE_ROWS[1]),
+                  Reference(ws, min_col=STATS_FIRST_COL, min_row=LINE_ROWS[0],
+                            max_row=LINE_ROWS[1]), title="y = x")
+    line.marker.symbol = "none"
+    chart.series += [pts, line]
+    for axis in (chart.x_axis, chart.y_axis):
+        axis.delete = False
+        axis.scaling.min, axis.scaling.max = CHART_AXIS_M
+        axis.majorUnit = 10
+    chart.height, chart.width = 11, 14
+    ws.add_chart(chart, f"C{last + 3}")
+
+
+def reference_values(p: Inputs, cd: float | None = None) -> dict[str, float]:
+    """What the Flights sheet must show, by cell address, from ``rocketsheet flights``'s own
+    computation (model ``numerical``, the sheet's default f = 0)."""
+    from ..fieldlog import read_field_log
+    from ..model.flights import FlightModel, compare
+    cmp = compare(FlightModel(p), p.drag_coefficient if cd is None else cd)
+    rows = launch_rows(read_field_log())
+    out: dict[str, float] = {}
+    for n, _ in enumerate(rows):
+        r = HEADER_ROW + 1 + n
+        for key, quantity in (("apogee", "apogee_m"), ("vb", "max_speed_mps"),
+                              ("time", "apogee_time_s")):
+            out[f"{column_letter(key)}{r}"] = float(cmp.predicted[quantity][n])
+        out[f"{column_letter('res_apogee')}{r}"] = float(cmp.residuals("apogee_m")[n])
+        out[f"{column_letter('res_speed')}{r}"] = float(cmp.residuals("max_speed_mps")[n])
+    for quantity, *_ in STAT_QUANTITIES:
+        st = cmp.stats[quantity]
+        for attr, _h, _f in STATS:
+            out[stat_ref(quantity, attr)] = float(getattr(st, attr))
+    return out
