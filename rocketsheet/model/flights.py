@@ -268,22 +268,34 @@ def fit_cd(model: FlightModel, field: FieldFlights | None = None) -> CdFit:
 
 
 def cd_for_zero_mean(model: FlightModel, field: FieldFlights) -> float:
-    """The Cd at which the mean apogee residual is 0 (bisection; the mean falls with Cd)."""
+    """The Cd at which the mean apogee residual is 0: the Illinois variant of regula falsi on
+    FIT_SCAN's interval (the mean falls with Cd), to a Cd step below FIT_TOLERANCE."""
     def mean(cd):
         return float(np.mean(model.predict(field.launch_mass_kg, field.thrust_time_s,
                                            cd)["apogee_m"] - field.apogee_m))
-    lo, hi = FIT_SCAN[0], FIT_SCAN[1]
-    if mean(lo) < 0 or mean(hi) > 0:
+    a, b = FIT_SCAN[0], FIT_SCAN[1]
+    fa, fb = mean(a), mean(b)
+    if fa < 0 or fb > 0:
         return math.nan
+    side = 0
     for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        if mean(mid) > 0:
-            lo = mid
+        c = (a * fb - b * fa) / (fb - fa)
+        fc = mean(c)
+        if fc == 0 or abs(b - a) < FIT_TOLERANCE:
+            return c
+        if fc > 0:
+            step, a, fa = abs(c - a), c, fc
+            if side == 1:
+                fb /= 2
+            side = 1
         else:
-            hi = mid
-        if hi - lo < FIT_TOLERANCE:
-            break
-    return 0.5 * (lo + hi)
+            step, b, fb = abs(c - b), c, fc
+            if side == -1:
+                fa /= 2
+            side = -1
+        if step < FIT_TOLERANCE:
+            return c
+    return c
 
 
 # ----------------------------------------------------------------------------------------
