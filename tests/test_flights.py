@@ -47,7 +47,7 @@ def _paper_scheme_apogee(mo, bt, cd, dt=0.001):
 
 def test_predictions_against_the_paper_scheme(tmp_path):
     """Each launch's prediction is the numerical method's physics solved exactly: the
-    paper's scheme written here converges to it (dt 0.001 s: within ~1 mm per launch)."""
+    paper's scheme written here converges to it (dt 0.001 s: within ~2 mm per launch)."""
     d = _flights(cwd=tmp_path)
     assert d["drag_coefficient"] == 0.95 and len(d["launches"]) == 26   # launch 1: no mass
     for row in d["launches"][::5]:

@@ -25,12 +25,13 @@ def test_rendered_sheets_show_the_paper(soffice, tmp_path):
     pictures = render(key, tmp_path / "png")
     assert [p.name for p in pictures] == ["simplified.png", "numerical.png", "field-log.png",
                                           "fehskens-malewicki.png", "web-numerical.png",
-                                          "comparison.png"]
+                                          "comparison.png", "flights.png"]
     assert all(p.stat().st_size > 5000 for p in pictures)
     from rocketsheet.libreoffice import convert
     pdf = convert(key, tmp_path / "pdf", "pdf")
     text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True,
                           text=True, check=True).stdout
     for words in ("Altitude Prediction Program", "105.05", "Model rockets can go very fast",
-                  "114.283", "Table 1. Fall 2015 Launch Data", "97.667", "120.97", "100.34689"):
+                  "114.283", "Table 1. Fall 2015 Launch Data", "97.667", "120.97", "100.34689",
+                  "Flights: the model against the launches of Table 1"):
         assert words in text, words

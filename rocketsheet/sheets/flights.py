@@ -51,7 +51,7 @@ class FlightInput:
 INPUTS = (
     FlightInput("cd", "B4", "C (drag coefficient)", "no unit", "Flights_Cd", "drag_coefficient",
                 number_format="0.00"),
-    FlightInput("f", "B5", "Share f of propellant counted burned while thrusting", "",
+    FlightInput("f", "B5", "Propellant share f burned (thrusting)", "",
                 "Flights_PropellantShare", value=0.0, number_format="0.00"),
     FlightInput("impulse", "B6", "Engine impulse", "N-s", "Flights_Impulse", "total_impulse_ns",
                 number_format="0.00"),
@@ -123,6 +123,9 @@ COLUMNS = (
                  '=IF(ISNUMBER({res_time}),{time_paired}*{time_meas},"")', "0.000"),
 )
 
+#: Columns that only feed the statistics, grouped and collapsed on the sheet.
+HELPER_COLUMNS = ("time_paired", "sq_apogee", "xy_apogee", "sq_speed", "xy_speed", "sq_time",
+                  "xy_time")
 #: quantity key of model.flights.QUANTITIES -> (label, predicted, measured, residual, sq, xy)
 STAT_QUANTITIES = (
     ("apogee_m", "Apogee (m)", "apogee", "apogee_meas", "res_apogee", "sq_apogee", "xy_apogee"),
@@ -225,6 +228,12 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
         wb.defined_names[c.name] = DefinedName(c.name, attr_text=f"'{TITLE}'!${c.ref[0]}${c.ref[1:]}")
     ws["A13"] = ("f = 0: mass mo while thrusting, the Numerical sheet's physics solved exactly "
                  "(rocketsheet flights); f = 0.5: the appendix's mo - mp/2 (--model fm).")
+    if note is None and not student:
+        from ..model.flights import FlightModel, fit_cd
+        fit = fit_cd(FlightModel(p))
+        note = (f"rocketsheet flights --fit cd (these inputs, f = 0): Cd = {fit.cd:.3f} "
+                f"+/- {fit.uncertainty:.3f} gives the least RMS residual, "
+                f"{fit.rms_residual_m:.2f} m. Type it into Cd above.")
     if note:
         ws["A14"] = note
     rows = launch_rows(read_field_log())
@@ -275,7 +284,10 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
     ws.freeze_panes = ws.cell(first, 3)
     for j in range(1, len(COLUMNS) + 1):
         ws.column_dimensions[get_column_letter(j)].width = 11
-    ws.column_dimensions["A"].width = 44
+    ws.column_dimensions["A"].width = 34
+    # the helper columns of the statistics: grouped, collapsed (they still compute)
+    helpers = [column_letter(k) for k in HELPER_COLUMNS]
+    ws.column_dimensions.group(helpers[0], helpers[-1], hidden=True, outline_level=1)
     ws.column_dimensions[get_column_letter(STATS_FIRST_COL)].width = 18
     ws.row_dimensions[HEADER_ROW].height = 80
     ws.row_dimensions[STATS_HEADER_ROW].height = 45
