@@ -91,9 +91,9 @@ COLUMNS = (
     FlightColumn("apogee_meas", "Measured apogee (m)", "{log:apogee_m}", "0", True),
     FlightColumn("speed_meas", "Measured max speed (m/s)", "{log:max_speed_mps}", "0", True),
     FlightColumn("coast_meas", "Measured coast time (s)", '=IF(ISNUMBER({log_ref:coast_time_s}),'
-                 '{log_ref:coast_time_s},"")', "0.00", True),
+                 '{log_ref:coast_time_s},"n/a")', "0.00", True),
     FlightColumn("time_meas", "Measured time to apogee (s)",
-                 '=IF(ISNUMBER({coast_meas}),{bt}+{coast_meas},"")', "0.00", True),
+                 '=IF(ISNUMBER({coast_meas}),{bt}+{coast_meas},"n/a")', "0.00", True),
     FlightColumn("thrust", "Thrust F = I/tb (N)", "={impulse}/{bt}"),
     FlightColumn("m", "Thrusting mass m = mo - f mp (kg)", "={mass}-{f}*{mp}", "0.0000"),
     FlightColumn("mb", "Burnout mass mb (kg)", "={mass}-{mp}", "0.0000"),
@@ -109,18 +109,23 @@ COLUMNS = (
     FlightColumn("time", "Predicted time to apogee (s)", "={bt}+{tc}", "0.00"),
     FlightColumn("res_apogee", "Apogee residual (m)", "={apogee}-{apogee_meas}", "+0.00;-0.00"),
     FlightColumn("res_speed", "Max speed residual (m/s)", "={vb}-{speed_meas}", "+0.00;-0.00"),
-    FlightColumn("res_time", "Time residual (s)", '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"")',
+    FlightColumn("res_time", "Time residual (s)", '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"n/a")',
                  "+0.00;-0.00"),
     FlightColumn("time_paired", "Predicted time, launches with a coast time (s)",
-                 '=IF(ISNUMBER({time_meas}),{time},"")', "0.00"),
+                 '=IF(ISNUMBER({time_meas}),{time},"n/a")', "0.00"),
     FlightColumn("sq_apogee", "Apogee residual^2", "={res_apogee}^2", "0.00"),
-    FlightColumn("xy_apogee", "Predicted x measured apogee", "={apogee}*{apogee_meas}", "0.0"),
+    FlightColumn("xy_apogee", "Apogee deviations, predicted x measured",
+                 "=({apogee}-{stat:apogee_m:mean_predicted})*({apogee_meas}-"
+                 "{stat:apogee_m:mean_measured})", "0.00"),
     FlightColumn("sq_speed", "Speed residual^2", "={res_speed}^2", "0.00"),
-    FlightColumn("xy_speed", "Predicted x measured speed", "={vb}*{speed_meas}", "0.0"),
-    FlightColumn("sq_time", "Time residual^2", '=IF(ISNUMBER({res_time}),{res_time}^2,"")',
+    FlightColumn("xy_speed", "Speed deviations, predicted x measured",
+                 "=({vb}-{stat:max_speed_mps:mean_predicted})*({speed_meas}-"
+                 "{stat:max_speed_mps:mean_measured})", "0.00"),
+    FlightColumn("sq_time", "Time residual^2", '=IF(ISNUMBER({res_time}),{res_time}^2,"n/a")',
                  "0.0000"),
-    FlightColumn("xy_time", "Predicted x measured time",
-                 '=IF(ISNUMBER({res_time}),{time_paired}*{time_meas},"")', "0.000"),
+    FlightColumn("xy_time", "Time deviations, predicted x measured",
+                 "=IF(ISNUMBER({res_time}),({time_paired}-{stat:apogee_time_s:mean_predicted})*"
+                 '({time_meas}-{stat:apogee_time_s:mean_measured}),"n/a")', "0.0000"),
 )
 
 #: Columns that only feed the statistics, grouped and collapsed on the sheet.
@@ -142,7 +147,7 @@ STATS = (
     ("rms_residual", "RMS residual", "=SQRT(SUM({sq})/{n})"),
     ("sd_residual", "SD of residuals", "=STDEV({r})"),
     ("correlation", "Correlation r (pred, meas)",
-     "=(AVERAGE({xy})-AVERAGE({p})*AVERAGE({m}))*{n}/({n}-1)/(STDEV({p})*STDEV({m}))"),
+     "=SUM({xy})/(({n}-1)*STDEV({p})*STDEV({m}))"),
     ("mean_measured", "Mean measured", "=AVERAGE({m})"),
     ("mean_predicted", "Mean predicted", "=AVERAGE({p})"),
 )
@@ -195,6 +200,9 @@ def _fill(template: str, row: int, log_row: int) -> str:
             return "=" + _log_ref(key[4:], log_row)
         if key.startswith("log_ref:"):
             return _log_ref(key[8:], log_row)
+        if key.startswith("stat:"):
+            ref = stat_ref(*key[5:].split(":"))
+            return f"${ref[0]}${ref[1:]}"
         if key in inputs:
             return inputs[key]
         return f"{column_letter(key)}{row}"
