@@ -213,3 +213,35 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     st = d["statistics"]["apogee_m"]
     assert _close(fl[fs.stat_ref("apogee_m", "rms_residual")], st["rms_residual"])
     assert _close(fl[fs.stat_ref("apogee_m", "correlation")], st["correlation"])
+
+
+def test_model_modules_import_neither_openpyxl_nor_formulas_nor_click():
+    import subprocess
+    import sys
+    code = ("import sys, rocketsheet.model.flights, rocketsheet.model.curve, "
+            "rocketsheet.model.motors; print(sorted(m for m in ('openpyxl', 'formulas', 'click') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+def test_student_template_with_a_motor():
+    from rocketsheet.builder import build_workbook
+    from rocketsheet.model.motors import load_motor
+    from rocketsheet.presets import paper_scenario
+    from rocketsheet.sheets import flights as fs
+    from rocketsheet.sheets import motor as ms
+    wb = build_workbook(paper_scenario(), student=True, motor=load_motor("Estes_D12"))
+    num, fl = wb["Numerical"], wb["Flights"]
+    # the curve is given (blue inputs), the impulse column and the table are the student's
+    first = ms.CURVE_HEADER_ROW + 1
+    assert num[f"N{first + 1}"].value == 0.049 and num[f"O{first + 1}"].value == 2.569
+    assert num[f"P{first + 1}"].value is None and num["B19"].value is None
+    assert num["B22"].value == "D12" and num["A26"].value is None
+    assert {"CurveTime", "CurveThrust", "CurveImpulse", "TotalImpulse"} <= set(wb.defined_names)
+    # Flights: measured values linked, predictions and statistics left to program
+    r = fs.HEADER_ROW + 1
+    assert fl[f"{fs.column_letter('apogee_meas')}{r}"].value.startswith("='Field Log'!")
+    assert fl[f"{fs.column_letter('apogee')}{r}"].value is None
+    assert fl[fs.stat_ref("apogee_m", "rms_residual")].value is None
+    assert fl["B4"].value == 0.95 and fl["B4"].font.color.rgb.endswith("0000FF")

@@ -142,7 +142,8 @@ def _sheet_scheme(t_pts, f_pts, mo, mp, k, g, dt):
 def _continuous(t_pts, f_pts, mo, mp, k, g, dt):
     """The continuous problem by the midpoint method at a fine step (this test's own)."""
     total = float(np.sum((t_pts[1:] - t_pts[:-1]) * (f_pts[1:] + f_pts[:-1]) / 2))
-    cum = np.concatenate([[0.0], np.cumsum((t_pts[1:] - t_pts[:-1]) * (f_pts[1:] + f_pts[:-1]) / 2)])
+    steps = (t_pts[1:] - t_pts[:-1]) * (f_pts[1:] + f_pts[:-1]) / 2
+    cum = np.concatenate([[0.0], np.cumsum(steps)])
 
     def accel(t, v, on_pad):
         thrust = np.interp(t, t_pts, f_pts, right=0.0)

@@ -115,7 +115,8 @@ def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None) -> CurveNu
     neg = np.flatnonzero(v < 0)
     top = int(np.argmax(h))
     return CurveNumericalResult(
-        time_s=t, curve_point=np.searchsorted(motor.times, t, side="right"), thrust_n=thrust, impulse_ns=impulse, drag_n=drag,
+        time_s=t, curve_point=np.searchsorted(motor.times, t, side="right"), thrust_n=thrust,
+        impulse_ns=impulse, drag_n=drag,
         mass_kg=mass, net_force_n=net, acceleration_mps2=acc, speed_mps=v, height_m=h,
         height_ft=h * FT_PER_M, apogee_m=float(h[top]), apogee_time_s=float(t[top]),
         apogee_row=top, first_negative_row=int(neg[0]) if neg.size else -1,

@@ -109,7 +109,8 @@ COLUMNS = (
     FlightColumn("time", "Predicted time to apogee (s)", "={bt}+{tc}", "0.00"),
     FlightColumn("res_apogee", "Apogee residual (m)", "={apogee}-{apogee_meas}", "+0.00;-0.00"),
     FlightColumn("res_speed", "Max speed residual (m/s)", "={vb}-{speed_meas}", "+0.00;-0.00"),
-    FlightColumn("res_time", "Time residual (s)", '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"n/a")',
+    FlightColumn("res_time", "Time residual (s)",
+                 '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"n/a")',
                  "+0.00;-0.00"),
     FlightColumn("time_paired", "Predicted time, launches with a coast time (s)",
                  '=IF(ISNUMBER({time_meas}),{time},"n/a")', "0.00"),
@@ -233,7 +234,8 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
         else:
             cell.font = BLUE
             cell.value = getattr(p, c.param) if c.param else c.value
-        wb.defined_names[c.name] = DefinedName(c.name, attr_text=f"'{TITLE}'!${c.ref[0]}${c.ref[1:]}")
+        wb.defined_names[c.name] = DefinedName(
+            c.name, attr_text=f"'{TITLE}'!${c.ref[0]}${c.ref[1:]}")
     ws["A13"] = ("f = 0: mass mo while thrusting, the Numerical sheet's physics solved exactly "
                  "(rocketsheet flights); f = 0.5: the appendix's mo - mp/2 (--model fm).")
     if note is None and not student:

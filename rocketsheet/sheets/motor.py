@@ -167,7 +167,8 @@ def _write_curve(ws, motor: Motor, student: bool) -> None:
         if student:
             cell.fill = builder.STUDENT_FILL
         else:
-            cell.value = "=0" if n == 0 else f"={j}{r - 1}+({t}{r}-{t}{r - 1})*({i}{r}+{i}{r - 1})/2"
+            cell.value = ("=0" if n == 0 else
+                          f"={j}{r - 1}+({t}{r}-{t}{r - 1})*({i}{r}+{i}{r - 1})/2")
 
 
 # ----------------------------------------------------------------------------------------
