@@ -33,6 +33,8 @@ BOLD = Font(bold=True)
 HEADING = Font(bold=True, size=14)
 STUDENT_FILL = PatternFill("solid", fgColor="FFF2CC")
 HEADER_FILL = PatternFill("solid", fgColor="D9E1F2")
+RIGHT = Alignment(horizontal="right")
+CENTER = Alignment(horizontal="center")
 
 
 @dataclass(frozen=True)
@@ -257,6 +259,7 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
         for j, col in enumerate(COLUMNS):
             cell = ws.cell(r, FIRST_COL + j)
             cell.number_format = col.number_format
+            cell.alignment = CENTER if col.key in ("launch", "rocket") else RIGHT  # "n/a" too
             if student and not col.measured:
                 cell.fill = STUDENT_FILL
             else:
