@@ -239,9 +239,9 @@ def test_student_template_with_a_motor():
     assert num[f"P{first + 1}"].value is None and num["B19"].value is None
     assert num["B22"].value == "D12" and num["A26"].value is None
     assert {"CurveTime", "CurveThrust", "CurveImpulse", "TotalImpulse"} <= set(wb.defined_names)
-    # Flights: measured values linked, predictions and statistics left to program
+    # Flights: the measured values given, predictions and statistics left to program
     r = fs.HEADER_ROW + 1
-    assert fl[f"{fs.column_letter('apogee_meas')}{r}"].value.startswith("='Field Log'!")
+    assert fl[f"{fs.column_letter('apogee_meas')}{r}"].value == 99     # launch 2, Table 1
     assert fl[f"{fs.column_letter('apogee')}{r}"].value is None
     assert fl[fs.stat_ref("apogee_m", "rms_residual")].value is None
     assert fl["B4"].value == 0.95 and fl["B4"].font.color.rgb.endswith("0000FF")

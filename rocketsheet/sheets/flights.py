@@ -1,7 +1,7 @@
 """The Flights sheet: the model against the launches of Table 1, live (issue 12).
 
-Per launch: the measured values linked from the Field Log sheet, the Fehskens-Malewicki
-closed form on that launch's own launch mass and thrust time (one row of formulas), the
+Per launch: the measured values of Table 1 (blue, as on the Field Log sheet), the
+Fehskens-Malewicki closed form on that launch's own launch mass and thrust time (one row of formulas), the
 residuals (predicted - measured), and their statistics; a chart of predicted against measured
 apogee with the line y = x. The sheet's Cd and the share f of the propellant counted as burned
 while thrusting are blue inputs: f = 0 is the numerical method's physics solved exactly (what
@@ -23,7 +23,6 @@ from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 
 from .. import layout
-from ..fieldlog import COLUMNS as LOG_COLUMNS
 from ..params import Inputs
 
 TITLE = "Flights"
@@ -76,24 +75,22 @@ class FlightColumn:
     header: str
     formula: str                  #: template: {key} of an input, {col} of this row
     number_format: str = "0.000"
-    measured: bool = False        #: linked from the Field Log (given, not programmed)
+    measured: bool = False        #: given data (blue), not programmed
+    source: str | None = None     #: Field Log value copied (blue): a fieldlog.COLUMNS key,
+    #: or "sequence" / "rocket_id"
 
 
 HEADER_ROW = 15
 FIRST_COL = 1
-#: (key of the Field Log column, key here) linked per launch
-LINKS = (("launch_mass_kg", "mass"), ("thrust_time_s", "bt"), ("apogee_m", "apogee_meas"),
-         ("max_speed_mps", "speed_meas"), ("coast_time_s", "coast_meas"))
 
 COLUMNS = (
-    FlightColumn("launch", "Launch", "{log:launch}", "0", True),
-    FlightColumn("rocket", "Rocket ID", "{log:rocket}", "General", True),
-    FlightColumn("mass", "Launch mass mo (kg)", "{log:launch_mass_kg}", "0.000", True),
-    FlightColumn("bt", "Thrust time tb (s)", "{log:thrust_time_s}", "0.00", True),
-    FlightColumn("apogee_meas", "Measured apogee (m)", "{log:apogee_m}", "0", True),
-    FlightColumn("speed_meas", "Measured max speed (m/s)", "{log:max_speed_mps}", "0", True),
-    FlightColumn("coast_meas", "Measured coast time (s)", '=IF(ISNUMBER({log_ref:coast_time_s}),'
-                 '{log_ref:coast_time_s},"n/a")', "0.00", True),
+    FlightColumn("launch", "Launch", "", "0", True, "sequence"),
+    FlightColumn("rocket", "Rocket ID", "", "General", True, "rocket_id"),
+    FlightColumn("mass", "Launch mass mo (kg)", "", "0.000", True, "launch_mass_kg"),
+    FlightColumn("bt", "Thrust time tb (s)", "", "0.00", True, "thrust_time_s"),
+    FlightColumn("apogee_meas", "Measured apogee (m)", "", "0", True, "apogee_m"),
+    FlightColumn("speed_meas", "Measured max speed (m/s)", "", "0", True, "max_speed_mps"),
+    FlightColumn("coast_meas", "Measured coast time (s)", "", "0.00", True, "coast_time_s"),
     FlightColumn("time_meas", "Measured time to apogee (s)",
                  '=IF(ISNUMBER({coast_meas}),{bt}+{coast_meas},"n/a")', "0.00", True),
     FlightColumn("thrust", "Thrust F = I/tb (N)", "={impulse}/{bt}"),
@@ -183,26 +180,12 @@ def launch_rows(launches) -> list[tuple[int, object]]:
     return out
 
 
-def _log_ref(key: str, log_row: int) -> str:
-    if key == "launch":
-        letter = "A"
-    elif key == "rocket":
-        letter = "B"
-    else:
-        letter = get_column_letter(4 + 2 * [k for k, _, _ in LOG_COLUMNS].index(key))
-    return f"'{layout.FIELD_LOG_TITLE}'!{letter}{log_row}"
-
-
-def _fill(template: str, row: int, log_row: int) -> str:
+def _fill(template: str, row: int) -> str:
     import re
     inputs = {c.key: f"${c.ref[0]}${c.ref[1:]}" for c in INPUTS}
 
     def sub(m):
         key = m.group(1)
-        if key.startswith("log:"):
-            return "=" + _log_ref(key[4:], log_row)
-        if key.startswith("log_ref:"):
-            return _log_ref(key[8:], log_row)
         if key.startswith("stat:"):
             ref = stat_ref(*key[5:].split(":"))
             return f"${ref[0]}${ref[1:]}"
@@ -232,7 +215,7 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
             if student:
                 cell.fill = STUDENT_FILL
             else:
-                cell.value = _fill(c.formula, 0, 0)
+                cell.value = _fill(c.formula, 0)
         else:
             cell.font = BLUE
             cell.value = getattr(p, c.param) if c.param else c.value
@@ -254,16 +237,20 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
         h = ws.cell(HEADER_ROW, FIRST_COL + j, col.header)
         h.font, h.fill = BOLD, HEADER_FILL
         h.alignment = Alignment(wrap_text=True, horizontal="center", vertical="top")
-    for n, (log_row, _ln) in enumerate(rows):
+    for n, (_log_row, ln) in enumerate(rows):
         r = first + n
         for j, col in enumerate(COLUMNS):
             cell = ws.cell(r, FIRST_COL + j)
             cell.number_format = col.number_format
             cell.alignment = CENTER if col.key in ("launch", "rocket") else RIGHT  # "n/a" too
-            if student and not col.measured:
+            if col.source:
+                cell.value = (ln.sequence if col.source == "sequence" else ln.rocket_id
+                              if col.source == "rocket_id" else ln.values[col.source])
+                cell.font = BLUE
+            elif student and not col.measured:
                 cell.fill = STUDENT_FILL
             else:
-                cell.value = _fill(col.formula, r, log_row)
+                cell.value = _fill(col.formula, r)
     # statistics
     ws.cell(STATS_HEADER_ROW, STATS_FIRST_COL, "STATISTICS").font = BOLD
     for s, (_attr, head, _f) in enumerate(STATS, start=1):
