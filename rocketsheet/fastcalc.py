@@ -419,10 +419,19 @@ def _f_match(value, rng, kind=1.0):
         return kind
     if type(rng) is not Range or (rng.shape[0] > 1 and rng.shape[1] > 1):
         raise Unsupported("MATCH over a two-dimensional range")
-    if kind != 0:
-        raise Unsupported("approximate MATCH")
+    if kind not in (0, 1):
+        raise Unsupported("MATCH of type -1")
     if value is None:
         return XlErr(NA)
+    if kind == 1:  # ascending data: the position of the last value <= the one sought
+        le, found = BINARY["<="], XlErr(NA)
+        for r, c, v in rng.cells():
+            if v is None or type(v) is XlErr or _type_id(v) != _type_id(value):
+                continue
+            if le(v, value) is not True:
+                break
+            found = float((r - rng.r1) + (c - rng.c1) + 1)
+        return found
     eq = BINARY["="]
     for r, c, v in rng.cells():
         if v is None or type(v) is XlErr:

@@ -4,8 +4,9 @@ The builder writes a small, known subset of Excel's formula language (cell and r
 references, optionally on another sheet; numbers, text; ``+ - * / ^ & = <> < <= > >=``, unary
 minus, ``%``; function calls). :func:`parse` reads that subset into the plain trees of the fast
 engine (:mod:`rocketsheet.fastcalc`), whose compiler and Excel semantics then compute every
-cell, so the values cached in the file are the fast engine's. Anything outside the subset (a
-defined name, an array, an unknown function) is a bug in the builder and raises
+cell, so the values cached in the file are the fast engine's. A defined name the builder wrote
+(a cell or a range, e.g. ``CurveThrust``) reads as its reference. Anything outside the subset
+(another name, an array, an unknown function) is a bug in the builder and raises
 :class:`FormulaSubsetError`.
 
 Cells that share a relative (R1C1) shape share one compiled closure, as in the fast engine.
@@ -32,6 +33,7 @@ _TOKEN = re.compile(r"""
   | (?P<num>(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[Ee][+-]?[0-9]+)?)
   | (?P<fn>[A-Za-z_][A-Za-z0-9_.]*)\(
   | (?P<bool>TRUE|FALSE)(?![A-Za-z0-9_(])
+  | (?P<name>[A-Za-z_][A-Za-z0-9_.]*)(?![A-Za-z0-9_.(!])
   | (?P<err>\#(?:DIV/0!|VALUE!|REF!|NAME\?|NUM!|N/A|NULL!))
   | (?P<op><>|<=|>=|[-+*/^&=<>%])
   | (?P<punct>[(),])
@@ -70,10 +72,11 @@ def _tokens(text: str) -> list[tuple[str, object]]:
     return out
 
 
-def parse(formula: str, row: int, col: int) -> tuple:
+def parse(formula: str, row: int, col: int, names: dict | None = None) -> tuple:
     """A formula (with or without its leading ``=``) as a tree in R1C1 form: a relative
     reference holds its offset from (row, col), an absolute one its address. The tree is the
-    formula's shape: two cells share it exactly when one is the other copied."""
+    formula's shape: two cells share it exactly when one is the other copied. ``names`` maps
+    an upper-case defined name to its (sheet, first cell, last cell)."""
     text = formula[1:] if formula.startswith("=") else formula
     toks = _tokens(text)
     i = 0
@@ -112,6 +115,11 @@ def parse(formula: str, row: int, col: int) -> tuple:
             node = ("err", v)
         elif kind == "ref":
             node = ref(*v)
+        elif kind == "name":
+            target = (names or {}).get(v.upper())
+            if target is None:
+                raise FormulaSubsetError(f"unknown name {v!r} in ={text}")
+            node = ref(*target)
         elif kind == "fn":
             args = []
             if peek() != ("punct", ")"):
@@ -167,12 +175,29 @@ def _cell_name(sheet, r, c) -> str:
     return f"{sheet}!{cell_ref(r, c)}"
 
 
-def compute(constants: dict[str, dict], formulas: dict[str, dict]) -> dict[str, dict]:
+_NAME_REF = re.compile(r"(?:'((?:[^']|'')+)'|([A-Za-z_][A-Za-z0-9_.]*))!"
+                       r"(\$[A-Z]{1,3}\$[0-9]{1,7})(?::(\$[A-Z]{1,3}\$[0-9]{1,7}))?")
+
+
+def defined_names(wb) -> dict[str, tuple]:
+    """The workbook's defined names that are one absolute cell or range on a sheet:
+    upper-case name -> (sheet, first cell, last cell)."""
+    out = {}
+    for name, dn in wb.defined_names.items():
+        m = _NAME_REF.fullmatch((dn.attr_text or "").strip())
+        if m:
+            sheet = m.group(1).replace("''", "'") if m.group(1) else m.group(2)
+            out[name.upper()] = (sheet, m.group(3), m.group(4) or m.group(3))
+    return out
+
+
+def compute(constants: dict[str, dict], formulas: dict[str, dict],
+            names: dict | None = None) -> dict[str, dict]:
     """Every formula cell's value: ``{sheet: {(row, col): value}}``.
 
     ``constants`` maps each sheet to ``{(row, col): number or text}``; ``formulas`` to
     ``{(row, col): "=..."}``. Values are floats, text, booleans or :class:`fastcalc.XlErr`,
-    as the fast engine computes them.
+    as the fast engine computes them; ``names`` as :func:`parse` takes them.
     """
     book = fastcalc.Book(constants, formulas)
     compiled: dict = {}
@@ -180,7 +205,7 @@ def compute(constants: dict[str, dict], formulas: dict[str, dict]) -> dict[str, 
     for title, fs in formulas.items():
         mine = cells.setdefault(title, {})
         for (r, c), text in fs.items():
-            shape = parse(text, r, c)
+            shape = parse(text, r, c, names)
             entry = compiled.get((title, shape))
             if entry is None:
                 try:
@@ -214,4 +239,4 @@ def workbook_values(wb) -> dict[str, dict]:
                 raise FormulaSubsetError(f"{_cell_name(ws.title, r, c)}: a {type(v).__name__}")
         constants[ws.title] = cs
         formulas[ws.title] = fs
-    return compute(constants, formulas)
+    return compute(constants, formulas, defined_names(wb))
