@@ -136,7 +136,7 @@ STAT_QUANTITIES = (
      "xy_time"),
 )
 STATS_HEADER_ROW = 3
-STATS_FIRST_COL = 5   # E
+STATS_FIRST_COL = 4   # D
 #: (Statistics attribute, header, formula template over {p} {m} {r} {sq} {xy} ranges, {n} cell)
 STATS = (
     ("count", "n", "=COUNT({r})"),
@@ -148,7 +148,7 @@ STATS = (
     ("mean_measured", "Mean measured", "=AVERAGE({m})"),
     ("mean_predicted", "Mean predicted", "=AVERAGE({p})"),
 )
-LINE_ROWS = (9, 10)   #: the two points of the y = x line, in E:F
+LINE_ROWS = (9, 10)   #: the two points of the y = x line, in D:E
 CHART_AXIS_M = (60, 140)  #: both axes of the chart, m (Cd from about 0.7 to 3 stays inside)
 
 
@@ -157,7 +157,7 @@ def column_letter(key: str) -> str:
 
 
 def stat_ref(quantity: str, attr: str) -> str:
-    """Address of one statistic, e.g. stat_ref("apogee_m", "rms_residual") -> "G4"."""
+    """Address of one statistic, e.g. stat_ref("apogee_m", "rms_residual") -> "F4"."""
     row = STATS_HEADER_ROW + 1 + [q[0] for q in STAT_QUANTITIES].index(quantity)
     col = STATS_FIRST_COL + 1 + [s[0] for s in STATS].index(attr)
     return f"{get_column_letter(col)}{row}"
@@ -306,10 +306,23 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
     return ws
 
 
+#: width of column A (input labels, launch numbers), Excel units
+LABEL_WIDTH = 22.0
+
+
+def _wrap_labels(ws) -> None:
+    for c in INPUTS:
+        cell = ws[f"A{c.ref[1:]}"]
+        if style.text_width(c.label) > LABEL_WIDTH - 1:
+            cell.alignment = Alignment(wrap_text=True, vertical="top")
+            lines = -(-style.text_width(c.label) // (LABEL_WIDTH - 1))
+            ws.row_dimensions[cell.row].height = lines * style.LINE_PT
+
+
 def _widths(ws) -> None:
     """Columns wide enough for their labels and numbers; headers wrap (at most 5 lines)."""
     widths = {j: 6.0 for j in range(1, FIRST_COL + len(COLUMNS))}
-    widths[1] = max(style.text_width(c.label) for c in INPUTS) + 1.5
+    widths[1] = LABEL_WIDTH            # longer input labels wrap (the statistics fit page 1)
     widths[2] = max(len(c.number_format) + 3.5 for c in INPUTS)   # e.g. 0.0012345 and room
     for row in ws.iter_rows(min_row=STATS_HEADER_ROW, max_row=HEADER_ROW):
         for c in row:
@@ -332,6 +345,7 @@ def _widths(ws) -> None:
     for j, w in widths.items():
         ws.column_dimensions[get_column_letter(j)].width = round(min(w, 44), 1)
     ws.row_dimensions[HEADER_ROW].height = 5 * style.LINE_PT + 4
+    _wrap_labels(ws)
     ws.row_dimensions[STATS_HEADER_ROW].height = 3 * style.LINE_PT + 4
 
 
