@@ -252,7 +252,9 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
               metavar="LO HI", help="Monte Carlo Cd range [default: 0.77 0.95].")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
-    """The model against the flights of Table 1: predicted beside measured, residuals."""
+    """The model against the flights of Table 1, with residuals.
+
+    Predicted beside measured for each launch, the residuals and their statistics."""
     from . import report_flights
     from .errors import RocketsheetError
     from .model import flights as fl

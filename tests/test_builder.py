@@ -324,7 +324,7 @@ def test_long_build_reports_progress(tmp_path, monkeypatch):
     seen = []
     wb = build_workbook(paper_scenario(), progress=seen.append)
     write_workbook(wb, tmp_path / "k.xlsx")
-    assert "writing sheet 1 of 6" in seen and "computing the cached values" in seen
+    assert "writing sheet 1 of 7" in seen and "computing the cached values" in seen
     assert any(m.startswith("Numerical: row ") for m in seen)
     assert seen[-1] == "saving k.xlsx"
     seen.clear()

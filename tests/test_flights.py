@@ -235,8 +235,9 @@ def test_student_template_with_a_motor():
     num, fl = wb["Numerical"], wb["Flights"]
     # the curve is given (blue inputs), the impulse column and the table are the student's
     first = ms.CURVE_HEADER_ROW + 1
-    assert num[f"N{first + 1}"].value == 0.049 and num[f"O{first + 1}"].value == 2.569
-    assert num[f"P{first + 1}"].value is None and num["B19"].value is None
+    t, f, j = ms.CURVE_COLUMNS
+    assert num[f"{t}{first + 1}"].value == 0.049 and num[f"{f}{first + 1}"].value == 2.569
+    assert num[f"{j}{first + 1}"].value is None and num["B19"].value is None
     assert num["B22"].value == "D12" and num["A26"].value is None
     assert {"CurveTime", "CurveThrust", "CurveImpulse", "TotalImpulse"} <= set(wb.defined_names)
     # Flights: the measured values given, predictions and statistics left to program
