@@ -53,6 +53,10 @@ def lo(soffice, tmp_path_factory):
                                                  d / f"key_{dt}_{bt}.xlsx")
     books["template"] = write_workbook(build_workbook(paper_scenario(), student=True),
                                        d / "template.xlsx")
+    from rocketsheet.model.motors import load_motor
+    books["key_motor"] = write_workbook(build_workbook(paper_scenario(),
+                                                       motor=load_motor("Estes_D12")),
+                                        d / "key_motor.xlsx")
     books["accumulate"] = team_workbook(d / "acc.xlsx", time_style="accumulate")
     wb = Workbook()
     wb.active["A1"] = 2
@@ -153,6 +157,14 @@ def assert_cache_is_libreoffices(path, lo) -> int:
                 else:
                     assert ours == theirs, (ws.title, c.coordinate, ours, theirs)
     return n
+
+
+def test_motor_key_cache_is_libreoffices(lo):
+    """The key flown on a thrust curve (defined names, MATCH type 1, INDEX) and its Flights
+    sheet: every cached value is LibreOffice's."""
+    path, values = lo["key_motor"]
+    assert assert_cache_is_libreoffices(path, values) > 3000
+    assert isinstance(values["Flights"]["Q16"], float)
 
 
 def test_template_cache_is_libreoffices(lo):
