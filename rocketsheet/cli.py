@@ -92,27 +92,25 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
             columns.append((bt, solve_all(scenario)))
         except ValueError as e:
             raise _fail(str(e)) from None
-    motor_columns = None
-    if motor_spec:  # issue 12: the thrust curve beside the constant thrust
-        from . import report_flights
+    motor, per_column = None, None
+    if motor_spec:  # issue 12: the thrust curve beside the constant thrust, each column
         from .errors import RocketsheetError
         from .model.curve import compare_motor
         from .model.motors import load_motor
         try:
             motor = load_motor(motor_spec)
-            motor_columns = compare_motor(columns[-1][1].scenario.numerical, motor)
+            per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
         except (RocketsheetError, ValueError) as e:
             raise _fail(str(e)) from None
+    from . import report_flights
     if as_json:
-        out = report.solve_json(columns)
-        if motor_columns:
-            out["motor"] = report_flights.motor_json(motor_columns, motor)
+        out = report_flights.add_motor_to_solve_json(report.solve_json(columns), motor,
+                                                     per_column)
         click.echo(json.dumps(out, indent=2))
     else:
         click.echo(report.solve_table(columns))
-        if motor_columns:
-            click.echo(report_flights.motor_table(motor_columns, motor,
-                                                  columns[-1][1].scenario.numerical.dt_s))
+        for (bt, res), mc in zip(columns, per_column or ()):
+            click.echo(report_flights.motor_table(mc, motor, res.scenario.numerical.dt_s))
 
 
 @cli.command()

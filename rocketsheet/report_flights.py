@@ -15,6 +15,22 @@ def _num(x):
     return x
 
 
+def motor_info(motor) -> dict:
+    """The motor's description, for ``solve --json``'s top-level ``"motor"``."""
+    return motor_json((), motor)["motor"]
+
+
+def add_motor_to_solve_json(out: dict, motor, per_column) -> dict:
+    """``solve --json`` keeps one shape: a top-level ``"motor"`` (null without --motor, else
+    the motor's description) and, in each column, ``"motor_comparison"`` (null, or the three
+    columns of :func:`rocketsheet.model.curve.compare_motor` for that column's inputs)."""
+    out["motor"] = motor_info(motor) if motor is not None else None
+    for col, mc in zip(out["columns"], per_column or [None] * len(out["columns"])):
+        col["motor_comparison"] = ([dataclasses.asdict(c) for c in mc] if mc is not None
+                                   else None)
+    return out
+
+
 def motor_json(columns, motor) -> dict:
     return {
         "motor": {"name": motor.name, "maker": motor.maker, "source": motor.source,

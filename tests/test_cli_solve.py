@@ -53,10 +53,16 @@ def test_solve_json_has_one_shape(tmp_path):
     one = json.loads(run_cli("solve", "--json", "--thrust-cutoff", "before", cwd=tmp_path).stdout)
     two = json.loads(run_cli("solve", "--json", "--burn-time", "2.16", "--burn-time", "1.65",
                              cwd=tmp_path).stdout)
-    assert set(one) == set(two) == {"scenario", "columns", "field_log"}
-    assert len(one["columns"]) == 1 and len(two["columns"]) == 2
-    for c in one["columns"] + two["columns"]:
-        assert set(c) == {"heading", "burn_time_s", "methods"}
+    curve = json.loads(run_cli("solve", "--json", "--motor", "Estes_D12", "--burn-time", "2.16",
+                               "--burn-time", "1.65", cwd=tmp_path).stdout)
+    assert set(one) == set(two) == set(curve) == {"scenario", "columns", "field_log", "motor"}
+    assert one["motor"] is None and curve["motor"]["name"] == "D12"
+    assert len(one["columns"]) == 1 and len(two["columns"]) == 2 == len(curve["columns"])
+    for c in one["columns"] + two["columns"] + curve["columns"]:
+        assert set(c) == {"heading", "burn_time_s", "methods", "motor_comparison"}
+        assert (c["motor_comparison"] is None) == (c not in curve["columns"])
+    # each column's constant-thrust comparison flies that column's burn time
+    assert [c["motor_comparison"][0]["burn_time_s"] for c in curve["columns"]] == [2.16, 1.65]
     m = one["columns"][0]["methods"]
     assert set(m) == set(two["columns"][0]["methods"])
     for key in m:

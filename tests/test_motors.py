@@ -169,7 +169,9 @@ def _continuous(t_pts, f_pts, mo, mp, k, g, dt):
 def test_solve_motor_against_independent_integration(tmp_path):
     r = run_cli("solve", "--motor", str(D12), "--json", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    cols = json.loads(r.stdout)["motor"]["columns"]
+    out = json.loads(r.stdout)     # solve's one shape, the comparison in each column
+    assert out["motor"]["name"] == "D12" and out["motor"]["points"] == 21
+    cols = out["columns"][0]["motor_comparison"]
     curve = cols[2]
     t_pts, f_pts = _points(D12)
     # Figure 23's rocket (REFERENCE.md): mo 0.246 kg, 0.051 m, rho 1.22, Cd 0.95, g 9.81
