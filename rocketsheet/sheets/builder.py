@@ -98,17 +98,19 @@ def _round_up(x: float) -> float:
     return 10 ** (e + 1)
 
 
-def plan_tables(scenario: Scenario) -> dict[str, int]:
+def plan_tables(scenario: Scenario, columns: dict[str, int] | None = None) -> dict[str, int]:
     """Rows of each time-step table; refuses a workbook `validate` would refuse (over
-    MAX_CELLS cells), before any row is written."""
+    MAX_CELLS cells), before any row is written. ``columns`` overrides a table's column count
+    (the thrust-curve Numerical table is wider)."""
     tables = [s for s in layout.SHEETS if s.table]
+    width = {s.title: (columns or {}).get(s.title, len(s.table.columns)) for s in tables}
     estimate = {s.title: _estimated_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(estimate[s.title] * len(s.table.columns) for s in tables)
+    cells = FIXED_CELLS + sum(estimate[s.title] * width[s.title] for s in tables)
     p = scenario.numerical
     if cells > 1.1 * MAX_CELLS:
         raise _too_large(p, sum(estimate.values()), cells)
     rows = {s.title: table_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(rows[s.title] * len(s.table.columns) for s in tables)
+    cells = FIXED_CELLS + sum(rows[s.title] * width[s.title] for s in tables)
     if cells > MAX_CELLS:
         raise _too_large(p, sum(rows.values()), cells)
     return rows
@@ -165,7 +167,11 @@ def build_workbook(scenario: Scenario, student: bool = False,
     a time step whose tables `validate` would refuse. ``motor`` (a
     :class:`rocketsheet.model.motors.Motor`) flies the Numerical sheet on its thrust curve.
     """
-    rows = plan_tables(scenario)
+    wider = None
+    if motor is not None:
+        from .motor import CURVE_TABLE
+        wider = {layout.NUMERICAL.title: len(CURVE_TABLE.columns)}
+    rows = plan_tables(scenario, wider)
     if progress and table_cells(rows) < PROGRESS_MIN_CELLS:
         progress = None
     ctx = BuildContext(scenario, student, rows, progress, motor, scenario.numerical)
