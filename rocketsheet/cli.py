@@ -83,8 +83,11 @@ def cli() -> None:
 @input_options(skip=("burn_time_s",))
 @click.option("--burn-time", "burn_times", type=float, multiple=True,
               help="Burn time Bt [s]; repeat for several columns (e.g. 2.16 and 1.65).")
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Also fly a RASP thrust curve (a .eng file or a preset such as "
+                   "Estes_D12) beside the constant thrust.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-def solve(preset, config, burn_times, as_json, **kwargs):
+def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
     """Print a Table 2 style comparison of every method's apogee."""
     from . import report
     from .compare import solve_all
@@ -100,10 +103,25 @@ def solve(preset, config, burn_times, as_json, **kwargs):
             columns.append((bt, solve_all(scenario)))
         except ValueError as e:
             raise _fail(str(e)) from None
+    motor, per_column = None, None
+    if motor_spec:  # issue 12: the thrust curve beside the constant thrust, each column
+        from .errors import RocketsheetError
+        from .model.curve import compare_motor
+        from .model.motors import load_motor
+        try:
+            motor = load_motor(motor_spec)
+            per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
+        except (RocketsheetError, ValueError) as e:
+            raise _fail(str(e)) from None
+    from . import report_flights
     if as_json:
-        click.echo(json.dumps(report.solve_json(columns), indent=2))
+        out = report_flights.add_motor_to_solve_json(report.solve_json(columns), motor,
+                                                     per_column)
+        click.echo(json.dumps(out, indent=2))
     else:
         click.echo(report.solve_table(columns))
+        for (bt, res), mc in zip(columns, per_column or ()):
+            click.echo(report_flights.motor_table(mc, motor, res.scenario.numerical.dt_s))
 
 
 @cli.command()
@@ -124,8 +142,11 @@ def solve(preset, config, burn_times, as_json, **kwargs):
               help="The course secret of the integrity tokens [default: $ROCKETSHEET_SECRET].")
 @click.option("--assignment", default=None,
               help="Assignment name signed into the tokens [default: the scenario name].")
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Fly the Numerical sheet on a RASP thrust curve (a .eng file or a preset "
+                   "such as Estes_D12).")
 def build(preset, config, student, output, force, roster, outdir, keys, secret_file,
-          assignment, **kwargs):
+          assignment, motor_spec, **kwargs):
     """Write the workbook: answer key (default) or student template.
 
     With --roster: one student template per team (and with --key one answer key), each
@@ -134,13 +155,20 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     from .builder import build_workbook, write_workbook
     from .errors import RocketsheetError
     scenario = _scenario(preset, config, _split_overrides(kwargs))
+    motor = None
+    if motor_spec:  # issue 12
+        from .model.motors import load_motor
+        try:
+            motor = load_motor(motor_spec)
+        except RocketsheetError as e:
+            raise _fail(str(e)) from None
     # -- course: a workbook per roster team (rocketsheet/grading/roster.py) ----------------
     if roster:
         from .grading.integrity import load_secret
         from .grading.roster import build_roster, load_roster
-        if output or student:
+        if output or student or motor:
             raise _fail("--roster writes one file per team into --outdir; leave out "
-                        "-o/--output and --student")
+                        "-o/--output, --student and --motor")
         try:
             r = load_roster(roster, scenario, assignment)
             built = build_roster(r, outdir, load_secret(secret_file), keys=keys, force=force)
@@ -158,7 +186,7 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
         from pathlib import Path
         Path("output").mkdir(exist_ok=True)
     try:
-        wb = build_workbook(scenario, student=student,
+        wb = build_workbook(scenario, student=student, motor=motor,
                             progress=lambda m: click.echo(f"build: {m}", err=True))
         path = write_workbook(wb, output, force=force)
     except (RocketsheetError, ValueError) as e:
@@ -430,6 +458,50 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
     if output:
         click.echo(f"wrote {output} ({len(values)} formula cells recalculated)", err=as_json
                    or as_csv)
+
+
+@cli.command()
+@click.option("--cd", type=click.FloatRange(0, min_open=True), default=None,
+              help="Drag coefficient Cd [default: the rocket's, 0.95].")
+@click.option("--fit", type=click.Choice(["cd"]), default=None,
+              help="Fit Cd to minimise the RMS apogee residual, and report it there.")
+@click.option("--model", "model_name", type=click.Choice(["numerical", "fm"]),
+              default="numerical", show_default=True,
+              help="numerical: the numerical method's physics, exact (mass mo while burning); "
+                   "fm: the appendix's Fehskens-Malewicki equations (mo - mp/2).")
+@click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
+              help="Fly a RASP thrust curve, stretched to each launch's thrust time.")
+@click.option("--monte-carlo", "samples", type=click.IntRange(1, 10_000_000), default=None,
+              metavar="N", help="Draw N sets of inputs and report the apogee distribution.")
+@click.option("--seed", type=int, default=1, show_default=True,
+              help="Seed of the Monte Carlo generator.")
+@click.option("--cd-range", nargs=2, type=click.FloatRange(0, min_open=True), default=None,
+              metavar="LO HI", help="Monte Carlo Cd range [default: 0.77 0.95].")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
+    """The model against the flights of Table 1, with residuals.
+
+    Predicted beside measured for each launch, the residuals and their statistics."""
+    from . import report_flights
+    from .errors import RocketsheetError
+    from .model import flights as fl
+    from .presets import load_preset
+    if cd_range and not cd_range[0] <= cd_range[1]:
+        raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
+    try:
+        motor = None
+        if motor_spec:
+            from .model.motors import load_motor
+            motor = load_motor(motor_spec)
+        model = fl.FlightModel(load_preset("figure23"), model_name, motor)
+        cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
+                                 tuple(cd_range) if cd_range else fl.CD_RANGE)
+    except (RocketsheetError, ValueError) as e:
+        raise _fail(str(e)) from None
+    if as_json:
+        click.echo(json.dumps(report_flights.flights_json(cmp, result, mc), indent=2))
+    else:
+        click.echo(report_flights.flights_text(cmp, result, mc))
 
 
 @cli.command()

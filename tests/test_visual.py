@@ -29,22 +29,27 @@ CHART_WORDS = {  # each chart's title and axis titles: all on one page
     "Speed vs. time (Figure 28)": ("Time (sec)", "Speed, m/s"),
     "Altitude vs. time (Figure 32)": ("Time (sec)", "Altitude Y, m"),
     "Velocity vs. time (Figure 32)": ("Time (sec)", "Velocity V, m/s"),
+    "Predicted against measured apogee": ("Measured apogee, m", "Predicted apogee, m"),
 }
 
 
 @pytest.fixture(scope="module")
 def printed(soffice, poppler, tmp_path_factory):
-    """(xlsx, pdf) of the key and of the template on US Letter, and of the key on A4."""
+    """(xlsx, pdf) of the key and of the template on US Letter, of the key on A4, and of the
+    key flown on the Estes D12 thrust curve (``build --motor``) on Letter."""
     from rocketsheet.libreoffice import convert_many
+    from rocketsheet.model.motors import load_motor
     from rocketsheet.sheets import style
     d = tmp_path_factory.mktemp("print")
     books = {}
-    for name, student, paper in (("key", False, 1), ("template", True, 1),
-                                 ("key-a4", False, 9)):
+    for name, student, paper, motor in (("key", False, 1, None), ("template", True, 1, None),
+                                        ("key-a4", False, 9, None),
+                                        ("key-motor", False, 1, "Estes_D12")):
         style.PAPER_SIZE = paper
         try:
-            books[name] = write_workbook(build_workbook(paper_scenario(), student=student),
-                                         d / f"{name}.xlsx")
+            wb = build_workbook(paper_scenario(), student=student,
+                                motor=load_motor(motor) if motor else None)
+            books[name] = write_workbook(wb, d / f"{name}.xlsx")
         finally:
             style.PAPER_SIZE = None
     pdfs = convert_many(list(books.values()), d / "pdf", "pdf")     # one LibreOffice run
@@ -74,7 +79,9 @@ def test_key_pages_show_the_paper(printed):
                   "114.283", "Table 1. Fall 2015 Launch Data", "97.667", "120.97", "100.34689",
                   "Altitude vs. time (Figure 27)", "Velocity vs. time (Figure 32)",
                   "Apogee by method, and the field mean ± SD",
-                  "Measured apogees (Table 1) and the"):
+                  "Measured apogees (Table 1) and the",
+                  "Flights: the model against the launches of Table 1", "MODEL INPUTS",
+                  "Predicted against measured apogee"):
         assert words in text, words
 
 
@@ -86,7 +93,7 @@ def test_paper_sizes(printed):
         assert size in info, (which, info)
 
 
-@pytest.mark.parametrize("which", ["key", "template", "key-a4"])
+@pytest.mark.parametrize("which", ["key", "template", "key-a4", "key-motor"])
 def test_no_hashes_and_type_at_least_9pt(printed, which):
     """No number too wide for its column ('###'); every word, cells, charts and footers,
     printed at 9 pt or more."""
@@ -113,13 +120,13 @@ def test_every_chart_is_whole_on_one_page(printed):
             if axes[1] in page and not any(t in page for t, a in CHART_WORDS.items()
                                            if a[1] == axes[1]):
                 raise AssertionError(f"page {i + 1}: a fragment of {title!r}")
-    for which in ("key", "template", "key-a4"):
+    for which in ("key", "template", "key-a4", "key-motor"):
         for i, page in enumerate(page_texts(printed[which][1]), start=1):
             assert sheet_of(page), (which, i)
             assert len(page.split()) >= 10, (which, i, page[:200])
 
 
-@pytest.mark.parametrize("which", ["key", "template"])
+@pytest.mark.parametrize("which", ["key", "template", "key-motor"])
 def test_no_text_cut_at_a_cell_edge(printed, which):
     """Each text cell fits its column, or spills over empty cells, or wraps (merged notes)."""
     from openpyxl import load_workbook
@@ -171,7 +178,8 @@ def test_rendered_pictures(printed, tmp_path):
     pictures = render(printed["key"][0], tmp_path / "png", pdf=printed["key"][1])
     assert [p.name for p in pictures] == ["simplified.png", "numerical.png", "field-log.png",
                                           "fehskens-malewicki.png", "web-numerical.png",
-                                          "comparison.png", "numerical-charts.png",
-                                          "field-log-charts.png", "web-numerical-charts.png"]
+                                          "comparison.png", "flights.png",
+                                          "numerical-charts.png", "field-log-charts.png",
+                                          "web-numerical-charts.png", "flights-charts.png"]
     assert all(p.stat().st_size > 5000 for p in pictures)
     assert len(layout.SHEETS) == 4

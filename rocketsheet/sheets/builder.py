@@ -49,6 +49,10 @@ class BuildContext:
     student: bool
     rows: dict[str, int] = field(default_factory=dict)    #: sheet title -> table rows
     progress: Callable[[str], None] | None = None
+    #: a :class:`rocketsheet.model.motors.Motor`: the Numerical sheet flies its thrust curve
+    motor: object | None = None
+    #: the rocket's inputs before a motor replaced them (the Flights sheet's)
+    flights_inputs: Inputs | None = None
 
 
 def table_rows(sheet: layout.SheetLayout, p: Inputs) -> int:
@@ -94,17 +98,19 @@ def _round_up(x: float) -> float:
     return 10 ** (e + 1)
 
 
-def plan_tables(scenario: Scenario) -> dict[str, int]:
+def plan_tables(scenario: Scenario, columns: dict[str, int] | None = None) -> dict[str, int]:
     """Rows of each time-step table; refuses a workbook `validate` would refuse (over
-    MAX_CELLS cells), before any row is written."""
+    MAX_CELLS cells), before any row is written. ``columns`` overrides a table's column count
+    (the thrust-curve Numerical table is wider)."""
     tables = [s for s in layout.SHEETS if s.table]
+    width = {s.title: (columns or {}).get(s.title, len(s.table.columns)) for s in tables}
     estimate = {s.title: _estimated_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(estimate[s.title] * len(s.table.columns) for s in tables)
+    cells = FIXED_CELLS + sum(estimate[s.title] * width[s.title] for s in tables)
     p = scenario.numerical
     if cells > 1.1 * MAX_CELLS:
         raise _too_large(p, sum(estimate.values()), cells)
     rows = {s.title: table_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(rows[s.title] * len(s.table.columns) for s in tables)
+    cells = FIXED_CELLS + sum(rows[s.title] * width[s.title] for s in tables)
     if cells > MAX_CELLS:
         raise _too_large(p, sum(rows.values()), cells)
     return rows
@@ -123,28 +129,52 @@ def _method(sheet: layout.SheetLayout):
     return build
 
 
+def build_numerical(wb, ctx: BuildContext):
+    """The Numerical sheet: constant thrust, or with a motor its thrust curve
+    (:mod:`rocketsheet.sheets.motor`), whose impulse, burn time and propellant the sheets
+    after it then use."""
+    if ctx.motor is None:
+        return _method(layout.NUMERICAL)(wb, ctx)
+    from .motor import build_numerical_curve
+    ctx.scenario = build_numerical_curve(wb, ctx.scenario, ctx.motor, ctx.student,
+                                         TABLE_MARGIN_S, ctx.progress)
+    return wb[layout.NUMERICAL.title]
+
+
+def build_flights_sheet(wb, ctx: BuildContext):
+    """The model against the launches of Table 1 (:mod:`rocketsheet.sheets.flights`)."""
+    from .flights import build_flights
+    return build_flights(wb, ctx.flights_inputs or ctx.scenario.numerical, ctx.student)
+
+
 #: The sheets, in workbook order. Append (or insert) a builder to add a sheet.
 SHEET_BUILDERS: list[Callable] = [
     _method(layout.SIMPLIFIED),
-    _method(layout.NUMERICAL),
+    build_numerical,
     lambda wb, ctx: build_field_log(wb, ctx.student),
     _method(layout.FEHSKENS_MALEWICKI),
     _method(layout.WEB_NUMERICAL),
     lambda wb, ctx: build_comparison(wb, ctx.scenario),
+    build_flights_sheet,
 ]
 
 
 def build_workbook(scenario: Scenario, student: bool = False,
-                   progress: Callable[[str], None] | None = None) -> Workbook:
+                   progress: Callable[[str], None] | None = None, motor=None) -> Workbook:
     """The whole workbook for a scenario: the answer key, or the student template.
 
     ``progress(message)`` is called at each step of a large build. Raises TableTooLarge for
-    a time step whose tables `validate` would refuse.
+    a time step whose tables `validate` would refuse. ``motor`` (a
+    :class:`rocketsheet.model.motors.Motor`) flies the Numerical sheet on its thrust curve.
     """
-    rows = plan_tables(scenario)
+    wider = None
+    if motor is not None:
+        from .motor import CURVE_TABLE
+        wider = {layout.NUMERICAL.title: len(CURVE_TABLE.columns)}
+    rows = plan_tables(scenario, wider)
     if progress and table_cells(rows) < PROGRESS_MIN_CELLS:
         progress = None
-    ctx = BuildContext(scenario, student, rows, progress)
+    ctx = BuildContext(scenario, student, rows, progress, motor, scenario.numerical)
     wb = Workbook()
     wb.remove(wb.active)
     style.set_default_font(wb)

@@ -20,7 +20,8 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 #: Words on a page of charts (its titles): such a page of a sheet gets a picture of its own.
-CHART_MARKERS = ("vs. time (Figure", "Measured apogees (Table 1)")
+CHART_MARKERS = ("vs. time (Figure", "Measured apogees (Table 1)",
+                 "Predicted against measured apogee")
 
 
 def page_texts(pdf: Path) -> list[str]:
