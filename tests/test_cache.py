@@ -93,17 +93,18 @@ def test_parser_reads_references_and_refuses_what_it_does_not_know():
 
 def test_defined_names_and_ascending_match():
     """A name the builder defines reads as its range; MATCH type 1 finds the last value <= x
-    in ascending data (Excel's rule: 0.3 in 0, 0.1, 0.25, 0.5 is at 3; below the first, #N/A)."""
-    names = {"CURVETIME": ("S", "$A$1", "$A$4")}
-    assert parse("=MAX(CurveTime)", 9, 9, names) == parse("=MAX(S!$A$1:$A$4)", 9, 9)
-    with pytest.raises(FormulaSubsetError):
-        parse("=MAX(Other)", 9, 9, names)
+    in ascending data (Excel's rule: 0.3 in 0, 0.1, 0.25, 0.5 is at 3; below the first, #N/A);
+    a name nobody defined is not computable (a bug in the builder)."""
+    names = {"CURVETIME": "S!$A$1:$A$4"}
     consts = {"S": {(1, 1): 0.0, (2, 1): 0.1, (3, 1): 0.25, (4, 1): 0.5}}
     forms = {"S": {(1, 2): "=MATCH(0.3,CurveTime,1)", (2, 2): "=MATCH(0.5,CurveTime,1)",
-                   (3, 2): "=MATCH(-1,CurveTime,1)", (4, 2): "=INDEX(CurveTime,B1+1)"}}
+                   (3, 2): "=MATCH(-1,CurveTime,1)", (4, 2): "=INDEX(CurveTime,B1+1)",
+                   (5, 2): "=MAX(CurveTime)"}}
     got = compute(consts, forms, names)["S"]
-    assert got[(1, 2)] == 3 and got[(2, 2)] == 4 and got[(4, 2)] == 0.5
+    assert got[(1, 2)] == 3 and got[(2, 2)] == 4 and got[(4, 2)] == 0.5 and got[(5, 2)] == 0.5
     assert str(got[(3, 2)]).startswith("#N/A")
+    with pytest.raises(FormulaSubsetError):
+        compute(consts, {"S": {(1, 2): "=MAX(Other)"}}, names)
 
 
 def test_template_result_cells_stay_empty(tmp_path):

@@ -83,9 +83,12 @@ def compute(constants: dict[str, dict], formulas: dict[str, dict],
         raise FormulaSubsetError(f"the fast engine cannot compute a built formula: {e}") \
             from None
     trouble = ev.unknown_cells or [f"{s}!{c}" for s, c, _ in ev.external_refs]
-    if trouble:
+    values = {title: {key: ev.get(title, *key) for key in fs} for title, fs in formulas.items()}
+    trouble += [f"{title}!{cell_ref(*key)}" for title, vs in values.items()
+                for key, v in vs.items() if getattr(v, "code", None) == "#NAME?"]
+    if trouble:     # an unknown function or name, or a reference outside the file
         raise FormulaSubsetError(f"{trouble[0]}: not computable inside the workbook")
-    return {title: {key: ev.get(title, *key) for key in fs} for title, fs in formulas.items()}
+    return values
 
 
 def workbook_values(wb) -> dict[str, dict]:
