@@ -51,52 +51,14 @@ def solve_table(columns: list[tuple[float | None, MethodResults]]) -> str:
 
 
 # ------------------------------------------------------------------------------------------
-# Validation reports
-
-def validation_json(rep) -> dict:
-    """The stable --json schema of `rocketsheet validate` (documented in the README)."""
-    return {
-        "file": str(rep.path),
-        "passed": rep.passed,
-        "score": rep.score(),
-        "engine": rep.engine,
-        "scheme": rep.scheme,
-        "programmer": rep.programmer,
-        "apogee_m": {"found": rep.apogee_found_m, "expected": rep.apogee_expected_m},
-        "checks": [c.as_dict() for c in rep.checks],
-        "errors": list(rep.errors),
-        "notes": list(rep.notes),
-    }
+# Validation reports: moved to rocketsheet.grading.report (re-exported here)
 
 
-def validation_text(rep) -> str:
-    """Summary line first, then each failed check, then the passed checks in brief."""
-    from collections import Counter
+def validation_json(rep, weights=None, expected: bool = True) -> dict:
+    from .grading.report import validation_json as f
+    return f(rep, weights, expected)
 
-    from .validate import fmt
-    failed = rep.failed
-    name = rep.path.name
-    apogee = ""
-    if rep.apogee_expected_m is not None:
-        apogee = (f"; apogee {fmt(rep.apogee_found_m, 'm')} found, "
-                  f"{fmt(rep.apogee_expected_m, 'm')} expected")
-    verdict = "PASS" if rep.passed else "FAIL"
-    lines = [f"{name}: {verdict}, {len(rep.checks) - len(failed)} of {len(rep.checks)} checks "
-             f"passed, score {rep.score():g}{apogee} (engine: {rep.engine})"]
-    if rep.programmer:
-        lines.append(f"programmer: {rep.programmer}")
-    for note in rep.notes:
-        lines.append(f"note: {note}")
-    if failed:
-        lines.append("")
-        lines.append("Failed:")
-        for c in failed:
-            where = f"{c.sheet}!{c.cell}" if c.sheet and c.cell else (c.sheet or "-")
-            lines.append(f"  x {c.name} [{where}]")
-            lines.append(f"      {c.message}")
-    passed = [c for c in rep.checks if c.passed]
-    if passed:
-        by = Counter(c.name.split(":")[0] if ":" in c.name else "Structure" for c in passed)
-        lines.append("")
-        lines.append("Passed: " + ", ".join(f"{k} {v}" for k, v in by.items()))
-    return "\n".join(lines)
+
+def validation_text(rep, weights=None, expected: bool = True) -> str:
+    from .grading.report import validation_text as f
+    return f(rep, weights, expected)

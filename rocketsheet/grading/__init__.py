@@ -1,0 +1,106 @@
+"""Grading one workbook against the assignment: the rubric, finding cells in the team's own
+layout, one module of checks per part, the diagnosis of mistakes, and the report.
+
+Public API::
+
+    validate(path, engine="auto", tol=Tolerances(), rubric=Rubric()) -> Report
+    validate_workbook(wb, evaluation, tol, base=None, rubric=Rubric()) -> Report
+    check_path(path, engine, tol, rubric) -> Report   # raises UnreadableWorkbook / ValidatorBug
+
+Nothing here imports click.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import RocketsheetError, UnreadableWorkbook
+from ..evaluate import EvaluationError, evaluate
+from ..params import Inputs
+from ..workbook import WorkbookData, read_workbook
+from .report import (ABS_TOL, REL_TOL, SCHEME_REL_TOL, Check, InputWarning, Report,
+                     Tolerances, fmt, validation_json, validation_text)
+from .rubric import (DEFAULT_WEIGHTS, PART_KEYS, Rubric, RubricError, load_rubric,
+                     load_weights, parse_parts)
+
+
+class ValidatorBug(RocketsheetError):
+    """An exception inside the validator itself: a bug in rocketsheet, not a bad file."""
+
+
+def validate_workbook(wb: WorkbookData, ev, tol: Tolerances = Tolerances(),
+                      base: Inputs | None = None, rubric: Rubric | None = None) -> Report:
+    """Every check of the rubric's parts on one evaluated workbook."""
+    from . import integrity
+    from .checks import PARTS
+    from .context import Context, finish
+    rubric = rubric or Rubric()
+    rep = Report(Path(wb.path), engine=ev.engine, parts=tuple(rubric.parts),
+                 part_weights=rubric.weight)
+    rep.notes.extend(ev.notes)
+    if wb.macros:
+        rep.notes.append("the file contains macros (VBA); they were not run")
+    ctx = Context(wb, ev, tol, rep)
+    rep.programmer = _programmer(ctx)
+    base = base or Inputs()
+    # the numerical part first: it claims its table's cells before the other parts look
+    order = ["numerical"] + [p for p in rubric.parts if p != "numerical"]
+    for key in order:
+        if key in rubric.parts:
+            PARTS[key].check(ctx, base)
+    integrity.check(ctx)
+    finish(rep)
+    return rep
+
+
+def validate(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+             rubric: Rubric | None = None) -> Report:
+    """Read, evaluate and check one file. Raises UnreadableWorkbook / EvaluationError for a
+    file that cannot be checked; any other exception is a bug of ours."""
+    wb = read_workbook(path)
+    ev = evaluate(wb, engine)
+    return validate_workbook(wb, ev, tol, rubric=rubric)
+
+
+def check_path(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
+               rubric: Rubric | None = None) -> Report:
+    """``validate``, with every exception that is not about the file turned into
+    :class:`ValidatorBug` (a bug to report; exit code 3), naming the file."""
+    p = Path(path)
+    try:
+        return validate(p, engine, tol, rubric)
+    except (UnreadableWorkbook, EvaluationError, RecursionError, MemoryError):
+        raise
+    except Exception as e:  # noqa: BLE001 - this is the line between a bad file and a bug
+        raise ValidatorBug(f"{p.name}: internal error in the validator ({type(e).__name__}: "
+                           f"{str(e)[:120]}); please report it with the file") from e
+
+
+def _programmer(ctx) -> str:
+    """PROGRAMMER NAME: by defined name, else the cell right of the label, else the label's
+    own text after the colon ("PROGRAMMER NAME: Z. CLARKE", as in Figure 22)."""
+    from ..fastcalc import XlErr
+    f = ctx.labels.by_name("ProgrammerName")
+    if f is not None:
+        v = ctx.value(f)
+        if v is not None and not isinstance(v, XlErr) and str(v).strip():
+            return str(v).strip()
+    for t, sd in ctx.wb.sheets.items():
+        for (r, c, w, u, text) in ctx.labels.index.get(t, []):
+            if not w.startswith("programmer") and not w.startswith("team name") and \
+                    w not in ("team", "names", "programmer", "authors", "author"):
+                continue
+            if isinstance(text, str) and ":" in text and text.split(":", 1)[1].strip():
+                return text.split(":", 1)[1].strip()
+            for cc in range(c + 1, c + 4):
+                v = sd.constants.get((r, cc))
+                if isinstance(v, str) and v.strip():
+                    return v.strip()
+    return ""
+
+
+__all__ = ["validate", "validate_workbook", "check_path", "ValidatorBug", "Report", "Check",
+           "InputWarning", "Tolerances", "Rubric", "RubricError", "DEFAULT_WEIGHTS",
+           "PART_KEYS", "load_rubric", "load_weights", "parse_parts", "fmt",
+           "validation_json", "validation_text", "EvaluationError", "REL_TOL", "ABS_TOL",
+           "SCHEME_REL_TOL"]

@@ -1,0 +1,104 @@
+"""Reading a method's labelled cells by our defined names, else by label (the paper's label,
+its aliases, and the patterns a team's own words take), and its inputs from them."""
+
+from __future__ import annotations
+
+import math
+import re
+
+from ... import layout
+from ...params import InvalidInputs
+from ..locate import Found, words
+from ..report import is_num
+
+
+def label_patterns(c: layout.Cell, extra=()) -> list[str]:
+    pats = [re.escape(words(x)) for x in (c.label,) + c.aliases if words(x)]
+    return pats + list(extra)
+
+
+def find_cell(ctx, sheet: str | None, c: layout.Cell, extra=(), exclude_unit=None,
+              taken=None) -> Found | None:
+    f = ctx.labels.by_name(c.name)
+    if f is not None and (sheet is None or f.sheet == sheet):
+        return f
+    if sheet is None:
+        return None
+    for h in ctx.labels.find(sheet, label_patterns(c, extra), exclude_unit=exclude_unit):
+        if taken is None or (h.sheet, h.row, h.col) not in taken:
+            return h
+    return None
+
+
+def sheet_for(ctx, sheet_layout, title_words: tuple, avoid=()) -> str | None:
+    """The sheet holding a method: by our defined names, else by its title."""
+    if sheet_layout is not None:
+        for c in sheet_layout.cells:
+            f = ctx.labels.by_name(c.name)
+            if f is not None:
+                return f.sheet
+    for t in ctx.wb.sheets:
+        w = words(t)
+        if any(x in w for x in title_words) and not any(x in w for x in avoid):
+            return t
+    return None
+
+
+def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
+                needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg")):
+    """(Inputs or None, found cells, missing labels) as the sheet holds them."""
+    extra = extra or {}
+    found: dict[str, Found] = {}
+    taken: set = set()
+    for c in sheet_layout.cells:
+        f = find_cell(ctx, sheet, c, extra.get(c.key, ()),
+                      exclude_unit="ft" if c.unit not in ("ft", "feet") else None, taken=taken)
+        if f is not None:
+            found[c.key] = f
+            taken.add((f.sheet, f.row, f.col))
+    vals = {k: ctx.value(f) for k, f in found.items()}
+
+    def num(key):
+        v = vals.get(key)
+        return float(v) if is_num(v) else None
+    ch: dict = {}
+    for c in sheet_layout.inputs():
+        if c.param is None or c.kind == "text-input":
+            continue
+        v = num(c.key)
+        if v is not None:
+            ch[c.param] = abs(v) if c.param == "g_mps2" else v
+    m0 = num("mo") if "mo" in vals else num("m0")
+    if "rest_mass_kg" not in ch and m0 is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = m0, 0.0
+    elif "rest_mass_kg" in ch and "payload_mass_kg" not in ch:
+        ch["payload_mass_kg"] = 0.0
+    mb = num("mb")
+    if "propellant_mass_kg" not in ch and mb is not None and m0 is not None and \
+            sheet_layout is not layout.SIMPLIFIED:
+        ch["propellant_mass_kg"] = m0 - mb
+    area = num("area")
+    if "diameter_m" not in ch and area is not None and area > 0:
+        ch["diameter_m"] = 2 * math.sqrt(area / math.pi)
+    thrust = num("thrust_n") if "thrust_n" in vals else num("thrust")
+    if "total_impulse_ns" not in ch and thrust and "burn_time_s" in ch:
+        ch["total_impulse_ns"] = thrust * ch["burn_time_s"]
+    if "burn_time_s" not in ch and thrust and "total_impulse_ns" in ch:
+        ch["burn_time_s"] = ch["total_impulse_ns"] / thrust
+    missing = [c.label for c in sheet_layout.inputs() if c.param in set(needed) - set(ch)]
+    missing = list(dict.fromkeys(missing))
+    try:
+        p = base.replace(**ch)
+    except InvalidInputs as e:
+        return None, found, [f"inputs that describe a flight ({e})"]
+    return p, found, missing
+
+
+def given_as_input(sheet_layout, c, found: dict) -> bool:
+    """A derived cell (launch mass, area, ...) whose sources the workbook does not have: the
+    student typed it as an input, which is fine; its value is read as an input."""
+    if not c.formula:
+        return False
+    keys = {x.key for x in sheet_layout.cells}
+    sources = [k for k in re.findall(r"\{(\w+)\}", c.formula) if k in keys]
+    return any(k not in found for k in sources)

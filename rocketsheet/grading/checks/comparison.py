@@ -1,0 +1,56 @@
+"""Comparison part (Table 2): each method's apogee linked live from its sheet.
+
+A row passes when its cell is a formula that refers to the cell the method's part found as its
+apogee (directly, or through a defined name); its value is graded in that method's part.
+"""
+
+from __future__ import annotations
+
+from ... import layout
+from .. import formula, rubric
+from .common import sheet_for
+
+PART = "comparison"
+TITLE = "Comparison"
+
+
+def check(ctx, base) -> None:
+    W = rubric.COMPARISON_CHECKS["row"]
+    rep = ctx.report
+    sheet = sheet_for(ctx, None, ("comparison", "table 2", "summary", "results"))
+    rows = layout.COMPARISON_ROWS
+    if sheet is None:
+        for i, (label, name, *_) in enumerate(rows):
+            c = rep.add(f"{TITLE}: {label}", None, None, None, None, False,
+                        "no Comparison sheet found: looked for a sheet named Comparison "
+                        "(Table 2)." if i == 0 else "not checked: no Comparison sheet.",
+                        category=PART, part=PART, weight=W)
+            c.downstream = i > 0
+        return
+    sd = ctx.wb.sheets[sheet]
+    for label, name, *_ in rows:
+        target = ctx.labels.by_name(name)
+        cell = None
+        for (r, c), text in sorted(sd.formulas.items()):
+            if target is None:
+                break
+            for ref in formula.refs(ctx.wb, sheet, text):
+                if ref.is_cell and (ref.sheet, ref.r1, ref.c1) == (target.sheet, target.row,
+                                                                   target.col):
+                    cell = (r, c)
+                    break
+            if cell:
+                break
+        if target is None:
+            rep.add(f"{TITLE}: {label}", sheet, None, None, None, False,
+                    f"{label}: the method's apogee cell ({name}) was not found, so the row "
+                    "cannot link it.", category=PART, part=PART, weight=W)
+        elif cell is None:
+            rep.add(f"{TITLE}: {label}", sheet, None, None, None, False,
+                    f"{label}: no formula on sheet {sheet!r} refers to {target.where} "
+                    f"({name}): not linked.", category=PART, part=PART, weight=W)
+        else:
+            ref = formula.where(sheet, *cell)
+            rep.add(f"{TITLE}: {label}", sheet, ref.split("!")[1], None, None, True,
+                    f"{label}: {ref} links {target.where}", category=PART, part=PART,
+                    weight=W)

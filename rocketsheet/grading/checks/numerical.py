@@ -1,0 +1,718 @@
+"""Numerical part (Figures 23-26) and the table machinery the Web Numerical part shares.
+
+Checks, each a fixed slot of the rubric (rubric.NUMERICAL_CHECKS): the inputs the table reads,
+the parameter cells (launch mass, burnout mass, area, thrust), every column of the time-step
+table row by row up to the first row past apogee, every computed cell a formula, the table
+reaching apogee, and the summary (apogee, its time, max speed, max acceleration). A column or
+summary cell the team did not lay out (no mass column, no max-acceleration cell) takes the
+verdict of what it feeds; a required one (time, speed, height, apogee) that is missing fails.
+
+The report names one root cause per mistake: the first wrong cell in dependency order, with
+the cells wrong only because of it summarised in one line.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from ... import solver
+from ...fastcalc import XlErr
+from ...params import InvalidInputs
+from .. import formula, rubric
+from ..context import link
+from ..diagnose import match_mistake, numerical_mistakes
+from ..inputs import UNIT_MISTAKES, RoleFinder, to_inputs
+from ..locate import Found, words
+from ..report import InputWarning, fmt, is_num
+from ..table import locate_table
+
+PART = "numerical"
+TITLE = "Numerical"
+#: columns in dependency order: (key, solver attribute, unit, label)
+COLUMNS = (("time", "time_s", "s", "Time"), ("thrust", "thrust_n", "N", "Thrust"),
+           ("mass", "mass_kg", "kg", "Mass"), ("drag", "drag_n", "N", "Drag"),
+           ("net", "net_force_n", "N", "Net force"),
+           ("acc", "acceleration_mps2", "m/s^2", "Acceleration"),
+           ("speed", "speed_mps", "m/s", "Speed"), ("height", "height_m", "m", "Height"))
+REQUIRED = ("time", "speed", "height")
+#: the row-0 cells a team may leave blank or type
+ROW0_FREE = ("thrust", "drag", "net", "acc", "mass", "time", "speed", "height")
+#: how far an input may be from the assignment's value before a warning (fraction)
+PLAUSIBLE = 0.15
+ASSIGNED = {"dt": ("dt_s", "s"), "burn_time": ("burn_time_s", "s"),
+            "impulse": ("total_impulse_ns", "N-s"), "cd": ("drag_coefficient", ""),
+            "rho": ("air_density_kgm3", "kg/m^3"), "diameter": ("diameter_m", "m"),
+            "mp": ("propellant_mass_kg", "kg"), "g": ("g_mps2", "m/s^2")}
+INPUT_NAMES = {"dt": "Δt", "burn_time": "Burn time", "impulse": "Impulse", "cd": "Cd",
+               "rho": "Air density", "diameter": "Diameter", "mp": "Propellant mass",
+               "g": "g", "m0": "Launch mass", "mb": "Burnout mass", "rest": "Rocket mass",
+               "payload": "Payload", "thrust": "Thrust", "area": "Area"}
+
+
+def find_sheet_table(ctx, kind: str, names: tuple, title_words: tuple, avoid_words: tuple):
+    """(sheet, table) of a method: by our defined names, the sheet's title, else the content
+    of each sheet (the time-step table its formulas make)."""
+    order = []
+    for n in names:
+        f = ctx.labels.by_name(n)
+        if f and f.sheet not in order:
+            order.append(f.sheet)
+    for t in ctx.wb.sheets:
+        w = words(t)
+        if any(x in w for x in title_words) and not any(x in w for x in avoid_words) \
+                and t not in order:
+            order.append(t)
+    order += [t for t in ctx.wb.sheets if t not in order]
+    fallback = None
+    for t in order:
+        key = (t, kind)
+        if key not in ctx.tables:
+            tab = locate_table(ctx.wb, ctx.ev, t, kind)
+            if tab is not None and is_web_table(tab) != (kind == "web") and tab.how == "formulas":
+                tab = None
+            ctx.tables[key] = tab
+        tab = ctx.tables[key]
+        if tab is not None:
+            if tab.how == "formulas":
+                return t, tab
+            fallback = fallback or (t, tab)
+    if fallback:
+        return fallback
+    return (order[0] if order and (names or title_words) and _named(ctx, order[0], names,
+                                                                     title_words) else None), None
+
+
+def _named(ctx, sheet, names, title_words) -> bool:
+    return any((f := ctx.labels.by_name(n)) and f.sheet == sheet for n in names) or \
+        any(x in words(sheet) for x in title_words)
+
+
+def is_web_table(tab) -> bool:
+    if "rho" in tab.columns:
+        return True
+    h = tab.rep.get("height") or tab.rep.get("alt")
+    return bool(h and re.search(r"\^\s*2", h[1]) and ("0.5" in h[1] or "/2" in h[1]))
+
+
+def check(ctx, base) -> None:
+    W = rubric.NUMERICAL_CHECKS
+    rep = ctx.report
+    sheet, t = find_sheet_table(ctx, "numerical", ("Apogee_Numerical", "Deltat"),
+                                ("numerical", "numeric", "method 2"), ("web",))
+    if t is None:
+        where = f"on sheet {sheet!r}" if sheet else "on any sheet"
+        msg = (f"no time-step table found {where}: looked for rows whose formulas repeat down "
+               "their columns (speed adding acceleration x Δt to the row above, height adding "
+               "speed x Δt) and for a header row with Time, Speed and Height")
+        first = True
+        for key, w in W.items():
+            c = rep.add(f"{TITLE}: {key.replace('_', ' ')}", sheet, None, None, None, False,
+                        msg + "." if first else "not checked: no time-step table.",
+                        category=PART, part=PART, weight=w)
+            c.downstream = not first
+            first = False
+        return
+    _Numerical(ctx, base, sheet, t).run()
+
+
+class _Numerical:
+    kind = "numerical"
+    part = PART
+    title = TITLE
+    columns = COLUMNS
+    weights = rubric.NUMERICAL_CHECKS
+
+    def __init__(self, ctx, base, sheet, t):
+        self.ctx, self.base, self.sheet, self.t = ctx, base, sheet, t
+        self.rep = ctx.report
+        self.checks: dict = {}
+
+    # -- inputs --------------------------------------------------------------------------
+
+    def inputs(self):
+        si = RoleFinder(self.ctx, self.sheet, self.t).find()
+        p, missing, ch = to_inputs(si, self.base)
+        return si, p, missing
+
+    def add(self, key, *args, **kw):
+        kw.setdefault("category", self.part)
+        kw.setdefault("part", self.part)
+        kw.setdefault("weight", self.weights.get(key, 1.0))
+        c = self.rep.add(*args, **kw)
+        self.checks[key] = c
+        return c
+
+    def input_checks(self, si, p, missing):
+        title = self.title
+        problems = []
+        for key, r in si.roles.items():
+            if key.startswith("_") or r.value is None:
+                continue
+            for unit, factor in UNIT_MISTAKES.get(key, ()):
+                ref = self._assigned(key)
+                if ref and abs(r.value / (ref * factor) - 1) < 0.3 and r.found:
+                    problems.append((r, f"{r.found.label or INPUT_NAMES.get(key, key)} "
+                                     f"({r.found.where}) is {fmt(r.value)}: that is the "
+                                     f"{INPUT_NAMES.get(key, key).lower()} in {unit}, entered in a "
+                                     f"cell the formulas use as "
+                                     f"{'kilograms' if unit == 'g' else 'metres' if unit in ('cm', 'mm', 'in') else 'seconds'}"
+                                     f" ({'grams entered as kilograms' if unit == 'g' else f'{unit} in a ' + ('metre' if unit != 'ms' else 'second') + ' cell'})."))
+                    break
+            else:
+                if r.found and r.found.how == "role" and r.found.unit in ("g", "cm", "mm") and \
+                        SI_OF.get(key) and r.found.unit != SI_OF[key]:
+                    problems.append((r, f"{r.found.label} ({r.found.where}) is in "
+                                     f"{r.found.unit}, and the formulas use it as "
+                                     f"{SI_OF[key]}: convert it first."))
+        for key, (param, unit) in ASSIGNED.items():
+            r = si.roles.get(key)
+            ref = getattr(self.base, param)
+            if r is None or r.value is None or not ref:
+                continue
+            v = abs(r.value) if key == "g" else r.value
+            if abs(v / ref - 1) > PLAUSIBLE and not any(x[0] is r for x in problems):
+                where = f" ({r.found.where})" if r.found else ""
+                self.rep.warnings.append(InputWarning(
+                    self.part, r.found.sheet if r.found else None,
+                    r.found.ref if r.found else None, r.value, ref,
+                    f"{title}: {INPUT_NAMES[key]}{where} is {fmt(r.value, unit)}; the "
+                    f"assignment's value is {fmt(ref, unit)}. The sheet is checked against "
+                    "its own value."))
+                self.rep.add(f"{title}: {INPUT_NAMES[key]} as assigned", r.found.sheet
+                             if r.found else None, r.found.ref if r.found else None, ref,
+                             r.value, False, self.rep.warnings[-1].message,
+                             category="plausibility", part="plausibility")
+        sd = self.ctx.wb.sheets[self.t.sheet]
+        has_formulas = any((r, c) in sd.formulas for r in self.t.rows[1:]
+                           for c in self.t.columns.values())
+        if not has_formulas:
+            self.add("inputs", f"{title}: inputs", self.sheet, None, None, None, False,
+                     "no formula of the table reads the inputs yet: not programmed yet.")
+        elif missing:
+            self.add("inputs", f"{title}: inputs", self.sheet, None, None, None, False,
+                     f"could not find {', '.join(missing)} among the cells the table's "
+                     f"formulas read, nor by label on sheet {self.sheet!r}; the assignment's "
+                     "values were used for them.")
+        elif problems:
+            r, msg = problems[0]
+            self.add("inputs", f"{title}: {INPUT_NAMES.get(r.key, r.key)}", r.found.sheet,
+                     r.found.ref, None, r.value, False, msg, diagnosis=msg)
+        else:
+            n = len([k for k in si.roles if not k.startswith("_")])
+            self.add("inputs", f"{title}: inputs", self.sheet, None, None, None, True,
+                     f"{n} inputs read from the cells the table's formulas use")
+
+    def _assigned(self, key):
+        param = {"diameter": "diameter_m", "mp": "propellant_mass_kg", "dt": "dt_s",
+                 "burn_time": "burn_time_s", "payload": "payload_mass_kg",
+                 "rest": "rest_mass_kg"}.get(key)
+        if key == "m0":
+            return self.base.launch_mass_kg
+        if key == "mb":
+            return self.base.burnout_mass_kg
+        return getattr(self.base, param) if param else None
+
+    # -- parameters ----------------------------------------------------------------------
+
+    def parameter_checks(self, si, p):
+        """Derived cells the table reads: launch mass, burnout mass, area, thrust."""
+        out = []
+        spec = (("m0", "Launch mass", p.launch_mass_kg, "kg", ("rest", "payload")),
+                ("mb", "Burnout mass", p.burnout_mass_kg, "kg", ("mp",)),
+                ("area", "Area", p.area_m2, "m^2", ("diameter",)),
+                ("thrust", "Thrust", p.thrust_n, "N", ("impulse",)))
+        for key, label, expected, unit, sources in spec:
+            r = si.roles.get(key)
+            if r is None or r.found is None or not self.ctx.is_formula(r.found):
+                continue        # typed in as an input: read as one
+            if not any(s in si.roles for s in sources):
+                continue
+            diag = []
+            if key == "mb":
+                diag.append(("The burnout mass of Figure 22 (mo - mp/2) is used: mass after "
+                             "burnout should be mo - mp.",
+                             p.launch_mass_kg - p.propellant_mass_kg / 2))
+            if key == "area":
+                diag.append(("The diameter is used as the radius: the area is 4 times too "
+                             "large.", math.pi * p.diameter_m ** 2))
+            c = self.ctx.check_value(self.part, self.title, r.found.label or label, r.found,
+                                     expected, unit, weight=self.weights["parameters"],
+                                     diagnoses=diag)
+            out.append((key, r, c))
+        return out
+
+    # -- the table -----------------------------------------------------------------------
+
+    def values(self, key):
+        t = self.t
+        col = t.columns[key]
+        vals = [self.ctx.ev.get(t.sheet, r, col) for r in t.rows]
+        if key == "time" and t.units.get("time") == "ms":
+            vals = [v / 1000.0 if is_num(v) else v for v in vals]
+        return vals
+
+    def compare(self, key, attr, ref, limit):
+        """Row indices (up to ``limit``) where the column differs from ``ref``."""
+        expected = getattr(ref, attr)
+        vals = self.values(key)
+        bad = []
+        sign_free = key == "drag"
+        for i, v in enumerate(vals[:limit]):
+            if i >= len(expected):
+                break
+            e = float(expected[i])
+            if i == 0 and key in ROW0_FREE and (v is None or (is_num(v) and (
+                    self.ctx.tol.close(v, e) or v == 0))):
+                continue
+            if self.ctx.tol.close(v, e) or (sign_free and is_num(v) and
+                                            self.ctx.tol.close(-v, e)):
+                continue
+            bad.append(i)
+        return bad, vals
+
+    def run(self):
+        ctx, t = self.ctx, self.t
+        for k, c in t.columns.items():
+            for r in t.rows:
+                ctx.claimed.add((t.sheet, r, c))
+        si, p, missing = self.inputs()
+        if p is None:
+            p = self.base
+        self.input_checks(si, p, missing)
+        params = self.parameter_checks(si, p)
+        rows = len(t.rows)
+        try:
+            full = self.reference(p, None)
+        except (ValueError, InvalidInputs):
+            full = self.reference(p, max(rows, 2))
+        ref = self.reference(p, rows)
+        limit = self.limit(full, rows)
+        scheme_ref, scheme = self.pick_scheme(p, ref, rows, limit)
+        mistakes = None
+        results = {}
+        for key, attr, unit, label in self.columns:
+            if key not in t.columns:
+                continue
+            bad, vals = self.compare(key, attr, scheme_ref, limit)
+            if len(t.rows) < 3:
+                bad = list(range(max(limit, 3)))      # an empty table: nothing programmed
+                vals = vals + [None] * (len(bad) - len(vals))
+            results[key] = (bad, vals, attr, unit, label)
+        # root causes: parameter cells first, then columns by first bad row, in dependency order
+        roots = [c for _, _, c in params if not c.passed]
+        col_checks = {}
+        order = [k for k, *_ in self.columns]
+        failing = sorted((b[0], order.index(k), k) for k, (b, *_ ) in results.items() if b)
+        first_root = None
+        for _, _, key in failing:
+            bad, vals, attr, unit, label = results[key]
+            c = self.column_failure(key, bad, vals, attr, unit, label, scheme_ref, p, rows,
+                                    lambda: mistakes_cache(self, p, rows))
+            col_checks[key] = c
+            if roots or (first_root is not None and self.depends(key, first_root[0])):
+                link(roots[0] if roots else first_root[1], c,
+                     f"{label} ({len(bad)} row{'s' if len(bad) > 1 else ''})")
+            else:
+                if first_root is None:
+                    first_root = (key, c)
+        for key, attr, unit, label in self.columns:
+            w = self.weights.get(key, 1.0)
+            if key in col_checks:
+                self.checks[key] = col_checks[key]
+                continue
+            if key in results:
+                n = min(limit, len(t.rows))
+                c = self.add(key, f"{self.title}: {label} column", t.sheet,
+                             self.span(key), None, None, True,
+                             f"{label} column: all {n} rows match" + (
+                                 f" (scheme: {scheme})" if scheme else ""))
+                continue
+            if key in REQUIRED or (self.kind == "web" and key in ("alt",)):
+                self.add(key, f"{self.title}: {label} column", t.sheet, None, None, None, False,
+                         f"no {label.lower()} column found in the table at {t.sheet}!"
+                         f"{self.anchor()}: looked for a column whose formulas "
+                         + self.what_column(key) + " and for a header such as "
+                         f"'{label}'.")
+            else:
+                self.checks[key] = None
+        for key, attr, unit, label in self.columns:
+            if key in self.checks and self.checks[key] is None:
+                self.checks[key] = self.ctx.follow(self.part, self.title, f"{label} column",
+                                                   self.checks.get("speed"),
+                                                   self.weights.get(key, 1.0),
+                                                   f"{label.lower()} column")
+        self.hardcoded()
+        self.reaches_apogee(full, ref)
+        self.summary(full, scheme_ref, scheme, results, first_root, roots)
+
+    def reference(self, p, rows):
+        return solver.numerical(p, rows)
+
+    def limit(self, full, rows):
+        """Rows compared: through the first row past apogee (the paper keeps the drag's sign
+        after apogee; a team that turns it is not wrong about the apogee)."""
+        if full.first_negative_row >= 0:
+            return min(rows, full.first_negative_row + 1)
+        return rows
+
+    def pick_scheme(self, p, ref, rows, limit):
+        """The reference, else the schemes of the paper's own teams if the whole table
+        follows one of them."""
+        ok = all(not self.compare(k, a, ref, limit)[0] for k, a, *_ in self.columns
+                 if k in self.t.columns)
+        if ok or self.kind != "numerical":
+            return ref, ""
+        for name, kw, q in (
+                ("the 'before' thrust cut-off (t < Bt), as the paper's own sheet", {},
+                 p.replace(thrust_cutoff="before")),
+                ("explicit Euler (H from the previous speed)", {"integrator": "explicit"}, p),
+                ("the 'before' cut-off with explicit Euler", {"integrator": "explicit"},
+                 p.replace(thrust_cutoff="before"))):
+            if q.thrust_cutoff == p.thrust_cutoff and q is not p and "before" in name:
+                continue
+            variant = solver.numerical(q, rows, **kw)
+            if all(not self.compare(k, a, variant, limit)[0] for k, a, *_ in self.columns
+                   if k in self.t.columns):
+                self.ctx.report.scheme = name
+                self.ctx.report.notes.append(
+                    f"{self.title} sheet follows {name}; judged on its apogee (within "
+                    f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
+                self.scheme_full = solver.numerical(q, None, **kw)
+                return variant, name
+        return ref, ""
+
+    def anchor(self):
+        t = self.t
+        c0 = min(t.columns.values())
+        return formula.where(t.sheet, t.rows[0], c0).split("!")[1]
+
+    def span(self, key):
+        t = self.t
+        c = t.columns[key]
+        from ...refs import cell_ref
+        return f"{cell_ref(t.rows[0], c)}:{cell_ref(t.rows[-1], c)}"
+
+    @staticmethod
+    def what_column(key):
+        return {"time": "step by Δt (previous + Δt, or n x Δt)",
+                "speed": "add acceleration x Δt to the row above",
+                "height": "add speed x Δt to the row above",
+                "alt": "add speed x Δt (+ 1/2 a Δt²) to the row above"}.get(key, "compute it")
+
+    def depends(self, key, on):
+        """Does column ``key`` read column ``on`` (in any row), directly or through others?"""
+        t = self.t
+        graph = {}
+        for k, (r, text) in t.rep.items():
+            cols = {ref.c1 for ref in formula.refs(self.ctx.wb, t.sheet, text)
+                    if ref.sheet == t.sheet and ref.is_cell}
+            graph[k] = {kk for kk, cc in t.columns.items() if cc in cols and kk != k}
+        seen, todo = set(), [key]
+        while todo:
+            k = todo.pop()
+            for d in graph.get(k, ()):
+                if d == on:
+                    return True
+                if d not in seen:
+                    seen.add(d)
+                    todo.append(d)
+        # a column with no formula of its own (typed) depends on nothing
+        return False
+
+    def column_failure(self, key, bad, vals, attr, unit, label, ref, p, rows, mistakes):
+        t, ctx = self.t, self.ctx
+        i = bad[0]
+        r = t.rows[i]
+        col = t.columns[key]
+        where = formula.where(t.sheet, r, col)
+        cell = where.split("!")[1]
+        expected = getattr(ref, attr)
+        e = float(expected[i]) if i < len(expected) else None
+        v = vals[i]
+        sd = ctx.wb.sheets[t.sheet]
+        text = sd.formulas.get((r, col))
+        tsec = float(ref.time_s[i]) if i < len(ref.time_s) else None
+        head = (f"{label} column: {len(bad)} of {min(len(vals), self.limit_rows(ref))} rows "
+                f"differ; first at {where} (t = {fmt(tsec)} s)")
+        diag = None
+        shp = t.shapes.get(key)
+        rep_row, rep_text = t.rep.get(key, (None, None))
+        if text is None and not is_num(sd.constants.get((r, col))):
+            found = "empty"
+            diag = f"{cell} is empty"
+        elif text is None:
+            diag = f"{cell} is a typed number ({fmt(v)}), not a formula: hard-coded"
+        elif shp and formula.shape(text, r, col) != shp and rep_text:
+            want = formula.shifted(rep_text, rep_row, col, r)
+            diag = (f"{cell}'s formula differs from the rows above and below it ({text} "
+                    f"instead of {want})")
+        if isinstance(v, XlErr):
+            diag = (diag + "; " if diag else "") + f"{cell} is {v}{ctx.error_reason(v, where)}"
+        if diag is None and key == "time":
+            si_lit = self.time_literal()
+            if si_lit is not None:
+                diag = (f"the time column steps by a typed {fmt(si_lit)} instead of "
+                        f"referring to Δt ({fmt(p.dt_s)} s)")
+            elif i > 0 and is_num(v) and is_num(vals[i - 1]):
+                diag = (f"the time step is not uniform: {where} is {fmt(v - vals[i - 1])} s "
+                        f"after the row above; Deltat is {fmt(p.dt_s)} s")
+        if diag is None:
+            m = match_mistake(vals, expected, mistakes(), attr, ctx.tol)
+            if m is not None:
+                diag = m.text
+        msg = f"{head}: {fmt(v)}, expected {fmt(e, unit)}." + (f" {diag}." if diag and
+                                                                 not diag.endswith(".") else
+                                                                 f" {diag}" if diag else "")
+        smsg = f"{head}: {fmt(v)}." + (f" {diag}" if diag else "")
+        name = f"{self.title}: {label} column"
+        if key == "time":
+            name = f"{self.title}: uniform time step" if diag and "not uniform" in diag \
+                else name
+        c = self.add(key, name, t.sheet, cell, e, v, False, msg, diagnosis=diag,
+                     student_message=smsg)
+        return c
+
+    def limit_rows(self, ref):
+        return len(self.t.rows)
+
+    def time_literal(self):
+        t = self.t
+        rr = t.rep.get("time")
+        if not rr:
+            return None
+        refs = [x for x in formula.refs(self.ctx.wb, t.sheet, rr[1]) if x.is_cell and not (
+            x.sheet == t.sheet and x.c1 in t.columns.values() and not x.row_abs)]
+        if refs:
+            return None
+        nums = [x for x in formula.numbers(rr[1]) if x not in (0.0, 1.0)]
+        return nums[0] if nums else None
+
+    def hardcoded(self):
+        t, sd = self.t, self.ctx.wb.sheets[self.t.sheet]
+        typed, formulas_n = [], 0
+        from ...refs import cell_ref
+        for key, col in t.columns.items():
+            if key in ("step",):
+                continue
+            for i, r in enumerate(t.rows):
+                if (r, col) in sd.formulas:
+                    formulas_n += 1
+                elif i > 0 and is_num(sd.constants.get((r, col))):
+                    typed.append(cell_ref(r, col))
+        if typed:
+            self.add("formulas", f"{self.title}: hard-coded table cells", t.sheet, typed[0],
+                     "formula", sd.constants.get(_rc(typed[0])), False,
+                     f"{len(typed)} cells of the table hold typed numbers, not formulas "
+                     f"(first {t.sheet}!{typed[0]}): hard-coded.", diagnosis="hard-coded")
+        elif formulas_n == 0:
+            self.add("formulas", f"{self.title}: formulas in the table", t.sheet, None, None,
+                     None, False, "the table has no formulas: not programmed yet.")
+        else:
+            self.add("formulas", f"{self.title}: formulas in the table", t.sheet, None, None,
+                     None, True, "every computed table cell is a formula")
+
+    def reaches_apogee(self, full, ref):
+        t = self.t
+        speeds = self.values("speed") if "speed" in t.columns else []
+        need = full.first_negative_row + 1 if full.first_negative_row >= 0 else None
+        if not any(is_num(v) for v in speeds):
+            self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, None,
+                     None, None, False, "the table has no speeds: not programmed yet.")
+            return
+        if any(is_num(v) and v < 0 for v in speeds):
+            self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, None,
+                     None, None, True, "the speed turns negative within the table")
+            return
+        last = t.rows[-1]
+        from ...refs import cell_ref
+        at = cell_ref(last, t.columns["speed"])
+        more = (f"; it needs {need} rows (the reference apogee is "
+                f"{fmt(full.apogee_m, 'm')} at {fmt(full.apogee_time_s, 's')})") if need else ""
+        self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
+                 "a negative speed", speeds[-1], False,
+                 f"the table is too short: it ends at {t.sheet}!{at} (row {len(t.rows)}) "
+                 f"before apogee (the speed never turns negative){more}: extend the table.",
+                 student_message=f"the table is too short: it ends at {t.sheet}!{at} before "
+                 "apogee (the speed never turns negative): extend the table.",
+                 diagnosis="table too short")
+
+    # -- summary -------------------------------------------------------------------------
+
+    SUMMARY = (("apogee", "apogee_m", "m", "Apogee", "height"),
+               ("apogee_time", "apogee_time_s", "s", "Time of apogee", "time"),
+               ("max_speed", "max_speed_mps", "m/s", "Max speed", "speed"),
+               ("max_acc", "max_acceleration_mps2", "m/s^2", "Max acceleration", "acc"))
+    NAMES = {"apogee": "Apogee_Numerical", "apogee_time": "ApogeeTime_Numerical",
+             "max_speed": "MaxSpeed_Numerical", "max_acc": "MaxAcceleration_Numerical"}
+    LABELS = {
+        "apogee": [r"apogee( height| altitude)?|max(imum)? (height|altitude)|peak (height|"
+                   r"altitude)|highest point|apogeo|altura maxima|apogee h max|h max|"
+                   r"predicted apogee|apogee numerical|numerical apogee"],
+        "apogee_time": [r"time (of|at|to) apogee|apogee time|t apogee|time to peak|"
+                        r"tiempo (de|al) apogeo"],
+        "max_speed": [r"max(imum)?\.? (speed|velocity)|peak (speed|velocity)|v ?max|"
+                      r"velocidad maxima"],
+        "max_acc": [r"max(imum)?\.? acceleration|peak acceleration|a ?max|"
+                    r"aceleracion maxima"],
+    }
+
+    def summary(self, full, ref, scheme, results, first_root, roots):
+        t, ctx = self.t, self.ctx
+        cells = self.summary_cells()
+        rep = self.rep
+        for key, attr, unit, label, col in self.SUMMARY:
+            if key not in self.weights:
+                continue
+            f = cells.get(key)
+            expected = getattr(full, attr) if not scheme else getattr(
+                getattr(self, "scheme_full", full), attr)
+            if key == "apogee" and self.kind == "numerical":
+                rep.apogee_expected_m = full.apogee_m
+                rep.apogee_found_m = self.shown_apogee(f)
+            if f is None:
+                if key == "apogee":
+                    hs = self.values(col) if col in t.columns else []
+                    top = max([h for h in hs if is_num(h)], default=None)
+                    self.add(key, f"{self.title}: {label}", t.sheet, None, expected, None,
+                             False, f"no apogee cell found: looked for a formula taking the "
+                             f"MAX of the height column, the defined name "
+                             f"{self.NAMES.get(key)}, and a label such as 'Apogee' on sheet "
+                             f"{t.sheet!r}; the table's largest height is {fmt(top, 'm')}.")
+                else:
+                    self.checks[key] = ctx.follow(self.part, self.title, label,
+                                                  self.checks.get(col), self.weights[key],
+                                                  f"{label.lower()} cell")
+                continue
+            c = ctx.check_value(self.part, self.title, f.label or label, f, expected, unit,
+                                weight=self.weights[key],
+                                diagnoses=lambda a=attr: self.summary_diagnoses(a, full))
+            c.name = f"{self.title}: {label}"
+            self.checks[key] = c
+            if scheme and key == "apogee" and is_num(ctx.value(f)):
+                fv = ctx.value(f)
+                within = abs(fv - full.apogee_m) <= ctx.tol.scheme_rel * abs(full.apogee_m)
+                c.passed = ctx.tol.close(fv, expected) and within
+                c.expected = full.apogee_m
+                c.message = (f"Apogee ({f.where}) is {fmt(fv, 'm')} (scheme: {scheme}); the "
+                             f"reference scheme gives {fmt(full.apogee_m, 'm')}, "
+                             f"{abs(fv - full.apogee_m) / full.apogee_m:.1%} apart")
+            if not c.passed:
+                self.summary_root(key, c, f, col, results, first_root, roots)
+
+    def summary_diagnoses(self, attr, full):
+        out = []
+        tc = self.checks.get("reaches_apogee")
+        return out if tc is None else out
+
+    def summary_root(self, key, c, f, col, results, first_root, roots):
+        """A wrong summary cell that only reflects a wrong table column (or a short table)."""
+        v = self.ctx.value(f)
+        if col not in self.t.columns:
+            return
+        vals = [x for x in self.values(col) if is_num(x)]
+        shown = None
+        if key in ("apogee", "max_speed", "max_acc") and vals:
+            shown = max(vals)
+        if key == "apogee_time" and "height" in self.t.columns:
+            hs = self.values("height")
+            idx = [i for i, h in enumerate(hs) if is_num(h)]
+            if idx:
+                top = max(idx, key=lambda i: hs[i])
+                tv = self.values("time")
+                shown = tv[top] if top < len(tv) else None
+                if is_num(shown) and self.t.units.get("time") == "ms" and is_num(v) and \
+                        abs(v - shown * 1000) < 1e-6 * max(1, abs(v)):
+                    shown = v
+        if not (is_num(v) and is_num(shown) and abs(v - shown) <= 1e-9 * max(1, abs(v))):
+            return
+        short = self.checks.get("reaches_apogee")
+        owner = None
+        if short is not None and not short.passed:
+            owner = short
+        elif col in results and results[col][0]:
+            owner = self.checks.get(col)
+            while owner is not None and owner.downstream:
+                owner = first_root[1] if first_root else (roots[0] if roots else None)
+                break
+        elif roots:
+            owner = roots[0]
+        if owner is None or owner is c:
+            return
+        link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell})")
+
+    def shown_apogee(self, f):
+        if f is not None:
+            v = self.ctx.value(f)
+            return v if (is_num(v) or isinstance(v, XlErr)) else None
+        col = "height" if "height" in self.t.columns else "alt"
+        if col not in self.t.columns:
+            return None
+        hs = [h for h in self.values(col) if is_num(h)]
+        return max(hs) if hs else None
+
+    def summary_cells(self) -> dict:
+        """Result cells: our defined names, formulas over the table (MAX of the height column
+        is the apogee, whatever its label), then labels."""
+        ctx, t = self.ctx, self.t
+        out = {}
+        for key, name in self.NAMES.items():
+            f = ctx.labels.by_name(name)
+            if f is not None:
+                out[key] = f
+        colmap = {"height": "apogee", "alt": "apogee", "speed": "max_speed", "acc": "max_acc"}
+        for s, sd in ctx.wb.sheets.items():
+            for (r, c), text in sd.formulas.items():
+                if s == t.sheet and c in t.columns.values() and t.rows[0] <= r <= t.rows[-1]:
+                    continue
+                m = re.fullmatch(r"=\s*MAX\s*\((.*)\)\s*", text, re.I)
+                if m:
+                    for ref in formula.refs(ctx.wb, s, m.group(1)):
+                        if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
+                            for k, cc in t.columns.items():
+                                if cc == ref.c1 and k in colmap and colmap[k] not in out:
+                                    lab, _ = ctx.labels.label_for(s, r, c)
+                                    out[colmap[k]] = Found(s, r, c, "role", lab)
+                if "apogee" in out and "apogee_time" not in out and re.search(
+                        r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", text, re.I) and \
+                        "time" in t.columns:
+                    cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
+                            t.sheet}
+                    if t.columns["time"] in cols:
+                        lab, _ = ctx.labels.label_for(s, r, c)
+                        out["apogee_time"] = Found(s, r, c, "role", lab)
+        heads = t.header_cells()
+        ctx.labels.headers.setdefault(t.sheet, set()).update(heads)
+        tcells = {(r, c) for r in t.rows for c in t.columns.values()}
+        sheets = [t.sheet] + [s for s in ctx.wb.sheets if s != t.sheet]
+        for key, pats in self.LABELS.items():
+            if key in out:
+                continue
+            for s in sheets[:1]:
+                hits = [h for h in ctx.labels.find(s, pats, exclude_unit="ft")
+                        if (h.row, h.col) not in tcells and h.unit != "ft"]
+                if hits:
+                    out[key] = hits[0]
+                    break
+        return out
+
+
+SI_OF = {"diameter": "m", "mp": "kg", "m0": "kg", "mb": "kg", "rest": "kg", "payload": "kg"}
+
+
+def _rc(ref):
+    from ...refs import parse_ref
+    return parse_ref(ref)
+
+
+_MISTAKES: dict = {}
+
+
+def mistakes_cache(obj, p, rows):
+    key = (id(obj), rows)
+    if key not in _MISTAKES:
+        _MISTAKES.clear()
+        _MISTAKES[key] = numerical_mistakes(p, rows)
+    return _MISTAKES[key]

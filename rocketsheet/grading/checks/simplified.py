@@ -1,0 +1,151 @@
+"""Simplified part (Figure 22): Eq 1-10 from the sheet's own inputs.
+
+Each equation is a fixed slot (rubric.SIMPLIFIED_CHECKS); one not found fails. A cell found is
+checked as a formula; a wrong one whose formula reads another wrong cell is reported as
+downstream of it, so the first wrong equation is the one mistake named.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from ... import layout, solver
+from ...units import MPH_PER_MPS_FIGURE22
+from .. import formula, rubric
+from ..context import link
+from ..report import fmt
+from .common import find_cell, given_as_input, read_inputs, sheet_for
+
+PART = "simplified"
+TITLE = "Simplified"
+EXTRA = {
+    "impulse": (r"(total )?impulse.*|i|impulso.*",),
+    "burn_time": (r"(burn|thrust|burning)( time| duration).*|bt|tb",),
+    "mp": (r"propellant.*|mp|fuel( mass)?",),
+    "g": (r"g|gravity.*|gravedad",),
+    "d": (r"(estimated )?d|drag (effect )?factor.*|factor d.*",),
+    "model_mass": (r"mass at rest.*|rocket mass incl.*|model mass.*|dry mass.*",),
+    "payload": (r"payload.*|altimeter.*",),
+    "mo": (r"(lift ?off|liftoff|launch|initial|total|starting)( rocket)? mass.*|mo|m0|"
+           r"rocket mass( m)?|masa inicial",),
+    "mb": (r"burn ?out mass.*|mb|mass at burn ?out.*",),
+    "wb": (r"burn ?out weight.*|weight.*|wb|w",),
+    "thrust": (r"(average )?thrust( t)?( = .*)?|t|empuje",),
+    "vmax": (r"v ?max(imum)?( velocity)?( at burn ?out)?( m s)?|max(imum)? velocity.*|"
+             r"burn ?out velocity.*|velocity at burn ?out.*",),
+    "vmax_mph": (r"v ?max.*mph.*|.*in mph|.*mph",),
+    "vav": (r"v ?av(erage|g)?.*|average velocity.*|v average.*",),
+    "sb": (r"sb.*|burn ?out (altitude|height|distance).*|altitude at burn ?out.*",),
+    "sc": (r"sc.*|coast(ing)? (distance|altitude|height).*",),
+    "st": (r"st.*|total ascen[dt].*|drag free apogee.*|apogee without drag.*",),
+    "s": (r"s|expected apogee.*|apogee( with drag)?|predicted apogee.*|s st d.*",),
+}
+
+
+def check(ctx, base) -> None:
+    L = layout.SIMPLIFIED
+    W = rubric.SIMPLIFIED_CHECKS
+    rep = ctx.report
+    sheet = sheet_for(ctx, L, ("simplified", "simple", "analytical", "method 1"),
+                      avoid=("numerical analytical",))
+    results = [c for c in L.results() if c.result is not None]
+    if sheet is None:
+        sheet = _by_content(ctx, base)
+    if sheet is None:
+        for i, c in enumerate(results):
+            x = rep.add(f"{TITLE}: {c.eq + ' ' if c.eq else ''}{c.label}", None, None, None,
+                        None, False, "no Simplified sheet found: looked for the defined names "
+                        "of the template, a sheet named Simplified, and the labels of Figure 22"
+                        " (Burnout mass, Vmax, Sb, Sc, St, S)." if i == 0 else
+                        "not checked: no Simplified sheet.", category=PART, part=PART,
+                        weight=W["apogee"] if c.key == "s" else W["result"])
+            x.downstream = i > 0
+        rep.add(f"{TITLE}: inputs", None, None, None, None, False,
+                "not checked: no Simplified sheet.", category=PART, part=PART,
+                weight=W["inputs"]).downstream = True
+        return
+    p, found, missing = read_inputs(ctx, sheet, L, base, EXTRA,
+                                    needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg",
+                                            "propellant_mass_kg", "g_mps2", "drag_factor_d"))
+    if p is None or missing:
+        rep.add(f"{TITLE}: inputs", sheet, None, None, None, False,
+                f"could not read {', '.join(missing)} on sheet {sheet!r}"
+                + ("; the assignment's values were used." if p is None else "."),
+                category=PART, part=PART, weight=W["inputs"])
+        p = p or base
+    else:
+        reads = any(ctx.is_formula(f) for k, f in found.items() if k in
+                    {c.key for c in results})
+        rep.add(f"{TITLE}: inputs", sheet, None, None, None, reads,
+                f"{len([c for c in L.inputs() if c.key in found])} inputs read" if reads else
+                "no equation is programmed yet.", category=PART, part=PART,
+                weight=W["inputs"])
+    r = solver.simplified(p)
+    values = dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg}
+    claimed = {(f.sheet, f.row, f.col) for f in found.values()}
+    wrong: dict = {}
+    for c in results:
+        f = found.get(c.key)
+        if c.key == "mo" and (f is None or given_as_input(L, c, found)):
+            continue        # the lift-off mass given directly is an input
+        expected = values[c.result]
+        if f is None:
+            f = _by_value(ctx, sheet, expected, claimed)
+            if f is not None:
+                claimed.add((f.sheet, f.row, f.col))
+        diag = []
+        if c.key == "vmax_mph":
+            diag.append((f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
+                         f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per "
+                         f"m/s.", r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22))
+        if c.key == "mb":
+            diag.append(("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
+                         "burnout mass is mo - mp/2.", p.launch_mass_kg - p.propellant_mass_kg))
+        label = f"{c.eq + ' ' if c.eq else ''}{c.label}"
+        chk = ctx.check_value(PART, TITLE, label, f, expected, c.unit,
+                              weight=W["apogee"] if c.key == "s" else W["result"],
+                              diagnoses=diag, looked_for="looked for its defined name "
+                              f"{c.name}, its label and a formula with its value on sheet "
+                              f"{sheet!r}")
+        if f is not None and not chk.passed:
+            mark_downstream(ctx, chk, f, wrong)
+            wrong[(f.sheet, f.row, f.col)] = chk
+
+
+def mark_downstream(ctx, chk, f, wrong: dict) -> None:
+    """A wrong cell whose formula reads a wrong checked cell is downstream of it."""
+    text = ctx.formula_text(f)
+    if not text:
+        return
+    for ref in formula.cell_refs(ctx.wb, f.sheet, text):
+        if ref in wrong:
+            owner = wrong[ref]
+            while owner.downstream and getattr(owner, "_owner", None) is not None:
+                owner = owner._owner
+            link(owner, chk, f"{chk.name.split(': ', 1)[-1]} ({chk.sheet}!{chk.cell})")
+            return
+
+
+def _by_value(ctx, sheet, expected, claimed):
+    """A formula cell on the sheet holding exactly the expected value (no label matched)."""
+    from ..locate import Found
+    from ..report import is_num
+    sd = ctx.wb.sheets[sheet]
+    for (r, c) in sorted(sd.formulas):
+        if (sheet, r, c) in claimed:
+            continue
+        v = ctx.ev.get(sheet, r, c)
+        if is_num(v) and ctx.tol.close(v, expected):
+            label, unit = ctx.labels.label_for(sheet, r, c)
+            return Found(sheet, r, c, "value", label, unit)
+    return None
+
+
+def _by_content(ctx, base):
+    """A sheet whose labels name Figure 22's quantities (Sb, Sc, Vmax, drag factor d)."""
+    best = None
+    for t in ctx.wb.sheets:
+        n = sum(1 for key in ("sb", "sc", "vmax", "st") if ctx.labels.find(t, EXTRA[key]))
+        if n >= 2 and (best is None or n > best[0]):
+            best = (n, t)
+    return best[1] if best else None

@@ -1,0 +1,143 @@
+"""What every part's checks share: the workbook, its values, the report, value checks."""
+
+from __future__ import annotations
+
+from ..fastcalc import XlErr
+from . import formula
+from .locate import Found, Labels
+from .report import Check, Report, Tolerances, fmt, is_num
+
+
+class Context:
+    def __init__(self, wb, ev, tol: Tolerances, report: Report):
+        self.wb, self.ev, self.tol, self.report = wb, ev, tol, report
+        self.labels = Labels(wb)
+        self.tables: dict = {}          #: (sheet, kind) -> FoundTable | None
+        self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
+
+    def value(self, f: Found | None):
+        if f is None:
+            return None
+        return self.ev.get(f.sheet, f.row, f.col)
+
+    def is_formula(self, f: Found) -> bool:
+        return (f.row, f.col) in self.wb.sheets[f.sheet].formulas
+
+    def formula_text(self, f: Found) -> str | None:
+        return self.wb.sheets[f.sheet].formulas.get((f.row, f.col))
+
+    def refs_of(self, f: Found) -> list:
+        t = self.formula_text(f)
+        return formula.cell_refs(self.wb, f.sheet, t) if t else []
+
+    def error_reason(self, v: XlErr, where: str) -> str:
+        """', from Numerical!F57, where Mass after Burnout (B8) is empty, so it divides by
+        zero' -- the origin of an error value and its likely reason."""
+        origin = v.origin or where
+        out = "" if origin == where else f", from {origin}"
+        sheet, _, ref = origin.partition("!")
+        if sheet not in self.wb.sheets:
+            return out
+        from ..refs import parse_ref
+        try:
+            r, c = parse_ref(ref)
+        except ValueError:
+            return out
+        text = self.wb.sheets[sheet].formulas.get((r, c))
+        if not text:
+            return out
+        why = []
+        for (s, rr, cc) in formula.cell_refs(self.wb, sheet, text):
+            pv = self.ev.get(s, rr, cc)
+            label, _ = self.labels.label_for(s, rr, cc)
+            name = f"{label} ({formula.where(s, rr, cc) if s != sheet else formula.where(s, rr, cc).split('!')[1]})" \
+                if label else formula.where(s, rr, cc)
+            if pv is None and str(v) == "#DIV/0!":
+                why.append(f"{name} is empty")
+            elif is_num(pv) and pv == 0 and str(v) == "#DIV/0!":
+                why.append(f"{name} is 0")
+            elif isinstance(pv, str) and str(v) == "#VALUE!":
+                why.append(f"{name} holds the text {pv[:20]!r}")
+        if why:
+            verb = {"#DIV/0!": "divides by zero", "#VALUE!": "computes with text"}.get(str(v),
+                                                                                       "fails")
+            out += f", where {' and '.join(why[:2])}, so {ref} {verb}"
+        elif str(v) == "#NUM!":
+            out += f" ({ref}: a number out of range, e.g. the square root or log of a negative)"
+        return out
+
+    def check_value(self, part: str, title: str, label: str, f: Found | None, expected,
+                    unit: str, *, weight: float = 1.0, category: str | None = None,
+                    diagnoses=(), must_be_formula: bool = True, looked_for: str = "") -> Check:
+        """One value cell against its expected value: found, a formula, and equal."""
+        rep = self.report
+        name = f"{title}: {label}"
+        category = category or part
+        kw = dict(category=category, part=part, weight=weight)
+        exp_text = f"expected {fmt(expected, unit)}"
+        if f is None:
+            msg = f"{label}: not found ({looked_for or 'looked for its defined name and label'})"
+            return rep.add(name, None, None, expected, None, False, msg + ".",
+                           student_message=msg + ".", **kw)
+        self.claimed.add((f.sheet, f.row, f.col))
+        found = self.value(f)
+        head = f"{label} ({f.where})"
+        if isinstance(found, XlErr):
+            why = self.error_reason(found, f.where)
+            return rep.add(name, f.sheet, f.ref, expected, found, False,
+                           f"{head} is {found}{why}; {exp_text}.",
+                           student_message=f"{head} is {found}{why}.", **kw)
+        if must_be_formula and not self.is_formula(f) and found is None:
+            return rep.add(name, f.sheet, f.ref, expected, None, False,
+                           f"{head} is empty: not programmed yet; {exp_text}.",
+                           student_message=f"{head} is empty: not programmed yet.", **kw)
+        if must_be_formula and not self.is_formula(f):
+            ok = self.tol.close(found, expected)
+            return rep.add(name, f.sheet, f.ref, expected, found, False,
+                           f"{head} is a typed number ({fmt(found)}), not a formula: hard-coded"
+                           + ("" if ok else f"; {exp_text}") + ".",
+                           student_message=f"{head} is a typed number ({fmt(found)}), not a "
+                           "formula: hard-coded.", diagnosis="hard-coded", **kw)
+        if self.tol.close(found, expected):
+            return rep.add(name, f.sheet, f.ref, expected, found, True,
+                           f"{head} = {fmt(found, unit)}", **kw)
+        msg = f"{head} is {fmt(found)}; {exp_text}."
+        from .diagnose import diagnose_value
+        why, hint = diagnose_value(found, expected, unit,
+                                   diagnoses() if callable(diagnoses) else diagnoses)
+        return rep.add(name, f.sheet, f.ref, expected, found, False,
+                       msg + (" " + why if why else ""),
+                       student_message=f"{head} is {fmt(found)}, which is not right."
+                       + (" " + hint if hint else ""), diagnosis=why or None, **kw)
+
+    def follow(self, part: str, title: str, label: str, judged_by: Check | None,
+               weight: float, what: str) -> Check:
+        """A check of something the team did not lay out as its own cell (a mass column, a
+        max-speed cell): it takes the verdict of the check of what it feeds."""
+        ok = bool(judged_by and judged_by.passed)
+        by = judged_by.name.split(": ", 1)[-1] if judged_by else "the table"
+        c = self.report.add(f"{title}: {label}", None, None, None, None, ok,
+                            f"no {what} of its own; judged by {by}"
+                            + (" (passed)" if ok else " (failed)"),
+                            category=part, part=part, weight=weight)
+        c.downstream = True
+        return c
+
+
+def link(owner: Check, chk: Check, text: str) -> None:
+    """Mark ``chk`` as wrong only because of ``owner``; ``text`` names it in owner's summary."""
+    chk.downstream = True
+    chk._owner = owner
+    owner.__dict__.setdefault("_deps", []).append(text)
+
+
+def finish(report: Report) -> None:
+    """Turn each root cause's list of dependents into its one summary line."""
+    for c in report.checks:
+        deps = c.__dict__.pop("_deps", None)
+        c.__dict__.pop("_owner", None)
+        if deps:
+            deps = list(dict.fromkeys(deps))
+            shown = deps[:6]
+            more = f" and {len(deps) - 6} more" if len(deps) > 6 else ""
+            c.dependents = "Wrong only because of it: " + ", ".join(shown) + more + "."

@@ -1,0 +1,388 @@
+"""A numerical sheet's inputs, identified by their role in the table's formulas.
+
+The step Δt is what speed and height multiply by; the burn time is what the thrust column
+compares the time with; the thrust is the value it takes while the engine burns; the launch and
+burnout masses are the two values of the mass; g is the constant the weight multiplies the mass
+by; the area, Cd and ρ are the constants beside V² in the drag. Labels ("Coefficient of drag",
+"ρ", "Time step") and values only break ties, and find what no formula names.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+
+from . import formula
+from .locate import Found
+from .report import is_num
+
+# Label patterns (normalised words) of each input, best first.
+CONCEPTS = {
+    "dt": [r"delta ?t|dt|time step|time increment|timestep|step size|increment|paso de tiempo"
+           r"|paso|incremento de tiempo|delta t s|intervalo"],
+    "burn_time": [r"(engine |motor )?(burn|burning|thrust|combustion|burnout)( time| duration)"
+                  r"( bt| tb)?|bt|tb|t b|t burn|tiempo de (combustion|quemado)|duracion"
+                  r"( del empuje)?"],
+    "impulse": [r"(total |engine |motor )?impulse( i| it| total)?( i)?|i|it|impulso( total)?"],
+    "thrust": [r"(average |avg |mean )?(engine )?thrust( force)?( t| f| ft)?"
+               r"( impulse burn time)?|empuje( promedio)?|f|t"],
+    "m0": [r"(launch|lift ?off|liftoff|initial|starting|start|total|gross|takeoff)( rocket)?"
+           r" mass( of model)?( m0| mo| m| mi)?|m0|mo|mi|masa inicial|masa total|rocket mass m"
+           r"|rocket mass"],
+    "rest": [r"mass at rest( m)?|rest mass|model( mass)?|model \+ engine.*|rocket mass incl.*"
+             r"|rocket incl.*|dry mass incl.*"],
+    "payload": [r"payload( mass)?|altimeter( \+ wires)?|wires \+ payload|carga( util)?"],
+    "mp": [r"propellant( mass)?( mp)?|mp|fuel( mass)?|masa (del )?propelente|propelente"],
+    "mb": [r"(burn ?out|final|empty|after burnout|post burn)( rocket)? mass( mb)?|mass after"
+           r" burn ?out|mb|masa final"],
+    "diameter": [r"(body |rocket |tube |body tube )?diameter( d)?|d|dia|diametro"],
+    "area": [r"(frontal |cross section(al)? |reference )?area( a)?( of rocket)?|a|area"],
+    "rho": [r"(air )?density( rho)?( of air)?|rho|air density rho|densidad( del aire)?"],
+    "cd": [r"(drag )?coefficient( of drag)?( cd| c)?|cd|c|c d|coeficiente de arrastre"
+           r"|drag coeff.*"],
+    "g": [r"g|gravity( acceleration)?|gravitational (acceleration|constant)|acceleration"
+          r" (of|due to) gravity|gravedad|g value.*"],
+}
+#: the assignment's unit of each input, and the factors of a value typed in another unit
+UNIT_MISTAKES = {
+    "diameter": (("cm", 100.0), ("mm", 1000.0), ("in", 39.3701)),
+    "m0": (("g", 1000.0),), "mb": (("g", 1000.0),), "mp": (("g", 1000.0),),
+    "rest": (("g", 1000.0),), "payload": (("g", 1000.0),),
+    "dt": (("ms", 1000.0),), "burn_time": (("ms", 1000.0),),
+}
+SI_UNIT = {"diameter": "m", "m0": "kg", "mb": "kg", "mp": "kg", "rest": "kg", "payload": "kg",
+           "dt": "s", "burn_time": "s"}
+
+
+@dataclass
+class Role:
+    key: str
+    found: Found | None = None
+    value: float | None = None
+    how: str = ""              #: "role", "label", "literal", "derived"
+    unit: str = ""
+
+
+@dataclass
+class SheetInputs:
+    roles: dict = field(default_factory=dict)   #: key -> Role
+    cutoff: str = "through"
+    time_literal: float | None = None           #: the time column steps by a typed number
+    notes: list = field(default_factory=list)
+
+    def v(self, key):
+        r = self.roles.get(key)
+        return r.value if r and is_num(r.value) else None
+
+
+def split_if(text: str) -> tuple[str, str, str] | None:
+    """The condition, then and else parts of the first IF( in ``text``."""
+    m = re.search(r"IF\s*\(", text, re.I)
+    if not m:
+        return None
+    depth, parts, cur = 0, [], ""
+    for ch in text[m.end():]:
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            if depth == 0:
+                break
+            depth -= 1
+        elif ch == "," and depth == 0:
+            parts.append(cur)
+            cur = ""
+            continue
+        cur += ch
+    parts.append(cur)
+    while len(parts) < 3:
+        parts.append("")
+    return parts[0], parts[1], parts[2]
+
+
+class RoleFinder:
+    """The inputs of one numerical table, by role, then label."""
+
+    def __init__(self, ctx, sheet: str, table):
+        self.ctx, self.sheet, self.t = ctx, sheet, table
+        self.wb = ctx.wb
+
+    def _outside(self, text: str, row: int, col: int) -> list[tuple[str, int, int]]:
+        cols = set(self.t.columns.values())
+        out = []
+        for ref in formula.refs(self.wb, self.sheet, text):
+            if not ref.is_cell:
+                continue
+            if ref.sheet == self.sheet and ref.c1 in cols and not ref.row_abs and \
+                    abs(ref.r1 - row) <= 2:
+                continue
+            if (ref.sheet, ref.r1, ref.c1) not in out:
+                out.append((ref.sheet, ref.r1, ref.c1))
+        return out
+
+    def _found(self, cell, how="role") -> Found:
+        s, r, c = cell
+        label, unit = self.ctx.labels.label_for(s, r, c)
+        return Found(s, r, c, how, label, unit)
+
+    def _val(self, cell):
+        v = self.ctx.ev.get(*cell)
+        return float(v) if is_num(v) else None
+
+    def find(self) -> SheetInputs:
+        out = SheetInputs()
+        roles = out.roles
+        t = self.t
+        rep = t.rep
+
+        def set_role(key, cell, how="role"):
+            if key in roles or cell is None:
+                return
+            f = self._found(cell, how)
+            roles[key] = Role(key, f, self._val(cell), how, f.unit)
+
+        # dt: what speed and height both multiply by
+        sp = rep.get("speed")
+        ht = rep.get("height") or rep.get("alt")
+        if sp and ht:
+            a = self._outside(sp[1], sp[0], t.columns["speed"])
+            b = self._outside(ht[1], ht[0], t.columns.get("height", t.columns.get("alt")))
+            common = [x for x in a if x in b]
+            cand = common or (a if len(a) == 1 else [])
+            if cand:
+                set_role("dt", cand[0])
+            else:
+                nums = [x for x in formula.numbers(sp[1]) if 0 < x < 1]
+                if nums:
+                    roles["dt"] = Role("dt", None, nums[0], "literal")
+        tm = rep.get("time")
+        if tm:
+            refs = self._outside(tm[1], tm[0], t.columns["time"])
+            if "dt" not in roles and len(refs) == 1:
+                set_role("dt", refs[0])
+            dt_cell = roles.get("dt").found if roles.get("dt") else None
+            dt_key = (dt_cell.sheet, dt_cell.row, dt_cell.col) if dt_cell else None
+            if dt_key is not None and dt_key not in refs:
+                nums = [x for x in formula.numbers(tm[1]) if x not in (0.0, 1.0)]
+                if nums and not refs:
+                    out.time_literal = nums[0]
+        # burn time and thrust: the thrust column's IF(time <= Bt, T, 0)
+        th = rep.get("thrust")
+        if th:
+            parts = split_if(th[1])
+            if parts:
+                cond, then, _ = parts
+                if "<=" in cond or ">=" in cond:
+                    out.cutoff = "through"
+                elif "<" in cond or ">" in cond:
+                    out.cutoff = "before"
+                dt_f = roles["dt"].found if "dt" in roles and roles["dt"].found else None
+                dtk = (dt_f.sheet, dt_f.row, dt_f.col) if dt_f else None
+                bt = [x for x in self._outside(cond, th[0], t.columns["thrust"]) if x != dtk]
+                if bt:
+                    set_role("burn_time", bt[0])
+                else:
+                    nums = [x for x in formula.numbers(cond) if x > 0.05]
+                    if nums:
+                        roles["burn_time"] = Role("burn_time", None, nums[0], "literal")
+                tv = self._outside(then, th[0], t.columns["thrust"])
+                btk = roles["burn_time"].found if "burn_time" in roles and \
+                    roles["burn_time"].found else None
+                btk = (btk.sheet, btk.row, btk.col) if btk else None
+                tv = [x for x in tv if x != btk]
+                if len(tv) == 1:
+                    set_role("thrust", tv[0])
+                    src = self.wb.sheets[tv[0][0]].formulas.get((tv[0][1], tv[0][2]))
+                    if src:
+                        ins = [x for x in formula.cell_refs(self.wb, tv[0][0], src) if x != btk]
+                        if len(ins) == 1:
+                            set_role("impulse", ins[0])
+                elif len(tv) >= 1 and btk:
+                    set_role("impulse", tv[0])
+        # masses: the two values of the mass column (or of the IF inside net or acc)
+        for key in ("mass", "acc", "net"):
+            rr = rep.get(key)
+            if not rr:
+                continue
+            parts = split_if(rr[1])
+            if not parts:
+                continue
+            _, then, other = parts
+            col = t.columns[key]
+            a = self._outside(then, rr[0], col)
+            b = self._outside(other, rr[0], col)
+            if len(a) == 1 and len(b) == 1:
+                va, vb = self._val(a[0]), self._val(b[0])
+                if va is not None and vb is not None and 0 < vb <= va < 50:
+                    set_role("m0", a[0])
+                    set_role("mb", b[0])
+                    break
+                if va is not None and vb is not None and va < 0 and vb < 0:
+                    roles["_weights"] = Role("_weights", None, None, "role")
+                    self._weights(a[0], b[0], set_role)
+                    break
+        if "mb" in roles and roles["mb"].found:
+            f = roles["mb"].found
+            src = self.ctx.formula_text(f)
+            if src:
+                refs = formula.cell_refs(self.wb, f.sheet, src)
+                m0f = roles.get("m0").found if roles.get("m0") else None
+                m0k = (m0f.sheet, m0f.row, m0f.col) if m0f else None
+                rest = [x for x in refs if x != m0k]
+                if m0k in refs and len(rest) == 1:
+                    set_role("mp", rest[0])
+        if "m0" in roles and roles["m0"].found:
+            f = roles["m0"].found
+            src = self.ctx.formula_text(f)
+            if src and re.fullmatch(r"=\s*[^*/^()]+", src) and "-" not in src:
+                refs = formula.cell_refs(self.wb, f.sheet, src)
+                if len(refs) == 2:
+                    set_role("rest", refs[0])
+                    set_role("payload", refs[1])
+        # g: the constant the weight multiplies the mass by
+        for key in ("net", "acc"):
+            rr = rep.get(key)
+            if rr and "g" not in roles:
+                for cell in self._outside(rr[1], rr[0], t.columns[key]):
+                    v = self._val(cell)
+                    if v is not None and 9.0 < abs(v) < 10.5:
+                        set_role("g", cell)
+                        break
+                else:
+                    nums = [x for x in formula.numbers(rr[1]) if 9.0 < x < 10.5]
+                    if nums and "g" not in roles:
+                        roles["g"] = Role("g", None, nums[0], "literal")
+        # drag: the constants beside V^2
+        dr = rep.get("drag")
+        if dr:
+            self._drag(dr, t.columns["drag"], set_role, roles)
+        self._labels(roles)
+        return out
+
+    def _weights(self, w0, wb_, set_role):
+        for cell, key in ((w0, "m0"), (wb_, "mb")):
+            src = self.wb.sheets[cell[0]].formulas.get((cell[1], cell[2]))
+            if not src:
+                continue
+            for x in formula.cell_refs(self.wb, cell[0], src):
+                v = self._val(x)
+                if v is None:
+                    continue
+                if 9.0 < abs(v) < 10.5:
+                    set_role("g", x)
+                elif 0 < v < 50:
+                    set_role(key, x)
+
+    def _drag(self, dr, col, set_role, roles):
+        cells = list(self._outside(dr[1], dr[0], col))
+        seen = set()
+        consts = []
+        while cells:
+            cell = cells.pop(0)
+            if cell in seen:
+                continue
+            seen.add(cell)
+            src = self.wb.sheets[cell[0]].formulas.get((cell[1], cell[2]))
+            if src and "PI" in src.upper():
+                set_role("area", cell)
+                refs = formula.cell_refs(self.wb, cell[0], src)
+                if len(refs) == 1:
+                    set_role("diameter", refs[0])
+                continue
+            if src:
+                cells.extend(formula.cell_refs(self.wb, cell[0], src))
+                continue
+            consts.append(cell)
+        # Cd and rho: by label, else by value
+        rest = []
+        for cell in consts:
+            label, _ = self.ctx.labels.label_for(*cell)
+            from .locate import words
+            w = words(label) if label else ""
+            if w and re.fullmatch(CONCEPTS["rho"][0], w):
+                set_role("rho", cell)
+            elif w and re.fullmatch(CONCEPTS["cd"][0], w):
+                set_role("cd", cell)
+            elif w and re.fullmatch(CONCEPTS["area"][0], w):
+                set_role("area", cell)
+            elif w and re.fullmatch(CONCEPTS["diameter"][0], w):
+                set_role("diameter", cell)
+            else:
+                rest.append(cell)
+        for cell in rest:
+            v = self._val(cell)
+            if v is None:
+                continue
+            if "rho" not in roles and 1.0 <= v <= 1.4:
+                set_role("rho", cell)
+            elif "cd" not in roles and 0.2 <= v <= 2.0:
+                set_role("cd", cell)
+            elif "area" not in roles and 0 < v < 0.1:
+                set_role("area", cell)
+
+    def _labels(self, roles):
+        """Inputs no formula role named: by label on this sheet (and the sheets the table's
+        formulas read)."""
+        sheets = [self.sheet] + sorted({r.found.sheet for r in roles.values()
+                                        if r.found and r.found.sheet != self.sheet})
+        heads = self.t.header_cells()
+        self.ctx.labels.headers.setdefault(self.sheet, set()).update(heads)
+        for key, pats in CONCEPTS.items():
+            if key in roles:
+                continue
+            if key in ("thrust", "m0", "mb") and "_weights" in roles:
+                pass
+            for s in sheets:
+                hits = self.ctx.labels.find(s, pats, exclude=("apogee.*",))
+                hits = [h for h in hits if (h.row, h.col) not in
+                        {(r, c) for r in self.t.rows for c in self.t.columns.values()}
+                        or h.sheet != self.sheet]
+                if hits:
+                    h = hits[0]
+                    v = self.ctx.ev.get(h.sheet, h.row, h.col)
+                    roles[key] = Role(key, h, float(v) if is_num(v) else None, "label", h.unit)
+                    break
+
+
+def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):
+    """(Inputs or None, what is missing) from the roles: the workbook's own values, SI as its
+    formulas use them, g as a magnitude."""
+    v = si.v
+    ch = {}
+    m0 = v("m0")
+    if v("rest") is not None and v("payload") is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = v("rest"), v("payload")
+    elif m0 is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = m0, 0.0
+    elif v("rest") is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = v("rest"), v("payload") or 0.0
+    launch = ch.get("rest_mass_kg", 0) + ch.get("payload_mass_kg", 0) if ch else None
+    if v("mp") is not None:
+        ch["propellant_mass_kg"] = v("mp")
+    elif v("mb") is not None and launch:
+        ch["propellant_mass_kg"] = launch - v("mb")
+    if v("diameter") is not None:
+        ch["diameter_m"] = v("diameter")
+    elif v("area") is not None and v("area") > 0:
+        ch["diameter_m"] = 2 * math.sqrt(v("area") / math.pi)
+    for key, param in (("rho", "air_density_kgm3"), ("cd", "drag_coefficient"),
+                       ("dt", "dt_s"), ("burn_time", "burn_time_s"),
+                       ("impulse", "total_impulse_ns")):
+        if v(key) is not None:
+            ch[param] = v(key)
+    if v("g") is not None:
+        ch["g_mps2"] = abs(v("g"))
+    if "total_impulse_ns" not in ch and v("thrust") and "burn_time_s" in ch:
+        ch["total_impulse_ns"] = v("thrust") * ch["burn_time_s"]
+    if "burn_time_s" not in ch and v("thrust") and "total_impulse_ns" in ch:
+        ch["burn_time_s"] = ch["total_impulse_ns"] / v("thrust")
+    ch["thrust_cutoff"] = si.cutoff
+    needed = {"total_impulse_ns": "the impulse (or the thrust)", "burn_time_s": "the burn time",
+              "rest_mass_kg": "the launch mass", "propellant_mass_kg":
+              "the propellant or burnout mass", "dt_s": "the time step Δt",
+              "g_mps2": "g", "diameter_m": "the diameter (or the area)",
+              "drag_coefficient": "Cd", "air_density_kgm3": "the air density ρ"}
+    missing = [text for k, text in needed.items() if k not in ch]
+    if missing:
+        return None, missing, ch
+    return base.replace(**ch), [], ch

@@ -1,0 +1,42 @@
+"""Integrity: cached values that differ from the recomputed ones, references to other files.
+
+These fail the verdict and are reported; they weigh nothing in the score by default (the
+recomputed values are what is graded), a grader may give ``integrity`` a weight.
+"""
+
+from __future__ import annotations
+
+from ..refs import cell_ref
+from .report import fmt, is_num
+
+PART = "integrity"
+
+
+def check(ctx) -> None:
+    rep = ctx.report
+    stale = []
+    for title, sd in ctx.wb.sheets.items():
+        for key, cached in sd.cached.items():
+            if cached is None:
+                continue
+            v = ctx.ev.get(title, *key)
+            if is_num(cached) and is_num(v):
+                if abs(cached - v) > max(1e-9, 1e-9 * abs(v)):
+                    stale.append((title, key, cached, v))
+            elif isinstance(cached, str) and isinstance(v, str) and cached != v:
+                stale.append((title, key, cached, v))
+    if stale:
+        t, (r, c), cached, v = stale[0]
+        rep.add("cached values", t, cell_ref(r, c), v, cached, False,
+                f"{len(stale)} cached value(s) differ from the recomputed ones (first "
+                f"{t}!{cell_ref(r, c)}: stored {fmt(cached)}, recomputed {fmt(v)}): stale, or "
+                "edited by hand.", category="integrity", part=PART,
+                diagnosis="cached values edited or stale")
+    for sheet, ref, text in ctx.ev.external_refs:
+        rep.add("external reference", sheet, ref, None, text, False,
+                f"{sheet}!{ref} refers to another file ({text[:80]}); it was not opened and "
+                "evaluates to #REF!", category="integrity", part=PART)
+    if ctx.wb.external_links and not ctx.ev.external_refs:
+        rep.add("external links", None, None, None, len(ctx.wb.external_links), False,
+                f"the workbook links {len(ctx.wb.external_links)} other file(s) "
+                "(xl/externalLinks); they were not opened", category="integrity", part=PART)
