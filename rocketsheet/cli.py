@@ -1,7 +1,8 @@
 """The command line: thin wrappers over the library.
 
 Exit codes: 0 success (and, for validate, every check passed); 1 a validated workbook has
-failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated.
+failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated;
+3 an internal error of the validator (a bug).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import click
 
 from .params import THRUST_CUTOFFS, Inputs
 
-EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_BUG = 0, 1, 2, 3
 
 
 def _fail(message: str) -> "click.exceptions.Exit":
@@ -147,25 +148,45 @@ def tolerance_options(func):
 @click.argument("path", type=click.Path())
 @tolerance_options
 @click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
-def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json):
+@click.option("--parts", default=None,
+              help="Grade only these parts, comma-separated: simplified, numerical, "
+                   "fieldlog, fm, web, comparison (or 'all') [default: the five parts of the "
+                   "student template; comparison only when asked for].")
+@click.option("--weights", type=click.Path(dir_okay=False),
+              help="TOML file: a [weights] table of part weights, a [parts] table of the "
+                   "parts graded.")
+@click.option("--no-expected", "no_expected", is_flag=True,
+              help="Hide the expected values (a report returned before the deadline).")
+def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, as_json, parts, weights,
+             no_expected):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
-    evaluated.
+    evaluated, or a bad option; 3: an internal error of the validator (a bug).
     """
-    from . import report
-    from .grade import check_file
-    from .validate import Tolerances
-    rep, error = check_file(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
-                            convert_ods=convert_ods)
+    from .grading import Rubric, RubricError, load_rubric, parse_parts
+    from .grading.report import Tolerances, validation_json, validation_text
+    from .grading.run import InternalError, run_validate
+    try:
+        rubric = load_rubric(weights) if weights else Rubric()
+        if parts:
+            rubric = rubric.with_parts(parse_parts(parts))
+    except RubricError as e:
+        raise _fail(str(e)) from None
+    try:
+        rep, error = run_validate(path, engine, Tolerances(rel_tol, abs_tol, scheme_tol),
+                                  rubric, convert_ods=convert_ods)
+    except InternalError as e:
+        click.echo(f"Error: {e}", err=True)
+        raise click.exceptions.Exit(EXIT_BUG) from None
     if error:
         if as_json:
             click.echo(json.dumps({"file": path, "passed": False, "checks": [],
                                    "apogee_m": {"found": None, "expected": None},
-                                   "errors": [error]}, indent=2))
+                                   "warnings": [], "errors": [error]}, indent=2))
         raise _fail(error)
-    click.echo(json.dumps(report.validation_json(rep), indent=2) if as_json
-               else report.validation_text(rep))
+    click.echo(json.dumps(validation_json(rep, expected=not no_expected), indent=2)
+               if as_json else validation_text(rep, expected=not no_expected))
     raise click.exceptions.Exit(EXIT_OK if rep.passed else EXIT_FAILED)
 
 

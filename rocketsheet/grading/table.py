@@ -143,7 +143,11 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     # time: rises uniformly; referenced by the thrust test; or previous + constant
     rows_all = sorted({r for v in block.values() for r in v[1]})
     first, last = rows_all[0], rows_all[-1]
-    if first - 1 >= 1:
+    sd0 = wb.sheets[sheet]
+    if first - 1 >= 1 and not any(isinstance(sd0.constants.get((first - 1, c)), str)
+                                  for c in cols) and any(
+            (first - 1, c) in sd0.formulas or _isnum(sd0.constants.get((first - 1, c)))
+            for c in cols):
         first -= 1     # row 0 is often typed or written differently
     data_rows = list(range(first, last + 1))
     # trim leading rows without a number in the speed column

@@ -24,10 +24,14 @@ def find_cell(ctx, sheet: str | None, c: layout.Cell, extra=(), exclude_unit=Non
         return f
     if sheet is None:
         return None
-    for h in ctx.labels.find(sheet, label_patterns(c, extra), exclude_unit=exclude_unit):
-        if taken is None or (h.sheet, h.row, h.col) not in taken:
-            return h
-    return None
+    unit = c.unit.lower()
+    hits = [h for h in ctx.labels.find(sheet, label_patterns(c, extra), exclude_unit=exclude_unit)
+            if (taken is None or (h.sheet, h.row, h.col) not in taken)
+            and not (h.unit == "mph" and unit != "mph") and not (unit == "mph" and h.unit
+                                                                  not in ("mph", ""))]
+    si = {"kg": "kg", "m": "m", "seconds": "s", "s": "s"}.get(unit)
+    hits.sort(key=lambda h: 0 if h.unit == si else 1 if not h.unit else 2)
+    return hits[0] if hits else None
 
 
 def sheet_for(ctx, sheet_layout, title_words: tuple, avoid=()) -> str | None:
@@ -67,6 +71,9 @@ def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
             continue
         v = num(c.key)
         if v is not None:
+            u = found[c.key].unit
+            v = v / {"g": 1000.0, "cm": 100.0, "mm": 1000.0, "ms": 1000.0}.get(u, 1.0) \
+                if u in ("g", "cm", "mm", "ms") and c.unit in ("kg", "m", "s", "Seconds") else v
             ch[c.param] = abs(v) if c.param == "g_mps2" else v
     m0 = num("mo") if "mo" in vals else num("m0")
     if "rest_mass_kg" not in ch and m0 is not None:

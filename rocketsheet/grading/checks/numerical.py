@@ -134,7 +134,20 @@ class _Numerical:
 
     def inputs(self):
         si = RoleFinder(self.ctx, self.sheet, self.t).find()
-        p, missing, ch = to_inputs(si, self.base)
+        try:
+            p, missing, ch = to_inputs(si, self.base)
+        except InvalidInputs:
+            # a unit slip (21 for 0.021 kg) makes no flight: grade with the value meant,
+            # the input check names the slip
+            for key, r in si.roles.items():
+                for unit, factor in UNIT_MISTAKES.get(key, ()):
+                    ref = self._assigned(key)
+                    if r.value and ref and abs(r.value / (ref * factor) - 1) < 0.3:
+                        r.value = r.value / factor
+            try:
+                p, missing, ch = to_inputs(si, self.base)
+            except InvalidInputs as e:
+                return si, None, [f"inputs that describe a flight ({e})"]
         return si, p, missing
 
     def add(self, key, *args, **kw):
@@ -181,10 +194,6 @@ class _Numerical:
                     f"{title}: {INPUT_NAMES[key]}{where} is {fmt(r.value, unit)}; the "
                     f"assignment's value is {fmt(ref, unit)}. The sheet is checked against "
                     "its own value."))
-                self.rep.add(f"{title}: {INPUT_NAMES[key]} as assigned", r.found.sheet
-                             if r.found else None, r.found.ref if r.found else None, ref,
-                             r.value, False, self.rep.warnings[-1].message,
-                             category="plausibility", part="plausibility")
         sd = self.ctx.wb.sheets[self.t.sheet]
         has_formulas = any((r, c) in sd.formulas for r in self.t.rows[1:]
                            for c in self.t.columns.values())
@@ -586,6 +595,8 @@ class _Numerical:
                                                   self.checks.get(col), self.weights[key],
                                                   f"{label.lower()} cell")
                 continue
+            if key == "apogee_time" and f.unit == "ms" and is_num(expected):
+                expected, unit = expected * 1000.0, "ms"
             c = ctx.check_value(self.part, self.title, f.label or label, f, expected, unit,
                                 weight=self.weights[key],
                                 diagnoses=lambda a=attr: self.summary_diagnoses(a, full))

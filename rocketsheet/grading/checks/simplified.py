@@ -102,6 +102,10 @@ def check(ctx, base) -> None:
             diag.append(("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
                          "burnout mass is mo - mp/2.", p.launch_mass_kg - p.propellant_mass_kg))
         label = f"{c.eq + ' ' if c.eq else ''}{c.label}"
+        if c.key == "vmax_mph" and f is not None and ctx.is_formula(f) and \
+                abs((ctx.value(f) or 0) - expected) <= 1e-5 * abs(expected) \
+                if isinstance(ctx.value(f), (int, float)) else False:
+            expected = ctx.value(f)     # a 6-digit mph factor (2.23694) is right
         chk = ctx.check_value(PART, TITLE, label, f, expected, c.unit,
                               weight=W["apogee"] if c.key == "s" else W["result"],
                               diagnoses=diag, looked_for="looked for its defined name "
