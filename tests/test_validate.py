@@ -12,7 +12,15 @@ from handmade import team_workbook
 from rocketsheet import layout
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.presets import paper_scenario
-from rocketsheet.validate import validate
+from rocketsheet.grading import Rubric
+from rocketsheet.validate import validate as _validate
+
+#: the hand-made workbooks hold the numerical method only: grade that part
+NUMERICAL_ONLY = Rubric(parts=("numerical",))
+
+
+def validate(path, engine="auto", rubric=NUMERICAL_ONLY):
+    return _validate(path, engine, rubric=rubric)
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +30,7 @@ def key(tmp_path_factory):
 
 
 def test_key_passes(key):
-    rep = validate(key)
+    rep = validate(key, rubric=Rubric())
     assert rep.passed, [c.message for c in rep.failed]
     assert round(rep.apogee_found_m, 3) == 114.283 == round(rep.apogee_expected_m, 3)
     assert rep.score() == 100 and len(rep.checks) > 100
@@ -117,10 +125,11 @@ def _fill_template(path):
 
 def test_filled_student_template_passes(tmp_path):
     path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
-    rep = validate(path)
+    rep = validate(path, rubric=Rubric())
     assert not rep.passed                       # the empty template does not pass
     assert any("not programmed yet" in c.message for c in rep.failed)
-    rep = validate(_fill_template(path))
+    assert rep.score() < 5
+    rep = validate(_fill_template(path), rubric=Rubric())
     assert rep.passed, [c.message for c in rep.failed][:5]
     assert rep.programmer == "Team 7"
     assert round(rep.apogee_found_m, 3) == 114.283       # REFERENCE.md, 1.65 s, through
@@ -155,7 +164,7 @@ LAYOUTS = {
 
 MISTAKES = [
     # layout, workbook options, the words the diagnosis must contain
-    ("A", dict(mistakes=["feet"]), "in feet: the cell holds feet"),
+    ("A", dict(mistakes=["feet"]), "holds feet, not metres"),
     ("B", dict(mistakes=["drag_sign"]), "The drag has the wrong sign"),
     ("C", dict(mistakes=["diameter_as_radius"]), "diameter is used as the radius"),
     ("D", dict(mistakes=["no_mass_drop"]), "mass is not reduced at burnout"),
@@ -187,10 +196,16 @@ def test_handmade_layout_fails_with_diagnosis(tmp_path, name, options, words):
 def test_feet_message_reads_like_a_teaching_assistant(tmp_path):
     kw, title = LAYOUTS["A"]
     rep = validate(team_workbook(tmp_path / "a.xlsx", title=title, **kw, mistakes=["feet"]))
+    roots = rep.mistakes()
+    assert len(roots) == 1                      # one root cause, stated once
+    height = roots[0]
+    assert height.name == "Numerical: Height column" and height.cell == "G22"
+    assert height.message.endswith("0.26306 is 0.0801806 m in feet: the column holds feet, "
+                                   "not metres.")
+    # the apogee cell is wrong only because of the height column: summarised, not repeated
+    assert height.dependents == "Wrong only because of it: Apogee (Numerical!E3)."
     apogee = next(c for c in rep.failed if c.name == "Numerical: Apogee")
-    assert apogee.message == ("Apogee (Numerical!E3) is 374.945; expected 114.283 m. 374.945 is "
-                              "114.283 m in feet: the cell holds feet, not metres.")
-    assert apogee.cell == "E3" and apogee.sheet == "Numerical"
+    assert apogee.downstream and apogee.cell == "E3"
 
 
 def test_accumulated_time_gets_libreoffices_apogee(tmp_path):
@@ -224,8 +239,9 @@ def test_nonuniform_time_step(tmp_path):
     wb["Numerical"]["A60"] = "=A59+0.06"
     wb.save(path)
     rep = validate(path)
-    msg = next(c.message for c in rep.failed if c.name == "Numerical: uniform time step")
-    assert "Numerical!A60 is 0.06 s after the row above; Deltat is 0.05 s" in msg
+    [root] = rep.mistakes()
+    assert root.cell == "A60" and ("A60's formula differs from the rows above and below it "
+                                   "(=A59+0.06 instead of =A59+$B$13)") in root.message
 
 
 def test_error_value_names_its_cell_and_source(tmp_path):
@@ -234,9 +250,10 @@ def test_error_value_names_its_cell_and_source(tmp_path):
     wb["Numerical"]["B15"] = 0      # burn time 0: thrust = impulse / 0
     wb.save(path)
     rep = validate(path)
-    errors = [c for c in rep.failed if c.name == "error value"]
-    assert errors and errors[0].cell == "B16"
-    assert "#DIV/0!" in errors[0].message and "Numerical!B16" in errors[0].message
+    c = next(c for c in rep.failed if c.cell == "B16")
+    assert "#DIV/0!" in c.message and "Burn time (s) (B15) is 0, so B16 divides by zero" \
+        in c.message
+    assert c.dependents and "Speed" in c.dependents
 
 
 def test_cached_value_tampering_is_caught(tmp_path, key):
@@ -246,7 +263,7 @@ def test_cached_value_tampering_is_caught(tmp_path, key):
     path = tmp_path / "tampered.xlsx"
     shutil.copy(key, path)
     _tamper_cached(path, "B17", 0.5)        # Simplified!B17 is the first sheet's formula
-    rep = validate(path)
+    rep = validate(path, rubric=Rubric())
     c = next(c for c in rep.failed if c.name == "cached values")
     assert c.sheet == "Simplified" and c.cell == "B17"
     assert "stored 0.5, recomputed 0.246" in c.message and "edited by hand" in c.message
@@ -263,7 +280,7 @@ def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
                                    "message"}
     kw, title = LAYOUTS["B"]
     bad = team_workbook(tmp_path / "b.xlsx", title=title, **kw, mistakes=["drag_sign"])
-    r = run_cli("validate", str(bad))
+    r = run_cli("validate", str(bad), "--parts", "numerical")
     assert r.returncode == 1
     lines = r.stdout.splitlines()
     assert lines[0].startswith("b.xlsx: FAIL")
@@ -276,6 +293,7 @@ def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
 def test_tolerance_options(tmp_path):
     kw, title = LAYOUTS["A"]
     path = team_workbook(tmp_path / "c.xlsx", title=title, **kw, cutoff="<")
-    assert run_cli("validate", str(path)).returncode == 0
+    assert run_cli("validate", str(path), "--parts", "numerical").returncode == 0
     # 'before' is 4.1 % off the reference apogee: a 1 % scheme tolerance fails it
-    assert run_cli("validate", str(path), "--scheme-tol", "0.01").returncode == 1
+    assert run_cli("validate", str(path), "--parts", "numerical", "--scheme-tol",
+                   "0.01").returncode == 1

@@ -171,11 +171,14 @@ class RoleFinder:
         if th:
             parts = split_if(th[1])
             if parts:
-                cond, then, _ = parts
+                cond, then, other = parts
+                off_first = then.strip() in ("0", "0.0")   # IF(t > Bt, 0, T)
+                if off_first:
+                    then = other
                 if "<=" in cond or ">=" in cond:
-                    out.cutoff = "through"
+                    out.cutoff = "before" if off_first else "through"
                 elif "<" in cond or ">" in cond:
-                    out.cutoff = "before"
+                    out.cutoff = "through" if off_first else "before"
                 dt_f = roles["dt"].found if "dt" in roles and roles["dt"].found else None
                 dtk = (dt_f.sheet, dt_f.row, dt_f.col) if dt_f else None
                 bt = [x for x in self._outside(cond, th[0], t.columns["thrust"]) if x != dtk]
@@ -213,6 +216,8 @@ class RoleFinder:
             b = self._outside(other, rr[0], col)
             if len(a) == 1 and len(b) == 1:
                 va, vb = self._val(a[0]), self._val(b[0])
+                if va is not None and vb is not None and 0 < va < vb < 50:
+                    a, b, va, vb = b, a, vb, va        # IF(t > Bt, mb, mo)
                 if va is not None and vb is not None and 0 < vb <= va < 50:
                     set_role("m0", a[0])
                     set_role("mb", b[0])
@@ -287,7 +292,12 @@ class RoleFinder:
                 set_role("area", cell)
                 refs = formula.cell_refs(self.wb, cell[0], src)
                 if len(refs) == 1:
-                    set_role("diameter", refs[0])
+                    label, _ = self.ctx.labels.label_for(*refs[0])
+                    from .locate import words
+                    if re.search(r"\b(radius|radio|r)\b", words(label) if label else ""):
+                        set_role("radius", refs[0])
+                    else:
+                        set_role("diameter", refs[0])
                 continue
             if src:
                 cells.extend(formula.cell_refs(self.wb, cell[0], src))
@@ -363,6 +373,8 @@ def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):
         ch["propellant_mass_kg"] = launch - v("mb")
     if v("diameter") is not None:
         ch["diameter_m"] = v("diameter")
+    elif v("radius") is not None:
+        ch["diameter_m"] = 2 * v("radius")
     elif v("area") is not None and v("area") > 0:
         ch["diameter_m"] = 2 * math.sqrt(v("area") / math.pi)
     for key, param in (("rho", "air_density_kgm3"), ("cd", "drag_coefficient"),
@@ -376,7 +388,6 @@ def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):
         ch["total_impulse_ns"] = v("thrust") * ch["burn_time_s"]
     if "burn_time_s" not in ch and v("thrust") and "total_impulse_ns" in ch:
         ch["burn_time_s"] = ch["total_impulse_ns"] / v("thrust")
-    ch["thrust_cutoff"] = si.cutoff
     needed = {"total_impulse_ns": "the impulse (or the thrust)", "burn_time_s": "the burn time",
               "rest_mass_kg": "the launch mass", "propellant_mass_kg":
               "the propellant or burnout mass", "dt_s": "the time step Δt",

@@ -143,6 +143,7 @@ class _Numerical:
                 for unit, factor in UNIT_MISTAKES.get(key, ()):
                     ref = self._assigned(key)
                     if r.value and ref and abs(r.value / (ref * factor) - 1) < 0.3:
+                        r.original = r.value
                         r.value = r.value / factor
             try:
                 p, missing, ch = to_inputs(si, self.base)
@@ -164,11 +165,12 @@ class _Numerical:
         for key, r in si.roles.items():
             if key.startswith("_") or r.value is None:
                 continue
+            value = getattr(r, "original", r.value)
             for unit, factor in UNIT_MISTAKES.get(key, ()):
                 ref = self._assigned(key)
-                if ref and abs(r.value / (ref * factor) - 1) < 0.3 and r.found:
+                if ref and abs(value / (ref * factor) - 1) < 0.3 and r.found:
                     problems.append((r, f"{r.found.label or INPUT_NAMES.get(key, key)} "
-                                     f"({r.found.where}) is {fmt(r.value)}: that is the "
+                                     f"({r.found.where}) is {fmt(value)}: that is the "
                                      f"{INPUT_NAMES.get(key, key).lower()} in {unit}, entered in a "
                                      f"cell the formulas use as "
                                      f"{'kilograms' if unit == 'g' else 'metres' if unit in ('cm', 'mm', 'in') else 'seconds'}"
@@ -231,7 +233,7 @@ class _Numerical:
         out = []
         spec = (("m0", "Launch mass", p.launch_mass_kg, "kg", ("rest", "payload")),
                 ("mb", "Burnout mass", p.burnout_mass_kg, "kg", ("mp",)),
-                ("area", "Area", p.area_m2, "m^2", ("diameter",)),
+                ("area", "Area", p.area_m2, "m^2", ("diameter", "radius")),
                 ("thrust", "Thrust", p.thrust_n, "N", ("impulse",)))
         for key, label, expected, unit, sources in spec:
             r = si.roles.get(key)
@@ -244,7 +246,7 @@ class _Numerical:
                 diag.append(("The burnout mass of Figure 22 (mo - mp/2) is used: mass after "
                              "burnout should be mo - mp.",
                              p.launch_mass_kg - p.propellant_mass_kg / 2))
-            if key == "area":
+            if key == "area" and "radius" not in si.roles:
                 diag.append(("The diameter is used as the radius: the area is 4 times too "
                              "large.", math.pi * p.diameter_m ** 2))
             c = self.ctx.check_value(self.part, self.title, r.found.label or label, r.found,
@@ -469,6 +471,8 @@ class _Numerical:
                 diag = (f"the time step is not uniform: {where} is {fmt(v - vals[i - 1])} s "
                         f"after the row above; Deltat is {fmt(p.dt_s)} s")
         if diag is None:
+            diag = _factor(vals, expected, unit, bad)
+        if diag is None:
             m = match_mistake(vals, expected, mistakes(), attr, ctx.tol)
             if m is not None:
                 diag = m.text
@@ -684,16 +688,16 @@ class _Numerical:
                         if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
                             for k, cc in t.columns.items():
                                 if cc == ref.c1 and k in colmap and colmap[k] not in out:
-                                    lab, _ = ctx.labels.label_for(s, r, c)
-                                    out[colmap[k]] = Found(s, r, c, "role", lab)
+                                    lab, un = ctx.labels.label_for(s, r, c)
+                                    out[colmap[k]] = Found(s, r, c, "role", lab, un)
                 if "apogee" in out and "apogee_time" not in out and re.search(
                         r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", text, re.I) and \
                         "time" in t.columns:
                     cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
                             t.sheet}
                     if t.columns["time"] in cols:
-                        lab, _ = ctx.labels.label_for(s, r, c)
-                        out["apogee_time"] = Found(s, r, c, "role", lab)
+                        lab, un = ctx.labels.label_for(s, r, c)
+                        out["apogee_time"] = Found(s, r, c, "role", lab, un)
         heads = t.header_cells()
         ctx.labels.headers.setdefault(t.sheet, set()).update(heads)
         tcells = {(r, c) for r in t.rows for c in t.columns.values()}
@@ -708,6 +712,23 @@ class _Numerical:
                     out[key] = hits[0]
                     break
         return out
+
+
+def _factor(vals, expected, unit, bad):
+    """A column that is the reference times a unit factor (feet, mph) at every wrong row."""
+    ratios = [vals[i] / float(expected[i]) for i in bad if i < len(expected) and is_num(vals[i])
+              and abs(float(expected[i])) > 1e-9]
+    if len(ratios) < 3:
+        return None
+    for factor, text in ((3.28084, "the column holds feet, not metres"),
+                         (2.23694, "the column holds mph, not m/s"),
+                         (-1.0, "the sign is reversed")):
+        if all(abs(r / factor - 1) < 1e-4 for r in ratios):
+            if factor > 0 and unit not in ("m", "m/s"):
+                continue
+            return f"{fmt(vals[bad[0]])} is {fmt(float(expected[bad[0]]), unit)} in " \
+                f"{'feet' if factor > 3 else 'mph'}: {text}" if factor > 0 else text.capitalize()
+    return None
 
 
 SI_OF = {"diameter": "m", "mp": "kg", "m0": "kg", "mb": "kg", "rest": "kg", "payload": "kg"}
