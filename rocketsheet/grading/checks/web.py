@@ -54,7 +54,12 @@ class _Web(_Numerical):
         return None, p, missing
 
     def input_checks(self, si, p, missing):
-        if missing or p is None:
+        sd = self.ctx.wb.sheets[self.t.sheet]
+        if not any((r, c) in sd.formulas for r in self.t.rows[1:]
+                   for c in self.t.columns.values()):
+            self.add("inputs", f"{TITLE}: inputs", self.sheet, None, None, None, False,
+                     "no formula of the table reads the inputs yet: not programmed yet.")
+        elif missing or p is None:
             self.add("inputs", f"{TITLE}: inputs", self.sheet, None, None, None, False,
                      f"could not read {', '.join(missing)} on sheet {self.sheet!r}; the "
                      "assignment's values were used.")

@@ -1,0 +1,119 @@
+"""The fixed rubric: missing work is failed, never dropped; scores are monotone in the work."""
+
+from __future__ import annotations
+
+import json
+import random
+
+import pytest
+from click.testing import CliRunner
+from openpyxl import load_workbook
+
+from rocketsheet import cli as cli_module
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.grading import DEFAULT_WEIGHTS, Rubric, load_rubric, parse_parts, validate
+from rocketsheet.presets import paper_scenario
+
+#: the sheets of each part, as the key names them
+SHEETS = {"simplified": "Simplified", "numerical": "Numerical", "fieldlog": "Field Log",
+          "fm": "Fehskens-Malewicki", "web": "Web Numerical"}
+
+
+@pytest.fixture(scope="module")
+def key(tmp_path_factory):
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("r") / "key.xlsx")
+
+
+def _delete(src, dst, cells):
+    wb = load_workbook(src)
+    for sheet, ref in cells:
+        wb[sheet][ref] = None
+    wb.save(dst)
+    return dst
+
+
+def _formula_cells(path, sheet=None):
+    wb = load_workbook(path)
+    out = []
+    for ws in wb.worksheets:
+        if sheet and ws.title != sheet:
+            continue
+        for row in ws.iter_rows():
+            for c in row:
+                if isinstance(c.value, str) and c.value.startswith("="):
+                    out.append((ws.title, c.coordinate))
+    return out
+
+
+def test_default_weights_sum_to_100_and_favour_the_numerical_method():
+    parts = Rubric().parts
+    assert sum(DEFAULT_WEIGHTS[p] for p in parts) == 100
+    assert DEFAULT_WEIGHTS["numerical"] == max(DEFAULT_WEIGHTS.values())
+    assert DEFAULT_WEIGHTS["fieldlog"] <= 5
+
+
+def test_key_minus_one_part_loses_exactly_that_parts_weight(key, tmp_path):
+    assert validate(key).score() == 100
+    for part, sheet in SHEETS.items():
+        path = _delete(key, tmp_path / f"no-{part}.xlsx", _formula_cells(key, sheet))
+        rep = validate(path)
+        assert rep.score() == pytest.approx(100 - DEFAULT_WEIGHTS[part], abs=0.05), part
+        assert not rep.passed
+
+
+def test_removing_work_never_raises_the_score(key, tmp_path):
+    """Random deletions of the key's formula cells, in a chain: each step's score is at most
+    the previous one."""
+    rng = random.Random(9)
+    cells = _formula_cells(key)
+    rng.shuffle(cells)
+    path, previous = key, 100.0
+    for step in range(5):
+        chunk = cells[step * 40:(step + 1) * 40] if step < 4 else cells[160:400]
+        path = _delete(path, tmp_path / f"step{step}.xlsx", chunk)
+        score = validate(path).score()
+        assert score <= previous, (step, score, previous)
+        previous = score
+    assert previous < 100
+
+
+def test_parts_option_and_parts_table(key, tmp_path):
+    assert parse_parts("numerical,simplified") == ("simplified", "numerical")
+    assert parse_parts("Fehskens-Malewicki") == ("fm",)
+    w = tmp_path / "w.toml"
+    w.write_text("[parts]\nnumerical = 60\nsimplified = true\n")
+    r = load_rubric(w)
+    assert r.parts == ("simplified", "numerical") and r.weight["numerical"] == 60
+    runner = CliRunner()
+    res = runner.invoke(cli_module.cli, ["validate", str(key), "--parts", "numerical",
+                                         "--json"])
+    assert res.exit_code == 0, res.output
+    d = json.loads(res.output)
+    assert set(d["parts"]) == {"numerical"} and d["score"] == 100
+    assert {c["part"] for c in d["checks"]} <= {"numerical", "integrity"}
+    res = runner.invoke(cli_module.cli, ["validate", str(key), "--parts", "bogus"])
+    assert res.exit_code == 2 and "unknown part 'bogus'" in res.output
+
+
+def test_no_expected_hides_the_answers(key, tmp_path):
+    cells = [("Numerical", "I9")]
+    path = _delete(key, tmp_path / "noapogee.xlsx", cells)
+    runner = CliRunner()
+    res = runner.invoke(cli_module.cli, ["validate", str(path), "--no-expected", "--parts",
+                                         "numerical"])
+    assert res.exit_code == 1
+    assert "114.283" not in res.output and "expected" not in res.output.split("\n", 1)[1]
+    res = runner.invoke(cli_module.cli, ["validate", str(path), "--parts", "numerical"])
+    assert "expected 114.283 m" in res.output
+
+
+def test_an_exception_inside_the_validator_is_exit_3(key, monkeypatch):
+    import rocketsheet.grading.run as run
+
+    def boom(*a, **k):
+        raise KeyError("oops")
+    monkeypatch.setattr(run, "validate", boom)
+    res = CliRunner().invoke(cli_module.cli, ["validate", str(key)])
+    assert res.exit_code == 3
+    assert "key.xlsx: internal error in the validator (KeyError" in res.output
