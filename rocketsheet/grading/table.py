@@ -277,6 +277,8 @@ def read_headers(wb: WorkbookData, table: FoundTable, kind: str = "numerical") -
             table.headers[key] = texts[c].strip()
             table.units[key] = normalise(texts[c])[1]
     taken = set(table.columns.values())
+    lo, hi = min(taken) - 2, max(taken) + 2
+    texts = {c: v for c, v in texts.items() if lo <= c <= hi}
     keys = ("step", "time", "thrust", "drag", "mass", "net", "acc", "speed",
             "alt" if kind == "web" else "height", "rho" if kind == "web" else "feet")
     for c, text in sorted(texts.items()):

@@ -49,12 +49,15 @@ def sheet_for(ctx, sheet_layout, title_words: tuple, avoid=()) -> str | None:
 
 
 def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
-                needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg")):
-    """(Inputs or None, found cells, missing labels) as the sheet holds them."""
+                needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg"), roles=None):
+    """(Inputs or None, found cells, missing labels) as the sheet holds them: cells found by
+    their role in the formulas (``roles``) first, then by name and label."""
     extra = extra or {}
-    found: dict[str, Found] = {}
-    taken: set = set()
+    found: dict[str, Found] = dict(roles or {})
+    taken: set = {(f.sheet, f.row, f.col) for f in found.values()}
     for c in sheet_layout.cells:
+        if c.key in found:
+            continue
         f = find_cell(ctx, sheet, c, extra.get(c.key, ()),
                       exclude_unit="ft" if c.unit not in ("ft", "feet") else None, taken=taken)
         if f is not None:

@@ -9,11 +9,13 @@ functions do.
 from __future__ import annotations
 
 import math
+import re
 
 from ... import layout
 from ...fieldlog import COLUMNS as LOG_COLUMNS
 from ...fieldlog import column_stats
-from .. import rubric
+from .. import formula, rubric
+from ..locate import words
 from ..report import is_num
 from .common import sheet_for
 
@@ -25,7 +27,13 @@ def check(ctx, base) -> None:
     W = rubric.FIELDLOG_CHECKS["statistic"]
     rep = ctx.report
     sheet = sheet_for(ctx, None, ("field log", "field data", "launch data", "table 1",
-                                  "flight log"))
+                                  "flight log", "flight data", "datos de vuelo", "datos",
+                                  "launches", "log"))
+    if sheet is None:
+        counts = {t: len(_stat_cells(ctx, t)) for t in ctx.wb.sheets}
+        best = max(counts, key=counts.get) if counts else None
+        if best is not None and counts[best] >= 5:
+            sheet = best
     if sheet is None:
         for key, label, unit in LOG_COLUMNS:
             f = ctx.labels.by_name(layout.field_log_name(key, "mean"))
@@ -43,10 +51,20 @@ def check(ctx, base) -> None:
             c.downstream = i > 0
         return
     sd = ctx.wb.sheets[sheet]
+    by_formula = _stat_cells(ctx, sheet)
     for key, label, unit, stat, attr in slots:
         f = ctx.labels.by_name(layout.field_log_name(key, attr))
         if f is not None and f.sheet != sheet:
             f = None
+        if f is None and (key, attr) in by_formula:
+            f, values = by_formula[(key, attr)]
+            expected = getattr(column_stats(values), attr)
+            if isinstance(expected, float) and not math.isfinite(expected):
+                expected = None
+            ctx.check_value(PART, TITLE, f"{label} {stat.lower()}", f,
+                            float(expected) if expected is not None else None,
+                            "" if attr == "count" else unit, weight=W)
+            continue
         if f is None:
             rep.add(f"{TITLE}: {label} {stat.lower()}", sheet, None, None, None, False,
                     f"{label} {stat.lower()}: not found (looked for the defined name "
@@ -78,4 +96,77 @@ def _data(ctx, sheet, sd, f) -> list[float]:
             v = ctx.ev.get(sheet, r, f.col)
         if is_num(v):
             out.append(float(v))
+    return out
+
+
+_STAT = re.compile(r"^=\s*(COUNT|AVERAGE|STDEV|STDEV\.S|STDEVA|MIN|MAX)\s*\((.*)\)\s*$", re.I)
+_ATTR = {"COUNT": "count", "AVERAGE": "mean", "STDEV": "stdev", "STDEV.S": "stdev",
+         "STDEVA": "stdev", "MIN": "minimum", "MAX": "maximum"}
+
+
+def _quantity(text: str):
+    """The Table 1 column a header names ("Apogee (m)", "Max. speed")."""
+    w = words(text)
+    best = None
+    for key, label, unit in LOG_COLUMNS:
+        lw = words(label)
+        if w == lw or w.startswith(lw) or (lw in w and len(lw) > 6):
+            if best is None or len(lw) > best[0]:
+                best = (len(lw), key)
+    return best[1] if best else None
+
+
+def _stat_cells(ctx, sheet) -> dict:
+    """{(column key, statistic): (Found, data values)} from the sheet's own statistic
+    formulas; the data line is the whole row or column from its header to the statistics,
+    whatever range the formula itself covers."""
+    from ..locate import Found
+    sd = ctx.wb.sheets[sheet]
+    out = {}
+    stats = []
+    for (r, c), text in sd.formulas.items():
+        m = _STAT.match(text)
+        if not m:
+            continue
+        rs = [x for x in formula.refs(ctx.wb, sheet, m.group(2)) if not x.is_cell]
+        if len(rs) != 1 or rs[0].sheet != sheet:
+            continue
+        stats.append((r, c, _ATTR[m.group(1).upper()], rs[0]))
+    stat_rows = {r for r, c, _, _ in stats}
+    stat_cols = {c for r, c, _, _ in stats}
+    for r, c, attr, rg in stats:
+        if rg.c1 == rg.c2:          # a column of data
+            col = rg.c1
+            head = None
+            for hr in range(rg.r1 - 1, 0, -1):
+                v = sd.constants.get((hr, col))
+                if isinstance(v, str) and v.strip() and _quantity(v):
+                    head = (hr, v)
+                    break
+            if head is None:
+                continue
+            bottom = min([x for x in stat_rows if x > head[0]] or [r])
+            cells = [(x, col) for x in range(head[0] + 1, bottom)]
+        else:                       # a row of data (Table 1 transposed)
+            row = rg.r1
+            head = None
+            for hc in range(rg.c1 - 1, 0, -1):
+                v = sd.constants.get((row, hc))
+                if isinstance(v, str) and v.strip() and _quantity(v):
+                    head = (hc, v)
+                    break
+            if head is None:
+                continue
+            right = min([x for x in stat_cols if x > head[0]] or [c])
+            cells = [(row, x) for x in range(head[0] + 1, right)]
+        key = _quantity(head[1])
+        values = []
+        for (rr, cc) in cells:
+            v = ctx.ev.get(sheet, rr, cc) if (rr, cc) in sd.formulas else \
+                sd.constants.get((rr, cc))
+            if is_num(v):
+                values.append(float(v))
+        if (key, attr) not in out:
+            lab, un = ctx.labels.label_for(sheet, r, c)
+            out[(key, attr)] = (Found(sheet, r, c, "role", lab, un), values)
     return out

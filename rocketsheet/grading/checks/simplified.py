@@ -8,6 +8,7 @@ downstream of it, so the first wrong equation is the one mistake named.
 from __future__ import annotations
 
 import dataclasses
+import re
 
 from ... import layout, solver
 from ...units import MPH_PER_MPS_FIGURE22
@@ -46,8 +47,11 @@ def check(ctx, base) -> None:
     L = layout.SIMPLIFIED
     W = rubric.SIMPLIFIED_CHECKS
     rep = ctx.report
+    s_sheet, roles = by_structure(ctx)
     sheet = sheet_for(ctx, L, ("simplified", "simple", "analytical", "method 1"),
                       avoid=("numerical analytical",))
+    if s_sheet is not None and (sheet is None or ctx.labels.by_name("Apogee_Simplified") is None):
+        sheet = s_sheet
     results = [c for c in L.results() if c.result is not None]
     if sheet is None:
         sheet = _by_content(ctx, base)
@@ -64,7 +68,7 @@ def check(ctx, base) -> None:
                 "not checked: no Simplified sheet.", category=PART, part=PART,
                 weight=W["inputs"]).downstream = True
         return
-    p, found, missing = read_inputs(ctx, sheet, L, base, EXTRA,
+    p, found, missing = read_inputs(ctx, sheet, L, base, EXTRA, roles=roles,
                                     needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg",
                                             "propellant_mass_kg", "g_mps2", "drag_factor_d"))
     if p is None or missing:
@@ -153,3 +157,96 @@ def _by_content(ctx, base):
         if n >= 2 and (best is None or n > best[0]):
             best = (n, t)
     return best[1] if best else None
+
+
+def _refs(ctx, sheet, r, c):
+    text = ctx.wb.sheets[sheet].formulas.get((r, c))
+    return (text or "", formula.cell_refs(ctx.wb, sheet, text) if text else [])
+
+
+def by_structure(ctx) -> tuple[str | None, dict]:
+    """Figure 22's cells by the chain of its formulas, whatever their labels: Sc is the cell
+    holding Vmax^2/(2 g); Vav halves Vmax; Sb = Vav x Bt; St = Sb + Sc; S = St x d; Vmax reads
+    the thrust T = I/Bt and the weight W = mb x g; mb = mo - mp/2."""
+    from ..locate import Found
+    for sheet, sd in ctx.wb.sheets.items():
+        for (r, c), text in sd.formulas.items():
+            t = formula.strip_strings(text).replace(" ", "")
+            if "^2" not in t or "2*" not in t:
+                continue
+            _, refs = _refs(ctx, sheet, r, c)
+            if len(refs) != 2:
+                continue
+            m = re.search(r"(\$?[A-Za-z]{1,3}\$?\d+)\)?\^2", t)
+            if not m:
+                continue
+            vm = formula.cell_refs(ctx.wb, sheet, "=" + m.group(1))
+            if not vm:
+                continue
+            vmax = vm[0]
+            g = next(x for x in refs if x != vmax) if any(x != vmax for x in refs) else None
+            vtext, vrefs = _refs(ctx, *vmax)
+            if len(vrefs) < 3 or "-1" not in vtext.replace(" ", ""):
+                continue
+            cells = {"sc": (sheet, r, c), "vmax": vmax, "g": g}
+            rest = [x for x in vrefs if x != g]
+            for x in rest:
+                xt, xr = _refs(ctx, *x)
+                if xt and g in xr and len(xr) == 2:
+                    cells["wb"] = x
+                    cells["mb"] = next(y for y in xr if y != g)
+                elif xt and "/" in xt and len(xr) == 2:
+                    cells["thrust"] = x
+                elif not xt:
+                    cells["burn_time"] = x
+            if "thrust" in cells:
+                _, tr = _refs(ctx, *cells["thrust"])
+                bt = cells.get("burn_time")
+                if bt in tr:
+                    cells["impulse"] = next(y for y in tr if y != bt)
+            if "mb" in cells:
+                mt, mr = _refs(ctx, *cells["mb"])
+                if len(mr) == 2:
+                    cells["mo"], cells["mp"] = mr[0], mr[1]
+                    ot, orf = _refs(ctx, *cells["mo"])
+                    if ot and len(orf) == 2 and "+" in ot:
+                        cells["model_mass"], cells["payload"] = orf
+            # the cells that read Vmax, Vav, Sb, Sc, St
+            readers = {}
+            for s2, sd2 in ctx.wb.sheets.items():
+                for (r2, c2), t2 in sd2.formulas.items():
+                    for x in formula.cell_refs(ctx.wb, s2, t2):
+                        readers.setdefault(x, []).append((s2, r2, c2))
+            for x in readers.get(vmax, []):
+                xt, xr = _refs(ctx, *x)
+                if x == cells["sc"] or len(xr) != 1:
+                    continue
+                v = ctx.ev.get(*x)
+                vv = ctx.ev.get(*vmax)
+                if isinstance(v, (int, float)) and isinstance(vv, (int, float)) and vv:
+                    if abs(v / vv - 0.5) < 1e-9:
+                        cells["vav"] = x
+                    elif abs(v / vv - 2.237) < 0.02 or abs(v / vv - 2.25) < 1e-9:
+                        cells["vmax_mph"] = x
+            if "vav" in cells:
+                for x in readers.get(cells["vav"], []):
+                    cells.setdefault("sb", x)
+            if "sb" in cells:
+                for x in readers.get(cells["sb"], []):
+                    if x in readers.get(cells["sc"], []):
+                        cells["st"] = x
+            if "st" in cells:
+                for x in readers.get(cells["st"], []):
+                    xt, xr = _refs(ctx, *x)
+                    if "*" in xt and len(xr) == 2:
+                        cells["s"] = x
+                        cells["d"] = next(y for y in xr if y != cells["st"])
+                        break
+            out = {}
+            for k, x in cells.items():
+                if x is None:
+                    continue
+                lab, un = ctx.labels.label_for(*x)
+                out[k] = Found(x[0], x[1], x[2], "role", lab, un)
+            return sheet, out
+    return None, {}
