@@ -14,6 +14,8 @@ class Context:
         self.labels = Labels(wb)
         self.tables: dict = {}          #: (sheet, kind) -> FoundTable | None
         self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
+        self.apogees: dict = {}         #: part -> Found of the apogee cell it checked
+        self.input_cells: dict = {}     #: (sheet, row, col) -> input role (numerical part)
 
     def value(self, f: Found | None):
         if f is None:

@@ -79,6 +79,12 @@ def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
                 if u in ("g", "cm", "mm", "ms") and c.unit in ("kg", "m", "s", "Seconds") else v
             ch[c.param] = abs(v) if c.param == "g_mps2" else v
     m0 = num("mo") if "mo" in vals else num("m0")
+    if m0 is not None and m0 > 0 and "rest_mass_kg" in ch and abs(
+            ch["rest_mass_kg"] + ch.get("payload_mass_kg", 0.0) - m0) > 1e-9 * m0 and \
+            not _is_sum_of(ctx, found.get("mo") or found.get("m0"), found):
+        # the launch mass cell adds more than the rest mass and payload found (Figure 31's
+        # dry mass + casing + propellant): it is the launch mass
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = m0, 0.0
     if "rest_mass_kg" not in ch and m0 is not None:
         ch["rest_mass_kg"], ch["payload_mass_kg"] = m0, 0.0
     elif "rest_mass_kg" in ch and "payload_mass_kg" not in ch:
@@ -112,3 +118,17 @@ def given_as_input(sheet_layout, c, found: dict) -> bool:
     keys = {x.key for x in sheet_layout.cells}
     sources = [k for k in re.findall(r"\{(\w+)\}", c.formula) if k in keys]
     return any(k not in found for k in sources)
+
+
+def _is_sum_of(ctx, f, found) -> bool:
+    """Is the launch-mass cell a formula over the rest-mass and payload cells found?"""
+    if f is None:
+        return False
+    text = ctx.formula_text(f)
+    if not text:
+        return False
+    from .. import formula
+    refs = set(formula.cell_refs(ctx.wb, f.sheet, text))
+    want = {(x.sheet, x.row, x.col) for k, x in found.items()
+            if k in ("m_rest", "model_mass", "payload")}
+    return bool(want) and want <= refs and len(refs) == len(want)

@@ -17,7 +17,8 @@ TITLE = "Comparison"
 def check(ctx, base) -> None:
     W = rubric.COMPARISON_CHECKS["row"]
     rep = ctx.report
-    sheet = sheet_for(ctx, None, ("comparison", "table 2", "summary", "results"))
+    sheet = sheet_for(ctx, None, ("comparison", "comparacion", "table 2", "tabla 2",
+                                  "summary", "results", "resumen"))
     rows = layout.COMPARISON_ROWS
     if sheet is None:
         for i, (label, name, *_) in enumerate(rows):
@@ -28,8 +29,10 @@ def check(ctx, base) -> None:
             c.downstream = i > 0
         return
     sd = ctx.wb.sheets[sheet]
+    parts = {"Apogee_Simplified": "simplified", "Apogee_Numerical": "numerical",
+             "Apogee_FM": "fm", "Apogee_Web": "web"}
     for label, name, *_ in rows:
-        target = ctx.labels.by_name(name)
+        target = ctx.apogees.get(parts[name]) or ctx.labels.by_name(name)
         cell = None
         for (r, c), text in sorted(sd.formulas.items()):
             if target is None:

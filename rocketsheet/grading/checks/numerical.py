@@ -292,6 +292,9 @@ class _Numerical:
         si, p, missing = self.inputs()
         if p is None:
             p = self.base
+        if si is not None:
+            ctx.input_cells = {(r.found.sheet, r.found.row, r.found.col): k
+                               for k, r in si.roles.items() if r.found and not k.startswith("_")}
         self.input_checks(si, p, missing)
         params = self.parameter_checks(si, p)
         rows = len(t.rows)
@@ -582,6 +585,8 @@ class _Numerical:
             f = cells.get(key)
             expected = getattr(full, attr) if not scheme else getattr(
                 getattr(self, "scheme_full", full), attr)
+            if key == "apogee" and f is not None:
+                ctx.apogees[self.part] = f
             if key == "apogee" and self.kind == "numerical":
                 rep.apogee_expected_m = full.apogee_m
                 rep.apogee_found_m = self.shown_apogee(f)

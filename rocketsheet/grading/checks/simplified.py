@@ -110,6 +110,8 @@ def check(ctx, base) -> None:
                 abs((ctx.value(f) or 0) - expected) <= 1e-5 * abs(expected) \
                 if isinstance(ctx.value(f), (int, float)) else False:
             expected = ctx.value(f)     # a 6-digit mph factor (2.23694) is right
+        if c.key == "s" and f is not None:
+            ctx.apogees[PART] = f
         chk = ctx.check_value(PART, TITLE, label, f, expected, c.unit,
                               weight=W["apogee"] if c.key == "s" else W["result"],
                               diagnoses=diag, looked_for="looked for its defined name "
