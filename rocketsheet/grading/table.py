@@ -208,7 +208,8 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
         reads = {(cc, dr) for cc, dr in inside}
         if "time" in keys and (keys["time"], 0) in reads and re.search(r"IF\s*\(", text, re.I) \
                 and "thrust" not in keys and ("mass" not in keys or keys.get("mass") != c):
-            if "mass" not in keys and _two_levels_mass(ev, sheet, c, data_rows):
+            if "mass" not in keys and "*" not in text and \
+                    _two_levels_mass(ev, sheet, c, data_rows):
                 keys["mass"] = c
             else:
                 keys["thrust"] = c
@@ -226,7 +227,8 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     # mass as a column the net force reads, when acceleration read only net
     if "mass" not in keys and "net" in keys and keys["net"] in info:
         for cc, dr in info[keys["net"]][0]:
-            if dr == 0 and cc not in keys.values() and _two_levels_mass(ev, sheet, cc, data_rows):
+            if dr == 0 and cc not in keys.values() and "*" not in info.get(cc, ("", "", ""))[2] \
+                    and _two_levels_mass(ev, sheet, cc, data_rows):
                 keys["mass"] = cc
     if "net" in keys and "thrust" not in keys and keys["net"] in info:
         for cc, dr in info[keys["net"]][0]:

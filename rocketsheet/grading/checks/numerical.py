@@ -134,6 +134,13 @@ class _Numerical:
 
     def inputs(self):
         si = RoleFinder(self.ctx, self.sheet, self.t).find()
+        for key, r in si.roles.items():
+            for unit, factor in UNIT_MISTAKES.get(key, ()):
+                ref = self._assigned(key)
+                if r.value and ref and r.found and abs(r.value / (ref * factor) - 1) < 0.3:
+                    r.original = r.value          # grade with the value meant; the input
+                    r.value = r.value / factor    # check names the slip
+                    break
         try:
             p, missing, ch = to_inputs(si, self.base)
         except InvalidInputs:
@@ -315,8 +322,14 @@ class _Numerical:
                 bad = list(range(max(limit, 3)))      # an empty table: nothing programmed
                 vals = vals + [None] * (len(bad) - len(vals))
             results[key] = (bad, vals, attr, unit, label)
-        # root causes: parameter cells first, then columns by first bad row, in dependency order
+        # root causes: an input in the wrong unit, then parameter cells, then columns by first
+        # bad row, in dependency order
         roots = [c for _, _, c in params if not c.passed]
+        inp = self.checks.get("inputs")
+        if inp is not None and not inp.passed and inp.diagnosis:
+            for c in roots:
+                link(inp, c, f"{c.name.split(': ', 1)[-1]} ({c.sheet}!{c.cell})")
+            roots = [inp]
         col_checks = {}
         order = [k for k, *_ in self.columns]
         failing = sorted((b[0], order.index(k), k) for k, (b, *_ ) in results.items() if b)
@@ -360,6 +373,10 @@ class _Numerical:
                                                    f"{label.lower()} column")
         self.hardcoded()
         self.reaches_apogee(full, ref)
+        owner = roots[0] if roots else (first_root[1] if first_root else None)
+        pending = getattr(self, "_pending_downstream", None)
+        if pending is not None and owner is not None:
+            link(owner, pending, "the table never reaching apogee")
         self.summary(full, scheme_ref, scheme, results, first_root, roots)
 
     def reference(self, p, rows):
@@ -545,6 +562,15 @@ class _Numerical:
         last = t.rows[-1]
         from ...refs import cell_ref
         at = cell_ref(last, t.columns["speed"])
+        if need and len(t.rows) >= need:
+            # long enough for the reference flight: the speed stays positive because of a
+            # mistake upstream, which is reported as the cause
+            c = self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
+                         "a negative speed", speeds[-1], False,
+                         f"the speed never turns negative within the table ({len(t.rows)} "
+                         f"rows; the reference flight needs {need}).")
+            self._pending_downstream = c
+            return
         more = (f"; it needs {need} rows (the reference apogee is "
                 f"{fmt(full.apogee_m, 'm')} at {fmt(full.apogee_time_s, 's')})") if need else ""
         self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
@@ -630,6 +656,11 @@ class _Numerical:
     def summary_root(self, key, c, f, col, results, first_root, roots):
         """A wrong summary cell that only reflects a wrong table column (or a short table)."""
         v = self.ctx.value(f)
+        if isinstance(v, XlErr) and (roots or first_root):
+            owner = roots[0] if roots else first_root[1]
+            if owner is not c:
+                link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell}, {v})")
+            return
         if col not in self.t.columns:
             return
         vals = [x for x in self.values(col) if is_num(x)]
