@@ -68,8 +68,23 @@ def _raw_refs(text: str) -> tuple:
     return tuple(out)
 
 
+_CACHE: dict = {}
+
+
 def refs(wb: WorkbookData, sheet: str, text: str) -> list[Ref]:
     """Every cell or range ``text`` (a formula on ``sheet``) refers to, names resolved."""
+    key = (id(wb), sheet, text)
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0] is wb:
+        return hit[1]
+    if len(_CACHE) > 200_000:
+        _CACHE.clear()
+    out = _refs(wb, sheet, text)
+    _CACHE[key] = (wb, out)
+    return out
+
+
+def _refs(wb: WorkbookData, sheet: str, text: str) -> list[Ref]:
     out: list[Ref] = []
     spans = []
     for sh, c1, r1, c2, r2, a, b in _raw_refs(text):

@@ -12,6 +12,7 @@ found here confirm them and find the cells no formula structure identifies.
 
 from __future__ import annotations
 
+import functools
 import re
 import unicodedata
 from dataclasses import dataclass
@@ -45,6 +46,7 @@ def _plain(text: str) -> str:
     return "".join(ch for ch in t if not unicodedata.combining(ch))
 
 
+@functools.lru_cache(maxsize=65536)
 def unit_of(text: str) -> str:
     """The canonical unit a text names ("(kg)", "N-sec", "m/s^2"), or ''."""
     t = _plain(text).strip().lower()
@@ -53,6 +55,7 @@ def unit_of(text: str) -> str:
     return _UNIT_WORDS.get(t, _UNIT_WORDS.get(t.replace(" ", ""), ""))
 
 
+@functools.lru_cache(maxsize=65536)
 def is_unit_text(text: str) -> bool:
     t = _plain(text).strip().lower().strip("()[] ")
     t = re.sub(r"\s+", " ", t)
@@ -60,6 +63,7 @@ def is_unit_text(text: str) -> bool:
             "metric", "amount", "value", "valor", "no unit", "dimensionless", "none"))
 
 
+@functools.lru_cache(maxsize=65536)
 def normalise(text: str) -> tuple[str, str]:
     """(words, unit) of a label: 'Apogee (Feet)' -> ('apogee', 'ft')."""
     t = _plain(text).strip().lower()

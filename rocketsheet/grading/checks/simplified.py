@@ -214,11 +214,7 @@ def by_structure(ctx) -> tuple[str | None, dict]:
                     if ot and len(orf) == 2 and "+" in ot:
                         cells["model_mass"], cells["payload"] = orf
             # the cells that read Vmax, Vav, Sb, Sc, St
-            readers = {}
-            for s2, sd2 in ctx.wb.sheets.items():
-                for (r2, c2), t2 in sd2.formulas.items():
-                    for x in formula.cell_refs(ctx.wb, s2, t2):
-                        readers.setdefault(x, []).append((s2, r2, c2))
+            readers = _readers(ctx, sheet)
             for x in readers.get(vmax, []):
                 xt, xr = _refs(ctx, *x)
                 if x == cells["sc"] or len(xr) != 1:
@@ -252,3 +248,15 @@ def by_structure(ctx) -> tuple[str | None, dict]:
                 out[k] = Found(x[0], x[1], x[2], "role", lab, un)
             return sheet, out
     return None, {}
+
+
+def _readers(ctx, sheet) -> dict:
+    """cell -> the formula cells of ``sheet`` that read it (built once per sheet)."""
+    cache = ctx.__dict__.setdefault("_readers", {})
+    if sheet not in cache:
+        readers: dict = {}
+        for (r2, c2), t2 in ctx.wb.sheets[sheet].formulas.items():
+            for x in formula.cell_refs(ctx.wb, sheet, t2):
+                readers.setdefault(x, []).append((sheet, r2, c2))
+        cache[sheet] = readers
+    return cache[sheet]
