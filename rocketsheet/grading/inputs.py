@@ -215,8 +215,14 @@ class RoleFinder:
             a = self._outside(then, rr[0], col)
             b = self._outside(other, rr[0], col)
             if len(a) == 1 and len(b) == 1 and a[0] == b[0]:
-                set_role("m0", a[0])             # the same mass on both branches
-                break
+                va = self._val(a[0])             # the same mass (or weight) on both branches
+                if va is not None and 0 < va < 50:
+                    set_role("m0", a[0])
+                    break
+                if va is not None and va < 0:
+                    roles["_weights"] = Role("_weights", None, None, "role")
+                    self._weights(a[0], a[0], set_role)
+                    break
             if len(a) == 1 and len(b) == 1:
                 va, vb = self._val(a[0]), self._val(b[0])
                 if va is not None and vb is not None and 0 < va < vb < 50:

@@ -53,8 +53,16 @@ def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
     """(Inputs or None, found cells, missing labels) as the sheet holds them: cells found by
     their role in the formulas (``roles``) first, then by name and label."""
     extra = extra or {}
-    found: dict[str, Found] = dict(roles or {})
+    found: dict[str, Found] = {}
+    for c in sheet_layout.cells:         # our defined names first: they are exact
+        f = ctx.labels.by_name(c.name)
+        if f is not None and f.sheet == sheet:
+            found[c.key] = f
     taken: set = {(f.sheet, f.row, f.col) for f in found.values()}
+    for k, f in (roles or {}).items():
+        if k not in found and (f.sheet, f.row, f.col) not in taken:
+            found[k] = f
+            taken.add((f.sheet, f.row, f.col))
     for c in sheet_layout.cells:
         if c.key in found:
             continue

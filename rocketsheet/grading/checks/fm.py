@@ -78,7 +78,7 @@ def check(ctx, base) -> None:
 
 #: FM result cells by what their formula does (applied in order; first match wins)
 _SHAPES = (("yb", r"LN\(COSH\("), ("vb", r"TANH\("), ("tc", r"ATAN\("),
-           ("q", r"^=SQRT\([^()]*\*\([^()]*-[^()]*\*[^()]*\)\)$"),
+           ("q", r"^=(SQRT\(|\().*-.*(\)|\^\(?0?\.5\)?)$"),
            ("yc", r"LN\("))
 
 
@@ -111,7 +111,7 @@ def by_structure(ctx):
                 derived[x] = sd.formulas[(x[1], x[2])]
         for x, text in derived.items():
             t = text.upper().replace(" ", "")
-            if "0.5" in t or "/2" in t and "*" in t and "-" not in t:
+            if ("0.5" in t or "/2" in t) and "*" in t and "-" not in t and "^" not in t:
                 cells.setdefault("k", x)
             elif "/2" in t and "-" in t:
                 cells.setdefault("m", x)

@@ -264,13 +264,33 @@ class _Numerical:
 
     # -- the table -----------------------------------------------------------------------
 
+    off = 0         #: 1 when the table's first row is t = Δt (row 0 left out)
+
     def values(self, key):
         t = self.t
         col = t.columns[key]
         vals = [self.ctx.ev.get(t.sheet, r, col) for r in t.rows]
-        if key == "time" and t.units.get("time") == "ms":
+        if key == "time" and self.time_in_ms(vals):
             vals = [v / 1000.0 if is_num(v) else v for v in vals]
-        return vals
+        return [None] * self.off + vals
+
+    def time_in_ms(self, vals) -> bool:
+        if self.t.units.get("time") == "ms":
+            return True
+        dt = getattr(self, "dt", None)
+        nums = [v for v in vals[:3] if is_num(v)]
+        return bool(dt and len(nums) >= 2 and abs((nums[1] - nums[0]) / (1000 * dt) - 1) < 1e-6)
+
+    def starts_at_dt(self, p) -> int:
+        if "time" not in self.t.columns:
+            return 0
+        self.dt = p.dt_s
+        v = [self.ctx.ev.get(self.t.sheet, r, self.t.columns["time"]) for r in self.t.rows[:2]]
+        if not all(is_num(x) for x in v):
+            return 0
+        scale = 1000.0 if self.time_in_ms(v) else 1.0
+        return 1 if abs(v[0] / scale - p.dt_s) < 1e-9 and abs(v[1] / scale - 2 * p.dt_s) \
+            < 1e-9 else 0
 
     def compare(self, key, attr, ref, limit):
         """Row indices (up to ``limit``) where the column differs from ``ref``."""
@@ -304,7 +324,8 @@ class _Numerical:
                                for k, r in si.roles.items() if r.found and not k.startswith("_")}
         self.input_checks(si, p, missing)
         params = self.parameter_checks(si, p)
-        rows = len(t.rows)
+        self.off = self.starts_at_dt(p)
+        rows = len(t.rows) + self.off
         try:
             full = self.reference(p, None)
         except (ValueError, InvalidInputs):
@@ -456,7 +477,7 @@ class _Numerical:
     def column_failure(self, key, bad, vals, attr, unit, label, ref, p, rows, mistakes):
         t, ctx = self.t, self.ctx
         i = bad[0]
-        r = t.rows[i]
+        r = t.rows[max(i - self.off, 0)]
         col = t.columns[key]
         where = formula.where(t.sheet, r, col)
         cell = where.split("!")[1]
@@ -562,7 +583,7 @@ class _Numerical:
         last = t.rows[-1]
         from ...refs import cell_ref
         at = cell_ref(last, t.columns["speed"])
-        if need and len(t.rows) >= need:
+        if need and len(t.rows) + self.off >= need:
             # long enough for the reference flight: the speed stays positive because of a
             # mistake upstream, which is reported as the cause
             c = self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
