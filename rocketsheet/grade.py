@@ -32,21 +32,13 @@ class GradeError(RocketsheetError):
 
 
 def load_weights(path: str | Path) -> dict:
+    """Part weights and the parts graded (issue 9's rubric file), as one dict."""
+    from .grading.rubric import RubricError, load_rubric
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as e:
-        raise GradeError(f"cannot read weights {path}: {e}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise GradeError(f"weights {path} is not valid TOML: {e}") from None
-    w = data.get("weights", data)
-    unknown = sorted(set(w) - set(DEFAULT_WEIGHTS))
-    if unknown:
-        raise GradeError(f"weights {path}: unknown category {unknown[0]!r}; categories are "
-                         f"{', '.join(DEFAULT_WEIGHTS)}")
-    for k, v in w.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or v < 0:
-            raise GradeError(f"weights {path}: {k} must be a number >= 0")
-    return {k: float(v) for k, v in w.items()}
+        r = load_rubric(path)
+    except RubricError as e:
+        raise GradeError(str(e)) from None
+    return dict(r.weight, parts=r.parts)
 
 
 def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
@@ -133,6 +125,8 @@ def _row_for(path: Path, digest: str, rep, error: str | None, weights) -> dict:
         return {"file": str(path), "sha256": digest, "programmer": "", "verdict": verdict,
                 "score": 0, "failed_checks": "", "apogee_found_m": "",
                 "apogee_expected_m": "", "engine": "", "error": error}
+    if weights and weights.get("parts"):
+        rep.parts = tuple(weights["parts"])     # the rubric file's [parts]
     return {
         "file": str(path), "sha256": digest, "programmer": rep.programmer,
         "verdict": "pass" if rep.passed else "fail", "score": rep.score(weights),

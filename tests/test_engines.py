@@ -99,7 +99,8 @@ def test_engine_option_and_report(tmp_path):
     exe = shutil.which("rocketsheet") or str(__import__("pathlib").Path(sys.executable).parent
                                              / "rocketsheet")
     for engine in ("fast", "formulas"):
-        out = subprocess.run([exe, "validate", str(path), "--engine", engine],
+        out = subprocess.run([exe, "validate", str(path), "--engine", engine, "--parts",
+                              "numerical"],
                              capture_output=True, text=True)
         assert out.returncode == 0, out.stderr
         assert f"(engine: {engine})" in out.stdout.splitlines()[0]

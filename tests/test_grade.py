@@ -23,7 +23,10 @@ def make_class(folder, n=30):
 def test_class_of_30_into_csv(tmp_path):
     make_class(tmp_path / "subs")
     out = tmp_path / "grades.csv"
-    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--jobs", "2", cwd=tmp_path)
+    w = tmp_path / "numerical.toml"          # the hand-made workbooks: the numerical part
+    w.write_text("[parts]\nnumerical = true\n")
+    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--jobs", "2",
+                "--weights", str(w), cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 30
@@ -43,12 +46,18 @@ def test_class_of_30_into_csv(tmp_path):
 def test_weights_from_toml(tmp_path):
     make_class(tmp_path / "subs", n=2)
     w = tmp_path / "w.toml"
-    w.write_text("[weights]\nnumerical = 0\nsummary = 0\n")
+    w.write_text("[parts]\nnumerical = true\n")
     out = tmp_path / "g.csv"
     r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--weights", str(w))
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
-    assert float(rows[1]["score"]) > 80     # the feet mistake hits only zero-weight checks
+    assert float(rows[0]["score"]) == 100 and rows[0]["verdict"] == "pass"
+    w.write_text("[parts]\nnumerical = true\nsimplified = true\n")
+    r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--weights", str(w),
+                "--regrade")
+    rows = list(csv.DictReader(out.open()))
+    # the Simplified part is assigned and missing: failed, never dropped (50 of 65 points)
+    assert float(rows[0]["score"]) == 76.9 and rows[0]["verdict"] == "fail"
     w.write_text("[weights]\nbogus = 1\n")
     r = run_cli("grade", str(tmp_path / "subs"), "-o", str(out), "--weights", str(w))
     assert r.returncode == 2 and "unknown category 'bogus'" in r.stderr

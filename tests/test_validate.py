@@ -275,7 +275,7 @@ def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
     d = json.loads(r.stdout)
     assert set(d) >= {"passed", "checks", "apogee_m", "errors"}
     assert d["passed"] is True and d["errors"] == []
-    assert set(d["apogee_m"]) == {"found", "expected"}
+    assert set(d["apogee_m"]) >= {"found", "expected"}
     assert set(d["checks"][0]) >= {"name", "sheet", "cell", "expected", "found", "passed",
                                    "message"}
     kw, title = LAYOUTS["B"]

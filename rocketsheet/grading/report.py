@@ -129,6 +129,8 @@ class Report:
     apogee_found_m: float | None = None
     apogee_expected_m: float | None = None
     scheme: str = "reference"
+    #: what the workbook shows as its apogee: a number, an error value (#NUM!) or None
+    apogee_shown: object = None
     #: the rubric's parts this report grades, in order, and their weights
     parts: tuple = rubric.DEFAULT_PARTS
     part_weights: dict = field(default_factory=lambda: dict(rubric.DEFAULT_WEIGHTS))
@@ -203,6 +205,7 @@ def validation_json(rep: Report, weights: dict | None = None, expected: bool = T
         "programmer": rep.programmer,
         "parts": rep.part_scores(weights),
         "apogee_m": {"found": json_value(rep.apogee_found_m),
+                     "shown": json_value(rep.apogee_shown),
                      "expected": json_value(rep.apogee_expected_m) if expected else None},
         "checks": [c.as_dict(expected) for c in rep.checks],
         "warnings": [w.as_dict() for w in rep.warnings],
@@ -220,7 +223,8 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
     name = rep.path.name
     apogee = ""
     if rep.apogee_expected_m is not None or rep.apogee_found_m is not None:
-        apogee = f"; apogee {fmt(rep.apogee_found_m, 'm')} found"
+        shown = rep.apogee_shown if rep.apogee_shown is not None else rep.apogee_found_m
+        apogee = f"; apogee {fmt(shown, 'm')} found"
         if expected and rep.apogee_expected_m is not None:
             apogee += f", {fmt(rep.apogee_expected_m, 'm')} expected"
     verdict = "PASS" if rep.passed else "FAIL"

@@ -636,7 +636,9 @@ class _Numerical:
                 ctx.apogees[self.part] = f
             if key == "apogee" and self.kind == "numerical":
                 rep.apogee_expected_m = full.apogee_m
-                rep.apogee_found_m = self.shown_apogee(f)
+                shown = self.shown_apogee(f)
+                rep.apogee_shown = shown
+                rep.apogee_found_m = float(shown) if is_num(shown) else None
             if f is None:
                 if key == "apogee":
                     hs = self.values(col) if col in t.columns else []
