@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import random
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -117,3 +118,20 @@ def test_an_exception_inside_the_validator_is_exit_3(key, monkeypatch):
     res = CliRunner().invoke(cli_module.cli, ["validate", str(key)])
     assert res.exit_code == 3
     assert "key.xlsx: internal error in the validator (KeyError" in res.output
+
+
+def test_implausible_inputs_warn_and_weigh_only_when_asked(tmp_path):
+    """Cd 0.77 (the paper's value before the launch-lug allowance): a warning, judged on
+    its own inputs; the plausibility weight is the grader's."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).parent))
+    from handmade import team_workbook
+    path = team_workbook(tmp_path / "cd.xlsx", values={"cd": 0.77})
+    rubric = Rubric(parts=("numerical",))
+    rep = validate(path, rubric=rubric)
+    assert rep.passed and rep.score() == 100
+    [w] = rep.warnings
+    assert w.found == 0.77 and w.assigned == 0.95 and "Cd" in w.message
+    weighted = rubric.with_weights({"plausibility": 10})
+    rep = validate(path, rubric=weighted)
+    assert rep.passed and rep.score() < 100

@@ -131,6 +131,8 @@ class Report:
     scheme: str = "reference"
     #: what the workbook shows as its apogee: a number, an error value (#NUM!) or None
     apogee_shown: object = None
+    #: inputs compared with the assignment's values (for the plausibility weight)
+    inputs_compared: int = 0
     #: the rubric's parts this report grades, in order, and their weights
     parts: tuple = rubric.DEFAULT_PARTS
     part_weights: dict = field(default_factory=lambda: dict(rubric.DEFAULT_WEIGHTS))
@@ -146,6 +148,11 @@ class Report:
                 and (c.part in self.parts or c.part == "integrity")]
 
     def part_fraction(self, part: str) -> float:
+        if part == "plausibility":
+            # the share of the inputs compared with the assignment that drew no warning
+            if self.inputs_compared <= 0:
+                return 1.0
+            return max(0.0, 1.0 - len(self.warnings) / self.inputs_compared)
         cs = [c for c in self.checks if c.part == part]
         total = sum(c.weight for c in cs)
         if total <= 0:

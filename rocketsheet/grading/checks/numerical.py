@@ -195,6 +195,7 @@ class _Numerical:
             if r is None or r.value is None or not ref:
                 continue
             v = abs(r.value) if key == "g" else r.value
+            self.rep.inputs_compared += 1
             if abs(v / ref - 1) > PLAUSIBLE and not any(x[0] is r for x in problems):
                 where = f" ({r.found.where})" if r.found else ""
                 self.rep.warnings.append(InputWarning(
