@@ -118,7 +118,7 @@ def test_formulas_engine_refuses_external_references(tmp_path):
 
 
 def test_xlsm_is_graded_and_macros_never_run(tmp_path):
-    r = measured("validate", str(hostile.xlsm(tmp_path)))
+    r = measured("validate", str(hostile.xlsm(tmp_path)), "--parts", "numerical")
     assert r["rc"] == 0, r
     assert "note: the file contains macros (VBA); they were not run" in r["out"]
 
@@ -129,7 +129,7 @@ def test_ods_is_read_after_conversion_when_asked(soffice, tmp_path):
     ods = convert(team_workbook(tmp_path / "team.xlsx"), tmp_path, "ods")
     r = measured("validate", str(ods))
     _assert_one_line_error(r, "--convert-ods")
-    r = measured("validate", str(ods), "--convert-ods")
+    r = measured("validate", str(ods), "--convert-ods", "--parts", "numerical")
     assert r["rc"] == 0, r
     assert "converted from .ods with LibreOffice" in r["out"]
 

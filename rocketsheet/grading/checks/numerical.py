@@ -358,10 +358,11 @@ class _Numerical:
         first_root = None
         for _, _, key in failing:
             bad, vals, attr, unit, label = results[key]
+            down = bool(roots or (first_root is not None and self.depends(key, first_root[0])))
             c = self.column_failure(key, bad, vals, attr, unit, label, scheme_ref, p, rows,
-                                    lambda: mistakes_cache(self, p, rows))
+                                    lambda: mistakes_cache(self, p, rows), diagnose=not down)
             col_checks[key] = c
-            if roots or (first_root is not None and self.depends(key, first_root[0])):
+            if down:
                 link(roots[0] if roots else first_root[1], c,
                      f"{label} ({len(bad)} row{'s' if len(bad) > 1 else ''})")
             else:
@@ -475,7 +476,8 @@ class _Numerical:
         # a column with no formula of its own (typed) depends on nothing
         return False
 
-    def column_failure(self, key, bad, vals, attr, unit, label, ref, p, rows, mistakes):
+    def column_failure(self, key, bad, vals, attr, unit, label, ref, p, rows, mistakes,
+                       diagnose: bool = True):
         t, ctx = self.t, self.ctx
         i = bad[0]
         r = t.rows[max(i - self.off, 0)]
@@ -512,16 +514,19 @@ class _Numerical:
             elif i > 0 and is_num(v) and is_num(vals[i - 1]):
                 diag = (f"the time step is not uniform: {where} is {fmt(v - vals[i - 1])} s "
                         f"after the row above; Deltat is {fmt(p.dt_s)} s")
-        if diag is None:
+        if diag is None and diagnose:
             diag = _factor(vals, expected, unit, bad)
-        if diag is None:
+        if diag is None and diagnose:
             m = match_mistake(vals, expected, mistakes(), attr, ctx.tol)
             if m is not None:
                 diag = m.text
         msg = f"{head}: {fmt(v)}, expected {fmt(e, unit)}." + (f" {diag}." if diag and
                                                                  not diag.endswith(".") else
                                                                  f" {diag}" if diag else "")
-        smsg = f"{head}: {fmt(v)}." + (f" {diag}" if diag else "")
+        hint = diag.split(": ", 1)[-1] if diag and (" in feet: " in diag or
+                                                    " in mph: " in diag) else diag
+        smsg = f"{head}: {fmt(v)}." + (f" {hint}." if hint and not hint.endswith(".")
+                                       else f" {hint}" if hint else "")
         name = f"{self.title}: {label} column"
         if key == "time":
             name = f"{self.title}: uniform time step" if diag and "not uniform" in diag \
