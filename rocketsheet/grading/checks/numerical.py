@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 import re
 
-import numpy as np
 
 from ... import solver
 from ...fastcalc import XlErr
@@ -25,9 +24,10 @@ from .. import formula, rubric
 from ..context import link
 from ..diagnose import match_mistake, numerical_mistakes
 from ..inputs import UNIT_MISTAKES, RoleFinder, to_inputs
-from ..locate import Found, words
+from ..locate import words
 from ..report import InputWarning, fmt, is_num
 from ..table import locate_table
+from .summary import SummaryChecks
 
 PART = "numerical"
 TITLE = "Numerical"
@@ -118,7 +118,7 @@ def check(ctx, base) -> None:
     _Numerical(ctx, base, sheet, t).run()
 
 
-class _Numerical:
+class _Numerical(SummaryChecks):
     kind = "numerical"
     part = PART
     title = TITLE
@@ -607,176 +607,6 @@ class _Numerical:
                  student_message=f"the table is too short: it ends at {t.sheet}!{at} before "
                  "apogee (the speed never turns negative): extend the table.",
                  diagnosis="table too short")
-
-    # -- summary -------------------------------------------------------------------------
-
-    SUMMARY = (("apogee", "apogee_m", "m", "Apogee", "height"),
-               ("apogee_time", "apogee_time_s", "s", "Time of apogee", "time"),
-               ("max_speed", "max_speed_mps", "m/s", "Max speed", "speed"),
-               ("max_acc", "max_acceleration_mps2", "m/s^2", "Max acceleration", "acc"))
-    NAMES = {"apogee": "Apogee_Numerical", "apogee_time": "ApogeeTime_Numerical",
-             "max_speed": "MaxSpeed_Numerical", "max_acc": "MaxAcceleration_Numerical"}
-    LABELS = {
-        "apogee": [r"apogee( height| altitude)?|max(imum)? (height|altitude)|peak (height|"
-                   r"altitude)|highest point|apogeo|altura maxima|apogee h max|h max|"
-                   r"predicted apogee|apogee numerical|numerical apogee"],
-        "apogee_time": [r"time (of|at|to) apogee|apogee time|t apogee|time to peak|"
-                        r"tiempo (de|al) apogeo"],
-        "max_speed": [r"max(imum)?\.? (speed|velocity)|peak (speed|velocity)|v ?max|"
-                      r"velocidad maxima"],
-        "max_acc": [r"max(imum)?\.? acceleration|peak acceleration|a ?max|"
-                    r"aceleracion maxima"],
-    }
-
-    def summary(self, full, ref, scheme, results, first_root, roots):
-        t, ctx = self.t, self.ctx
-        cells = self.summary_cells()
-        rep = self.rep
-        for key, attr, unit, label, col in self.SUMMARY:
-            if key not in self.weights:
-                continue
-            f = cells.get(key)
-            expected = getattr(full, attr) if not scheme else getattr(
-                getattr(self, "scheme_full", full), attr)
-            if key == "apogee" and f is not None:
-                ctx.apogees[self.part] = f
-            if key == "apogee" and self.kind == "numerical":
-                rep.apogee_expected_m = full.apogee_m
-                shown = self.shown_apogee(f)
-                rep.apogee_shown = shown
-                rep.apogee_found_m = float(shown) if is_num(shown) else None
-            if f is None:
-                if key == "apogee":
-                    hs = self.values(col) if col in t.columns else []
-                    top = max([h for h in hs if is_num(h)], default=None)
-                    self.add(key, f"{self.title}: {label}", t.sheet, None, expected, None,
-                             False, f"no apogee cell found: looked for a formula taking the "
-                             f"MAX of the height column, the defined name "
-                             f"{self.NAMES.get(key)}, and a label such as 'Apogee' on sheet "
-                             f"{t.sheet!r}; the table's largest height is {fmt(top, 'm')}.")
-                else:
-                    self.checks[key] = ctx.follow(self.part, self.title, label,
-                                                  self.checks.get(col), self.weights[key],
-                                                  f"{label.lower()} cell")
-                continue
-            if key == "apogee_time" and f.unit == "ms" and is_num(expected):
-                expected, unit = expected * 1000.0, "ms"
-            c = ctx.check_value(self.part, self.title, f.label or label, f, expected, unit,
-                                weight=self.weights[key],
-                                diagnoses=lambda a=attr: self.summary_diagnoses(a, full))
-            c.name = f"{self.title}: {label}"
-            self.checks[key] = c
-            if scheme and key == "apogee" and is_num(ctx.value(f)):
-                fv = ctx.value(f)
-                within = abs(fv - full.apogee_m) <= ctx.tol.scheme_rel * abs(full.apogee_m)
-                c.passed = ctx.tol.close(fv, expected) and within
-                c.expected = full.apogee_m
-                c.message = (f"Apogee ({f.where}) is {fmt(fv, 'm')} (scheme: {scheme}); the "
-                             f"reference scheme gives {fmt(full.apogee_m, 'm')}, "
-                             f"{abs(fv - full.apogee_m) / full.apogee_m:.1%} apart")
-            if not c.passed:
-                self.summary_root(key, c, f, col, results, first_root, roots)
-
-    def summary_diagnoses(self, attr, full):
-        out = []
-        tc = self.checks.get("reaches_apogee")
-        return out if tc is None else out
-
-    def summary_root(self, key, c, f, col, results, first_root, roots):
-        """A wrong summary cell that only reflects a wrong table column (or a short table)."""
-        v = self.ctx.value(f)
-        if isinstance(v, XlErr) and (roots or first_root):
-            owner = roots[0] if roots else first_root[1]
-            if owner is not c:
-                link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell}, {v})")
-            return
-        if col not in self.t.columns:
-            return
-        vals = [x for x in self.values(col) if is_num(x)]
-        shown = None
-        if key in ("apogee", "max_speed", "max_acc") and vals:
-            shown = max(vals)
-        if key == "apogee_time" and "height" in self.t.columns:
-            hs = self.values("height")
-            idx = [i for i, h in enumerate(hs) if is_num(h)]
-            if idx:
-                top = max(idx, key=lambda i: hs[i])
-                tv = self.values("time")
-                shown = tv[top] if top < len(tv) else None
-                if is_num(shown) and self.t.units.get("time") == "ms" and is_num(v) and \
-                        abs(v - shown * 1000) < 1e-6 * max(1, abs(v)):
-                    shown = v
-        if not (is_num(v) and is_num(shown) and abs(v - shown) <= 1e-9 * max(1, abs(v))):
-            return
-        short = self.checks.get("reaches_apogee")
-        owner = None
-        if short is not None and not short.passed:
-            owner = short
-        elif col in results and results[col][0]:
-            owner = self.checks.get(col)
-            while owner is not None and owner.downstream:
-                owner = first_root[1] if first_root else (roots[0] if roots else None)
-                break
-        elif roots:
-            owner = roots[0]
-        if owner is None or owner is c:
-            return
-        link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell})")
-
-    def shown_apogee(self, f):
-        if f is not None:
-            v = self.ctx.value(f)
-            return v if (is_num(v) or isinstance(v, XlErr)) else None
-        col = "height" if "height" in self.t.columns else "alt"
-        if col not in self.t.columns:
-            return None
-        hs = [h for h in self.values(col) if is_num(h)]
-        return max(hs) if hs else None
-
-    def summary_cells(self) -> dict:
-        """Result cells: our defined names, formulas over the table (MAX of the height column
-        is the apogee, whatever its label), then labels."""
-        ctx, t = self.ctx, self.t
-        out = {}
-        for key, name in self.NAMES.items():
-            f = ctx.labels.by_name(name)
-            if f is not None:
-                out[key] = f
-        colmap = {"height": "apogee", "alt": "apogee", "speed": "max_speed", "acc": "max_acc"}
-        for s, sd in ctx.wb.sheets.items():
-            for (r, c), text in sd.formulas.items():
-                if s == t.sheet and c in t.columns.values() and t.rows[0] <= r <= t.rows[-1]:
-                    continue
-                m = re.fullmatch(r"=\s*MAX\s*\((.*)\)\s*", text, re.I)
-                if m:
-                    for ref in formula.refs(ctx.wb, s, m.group(1)):
-                        if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
-                            for k, cc in t.columns.items():
-                                if cc == ref.c1 and k in colmap and colmap[k] not in out:
-                                    lab, un = ctx.labels.label_for(s, r, c)
-                                    out[colmap[k]] = Found(s, r, c, "role", lab, un)
-                if "apogee" in out and "apogee_time" not in out and re.search(
-                        r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", text, re.I) and \
-                        "time" in t.columns:
-                    cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
-                            t.sheet}
-                    if t.columns["time"] in cols:
-                        lab, un = ctx.labels.label_for(s, r, c)
-                        out["apogee_time"] = Found(s, r, c, "role", lab, un)
-        heads = t.header_cells()
-        ctx.labels.headers.setdefault(t.sheet, set()).update(heads)
-        tcells = {(r, c) for r in t.rows for c in t.columns.values()}
-        sheets = [t.sheet] + [s for s in ctx.wb.sheets if s != t.sheet]
-        for key, pats in self.LABELS.items():
-            if key in out:
-                continue
-            for s in sheets[:1]:
-                hits = [h for h in ctx.labels.find(s, pats, exclude_unit="ft")
-                        if (h.row, h.col) not in tcells and h.unit != "ft"]
-                if hits:
-                    out[key] = hits[0]
-                    break
-        return out
 
 
 def _factor(vals, expected, unit, bad):

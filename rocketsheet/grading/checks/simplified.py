@@ -15,7 +15,7 @@ from ...units import MPH_PER_MPS_FIGURE22
 from .. import formula, rubric
 from ..context import link
 from ..report import fmt
-from .common import find_cell, given_as_input, read_inputs, sheet_for
+from .common import given_as_input, read_inputs, sheet_for
 
 PART = "simplified"
 TITLE = "Simplified"
