@@ -174,8 +174,8 @@ def by_structure(ctx) -> tuple[str | None, dict]:
     for sheet, sd in ctx.wb.sheets.items():
         for (r, c), text in sd.formulas.items():
             t = formula.strip_strings(text).replace(" ", "")
-            if "^2" not in t or "2*" not in t:
-                continue
+            if not re.search(r"\^2\)?/\(?(2\*|\$?[A-Za-z]{1,3}\$?\d+\*2\b)", t):
+                continue        # Sc = Vmax^2/(2*g)
             _, refs = _refs(ctx, sheet, r, c)
             if len(refs) != 2:
                 continue
@@ -188,7 +188,7 @@ def by_structure(ctx) -> tuple[str | None, dict]:
             vmax = vm[0]
             g = next(x for x in refs if x != vmax) if any(x != vmax for x in refs) else None
             vtext, vrefs = _refs(ctx, *vmax)
-            if len(vrefs) < 3 or "-1" not in vtext.replace(" ", ""):
+            if len(vrefs) < 3:
                 continue
             cells = {"sc": (sheet, r, c), "vmax": vmax, "g": g}
             rest = [x for x in vrefs if x != g]
