@@ -181,8 +181,11 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
         p.rename(subs / f"zz_{name}{p.suffix}")
     before = _digests(subs)
     out = tmp_path / "grades.csv"
+    w = tmp_path / "numerical.toml"         # the good workbooks hold the numerical part
+    w.write_text("[parts]\nnumerical = true\n")
     exe = Path(sys.executable).parent / "rocketsheet"
-    proc = subprocess.Popen([str(exe), "grade", str(subs), "-o", str(out), "--jobs", "1"],
+    proc = subprocess.Popen([str(exe), "grade", str(subs), "-o", str(out), "--jobs", "1",
+                             "--weights", str(w)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
@@ -193,7 +196,7 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
     proc.wait()
     partial = list(csv.DictReader(out.open()))          # still a valid CSV
     assert 12 <= len(partial) < 40
-    r = run_cli("grade", str(subs), "-o", str(out))
+    r = run_cli("grade", str(subs), "-o", str(out), "--weights", str(w))
     assert r.returncode == 0, r.stderr
     assert f"({len(partial)} already graded, skipped)" in r.stdout
     rows = list(csv.DictReader(out.open()))
@@ -207,5 +210,6 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
     assert all(x["verdict"] in ("error", "too large") and x["error"] for x in bad)
     assert len({x["error"] for x in bad}) == 10           # each its own error
     assert _digests(subs) == before                       # inputs untouched
-    r = run_cli("grade", str(subs), "-o", str(out), "--regrade", "--jobs", "2")
+    r = run_cli("grade", str(subs), "-o", str(out), "--regrade", "--jobs", "2", "--weights",
+                str(w))
     assert "already graded" not in r.stdout and len(list(csv.DictReader(out.open()))) == 40
