@@ -61,7 +61,7 @@ ALIASES = {
 
 # Weights of the checks inside each part (relative to one another within the part).
 NUMERICAL_CHECKS = {
-    "inputs": 2.0,          # the table reads the sheet's inputs (found, consistent)
+    "inputs": 4.0,          # the table reads the sheet's inputs (found, consistent)
     "parameters": 1.0,      # each derived parameter cell (launch mass, area, thrust, ...)
     "time": 4.0, "thrust": 3.0, "drag": 3.0, "mass": 2.0, "net": 3.0, "acc": 3.0,
     "speed": 8.0, "height": 8.0,
