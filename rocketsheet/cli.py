@@ -225,6 +225,29 @@ def limit_options(func):
     return func
 
 
+def rubric_options(func):
+    """--parts and --weights: what is graded and what each part weighs (grading/rubric.py)."""
+    func = click.option("--weights", type=click.Path(dir_okay=False),
+                        help="TOML file: a [weights] table of part weights, a [parts] table "
+                             "of the parts graded.")(func)
+    func = click.option("--parts", default=None,
+                        help="Grade only these parts, comma-separated: simplified, numerical, "
+                             "fieldlog, fm, web, comparison (or 'all') [default: the five "
+                             "parts of the student template; comparison only when asked "
+                             "for].")(func)
+    return func
+
+
+def _rubric(parts, weights):
+    """The rubric of --weights and --parts, or exit 2 with one line."""
+    from .grading.rubric import Rubric, RubricError, load_rubric, parse_parts
+    try:
+        rubric = load_rubric(weights) if weights else Rubric()
+        return rubric.with_parts(parse_parts(parts)) if parts else rubric
+    except RubricError as e:
+        raise _fail(str(e)) from None
+
+
 def roster_options(func):
     """--roster, --secret-file, --assignment and the assignment's --preset/--config."""
     func = click.option("--config", "config", type=click.Path(dir_okay=False),
@@ -268,33 +291,42 @@ def _course_options(roster, secret_file, assignment, preset, config, team=None):
 @click.option("--team", default=None,
               help="With --roster: the team the file belongs to [default: from its name, "
                    "else the team id it carries].")
+@rubric_options
+@click.option("--no-expected", "no_expected", is_flag=True,
+              help="Hide the expected values (a report returned before the deadline).")
 def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, memory_mb,
-             as_json, roster, secret_file, assignment, preset, config, team):
+             as_json, roster, secret_file, assignment, preset, config, team, parts, weights,
+             no_expected):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
-    evaluated (or took too long or too much memory); 3: an internal error (a bug).
+    evaluated (or took too long or too much memory), or a bad option; 3: an internal error
+    (a bug).
     """
-    from . import report
     from .grading.batch import validate_isolated
+    from .grading.report import validation_json, validation_text
     from .validate import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
+    rubric = _rubric(parts, weights)
     if roster:   # course: against the team's own inputs and token (rocketsheet/grading/)
         from .grading.submission import validate_course_isolated
         course = _course_options(roster, secret_file, assignment, preset, config, team)
-        out = validate_course_isolated(path, engine, tol, course, as_json,
-                                       timeout_s=timeout, memory_mb=memory_mb)
+        out = validate_course_isolated(path, engine, tol, course, as_json, rubric=rubric,
+                                       expected=not no_expected, timeout_s=timeout,
+                                       memory_mb=memory_mb)
     else:
         def render(rep):
-            return rep.passed, (json.dumps(report.validation_json(rep), indent=2) if as_json
-                                else report.validation_text(rep))
+            return rep.passed, (json.dumps(validation_json(rep, expected=not no_expected),
+                                           indent=2) if as_json
+                                else validation_text(rep, expected=not no_expected))
         out = validate_isolated(path, engine, tol, convert_ods, timeout_s=timeout,
-                                memory_mb=memory_mb, render=render)
+                                memory_mb=memory_mb, render=render, rubric=rubric)
     if out.kind != "ok":
         if as_json:
             click.echo(json.dumps({"file": path, "passed": False, "checks": [],
                                    "apogee_m": {"found": None, "expected": None},
-                                   "errors": [out.message], "kind": out.kind}, indent=2))
+                                   "warnings": [], "errors": [out.message], "kind": out.kind},
+                                  indent=2))
         raise _fail(out.message, EXIT_INTERNAL if out.is_bug else EXIT_UNUSABLE)
     passed, text = out.value
     _echo(text)
@@ -309,8 +341,7 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
 @click.option("--jobs", "-j", type=click.IntRange(1, 64), default=None,
               help="Files graded at once [default: the number of CPUs].")
 @limit_options
-@click.option("--weights", type=click.Path(dir_okay=False),
-              help="TOML file with a [weights] table of score weights per check category.")
+@rubric_options
 @click.option("--regrade", is_flag=True, help="Grade files already in the CSV again.")
 @roster_options
 @click.option("--feedback", "feedback_dir", type=click.Path(file_okay=False),
@@ -338,7 +369,7 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
 @click.option("--copies/--no-copies", default=True, show_default=True,
               help="Report possible copies in the summary and similar.csv.")
 def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
-          memory_mb, weights, regrade, roster, secret_file, assignment, preset, config,
+          memory_mb, parts, weights, regrade, roster, secret_file, assignment, preset, config,
           feedback_dir, no_expected, gradescope, submission_dir, results_path, lms, lms_output,
           lms_column, points, copies):
     """Grade workbooks (files or folders) into one CSV, a row per file.
@@ -348,9 +379,10 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     from pathlib import Path
 
     from .errors import RocketsheetError
-    from .grading.batch import GradeError, grade_batch, load_weights
+    from .grading.batch import GradeError, grade_batch
     from .validate import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
+    rubric = _rubric(parts, weights)
     # -- course: roster, feedback, Gradescope, LMS, copies (rocketsheet/grading/) ----------
     course = after = None
     if roster:
@@ -359,7 +391,8 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
         from .grading.lms import run_gradescope
         if paths:
             raise _fail("--gradescope reads --submission-dir; give no PATHS")
-        _echo(run_gradescope(submission_dir, results_path, engine, tol, course, no_expected))
+        _echo(run_gradescope(submission_dir, results_path, engine, tol, course, no_expected,
+                             rubric))
         return
     if not paths:
         raise _fail("give the files or folders to grade (or --gradescope)")
@@ -388,11 +421,10 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
         bar.length = max(total, 1)
         bar.update(done - bar.pos)
     try:
-        w = load_weights(weights) if weights else None
         if bar is not None:
             bar.__enter__()
         result = grade_batch(paths, output, engine=engine, tol=tol, jobs=jobs,
-                             timeout_s=timeout, memory_mb=memory_mb, weights=w,
+                             timeout_s=timeout, memory_mb=memory_mb, weights=rubric,
                              regrade=regrade, convert_ods=convert_ods,
                              on_progress=progress if bar is not None else None,
                              course=course, after=after)

@@ -22,12 +22,13 @@ from batchcorpus import DYING, HUGE_NAME_CHARS, SKIPPED, make_corpus
 from handmade import team_workbook
 from rocketsheet import safetext
 
-#: Runs the CLI with rocketsheet.validate.validate wrapped so that some files make the worker
+#: Runs the CLI with rocketsheet.grading.validate (the one validator every path calls: grade,
+#: validate, the course checks) wrapped so that some files make the worker
 #: die (os._exit, SIGKILL, a segfault), raise inside our code, or hang. The worker is forked
 #: from this process, so it inherits the wrapper; nothing in rocketsheet knows about it.
 DRIVER = r"""
 import ctypes, os, signal, sys, time
-import rocketsheet.validate as V
+import rocketsheet.grading as V
 real = V.validate
 def wrapped(path, *args, **kw):
     name = os.path.basename(str(path))

@@ -129,7 +129,8 @@ def test_engine_option_and_report(tmp_path):
                                              / "rocketsheet")
     for engine, book, rc in (("fast", path, 0), ("auto", path, 0),
                              ("formulas", tmp_path / "small.xlsx", 1)):
-        out = subprocess.run([exe, "validate", str(book), "--engine", engine],
+        out = subprocess.run([exe, "validate", str(book), "--engine", engine, "--parts",
+                              "numerical"],
                              capture_output=True, text=True)
         assert out.returncode == rc, out.stderr
         shown = "fast" if engine == "auto" else engine       # nothing fell back

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from .. import __version__, safetext
 from ..errors import RocketsheetError
-from ..validate import DEFAULT_WEIGHTS, Tolerances
+from ..validate import Tolerances
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
 from .collect import Item, collect
@@ -46,22 +46,14 @@ class GradeError(RocketsheetError):
     """The grading run cannot start."""
 
 
-def load_weights(path: str | Path) -> dict:
+def load_weights(path: str | Path):
+    """The rubric of a weights file (``[weights]`` part weights, ``[parts]`` the parts
+    graded; see grading/rubric.py), or GradeError with one line."""
+    from .rubric import RubricError, load_rubric
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as e:
-        raise GradeError(f"cannot read weights {path}: {e}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise GradeError(f"weights {path} is not valid TOML: {e}") from None
-    w = data.get("weights", data)
-    unknown = sorted(set(w) - set(DEFAULT_WEIGHTS))
-    if unknown:
-        raise GradeError(f"weights {path}: unknown category {unknown[0]!r}; categories are "
-                         f"{', '.join(DEFAULT_WEIGHTS)}")
-    for k, v in w.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or v < 0:
-            raise GradeError(f"weights {path}: {k} must be a number >= 0")
-    return {k: float(v) for k, v in w.items()}
+        return load_rubric(path)
+    except RubricError as e:
+        raise GradeError(str(e)) from None
 
 
 # ------------------------------------------------------------------------------------------
@@ -69,24 +61,26 @@ def load_weights(path: str | Path) -> dict:
 
 
 def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-                  convert_ods: bool = False, course=None) -> Outcome:
+                  convert_ods: bool = False, course=None, rubric=None) -> Outcome:
     """Validate one file: Outcome "ok" with the report, "unusable" or "too large" with a
     one-line reason, or "internal" for an exception inside our own code (a bug).
 
-    With ``course`` (grading.submission.CourseOptions) the value is (report, course extras):
-    the file is also checked against its team's inputs and integrity token."""
+    This is the one place that tells a bad file from a bug, for `validate`, `grade`, the
+    course checks and Gradescope alike. With ``course`` (grading.submission.CourseOptions)
+    the value is (report, course extras): the file is also checked against its team's
+    inputs and integrity token. ``rubric`` (grading.rubric.Rubric) picks the parts."""
+    from .. import grading
     from ..evaluate import EvaluationError
-    from ..validate import validate
     p = Path(path)
     tol = tol or Tolerances()
     try:
         if convert_ods and p.suffix.lower() == ".ods":
-            rep = _check_ods(p, engine, tol)
+            rep = _check_ods(p, engine, tol, rubric)
             return Outcome("ok", rep if course is None else (rep, {}))
         if course is not None:
             from .submission import check_submission
-            return Outcome("ok", check_submission(p, engine, tol, course.for_file(p)))
-        return Outcome("ok", validate(p, engine, tol))
+            return Outcome("ok", check_submission(p, engine, tol, course.for_file(p), rubric))
+        return Outcome("ok", grading.validate(p, engine, tol, rubric))
     except (RocketsheetError, EvaluationError) as e:
         return Outcome("unusable", message=str(e))
     except RecursionError:
@@ -101,18 +95,18 @@ def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tole
 
 
 def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-               convert_ods: bool = False):
+               convert_ods: bool = False, rubric=None):
     """(report, None) for a file that was evaluated, or (None, one-line error)."""
-    out = check_outcome(path, engine, tol, convert_ods)
+    out = check_outcome(path, engine, tol, convert_ods, rubric=rubric)
     return (out.value, None) if out.kind == "ok" else (None, out.message)
 
 
-def _check_ods(p: Path, engine: str, tol: Tolerances):
+def _check_ods(p: Path, engine: str, tol: Tolerances, rubric=None):
     import zipfile
 
     from .. import libreoffice
     from ..errors import UnreadableWorkbook
-    from ..validate import validate
+    from .. import grading
     from ..xlsx.limits import MAX_UNCOMPRESSED_BYTES, _check_path
     _check_path(p)
     if not zipfile.is_zipfile(p):
@@ -123,7 +117,7 @@ def _check_ods(p: Path, engine: str, tol: Tolerances):
     try:
         with tempfile.TemporaryDirectory(prefix="rocketsheet-ods-") as tmp:
             out = libreoffice.convert(p, tmp, "xlsx")
-            rep = validate(out, engine, tol)
+            rep = grading.validate(out, engine, tol, rubric)
             rep.path = p
             rep.notes.append("converted from .ods with LibreOffice")
             return rep
@@ -133,8 +127,8 @@ def _check_ods(p: Path, engine: str, tol: Tolerances):
         raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it ({e})") from None
 
 
-def _validate_work(note, path, engine, tol, convert_ods, render) -> Outcome:
-    out = check_outcome(path, engine, tol, convert_ods)
+def _validate_work(note, path, engine, tol, convert_ods, render, rubric) -> Outcome:
+    out = check_outcome(path, engine, tol, convert_ods, rubric=rubric)
     if out.kind != "ok":
         return out
     try:
@@ -145,10 +139,11 @@ def _validate_work(note, path, engine, tol, convert_ods, render) -> Outcome:
 
 def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
                       convert_ods: bool = False, *, timeout_s: float = 60.0,
-                      memory_mb: int = 2048, render=lambda rep: rep) -> Outcome:
+                      memory_mb: int = 2048, render=lambda rep: rep, rubric=None) -> Outcome:
     """Validate one file in a limited worker; ``render(report)`` runs in the worker and its
     return value (which must pickle) is the Outcome's value."""
-    return worker.run_limited(_validate_work, (str(path), engine, tol, convert_ods, render),
+    return worker.run_limited(_validate_work, (str(path), engine, tol, convert_ods, render,
+                                               rubric),
                               label=Path(path).name, timeout_s=timeout_s,
                               memory_mb=memory_mb)
 
@@ -157,12 +152,25 @@ def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = 
 # One file of a batch, in a worker
 
 
-def settings_key(engine: str, tol: Tolerances, weights: dict | None, convert_ods: bool,
+def as_rubric(weights) -> "Rubric":
+    """A Rubric from a Rubric, a dict of part weights (``parts`` optional), or None."""
+    from .rubric import Rubric
+    if weights is None or isinstance(weights, Rubric):
+        return weights or Rubric()
+    w = dict(weights)
+    parts = w.pop("parts", None)
+    rubric = Rubric().with_weights(w)
+    return rubric.with_parts(parts) if parts else rubric
+
+
+def settings_key(engine: str, tol: Tolerances, rubric, convert_ods: bool,
                  extra: dict | None = None) -> str:
-    """A short digest of every setting that changes a grade (and of the version)."""
+    """A short digest of every setting that changes a grade (tolerances, the rubric's parts
+    and weights, the engine, .ods conversion, the version)."""
+    rubric = as_rubric(rubric)
     tol_data = dataclasses.asdict(tol) if dataclasses.is_dataclass(tol) else repr(tol)
-    data = {"engine": engine, "tol": tol_data,
-            "weights": dict(sorted(dict(DEFAULT_WEIGHTS, **(weights or {})).items())),
+    data = {"engine": engine, "tol": tol_data, "parts": list(rubric.parts),
+            "weights": dict(sorted(rubric.weight.items())),
             "convert_ods": convert_ods, "version": __version__, **(extra or {})}
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()
                           ).hexdigest()[:16]
@@ -199,7 +207,7 @@ def _open_and_hash(path: Path) -> tuple[str, Outcome | None]:
         os.close(fd)
 
 
-def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_ods,
+def _grade_work(note, path, previous_keys, key, engine, tol, rubric, convert_ods,
                 course=None) -> Outcome:
     """One file's CSV row; with ``course``, (row, the report as validate --json with the
     course extras, or None) for the batch-level outputs (grading/course.py)."""
@@ -207,17 +215,17 @@ def _grade_work(note, path, previous_keys, key, engine, tol, weights, convert_od
     digest, problem = _open_and_hash(p)
     note(digest)
     if problem is not None:
-        row = _row(p, digest, problem, weights, key)
+        row = _row(p, digest, problem, key)
         return Outcome("ok", row if course is None else (row, None))
     if (digest, key) in previous_keys:
         return Outcome("ok", None)             # graded before with these settings
-    out = check_outcome(p, engine, tol, convert_ods, course)
+    out = check_outcome(p, engine, tol, convert_ods, course, rubric)
     if course is None or out.kind != "ok":
-        row = _row(p, digest, out, weights, key)
+        row = _row(p, digest, out, key)
         return Outcome("ok", row if course is None else (row, None))
     from .submission import submission_json
     rep, extras = out.value
-    return Outcome("ok", (_row(p, digest, Outcome("ok", rep), weights, key),
+    return Outcome("ok", (_row(p, digest, Outcome("ok", rep), key),
                           submission_json(rep, extras)))
 
 
@@ -233,7 +241,8 @@ def cap_names(names: list[str], limit: int = FIELD_CHARS["failed_checks"]) -> st
     return "; ".join(out)
 
 
-def _row(path: Path, digest: str, out: Outcome, weights, key: str) -> dict:
+def _row(path: Path, digest: str, out: Outcome, key: str) -> dict:
+    """One CSV row; the score is the report's own, under the rubric it was checked with."""
     if out.kind != "ok":
         return {"file": str(path), "sha256": digest, "programmer": "",
                 "verdict": VERDICTS.get(out.kind, "error"), "score": f"{0:.1f}",
@@ -242,7 +251,7 @@ def _row(path: Path, digest: str, out: Outcome, weights, key: str) -> dict:
     rep = out.value
     return {
         "file": str(path), "sha256": digest, "programmer": rep.programmer,
-        "verdict": "pass" if rep.passed else "fail", "score": f"{rep.score(weights):.1f}",
+        "verdict": "pass" if rep.passed else "fail", "score": f"{rep.score():.1f}",
         "failed_checks": cap_names([c.name for c in rep.failed]),
         "apogee_found_m": "" if rep.apogee_found_m is None else f"{rep.apogee_found_m:.6f}",
         "apogee_expected_m": "" if rep.apogee_expected_m is None
@@ -337,11 +346,12 @@ class BatchResult:
 
 def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
                 jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
-                weights: dict | None = None, regrade: bool = False,
+                weights=None, regrade: bool = False,
                 convert_ods: bool = False, settings_extra: dict | None = None,
                 on_progress=None, course=None, after=None) -> BatchResult:
     """Grade every file; the CSV is kept valid throughout. ``on_progress(done, total)`` is
-    called as files finish. ``course`` (grading.submission.CourseOptions) checks each file
+    called as files finish. ``weights``: a Rubric (load_weights), a dict of part weights, or
+    None for the default rubric. ``course`` (grading.submission.CourseOptions) checks each file
     against its team; ``after(files, rows, reports)`` writes the batch-level outputs
     (grading.course.BatchOutputs: feedback pages, LMS gradebook, copies) and returns a line
     for the summary."""
@@ -357,7 +367,8 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                             "spreadsheets; name one to grade it)"))
     previous_rows = _read_previous(output, regrade or (course is not None
                                                        and course.regrade_all))
-    key = settings_key(engine, tol, weights, convert_ods, settings_extra)
+    rubric = as_rubric(weights)
+    key = settings_key(engine, tol, rubric, convert_ods, settings_extra)
     previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
                 if r.get("sha256") and r.get("verdict") not in NOT_KEPT
                 and not r.get("error", "").startswith(worker.DIED)}
@@ -367,8 +378,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
     todo = []
     for i, item in enumerate(items):
         if item.problem:
-            rows[i] = _row(item.path, "", Outcome("unusable", message=item.problem), weights,
-                           key)
+            rows[i] = _row(item.path, "", Outcome("unusable", message=item.problem), key)
         else:
             todo.append(i)
     _write_atomic(output, [r for r in rows if r is not None])
@@ -384,7 +394,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                 while queue and len(running) < jobs:
                     i = queue.pop(0)
                     running[i] = worker.Job(
-                        _grade_work, (str(items[i].path), keys, key, engine, tol, weights,
+                        _grade_work, (str(items[i].path), keys, key, engine, tol, rubric,
                                       convert_ods, course),
                         label=items[i].path.name, timeout_s=timeout_s, memory_mb=memory_mb)
                 worker.wait_any(running.values())
@@ -402,7 +412,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                     elif out.kind == "ok":
                         rows[i] = out.value
                     else:
-                        rows[i] = _row(items[i].path, digest, out, weights, key)
+                        rows[i] = _row(items[i].path, digest, out, key)
                     done += 1
                     _write_atomic(output, [r for r in rows if r is not None])
                     if on_progress is not None:

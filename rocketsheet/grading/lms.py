@@ -211,7 +211,7 @@ WORKBOOK_SUFFIXES = (".xlsx", ".xlsm", ".ods", ".xls")
 
 
 def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None, course=None,
-                   no_expected: bool = False, visibility: str = "visible") -> str:
+                   no_expected: bool = False, rubric=None, visibility: str = "visible") -> str:
     """Grade the newest workbook of a Gradescope submission folder into results.json."""
     from .feedback import error_report, plain
     from .submission import CourseOptions, safe_check, submission_json
@@ -229,7 +229,7 @@ def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None,
         note = ""
     else:
         path = found[-1]
-        rep, extras, error = safe_check(path, engine, tol, course or CourseOptions())
+        rep, extras, error = safe_check(path, engine, tol, course or CourseOptions(), rubric)
         report = submission_json(rep, extras) if rep is not None else \
             error_report(str(path), error)
         note = (f" (newest of {len(found)} files; the others were not graded)"

@@ -118,7 +118,7 @@ def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roste
         claim = f"team id {stamp.team!r}" if stamp.team else "no team id"
         rep.add("Roster: team", None, None, None, stamp.team, False,
                 f"not matched to any roster team: the file name names none and the file carries "
-                f"{claim}", category="structure")
+                f"{claim}", category="integrity", part="integrity")
         return {"team": None, "token": "not checked", "token_team": None, "input_changes": []}
     status, owner = token_status(roster, secret, team, stamp)
     t = team.team
@@ -133,7 +133,7 @@ def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roste
                     "roster's inputs changed since the files were built)"),
     }[status]
     rep.add("Roster: integrity token", None, None, f"team {t}",
-            f"team {owner}" if owner else status, status == "ok", msg, category="structure")
+            f"team {owner}" if owner else status, status == "ok", msg, category="integrity", part="integrity")
     scenario = roster.scenario(team)
     changes = []
     by_sheet: dict = {}
@@ -152,12 +152,12 @@ def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roste
     for title, bad in by_sheet.items():
         if not bad:
             rep.add(f"{title}: team inputs", None, None, None, None, True,
-                    f"the inputs are team {t}'s", category="inputs")
+                    f"the inputs are team {t}'s", category="integrity", part="integrity")
             continue
         f, value, expected, _ = bad[0]
         rep.add(f"{title}: team inputs", f.sheet, f.ref, expected, value, False,
                 f"{len(bad)} input(s) changed from team {t}'s values: "
-                + "; ".join(b[3] for b in bad), category="inputs")
+                + "; ".join(b[3] for b in bad), category="integrity", part="integrity")
     return {"team": t, "team_from": how, "token": status, "token_team": owner,
             "input_changes": changes}
 
@@ -248,15 +248,20 @@ def _file_reference(inputs_found: list) -> Inputs | None:
 
 
 def check_submission(path: str | Path, engine: str = "auto", tol=None,
-                     options: CourseOptions = CourseOptions()):
-    """(report, course extras) of one file. Raises what the validator raises."""
-    from ..evaluate import evaluate
-    from ..validate import Tolerances, validate_workbook
-    from ..workbook import read_workbook
+                     options: CourseOptions = CourseOptions(), rubric=None):
+    """(report, course extras) of one file, checked by the one validator
+    (``grading.validate``) with the course checks looking at the same evaluation. Raises
+    what the validator raises."""
+    from .. import grading
     path = Path(path)
-    wb = read_workbook(path)
-    ev = evaluate(wb, engine)
-    rep = validate_workbook(wb, ev, tol or Tolerances())
+    return grading.validate(path, engine, tol or grading.Tolerances(), rubric,
+                            inspect=lambda wb, ev, rep: _course_extras(path, wb, ev, rep,
+                                                                       options))
+
+
+def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
+    """The team's token and inputs (added to ``rep`` as checks), the chart series, the
+    fingerprint and the document metadata."""
     stamp, meta = integrity.read_stamp_and_metadata(path, wb.names)
     from ..locate import Locator
     loc = Locator(wb)
@@ -285,41 +290,41 @@ def check_submission(path: str | Path, engine: str = "auto", tol=None,
                 pass
     extras["series"] = flight_series(wb, ev, reference, loc)
     extras["fingerprint"] = fingerprint(wb)
-    return rep, extras
+    return extras
 
 
-def submission_json(rep, extras: dict) -> dict:
+def submission_json(rep, extras: dict, expected: bool = True) -> dict:
     """The validate --json dict with the course extras under "course"."""
-    from ..report import validation_json
-    d = validation_json(rep)
+    from .report import validation_json
+    d = validation_json(rep, expected=expected)
     d["course"] = extras
     return d
 
 
 def safe_check(path: str | Path, engine: str = "auto", tol=None,
-               options: CourseOptions = CourseOptions()):
+               options: CourseOptions = CourseOptions(), rubric=None):
     """(report, extras, None) for a file that was checked, or (None, None, one-line error).
 
     The same outcomes as every other path (``grading.batch.check_outcome``): an exception
     inside our own code is named as an internal error, never hidden."""
     from .batch import check_outcome
-    out = check_outcome(path, engine, tol, course=options)
+    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
     if out.kind != "ok":
         return None, None, out.message
     rep, extras = out.value
     return rep, extras, None
 
 
-def course_text(rep, extras: dict, as_json: bool) -> str:
+def course_text(rep, extras: dict, as_json: bool, expected: bool = True) -> str:
     """What `validate --roster` prints: the report, and the team's token and inputs."""
     import json
 
-    from ..report import validation_text
+    from .report import validation_text
     if as_json:
-        d = submission_json(rep, extras)
+        d = submission_json(rep, extras, expected)
         d["course"] = {k: v for k, v in extras.items() if k in ("roster", "stamp")}
         return json.dumps(d, indent=2)
-    text = validation_text(rep)
+    text = validation_text(rep, expected=expected)
     r = extras.get("roster") or {}
     if r.get("team"):
         text += (f"\nteam {r['team']} (from {r.get('team_from')}): token {r.get('token')}"
@@ -328,22 +333,24 @@ def course_text(rep, extras: dict, as_json: bool) -> str:
     return text
 
 
-def _course_validate_work(note, path, engine, tol, options, as_json):
+def _course_validate_work(note, path, engine, tol, options, as_json, rubric, expected):
     from .batch import check_outcome
     from .worker import Outcome, internal_message
-    out = check_outcome(path, engine, tol, course=options)
+    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
     if out.kind != "ok":
         return out
     rep, extras = out.value
     try:
-        return Outcome("ok", (rep.passed, course_text(rep, extras, as_json)))
+        return Outcome("ok", (rep.passed, course_text(rep, extras, as_json, expected)))
     except Exception as e:                     # noqa: BLE001 - our bug, reported as one
         return Outcome("internal", message=internal_message(path, e))
 
 
 def validate_course_isolated(path, engine, tol, options: CourseOptions, as_json: bool, *,
-                             timeout_s: float = 60.0, memory_mb: int = 2048):
+                             rubric=None, expected: bool = True, timeout_s: float = 60.0,
+                             memory_mb: int = 2048):
     """`validate --roster` in a limited worker: Outcome "ok" with (passed, text to print)."""
     from .worker import run_limited
-    return run_limited(_course_validate_work, (str(path), engine, tol, options, as_json),
+    return run_limited(_course_validate_work,
+                       (str(path), engine, tol, options, as_json, rubric, expected),
                        label=Path(path).name, timeout_s=timeout_s, memory_mb=memory_mb)
