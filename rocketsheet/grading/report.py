@@ -136,6 +136,12 @@ class Report:
     #: the rubric's parts this report grades, in order, and their weights
     parts: tuple = rubric.DEFAULT_PARTS
     part_weights: dict = field(default_factory=lambda: dict(rubric.DEFAULT_WEIGHTS))
+    #: part -> the Inputs its checks ran the reference on (the sheet's own inputs, SI)
+    inputs_used: dict = field(default_factory=dict)
+    #: part -> {input role: Found} of the input cells it identified
+    input_cells: dict = field(default_factory=dict)
+    #: part -> the FoundTable of its time-step table (numerical, web)
+    tables: dict = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:

@@ -14,15 +14,11 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from .. import layout, solver
+from .. import solver
 from ..params import Inputs, InvalidInputs
 from . import integrity
 from .roster import Roster, Team, team_from_name
 
-from .roster import _sheet_methods
-
-#: Each method sheet and the scenario inputs its figure uses (as the builder writes them).
-SHEET_METHODS = _sheet_methods()
 #: Points of a chart series kept (longer tables are thinned evenly).
 MAX_SERIES_POINTS = 400
 #: Relative difference under which a number typed in a file is the team's value.
@@ -56,21 +52,33 @@ def _fmt(v) -> str:
     return f"{v:.6g}" if _num(v) else ("empty" if v is None else repr(v)[:60])
 
 
-def read_file_inputs(wb, ev, loc=None) -> list[tuple]:
-    """(sheet layout, method, layout cell, Found, value) of every input the file shows."""
-    from ..locate import Locator
-    loc = loc or Locator(wb)
+#: The inputs compared with a team's values: (Inputs field or derived quantity, label, unit,
+#: the input roles whose cell is cited). The launch mass is compared whole, so a team that
+#: types it directly instead of rest + payload is not "changed".
+COMPARED_INPUTS = (
+    ("launch_mass_kg", "launch mass", "kg", ("m0", "rest", "payload")),
+    ("propellant_mass_kg", "propellant mass", "kg", ("mp", "mb")),
+    ("diameter_m", "diameter", "m", ("diameter", "radius", "area")),
+    ("drag_coefficient", "Cd", "", ("cd",)),
+    ("air_density_kgm3", "air density", "kg/m^3", ("rho",)),
+    ("g_mps2", "g", "m/s^2", ("g",)),
+    ("total_impulse_ns", "impulse", "N s", ("impulse", "thrust")),
+    ("burn_time_s", "burn time", "s", ("burn_time",)),
+    ("dt_s", "time step", "s", ("dt",)),
+)
+
+
+def read_file_inputs(rep) -> list[tuple]:
+    """(quantity, label, unit, Found or None, value) of the Numerical sheet's inputs, as the
+    validator read them (by their role in the formulas) and ran the reference on."""
+    p = rep.inputs_used.get("numerical")
+    if p is None:
+        return []
+    cells = rep.input_cells.get("numerical", {})
     out = []
-    for L, method in SHEET_METHODS:
-        sheet = loc.sheet_for(L, L.title)
-        if sheet is None:
-            continue
-        for c in L.inputs():
-            if c.param is None:
-                continue
-            f = loc.cell(sheet, c)
-            if f is not None:
-                out.append((L, method, c, f, ev.get(f.sheet, f.row, f.col)))
+    for quantity, label, unit, roles in COMPARED_INPUTS:
+        found = next((cells[r] for r in roles if r in cells), None)
+        out.append((quantity, label, unit, found, getattr(p, quantity)))
     return out
 
 
@@ -134,28 +142,29 @@ def roster_checks(rep, inputs_found: list, stamp: integrity.Stamp, roster: Roste
     }[status]
     rep.add("Roster: integrity token", None, None, f"team {t}",
             f"team {owner}" if owner else status, status == "ok", msg, category="integrity", part="integrity")
-    scenario = roster.scenario(team)
-    changes = []
-    by_sheet: dict = {}
-    for L, method, c, f, value in inputs_found:
-        expected = getattr(getattr(scenario, method), c.param)
-        by_sheet.setdefault(L.title, [])
-        if not _same(value, expected):
-            unit = f" {c.unit}" if c.unit and not isinstance(expected, str) else ""
-            text = (f"{c.label} ({f.where}) is {_fmt(value)}{unit if _num(value) else ''}; "
-                    f"team {t}'s value is "
-                    f"{_fmt(expected)}{unit}")
-            by_sheet[L.title].append((f, value, expected, text))
-            changes.append({"sheet": f.sheet, "cell": f.ref, "input": c.param,
-                            "found": value if _num(value) or isinstance(value, str) else None,
-                            "expected": expected})
-    for title, bad in by_sheet.items():
-        if not bad:
-            rep.add(f"{title}: team inputs", None, None, None, None, True,
-                    f"the inputs are team {t}'s", category="integrity", part="integrity")
+    reference = roster.scenario(team).numerical
+    changes, bad = [], []
+    for quantity, label, unit, f, value in inputs_found:
+        expected = getattr(reference, quantity)
+        if _same(value, expected):
             continue
+        where = f" ({f.where})" if f is not None else ""
+        bad.append((f, value, expected, f"{label}{where} is {_fmt(value)} {unit}".rstrip()
+                    + f"; team {t}'s value is {_fmt(expected)} {unit}".rstrip()))
+        changes.append({"sheet": f.sheet if f else None, "cell": f.ref if f else None,
+                        "input": quantity, "found": value if _num(value) else None,
+                        "expected": expected})
+    if not inputs_found:
+        rep.add("Numerical: team inputs", None, None, None, None, False,
+                "the Numerical sheet's inputs were not found, so they cannot be compared with "
+                f"team {t}'s", category="integrity", part="integrity")
+    elif not bad:
+        rep.add("Numerical: team inputs", None, None, None, None, True,
+                f"the inputs are team {t}'s", category="integrity", part="integrity")
+    else:
         f, value, expected, _ = bad[0]
-        rep.add(f"{title}: team inputs", f.sheet, f.ref, expected, value, False,
+        rep.add("Numerical: team inputs", f.sheet if f else None, f.ref if f else None,
+                expected, value, False,
                 f"{len(bad)} input(s) changed from team {t}'s values: "
                 + "; ".join(b[3] for b in bad), category="integrity", part="integrity")
     return {"team": t, "team_from": how, "token": status, "token_team": owner,
@@ -169,13 +178,10 @@ def _thin(xs: list, n: int = MAX_SERIES_POINTS) -> list:
     return [xs[round(i * step)] for i in range(n)]
 
 
-def flight_series(wb, ev, reference: Inputs | None, loc=None) -> dict:
-    """The file's altitude and speed by time (Numerical table) and the reference's."""
-    from ..locate import Locator
+def flight_series(ev, ft, reference: Inputs | None) -> dict:
+    """The file's altitude and speed by time (the Numerical table ``ft`` the validator found)
+    and the reference's."""
     out: dict = {}
-    loc = loc or Locator(wb)
-    sheet = loc.sheet_for(layout.NUMERICAL, layout.NUMERICAL.title)
-    ft = loc.table(sheet, layout.NUMERICAL_TABLE) if sheet else None
     if ft is not None and "time" in ft.columns:
         pts = []
         for r in ft.rows:
@@ -237,14 +243,9 @@ def measured_apogee_m(rocket_id: str) -> float | None:
     return sum(hits) / len(hits) if hits else None
 
 
-def _file_reference(inputs_found: list) -> Inputs | None:
-    """The Numerical sheet's inputs as the file holds them (as the validator reads them)."""
-    changes = {c.param: float(v) for L, m, c, f, v in inputs_found
-               if L is layout.NUMERICAL and _num(v)}
-    try:
-        return Inputs().replace(**changes)
-    except (InvalidInputs, TypeError):
-        return None
+def _file_reference(rep) -> Inputs | None:
+    """The Numerical sheet's inputs as the validator read them (its reference flight)."""
+    return rep.inputs_used.get("numerical")
 
 
 def check_submission(path: str | Path, engine: str = "auto", tol=None,
@@ -263,11 +264,9 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
     """The team's token and inputs (added to ``rep`` as checks), the chart series, the
     fingerprint and the document metadata."""
     stamp, meta = integrity.read_stamp_and_metadata(path, wb.names)
-    from ..locate import Locator
-    loc = Locator(wb)
-    inputs_found = read_file_inputs(wb, ev, loc)
+    inputs_found = read_file_inputs(rep)
     extras: dict = {"stamp": {"team": stamp.team}, "metadata": dataclasses.asdict(meta)}
-    reference = _file_reference(inputs_found)
+    reference = _file_reference(rep)
     roster = options.roster
     if roster is not None and options.secret is not None:
         if options.team is not None:
@@ -288,7 +287,7 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
             except (ValueError, ZeroDivisionError, OverflowError):
                 pass
-    extras["series"] = flight_series(wb, ev, reference, loc)
+    extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference)
     extras["fingerprint"] = fingerprint(wb)
     return extras
 

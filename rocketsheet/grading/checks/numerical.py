@@ -156,6 +156,11 @@ class _Numerical(SummaryChecks):
                 p, missing, ch = to_inputs(si, self.base)
             except InvalidInputs as e:
                 return si, None, [f"inputs that describe a flight ({e})"]
+        if p is not None:            # what the course checks compare with a team's inputs
+            self.rep.inputs_used[self.part] = p
+            self.rep.input_cells[self.part] = {k: r.found for k, r in si.roles.items()
+                                               if r.found is not None}
+            self.rep.tables[self.part] = self.t
         return si, p, missing
 
     def add(self, key, *args, **kw):
