@@ -87,8 +87,10 @@ def graded(tmp_path_factory):
     expect = make_corpus(subs)
     out = root / "grades.csv"
     t = time.monotonic()
+    # the corpus's team workbooks hold the Numerical method only: grade that part; copies
+    # (every good file here is one team's workbook) are test_course's subject
     r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--memory-mb", "300",
-               "--jobs", "2")
+               "--jobs", "2", "--parts", "numerical", "--no-copies")
     return {"root": root, "subs": subs, "expect": expect, "out": out, "run": r,
             "seconds": time.monotonic() - t}
 
@@ -170,10 +172,12 @@ def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     before = list(csv.DictReader(out.open()))
     kept = [r for r in before if r["sha256"] and r["verdict"] in ("pass", "fail", "error")
             and not r["error"].startswith("the worker checking")]
-    r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--jobs", "2")
+    r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--jobs", "2",
+               "--parts", "numerical", "--no-copies")
     assert f"({len(kept)} already graded, skipped)" in r.stdout.decode(), r.stdout
     assert len(list(csv.DictReader(out.open()))) == len(before)
-    r = driver("grade", str(subs / "sub"), "-o", str(out), "--rel-tol", "1e-5")
+    r = driver("grade", str(subs / "sub"), "-o", str(out), "--rel-tol", "1e-5", "--parts",
+               "numerical", "--no-copies")
     assert r.returncode == 0 and b"already graded" not in r.stdout, r.stdout
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 2 and rows[0]["settings"] != before[0]["settings"]

@@ -6,6 +6,8 @@ or come from the documented formats of Gradescope, Canvas and Moodle.
 
 from __future__ import annotations
 
+import re
+
 import csv
 import hashlib
 import hmac
@@ -97,7 +99,7 @@ def test_another_teams_key_reports_the_input_changes_and_token(small):
     roster, out = small
     rep, extras = check_submission(out / "keys" / "t01.xlsx",
                                    options=CourseOptions(roster, SECRET, team="t02"))
-    assert rep.score() < 100
+    assert not rep.passed          # the roster checks fail the verdict (grading/rubric.py)
     changes = {(c["sheet"], c["input"]): (c["found"], c["expected"])
                for c in extras["roster"]["input_changes"]}
     assert changes[("Numerical", "rest_mass_kg")] == (0.203, 0.206)
@@ -156,9 +158,11 @@ def test_reused_workbook_is_the_fresh_build_byte_for_byte(tmp_path):
                 zipfile.ZipFile(tmp_path / "fresh" / rel) as y:
             assert x.namelist() == y.namelist()
             for n in x.namelist():
-                if n != "docProps/core.xml":   # openpyxl's second save adds a default
-                    got = x.read(n).replace(b' outlineLevelCol="0"', b"")
-                    assert got == y.read(n), (rel, n)
+                if n != "docProps/core.xml":   # openpyxl's second save adds the sheet's
+                    # outline level (0, or 1 on the Flights sheet's grouped columns)
+                    def norm(b):
+                        return re.sub(rb' outlineLevelCol="\d+"', b"", b)
+                    assert norm(x.read(n)) == norm(y.read(n)), (rel, n)
 
 
 def test_build_refuses_to_overwrite(small):
@@ -339,10 +343,16 @@ def _count_colour(ppms, rgb, tol=40) -> int:
 # -- LMS --------------------------------------------------------------------------------------
 
 def _fake_report(file, score, passed=False):
+    """A validate --json report: Numerical (weight 50) all wrong, Simplified (15) all right."""
     return {"file": file, "score": score, "passed": passed, "checks": [
-        {"name": "Numerical: Apogee", "category": "summary", "passed": passed,
-         "found": 100.0, "expected": 106.5, "message": "Apogee is 100; expected 106.5 m."},
-        {"name": "Simplified: Eq 3 Thrust (T)", "category": "simplified", "passed": True}]}
+        {"name": "Numerical: Apogee", "category": "numerical", "part": "numerical",
+         "passed": passed, "found": 100.0, "expected": 106.5,
+         "message": "Apogee is 100; expected 106.5 m."},
+        {"name": "Simplified: Eq 3 Thrust (T)", "category": "simplified", "part": "simplified",
+         "passed": True}],
+        "parts": {"numerical": {"title": "Numerical", "weight": 50.0,
+                                "fraction": 1.0 if passed else 0.0},
+                  "simplified": {"title": "Simplified", "weight": 15.0, "fraction": 1.0}}}
 
 
 def test_gradescope_results_have_the_documented_fields():
@@ -353,10 +363,10 @@ def test_gradescope_results_have_the_documented_fields():
         assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
         assert t["status"] in ("passed", "failed") and t["visibility"] == "visible"
         assert isinstance(t["score"], float) and isinstance(t["max_score"], float)
-    # weights 2 (summary) and 1 (simplified): parts worth 66.67 and 33.33 of 100
+    # part weights 50 and 15 of the graded 65: worth 76.92 and 23.08 of 100
     by = {t["name"]: t for t in r["tests"]}
-    assert by["Numerical"]["max_score"] == 66.67 and by["Numerical"]["score"] == 0
-    assert by["Simplified"]["score"] == by["Simplified"]["max_score"] == 33.33
+    assert by["Numerical"]["max_score"] == 76.92 and by["Numerical"]["score"] == 0
+    assert by["Simplified"]["score"] == by["Simplified"]["max_score"] == 23.08
     assert "expected 106.5" in by["Numerical"]["output"]
     hidden = lms.gradescope_results(d, no_expected=True)
     assert "106.5" not in json.dumps(hidden)
@@ -474,7 +484,9 @@ def test_three_planted_copies_in_a_class_of_thirty(tmp_path):
     scores = {e["file"]: e["report"]["score"] for e in entries}
     assert all(v == 100.0 for k, v in scores.items() if k not in ("t28.xlsx", "t29.xlsx")), \
         scores
-    assert scores["t28.xlsx"] < 100 and scores["t29.xlsx"] < 100   # t01's and t02's work
+    verdicts = {e["file"]: e["report"]["passed"] for e in entries}
+    assert not verdicts["t28.xlsx"] and not verdicts["t29.xlsx"]   # t01's and t02's work:
+    # the roster's input and token checks fail the verdict (they weigh no points)
 
 
 # -- the CLI ----------------------------------------------------------------------------------

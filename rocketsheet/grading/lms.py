@@ -130,24 +130,25 @@ def _points(report: dict, points: float) -> str:
 # Gradescope
 
 def rubric_parts(report: dict, weights: dict | None = None) -> list[dict]:
-    """One entry per rubric part: name, passed weight, total weight, failed checks.
-
-    The part is the check's ``part`` key (the rubric), else its name before the colon.
-    """
-    from ..validate import DEFAULT_WEIGHTS
-    w = dict(DEFAULT_WEIGHTS, **(weights or {}))
-    parts: dict = {}
-    for c in report.get("checks") or []:
-        name = c.get("name", "")
-        part = c.get("part") or (name.split(":")[0] if ":" in name else "Structure")
-        p = parts.setdefault(part, {"name": part, "got": 0.0, "total": 0.0, "failed": []})
-        weight = w.get(c.get("category", ""), 1.0)
-        p["total"] += weight
-        if c.get("passed"):
-            p["got"] += weight
-        else:
-            p["failed"].append(c)
-    return list(parts.values())
+    """One entry per graded rubric part (the report's ``parts``: grading/rubric.py): name,
+    points got, points possible, failed checks. Integrity checks (cached values, links to
+    other files, the roster's token and inputs) are one more entry worth no points, so
+    they show as a failed test without moving the score. ``weights`` is kept for callers
+    of the old signature and unused: the report carries its rubric's weights."""
+    parts = report.get("parts") or {}
+    checks = report.get("checks") or []
+    out = []
+    for key, p in parts.items():
+        w = float(p.get("weight") or 0.0)
+        if w <= 0:
+            continue
+        out.append({"name": p.get("title", key), "got": w * float(p.get("fraction") or 0.0),
+                    "total": w, "failed": [c for c in checks
+                                           if c.get("part") == key and not c.get("passed")]})
+    integrity = [c for c in checks if c.get("part") == "integrity" and not c.get("passed")]
+    if integrity:
+        out.append({"name": "Integrity", "got": 0.0, "total": 0.0, "failed": integrity})
+    return out
 
 
 def gradescope_results(report: dict, visibility: str = "visible", no_expected: bool = False,

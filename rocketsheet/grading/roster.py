@@ -223,13 +223,21 @@ def plan_builds(roster: Roster) -> dict[str, str]:
 
 
 def set_inputs(wb, scenario: Scenario) -> None:
-    """Write a scenario's inputs into the input cells of a built workbook."""
+    """Write a scenario's inputs into the input cells of a built workbook: the method
+    sheets' (their layouts) and the Flights sheet's (the Numerical inputs, as the builder
+    gives them; sheets/flights.py)."""
+    from ..sheets import flights
     for L, method in _sheet_methods():
         ws = wb[L.title]
         p = getattr(scenario, method)
         for c in L.inputs():
             if c.param is not None:
                 ws[c.ref].value = getattr(p, c.param)
+    if flights.TITLE in wb.sheetnames:
+        ws = wb[flights.TITLE]
+        for c in flights.INPUTS:
+            if c.param is not None and c.formula is None:
+                ws[c.ref].value = getattr(scenario.numerical, c.param)
 
 
 def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool = False,

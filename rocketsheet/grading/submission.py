@@ -75,8 +75,12 @@ def read_file_inputs(rep) -> list[tuple]:
     if p is None:
         return []
     cells = rep.input_cells.get("numerical", {})
+    compared = COMPARED_INPUTS
+    if "rest" in cells and "payload" in cells:      # the paper's breakdown: each on its own
+        compared = (("rest_mass_kg", "mass at rest", "kg", ("rest",)),
+                    ("payload_mass_kg", "payload mass", "kg", ("payload",))) + compared[1:]
     out = []
-    for quantity, label, unit, roles in COMPARED_INPUTS:
+    for quantity, label, unit, roles in compared:
         found = next((cells[r] for r in roles if r in cells), None)
         out.append((quantity, label, unit, found, getattr(p, quantity)))
     return out
