@@ -454,8 +454,9 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
 @click.option("--engine", type=click.Choice(("auto", "fast", "formulas")), default="auto",
               show_default=True, help="Evaluation engine.")
 def calc(path, as_json, as_csv, sheet, output, force, engine):
-    """Recalculate a workbook headlessly and print every formula cell's value.
+    """Recalculate a workbook headlessly: every formula's value.
 
+    Prints every formula cell's value, or with -o writes a copy with the values cached.
     Errors print as their Excel text (#DIV/0!), booleans as TRUE/FALSE (JSON: true/false).
     Exit code 0: done; 2: the file cannot be read or evaluated, or a bad option.
     """

@@ -110,14 +110,16 @@ def test_no_expected_hides_the_answers(key, tmp_path):
 
 
 def test_an_exception_inside_the_validator_is_exit_3(key, monkeypatch):
-    import rocketsheet.grading.run as run
+    """The one validator every path calls (grading.validate) raising: exit 3, the file and
+    the exception named (the worker is forked from this process, so it sees the patch)."""
+    import rocketsheet.grading as grading
 
     def boom(*a, **k):
         raise KeyError("oops")
-    monkeypatch.setattr(run, "validate", boom)
+    monkeypatch.setattr(grading, "validate", boom)
     res = CliRunner().invoke(cli_module.cli, ["validate", str(key)])
     assert res.exit_code == 3
-    assert "key.xlsx: internal error in the validator (KeyError" in res.output
+    assert "internal error while checking key.xlsx: KeyError" in res.output
 
 
 def test_implausible_inputs_warn_and_weigh_only_when_asked(tmp_path):

@@ -27,7 +27,8 @@ def test_student_functions_need_no_fallback(tmp_path):
     ev = evaluate(wb, "auto")
     assert ev.engine == "fast" and ev.fallback_cells == [] and ev.unknown_cells == []
     assert not ev.fell_back
-    rep = validate_workbook(wb, ev)
+    from rocketsheet.grading import Rubric
+    rep = validate_workbook(wb, ev, rubric=Rubric(("numerical",)))   # its one method
     assert rep.passed, [c.message for c in rep.checks if not c.passed]
     assert round(ev.get("Numerical", 1, 5), 3) == 114.244        # REFERENCE.md, dt = 0.01
     assert ev.get("Numerical", 2, 7) == f"Apogee: {round(ev.get('Numerical', 1, 5), 1)} m"

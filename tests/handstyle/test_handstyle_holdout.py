@@ -10,8 +10,18 @@ from verdicts import check
 
 CASES = holdout.cases()
 
+#: Held-out cases the validator gets wrong, measured once at the end of issue 9's work and
+#: kept failing on purpose (strict xfail: a fix makes this test say so). Fixing them by
+#: looking at the case would turn the holdout into tuning data.
+KNOWN_MISSES = {
+    "h24_grams_simplified": "the Simplified part has no unit-slip check for inputs: 25 kg "
+                            "of propellant fails, but the report never says grams",
+}
 
-@pytest.mark.parametrize("case_id", [c.id for c in CASES])
+
+@pytest.mark.parametrize("case_id", [
+    pytest.param(c.id, marks=pytest.mark.xfail(reason=KNOWN_MISSES[c.id], strict=True))
+    if c.id in KNOWN_MISSES else c.id for c in CASES])
 def test_holdout_file(case_id, validated_holdout):
     meta, proc = validated_holdout[case_id]
     check(meta, proc)

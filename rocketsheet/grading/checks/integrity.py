@@ -32,6 +32,10 @@ def check(ctx) -> None:
                 f"{t}!{cell_ref(r, c)}: stored {fmt(cached)}, recomputed {fmt(v)}): stale, or "
                 "edited by hand.", category="integrity", part=PART,
                 diagnosis="cached values edited or stale")
+    elif any(v is not None for sd in ctx.wb.sheets.values() for v in sd.cached.values()):
+        rep.add("cached values", None, None, None, None, True,
+                "cached values agree with the recomputed ones", category="integrity",
+                part=PART)
     for sheet, ref, text in ctx.ev.external_refs:
         where = f"{sheet}!{ref}" if sheet and ref else "the workbook"   # names, link parts
         rep.add("external reference", sheet, ref, None, text, False,

@@ -587,30 +587,29 @@ class _Numerical(SummaryChecks):
             self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, None,
                      None, None, False, "the table has no speeds: not programmed yet.")
             return
-        if any(is_num(v) and v < 0 for v in speeds):
-            self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, None,
-                     None, None, True, "the speed turns negative within the table")
-            return
         last = t.rows[-1]
         from ...refs import cell_ref
         at = cell_ref(last, t.columns["speed"])
-        if need and len(t.rows) + self.off >= need:
-            # long enough for the reference flight: the speed stays positive because of a
-            # mistake upstream, which is reported as the cause
-            c = self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
-                         "a negative speed", speeds[-1], False,
-                         f"the speed never turns negative within the table ({len(t.rows)} "
-                         f"rows; the reference flight needs {need}).")
-            self._pending_downstream = c
+        if need is None or len(t.rows) + self.off >= need:
+            # long enough for the reference flight. Judged on the length alone, not on the
+            # sign of the speeds: a mistake upstream (or a deleted cell, which restarts the
+            # speed from 0) changes the signs, and is reported by the column checks as the
+            # cause; a sign test here would let removing work raise the score.
+            self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, None,
+                     None, None, True,
+                     f"the table has the {need or len(t.rows)} rows the reference flight "
+                     "needs to reach apogee")
             return
         more = (f"; it needs {need} rows (the reference apogee is "
                 f"{fmt(full.apogee_m, 'm')} at {fmt(full.apogee_time_s, 's')})") if need else ""
+        sign = "" if any(is_num(v) and v < 0 for v in speeds) else \
+            " (the speed never turns negative)"
         self.add("reaches_apogee", f"{self.title}: table reaches apogee", t.sheet, at,
                  "a negative speed", speeds[-1], False,
                  f"the table is too short: it ends at {t.sheet}!{at} (row {len(t.rows)}) "
-                 f"before apogee (the speed never turns negative){more}: extend the table.",
+                 f"before apogee{sign}{more}: extend the table.",
                  student_message=f"the table is too short: it ends at {t.sheet}!{at} before "
-                 "apogee (the speed never turns negative): extend the table.",
+                 f"apogee{sign}: extend the table.",
                  diagnosis="table too short")
 
 
