@@ -73,3 +73,15 @@ def test_inputs_lists_defaults_under_a_header():
     row = next(ln for ln in out if ln.startswith("--propellant-mass"))
     assert "0.025 / 0.021 / 0.0211" in row and "kg" in row
     assert next(ln for ln in out if ln.startswith("--dt")).split()[3] == "0.05"
+
+
+def test_every_package_is_installed():
+    """A non-editable install ships only the packages pyproject lists: every folder of the
+    source with an __init__.py must be there (CI installs with `pip install .`)."""
+    import tomllib
+    root = Path(__file__).resolve().parents[1]
+    listed = set(tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]
+                 ["packages"])
+    found = {".".join(p.parent.relative_to(root).parts)
+             for p in (root / "rocketsheet").rglob("__init__.py")}
+    assert found <= listed, sorted(found - listed)
