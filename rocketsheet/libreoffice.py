@@ -114,16 +114,4 @@ def values_of(converted: str | Path) -> dict[str, dict[str, object]]:
 
 def recalculated_values(src: str | Path, workdir: str | Path) -> dict[str, dict[str, object]]:
     """Every cell value after LibreOffice's recalculation: {sheet: {"B6": value}}."""
-    from openpyxl import load_workbook
-    out = convert(src, workdir, "xlsx")
-    wb = load_workbook(out, data_only=True, read_only=True)
-    values: dict[str, dict[str, object]] = {}
-    for ws in wb.worksheets:
-        sheet: dict[str, object] = {}
-        for row in ws.iter_rows():
-            for c in row:
-                if c.value is not None and hasattr(c, "coordinate"):
-                    sheet[c.coordinate] = c.value
-        values[ws.title] = sheet
-    wb.close()
-    return values
+    return values_of(convert(src, workdir, "xlsx"))

@@ -245,9 +245,10 @@ def criteria_values(rng, criterion, target=None):
     return _criteria_cells(rng, criterion, target.get)
 
 
-@function("SUMIF", "ref", "value", "ref", category=CAT)
-def sumif(rng, criterion, sum_range=None):
-    vs = criteria_values(rng, criterion, sum_range)
+def criteria_numbers(rng, criterion, target=None):
+    """The numbers of ``target`` where ``rng`` meets ``criterion`` (SUMIF, AVERAGEIF): text
+    and blanks are skipped, the first error value is the result."""
+    vs = criteria_values(rng, criterion, target)
     if type(vs) is XlErr:
         return vs
     xs = []
@@ -256,5 +257,11 @@ def sumif(rng, criterion, sum_range=None):
             return v
         if type(v) is float:
             xs.append(v)
-    return finite(fsum(xs))
+    return xs
+
+
+@function("SUMIF", "ref", "value", "ref", category=CAT)
+def sumif(rng, criterion, sum_range=None):
+    xs = criteria_numbers(rng, criterion, sum_range)
+    return xs if type(xs) is XlErr else finite(fsum(xs))
 

@@ -6,7 +6,7 @@ import math
 
 from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, text_to_number
 from . import fsum, function, mean, numbers
-from .math import criteria_values
+from .math import criteria_numbers, criteria_values
 
 CAT = "statistics"
 
@@ -52,16 +52,8 @@ def countif(rng, criterion):
 
 @function("AVERAGEIF", "ref", "value", "ref", category=CAT)
 def averageif(rng, criterion, average_range=None):
-    vs = criteria_values(rng, criterion, average_range)
-    if type(vs) is XlErr:
-        return vs
-    xs = []
-    for v in vs:
-        if type(v) is XlErr:
-            return v
-        if type(v) is float:
-            xs.append(v)
-    return mean(xs)
+    xs = criteria_numbers(rng, criterion, average_range)
+    return xs if type(xs) is XlErr else mean(xs)
 
 
 def _agg(name, body, aliases=(), **rules):
