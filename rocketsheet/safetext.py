@@ -59,12 +59,14 @@ def cap(text: str, limit: int) -> str:
     return text if len(text) <= limit else text[:max(limit - 1, 0)] + ELLIPSIS
 
 
-def csv_field(value, limit: int = MAX_CSV_CHARS) -> str:
-    """One CSV field a spreadsheet will show as text, never run as a formula."""
+def csv_field(value, limit: int = MAX_CSV_CHARS, keep_numbers: bool = True) -> str:
+    """One CSV field a spreadsheet will show as text, never run as a formula. A plain
+    number such as ``-3.5`` stays a number unless ``keep_numbers`` is False (a text
+    column, a name or a note, where even ``-1`` is quoted)."""
     s = _ANSI.sub("", _text(value))
     s = _CONTROL.sub(" ", s).strip()
     s = cap(s, limit)
-    if s.startswith(FORMULA_START) and not _NUMBER.fullmatch(s):
+    if s.startswith(FORMULA_START) and not (keep_numbers and _NUMBER.fullmatch(s)):
         s = "'" + s
     return s
 

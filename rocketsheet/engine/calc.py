@@ -21,6 +21,7 @@ from xml.parsers import expat
 
 from ..errors import OutputExists, RocketsheetError
 from ..refs import cell_ref, col_index
+from ..safetext import FORMULA_START, terminal
 from .core import evaluate
 from .values import XlErr, number_text
 
@@ -60,13 +61,12 @@ def as_json(values: dict) -> str:
                        for (t, r, c), v in values.items()}, indent=1, ensure_ascii=False)
 
 
-_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
-
-
 def _csv_safe(text: str) -> str:
-    """A field a spreadsheet will not read as a formula (OWASP's CSV-injection rule)."""
+    """A field a spreadsheet will not read as a formula (OWASP's CSV-injection rule, as
+    safetext states it). The text is otherwise kept whole: a cell's value may be long or
+    hold newlines, which CSV carries."""
     s = text.strip()
-    return "'" + s if s.startswith(_FORMULA_START) else s
+    return "'" + s if s.startswith(FORMULA_START) else s
 
 
 def _display(v) -> str:
@@ -94,16 +94,10 @@ def as_csv(values: dict) -> str:
     return buf.getvalue()
 
 
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
-
-
-def _printable(text: str, limit: int = 200) -> str:
-    text = _CONTROL.sub("?", text.replace("\n", " ").replace("\t", " "))
-    return text if len(text) <= limit else text[:limit - 1] + "…"
-
-
 def as_text(values: dict) -> str:
-    return "\n".join(f"{_printable(t, 60)}!{cell_ref(r, c)}\t{_printable(_display(v))}"
+    """One line a cell: sheet and text made printable by safetext.terminal (a student's
+    escape sequences and control characters never reach the terminal)."""
+    return "\n".join(f"{terminal(t, 60)}!{cell_ref(r, c)}\t{terminal(_display(v), 200)}"
                      for (t, r, c), v in values.items())
 
 

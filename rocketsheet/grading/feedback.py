@@ -10,14 +10,14 @@ treated as absent. Every string a student controls is escaped before it reaches 
 
 from __future__ import annotations
 
-import html
 import math
 import re
 from collections import Counter
 
+from .. import safetext
+
 #: Marks our pages; an existing file without it is never overwritten.
 MARKER = "rocketsheet feedback"
-_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\u202a-\u202e\u2066-\u2069]")
 #: The expected-value clauses of a check message, removed with --no-expected.
 _EXPECTED = re.compile(
     r"[;,]?\s*\b(?:expected|the reference scheme gives|team [\w.-]+'s value is)\b\s*"
@@ -26,13 +26,14 @@ _EXPECTED = re.compile(
 
 
 def esc(value) -> str:
-    """HTML-escape a student-controlled value (the lead swaps this for rocketsheet.safetext)."""
-    return html.escape(_CONTROL.sub("", "" if value is None else str(value)), quote=True)
+    """HTML-escape a student-controlled value (rocketsheet.safetext.html)."""
+    return safetext.html(value)
 
 
 def plain(value) -> str:
-    """A value for the text page: control and bidi characters removed."""
-    return _CONTROL.sub("", "" if value is None else str(value))
+    """A value for the text page: control and bidi characters removed, our newlines kept
+    (rocketsheet.safetext.terminal_block)."""
+    return safetext.terminal_block(value)
 
 
 def _num(v) -> bool:

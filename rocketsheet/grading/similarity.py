@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from itertools import combinations
 from pathlib import Path
 
+from ..safetext import csv_field
+
 #: A remainder this small (items) is not evidence of anything.
 MIN_ITEMS = 3
 #: Items (or metadata values) found in more than this fraction of the files are common.
@@ -137,13 +139,9 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
 
 
 def csv_cell(value) -> str:
-    """A CSV cell a spreadsheet will not run as a formula (the OWASP rule: after trimming,
-    a leading =, +, -, @, tab or CR gets a single quote). The lead swaps this for
-    rocketsheet.safetext."""
-    text = "" if value is None else str(value)
-    if text.strip() and text.strip()[0] in "=+-@\t\r" or text[:1] in ("\t", "\r"):
-        return "'" + text
-    return text
+    """A text cell of our CSVs (similar.csv, the LMS gradebooks): safetext's OWASP rule,
+    with numbers-as-text quoted too (a name of "-1" is text, not a number)."""
+    return csv_field(value, keep_numbers=False)
 
 
 def check_similar_target(path: str | Path) -> None:
