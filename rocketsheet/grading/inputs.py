@@ -70,6 +70,7 @@ class SheetInputs:
     cutoff: str = "through"
     time_literal: float | None = None           #: the time column steps by a typed number
     notes: list = field(default_factory=list)
+    curve: "Curve | None" = None                #: the thrust curve the thrust column reads
 
     def v(self, key):
         r = self.roles.get(key)
@@ -166,9 +167,12 @@ class RoleFinder:
                 nums = [x for x in formula.numbers(tm[1]) if x not in (0.0, 1.0)]
                 if nums and not refs:
                     out.time_literal = nums[0]
-        # burn time and thrust: the thrust column's IF(time <= Bt, T, 0)
+        # burn time and thrust: the thrust column's IF(time <= Bt, T, 0); or a thrust curve
         th = rep.get("thrust")
-        if th:
+        out.curve = find_curve(self.ctx, self.sheet, t) if th else None
+        if out.curve is not None:
+            self._curve_roles(out.curve, th, set_role, roles)
+        elif th:
             parts = split_if(th[1])
             if parts:
                 cond, then, other = parts
@@ -235,6 +239,8 @@ class RoleFinder:
                     roles["_weights"] = Role("_weights", None, None, "role")
                     self._weights(a[0], b[0], set_role)
                     break
+        if out.curve is not None:
+            self._curve_masses(out.curve, set_role, roles)
         if "mb" in roles and roles["mb"].found:
             f = roles["mb"].found
             src = self.ctx.formula_text(f)
@@ -270,8 +276,69 @@ class RoleFinder:
         dr = rep.get("drag")
         if dr:
             self._drag(dr, t.columns["drag"], set_role, roles)
-        self._labels(roles)
+        self._labels(roles, skip=("thrust", "impulse", "burn_time") if out.curve else ())
         return out
+
+    def _inputs_of(self, text: str, row: int) -> list[tuple[str, int, int]]:
+        """The single cells a table formula reads that are not cells of its own rows (an
+        absolute reference, or one outside the table's rows or sheet)."""
+        lo, hi = self.t.rows[0] - 1, self.t.rows[-1]
+        out = []
+        for ref in formula.refs(self.wb, self.sheet, text):
+            if not ref.is_cell or (ref.sheet == self.sheet and not ref.row_abs and
+                                   lo <= ref.r1 <= hi):
+                continue
+            if (ref.sheet, ref.r1, ref.c1) not in out:
+                out.append((ref.sheet, ref.r1, ref.c1))
+        return out
+
+    def _curve_roles(self, curve: "Curve", th, set_role, roles) -> None:
+        """A curve sheet's burn time: the cell the thrust formula's IF compares the time
+        with (the impulse and burn time are the curve's; there is no thrust input)."""
+        parts = split_if(th[1])
+        if not parts:
+            return
+        dt = roles["dt"].found if "dt" in roles and roles["dt"].found else None
+        skip = curve.cells() | ({(dt.sheet, dt.row, dt.col)} if dt else set())
+        for cell in self._inputs_of(parts[0], th[0]):
+            v = self._val(cell)
+            if cell not in skip and v is not None and 0 < v <= 1000:
+                set_role("burn_time", cell)
+                return
+
+    def _curve_masses(self, curve: "Curve", set_role, roles) -> None:
+        """The cells the mass column reads: the impulse it divides the delivered impulse by
+        (the value near the curve's), the launch (or burnout) mass and the propellant mass."""
+        rr = self.t.rep.get("mass")
+        if not rr:
+            return
+        total = curve.motor.total_impulse_ns
+        masses = []
+        for cell in self._inputs_of(rr[1], rr[0]):
+            v = self._val(cell)
+            if v is None or cell in curve.cells():
+                continue
+            if v > 1 and abs(v / total - 1) < 0.5:
+                set_role("impulse", cell)
+            elif 0 < v < 50:
+                masses.append((v, cell))
+        from .locate import words
+        rest = []
+        for v, cell in masses:
+            label, _ = self.ctx.labels.label_for(*cell)
+            w = words(label) if label else ""
+            if w and re.fullmatch(CONCEPTS["mb"][0], w):
+                set_role("mb", cell)
+            elif w and re.fullmatch(CONCEPTS["mp"][0], w):
+                set_role("mp", cell)
+            else:
+                rest.append((v, cell))
+        rest.sort()
+        if len(rest) >= 2:
+            set_role("mp", rest[0][1])
+            set_role("mb" if "m0" in roles else "m0", rest[-1][1])
+        elif len(rest) == 1 and ("mp" in roles) != ("m0" in roles or "mb" in roles):
+            set_role("m0" if "mp" in roles else "mp", rest[0][1])
 
     def _weights(self, w0, wb_, set_role):
         for cell, key in ((w0, "m0"), (wb_, "mb")):
@@ -339,7 +406,7 @@ class RoleFinder:
             elif "area" not in roles and 0 < v < 0.1:
                 set_role("area", cell)
 
-    def _labels(self, roles):
+    def _labels(self, roles, skip=()):
         """Inputs no formula role named: by label on this sheet (and the sheets the table's
         formulas read)."""
         sheets = [self.sheet] + sorted({r.found.sheet for r in roles.values()
@@ -347,7 +414,7 @@ class RoleFinder:
         heads = self.t.header_cells()
         self.ctx.labels.headers.setdefault(self.sheet, set()).update(heads)
         for key, pats in CONCEPTS.items():
-            if key in roles:
+            if key in roles or key in skip:
                 continue
             if key in ("thrust", "m0", "mb") and "_weights" in roles:
                 pass
@@ -361,6 +428,178 @@ class RoleFinder:
                     v = self.ctx.ev.get(h.sheet, h.row, h.col)
                     roles[key] = Role(key, h, float(v) if is_num(v) else None, "label", h.unit)
                     break
+
+
+# ----------------------------------------------------------------------------------------
+# A thrust curve the thrust column reads (issue 12)
+
+#: functions that look a value up in a table: a thrust formula using one reads a curve
+_LOOKUP = re.compile(r"\b(INDEX|MATCH|FORECAST(?:\.LINEAR)?|TREND|LOOKUP|VLOOKUP|HLOOKUP|"
+                     r"XLOOKUP|OFFSET|SLOPE|INTERCEPT|SUMPRODUCT)\s*\(", re.I)
+#: most points a curve table may hold, and the formulas followed from the thrust column
+CURVE_MAX_POINTS = 10_000
+_MAX_HELPERS = 12
+
+
+@dataclass
+class Curve:
+    """The thrust curve of a sheet: its (time, thrust) points and the cells holding them."""
+
+    time_cells: list            #: (sheet, row, col) of each point's time
+    thrust_cells: list          #: (sheet, row, col) of each point's thrust
+    time_s: tuple
+    thrust_n: tuple
+    how: str = "ranges"         #: "ranges" (a range the formulas name) or "cells"
+
+    @property
+    def motor(self):
+        """The curve as a :class:`~rocketsheet.model.motors.Motor` (from (0, 0): a table
+        that leaves the origin out is read as the .eng files are)."""
+        from ..model.motors import Motor
+        t, f = list(self.time_s), list(self.thrust_n)
+        if t[0] > 0:
+            t.insert(0, 0.0)
+            f.insert(0, 0.0)
+        return Motor("curve", 0.0, 0.0, "", 0.0, 0.0, "workbook", tuple(t), tuple(f), (),
+                     "workbook")
+
+    @property
+    def where(self) -> str:
+        from ..refs import cell_ref
+        (s, r1, c1), (_, r2, c2) = self.time_cells[0], self.time_cells[-1]
+        (_, r3, c3), (_, r4, c4) = self.thrust_cells[0], self.thrust_cells[-1]
+        return (f"{s}!{cell_ref(r1, c1)}:{cell_ref(r2, c2)} (time) and "
+                f"{cell_ref(r3, c3)}:{cell_ref(r4, c4)} (thrust)")
+
+    def cells(self) -> set:
+        return set(self.time_cells) | set(self.thrust_cells)
+
+
+def _num(v) -> float | None:
+    return float(v) if is_num(v) else None
+
+
+def find_curve(ctx, sheet: str, table) -> Curve | None:
+    """The (time, thrust) table the thrust column interpolates, or None for a sheet on constant
+    thrust.
+
+    The ranges the thrust formula reads (through defined names too), and those of the helper
+    cells in its own row that it reads (a MATCH column, the two bracketing points), are the
+    candidate columns; so are the absolute cells it reads, each extended along its column (or
+    row) as far as it holds numbers, for a formula of the team's own over single cells. The time
+    column is a strictly increasing one from >= 0; the thrust column the one beside it (same
+    rows or columns) with thrusts >= 0, not all 0. A sheet whose thrust formula uses no range and
+    no lookup function is a curve sheet only if it reads two or more points of each."""
+    th = table.rep.get("thrust")
+    if not th or not table.rows:
+        return None
+    wb, ev = ctx.wb, ctx.ev
+    lo, hi = table.rows[0] - 1, table.rows[-1]
+    time_col = table.columns.get("time")
+    todo = [(th[1], th[0])]
+    seen: set = set()
+    ranges: list = []
+    anchors: list = []
+    lookup = False
+    while todo and len(seen) <= _MAX_HELPERS:
+        text, row = todo.pop()
+        if _LOOKUP.search(text):
+            lookup = True
+        for ref in formula.refs(wb, sheet, text):
+            if not ref.is_cell:
+                ranges.append(ref)
+                continue
+            local = ref.sheet == sheet and not ref.row_abs and lo <= ref.r1 <= hi
+            if local and ref.r1 == row and ref.c1 != time_col and \
+                    (ref.r1, ref.c1) not in seen:           # a helper cell of this row
+                seen.add((ref.r1, ref.c1))
+                src = wb.sheets[sheet].formulas.get((ref.r1, ref.c1))
+                if src:
+                    todo.append((src, row))
+            elif not local:
+                anchors.append(ref)
+    if not ranges and not anchors:
+        return None
+    vectors = []       # (sheet, axis, fixed, [(position, value, typed)])
+
+    def vector(s, axis, fixed, a, b):
+        sd = wb.sheets.get(s)
+        if sd is None or b - a + 1 > CURVE_MAX_POINTS:
+            return None
+        pts = []
+        for pos in range(a, b + 1):
+            r, c = (pos, fixed) if axis == "col" else (fixed, pos)
+            pts.append((pos, _num(ev.get(s, r, c)), (r, c) not in sd.formulas))
+        return (s, axis, fixed, pts)
+
+    def run_of(s, axis, fixed, pos):
+        """The run of numbers along ``axis`` through ``pos``."""
+        def number(q):
+            r, c = (q, fixed) if axis == "col" else (fixed, q)
+            return q >= 1 and _num(ev.get(s, r, c)) is not None
+        if not number(pos):
+            return None
+        a = b = pos
+        while number(a - 1) and pos - a < CURVE_MAX_POINTS:
+            a -= 1
+        while number(b + 1) and b - pos < CURVE_MAX_POINTS:
+            b += 1
+        return a, b
+
+    for ref in ranges:
+        if ref.r2 > ref.r1:
+            for c in range(ref.c1, min(ref.c2, ref.c1 + 8) + 1):
+                vectors.append(vector(ref.sheet, "col", c, ref.r1, ref.r2))
+        else:
+            vectors.append(vector(ref.sheet, "row", ref.r1, ref.c1, ref.c2))
+    from_cells = not vectors
+    if from_cells:
+        for ref in anchors:
+            for axis, fixed, pos in (("col", ref.c1, ref.r1), ("row", ref.r1, ref.c1)):
+                span = run_of(ref.sheet, axis, fixed, pos)
+                if span and span[1] - span[0] >= 2:
+                    vectors.append(vector(ref.sheet, axis, fixed, *span))
+    vectors = [v for v in dict.fromkeys(tuple((v[0], v[1], v[2], tuple(v[3])))
+                                        for v in vectors if v)]
+    best = None
+    for tv in vectors:
+        for fv in vectors:
+            if fv is tv or fv[:2] != tv[:2] or fv[2] == tv[2]:
+                continue
+            fmap = {pos: (val, typed) for pos, val, typed in fv[3]}
+            pts = [(pos, t, f, typed and fmap[pos][1]) for pos, t, typed in tv[3]
+                   if t is not None and pos in fmap and (f := fmap[pos][0]) is not None]
+            if len(pts) < 3:
+                continue
+            times = [p[1] for p in pts]
+            thrusts = [p[2] for p in pts]
+            if times[0] < 0 or times[-1] > 1000 or any(b <= a for a, b in
+                                                        zip(times, times[1:])):
+                continue
+            if min(thrusts) < 0 or max(thrusts) <= 0:
+                continue
+            if from_cells:
+                used = {(a.sheet, a.r1, a.c1) for a in anchors}
+                rc = (lambda q, ax=tv[1], x=tv[2]: (q, x) if ax == "col" else (x, q))
+                n_t = sum((tv[0], *rc(p[0])) in used for p in pts)
+                rf = (lambda q, ax=fv[1], x=fv[2]: (q, x) if ax == "col" else (x, q))
+                n_f = sum((fv[0], *rf(p[0])) in used for p in pts)
+                if not lookup and (n_t < 2 or n_f < 2):
+                    continue
+            rising = all(b > a for a, b in zip(thrusts, thrusts[1:]))
+            typed = sum(p[3] for p in pts)
+            score = (not rising, typed, len(pts), -abs(tv[2] - fv[2]))
+            if best is None or score > best[0]:
+                best = (score, tv, fv, pts)
+    if best is None:
+        return None
+    _, tv, fv, pts = best
+
+    def cell(v, pos):
+        return (v[0], pos, v[2]) if v[1] == "col" else (v[0], v[2], pos)
+    return Curve([cell(tv, p[0]) for p in pts], [cell(fv, p[0]) for p in pts],
+                 tuple(p[1] for p in pts), tuple(p[2] for p in pts),
+                 "cells" if from_cells else "ranges")
 
 
 def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):
@@ -393,6 +632,10 @@ def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):
             ch[param] = v(key)
     if v("g") is not None:
         ch["g_mps2"] = abs(v("g"))
+    if si.curve is not None:     # the motor is the curve: its impulse and burn time
+        motor = si.curve.motor
+        ch["total_impulse_ns"] = motor.total_impulse_ns
+        ch["burn_time_s"] = motor.burn_time_s
     if "total_impulse_ns" not in ch and v("thrust") and "burn_time_s" in ch:
         ch["total_impulse_ns"] = v("thrust") * ch["burn_time_s"]
     if "burn_time_s" not in ch and v("thrust") and "total_impulse_ns" in ch:

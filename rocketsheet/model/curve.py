@@ -73,20 +73,63 @@ class CurveNumericalResult:
     burn_time_s: float
 
 
-def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None) -> CurveNumericalResult:
+def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None, *,
+                    thrust: str = "curve", mass: str = "impulse", impulse: str = "exact",
+                    drag_sign: float = -1.0, pad_hold: bool = True) -> CurveNumericalResult:
     """The sheet's scheme with the thrust curve (stated in this module's docstring).
 
     The rocket is ``p`` (launch mass, Cd, area, rho, g, dt); the propellant mass is
     ``p.propellant_mass_kg`` (use :func:`motor_inputs` for the motor's own).
+
+    The keywords are the variants the validator names a team's sheet by (the defaults are the
+    scheme): ``thrust`` "average" (the curve's impulse / burn time while it burns) or "step"
+    (the thrust of the point at or before t, not interpolated); ``mass`` "constant" (never
+    reduced), "time" (burned in proportion to time, mo - mp * t / Bt) or "burnout" (mo until
+    the burn time, then mo - mp); ``impulse`` "steps" (the impulse delivered as a running
+    trapezoid sum of the thrust column, J(n) = J(n-1) + dt * (F(n-1) + F(n)) / 2);
+    ``drag_sign`` +1 (drag pushes up) or 0 (no drag); ``pad_hold`` False (no pad: the weight
+    pulls the rocket down from t = 0).
     """
     if rows is None:
         rows = curve_rows_needed(p, motor)
     t = np.arange(rows) * p.dt_s
-    thrust = motor.thrust_at(t)
-    impulse = motor.impulse_at(t)
     total = motor.total_impulse_ns
+    bt = motor.burn_time_s
+    if thrust == "curve":
+        thrust_n = motor.thrust_at(t)
+    elif thrust == "average":
+        thrust_n = np.where(t < bt, total / bt, 0.0)
+    elif thrust == "step":
+        thrust_n = np.where(t >= bt, 0.0, motor.thrusts[motor.segment(t)])
+    else:
+        raise ValueError(f"unknown thrust variant {thrust!r}")
+    if impulse == "exact" and thrust == "curve":
+        delivered = motor.impulse_at(t)
+    elif impulse == "exact" and thrust == "average":
+        delivered = np.minimum(t, bt) * total / bt
+    else:
+        steps = np.concatenate([[0.0], p.dt_s * (thrust_n[1:] + thrust_n[:-1]) / 2])
+        delivered = np.cumsum(steps)
     mo, mp, g, dt = p.launch_mass_kg, p.propellant_mass_kg, p.g_mps2, p.dt_s
-    mass = mo - mp * impulse / total
+    if mass == "impulse":
+        mass_kg = mo - mp * delivered / total
+    elif mass == "constant":
+        mass_kg = np.full(rows, float(mo))
+    elif mass == "time":
+        mass_kg = mo - mp * np.minimum(t, bt) / bt
+    elif mass == "burnout":
+        mass_kg = np.where(t < bt, mo, mo - mp)
+    else:
+        raise ValueError(f"unknown mass variant {mass!r}")
+    return _fly(p, t, thrust_n, delivered, mass_kg, motor, drag_sign, pad_hold)
+
+
+def _fly(p: Inputs, t, thrust, impulse, mass, motor: Motor, drag_sign: float,
+         pad_hold: bool) -> CurveNumericalResult:
+    """The drag, net force, acceleration, speed and height columns, row by row."""
+    rows = len(t)
+    total = motor.total_impulse_ns
+    g, dt = p.g_mps2, p.dt_s
     k = p.drag_constant_kg_per_m
     drag = np.zeros(rows)
     net = np.zeros(rows)
@@ -97,8 +140,8 @@ def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None) -> CurveNu
     vp = hp = 0.0
     liftoff = math.nan
     for i in range(rows):
-        d = -k * vp * vp
-        if hp <= 0 and thr[i] <= ms[i] * g:
+        d = drag_sign * k * vp * vp
+        if pad_hold and hp <= 0 and thr[i] <= ms[i] * g:
             f = 0.0
         else:
             f = thr[i] - ms[i] * g + d

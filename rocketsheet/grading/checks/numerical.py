@@ -9,6 +9,15 @@ verdict of what it feeds; a required one (time, speed, height, apogee) that is m
 
 The report names one root cause per mistake: the first wrong cell in dependency order, with
 the cells wrong only because of it summarised in one line.
+
+A sheet flown on a thrust curve (``build --motor``, or a team's own, found by
+:func:`~rocketsheet.grading.inputs.find_curve`) is checked the same way against the curve
+scheme of :mod:`rocketsheet.model.curve`, flown on the curve the workbook itself holds (the
+curve is an input: edit a point and the expected table changes with it). Its thrust column is
+checked against the interpolated curve, its mass column against the propellant burned in
+proportion to the impulse delivered, its net force against the pad hold; the impulse and burn
+time cells the table reads are checked against the curve's; its mistakes are named from the
+curve's own list (:func:`curve_mistakes`).
 """
 
 from __future__ import annotations
@@ -19,6 +28,7 @@ import re
 
 from ... import solver
 from ...fastcalc import XlErr
+from ...model.curve import curve_numerical
 from ...params import InvalidInputs
 from .. import formula, rubric
 from ..context import link
@@ -125,6 +135,8 @@ class _Numerical(SummaryChecks):
     columns = COLUMNS
     weights = rubric.NUMERICAL_CHECKS
 
+    curve = None    #: the thrust curve the table interpolates (inputs.Curve), if any
+
     def __init__(self, ctx, base, sheet, t):
         self.ctx, self.base, self.sheet, self.t = ctx, base, sheet, t
         self.rep = ctx.report
@@ -134,6 +146,9 @@ class _Numerical(SummaryChecks):
 
     def inputs(self):
         si = RoleFinder(self.ctx, self.sheet, self.t).find()
+        self.curve = si.curve
+        if si.curve is not None:
+            self.ctx.claimed.update(si.curve.cells())
         for key, r in si.roles.items():
             for unit, factor in UNIT_MISTAKES.get(key, ()):
                 ref = self._assigned(key)
@@ -197,6 +212,8 @@ class _Numerical(SummaryChecks):
         for key, (param, unit) in ASSIGNED.items():
             r = si.roles.get(key)
             ref = getattr(self.base, param)
+            if self.curve is not None and key in ("burn_time", "impulse"):
+                continue        # the curve's, checked as parameters
             if r is None or r.value is None or not ref:
                 continue
             v = abs(r.value) if key == "g" else r.value
@@ -226,8 +243,11 @@ class _Numerical(SummaryChecks):
                      r.found.ref, None, r.value, False, msg, diagnosis=msg)
         else:
             n = len([k for k in si.roles if not k.startswith("_")])
+            curve = "" if self.curve is None else (
+                f", and the thrust curve of {len(self.curve.time_s)} points at "
+                f"{self.curve.where}")
             self.add("inputs", f"{title}: inputs", self.sheet, None, None, None, True,
-                     f"{n} inputs read from the cells the table's formulas use")
+                     f"{n} inputs read from the cells the table's formulas use{curve}")
 
     def _assigned(self, key):
         param = {"diameter": "diameter_m", "mp": "propellant_mass_kg", "dt": "dt_s",
@@ -265,6 +285,34 @@ class _Numerical(SummaryChecks):
             c = self.ctx.check_value(self.part, self.title, r.found.label or label, r.found,
                                      expected, unit, weight=self.weights["parameters"],
                                      diagnoses=diag)
+            out.append((key, r, c))
+        if self.curve is not None:
+            out.extend(self.curve_parameter_checks(si))
+        return out
+
+    def curve_parameter_checks(self, si):
+        """The impulse the mass column divides by and the burn time the thrust column cuts
+        off at: the curve's own (its integral; its last time), typed or computed."""
+        motor = self.curve.motor
+        out = []
+        for key, label, expected, unit, why in (
+                ("impulse", "Engine impulse", motor.total_impulse_ns, "N-s",
+                 "the propellant burns in proportion to the impulse delivered, so the mass "
+                 "must divide by the curve's own impulse (the integral of its table, "
+                 f"{fmt(motor.total_impulse_ns, 'N-s')}), or the mass after burnout is not "
+                 "mo - mp"),
+                ("burn_time", "Burn time", motor.burn_time_s, "s",
+                 f"the thrust must follow the curve to its last point "
+                 f"({fmt(motor.burn_time_s, 's')})")):
+            r = si.roles.get(key)
+            if r is None or r.found is None:
+                continue
+            c = self.ctx.check_value(self.part, self.title, r.found.label or label, r.found,
+                                     expected, unit, weight=self.weights["parameters"],
+                                     must_be_formula=False)
+            if not c.passed and not c.diagnosis:
+                c.diagnosis = f"not the thrust curve's {label.lower()}: {why}"
+                c.message += f" It is not the thrust curve's: {why}."
             out.append((key, r, c))
         return out
 
@@ -365,7 +413,7 @@ class _Numerical(SummaryChecks):
             bad, vals, attr, unit, label = results[key]
             down = bool(roots or (first_root is not None and self.depends(key, first_root[0])))
             c = self.column_failure(key, bad, vals, attr, unit, label, scheme_ref, p, rows,
-                                    lambda: mistakes_cache(self, p, rows), diagnose=not down)
+                                    lambda: self.mistakes(p, rows), diagnose=not down)
             col_checks[key] = c
             if down:
                 link(roots[0] if roots else first_root[1], c,
@@ -407,8 +455,15 @@ class _Numerical(SummaryChecks):
             link(owner, pending, "the table never reaching apogee")
         self.summary(full, scheme_ref, scheme, results, first_root, roots)
 
-    def reference(self, p, rows):
+    def reference(self, p, rows, **variant):
+        if self.curve is not None:
+            return curve_numerical(p, self.curve.motor, rows, **variant)
         return solver.numerical(p, rows)
+
+    def mistakes(self, p, rows):
+        if self.curve is not None:
+            return curve_mistakes(p, self.curve.motor, rows)
+        return mistakes_cache(self, p, rows)
 
     def limit(self, full, rows):
         """Rows compared: through the first row past apogee (the paper keeps the drag's sign
@@ -424,6 +479,8 @@ class _Numerical(SummaryChecks):
                  if k in self.t.columns)
         if ok or self.kind != "numerical":
             return ref, ""
+        if self.curve is not None:
+            return self.pick_curve_scheme(p, ref, rows, limit)
         for name, kw, q in (
                 ("the 'before' thrust cut-off (t < Bt), as the paper's own sheet", {},
                  p.replace(thrust_cutoff="before")),
@@ -441,6 +498,24 @@ class _Numerical(SummaryChecks):
                     f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
                 self.scheme_full = solver.numerical(q, None, **kw)
                 return variant, name
+        return ref, ""
+
+    def pick_curve_scheme(self, p, ref, rows, limit):
+        """The curve scheme with the impulse delivered summed over the time steps (the
+        trapezoid rule on the thrust column) instead of integrated along the curve: judged on
+        its apogee, as the paper teams' schemes are."""
+        name = ("the impulse delivered as a running trapezoid sum of the thrust column (not "
+                "the exact integral of the curve)")
+        variant = self.reference(p, rows, impulse="steps")
+        if all(not self.compare(k, a, variant, limit)[0] for k, a, *_ in self.columns
+               if k in self.t.columns):
+            self.ctx.report.scheme = name
+            self.ctx.report.notes.append(
+                f"{self.title} sheet follows {name}; judged on its apogee (within "
+                f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
+            full = self.reference(p, None)
+            self.scheme_full = self.reference(p, len(full.time_s), impulse="steps")
+            return variant, name
         return ref, ""
 
     def anchor(self):
@@ -636,6 +711,50 @@ SI_OF = {"diameter": "m", "mp": "kg", "m0": "kg", "mb": "kg", "rest": "kg", "pay
 def _rc(ref):
     from ...refs import parse_ref
     return parse_ref(ref)
+
+
+def curve_mistakes(p, motor, rows):
+    """The usual mistakes of a sheet flown on a thrust curve, each the curve scheme with it
+    applied (cached for one sheet)."""
+    key = ("curve", p, motor, rows)
+    if key in _MISTAKES:
+        return _MISTAKES[key]
+    from ..diagnose import Mistake
+    out = []
+    for mkey, text, kw in (
+            ("constant_thrust", "The thrust is constant (the curve's average, impulse / burn "
+             "time): it should interpolate the thrust curve between the two points around t.",
+             {"thrust": "average"}),
+            ("thrust_not_interpolated", "The thrust is the curve point at or before t, not "
+             "interpolated between the two points around it.", {"thrust": "step"}),
+            ("no_mass_drop", "The mass is never reduced: the propellant should burn in "
+             "proportion to the impulse delivered (mass = mo - mp x delivered / total).",
+             {"mass": "constant"}),
+            ("mass_by_time", "The propellant burns in proportion to time (mo - mp x t / Bt), "
+             "not to the impulse delivered.", {"mass": "time"}),
+            ("mass_at_burnout", "The mass drops from mo to mo - mp at burnout: with a curve "
+             "the propellant burns in proportion to the impulse delivered.",
+             {"mass": "burnout"}),
+            ("drag_sign", "The drag has the wrong sign: it pushes the rocket up "
+             "(drag = +1/2 Cd rho A V^2).", {"drag_sign": +1.0}),
+            ("no_drag", "The drag is left out.", {"drag_sign": 0.0}),
+            ("no_pad_hold", "The rocket is not held on the pad: the net force must be 0 until "
+             "the thrust exceeds the weight (height 0 and thrust <= mass x g).",
+             {"pad_hold": False})):
+        try:
+            out.append(Mistake(mkey, text, curve_numerical(p, motor, rows, **kw)))
+        except (InvalidInputs, ValueError, ZeroDivisionError, OverflowError):
+            pass
+    try:
+        out.append(Mistake("diameter_as_radius", "The diameter is used as the radius: the "
+                           "area is 4 times too large.",
+                           curve_numerical(p.replace(diameter_m=2 * p.diameter_m), motor,
+                                           rows)))
+    except (InvalidInputs, ValueError):
+        pass
+    _MISTAKES.clear()
+    _MISTAKES[key] = out
+    return out
 
 
 _MISTAKES: dict = {}
