@@ -314,9 +314,10 @@ class RoleFinder:
             return
         total = curve.motor.total_impulse_ns
         masses = []
+        taken = {(r.found.sheet, r.found.row, r.found.col) for r in roles.values() if r.found}
         for cell in self._inputs_of(rr[1], rr[0]):
             v = self._val(cell)
-            if v is None or cell in curve.cells():
+            if v is None or cell in curve.cells() or cell in taken:
                 continue
             if v > 1 and abs(v / total - 1) < 0.5:
                 set_role("impulse", cell)
@@ -489,23 +490,55 @@ def find_curve(ctx, sheet: str, table) -> Curve | None:
     row) as far as it holds numbers, for a formula of the team's own over single cells. The time
     column is a strictly increasing one from >= 0; the thrust column the one beside it (same
     rows or columns) with thrusts >= 0, not all 0. A sheet whose thrust formula uses no range and
-    no lookup function is a curve sheet only if it reads two or more points of each."""
-    th = table.rep.get("thrust")
-    if not th or not table.rows:
+    no lookup function is a curve sheet only if it reads two or more points of each.
+
+    A thrust column that reads no curve (typed, or a constant thrust where the curve belongs)
+    does not hide the curve the rest of the table reads: the formulas of the table's row (the
+    impulse delivered, a helper column), then the defined names ``CurveTime`` and
+    ``CurveThrust`` of a built sheet, are looked at next."""
+    if not table.rows:
         return None
+    rep = table.rep.get("thrust") or table.rep.get("speed")
+    if not rep:
+        return None
+    row = rep[0]
+    sd = ctx.wb.sheets[sheet]
+    in_table = {c for (r, c) in sd.formulas if r == row}
+    th = table.rep.get("thrust")
+    if th:
+        found = _curve_from(ctx, sheet, table, [(th[1], th[0])], in_table)
+        if found is not None:
+            return found
+    others = [(text, row) for (r, c), text in sorted(sd.formulas.items())
+              if r == row and (not th or c != table.columns.get("thrust"))]
+    found = _curve_from(ctx, sheet, table, others, in_table)
+    if found is not None:
+        return found
+    names = [n for n in ("CURVETIME", "CURVETHRUST") if n in ctx.wb.names]
+    if len(names) == 2:
+        return _curve_from(ctx, sheet, table, [("=" + ",".join(names), row)], in_table)
+    return None
+
+
+def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | None:
+    """The curve the formulas ``todo`` ((text, row) of the table) read, with the helper cells
+    of their row; ``in_table``: the time-step table's own columns (never a curve)."""
     wb, ev = ctx.wb, ctx.ev
     lo, hi = table.rows[0] - 1, table.rows[-1]
     time_col = table.columns.get("time")
-    todo = [(th[1], th[0])]
+    todo = list(todo)
     seen: set = set()
     ranges: list = []
     anchors: list = []
     lookup = False
-    while todo and len(seen) <= _MAX_HELPERS:
+    while todo and len(seen) <= _MAX_HELPERS + len(todo):
         text, row = todo.pop()
         if _LOOKUP.search(text):
             lookup = True
         for ref in formula.refs(wb, sheet, text):
+            if ref.sheet == sheet and ref.c1 == ref.c2 and ref.c1 in in_table and \
+                    ref.r1 <= hi and ref.r2 >= lo and ref.r2 > ref.r1:
+                continue             # a range of the time-step table itself
             if not ref.is_cell:
                 ranges.append(ref)
                 continue
@@ -555,6 +588,8 @@ def find_curve(ctx, sheet: str, table) -> Curve | None:
     from_cells = not vectors
     if from_cells:
         for ref in anchors:
+            if ref.sheet == sheet and ref.c1 in in_table and lo <= ref.r1 <= hi:
+                continue
             for axis, fixed, pos in (("col", ref.c1, ref.r1), ("row", ref.r1, ref.c1)):
                 span = run_of(ref.sheet, axis, fixed, pos)
                 if span and span[1] - span[0] >= 2:

@@ -538,6 +538,8 @@ class _Numerical(SummaryChecks):
 
     def depends(self, key, on):
         """Does column ``key`` read column ``on`` (in any row), directly or through others?"""
+        if self.curve is not None:
+            return self.depends_through_helpers(key, on)
         t = self.t
         graph = {}
         for k, (r, text) in t.rep.items():
@@ -555,6 +557,49 @@ class _Numerical(SummaryChecks):
                     todo.append(d)
         # a column with no formula of its own (typed) depends on nothing
         return False
+
+    def depends_through_helpers(self, key, on):
+        """:meth:`depends` through the columns the table holds beside the ones it checks (a
+        curve sheet's curve point and impulse delivered): by column, in one row's formulas."""
+        t = self.t
+        if key not in t.rep or on not in t.columns:
+            return False
+        row = t.rep[key][0]
+        sd = self.ctx.wb.sheets[t.sheet]
+        target = t.columns[on]
+        seen, todo = set(), [t.columns[key]]
+        while todo:
+            c = todo.pop()
+            text = sd.formulas.get((row, c))
+            if not text:
+                continue
+            for ref in formula.refs(self.ctx.wb, t.sheet, text):
+                if ref.sheet != t.sheet or not ref.is_cell or ref.row_abs or \
+                        abs(ref.r1 - row) > 2:
+                    continue
+                if ref.c1 == target and ref.c1 != t.columns[key]:
+                    return True
+                if ref.c1 not in seen:
+                    seen.add(ref.c1)
+                    todo.append(ref.c1)
+        return False
+
+    def summary_root(self, key, c, f, col, results, first_root, roots):
+        # a curve sheet's time of apogee follows its height column: a wrong height is its cause
+        if self.curve is not None and key == "apogee_time" and not results.get("time", [[]])[0] \
+                and results.get("height", [[]])[0] and first_root is not None:
+            v, shown = self.ctx.value(f), None
+            hs, tv = self.values("height"), self.values("time")
+            idx = [i for i, h in enumerate(hs) if is_num(h)]
+            if idx:
+                top = max(idx, key=lambda i: hs[i])
+                shown = tv[top] if top < len(tv) else None
+            if is_num(v) and is_num(shown) and abs(v - shown) <= 1e-9 * max(1, abs(v)):
+                owner = roots[0] if roots else first_root[1]
+                if owner is not c:
+                    link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell})")
+                return
+        super().summary_root(key, c, f, col, results, first_root, roots)
 
     def column_failure(self, key, bad, vals, attr, unit, label, ref, p, rows, mistakes,
                        diagnose: bool = True):
@@ -600,6 +645,14 @@ class _Numerical(SummaryChecks):
             m = match_mistake(vals, expected, mistakes(), attr, ctx.tol)
             if m is not None:
                 diag = m.text
+        if diag is None and diagnose and self.curve is not None and key == "net" and \
+                e == 0 and is_num(v) and i < len(ref.thrust_n):
+            weight = float(ref.mass_kg[i]) * p.g_mps2
+            if ctx.tol.close(v, float(ref.thrust_n[i]) - weight + float(ref.drag_n[i])):
+                diag = (f"The rocket is not held on the pad: the thrust "
+                        f"({fmt(float(ref.thrust_n[i]), 'N')}) does not exceed the weight "
+                        f"({fmt(weight, 'N')}) yet, so the net force is 0 (IF(AND(height <= 0, "
+                        "thrust <= mass x g), 0, ...))")
         msg = f"{head}: {fmt(v)}, expected {fmt(e, unit)}." + (f" {diag}." if diag and
                                                                  not diag.endswith(".") else
                                                                  f" {diag}" if diag else "")
@@ -715,18 +768,14 @@ def _rc(ref):
 
 def curve_mistakes(p, motor, rows):
     """The usual mistakes of a sheet flown on a thrust curve, each the curve scheme with it
-    applied (cached for one sheet)."""
+    applied (cached for one sheet). The mass mistakes come first: a constant thrust burns the
+    propellant in proportion to time too, and a wrong mass column is named by its own."""
     key = ("curve", p, motor, rows)
     if key in _MISTAKES:
         return _MISTAKES[key]
     from ..diagnose import Mistake
     out = []
     for mkey, text, kw in (
-            ("constant_thrust", "The thrust is constant (the curve's average, impulse / burn "
-             "time): it should interpolate the thrust curve between the two points around t.",
-             {"thrust": "average"}),
-            ("thrust_not_interpolated", "The thrust is the curve point at or before t, not "
-             "interpolated between the two points around it.", {"thrust": "step"}),
             ("no_mass_drop", "The mass is never reduced: the propellant should burn in "
              "proportion to the impulse delivered (mass = mo - mp x delivered / total).",
              {"mass": "constant"}),
@@ -735,6 +784,11 @@ def curve_mistakes(p, motor, rows):
             ("mass_at_burnout", "The mass drops from mo to mo - mp at burnout: with a curve "
              "the propellant burns in proportion to the impulse delivered.",
              {"mass": "burnout"}),
+            ("constant_thrust", "The thrust is constant (the curve's average, impulse / burn "
+             "time): it should interpolate the thrust curve between the two points around t.",
+             {"thrust": "average"}),
+            ("thrust_not_interpolated", "The thrust is the curve point at or before t, not "
+             "interpolated between the two points around it.", {"thrust": "step"}),
             ("drag_sign", "The drag has the wrong sign: it pushes the rocket up "
              "(drag = +1/2 Cd rho A V^2).", {"drag_sign": +1.0}),
             ("no_drag", "The drag is left out.", {"drag_sign": 0.0}),
