@@ -131,3 +131,40 @@ def rank(x, rng, order=0.0):
         return float(1 + sum(1 for v in xs if v > x))
     return float(1 + sum(1 for v in xs if v < x))
 
+
+
+def _paired(arg):
+    """The values of a FORECAST array argument in order (a Range, or one value)."""
+    if type(arg) is Range:
+        return arg.vector() if 1 in arg.shape else list(arg.values())
+    if isinstance(arg, (list, tuple)):
+        return [v for row in arg for v in (row if isinstance(row, (list, tuple)) else [row])]
+    return [arg]
+
+
+@function("FORECAST", "number", "ref", "ref", aliases=("FORECAST.LINEAR",), category=CAT)
+def forecast(x, known_y, known_x):
+    """The least-squares line of ``known_y`` on ``known_x`` at ``x`` (LibreOffice's formula,
+    mean(y) + Sxy / Sxx * (x - mean(x))). Pairs with a blank, text or logical value on either
+    side are left out; arrays of different sizes are #N/A, a vertical line #DIV/0!. Through two
+    points it is the linear interpolation a thrust-curve sheet uses (issue 12)."""
+    ys, xs = _paired(known_y), _paired(known_x)
+    if len(ys) != len(xs):
+        return XlErr(NA)
+    pairs = []
+    for a, b in zip(xs, ys):
+        for v in (a, b):
+            if type(v) is XlErr:
+                return v
+        if type(a) in (int, float) and type(b) in (int, float):
+            pairs.append((float(a), float(b)))
+    if not pairs:
+        return XlErr(DIV0)
+    n = len(pairs)
+    mx = fsum([a for a, _ in pairs]) / n
+    my = fsum([b for _, b in pairs]) / n
+    sxx = fsum([(a - mx) * (a - mx) for a, _ in pairs])
+    if sxx == 0:
+        return XlErr(DIV0)
+    sxy = fsum([(a - mx) * (b - my) for a, b in pairs])
+    return my + sxy / sxx * (x - mx)

@@ -584,6 +584,20 @@ class _Numerical(SummaryChecks):
                     todo.append(ref.c1)
         return False
 
+    def summary_cells(self) -> dict:
+        """:meth:`SummaryChecks.summary_cells`, without the cells of a curve sheet's own helper
+        columns (its impulse delivered reads the time through INDEX, like an apogee time)."""
+        out = super().summary_cells()
+        if self.curve is not None:
+            t = self.t
+            sd = self.ctx.wb.sheets[t.sheet]
+            mid = t.rows[len(t.rows) // 2]
+            for k, f in list(out.items()):
+                if f.sheet == t.sheet and f.how == "role" and \
+                        t.rows[0] <= f.row <= t.rows[-1] and (mid, f.col) in sd.formulas:
+                    del out[k]
+        return out
+
     def summary_root(self, key, c, f, col, results, first_root, roots):
         # a curve sheet's time of apogee follows its height column: a wrong height is its cause
         if self.curve is not None and key == "apogee_time" and not results.get("time", [[]])[0] \
