@@ -169,7 +169,7 @@ class RoleFinder:
                     out.time_literal = nums[0]
         # burn time and thrust: the thrust column's IF(time <= Bt, T, 0); or a thrust curve
         th = rep.get("thrust")
-        out.curve = find_curve(self.ctx, self.sheet, t) if th else None
+        out.curve = find_curve(self.ctx, self.sheet, t)
         if out.curve is not None:
             self._curve_roles(out.curve, th, set_role, roles)
         elif th:
@@ -295,7 +295,7 @@ class RoleFinder:
     def _curve_roles(self, curve: "Curve", th, set_role, roles) -> None:
         """A curve sheet's burn time: the cell the thrust formula's IF compares the time
         with (the impulse and burn time are the curve's; there is no thrust input)."""
-        parts = split_if(th[1])
+        parts = split_if(th[1]) if th else None
         if not parts:
             return
         dt = roles["dt"].found if "dt" in roles and roles["dt"].found else None
@@ -499,11 +499,9 @@ def find_curve(ctx, sheet: str, table) -> Curve | None:
     if not table.rows:
         return None
     rep = table.rep.get("thrust") or table.rep.get("speed")
-    if not rep:
-        return None
-    row = rep[0]
+    row = rep[0] if rep else table.rows[len(table.rows) // 2]
     sd = ctx.wb.sheets[sheet]
-    in_table = {c for (r, c) in sd.formulas if r == row}
+    in_table = {c for (r, c) in sd.formulas if r == row} | set(table.columns.values())
     th = table.rep.get("thrust")
     if th:
         found = _curve_from(ctx, sheet, table, [(th[1], th[0])], in_table)
