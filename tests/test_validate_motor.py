@@ -168,6 +168,8 @@ MISTAKES = {
                     "Numerical: Net force column", "H26", "not held on the pad"),
     "impulse typed": (lambda ws: ws.__setitem__("B19", 17), "Numerical: Engine impulse", "B19",
                       "curve's"),
+    "curve times out of order": (lambda ws: ws.__setitem__("Y31", 0.2),     # 0.282 s before
+                                 "Numerical: thrust curve", "Y31", "do not increase"),
 }
 
 
@@ -221,16 +223,37 @@ def _motor_sheet(wb, t, f, title="Motor"):
     return ws
 
 
-def _forecast_workbook(path, last=160, mass=None):
+def _motor_rows(wb, t, f, title="Motor"):
+    """The curve across the rows of its own sheet: times in row 1, thrusts in row 2, the
+    impulse to each point in row 3 (from column B)."""
+    from openpyxl.utils import get_column_letter as L
+    ws = wb.create_sheet(title)
+    ws["A1"], ws["A2"], ws["A3"] = "t", "F", "I"
+    for n, (a, b) in enumerate(zip(t, f)):
+        c, p = L(n + 2), L(n + 1)
+        ws[f"{c}1"], ws[f"{c}2"] = a, b
+        ws[f"{c}3"] = 0 if n == 0 else f"={p}3+({c}1-{p}1)*({c}2+{p}2)/2"
+    return ws
+
+
+def _forecast_workbook(path, last=160, mass=None, horizontal=False):
     """A team's sheet: inputs in A/B with their own labels, the curve on a sheet of its own,
-    FORECAST over the two bracketing points (OFFSET), the time adding Δt row by row."""
+    FORECAST over the two bracketing points (OFFSET), the time adding Δt row by row. With
+    ``horizontal`` the curve runs across rows and the thrust is the team's own interpolation
+    in one formula (INDEX/MATCH, no FORECAST)."""
     t, f = _curve()
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Flight"
-    _motor_sheet(wb, t, f)
-    n = len(t) + 1                                   # the curve's last row on Motor
-    T, F, J = (f"Motor!${c}$2:${c}${n}" for c in "ABC")
+    if horizontal:
+        from openpyxl.utils import get_column_letter
+        _motor_rows(wb, t, f)
+        end = get_column_letter(len(t) + 1)
+        T, F, J = (f"Motor!$B${r}:${end}${r}" for r in (1, 2, 3))
+    else:
+        _motor_sheet(wb, t, f)
+        n = len(t) + 1                               # the curve's last row on Motor
+        T, F, J = (f"Motor!${c}$2:${c}${n}" for c in "ABC")
     ws["A1"] = "Our D12 flight"
     for r, (label, value) in enumerate((
             ("Launch mass (kg)", ROCKET["mo"]), ("Propellant mass (kg)", ROCKET["mp"]),
@@ -248,6 +271,9 @@ def _forecast_workbook(path, last=160, mass=None):
         ws[f"A{r}"] = 0 if r == 15 else f"=A{r - 1}+$B$9"
         ws[f"B{r}"] = (f"=IF(A{r}>=$B$11,0,FORECAST(A{r},OFFSET(Motor!$B$1,{i},0,2,1),"
                        f"OFFSET(Motor!$A$1,{i},0,2,1)))")
+        if horizontal:
+            ws[f"B{r}"] = (f"=IF(A{r}>=$B$11,0,INDEX({F},{i})+(INDEX({F},{i}+1)-INDEX({F},{i}))"
+                           f"*(A{r}-INDEX({T},{i}))/(INDEX({T},{i}+1)-INDEX({T},{i})))")
         ws[f"C{r}"] = (f"=IF(A{r}>=$B$11,$B$10,INDEX({J},{i})+(A{r}-INDEX({T},{i}))*"
                        f"(INDEX({F},{i})+B{r})/2)")
         ws[f"D{r}"] = mass(r) if mass else f"=$B$3-$B$4*C{r}/$B$10"
@@ -261,15 +287,31 @@ def _forecast_workbook(path, last=160, mass=None):
     return path
 
 
-def test_hand_made_forecast_sheet_passes(tmp_path):
-    rep = validate(_forecast_workbook(tmp_path / "team.xlsx"), rubric=NUMERICAL_ONLY)
+@pytest.mark.parametrize("horizontal, where", [
+    (False, "Motor!A2:A22 (time) and B2:B22 (thrust)"),
+    (True, "Motor!B1:V1 (time) and B2:V2 (thrust)")])
+def test_hand_made_curve_sheet_passes(tmp_path, horizontal, where):
+    rep = validate(_forecast_workbook(tmp_path / "team.xlsx", horizontal=horizontal),
+                   rubric=NUMERICAL_ONLY)
     assert rep.passed, [(c.name, c.cell, c.message) for c in _roots(rep)]
     t, f = _curve()
     assert math.isclose(rep.apogee_expected_m, _apogee(t, f), rel_tol=1e-9)
     assert math.isclose(rep.apogee_found_m, _apogee(t, f), rel_tol=1e-6)
     inputs = [c for c in rep.checks if c.name == "Numerical: inputs"][0]
-    assert "Motor!A2:A22 (time) and B2:B22 (thrust)" in inputs.message
+    assert where in inputs.message
     assert rep.scheme == "reference"
+    found = {c.name: c.cell for c in rep.checks}
+    assert found["Numerical: Engine impulse"] == "B10" and found["Numerical: Burn time"] == "B11"
+
+
+def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
+    """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
+    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.presets import paper_scenario
+    path = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
+    rep = validate(path, rubric=NUMERICAL_ONLY)
+    assert rep.passed and round(rep.apogee_expected_m, 3) == 114.283
+    assert not any("Engine impulse" in c.name or "curve" in c.message for c in rep.checks)
 
 
 def test_hand_made_forecast_sheet_with_a_mistake_fails(tmp_path):

@@ -451,6 +451,8 @@ class Curve:
     time_s: tuple
     thrust_n: tuple
     how: str = "ranges"         #: "ranges" (a range the formulas name) or "cells"
+    problem: str = ""           #: what is wrong with the table itself (times out of order)
+    problem_cell: tuple | None = None
 
     @property
     def motor(self):
@@ -493,9 +495,10 @@ def find_curve(ctx, sheet: str, table) -> Curve | None:
     no lookup function is a curve sheet only if it reads two or more points of each.
 
     A thrust column that reads no curve (typed, or a constant thrust where the curve belongs)
-    does not hide the curve the rest of the table reads: the formulas of the table's row (the
-    impulse delivered, a helper column), then the defined names ``CurveTime`` and
-    ``CurveThrust`` of a built sheet, are looked at next."""
+    does not hide the curve the rest of the table reads: the formulas of the table's row that
+    look something up by the row's time (the impulse delivered, a helper column), then the
+    defined names ``CurveTime`` and ``CurveThrust`` of a built sheet, are looked at next.
+    A curve's first time is at most 0.5 s."""
     if not table.rows:
         return None
     rep = table.rep.get("thrust") or table.rep.get("speed")
@@ -507,8 +510,15 @@ def find_curve(ctx, sheet: str, table) -> Curve | None:
         found = _curve_from(ctx, sheet, table, [(th[1], th[0])], in_table)
         if found is not None:
             return found
+    time_col = table.columns.get("time")
+
+    def looks_up_time(text):        # a lookup by this row's time: the curve's own signature
+        return bool(_LOOKUP.search(text)) and time_col is not None and any(
+            x.sheet == sheet and x.is_cell and not x.row_abs and x.r1 == row and
+            x.c1 == time_col for x in formula.refs(ctx.wb, sheet, text))
     others = [(text, row) for (r, c), text in sorted(sd.formulas.items())
-              if r == row and (not th or c != table.columns.get("thrust"))]
+              if r == row and (not th or c != table.columns.get("thrust"))
+              and looks_up_time(text)]
     found = _curve_from(ctx, sheet, table, others, in_table)
     if found is not None:
         return found
@@ -606,8 +616,11 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
                 continue
             times = [p[1] for p in pts]
             thrusts = [p[2] for p in pts]
-            if times[0] < 0 or times[-1] > 1000 or any(b <= a for a, b in
-                                                        zip(times, times[1:])):
+            # a curve starts at (or near) ignition, its times increasing; a point or two out
+            # of order (a typo) is reported, and left out
+            drops = [i for i in range(1, len(times)) if times[i] <= max(times[:i])]
+            if not 0 <= times[0] <= 0.5 or max(times) > 1000 or len(drops) > 2 or \
+                    len(times) - len(drops) < 3:
                 continue
             if min(thrusts) < 0 or max(thrusts) <= 0:
                 continue
@@ -621,18 +634,27 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
                     continue
             rising = all(b > a for a, b in zip(thrusts, thrusts[1:]))
             typed = sum(p[3] for p in pts)
-            score = (not rising, typed, len(pts), -abs(tv[2] - fv[2]))
+            score = (not rising, typed, not drops, len(pts), -abs(tv[2] - fv[2]))
             if best is None or score > best[0]:
-                best = (score, tv, fv, pts)
+                best = (score, tv, fv, pts, drops)
     if best is None:
         return None
-    _, tv, fv, pts = best
+    _, tv, fv, pts, drops = best
 
     def cell(v, pos):
         return (v[0], pos, v[2]) if v[1] == "col" else (v[0], v[2], pos)
+    problem, at = "", None
+    if drops:
+        from ..refs import cell_ref
+        i = drops[0]
+        at = cell(tv, pts[i][0])
+        problem = (f"the thrust curve's times do not increase: {at[0]}!{cell_ref(at[1], at[2])} "
+                   f"is {pts[i][1]:g} s, after {max(p[1] for p in pts[:i]):g} s (MATCH needs "
+                   "them in increasing order); the point is left out of the reference")
+        pts = [p for k, p in enumerate(pts) if k not in drops]
     return Curve([cell(tv, p[0]) for p in pts], [cell(fv, p[0]) for p in pts],
                  tuple(p[1] for p in pts), tuple(p[2] for p in pts),
-                 "cells" if from_cells else "ranges")
+                 "cells" if from_cells else "ranges", problem, at)
 
 
 def to_inputs(si: SheetInputs, base, p_kind: str = "numerical"):

@@ -237,6 +237,12 @@ class _Numerical(SummaryChecks):
                      f"could not find {', '.join(missing)} among the cells the table's "
                      f"formulas read, nor by label on sheet {self.sheet!r}; the assignment's "
                      "values were used for them.")
+        elif self.curve is not None and self.curve.problem:
+            s_, r_, c_ = self.curve.problem_cell
+            from ...refs import cell_ref
+            msg = self.curve.problem[0].upper() + self.curve.problem[1:] + "."
+            self.add("inputs", f"{title}: thrust curve", s_, cell_ref(r_, c_), None,
+                     self.ctx.ev.get(s_, r_, c_), False, msg, diagnosis=msg)
         elif problems:
             r, msg = problems[0]
             self.add("inputs", f"{title}: {INPUT_NAMES.get(r.key, r.key)}", r.found.sheet,
@@ -310,6 +316,7 @@ class _Numerical(SummaryChecks):
             c = self.ctx.check_value(self.part, self.title, r.found.label or label, r.found,
                                      expected, unit, weight=self.weights["parameters"],
                                      must_be_formula=False)
+            c.name = f"{self.title}: {label}"
             if not c.passed and not c.diagnosis:
                 c.diagnosis = f"not the thrust curve's {label.lower()}: {why}"
                 c.message += f" It is not the thrust curve's: {why}."
