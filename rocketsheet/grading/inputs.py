@@ -440,6 +440,9 @@ _LOOKUP = re.compile(r"\b(INDEX|MATCH|FORECAST(?:\.LINEAR)?|TREND|LOOKUP|VLOOKUP
 #: most points a curve table may hold, and the formulas followed from the thrust column
 CURVE_MAX_POINTS = 10_000
 _MAX_HELPERS = 12
+#: candidate columns (and cells to extend into columns) looked at: a hostile formula naming
+#: hundreds of ranges costs no more than this
+_MAX_VECTORS = 16
 
 
 @dataclass
@@ -587,7 +590,7 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
             b += 1
         return a, b
 
-    for ref in ranges:
+    for ref in ranges[:_MAX_VECTORS]:
         if ref.r2 > ref.r1:
             for c in range(ref.c1, min(ref.c2, ref.c1 + 8) + 1):
                 vectors.append(vector(ref.sheet, "col", c, ref.r1, ref.r2))
@@ -595,7 +598,7 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
             vectors.append(vector(ref.sheet, "row", ref.r1, ref.c1, ref.c2))
     from_cells = not vectors
     if from_cells:
-        for ref in anchors:
+        for ref in list(dict.fromkeys(anchors))[:2 * _MAX_VECTORS]:
             if ref.sheet == sheet and ref.c1 in in_table and lo <= ref.r1 <= hi:
                 continue
             for axis, fixed, pos in (("col", ref.c1, ref.r1), ("row", ref.r1, ref.c1)):
@@ -603,7 +606,7 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
                 if span and span[1] - span[0] >= 2:
                     vectors.append(vector(ref.sheet, axis, fixed, *span))
     vectors = [v for v in dict.fromkeys(tuple((v[0], v[1], v[2], tuple(v[3])))
-                                        for v in vectors if v)]
+                                        for v in vectors if v)][:_MAX_VECTORS]
     best = None
     for tv in vectors:
         for fv in vectors:

@@ -9,7 +9,9 @@ weight: the scheme of :mod:`rocketsheet.model.curve`, row for row.
 The layout is data (:data:`NUMERICAL_CURVE`, :data:`CURVE_TABLE`, the curve table's position),
 built on the constant-thrust Numerical layout of :mod:`rocketsheet.layout`, whose cell keys,
 labels, defined names and summary cells it keeps. :func:`reference_for_workbook` gives the
-validator the reference columns of such a sheet.
+reference columns of such a sheet read by its defined names; the validator finds the curve of
+any curve sheet, built or hand-made, by the formulas that read it
+(:func:`rocketsheet.grading.inputs.find_curve`).
 """
 
 from __future__ import annotations
