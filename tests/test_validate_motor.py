@@ -79,14 +79,31 @@ def _apogee(t_pts, f_pts, dt=0.05, **kw):
     return _flight(t_pts, f_pts, dt, int(8 / dt), **kw)[1]
 
 
+def _numerical_only(path, out):
+    """The workbook with its Numerical sheet alone (and the names that point into it)."""
+    wb = openpyxl.load_workbook(path)
+    for ws in list(wb.worksheets):
+        if ws.title != "Numerical":
+            wb.remove(ws)
+    for name in list(wb.defined_names):
+        if "Numerical" not in wb.defined_names[name].attr_text:
+            del wb.defined_names[name]
+    wb.save(out)
+    return out
+
+
 @pytest.fixture(scope="module")
 def key(tmp_path_factory):
-    """The `build --motor Estes_D12` answer key at dt 0.05 s."""
+    """The Numerical sheet of the `build --motor Estes_D12` answer key at dt 0.05 s (the
+    other sheets cut, to keep each planted mistake quick; the whole key is checked by
+    test_motor_key_passes_with_score_100)."""
     from rocketsheet.builder import build_workbook, write_workbook
     from rocketsheet.model.motors import load_motor
     from rocketsheet.presets import paper_scenario
-    out = tmp_path_factory.mktemp("motor") / "key.xlsx"
-    return write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")), out)
+    tmp = tmp_path_factory.mktemp("motor")
+    whole = write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")),
+                           tmp / "whole.xlsx")
+    return _numerical_only(whole, tmp / "key.xlsx")
 
 
 def _roots(rep):
@@ -418,15 +435,8 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     other sheets cut: the engine takes ~20 s on the whole book), at dt 0.1 s."""
     assert run_cli("build", "--motor", "Estes_D12", "--dt", "0.1", "-o", "key.xlsx",
                    cwd=tmp_path).returncode == 0
-    wb = openpyxl.load_workbook(tmp_path / "key.xlsx")
-    for ws in list(wb.worksheets):
-        if ws.title != "Numerical":
-            wb.remove(ws)
-    for name in list(wb.defined_names):
-        if "Numerical" not in wb.defined_names[name].attr_text:
-            del wb.defined_names[name]
-    wb.save(tmp_path / "numerical.xlsx")
-    rep = validate(tmp_path / "numerical.xlsx", engine="formulas", rubric=NUMERICAL_ONLY)
+    path = _numerical_only(tmp_path / "key.xlsx", tmp_path / "numerical.xlsx")
+    rep = validate(path, engine="formulas", rubric=NUMERICAL_ONLY)
     assert rep.engine == "formulas"
     assert rep.passed and rep.score() == 100.0, [(c.name, c.message) for c in _roots(rep)]
     t, f = _curve()
