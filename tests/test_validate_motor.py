@@ -253,11 +253,13 @@ def _motor_rows(wb, t, f, title="Motor"):
     return ws
 
 
-def _forecast_workbook(path, last=160, mass=None, horizontal=False):
+def _forecast_workbook(path, last=160, mass=None, horizontal=False, iferror=False):
     """A team's sheet: inputs in A/B with their own labels, the curve on a sheet of its own,
     FORECAST over the two bracketing points (OFFSET), the time adding Δt row by row. With
     ``horizontal`` the curve runs across rows and the thrust is the team's own interpolation
-    in one formula (INDEX/MATCH, no FORECAST)."""
+    in one formula (INDEX/MATCH, no FORECAST). With ``iferror`` the thrust has no IF (IFERROR
+    turns the FORECAST past the last point into 0), and the impulse column is the one that
+    compares the time in an IF."""
     t, f = _curve()
     wb = openpyxl.Workbook()
     ws = wb.active
@@ -288,6 +290,9 @@ def _forecast_workbook(path, last=160, mass=None, horizontal=False):
         ws[f"A{r}"] = 0 if r == 15 else f"=A{r - 1}+$B$9"
         ws[f"B{r}"] = (f"=IF(A{r}>=$B$11,0,FORECAST(A{r},OFFSET(Motor!$B$1,{i},0,2,1),"
                        f"OFFSET(Motor!$A$1,{i},0,2,1)))")
+        if iferror:
+            ws[f"B{r}"] = (f"=IFERROR(FORECAST(A{r},OFFSET(Motor!$B$1,{i},0,2,1),"
+                           f"OFFSET(Motor!$A$1,{i},0,2,1)),0)")
         if horizontal:
             ws[f"B{r}"] = (f"=IF(A{r}>=$B$11,0,INDEX({F},{i})+(INDEX({F},{i}+1)-INDEX({F},{i}))"
                            f"*(A{r}-INDEX({T},{i}))/(INDEX({T},{i}+1)-INDEX({T},{i})))")
@@ -304,12 +309,13 @@ def _forecast_workbook(path, last=160, mass=None, horizontal=False):
     return path
 
 
-@pytest.mark.parametrize("horizontal, where", [
-    (False, "Motor!A2:A22 (time) and B2:B22 (thrust)"),
-    (True, "Motor!B1:V1 (time) and B2:V2 (thrust)")])
-def test_hand_made_curve_sheet_passes(tmp_path, horizontal, where):
-    rep = validate(_forecast_workbook(tmp_path / "team.xlsx", horizontal=horizontal),
-                   rubric=NUMERICAL_ONLY)
+@pytest.mark.parametrize("layout, where", [
+    ("forecast", "Motor!A2:A22 (time) and B2:B22 (thrust)"),
+    ("iferror", "Motor!A2:A22 (time) and B2:B22 (thrust)"),
+    ("horizontal", "Motor!B1:V1 (time) and B2:V2 (thrust)")])
+def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
+    rep = validate(_forecast_workbook(tmp_path / "team.xlsx", horizontal=layout == "horizontal",
+                                      iferror=layout == "iferror"), rubric=NUMERICAL_ONLY)
     assert rep.passed, [(c.name, c.cell, c.message) for c in _roots(rep)]
     t, f = _curve()
     assert math.isclose(rep.apogee_expected_m, _apogee(t, f), rel_tol=1e-9)
@@ -318,7 +324,9 @@ def test_hand_made_curve_sheet_passes(tmp_path, horizontal, where):
     assert where in inputs.message
     assert rep.scheme == "reference"
     found = {c.name: c.cell for c in rep.checks}
-    assert found["Numerical: Engine impulse"] == "B10" and found["Numerical: Burn time"] == "B11"
+    assert found["Numerical: Engine impulse"] == "B10"
+    assert found.get("Numerical: Burn time") == (None if layout == "iferror" else "B11")
+    assert found["Numerical: Thrust column"] == "B15:B160"
 
 
 def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):

@@ -171,6 +171,7 @@ class RoleFinder:
         th = rep.get("thrust")
         out.curve = find_curve(self.ctx, self.sheet, t)
         if out.curve is not None:
+            th = self._curve_thrust_column() or th
             self._curve_roles(out.curve, th, set_role, roles)
         elif th:
             parts = split_if(th[1])
@@ -278,6 +279,40 @@ class RoleFinder:
             self._drag(dr, t.columns["drag"], set_role, roles)
         self._labels(roles, skip=("thrust", "impulse", "burn_time") if out.curve else ())
         return out
+
+    def _curve_thrust_column(self):
+        """On a curve sheet, the thrust is what the net force adds in its row: when the column
+        taken for the thrust (a column comparing the time in an IF, such as the impulse
+        delivered, when the thrust itself has no IF) is not read by the net force and one
+        other column is, that column is the thrust. Returns its (row, formula) if it moved."""
+        t = self.t
+        net = t.rep.get("net")
+        if not net:
+            return None
+        sd = self.wb.sheets[self.sheet]
+        others = {c for k, c in t.columns.items() if k != "thrust"}
+        reads = []
+        for ref in formula.refs(self.wb, self.sheet, net[1]):
+            if ref.sheet == self.sheet and ref.is_cell and not ref.row_abs and \
+                    ref.r1 == net[0] and ref.c1 not in others and ref.c1 not in reads:
+                reads.append(ref.c1)
+        if t.columns.get("thrust") in reads or len(reads) != 1:
+            return None
+        c = reads[0]
+        text = sd.formulas.get((net[0], c))
+        if not text:
+            return None
+        t.columns["thrust"] = c
+        t.rep["thrust"] = (net[0], text)
+        t.shapes["thrust"] = formula.shape(text, net[0], c)
+        head = sd.constants.get((t.header_row, c)) if t.header_row else None
+        if isinstance(head, str):
+            from .locate import normalise
+            t.headers["thrust"], t.units["thrust"] = head.strip(), normalise(head)[1]
+        else:
+            t.headers.pop("thrust", None)
+            t.units.pop("thrust", None)
+        return t.rep["thrust"]
 
     def _inputs_of(self, text: str, row: int) -> list[tuple[str, int, int]]:
         """The single cells a table formula reads that are not cells of its own rows (an
