@@ -636,8 +636,13 @@ class _Numerical(SummaryChecks):
         sd = ctx.wb.sheets[t.sheet]
         text = sd.formulas.get((r, col))
         tsec = float(ref.time_s[i]) if i < len(ref.time_s) else None
-        head = (f"{label} column: {len(bad)} of {min(len(vals), self.limit_rows(ref))} rows "
-                f"differ; first at {where} (t = {fmt(tsec)} s)")
+        if len(t.rows) < 3:      # an empty table: say so, not "3 of 1 rows differ"
+            n = len(t.rows)
+            head = (f"{label} column: not programmed ({n} row{'' if n == 1 else 's'} of the "
+                    f"table found); first at {where} (t = {fmt(tsec)} s)")
+        else:
+            head = (f"{label} column: {len(bad)} of {min(len(vals), self.limit_rows(ref))} "
+                    f"rows differ; first at {where} (t = {fmt(tsec)} s)")
         diag = None
         shp = t.shapes.get(key)
         rep_row, rep_text = t.rep.get(key, (None, None))
