@@ -1,16 +1,17 @@
 """The hand-style corpus, generated once per session, and every file validated once.
 
-The corpus tests read ``validated`` (one ``rocketsheet validate --json --parts ...`` run per
-file, run two at a time) and assert per file, so a failure names the layout it comes from.
+The corpus tests read ``validated`` (one ``rocketsheet validate --json --parts ...`` per file)
+and assert per file, so a failure names the layout it comes from. The command runs in this
+process through click's test runner (the same command code, its exit code and its output,
+without a Python start-up per file); test_cli_agrees_with_in_process runs the console script
+itself on a few files and requires the same exit code and report.
 """
 
 from __future__ import annotations
 
 import os
 import shutil
-import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -19,22 +20,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-# The validator's names for the parts of the assignment (README: Simplified, Numerical, Field
-# Log, Fehskens-Malewicki, Web Numerical, Comparison). Change them here, in one place, if the
-# `--parts` option spells them otherwise.
-PART_TOKENS = {"simplified": "simplified", "numerical": "numerical", "fieldlog": "fieldlog",
-               "fm": "fm", "web": "web", "comparison": "comparison"}
-
-
-def parts_arg(parts) -> str:
-    return ",".join(PART_TOKENS[p] for p in parts)
-
-
-def _cli() -> str:
-    beside = Path(sys.executable).parent / "rocketsheet"
-    exe = str(beside) if beside.exists() else shutil.which("rocketsheet")
-    assert exe, "the rocketsheet console script is not on PATH"
-    return exe
+from hs_cli import run_cli_in_process, validate_cmd  # noqa: E402
 
 
 def _soffice() -> str | None:
@@ -62,27 +48,33 @@ def build_and_validate(out: Path, cases) -> dict:
         resaved = {f.name for f in lo_files}
     elif lo_files and os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
         pytest.fail("LibreOffice (soffice) is required here but is not installed")
-    cli = _cli()
-
-    def run(meta):
+    results = {}
+    for meta in metas:
         if meta["lo_resave"] and meta["file"] not in resaved:
-            return meta["id"], (meta, None)
-        cmd = [cli, "validate", "--json", "--parts", parts_arg(meta["parts"]),
-               str(out / meta["file"])]
-        return meta["id"], (meta, subprocess.run(cmd, capture_output=True, text=True,
-                                                 timeout=120))
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        return dict(pool.map(run, metas))
+            results[meta["id"]] = (meta, None)
+        else:
+            results[meta["id"]] = (meta, run_cli_in_process(validate_cmd(meta, out)))
+    return results
+
+
+class Corpus(dict):
+    """{case id: (meta, CompletedProcess | None)}, and the folder the files are in."""
+
+    def __init__(self, folder: Path, results: dict):
+        super().__init__(results)
+        self.folder = folder
 
 
 @pytest.fixture(scope="session")
 def validated(tmp_path_factory):
     import generate
-    return build_and_validate(tmp_path_factory.mktemp("handstyle"), generate.cases())
+    d = tmp_path_factory.mktemp("handstyle")
+    return Corpus(d, build_and_validate(d, generate.cases()))
 
 
 @pytest.fixture(scope="session")
 def validated_holdout(tmp_path_factory):
     import holdout
-    return build_and_validate(tmp_path_factory.mktemp("handstyle-holdout"), holdout.cases())
+    d = tmp_path_factory.mktemp("handstyle-holdout")
+    return Corpus(d, build_and_validate(d, holdout.cases()))
 
