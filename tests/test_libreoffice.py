@@ -1,6 +1,7 @@
 """LibreOffice, the real spreadsheet engine, recalculates our files: every formula cell must
 equal the NumPy reference, our evaluation (the fast engine; test_engines holds it to
-formulas.ExcelModel) and the value cached in the file (within 1e-12)."""
+formulas.ExcelModel, and one key here is checked cell by cell under ExcelModel too) and the
+value cached in the file (within 1e-12)."""
 
 from __future__ import annotations
 
@@ -33,6 +34,9 @@ def _coord(ref):
 
 
 CONFIGS = [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65)]
+#: The one whole-key formulas.ExcelModel cross-check runs on a coarse key: the same sheets and
+#: formulas in fewer table rows (ExcelModel takes ~16 s on the dt = 0.05 key, ~5 s on this).
+EXCEL_MODEL_CONFIG = (0.25, 1.65)
 
 
 def _scenario(dt, bt):
@@ -48,7 +52,7 @@ def lo(soffice, tmp_path_factory):
     from openpyxl import Workbook
     d = tmp_path_factory.mktemp("lo")
     books = {}
-    for dt, bt in CONFIGS:
+    for dt, bt in [*CONFIGS, EXCEL_MODEL_CONFIG]:
         books[f"key_{dt}_{bt}"] = write_workbook(build_workbook(_scenario(dt, bt)),
                                                  d / f"key_{dt}_{bt}.xlsx")
     books["template"] = write_workbook(build_workbook(paper_scenario(), student=True),
@@ -74,23 +78,8 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     scenario = _scenario(dt, bt)
     path, lo = lo[f"key_{dt}_{bt}"]
     wb = read_workbook(path)
-    engines = [evaluate(wb, "fast")]
     assert_cache_is_libreoffices(path, lo)
-    if (dt, bt) == (0.05, 1.65):          # the one whole-key formulas.ExcelModel cross-check
-        engines.append(evaluate(wb, "formulas"))
-    checked = 0
-    for title, sheet in wb.sheets.items():
-        for (r, c) in sheet.formulas:
-            from openpyxl.utils import get_column_letter
-            ref = f"{get_column_letter(c)}{r}"
-            lov = lo[title].get(ref)
-            assert not (isinstance(lov, str) and lov.startswith("#")), (title, ref, lov)
-            for ev in engines:
-                ours = ev.get(title, r, c)
-                assert not isinstance(ours, XlErr), (title, ref, ours)
-                assert _close(lov, ours), (ev.engine, title, ref, lov, ours)
-            checked += 1
-    assert checked == wb.formula_count > 500
+    assert_engine_is_libreoffices(wb, evaluate(wb, "fast"), lo)
     # and the NumPy reference, column by column and result by result
     p = scenario.numerical
     ref = solver.numerical(p, None)
@@ -133,6 +122,37 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     if bt == 1.65:
         expected = {0.05: 114.283, 0.01: 114.244}[dt]
         assert round(lo["Numerical"]["I9"], 3) == expected
+
+
+def assert_engine_is_libreoffices(wb, ev, lo) -> None:
+    """Every formula cell of ``wb`` as evaluated by ``ev`` equals LibreOffice's value."""
+    from openpyxl.utils import get_column_letter
+    checked = 0
+    for title, sheet in wb.sheets.items():
+        for (r, c) in sheet.formulas:
+            ref = f"{get_column_letter(c)}{r}"
+            lov = lo[title].get(ref)
+            assert not (isinstance(lov, str) and lov.startswith("#")), (title, ref, lov)
+            ours = ev.get(title, r, c)
+            assert not isinstance(ours, XlErr), (title, ref, ours)
+            assert _close(lov, ours), (ev.engine, title, ref, lov, ours)
+            checked += 1
+    assert checked == wb.formula_count > 500
+
+
+@pytest.mark.slow
+def test_excel_model_agrees_with_libreoffice_on_every_cell(lo):
+    """The one whole-key formulas.ExcelModel cross-check: every formula cell of a key (all
+    sheets, Flights included) as formulas.ExcelModel computes it is LibreOffice's value, and
+    so is the fast engine's and the cached value."""
+    path, values = lo["key_%s_%s" % EXCEL_MODEL_CONFIG]
+    wb = read_workbook(path)
+    assert {"Numerical", "Web Numerical", "Flights"} <= set(wb.sheets)
+    assert_cache_is_libreoffices(path, values)
+    assert_engine_is_libreoffices(wb, evaluate(wb, "fast"), values)
+    model = evaluate(wb, "formulas")
+    assert model.engine == "formulas"
+    assert_engine_is_libreoffices(wb, model, values)
 
 
 def assert_cache_is_libreoffices(path, lo) -> int:
