@@ -45,6 +45,31 @@ def poppler() -> None:
     require_tools(("pdftoppm", "pdftotext", "pdffonts"), "poppler-utils")
 
 
+@pytest.fixture(scope="session")
+def paper_key_file(tmp_path_factory) -> Path:
+    """The paper's answer key (dt = 0.05 s), built once per session (per xdist worker). Do not
+    change it: take a copy with ``copy_into``."""
+    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.presets import paper_scenario
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("paper-key") / "key.xlsx")
+
+
+@pytest.fixture(scope="session")
+def paper_template_file(tmp_path_factory) -> Path:
+    """The paper's student template, built once per session; take a copy with ``copy_into``."""
+    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.presets import paper_scenario
+    return write_workbook(build_workbook(paper_scenario(), student=True),
+                          tmp_path_factory.mktemp("paper-template") / "student.xlsx")
+
+
+def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
+    """A private copy of a shared built file (so a test that changes it changes only its own)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    return Path(shutil.copy2(src, folder / (name or src.name)))
+
+
 def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
     """Run the installed console script in a subprocess."""
     beside = Path(sys.executable).parent / "rocketsheet"

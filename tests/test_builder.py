@@ -9,7 +9,7 @@ import sys
 import pytest
 from openpyxl import load_workbook
 
-from conftest import run_cli, shown
+from conftest import copy_into, run_cli, shown
 from rocketsheet import layout
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.errors import OutputExists
@@ -19,9 +19,8 @@ from rocketsheet.workbook import read_workbook
 
 
 @pytest.fixture(scope="module")
-def key_path(tmp_path_factory):
-    return write_workbook(build_workbook(paper_scenario()),
-                          tmp_path_factory.mktemp("key") / "key.xlsx")
+def key_path(tmp_path_factory, paper_key_file):
+    return copy_into(paper_key_file, tmp_path_factory.mktemp("key"))
 
 
 @pytest.fixture(scope="module")
@@ -30,9 +29,8 @@ def key_values(key_path):
 
 
 @pytest.fixture(scope="module")
-def student_path(tmp_path_factory):
-    return write_workbook(build_workbook(paper_scenario(), student=True),
-                          tmp_path_factory.mktemp("student") / "student.xlsx")
+def student_path(tmp_path_factory, paper_template_file):
+    return copy_into(paper_template_file, tmp_path_factory.mktemp("student"))
 
 
 def _v(ev, sheet, ref):

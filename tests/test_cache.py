@@ -13,6 +13,8 @@ import zipfile
 import pytest
 from openpyxl import Workbook, load_workbook
 
+from conftest import copy_into
+
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.presets import paper_scenario
 from rocketsheet.sheets.values import FormulaSubsetError, compute, parse
@@ -20,9 +22,8 @@ from rocketsheet.xlsx.cache import write_cached_values, xml_value
 
 
 @pytest.fixture(scope="module")
-def key_path(tmp_path_factory):
-    return write_workbook(build_workbook(paper_scenario()),
-                          tmp_path_factory.mktemp("cache") / "key.xlsx")
+def key_path(tmp_path_factory, paper_key_file):
+    return copy_into(paper_key_file, tmp_path_factory.mktemp("cache"))
 
 
 def test_data_only_reader_sees_the_apogee(key_path):
@@ -107,8 +108,8 @@ def test_defined_names_and_ascending_match():
         compute(consts, {"S": {(1, 2): "=MAX(Other)"}}, names)
 
 
-def test_template_result_cells_stay_empty(tmp_path):
-    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
+def test_template_result_cells_stay_empty(tmp_path, paper_template_file):
+    path = copy_into(paper_template_file, tmp_path, "s.xlsx")
     wb = load_workbook(path, data_only=True)
     from rocketsheet import layout
     for sheet in layout.SHEETS:

@@ -15,6 +15,7 @@ import sys
 import pytest
 
 import hostile
+from conftest import copy_into
 from handmade import team_workbook
 from randomgrid import random_grid, random_grids
 from rocketsheet.builder import build_workbook, write_workbook
@@ -53,14 +54,13 @@ def test_random_grids(tmp_path):
     assert assert_same(random_grids(tmp_path / "grids.xlsx", list(range(40)) + [73])) == 41 * 24
 
 
-def _test_suite_workbooks(d):
+def _test_suite_workbooks(d, key, template):
     from test_validate import _fill_template
-    yield write_workbook(build_workbook(paper_scenario()), d / "key.xlsx")
+    yield copy_into(key, d, "key.xlsx")
     scenario = paper_scenario().map(lambda p: p.replace(burn_time_s=2.16,
                                                         thrust_cutoff="before"))
     yield write_workbook(build_workbook(scenario), d / "key216.xlsx")
-    yield _fill_template(write_workbook(build_workbook(paper_scenario(), student=True),
-                                        d / "filled.xlsx"))
+    yield _fill_template(copy_into(template, d, "filled.xlsx"))
     for i, kw in enumerate([dict(), dict(mistakes=["feet"]), dict(mistakes=["drag_sign"]),
                             dict(mistakes=["diameter_as_radius", "no_mass_drop"]),
                             dict(cutoff="<", time_style="n_dt"), dict(hard_code_apogee=True),
@@ -71,11 +71,12 @@ def _test_suite_workbooks(d):
     # to 1 (Excel, LibreOffice and the fast engine: 55; test_libreoffice checks LibreOffice).
 
 
-def test_every_test_workbook_by_the_fast_engine_alone(tmp_path):
+def test_every_test_workbook_by_the_fast_engine_alone(tmp_path, paper_key_file,
+                                                      paper_template_file):
     """Every workbook the suite builds evaluates with the fast engine for every cell: no
     shape falls back, and no error value except the external reference's #REF!."""
     count = 0
-    for path in _test_suite_workbooks(tmp_path):
+    for path in _test_suite_workbooks(tmp_path, paper_key_file, paper_template_file):
         ev = evaluate(read_workbook(path), "auto")
         assert ev.engine == "fast" and not ev.fell_back, (path.name, ev.notes)
         if path.name == "copycat.xlsx":
@@ -201,22 +202,22 @@ def _assert_same_cells(a, b):
         assert (x.max_row, x.max_col) == (y.max_row, y.max_col), title
 
 
-def test_regex_reader_matches_xml_reader(tmp_path):
+def test_regex_reader_matches_xml_reader(tmp_path, paper_key_file):
     """The fast sheet reader (regular expressions) and the expat reader read the same cells."""
-    for path in [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
+    for path in [paper_key_file,
                  team_workbook(tmp_path / "t.xlsx"), hostile.xlsm(tmp_path),
                  random_grid(tmp_path / "g.xlsx", 5)]:
         _assert_same_cells(*_read_both(path))
 
 
 @pytest.mark.libreoffice
-def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path):
+def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path, paper_key_file):
     """LibreOffice writes shared formulas, cached values and its own attribute order; its
     cached values agree with our recomputed ones. (Random grids without booleans: LibreOffice
     treats TRUE and FALSE as numbers. Error codes may differ: LN(-1) is #NUM! in Excel and
     here, #VALUE! in LibreOffice's xlsx export; both are errors.)"""
     from rocketsheet.libreoffice import convert_many
-    srcs = [write_workbook(build_workbook(paper_scenario()), tmp_path / "k.xlsx"),
+    srcs = [copy_into(paper_key_file, tmp_path, "k.xlsx"),
             team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
             *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]
     for out in convert_many(srcs, tmp_path / "lo", "xlsx"):    # one LibreOffice run

@@ -10,6 +10,8 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -23,22 +25,25 @@ from handmade import team_workbook
 TIME_BOUND_S = 20
 MEMORY_BOUND_KB = 1_000_000
 
-_MEASURE = r"""
-import json, resource, subprocess, sys, time
-t = time.monotonic()
-p = subprocess.run(sys.argv[1:], capture_output=True, text=True)
-print(json.dumps({"rc": p.returncode, "out": p.stdout, "err": p.stderr,
-                  "seconds": time.monotonic() - t,
-                  "maxrss_kb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss}))
-"""
-
-
-def measured(*args) -> dict:
-    """Run the CLI in a fresh process; its wall time and peak memory (getrusage)."""
+def measured(*args, timeout_s: float = 120) -> dict:
+    """Run the CLI in a fresh process; its exit code, output, wall time and peak memory
+    (os.wait4's rusage: that process and the workers it waited for)."""
     exe = Path(sys.executable).parent / "rocketsheet"
-    out = subprocess.run([sys.executable, "-c", _MEASURE, str(exe), *args],
-                         capture_output=True, text=True, timeout=120)
-    return json.loads(out.stdout)
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        t = time.monotonic()
+        proc = subprocess.Popen([str(exe), *args], stdout=out, stderr=err, text=True)
+        killer = threading.Timer(timeout_s, proc.kill)
+        killer.start()
+        try:
+            _, status, usage = os.wait4(proc.pid, 0)
+        finally:
+            killer.cancel()
+        seconds = time.monotonic() - t
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        err.seek(0)
+        return {"rc": proc.returncode, "out": out.read(), "err": err.read(),
+                "seconds": seconds, "maxrss_kb": usage.ru_maxrss}
 
 
 def _assert_one_line_error(r, words):

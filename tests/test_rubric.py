@@ -10,6 +10,8 @@ import pytest
 from click.testing import CliRunner
 from openpyxl import load_workbook
 
+from conftest import copy_into
+
 from rocketsheet import cli as cli_module
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.grading import DEFAULT_WEIGHTS, Rubric, load_rubric, parse_parts, validate
@@ -21,9 +23,8 @@ SHEETS = {"simplified": "Simplified", "numerical": "Numerical", "fieldlog": "Fie
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory):
-    return write_workbook(build_workbook(paper_scenario()),
-                          tmp_path_factory.mktemp("r") / "key.xlsx")
+def key(tmp_path_factory, paper_key_file):
+    return copy_into(paper_key_file, tmp_path_factory.mktemp("r"))
 
 
 def _delete(src, dst, cells):

@@ -7,7 +7,7 @@ import json
 import pytest
 from openpyxl import load_workbook
 
-from conftest import run_cli
+from conftest import copy_into, run_cli
 from handmade import team_workbook
 from rocketsheet import layout
 from rocketsheet.builder import build_workbook, write_workbook
@@ -24,9 +24,8 @@ def validate(path, engine="auto", rubric=NUMERICAL_ONLY):
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory):
-    return write_workbook(build_workbook(paper_scenario()),
-                          tmp_path_factory.mktemp("v") / "key.xlsx")
+def key(tmp_path_factory, paper_key_file):
+    return copy_into(paper_key_file, tmp_path_factory.mktemp("v"))
 
 
 def test_key_passes(key):
@@ -123,8 +122,8 @@ def _fill_template(path):
     return path
 
 
-def test_filled_student_template_passes(tmp_path):
-    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "s.xlsx")
+def test_filled_student_template_passes(tmp_path, paper_template_file):
+    path = copy_into(paper_template_file, tmp_path, "s.xlsx")
     rep = validate(path, rubric=Rubric())
     assert not rep.passed                       # the empty template does not pass
     assert any("not programmed yet" in c.message for c in rep.failed)

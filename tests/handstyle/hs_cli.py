@@ -1,6 +1,6 @@
 """How the corpus tests run ``rocketsheet validate``: in this process through click's test
 runner (the same command code, exit code and output, without a Python start-up per file), or
-the console script in a fresh process (test_cli_agrees.py holds the two to each other)."""
+the console script in a fresh process (cli_agrees.py holds the two to each other)."""
 
 from __future__ import annotations
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 import generate
+from cli_agrees import assert_cli_agrees
 from verdicts import check
 
 CASES = generate.cases()
@@ -18,3 +19,8 @@ CASES = generate.cases()
 def test_handstyle_file(case_id, validated):
     meta, proc = validated[case_id]
     check(meta, proc)
+
+
+def test_cli_agrees_with_in_process(validated):
+    """The console script gives the exit code and report the in-process run gave."""
+    assert_cli_agrees(validated)

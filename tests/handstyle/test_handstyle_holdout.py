@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 import holdout
+from cli_agrees import assert_cli_agrees_on_one_failure
 from verdicts import check
 
 CASES = holdout.cases()
@@ -25,3 +26,8 @@ KNOWN_MISSES = {
 def test_holdout_file(case_id, validated_holdout):
     meta, proc = validated_holdout[case_id]
     check(meta, proc)
+
+
+def test_cli_agrees_with_in_process_holdout(validated_holdout):
+    """The console script gives the exit code and report the in-process run gave."""
+    assert_cli_agrees_on_one_failure(validated_holdout)

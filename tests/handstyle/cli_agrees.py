@@ -1,6 +1,8 @@
-"""The corpus is validated in-process (conftest.run_cli_in_process); the console script in a
+"""The corpus is validated in-process (hs_cli.run_cli_in_process); the console script in a
 fresh process must give the same exit code, the same JSON report and the same stderr. One file
-of each verdict, one re-saved by LibreOffice, and one held-out file."""
+of each verdict, one re-saved by LibreOffice, and one held-out file. The tests are collected
+from test_handstyle.py and test_handstyle_holdout.py, beside the tests that use the same
+corpus, so pytest-xdist (--dist loadfile) builds each corpus once."""
 
 from __future__ import annotations
 
@@ -30,16 +32,16 @@ def _same(corpus, meta):
     assert (again.returncode, again.stdout) == (inproc.returncode, inproc.stdout)
 
 
-def test_cli_agrees_with_in_process(validated):
-    sample = _sample(validated)
+def assert_cli_agrees(corpus) -> None:
+    sample = _sample(corpus)
     assert {m["verdict"] for m in sample} >= {"pass", "fail"}
     assert any(m["lo_resave"] for m in sample) or not any(
-        m["lo_resave"] for m, _ in validated.values())
+        m["lo_resave"] for m, _ in corpus.values())
     for meta in sample:
-        _same(validated, meta)
+        _same(corpus, meta)
 
 
-def test_cli_agrees_with_in_process_holdout(validated_holdout):
-    meta = next(meta for meta, proc in validated_holdout.values()
+def assert_cli_agrees_on_one_failure(corpus) -> None:
+    meta = next(meta for meta, proc in corpus.values()
                 if proc is not None and meta["verdict"] == "fail")
-    _same(validated_holdout, meta)
+    _same(corpus, meta)
