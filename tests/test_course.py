@@ -445,13 +445,22 @@ def test_csv_cells_are_neutralised():
 # -- copies -----------------------------------------------------------------------------------
 
 @pytest.mark.slow
-def test_three_planted_copies_in_a_class_of_thirty(tmp_path):
+def test_three_planted_copies_in_a_class_of_thirty(tmp_path, monkeypatch):
     import time
+
+    from rocketsheet.grading import roster as roster_module
     roster = parse_roster(roster_text(30), BASE)
     built = tmp_path / "built"
+    # The class hands in its keys; the 30 templates are never read here, so they are not
+    # written (the other tests here build and check templates and keys together).
+    targets = roster_module.roster_targets
+    monkeypatch.setattr(roster_module, "roster_targets",
+                        lambda *a: [(team, None, key) for team, _, key in targets(*a)])
     t0 = time.perf_counter()
     build_roster(roster, built, SECRET, keys=True)
-    print(f"30 templates + 30 keys built in {time.perf_counter() - t0:.1f} s")
+    print(f"30 keys built in {time.perf_counter() - t0:.1f} s")
+    assert sorted(p.name for p in built.iterdir()) == ["keys"]
+    assert len(list((built / "keys").iterdir())) == 30
     cls = tmp_path / "class"
     cls.mkdir()
     for i in range(1, 28):   # honest students: their own work, saved by themselves

@@ -143,9 +143,15 @@ def test_ods_is_read_after_conversion_when_asked(soffice, tmp_path):
     assert "converted from .ods with LibreOffice" in r["out"]
 
 
-def test_pathological_workbooks_finish_within_bounds(tmp_path):
+@pytest.fixture(scope="module")
+def chain_file(tmp_path_factory):
+    """hostile.chain's 100 000-cell chain, written once for this module (~2 s); read only."""
+    return hostile.chain(tmp_path_factory.mktemp("chain"))
+
+
+def test_pathological_workbooks_finish_within_bounds(tmp_path, chain_file):
     for path, check in [(hostile.whole_sheet_range(tmp_path), None),
-                        (hostile.chain(tmp_path), None)]:
+                        (chain_file, None)]:
         r = measured("validate", str(path), "--json")
         assert r["rc"] == 1, r       # evaluated; it is just not a rocket workbook
         assert r["seconds"] < TIME_BOUND_S and r["maxrss_kb"] < MEMORY_BOUND_KB, r
@@ -153,18 +159,18 @@ def test_pathological_workbooks_finish_within_bounds(tmp_path):
     from rocketsheet.workbook import read_workbook
     ev = evaluate(read_workbook(tmp_path / "wholesheet.xlsx"))
     assert ev.get("Sum", 1, 1) == 55.0
-    ev = evaluate(read_workbook(tmp_path / "chain.xlsx"))
+    ev = evaluate(read_workbook(chain_file))
     assert ev.get("Chain", 100_000, 1) == 100_000.0
 
 
-def test_grade_limits_time_and_memory(tmp_path):
+def test_grade_limits_time_and_memory(tmp_path, chain_file):
     slow = hostile.distinct_formulas(tmp_path)
-    chain = hostile.chain(tmp_path)
+    chain = chain_file
     out = tmp_path / "g.csv"
-    r = run_cli("grade", str(slow), "-o", str(out), "--timeout", "2")
+    r = run_cli("grade", str(slow), "-o", str(out), "--timeout", "1")
     assert r.returncode == 0, r.stderr
     row = next(csv.DictReader(out.open()))
-    assert row["verdict"] == "timed out" and row["error"] == "timed out after 2 s"
+    assert row["verdict"] == "timed out" and row["error"] == "timed out after 1 s"
     r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "64", "--regrade")
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "too large" and "too large" in row["error"], row

@@ -9,6 +9,7 @@ import math
 
 import pytest
 
+from conftest import copy_into
 from rocketsheet import layout, solver
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate
@@ -44,7 +45,7 @@ def _scenario(dt, bt):
 
 
 @pytest.fixture(scope="module")
-def lo(soffice, tmp_path_factory):
+def lo(soffice, tmp_path_factory, paper_template_file):
     """Every workbook of this module, recalculated by LibreOffice in one run (one start-up):
     name -> (our file, LibreOffice's values)."""
     import hostile
@@ -55,8 +56,7 @@ def lo(soffice, tmp_path_factory):
     for dt, bt in [*CONFIGS, EXCEL_MODEL_CONFIG]:
         books[f"key_{dt}_{bt}"] = write_workbook(build_workbook(_scenario(dt, bt)),
                                                  d / f"key_{dt}_{bt}.xlsx")
-    books["template"] = write_workbook(build_workbook(paper_scenario(), student=True),
-                                       d / "template.xlsx")
+    books["template"] = copy_into(paper_template_file, d, "template.xlsx")
     from rocketsheet.model.motors import load_motor
     books["key_motor"] = write_workbook(build_workbook(paper_scenario(),
                                                        motor=load_motor("Estes_D12")),
