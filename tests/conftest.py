@@ -70,12 +70,25 @@ def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
     return Path(shutil.copy2(src, folder / (name or src.name)))
 
 
-def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
-    """Run the installed console script in a subprocess."""
+def console_script() -> str:
     beside = Path(sys.executable).parent / "rocketsheet"
     exe = str(beside) if beside.exists() else shutil.which("rocketsheet")
     assert exe, "the rocketsheet console script is not on PATH"
-    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True,
+    return exe
+
+
+def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
+    """Run the console script's command in a process of its own: a child forked by a server
+    that has imported rocketsheet.cli once (tests/cliserver.py; the same exit code, stdout and
+    stderr, without ~0.3 s of start-up per call)."""
+    import cliserver
+    return cliserver.run(console_script(), args, cwd=cwd, timeout=timeout)
+
+
+def run_console_script(*args: str, cwd: Path | None = None, timeout: float = 300
+                       ) -> subprocess.CompletedProcess:
+    """Run the installed console script itself in a fresh process."""
+    return subprocess.run([console_script(), *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout)
 
 
