@@ -108,6 +108,14 @@ class _Server:
 _server: _Server | None = None
 
 
+def close() -> None:
+    """Stop this process's server (and wait for it: its CPU time is counted as ours)."""
+    global _server
+    if _server is not None:
+        _server.close()
+        _server = None
+
+
 def run(console_script: str, args, cwd=None, timeout: float = 300
         ) -> subprocess.CompletedProcess:
     """The console script's result for ``args``, run by a child of the server."""

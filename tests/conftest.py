@@ -70,6 +70,14 @@ def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
     return Path(shutil.copy2(src, folder / (name or src.name)))
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _cli_server():
+    """run_cli's server (tests/cliserver.py) stops when the session ends."""
+    yield
+    import cliserver
+    cliserver.close()
+
+
 def console_script() -> str:
     beside = Path(sys.executable).parent / "rocketsheet"
     exe = str(beside) if beside.exists() else shutil.which("rocketsheet")
