@@ -7,8 +7,9 @@ on /dev/null and its output in files the caller reads, and ends the way a Python
 ends (``SystemExit``'s code; an escaping exception prints its traceback and exits 1). What it
 saves is the ~0.3 s of CPU the imports take, some 60 times a suite run.
 
-Each test process (each pytest-xdist worker) starts its own server on first use. Tests that
-measure a process (time, memory, signals) start the console script themselves.
+Each test process (each pytest-xdist worker) starts its own server on first use. The server
+reports each child's wall time and peak memory (test_hostile's bounds). Tests that signal or
+kill the process start the console script themselves.
 """
 
 from __future__ import annotations
@@ -51,20 +52,22 @@ while True:
         sys.argv = [console_script, *req["args"]]
         rocketsheet.cli.main()                            # SystemExit ends it as a script
         sys.exit(0)
-    deadline = time.monotonic() + req["timeout"]
+    started = time.monotonic()
+    deadline = started + req["timeout"]
     timed_out = False
     while True:
-        done, status = os.waitpid(pid, os.WNOHANG)
+        done, status, usage = os.wait4(pid, os.WNOHANG)
         if done:
             break
         if time.monotonic() > deadline:
             os.kill(pid, 9)
-            _, status = os.waitpid(pid, 0)
+            _, status, usage = os.wait4(pid, 0)
             timed_out = True
             break
         time.sleep(0.002)
-    replies.write(json.dumps({"rc": os.waitstatus_to_exitcode(status),
-                              "timed_out": timed_out}) + "\n")
+    replies.write(json.dumps({"rc": os.waitstatus_to_exitcode(status), "timed_out": timed_out,
+                              "seconds": time.monotonic() - started,
+                              "maxrss_kb": usage.ru_maxrss}) + "\n")
     replies.flush()
 """
 
@@ -90,7 +93,9 @@ class _Server:
         stdout, stderr = out.read_text(), err.read_text()
         if reply["timed_out"]:
             raise subprocess.TimeoutExpired(args, timeout, stdout, stderr)
-        return subprocess.CompletedProcess(args, reply["rc"], stdout, stderr)
+        done = subprocess.CompletedProcess(args, reply["rc"], stdout, stderr)
+        done.seconds, done.maxrss_kb = reply["seconds"], reply["maxrss_kb"]
+        return done
 
     def close(self) -> None:
         if os.getpid() != self.pid_owner or self.proc.poll() is not None:
@@ -118,7 +123,9 @@ def close() -> None:
 
 def run(console_script: str, args, cwd=None, timeout: float = 300
         ) -> subprocess.CompletedProcess:
-    """The console script's result for ``args``, run by a child of the server."""
+    """The console script's result for ``args``, run by a child of the server; also its wall
+    time (``.seconds``) and peak memory (``.maxrss_kb``: os.wait4's rusage, the child and the
+    workers it waited for)."""
     global _server
     if _server is None or _server.proc.poll() is not None or _server.pid_owner != os.getpid():
         _server = _Server(console_script)

@@ -10,8 +10,6 @@ import os
 import signal
 import subprocess
 import sys
-import tempfile
-import threading
 import time
 from pathlib import Path
 
@@ -26,24 +24,11 @@ TIME_BOUND_S = 20
 MEMORY_BOUND_KB = 1_000_000
 
 def measured(*args, timeout_s: float = 120) -> dict:
-    """Run the CLI in a fresh process; its exit code, output, wall time and peak memory
-    (os.wait4's rusage: that process and the workers it waited for)."""
-    exe = Path(sys.executable).parent / "rocketsheet"
-    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
-        t = time.monotonic()
-        proc = subprocess.Popen([str(exe), *args], stdout=out, stderr=err, text=True)
-        killer = threading.Timer(timeout_s, proc.kill)
-        killer.start()
-        try:
-            _, status, usage = os.wait4(proc.pid, 0)
-        finally:
-            killer.cancel()
-        seconds = time.monotonic() - t
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        out.seek(0)
-        err.seek(0)
-        return {"rc": proc.returncode, "out": out.read(), "err": err.read(),
-                "seconds": seconds, "maxrss_kb": usage.ru_maxrss}
+    """Run the CLI in a process of its own (conftest.run_cli); its exit code, output, wall
+    time and peak memory (os.wait4's rusage: that process and the workers it waited for)."""
+    p = run_cli(*args, timeout=timeout_s)
+    return {"rc": p.returncode, "out": p.stdout, "err": p.stderr, "seconds": p.seconds,
+            "maxrss_kb": p.maxrss_kb}
 
 
 def _assert_one_line_error(r, words):
