@@ -45,12 +45,58 @@ def poppler() -> None:
     require_tools(("pdftoppm", "pdftotext", "pdffonts"), "poppler-utils")
 
 
-def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
-    """Run the installed console script in a subprocess."""
+@pytest.fixture(scope="session")
+def paper_key_file(tmp_path_factory) -> Path:
+    """The paper's answer key (dt = 0.05 s), built once per session (per xdist worker). Do not
+    change it: take a copy with ``copy_into``."""
+    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.presets import paper_scenario
+    return write_workbook(build_workbook(paper_scenario()),
+                          tmp_path_factory.mktemp("paper-key") / "key.xlsx")
+
+
+@pytest.fixture(scope="session")
+def paper_template_file(tmp_path_factory) -> Path:
+    """The paper's student template, built once per session; take a copy with ``copy_into``."""
+    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.presets import paper_scenario
+    return write_workbook(build_workbook(paper_scenario(), student=True),
+                          tmp_path_factory.mktemp("paper-template") / "student.xlsx")
+
+
+def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
+    """A private copy of a shared built file (so a test that changes it changes only its own)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    return Path(shutil.copy2(src, folder / (name or src.name)))
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _cli_server():
+    """run_cli's server (tests/cliserver.py) stops when the session ends."""
+    yield
+    import cliserver
+    cliserver.close()
+
+
+def console_script() -> str:
     beside = Path(sys.executable).parent / "rocketsheet"
     exe = str(beside) if beside.exists() else shutil.which("rocketsheet")
     assert exe, "the rocketsheet console script is not on PATH"
-    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True,
+    return exe
+
+
+def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
+    """Run the console script's command in a process of its own: a child forked by a server
+    that has imported rocketsheet.cli once (tests/cliserver.py; the same exit code, stdout and
+    stderr, without ~0.3 s of start-up per call)."""
+    import cliserver
+    return cliserver.run(console_script(), args, cwd=cwd, timeout=timeout)
+
+
+def run_console_script(*args: str, cwd: Path | None = None, timeout: float = 300
+                       ) -> subprocess.CompletedProcess:
+    """Run the installed console script itself in a fresh process."""
+    return subprocess.run([console_script(), *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout)
 
 

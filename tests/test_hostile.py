@@ -23,22 +23,12 @@ from handmade import team_workbook
 TIME_BOUND_S = 20
 MEMORY_BOUND_KB = 1_000_000
 
-_MEASURE = r"""
-import json, resource, subprocess, sys, time
-t = time.monotonic()
-p = subprocess.run(sys.argv[1:], capture_output=True, text=True)
-print(json.dumps({"rc": p.returncode, "out": p.stdout, "err": p.stderr,
-                  "seconds": time.monotonic() - t,
-                  "maxrss_kb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss}))
-"""
-
-
-def measured(*args) -> dict:
-    """Run the CLI in a fresh process; its wall time and peak memory (getrusage)."""
-    exe = Path(sys.executable).parent / "rocketsheet"
-    out = subprocess.run([sys.executable, "-c", _MEASURE, str(exe), *args],
-                         capture_output=True, text=True, timeout=120)
-    return json.loads(out.stdout)
+def measured(*args, timeout_s: float = 120) -> dict:
+    """Run the CLI in a process of its own (conftest.run_cli); its exit code, output, wall
+    time and peak memory (os.wait4's rusage: that process and the workers it waited for)."""
+    p = run_cli(*args, timeout=timeout_s)
+    return {"rc": p.returncode, "out": p.stdout, "err": p.stderr, "seconds": p.seconds,
+            "maxrss_kb": p.maxrss_kb}
 
 
 def _assert_one_line_error(r, words):
@@ -138,9 +128,15 @@ def test_ods_is_read_after_conversion_when_asked(soffice, tmp_path):
     assert "converted from .ods with LibreOffice" in r["out"]
 
 
-def test_pathological_workbooks_finish_within_bounds(tmp_path):
+@pytest.fixture(scope="module")
+def chain_file(tmp_path_factory):
+    """hostile.chain's 100 000-cell chain, written once for this module (~2 s); read only."""
+    return hostile.chain(tmp_path_factory.mktemp("chain"))
+
+
+def test_pathological_workbooks_finish_within_bounds(tmp_path, chain_file):
     for path, check in [(hostile.whole_sheet_range(tmp_path), None),
-                        (hostile.chain(tmp_path), None)]:
+                        (chain_file, None)]:
         r = measured("validate", str(path), "--json")
         assert r["rc"] == 1, r       # evaluated; it is just not a rocket workbook
         assert r["seconds"] < TIME_BOUND_S and r["maxrss_kb"] < MEMORY_BOUND_KB, r
@@ -148,18 +144,18 @@ def test_pathological_workbooks_finish_within_bounds(tmp_path):
     from rocketsheet.workbook import read_workbook
     ev = evaluate(read_workbook(tmp_path / "wholesheet.xlsx"))
     assert ev.get("Sum", 1, 1) == 55.0
-    ev = evaluate(read_workbook(tmp_path / "chain.xlsx"))
+    ev = evaluate(read_workbook(chain_file))
     assert ev.get("Chain", 100_000, 1) == 100_000.0
 
 
-def test_grade_limits_time_and_memory(tmp_path):
+def test_grade_limits_time_and_memory(tmp_path, chain_file):
     slow = hostile.distinct_formulas(tmp_path)
-    chain = hostile.chain(tmp_path)
+    chain = chain_file
     out = tmp_path / "g.csv"
-    r = run_cli("grade", str(slow), "-o", str(out), "--timeout", "2")
+    r = run_cli("grade", str(slow), "-o", str(out), "--timeout", "1")
     assert r.returncode == 0, r.stderr
     row = next(csv.DictReader(out.open()))
-    assert row["verdict"] == "timed out" and row["error"] == "timed out after 2 s"
+    assert row["verdict"] == "timed out" and row["error"] == "timed out after 1 s"
     r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "64", "--regrade")
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "too large" and "too large" in row["error"], row
