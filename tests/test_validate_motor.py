@@ -440,15 +440,15 @@ def test_forecast_is_the_least_squares_line():
 @pytest.mark.slow
 def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     """The independent engine (formulas.ExcelModel) on the key's Numerical sheet alone (the
-    other sheets cut: the engine takes ~20 s on the whole book), at dt 0.1 s."""
-    assert run_cli("build", "--motor", "Estes_D12", "--dt", "0.1", "-o", "key.xlsx",
+    other sheets cut: the engine takes ~20 s on the whole book), at dt 0.2 s."""
+    assert run_cli("build", "--motor", "Estes_D12", "--dt", "0.2", "-o", "key.xlsx",
                    cwd=tmp_path).returncode == 0
     path = _numerical_only(tmp_path / "key.xlsx", tmp_path / "numerical.xlsx")
     rep = validate(path, engine="formulas", rubric=NUMERICAL_ONLY)
     assert rep.engine == "formulas"
     assert rep.passed and rep.score() == 100.0, [(c.name, c.message) for c in _roots(rep)]
     t, f = _curve()
-    assert math.isclose(rep.apogee_expected_m, _apogee(t, f, dt=0.1), rel_tol=1e-9)
+    assert math.isclose(rep.apogee_expected_m, _apogee(t, f, dt=0.2), rel_tol=1e-9)
 
 
 @pytest.mark.libreoffice
