@@ -149,6 +149,28 @@ def _inline_text(body: str) -> str:
     return _unescape("".join(out))
 
 
+#: The plain cell most writers emit (Excel, LibreOffice, openpyxl), matched whole in one step:
+#: ``<c r="B7" s="3" t="n"><f>text</f><v>text</v></c>`` with each attribute and child optional
+#: but r, in this order, no namespace prefix, no other attribute or child, no empty <f> or <v>.
+#: Where it matches, _RX_CELL matches the same span (its attributes, then a body that stops at
+#: "</c>"), and the cell means what _RX_CELL's groups say; anything else is left to _RX_CELL,
+#: tried second at the same place (tests/test_xlsx_reader.py holds the two to one reading).
+_RX_PLAIN = (r'<c r="([A-Z]{1,3})([0-9]+)"(?: s="[0-9]+")?(?: t="(\w+)")?'
+             r'(?:/>|>(?:<f>([^<]+)</f>)?(?:<v>([^<]+)</v>)?</c>)')
+_RX_ANY_CELL = re.compile(_RX_PLAIN + "|" + _RX_CELL.pattern)
+#: Only a part with one of these can hold a namespace-prefixed cell tag.
+_RX_PREFIXED_HINT = re.compile(r":c[\s/>]")
+_RX_PLAIN_START = re.compile(r"<c[\s/>]")
+_COL_OF: dict = {}
+
+
+def _cell_starts(data: str) -> int:
+    """How many "<c" cell tags (any namespace prefix) the part holds."""
+    if _RX_PREFIXED_HINT.search(data) is None:      # no "x:c" anywhere: no prefixed tags
+        return len(_RX_PLAIN_START.findall(data))
+    return len(_RX_CELL_START.findall(data))
+
+
 def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, total, path):
     """The common case, read with regular expressions. The caller checked the part is
     well-formed XML with no DOCTYPE, comment or CDATA section (no "<!")."""
@@ -158,8 +180,49 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
     count = 0
     attrs_ok, inner_of = _RX_ATTRS.fullmatch, _RX_INNER.fullmatch
     find_r, find_t = _RX_R.search, _RX_T_ATTR.search
-    for m in _RX_CELL.finditer(data):
-        attrs, inner = m.groups()
+    col_of = _COL_OF
+    for letters, row, kind, ftext, vtext, attrs, inner in _RX_ANY_CELL.findall(data):
+        count += 1
+        if letters:                     # a plain cell (_RX_PLAIN)
+            if not ftext and not vtext:
+                continue
+            r = int(row)
+            c = col_of.get(letters)
+            if c is None:
+                c = col_of[letters] = col_index(letters)
+            kind = kind or "n"
+            if not vtext:
+                v = None
+            elif "&" in vtext or "\r" in vtext:
+                v = unescape(vtext)
+            else:
+                v = vtext
+            if ftext:
+                text = unescape(ftext) if ("&" in ftext or "\r" in ftext) else ftext
+                if text.strip():
+                    formulas[(r, c)] = "=" + text
+                    if kind == "n" and v is not None:
+                        try:
+                            cached[(r, c)] = float(v)
+                        except ValueError:
+                            cached[(r, c)] = v
+                    else:
+                        cached[(r, c)] = _value(kind, v, shared)
+                    if r > max_row:
+                        max_row = r
+                    if c > max_col:
+                        max_col = c
+                    continue
+            value = _value(kind, v, shared)
+            if value is None or value == "":
+                continue
+            constants[(r, c)] = value
+            if r > max_row:
+                max_row = r
+            if c > max_col:
+                max_col = c
+            continue
+        # any other cell (_RX_CELL)
         if not attrs or attrs_ok(attrs) is None:
             raise _Fallback()
         cm = find_r(attrs)
@@ -171,7 +234,6 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             kind = tm.group(1) if tm else "n"
         else:
             kind = "n"
-        count += 1
         if not inner or inner.isspace():
             continue
         im = inner_of(inner)
@@ -215,8 +277,8 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             max_row = r
         if c > max_col:
             max_col = c
-    if count != len(_RX_CELL_START.findall(data)):
-        raise _Fallback()               # some "<c" tag the pattern did not account for
+    if count != _cell_starts(data):
+        raise _Fallback()               # some "<c" tag the patterns did not account for
     sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
     total[0] += count
     if total[0] > MAX_CELLS:
