@@ -55,6 +55,9 @@ class Evaluation:
     volatile_cells: list = field(default_factory=list)
     #: files the guard refused to open during evaluation (should always be empty)
     blocked_files: list = field(default_factory=list)
+    #: sheet -> {(row, col): the formula's relative shape (shape_key)}, from the fast engine's
+    #: compile (empty from formulas.ExcelModel): cells with one key are copies of one formula
+    shape_keys: dict = field(default_factory=dict)
 
     def get(self, sheet: str, row: int, col: int):
         vals = self.values.get(sheet)
@@ -156,7 +159,7 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
         values = evaluate_on_demand(book, cells, cell_name)
     except (RecursionError, Cycle):
         values = _evaluate_in_order(book, constants, cells, run.deps())
-    ev = Evaluation(values, "fast")
+    ev = Evaluation(values, "fast", shape_keys=run.shape_keys)
     run.report(ev)
     for sheet, r, c, text in book.external_hits:
         ev.external_refs.append((sheet, cell_ref(r, c), text))
@@ -191,6 +194,7 @@ class _Run:
     def __init__(self, wb, book, compiler, fallback):
         self.wb, self.book, self.compiler, self.fallback = wb, book, compiler, fallback
         self.entries: dict = {}           # sheet -> {shape key: compiled shape}
+        self.shape_keys: dict = {}        # sheet -> {(r, c): shape key}
         self.externals: list = []         # (sheet, "A1", text)
         self.fallback_cells: list = []
         self.fallback_why: list = []
@@ -207,11 +211,12 @@ class _Run:
             out = cells[title]
             entries = self.entries.setdefault(title, {})
             get = entries.get
+            keys = self.shape_keys[title] = {}
             for (r, c), text in sheet.formulas.items():
                 if arrays and (r, c) in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
-                    key = key_of(text, r, c)
+                    key = keys[(r, c)] = key_of(text, r, c)
                     entry = get(key)
                     if entry is None:
                         entry = entries[key] = self._compile_shape(title, r, c, text)

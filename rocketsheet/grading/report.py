@@ -35,6 +35,10 @@ class Tolerances:
     scheme_rel: float = SCHEME_REL_TOL
 
     def close(self, found, expected) -> bool:
+        if type(found) is float and type(expected) is float:     # the common case, faster
+            if found - found == 0.0 and expected - expected == 0.0:     # both finite
+                return abs(found - expected) <= max(self.abs, self.rel * abs(expected))
+            return False
         if not is_num(found) or not is_num(expected):
             return False
         return abs(found - expected) <= max(self.abs, self.rel * abs(expected))

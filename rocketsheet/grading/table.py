@@ -62,9 +62,13 @@ class FoundTable:
         return {(self.header_row, c) for c in self.columns.values()}
 
 
-def _col_groups(wb: WorkbookData, sheet: str):
-    """column -> (dominant shape, rows with it, representative (row, text))."""
+def _col_groups(wb: WorkbookData, sheet: str, ev=None):
+    """column -> (dominant shape, rows with it, representative (row, text)).
+
+    With the fast engine's evaluation, the shape (formula.shape) is computed once per engine
+    shape key where that is exact (see _key_decides_shape), not once per cell."""
     sd = wb.sheets[sheet]
+    engine_keys = (getattr(ev, "shape_keys", None) or {}).get(sheet) or {}
     bycol = defaultdict(list)
     for (r, c), text in sd.formulas.items():
         bycol[c].append((r, text))
@@ -74,8 +78,14 @@ def _col_groups(wb: WorkbookData, sheet: str):
             continue
         shapes = Counter()
         rows_of = defaultdict(list)
+        memo: dict = {}
         for r, text in cells:
-            s = formula.shape(text, r, c)
+            k = engine_keys.get((r, c))
+            s = None if k is None else memo.get(k)
+            if s is None:
+                s = formula.shape(text, r, c)
+                if k is not None and _key_decides_shape(text):
+                    memo[k] = s
             shapes[s] += 1
             rows_of[s].append(r)
         s, n = shapes.most_common(1)[0]
@@ -85,6 +95,21 @@ def _col_groups(wb: WorkbookData, sheet: str):
         mid = rows[len(rows) // 2]
         out[c] = (s, rows, (mid, sd.formulas[(mid, c)]))
     return out
+
+
+_LOWER = re.compile(r"[a-z]")
+
+
+def _key_decides_shape(text: str) -> bool:
+    """Whether every formula with ``text``'s engine shape key (in its column) has its
+    formula.shape: true when ``text`` has no "!", no "'" and no lower-case letter outside
+    string literals. Then the engine's references (engine.core._CELL, outside literals) are
+    exactly formula.shape's (which also reads sheet-qualified, quoted and lower-case ones),
+    and one key means one text but for relative references shifted alike, which formula.shape
+    writes as the same offsets. All formulas of one key share these three properties: they sit
+    in the text between references, which the key holds verbatim."""
+    return "!" not in text and "'" not in text and \
+        _LOWER.search(formula.strip_strings(text)) is None
 
 
 def _rel_refs(wb, sheet, row, col, text, table_cols):
@@ -101,9 +126,9 @@ def _rel_refs(wb, sheet, row, col, text, table_cols):
     return inside, outside
 
 
-def find_tables(wb: WorkbookData, sheet: str) -> list[dict]:
+def find_tables(wb: WorkbookData, sheet: str, ev=None) -> list[dict]:
     """Blocks of filled-down columns: [{col: (shape, rows, rep)}], largest first."""
-    groups = _col_groups(wb, sheet)
+    groups = _col_groups(wb, sheet, ev)
     blocks: list[dict] = []
     for c in sorted(groups):
         s, rows, rep = groups[c]
@@ -358,7 +383,7 @@ def by_headers(wb: WorkbookData, sheet: str, kind: str = "numerical",
 
 def locate_table(wb: WorkbookData, ev, sheet: str, kind: str = "numerical") -> FoundTable | None:
     """The sheet's time-step table: by its formulas first, else by its headers."""
-    for block in find_tables(wb, sheet):
+    for block in find_tables(wb, sheet, ev):
         t = classify(wb, ev, sheet, block, kind)
         if t is not None:
             read_headers(wb, t, kind)

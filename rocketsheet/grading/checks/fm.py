@@ -80,6 +80,8 @@ def check(ctx, base) -> None:
 _SHAPES = (("yb", r"LN\(COSH\("), ("vb", r"TANH\("), ("tc", r"ATAN\("),
            ("q", r"^=(SQRT\(|\().*-.*(\)|\^\(?0?\.5\)?)$"),
            ("yc", r"LN\("))
+#: what each of _SHAPES needs: a formula with none of these matches none of them
+_ANY_SHAPE = re.compile(r"LN\(|TANH\(|ATAN\(|^=(SQRT\(|\()")
 
 
 def by_structure(ctx):
@@ -88,7 +90,11 @@ def by_structure(ctx):
     from ..locate import Found
     for sheet, sd in ctx.wb.sheets.items():
         cells = {}
-        for (r, c), text in sorted(sd.formulas.items()):
+        # only a formula the prefilter admits can match a shape (stripping string literals
+        # never makes a match, so it is tested on the text before that)
+        candidates = [(k, text) for k, text in sd.formulas.items()
+                      if _ANY_SHAPE.search(text.upper().replace(" ", ""))]
+        for (r, c), text in sorted(candidates):
             t = formula.strip_strings(text).upper().replace(" ", "")
             for key, pat in _SHAPES:
                 if key not in cells and re.search(pat, t):

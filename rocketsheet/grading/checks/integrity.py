@@ -16,10 +16,13 @@ def check(ctx) -> None:
     rep = ctx.report
     stale = []
     for title, sd in ctx.wb.sheets.items():
+        get = ctx.ev.get
         for key, cached in sd.cached.items():
             if cached is None:
                 continue
-            v = ctx.ev.get(title, *key)
+            v = get(title, *key)
+            if type(cached) is type(v) and cached == v:     # the common case: agreed
+                continue
             if is_num(cached) and is_num(v):
                 if abs(cached - v) > max(1e-9, 1e-9 * abs(v)):
                     stale.append((title, key, cached, v))

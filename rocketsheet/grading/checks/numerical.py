@@ -300,10 +300,22 @@ class _Numerical(SummaryChecks):
 
     def compare(self, key, attr, ref, limit):
         """Row indices (up to ``limit``) where the column differs from ``ref``."""
+        memo = self.__dict__.setdefault("_compared", {})     # pick_scheme, then run: once
+        mk = (key, attr, id(ref), limit, self.off, getattr(self, "dt", None))
+        hit = memo.get(mk)
+        if hit is not None and hit[0] is ref:
+            return list(hit[1]), list(hit[2])
+        bad, vals = self._compare(key, attr, ref, limit)
+        memo[mk] = (ref, list(bad), list(vals))
+        return bad, vals
+
+    def _compare(self, key, attr, ref, limit):
         expected = getattr(ref, attr)
         vals = self.values(key)
         bad = []
         sign_free = key == "drag"
+        if hasattr(expected, "tolist"):
+            expected = expected.tolist()       # Python floats, as float(expected[i]) gives
         for i, v in enumerate(vals[:limit]):
             if i >= len(expected):
                 break

@@ -14,6 +14,21 @@ from ..locate import Found
 from ..report import fmt, is_num
 
 
+_MAX_OF = re.compile(r"=\s*MAX\s*\((.*)\)\s*", re.I)
+_LOOKUP_CALL = re.compile(r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", re.I)
+
+
+def _may_hold_range(text: str, names: tuple) -> bool:
+    """Whether formula.refs(text) can hold a range: one written with ":", or a defined name
+    (each name formula.refs resolves is one of the workbook's, upper case, inside the text)."""
+    if ":" in text:
+        return True
+    if names:
+        up = text.upper()
+        return any(n in up for n in names)
+    return False
+
+
 class SummaryChecks:
     """Mixed into the table parts (Numerical, Web Numerical)."""
 
@@ -152,21 +167,23 @@ class SummaryChecks:
             if f is not None:
                 out[key] = f
         colmap = {"height": "apogee", "alt": "apogee", "speed": "max_speed", "acc": "max_acc"}
+        table_cols = set(t.columns.values())
+        names = tuple(ctx.wb.names)
         for s, sd in ctx.wb.sheets.items():
+            own = s == t.sheet
             for (r, c), text in sd.formulas.items():
-                if s == t.sheet and c in t.columns.values() and t.rows[0] <= r <= t.rows[-1]:
+                if own and c in table_cols and t.rows[0] <= r <= t.rows[-1]:
                     continue
-                m = re.fullmatch(r"=\s*MAX\s*\((.*)\)\s*", text, re.I)
-                if m:
+                m = _MAX_OF.fullmatch(text)
+                if m and _may_hold_range(m.group(1), names):
                     for ref in formula.refs(ctx.wb, s, m.group(1)):
                         if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
                             for k, cc in t.columns.items():
                                 if cc == ref.c1 and k in colmap and colmap[k] not in out:
                                     lab, un = ctx.labels.label_for(s, r, c)
                                     out[colmap[k]] = Found(s, r, c, "role", lab, un)
-                if "apogee" in out and "apogee_time" not in out and re.search(
-                        r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", text, re.I) and \
-                        "time" in t.columns:
+                if "apogee" in out and "apogee_time" not in out and \
+                        _LOOKUP_CALL.search(text) and "time" in t.columns:
                     cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
                             t.sheet}
                     if t.columns["time"] in cols:
