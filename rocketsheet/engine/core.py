@@ -55,8 +55,9 @@ class Evaluation:
     volatile_cells: list = field(default_factory=list)
     #: files the guard refused to open during evaluation (should always be empty)
     blocked_files: list = field(default_factory=list)
-    #: sheet -> {(row, col): the formula's relative shape (shape_key)}, from the fast engine's
-    #: compile (empty from formulas.ExcelModel): cells with one key are copies of one formula
+    #: sheet -> {(row, col): a number for the formula's relative shape (shape_key)}, from the
+    #: fast engine's compile (empty from formulas.ExcelModel): two cells of one sheet have one
+    #: number exactly when they have one shape key (array formulas have none)
     shape_keys: dict = field(default_factory=dict)
 
     def get(self, sheet: str, row: int, col: int):
@@ -80,7 +81,6 @@ _CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![
 
 
 _COLS: dict = {}
-_FLAGS = {("", ""): "cr", ("$", ""): "Cr", ("", "$"): "cR", ("$", "$"): "CR"}
 
 
 def _col_number(letters: str) -> int:
@@ -90,9 +90,11 @@ def _col_number(letters: str) -> int:
     return n
 
 
-def shape_key(formula: str, row: int, col: int) -> tuple:
-    """The formula's relative (R1C1) shape, as a key: the text between cell references, and
-    each reference as ($col, col or offset, $row, row or offset)."""
+def shape_key(formula: str, row: int, col: int):
+    """The formula's relative (R1C1) shape, as a key: the formula split at its cell
+    references, each reference as its "$" flags and its column and row, written as offsets
+    from (row, col) where relative. Two cells have equal keys when one's formula is the
+    other's copied to its position. A formula with no reference is its own key."""
     if '"' in formula or "'" in formula:
         parts = _SPLIT.split(formula)
         pieces = [""]
@@ -106,21 +108,17 @@ def shape_key(formula: str, row: int, col: int) -> tuple:
     else:
         pieces = _CELL.split(formula)
     # pieces: text, then 4 groups per reference ($, column, $, row), then text, ...
-    key = []
-    append = key.append
-    skeleton = [pieces[0]]
-    text = skeleton.append
+    n = len(pieces)
+    if n == 1:
+        return formula
     cn = _COLS.get
-    i, n = 1, len(pieces)
-    while i < n:
-        ca, cl, ra, rw = pieces[i], pieces[i + 1], pieces[i + 2], pieces[i + 3]
+    for i in range(1, n, 5):
+        cl = pieces[i + 1]
         c = cn(cl) or _col_number(cl)
-        append(c if ca else c - col)
-        append(int(rw) if ra else int(rw) - row)
-        text(_FLAGS[ca, ra])
-        text(pieces[i + 4])
-        i += 5
-    return "\x00".join(skeleton), tuple(key)
+        pieces[i + 1] = c if pieces[i] else c - col
+        rw = int(pieces[i + 3])
+        pieces[i + 3] = rw if pieces[i + 2] else rw - row
+    return tuple(pieces)
 
 
 # ------------------------------------------------------------------------------------------
@@ -193,8 +191,8 @@ class _Run:
 
     def __init__(self, wb, book, compiler, fallback):
         self.wb, self.book, self.compiler, self.fallback = wb, book, compiler, fallback
-        self.entries: dict = {}           # sheet -> {shape key: compiled shape}
-        self.shape_keys: dict = {}        # sheet -> {(r, c): shape key}
+        self.entries: dict = {}           # sheet -> {shape key: (compiled shape, its id)}
+        self.shape_keys: dict = {}        # sheet -> {(r, c): id of its shape key}
         self.externals: list = []         # (sheet, "A1", text)
         self.fallback_cells: list = []
         self.fallback_why: list = []
@@ -211,15 +209,17 @@ class _Run:
             out = cells[title]
             entries = self.entries.setdefault(title, {})
             get = entries.get
-            keys = self.shape_keys[title] = {}
+            ids = self.shape_keys[title] = {}
             for (r, c), text in sheet.formulas.items():
                 if arrays and (r, c) in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
-                    key = keys[(r, c)] = key_of(text, r, c)
-                    entry = get(key)
-                    if entry is None:
-                        entry = entries[key] = self._compile_shape(title, r, c, text)
+                    key = key_of(text, r, c)
+                    hit = get(key)
+                    if hit is None:
+                        hit = entries[key] = (self._compile_shape(title, r, c, text),
+                                              len(entries))
+                    entry, ids[(r, c)] = hit
                     if entry[0] is None:         # a shape that falls back: cell by cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
                 fn, refs, r0, c0, outside, volatile, _ = entry

@@ -68,30 +68,32 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
     With the fast engine's evaluation, the shape (formula.shape) is computed once per engine
     shape key where that is exact (see _key_decides_shape), not once per cell."""
     sd = wb.sheets[sheet]
-    engine_keys = (getattr(ev, "shape_keys", None) or {}).get(sheet) or {}
+    engine_ids = (getattr(ev, "shape_keys", None) or {}).get(sheet) or {}
     bycol = defaultdict(list)
     for (r, c), text in sd.formulas.items():
         bycol[c].append((r, text))
     out = {}
+    shape = formula.shape
     for c, cells in bycol.items():
         if len(cells) < MIN_ROWS:
             continue
-        shapes = Counter()
-        rows_of = defaultdict(list)
-        memo: dict = {}
-        for r, text in cells:
-            k = engine_keys.get((r, c))
-            s = None if k is None else memo.get(k)
-            if s is None:
-                s = formula.shape(text, r, c)
-                if k is not None and _key_decides_shape(text):
-                    memo[k] = s
-            shapes[s] += 1
-            rows_of[s].append(r)
-        s, n = shapes.most_common(1)[0]
+        get = engine_ids.get
+        ids = [get((r, c)) for r, _ in cells]
+        first = dict(zip(reversed(ids), range(len(ids) - 1, -1, -1)))  # id -> first cell
+        memo = {}
+        for k, i in first.items():
+            r, text = cells[i]
+            if k is not None and _key_decides_shape(text):
+                memo[k] = shape(text, r, c)
+        labels = [memo.get(k) for k in ids]
+        for i, label in enumerate(labels):
+            if label is None:
+                r, text = cells[i]
+                labels[i] = shape(text, r, c)
+        s, n = Counter(labels).most_common(1)[0]
         if n < MIN_ROWS:
             continue
-        rows = sorted(rows_of[s])
+        rows = sorted([r for (r, _), label in zip(cells, labels) if label == s])
         mid = rows[len(rows) // 2]
         out[c] = (s, rows, (mid, sd.formulas[(mid, c)]))
     return out

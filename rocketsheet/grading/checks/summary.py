@@ -18,15 +18,15 @@ _MAX_OF = re.compile(r"=\s*MAX\s*\((.*)\)\s*", re.I)
 _LOOKUP_CALL = re.compile(r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", re.I)
 
 
-def _may_hold_range(text: str, names: tuple) -> bool:
+_WORD = re.compile(r"[A-Za-z_\\][A-Za-z0-9_.]*")
+
+
+def _may_hold_range(text: str, names: set) -> bool:
     """Whether formula.refs(text) can hold a range: one written with ":", or a defined name
-    (each name formula.refs resolves is one of the workbook's, upper case, inside the text)."""
+    (each name formula.refs resolves is a whole word of the text, in ``names`` upper case)."""
     if ":" in text:
         return True
-    if names:
-        up = text.upper()
-        return any(n in up for n in names)
-    return False
+    return bool(names) and any(w.upper() in names for w in _WORD.findall(text))
 
 
 class SummaryChecks:
@@ -168,7 +168,7 @@ class SummaryChecks:
                 out[key] = f
         colmap = {"height": "apogee", "alt": "apogee", "speed": "max_speed", "acc": "max_acc"}
         table_cols = set(t.columns.values())
-        names = tuple(ctx.wb.names)
+        names = set(ctx.wb.names)
         for s, sd in ctx.wb.sheets.items():
             own = s == t.sheet
             for (r, c), text in sd.formulas.items():
