@@ -14,6 +14,7 @@ raises becomes an ``internal`` outcome (a bug in our code, never a verdict on th
 from __future__ import annotations
 
 import ctypes
+import gc
 import multiprocessing as mp
 import multiprocessing.popen_fork  # noqa: F401 - imported now, not lazily in a signal window
 import os
@@ -96,6 +97,11 @@ def _child(fn, args, label: str, memory_mb: int, conn, parent_pid: int) -> None:
 
     def note(value) -> None:
         conn.send(("note", value))
+    # A worker lives for one piece of work: no cyclic garbage collection. Reading and
+    # evaluating a workbook build hundreds of thousands of small containers that all stay
+    # alive; the collector walked them again and again (about 12 % of a dt = 0.001
+    # validate). Memory stays bounded by the limits above and the parent's watch.
+    gc.disable()
     try:
         out = fn(note, *args)
     except MemoryError:
