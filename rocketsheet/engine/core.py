@@ -90,11 +90,10 @@ def _col_number(letters: str) -> int:
     return n
 
 
-def shape_key(formula: str, row: int, col: int):
-    """The formula's relative (R1C1) shape, as a key: the formula split at its cell
-    references, each reference as its "$" flags and its column and row, written as offsets
-    from (row, col) where relative. Two cells have equal keys when one's formula is the
-    other's copied to its position. A formula with no reference is its own key."""
+def _pieces(formula: str) -> list:
+    """The formula split at its cell references: text, then 4 groups per reference ($,
+    column, $, row), then text, ... (string literals and quoted names inside text pieces);
+    joined, the pieces are the formula again."""
     if '"' in formula or "'" in formula:
         parts = _SPLIT.split(formula)
         pieces = [""]
@@ -105,20 +104,58 @@ def shape_key(formula: str, row: int, col: int):
                 more = _CELL.split(part)
                 pieces[-1] += more[0]
                 pieces.extend(more[1:])
-    else:
-        pieces = _CELL.split(formula)
-    # pieces: text, then 4 groups per reference ($, column, $, row), then text, ...
+        return pieces
+    return _CELL.split(formula)
+
+
+def _key(pieces: list, formula: str, row: int, col: int):
     n = len(pieces)
     if n == 1:
         return formula
+    key = list(pieces)
     cn = _COLS.get
     for i in range(1, n, 5):
-        cl = pieces[i + 1]
+        cl = key[i + 1]
         c = cn(cl) or _col_number(cl)
-        pieces[i + 1] = c if pieces[i] else c - col
-        rw = int(pieces[i + 3])
-        pieces[i + 3] = rw if pieces[i + 2] else rw - row
-    return tuple(pieces)
+        key[i + 1] = c if key[i] else c - col
+        rw = int(key[i + 3])
+        key[i + 3] = rw if key[i + 2] else rw - row
+    return tuple(key)
+
+
+def shape_key(formula: str, row: int, col: int):
+    """The formula's relative (R1C1) shape, as a key: the formula split at its cell
+    references, each reference as its "$" flags and its column and row, written as offsets
+    from (row, col) where relative. Two cells have equal keys when one's formula is the
+    other's copied to its position. A formula with no reference is its own key."""
+    return _key(_pieces(formula), formula, row, col)
+
+
+class _Below:
+    """The formula of the cell below a computed one, if it has the same shape: its pieces
+    with every relative row one more. A cell whose text is that has the same shape key (the
+    same references at the same places, each relative row one further), so its key need not
+    be computed."""
+
+    __slots__ = ("row", "pieces", "rows", "hit")
+
+    def __init__(self, row, pieces, hit):
+        self.row, self.pieces, self.hit = row, pieces, hit
+        #: (index of a relative row in pieces, that row)
+        self.rows = [(i + 3, int(pieces[i + 3])) for i in range(1, len(pieces), 5)
+                     if not pieces[i + 2]]
+
+    def next_text(self):
+        """The text one row down, or None (a row past 7 digits stops being a reference)."""
+        pieces = self.pieces
+        rows = self.rows
+        for j, (i, n) in enumerate(rows):
+            if n + 1 >= 10_000_000:
+                return None
+            pieces[i] = str(n + 1)
+            rows[j] = (i, n + 1)
+        self.row += 1
+        return "".join(pieces)
 
 
 # ------------------------------------------------------------------------------------------
@@ -202,7 +239,7 @@ class _Run:
 
     def compile_all(self) -> dict:
         cells: dict = {t: {} for t in self.wb.sheets}
-        key_of = shape_key
+        key_of, pieces_of = _key, _pieces
         refs_of = self.refs_of = {}          # closure -> its shape's references
         for title, sheet in self.wb.sheets.items():
             arrays = sheet.array_formulas
@@ -210,15 +247,22 @@ class _Run:
             entries = self.entries.setdefault(title, {})
             get = entries.get
             ids = self.shape_keys[title] = {}
+            below: dict = {}                   # column -> _Below of its last cell
             for (r, c), text in sheet.formulas.items():
                 if arrays and (r, c) in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
-                    key = key_of(text, r, c)
-                    hit = get(key)
-                    if hit is None:
-                        hit = entries[key] = (self._compile_shape(title, r, c, text),
-                                              len(entries))
+                    b = below.get(c)
+                    if b is not None and b.row == r - 1 and b.next_text() == text:
+                        hit = b.hit                  # the shape of the cell above
+                    else:
+                        pieces = pieces_of(text)
+                        key = key_of(pieces, text, r, c)
+                        hit = get(key)
+                        if hit is None:
+                            hit = entries[key] = (self._compile_shape(title, r, c, text),
+                                                  len(entries))
+                        below[c] = _Below(r, pieces, hit)
                     entry, ids[(r, c)] = hit
                     if entry[0] is None:         # a shape that falls back: cell by cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
