@@ -64,6 +64,14 @@ class Evaluation:
         vals = self.values.get(sheet)
         return None if vals is None else vals.get((row, col))
 
+    def column(self, sheet: str, col: int, rows) -> list:
+        """[self.get(sheet, r, col) for r in rows], faster."""
+        vals = self.values.get(sheet)
+        if vals is None:
+            return [None for _ in rows]
+        get = vals.get
+        return [get((r, col)) for r in rows]
+
     @property
     def fell_back(self) -> bool:
         return bool(self.fallback_cells or self.unknown_cells)

@@ -187,10 +187,10 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     for c in sorted(cols | _typed_cols(sd, data_rows)):
         if c in (keys["height"], keys["speed"]):
             continue
-        vals = [ev.get(sheet, r, c) for r in data_rows]
+        vals = _column(ev, sheet, c, data_rows)
         if not vals or not all(_isnum(v) for v in vals[: min(len(vals), 20)]):
             continue
-        nums = [float(v) for v in vals if _isnum(v)]
+        nums = _numbers(vals)
         if len(nums) < MIN_ROWS:
             continue
         d = [b - a for a, b in zip(nums, nums[1:])]
@@ -268,8 +268,7 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
 
 
 def _two_levels_mass(ev, sheet, c, rows) -> bool:
-    nums = [ev.get(sheet, r, c) for r in rows]
-    nums = [float(v) for v in nums if _isnum(v)]
+    nums = _numbers(_column(ev, sheet, c, rows))
     return bool(nums) and all(0 < v < 50 for v in nums) and \
         len({round(v, 9) for v in nums}) <= 3
 
@@ -279,6 +278,21 @@ def _typed_cols(sd, rows) -> set:
         return set()
     mid = rows[len(rows) // 2]
     return {c for (r, c), v in sd.constants.items() if r == mid and _isnum(v)}
+
+
+def _column(ev, sheet, col, rows) -> list:
+    """[ev.get(sheet, r, col) for r in rows]."""
+    column = getattr(ev, "column", None)
+    if column is not None:
+        return column(sheet, col, rows)
+    return [ev.get(sheet, r, col) for r in rows]
+
+
+def _numbers(vals) -> list:
+    """[float(v) for v in vals if _isnum(v)], with the common case (a finite float: v - v is
+    0.0 for those alone) tested inline."""
+    return [v if type(v) is float else float(v) for v in vals
+            if (v - v == 0.0 if type(v) is float else _isnum(v))]
 
 
 def _isnum(v) -> bool:

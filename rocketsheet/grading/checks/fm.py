@@ -93,7 +93,7 @@ def by_structure(ctx):
         # only a formula the prefilter admits can match a shape (stripping string literals
         # never makes a match, so it is tested on the text before that)
         candidates = [(k, text) for k, text in sd.formulas.items()
-                      if _ANY_SHAPE.search(text.upper().replace(" ", ""))]
+                      if "(" in text and _ANY_SHAPE.search(text.upper().replace(" ", ""))]
         for (r, c), text in sorted(candidates):
             t = formula.strip_strings(text).upper().replace(" ", "")
             for key, pat in _SHAPES:

@@ -275,7 +275,9 @@ class _Numerical(SummaryChecks):
     def values(self, key):
         t = self.t
         col = t.columns[key]
-        vals = [self.ctx.ev.get(t.sheet, r, col) for r in t.rows]
+        ev = self.ctx.ev
+        vals = ev.column(t.sheet, col, t.rows) if hasattr(ev, "column") else \
+            [ev.get(t.sheet, r, col) for r in t.rows]
         if key == "time" and self.time_in_ms(vals):
             vals = [v / 1000.0 if is_num(v) else v for v in vals]
         return [None] * self.off + vals

@@ -174,7 +174,7 @@ class SummaryChecks:
             for (r, c), text in sd.formulas.items():
                 if own and c in table_cols and t.rows[0] <= r <= t.rows[-1]:
                     continue
-                m = _MAX_OF.fullmatch(text)
+                m = _MAX_OF.fullmatch(text) if ("X" in text or "x" in text) else None
                 if m and _may_hold_range(m.group(1), names):
                     for ref in formula.refs(ctx.wb, s, m.group(1)):
                         if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
