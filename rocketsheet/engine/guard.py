@@ -2,8 +2,8 @@
 
 Whatever engine evaluates a cell, :func:`only_this_file` is active around it. It installs
 (once per process) a Python audit hook that refuses to open any file other than the
-submission while an evaluation runs, except Python's own modules, the package itself and
-system files (/etc, /usr, /proc, ...):
+submission while an evaluation runs, except Python's own modules, the package itself, the
+bytecode cache (PYTHONPYCACHEPREFIX, where set) and system files (/etc, /usr, /proc, ...):
 a reference the static checks missed (a defined name, an INDIRECT text, a link inside the
 formulas package) fails with PermissionError instead of reading a classmate's file, and the
 attempt is recorded and reported.
@@ -26,6 +26,8 @@ def _roots() -> tuple[str, ...]:
     here = Path(__file__).resolve().parents[1]       # the rocketsheet package
     roots = {sys.prefix, sys.base_prefix, sys.exec_prefix, str(here)}
     roots.update(p for p in sys.path if p and os.path.isdir(p))
+    if getattr(sys, "pycache_prefix", None):        # PYTHONPYCACHEPREFIX: Python's own
+        roots.add(sys.pycache_prefix)               # bytecode of a module imported late
     return tuple(os.path.realpath(r) + os.sep for r in roots)
 
 

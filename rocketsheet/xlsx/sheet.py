@@ -177,12 +177,12 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
     formulas, constants, cached = sd.formulas, sd.constants, sd.cached
     unescape = _unescape
     max_row = max_col = 0
-    count = 0
     attrs_ok, inner_of = _RX_ATTRS.fullmatch, _RX_INNER.fullmatch
     find_r, find_t = _RX_R.search, _RX_T_ATTR.search
     col_of = _COL_OF
-    for letters, row, kind, ftext, vtext, attrs, inner in _RX_ANY_CELL.findall(data):
-        count += 1
+    matches = _RX_ANY_CELL.findall(data)
+    count = len(matches)
+    for letters, row, kind, ftext, vtext, attrs, inner in matches:
         if letters:                     # a plain cell (_RX_PLAIN)
             if not ftext and not vtext:
                 continue
@@ -190,7 +190,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             c = col_of.get(letters)
             if c is None:
                 c = col_of[letters] = col_index(letters)
-            kind = kind or "n"
+            key = (r, c)
             if not vtext:
                 v = None
             elif "&" in vtext or "\r" in vtext:
@@ -200,23 +200,23 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             if ftext:
                 text = unescape(ftext) if ("&" in ftext or "\r" in ftext) else ftext
                 if text.strip():
-                    formulas[(r, c)] = "=" + text
-                    if kind == "n" and v is not None:
+                    formulas[key] = "=" + text
+                    if not kind and v is not None:       # t="n" is written as no t
                         try:
-                            cached[(r, c)] = float(v)
+                            cached[key] = float(v)
                         except ValueError:
-                            cached[(r, c)] = v
+                            cached[key] = v
                     else:
-                        cached[(r, c)] = _value(kind, v, shared)
+                        cached[key] = _value(kind or "n", v, shared)
                     if r > max_row:
                         max_row = r
                     if c > max_col:
                         max_col = c
                     continue
-            value = _value(kind, v, shared)
+            value = _value(kind or "n", v, shared)
             if value is None or value == "":
                 continue
-            constants[(r, c)] = value
+            constants[key] = value
             if r > max_row:
                 max_row = r
             if c > max_col:
