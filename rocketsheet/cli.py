@@ -12,7 +12,13 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import sys
+
+# One BLAS thread unless the user says otherwise: nothing here multiplies large matrices,
+# `grade` runs one worker per CPU, and starting OpenBLAS's thread pool cost about 0.07 s of
+# CPU in every process (numpy is imported below, through the library).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from typing import Any
 
 import click
