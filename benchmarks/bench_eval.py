@@ -12,9 +12,10 @@ this machine: the ratios are the claim, not the seconds.
     python benchmarks/bench_eval.py            # everything (ExcelModel at dt=0.001: minutes)
     python benchmarks/bench_eval.py --quick    # ExcelModel only where it takes seconds
 
-Each time is the median of the runs, as wall time and as CPU time (user + system of the
-process and its children): on a machine shared with other work the CPU times are the
-steadier comparison.
+Each time is the median of the runs (after one untimed warm-up run of each command), as
+wall time and as CPU time (user + system of the process and its children): on a machine
+shared with other work the CPU times are the steadier comparison. Python's bytecode is
+cached (in the run's temporary folder), as for an installed package.
 """
 
 from __future__ import annotations
@@ -49,13 +50,27 @@ print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
 """
 
 
-def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
-    """Median wall time and peak RSS of a whole process over ``runs`` runs (None: failed or
-    stopped after ``limit_s``)."""
+#: The environment of every timed process: Python's bytecode cached, as in an installed
+#: package (pip compiles it; an environment with PYTHONDONTWRITEBYTECODE would recompile our
+#: modules in every run), in a folder of this run (set in main).
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def measure(cmd: list[str], runs: int, limit_s: float = 3600, warm: bool = True
+            ) -> dict | None:
+    """Median wall time and peak RSS of a whole process over ``runs`` runs, after one
+    untimed run (bytecode written, LibreOffice's profile used once) when ``warm`` (None:
+    failed or stopped after ``limit_s``)."""
+    if warm:
+        try:
+            subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           env=ENV, timeout=limit_s)
+        except subprocess.TimeoutExpired:
+            pass
     results = []
     for _ in range(runs):
         out = subprocess.run([sys.executable, "-c", MEASURE, str(limit_s), *cmd],
-                             capture_output=True, text=True)
+                             capture_output=True, text=True, env=ENV)
         r = json.loads(out.stdout)
         if r["rc"] == "timeout":
             return {"seconds": limit_s, "maxrss_mb": 0, "runs": 1, "stopped": True}
@@ -142,6 +157,7 @@ def main() -> None:
     exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
     soffice = shutil.which("soffice")
     work = Path(tempfile.mkdtemp(prefix="rocketsheet-bench-"))
+    ENV["PYTHONPYCACHEPREFIX"] = str(work / "pycache")
     profile = lo_profile(work) if soffice else None
     books = []
     for dt in (0.05, 0.01, 0.001):
@@ -168,7 +184,8 @@ def main() -> None:
                                               and not args.full)
         if not skip:
             row["formulas"] = measure([exe, "validate", str(path), "--engine", "formulas"],
-                                      1 if slow else args.runs, args.formulas_limit)
+                                      1 if slow else args.runs, args.formulas_limit,
+                                      warm=not slow)
         else:
             row["formulas_skipped"] = True
         if soffice:
