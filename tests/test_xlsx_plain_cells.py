@@ -47,11 +47,15 @@ BORDERS = [
     ('<c r="P1"><f>1+1</f></c>', True),
     ('<c r="Q1" t="d"><v>2024-01-01</v></c>', True),
     ('<c r="AB1"><f>A1\r\n+1</f><v>2</v></c>', True),
+    ('<c r="AC1"><f>A1+1</f><v /></c>', True),               # openpyxl: no cached value
+    ('<c r="AD1" t="str"><f>"x"</f><v/></c>', True),
+    ('<c r="AE1"><v /></c>', True),
+    ('<c r="AF1" t="str"><v/></c>', True),
     # not plain: handed to the general pattern (or to expat)
     ('<c r="A2" t="n" s="3"><v>1</v></c>', False),           # attribute order
     ('<c r="B2"><f></f><v>3</v></c>', False),                # empty <f>
     ('<c r="C2"><v></v></c>', False),                        # empty <v>
-    ('<c r="D2"><v/></c>', False),
+    ('<c r="D2"><v  /></c>', False),
     ('<c r="E2"><f t="shared" ref="E2:E3" si="0">A1</f><v>1</v></c>', False),
     ('<c r="F2"><f t="array" ref="F2">SUM(A1:B1)</f><v>1</v></c>', False),
     ('<c r="G2" t="inlineStr"><is><t>Apogee</t></is></c>', False),
@@ -97,3 +101,10 @@ def test_random_mixes_read_the_same(tmp_path):
         got = parse_sheet(raw, "S", SHARED)
         want = parse_sheet(raw, "S", SHARED, reader="xml")
         assert _cells(got) == _cells(want), "".join(cells)
+
+
+def test_an_empty_shared_string_index_is_refused_by_both():
+    raw = part('<c r="A1" t="s"><v/></c>')
+    for reader in ("auto", "xml"):
+        with pytest.raises(ValueError):
+            parse_sheet(raw, "S", SHARED, reader=reader)

@@ -151,12 +151,13 @@ def _inline_text(body: str) -> str:
 
 #: The plain cell most writers emit (Excel, LibreOffice, openpyxl), matched whole in one step:
 #: ``<c r="B7" s="3" t="n"><f>text</f><v>text</v></c>`` with each attribute and child optional
-#: but r, in this order, no namespace prefix, no other attribute or child, no empty <f> or <v>.
+#: but r, in this order, no namespace prefix, no other attribute or child, no empty <f>, and
+#: <v> with text or written empty as <v/> or <v /> (openpyxl's way).
 #: Where it matches, _RX_CELL matches the same span (its attributes, then a body that stops at
 #: "</c>"), and the cell means what _RX_CELL's groups say; anything else is left to _RX_CELL,
 #: tried second at the same place (tests/test_xlsx_reader.py holds the two to one reading).
 _RX_PLAIN = (r'<c r="([A-Z]{1,3})([0-9]+)"(?: s="[0-9]+")?(?: t="(\w+)")?'
-             r'(?:/>|>(?:<f>([^<]+)</f>)?(?:<v>([^<]+)</v>)?</c>)')
+             r'(?:/>|>(?:<f>([^<]+)</f>)?(?:<v>([^<]+)</v>|(<v ?/>))?</c>)')
 _RX_ANY_CELL = re.compile(_RX_PLAIN + "|" + _RX_CELL.pattern)
 #: Only a part with one of these can hold a namespace-prefixed cell tag.
 _RX_PREFIXED_HINT = re.compile(r":c[\s/>]")
@@ -182,16 +183,18 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
     col_of = _COL_OF
     matches = _RX_ANY_CELL.findall(data)
     count = len(matches)
-    for letters, row, kind, ftext, vtext, attrs, inner in matches:
+    for letters, row, kind, ftext, vtext, vclosed, attrs, inner in matches:
         if letters:                     # a plain cell (_RX_PLAIN)
-            if not ftext and not vtext:
+            if not ftext and not vtext and not vclosed:
                 continue
             r = int(row)
             c = col_of.get(letters)
             if c is None:
                 c = col_of[letters] = col_index(letters)
             key = (r, c)
-            if not vtext:
+            if vclosed:
+                v = ""                      # <v/>: an empty value, as _RX_INNER reads it
+            elif not vtext:
                 v = None
             elif "&" in vtext or "\r" in vtext:
                 v = unescape(vtext)
@@ -201,7 +204,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
                 text = unescape(ftext) if ("&" in ftext or "\r" in ftext) else ftext
                 if text.strip():
                     formulas[key] = "=" + text
-                    if not kind and v is not None:       # t="n" is written as no t
+                    if not kind and v:                   # t="n" is written as no t
                         try:
                             cached[key] = float(v)
                         except ValueError:

@@ -173,6 +173,8 @@ def by_structure(ctx) -> tuple[str | None, dict]:
     from ..locate import Found
     for sheet, sd in ctx.wb.sheets.items():
         for (r, c), text in sd.formulas.items():
+            if "^" not in text or "/" not in text:
+                continue        # what the pattern below needs, tested first (faster)
             t = formula.strip_strings(text).replace(" ", "")
             if not re.search(r"\^2\)?/\(?(2\*|\$?[A-Za-z]{1,3}\$?\d+\*2\b)", t):
                 continue        # Sc = Vmax^2/(2*g)

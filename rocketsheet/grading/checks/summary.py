@@ -191,14 +191,14 @@ class SummaryChecks:
                         out["apogee_time"] = Found(s, r, c, "role", lab, un)
         heads = t.header_cells()
         ctx.labels.headers.setdefault(t.sheet, set()).update(heads)
-        tcells = {(r, c) for r in t.rows for c in t.columns.values()}
+        trows, tcols = set(t.rows), set(t.columns.values())     # the table's cells
         sheets = [t.sheet] + [s for s in ctx.wb.sheets if s != t.sheet]
         for key, pats in self.LABELS.items():
             if key in out:
                 continue
             for s in sheets[:1]:
                 hits = [h for h in ctx.labels.find(s, pats, exclude_unit="ft")
-                        if (h.row, h.col) not in tcells and h.unit != "ft"]
+                        if not (h.row in trows and h.col in tcols) and h.unit != "ft"]
                 if hits:
                     out[key] = hits[0]
                     break
