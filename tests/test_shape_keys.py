@@ -24,6 +24,7 @@ COLUMNS = {
     9: lambda r: "=1+1",                                     # no reference at all
     10: lambda r: f"=SUM(A$1:A{r})",
     11: lambda r: f"='Data sheet'!A{r}+A{r}",
+    13: lambda r: f'=A{r}&"{{x}}{{}}"',                     # braces in the text
 }
 ROWS = [r for r in range(1, 60) if r not in (20, 21)]    # a gap in every column
 
@@ -36,6 +37,8 @@ def book() -> WorkbookData:
             s.formulas[(r, c)] = make(r)
     for r in rng.sample(ROWS, 6):                      # a few hand-edited cells
         s.formulas[(r, 2)] = f"=A{r}*3"
+    for r in reversed(ROWS):                           # a column stored bottom up, whose
+        s.formulas[(r, 12)] = f"=A{r - 40}+1"          # top rows read "A-3": no reference
     s.max_row, s.max_col = max(ROWS), max(COLUMNS)
     data = SheetData("Data sheet", constants={(r, 1): float(-r) for r in range(1, 70)})
     return WorkbookData(Path("keys.xlsx"), {"S": s, "Data sheet": data}, {})

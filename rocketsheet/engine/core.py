@@ -140,30 +140,30 @@ def shape_key(formula: str, row: int, col: int):
 
 
 class _Below:
-    """The formula of the cell below a computed one, if it has the same shape: its pieces
-    with every relative row one more. A cell whose text is that has the same shape key (the
-    same references at the same places, each relative row one further), so its key need not
-    be computed."""
+    """The formula a cell further down its column has if it has the same shape as this one:
+    these pieces with every relative row d more. A cell whose text is that has the same shape
+    key (the same references at the same places, each relative row d further: changing the
+    digits of a row changes no match of _CELL while it stays 0 to 7 digits), so its key need
+    not be computed."""
 
-    __slots__ = ("row", "pieces", "rows", "hit")
+    __slots__ = ("row", "fmt", "rows", "low", "high", "hit")
 
     def __init__(self, row, pieces, hit):
-        self.row, self.pieces, self.hit = row, pieces, hit
-        #: (index of a relative row in pieces, that row)
-        self.rows = [(i + 3, int(pieces[i + 3])) for i in range(1, len(pieces), 5)
-                     if not pieces[i + 2]]
+        self.row, self.hit = row, hit
+        relative = {i + 3 for i in range(1, len(pieces), 5) if not pieces[i + 2]}
+        self.rows = [int(pieces[i]) for i in sorted(relative)]
+        self.fmt = "".join("{}" if i in relative else p.replace("{", "{{").replace("}", "}}")
+                           for i, p in enumerate(pieces))
+        self.low = min(self.rows, default=0)
+        self.high = max(self.rows, default=0)
 
-    def next_text(self):
-        """The text one row down, or None (a row past 7 digits stops being a reference)."""
-        pieces = self.pieces
-        rows = self.rows
-        for j, (i, n) in enumerate(rows):
-            if n + 1 >= 10_000_000:
-                return None
-            pieces[i] = str(n + 1)
-            rows[j] = (i, n + 1)
-        self.row += 1
-        return "".join(pieces)
+    def text_at(self, r: int):
+        """The text at row ``r`` of this column, or None (a row that would leave 0 to 7
+        digits)."""
+        d = r - self.row
+        if self.low + d < 0 or self.high + d >= 10_000_000:
+            return None
+        return self.fmt.format(*[x + d for x in self.rows])
 
 
 # ------------------------------------------------------------------------------------------
@@ -261,8 +261,8 @@ class _Run:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
                     b = below.get(c)
-                    if b is not None and b.row == r - 1 and b.next_text() == text:
-                        hit = b.hit                  # the shape of the cell above
+                    if b is not None and b.text_at(r) == text:
+                        hit = b.hit                  # the shape of a cell above
                     else:
                         pieces = pieces_of(text)
                         key = key_of(pieces, text, r, c)
