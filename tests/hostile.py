@@ -197,11 +197,13 @@ def deep_nesting(d: Path, depth: int = 1200) -> Path:
 
 
 def distinct_formulas(d: Path, n: int = 30_000) -> Path:
-    """Every formula of its own shape: slow to evaluate, for the time limit."""
+    """Every formula of its own shape: slow to evaluate, for the time limit (long enough that
+    the fast engine needs several seconds for them)."""
     wb = Workbook(write_only=True)
     ws = wb.create_sheet("Slow")
     for r in range(1, n + 1):
-        ws.append([f"={r}+{r}*2-{r}/3"])
+        ws.append([f"={r}+{r}*2-{r}/3+SQRT({r})*ABS(-{r})-MAX({r},1)/MIN({r},2)+"
+                   f"ROUND({r}/7,2)*INT({r}/3)-MOD({r},5)"])
     p = d / "slow.xlsx"
     wb.save(p)
     return p
