@@ -256,8 +256,9 @@ class _Run:
             get = entries.get
             ids = self.shape_keys[title] = {}
             below: dict = {}                   # column -> _Below of its last cell
-            for (r, c), text in sheet.formulas.items():
-                if arrays and (r, c) in arrays:
+            for rc, text in sheet.formulas.items():
+                r, c = rc
+                if arrays and rc in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
                     b = below.get(c)
@@ -271,7 +272,7 @@ class _Run:
                             hit = entries[key] = (self._compile_shape(title, r, c, text),
                                                   len(entries))
                         below[c] = _Below(r, pieces, hit)
-                    entry, ids[(r, c)] = hit
+                    entry, ids[rc] = hit
                     if entry[0] is None:         # a shape that falls back: cell by cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
                 fn, refs, r0, c0, outside, volatile, _ = entry
@@ -283,7 +284,7 @@ class _Run:
                             self.externals.append((title, ref, t))
                     if volatile:
                         self.volatile.append(cell_name(title, r, c))
-                out[(r, c)] = (fn, r - r0, c - c0)
+                out[rc] = (fn, r - r0, c - c0)
         self.cells = cells
         return cells
 
