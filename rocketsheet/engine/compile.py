@@ -305,32 +305,35 @@ class Compiler:
         sh = book.canonical(sh)
         self.refs.append((sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2)))
         single = r1 == r2 and c1 == c2 and ar1 == ar2 and ac1 == ac2
-        get = book.get
         if single and mode == "value":
             # the sheet's value dict first (a computed cell), the book for the rest
             vget = book.values[sh].get
+            demand = book.demand
             M = _MISSING
             if ar1 and ac1:
                 key = (r1, c1)
 
                 def fixed(dr, dc):
                     v = vget(key, M)
-                    return get(sh, r1, c1) if v is M else v
+                    return demand(sh, key) if v is M else v
                 return fixed
             if ac1:
                 def col_fixed(dr, dc):
-                    v = vget((r1 + dr, c1), M)
-                    return get(sh, r1 + dr, c1) if v is M else v
+                    k = (r1 + dr, c1)
+                    v = vget(k, M)
+                    return demand(sh, k) if v is M else v
                 return col_fixed
             if ar1:
                 def row_fixed(dr, dc):
-                    v = vget((r1, c1 + dc), M)
-                    return get(sh, r1, c1 + dc) if v is M else v
+                    k = (r1, c1 + dc)
+                    v = vget(k, M)
+                    return demand(sh, k) if v is M else v
                 return row_fixed
 
             def relative(dr, dc):
-                v = vget((r1 + dr, c1 + dc), M)
-                return get(sh, r1 + dr, c1 + dc) if v is M else v
+                k = (r1 + dr, c1 + dc)
+                v = vget(k, M)
+                return demand(sh, k) if v is M else v
             return relative
 
         def rng(dr, dc):

@@ -64,6 +64,14 @@ class Evaluation:
         vals = self.values.get(sheet)
         return None if vals is None else vals.get((row, col))
 
+    def values_at(self, sheet: str, keys) -> list:
+        """[self.get(sheet, r, c) for (r, c) in keys], faster."""
+        vals = self.values.get(sheet)
+        if vals is None:
+            return [None for _ in keys]
+        get = vals.get
+        return [get(k) for k in keys]
+
     def column(self, sheet: str, col: int, rows) -> list:
         """[self.get(sheet, r, col) for r in rows], faster."""
         vals = self.values.get(sheet)

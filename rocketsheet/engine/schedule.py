@@ -68,6 +68,19 @@ class Book:
             return self._compute(sheet, r, c, cell)
         return v
 
+    def demand(self, sheet: str, key: tuple):
+        """get(sheet, *key) for a cell the caller just found missing from
+        ``self.values[sheet]`` (absent, or marked as being computed)."""
+        pending = self.pending
+        if pending is None:
+            return None
+        cell = pending[sheet].pop(key, None)
+        if cell is None:
+            if key in self.values[sheet]:       # marked as being computed: a cycle
+                raise Cycle([(sheet, key[0], key[1])])
+            return None
+        return self._compute(sheet, key[0], key[1], cell)
+
     def _compute(self, sheet, r, c, cell):
         vals = self.values[sheet]
         key = (r, c)

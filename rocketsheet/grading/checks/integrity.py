@@ -12,15 +12,22 @@ from ..report import fmt, is_num
 PART = "integrity"
 
 
+def _values_at(ev, sheet, keys) -> list:
+    """[ev.get(sheet, r, c) for (r, c) in keys]."""
+    at = getattr(ev, "values_at", None)
+    return at(sheet, keys) if at is not None else [ev.get(sheet, r, c) for r, c in keys]
+
+
 def check(ctx) -> None:
     rep = ctx.report
     stale = []
     for title, sd in ctx.wb.sheets.items():
-        get = ctx.ev.get
-        for key, cached in sd.cached.items():
+        cached_of = sd.cached
+        keys = list(cached_of)
+        for key, v in zip(keys, _values_at(ctx.ev, title, keys)):
+            cached = cached_of[key]
             if cached is None:
                 continue
-            v = get(title, *key)
             if type(cached) is type(v) and cached == v:     # the common case: agreed
                 continue
             if is_num(cached) and is_num(v):
