@@ -2,7 +2,8 @@
 """Side-by-side timing: the fast engine, formulas.ExcelModel and LibreOffice.
 
 Builds the workbooks, then for each one measures whole-process wall time and peak memory of
-  * `rocketsheet validate FILE --engine fast`   (Python start-up included),
+  * `rocketsheet validate FILE --engine fast`   (Python start-up included), its runs
+    interleaved with LibreOffice's,
   * `rocketsheet validate FILE --engine formulas` (formulas.ExcelModel),
   * LibreOffice headless recalculation (`soffice --convert-to xlsx`, forced recalculation),
 each the median of --runs runs, and a batch: `rocketsheet grade` of 30 dt = 0.05 submissions.
@@ -54,6 +55,30 @@ print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
 #: package (pip compiles it; an environment with PYTHONDONTWRITEBYTECODE would recompile our
 #: modules in every run), in a folder of this run (set in main).
 ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def side_by_side(cmds: dict, runs: int) -> dict:
+    """``measure`` of each command, their runs interleaved (one run of each in turn), so that
+    a change in the machine's load falls on all of them alike. name -> result."""
+    out: dict = {}
+    for name, cmd in cmds.items():
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    parts: dict = {name: [] for name in cmds}
+    for _ in range(runs):
+        for name, cmd in cmds.items():
+            if name in out:
+                continue                       # failed already
+            r = measure(cmd, 1, warm=False)
+            if r is None:
+                out[name] = None
+            else:
+                parts[name].append(r)
+    for name, rs in parts.items():
+        if name not in out:
+            out[name] = {"seconds": statistics.median(r["seconds"] for r in rs),
+                         "cpu_s": statistics.median(r["cpu_s"] for r in rs),
+                         "maxrss_mb": max(r["maxrss_mb"] for r in rs), "runs": runs}
+    return out
 
 
 def measure(cmd: list[str], runs: int, limit_s: float = 3600, warm: bool = True
@@ -177,7 +202,12 @@ def main() -> None:
     for label, path, dt in books:
         cells = read_workbook(path).formula_count
         row = {"workbook": label, "formula_cells": cells}
-        row["fast"] = measure([exe, "validate", str(path), "--engine", "fast"], args.runs)
+        cmds = {"fast": [exe, "validate", str(path), "--engine", "fast"]}
+        if soffice:
+            cmds["libreoffice"] = [soffice, f"-env:UserInstallation={profile}", "--headless",
+                                   "--norestore", "--convert-to", "xlsx", "--outdir",
+                                   str(work / "lo-out"), str(path)]
+        row.update(side_by_side(cmds, args.runs))
         # formulas.ExcelModel: 3 runs where a run takes seconds, 1 where it takes minutes
         slow = dt == 0.001 or (dt == 0.01 and label.startswith("key"))
         skip = (args.quick and dt < 0.05) or (dt == 0.001 and label.startswith("key")
@@ -188,11 +218,6 @@ def main() -> None:
                                       warm=not slow)
         else:
             row["formulas_skipped"] = True
-        if soffice:
-            outdir = work / "lo-out"
-            row["libreoffice"] = measure(
-                [soffice, f"-env:UserInstallation={profile}", "--headless", "--norestore",
-                 "--convert-to", "xlsx", "--outdir", str(outdir), str(path)], args.runs)
         ev = evaluate(read_workbook(path), "fast")     # the engines agree (differential test)
         row["engine"] = ev.engine
         rows.append(row)
