@@ -2,7 +2,8 @@
 """Side-by-side timing: the fast engine, formulas.ExcelModel and LibreOffice.
 
 Builds the workbooks, then for each one measures whole-process wall time and peak memory of
-  * `rocketsheet validate FILE --engine fast`   (Python start-up included),
+  * `rocketsheet validate FILE --engine fast`   (Python start-up included), its runs
+    interleaved with LibreOffice's,
   * `rocketsheet validate FILE --engine formulas` (formulas.ExcelModel),
   * LibreOffice headless recalculation (`soffice --convert-to xlsx`, forced recalculation),
 each the median of --runs runs, and a batch: `rocketsheet grade` of 30 dt = 0.05 submissions.
@@ -12,9 +13,10 @@ this machine: the ratios are the claim, not the seconds.
     python benchmarks/bench_eval.py            # everything (ExcelModel at dt=0.001: minutes)
     python benchmarks/bench_eval.py --quick    # ExcelModel only where it takes seconds
 
-Each time is the median of the runs, as wall time and as CPU time (user + system of the
-process and its children): on a machine shared with other work the CPU times are the
-steadier comparison.
+Each time is the median of the runs (after one untimed warm-up run of each command), as
+wall time and as CPU time (user + system of the process and its children): on a machine
+shared with other work the CPU times are the steadier comparison. Python's bytecode is
+cached (in the run's temporary folder), as for an installed package.
 """
 
 from __future__ import annotations
@@ -49,13 +51,51 @@ print(json.dumps({"rc": p.returncode, "seconds": time.monotonic() - t,
 """
 
 
-def measure(cmd: list[str], runs: int, limit_s: float = 3600) -> dict | None:
-    """Median wall time and peak RSS of a whole process over ``runs`` runs (None: failed or
-    stopped after ``limit_s``)."""
+#: The environment of every timed process: Python's bytecode cached, as in an installed
+#: package (pip compiles it; an environment with PYTHONDONTWRITEBYTECODE would recompile our
+#: modules in every run), in a folder of this run (set in main).
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def side_by_side(cmds: dict, runs: int) -> dict:
+    """``measure`` of each command, their runs interleaved (one run of each in turn), so that
+    a change in the machine's load falls on all of them alike. name -> result."""
+    out: dict = {}
+    for name, cmd in cmds.items():
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    parts: dict = {name: [] for name in cmds}
+    for _ in range(runs):
+        for name, cmd in cmds.items():
+            if name in out:
+                continue                       # failed already
+            r = measure(cmd, 1, warm=False)
+            if r is None:
+                out[name] = None
+            else:
+                parts[name].append(r)
+    for name, rs in parts.items():
+        if name not in out:
+            out[name] = {"seconds": statistics.median(r["seconds"] for r in rs),
+                         "cpu_s": statistics.median(r["cpu_s"] for r in rs),
+                         "maxrss_mb": max(r["maxrss_mb"] for r in rs), "runs": runs}
+    return out
+
+
+def measure(cmd: list[str], runs: int, limit_s: float = 3600, warm: bool = True
+            ) -> dict | None:
+    """Median wall time and peak RSS of a whole process over ``runs`` runs, after one
+    untimed run (bytecode written, LibreOffice's profile used once) when ``warm`` (None:
+    failed or stopped after ``limit_s``)."""
+    if warm:
+        try:
+            subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           env=ENV, timeout=limit_s)
+        except subprocess.TimeoutExpired:
+            pass
     results = []
     for _ in range(runs):
         out = subprocess.run([sys.executable, "-c", MEASURE, str(limit_s), *cmd],
-                             capture_output=True, text=True)
+                             capture_output=True, text=True, env=ENV)
         r = json.loads(out.stdout)
         if r["rc"] == "timeout":
             return {"seconds": limit_s, "maxrss_mb": 0, "runs": 1, "stopped": True}
@@ -142,6 +182,7 @@ def main() -> None:
     exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
     soffice = shutil.which("soffice")
     work = Path(tempfile.mkdtemp(prefix="rocketsheet-bench-"))
+    ENV["PYTHONPYCACHEPREFIX"] = str(work / "pycache")
     profile = lo_profile(work) if soffice else None
     books = []
     for dt in (0.05, 0.01, 0.001):
@@ -161,21 +202,22 @@ def main() -> None:
     for label, path, dt in books:
         cells = read_workbook(path).formula_count
         row = {"workbook": label, "formula_cells": cells}
-        row["fast"] = measure([exe, "validate", str(path), "--engine", "fast"], args.runs)
+        cmds = {"fast": [exe, "validate", str(path), "--engine", "fast"]}
+        if soffice:
+            cmds["libreoffice"] = [soffice, f"-env:UserInstallation={profile}", "--headless",
+                                   "--norestore", "--convert-to", "xlsx", "--outdir",
+                                   str(work / "lo-out"), str(path)]
+        row.update(side_by_side(cmds, args.runs))
         # formulas.ExcelModel: 3 runs where a run takes seconds, 1 where it takes minutes
         slow = dt == 0.001 or (dt == 0.01 and label.startswith("key"))
         skip = (args.quick and dt < 0.05) or (dt == 0.001 and label.startswith("key")
                                               and not args.full)
         if not skip:
             row["formulas"] = measure([exe, "validate", str(path), "--engine", "formulas"],
-                                      1 if slow else args.runs, args.formulas_limit)
+                                      1 if slow else args.runs, args.formulas_limit,
+                                      warm=not slow)
         else:
             row["formulas_skipped"] = True
-        if soffice:
-            outdir = work / "lo-out"
-            row["libreoffice"] = measure(
-                [soffice, f"-env:UserInstallation={profile}", "--headless", "--norestore",
-                 "--convert-to", "xlsx", "--outdir", str(outdir), str(path)], args.runs)
         ev = evaluate(read_workbook(path), "fast")     # the engines agree (differential test)
         row["engine"] = ev.engine
         rows.append(row)

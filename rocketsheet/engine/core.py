@@ -55,10 +55,30 @@ class Evaluation:
     volatile_cells: list = field(default_factory=list)
     #: files the guard refused to open during evaluation (should always be empty)
     blocked_files: list = field(default_factory=list)
+    #: sheet -> {(row, col): a number for the formula's relative shape (shape_key)}, from the
+    #: fast engine's compile (empty from formulas.ExcelModel): two cells of one sheet have one
+    #: number exactly when they have one shape key (array formulas have none)
+    shape_keys: dict = field(default_factory=dict)
 
     def get(self, sheet: str, row: int, col: int):
         vals = self.values.get(sheet)
         return None if vals is None else vals.get((row, col))
+
+    def values_at(self, sheet: str, keys) -> list:
+        """[self.get(sheet, r, c) for (r, c) in keys], faster."""
+        vals = self.values.get(sheet)
+        if vals is None:
+            return [None for _ in keys]
+        get = vals.get
+        return [get(k) for k in keys]
+
+    def column(self, sheet: str, col: int, rows) -> list:
+        """[self.get(sheet, r, col) for r in rows], faster."""
+        vals = self.values.get(sheet)
+        if vals is None:
+            return [None for _ in rows]
+        get = vals.get
+        return [get((r, col)) for r in rows]
 
     @property
     def fell_back(self) -> bool:
@@ -77,7 +97,6 @@ _CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![
 
 
 _COLS: dict = {}
-_FLAGS = {("", ""): "cr", ("$", ""): "Cr", ("", "$"): "cR", ("$", "$"): "CR"}
 
 
 def _col_number(letters: str) -> int:
@@ -87,9 +106,10 @@ def _col_number(letters: str) -> int:
     return n
 
 
-def shape_key(formula: str, row: int, col: int) -> tuple:
-    """The formula's relative (R1C1) shape, as a key: the text between cell references, and
-    each reference as ($col, col or offset, $row, row or offset)."""
+def _pieces(formula: str) -> list:
+    """The formula split at its cell references: text, then 4 groups per reference ($,
+    column, $, row), then text, ... (string literals and quoted names inside text pieces);
+    joined, the pieces are the formula again."""
     if '"' in formula or "'" in formula:
         parts = _SPLIT.split(formula)
         pieces = [""]
@@ -100,24 +120,58 @@ def shape_key(formula: str, row: int, col: int) -> tuple:
                 more = _CELL.split(part)
                 pieces[-1] += more[0]
                 pieces.extend(more[1:])
-    else:
-        pieces = _CELL.split(formula)
-    # pieces: text, then 4 groups per reference ($, column, $, row), then text, ...
-    key = []
-    append = key.append
-    skeleton = [pieces[0]]
-    text = skeleton.append
+        return pieces
+    return _CELL.split(formula)
+
+
+def _key(pieces: list, formula: str, row: int, col: int):
+    n = len(pieces)
+    if n == 1:
+        return formula
+    key = list(pieces)
     cn = _COLS.get
-    i, n = 1, len(pieces)
-    while i < n:
-        ca, cl, ra, rw = pieces[i], pieces[i + 1], pieces[i + 2], pieces[i + 3]
+    for i in range(1, n, 5):
+        cl = key[i + 1]
         c = cn(cl) or _col_number(cl)
-        append(c if ca else c - col)
-        append(int(rw) if ra else int(rw) - row)
-        text(_FLAGS[ca, ra])
-        text(pieces[i + 4])
-        i += 5
-    return "\x00".join(skeleton), tuple(key)
+        key[i + 1] = c if key[i] else c - col
+        rw = int(key[i + 3])
+        key[i + 3] = rw if key[i + 2] else rw - row
+    return tuple(key)
+
+
+def shape_key(formula: str, row: int, col: int):
+    """The formula's relative (R1C1) shape, as a key: the formula split at its cell
+    references, each reference as its "$" flags and its column and row, written as offsets
+    from (row, col) where relative. Two cells have equal keys when one's formula is the
+    other's copied to its position. A formula with no reference is its own key."""
+    return _key(_pieces(formula), formula, row, col)
+
+
+class _Below:
+    """The formula a cell further down its column has if it has the same shape as this one:
+    these pieces with every relative row d more. A cell whose text is that has the same shape
+    key (the same references at the same places, each relative row d further: changing the
+    digits of a row changes no match of _CELL while it stays 0 to 7 digits), so its key need
+    not be computed."""
+
+    __slots__ = ("row", "fmt", "rows", "low", "high", "hit")
+
+    def __init__(self, row, pieces, hit):
+        self.row, self.hit = row, hit
+        relative = {i + 3 for i in range(1, len(pieces), 5) if not pieces[i + 2]}
+        self.rows = [int(pieces[i]) for i in sorted(relative)]
+        self.fmt = "".join("{}" if i in relative else p.replace("{", "{{").replace("}", "}}")
+                           for i, p in enumerate(pieces))
+        self.low = min(self.rows, default=0)
+        self.high = max(self.rows, default=0)
+
+    def text_at(self, r: int):
+        """The text at row ``r`` of this column, or None (a row that would leave 0 to 7
+        digits)."""
+        d = r - self.row
+        if self.low + d < 0 or self.high + d >= 10_000_000:
+            return None
+        return self.fmt.format(*[x + d for x in self.rows])
 
 
 # ------------------------------------------------------------------------------------------
@@ -156,7 +210,7 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
         values = evaluate_on_demand(book, cells, cell_name)
     except (RecursionError, Cycle):
         values = _evaluate_in_order(book, constants, cells, run.deps())
-    ev = Evaluation(values, "fast")
+    ev = Evaluation(values, "fast", shape_keys=run.shape_keys)
     run.report(ev)
     for sheet, r, c, text in book.external_hits:
         ev.external_refs.append((sheet, cell_ref(r, c), text))
@@ -190,7 +244,8 @@ class _Run:
 
     def __init__(self, wb, book, compiler, fallback):
         self.wb, self.book, self.compiler, self.fallback = wb, book, compiler, fallback
-        self.entries: dict = {}           # sheet -> {shape key: compiled shape}
+        self.entries: dict = {}           # sheet -> {shape key: (compiled shape, its id)}
+        self.shape_keys: dict = {}        # sheet -> {(r, c): id of its shape key}
         self.externals: list = []         # (sheet, "A1", text)
         self.fallback_cells: list = []
         self.fallback_why: list = []
@@ -200,21 +255,32 @@ class _Run:
 
     def compile_all(self) -> dict:
         cells: dict = {t: {} for t in self.wb.sheets}
-        key_of = shape_key
+        key_of, pieces_of = _key, _pieces
         refs_of = self.refs_of = {}          # closure -> its shape's references
         for title, sheet in self.wb.sheets.items():
             arrays = sheet.array_formulas
             out = cells[title]
             entries = self.entries.setdefault(title, {})
             get = entries.get
-            for (r, c), text in sheet.formulas.items():
-                if arrays and (r, c) in arrays:
+            ids = self.shape_keys[title] = {}
+            below: dict = {}                   # column -> _Below of its last cell
+            for rc, text in sheet.formulas.items():
+                r, c = rc
+                if arrays and rc in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
-                    key = key_of(text, r, c)
-                    entry = get(key)
-                    if entry is None:
-                        entry = entries[key] = self._compile_shape(title, r, c, text)
+                    b = below.get(c)
+                    if b is not None and b.text_at(r) == text:
+                        hit = b.hit                  # the shape of a cell above
+                    else:
+                        pieces = pieces_of(text)
+                        key = key_of(pieces, text, r, c)
+                        hit = get(key)
+                        if hit is None:
+                            hit = entries[key] = (self._compile_shape(title, r, c, text),
+                                                  len(entries))
+                        below[c] = _Below(r, pieces, hit)
+                    entry, ids[rc] = hit
                     if entry[0] is None:         # a shape that falls back: cell by cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
                 fn, refs, r0, c0, outside, volatile, _ = entry
@@ -226,7 +292,7 @@ class _Run:
                             self.externals.append((title, ref, t))
                     if volatile:
                         self.volatile.append(cell_name(title, r, c))
-                out[(r, c)] = (fn, r - r0, c - c0)
+                out[rc] = (fn, r - r0, c - c0)
         self.cells = cells
         return cells
 

@@ -62,29 +62,56 @@ class FoundTable:
         return {(self.header_row, c) for c in self.columns.values()}
 
 
-def _col_groups(wb: WorkbookData, sheet: str):
-    """column -> (dominant shape, rows with it, representative (row, text))."""
+def _col_groups(wb: WorkbookData, sheet: str, ev=None):
+    """column -> (dominant shape, rows with it, representative (row, text)).
+
+    With the fast engine's evaluation, the shape (formula.shape) is computed once per engine
+    shape key where that is exact (see _key_decides_shape), not once per cell."""
     sd = wb.sheets[sheet]
+    engine_ids = (getattr(ev, "shape_keys", None) or {}).get(sheet) or {}
     bycol = defaultdict(list)
     for (r, c), text in sd.formulas.items():
         bycol[c].append((r, text))
     out = {}
+    shape = formula.shape
     for c, cells in bycol.items():
         if len(cells) < MIN_ROWS:
             continue
-        shapes = Counter()
-        rows_of = defaultdict(list)
-        for r, text in cells:
-            s = formula.shape(text, r, c)
-            shapes[s] += 1
-            rows_of[s].append(r)
-        s, n = shapes.most_common(1)[0]
+        get = engine_ids.get
+        ids = [get((r, c)) for r, _ in cells]
+        first = dict(zip(reversed(ids), range(len(ids) - 1, -1, -1)))  # id -> first cell
+        memo = {}
+        for k, i in first.items():
+            r, text = cells[i]
+            if k is not None and _key_decides_shape(text):
+                memo[k] = shape(text, r, c)
+        labels = [memo.get(k) for k in ids]
+        for i, label in enumerate(labels):
+            if label is None:
+                r, text = cells[i]
+                labels[i] = shape(text, r, c)
+        s, n = Counter(labels).most_common(1)[0]
         if n < MIN_ROWS:
             continue
-        rows = sorted(rows_of[s])
+        rows = sorted([r for (r, _), label in zip(cells, labels) if label == s])
         mid = rows[len(rows) // 2]
         out[c] = (s, rows, (mid, sd.formulas[(mid, c)]))
     return out
+
+
+_LOWER = re.compile(r"[a-z]")
+
+
+def _key_decides_shape(text: str) -> bool:
+    """Whether every formula with ``text``'s engine shape key (in its column) has its
+    formula.shape: true when ``text`` has no "!", no "'" and no lower-case letter outside
+    string literals. Then the engine's references (engine.core._CELL, outside literals) are
+    exactly formula.shape's (which also reads sheet-qualified, quoted and lower-case ones),
+    and one key means one text but for relative references shifted alike, which formula.shape
+    writes as the same offsets. All formulas of one key share these three properties: they sit
+    in the text between references, which the key holds verbatim."""
+    return "!" not in text and "'" not in text and \
+        _LOWER.search(formula.strip_strings(text)) is None
 
 
 def _rel_refs(wb, sheet, row, col, text, table_cols):
@@ -101,9 +128,9 @@ def _rel_refs(wb, sheet, row, col, text, table_cols):
     return inside, outside
 
 
-def find_tables(wb: WorkbookData, sheet: str) -> list[dict]:
+def find_tables(wb: WorkbookData, sheet: str, ev=None) -> list[dict]:
     """Blocks of filled-down columns: [{col: (shape, rows, rep)}], largest first."""
-    groups = _col_groups(wb, sheet)
+    groups = _col_groups(wb, sheet, ev)
     blocks: list[dict] = []
     for c in sorted(groups):
         s, rows, rep = groups[c]
@@ -160,10 +187,10 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     for c in sorted(cols | _typed_cols(sd, data_rows)):
         if c in (keys["height"], keys["speed"]):
             continue
-        vals = [ev.get(sheet, r, c) for r in data_rows]
+        vals = _column(ev, sheet, c, data_rows)
         if not vals or not all(_isnum(v) for v in vals[: min(len(vals), 20)]):
             continue
-        nums = [float(v) for v in vals if _isnum(v)]
+        nums = _numbers(vals)
         if len(nums) < MIN_ROWS:
             continue
         d = [b - a for a, b in zip(nums, nums[1:])]
@@ -241,8 +268,7 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
 
 
 def _two_levels_mass(ev, sheet, c, rows) -> bool:
-    nums = [ev.get(sheet, r, c) for r in rows]
-    nums = [float(v) for v in nums if _isnum(v)]
+    nums = _numbers(_column(ev, sheet, c, rows))
     return bool(nums) and all(0 < v < 50 for v in nums) and \
         len({round(v, 9) for v in nums}) <= 3
 
@@ -252,6 +278,21 @@ def _typed_cols(sd, rows) -> set:
         return set()
     mid = rows[len(rows) // 2]
     return {c for (r, c), v in sd.constants.items() if r == mid and _isnum(v)}
+
+
+def _column(ev, sheet, col, rows) -> list:
+    """[ev.get(sheet, r, col) for r in rows]."""
+    column = getattr(ev, "column", None)
+    if column is not None:
+        return column(sheet, col, rows)
+    return [ev.get(sheet, r, col) for r in rows]
+
+
+def _numbers(vals) -> list:
+    """[float(v) for v in vals if _isnum(v)], with the common case (a finite float: v - v is
+    0.0 for those alone) tested inline."""
+    return [v if type(v) is float else float(v) for v in vals
+            if (v - v == 0.0 if type(v) is float else _isnum(v))]
 
 
 def _isnum(v) -> bool:
@@ -358,7 +399,7 @@ def by_headers(wb: WorkbookData, sheet: str, kind: str = "numerical",
 
 def locate_table(wb: WorkbookData, ev, sheet: str, kind: str = "numerical") -> FoundTable | None:
     """The sheet's time-step table: by its formulas first, else by its headers."""
-    for block in find_tables(wb, sheet):
+    for block in find_tables(wb, sheet, ev):
         t = classify(wb, ev, sheet, block, kind)
         if t is not None:
             read_headers(wb, t, kind)

@@ -330,7 +330,9 @@ class _Numerical(SummaryChecks):
     def values(self, key):
         t = self.t
         col = t.columns[key]
-        vals = [self.ctx.ev.get(t.sheet, r, col) for r in t.rows]
+        ev = self.ctx.ev
+        vals = ev.column(t.sheet, col, t.rows) if hasattr(ev, "column") else \
+            [ev.get(t.sheet, r, col) for r in t.rows]
         if key == "time" and self.time_in_ms(vals):
             vals = [v / 1000.0 if is_num(v) else v for v in vals]
         return [None] * self.off + vals
@@ -355,10 +357,22 @@ class _Numerical(SummaryChecks):
 
     def compare(self, key, attr, ref, limit):
         """Row indices (up to ``limit``) where the column differs from ``ref``."""
+        memo = self.__dict__.setdefault("_compared", {})     # pick_scheme, then run: once
+        mk = (key, attr, id(ref), limit, self.off, getattr(self, "dt", None))
+        hit = memo.get(mk)
+        if hit is not None and hit[0] is ref:
+            return list(hit[1]), list(hit[2])
+        bad, vals = self._compare(key, attr, ref, limit)
+        memo[mk] = (ref, list(bad), list(vals))
+        return bad, vals
+
+    def _compare(self, key, attr, ref, limit):
         expected = getattr(ref, attr)
         vals = self.values(key)
         bad = []
         sign_free = key == "drag"
+        if hasattr(expected, "tolist"):
+            expected = expected.tolist()       # Python floats, as float(expected[i]) gives
         for i, v in enumerate(vals[:limit]):
             if i >= len(expected):
                 break
