@@ -178,6 +178,9 @@ def main() -> None:
     ap.add_argument("--json", type=Path, help="also write the results here")
     ap.add_argument("--formulas-limit", type=float, default=900,
                     help="stop one formulas.ExcelModel run after this many seconds")
+    ap.add_argument("--only", metavar="TEXT",
+                    help="only the workbooks whose label contains TEXT (e.g. 'key, dt = 0.001'), "
+                         "and no batch")
     args = ap.parse_args()
     exe = shutil.which("rocketsheet") or str(Path(sys.executable).parent / "rocketsheet")
     soffice = shutil.which("soffice")
@@ -186,6 +189,8 @@ def main() -> None:
     profile = lo_profile(work) if soffice else None
     books = []
     for dt in (0.05, 0.01, 0.001):
+        if args.only and f"dt = {dt}" not in args.only and "dt" in args.only:
+            continue
         key = work / f"key_dt{dt}.xlsx"
         subprocess.run([exe, "build", "--dt", str(dt), "-o", str(key)], check=True,
                        stdout=subprocess.DEVNULL)
@@ -199,6 +204,8 @@ def main() -> None:
     from rocketsheet.evaluate import evaluate
     from rocketsheet.workbook import read_workbook
     rows = []
+    if args.only:
+        books = [b for b in books if args.only in b[0]]
     for label, path, dt in books:
         cells = read_workbook(path).formula_count
         row = {"workbook": label, "formula_cells": cells}
@@ -223,12 +230,14 @@ def main() -> None:
         rows.append(row)
         print(_line(row), flush=True)
     # batch: 30 dt = 0.05 student-style submissions, graded on all cores
-    subs = work / "class"
-    subs.mkdir()
-    for i in range(30):
-        student_style(subs / f"team{i:02d}.xlsx", 0.05)
-    batch = measure([exe, "grade", str(subs), "-o", str(work / "grades.csv"), "--regrade"],
-                    args.runs)
+    batch = None
+    if not args.only:
+        subs = work / "class"
+        subs.mkdir()
+        for i in range(30):
+            student_style(subs / f"team{i:02d}.xlsx", 0.05)
+        batch = measure([exe, "grade", str(subs), "-o", str(work / "grades.csv"),
+                         "--regrade"], args.runs)
     result = {"machine": machine(), "rows": rows, "batch_30_dt0.05": batch}
     print()
     print(table(result))
@@ -300,6 +309,8 @@ def table(result: dict) -> str:
                      f"{_ratio(lo, r['fast'])} | {_share(r['fast'], lo, 'seconds')} | "
                      f"{_share(r['fast'], lo, 'cpu_s')} |")
     b = result["batch_30_dt0.05"]
+    if b is None:
+        return "\n".join(lines)
     lines += ["", f"Batch: `rocketsheet grade` of 30 student-style dt = 0.05 workbooks on "
               f"{os.cpu_count()} cores: {b['seconds']:.2f} s (median of {b['runs']})."]
     return "\n".join(lines)

@@ -70,33 +70,58 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
     sd = wb.sheets[sheet]
     engine_ids = (getattr(ev, "shape_keys", None) or {}).get(sheet) or {}
     bycol = defaultdict(list)
-    for (r, c), text in sd.formulas.items():
-        bycol[c].append((r, text))
+    for rc in sd.formulas:
+        bycol[rc[1]].append(rc[0])
     out = {}
     shape = formula.shape
-    for c, cells in bycol.items():
-        if len(cells) < MIN_ROWS:
+    texts = sd.formulas
+    for c, rows in bycol.items():
+        if len(rows) < MIN_ROWS:
             continue
         get = engine_ids.get
-        ids = [get((r, c)) for r, _ in cells]
-        first = dict(zip(reversed(ids), range(len(ids) - 1, -1, -1)))  # id -> first cell
-        memo = {}
-        for k, i in first.items():
-            r, text = cells[i]
+        ids = [get((r, c)) for r in rows]
+        counts = Counter(ids)
+        # one shape per engine key where that is exact; any other cell's shape on its own
+        label_of: dict = {}
+        first = dict(zip(reversed(ids), reversed(rows)))        # id -> its first row
+        for k, r in first.items():
+            text = texts[(r, c)]
             if k is not None and _key_decides_shape(text):
-                memo[k] = shape(text, r, c)
-        labels = [memo.get(k) for k in ids]
-        for i, label in enumerate(labels):
-            if label is None:
-                r, text = cells[i]
-                labels[i] = shape(text, r, c)
-        s, n = Counter(labels).most_common(1)[0]
+                label_of[k] = shape(text, r, c)
+        totals: Counter = Counter()
+        own: dict = {}                                         # row -> its own shape
+        for k, n in counts.items():
+            if k in label_of:
+                totals[label_of[k]] += n
+        for r, k in zip(rows, ids):
+            if k not in label_of:
+                own[r] = label = shape(texts[(r, c)], r, c)
+                totals[label] += 1
+        s, n = _most_common(totals, label_of, own, rows, ids)
         if n < MIN_ROWS:
             continue
-        rows = sorted([r for (r, _), label in zip(cells, labels) if label == s])
-        mid = rows[len(rows) // 2]
-        out[c] = (s, rows, (mid, sd.formulas[(mid, c)]))
+        keys = {k for k, label in label_of.items() if label == s}
+        picked = [r for r, k in zip(rows, ids) if k in keys] if keys else []
+        if own:
+            picked += [r for r, label in own.items() if label == s]
+        picked.sort()
+        mid = picked[len(picked) // 2]
+        out[c] = (s, picked, (mid, texts[(mid, c)]))
     return out
+
+
+def _most_common(totals, label_of, own, rows, ids):
+    """Counter.most_common(1) over the cells' shapes in row order: on a tie, the shape met
+    first (as Counter over the per-cell list gave)."""
+    best = max(totals.values())
+    tied = {label for label, n in totals.items() if n == best}
+    if len(tied) == 1:
+        return next(iter(tied)), best
+    for r, k in zip(rows, ids):
+        label = label_of[k] if k in label_of else own[r]
+        if label in tied:
+            return label, best
+    raise AssertionError("unreachable")
 
 
 _LOWER = re.compile(r"[a-z]")
@@ -168,8 +193,8 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     if "height" not in keys:
         return None
     # time: rises uniformly; referenced by the thrust test; or previous + constant
-    rows_all = sorted({r for v in block.values() for r in v[1]})
-    first, last = rows_all[0], rows_all[-1]
+    first = min(min(v[1]) for v in block.values())
+    last = max(max(v[1]) for v in block.values())
     sd0 = wb.sheets[sheet]
     if first - 1 >= 1 and not any(isinstance(sd0.constants.get((first - 1, c)), str)
                                   for c in cols) and any(

@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
 
 from ... import solver
 from ...fastcalc import XlErr
@@ -371,6 +372,9 @@ class _Numerical(SummaryChecks):
         vals = self.values(key)
         bad = []
         sign_free = key == "drag"
+        head = vals[:limit][:len(expected)]
+        if head and all(type(v) is float for v in head):
+            return self._compare_floats(key, head, expected, sign_free), vals
         if hasattr(expected, "tolist"):
             expected = expected.tolist()       # Python floats, as float(expected[i]) gives
         for i, v in enumerate(vals[:limit]):
@@ -385,6 +389,22 @@ class _Numerical(SummaryChecks):
                 continue
             bad.append(i)
         return bad, vals
+
+    def _compare_floats(self, key, head, expected, sign_free):
+        """_compare's loop for a column of floats, in NumPy: the same IEEE operations as
+        Tolerances.close (|found - expected| <= max(abs, rel |expected|), both finite), so
+        the same rows."""
+        tol = self.ctx.tol
+        f = np.array(head, dtype=float)
+        e = np.asarray(expected[:len(head)], dtype=float)
+        finite = np.isfinite(f) & np.isfinite(e)
+        allowed = np.maximum(tol.abs, tol.rel * np.abs(e))
+        ok = finite & (np.abs(f - e) <= allowed)
+        if sign_free:
+            ok |= finite & (np.abs(-f - e) <= allowed)
+        if key in ROW0_FREE and f[0] == 0.0:
+            ok[0] = True                        # row 0 typed as 0 (or left blank)
+        return np.flatnonzero(~ok).tolist()
 
     def run(self):
         ctx, t = self.ctx, self.t
