@@ -106,3 +106,15 @@ def shown(x: float, places: int) -> float:
     from decimal import ROUND_HALF_UP, Decimal
     d = Decimal(f"{x:.15g}").quantize(Decimal(1).scaleb(-places), rounding=ROUND_HALF_UP)
     return float(d)
+
+
+def eng_points(path) -> tuple[list, list]:
+    """A RASP .eng curve as the tests read it, independently of rocketsheet.model.motors:
+    (0, 0), then every 'time thrust' line (comments after ';' dropped)."""
+    t, f = [0.0], [0.0]
+    for line in Path(path).read_text().splitlines():
+        body = line.split(";")[0].split()
+        if len(body) == 2:
+            t.append(float(body[0]))
+            f.append(float(body[1]))
+    return t, f

@@ -10,7 +10,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import SHARED, run_cli
+from conftest import SHARED, eng_points, run_cli
 from rocketsheet.model.motors import MotorFileError, list_motors, load_motor, parse_eng
 
 D12 = SHARED / "data" / "Estes_D12.eng"
@@ -18,12 +18,7 @@ D12 = SHARED / "data" / "Estes_D12.eng"
 
 def _points(path):
     """The curve as this test reads it: (0, 0), then every 'time thrust' line."""
-    t, f = [0.0], [0.0]
-    for line in path.read_text().splitlines():
-        body = line.split(";")[0].split()
-        if len(body) == 2:
-            t.append(float(body[0]))
-            f.append(float(body[1]))
+    t, f = eng_points(path)
     return np.array(t), np.array(f)
 
 

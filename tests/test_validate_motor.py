@@ -17,7 +17,7 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from conftest import run_cli
+from conftest import eng_points, run_cli
 from rocketsheet.grading import Rubric, validate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,13 +29,7 @@ ROCKET = dict(mo=0.235 + 0.011, mp=0.0211, d=0.051, rho=1.22, cd=0.95, g=9.81)
 
 def _curve(path=D12):
     """(0, 0), then every 'time thrust' line of the file, as this test reads it."""
-    t, f = [0.0], [0.0]
-    for line in path.read_text().splitlines():
-        body = line.split(";")[0].split()
-        if len(body) == 2:
-            t.append(float(body[0]))
-            f.append(float(body[1]))
-    return t, f
+    return eng_points(path)
 
 
 def _flight(t_pts, f_pts, dt, rows, *, impulse="exact", mo=ROCKET["mo"], mp=ROCKET["mp"],

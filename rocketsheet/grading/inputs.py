@@ -358,15 +358,11 @@ class RoleFinder:
                 set_role("impulse", cell)
             elif 0 < v < 50:
                 masses.append((v, cell))
-        from .locate import words
         rest = []
         for v, cell in masses:
-            label, _ = self.ctx.labels.label_for(*cell)
-            w = words(label) if label else ""
-            if w and re.fullmatch(CONCEPTS["mb"][0], w):
-                set_role("mb", cell)
-            elif w and re.fullmatch(CONCEPTS["mp"][0], w):
-                set_role("mp", cell)
+            role = self._labelled_as(cell, ("mb", "mp"))
+            if role:
+                set_role(role, cell)
             else:
                 rest.append((v, cell))
         rest.sort()
@@ -375,6 +371,17 @@ class RoleFinder:
             set_role("mb" if "m0" in roles else "m0", rest[-1][1])
         elif len(rest) == 1 and ("mp" in roles) != ("m0" in roles or "mb" in roles):
             set_role("m0" if "mp" in roles else "mp", rest[0][1])
+
+    def _labelled_as(self, cell, roles) -> str | None:
+        """The first of ``roles`` whose concept the whole label of ``cell`` names, or None."""
+        from .locate import words
+        label, _ = self.ctx.labels.label_for(*cell)
+        w = words(label) if label else ""
+        if w:
+            for role in roles:
+                if re.fullmatch(CONCEPTS[role][0], w):
+                    return role
+        return None
 
     def _weights(self, w0, wb_, set_role):
         for cell, key in ((w0, "m0"), (wb_, "mb")):
@@ -418,17 +425,9 @@ class RoleFinder:
         # Cd and rho: by label, else by value
         rest = []
         for cell in consts:
-            label, _ = self.ctx.labels.label_for(*cell)
-            from .locate import words
-            w = words(label) if label else ""
-            if w and re.fullmatch(CONCEPTS["rho"][0], w):
-                set_role("rho", cell)
-            elif w and re.fullmatch(CONCEPTS["cd"][0], w):
-                set_role("cd", cell)
-            elif w and re.fullmatch(CONCEPTS["area"][0], w):
-                set_role("area", cell)
-            elif w and re.fullmatch(CONCEPTS["diameter"][0], w):
-                set_role("diameter", cell)
+            role = self._labelled_as(cell, ("rho", "cd", "area", "diameter"))
+            if role:
+                set_role(role, cell)
             else:
                 rest.append(cell)
         for cell in rest:

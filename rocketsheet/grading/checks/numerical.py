@@ -516,9 +516,7 @@ class _Numerical(SummaryChecks):
     def pick_scheme(self, p, ref, rows, limit):
         """The reference, else the schemes of the paper's own teams if the whole table
         follows one of them."""
-        ok = all(not self.compare(k, a, ref, limit)[0] for k, a, *_ in self.columns
-                 if k in self.t.columns)
-        if ok or self.kind != "numerical":
+        if self.follows(ref, limit) or self.kind != "numerical":
             return ref, ""
         if self.curve is not None:
             return self.pick_curve_scheme(p, ref, rows, limit)
@@ -531,15 +529,23 @@ class _Numerical(SummaryChecks):
             if q.thrust_cutoff == p.thrust_cutoff and q is not p and "before" in name:
                 continue
             variant = solver.numerical(q, rows, **kw)
-            if all(not self.compare(k, a, variant, limit)[0] for k, a, *_ in self.columns
-                   if k in self.t.columns):
-                self.ctx.report.scheme = name
-                self.ctx.report.notes.append(
-                    f"{self.title} sheet follows {name}; judged on its apogee (within "
-                    f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
-                self.scheme_full = solver.numerical(q, None, **kw)
+            if self.follows(variant, limit):
+                self.adopt_scheme(name, solver.numerical(q, None, **kw))
                 return variant, name
         return ref, ""
+
+    def follows(self, variant, limit) -> bool:
+        """Whether every column the table has matches ``variant`` (a reference flight)."""
+        return all(not self.compare(k, a, variant, limit)[0] for k, a, *_ in self.columns
+                   if k in self.t.columns)
+
+    def adopt_scheme(self, name: str, full) -> None:
+        """Judge the sheet on the named scheme (whose whole flight is ``full``), and say so."""
+        self.ctx.report.scheme = name
+        self.ctx.report.notes.append(
+            f"{self.title} sheet follows {name}; judged on its apogee (within "
+            f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
+        self.scheme_full = full
 
     def pick_curve_scheme(self, p, ref, rows, limit):
         """The curve scheme with the impulse delivered summed over the time steps (the
@@ -548,14 +554,9 @@ class _Numerical(SummaryChecks):
         name = ("the impulse delivered as a running trapezoid sum of the thrust column (not "
                 "the exact integral of the curve)")
         variant = self.reference(p, rows, impulse="steps")
-        if all(not self.compare(k, a, variant, limit)[0] for k, a, *_ in self.columns
-               if k in self.t.columns):
-            self.ctx.report.scheme = name
-            self.ctx.report.notes.append(
-                f"{self.title} sheet follows {name}; judged on its apogee (within "
-                f"{self.ctx.tol.scheme_rel:.0%} of the reference).")
+        if self.follows(variant, limit):
             full = self.reference(p, None)
-            self.scheme_full = self.reference(p, len(full.time_s), impulse="steps")
+            self.adopt_scheme(name, self.reference(p, len(full.time_s), impulse="steps"))
             return variant, name
         return ref, ""
 
