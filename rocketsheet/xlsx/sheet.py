@@ -99,7 +99,6 @@ _RX_IS_TOKEN = re.compile(
     rf"|<{_NS}phoneticPr(?:\s[^<>]*?)?/>")
 _RX_ENTITY = re.compile(r"&(#x[0-9A-Fa-f]+|#[0-9]+|lt|gt|amp|quot|apos);")
 _NAMED = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
-_NAMED_FORMS = ("&lt;", "&gt;", "&quot;", "&apos;", "&amp;")
 
 
 class _Fallback(Exception):
@@ -113,19 +112,12 @@ def _unescape(text: str) -> str:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
     if "&" not in text:
         return text
-    if "&#" not in text:              # the five named entities only (formulas' &lt; &gt;)
-        n = text.count("&")
-        lt, gt, quot, apos, amp = (text.count(e) for e in _NAMED_FORMS)
-        if n == lt + gt + quot + apos + amp:
+    if "&#" not in text:              # only &lt; and &gt; (a formula's comparisons)
+        lt, gt = text.count("&lt;"), text.count("&gt;")
+        if text.count("&") == lt + gt:
             if lt:
                 text = text.replace("&lt;", "<")
-            if gt:
-                text = text.replace("&gt;", ">")
-            if quot:
-                text = text.replace("&quot;", '"')
-            if apos:
-                text = text.replace("&apos;", "'")
-            return text.replace("&amp;", "&") if amp else text     # last: "&amp;lt;" is "&lt;"
+            return text.replace("&gt;", ">") if gt else text
     if text.count("&") != len(_RX_ENTITY.findall(text)):
         raise _Fallback()
 
