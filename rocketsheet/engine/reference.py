@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import gc
 import re
 
 from ..refs import col_index
@@ -129,11 +130,19 @@ def evaluate_formulas(wb, EvaluationError, static_checks):
                               "--engine fast")
     if cycle:
         raise EvaluationError(f"circular reference: {cycle}")
+    # formulas.ExcelModel leaves cyclic garbage behind as it goes; a worker process runs
+    # with the cyclic collector off (the fast engine's data all stays alive), so it is on
+    # here: without it the dt = 0.05 key took 409 MB instead of 300 MB.
+    collecting = gc.isenabled()
+    gc.enable()
     try:
         solution = _deep_stack(lambda: P.excel_model(wb.path))
     except Exception as e:
         raise EvaluationError(f"formulas could not evaluate the workbook: "
                               f"{type(e).__name__}: {str(e)[:100]}") from None
+    finally:
+        if not collecting:
+            gc.disable()
     canon = {t.upper(): t for t in wb.sheets}
     values = {t: dict(s.constants) for t, s in wb.sheets.items()}
     ref_re = re.compile(r"^'?\[[^\]]+\](.+?)'?!\$?([A-Z]+)\$?(\d+)$")
