@@ -15,6 +15,7 @@ import re
 from collections import Counter
 
 from .. import safetext
+from .rubric import PART_TITLES
 
 #: Marks our pages; an existing file without it is never overwritten.
 MARKER = "rocketsheet feedback"
@@ -231,14 +232,18 @@ def _verdict(d: dict) -> str:
 
 
 def mistakes(d: dict, no_expected: bool = False) -> list[dict]:
-    """The failed checks as rows: name, cell, found, expected, diagnosis."""
+    """The mistakes as rows (name, cell, found, expected, diagnosis): one per root cause, as
+    the validator reports them, its diagnosis followed by the checks that fail only because
+    of it (a check marked downstream is not a mistake of its own)."""
     out = []
     for c in d.get("checks") or []:
-        if c.get("passed"):
+        if c.get("passed") or c.get("downstream"):
             continue
         diag = c.get("diagnosis") or c.get("message") or ""
         if no_expected:
             diag = strip_expected(diag)
+        if c.get("dependents"):
+            diag = f"{diag} {c['dependents']}" if diag else c["dependents"]
         out.append({"name": c.get("name", ""), "cell": _where(c), "found": show(c.get("found")),
                     "expected": None if no_expected else show(c.get("expected")),
                     "diagnosis": diag})
@@ -253,7 +258,7 @@ def _parts(d: dict) -> list[tuple[str, int, int]]:
                                  else "Structure")
         p, t = tally.get(part, (0, 0))
         tally[part] = (p + bool(c.get("passed")), t + 1)
-    return [(k, p, t) for k, (p, t) in tally.items()]
+    return [(PART_TITLES.get(k, k), p, t) for k, (p, t) in tally.items()]
 
 
 def _apogees(d: dict) -> dict:

@@ -146,6 +146,9 @@ class Report:
     input_cells: dict = field(default_factory=dict)
     #: part -> the FoundTable of its time-step table (numerical, web)
     tables: dict = field(default_factory=dict)
+    #: part -> the whole reference flight its table was compared with (constant thrust or
+    #: the workbook's own thrust curve)
+    reference_flights: dict = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:

@@ -182,9 +182,10 @@ def _thin(xs: list, n: int = MAX_SERIES_POINTS) -> list:
     return [xs[round(i * step)] for i in range(n)]
 
 
-def flight_series(ev, ft, reference: Inputs | None) -> dict:
+def flight_series(ev, ft, reference: Inputs | None, flight=None) -> dict:
     """The file's altitude and speed by time (the Numerical table ``ft`` the validator found)
-    and the reference's."""
+    and the reference's: ``flight`` (the flight the validator compared the table with, a
+    thrust curve's included) when given, else the constant-thrust flight of ``reference``."""
     out: dict = {}
     if ft is not None and "time" in ft.columns:
         pts = []
@@ -198,17 +199,18 @@ def flight_series(ev, ft, reference: Inputs | None) -> dict:
         pts = _thin(pts)
         out["found"] = {"time_s": [p[0] for p in pts], "height_m": [p[1] for p in pts],
                         "speed_mps": [p[2] for p in pts]}
-    if reference is not None:
+    r = flight
+    if r is None and reference is not None:
         try:
             r = solver.numerical(reference)
         except (ValueError, ZeroDivisionError, OverflowError):
             r = None
-        if r is not None:
-            idx = _thin(list(range(len(r.time_s))))
-            out["reference"] = {"time_s": [float(r.time_s[i]) for i in idx],
-                                "height_m": [float(r.height_m[i]) for i in idx],
-                                "speed_mps": [float(r.speed_mps[i]) for i in idx],
-                                "apogee_m": float(r.apogee_m)}
+    if r is not None:
+        idx = _thin(list(range(len(r.time_s))))
+        out["reference"] = {"time_s": [float(r.time_s[i]) for i in idx],
+                            "height_m": [float(r.height_m[i]) for i in idx],
+                            "speed_mps": [float(r.speed_mps[i]) for i in idx],
+                            "apogee_m": float(r.apogee_m)}
     return out
 
 
@@ -291,7 +293,9 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
             except (ValueError, ZeroDivisionError, OverflowError):
                 pass
-    extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference)
+    flight = None if reference is not _file_reference(rep) else \
+        rep.reference_flights.get("numerical")         # the validator's own reference flight
+    extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
     extras["fingerprint"] = fingerprint(wb)
     return extras
 

@@ -426,6 +426,7 @@ class _Numerical(SummaryChecks):
         except (ValueError, InvalidInputs):
             full = self.reference(p, max(rows, 2))
         ref = self.reference(p, rows)
+        self.rep.reference_flights[self.part] = full     # the feedback page's reference curve
         limit = self.limit(full, rows)
         scheme_ref, scheme = self.pick_scheme(p, ref, rows, limit)
         mistakes = None

@@ -1,0 +1,44 @@
+"""Feedback for a thrust-curve sheet: the chart's reference is the flight the validator judged
+the sheet against (the workbook's own curve), and each mistake is listed once, with the
+checks that fail only because of it."""
+
+from __future__ import annotations
+
+import math
+
+import openpyxl
+
+from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.grading import feedback
+from rocketsheet.grading.submission import check_submission, submission_json
+from rocketsheet.model.motors import load_motor
+from rocketsheet.presets import paper_scenario
+from test_validate_motor import _apogee, _curve
+
+
+def test_curve_sheet_feedback(tmp_path):
+    key = write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")),
+                         tmp_path / "key.xlsx")
+    wb = openpyxl.load_workbook(key)
+    ws = wb["Numerical"]
+    planted = 0
+    for row in ws.iter_rows():
+        for c in row:        # the mass burned in proportion to time, not to impulse delivered
+            v = c.value
+            if isinstance(v, str) and v.startswith("=$B$8-$B$9*E") and v.endswith("/$B$19"):
+                c.value = v.replace(f"E{c.row}/$B$19", f"B{c.row}/$B$20")
+                planted += 1
+    assert planted > 50
+    wb.save(tmp_path / "team.xlsx")
+    rep, extras = check_submission(tmp_path / "team.xlsx")
+    d = submission_json(rep, extras)
+    t, f = _curve()
+    ref = d["course"]["series"]["reference"]
+    assert math.isclose(ref["apogee_m"], _apogee(t, f), rel_tol=1e-9)   # not 114.28 m
+    rows = feedback.mistakes(d)
+    assert len(rows) == len(rep.mistakes()) == 1
+    assert "in proportion to time" in rows[0]["diagnosis"]
+    assert "Wrong only because of it" in rows[0]["diagnosis"]
+    text = feedback.feedback_text(d)
+    assert "Mistakes (1)" in text
+    assert "Fehskens-Malewicki" in text          # parts by their titles, not their keys
