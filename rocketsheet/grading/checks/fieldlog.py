@@ -116,6 +116,16 @@ def _quantity(text: str):
     return best[1] if best else None
 
 
+def _heading_before(sd, start: int, at):
+    """The nearest text naming a quantity before position ``start`` of a line of cells, going
+    back to 1 (``at(i)`` is the cell at position i): (position, text), or None."""
+    for i in range(start - 1, 0, -1):
+        v = sd.constants.get(at(i))
+        if isinstance(v, str) and v.strip() and _quantity(v):
+            return i, v
+    return None
+
+
 def _stat_cells(ctx, sheet) -> dict:
     """{(column key, statistic): (Found, data values)} from the sheet's own statistic
     formulas; the data line is the whole row or column from its header to the statistics,
@@ -137,24 +147,14 @@ def _stat_cells(ctx, sheet) -> dict:
     for r, c, attr, rg in stats:
         if rg.c1 == rg.c2:          # a column of data
             col = rg.c1
-            head = None
-            for hr in range(rg.r1 - 1, 0, -1):
-                v = sd.constants.get((hr, col))
-                if isinstance(v, str) and v.strip() and _quantity(v):
-                    head = (hr, v)
-                    break
+            head = _heading_before(sd, rg.r1, lambda i: (i, col))
             if head is None:
                 continue
             bottom = min([x for x in stat_rows if x > head[0]] or [r])
             cells = [(x, col) for x in range(head[0] + 1, bottom)]
         else:                       # a row of data (Table 1 transposed)
             row = rg.r1
-            head = None
-            for hc in range(rg.c1 - 1, 0, -1):
-                v = sd.constants.get((row, hc))
-                if isinstance(v, str) and v.strip() and _quantity(v):
-                    head = (hc, v)
-                    break
+            head = _heading_before(sd, rg.c1, lambda i: (row, i))
             if head is None:
                 continue
             right = min([x for x in stat_cols if x > head[0]] or [c])
