@@ -177,6 +177,22 @@ def _elementwise(fn, *vals):
     return Array(rows)
 
 
+def range_at(r1, c1, r2, c2, absolute, dr, dc):
+    """A shape's range reference in the cell ``dr`` rows and ``dc`` columns from the one it
+    was compiled at: (top, left, bottom, right), the corners normalised as Excel does
+    (``A2:A1`` is ``A1:A2``). ``absolute``: the $ flags of r1, c1, r2, c2."""
+    ar1, ac1, ar2, ac2 = absolute
+    a = r1 if ar1 else r1 + dr
+    b = c1 if ac1 else c1 + dc
+    c = r2 if ar2 else r2 + dr
+    d = c2 if ac2 else c2 + dc
+    if a > c:
+        a, c = c, a
+    if b > d:
+        b, d = d, b
+    return a, b, c, d
+
+
 def _fast_add(a, b, slow):
     tol = EXCEL_EQ_TOL
 
@@ -336,15 +352,10 @@ class Compiler:
                 return demand(sh, k) if v is M else v
             return relative
 
+        flags = (ar1, ac1, ar2, ac2)
+
         def rng(dr, dc):
-            a = r1 if ar1 else r1 + dr
-            b = c1 if ac1 else c1 + dc
-            c = r2 if ar2 else r2 + dr
-            d = c2 if ac2 else c2 + dc
-            if a > c:
-                a, c = c, a
-            if b > d:
-                b, d = d, b
+            a, b, c, d = range_at(r1, c1, r2, c2, flags, dr, dc)
             if a < 1 or b < 1 or c > 1_048_576 or d > 16_384:
                 return XlErr(REF)
             return Range(book, sh, a, b, c, d)

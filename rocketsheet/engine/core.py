@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from ..refs import cell_ref, col_index
 from . import guard, reference
-from .compile import Compiler
+from .compile import Compiler, range_at
 from .names import Names
 from .parse import FormulaError, parse
 from .schedule import Book, evaluate_on_demand, order, stored
@@ -340,15 +340,8 @@ class _Run:
             for (r, c), (fn, dr, dc) in cells.items():
                 refs = self.refs_of[fn][0]
                 d = []
-                for sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) in refs:
-                    a = r1 if ar1 else r1 + dr
-                    b = c1 if ac1 else c1 + dc
-                    e = r2 if ar2 else r2 + dr
-                    f = c2 if ac2 else c2 + dc
-                    if a > e:
-                        a, e = e, a
-                    if b > f:
-                        b, f = f, b
+                for sh, r1, c1, r2, c2, flags in refs:
+                    a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
                     if a == e and b == f:
                         if (a, b) in book.formulas.get(sh, ()):
                             d.append((sh, a, b))
