@@ -95,6 +95,20 @@ def apogee_bars(ws, label_col: int, value_col: int, sd_col: int, first_row: int,
     return _finish(chart, title, "", "Apogee (m)")
 
 
+def dots(ws, x_col: int, y_col: int, first_row: int, last_row: int, title: str,
+         size: int) -> Series:
+    """Points (x, y) of two columns as dark-blue dots, with no line between them."""
+    xs = Reference(ws, min_col=x_col, min_row=first_row, max_row=last_row)
+    ys = Reference(ws, min_col=y_col, min_row=first_row, max_row=last_row)
+    s = Series(ys, xs, title=title)
+    s.marker.symbol = "circle"
+    s.marker.size = size
+    s.marker.graphicalProperties = GraphicalProperties(solidFill="1F4E79")
+    s.marker.graphicalProperties.line.solidFill = "1F4E79"
+    s.graphicalProperties.line.noFill = True
+    return s
+
+
 def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
              marks: list[tuple[str, int, int, int]], title: str):
     """Each measured apogee as a dot at (apogee, launch number), and each method's apogee as
@@ -102,15 +116,7 @@ def dot_plot(ws, x_col: int, y_col: int, first_row: int, last_row: int,
     series (the same x twice, y from 0 to the number of launches)."""
     chart = ScatterChart()
     chart.style = 13
-    xs = Reference(ws, min_col=x_col, min_row=first_row, max_row=last_row)
-    ys = Reference(ws, min_col=y_col, min_row=first_row, max_row=last_row)
-    dots = Series(ys, xs, title="Measured (Table 1)")
-    dots.marker.symbol = "circle"
-    dots.marker.size = 6
-    dots.marker.graphicalProperties = GraphicalProperties(solidFill="1F4E79")
-    dots.marker.graphicalProperties.line.solidFill = "1F4E79"
-    dots.graphicalProperties.line.noFill = True
-    chart.series.append(dots)
+    chart.series.append(dots(ws, x_col, y_col, first_row, last_row, "Measured (Table 1)", 6))
     colours = ("C00000", "00B050", "7030A0", "ED7D31", "000000")
     for i, (name, mx, my, mrow) in enumerate(marks):
         s = Series(Reference(ws, min_col=my, min_row=mrow, max_row=mrow + 1),

@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from openpyxl.chart import Reference, ScatterChart, Series
-from openpyxl.chart.shapes import GraphicalProperties
 from openpyxl.styles import Alignment
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
@@ -354,14 +353,7 @@ def _chart(ws, first: int, last: int, anchor: str):
     chart.style = 13
     mx = FIRST_COL + [c.key for c in COLUMNS].index("apogee_meas")
     py = FIRST_COL + [c.key for c in COLUMNS].index("apogee")
-    xs = Reference(ws, min_col=mx, min_row=first, max_row=last)
-    ys = Reference(ws, min_col=py, min_row=first, max_row=last)
-    pts = Series(ys, xs, title="Launches")
-    pts.marker.symbol = "circle"
-    pts.marker.size = 7
-    pts.marker.graphicalProperties = GraphicalProperties(solidFill="1F4E79")
-    pts.marker.graphicalProperties.line.solidFill = "1F4E79"
-    pts.graphicalProperties.line.noFill = True
+    pts = charts.dots(ws, mx, py, first, last, "Launches", 7)
     line = Series(Reference(ws, min_col=STATS_FIRST_COL + 1, min_row=LINE_ROWS[0],
                             max_row=LINE_ROWS[1]),
                   Reference(ws, min_col=STATS_FIRST_COL, min_row=LINE_ROWS[0],
