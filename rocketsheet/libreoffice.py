@@ -34,31 +34,9 @@ def soffice() -> str:
 
 
 def convert(src: str | Path, outdir: str | Path, to: str = "xlsx", timeout_s: float = 180) -> Path:
-    """Open ``src`` in LibreOffice, recalculate everything, and save it as ``to`` in ``outdir``."""
-    src = Path(src).resolve()
-    outdir = Path(outdir)
-    outdir.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="rocketsheet-lo-") as profile:
-        user = Path(profile) / "user"
-        user.mkdir()
-        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
-        # Convert a copy under a neutral name, so that an output of the same stem as the
-        # input can never overwrite the input.
-        work = Path(profile) / "in"
-        work.mkdir()
-        copy = work / ("book" + src.suffix.lower())
-        shutil.copyfile(src, copy)
-        cmd = [soffice(), f"-env:UserInstallation={Path(profile).as_uri()}", "--headless",
-               "--norestore", "--nolockcheck", "--convert-to", to, "--outdir", str(work / "out"),
-               str(copy)]
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
-        produced = work / "out" / f"book.{to.split(':')[0]}"
-        if proc.returncode != 0 or not produced.exists():
-            raise RuntimeError(f"LibreOffice could not convert {src.name}: "
-                               f"{(proc.stderr or proc.stdout).strip()[:200]}")
-        target = outdir / f"{src.stem}.recalc.{to.split(':')[0]}"
-        shutil.move(str(produced), target)
-    return target
+    """Open ``src`` in LibreOffice, recalculate everything, and save it as ``to`` in ``outdir``
+    (as ``<stem>.recalc.<ext>``)."""
+    return convert_many([src], outdir, to, timeout_s)[0]
 
 
 def convert_many(srcs: list, outdir: str | Path, to: str = "xlsx",
@@ -73,6 +51,8 @@ def convert_many(srcs: list, outdir: str | Path, to: str = "xlsx",
         user = Path(profile) / "user"
         user.mkdir()
         (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
+        # Convert copies under neutral names, so that an output of the same stem as an input
+        # can never overwrite the input.
         work = Path(profile) / "in"
         work.mkdir()
         copies = []
