@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import __version__, safetext
+from ..atomic import replacing
 from ..errors import RocketsheetError
 from ..validate import Tolerances
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
@@ -288,22 +289,12 @@ def _read_previous(output: Path, regrade: bool = False) -> list[dict]:
 
 
 def _write_atomic(output: Path, rows: list[dict]) -> None:
-    parent = output.parent if str(output.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=".grades-", suffix=".csv.part", dir=parent)
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
-            w = csv.DictWriter(f, CSV_FIELDS, extrasaction="ignore")
-            w.writeheader()
-            for row in rows:
-                w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
-                    k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, output)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with replacing(output, ".grades-", ".csv.part", newline="", encoding="utf-8") as f:
+        w = csv.DictWriter(f, CSV_FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
+                k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
 
 
 # ------------------------------------------------------------------------------------------

@@ -190,20 +190,11 @@ def gradescope_results(report: dict, visibility: str = "visible", no_expected: b
 
 
 def write_json_atomic(path: str | Path, data: dict) -> Path:
-    import os
-    import tempfile
+    from ..atomic import replacing
     path = Path(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".results-", suffix=".json.part", dir=parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(data, f, indent=2)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    (path.parent if str(path.parent) else Path(".")).mkdir(parents=True, exist_ok=True)
+    with replacing(path, ".results-", ".json.part", perms=0o644, encoding="utf-8") as f:
+        json.dump(data, f, indent=2)
     return path
 
 

@@ -161,24 +161,13 @@ def check_similar_target(path: str | Path) -> None:
 
 def write_similar_csv(path: str | Path, pairs: list[Pair]) -> Path:
     """similar.csv: one row per pair; never replaces a file that is not a similar.csv of ours."""
-    import os
-    import tempfile
+    from ..atomic import replacing
     path = Path(path)
     check_similar_target(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=".similar-", suffix=".csv.part", dir=parent)
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            w.writerow(SIMILAR_FIELDS)
-            for p in pairs:
-                w.writerow([csv_cell(p.a), csv_cell(p.b), csv_cell("; ".join(p.kinds)),
-                            csv_cell("; ".join(p.evidence))])
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with replacing(path, ".similar-", ".csv.part", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(SIMILAR_FIELDS)
+        for p in pairs:
+            w.writerow([csv_cell(p.a), csv_cell(p.b), csv_cell("; ".join(p.kinds)),
+                        csv_cell("; ".join(p.evidence))])
     return path

@@ -18,6 +18,7 @@ from typing import Callable
 from openpyxl import Workbook
 
 from .. import __version__, solver
+from ..atomic import user_file_mode
 from ..errors import OutputExists, RocketsheetError
 from ..params import Inputs, Scenario
 from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
@@ -219,9 +220,7 @@ def write_workbook(wb: Workbook, path: str | Path, force: bool = False,
         raise RocketsheetError(f"folder {parent} does not exist")
     fd, tmp = tempfile.mkstemp(prefix=".rocketsheet-", suffix=".xlsx.part", dir=parent)
     os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a workbook is an ordinary file
+    os.chmod(tmp, user_file_mode())  # mkstemp makes 0600; a workbook is an ordinary file
     progress = getattr(wb, "_rocketsheet_progress", None)
     try:
         if progress and cached_values:
