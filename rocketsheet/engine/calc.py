@@ -17,11 +17,11 @@ import re
 import tempfile
 import zipfile
 from pathlib import Path
-from xml.parsers import expat
 
 from ..errors import OutputExists, RocketsheetError
 from ..refs import cell_ref, col_index
 from ..safetext import FORMULA_START, terminal
+from ..xlsx.cache import sheet_parts
 from .core import evaluate
 from .values import XlErr, number_text
 
@@ -105,44 +105,6 @@ def as_text(values: dict) -> str:
 # A copy with cached values.
 
 
-def _refuse_doctype(*args):
-    raise ValueError("XML with a document type declaration")
-
-
-def _xml(data: bytes, start):
-    p = expat.ParserCreate()
-    p.StartDoctypeDeclHandler = _refuse_doctype
-    p.EntityDeclHandler = _refuse_doctype
-    p.StartElementHandler = start
-    p.Parse(data, True)
-
-
-def _sheet_parts(z: zipfile.ZipFile) -> dict:
-    """Sheet title -> worksheet part name."""
-    names = set(z.namelist())
-    titles, rels = [], {}
-
-    def wb_start(tag, a):
-        if tag.rsplit(":", 1)[-1] == "sheet":
-            rid = next((v for k, v in a.items() if k.rsplit(":", 1)[-1] == "id"), None)
-            titles.append((a.get("name", ""), rid))
-
-    def rel_start(tag, a):
-        if tag.rsplit(":", 1)[-1] == "Relationship":
-            rels[a.get("Id")] = a.get("Target", "")
-    _xml(z.read("xl/workbook.xml"), wb_start)
-    if "xl/_rels/workbook.xml.rels" in names:
-        _xml(z.read("xl/_rels/workbook.xml.rels"), rel_start)
-    out = {}
-    for title, rid in titles:
-        target = rels.get(rid, "")
-        part = target.lstrip("/") if target.startswith("/") else "xl/" + target
-        part = os.path.normpath(part).replace(os.sep, "/")
-        if part in names:
-            out[title] = part
-    return out
-
-
 _C = re.compile(r"<((?:\w+:)?)c\b([^>]*?)(/>|>(.*?)</(?:\w+:)?c>)", re.S)
 _R = re.compile(r'\br="([A-Z]{1,3})([0-9]+)"')
 _T = re.compile(r'\s+t="[^"]*"')
@@ -204,7 +166,7 @@ def write_with_cached_values(src: Path, wb, ev, out: Path, force: bool = False) 
     os.close(fd)
     try:
         with zipfile.ZipFile(src) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
-            parts = _sheet_parts(zin)
+            parts = sheet_parts(zin)
             by_part = {}
             for title, part in parts.items():
                 if title in wb.sheets:

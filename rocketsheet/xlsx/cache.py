@@ -15,13 +15,11 @@ import posixpath
 import re
 import zipfile
 from pathlib import Path
+from xml.parsers import expat
 from xml.sax.saxutils import escape
 
 from ..refs import col_index
 
-_NS_MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
-_NS_REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
-_NS_PKG = "http://schemas.openxmlformats.org/package/2006/relationships"
 
 #: A formula cell as openpyxl writes it, with its empty value.
 _FORMULA_CELL = re.compile(
@@ -51,18 +49,44 @@ def xml_value(value) -> tuple[str | None, str]:
     raise CacheError(f"cannot store a {type(value).__name__} as a cell value")
 
 
-def _sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
-    """Sheet title -> the zip member holding that worksheet."""
-    import xml.etree.ElementTree as ET   # our own file, just written by openpyxl
-    book = ET.fromstring(z.read("xl/workbook.xml"))
-    rels = ET.fromstring(z.read("xl/_rels/workbook.xml.rels"))
-    targets = {r.get("Id"): r.get("Target") for r in rels.iter(f"{{{_NS_PKG}}}Relationship")}
-    parts = {}
-    for s in book.iter(f"{{{_NS_MAIN}}}sheet"):
-        target = targets[s.get(f"{{{_NS_REL}}}id")]
-        parts[s.get("name")] = (target.lstrip("/") if target.startswith("/")
-                                else posixpath.normpath(posixpath.join("xl", target)))
-    return parts
+def _refuse_doctype(*args):
+    raise ValueError("XML with a document type declaration")
+
+
+def _xml(data: bytes, start) -> None:
+    p = expat.ParserCreate()
+    p.StartDoctypeDeclHandler = _refuse_doctype
+    p.EntityDeclHandler = _refuse_doctype
+    p.StartElementHandler = start
+    p.Parse(data, True)
+
+
+def sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
+    """Sheet title -> the zip member holding that worksheet (parsed with expat, document type
+    declarations refused: ``calc -o`` uses it on any workbook; sheets whose part is missing are
+    left out)."""
+    names = set(z.namelist())
+    titles, rels = [], {}
+
+    def wb_start(tag, a):
+        if tag.rsplit(":", 1)[-1] == "sheet":
+            rid = next((v for k, v in a.items() if k.rsplit(":", 1)[-1] == "id"), None)
+            titles.append((a.get("name", ""), rid))
+
+    def rel_start(tag, a):
+        if tag.rsplit(":", 1)[-1] == "Relationship":
+            rels[a.get("Id")] = a.get("Target", "")
+    _xml(z.read("xl/workbook.xml"), wb_start)
+    if "xl/_rels/workbook.xml.rels" in names:
+        _xml(z.read("xl/_rels/workbook.xml.rels"), rel_start)
+    out = {}
+    for title, rid in titles:
+        target = rels.get(rid, "")
+        part = target.lstrip("/") if target.startswith("/") else \
+            posixpath.normpath(posixpath.join("xl", target))
+        if part in names:
+            out[title] = part
+    return out
 
 
 def _rewrite_sheet(xml: str, values: dict, title: str) -> tuple[str, int]:
@@ -92,7 +116,7 @@ def write_cached_values(path: str | Path, values: dict[str, dict]) -> int:
     try:
         with zipfile.ZipFile(path) as zin, \
                 zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
-            parts = {member: title for title, member in _sheet_parts(zin).items()}
+            parts = {member: title for title, member in sheet_parts(zin).items()}
             for item in zin.infolist():
                 data = zin.read(item.filename)
                 title = parts.get(item.filename)
