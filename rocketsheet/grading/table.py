@@ -80,48 +80,33 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
             continue
         get = engine_ids.get
         ids = [get((r, c)) for r in rows]
-        counts = Counter(ids)
         # one shape per engine key where that is exact; any other cell's shape on its own
+        first = dict(zip(reversed(ids), range(len(ids) - 1, -1, -1)))  # id -> first position
         label_of: dict = {}
-        first = dict(zip(reversed(ids), reversed(rows)))        # id -> its first row
-        for k, r in first.items():
-            text = texts[(r, c)]
+        for k, i in first.items():
+            text = texts[(rows[i], c)]
             if k is not None and _key_decides_shape(text):
-                label_of[k] = shape(text, r, c)
+                label_of[k] = shape(text, rows[i], c)
+        own = {i: shape(texts[(r, c)], r, c)                  # position -> its own shape
+               for i, (r, k) in enumerate(zip(rows, ids)) if k not in label_of}
+        counts = Counter(ids)
+        # shapes counted in the order of their first cell, so that most_common breaks a tie
+        # as it did over the per-cell list: the shape met first
         totals: Counter = Counter()
-        own: dict = {}                                         # row -> its own shape
-        for k, n in counts.items():
-            if k in label_of:
-                totals[label_of[k]] += n
-        for r, k in zip(rows, ids):
-            if k not in label_of:
-                own[r] = label = shape(texts[(r, c)], r, c)
-                totals[label] += 1
-        s, n = _most_common(totals, label_of, own, rows, ids)
+        for _, label, n in sorted([(first[k], label, counts[k]) for k, label in label_of.items()]
+                                  + [(i, label, 1) for i, label in own.items()]):
+            totals[label] += n
+        s, n = totals.most_common(1)[0]
         if n < MIN_ROWS:
             continue
         keys = {k for k, label in label_of.items() if label == s}
         picked = [r for r, k in zip(rows, ids) if k in keys] if keys else []
         if own:
-            picked += [r for r, label in own.items() if label == s]
+            picked += [rows[i] for i, label in own.items() if label == s]
         picked.sort()
         mid = picked[len(picked) // 2]
         out[c] = (s, picked, (mid, texts[(mid, c)]))
     return out
-
-
-def _most_common(totals, label_of, own, rows, ids):
-    """Counter.most_common(1) over the cells' shapes in row order: on a tie, the shape met
-    first (as Counter over the per-cell list gave)."""
-    best = max(totals.values())
-    tied = {label for label, n in totals.items() if n == best}
-    if len(tied) == 1:
-        return next(iter(tied)), best
-    for r, k in zip(rows, ids):
-        label = label_of[k] if k in label_of else own[r]
-        if label in tied:
-            return label, best
-    raise AssertionError("unreachable")
 
 
 _LOWER = re.compile(r"[a-z]")
