@@ -273,6 +273,7 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
     inputs_found = read_file_inputs(rep)
     extras: dict = {"stamp": {"team": stamp.team}, "metadata": dataclasses.asdict(meta)}
     reference = _file_reference(rep)
+    flight = rep.reference_flights.get("numerical")   # the flight the validator compared with
     roster = options.roster
     if roster is not None and options.secret is not None:
         if options.team is not None:
@@ -284,7 +285,7 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
         extras["roster"] = roster_checks(rep, inputs_found, stamp, roster, options.secret,
                                          team, how)
         if team is not None:
-            reference = roster.scenario(team).numerical
+            reference, flight = roster.scenario(team).numerical, None   # the team's inputs
             extras["roster"]["name"] = team.name
             measured = measured_apogee_m(team.info.get("rocket_id", ""))
             if measured is not None:
@@ -293,8 +294,6 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
             except (ValueError, ZeroDivisionError, OverflowError):
                 pass
-    flight = None if reference is not _file_reference(rep) else \
-        rep.reference_flights.get("numerical")         # the validator's own reference flight
     extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
     extras["fingerprint"] = fingerprint(wb)
     return extras
