@@ -28,9 +28,9 @@ def _flights(*args, cwd=None):
     return json.loads(r.stdout)
 
 
-def _paper_scheme_apogee(mo, bt, cd, dt=0.001):
+def _paper_scheme_apogee(mo, bt, cd, dt=0.001, impulse=17.0):
     """The paper's numerical scheme (REFERENCE.md, Figures 23-26) written here, at a small dt:
-    thrust 17/bt while t <= bt, mass mo then mo - 0.021, drag from the previous speed."""
+    thrust impulse/bt while t <= bt, mass mo then mo - 0.021, drag from the previous speed."""
     k = 0.5 * 1.22 * cd * math.pi * (0.051 / 2) ** 2
     v = h = 0.0
     n = 0
@@ -38,7 +38,7 @@ def _paper_scheme_apogee(mo, bt, cd, dt=0.001):
         n += 1
         on = n * dt <= bt + dt * 1e-6
         m = mo if on else mo - 0.021
-        a = ((17 / bt if on else 0.0) - m * 9.81 - k * v * v) / m
+        a = ((impulse / bt if on else 0.0) - m * 9.81 - k * v * v) / m
         v += a * dt
         if v < 0:
             return h
@@ -118,23 +118,9 @@ def test_monte_carlo_draws_are_the_stated_distributions():
     one = model.predict(mass[:3], bt[:3], cd[:3], impulse[:3] / 17)["apogee_m"]
     assert np.allclose(mc.apogee_m[:3], one, rtol=1e-5)
     for i in range(3):
-        assert abs(mc.apogee_m[i] - _paper_scheme_apogee_i(mass[i], bt[i], cd[i],
-                                                           impulse[i])) < 0.02
-
-
-def _paper_scheme_apogee_i(mo, bt, cd, impulse):
-    dt = bt / round(bt / 0.0005)      # a step that ends the burn exactly on a row
-    k = 0.5 * 1.22 * cd * math.pi * (0.051 / 2) ** 2
-    v = h = 0.0
-    n = 0
-    while True:
-        n += 1
-        on = n * dt <= bt + dt * 1e-6
-        m = mo if on else mo - 0.021
-        v += ((impulse / bt if on else 0.0) - m * 9.81 - k * v * v) / m * dt
-        if v < 0:
-            return h
-        h += v * dt
+        step = bt[i] / round(bt[i] / 0.0005)     # a step that ends the burn exactly on a row
+        assert abs(mc.apogee_m[i] - _paper_scheme_apogee(mass[i], bt[i], cd[i], step,
+                                                         impulse[i])) < 0.02
 
 
 def test_flights_text_and_bad_options(tmp_path):
