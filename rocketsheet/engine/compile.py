@@ -18,6 +18,7 @@ from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, Unsupported, 
                      approx_add, approx_sub, compare, excel_equal, scalar, text_result,
                      to_bool, to_number, to_text)
 from .functions.math import power
+from .fuse import fused
 from .schedule import _MISSING     # absent, or being computed: ask the book
 
 
@@ -262,6 +263,9 @@ class Compiler:
     (or None); ``outside`` collects (sheet, row, col, text) of what reaches outside the file;
     ``functions_used`` the function names met."""
 
+    #: whether float arithmetic is fused into one generated function per shape (engine.fuse)
+    fuse = True
+
     def __init__(self, book, names):
         self.book = book
         self.names = names
@@ -276,6 +280,8 @@ class Compiler:
         self.volatile = False
         self._names_seen = []
         fn = self.node(tree, "value")
+        if self.fuse:
+            fn = fused(self, tree, fn) or fn
         return fn, self.refs
 
     # -- leaves --------------------------------------------------------------------------

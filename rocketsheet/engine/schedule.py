@@ -75,11 +75,17 @@ class Book:
         if pending is None:
             return None
         cell = pending[sheet].pop(key, None)
+        vals = self.values[sheet]
         if cell is None:
-            if key in self.values[sheet]:       # marked as being computed: a cycle
+            if key in vals:                     # marked as being computed: a cycle
                 raise Cycle([(sheet, key[0], key[1])])
             return None
-        return self._compute(sheet, key[0], key[1], cell)
+        vals[key] = _MISSING                    # being computed (as _compute, inline)
+        v = cell[0](cell[1], cell[2])
+        if type(v) is not float:
+            v = stored(v, (sheet,) + key, self.cell_name)
+        vals[key] = v
+        return v
 
     def _compute(self, sheet, r, c, cell):
         vals = self.values[sheet]
@@ -92,23 +98,56 @@ class Book:
         return v
 
     def populated(self, sheet, r1, c1, r2, c2):
-        vals = self.values[sheet] if self.pending is None else _Lazy(self, sheet)
+        """(row, col, value) of the populated cells of a range, row by row; a pending
+        formula cell is computed first (as get does)."""
         cols = self._col_index.get(sheet) or self._cols(sheet)
+        get = self.values[sheet].get
+        demand = self.demand if self.pending is not None else None
+        M = _MISSING
         if c1 == c2:
             rows = cols.get(c1)
             if rows:
                 for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
-                    yield r, c1, vals.get((r, c1))
+                    k = (r, c1)
+                    v = get(k, M)
+                    if v is M:
+                        v = demand(sheet, k) if demand is not None else None
+                    yield r, c1, v
             return
-        keys = sorted(c for c in cols if c1 <= c <= c2)
+        for k in self._cells_in(cols, r1, c1, r2, c2):
+            v = get(k, M)
+            if v is M:
+                v = demand(sheet, k) if demand is not None else None
+            yield k[0], k[1], v
+
+    def values_in(self, sheet, r1, c1, r2, c2):
+        """The values of populated(...), alone."""
+        cols = self._col_index.get(sheet) or self._cols(sheet)
+        get = self.values[sheet].get
+        demand = self.demand if self.pending is not None else None
+        M = _MISSING
+        if c1 == c2:
+            rows = cols.get(c1)
+            keys = [(r, c1) for r in rows[bisect.bisect_left(rows, r1):
+                                          bisect.bisect_right(rows, r2)]] if rows else ()
+        else:
+            keys = self._cells_in(cols, r1, c1, r2, c2)
+        for k in keys:
+            v = get(k, M)
+            if v is M:
+                v = demand(sheet, k) if demand is not None else None
+            yield v
+
+    @staticmethod
+    def _cells_in(cols, r1, c1, r2, c2) -> list:
+        """The populated (row, col) of a range of several columns, row by row."""
         cells = []
-        for c in keys:
+        for c in sorted(c for c in cols if c1 <= c <= c2):
             rows = cols[c]
             for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
                 cells.append((r, c))
         cells.sort()
-        for r, c in cells:
-            yield r, c, vals.get((r, c))
+        return cells
 
     def formula_cells_in(self, sheet, r1, c1, r2, c2):
         cols = self._fcol_index.get(sheet)
@@ -121,18 +160,6 @@ class Book:
             if c1 <= c <= c2:
                 for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
                     yield (sheet, r, c)
-
-
-class _Lazy:
-    """values.get for one sheet that computes pending formula cells on demand."""
-
-    __slots__ = ("book", "sheet")
-
-    def __init__(self, book, sheet):
-        self.book, self.sheet = book, sheet
-
-    def get(self, key):
-        return self.book.get(self.sheet, key[0], key[1])
 
 
 def stored(v, key, cell_name):

@@ -116,8 +116,8 @@ class Range:
         return self.book.populated(self.sheet, self.r1, self.c1, self.r2, self.c2)
 
     def values(self):
-        for _, _, v in self.cells():
-            yield v
+        """The values of the populated cells, row by row."""
+        return self.book.values_in(self.sheet, self.r1, self.c1, self.r2, self.c2)
 
     def get(self, i: int, j: int):
         """The value at offset (i, j) from the top-left corner (None when blank)."""
