@@ -152,26 +152,51 @@ class _Below:
     these pieces with every relative row d more. A cell whose text is that has the same shape
     key (the same references at the same places, each relative row d further: changing the
     digits of a row changes no match of _CELL while it stays 0 to 7 digits), so its key need
-    not be computed."""
+    not be computed. ``plain``: the shape compiles to one closure for every cell (no fallback,
+    nothing outside the file, not volatile), so such a cell needs nothing but its offsets."""
 
-    __slots__ = ("row", "fmt", "rows", "low", "high", "hit")
+    __slots__ = ("row", "fmt", "rows", "low", "high", "hit", "plain", "fn", "r0", "c0", "id",
+                 "text_at", "const")
 
     def __init__(self, row, pieces, hit):
         self.row, self.hit = row, hit
         relative = {i + 3 for i in range(1, len(pieces), 5) if not pieces[i + 2]}
         self.rows = [int(pieces[i]) for i in sorted(relative)]
-        self.fmt = "".join("{}" if i in relative else p.replace("{", "{{").replace("}", "}}")
+        self.fmt = "".join("%d" if i in relative else p.replace("%", "%%")
                            for i, p in enumerate(pieces))
         self.low = min(self.rows, default=0)
         self.high = max(self.rows, default=0)
+        entry, self.id = hit
+        fn, _, self.r0, self.c0, outside, volatile, _ = entry
+        self.fn = fn
+        self.plain = fn is not None and not outside and not volatile
+        n = len(self.rows)
+        if n == 0:
+            self.const = self.fmt % ()
+            self.text_at = self._same
+        elif n == 1:
+            self.text_at = self._one
+        else:
+            self.text_at = self._many
 
-    def text_at(self, r: int):
+    def _fits(self, d: int) -> bool:
+        return self.low + d >= 0 and self.high + d < 10_000_000
+
+    def _same(self, r: int):
         """The text at row ``r`` of this column, or None (a row that would leave 0 to 7
-        digits)."""
+        digits): with no relative row, the text itself (None above its row, as _many)."""
+        return self.const if 0 <= r - self.row < 10_000_000 else None
+
+    def _one(self, r: int):
         d = r - self.row
-        if self.low + d < 0 or self.high + d >= 10_000_000:
+        x = self.rows[0] + d
+        return self.fmt % x if 0 <= x < 10_000_000 else None
+
+    def _many(self, r: int):
+        d = r - self.row
+        if not self._fits(d):
             return None
-        return self.fmt.format(*[x + d for x in self.rows])
+        return self.fmt % tuple([x + d for x in self.rows])
 
 
 # ------------------------------------------------------------------------------------------
@@ -271,7 +296,11 @@ class _Run:
                 else:
                     b = below.get(c)
                     if b is not None and b.text_at(r) == text:
-                        hit = b.hit                  # the shape of a cell above
+                        if b.plain:                  # the shape of the cell above: offsets
+                            ids[rc] = b.id
+                            out[rc] = (b.fn, r - b.r0, c - b.c0)
+                            continue
+                        hit = b.hit
                     else:
                         pieces = pieces_of(text)
                         key = key_of(pieces, text, r, c)
