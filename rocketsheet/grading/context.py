@@ -16,6 +16,7 @@ class Context:
         self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
         self.apogees: dict = {}         #: part -> Found of the apogee cell it checked
         self.input_cells: dict = {}     #: (sheet, row, col) -> input role (numerical part)
+        self.memo: dict = {}            #: what parts derive from the workbook alone, by name
 
     def value(self, f: Found | None):
         if f is None:

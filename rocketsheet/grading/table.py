@@ -87,8 +87,11 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
             text = texts[(rows[i], c)]
             if k is not None and _key_decides_shape(text):
                 label_of[k] = shape(text, rows[i], c)
-        own = {i: shape(texts[(r, c)], r, c)                  # position -> its own shape
-               for i, (r, k) in enumerate(zip(rows, ids)) if k not in label_of}
+        if len(label_of) == len(first):
+            own = {}                            # every cell's shape is its key's
+        else:
+            own = {i: shape(texts[(r, c)], r, c)              # position -> its own shape
+                   for i, (r, k) in enumerate(zip(rows, ids)) if k not in label_of}
         counts = Counter(ids)
         # shapes counted in the order of their first cell, so that most_common breaks a tie
         # as it did over the per-cell list: the shape met first
@@ -100,7 +103,10 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
         if n < MIN_ROWS:
             continue
         keys = {k for k, label in label_of.items() if label == s}
-        picked = [r for r, k in zip(rows, ids) if k in keys] if keys else []
+        if len(keys) == len(first):
+            picked = list(rows)                 # every cell has the dominant shape
+        else:
+            picked = [r for r, k in zip(rows, ids) if k in keys] if keys else []
         if own:
             picked += [rows[i] for i, label in own.items() if label == s]
         picked.sort()
@@ -197,9 +203,12 @@ def classify(wb: WorkbookData, ev, sheet: str, block: dict, kind: str = "numeric
     for c in sorted(cols | _typed_cols(sd, data_rows)):
         if c in (keys["height"], keys["speed"]):
             continue
-        vals = _column(ev, sheet, c, data_rows)
-        if not vals or not all(_isnum(v) for v in vals[: min(len(vals), 20)]):
+        head = _column(ev, sheet, c, data_rows[:20])
+        if not head or not all(_isnum(v) for v in head):
             continue
+        if any(b - a <= 0 for a, b in zip(head, head[1:])):
+            continue                # not rising in its first rows (min(d) below is <= 0)
+        vals = _column(ev, sheet, c, data_rows)
         nums = _numbers(vals)
         if len(nums) < MIN_ROWS:
             continue
@@ -387,9 +396,14 @@ def by_headers(wb: WorkbookData, sheet: str, kind: str = "numerical",
     r = hr + 1
     gap = 0
     limit = max(sd.max_row, hr + 1)
+    formulas, constants, table_cols = sd.formulas, sd.constants, list(cols.values())
     while r <= limit and gap < 3:
-        if any((r, c) in sd.formulas or _isnum(sd.constants.get((r, c)))
-               for c in cols.values()):
+        filled = False                  # any table column holds a formula or a number
+        for c in table_cols:
+            if (r, c) in formulas or _isnum(constants.get((r, c))):
+                filled = True
+                break
+        if filled:
             data.append(r)
             gap = 0
         elif any(isinstance(sd.constants.get((r, c)), str) for c in cols.values()):

@@ -24,7 +24,10 @@ def check(ctx) -> None:
     for title, sd in ctx.wb.sheets.items():
         cached_of = sd.cached
         keys = list(cached_of)
-        for key, v in zip(keys, _values_at(ctx.ev, title, keys)):
+        values = _values_at(ctx.ev, title, keys)
+        if list(cached_of.values()) == values:
+            continue        # every cell equal (==, which the loop's tests all imply)
+        for key, v in zip(keys, values):
             cached = cached_of[key]
             if cached is None:
                 continue

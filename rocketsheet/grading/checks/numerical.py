@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import re
+from itertools import repeat
 
 import numpy as np
 
@@ -752,11 +753,14 @@ class _Numerical(SummaryChecks):
         for key, col in t.columns.items():
             if key in ("step",):
                 continue
-            for i, r in enumerate(t.rows):
-                if (r, col) in sd.formulas:
-                    formulas_n += 1
-                elif i > 0 and is_num(sd.constants.get((r, col))):
-                    typed.append(cell_ref(r, col))
+            cells = list(zip(t.rows, repeat(col)))
+            is_formula = list(map(sd.formulas.__contains__, cells))
+            n = sum(is_formula)
+            formulas_n += n
+            if n < len(cells):
+                for i, (rc, f) in enumerate(zip(cells, is_formula)):
+                    if not f and i > 0 and is_num(sd.constants.get(rc)):
+                        typed.append(cell_ref(*rc))
         if typed:
             self.add("formulas", f"{self.title}: hard-coded table cells", t.sheet, typed[0],
                      "formula", sd.constants.get(_rc(typed[0])), False,

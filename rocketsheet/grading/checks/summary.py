@@ -21,6 +21,24 @@ _LOOKUP_CALL = re.compile(r"(INDEX|LOOKUP|VLOOKUP|XLOOKUP|HLOOKUP)\s*\(", re.I)
 _WORD = re.compile(r"[A-Za-z_\\][A-Za-z0-9_.]*")
 
 
+def _summary_formulas(ctx) -> list:
+    """(sheet, row, col, text, MAX match or None) of the formula cells that are a MAX or
+    may call a lookup function (INDEX or ...LOOKUP: an X or a K), in sheet and cell order:
+    the only ones summary_cells can take. Found once per workbook (the numerical and web
+    parts both ask)."""
+    found = ctx.memo.get("summary formulas")
+    if found is None:
+        found = ctx.memo["summary formulas"] = []
+        max_of = _MAX_OF.fullmatch
+        for s, sd in ctx.wb.sheets.items():
+            for (r, c), text in sd.formulas.items():
+                if "X" in text or "x" in text:
+                    found.append((s, r, c, text, max_of(text)))
+                elif "K" in text or "k" in text:
+                    found.append((s, r, c, text, None))
+    return found
+
+
 def _may_hold_range(text: str, names: set) -> bool:
     """Whether formula.refs(text) can hold a range: one written with ":", or a defined name
     (each name formula.refs resolves is a whole word of the text, in ``names`` upper case)."""
@@ -169,26 +187,23 @@ class SummaryChecks:
         colmap = {"height": "apogee", "alt": "apogee", "speed": "max_speed", "acc": "max_acc"}
         table_cols = set(t.columns.values())
         names = set(ctx.wb.names)
-        for s, sd in ctx.wb.sheets.items():
-            own = s == t.sheet
-            for (r, c), text in sd.formulas.items():
-                if own and c in table_cols and t.rows[0] <= r <= t.rows[-1]:
-                    continue
-                m = _MAX_OF.fullmatch(text) if ("X" in text or "x" in text) else None
-                if m and _may_hold_range(m.group(1), names):
-                    for ref in formula.refs(ctx.wb, s, m.group(1)):
-                        if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
-                            for k, cc in t.columns.items():
-                                if cc == ref.c1 and k in colmap and colmap[k] not in out:
-                                    lab, un = ctx.labels.label_for(s, r, c)
-                                    out[colmap[k]] = Found(s, r, c, "role", lab, un)
-                if "apogee" in out and "apogee_time" not in out and \
-                        _LOOKUP_CALL.search(text) and "time" in t.columns:
-                    cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
-                            t.sheet}
-                    if t.columns["time"] in cols:
-                        lab, un = ctx.labels.label_for(s, r, c)
-                        out["apogee_time"] = Found(s, r, c, "role", lab, un)
+        for s, r, c, text, m in _summary_formulas(ctx):
+            if s == t.sheet and c in table_cols and t.rows[0] <= r <= t.rows[-1]:
+                continue
+            if m and _may_hold_range(m.group(1), names):
+                for ref in formula.refs(ctx.wb, s, m.group(1)):
+                    if ref.sheet == t.sheet and ref.c1 == ref.c2 and ref.r2 > ref.r1:
+                        for k, cc in t.columns.items():
+                            if cc == ref.c1 and k in colmap and colmap[k] not in out:
+                                lab, un = ctx.labels.label_for(s, r, c)
+                                out[colmap[k]] = Found(s, r, c, "role", lab, un)
+            if "apogee" in out and "apogee_time" not in out and \
+                    _LOOKUP_CALL.search(text) and "time" in t.columns:
+                cols = {ref.c1 for ref in formula.refs(ctx.wb, s, text) if ref.sheet ==
+                        t.sheet}
+                if t.columns["time"] in cols:
+                    lab, un = ctx.labels.label_for(s, r, c)
+                    out["apogee_time"] = Found(s, r, c, "role", lab, un)
         heads = t.header_cells()
         ctx.labels.headers.setdefault(t.sheet, set()).update(heads)
         trows, tcols = set(t.rows), set(t.columns.values())     # the table's cells
