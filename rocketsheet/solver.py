@@ -110,17 +110,42 @@ class NumericalResult:
     thrust_rows: int             #: rows n >= 1 with the engine on
 
 
-def numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
-    """Rows the table needs: to the first negative speed, plus ``margin_s`` of margin."""
-    rows = 64
+def first_rows_to_try(p: Inputs) -> int:
+    """How many rows to fly first when looking for the apogee: to just past the drag-free
+    apogee of the lightest rocket (the burn at I/Bt over the burnout mass, then gravity
+    alone), which neither scheme passes; 64 where the inputs give no such bound, and at most
+    16 384 (a bound far past a very draggy flight's apogee wastes no more than that).
+
+    Only a first try: each scheme's row n depends on rows before it alone, so the first
+    negative speed is the same row in any run long enough to hold it, and a run too short
+    is followed by longer ones."""
+    try:
+        v = max(p.thrust_n / p.burnout_mass_kg - p.g_mps2, 0.0) * p.burn_time_s
+        rows = (p.burn_time_s + v / p.g_mps2) / p.dt_s + 2
+    except (ArithmeticError, ValueError):
+        return 64
+    if not rows == rows or rows < 64:
+        return 64
+    return int(min(rows, 16_384))
+
+
+def _rows_to_apogee(first_negative_row, p: Inputs, margin_s: float) -> int:
+    """Rows to the first negative speed plus ``margin_s``; ``first_negative_row(rows)`` flies
+    that many rows (-1: no negative speed)."""
+    rows = first_rows_to_try(p)
     while True:
-        r = numerical(p, rows)
-        if r.first_negative_row >= 0:
-            return r.first_negative_row + 1 + int(math.ceil(margin_s / p.dt_s))
+        i = first_negative_row(rows)
+        if i >= 0:
+            return i + 1 + int(math.ceil(margin_s / p.dt_s))
         if rows >= MAX_ROWS:
             raise ValueError("the flight does not reach apogee within "
                              f"{MAX_ROWS} rows of dt = {p.dt_s:g} s")
         rows = min(rows * 4, MAX_ROWS)
+
+
+def numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
+    """Rows the table needs: to the first negative speed, plus ``margin_s`` of margin."""
+    return _rows_to_apogee(lambda rows: numerical(p, rows).first_negative_row, p, margin_s)
 
 
 def numerical(p: Inputs, rows: int | None = None, *, mass_drop: str = "burnout",
@@ -238,15 +263,11 @@ class WebNumericalResult:
 
 
 def web_numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
-    rows = 64
-    while True:
-        r = web_numerical(p, rows)
-        neg = np.flatnonzero(r.speed_mps < 0)
-        if neg.size:
-            return int(neg[0]) + 1 + int(math.ceil(margin_s / p.dt_s))
-        if rows >= MAX_ROWS:
-            raise ValueError(f"the flight does not reach apogee within {MAX_ROWS} rows")
-        rows = min(rows * 4, MAX_ROWS)
+    """Rows Figure 31's table needs: to the first negative speed, plus ``margin_s``."""
+    def first_negative(rows):
+        neg = np.flatnonzero(web_numerical(p, rows).speed_mps < 0)
+        return int(neg[0]) if neg.size else -1
+    return _rows_to_apogee(first_negative, p, margin_s)
 
 
 def web_numerical(p: Inputs, rows: int | None = None) -> WebNumericalResult:
