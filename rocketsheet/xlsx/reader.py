@@ -21,6 +21,7 @@ from .limits import (MAX_CELLS, MAX_COMPRESSION_RATIO, MAX_FILE_BYTES,  # noqa: 
                      check_zip, sniff)
 from .sheet import (SheetData, _Fallback, _parse_sheet_xml, _parser,  # noqa: F401
                     _read_sheet_fast, _Refused, _translator, parse_sheet, _local)
+from .split import read_sheets
 
 
 @dataclass
@@ -178,10 +179,8 @@ def _read_ooxml(path: Path, names: set):
                     cur["buf"].append(data)
             _parse_part(z, sst, s_start, s_end, s_text)
 
-        sheets: dict[str, SheetData] = {}
-        total = [0]
-        for title, part in sheet_list:
-            sheets[title] = _read_sheet(z, part, title, shared, total, path, Translator)
+        sheets = read_sheets(z, path, sheet_list, lambda zf, part, title, total: _read_sheet(
+            zf, part, title, shared, total, path, Translator))
     local_names = {}
     for (index, name), text in local.items():
         if index.isdigit() and int(index) < len(every_sheet):

@@ -1,0 +1,105 @@
+"""Reading worksheet parts in two processes (xlsx.split) gives what reading them in order gives.
+
+Each workbook is read twice, once with the parts split between this process and a forked
+child (split.MIN_BYTES set to 0) and once in order in one process, and the two readings must
+hold the same cells, in the same order, or raise the same error. A child that dies, a part
+that cannot be read and the cell limit reached part-way are each handled as the in-order
+reader handles them.
+"""
+
+from __future__ import annotations
+
+import os
+import zipfile
+
+import pytest
+
+import hostile
+from rocketsheet.errors import UnreadableWorkbook
+from rocketsheet.xlsx import sheet as sheet_module
+from rocketsheet.xlsx import split
+from rocketsheet.xlsx.reader import read_workbook
+
+
+def _reading(path, monkeypatch, min_bytes):
+    monkeypatch.setattr(split, "MIN_BYTES", min_bytes)
+    try:
+        wb = read_workbook(path)
+    except UnreadableWorkbook as e:
+        return ("error", str(e))
+    return [(t, list(s.formulas.items()), list(s.constants.items()), list(s.cached.items()),
+             sorted(s.array_formulas), s.max_row, s.max_col) for t, s in wb.sheets.items()] + \
+        [wb.names, wb.local_names, wb.macros, wb.external_links]
+
+
+def _same_both_ways(path, monkeypatch):
+    split_reading = _reading(path, monkeypatch, 0)
+    assert split_reading == _reading(path, monkeypatch, 10**12)
+    return split_reading
+
+
+def test_key_read_in_two_processes_is_the_key_read_in_order(paper_key_file, monkeypatch):
+    reading = _same_both_ways(paper_key_file, monkeypatch)
+    assert len(reading) == 7 + 4
+
+
+def test_the_child_parses_its_half(paper_key_file, monkeypatch):
+    monkeypatch.setattr(split, "MIN_BYTES", 0)
+    me = os.getpid()
+
+    def read(z, part, title, total):
+        total[0] += 1
+        return (title, os.getpid())            # stands for a SheetData: who parsed it
+
+    with zipfile.ZipFile(paper_key_file) as z:
+        parts = [(f"S{i}", n) for i, n in enumerate(z.namelist()) if "worksheets/sheet" in n]
+        parsed = split._parse_ahead(z, paper_key_file, parts, read)
+    assert set(parsed) == set(parts)                   # every part, none read again
+    pids = {got[0][1] for got in parsed.values()}
+    assert me in pids and len(pids) == 2               # this process and one child
+
+
+def test_a_child_that_dies_leaves_its_parts_to_be_read_in_order(paper_key_file, monkeypatch):
+    me = os.getpid()
+    original = split._parse_each
+
+    def dying(z, items, read):
+        if os.getpid() != me:
+            os._exit(3)
+        return original(z, items, read)
+    monkeypatch.setattr(split, "_parse_each", dying)
+    assert _reading(paper_key_file, monkeypatch, 0) == \
+        _reading(paper_key_file, monkeypatch, 10**12)
+
+
+@pytest.mark.parametrize("name", ["truncated", "laughs", "xxe", "zipbomb", "circular", "deep"])
+def test_hostile_files_read_or_refused_alike(tmp_path, monkeypatch, name):
+    _same_both_ways(hostile.make(name, tmp_path), monkeypatch)
+
+
+def _one_part_broken(key, path):
+    """The key with its third worksheet part cut short (malformed XML)."""
+    with zipfile.ZipFile(key) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "xl/worksheets/sheet3.xml":
+                data = data[: len(data) // 2]
+            dst.writestr(item, data)
+    return path
+
+
+def test_a_broken_part_raises_what_the_in_order_reader_raises(paper_key_file, tmp_path,
+                                                               monkeypatch):
+    reading = _same_both_ways(_one_part_broken(paper_key_file, tmp_path / "broken.xlsx"),
+                              monkeypatch)
+    assert reading[0] == "error" and "cannot be read as a workbook" in reading[1]
+
+
+def test_the_cell_limit_is_reached_at_the_same_part(paper_key_file, monkeypatch):
+    counts = [len(s.formulas) + len(s.constants)
+              for s in read_workbook(paper_key_file).sheets.values()]
+    limit = sum(counts[:2]) + 1                  # passed in the third part
+    monkeypatch.setattr(split, "MAX_CELLS", limit)
+    monkeypatch.setattr(sheet_module, "MAX_CELLS", limit)
+    reading = _same_both_ways(paper_key_file, monkeypatch)
+    assert reading[0] == "error" and "too large" in reading[1]
