@@ -11,6 +11,7 @@ characters from a student's file reach the terminal).
 from __future__ import annotations
 
 import dataclasses
+import errno
 import json
 import os
 import sys
@@ -564,3 +565,30 @@ def main() -> None:  # pragma: no cover - the console script
     except KeyboardInterrupt:
         click.echo("interrupted", err=True)
         sys.exit(130)
+    except OSError as e:
+        if e.errno not in (errno.ENOSPC, errno.EDQUOT, errno.EIO):
+            raise
+        click.echo(f"Error: cannot write the output: {e.strerror}", err=True)
+        sys.exit(EXIT_UNUSABLE)
+    except SystemExit as e:                 # how click ends every command
+        _exit_now(e)
+        raise
+
+
+def _exit_now(e: SystemExit) -> None:
+    """End the process with ``e``'s status without tearing the interpreter down (freeing
+    every module, NumPy's included, takes about 25 ms; nothing of ours needs it: every file
+    is written and closed inside its command). Output is flushed and atexit handlers run
+    first; where either fails, or the status is not a number, returns, and Python's own exit
+    handles it."""
+    code = 0 if e.code is None else e.code
+    if not isinstance(code, int) or isinstance(code, bool):
+        return
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):           # a closed pipe: Python's exit reports it
+        return
+    import atexit
+    atexit._run_exitfuncs()
+    os._exit(code)

@@ -43,3 +43,14 @@ def test_time_limit_kills_the_command(tmp_path):
     with pytest.raises(subprocess.TimeoutExpired):
         run_cli("build", "--dt", "0.002", "-o", str(tmp_path / "slow.xlsx"), timeout=0.3)
     assert run_cli("inputs").returncode == 0          # the server carries on
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full (Linux)")
+def test_a_full_disk_is_one_line_and_exit_code_2(paper_key_file):
+    """Output that cannot be written (stdout on a full device) is reported in one line."""
+    from conftest import console_script
+    with open("/dev/full", "w") as full:
+        p = subprocess.run([console_script(), "validate", str(paper_key_file)], stdout=full,
+                           stderr=subprocess.PIPE, text=True, timeout=120)
+    assert p.returncode == 2
+    assert p.stderr.strip() == "Error: cannot write the output: No space left on device"
