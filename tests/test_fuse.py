@@ -113,7 +113,8 @@ def _edge_book(path):
         "=A{r}*dt+k", "='O t'!A1*A{r}+'O t'!A2", "=SQRT(A{r})+ABS(B{r})", "=ROUND(A{r},1)",
         "=POWER(A{r},2)-EXP(B{r})", "=ATAN2(A{r},B{r})", "=A{r}=B{r}", "=A{r}>=1.65",
         "=A{r}<B{r}", "=A{r}<=B{r}", "=A{r}>B{r}", "=A{r}>=B{r}", "=A{r}<>B{r}",
-        "=IF(A{r}<B{r},A{r}-B{r},B{r}-A{r})",
+        "=IF(A{r}<B{r},A{r}-B{r},B{r}-A{r})", "=MAX(A{r}*2,B{r})", "=MIN(A{r},B{r},1)",
+        "=SUM(A{r},B{r}-1)+AVERAGE(B{r},A{r})",
         "=C{p}+D{r}*0.5", "=E{p}+1", "=+A{r}", "=A{r}",
     ]
     for r in range(1, len(pairs) + 1):
@@ -126,7 +127,7 @@ def _edge_book(path):
 
 def test_edge_cases_fused_equal_closures(tmp_path, monkeypatch):
     path = _edge_book(tmp_path / "edges.xlsx")
-    assert assert_fused_same(path, monkeypatch) == 400 * 30
+    assert assert_fused_same(path, monkeypatch) == 400 * 33
     fused = _fused_cells(path)["S"]
     assert all(fused[(r, 3)] for r in range(2, 401))      # =A+B is fused
     assert fused[(5, 15)]                                  # names and another sheet

@@ -39,6 +39,11 @@ _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _
 #: Function names compiled with more than their arguments (see Compiler.call).
 _SPECIAL = {"CELL", "TEXT", "INDEX", "OFFSET", "INDIRECT"}
 
+#: Functions of references whose body takes a one-cell reference holding a number as it
+#: takes that number (functions.numbers): with float arguments they are called as they are.
+#: A blank or text cell, or a range, is not a float and is left to the closures.
+_AGGREGATES = {"SUM", "MAX", "MIN", "AVERAGE"}
+
 _COMPARE = {
     "=": "{e}",
     "<>": "not {e}",
@@ -258,14 +263,16 @@ class _Gen:
         return t, "float"
 
     def call(self, n, d):
-        """A function of number arguments (not lazy, volatile or context-bound)."""
+        """A function of number arguments (not lazy, volatile or context-bound), or one of
+        _AGGREGATES over single numbers."""
         name, args = n[1], n[2]
         if name in OUTSIDE or name in _SPECIAL or name == ":":
             raise _NoFuse()
         spec = find(name)
         if spec is None or not spec.accepts(len(args)) or spec.lazy or spec.volatile or \
                 spec.context or not args or \
-                any(spec.kind(i) != "number" for i in range(len(args))):
+                any(spec.kind(i) != "number" for i in range(len(args))) and \
+                name not in _AGGREGATES:
             raise _NoFuse()
         vals = []
         for a in args:
