@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from itertools import repeat
 
 from ..refs import cell_ref, col_index
 from . import guard, reference
@@ -69,16 +70,14 @@ class Evaluation:
         vals = self.values.get(sheet)
         if vals is None:
             return [None for _ in keys]
-        get = vals.get
-        return [get(k) for k in keys]
+        return list(map(vals.get, keys))
 
     def column(self, sheet: str, col: int, rows) -> list:
         """[self.get(sheet, r, col) for r in rows], faster."""
         vals = self.values.get(sheet)
         if vals is None:
             return [None for _ in rows]
-        get = vals.get
-        return [get((r, col)) for r in rows]
+        return list(map(vals.get, zip(rows, repeat(col))))
 
     @property
     def fell_back(self) -> bool:

@@ -19,6 +19,7 @@ from __future__ import annotations
 import re
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
+from itertools import repeat
 
 from ..workbook import WorkbookData
 from . import formula
@@ -78,8 +79,7 @@ def _col_groups(wb: WorkbookData, sheet: str, ev=None):
     for c, rows in bycol.items():
         if len(rows) < MIN_ROWS:
             continue
-        get = engine_ids.get
-        ids = [get((r, c)) for r in rows]
+        ids = list(map(engine_ids.get, zip(rows, repeat(c))))
         # one shape per engine key where that is exact; any other cell's shape on its own
         first = dict(zip(reversed(ids), range(len(ids) - 1, -1, -1)))  # id -> first position
         label_of: dict = {}

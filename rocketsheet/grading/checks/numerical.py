@@ -409,9 +409,8 @@ class _Numerical(SummaryChecks):
 
     def run(self):
         ctx, t = self.ctx, self.t
-        for k, c in t.columns.items():
-            for r in t.rows:
-                ctx.claimed.add((t.sheet, r, c))
+        for c in t.columns.values():
+            ctx.claimed.update(zip(repeat(t.sheet), t.rows, repeat(c)))
         si, p, missing = self.inputs()
         if p is None:
             p = self.base
