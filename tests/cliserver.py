@@ -78,10 +78,15 @@ class _Server:
         self.proc = subprocess.Popen([sys.executable, "-c", _SERVER, console_script],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
         self.dir = tempfile.TemporaryDirectory(prefix="rs-cli-")
+        self.count = 0
         atexit.register(self.close)
 
     def run(self, args, cwd, timeout) -> subprocess.CompletedProcess:
-        out, err = Path(self.dir.name) / "out", Path(self.dir.name) / "err"
+        # files of this command alone: a process an earlier command left behind (a
+        # LibreOffice, a worker being killed) cannot write into this command's output
+        self.count += 1
+        out = Path(self.dir.name) / f"out{self.count}"
+        err = Path(self.dir.name) / f"err{self.count}"
         req = {"args": [str(a) for a in args], "cwd": str(cwd or os.getcwd()),
                "env": dict(os.environ), "out": str(out), "err": str(err), "timeout": timeout}
         self.proc.stdin.write(json.dumps(req) + "\n")
@@ -91,6 +96,8 @@ class _Server:
             raise RuntimeError("the CLI server has stopped")
         reply = json.loads(line)
         stdout, stderr = out.read_text(), err.read_text()
+        out.unlink()
+        err.unlink()
         if reply["timed_out"]:
             raise subprocess.TimeoutExpired(args, timeout, stdout, stderr)
         done = subprocess.CompletedProcess(args, reply["rc"], stdout, stderr)
