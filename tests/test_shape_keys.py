@@ -25,6 +25,8 @@ COLUMNS = {
     10: lambda r: f"=SUM(A$1:A{r})",
     11: lambda r: f"='Data sheet'!A{r}+A{r}",
     13: lambda r: f'=A{r}&"{{x}}{{}}"',                     # braces in the text
+    14: lambda r: f'=A{r}*5%&"%d %s"',                       # per cent signs in the text
+    15: lambda r: f"=A{r}+A{r}*A{r}-A{max(r - 1, 1)}",        # four relative rows
 }
 ROWS = [r for r in range(1, 60) if r not in (20, 21)]    # a gap in every column
 

@@ -175,6 +175,8 @@ class _Below:
             self.text_at = self._same
         elif n == 1:
             self.text_at = self._one
+        elif n == 2:
+            self.text_at = self._two
         else:
             self.text_at = self._many
 
@@ -190,6 +192,12 @@ class _Below:
         d = r - self.row
         x = self.rows[0] + d
         return self.fmt % x if 0 <= x < 10_000_000 else None
+
+    def _two(self, r: int):
+        d = r - self.row
+        if self.low + d < 0 or self.high + d >= 10_000_000:
+            return None
+        return self.fmt % (self.rows[0] + d, self.rows[1] + d)
 
     def _many(self, r: int):
         d = r - self.row
