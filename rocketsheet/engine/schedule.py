@@ -100,47 +100,23 @@ class Book:
     def populated(self, sheet, r1, c1, r2, c2):
         """(row, col, value) of the populated cells of a range, row by row; a pending
         formula cell is computed first (as get does)."""
-        cols = self._col_index.get(sheet) or self._cols(sheet)
-        get = self.values[sheet].get
-        demand = self.demand if self.pending is not None else None
-        M = _MISSING
-        if c1 == c2:
-            rows = cols.get(c1)
-            if rows:
-                for r in rows[bisect.bisect_left(rows, r1):bisect.bisect_right(rows, r2)]:
-                    k = (r, c1)
-                    v = get(k, M)
-                    if v is M:
-                        v = demand(sheet, k) if demand is not None else None
-                    yield r, c1, v
-            return
-        for k in self._cells_in(cols, r1, c1, r2, c2):
-            v = get(k, M)
-            if v is M:
-                v = demand(sheet, k) if demand is not None else None
+        keys = self._keys_in(sheet, r1, c1, r2, c2)
+        for k, v in zip(keys, self._read(sheet, keys)):
             yield k[0], k[1], v
 
     def values_in(self, sheet, r1, c1, r2, c2):
         """The values of populated(...), alone."""
+        return self._read(sheet, self._keys_in(sheet, r1, c1, r2, c2))
+
+    def _keys_in(self, sheet, r1, c1, r2, c2) -> list:
+        """The populated (row, col) of a range, row by row."""
         cols = self._col_index.get(sheet) or self._cols(sheet)
-        get = self.values[sheet].get
-        demand = self.demand if self.pending is not None else None
-        M = _MISSING
         if c1 == c2:
             rows = cols.get(c1)
-            keys = [(r, c1) for r in rows[bisect.bisect_left(rows, r1):
-                                          bisect.bisect_right(rows, r2)]] if rows else ()
-        else:
-            keys = self._cells_in(cols, r1, c1, r2, c2)
-        for k in keys:
-            v = get(k, M)
-            if v is M:
-                v = demand(sheet, k) if demand is not None else None
-            yield v
-
-    @staticmethod
-    def _cells_in(cols, r1, c1, r2, c2) -> list:
-        """The populated (row, col) of a range of several columns, row by row."""
+            if not rows:
+                return []
+            return [(r, c1) for r in rows[bisect.bisect_left(rows, r1):
+                                          bisect.bisect_right(rows, r2)]]
         cells = []
         for c in sorted(c for c in cols if c1 <= c <= c2):
             rows = cols[c]
@@ -148,6 +124,18 @@ class Book:
                 cells.append((r, c))
         cells.sort()
         return cells
+
+    def _read(self, sheet, keys):
+        """The value of each cell of ``keys`` (None when blank), a pending formula cell
+        computed on demand."""
+        get = self.values[sheet].get
+        demand = self.demand if self.pending is not None else None
+        M = _MISSING
+        for k in keys:
+            v = get(k, M)
+            if v is M:
+                v = demand(sheet, k) if demand is not None else None
+            yield v
 
     def formula_cells_in(self, sheet, r1, c1, r2, c2):
         cols = self._fcol_index.get(sheet)
