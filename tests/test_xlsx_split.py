@@ -103,3 +103,37 @@ def test_the_cell_limit_is_reached_at_the_same_part(paper_key_file, monkeypatch)
     monkeypatch.setattr(sheet_module, "MAX_CELLS", limit)
     reading = _same_both_ways(paper_key_file, monkeypatch)
     assert reading[0] == "error" and "too large" in reading[1]
+
+
+def test_a_slow_child_is_stopped_and_its_parts_read_here(paper_key_file, monkeypatch):
+    import time
+    me = os.getpid()
+    original = split._parse_each
+
+    def slow(z, items, read):
+        if os.getpid() != me:
+            time.sleep(30)
+        return original(z, items, read)
+    monkeypatch.setattr(split, "_parse_each", slow)
+    monkeypatch.setattr(split, "WAIT_S", 0.5)
+    started = time.monotonic()
+    assert _reading(paper_key_file, monkeypatch, 0) == \
+        _reading(paper_key_file, monkeypatch, 10**12)
+    assert time.monotonic() - started < 20
+
+
+def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
+    import threading
+    monkeypatch.setattr(split, "MIN_BYTES", 0)
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait)
+    other.start()
+    try:
+        assert not split._can_fork()
+        with zipfile.ZipFile(paper_key_file) as z:
+            parts = [("S", n) for n in z.namelist() if "worksheets/sheet" in n]
+            assert split._parse_ahead(z, paper_key_file, parts, None) == {}
+    finally:
+        stop.set()
+        other.join()
+    assert split._can_fork()

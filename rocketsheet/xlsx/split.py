@@ -20,6 +20,10 @@ from __future__ import annotations
 
 import os
 import pickle
+import select
+import signal
+import threading
+import time
 import zipfile
 from pathlib import Path
 
@@ -28,6 +32,9 @@ from .sheet import SheetData
 
 #: Worksheet parts (uncompressed) that are read by two processes when they hold this much.
 MIN_BYTES = 4_000_000
+#: How long this process waits for the child once its own parts are parsed (a backstop: the
+#: child's parts are about as big as its own, and a worker's time limit stops both).
+WAIT_S = 120.0
 
 
 def read_sheets(z: zipfile.ZipFile, path: Path, sheet_list, read) -> dict[str, SheetData]:
@@ -51,7 +58,7 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
     """(title, part) -> (SheetData, its cells) of the parts parsed without an error, in two
     processes when that is worth it; {} otherwise (everything is then read in order)."""
     sizes = {item: z.getinfo(item[1]).file_size for item in sheet_list}
-    if not hasattr(os, "fork") or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES:
+    if len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not _can_fork():
         return {}
     theirs, mine = _halves(sizes)
     if not theirs or not mine:
@@ -74,17 +81,44 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
         finally:
             os._exit(0)
     os.close(write_fd)
+    data = None
     try:
         parsed = _parse_each(z, mine, read)
-        with os.fdopen(read_fd, "rb") as f:
-            data = f.read()
+        data = _receive(read_fd, WAIT_S)
     finally:
+        os.close(read_fd)
+        if data is None:                       # interrupted, or too slow: stop it
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
         os.waitpid(pid, 0)
     try:
         parsed.update(pickle.loads(data))     # our own child's output, not the file's
     except Exception:                          # noqa: BLE001 - it died: read those in order
         pass
     return parsed
+
+
+def _can_fork() -> bool:
+    """Fork is there and this process runs one thread: a child forked while another thread
+    holds a lock (the import lock, say) could wait for it for ever."""
+    return hasattr(os, "fork") and threading.active_count() == 1
+
+
+def _receive(fd: int, wait_s: float) -> bytes | None:
+    """Everything the child writes until it closes the pipe; None if that takes longer
+    than ``wait_s`` (its parts are then read in order, here)."""
+    chunks = []
+    deadline = time.monotonic() + wait_s
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0 or not select.select([fd], [], [], left)[0]:
+            return None
+        chunk = os.read(fd, 1 << 20)
+        if not chunk:
+            return b"".join(chunks)
+        chunks.append(chunk)
 
 
 class _Positioned:
