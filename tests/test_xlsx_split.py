@@ -59,15 +59,20 @@ def test_the_child_parses_its_half(paper_key_file, monkeypatch):
     assert me in pids and len(pids) == 2               # this process and one child
 
 
-def test_a_child_that_dies_leaves_its_parts_to_be_read_in_order(paper_key_file, monkeypatch):
+def _in_the_child(monkeypatch, action) -> None:
+    """Make the forked child run ``action()`` before it parses its parts."""
     me = os.getpid()
     original = split._parse_each
 
-    def dying(z, items, read):
+    def parse_each(z, items, read):
         if os.getpid() != me:
-            os._exit(3)
+            action()
         return original(z, items, read)
-    monkeypatch.setattr(split, "_parse_each", dying)
+    monkeypatch.setattr(split, "_parse_each", parse_each)
+
+
+def test_a_child_that_dies_leaves_its_parts_to_be_read_in_order(paper_key_file, monkeypatch):
+    _in_the_child(monkeypatch, lambda: os._exit(3))
     assert _reading(paper_key_file, monkeypatch, 0) == \
         _reading(paper_key_file, monkeypatch, 10**12)
 
@@ -107,14 +112,7 @@ def test_the_cell_limit_is_reached_at_the_same_part(paper_key_file, monkeypatch)
 
 def test_a_slow_child_is_stopped_and_its_parts_read_here(paper_key_file, monkeypatch):
     import time
-    me = os.getpid()
-    original = split._parse_each
-
-    def slow(z, items, read):
-        if os.getpid() != me:
-            time.sleep(30)
-        return original(z, items, read)
-    monkeypatch.setattr(split, "_parse_each", slow)
+    _in_the_child(monkeypatch, lambda: time.sleep(30))
     monkeypatch.setattr(split, "WAIT_S", 0.5)
     started = time.monotonic()
     assert _reading(paper_key_file, monkeypatch, 0) == \

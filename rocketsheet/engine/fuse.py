@@ -53,6 +53,13 @@ _COMPARE = {
     ">=": "not ({a} < {b} and not {e})",
 }
 
+#: When a sum (difference) of two floats is snapped to 0: operands of opposite (the same)
+#: signs, as compile._fast_add and _fast_sub test them.
+_SNAPS = {
+    "+": "({a} < 0.0 < {b}) or ({b} < 0.0 < {a})",
+    "-": "({a} < 0.0 and {b} < 0.0) or ({a} > 0.0 and {b} > 0.0)",
+}
+
 _BAIL = "return slow(dr, dc)"
 
 
@@ -215,37 +222,28 @@ class _Gen:
             self.emit(d, f"{e} = {a} == {b} or excel_equal({a}, {b})")
             self.emit(d, f"{t} = " + _COMPARE[sym].format(a=a, b=b, e=e))
             return t, "bool"
-        if sym == "+":
-            self.emit(d, f"{t} = {a} + {b}")
-            self.emit(d, f"if (({a} < 0.0 < {b}) or ({b} < 0.0 < {a})) and "
-                         f"abs({t}) < abs({a}) * TOL:")
+        if sym in _SNAPS:                      # Excel's snap of a sum to 0, as _fast_add
+            self.emit(d, f"{t} = {a} {sym} {b}")
+            self.emit(d, f"if ({_SNAPS[sym].format(a=a, b=b)}) and abs({t}) < abs({a}) * TOL:")
             self.emit(d + 1, f"{t} = 0.0")
             self.emit(d, f"elif {t} - {t} != 0.0:")
             self.emit(d + 1, _BAIL)
-        elif sym == "-":
-            self.emit(d, f"{t} = {a} - {b}")
-            self.emit(d, f"if (({a} < 0.0 and {b} < 0.0) or ({a} > 0.0 and {b} > 0.0)) and "
-                         f"abs({t}) < abs({a}) * TOL:")
-            self.emit(d + 1, f"{t} = 0.0")
-            self.emit(d, f"elif {t} - {t} != 0.0:")
-            self.emit(d + 1, _BAIL)
-        elif sym == "*":
-            self.emit(d, f"{t} = {a} * {b}")
-            self.emit(d, f"if {t} - {t} != 0.0:")
-            self.emit(d + 1, _BAIL)
-        elif sym == "/":
-            self.emit(d, f"if {b} == 0.0:")
-            self.emit(d + 1, _BAIL)
-            self.emit(d, f"{t} = {a} / {b}")
-            self.emit(d, f"if {t} - {t} != 0.0:")
-            self.emit(d + 1, _BAIL)
+        elif sym in ("*", "/"):
+            if sym == "/":
+                self.bail_if(d, f"{b} == 0.0")
+            self.emit(d, f"{t} = {a} {sym} {b}")
+            self.bail_if(d, f"{t} - {t} != 0.0")      # not finite
         elif sym == "^":
             self.emit(d, f"{t} = power({a}, {b})")
-            self.emit(d, f"if type({t}) is not float:")
-            self.emit(d + 1, _BAIL)
+            self.bail_if(d, f"type({t}) is not float")
         else:                                  # "&" and anything else: the closures
             raise _NoFuse()
         return t, "float"
+
+    def bail_if(self, d: int, test: str) -> None:
+        """Statements at depth ``d`` returning the closures' value when ``test`` holds."""
+        self.emit(d, f"if {test}:")
+        self.emit(d + 1, _BAIL)
 
     def if_value(self, n, d):
         """IF as a float operand: both branches must be floats."""
@@ -283,8 +281,7 @@ class _Gen:
         fn = self.arg(spec.impl)
         t = self.temp()
         self.emit(d, f"{t} = {fn}({', '.join(vals)})")
-        self.emit(d, f"if type({t}) is not float:")
-        self.emit(d + 1, _BAIL)
+        self.bail_if(d, f"type({t}) is not float")
         return t, "float"
 
     def name(self, n, then) -> None:
@@ -324,6 +321,5 @@ class _Gen:
         self.emit(d, f"if {x} is M:")
         self.emit(d + 1, f"{x} = demand({sheet}, {key})")
         if check:
-            self.emit(d, f"if type({x}) is not float:")
-            self.emit(d + 1, _BAIL)
+            self.bail_if(d, f"type({x}) is not float")
         return x
