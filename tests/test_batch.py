@@ -368,3 +368,33 @@ def test_validate_refuses_a_fifo_without_blocking(tmp_path):
         r = run_cli("validate", str(tmp_path / name), "--timeout", "5", timeout=30)
         assert r.returncode == 2
         assert r.stderr == f"Error: {tmp_path / name} is a FIFO (named pipe), not a workbook file\n"
+
+
+def _sleep_then_ok(note, seconds):
+    import time
+    from rocketsheet.grading.worker import Outcome
+    time.sleep(seconds)
+    return Outcome("ok", 42)
+
+
+def test_a_result_sent_just_before_the_worker_exits_is_not_lost():
+    """The race behind 'stopped without a result: exit code 0': the pipe is found empty, then
+    the worker sends its result and exits, then the parent sees it dead. Here the pipe's
+    first poll waits for the worker to finish and still says 'nothing yet'."""
+    from rocketsheet.grading.worker import Job, wait_any
+    job = Job(_sleep_then_ok, (0.3,), label="race.xlsx", timeout_s=30, memory_mb=512)
+    real_poll, first = job.conn.poll, [True]
+
+    def poll_after_the_worker_is_done(*args):
+        if first[0]:
+            first[0] = False
+            job.proc.join(10)          # the worker sends, then exits, meanwhile
+            return False
+        return real_poll(*args)
+    job.conn.poll = poll_after_the_worker_is_done
+    out = None
+    while out is None:
+        out = job.poll()
+        if out is None:
+            wait_any([job], 0.05)
+    assert (out.kind, out.value) == ("ok", 42), out

@@ -172,6 +172,10 @@ class Job:
     def poll(self) -> Outcome | None:
         if self.outcome is not None:
             return self.outcome
+        # Whether the child is alive is asked before the pipe is read: a child that sends its
+        # result and exits between the two would otherwise be found dead with its result
+        # still unread ("stopped without a result: exit code 0").
+        alive = self.proc.is_alive()
         try:
             while self.conn.poll():
                 tag, value = self.conn.recv()
@@ -184,7 +188,7 @@ class Job:
                 return self._finish(value)
         except (EOFError, OSError):            # the child is gone without its result
             return self._finish(self._died())
-        if not self.proc.is_alive():
+        if not alive:
             return self._finish(self._died())
         if time.monotonic() - self.started > self.timeout_s:
             self.kill()
