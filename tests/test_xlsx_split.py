@@ -21,6 +21,13 @@ from rocketsheet.xlsx import split
 from rocketsheet.xlsx.reader import read_workbook
 
 
+@pytest.fixture(autouse=True)
+def _fork_allowed(monkeypatch):
+    """The split is taken even where another test left a thread running in this worker
+    (split._can_fork refuses then; test_no_fork_while_another_thread_runs checks that)."""
+    monkeypatch.setattr(split, "_can_fork", lambda: True)
+
+
 def _reading(path, monkeypatch, min_bytes):
     monkeypatch.setattr(split, "MIN_BYTES", min_bytes)
     try:
@@ -122,6 +129,7 @@ def test_a_slow_child_is_stopped_and_its_parts_read_here(paper_key_file, monkeyp
 
 def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
     import threading
+    monkeypatch.undo()                          # the real split._can_fork
     monkeypatch.setattr(split, "MIN_BYTES", 0)
     stop = threading.Event()
     other = threading.Thread(target=stop.wait)
@@ -134,4 +142,4 @@ def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
     finally:
         stop.set()
         other.join()
-    assert split._can_fork()
+    assert split._can_fork() == (threading.active_count() == 1)
