@@ -13,6 +13,8 @@ documented difference.
 from __future__ import annotations
 
 import random
+import re
+import zipfile
 from pathlib import Path
 
 from openpyxl import Workbook
@@ -252,4 +254,25 @@ def excel_grid(path: Path, seed: int = 7) -> tuple[Path, list[tuple[str, str, st
     calc.defined_names["Local"] = DefinedName("Local", attr_text="D!$A$12")
     calc2.defined_names["Local"] = DefinedName("Local", attr_text="D!$A$13")
     wb.save(path)
+    _exact_floats(path, "xl/worksheets/sheet1.xml", data)
     return path, cells
+
+
+def _exact_floats(path: Path, part: str, ws) -> None:
+    """Write every float of ``ws`` with all its digits. openpyxl writes 16 significant
+    digits, so 0.30000000000000004 would reach the file as 0.3 and 1.6500000000000008 as
+    1.650000000000001: the near-equal constants this grid is for."""
+    exact = {c.coordinate: repr(c.value) for row in ws.iter_rows() for c in row
+             if type(c.value) is float and "%.16g" % c.value != repr(c.value)}
+    with zipfile.ZipFile(path) as z:
+        items = [(i, z.read(i)) for i in z.infolist()]
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        for info, data in items:
+            if info.filename == part:
+                text = data.decode()
+                for ref, value in exact.items():
+                    text, n = re.subn(rf'(<c r="{ref}"[^>]*><v>)[^<]*(</v>)',
+                                      lambda m: m.group(1) + value + m.group(2), text)
+                    assert n == 1, ref
+                data = text.encode()
+            z.writestr(info, data)
