@@ -143,3 +143,36 @@ def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
         stop.set()
         other.join()
     assert split._can_fork() == (threading.active_count() == 1)
+
+
+def test_one_process_inside_a_busy_batch(paper_key_file, monkeypatch):
+    monkeypatch.setattr(split, "MIN_BYTES", 0)
+    with zipfile.ZipFile(paper_key_file) as z:
+        parts = [(f"S{i}", n) for i, n in enumerate(z.namelist()) if "worksheets/sheet" in n]
+        with split.one_process():
+            assert split._parse_ahead(z, paper_key_file, parts, None) == {}
+        with split.one_process(when=False):
+            assert split.ENABLED
+        assert split.ENABLED
+
+
+def test_grade_with_several_workers_reads_each_file_in_one_process(tmp_path, paper_key_file,
+                                                                   monkeypatch):
+    """grade_batch runs its workers inside split.one_process when more than one runs."""
+    from rocketsheet.grading import batch
+    seen = []
+    monkeypatch.setattr(batch.worker, "Job", _recording_job(seen, batch.worker.Job))
+    for name in ("a.xlsx", "b.xlsx"):
+        (tmp_path / name).write_bytes(paper_key_file.read_bytes())
+    batch.grade_batch([tmp_path], tmp_path / "grades.csv", jobs=2)
+    assert seen == [False, False]
+    seen.clear()
+    batch.grade_batch([tmp_path / "a.xlsx"], tmp_path / "one.csv", jobs=2)
+    assert seen == [True]
+
+
+def _recording_job(seen, job_class):
+    def job(*args, **kw):
+        seen.append(split.ENABLED)
+        return job_class(*args, **kw)
+    return job

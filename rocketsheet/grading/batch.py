@@ -27,6 +27,7 @@ from .. import __version__, safetext
 from ..atomic import replacing
 from ..errors import RocketsheetError
 from ..validate import Tolerances
+from ..xlsx import split
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
 from .collect import Item, collect
@@ -379,7 +380,8 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
     running: dict[int, worker.Job] = {}
     queue = list(todo)
     done = 0
-    with worker.stop_on_sigterm():
+    # several workers at once keep the cores busy: none of them reads in two processes
+    with worker.stop_on_sigterm(), split.one_process(jobs > 1 and len(todo) > 1):
         try:
             while queue or running:
                 while queue and len(running) < jobs:

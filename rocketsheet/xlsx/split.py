@@ -18,6 +18,7 @@ nothing but the pipe.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import pickle
 import select
@@ -32,6 +33,8 @@ from .sheet import SheetData
 
 #: Worksheet parts (uncompressed) that are read by two processes when they hold this much.
 MIN_BYTES = 4_000_000
+#: Whether a big workbook may be read by two processes (see one_process).
+ENABLED = True
 #: How long this process waits for the child once its own parts are parsed (a backstop: the
 #: child's parts are about as big as its own, and a worker's time limit stops both).
 WAIT_S = 120.0
@@ -58,7 +61,7 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
     """(title, part) -> (SheetData, its cells) of the parts parsed without an error, in two
     processes when that is worth it; {} otherwise (everything is then read in order)."""
     sizes = {item: z.getinfo(item[1]).file_size for item in sheet_list}
-    if len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not _can_fork():
+    if not ENABLED or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not _can_fork():
         return {}
     theirs, mine = _halves(sizes)
     if not theirs or not mine:
@@ -98,6 +101,20 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
     except Exception:                          # noqa: BLE001 - it died: read those in order
         pass
     return parsed
+
+
+@contextlib.contextmanager
+def one_process(when: bool = True):
+    """While inside, and ``when``, every workbook is read in one process: for a caller that
+    keeps every core busy already (grade's workers), where a child would only add its
+    pickling."""
+    global ENABLED
+    before = ENABLED
+    ENABLED = before and not when
+    try:
+        yield
+    finally:
+        ENABLED = before
 
 
 def _can_fork() -> bool:
