@@ -54,23 +54,13 @@ class Book:
 
     def get(self, sheet: str, r: int, c: int):
         """A cell's value (None when blank); a pending formula cell is computed first."""
-        vals = self.values[sheet]
-        v = vals.get((r, c), _MISSING)
-        if v is _MISSING:
-            pending = self.pending
-            if pending is None:
-                return None
-            cell = pending[sheet].pop((r, c), None)
-            if cell is None:
-                if (r, c) in vals:              # marked as being computed: a cycle
-                    raise Cycle([(sheet, r, c)])
-                return None
-            return self._compute(sheet, r, c, cell)
-        return v
+        v = self.values[sheet].get((r, c), _MISSING)
+        return self.demand(sheet, (r, c)) if v is _MISSING else v
 
     def demand(self, sheet: str, key: tuple):
         """get(sheet, *key) for a cell the caller just found missing from
-        ``self.values[sheet]`` (absent, or marked as being computed)."""
+        ``self.values[sheet]`` (absent, or marked as being computed): the one place a
+        pending formula cell is computed on demand."""
         pending = self.pending
         if pending is None:
             return None
@@ -80,20 +70,10 @@ class Book:
             if key in vals:                     # marked as being computed: a cycle
                 raise Cycle([(sheet, key[0], key[1])])
             return None
-        vals[key] = _MISSING                    # being computed (as _compute, inline)
+        vals[key] = _MISSING                    # being computed
         v = cell[0](cell[1], cell[2])
         if type(v) is not float:
             v = stored(v, (sheet,) + key, self.cell_name)
-        vals[key] = v
-        return v
-
-    def _compute(self, sheet, r, c, cell):
-        vals = self.values[sheet]
-        key = (r, c)
-        vals[key] = _MISSING                     # being computed
-        v = cell[0](cell[1], cell[2])
-        if type(v) is not float:
-            v = stored(v, (sheet, r, c), self.cell_name)
         vals[key] = v
         return v
 
@@ -174,25 +154,17 @@ def evaluate_on_demand(book: Book, cells: dict, cell_name, sequence=None) -> dic
     book.pending = {t: dict(cs) for t, cs in cells.items()}
     book.cell_name = cell_name
     try:
+        demand = book.demand
         if sequence is None:
             for sheet, pend in book.pending.items():
-                vals = book.values[sheet]
-                pop = pend.pop
                 for key in list(pend):
-                    cell = pop(key, None)
-                    if cell is None:
-                        continue
-                    vals[key] = _MISSING         # being computed
-                    v = cell[0](cell[1], cell[2])
-                    if type(v) is not float:
-                        v = stored(v, (sheet,) + key, cell_name)
-                    vals[key] = v
+                    if key in pend:              # not yet computed on demand
+                        demand(sheet, key)
         else:
             pending = book.pending
             for sheet, r, c in sequence:
-                cell = pending[sheet].pop((r, c), None)
-                if cell is not None:
-                    book._compute(sheet, r, c, cell)
+                if (r, c) in pending[sheet]:
+                    demand(sheet, (r, c))
     finally:
         book.pending = None
     return book.values
