@@ -182,9 +182,7 @@ class _Gen:
         if k == "ref":
             return self.fetch(n, d, check=True), "float"
         if k == "name":
-            out = []
-            self.name(n, lambda tree: out.append(self.value(tree, d)))
-            return out[0]
+            return self.name(n, lambda tree: self.value(tree, d))
         if k == "op":
             return self.binary(n[1], n[2], n[3], d)
         if k == "chain":
@@ -284,7 +282,8 @@ class _Gen:
         self.bail_if(d, f"type({t}) is not float")
         return t, "float"
 
-    def name(self, n, then) -> None:
+    def name(self, n, then):
+        """``then(tree)`` of the tree a defined name stands for (as Compiler.name finds it)."""
         _, name, qualifier = n
         c = self.compiler
         if (name, qualifier) in self.seen:
@@ -294,7 +293,7 @@ class _Gen:
             raise _NoFuse()
         self.seen.append((name, qualifier))
         try:
-            then(tree)
+            return then(tree)
         finally:
             self.seen.pop()
 
