@@ -48,6 +48,16 @@ def sheet_for(ctx, sheet_layout, title_words: tuple, avoid=()) -> str | None:
     return None
 
 
+def no_sheet(rep, part: str, slots, first: str, rest: str) -> None:
+    """The part's sheet was not found: one failing check per (name, weight) of ``slots``.
+    The first says ``first`` (what was looked for); the others say ``rest`` and are marked
+    as wrong only because of it."""
+    for i, (name, weight) in enumerate(slots):
+        c = rep.add(name, None, None, None, None, False, rest if i else first, category=part,
+                    part=part, weight=weight)
+        c.downstream = i > 0
+
+
 def read_inputs(ctx, sheet, sheet_layout, base, extra: dict | None = None,
                 needed=("total_impulse_ns", "burn_time_s", "rest_mass_kg"), roles=None):
     """(Inputs or None, found cells, missing labels) as the sheet holds them: cells found by

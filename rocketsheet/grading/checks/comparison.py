@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ... import layout
 from .. import formula, rubric
-from .common import sheet_for
+from .common import no_sheet, sheet_for
 
 PART = "comparison"
 TITLE = "Comparison"
@@ -21,12 +21,9 @@ def check(ctx, base) -> None:
                                   "summary", "results", "resumen"))
     rows = layout.COMPARISON_ROWS
     if sheet is None:
-        for i, (label, name, *_) in enumerate(rows):
-            c = rep.add(f"{TITLE}: {label}", None, None, None, None, False,
-                        "no Comparison sheet found: looked for a sheet named Comparison "
-                        "(Table 2)." if i == 0 else "not checked: no Comparison sheet.",
-                        category=PART, part=PART, weight=W)
-            c.downstream = i > 0
+        no_sheet(rep, PART, [(f"{TITLE}: {label}", W) for label, *_ in rows],
+                 "no Comparison sheet found: looked for a sheet named Comparison (Table 2).",
+                 "not checked: no Comparison sheet.")
         return
     sd = ctx.wb.sheets[sheet]
     parts = {"Apogee_Simplified": "simplified", "Apogee_Numerical": "numerical",

@@ -17,7 +17,7 @@ from ...fieldlog import column_stats
 from .. import formula, rubric
 from ..locate import words
 from ..report import is_num
-from .common import sheet_for
+from .common import no_sheet, sheet_for
 
 PART = "fieldlog"
 TITLE = "Field Log"
@@ -43,12 +43,10 @@ def check(ctx, base) -> None:
     slots = [(key, label, unit, stat, attr) for key, label, unit in LOG_COLUMNS
              for stat, _, attr in layout.FIELD_LOG_STATS]
     if sheet is None:
-        for i, (key, label, unit, stat, attr) in enumerate(slots):
-            c = rep.add(f"{TITLE}: {label} {stat.lower()}", None, None, None, None, False,
-                        "no Field Log sheet found: looked for a sheet named Field Log and the "
-                        "defined names FieldLog_*." if i == 0 else "not checked: no Field Log.",
-                        category=PART, part=PART, weight=W)
-            c.downstream = i > 0
+        no_sheet(rep, PART, [(f"{TITLE}: {label} {stat.lower()}", W)
+                             for key, label, unit, stat, attr in slots],
+                 "no Field Log sheet found: looked for a sheet named Field Log and the defined "
+                 "names FieldLog_*.", "not checked: no Field Log.")
         return
     sd = ctx.wb.sheets[sheet]
     by_formula = _stat_cells(ctx, sheet)
@@ -58,19 +56,13 @@ def check(ctx, base) -> None:
             f = None
         if f is None and (key, attr) in by_formula:
             f, values = by_formula[(key, attr)]
-            expected = getattr(column_stats(values), attr)
-            if isinstance(expected, float) and not math.isfinite(expected):
-                expected = None
-            ctx.check_value(PART, TITLE, f"{label} {stat.lower()}", f,
-                            float(expected) if expected is not None else None,
-                            "" if attr == "count" else unit, weight=W)
-            continue
-        if f is None:
+        elif f is None:
             rep.add(f"{TITLE}: {label} {stat.lower()}", sheet, None, None, None, False,
                     f"{label} {stat.lower()}: not found (looked for the defined name "
                     f"{layout.field_log_name(key, attr)}).", category=PART, part=PART, weight=W)
             continue
-        values = _data(ctx, sheet, sd, f)
+        else:
+            values = _data(ctx, sheet, sd, f)
         expected = getattr(column_stats(values), attr)
         if isinstance(expected, float) and not math.isfinite(expected):
             expected = None

@@ -8,7 +8,7 @@ import re
 from ... import layout, solver
 from .. import formula, rubric
 from .simplified import _by_value, mark_downstream
-from .common import given_as_input, read_inputs, sheet_for
+from .common import given_as_input, no_sheet, read_inputs, sheet_for
 
 PART = "fm"
 TITLE = "Fehskens-Malewicki"
@@ -25,13 +25,12 @@ def check(ctx, base) -> None:
         sheet = s_sheet
     results = [c for c in L.results() if c.result]
     if sheet is None:
-        for i, c in enumerate(results):
-            x = rep.add(f"{TITLE}: {c.label}", None, None, None, None, False,
-                        "no Fehskens-Malewicki sheet found: looked for the defined names of "
-                        "the template and a sheet named Fehskens-Malewicki." if i == 0 else
-                        "not checked: no Fehskens-Malewicki sheet.", category=PART, part=PART,
-                        weight=W["apogee"] if c.key == "apogee" else W["result"])
-            x.downstream = i > 0
+        no_sheet(rep, PART, [(f"{TITLE}: {c.label}",
+                              W["apogee"] if c.key == "apogee" else W["result"])
+                             for c in results],
+                 "no Fehskens-Malewicki sheet found: looked for the defined names of the "
+                 "template and a sheet named Fehskens-Malewicki.",
+                 "not checked: no Fehskens-Malewicki sheet.")
         rep.add(f"{TITLE}: inputs", None, None, None, None, False, "not checked: no sheet.",
                 category=PART, part=PART, weight=W["inputs"]).downstream = True
         return

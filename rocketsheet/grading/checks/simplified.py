@@ -15,7 +15,7 @@ from ...units import MPH_PER_MPS_FIGURE22
 from .. import formula, rubric
 from ..context import link
 from ..report import fmt
-from .common import given_as_input, read_inputs, sheet_for
+from .common import given_as_input, no_sheet, read_inputs, sheet_for
 
 PART = "simplified"
 TITLE = "Simplified"
@@ -56,14 +56,12 @@ def check(ctx, base) -> None:
     if sheet is None:
         sheet = _by_content(ctx, base)
     if sheet is None:
-        for i, c in enumerate(results):
-            x = rep.add(f"{TITLE}: {c.eq + ' ' if c.eq else ''}{c.label}", None, None, None,
-                        None, False, "no Simplified sheet found: looked for the defined names "
-                        "of the template, a sheet named Simplified, and the labels of Figure 22"
-                        " (Burnout mass, Vmax, Sb, Sc, St, S)." if i == 0 else
-                        "not checked: no Simplified sheet.", category=PART, part=PART,
-                        weight=W["apogee"] if c.key == "s" else W["result"])
-            x.downstream = i > 0
+        no_sheet(rep, PART, [(f"{TITLE}: {c.eq + ' ' if c.eq else ''}{c.label}",
+                              W["apogee"] if c.key == "s" else W["result"])
+                             for c in results],
+                 "no Simplified sheet found: looked for the defined names of the template, a "
+                 "sheet named Simplified, and the labels of Figure 22 (Burnout mass, Vmax, Sb, "
+                 "Sc, St, S).", "not checked: no Simplified sheet.")
         rep.add(f"{TITLE}: inputs", None, None, None, None, False,
                 "not checked: no Simplified sheet.", category=PART, part=PART,
                 weight=W["inputs"]).downstream = True
