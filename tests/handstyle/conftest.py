@@ -23,18 +23,17 @@ if str(HERE) not in sys.path:
 from hs_cli import run_cli_in_process, validate_cmd  # noqa: E402
 
 
-def _soffice() -> str | None:
-    return shutil.which("soffice") or shutil.which("libreoffice")
-
-
 def build_and_validate(out: Path, cases) -> dict:
     """Write ``cases`` into ``out``, re-save the LibreOffice ones when LibreOffice is present,
     validate each; return {case id: (meta, CompletedProcess | None)} (None: not validated)."""
     import generate
-    import hs_libreoffice as lo
+    from rocketsheet.libreoffice import LibreOfficeMissing, convert_many, soffice
 
     metas = generate.write(out, cases)
-    exe = _soffice()
+    try:
+        exe = soffice()
+    except LibreOfficeMissing:
+        exe = None
     lo_files = [out / m["file"] for m in metas if m["lo_resave"]]
     resaved = set()
     if lo_files and exe:
@@ -44,7 +43,9 @@ def build_and_validate(out: Path, cases) -> dict:
         for f in lo_files:
             shutil.move(f, src / f.name)
             moved.append(src / f.name)
-        lo.convert(exe, moved, out)
+        # re-saved by LibreOffice as a team's copy would be, under the file's own name
+        for f, saved in zip(moved, convert_many(moved, src / "saved")):
+            shutil.move(saved, out / f.name)
         resaved = {f.name for f in lo_files}
     elif lo_files and os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
         pytest.fail("LibreOffice (soffice) is required here but is not installed")
