@@ -129,23 +129,25 @@ def first_rows_to_try(p: Inputs) -> int:
     return int(min(rows, 16_384))
 
 
-def _rows_to_apogee(first_negative_row, p: Inputs, margin_s: float) -> int:
-    """Rows to the first negative speed plus ``margin_s``; ``first_negative_row(rows)`` flies
-    that many rows (-1: no negative speed)."""
-    rows = first_rows_to_try(p)
+def rows_to_apogee(first_negative_row, dt_s: float, margin_s: float, start: int) -> int:
+    """Rows to the first negative speed plus ``margin_s``: ``first_negative_row(rows)`` flies
+    that many rows of a scheme (-1: no negative speed; it may raise for a flight that cannot
+    get there), first ``start`` rows, then four times as many until one holds it."""
+    rows = start
     while True:
         i = first_negative_row(rows)
         if i >= 0:
-            return i + 1 + int(math.ceil(margin_s / p.dt_s))
+            return i + 1 + int(math.ceil(margin_s / dt_s))
         if rows >= MAX_ROWS:
             raise ValueError("the flight does not reach apogee within "
-                             f"{MAX_ROWS} rows of dt = {p.dt_s:g} s")
+                             f"{MAX_ROWS} rows of dt = {dt_s:g} s")
         rows = min(rows * 4, MAX_ROWS)
 
 
 def numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
     """Rows the table needs: to the first negative speed, plus ``margin_s`` of margin."""
-    return _rows_to_apogee(lambda rows: numerical(p, rows).first_negative_row, p, margin_s)
+    return rows_to_apogee(lambda rows: numerical(p, rows).first_negative_row, p.dt_s, margin_s,
+                          first_rows_to_try(p))
 
 
 def numerical(p: Inputs, rows: int | None = None, *, mass_drop: str = "burnout",
@@ -267,7 +269,7 @@ def web_numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
     def first_negative(rows):
         neg = np.flatnonzero(web_numerical(p, rows).speed_mps < 0)
         return int(neg[0]) if neg.size else -1
-    return _rows_to_apogee(first_negative, p, margin_s)
+    return rows_to_apogee(first_negative, p.dt_s, margin_s, first_rows_to_try(p))
 
 
 def web_numerical(p: Inputs, rows: int | None = None) -> WebNumericalResult:

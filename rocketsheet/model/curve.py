@@ -32,10 +32,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import Inputs
+from ..solver import rows_to_apogee
 from ..units import FT_PER_M
 from .motors import Motor
 
-MAX_ROWS = 5_000_000
 
 
 def motor_inputs(p: Inputs, motor: Motor) -> Inputs:
@@ -170,17 +170,15 @@ def _fly(p: Inputs, t, thrust, impulse, mass, motor: Motor, drag_sign: float,
 
 def curve_rows_needed(p: Inputs, motor: Motor, margin_s: float = 1.0) -> int:
     """Rows the curve table needs: to the first negative speed, plus ``margin_s``."""
-    rows = max(64, int(math.ceil(motor.burn_time_s / p.dt_s)) + 2)
-    while True:
+    def first_negative(rows):
         r = curve_numerical(p, motor, rows)
-        if r.first_negative_row >= 0:
-            return r.first_negative_row + 1 + int(math.ceil(margin_s / p.dt_s))
-        if r.height_m.max() <= 0 and r.time_s[-1] > motor.burn_time_s:
+        if r.first_negative_row < 0 and r.height_m.max() <= 0 and \
+                r.time_s[-1] > motor.burn_time_s:
             raise ValueError(f"the rocket never leaves the pad: the {motor.name} curve never "
                              f"exceeds its weight {p.launch_mass_kg * p.g_mps2:.4g} N")
-        if rows >= MAX_ROWS:
-            raise ValueError(f"the flight does not reach apogee within {MAX_ROWS} rows")
-        rows = min(rows * 4, MAX_ROWS)
+        return r.first_negative_row
+    return rows_to_apogee(first_negative, p.dt_s, margin_s,
+                          max(64, int(math.ceil(motor.burn_time_s / p.dt_s)) + 2))
 
 
 # ----------------------------------------------------------------------------------------
