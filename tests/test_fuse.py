@@ -144,7 +144,9 @@ def test_factory_limit_leaves_closures(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("text", ["=A1&B1", "=SUM(A1:A3)", "=IFERROR(A1/B1,0)",
-                                  "=INDIRECT(\"A1\")", "=A1:A3", "=" + "+".join(["A1"] * 60)])
+                                  "=INDIRECT(\"A1\")", "=A1:A3", "=" + "+".join(["A1"] * 60),
+                                  "=TEXT(A1,\"0.0\")", "=INDEX(A1:A3,1)", "=CELL(\"row\",A1)",
+                                  "=OFFSET(A1,0,1)*2", "=ROUND(A1,1)&\"x\""])
 def test_not_fused(tmp_path, text):
     wb = Workbook()
     ws = wb.active

@@ -36,9 +36,6 @@ _FACTORIES: dict = {}
 _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _MISSING,
             "power": power, "excel_equal": excel_equal, "TOL": EXCEL_EQ_TOL}
 
-#: Function names compiled with more than their arguments (see Compiler.call).
-_SPECIAL = {"CELL", "TEXT", "INDEX", "OFFSET", "INDIRECT"}
-
 #: Functions of references whose body takes a one-cell reference holding a number as it
 #: takes that number (functions.numbers): with float arguments they are called as they are.
 #: A blank or text cell, or a range, is not a float and is left to the closures.
@@ -260,9 +257,11 @@ class _Gen:
 
     def call(self, n, d):
         """A function of number arguments (not lazy, volatile or context-bound), or one of
-        _AGGREGATES over single numbers."""
+        _AGGREGATES over single numbers. That excludes every function Compiler.call
+        compiles with more than its arguments: CELL, INDIRECT and OFFSET (volatile or
+        context-bound), TEXT and INDEX (arguments that are not numbers)."""
         name, args = n[1], n[2]
-        if name in OUTSIDE or name in _SPECIAL or name == ":":
+        if name in OUTSIDE or name == ":":    # never called; the range operator
             raise _NoFuse()
         spec = find(name)
         if spec is None or not spec.accepts(len(args)) or spec.lazy or spec.volatile or \

@@ -406,7 +406,7 @@ def by_headers(wb: WorkbookData, sheet: str, kind: str = "numerical",
         if filled:
             data.append(r)
             gap = 0
-        elif any(isinstance(sd.constants.get((r, c)), str) for c in cols.values()):
+        elif any(isinstance(constants.get((r, c)), str) for c in table_cols):
             break
         else:
             gap += 1
