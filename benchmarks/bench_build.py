@@ -32,7 +32,7 @@ def _whole_process(cmd: list[str], runs: int) -> float:
 
 
 def _steps(dt: float, out: Path) -> dict[str, float]:
-    from rocketsheet.presets import resolve_scenario
+    from rocketsheet.model.presets import resolve_scenario
     from rocketsheet.sheets.builder import build_workbook
     from rocketsheet.sheets.values import workbook_values
     from rocketsheet.xlsx.cache import write_cached_values

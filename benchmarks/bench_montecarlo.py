@@ -20,7 +20,7 @@ import numpy as np
 
 from rocketsheet.model.flights import FlightModel, monte_carlo
 from rocketsheet.model.motors import load_motor
-from rocketsheet.presets import load_preset
+from rocketsheet.model.presets import load_preset
 
 
 def _median_time(fn, runs: int) -> tuple[float, object]:

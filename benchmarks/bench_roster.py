@@ -15,7 +15,7 @@ from pathlib import Path
 
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.grading.roster import build_roster, parse_roster
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 
 
 def main() -> None:

@@ -24,7 +24,7 @@ from typing import Any
 
 import click
 
-from .params import THRUST_CUTOFFS, Inputs
+from .model.params import THRUST_CUTOFFS, Inputs
 
 EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -67,7 +67,7 @@ def input_options(*, skip: tuple[str, ...] = ()):
 
 
 def _scenario(preset, config, overrides):
-    from .presets import PresetError, resolve_scenario
+    from .model.presets import PresetError, resolve_scenario
     try:
         return resolve_scenario(preset, config, {k: v for k, v in overrides.items()
                                                  if v is not None})
@@ -96,8 +96,8 @@ def cli() -> None:
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
     """Print a Table 2 style comparison of every method's apogee."""
-    from . import report
-    from .compare import solve_all
+    from .model import report
+    from .model.compare import solve_all
     overrides = _split_overrides(kwargs)
     for bt in burn_times:
         if not bt > 0:
@@ -120,7 +120,7 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
             per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
         except (RocketsheetError, ValueError) as e:
             raise _fail(str(e)) from None
-    from . import report_flights
+    from .model import report_flights
     if as_json:
         out = report_flights.add_motor_to_solve_json(report.solve_json(columns), motor,
                                                      per_column)
@@ -522,10 +522,10 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
     """The model against the flights of Table 1, with residuals.
 
     Predicted beside measured for each launch, the residuals and their statistics."""
-    from . import report_flights
+    from .model import report_flights
     from .errors import RocketsheetError
     from .model import flights as fl
-    from .presets import load_preset
+    from .model.presets import load_preset
     if cd_range and not cd_range[0] <= cd_range[1]:
         raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
     try:
@@ -547,7 +547,7 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
 @cli.command()
 def presets():
     """List the presets shipped in templates/."""
-    from .presets import list_presets
+    from .model.presets import list_presets
     for kind in ("scenarios", "engines", "rockets", "payloads"):
         click.echo(f"{kind}: {', '.join(list_presets(kind))}")
 
@@ -555,7 +555,7 @@ def presets():
 @cli.command()
 def inputs():
     """List every input with its option, unit, default and meaning."""
-    from .presets import input_defaults
+    from .model.presets import input_defaults
     click.echo(input_defaults())
 
 

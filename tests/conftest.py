@@ -50,7 +50,7 @@ def paper_key_file(tmp_path_factory) -> Path:
     """The paper's answer key (dt = 0.05 s), built once per session (per xdist worker). Do not
     change it: take a copy with ``copy_into``."""
     from rocketsheet.builder import build_workbook, write_workbook
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     return write_workbook(build_workbook(paper_scenario()),
                           tmp_path_factory.mktemp("paper-key") / "key.xlsx")
 
@@ -59,7 +59,7 @@ def paper_key_file(tmp_path_factory) -> Path:
 def paper_template_file(tmp_path_factory) -> Path:
     """The paper's student template, built once per session; take a copy with ``copy_into``."""
     from rocketsheet.builder import build_workbook, write_workbook
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     return write_workbook(build_workbook(paper_scenario(), student=True),
                           tmp_path_factory.mktemp("paper-template") / "student.xlsx")
 

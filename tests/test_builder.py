@@ -14,7 +14,7 @@ from rocketsheet import layout
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.errors import OutputExists
 from rocketsheet.evaluate import evaluate
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from rocketsheet.workbook import read_workbook
 
 
@@ -195,7 +195,7 @@ def test_table_runs_past_apogee_with_margin(key_values):
 
 def test_before_cutoff_build(tmp_path):
     """--thrust-cutoff before writes t < Bt formulas: the paper's max speed 45.684 m/s."""
-    from rocketsheet.params import Scenario
+    from rocketsheet.model.params import Scenario
     p = paper_scenario().numerical.replace(thrust_cutoff="before")
     path = write_workbook(build_workbook(Scenario.uniform("x", p)), tmp_path / "b.xlsx")
     ev = evaluate(read_workbook(path), "fast")

@@ -16,7 +16,7 @@ from openpyxl import Workbook, load_workbook
 from conftest import copy_into
 
 from rocketsheet.builder import build_workbook, write_workbook
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from rocketsheet.sheets.values import FormulaSubsetError, compute, parse
 from rocketsheet.xlsx.cache import write_cached_values, xml_value
 

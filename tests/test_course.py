@@ -24,7 +24,7 @@ from course_files import SECRET, patch_zip, roster_text
 from rocketsheet.grading import feedback, integrity, lms, similarity
 from rocketsheet.grading.roster import RosterError, build_roster, parse_roster
 from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 
 BASE = paper_scenario()
 

@@ -43,7 +43,7 @@ def test_exit_codes_documented():
 
 
 def test_every_input_has_an_option():
-    from rocketsheet.params import Inputs
+    from rocketsheet.model.params import Inputs
     r = CliRunner().invoke(cli, ["build", "--help"])
     for _name, opt, _unit, _doc in Inputs.describe():
         assert f"--{opt}" in r.output, opt

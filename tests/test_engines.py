@@ -21,7 +21,7 @@ from randomgrid import random_grid, random_grids
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate, evaluate_fast, evaluate_formulas
 from rocketsheet.fastcalc import XlErr, excel_equal
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from rocketsheet.workbook import read_workbook
 
 
@@ -169,7 +169,7 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
     code = ("import sys\nfrom rocketsheet.evaluate import evaluate\n"
             "from rocketsheet.workbook import read_workbook\n"
             "from rocketsheet.builder import build_workbook, write_workbook\n"
-            "from rocketsheet.presets import paper_scenario\nimport tempfile, os\n"
+            "from rocketsheet.model.presets import paper_scenario\nimport tempfile, os\n"
             "d = tempfile.mkdtemp()\np = write_workbook(build_workbook(paper_scenario()),"
             " os.path.join(d, 'k.xlsx'))\nevaluate(read_workbook(p))\n"
             "print(sorted(m for m in sys.modules if m.startswith('formulas.functions.')))")

@@ -12,7 +12,7 @@ from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.grading import feedback
 from rocketsheet.grading.submission import check_submission, submission_json
 from rocketsheet.model.motors import load_motor
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from test_validate_motor import _apogee, _curve
 
 

@@ -11,7 +11,7 @@ import pytest
 
 from conftest import run_cli
 from rocketsheet.model.flights import FlightModel, compare, monte_carlo
-from rocketsheet.presets import load_preset
+from rocketsheet.model.presets import load_preset
 
 
 def _flights(*args, cwd=None):
@@ -155,7 +155,7 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     from rocketsheet.libreoffice import recalculated_values
     from rocketsheet.model.curve import curve_numerical, motor_inputs
     from rocketsheet.model.motors import load_motor
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     from rocketsheet.sheets import flights as fs
     from rocketsheet.sheets import motor as ms
     motor = load_motor("Estes_D12")
@@ -214,7 +214,7 @@ def test_model_modules_import_neither_openpyxl_nor_formulas_nor_click():
 def test_student_template_with_a_motor():
     from rocketsheet.builder import build_workbook
     from rocketsheet.model.motors import load_motor
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     from rocketsheet.sheets import flights as fs
     from rocketsheet.sheets import motor as ms
     wb = build_workbook(paper_scenario(), student=True, motor=load_motor("Estes_D12"))

@@ -10,12 +10,13 @@ import math
 import pytest
 
 from conftest import copy_into
-from rocketsheet import layout, solver
+from rocketsheet import layout
+from rocketsheet.model import solver
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate
 from rocketsheet.fastcalc import XlErr
 from rocketsheet.libreoffice import convert_many, values_of
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from rocketsheet.workbook import read_workbook
 
 pytestmark = pytest.mark.libreoffice

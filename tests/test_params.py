@@ -6,9 +6,9 @@ import dataclasses
 
 import pytest
 
-from rocketsheet.params import Inputs, InvalidInputs
-from rocketsheet.presets import PresetError, list_presets, load_config, load_preset, \
-    paper_scenario, resolve_scenario
+from rocketsheet.model.params import Inputs, InvalidInputs
+from rocketsheet.model.presets import (PresetError, list_presets, load_config, load_preset,
+                                       paper_scenario, resolve_scenario)
 
 
 @pytest.mark.parametrize("changes, message", [
@@ -70,7 +70,7 @@ def test_presets_are_package_data():
 
 
 def test_engine_presets_state_their_source():
-    from rocketsheet.presets import _templates
+    from rocketsheet.model.presets import _templates
     for kind in ("engines", "rockets", "payloads", "scenarios"):
         for name in list_presets(kind):
             text = (_templates() / kind / f"{name}.toml").read_text()
@@ -105,7 +105,7 @@ def test_overrides_and_config(tmp_path):
 
 def test_field_log_keeps_every_value_and_flag():
     """Table 1: 27 launches; flags C (launch 7), S (15), P (12, total time), '?' and 'n/a'."""
-    from rocketsheet.fieldlog import field_log_stats, read_field_log
+    from rocketsheet.model.fieldlog import field_log_stats, read_field_log
     log = read_field_log()
     assert len(log) == 27
     by = {ln.sequence: ln for ln in log}

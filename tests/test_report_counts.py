@@ -6,7 +6,7 @@ import re
 
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.grading import validate
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 
 
 def test_empty_table_is_reported_as_not_programmed(tmp_path):

@@ -15,7 +15,7 @@ from conftest import copy_into
 from rocketsheet import cli as cli_module
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.grading import DEFAULT_WEIGHTS, Rubric, load_rubric, parse_parts, validate
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 
 #: the sheets of each part, as the key names them
 SHEETS = {"simplified": "Simplified", "numerical": "Numerical", "fieldlog": "Field Log",

@@ -9,9 +9,9 @@ import sys
 import pytest
 
 from conftest import shown
-from rocketsheet import solver
-from rocketsheet.presets import load_preset
-from rocketsheet.units import MPH_PER_MPS_FIGURE22
+from rocketsheet.model import solver
+from rocketsheet.model.presets import load_preset
+from rocketsheet.model.units import MPH_PER_MPS_FIGURE22
 
 
 @pytest.fixture(scope="module")
@@ -206,7 +206,8 @@ def test_figure31_apogee_and_derived(fig31):
 
 
 def test_solver_imports_neither_openpyxl_nor_formulas():
-    code = ("import sys, rocketsheet.solver, rocketsheet.compare, rocketsheet.presets;"
+    code = ("import sys, rocketsheet.model.solver, rocketsheet.model.compare, "
+            "rocketsheet.model.presets;"
             "print(sorted(m for m in ('openpyxl', 'formulas') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -11,7 +11,7 @@ from conftest import copy_into, run_cli
 from handmade import team_workbook
 from rocketsheet import layout
 from rocketsheet.builder import build_workbook, write_workbook
-from rocketsheet.presets import paper_scenario
+from rocketsheet.model.presets import paper_scenario
 from rocketsheet.grading import Rubric
 from rocketsheet.validate import validate as _validate
 

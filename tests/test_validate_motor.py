@@ -93,7 +93,7 @@ def key(tmp_path_factory):
     test_motor_key_passes_with_score_100)."""
     from rocketsheet.builder import build_workbook, write_workbook
     from rocketsheet.model.motors import load_motor
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     tmp = tmp_path_factory.mktemp("motor")
     whole = write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")),
                            tmp / "whole.xlsx")
@@ -326,7 +326,7 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
 def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
     """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
     from rocketsheet.builder import build_workbook, write_workbook
-    from rocketsheet.presets import paper_scenario
+    from rocketsheet.model.presets import paper_scenario
     path = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
     rep = validate(path, rubric=NUMERICAL_ONLY)
     assert rep.passed and round(rep.apogee_expected_m, 3) == 114.283

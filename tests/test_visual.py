@@ -16,7 +16,7 @@ from render import page_texts, render, sheet_of  # noqa: E402
 
 from rocketsheet import layout  # noqa: E402
 from rocketsheet.builder import build_workbook, write_workbook  # noqa: E402
-from rocketsheet.presets import paper_scenario  # noqa: E402
+from rocketsheet.model.presets import paper_scenario  # noqa: E402
 
 pytestmark = pytest.mark.libreoffice
 

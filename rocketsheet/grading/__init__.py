@@ -16,7 +16,7 @@ from pathlib import Path
 
 
 from ..evaluate import EvaluationError, evaluate
-from ..params import Inputs
+from ..model.params import Inputs
 from ..workbook import WorkbookData, read_workbook
 from .report import (ABS_TOL, REL_TOL, SCHEME_REL_TOL, Check, InputWarning, Report,
                      Tolerances, fmt, validation_json, validation_text)

@@ -304,7 +304,8 @@ def _write_atomic(output: Path, rows: list[dict]) -> None:
 
 def _warm_up() -> None:
     """Import what every worker needs once, before forking, so no child pays for it."""
-    from .. import evaluate, solver, validate  # noqa: F401
+    from .. import evaluate, validate  # noqa: F401
+    from ..model import solver  # noqa: F401
     evaluate.parse("=IF(A1<=B1,SUM(C1:C2),0)")
 
 

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import solver
-from ..params import Inputs, InvalidInputs
-from ..units import FT_PER_M, MPH_PER_MPS
+from ..model import solver
+from ..model.params import Inputs, InvalidInputs
+from ..model.units import FT_PER_M, MPH_PER_MPS
 from .report import fmt, is_num
 
 #: How close a mistake's prediction must be to the found value to name it.

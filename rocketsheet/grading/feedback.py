@@ -3,7 +3,7 @@ summary page for the instructor.
 
 Pages are self-contained: inline CSS, inline SVG charts drawn by the small writer here (no
 plotting dependency), no scripts, no network (a Content-Security-Policy forbids fetching
-anything). They render from the ``validate --json`` dict (``rocketsheet.report.
+anything). They render from the ``validate --json`` dict (``rocketsheet.grading.report.
 validation_json``) plus the optional ``course`` extras of :mod:`.submission`; missing keys are
 treated as absent. Every string a student controls is escaped before it reaches the page.
 """

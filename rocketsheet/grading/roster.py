@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import RocketsheetError
-from ..params import Inputs, InvalidInputs, Scenario
+from ..model.params import Inputs, InvalidInputs, Scenario
 from . import integrity
 
 #: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.

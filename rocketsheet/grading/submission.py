@@ -14,8 +14,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from .. import solver
-from ..params import Inputs, InvalidInputs
+from ..model import solver
+from ..model.params import Inputs, InvalidInputs
 from . import integrity
 from .roster import Roster, Team, team_from_name
 
@@ -240,7 +240,7 @@ def fingerprint(wb) -> dict:
 
 def measured_apogee_m(rocket_id: str) -> float | None:
     """Mean apogee of the field log's launches of one rocket (Table 1), m; None if none."""
-    from ..fieldlog import read_field_log
+    from ..model.fieldlog import read_field_log
     if not rocket_id:
         return None
     hits = [ln.values["apogee_m"] for ln in read_field_log()

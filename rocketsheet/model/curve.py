@@ -31,9 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import Inputs
-from ..solver import rows_to_apogee
-from ..units import FT_PER_M
+from .params import Inputs
+from .solver import rows_to_apogee
+from .units import FT_PER_M
 from .motors import Motor
 
 
@@ -331,7 +331,7 @@ def compare_motor(p: Inputs, motor: Motor) -> tuple[MotorColumn, MotorColumn, Mo
     """Constant thrust with ``p``'s impulse and burn time; constant thrust with the motor's
     impulse, burn time and propellant; and the curve itself. Each by the numerical scheme at
     ``p.dt_s`` and converged."""
-    from .. import solver
+    from . import solver
     q = motor_inputs(p, motor)
     out = []
     for label, inputs in ((f"constant, I {p.total_impulse_ns:g} N*s", p),

@@ -11,7 +11,7 @@ Models:
   mass mo while burning and mb = mo - mp after, drag k V^2) solved exactly. For that physics
   the Fehskens-Malewicki closed form with thrusting mass m = mo is the exact solution (it is
   what the numerical sheet converges to as dt -> 0; a test checks it against the converged
-  RK4 of :func:`rocketsheet.solver.converged`).
+  RK4 of :func:`rocketsheet.model.solver.converged`).
 * ``fm``: the appendix's Fehskens-Malewicki equations, thrusting mass m = mo - mp/2.
 * a thrust curve (``motor``): the curve stretched in time to the launch's thrust time, its
   impulse kept, integrated to convergence (:func:`rocketsheet.model.curve.curve_flights`).
@@ -29,8 +29,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..fieldlog import Launch, field_log_stats, read_field_log
-from ..params import Inputs
+from .fieldlog import Launch, field_log_stats, read_field_log
+from .params import Inputs
 from .curve import curve_flights
 from .motors import Motor
 

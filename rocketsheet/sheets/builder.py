@@ -17,10 +17,11 @@ from typing import Callable
 
 from openpyxl import Workbook
 
-from .. import __version__, solver
+from .. import __version__
+from ..model import solver
 from ..atomic import user_file_mode
 from ..errors import OutputExists, RocketsheetError
-from ..params import Inputs, Scenario
+from ..model.params import Inputs, Scenario
 from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from ..xlsx.cache import write_cached_values
 from . import layout, style

@@ -6,7 +6,7 @@ from __future__ import annotations
 from openpyxl.styles import Alignment
 from openpyxl.workbook.defined_name import DefinedName
 
-from ..params import Scenario
+from ..model.params import Scenario
 from . import charts, layout, style
 from .fieldlog_sheet import field_log_position
 from .methods import abs_ref

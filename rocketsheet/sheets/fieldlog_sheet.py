@@ -7,8 +7,8 @@ from openpyxl.styles import Alignment
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 
-from ..fieldlog import COLUMNS as LOG_COLUMNS
-from ..fieldlog import read_field_log
+from ..model.fieldlog import COLUMNS as LOG_COLUMNS
+from ..model.fieldlog import read_field_log
 from . import charts, layout, style
 from .layout import field_log_name
 

@@ -21,7 +21,7 @@ from openpyxl.styles import Alignment
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 
-from ..params import Inputs
+from ..model.params import Inputs
 from . import charts, layout, style
 
 TITLE = "Flights"
@@ -197,7 +197,7 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
     Styles and print setup of :mod:`rocketsheet.sheets.style`: inputs and Table 1's data blue
     on a pale blue boxed fill; the inputs and statistics on a page of their own, then the table
     (its header row and launch column repeated), and the chart in a print range of its own."""
-    from ..fieldlog import read_field_log
+    from ..model.fieldlog import read_field_log
     ws = wb.create_sheet(TITLE)
     ws["A1"] = "Flights: the model against the launches of Table 1"
     ws["A2"] = ("Inputs are blue on a pale blue boxed cell. Each row: Fehskens-Malewicki closed "
@@ -373,7 +373,7 @@ def _chart(ws, first: int, last: int, anchor: str):
 def reference_values(p: Inputs, cd: float | None = None) -> dict[str, float]:
     """What the Flights sheet must show, by cell address, from ``rocketsheet flights``'s own
     computation (model ``numerical``, the sheet's default f = 0)."""
-    from ..fieldlog import read_field_log
+    from ..model.fieldlog import read_field_log
     from ..model.flights import FlightModel, compare
     cmp = compare(FlightModel(p), p.drag_coefficient if cd is None else cd)
     rows = launch_rows(read_field_log())

@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..units import M_PER_FT, MPS_PER_MPH
+from ..model.units import M_PER_FT, MPS_PER_MPH
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
-from ..params import Inputs
+from ..model.params import Inputs
 from . import charts, layout, style
 
 #: Charts of each sheet with a table: (column key, title, y axis title).

@@ -26,7 +26,7 @@ from . import layout
 from .layout import Column, SheetLayout, Table, _in, _out
 from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_needed, motor_inputs
 from ..model.motors import Motor
-from ..params import Inputs, Scenario
+from ..model.params import Inputs, Scenario
 
 #: Defined names of the curve table's three columns.
 CURVE_NAMES = ("CurveTime", "CurveThrust", "CurveImpulse")

@@ -71,7 +71,7 @@ def main() -> None:
         book, out = Path(sys.argv[1]), Path(sys.argv[2] if len(sys.argv) > 2 else ".")
     else:
         from rocketsheet.builder import build_workbook, write_workbook
-        from rocketsheet.presets import paper_scenario
+        from rocketsheet.model.presets import paper_scenario
         tmp = Path(tempfile.mkdtemp())
         book = write_workbook(build_workbook(paper_scenario()), tmp / "rocketsheet.xlsx")
         out = HERE

@@ -7,7 +7,7 @@ import math
 import re
 
 from ... import layout
-from ...params import InvalidInputs
+from ...model.params import InvalidInputs
 from ..locate import Found, words
 from ..report import is_num
 

@@ -12,8 +12,8 @@ import math
 import re
 
 from ... import layout
-from ...fieldlog import COLUMNS as LOG_COLUMNS
-from ...fieldlog import column_stats
+from ...model.fieldlog import COLUMNS as LOG_COLUMNS
+from ...model.fieldlog import column_stats
 from .. import formula, rubric
 from ..locate import words
 from ..report import is_num

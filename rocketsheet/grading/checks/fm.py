@@ -5,7 +5,8 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from ... import layout, solver
+from ... import layout
+from ...model import solver
 from .. import formula, rubric
 from .simplified import _by_value, mark_downstream
 from .common import given_as_input, no_sheet, read_inputs, sheet_for

@@ -28,10 +28,10 @@ from itertools import repeat
 
 import numpy as np
 
-from ... import solver
+from ...model import solver
 from ...fastcalc import XlErr
 from ...model.curve import curve_numerical
-from ...params import InvalidInputs
+from ...model.params import InvalidInputs
 from .. import formula, rubric
 from ..context import link
 from ..diagnose import match_mistake, numerical_mistakes

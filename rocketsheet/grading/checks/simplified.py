@@ -10,8 +10,9 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from ... import layout, solver
-from ...units import MPH_PER_MPS_FIGURE22
+from ... import layout
+from ...model import solver
+from ...model.units import MPH_PER_MPS_FIGURE22
 from .. import formula, rubric
 from ..context import link
 from ..report import fmt

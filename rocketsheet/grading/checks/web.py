@@ -7,7 +7,8 @@ import dataclasses
 
 import numpy as np
 
-from ... import layout, solver
+from ... import layout
+from ...model import solver
 from .. import rubric
 from ..report import fmt
 from .common import given_as_input, read_inputs

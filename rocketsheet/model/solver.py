@@ -1,7 +1,7 @@
 """The reference solver: every method of the paper in NumPy.
 
 This module imports neither openpyxl nor formulas. Each method is one function that takes
-:class:`~rocketsheet.params.Inputs` and returns a frozen result dataclass; the time-stepped
+:class:`~rocketsheet.model.params.Inputs` and returns a frozen result dataclass; the time-stepped
 methods return one array per column of their sheet.
 
 The numerical scheme (Figures 23-26), stated once here and followed row for row by the

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from .model.flights import QUANTITIES, CdFit, Comparison, MonteCarlo
+from .flights import QUANTITIES, CdFit, Comparison, MonteCarlo
 
 
 def _num(x):

@@ -106,17 +106,3 @@ def solve_table(columns: list[tuple[float | None, MethodResults]]) -> str:
                      f"{res.discretisation_error_m:+.4f} m against the converged "
                      f"{res.converged.apogee_m:.4f} m")
     return "\n".join(lines)
-
-
-# ------------------------------------------------------------------------------------------
-# Validation reports: moved to rocketsheet.grading.report (re-exported here)
-
-
-def validation_json(rep, weights=None, expected: bool = True) -> dict:
-    from .grading.report import validation_json as f
-    return f(rep, weights, expected)
-
-
-def validation_text(rep, weights=None, expected: bool = True) -> str:
-    from .grading.report import validation_text as f
-    return f(rep, weights, expected)

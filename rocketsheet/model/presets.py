@@ -38,7 +38,7 @@ def _templates():
     try:
         return resources.files("rocketsheet.templates")
     except ModuleNotFoundError:
-        return Path(__file__).resolve().parent.parent / "templates"
+        return Path(__file__).resolve().parents[2] / "templates"
 
 
 def _load_toml_text(text: str, where: str) -> dict[str, Any]:
