@@ -161,7 +161,7 @@ def student_style(path: Path, dt: float, end_s: float = 6.0, functions: bool = F
 
 
 def lo_profile(folder: Path) -> str:
-    from rocketsheet.libreoffice import _RECALC_ALWAYS
+    from rocketsheet.xlsx.libreoffice import _RECALC_ALWAYS
     user = folder / "lo-profile" / "user"
     user.mkdir(parents=True, exist_ok=True)
     (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)

@@ -4,7 +4,7 @@ Exit codes: 0 success (and, for validate, every check passed); 1 a validated wor
 failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated;
 3 an internal error (an exception inside rocketsheet itself while checking a file).
 
-Every line printed here passes through rocketsheet.safetext (no escape sequences or control
+Every line printed here passes through rocketsheet.xlsx.safetext (no escape sequences or control
 characters from a student's file reach the terminal).
 """
 
@@ -31,14 +31,14 @@ EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_INTERNAL = 0, 1, 2, 3
 
 def _fail(message: str, code: int = EXIT_UNUSABLE) -> "click.exceptions.Exit":
     """One line on stderr (control characters removed, length capped) and exit code 2."""
-    from .safetext import terminal
+    from .xlsx.safetext import terminal
     click.echo(f"Error: {terminal(message, 1000)}", err=True)
     return click.exceptions.Exit(code)
 
 
 def _echo(text: str) -> None:
     """Print text we laid out, which may quote a student's strings: no control characters."""
-    from .safetext import terminal_block
+    from .xlsx.safetext import terminal_block
     click.echo(terminal_block(text))
 
 
@@ -468,7 +468,7 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
     Exit code 0: done; 2: the file cannot be read or evaluated, or a bad option.
     """
     from pathlib import Path
-    from .engine import calc as C
+    from .xlsx import calc as C
     from .engine.core import EvaluationError
     from .errors import RocketsheetError
     from .workbook import read_workbook

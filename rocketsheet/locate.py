@@ -3,6 +3,6 @@
 
 from .grading.locate import Found, Labels, normalise, words
 from .grading.table import FoundTable, locate_table
-from .refs import cell_ref
+from .engine.address import cell_ref
 
 __all__ = ["Found", "FoundTable", "Labels", "normalise", "words", "cell_ref", "locate_table"]

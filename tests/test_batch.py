@@ -20,7 +20,7 @@ import pytest
 
 from batchcorpus import DYING, HUGE_NAME_CHARS, SKIPPED, make_corpus
 from handmade import team_workbook
-from rocketsheet import safetext
+from rocketsheet.xlsx import safetext
 
 #: Runs the CLI with rocketsheet.grading.validate (the one validator every path calls: grade,
 #: validate, the course checks) wrapped so that some files make the worker

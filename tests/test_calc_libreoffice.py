@@ -53,7 +53,7 @@ def _same(ours, lo) -> bool:
 def test_calc_agrees_with_libreoffice(soffice, tmp_path):
     from openpyxl import load_workbook
 
-    from rocketsheet.libreoffice import convert
+    from rocketsheet.xlsx.libreoffice import convert
     path, cells = excel_grid(tmp_path / "grid.xlsx")
     lo_book = load_workbook(convert(path, tmp_path / "lo", "xlsx"), data_only=True)
     r = run_cli("calc", str(path), "--json")

@@ -216,7 +216,7 @@ def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path,
     cached values agree with our recomputed ones. (Random grids without booleans: LibreOffice
     treats TRUE and FALSE as numbers. Error codes may differ: LN(-1) is #NUM! in Excel and
     here, #VALUE! in LibreOffice's xlsx export; both are errors.)"""
-    from rocketsheet.libreoffice import convert_many
+    from rocketsheet.xlsx.libreoffice import convert_many
     srcs = [copy_into(paper_key_file, tmp_path, "k.xlsx"),
             team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
             *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]

@@ -152,7 +152,7 @@ def _close(a, b, rel=1e-9):
 @pytest.mark.slow
 def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     from rocketsheet.builder import build_workbook, write_workbook
-    from rocketsheet.libreoffice import recalculated_values
+    from rocketsheet.xlsx.libreoffice import recalculated_values
     from rocketsheet.model.curve import curve_numerical, motor_inputs
     from rocketsheet.model.motors import load_motor
     from rocketsheet.model.presets import paper_scenario

@@ -23,7 +23,7 @@ DATA = [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303, 1299]
 def calc(formula: str, cells: dict | None = None, names: dict | None = None,
          local: dict | None = None):
     """Evaluate one formula in S!Z100 over ``cells`` ({"A1": value, "B2": "=formula"})."""
-    from rocketsheet.refs import parse_ref
+    from rocketsheet.engine.address import parse_ref
     sd = SheetData("S")
     for ref, v in (cells or {}).items():
         key = parse_ref(ref)

@@ -119,7 +119,7 @@ def test_xlsm_is_graded_and_macros_never_run(tmp_path):
 
 @pytest.mark.libreoffice
 def test_ods_is_read_after_conversion_when_asked(soffice, tmp_path):
-    from rocketsheet.libreoffice import convert
+    from rocketsheet.xlsx.libreoffice import convert
     ods = convert(team_workbook(tmp_path / "team.xlsx"), tmp_path, "ods")
     r = measured("validate", str(ods))
     _assert_one_line_error(r, "--convert-ods")

@@ -15,7 +15,7 @@ from rocketsheet.model import solver
 from rocketsheet.builder import build_workbook, write_workbook
 from rocketsheet.evaluate import evaluate
 from rocketsheet.fastcalc import XlErr
-from rocketsheet.libreoffice import convert_many, values_of
+from rocketsheet.xlsx.libreoffice import convert_many, values_of
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.workbook import read_workbook
 

@@ -451,7 +451,7 @@ def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(soffice, tmp_path)
     """FORECAST and OFFSET as LibreOffice computes them: the fast engine's thrust and height
     columns of the hand-made sheet within 1e-9."""
     from rocketsheet.evaluate import evaluate
-    from rocketsheet.libreoffice import recalculated_values
+    from rocketsheet.xlsx.libreoffice import recalculated_values
     from rocketsheet.workbook import read_workbook
     path = _forecast_workbook(tmp_path / "team.xlsx")
     lo = recalculated_values(path, tmp_path / "lo")["Flight"]

@@ -37,7 +37,7 @@ CHART_WORDS = {  # each chart's title and axis titles: all on one page
 def printed(soffice, poppler, tmp_path_factory):
     """(xlsx, pdf) of the key and of the template on US Letter, of the key on A4, and of the
     key flown on the Estes D12 thrust curve (``build --motor``) on Letter."""
-    from rocketsheet.libreoffice import convert_many
+    from rocketsheet.xlsx.libreoffice import convert_many
     from rocketsheet.model.motors import load_motor
     from rocketsheet.sheets import style
     d = tmp_path_factory.mktemp("print")

@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from itertools import repeat
 
-from ..refs import cell_ref, col_index
+from .address import cell_ref, col_index
 from . import guard, reference
 from .compile import Compiler, range_at
 from .names import Names

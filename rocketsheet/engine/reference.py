@@ -15,7 +15,7 @@ from __future__ import annotations
 import gc
 import re
 
-from ..refs import col_index
+from .address import col_index
 from . import parse as P
 from .values import REF, VALUE, Range, XlErr
 

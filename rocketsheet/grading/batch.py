@@ -23,8 +23,9 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import __version__, safetext
-from ..atomic import replacing
+from .. import __version__
+from ..xlsx import safetext
+from ..xlsx.atomic import replacing
 from ..errors import RocketsheetError
 from ..validate import Tolerances
 from ..xlsx import split
@@ -106,7 +107,7 @@ def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Toleran
 def _check_ods(p: Path, engine: str, tol: Tolerances, rubric=None):
     import zipfile
 
-    from .. import libreoffice
+    from ..xlsx import libreoffice
     from ..errors import UnreadableWorkbook
     from .. import grading
     from ..xlsx.limits import MAX_UNCOMPRESSED_BYTES, _check_path

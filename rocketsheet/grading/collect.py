@@ -17,7 +17,7 @@ import stat
 from dataclasses import dataclass
 from pathlib import Path
 
-from .. import safetext
+from ..xlsx import safetext
 from ..xlsx.limits import file_kind
 
 #: What a folder contributes: every regular file but hidden ones and lock files (~$...).

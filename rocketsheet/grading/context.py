@@ -41,7 +41,7 @@ class Context:
         sheet, _, ref = origin.partition("!")
         if sheet not in self.wb.sheets:
             return out
-        from ..refs import parse_ref
+        from ..engine.address import parse_ref
         try:
             r, c = parse_ref(ref)
         except ValueError:

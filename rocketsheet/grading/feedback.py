@@ -14,7 +14,7 @@ import math
 import re
 from collections import Counter
 
-from .. import safetext
+from ..xlsx import safetext
 from .rubric import PART_TITLES
 
 #: Marks our pages; an existing file without it is never overwritten.

@@ -11,7 +11,7 @@ import functools
 import re
 from dataclasses import dataclass
 
-from ..refs import cell_ref, col_index
+from ..engine.address import cell_ref, col_index
 from ..workbook import WorkbookData, resolve_name
 
 _STRING = re.compile(r'"(?:[^"]|"")*"')
@@ -163,7 +163,7 @@ def shifted(text: str, row: int, col: int, to_row: int, to_col: int | None = Non
     to_col = col if to_col is None else to_col
     dr, dc = to_row - row, to_col - col
     parts = re.split(r'("(?:[^"]|"")*")', text)
-    from ..refs import col_letter
+    from ..engine.address import col_letter
 
     def sub(m):
         ca, cl, ra, rw = m.groups()

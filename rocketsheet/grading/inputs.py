@@ -505,7 +505,7 @@ class Curve:
 
     @property
     def where(self) -> str:
-        from ..refs import cell_ref
+        from ..engine.address import cell_ref
         (s, r1, c1), (_, r2, c2) = self.time_cells[0], self.time_cells[-1]
         (_, r3, c3), (_, r4, c4) = self.thrust_cells[0], self.thrust_cells[-1]
         return (f"{s}!{cell_ref(r1, c1)}:{cell_ref(r2, c2)} (time) and "
@@ -682,7 +682,7 @@ def _curve_from(ctx, sheet: str, table, todo: list, in_table: set) -> Curve | No
         return (v[0], pos, v[2]) if v[1] == "col" else (v[0], v[2], pos)
     problem, at = "", None
     if drops:
-        from ..refs import cell_ref
+        from ..engine.address import cell_ref
         i = drops[0]
         at = cell(tv, pts[i][0])
         problem = (f"the thrust curve's times do not increase: {at[0]}!{cell_ref(at[1], at[2])} "

@@ -190,7 +190,7 @@ def gradescope_results(report: dict, visibility: str = "visible", no_expected: b
 
 
 def write_json_atomic(path: str | Path, data: dict) -> Path:
-    from ..atomic import replacing
+    from ..xlsx.atomic import replacing
     path = Path(path)
     (path.parent if str(path.parent) else Path(".")).mkdir(parents=True, exist_ok=True)
     with replacing(path, ".results-", ".json.part", perms=0o644, encoding="utf-8") as f:

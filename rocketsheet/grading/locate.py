@@ -17,7 +17,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from ..refs import cell_ref
+from ..engine.address import cell_ref
 from ..workbook import SheetData, WorkbookData, resolve_name
 
 _GREEK = {"ρ": "rho", "Δ": "delta ", "δ": "delta ", "μ": "mu", "π": "pi", "θ": "theta",

@@ -239,7 +239,8 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
     warnings, the part scores, then the passed checks in brief."""
     from collections import Counter
 
-    from ..safetext import terminal as t   # student strings: one line, no control characters
+    # student strings: one line, no control characters
+    from ..xlsx.safetext import terminal as t
     failed = rep.failed
     roots = rep.mistakes()
     name = t(rep.path.name)

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from itertools import combinations
 from pathlib import Path
 
-from ..safetext import csv_field
+from ..xlsx.safetext import csv_field
 
 #: A remainder this small (items) is not evidence of anything.
 MIN_ITEMS = 3
@@ -161,7 +161,7 @@ def check_similar_target(path: str | Path) -> None:
 
 def write_similar_csv(path: str | Path, pairs: list[Pair]) -> Path:
     """similar.csv: one row per pair; never replaces a file that is not a similar.csv of ours."""
-    from ..atomic import replacing
+    from ..xlsx.atomic import replacing
     path = Path(path)
     check_similar_target(path)
     with replacing(path, ".similar-", ".csv.part", newline="", encoding="utf-8") as f:

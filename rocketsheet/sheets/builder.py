@@ -19,7 +19,7 @@ from openpyxl import Workbook
 
 from .. import __version__
 from ..model import solver
-from ..atomic import user_file_mode
+from ..xlsx.atomic import user_file_mode
 from ..errors import OutputExists, RocketsheetError
 from ..model.params import Inputs, Scenario
 from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES

@@ -73,7 +73,7 @@ class Table:
         return self.header_row + 1
 
     def col_letter(self, key: str) -> str:
-        from ..refs import col_index, col_letter
+        from ..engine.address import col_index, col_letter
         i = [c.key for c in self.columns].index(key)
         return col_letter(col_index(self.first_col) + i)
 

@@ -16,7 +16,7 @@ from ..engine.core import evaluate_fast
 from ..engine.parse import FormulaError
 from ..engine.parse import parse as _engine_parse
 from ..engine.values import Unsupported
-from ..refs import cell_ref
+from ..engine.address import cell_ref
 from ..xlsx.reader import SheetData, WorkbookData
 
 #: The path of a workbook that exists only in memory (nothing is ever opened by that name).

@@ -18,7 +18,7 @@ from pathlib import Path
 from xml.parsers import expat
 from xml.sax.saxutils import escape
 
-from ..refs import col_index
+from ..engine.address import col_index
 
 
 #: A formula cell as openpyxl writes it, with its empty value.

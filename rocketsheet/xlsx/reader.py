@@ -15,7 +15,7 @@ from pathlib import Path
 from xml.parsers import expat
 
 from ..errors import UnreadableWorkbook
-from ..refs import col_index
+from ..engine.address import col_index
 from .limits import (MAX_CELLS, MAX_COMPRESSION_RATIO, MAX_FILE_BYTES,  # noqa: F401
                      MAX_UNCOMPRESSED_BYTES, MAX_ZIP_ENTRIES, OLE_MAGIC, _check_path,
                      check_zip, sniff)

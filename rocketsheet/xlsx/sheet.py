@@ -14,7 +14,7 @@ from pathlib import Path
 from xml.parsers import expat
 
 from ..errors import UnreadableWorkbook
-from ..refs import cell_ref, col_index
+from ..engine.address import cell_ref, col_index
 from .limits import MAX_CELLS
 
 

@@ -41,7 +41,7 @@ def render(workbook: Path, outdir: Path, dpi: int = 80, pdf: Path | None = None)
     made here when not given)."""
     from openpyxl import load_workbook
 
-    from rocketsheet.libreoffice import convert
+    from rocketsheet.xlsx.libreoffice import convert
     if not shutil.which("pdftoppm"):
         raise SystemExit("pdftoppm is missing (Debian: apt-get install poppler-utils)")
     outdir.mkdir(parents=True, exist_ok=True)

@@ -89,7 +89,7 @@ def type_(v):
 def cell(ctx, info, ref=None):
     """CELL("row"|"col"|"address"|"contents", ref); anything else (the file name, the
     format) is #VALUE! and reported by the compiler."""
-    from ...refs import cell_ref
+    from ..address import cell_ref
     info = info.lower()
     if ref is None:
         r, c = ctx.row, ctx.col

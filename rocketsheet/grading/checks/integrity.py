@@ -6,7 +6,7 @@ recomputed values are what is graded), a grader may give ``integrity`` a weight.
 
 from __future__ import annotations
 
-from ...refs import cell_ref
+from ...engine.address import cell_ref
 from ..report import fmt, is_num
 
 PART = "integrity"

@@ -241,7 +241,7 @@ class _Numerical(SummaryChecks):
                      "values were used for them.")
         elif self.curve is not None and self.curve.problem:
             s_, r_, c_ = self.curve.problem_cell
-            from ...refs import cell_ref
+            from ...engine.address import cell_ref
             msg = self.curve.problem[0].upper() + self.curve.problem[1:] + "."
             self.add("inputs", f"{title}: thrust curve", s_, cell_ref(r_, c_), None,
                      self.ctx.ev.get(s_, r_, c_), False, msg, diagnosis=msg)
@@ -569,7 +569,7 @@ class _Numerical(SummaryChecks):
     def span(self, key):
         t = self.t
         c = t.columns[key]
-        from ...refs import cell_ref
+        from ...engine.address import cell_ref
         return f"{cell_ref(t.rows[0], c)}:{cell_ref(t.rows[-1], c)}"
 
     @staticmethod
@@ -748,7 +748,7 @@ class _Numerical(SummaryChecks):
     def hardcoded(self):
         t, sd = self.t, self.ctx.wb.sheets[self.t.sheet]
         typed, formulas_n = [], 0
-        from ...refs import cell_ref
+        from ...engine.address import cell_ref
         for key, col in t.columns.items():
             if key in ("step",):
                 continue
@@ -781,7 +781,7 @@ class _Numerical(SummaryChecks):
                      None, None, False, "the table has no speeds: not programmed yet.")
             return
         last = t.rows[-1]
-        from ...refs import cell_ref
+        from ...engine.address import cell_ref
         at = cell_ref(last, t.columns["speed"])
         if need is None or len(t.rows) + self.off >= need:
             # long enough for the reference flight. Judged on the length alone, not on the
@@ -827,7 +827,7 @@ SI_OF = {"diameter": "m", "mp": "kg", "m0": "kg", "mb": "kg", "rest": "kg", "pay
 
 
 def _rc(ref):
-    from ...refs import parse_ref
+    from ...engine.address import parse_ref
     return parse_ref(ref)
 
 

@@ -18,12 +18,12 @@ import tempfile
 import zipfile
 from pathlib import Path
 
+from ..engine.address import cell_ref, col_index
+from ..engine.core import evaluate
+from ..engine.values import XlErr, number_text
 from ..errors import OutputExists, RocketsheetError
-from ..refs import cell_ref, col_index
-from ..safetext import FORMULA_START, terminal
-from ..xlsx.cache import sheet_parts
-from .core import evaluate
-from .values import XlErr, number_text
+from .cache import sheet_parts
+from .safetext import FORMULA_START, terminal
 
 
 class SheetNotFound(RocketsheetError):
