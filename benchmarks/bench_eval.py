@@ -201,8 +201,8 @@ def main() -> None:
             books.append(("student, POWER IFERROR ROUNDUP STDEV.S &, dt = 0.01",
                           student_style(work / "functions_dt0.01.xlsx", dt, functions=True),
                           dt))
-    from rocketsheet.evaluate import evaluate
-    from rocketsheet.workbook import read_workbook
+    from rocketsheet.engine.core import evaluate
+    from rocketsheet.xlsx.reader import read_workbook
     rows = []
     if args.only:
         books = [b for b in books if args.only in b[0]]

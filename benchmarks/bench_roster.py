@@ -13,7 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading.roster import build_roster, parse_roster
 from rocketsheet.model.presets import paper_scenario
 

@@ -159,7 +159,7 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     With --roster: one student template per team (and with --key one answer key), each
     stamped with the team id and an integrity token.
     """
-    from .builder import build_workbook, write_workbook
+    from .sheets.builder import build_workbook, write_workbook
     from .errors import RocketsheetError
     scenario = _scenario(preset, config, _split_overrides(kwargs))
     motor = None
@@ -206,7 +206,7 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
 
 
 def tolerance_options(func):
-    from .validate import ABS_TOL, REL_TOL, SCHEME_REL_TOL
+    from .grading.report import ABS_TOL, REL_TOL, SCHEME_REL_TOL
     func = click.option("--scheme-tol", type=click.FloatRange(0, 1), default=SCHEME_REL_TOL,
                         show_default=True,
                         help="Apogee tolerance (fraction) for the paper teams' scheme "
@@ -312,7 +312,7 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
     """
     from .grading.batch import validate_isolated
     from .grading.report import validation_json, validation_text
-    from .validate import Tolerances
+    from .grading.report import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
     rubric = _rubric(parts, weights)
     if roster:   # course: against the team's own inputs and token (rocketsheet/grading/)
@@ -387,7 +387,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
 
     from .errors import RocketsheetError
     from .grading.batch import GradeError, grade_batch
-    from .validate import Tolerances
+    from .grading.report import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
     rubric = _rubric(parts, weights)
     # -- course: roster, feedback, Gradescope, LMS, copies (rocketsheet/grading/) ----------
@@ -471,7 +471,7 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
     from .xlsx import calc as C
     from .engine.core import EvaluationError
     from .errors import RocketsheetError
-    from .workbook import read_workbook
+    from .xlsx.reader import read_workbook
     if as_json and as_csv:
         raise _fail("give --json or --csv, not both")
     try:

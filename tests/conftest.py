@@ -49,7 +49,7 @@ def poppler() -> None:
 def paper_key_file(tmp_path_factory) -> Path:
     """The paper's answer key (dt = 0.05 s), built once per session (per xdist worker). Do not
     change it: take a copy with ``copy_into``."""
-    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.model.presets import paper_scenario
     return write_workbook(build_workbook(paper_scenario()),
                           tmp_path_factory.mktemp("paper-key") / "key.xlsx")
@@ -58,7 +58,7 @@ def paper_key_file(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def paper_template_file(tmp_path_factory) -> Path:
     """The paper's student template, built once per session; take a copy with ``copy_into``."""
-    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.model.presets import paper_scenario
     return write_workbook(build_workbook(paper_scenario(), student=True),
                           tmp_path_factory.mktemp("paper-template") / "student.xlsx")

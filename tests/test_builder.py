@@ -10,12 +10,12 @@ import pytest
 from openpyxl import load_workbook
 
 from conftest import copy_into, run_cli, shown
-from rocketsheet import layout
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets import layout
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.errors import OutputExists
-from rocketsheet.evaluate import evaluate
+from rocketsheet.engine.core import evaluate
 from rocketsheet.model.presets import paper_scenario
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 
 @pytest.fixture(scope="module")
@@ -305,7 +305,7 @@ def test_build_and_solve_do_not_import_formulas():
 
 
 def test_build_refuses_a_table_validate_would_refuse(tmp_path):
-    """--dt 1e-5 would write over 2 000 000 cells (validate's limit, workbook.MAX_CELLS):
+    """--dt 1e-5 would write over 2 000 000 cells (validate's limit, xlsx.limits.MAX_CELLS):
     refused at once with the limit and a usable --dt, and nothing written."""
     import time
     t = time.monotonic()

@@ -15,7 +15,7 @@ from openpyxl import Workbook, load_workbook
 
 from conftest import copy_into
 
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.sheets.values import FormulaSubsetError, compute, parse
 from rocketsheet.xlsx.cache import write_cached_values, xml_value
@@ -111,7 +111,7 @@ def test_defined_names_and_ascending_match():
 def test_template_result_cells_stay_empty(tmp_path, paper_template_file):
     path = copy_into(paper_template_file, tmp_path, "s.xlsx")
     wb = load_workbook(path, data_only=True)
-    from rocketsheet import layout
+    from rocketsheet.sheets import layout
     for sheet in layout.SHEETS:
         for c in sheet.results():
             assert wb[sheet.title][c.ref].value is None, (sheet.title, c.ref)
@@ -121,7 +121,7 @@ def test_validator_reports_a_stale_cache_on_our_own_file(key_path, tmp_path):
     """Our cached values agree with the recomputed ones; an edited one is reported."""
     import shutil
 
-    from rocketsheet.validate import validate
+    from rocketsheet.grading import validate
     rep = validate(key_path)
     cached = [c for c in rep.checks if c.name == "cached values"]
     assert cached and cached[0].passed, cached

@@ -18,11 +18,11 @@ import hostile
 from conftest import copy_into
 from handmade import team_workbook
 from randomgrid import random_grid, random_grids
-from rocketsheet.builder import build_workbook, write_workbook
-from rocketsheet.evaluate import evaluate, evaluate_fast, evaluate_formulas
-from rocketsheet.fastcalc import XlErr, excel_equal
+from rocketsheet.sheets.builder import build_workbook, write_workbook
+from rocketsheet.engine.core import evaluate, evaluate_fast
+from rocketsheet.engine.values import XlErr, excel_equal
 from rocketsheet.model.presets import paper_scenario
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 
 def assert_same(path, overflow_ok: bool = False):
@@ -31,7 +31,7 @@ def assert_same(path, overflow_ok: bool = False):
     OverflowError); only that pair of errors is then accepted."""
     wb = read_workbook(path)
     fast = evaluate_fast(wb)
-    ref = evaluate_formulas(wb)
+    ref = evaluate(wb, "formulas")
     n = 0
     for title, sheet in wb.sheets.items():
         for key, text in sheet.formulas.items():
@@ -113,7 +113,7 @@ def test_excel_model_compares_as_excel(tmp_path):
     ws["B1"] = "=IF(A34<=1.65,1,0)"
     ws["B2"] = "=IF(A34=1.65,1,0)"
     wb.save(tmp_path / "trap.xlsx")
-    ev = evaluate_formulas(read_workbook(tmp_path / "trap.xlsx"))
+    ev = evaluate(read_workbook(tmp_path / "trap.xlsx"), "formulas")
     assert ev.get("Sheet", 34, 1) != 1.65
     assert ev.get("Sheet", 1, 2) == 1.0 and ev.get("Sheet", 2, 2) == 1.0
 
@@ -166,9 +166,9 @@ def test_fallback_is_per_shape_and_named(tmp_path):
 
 
 def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
-    code = ("import sys\nfrom rocketsheet.evaluate import evaluate\n"
-            "from rocketsheet.workbook import read_workbook\n"
-            "from rocketsheet.builder import build_workbook, write_workbook\n"
+    code = ("import sys\nfrom rocketsheet.engine.core import evaluate\n"
+            "from rocketsheet.xlsx.reader import read_workbook\n"
+            "from rocketsheet.sheets.builder import build_workbook, write_workbook\n"
             "from rocketsheet.model.presets import paper_scenario\nimport tempfile, os\n"
             "d = tempfile.mkdtemp()\np = write_workbook(build_workbook(paper_scenario()),"
             " os.path.join(d, 'k.xlsx'))\nevaluate(read_workbook(p))\n"
@@ -181,7 +181,7 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
 
 
 def _read_both(path):
-    from rocketsheet import workbook as W
+    from rocketsheet.xlsx import reader as W
     fast = W.read_workbook(path)
     original = W._read_sheet
     W._read_sheet = W._read_sheet_xml

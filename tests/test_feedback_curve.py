@@ -8,7 +8,7 @@ import math
 
 import openpyxl
 
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import feedback
 from rocketsheet.grading.submission import check_submission, submission_json
 from rocketsheet.model.motors import load_motor

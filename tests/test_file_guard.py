@@ -19,7 +19,7 @@ from openpyxl import Workbook
 from openpyxl.workbook.defined_name import DefinedName
 
 from rocketsheet.engine import EvaluationError, evaluate
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 
 def _target(path: Path) -> Path:
@@ -64,7 +64,7 @@ def hook(event, args):
         opened.append(str(args[0]))
 sys.addaudithook(hook)
 from rocketsheet.engine import evaluate
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 ev = evaluate(read_workbook(sys.argv[1]), sys.argv[2])
 print(json.dumps({"opened": opened, "external": [list(map(str, x)) for x in ev.external_refs],
                   "fallback": ev.fallback_cells, "why": ev.fallback_functions,

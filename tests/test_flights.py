@@ -151,7 +151,7 @@ def _close(a, b, rel=1e-9):
 @pytest.mark.libreoffice
 @pytest.mark.slow
 def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
-    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.xlsx.libreoffice import recalculated_values
     from rocketsheet.model.curve import curve_numerical, motor_inputs
     from rocketsheet.model.motors import load_motor
@@ -212,7 +212,7 @@ def test_model_modules_import_neither_openpyxl_nor_formulas_nor_click():
 
 
 def test_student_template_with_a_motor():
-    from rocketsheet.builder import build_workbook
+    from rocketsheet.sheets.builder import build_workbook
     from rocketsheet.model.motors import load_motor
     from rocketsheet.model.presets import paper_scenario
     from rocketsheet.sheets import flights as fs

@@ -13,7 +13,8 @@ import pytest
 
 from rocketsheet.engine import evaluate_fast
 from rocketsheet.engine.values import XlErr
-from rocketsheet.workbook import SheetData, WorkbookData
+from rocketsheet.xlsx.sheet import SheetData
+from rocketsheet.xlsx.reader import WorkbookData
 
 E = XlErr  # expected error: E("#DIV/0!")
 #: Microsoft's STDEV example (strength of 10 tools); stdev 27.46391572

@@ -20,7 +20,7 @@ from excelgrid import excel_grid
 from randomgrid import random_grids
 from rocketsheet.engine import compile as engine_compile
 from rocketsheet.engine import core, fuse
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 
 def _evaluate(path, fused: bool, monkeypatch):

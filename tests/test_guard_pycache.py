@@ -14,7 +14,7 @@ from handmade import team_workbook
 SCRIPT = r"""
 import json, sys
 from rocketsheet.engine import evaluate
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 ev = evaluate(read_workbook(sys.argv[1]), "fast")
 print(json.dumps({"blocked": ev.blocked_files, "external": [t for *_, t in ev.external_refs]}))
 """

@@ -53,7 +53,7 @@ def test_hostile_file_one_line_error_bounded(tmp_path, name):
 def test_zip_bomb_rejected_within_a_second(tmp_path):
     path = hostile.zip_bomb(tmp_path)
     from rocketsheet.errors import UnreadableWorkbook
-    from rocketsheet.workbook import read_workbook
+    from rocketsheet.xlsx.reader import read_workbook
     t = time.monotonic()
     with pytest.raises(UnreadableWorkbook, match="zip bomb"):
         read_workbook(path)
@@ -140,8 +140,8 @@ def test_pathological_workbooks_finish_within_bounds(tmp_path, chain_file):
         r = measured("validate", str(path), "--json")
         assert r["rc"] == 1, r       # evaluated; it is just not a rocket workbook
         assert r["seconds"] < TIME_BOUND_S and r["maxrss_kb"] < MEMORY_BOUND_KB, r
-    from rocketsheet.evaluate import evaluate
-    from rocketsheet.workbook import read_workbook
+    from rocketsheet.engine.core import evaluate
+    from rocketsheet.xlsx.reader import read_workbook
     ev = evaluate(read_workbook(tmp_path / "wholesheet.xlsx"))
     assert ev.get("Sum", 1, 1) == 55.0
     ev = evaluate(read_workbook(chain_file))

@@ -10,14 +10,14 @@ import math
 import pytest
 
 from conftest import copy_into
-from rocketsheet import layout
+from rocketsheet.sheets import layout
 from rocketsheet.model import solver
-from rocketsheet.builder import build_workbook, write_workbook
-from rocketsheet.evaluate import evaluate
-from rocketsheet.fastcalc import XlErr
+from rocketsheet.sheets.builder import build_workbook, write_workbook
+from rocketsheet.engine.core import evaluate
+from rocketsheet.engine.values import XlErr
 from rocketsheet.xlsx.libreoffice import convert_many, values_of
 from rocketsheet.model.presets import paper_scenario
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 pytestmark = pytest.mark.libreoffice
 

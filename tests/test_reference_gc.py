@@ -10,7 +10,7 @@ from openpyxl import Workbook
 
 from rocketsheet.engine import parse, reference
 from rocketsheet.engine.core import evaluate
-from rocketsheet.workbook import read_workbook
+from rocketsheet.xlsx.reader import read_workbook
 
 
 def test_excel_model_collects_cycles_and_restores_the_setting(tmp_path, monkeypatch):

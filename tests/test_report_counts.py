@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import validate
 from rocketsheet.model.presets import paper_scenario
 

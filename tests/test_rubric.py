@@ -13,7 +13,7 @@ from openpyxl import load_workbook
 from conftest import copy_into
 
 from rocketsheet import cli as cli_module
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import DEFAULT_WEIGHTS, Rubric, load_rubric, parse_parts, validate
 from rocketsheet.model.presets import paper_scenario
 

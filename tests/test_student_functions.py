@@ -14,8 +14,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from bench_eval import student_style  # noqa: E402
 
 from rocketsheet.engine import evaluate  # noqa: E402
-from rocketsheet.validate import validate_workbook  # noqa: E402
-from rocketsheet.workbook import read_workbook  # noqa: E402
+from rocketsheet.grading import validate_workbook  # noqa: E402
+from rocketsheet.xlsx.reader import read_workbook  # noqa: E402
 
 
 def test_student_functions_need_no_fallback(tmp_path):

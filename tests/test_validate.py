@@ -9,11 +9,11 @@ from openpyxl import load_workbook
 
 from conftest import copy_into, run_cli
 from handmade import team_workbook
-from rocketsheet import layout
-from rocketsheet.builder import build_workbook, write_workbook
+from rocketsheet.sheets import layout
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.grading import Rubric
-from rocketsheet.validate import validate as _validate
+from rocketsheet.grading import validate as _validate
 
 #: the hand-made workbooks hold the numerical method only: grade that part
 NUMERICAL_ONLY = Rubric(parts=("numerical",))

@@ -91,7 +91,7 @@ def key(tmp_path_factory):
     """The Numerical sheet of the `build --motor Estes_D12` answer key at dt 0.05 s (the
     other sheets cut, to keep each planted mistake quick; the whole key is checked by
     test_motor_key_passes_with_score_100)."""
-    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.model.motors import load_motor
     from rocketsheet.model.presets import paper_scenario
     tmp = tmp_path_factory.mktemp("motor")
@@ -148,8 +148,8 @@ def test_motor_key_passes_with_score_100(tmp_path):
 
 def test_motor_key_rows_are_the_independent_flight(key):
     """The table the validator accepted is this test's flight, row by row."""
-    from rocketsheet.evaluate import evaluate
-    from rocketsheet.workbook import read_workbook
+    from rocketsheet.engine.core import evaluate
+    from rocketsheet.xlsx.reader import read_workbook
     wb = read_workbook(key)
     ev = evaluate(wb, "fast")
     t, f = _curve()
@@ -325,7 +325,7 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
 
 def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
     """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
-    from rocketsheet.builder import build_workbook, write_workbook
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.model.presets import paper_scenario
     path = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
     rep = validate(path, rubric=NUMERICAL_ONLY)
@@ -409,7 +409,8 @@ def test_hand_made_interpolation_of_their_own_passes_as_a_scheme(tmp_path):
 def test_forecast_is_the_least_squares_line():
     from rocketsheet.engine.core import evaluate_fast
     from rocketsheet.engine.values import XlErr
-    from rocketsheet.workbook import SheetData, WorkbookData
+    from rocketsheet.xlsx.sheet import SheetData
+    from rocketsheet.xlsx.reader import WorkbookData
     sd = SheetData("S")
     for r, (x, y) in enumerate(((1.0, 2.0), (2.0, 3.0), (4.0, 7.0)), start=1):
         sd.constants[(r, 1)], sd.constants[(r, 2)] = x, y
@@ -450,9 +451,9 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
 def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(soffice, tmp_path):
     """FORECAST and OFFSET as LibreOffice computes them: the fast engine's thrust and height
     columns of the hand-made sheet within 1e-9."""
-    from rocketsheet.evaluate import evaluate
+    from rocketsheet.engine.core import evaluate
     from rocketsheet.xlsx.libreoffice import recalculated_values
-    from rocketsheet.workbook import read_workbook
+    from rocketsheet.xlsx.reader import read_workbook
     path = _forecast_workbook(tmp_path / "team.xlsx")
     lo = recalculated_values(path, tmp_path / "lo")["Flight"]
     ev = evaluate(read_workbook(path), "fast")

@@ -14,8 +14,8 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent / "visual"))
 from render import page_texts, render, sheet_of  # noqa: E402
 
-from rocketsheet import layout  # noqa: E402
-from rocketsheet.builder import build_workbook, write_workbook  # noqa: E402
+from rocketsheet.sheets import layout  # noqa: E402
+from rocketsheet.sheets.builder import build_workbook, write_workbook  # noqa: E402
 from rocketsheet.model.presets import paper_scenario  # noqa: E402
 
 pytestmark = pytest.mark.libreoffice

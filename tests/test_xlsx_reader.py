@@ -12,7 +12,7 @@ import pytest
 
 from handmade import team_workbook
 from rocketsheet.errors import UnreadableWorkbook
-from rocketsheet.xlsx.reader import _Fallback, parse_sheet
+from rocketsheet.xlsx.sheet import _Fallback, parse_sheet
 
 NS = 'xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"'
 

@@ -15,9 +15,9 @@ from __future__ import annotations
 from pathlib import Path
 
 
-from ..evaluate import EvaluationError, evaluate
+from ..engine.core import EvaluationError, evaluate
 from ..model.params import Inputs
-from ..workbook import WorkbookData, read_workbook
+from ..xlsx.reader import WorkbookData, read_workbook
 from .report import (ABS_TOL, REL_TOL, SCHEME_REL_TOL, Check, InputWarning, Report,
                      Tolerances, fmt, validation_json, validation_text)
 from .rubric import (DEFAULT_WEIGHTS, PART_KEYS, Rubric, RubricError, load_rubric,
@@ -66,7 +66,7 @@ def validate(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerance
 def _programmer(ctx) -> str:
     """PROGRAMMER NAME: by defined name, else the cell right of the label, else the label's
     own text after the colon ("PROGRAMMER NAME: Z. CLARKE", as in Figure 22)."""
-    from ..fastcalc import XlErr
+    from ..engine.values import XlErr
     f = ctx.labels.by_name("ProgrammerName")
     if f is not None:
         v = ctx.value(f)

@@ -27,7 +27,7 @@ from .. import __version__
 from ..xlsx import safetext
 from ..xlsx.atomic import replacing
 from ..errors import RocketsheetError
-from ..validate import Tolerances
+from .report import Tolerances
 from ..xlsx import split
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
@@ -73,7 +73,7 @@ def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tole
     the value is (report, course extras): the file is also checked against its team's
     inputs and integrity token. ``rubric`` (grading.rubric.Rubric) picks the parts."""
     from .. import grading
-    from ..evaluate import EvaluationError
+    from ..engine.core import EvaluationError
     p = Path(path)
     tol = tol or Tolerances()
     try:
@@ -305,9 +305,12 @@ def _write_atomic(output: Path, rows: list[dict]) -> None:
 
 def _warm_up() -> None:
     """Import what every worker needs once, before forking, so no child pays for it."""
-    from .. import evaluate, validate  # noqa: F401
+    from .. import grading  # noqa: F401
+    from ..engine import core  # noqa: F401
+    from ..engine.parse import parse
     from ..model import solver  # noqa: F401
-    evaluate.parse("=IF(A1<=B1,SUM(C1:C2),0)")
+    from . import diagnose  # noqa: F401
+    parse("=IF(A1<=B1,SUM(C1:C2),0)")
 
 
 @dataclass

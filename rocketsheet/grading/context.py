@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..fastcalc import XlErr
+from ..engine.values import XlErr
 from . import formula
 from .locate import Found, Labels
 from .report import Check, Report, Tolerances, fmt, is_num

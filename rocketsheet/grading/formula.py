@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 
 from ..engine.address import cell_ref, col_index
-from ..workbook import WorkbookData, resolve_name
+from ..xlsx.reader import WorkbookData, resolve_name
 
 _STRING = re.compile(r'"(?:[^"]|"")*"')
 #: An optional sheet prefix, then a cell or a range of cells.

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..fastcalc import XlErr
+from ..engine.values import XlErr
 from . import rubric
 
 #: Default tolerances: |found - expected| <= max(ABS_TOL, REL_TOL * |expected|).

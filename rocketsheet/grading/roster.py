@@ -175,7 +175,7 @@ def roster_targets(roster: Roster, outdir: Path, keys: bool) -> list[tuple[Team,
 
 def _sheet_methods():
     """Each method sheet and the scenario inputs its figure uses (as the builder writes them)."""
-    from .. import layout
+    from ..sheets import layout
     return ((layout.SIMPLIFIED, "simplified"), (layout.NUMERICAL, "numerical"),
             (layout.FEHSKENS_MALEWICKI, "numerical"), (layout.WEB_NUMERICAL, "web_numerical"))
 
@@ -192,8 +192,8 @@ def structure_key(scenario: Scenario, student: bool) -> tuple:
 
 def table_lengths(scenario: Scenario) -> tuple[int, int]:
     """Rows of the Numerical and Web Numerical tables the builder gives a scenario."""
-    from .. import layout
-    from ..builder import table_rows
+    from ..sheets import layout
+    from ..sheets.builder import table_rows
     return (table_rows(layout.NUMERICAL, scenario.numerical),
             table_rows(layout.WEB_NUMERICAL, scenario.web_numerical))
 
@@ -248,7 +248,7 @@ def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool =
     nothing half done. With ``reuse``, one workbook is built per kind and table structure
     (:func:`structure_key`) and only its input cells change from team to team.
     """
-    from ..builder import build_workbook, write_workbook
+    from ..sheets.builder import build_workbook, write_workbook
     from ..errors import OutputExists
     outdir = Path(outdir)
     targets = roster_targets(roster, outdir, keys)

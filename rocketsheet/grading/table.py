@@ -21,7 +21,7 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from itertools import repeat
 
-from ..workbook import WorkbookData
+from ..xlsx.reader import WorkbookData
 from . import formula
 from .locate import normalise
 

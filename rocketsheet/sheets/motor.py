@@ -7,8 +7,8 @@ proportion to the impulse delivered and holds the rocket on the pad until thrust
 weight: the scheme of :mod:`rocketsheet.model.curve`, row for row.
 
 The layout is data (:data:`NUMERICAL_CURVE`, :data:`CURVE_TABLE`, the curve table's position),
-built on the constant-thrust Numerical layout of :mod:`rocketsheet.layout`, whose cell keys,
-labels, defined names and summary cells it keeps. :func:`reference_for_workbook` gives the
+built on the constant-thrust Numerical layout of :mod:`rocketsheet.sheets.layout`, whose cell
+keys, labels, defined names and summary cells it keeps. :func:`reference_for_workbook` gives the
 reference columns of such a sheet read by its defined names; the validator finds the curve of
 any curve sheet, built or hand-made, by the formulas that read it
 (:func:`rocketsheet.grading.inputs.find_curve`).

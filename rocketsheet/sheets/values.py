@@ -17,7 +17,8 @@ from ..engine.parse import FormulaError
 from ..engine.parse import parse as _engine_parse
 from ..engine.values import Unsupported
 from ..engine.address import cell_ref
-from ..xlsx.reader import SheetData, WorkbookData
+from ..xlsx.reader import WorkbookData
+from ..xlsx.sheet import SheetData
 
 #: The path of a workbook that exists only in memory (nothing is ever opened by that name).
 BUILT = Path("<built workbook>")

@@ -16,11 +16,8 @@ from xml.parsers import expat
 
 from ..errors import UnreadableWorkbook
 from ..engine.address import col_index
-from .limits import (MAX_CELLS, MAX_COMPRESSION_RATIO, MAX_FILE_BYTES,  # noqa: F401
-                     MAX_UNCOMPRESSED_BYTES, MAX_ZIP_ENTRIES, OLE_MAGIC, _check_path,
-                     check_zip, sniff)
-from .sheet import (SheetData, _Fallback, _parse_sheet_xml, _parser,  # noqa: F401
-                    _read_sheet_fast, _Refused, _translator, parse_sheet, _local)
+from .limits import check_zip
+from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _Refused, _translator, parse_sheet
 from .split import read_sheets
 
 

@@ -405,7 +405,7 @@ def _value(kind: str, v: str | None, shared: list):
     if kind == "b":
         return v.strip() in ("1", "true")
     if kind == "e":
-        from ..fastcalc import XlErr      # a typed error value, e.g. #N/A
+        from ..engine.values import XlErr  # a typed error value, e.g. #N/A
         return XlErr(v.strip())
     if kind == "d":
         return v

@@ -70,7 +70,7 @@ def main() -> None:
     if len(sys.argv) > 1:
         book, out = Path(sys.argv[1]), Path(sys.argv[2] if len(sys.argv) > 2 else ".")
     else:
-        from rocketsheet.builder import build_workbook, write_workbook
+        from rocketsheet.sheets.builder import build_workbook, write_workbook
         from rocketsheet.model.presets import paper_scenario
         tmp = Path(tempfile.mkdtemp())
         book = write_workbook(build_workbook(paper_scenario()), tmp / "rocketsheet.xlsx")

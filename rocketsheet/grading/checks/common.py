@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 import re
 
-from ... import layout
+from ...sheets import layout
 from ...model.params import InvalidInputs
 from ..locate import Found, words
 from ..report import is_num

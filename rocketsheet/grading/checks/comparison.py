@@ -6,7 +6,7 @@ apogee (directly, or through a defined name); its value is graded in that method
 
 from __future__ import annotations
 
-from ... import layout
+from ...sheets import layout
 from .. import formula, rubric
 from .common import no_sheet, sheet_for
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import re
 
-from ... import layout
+from ...sheets import layout
 from ...model.fieldlog import COLUMNS as LOG_COLUMNS
 from ...model.fieldlog import column_stats
 from .. import formula, rubric

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from ... import layout
+from ...sheets import layout
 from ...model import solver
 from .. import formula, rubric
 from .simplified import _by_value, mark_downstream

@@ -29,7 +29,7 @@ from itertools import repeat
 import numpy as np
 
 from ...model import solver
-from ...fastcalc import XlErr
+from ...engine.values import XlErr
 from ...model.curve import curve_numerical
 from ...model.params import InvalidInputs
 from .. import formula, rubric

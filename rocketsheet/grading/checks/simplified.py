@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from ... import layout
+from ...sheets import layout
 from ...model import solver
 from ...model.units import MPH_PER_MPS_FIGURE22
 from .. import formula, rubric

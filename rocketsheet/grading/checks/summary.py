@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import re
 
-from ...fastcalc import XlErr
+from ...engine.values import XlErr
 from .. import formula
 from ..context import link
 from ..locate import Found

@@ -7,7 +7,7 @@ import dataclasses
 
 import numpy as np
 
-from ... import layout
+from ...sheets import layout
 from ...model import solver
 from .. import rubric
 from ..report import fmt
