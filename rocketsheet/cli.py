@@ -310,13 +310,13 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
     evaluated (or took too long or too much memory), or a bad option; 3: an internal error
     (a bug).
     """
-    from .grading.batch import validate_isolated
+    from .grading.outcome import validate_isolated
     from .grading.report import validation_json, validation_text
     from .grading.report import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
     rubric = _rubric(parts, weights)
     if roster:   # course: against the team's own inputs and token (rocketsheet/grading/)
-        from .grading.submission import validate_course_isolated
+        from .grading.outcome import validate_course_isolated
         course = _course_options(roster, secret_file, assignment, preset, config, team)
         out = validate_course_isolated(path, engine, tol, course, as_json, rubric=rubric,
                                        expected=not no_expected, timeout_s=timeout,
@@ -395,7 +395,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     if roster:
         course = _course_options(roster, secret_file, assignment, preset, config)
     if gradescope:
-        from .grading.lms import run_gradescope
+        from .grading.gradescope import run_gradescope
         if paths:
             raise _fail("--gradescope reads --submission-dir; give no PATHS")
         _echo(run_gradescope(submission_dir, results_path, engine, tol, course, no_expected,

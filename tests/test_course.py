@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from course_files import SECRET, patch_zip, roster_text
-from rocketsheet.grading import feedback, integrity, lms, similarity
+from rocketsheet.grading import feedback, gradescope, integrity, lms, similarity
 from rocketsheet.grading.roster import RosterError, build_roster, parse_roster
 from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
 from rocketsheet.model.presets import paper_scenario
@@ -357,7 +357,7 @@ def _fake_report(file, score, passed=False):
 
 def test_gradescope_results_have_the_documented_fields():
     d = _fake_report("rocket.xlsx", 33.3)
-    r = lms.gradescope_results(d)
+    r = gradescope.gradescope_results(d)
     assert set(r) >= {"score", "output", "tests"} and isinstance(r["score"], float)
     for t in r["tests"]:
         assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
@@ -368,7 +368,7 @@ def test_gradescope_results_have_the_documented_fields():
     assert by["Numerical"]["max_score"] == 76.92 and by["Numerical"]["score"] == 0
     assert by["Simplified"]["score"] == by["Simplified"]["max_score"] == 23.08
     assert "expected 106.5" in by["Numerical"]["output"]
-    hidden = lms.gradescope_results(d, no_expected=True)
+    hidden = gradescope.gradescope_results(d, no_expected=True)
     assert "106.5" not in json.dumps(hidden)
 
 
@@ -378,12 +378,12 @@ def test_gradescope_mode_reads_the_submission_folder(small, tmp_path):
     sub.mkdir()
     shutil.copy(out / "keys" / "t02.xlsx", sub / "rocket.xlsx")
     results = tmp_path / "results" / "results.json"
-    lms.run_gradescope(sub, results)
+    gradescope.run_gradescope(sub, results)
     r = json.loads(results.read_text())
     assert r["score"] == 100.0 and all(t["status"] == "passed" for t in r["tests"])
     empty = tmp_path / "empty"
     empty.mkdir()
-    lms.run_gradescope(empty, results)
+    gradescope.run_gradescope(empty, results)
     r = json.loads(results.read_text())
     assert r["score"] == 0 and r["tests"][0]["status"] == "failed"
 
@@ -582,4 +582,4 @@ def test_feedback_renders_any_report_shape(d):
     parse_page(feedback.feedback_html(d))
     assert feedback.feedback_text(d).startswith(feedback.MARKER)
     parse_page(feedback.summary_html([d]))
-    lms.gradescope_results(d)
+    gradescope.gradescope_results(d)

@@ -32,6 +32,11 @@ def cell_ref(row: int, col: int) -> str:
     return f"{col_letter(col)}{row}"
 
 
+def cell_name(sheet: str, row: int, col: int) -> str:
+    """('Numerical', 6, 2) -> 'Numerical!B6', as the reports name a cell."""
+    return f"{sheet}!{cell_ref(row, col)}"
+
+
 def parse_ref(ref: str) -> tuple[int, int]:
     """'B6' or '$B$6' -> (6, 2)."""
     m = _A1.match(ref.strip())

@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from itertools import repeat
 
-from .address import cell_ref, col_index
+from .address import cell_name, cell_ref, col_index
 from . import guard, reference
 from .compile import Compiler, range_at
 from .names import Names
@@ -82,10 +82,6 @@ class Evaluation:
     @property
     def fell_back(self) -> bool:
         return bool(self.fallback_cells or self.unknown_cells)
-
-
-def cell_name(sheet, r, c) -> str:
-    return f"{sheet}!{cell_ref(r, c)}"
 
 
 # ------------------------------------------------------------------------------------------
@@ -215,7 +211,8 @@ def evaluate(wb, engine: str = "auto") -> Evaluation:
         raise ValueError(f"engine must be one of {ENGINES}")
     with guard.only_this_file(wb.path) as blocked:
         if engine == "formulas":
-            ev = reference.evaluate_formulas(wb, EvaluationError, _static_checks)
+            ev = Evaluation(reference.evaluate_formulas(wb, EvaluationError, _static_checks),
+                            "formulas")
         else:
             try:
                 ev = evaluate_fast(wb, fallback=engine == "auto")

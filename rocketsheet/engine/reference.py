@@ -15,7 +15,7 @@ from __future__ import annotations
 import gc
 import re
 
-from .address import col_index
+from .address import cell_name, col_index
 from . import parse as P
 from .values import REF, VALUE, Range, XlErr
 
@@ -117,8 +117,8 @@ def _known(name: str) -> bool:
 
 
 def evaluate_formulas(wb, EvaluationError, static_checks):
-    """formulas.ExcelModel on the file, with Excel comparisons; never follows external links."""
-    from .core import Evaluation, cell_name
+    """formulas.ExcelModel on the file, with Excel comparisons; never follows external links:
+    {sheet: {(row, col): value}} of every cell."""
     import numpy as np
     externals, dynamic, cycle = static_checks(wb)
     if externals or wb.external_links:
@@ -164,7 +164,7 @@ def evaluate_formulas(wb, EvaluationError, static_checks):
         for k in sheet.formulas:
             if k not in values[title] or k in sheet.constants:
                 values[title].setdefault(k, None)
-    return Evaluation(values, "formulas")
+    return values
 
 
 #: formulas.ExcelModel recurses once per precedent in a chain: a dt = 0.01 table needs a

@@ -5,7 +5,7 @@ Public API::
 
     validate(path, engine="auto", tol=Tolerances(), rubric=Rubric()) -> Report
     validate_workbook(wb, evaluation, tol, base=None, rubric=Rubric()) -> Report
-    grading.batch.check_outcome(path, ...) -> Outcome  # a bad file, or a bug of ours
+    grading.outcome.check_outcome(path, ...) -> Outcome  # a bad file, or a bug of ours
 
 Nothing here imports click.
 """
@@ -52,8 +52,8 @@ def validate_workbook(wb: WorkbookData, ev, tol: Tolerances = Tolerances(),
 def validate(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
              rubric: Rubric | None = None, inspect=None):
     """Read, evaluate and check one file. Raises UnreadableWorkbook / EvaluationError for a
-    file that cannot be checked; any other exception is a bug of ours (the batch's
-    ``check_outcome`` tells the two apart, for every caller).
+    file that cannot be checked; any other exception is a bug of ours
+    (``grading.outcome.check_outcome`` tells the two apart, for every caller).
 
     With ``inspect(wb, evaluation, report)`` the result is ``(report, what inspect
     returned)``: the course checks look at the same evaluation (grading/submission.py)."""

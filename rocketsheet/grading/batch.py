@@ -18,8 +18,6 @@ import hashlib
 import json
 import os
 import stat
-import tempfile
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -32,7 +30,8 @@ from ..xlsx import split
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
 from .collect import Item, collect
-from .worker import Outcome, internal_message
+from .outcome import check_outcome
+from .worker import Outcome
 
 CSV_FIELDS = ("file", "sha256", "programmer", "verdict", "score", "failed_checks",
               "apogee_found_m", "apogee_expected_m", "engine", "settings", "error")
@@ -57,98 +56,6 @@ def load_weights(path: str | Path):
         return load_rubric(path)
     except RubricError as e:
         raise GradeError(str(e)) from None
-
-
-# ------------------------------------------------------------------------------------------
-# One file, in this process
-
-
-def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-                  convert_ods: bool = False, course=None, rubric=None) -> Outcome:
-    """Validate one file: Outcome "ok" with the report, "unusable" or "too large" with a
-    one-line reason, or "internal" for an exception inside our own code (a bug).
-
-    This is the one place that tells a bad file from a bug, for `validate`, `grade`, the
-    course checks and Gradescope alike. With ``course`` (grading.submission.CourseOptions)
-    the value is (report, course extras): the file is also checked against its team's
-    inputs and integrity token. ``rubric`` (grading.rubric.Rubric) picks the parts."""
-    from .. import grading
-    from ..engine.core import EvaluationError
-    p = Path(path)
-    tol = tol or Tolerances()
-    try:
-        if convert_ods and p.suffix.lower() == ".ods":
-            rep = _check_ods(p, engine, tol, rubric)
-            return Outcome("ok", rep if course is None else (rep, {}))
-        if course is not None:
-            from .submission import check_submission
-            return Outcome("ok", check_submission(p, engine, tol, course.for_file(p), rubric))
-        return Outcome("ok", grading.validate(p, engine, tol, rubric))
-    except (RocketsheetError, EvaluationError) as e:
-        return Outcome("unusable", message=str(e))
-    except RecursionError:
-        return Outcome("unusable", message=f"{p.name}: formulas nested too deeply to evaluate")
-    except MemoryError:
-        return Outcome("too large",
-                       message=f"{p.name} is too large: it needs more memory than allowed")
-    except OSError as e:
-        return Outcome("unusable", message=f"{p.name}: cannot be read ({e.strerror or e})")
-    except Exception as e:                     # noqa: BLE001 - our bug, reported as one
-        return Outcome("internal", message=internal_message(p, e))
-
-
-def check_file(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-               convert_ods: bool = False, rubric=None):
-    """(report, None) for a file that was evaluated, or (None, one-line error)."""
-    out = check_outcome(path, engine, tol, convert_ods, rubric=rubric)
-    return (out.value, None) if out.kind == "ok" else (None, out.message)
-
-
-def _check_ods(p: Path, engine: str, tol: Tolerances, rubric=None):
-    import zipfile
-
-    from ..xlsx import libreoffice
-    from ..errors import UnreadableWorkbook
-    from .. import grading
-    from ..xlsx.limits import MAX_UNCOMPRESSED_BYTES, _check_path
-    _check_path(p)
-    if not zipfile.is_zipfile(p):
-        raise UnreadableWorkbook(f"{p.name} is not an OpenDocument spreadsheet")
-    with zipfile.ZipFile(p) as z:
-        if sum(i.file_size for i in z.infolist()) > MAX_UNCOMPRESSED_BYTES:
-            raise UnreadableWorkbook(f"{p.name} is too large")
-    try:
-        with tempfile.TemporaryDirectory(prefix="rocketsheet-ods-") as tmp:
-            out = libreoffice.convert(p, tmp, "xlsx")
-            rep = grading.validate(out, engine, tol, rubric)
-            rep.path = p
-            rep.notes.append("converted from .ods with LibreOffice")
-            return rep
-    except libreoffice.LibreOfficeMissing as e:
-        raise UnreadableWorkbook(f"{p.name}: {e}") from None
-    except (RuntimeError, OSError) as e:
-        raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it ({e})") from None
-
-
-def _validate_work(note, path, engine, tol, convert_ods, render, rubric) -> Outcome:
-    out = check_outcome(path, engine, tol, convert_ods, rubric=rubric)
-    if out.kind != "ok":
-        return out
-    try:
-        return Outcome("ok", render(out.value))
-    except Exception as e:                     # noqa: BLE001
-        return Outcome("internal", message=internal_message(path, e))
-
-
-def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerances(),
-                      convert_ods: bool = False, *, timeout_s: float = 60.0,
-                      memory_mb: int = 2048, render=lambda rep: rep, rubric=None) -> Outcome:
-    """Validate one file in a limited worker; ``render(report)`` runs in the worker and its
-    return value (which must pickle) is the Outcome's value."""
-    return worker.run_limited(_validate_work, (str(path), engine, tol, convert_ods, render,
-                                               rubric),
-                              label=Path(path).name, timeout_s=timeout_s,
-                              memory_mb=memory_mb)
 
 
 # ------------------------------------------------------------------------------------------
@@ -442,6 +349,6 @@ def grade_files(paths, output, *, progress: bool = False, **kw) -> str:
     return grade_batch(paths, output, **kw).summary()
 
 
-__all__ = ["grade_batch", "grade_files", "check_file", "check_outcome", "validate_isolated",
+__all__ = ["grade_batch", "grade_files",
            "load_weights", "settings_key", "cap_names", "GradeError", "BatchResult",
            "CSV_FIELDS", "Item", "collect", "expand", "sha256"]

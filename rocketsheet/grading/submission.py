@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..model import solver
-from ..model.params import Inputs, InvalidInputs
+from ..model.params import Inputs
 from . import integrity
 from .roster import Roster, Team, team_from_name
 
@@ -307,56 +307,3 @@ def submission_json(rep, extras: dict, expected: bool = True) -> dict:
     return d
 
 
-def safe_check(path: str | Path, engine: str = "auto", tol=None,
-               options: CourseOptions = CourseOptions(), rubric=None):
-    """(report, extras, None) for a file that was checked, or (None, None, one-line error).
-
-    The same outcomes as every other path (``grading.batch.check_outcome``): an exception
-    inside our own code is named as an internal error, never hidden."""
-    from .batch import check_outcome
-    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
-    if out.kind != "ok":
-        return None, None, out.message
-    rep, extras = out.value
-    return rep, extras, None
-
-
-def course_text(rep, extras: dict, as_json: bool, expected: bool = True) -> str:
-    """What `validate --roster` prints: the report, and the team's token and inputs."""
-    import json
-
-    from .report import validation_text
-    if as_json:
-        d = submission_json(rep, extras, expected)
-        d["course"] = {k: v for k, v in extras.items() if k in ("roster", "stamp")}
-        return json.dumps(d, indent=2)
-    text = validation_text(rep, expected=expected)
-    r = extras.get("roster") or {}
-    if r.get("team"):
-        text += (f"\nteam {r['team']} (from {r.get('team_from')}): token {r.get('token')}"
-                 + (f", {len(r['input_changes'])} input(s) changed from the team's values"
-                    if r.get("input_changes") else ", inputs are the team's"))
-    return text
-
-
-def _course_validate_work(note, path, engine, tol, options, as_json, rubric, expected):
-    from .batch import check_outcome
-    from .worker import Outcome, internal_message
-    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
-    if out.kind != "ok":
-        return out
-    rep, extras = out.value
-    try:
-        return Outcome("ok", (rep.passed, course_text(rep, extras, as_json, expected)))
-    except Exception as e:                     # noqa: BLE001 - our bug, reported as one
-        return Outcome("internal", message=internal_message(path, e))
-
-
-def validate_course_isolated(path, engine, tol, options: CourseOptions, as_json: bool, *,
-                             rubric=None, expected: bool = True, timeout_s: float = 60.0,
-                             memory_mb: int = 2048):
-    """`validate --roster` in a limited worker: Outcome "ok" with (passed, text to print)."""
-    from .worker import run_limited
-    return run_limited(_course_validate_work,
-                       (str(path), engine, tol, options, as_json, rubric, expected),
-                       label=Path(path).name, timeout_s=timeout_s, memory_mb=memory_mb)
