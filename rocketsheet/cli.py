@@ -1,8 +1,9 @@
 """The command line: thin wrappers over the library.
 
 Exit codes: 0 success (and, for validate, every check passed); 1 a validated workbook has
-failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated;
-3 an internal error (an exception inside rocketsheet itself while checking a file).
+failed checks; 2 a bad option, unusable inputs, or a file that cannot be read or evaluated
+(any :class:`~rocketsheet.errors.RocketsheetError`); 3 an internal error (any other exception
+inside rocketsheet: a bug).
 
 Every line printed here passes through rocketsheet.xlsx.safetext (no escape sequences or control
 characters from a student's file reach the terminal).
@@ -24,9 +25,12 @@ from typing import Any
 
 import click
 
-from .model.params import THRUST_CUTOFFS, Inputs
+from .errors import PresetError, RocketsheetError
+from .model.params import THRUST_CUTOFFS, Inputs, cli_message
 
 EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_INTERNAL = 0, 1, 2, 3
+#: An output that cannot be written for want of room: one line and exit code 2.
+_DISK_FULL = (errno.ENOSPC, errno.EDQUOT, errno.EIO)
 
 
 def _fail(message: str, code: int = EXIT_UNUSABLE) -> "click.exceptions.Exit":
@@ -34,6 +38,33 @@ def _fail(message: str, code: int = EXIT_UNUSABLE) -> "click.exceptions.Exit":
     from .xlsx.safetext import terminal
     click.echo(f"Error: {terminal(message, 1000)}", err=True)
     return click.exceptions.Exit(code)
+
+
+def _internal(e: Exception) -> "click.exceptions.Exit":
+    """One line for an exception inside rocketsheet (a bug), and exit code 3."""
+    from .grading.worker import origin
+    text = str(e).splitlines()[0][:200] if str(e) else ""
+    return _fail(f"internal error: {type(e).__name__}{': ' + text if text else ''}"
+                 f"{origin(e)} (a bug in rocketsheet; please report it)", EXIT_INTERNAL)
+
+
+class _Commands(click.Group):
+    """Runs a command: a RocketsheetError it raises is one line and exit code 2, any other
+    exception (a bug of ours) one line and exit code 3."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except RocketsheetError as e:
+            raise _fail(str(e)) from None
+        except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):
+            raise
+        except OSError as e:
+            if e.errno in _DISK_FULL:       # main() says so in one line
+                raise
+            raise _internal(e) from None
+        except Exception as e:              # noqa: BLE001 - a bug, reported as one
+            raise _internal(e) from None
 
 
 def _echo(text: str) -> None:
@@ -67,12 +98,12 @@ def input_options(*, skip: tuple[str, ...] = ()):
 
 
 def _scenario(preset, config, overrides):
-    from .model.presets import PresetError, resolve_scenario
+    from .model.presets import resolve_scenario
     try:
         return resolve_scenario(preset, config, {k: v for k, v in overrides.items()
                                                  if v is not None})
     except PresetError as e:
-        raise _fail(e.inputs_error.for_cli() if e.inputs_error else str(e)) from None
+        raise _fail(cli_message(e.inputs_error) if e.inputs_error else str(e)) from None
 
 
 def _split_overrides(kwargs: dict) -> dict:
@@ -80,7 +111,7 @@ def _split_overrides(kwargs: dict) -> dict:
     return {k: kwargs.pop(k) for k in list(kwargs) if k in names}
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="rocketsheet")
 def cli() -> None:
     """Build, solve and grade the model-rocket apogee spreadsheets of the paper."""
@@ -106,20 +137,13 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
     for bt in burn_times or (None,):
         extra = dict(overrides, burn_time_s=bt) if bt is not None else overrides
         scenario = _scenario(preset, config, extra)
-        try:
-            columns.append((bt, solve_all(scenario)))
-        except ValueError as e:
-            raise _fail(str(e)) from None
+        columns.append((bt, solve_all(scenario)))
     motor, per_column = None, None
-    if motor_spec:  # issue 12: the thrust curve beside the constant thrust, each column
-        from .errors import RocketsheetError
+    if motor_spec:  # the thrust curve beside the constant thrust, in each column
         from .model.curve import compare_motor
         from .model.motors import load_motor
-        try:
-            motor = load_motor(motor_spec)
-            per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
-        except (RocketsheetError, ValueError) as e:
-            raise _fail(str(e)) from None
+        motor = load_motor(motor_spec)
+        per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
     from .model import report_flights
     if as_json:
         out = report_flights.add_motor_to_solve_json(report.solve_json(columns), motor,
@@ -160,15 +184,11 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     stamped with the team id and an integrity token.
     """
     from .sheets.builder import build_workbook, write_workbook
-    from .errors import RocketsheetError
     scenario = _scenario(preset, config, _split_overrides(kwargs))
     motor = None
-    if motor_spec:  # issue 12
+    if motor_spec:
         from .model.motors import load_motor
-        try:
-            motor = load_motor(motor_spec)
-        except RocketsheetError as e:
-            raise _fail(str(e)) from None
+        motor = load_motor(motor_spec)
     # -- course: a workbook per roster team (rocketsheet/grading/roster.py) ----------------
     if roster:
         from .grading.integrity import load_secret
@@ -179,8 +199,6 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
         try:
             r = load_roster(roster, scenario, assignment)
             built = build_roster(r, outdir, load_secret(secret_file), keys=keys, force=force)
-        except (RocketsheetError, ValueError) as e:
-            raise _fail(str(e)) from None
         except OSError as e:
             raise _fail(f"cannot write into {outdir}: {e.strerror}") from None
         click.echo(f"wrote {len(built)} team template(s)"
@@ -196,8 +214,6 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
         wb = build_workbook(scenario, student=student, motor=motor,
                             progress=lambda m: click.echo(f"build: {m}", err=True))
         path = write_workbook(wb, output, force=force)
-    except (RocketsheetError, ValueError) as e:
-        raise _fail(str(e)) from None
     except OSError as e:
         raise _fail(f"cannot write {output}: {e.strerror}") from None
     what = "student template" if student else "answer key"
@@ -246,13 +262,10 @@ def rubric_options(func):
 
 
 def _rubric(parts, weights):
-    """The rubric of --weights and --parts, or exit 2 with one line."""
-    from .grading.rubric import Rubric, RubricError, load_rubric, parse_parts
-    try:
-        rubric = load_rubric(weights) if weights else Rubric()
-        return rubric.with_parts(parse_parts(parts)) if parts else rubric
-    except RubricError as e:
-        raise _fail(str(e)) from None
+    """The rubric of --weights and --parts (a RubricError for a bad one)."""
+    from .grading.rubric import Rubric, load_rubric, parse_parts
+    rubric = load_rubric(weights) if weights else Rubric()
+    return rubric.with_parts(parse_parts(parts)) if parts else rubric
 
 
 def roster_options(func):
@@ -273,17 +286,13 @@ def roster_options(func):
 
 
 def _course_options(roster, secret_file, assignment, preset, config, team=None):
-    """The course options of validate/grade, or exit 2 with one line."""
-    from .errors import RocketsheetError
+    """The course options of validate/grade (a RocketsheetError for a bad roster or secret)."""
     from .grading.integrity import load_secret
     from .grading.roster import load_roster
     from .grading.submission import CourseOptions
     scenario = _scenario(preset, config, {})
-    try:
-        r = load_roster(roster, scenario, assignment)
-        secret = load_secret(secret_file)
-    except RocketsheetError as e:
-        raise _fail(str(e)) from None
+    r = load_roster(roster, scenario, assignment)
+    secret = load_secret(secret_file)
     if team is not None and r.get(team) is None:
         raise _fail(f"--team {team}: no such team in the roster")
     return CourseOptions(r, secret, r.get(team).team if team else None)
@@ -385,8 +394,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     code 3 when a file met an internal error (a bug)."""
     from pathlib import Path
 
-    from .errors import RocketsheetError
-    from .grading.batch import GradeError, grade_batch
+    from .grading.batch import grade_batch
     from .grading.report import Tolerances
     tol = Tolerances(rel_tol, abs_tol, scheme_tol)
     rubric = _rubric(parts, weights)
@@ -417,10 +425,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
                              points, beside / "similar.csv" if copies else None, course.roster)
         if copies:
             from .grading.similarity import check_similar_target
-            try:
-                check_similar_target(beside / "similar.csv")
-            except RocketsheetError as e:
-                raise _fail(str(e)) from None
+            check_similar_target(beside / "similar.csv")
     # ---------------------------------------------------------------------------------------
     bar = click.progressbar(length=1, label="grading") if sys.stderr.isatty() else None
 
@@ -435,9 +440,7 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
                              regrade=regrade, convert_ods=convert_ods,
                              on_progress=progress if bar is not None else None,
                              course=course, after=after)
-    except GradeError as e:
-        raise _fail(str(e)) from None
-    except (OSError, ValueError, RocketsheetError) as e:   # course outputs not writable
+    except OSError as e:                    # course outputs not writable
         raise _fail(str(e)) from None
     finally:
         if bar is not None:
@@ -468,9 +471,8 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
     Exit code 0: done; 2: the file cannot be read or evaluated, or a bad option.
     """
     from pathlib import Path
+
     from .xlsx import calc as C
-    from .engine.core import EvaluationError
-    from .errors import RocketsheetError
     from .xlsx.reader import read_workbook
     if as_json and as_csv:
         raise _fail("give --json or --csv, not both")
@@ -479,7 +481,7 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
         ev, values = C.calculate(wb, sheet, engine)
         if output:
             C.write_with_cached_values(Path(path), wb, ev, Path(output), force=force)
-    except (RocketsheetError, EvaluationError) as e:
+    except RocketsheetError as e:
         raise _fail(str(e)) from None
     except OSError as e:
         raise _fail(f"cannot write {output}: {e.strerror}") from None
@@ -522,22 +524,18 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
     """The model against the flights of Table 1, with residuals.
 
     Predicted beside measured for each launch, the residuals and their statistics."""
-    from .model import report_flights
-    from .errors import RocketsheetError
     from .model import flights as fl
+    from .model import report_flights
     from .model.presets import load_preset
     if cd_range and not cd_range[0] <= cd_range[1]:
         raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
-    try:
-        motor = None
-        if motor_spec:
-            from .model.motors import load_motor
-            motor = load_motor(motor_spec)
-        model = fl.FlightModel(load_preset("figure23"), model_name, motor)
-        cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
-                                 tuple(cd_range) if cd_range else fl.CD_RANGE)
-    except (RocketsheetError, ValueError) as e:
-        raise _fail(str(e)) from None
+    motor = None
+    if motor_spec:
+        from .model.motors import load_motor
+        motor = load_motor(motor_spec)
+    model = fl.FlightModel(load_preset("figure23"), model_name, motor)
+    cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
+                             tuple(cd_range) if cd_range else fl.CD_RANGE)
     if as_json:
         click.echo(json.dumps(report_flights.flights_json(cmp, result, mc), indent=2))
     else:
@@ -566,7 +564,7 @@ def main() -> None:  # pragma: no cover - the console script
         click.echo("interrupted", err=True)
         sys.exit(130)
     except OSError as e:
-        if e.errno not in (errno.ENOSPC, errno.EDQUOT, errno.EIO):
+        if e.errno not in _DISK_FULL:
             raise
         click.echo(f"Error: cannot write the output: {e.strerror}", err=True)
         sys.exit(EXIT_UNUSABLE)

@@ -17,7 +17,8 @@ from conftest import copy_into
 
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.model.presets import paper_scenario
-from rocketsheet.sheets.values import FormulaSubsetError, compute, parse
+from rocketsheet.errors import FormulaSubsetError
+from rocketsheet.sheets.values import compute, parse
 from rocketsheet.xlsx.cache import write_cached_values, xml_value
 
 

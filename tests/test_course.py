@@ -22,7 +22,8 @@ import pytest
 
 from course_files import SECRET, patch_zip, roster_text
 from rocketsheet.grading import feedback, gradescope, integrity, lms, similarity
-from rocketsheet.grading.roster import RosterError, build_roster, parse_roster
+from rocketsheet.errors import RosterError, SecretError
+from rocketsheet.grading.roster import build_roster, parse_roster
 from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
 from rocketsheet.model.presets import paper_scenario
 
@@ -57,9 +58,9 @@ def test_secret_from_file_or_environment(tmp_path):
     f.write_bytes(SECRET + b"\n")
     assert integrity.load_secret(f) == SECRET
     assert integrity.load_secret(None, {"ROCKETSHEET_SECRET": "x" * 20}) == b"x" * 20
-    with pytest.raises(integrity.SecretError, match="a course secret is needed"):
+    with pytest.raises(SecretError, match="a course secret is needed"):
         integrity.load_secret(None, {})
-    with pytest.raises(integrity.SecretError, match="too short: 5 bytes"):
+    with pytest.raises(SecretError, match="too short: 5 bytes"):
         integrity.load_secret(None, {"ROCKETSHEET_SECRET": "short"})
 
 

@@ -18,7 +18,8 @@ import pytest
 from openpyxl import Workbook
 from openpyxl.workbook.defined_name import DefinedName
 
-from rocketsheet.engine import EvaluationError, evaluate
+from rocketsheet.errors import EvaluationError
+from rocketsheet.engine import evaluate
 from rocketsheet.xlsx.reader import read_workbook
 
 

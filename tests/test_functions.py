@@ -446,7 +446,8 @@ def test_defined_names_workbook_and_sheet_scoped():
 
 
 def test_formula_limits():
-    from rocketsheet.engine.parse import FormulaError, parse
+    from rocketsheet.errors import FormulaError
+    from rocketsheet.engine.parse import parse
     long_sum = "=" + "+".join(["1"] * 4000)          # 7 999 characters: Excel accepts it
     assert len(long_sum) < 8192
     assert calc(long_sum[1:]) == 4000.0

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from conftest import SHARED, eng_points, run_cli
-from rocketsheet.model.motors import MotorFileError, list_motors, load_motor, parse_eng
+from rocketsheet.errors import MotorFileError
+from rocketsheet.model.motors import list_motors, load_motor, parse_eng
 
 D12 = SHARED / "data" / "Estes_D12.eng"
 

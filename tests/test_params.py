@@ -6,9 +6,10 @@ import dataclasses
 
 import pytest
 
-from rocketsheet.model.params import Inputs, InvalidInputs
-from rocketsheet.model.presets import (PresetError, list_presets, load_config, load_preset,
-                                       paper_scenario, resolve_scenario)
+from rocketsheet.errors import InvalidInputs, PresetError
+from rocketsheet.model.params import Inputs, cli_message
+from rocketsheet.model.presets import (list_presets, load_config, load_preset, paper_scenario,
+                                       resolve_scenario)
 
 
 @pytest.mark.parametrize("changes, message", [
@@ -34,10 +35,10 @@ def test_messages_name_the_option_on_the_command_line():
     """A config file spells an input dt_s; the command line --dt."""
     with pytest.raises(InvalidInputs) as e:
         Inputs(dt_s=0.5, burn_time_s=0.3, total_impulse_ns=3)
-    assert e.value.for_cli() == "--dt = 0.5 s is longer than --burn-time = 0.3 s"
+    assert cli_message(e.value) == "--dt = 0.5 s is longer than --burn-time = 0.3 s"
     with pytest.raises(InvalidInputs) as e:
         Inputs(rocket_name=3)
-    assert e.value.for_cli() == "--rocket-name must be text, not 3"
+    assert cli_message(e.value) == "--rocket-name must be text, not 3"
 
 
 @pytest.mark.parametrize("field", ["air_density_kgm3", "drag_coefficient"])

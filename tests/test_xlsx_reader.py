@@ -12,7 +12,8 @@ import pytest
 
 from handmade import team_workbook
 from rocketsheet.errors import UnreadableWorkbook
-from rocketsheet.xlsx.sheet import _Fallback, parse_sheet
+from rocketsheet.errors import SheetFallback
+from rocketsheet.xlsx.sheet import parse_sheet
 
 NS = 'xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"'
 
@@ -107,7 +108,7 @@ def test_fast_reader_really_reads_the_common_parts():
         parse_sheet(CASES[name][0], "S", SHARED, reader="fast")
     for name in ("cell with no attributes is the next column", "unknown child element",
                  "single-quoted and spaced attributes"):
-        with pytest.raises(_Fallback):
+        with pytest.raises(SheetFallback):
             parse_sheet(CASES[name][0], "S", SHARED, reader="fast")
 
 

@@ -24,15 +24,13 @@ from .address import cell_name, cell_ref, col_index
 from . import guard, reference
 from .compile import Compiler, range_at
 from .names import Names
-from .parse import FormulaError, parse
+from ..errors import FormulaError
+from .parse import parse
 from .schedule import Book, evaluate_on_demand, order, stored
-from .values import NAME, REF, VALUE, Cycle, Unsupported, XlErr
+from .values import NAME, REF, VALUE, XlErr
+from ..errors import Cycle, EvaluationError, Unsupported
 
 ENGINES = ("auto", "fast", "formulas")
-
-
-class EvaluationError(Exception):
-    """The workbook's formulas cannot be evaluated (one line says why)."""
 
 
 @dataclass

@@ -22,6 +22,7 @@ structure, and at most :data:`MAX_FACTORIES` are compiled in a process.
 
 from __future__ import annotations
 
+from ..errors import NoFuse
 from .functions import OUTSIDE, find
 from .functions.math import power
 from .schedule import _MISSING
@@ -60,17 +61,13 @@ _SNAPS = {
 _BAIL = "return slow(dr, dc)"
 
 
-class _NoFuse(Exception):
-    """A construct this module leaves to the closures."""
-
-
 def fused(compiler, tree, slow):
     """The fused function of ``tree`` for the cell the compiler is at, or None when the tree
     has anything but float arithmetic; ``slow`` is the closure tree of the same tree."""
     gen = _Gen(compiler)
     try:
         gen.top(tree)
-    except _NoFuse:
+    except NoFuse:
         return None
     source = gen.source()
     make = _FACTORIES.get(source)
@@ -148,7 +145,7 @@ class _Gen:
         args = n[2]
         self.count()
         if not 1 <= len(args) <= 3:
-            raise _NoFuse()
+            raise NoFuse()
         yes = args[1] if len(args) > 1 else ("bool", True)
         no = args[2] if len(args) > 2 else ("bool", False)
         return args[0], yes, no
@@ -163,7 +160,7 @@ class _Gen:
     def count(self) -> None:
         self.nodes += 1
         if self.nodes > MAX_NODES:
-            raise _NoFuse()
+            raise NoFuse()
 
     def value(self, n, d: int):
         """Statements at depth ``d`` leaving the value of ``n`` in a variable, returned with
@@ -172,7 +169,7 @@ class _Gen:
         k = n[0]
         if k == "num":
             if type(n[1]) is not float:
-                raise _NoFuse()
+                raise NoFuse()
             return self.arg(n[1]), "float"
         if k == "bool":
             return ("True" if n[1] else "False"), "bool"
@@ -192,7 +189,7 @@ class _Gen:
         if k == "un":
             a, kind = self.value(n[2], d)
             if kind != "float":
-                raise _NoFuse()
+                raise NoFuse()
             if n[1] == "u+":
                 return a, "float"
             t = self.temp()
@@ -202,7 +199,7 @@ class _Gen:
             if n[1] == "IF":
                 return self.if_value(n, d)
             return self.call(n, d)
-        raise _NoFuse()
+        raise NoFuse()
 
     def binary(self, sym, left, right, d):
         return self.apply(sym, self.value(left, d), self.value(right, d), d)
@@ -210,7 +207,7 @@ class _Gen:
     def apply(self, sym, left, right, d):
         (a, ka), (b, kb) = left, right
         if ka != "float" or kb != "float":
-            raise _NoFuse()
+            raise NoFuse()
         t = self.temp()
         if sym in _COMPARE:
             e = self.temp()
@@ -232,7 +229,7 @@ class _Gen:
             self.emit(d, f"{t} = power({a}, {b})")
             self.bail_if(d, f"type({t}) is not float")
         else:                                  # "&" and anything else: the closures
-            raise _NoFuse()
+            raise NoFuse()
         return t, "float"
 
     def bail_if(self, d: int, test: str) -> None:
@@ -252,7 +249,7 @@ class _Gen:
         b, kb = self.value(no, d + 1)
         self.emit(d + 1, f"{t} = {b}")
         if ka != "float" or kb != "float":
-            raise _NoFuse()
+            raise NoFuse()
         return t, "float"
 
     def call(self, n, d):
@@ -262,18 +259,18 @@ class _Gen:
         context-bound), TEXT and INDEX (arguments that are not numbers)."""
         name, args = n[1], n[2]
         if name in OUTSIDE or name == ":":    # never called; the range operator
-            raise _NoFuse()
+            raise NoFuse()
         spec = find(name)
         if spec is None or not spec.accepts(len(args)) or spec.lazy or spec.volatile or \
                 spec.context or not args or \
                 any(spec.kind(i) != "number" for i in range(len(args))) and \
                 name not in _AGGREGATES:
-            raise _NoFuse()
+            raise NoFuse()
         vals = []
         for a in args:
             v, kind = self.value(a, d)
             if kind != "float":
-                raise _NoFuse()
+                raise NoFuse()
             vals.append(v)
         fn = self.arg(spec.impl)
         t = self.temp()
@@ -286,10 +283,10 @@ class _Gen:
         _, name, qualifier = n
         c = self.compiler
         if (name, qualifier) in self.seen:
-            raise _NoFuse()
+            raise NoFuse()
         tree = c.names(name, qualifier or c.sheet)
         if tree is None:
-            raise _NoFuse()
+            raise NoFuse()
         self.seen.append((name, qualifier))
         try:
             return then(tree)
@@ -300,11 +297,11 @@ class _Gen:
         """Statements reading one cell as Compiler.ref's closures do; its variable."""
         _, sh, r1, c1, r2, c2, (ar1, ac1, ar2, ac2) = n
         if not (r1 == r2 and c1 == c2 and ar1 == ar2 and ac1 == ac2):
-            raise _NoFuse()                    # a range: the closures scalarise it
+            raise NoFuse()                    # a range: the closures scalarise it
         book = self.compiler.book
         sh = sh or self.compiler.sheet
         if not book.has_sheet(sh):
-            raise _NoFuse()
+            raise NoFuse()
         sh = book.canonical(sh)
         get, sheet = self.arg(book.values[sh].get), self.arg(sh)
         if ar1 and ac1:

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import functools
 
-from .parse import FormulaError, parse
+from ..errors import FormulaError
+from .parse import parse
 
 
 class Names:

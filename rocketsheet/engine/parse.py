@@ -24,15 +24,12 @@ from __future__ import annotations
 import functools
 import re
 
+from ..errors import FormulaError, Unsupported
 from .values import MAX_COL, MAX_ROW
 
 MAX_FORMULA_CHARS = 8192
 MAX_FUNCTION_NESTING = 64
 MAX_DEPTH = 128
-
-
-class FormulaError(Exception):
-    """Formula text that is not a valid formula, or past Excel's limits (message says)."""
 
 
 _TOKEN = re.compile(r"""
@@ -255,12 +252,12 @@ class _Parser:
             self._enter(False)
             inner = self.expression()
             if self.peek()[0] == "op" and self.peek()[1] == ",":
-                raise _Unsupported("a union of references")
+                raise Unsupported("a union of references")
             self.expect(")")
             self._leave(False)
             return inner
         if kind == "op" and v == "{":
-            raise _Unsupported("an array constant")
+            raise Unsupported("an array constant")
         if kind == "op" and v == "@":
             return self.prefix()             # implicit intersection: our default anyway
         if kind == "num":
@@ -274,7 +271,7 @@ class _Parser:
         if kind == "leaf":
             return v
         if kind == "unsupported":
-            raise _Unsupported(v)
+            raise Unsupported(v)
         if kind == "func":
             return self.call(v)
         raise FormulaError("not a valid formula: unexpected "
@@ -303,10 +300,6 @@ class _Parser:
         self._leave(True)
         from .functions import canonical_name
         return ("fn", canonical_name(name), tuple(args))
-
-
-class _Unsupported(Exception):
-    pass
 
 
 def _strings_removed(text: str) -> str:
@@ -339,7 +332,7 @@ def parse(formula: str):
     p = _Parser(cleaned)
     try:
         tree = p.expression()
-    except _Unsupported as e:
+    except Unsupported as e:
         return ("unsupported", str(e))
     except RecursionError:
         raise FormulaError("nested too deeply") from None

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import bisect
 
-from .values import Cycle, Range, XlErr, scalar
+from ..errors import Cycle
+from .values import Range, XlErr, scalar
 
 _MISSING = object()
 

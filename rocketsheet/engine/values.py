@@ -23,18 +23,6 @@ import math
 import re
 
 
-class Unsupported(Exception):
-    """A construct the fast engine does not compile; its cells go to the reference engine."""
-
-
-class Cycle(Exception):
-    """A circular reference; ``cells`` lists the cells in the cycle."""
-
-    def __init__(self, cells):
-        super().__init__("circular reference")
-        self.cells = cells
-
-
 class XlErr:
     """An Excel error value (#DIV/0!, #VALUE!, ...), with the cell it started in."""
 

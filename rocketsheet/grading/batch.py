@@ -24,7 +24,7 @@ from pathlib import Path
 from .. import __version__
 from ..xlsx import safetext
 from ..xlsx.atomic import replacing
-from ..errors import RocketsheetError
+from ..errors import GradeError
 from .report import Tolerances
 from ..xlsx import split
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
@@ -44,14 +44,11 @@ VERDICTS = {"unusable": "error", "died": "error", "too large": "too large",
 NOT_KEPT = ("timed out", "too large", "internal error")
 
 
-class GradeError(RocketsheetError):
-    """The grading run cannot start."""
-
-
 def load_weights(path: str | Path):
     """The rubric of a weights file (``[weights]`` part weights, ``[parts]`` the parts
     graded; see grading/rubric.py), or GradeError with one line."""
-    from .rubric import RubricError, load_rubric
+    from ..errors import RubricError
+    from .rubric import load_rubric
     try:
         return load_rubric(path)
     except RubricError as e:

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model import solver
-from ..model.params import Inputs, InvalidInputs
+from ..model.params import Inputs
+from ..errors import InvalidInputs, NoSolution
 from ..model.units import FT_PER_M, MPH_PER_MPS
 from .report import fmt, is_num
 
@@ -90,7 +91,7 @@ def numerical_mistakes(p: Inputs, rows: int) -> list[Mistake]:
     def run(key, text, q=p, **kw):
         try:
             out.append(Mistake(key, text, solver.numerical(q, rows, **kw)))
-        except (InvalidInputs, ValueError, ZeroDivisionError, OverflowError):
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             pass
     run("drag_sign", "The drag has the wrong sign: it pushes the rocket up "
         "(drag = +1/2 Cd rho A V^2).", drag_sign=+1.0)
@@ -111,7 +112,7 @@ def numerical_mistakes(p: Inputs, rows: int) -> list[Mistake]:
         out.append(Mistake("gravity_twice", "g is entered as negative and still subtracted "
                            "(the wrong sign applied twice): the weight pushes the rocket up.",
                            _gravity_added(p, rows)))
-    except (ValueError, ZeroDivisionError, OverflowError):
+    except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
         pass
     return out
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.parsers import expat
 
-from ..errors import RocketsheetError
+from ..errors import SecretError, StopParsing
 
 #: The environment variable that may hold the course secret (instead of --secret-file).
 SECRET_ENV = "ROCKETSHEET_SECRET"
@@ -32,10 +32,6 @@ PROP_TEAM, PROP_TOKEN = "rocketsheet_team", "rocketsheet_token"
 NAME_TEAM, NAME_TOKEN = "RocketsheetTeam", "RocketsheetToken"
 #: Largest metadata part read, bytes (a real one is a few kB).
 MAX_PART_BYTES = 2 * 2**20
-
-
-class SecretError(RocketsheetError):
-    """The course secret is missing or unusable."""
 
 
 def load_secret(secret_file: str | Path | None = None, environ=os.environ) -> bytes:
@@ -212,18 +208,15 @@ def _custom_props(data: bytes | None) -> dict[str, str]:
 def _document_id(data: bytes | None) -> str:
     found = {"id": ""}
 
-    class Stop(Exception):
-        pass
-
     def start(tag, a):
         if _local(tag) == "revisionPtr":
             found["id"] = next((v for k, v in a.items() if _local(k) == "documentId"), "")
-            raise Stop
+            raise StopParsing
         if _local(tag) == "sheets":
-            raise Stop
+            raise StopParsing
     try:
         _parse(data or b"", start)
-    except (Stop, expat.ExpatError, ValueError):
+    except (StopParsing, expat.ExpatError, ValueError):
         pass
     return found["id"]
 

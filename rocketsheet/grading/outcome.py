@@ -11,8 +11,8 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from ..engine.core import EvaluationError
-from ..errors import RocketsheetError, UnreadableWorkbook
+from ..errors import (LibreOfficeFailed, LibreOfficeMissing, RocketsheetError,
+                      UnreadableWorkbook)
 from . import worker
 from .report import Tolerances
 from .submission import CourseOptions, check_submission, submission_json
@@ -38,7 +38,7 @@ def check_outcome(path: str | Path, engine: str = "auto", tol: Tolerances = Tole
         if course is not None:
             return Outcome("ok", check_submission(p, engine, tol, course.for_file(p), rubric))
         return Outcome("ok", grading.validate(p, engine, tol, rubric))
-    except (RocketsheetError, EvaluationError) as e:
+    except RocketsheetError as e:
         return Outcome("unusable", message=str(e))
     except RecursionError:
         return Outcome("unusable", message=f"{p.name}: formulas nested too deeply to evaluate")
@@ -63,17 +63,18 @@ def _check_ods(p: Path, engine: str, tol: Tolerances, rubric=None):
     with zipfile.ZipFile(p) as z:
         if sum(i.file_size for i in z.infolist()) > MAX_UNCOMPRESSED_BYTES:
             raise UnreadableWorkbook(f"{p.name} is too large")
-    try:
-        with tempfile.TemporaryDirectory(prefix="rocketsheet-ods-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="rocketsheet-ods-") as tmp:
+        try:
             out = libreoffice.convert(p, tmp, "xlsx")
-            rep = grading.validate(out, engine, tol, rubric)
-            rep.path = p
-            rep.notes.append("converted from .ods with LibreOffice")
-            return rep
-    except libreoffice.LibreOfficeMissing as e:
-        raise UnreadableWorkbook(f"{p.name}: {e}") from None
-    except (RuntimeError, OSError) as e:
-        raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it ({e})") from None
+        except LibreOfficeMissing as e:
+            raise UnreadableWorkbook(f"{p.name}: {e}") from None
+        except (LibreOfficeFailed, OSError) as e:
+            raise UnreadableWorkbook(f"{p.name}: LibreOffice could not convert it "
+                                     f"({e})") from None
+        rep = grading.validate(out, engine, tol, rubric)
+        rep.path = p
+        rep.notes.append("converted from .ods with LibreOffice")
+        return rep
 
 
 def _validate_work(note, path, engine, tol, convert_ods, render, rubric) -> Outcome:

@@ -17,8 +17,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import RocketsheetError
-from ..model.params import Inputs, InvalidInputs, Scenario
+from ..model.params import Inputs, Scenario
+from ..errors import InvalidInputs, RosterError
 from . import integrity
 
 #: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.
@@ -28,10 +28,6 @@ MAX_ROSTER_BYTES = 5 * 2**20
 MAX_TEAMS = 5000
 #: Inputs field name by CLI option name (``rest-mass`` -> ``rest_mass_kg``).
 OPTION_FIELDS = {f.metadata["cli"]: f for f in dataclasses.fields(Inputs)}
-
-
-class RosterError(RocketsheetError):
-    """The roster cannot be used."""
 
 
 @dataclass(frozen=True)

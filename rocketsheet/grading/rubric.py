@@ -32,7 +32,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import RocketsheetError
+from ..errors import RubricError
 
 #: The parts, in report order.
 PART_KEYS = ("simplified", "numerical", "fieldlog", "fm", "web", "comparison")
@@ -79,10 +79,6 @@ SIMPLIFIED_CHECKS = {"inputs": 1.0, "result": 2.0, "apogee": 4.0}
 FM_CHECKS = {"inputs": 1.0, "result": 2.0, "apogee": 4.0}
 FIELDLOG_CHECKS = {"statistic": 1.0}
 COMPARISON_CHECKS = {"row": 1.0}
-
-
-class RubricError(RocketsheetError):
-    """The rubric or weights file cannot be used."""
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..errors import InvalidInputs, NoSolution
 from ..model import solver
 from ..model.params import Inputs
 from . import integrity
@@ -203,7 +204,7 @@ def flight_series(ev, ft, reference: Inputs | None, flight=None) -> dict:
     if r is None and reference is not None:
         try:
             r = solver.numerical(reference)
-        except (ValueError, ZeroDivisionError, OverflowError):
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             r = None
     if r is not None:
         idx = _thin(list(range(len(r.time_s))))
@@ -292,7 +293,8 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
                 extras["roster"]["measured_apogee_m"] = measured
             try:
                 extras["roster"]["reference_apogee_m"] = solver.numerical(reference).apogee_m
-            except (ValueError, ZeroDivisionError, OverflowError):
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError,
+                    OverflowError):
                 pass
     extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
     extras["fingerprint"] = fingerprint(wb)

@@ -25,6 +25,8 @@ from dataclasses import dataclass
 from multiprocessing.connection import wait as _wait
 from pathlib import Path
 
+from ..errors import Terminated
+
 #: Kinds of outcome. "ok": ``value`` holds the work's result. The others carry ``message``.
 KINDS = ("ok", "unusable", "too large", "timed out", "internal", "died")
 #: Address space a worker may take beyond its resident-memory limit (a backstop), MB.
@@ -55,17 +57,21 @@ class Outcome:
 def internal_message(path: str | Path, exc: BaseException) -> str:
     """A short line for an exception inside our own code: the file, the exception and the
     innermost line of rocketsheet it came from."""
-    where = ""
+    text = str(exc).splitlines()[0][:200] if str(exc) else ""
+    return (f"internal error while checking {Path(path).name}: {type(exc).__name__}"
+            f"{': ' + text if text else ''}{origin(exc)} (a bug in rocketsheet, not in the "
+            "file; please report it)")
+
+
+def origin(exc: BaseException) -> str:
+    """" at rocketsheet/x.py:N", the innermost line of rocketsheet ``exc`` came from ("" if
+    none)."""
     for frame in reversed(traceback.extract_tb(exc.__traceback__)):
         parts = Path(frame.filename).parts
         if "rocketsheet" in parts:
             i = len(parts) - 1 - parts[::-1].index("rocketsheet")
-            where = f" at {'/'.join(parts[i:])}:{frame.lineno}"
-            break
-    text = str(exc).splitlines()[0][:200] if str(exc) else ""
-    return (f"internal error while checking {Path(path).name}: {type(exc).__name__}"
-            f"{': ' + text if text else ''}{where} (a bug in rocketsheet, not in the file; "
-            "please report it)")
+            return f" at {'/'.join(parts[i:])}:{frame.lineno}"
+    return ""
 
 
 def die_with_parent(parent_pid: int) -> None:
@@ -255,10 +261,6 @@ def run_limited(fn, args=(), *, label: str, timeout_s: float, memory_mb: int) ->
     finally:
         if job.outcome is None:
             job.kill()
-
-
-class Terminated(SystemExit):
-    """SIGTERM arrived: unwind (so every child is killed and the output is consistent)."""
 
 
 def _on_sigterm(signum, frame):

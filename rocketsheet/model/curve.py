@@ -31,6 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import NoSolution
 from .params import Inputs
 from .solver import rows_to_apogee
 from .units import FT_PER_M
@@ -174,7 +175,7 @@ def curve_rows_needed(p: Inputs, motor: Motor, margin_s: float = 1.0) -> int:
         r = curve_numerical(p, motor, rows)
         if r.first_negative_row < 0 and r.height_m.max() <= 0 and \
                 r.time_s[-1] > motor.burn_time_s:
-            raise ValueError(f"the rocket never leaves the pad: the {motor.name} curve never "
+            raise NoSolution(f"the rocket never leaves the pad: the {motor.name} curve never "
                              f"exceeds its weight {p.launch_mass_kg * p.g_mps2:.4g} N")
         return r.first_negative_row
     return rows_to_apogee(first_negative, p.dt_s, margin_s,
@@ -294,7 +295,7 @@ def curve_converged(p: Inputs, motor: Motor, tolerance_m: float = 1e-6) -> Curve
                           p.propellant_mass_kg, p.g_mps2, steps_per_segment=steps)
         top = float(r.apogee_m[0])
         if not np.isfinite(r.liftoff_time_s[0]):
-            raise ValueError(f"the rocket never leaves the pad: the {motor.name} curve never "
+            raise NoSolution(f"the rocket never leaves the pad: the {motor.name} curve never "
                              f"exceeds its weight {p.launch_mass_kg * p.g_mps2:.4g} N")
         if previous is not None and abs(top - previous) < tolerance_m:
             return CurveConvergedResult(top, float(r.apogee_time_s[0]),
@@ -305,7 +306,7 @@ def curve_converged(p: Inputs, motor: Motor, tolerance_m: float = 1e-6) -> Curve
         previous = top
         steps *= 2
         if steps > 1 << 16:
-            raise ValueError("the converged curve solution did not converge")
+            raise NoSolution("the converged curve solution did not converge")
 
 
 # ----------------------------------------------------------------------------------------

@@ -29,6 +29,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..errors import NoSolution
 from .fieldlog import Launch, field_log_stats, read_field_log
 from .params import Inputs
 from .curve import curve_flights
@@ -124,7 +125,7 @@ def _converged_curve(motor, mo, k, g, bt, factor, tolerance_m: float = 1e-6):
             return r, steps
         previous, steps = r.apogee_m, steps * 2
         if steps > 1 << 12:
-            raise ValueError("the thrust-curve flights did not converge")
+            raise NoSolution("the thrust-curve flights did not converge")
 
 
 # ----------------------------------------------------------------------------------------

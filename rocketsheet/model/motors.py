@@ -21,16 +21,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import RocketsheetError
+from ..errors import MotorFileError
 
 #: A thrust-curve file larger than this is refused unread, bytes.
 MAX_FILE_BYTES = 1_000_000
 #: A curve with more points than this is refused.
 MAX_POINTS = 10_000
-
-
-class MotorFileError(RocketsheetError):
-    """A thrust-curve file or motor preset that cannot be used."""
 
 
 @dataclass(frozen=True)

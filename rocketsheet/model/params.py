@@ -8,33 +8,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..errors import InvalidInputs
+
 THRUST_CUTOFFS = ("through", "before")
-
-
-class InvalidInputs(ValueError):
-    """The inputs describe no flight that the methods can compute.
-
-    The message names each input as ``{field_name}`` in :attr:`template`; ``str()`` shows the
-    field names (as a config file spells them), :meth:`naming` another spelling, e.g. the
-    command-line options (``--dt``).
-    """
-
-    def __init__(self, template: str):
-        self.template = template
-        super().__init__(self.naming(lambda name: name))
-
-    def naming(self, spell) -> str:
-        """The message with each input named by ``spell(field_name)``."""
-        return re.sub(r"\{\{|\}\}|\{(\w+)\}",
-                      lambda m: spell(m.group(1)) if m.group(1) else m.group(0)[0], self.template)
-
-    def for_cli(self) -> str:
-        """The message with each input named by its command-line option (``--dt``)."""
-        return self.naming(lambda name: "--" + _CLI_NAMES.get(name, name))
 
 
 def _input(default: Any, unit: str, doc: str, cli: str, *, minimum: float | None = None,
@@ -165,6 +144,11 @@ class Inputs:
 
 
 _CLI_NAMES = {f.name: f.metadata["cli"] for f in dataclasses.fields(Inputs)}
+
+
+def cli_message(e: InvalidInputs) -> str:
+    """``e``'s message with each input named by its command-line option (``--dt``)."""
+    return e.naming(lambda name: "--" + _CLI_NAMES.get(name, name))
 
 #: Why an input must be positive, where it is not obvious.
 _WHY_POSITIVE = {

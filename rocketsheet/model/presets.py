@@ -12,21 +12,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-from .params import Inputs, InvalidInputs, Scenario
+from .params import Inputs, Scenario
+from ..errors import InvalidInputs, PresetError
 
 PARTS = {"engine": "engines", "rocket": "rockets", "payload": "payloads"}
-
-
-class PresetError(ValueError):
-    """A preset or config file that cannot be used.
-
-    ``inputs_error`` is the :class:`InvalidInputs` behind an override that was refused, so
-    that the command line can name its own options.
-    """
-
-    def __init__(self, message: str, inputs_error: InvalidInputs | None = None):
-        super().__init__(message)
-        self.inputs_error = inputs_error
 
 
 def _templates():

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import NoSolution
 from .params import Inputs
 from .units import FT_PER_M, MPH_PER_MPS
 
@@ -139,7 +140,7 @@ def rows_to_apogee(first_negative_row, dt_s: float, margin_s: float, start: int)
         if i >= 0:
             return i + 1 + int(math.ceil(margin_s / dt_s))
         if rows >= MAX_ROWS:
-            raise ValueError("the flight does not reach apogee within "
+            raise NoSolution("the flight does not reach apogee within "
                              f"{MAX_ROWS} rows of dt = {dt_s:g} s")
         rows = min(rows * 4, MAX_ROWS)
 
@@ -369,4 +370,4 @@ def converged(p: Inputs, tolerance_m: float = 1e-3) -> ConvergedResult:
         previous = top
         steps *= 2
         if steps > 1 << 20:
-            raise ValueError("the converged solution did not converge")
+            raise NoSolution("the converged solution did not converge")

@@ -20,7 +20,7 @@ from openpyxl import Workbook
 from .. import __version__
 from ..model import solver
 from ..xlsx.atomic import user_file_mode
-from ..errors import OutputExists, RocketsheetError
+from ..errors import OutputExists, RocketsheetError, TableTooLarge
 from ..model.params import Inputs, Scenario
 from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from ..xlsx.cache import write_cached_values
@@ -37,10 +37,6 @@ TABLE_MARGIN_S = 1.0
 FIXED_CELLS = 2_000
 #: A build with more table cells than this reports its progress.
 PROGRESS_MIN_CELLS = 100_000
-
-
-class TableTooLarge(RocketsheetError):
-    """The time step asks for a table larger than `validate` reads."""
 
 
 @dataclass

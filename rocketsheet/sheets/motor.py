@@ -22,6 +22,7 @@ from typing import Callable, Mapping
 
 from openpyxl.workbook.defined_name import DefinedName
 
+from ..errors import TableTooLarge
 from . import layout
 from .layout import Column, SheetLayout, Table, _in, _out
 from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_needed, motor_inputs
@@ -128,7 +129,7 @@ def build_numerical_curve(wb, scenario: Scenario, motor: Motor, student: bool,
     p = motor_inputs(scenario.numerical, motor)
     rows = curve_rows_needed(p, motor, margin_s)
     if CURVE_TABLE.first_row + rows > 1_048_576:
-        raise ValueError(f"dt = {p.dt_s:g} s needs {rows} rows, more than a sheet holds")
+        raise TableTooLarge(f"dt = {p.dt_s:g} s needs {rows} rows, more than a sheet holds")
     ws = build_method_sheet(wb, NUMERICAL_CURVE, p, student, rows, progress)
     _write_curve(ws, motor, student)
     for name, ref in curve_refs(len(motor.time_s)).items():

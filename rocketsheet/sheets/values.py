@@ -13,19 +13,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..engine.core import evaluate_fast
-from ..engine.parse import FormulaError
+from ..errors import FormulaError
 from ..engine.parse import parse as _engine_parse
-from ..engine.values import Unsupported
+from ..errors import FormulaSubsetError, Unsupported
 from ..engine.address import cell_ref
 from ..xlsx.reader import WorkbookData
 from ..xlsx.sheet import SheetData
 
 #: The path of a workbook that exists only in memory (nothing is ever opened by that name).
 BUILT = Path("<built workbook>")
-
-
-class FormulaSubsetError(ValueError):
-    """A formula the fast engine cannot compute on its own (a bug in the builder)."""
 
 
 def parse(text: str, row: int, col: int):

@@ -18,16 +18,13 @@ from pathlib import Path
 from xml.parsers import expat
 from xml.sax.saxutils import escape
 
+from ..errors import CacheError
 from ..engine.address import col_index
 
 
 #: A formula cell as openpyxl writes it, with its empty value.
 _FORMULA_CELL = re.compile(
     r'<c r="([A-Z]{1,3})([0-9]+)"([^>]*)>(<f(?:\s[^>]*)?>[^<]*</f>)<v\s*/>(</c>)')
-
-
-class CacheError(ValueError):
-    """The workbook's structure is not what the cached-value writer expects."""
 
 
 def xml_value(value) -> tuple[str | None, str]:

@@ -21,13 +21,9 @@ from pathlib import Path
 from ..engine.address import cell_ref, col_index
 from ..engine.core import evaluate
 from ..engine.values import XlErr, number_text
-from ..errors import OutputExists, RocketsheetError
+from ..errors import OutputExists, SheetNotFound
 from .cache import sheet_parts
 from .safetext import FORMULA_START, terminal
-
-
-class SheetNotFound(RocketsheetError):
-    """The workbook has no sheet of that name."""
 
 
 def calculate(wb, sheet: str | None = None, engine: str = "auto"):

@@ -12,6 +12,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+from ..errors import LibreOfficeFailed, LibreOfficeMissing
+
 _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 <oor:items xmlns:oor="http://openoffice.org/2001/registry"
  xmlns:xs="http://www.w3.org/2001/XMLSchema" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
@@ -19,10 +21,6 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 <item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="ODFRecalcMode" oor:op="fuse"><value>0</value></prop></item>
 </oor:items>
 """
-
-
-class LibreOfficeMissing(RuntimeError):
-    """LibreOffice (soffice) is not installed."""
 
 
 def soffice() -> str:
@@ -68,7 +66,7 @@ def convert_many(srcs: list, outdir: str | Path, to: str = "xlsx",
         for i, src in enumerate(srcs):
             produced = work / "out" / f"book{i}.{ext}"
             if proc.returncode != 0 or not produced.exists():
-                raise RuntimeError(f"LibreOffice could not convert {src.name}: "
+                raise LibreOfficeFailed(f"LibreOffice could not convert {src.name}: "
                                    f"{(proc.stderr or proc.stdout).strip()[:200]}")
             target = outdir / f"{src.stem}.recalc.{ext}"
             shutil.move(str(produced), target)

@@ -17,7 +17,8 @@ from xml.parsers import expat
 from ..errors import UnreadableWorkbook
 from ..engine.address import col_index
 from .limits import check_zip
-from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _Refused, _translator, parse_sheet
+from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _translator, parse_sheet
+from ..errors import XmlRefused
 from .split import read_sheets
 
 
@@ -55,7 +56,7 @@ def read_workbook(path: str | Path) -> WorkbookData:
         sheets, names, local_names = _read_ooxml(path, set(entries))
     except UnreadableWorkbook:
         raise
-    except _Refused:
+    except XmlRefused:
         raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
                                  "for safety); save the workbook again from Excel") from None
     except (expat.ExpatError, KeyError, ValueError, IndexError, zipfile.BadZipFile,

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
-from ..errors import UnreadableWorkbook
+from ..errors import SheetFallback, UnreadableWorkbook, XmlRefused
 from ..engine.address import cell_ref, col_index
 from .limits import MAX_CELLS
 
@@ -29,12 +29,8 @@ class SheetData:
     max_col: int = 0
 
 
-class _Refused(Exception):
-    pass
-
-
 def _refuse(*args):
-    raise _Refused()
+    raise XmlRefused()
 
 
 def _parser(start, end=None, text=None):
@@ -101,10 +97,6 @@ _RX_ENTITY = re.compile(r"&(#x[0-9A-Fa-f]+|#[0-9]+|lt|gt|amp|quot|apos);")
 _NAMED = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
 
 
-class _Fallback(Exception):
-    """The regular-expression reader met something only a real XML parser should read."""
-
-
 def _unescape(text: str) -> str:
     """XML text as a parser gives it: line ends normalised, the five entities and character
     references replaced; anything else with "&" is left to the parser."""
@@ -119,7 +111,7 @@ def _unescape(text: str) -> str:
                 text = text.replace("&lt;", "<")
             return text.replace("&gt;", ">") if gt else text
     if text.count("&") != len(_RX_ENTITY.findall(text)):
-        raise _Fallback()
+        raise SheetFallback()
 
     def sub(m):
         e = m.group(1)
@@ -127,7 +119,7 @@ def _unescape(text: str) -> str:
             try:
                 return chr(int(e[2:], 16) if e[1] in "xX" else int(e[1:]))
             except (ValueError, OverflowError):
-                raise _Fallback() from None
+                raise SheetFallback() from None
         return _NAMED[e]
     return _RX_ENTITY.sub(sub, text)
 
@@ -139,7 +131,7 @@ def _inline_text(body: str) -> str:
     while pos < len(body):
         m = match(body, pos)
         if m is None:
-            raise _Fallback()
+            raise SheetFallback()
         tok = m.group(0)
         if m.group(1) is not None:
             out.append(m.group(1))
@@ -148,10 +140,10 @@ def _inline_text(body: str) -> str:
         elif tok.startswith("<") and _local(tok[1:].split(">", 1)[0].split()[0]) == "r":
             depth += 1
         if depth not in (0, 1):
-            raise _Fallback()
+            raise SheetFallback()
         pos = m.end()
     if depth:
-        raise _Fallback()
+        raise SheetFallback()
     return _unescape("".join(out))
 
 
@@ -233,10 +225,10 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             continue
         # any other cell (_RX_CELL)
         if not attrs or attrs_ok(attrs) is None:
-            raise _Fallback()
+            raise SheetFallback()
         cm = find_r(attrs)
         if cm is None:
-            raise _Fallback()
+            raise SheetFallback()
         r, c = int(cm.group(2)), col_index(cm.group(1))
         if 't="' in attrs:
             tm = find_t(attrs)
@@ -247,7 +239,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             continue
         im = inner_of(inner)
         if im is None:
-            raise _Fallback()
+            raise SheetFallback()
         fattrs, fclose, ftext, vempty, vtext, isplain, isrich = im.groups()
         if vempty is not None:
             vtext = ""
@@ -261,7 +253,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             fa = {}
             if fattrs:
                 if attrs_ok(fattrs) is None:
-                    raise _Fallback()
+                    raise SheetFallback()
                 fa = dict(_RX_ATTR.findall(fattrs))
             if "t" in fa or ftext is None:       # shared, array, data table, or <f/>
                 st = {"key": (r, c), "t": kind, "f": unescape(ftext)
@@ -287,7 +279,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
         if c > max_col:
             max_col = c
     if count != _cell_starts(data):
-        raise _Fallback()               # some "<c" tag the patterns did not account for
+        raise SheetFallback()               # some "<c" tag the patterns did not account for
     sd.max_row, sd.max_col = max(sd.max_row, max_row), max(sd.max_col, max_col)
     total[0] += count
     if total[0] > MAX_CELLS:
@@ -312,12 +304,12 @@ def parse_sheet(raw: bytes, title: str, shared: list, total: list | None = None,
         try:
             _read_sheet_fast(raw.decode("utf-8"), sd, shared, {}, Translator, total, path)
             return sd
-        except (_Fallback, UnicodeDecodeError):
+        except (SheetFallback, UnicodeDecodeError):
             total[0] = before
             if reader == "fast":
-                raise _Fallback() from None
+                raise SheetFallback() from None
     elif reader == "fast":
-        raise _Fallback()
+        raise SheetFallback()
     return _parse_sheet_xml(raw, title, shared, total, path, Translator)
 
 

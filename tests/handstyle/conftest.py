@@ -27,7 +27,8 @@ def build_and_validate(out: Path, cases) -> dict:
     """Write ``cases`` into ``out``, re-save the LibreOffice ones when LibreOffice is present,
     validate each; return {case id: (meta, CompletedProcess | None)} (None: not validated)."""
     import generate
-    from rocketsheet.xlsx.libreoffice import LibreOfficeMissing, convert_many, soffice
+    from rocketsheet.errors import LibreOfficeMissing
+    from rocketsheet.xlsx.libreoffice import convert_many, soffice
 
     metas = generate.write(out, cases)
     try:

@@ -7,7 +7,7 @@ import math
 import re
 
 from ...sheets import layout
-from ...model.params import InvalidInputs
+from ...errors import InvalidInputs
 from ..locate import Found, words
 from ..report import is_num
 

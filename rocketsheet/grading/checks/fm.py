@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import re
 
+from ...errors import InvalidInputs, NoSolution
 from ...sheets import layout
 from ...model import solver
 from .. import formula, rubric
@@ -47,7 +48,7 @@ def check(ctx, base) -> None:
     p = p or base
     try:
         r = solver.fehskens_malewicki(p)
-    except (ValueError, ZeroDivisionError):
+    except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
         r = solver.fehskens_malewicki(base)
     values = dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg, "area_m2": p.area_m2}
     claimed = {(f.sheet, f.row, f.col) for f in found.values()}

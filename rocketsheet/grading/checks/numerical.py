@@ -31,7 +31,7 @@ import numpy as np
 from ...model import solver
 from ...engine.values import XlErr
 from ...model.curve import curve_numerical
-from ...model.params import InvalidInputs
+from ...errors import InvalidInputs, NoSolution
 from .. import formula, rubric
 from ..context import link
 from ..diagnose import match_mistake, numerical_mistakes
@@ -423,7 +423,7 @@ class _Numerical(SummaryChecks):
         rows = len(t.rows) + self.off
         try:
             full = self.reference(p, None)
-        except (ValueError, InvalidInputs):
+        except (InvalidInputs, NoSolution, ValueError):
             full = self.reference(p, max(rows, 2))
         ref = self.reference(p, rows)
         self.rep.reference_flights[self.part] = full     # the feedback page's reference curve
@@ -862,14 +862,14 @@ def curve_mistakes(p, motor, rows):
              {"pad_hold": False})):
         try:
             out.append(Mistake(mkey, text, curve_numerical(p, motor, rows, **kw)))
-        except (InvalidInputs, ValueError, ZeroDivisionError, OverflowError):
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             pass
     try:
         out.append(Mistake("diameter_as_radius", "The diameter is used as the radius: the "
                            "area is 4 times too large.",
                            curve_numerical(p.replace(diameter_m=2 * p.diameter_m), motor,
                                            rows)))
-    except (InvalidInputs, ValueError):
+    except (InvalidInputs, NoSolution, ValueError):
         pass
     _MISTAKES.clear()
     _MISTAKES[key] = out
