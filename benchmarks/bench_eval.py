@@ -115,8 +115,8 @@ def student_style(path: Path, dt: float, end_s: float = 6.0, functions: bool = F
     the time column as 'previous + dt', parameters in named cells of column B.
 
     ``functions``: the drag squares the speed with POWER, the acceleration is guarded by
-    IFERROR, and there are ROUNDUP, _xlfn.STDEV.S and "text" & number cells (issue 10: each of
-    these once sent a whole workbook to formulas.ExcelModel)."""
+    IFERROR, and there are ROUNDUP, _xlfn.STDEV.S and "text" & number cells (each of these
+    is a function a fast engine may lack, which would send its cells to formulas.ExcelModel)."""
     from openpyxl import Workbook
     wb = Workbook()
     ws = wb.active

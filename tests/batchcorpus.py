@@ -1,4 +1,4 @@
-"""A class folder a malicious student would hand in (issue 14, sections 2 and 3), generated on
+"""A class folder a malicious student would hand in, generated on
 demand: hostile programmer and file names, links, FIFOs, workers that die, a bug, the
 quadratic sheet, sub-folders, and files that are not spreadsheets.
 
@@ -18,7 +18,7 @@ from openpyxl import Workbook
 
 from handmade import team_workbook
 
-#: Programmer names, each a formula or a terminal attack (OWASP's list, and issue 14's).
+#: Programmer names, each a formula or a terminal attack (OWASP's list, and ours).
 HOSTILE_NAMES = {
     "name_hyperlink.xlsx": '=HYPERLINK("http://evil.example/?leak="&A1,"Click for marks")',
     "name_formula.xlsx": "=1+1",
@@ -74,7 +74,7 @@ def quadratic(path: Path, n: int = 40_000) -> Path:
 
 def indirect_into_classmate(path: Path, classmate: str) -> Path:
     """Every formula reads a classmate's file through INDIRECT; SUMPRODUCT(1) sends the
-    workbook to the formulas engine (issue 14 section 1; here it must just get its row). Its
+    workbook to the formulas engine (here it must just get its row). Its
     programmer name is computed, with CHAR(27) escape sequences and a CHAR(10) newline."""
     from openpyxl.workbook.defined_name import DefinedName
     wb = Workbook()

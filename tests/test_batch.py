@@ -1,4 +1,4 @@
-"""Issue 14, sections 2 and 3, and issue 9's class-scale grading: a hostile class folder graded
+"""Class-scale grading of a hostile class folder: graded
 with `--timeout 10 --memory-mb 300` gets exactly one row per file, no formula in the CSV, no
 control character on the terminal, and workers that die with their parent.
 
@@ -166,7 +166,7 @@ def test_no_control_character_reaches_the_terminal(graded):
 
 @pytest.mark.slow
 def test_rerun_reuses_rows_and_other_settings_regrade(graded):
-    """The 1 MB name no longer breaks reading the CSV back: a rerun skips what was graded;
+    """The 1 MB name does not break reading the CSV back: a rerun skips what was graded;
     a rerun with another tolerance grades everything again."""
     subs, out = graded["subs"], graded["out"]
     before = list(csv.DictReader(out.open()))

@@ -1,4 +1,4 @@
-"""Issue 11: per-team workbooks, integrity tokens, feedback pages, LMS grades, copies.
+"""The course: per-team workbooks, integrity tokens, feedback pages, LMS grades, copies.
 
 Expected numbers are computed here independently (HMAC with hashlib, apogee ordering by mass)
 or come from the documented formats of Gradescope, Canvas and Moodle.

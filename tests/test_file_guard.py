@@ -1,4 +1,4 @@
-"""Issue 14, part 1: whatever engine evaluates a cell, no file but the submission is opened,
+"""Whatever engine evaluates a cell, no file but the submission is opened,
 every external target is reported, and cycles are reported.
 
 The submission reads a classmate's file through INDIRECT, through a defined name pointing

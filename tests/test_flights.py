@@ -1,4 +1,4 @@
-"""The model against the flights of Table 1 (issue 12): `rocketsheet flights`, the Cd fit,
+"""The model against the flights of Table 1: `rocketsheet flights`, the Cd fit,
 the Monte Carlo, and the built Flights and curve Numerical sheets recalculated by LibreOffice."""
 
 from __future__ import annotations

@@ -458,7 +458,7 @@ def test_formula_limits():
         parse("=" + "1+" * 4100 + "1")
 
 
-ISSUE_10_FUNCTIONS = """ABS SQRT EXP LN LOG LOG10 POWER PI SIN COS TAN ASIN ACOS ATAN ATAN2 SINH
+REQUIRED_FUNCTIONS = """ABS SQRT EXP LN LOG LOG10 POWER PI SIN COS TAN ASIN ACOS ATAN ATAN2 SINH
 COSH TANH DEGREES RADIANS SIGN INT TRUNC MOD ROUND ROUNDUP ROUNDDOWN CEILING FLOOR SUM
 SUMPRODUCT SUMIF COUNT COUNTA COUNTBLANK COUNTIF AVERAGE AVERAGEIF MIN MAX MEDIAN STDEV STDEV.S
 STDEV.P STDEVA VAR VAR.S VAR.P LARGE SMALL RANK IF IFS IFERROR IFNA AND OR NOT XOR TRUE FALSE
@@ -466,9 +466,9 @@ CHOOSE INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP OFFSET ROW ROWS COLUMN COLUMNS
 ISBLANK ISERROR ISNA ISTEXT NA TEXT VALUE CONCAT CONCATENATE LEFT RIGHT LEN""".split()
 
 
-def test_every_function_of_issue_10_is_in_the_registry_with_its_category():
+def test_every_required_function_is_in_the_registry_with_its_category():
     from rocketsheet.engine.functions import find
-    for name in ISSUE_10_FUNCTIONS:
+    for name in REQUIRED_FUNCTIONS:
         for spelled in (name, "_xlfn." + name, "_xlws." + name.lower()):
             spec = find(spelled)
             assert spec is not None, spelled

@@ -1,4 +1,4 @@
-"""Thrust curves (issue 12): the RASP reader, the D12 curve's impulse, and `solve --motor`
+"""Thrust curves: the RASP reader, the D12 curve's impulse, and `solve --motor`
 against an integration of the same curve written here."""
 
 from __future__ import annotations
@@ -109,7 +109,7 @@ def test_cli_bad_motor_exit_2(tmp_path):
 
 
 def _sheet_scheme(t_pts, f_pts, mo, mp, k, g, dt):
-    """The curve scheme of issue 12 as this test writes it, row by row: thrust interpolated,
+    """The curve scheme (README, Thrust curves) as this test writes it, row by row: thrust interpolated,
     propellant burned with the delivered impulse (a fine trapezoid sum here), pad hold."""
     total = float(np.sum((t_pts[1:] - t_pts[:-1]) * (f_pts[1:] + f_pts[:-1]) / 2))
     v = h = 0.0

@@ -1,4 +1,4 @@
-"""Issue 10's done-when: a student-style workbook at dt = 0.01 using POWER, IFERROR, ROUNDUP,
+"""A student-style workbook at dt = 0.01 using POWER, IFERROR, ROUNDUP,
 _xlfn.STDEV.S and & is evaluated by the fast engine for every cell (nothing falls back to
 formulas.ExcelModel) and validates; its apogee is REFERENCE.md's 114.244 m at dt = 0.01.
 (The time is measured side by side by benchmarks/bench_eval.py, not asserted here.)"""

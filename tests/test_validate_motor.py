@@ -1,4 +1,4 @@
-"""The validator on Numerical sheets flown on a thrust curve (issue 12).
+"""The validator on Numerical sheets flown on a thrust curve.
 
 The `build --motor` key passes; a key with one planted mistake fails at the right cell with
 the mistake named; an edited curve point moves the expected flight (the curve is an input);

@@ -50,8 +50,6 @@ class Evaluation:
     fallback_functions: list = field(default_factory=list)
     #: "Sheet!A1" of cells set to #NAME? because no engine here knows their function
     unknown_cells: list = field(default_factory=list)
-    #: "Sheet!A1" of cells using volatile functions (INDIRECT, OFFSET)
-    volatile_cells: list = field(default_factory=list)
     #: files the guard refused to open during evaluation (should always be empty)
     blocked_files: list = field(default_factory=list)
     #: sheet -> {(row, col): a number for the formula's relative shape (shape_key)}, from the
@@ -277,7 +275,6 @@ class _Run:
         self.fallback_cells: list = []
         self.fallback_why: list = []
         self.unknown: list = []
-        self.volatile: list = []
         self.notes: list = []
 
     def compile_all(self) -> dict:
@@ -321,8 +318,6 @@ class _Run:
                         ref = cell_ref(r, c)
                         for t in outside:
                             self.externals.append((title, ref, t))
-                    if volatile:
-                        self.volatile.append(cell_name(title, r, c))
                 out[rc] = (fn, r - r0, c - c0)
         self.cells = cells
         return cells
@@ -390,7 +385,6 @@ class _Run:
         ev.fallback_cells = self.fallback_cells
         ev.fallback_functions = self.fallback_why
         ev.unknown_cells = self.unknown
-        ev.volatile_cells = self.volatile
         ev.notes.extend(self.notes)
         if self.fallback_cells:
             shown = ", ".join(self.fallback_cells[:5])

@@ -46,7 +46,6 @@ class XlErr:
 
 DIV0, VALUE, NUM, NA, REF, NAME, NULL = ("#DIV/0!", "#VALUE!", "#NUM!", "#N/A", "#REF!",
                                          "#NAME?", "#NULL!")
-ERROR_CODES = (NULL, DIV0, VALUE, REF, NAME, NUM, NA, "#GETTING_DATA")
 
 #: Excel's limits: text values of at most 32 767 characters; sheets of 1 048 576 rows and
 #: 16 384 columns.
@@ -314,11 +313,3 @@ def compare(a, b) -> tuple[bool, bool] | XlErr:
     a, b = float(a), float(b)
     eq = excel_equal(a, b)
     return eq, (a < b and not eq)
-
-
-def first_error(values):
-    """The first XlErr among values, or None."""
-    for v in values:
-        if type(v) is XlErr:
-            return v
-    return None

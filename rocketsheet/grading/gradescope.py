@@ -12,12 +12,12 @@ from pathlib import Path
 GRADESCOPE_VISIBILITY = ("visible", "hidden", "after_due_date", "after_published")
 
 
-def rubric_parts(report: dict, weights: dict | None = None) -> list[dict]:
+def rubric_parts(report: dict) -> list[dict]:
     """One entry per graded rubric part (the report's ``parts``: grading/rubric.py): name,
     points got, points possible, failed checks. Integrity checks (cached values, links to
     other files, the roster's token and inputs) are one more entry worth no points, so
-    they show as a failed test without moving the score. ``weights`` is kept for callers
-    of the old signature and unused: the report carries its rubric's weights."""
+    they show as a failed test without moving the score. The weights are the report's own
+    (its rubric's)."""
     parts = report.get("parts") or {}
     checks = report.get("checks") or []
     out = []
@@ -34,8 +34,8 @@ def rubric_parts(report: dict, weights: dict | None = None) -> list[dict]:
     return out
 
 
-def gradescope_results(report: dict, visibility: str = "visible", no_expected: bool = False,
-                       weights: dict | None = None) -> dict:
+def gradescope_results(report: dict, visibility: str = "visible",
+                       no_expected: bool = False) -> dict:
     """Gradescope's results.json for one report (an unreadable file: score 0, one test)."""
     from .feedback import mistakes, strip_expected
     if visibility not in GRADESCOPE_VISIBILITY:
@@ -47,7 +47,7 @@ def gradescope_results(report: dict, visibility: str = "visible", no_expected: b
                 "visibility": visibility, "stdout_visibility": "hidden",
                 "tests": [{"name": "Workbook readable", "score": 0.0, "max_score": 100.0,
                            "status": "failed", "output": why, "visibility": visibility}]}
-    parts = rubric_parts(report, weights)
+    parts = rubric_parts(report)
     total = sum(p["total"] for p in parts) or 1.0
     tests = []
     for n, p in enumerate(parts, start=1):

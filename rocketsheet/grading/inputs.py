@@ -51,8 +51,6 @@ UNIT_MISTAKES = {
     "rest": (("g", 1000.0),), "payload": (("g", 1000.0),),
     "dt": (("ms", 1000.0),), "burn_time": (("ms", 1000.0),),
 }
-SI_UNIT = {"diameter": "m", "m0": "kg", "mb": "kg", "mp": "kg", "rest": "kg", "payload": "kg",
-           "dt": "s", "burn_time": "s"}
 
 
 @dataclass
@@ -466,7 +464,7 @@ class RoleFinder:
 
 
 # ----------------------------------------------------------------------------------------
-# A thrust curve the thrust column reads (issue 12)
+# A thrust curve the thrust column reads
 
 #: functions that look a value up in a table: a thrust formula using one reads a curve
 _LOOKUP = re.compile(r"\b(INDEX|MATCH|FORECAST(?:\.LINEAR)?|TREND|LOOKUP|VLOOKUP|HLOOKUP|"

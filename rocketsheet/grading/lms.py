@@ -84,10 +84,6 @@ def pick_newest(lms: str, files: list[Path]) -> tuple[dict[str, Path], list[str]
     return chosen, notes, unknown
 
 
-def _rows_by_file(files, reports):
-    return {str(f): (r or {}) for f, r in zip(files, reports)}
-
-
 def canvas_csv(chosen: dict[str, Path], by_file: dict, column: str, points: float = 100.0) -> str:
     """The Canvas gradebook import: one row per student, the score scaled to ``points``."""
     out = io.StringIO()

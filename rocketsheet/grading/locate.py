@@ -135,11 +135,6 @@ class Labels:
             items.sort()
             self.index[t] = items
 
-    def is_label(self, sheet: str, r: int, c: int) -> bool:
-        v = self.wb.sheets[sheet].constants.get((r, c))
-        return isinstance(v, str) and bool(v.strip()) and not is_unit_text(v) \
-            and not _EQ.match(v)
-
     def value_of(self, sheet: str, r: int, c: int) -> tuple[int, int, str] | None:
         """The value cell of the label at (r, c), and the unit of a unit cell beside it."""
         sd = self.wb.sheets[sheet]

@@ -68,13 +68,6 @@ class Roster:
     def token(self, secret: bytes, team: Team) -> str:
         return integrity.make_token(secret, team.team, self.signed_inputs(team), self.assignment)
 
-    def team_for_token(self, secret: bytes, token: str | None) -> Team | None:
-        """The team whose token this is, if any."""
-        for t in self.teams:
-            if integrity.tokens_equal(self.token(secret, t), token):
-                return t
-        return None
-
 
 def _convert(f: dataclasses.Field, text: str, where: str):
     if isinstance(f.default, str):

@@ -1,4 +1,4 @@
-"""The numerical method flown on a thrust curve (issue 12), and its converged solution.
+"""The numerical method flown on a thrust curve, and its converged solution.
 
 The sheet's scheme with a curve, stated once here and followed row for row by the curve
 variant of the Numerical sheet (:mod:`rocketsheet.sheets.motor`). Row n is at t(n) = n*dt:
@@ -111,7 +111,7 @@ def curve_numerical(p: Inputs, motor: Motor, rows: int | None = None, *,
     else:
         steps = np.concatenate([[0.0], p.dt_s * (thrust_n[1:] + thrust_n[:-1]) / 2])
         delivered = np.cumsum(steps)
-    mo, mp, g, dt = p.launch_mass_kg, p.propellant_mass_kg, p.g_mps2, p.dt_s
+    mo, mp = p.launch_mass_kg, p.propellant_mass_kg
     if mass == "impulse":
         mass_kg = mo - mp * delivered / total
     elif mass == "constant":

@@ -1,4 +1,4 @@
-"""The model held against the 27 flights of Table 1 (issue 12).
+"""The model held against the 27 flights of Table 1.
 
 For every launch with a launch mass and a thrust time, the model predicts the apogee, the
 maximum speed and the time to apogee from that launch's own mass and thrust time; the other

@@ -81,11 +81,6 @@ class Motor:
         return float(self.time_s[-1])
 
     @property
-    def average_thrust_n(self) -> float:
-        """Total impulse / burn time, N."""
-        return self.total_impulse_ns / self.burn_time_s
-
-    @property
     def peak_thrust_n(self) -> float:
         return float(max(self.thrust_n))
 
@@ -159,7 +154,6 @@ def parse_eng(text: str, source: str = "<text>") -> Motor:
                     f"{where}: the header needs 7 fields (name, diameter mm, length mm, delays, "
                     f"propellant kg, total kg, maker), found {len(words)}")
             header = words[:6] + [" ".join(words[6:])]
-            name = header[0]
             diameter = _number(header[1], where, "the diameter (mm)")
             length = _number(header[2], where, "the length (mm)")
             propellant = _number(header[4], where, "the propellant mass (kg)")

@@ -1,4 +1,5 @@
-"""Presenting issue 12's results: `solve --motor` and `flights`, as text and JSON."""
+"""Presenting the thrust-curve and flight results: `solve --motor` and `flights`, as text and
+JSON."""
 
 from __future__ import annotations
 

@@ -26,9 +26,8 @@ from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from ..xlsx.cache import write_cached_values
 from . import layout, style
 from .comparison import build_comparison
-from .fieldlog_sheet import build_field_log, field_log_position  # noqa: F401 (public)
-from .layout import field_log_name  # noqa: F401 (public)
-from .methods import build_method_sheet, cell_names  # noqa: F401 (public)
+from .fieldlog_sheet import build_field_log
+from .methods import build_method_sheet
 from .values import workbook_values
 
 #: Rows of margin the time-step tables run past the first negative speed, in seconds.

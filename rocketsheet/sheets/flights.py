@@ -1,4 +1,4 @@
-"""The Flights sheet: the model against the launches of Table 1, live (issue 12).
+"""The Flights sheet: the model against the launches of Table 1, live.
 
 Per launch: the measured values of Table 1 (blue, as on the Field Log sheet), the
 Fehskens-Malewicki closed form on that launch's own launch mass and thrust time (one row of formulas), the

@@ -1,4 +1,4 @@
-"""The Numerical sheet flown on a thrust curve (``build --motor``, issue 12).
+"""The Numerical sheet flown on a thrust curve (``build --motor``).
 
 The curve is a blue input table (time, thrust; the impulse to each point a live running
 trapezoid sum), named ``CurveTime``, ``CurveThrust`` and ``CurveImpulse``. The time-step table
@@ -37,7 +37,6 @@ CURVE_HEADER_ROW = 25
 CURVE_COLUMNS = ("Y", "Z", "AA")
 CURVE_HEADERS = ("Curve time (s)", "Curve thrust (N)", "Impulse to here (N-s)")
 
-_SEGMENT = "{point_r}"
 _THRUST = ("=IF({time_r}>={burn_time},0,INDEX(CurveThrust,{point_r})+({time_r}-INDEX(CurveTime,"
            "{point_r}))*(INDEX(CurveThrust,{point_r}+1)-INDEX(CurveThrust,{point_r}))/"
            "(INDEX(CurveTime,{point_r}+1)-INDEX(CurveTime,{point_r})))")

@@ -45,10 +45,6 @@ INPUT_BORDER = Border(left=_THIN, right=_THIN, top=_THIN, bottom=_THIN)
 STUDENT_BORDER = Border(left=_DOTTED, right=_DOTTED, top=_DOTTED, bottom=_DOTTED)
 HEADER = Alignment(wrap_text=True, horizontal="center", vertical="center")
 
-LEGEND = ("Inputs: blue, on a pale blue boxed cell. Results: black. "
-          "Cells to program (student template): shaded yellow, dotted box.")
-
-
 def set_default_font(wb) -> None:
     """The workbook's default font (the Normal style, which also sets the column width unit)
     to the body font; call on a new, empty workbook."""

@@ -1,4 +1,4 @@
-"""Issue 9's acceptance test: the validator over the hand-style corpus (generate.py).
+"""The validator over the hand-style corpus (generate.py).
 
 Correct workbooks must pass (exit 0) with no mistake named; wrong ones must fail (exit 1) with
 the mistake named in words; debatable ones must get a clean verdict. One test per file.

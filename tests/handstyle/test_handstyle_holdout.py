@@ -11,7 +11,7 @@ from verdicts import check
 
 CASES = holdout.cases()
 
-#: Held-out cases the validator gets wrong, measured once at the end of issue 9's work and
+#: Held-out cases the validator gets wrong, measured once when the holdout was written and
 #: kept failing on purpose (strict xfail: a fix makes this test say so). Fixing them by
 #: looking at the case would turn the holdout into tuning data.
 KNOWN_MISSES = {

@@ -7,17 +7,12 @@ file (``"[alice.xlsx]Numerical!M50"``) is #REF!, and the target is recorded on t
 
 from __future__ import annotations
 
-from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare,
-                      type_rank, to_bool, to_number)
+from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare, to_bool,
+                      type_rank)
 from . import function
 from .criteria import _wildcard
 
 CAT = "lookup"
-
-
-def _int(v):
-    x = to_number(v)
-    return x if type(x) is XlErr else int(x)
 
 
 @function("INDEX", "ref", "number", "number", category=CAT)

@@ -147,7 +147,7 @@ def forecast(x, known_y, known_x):
     """The least-squares line of ``known_y`` on ``known_x`` at ``x`` (LibreOffice's formula,
     mean(y) + Sxy / Sxx * (x - mean(x))). Pairs with a blank, text or logical value on either
     side are left out; arrays of different sizes are #N/A, a vertical line #DIV/0!. Through two
-    points it is the linear interpolation a thrust-curve sheet uses (issue 12)."""
+    points it is the linear interpolation a thrust-curve sheet uses."""
     ys, xs = _paired(known_y), _paired(known_x)
     if len(ys) != len(xs):
         return XlErr(NA)

@@ -429,7 +429,6 @@ class _Numerical(SummaryChecks):
         self.rep.reference_flights[self.part] = full     # the feedback page's reference curve
         limit = self.limit(full, rows)
         scheme_ref, scheme = self.pick_scheme(p, ref, rows, limit)
-        mistakes = None
         results = {}
         for key, attr, unit, label in self.columns:
             if key not in t.columns:
@@ -464,7 +463,6 @@ class _Numerical(SummaryChecks):
                 if first_root is None:
                     first_root = (key, c)
         for key, attr, unit, label in self.columns:
-            w = self.weights.get(key, 1.0)
             if key in col_checks:
                 self.checks[key] = col_checks[key]
                 continue
@@ -683,7 +681,6 @@ class _Numerical(SummaryChecks):
         shp = t.shapes.get(key)
         rep_row, rep_text = t.rep.get(key, (None, None))
         if text is None and not is_num(sd.constants.get((r, col))):
-            found = "empty"
             diag = f"{cell} is empty"
         elif text is None:
             diag = f"{cell} is a typed number ({fmt(v)}), not a formula: hard-coded"
