@@ -1,4 +1,5 @@
-"""Shared test helpers. Expected numbers come from ../shared/REFERENCE.md, cited by figure."""
+"""Shared test helpers. Expected numbers come from the paper (REFERENCE.md), cited by figure; a
+file a test reads is made by the test or shipped in tests/data/ with its source cited."""
 
 from __future__ import annotations
 
@@ -11,8 +12,7 @@ from pathlib import Path
 import pytest
 
 HERE = Path(__file__).resolve().parent
-SHARED = HERE.parent.parent / "shared"
-PAPER = SHARED / "paper" / "000_7ec55084cef29009.txt"
+DATA = HERE / "data"
 
 
 def soffice_path() -> str | None:

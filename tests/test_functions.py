@@ -1,7 +1,7 @@
 """Table-driven tests of the function library, one table per category: (formula, cells,
 expected). Expected values are Excel's documented behaviour (the examples of Microsoft's
 function reference, and Excel's rules for blanks, text, booleans and errors); a few rows
-are the floating-point cases of ../shared/REFERENCE.md."""
+are the floating-point cases of REFERENCE.md ("The floating-point trap")."""
 
 from __future__ import annotations
 

@@ -10,11 +10,14 @@ import re
 import numpy as np
 import pytest
 
-from conftest import SHARED, eng_points, run_cli
+from conftest import DATA, eng_points, run_cli
 from rocketsheet.errors import MotorFileError
 from rocketsheet.model.motors import list_motors, load_motor, parse_eng
 
-D12 = SHARED / "data" / "Estes_D12.eng"
+#: The Estes D12 curve: a copy of the project's data/Estes_D12.eng, a RASP curve built from the
+#: NAR static test the paper's appendix prints ("Engine Data from the Manufacturer and the NAR":
+#: 16.84 N-s, peak 29.73 N, burn time 1.65 s, 21.1 g of propellant, tested 94-September-17).
+D12 = DATA / "Estes_D12.eng"
 
 
 def _points(path):
@@ -43,7 +46,7 @@ def test_d12_impulse_integrates_to_its_header():
         ("D12", 24.0, 70.0, "0-3-5-7", "Estes")
 
 
-def test_shipped_preset_is_the_shared_curve():
+def test_shipped_preset_is_the_curve_of_the_tests():
     assert "Estes_D12" in list_motors()
     shipped = load_motor("estes_d12")
     assert shipped == load_motor(D12)
@@ -109,8 +112,9 @@ def test_cli_bad_motor_exit_2(tmp_path):
 
 
 def _sheet_scheme(t_pts, f_pts, mo, mp, k, g, dt):
-    """The curve scheme (README, Thrust curves) as this test writes it, row by row: thrust interpolated,
-    propellant burned with the delivered impulse (a fine trapezoid sum here), pad hold."""
+    """The curve scheme (README, "Thrust curves") as this test writes it, row by row: thrust
+    interpolated, propellant burned with the delivered impulse (a fine trapezoid sum here), pad
+    hold."""
     total = float(np.sum((t_pts[1:] - t_pts[:-1]) * (f_pts[1:] + f_pts[:-1]) / 2))
     v = h = 0.0
     best = vmax = 0.0

@@ -1,4 +1,4 @@
-"""The reference solver against the paper's printed numbers (../shared/REFERENCE.md)."""
+"""The reference solver against the paper's printed numbers (REFERENCE.md, cited by figure)."""
 
 from __future__ import annotations
 

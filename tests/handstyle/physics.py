@@ -1,4 +1,4 @@
-"""The paper's methods in plain Python, written from the paper and ../shared/REFERENCE.md only.
+"""The paper's methods in plain Python, written from the paper and REFERENCE.md only.
 
 Independent of rocketsheet: the corpus generator and its self-check use these to know what a
 correct workbook must show. Units are SI (kg, m, s, N) unless a name says otherwise.
