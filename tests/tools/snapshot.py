@@ -109,10 +109,7 @@ def handstyle(d: Path, holdout: bool) -> list[Path]:
     """The corpus as tests/handstyle/conftest.py makes it, LibreOffice's re-saves included."""
     import generate
     import holdout as held
-    try:
-        from rocketsheet.xlsx.libreoffice import convert_many
-    except ImportError:                      # the tree before the package layout
-        from rocketsheet.libreoffice import convert_many
+    from rocketsheet.xlsx.libreoffice import convert_many
     metas = generate.write(d, held.cases() if holdout else generate.cases())
     lo = [d / m["file"] for m in metas if m["lo_resave"]]
     if lo and (shutil.which("soffice") or shutil.which("libreoffice")):
