@@ -60,7 +60,7 @@ class _Commands(click.Group):
         except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):
             raise
         except OSError as e:
-            if e.errno in _DISK_FULL:       # main() says so in one line
+            if e.errno in _DISK_FULL or e.errno == errno.EPIPE:     # main() ends these
                 raise
             raise _internal(e) from None
         except Exception as e:              # noqa: BLE001 - a bug, reported as one
@@ -563,6 +563,9 @@ def main() -> None:  # pragma: no cover - the console script
     except KeyboardInterrupt:
         click.echo("interrupted", err=True)
         sys.exit(130)
+    except BrokenPipeError:                 # the reader went away (`| head`): end quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(1)
     except OSError as e:
         if e.errno not in _DISK_FULL:
             raise
