@@ -13,13 +13,13 @@ in ``Compiler.outside`` for the report. A construct not compiled here raises
 
 from __future__ import annotations
 
-from .functions import OUTSIDE, Context, find
-from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, XlErr, approx_add, approx_sub,
-                     compare, excel_equal, scalar, text_result, to_bool, to_number, to_text)
 from ..errors import Unsupported
+from .functions import OUTSIDE, Context, find
 from .functions.math import power
 from .fuse import fused
 from .schedule import _MISSING     # absent, or being computed: ask the book
+from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, XlErr, approx_add, approx_sub,
+                     compare, excel_equal, scalar, text_result, to_bool, to_number, to_text)
 
 
 # ------------------------------------------------------------------------------------------

@@ -20,15 +20,14 @@ import re
 from dataclasses import dataclass, field
 from itertools import repeat
 
-from .address import cell_name, cell_ref, col_index
+from ..errors import Cycle, EvaluationError, FormulaError, Unsupported
 from . import guard, reference
+from .address import cell_name, cell_ref, col_index
 from .compile import Compiler, range_at
 from .names import Names
-from ..errors import FormulaError
 from .parse import parse
 from .schedule import Book, evaluate_on_demand, order, stored
 from .values import NAME, REF, VALUE, XlErr
-from ..errors import Cycle, EvaluationError, Unsupported
 
 ENGINES = ("auto", "fast", "formulas")
 

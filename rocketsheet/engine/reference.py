@@ -15,8 +15,8 @@ from __future__ import annotations
 import gc
 import re
 
-from .address import cell_name, col_index
 from . import parse as P
+from .address import cell_name, col_index
 from .values import REF, VALUE, Range, XlErr
 
 #: The largest block fed to formulas for one range input; a whole column is cut to the

@@ -14,15 +14,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
-from ..errors import EvaluationError
 from ..engine.core import evaluate
+from ..errors import EvaluationError, RubricError
 from ..model.params import Inputs
 from ..xlsx.reader import WorkbookData, read_workbook
 from .report import (ABS_TOL, REL_TOL, SCHEME_REL_TOL, Check, InputWarning, Report,
                      Tolerances, fmt, validation_json, validation_text)
 from .rubric import DEFAULT_WEIGHTS, PART_KEYS, Rubric, load_rubric, load_weights, parse_parts
-from ..errors import RubricError
 
 
 def validate_workbook(wb: WorkbookData, ev, tol: Tolerances = Tolerances(),

@@ -22,15 +22,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import __version__
-from ..xlsx import safetext
-from ..xlsx.atomic import replacing
 from ..errors import GradeError
-from .report import Tolerances
-from ..xlsx import split
+from ..xlsx import safetext, split
+from ..xlsx.atomic import replacing
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
 from . import worker
 from .collect import Item, collect
 from .outcome import check_outcome
+from .report import Tolerances
 from .worker import Outcome
 
 CSV_FIELDS = ("file", "sha256", "programmer", "verdict", "score", "failed_checks",

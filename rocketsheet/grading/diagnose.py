@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InvalidInputs, NoSolution
 from ..model import solver
 from ..model.params import Inputs
-from ..errors import InvalidInputs, NoSolution
 from ..model.units import FT_PER_M, MPH_PER_MPS
 from .report import fmt, is_num
 

@@ -18,8 +18,8 @@ import unicodedata
 from dataclasses import dataclass
 
 from ..engine.address import cell_ref
-from ..xlsx.sheet import SheetData
 from ..xlsx.reader import WorkbookData, resolve_name
+from ..xlsx.sheet import SheetData
 
 _GREEK = {"ρ": "rho", "Δ": "delta ", "δ": "delta ", "μ": "mu", "π": "pi", "θ": "theta",
           "²": "2", "³": "3", "·": " ", "×": "x", "−": "-", "–": "-", "—": "-", "₀": "0",

@@ -17,8 +17,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..model.params import Inputs, Scenario
 from ..errors import InvalidInputs, RosterError
+from ..model.params import Inputs, Scenario
 from . import integrity
 
 #: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.

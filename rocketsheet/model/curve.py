@@ -32,10 +32,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import NoSolution
+from .motors import Motor
 from .params import Inputs
 from .solver import rows_to_apogee
 from .units import FT_PER_M
-from .motors import Motor
 
 
 

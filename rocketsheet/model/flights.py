@@ -30,10 +30,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import NoSolution
-from .fieldlog import Launch, field_log_stats, read_field_log
-from .params import Inputs
 from .curve import curve_flights
+from .fieldlog import Launch, field_log_stats, read_field_log
 from .motors import Motor
+from .params import Inputs
 
 MODELS = {"numerical": 0.0, "fm": 0.5}  #: model -> share f of the propellant counted burned
 #: The paper's drag coefficients: 0.77 for the body alone, 0.95 with 25 % for the launch lug.

@@ -12,8 +12,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-from .params import Inputs, Scenario
 from ..errors import InvalidInputs, PresetError
+from .params import Inputs, Scenario
 
 PARTS = {"engine": "engines", "rocket": "rockets", "payload": "payloads"}
 

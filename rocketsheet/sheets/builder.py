@@ -18,12 +18,12 @@ from typing import Callable
 from openpyxl import Workbook
 
 from .. import __version__
-from ..model import solver
-from ..xlsx.atomic import user_file_mode
 from ..errors import OutputExists, RocketsheetError, TableTooLarge
+from ..model import solver
 from ..model.params import Inputs, Scenario
-from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
+from ..xlsx.atomic import user_file_mode
 from ..xlsx.cache import write_cached_values
+from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from . import layout, style
 from .comparison import build_comparison
 from .fieldlog_sheet import build_field_log

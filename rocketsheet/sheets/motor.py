@@ -23,11 +23,11 @@ from typing import Callable, Mapping
 from openpyxl.workbook.defined_name import DefinedName
 
 from ..errors import TableTooLarge
-from . import layout
-from .layout import Column, SheetLayout, Table, _in, _out
 from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_needed, motor_inputs
 from ..model.motors import Motor
 from ..model.params import Inputs, Scenario
+from . import layout
+from .layout import Column, SheetLayout, Table, _in, _out
 
 #: Defined names of the curve table's three columns.
 CURVE_NAMES = ("CurveTime", "CurveThrust", "CurveImpulse")

@@ -12,11 +12,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..engine.core import evaluate_fast
-from ..errors import FormulaError
-from ..engine.parse import parse as _engine_parse
-from ..errors import FormulaSubsetError, Unsupported
 from ..engine.address import cell_ref
+from ..engine.core import evaluate_fast
+from ..engine.parse import parse as _engine_parse
+from ..errors import FormulaError, FormulaSubsetError, Unsupported
 from ..xlsx.reader import WorkbookData
 from ..xlsx.sheet import SheetData
 

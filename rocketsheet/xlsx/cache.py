@@ -18,8 +18,8 @@ from pathlib import Path
 from xml.parsers import expat
 from xml.sax.saxutils import escape
 
-from ..errors import CacheError
 from ..engine.address import col_index
+from ..errors import CacheError
 
 
 #: A formula cell as openpyxl writes it, with its empty value.

@@ -14,11 +14,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
-from ..errors import UnreadableWorkbook
 from ..engine.address import col_index
+from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
 from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _translator, parse_sheet
-from ..errors import XmlRefused
 from .split import read_sheets
 
 

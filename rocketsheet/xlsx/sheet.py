@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
-from ..errors import SheetFallback, UnreadableWorkbook, XmlRefused
 from ..engine.address import cell_ref, col_index
+from ..errors import SheetFallback, UnreadableWorkbook, XmlRefused
 from .limits import MAX_CELLS
 
 

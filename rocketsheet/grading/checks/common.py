@@ -6,8 +6,8 @@ from __future__ import annotations
 import math
 import re
 
-from ...sheets import layout
 from ...errors import InvalidInputs
+from ...sheets import layout
 from ..locate import Found, words
 from ..report import is_num
 

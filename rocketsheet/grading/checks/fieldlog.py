@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 import re
 
-from ...sheets import layout
 from ...model.fieldlog import COLUMNS as LOG_COLUMNS
 from ...model.fieldlog import column_stats
+from ...sheets import layout
 from .. import formula, rubric
 from ..locate import words
 from ..report import is_num

@@ -6,11 +6,11 @@ import dataclasses
 import re
 
 from ...errors import InvalidInputs, NoSolution
-from ...sheets import layout
 from ...model import solver
+from ...sheets import layout
 from .. import formula, rubric
-from .simplified import _by_value, mark_downstream
 from .common import given_as_input, no_sheet, read_inputs, sheet_for
+from .simplified import _by_value, mark_downstream
 
 PART = "fm"
 TITLE = "Fehskens-Malewicki"

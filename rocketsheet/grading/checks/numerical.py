@@ -28,10 +28,10 @@ from itertools import repeat
 
 import numpy as np
 
-from ...model import solver
 from ...engine.values import XlErr
-from ...model.curve import curve_numerical
 from ...errors import InvalidInputs, NoSolution
+from ...model import solver
+from ...model.curve import curve_numerical
 from .. import formula, rubric
 from ..context import link
 from ..diagnose import match_mistake, numerical_mistakes

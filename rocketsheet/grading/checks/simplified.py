@@ -10,9 +10,9 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from ...sheets import layout
 from ...model import solver
 from ...model.units import MPH_PER_MPS_FIGURE22
+from ...sheets import layout
 from .. import formula, rubric
 from ..context import link
 from ..report import fmt

@@ -7,8 +7,8 @@ import dataclasses
 
 import numpy as np
 
-from ...sheets import layout
 from ...model import solver
+from ...sheets import layout
 from .. import rubric
 from ..report import fmt
 from .common import given_as_input, read_inputs
