@@ -22,7 +22,7 @@ from itertools import repeat
 
 from ..errors import Cycle, EvaluationError, FormulaError, Unsupported
 from . import guard, reference
-from .address import cell_name, cell_ref, col_index
+from .address import COLUMN, ROW_IN_TEXT, cell_name, cell_ref, col_index
 from .compile import Compiler, range_at
 from .names import Names
 from .parse import parse
@@ -83,7 +83,9 @@ class Evaluation:
 # Shapes: two cells share one when one's formula is the other's copied to its position.
 
 _SPLIT = re.compile(r'("(?:[^"]|"")*"|\'(?:[^\']|\'\')*\')')
-_CELL = re.compile(r"(?<![A-Za-z0-9_.$\]])(\$?)([A-Z]{1,3})(\$?)([0-9]{1,7})(?![A-Za-z0-9_(!])")
+#: A cell reference inside formula text, as the parser's tokens find it (specialised for speed:
+#: one pass of re.split per formula; tests/test_address.py holds it to the parser).
+_CELL = re.compile(rf"(?<![A-Za-z0-9_.$\]])(\$?)({COLUMN})(\$?)({ROW_IN_TEXT})(?![A-Za-z0-9_(!])")
 
 
 _COLS: dict = {}

@@ -25,6 +25,7 @@ import functools
 import re
 
 from ..errors import FormulaError, Unsupported
+from .address import COLUMN, QUOTED_SHEET, ROW, col_index, unquote_sheet
 from .values import MAX_COL, MAX_ROW
 
 MAX_FORMULA_CHARS = 8192
@@ -32,44 +33,33 @@ MAX_FUNCTION_NESTING = 64
 MAX_DEPTH = 128
 
 
-_TOKEN = re.compile(r"""
+_TOKEN = re.compile(rf"""
   (?P<ws>\s+)
 | (?P<str>"(?:[^"]|"")*")
-| (?P<rows>\$?\d+:\$?\d+)(?![A-Za-z0-9_.(\[])
+| (?P<rows>\$?{ROW}:\$?{ROW})(?![A-Za-z0-9_.(\[])
 | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
 | (?P<err>\#(?:DIV/0!|N/A|NAME\?|NULL!|NUM!|REF!|VALUE!|GETTING_DATA|SPILL!|CALC!))
-| (?P<ref>(?:(?P<sheet>'(?:[^']|'')+'|[\w.\\\[\]]+(?::[\w.]+)?)!)?
-      (?P<body>\$?[A-Za-z]{1,3}\$?\d+(?::\$?[A-Za-z]{1,3}\$?\d+)?(?![A-Za-z0-9_.(\[])
-       |\$?[A-Za-z]{1,3}:\$?[A-Za-z]{1,3}(?![A-Za-z0-9_.(\[])
-       |\$?\d+:\$?\d+(?![A-Za-z0-9_.(\[])
+| (?P<ref>(?:(?P<sheet>{QUOTED_SHEET}|[\w.\\\[\]]+(?::[\w.]+)?)!)?
+      (?P<body>\$?{COLUMN}\$?{ROW}(?::\$?{COLUMN}\$?{ROW})?(?![A-Za-z0-9_.(\[])
+       |\$?{COLUMN}:\$?{COLUMN}(?![A-Za-z0-9_.(\[])
+       |\$?{ROW}:\$?{ROW}(?![A-Za-z0-9_.(\[])
        |[^\W\d][\w.\\?]*
        |\\[\w.\\?]*
        |\#REF!))
-| (?P<op><=|>=|<>|[-+*/^&%=<>:(),;{}|@\[\]!])
+| (?P<op><=|>=|<>|[-+*/^&%=<>:(),;{{}}|@\[\]!])
 """, re.X)
 
-_CELL = re.compile(r"(\$?)([A-Za-z]{1,3})(\$?)(\d+)$")
-_COLS = re.compile(r"(\$?)([A-Za-z]{1,3}):(\$?)([A-Za-z]{1,3})$")
-_ROWS = re.compile(r"(\$?)(\d+):(\$?)(\d+)$")
+_CELL = re.compile(rf"(\$?)({COLUMN})(\$?)({ROW})$")
+_COLS = re.compile(rf"(\$?)({COLUMN}):(\$?)({COLUMN})$")
+_ROWS = re.compile(rf"(\$?)({ROW}):(\$?)({ROW})$")
 
 BINARY_POWER = {"=": 1, "<>": 1, "<": 1, "<=": 1, ">": 1, ">=": 1, "&": 2, "+": 3, "-": 3,
                 "*": 4, "/": 4, "^": 5}
 PREFIX_POWER = 6
 
 
-def _col(letters: str) -> int:
-    n = 0
-    for ch in letters.upper():
-        n = n * 26 + ord(ch) - 64
-    return n
-
-
 def _sheet_name(raw: str | None):
-    if raw is None:
-        return None
-    if raw.startswith("'"):
-        return raw[1:-1].replace("''", "'")
-    return raw
+    return None if raw is None else unquote_sheet(raw)
 
 
 def _reference(sheet_raw, body):
@@ -85,8 +75,8 @@ def _reference(sheet_raw, body):
     m1 = _CELL.match(a)
     if m1 and (not b or _CELL.match(b)):
         m2 = _CELL.match(b) if b else m1
-        r1, c1 = int(m1.group(4)), _col(m1.group(2))
-        r2, c2 = int(m2.group(4)), _col(m2.group(2))
+        r1, c1 = int(m1.group(4)), col_index(m1.group(2))
+        r2, c2 = int(m2.group(4)), col_index(m2.group(2))
         if max(c1, c2) <= MAX_COL and max(r1, r2) <= MAX_ROW and min(r1, r2) >= 1:
             flags = (m1.group(3) == "$", m1.group(1) == "$", m2.group(3) == "$",
                      m2.group(1) == "$")
@@ -95,7 +85,7 @@ def _reference(sheet_raw, body):
             return ("err", "#REF!")
     m = _COLS.match(body)
     if m:
-        c1, c2 = _col(m.group(2)), _col(m.group(4))
+        c1, c2 = col_index(m.group(2)), col_index(m.group(4))
         return ("ref", sheet, 1, c1, MAX_ROW, c2, (True, m.group(1) == "$", True,
                                                     m.group(3) == "$"))
     m = _ROWS.match(body)

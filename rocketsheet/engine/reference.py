@@ -16,7 +16,7 @@ import gc
 import re
 
 from . import parse as P
-from .address import cell_name, col_index
+from .address import COLUMN_UPPER, ROW, cell_name, col_index
 from .values import REF, VALUE, Range, XlErr
 
 #: The largest block fed to formulas for one range input; a whole column is cut to the
@@ -145,9 +145,9 @@ def evaluate_formulas(wb, EvaluationError, static_checks):
             gc.disable()
     canon = {t.upper(): t for t in wb.sheets}
     values = {t: dict(s.constants) for t, s in wb.sheets.items()}
-    ref_re = re.compile(r"^'?\[[^\]]+\](.+?)'?!\$?([A-Z]+)\$?(\d+)$")
+    ref_re = re.compile(rf"'?\[[^\]]+\](.+?)'?!\$?({COLUMN_UPPER})\$?({ROW})")
     for key, rng in solution.items():
-        m = ref_re.match(str(key))
+        m = ref_re.fullmatch(str(key))
         if not m:
             continue
         sheet = canon.get(m.group(1).replace("''", "'").upper())

@@ -11,16 +11,16 @@ import functools
 import re
 from dataclasses import dataclass
 
-from ..engine.address import cell_ref, col_index
+from ..engine.address import COLUMN, QUOTED_SHEET, ROW_IN_TEXT, cell_ref, col_index, unquote_sheet
 from ..xlsx.reader import WorkbookData, resolve_name
 
 _STRING = re.compile(r'"(?:[^"]|"")*"')
 #: An optional sheet prefix, then a cell or a range of cells.
 _REF = re.compile(
     r"(?<![A-Za-z0-9_.\]])"
-    r"(?:(?P<sheet>'(?:[^']|'')+'|[A-Za-z_][A-Za-z0-9_.]*)!)?"
-    r"(?P<c1>\$?[A-Za-z]{1,3})(?P<r1>\$?\d{1,7})"
-    r"(?::(?P<c2>\$?[A-Za-z]{1,3})(?P<r2>\$?\d{1,7}))?"
+    rf"(?:(?P<sheet>{QUOTED_SHEET}|[A-Za-z_][A-Za-z0-9_.]*)!)?"
+    rf"(?P<c1>\$?{COLUMN})(?P<r1>\$?{ROW_IN_TEXT})"
+    rf"(?::(?P<c2>\$?{COLUMN})(?P<r2>\$?{ROW_IN_TEXT}))?"
     r"(?![A-Za-z0-9_(!])")
 _NAME = re.compile(r"(?<![A-Za-z0-9_.$'!\]])([A-Za-z_\\][A-Za-z0-9_.]*)(?![A-Za-z0-9_.(!])")
 _NUMBER = re.compile(r"(?<![A-Za-z0-9_$.])(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)"
@@ -61,8 +61,8 @@ def _raw_refs(text: str) -> tuple:
     out = []
     for m in _REF.finditer(body):
         sheet = m.group("sheet")
-        if sheet and sheet.startswith("'"):
-            sheet = sheet[1:-1].replace("''", "'")
+        if sheet:
+            sheet = unquote_sheet(sheet)
         c1, r1, c2, r2 = m.group("c1"), m.group("r1"), m.group("c2"), m.group("r2")
         out.append((sheet, c1, r1, c2, r2, m.start(), m.end()))
     return tuple(out)
@@ -137,7 +137,7 @@ def numbers(text: str) -> list[float]:
     return [float(x) for x in _NUMBER.findall(body)]
 
 
-_CELL_ONLY = re.compile(r"(?<![A-Za-z0-9_.\]!$])(\$?)([A-Za-z]{1,3})(\$?)(\d{1,7})"
+_CELL_ONLY = re.compile(rf"(?<![A-Za-z0-9_.\]!$])(\$?)({COLUMN})(\$?)({ROW_IN_TEXT})"
                         r"(?![A-Za-z0-9_(!])")
 
 

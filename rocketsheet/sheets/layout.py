@@ -9,9 +9,9 @@ Each sheet carries the inputs of its own figure.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
+from ..engine.address import col_index, col_letter, parse_ref
 from ..model.units import M_PER_FT, MPS_PER_MPH
 
 
@@ -37,11 +37,11 @@ class Cell:
 
     @property
     def row(self) -> int:
-        return int(re.sub(r"[A-Z]+", "", self.ref))
+        return parse_ref(self.ref)[0]
 
     @property
     def column(self) -> str:
-        return re.sub(r"\d+", "", self.ref)
+        return col_letter(parse_ref(self.ref)[1])
 
     def label_cell(self) -> str:
         return self.label_ref or f"A{self.row}"
@@ -73,7 +73,6 @@ class Table:
         return self.header_row + 1
 
     def col_letter(self, key: str) -> str:
-        from ..engine.address import col_index, col_letter
         i = [c.key for c in self.columns].index(key)
         return col_letter(col_index(self.first_col) + i)
 

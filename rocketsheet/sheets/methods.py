@@ -14,6 +14,7 @@ from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
+from ..engine.address import col_letter, parse_ref
 from ..model.params import Inputs
 from . import charts, layout, style
 
@@ -31,8 +32,8 @@ MAX_PAGE_BREAKS = 1000
 
 
 def abs_ref(ref: str) -> str:
-    col, row = re.match(r"([A-Z]+)(\d+)", ref).groups()
-    return f"${col}${row}"
+    row, col = parse_ref(ref)
+    return f"${col_letter(col)}${row}"
 
 
 def fill_template(template: str, names: dict[str, str]) -> str:
@@ -180,7 +181,7 @@ def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
     letter = get_column_letter(last)
     dim = ws.column_dimensions[letter]
     for ref, text in sheet.notes:
-        start = column_index_from_string(re.sub(r"\d+", "", ref))
+        start = parse_ref(ref)[1]
         room = sum(ws.column_dimensions[get_column_letter(i)].width or 8.43
                    for i in range(start, last + 1))
         need = style.text_width(text) + 1 - room
@@ -247,7 +248,7 @@ def _define_names(wb, ws, sheet: layout.SheetLayout):
 def _last_column(sheet: layout.SheetLayout) -> int:
     refs = [c.ref for c in sheet.cells] + [c.label_cell() for c in sheet.cells] + \
         [c.unit_ref for c in sheet.cells if c.unit_ref] + [ref for ref, _ in sheet.notes]
-    last = max(column_index_from_string(re.sub(r"\d+", "", r)) for r in refs)
+    last = max(parse_ref(r)[1] for r in refs)
     if sheet.table:
         last = max(last, column_index_from_string(sheet.table.col_letter(
             sheet.table.columns[-1].key)))

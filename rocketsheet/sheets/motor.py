@@ -17,11 +17,11 @@ any curve sheet, built or hand-made, by the formulas that read it
 from __future__ import annotations
 
 import dataclasses
-import re
 from typing import Callable, Mapping
 
 from openpyxl.workbook.defined_name import DefinedName
 
+from ..engine.address import parse_range
 from ..errors import TableTooLarge
 from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_needed, motor_inputs
 from ..model.motors import Motor
@@ -186,17 +186,15 @@ def is_curve_workbook(names: Mapping[str, str]) -> bool:
 
 
 def _range_cells(text: str) -> tuple[str, list[tuple[int, int]]]:
-    m = re.fullmatch(r"'?(.+?)'?!\$?([A-Z]{1,3})\$?(\d+):\$?([A-Z]{1,3})\$?(\d+)", text.strip())
-    if not m:
+    try:
+        sheet, r1, col, r2, c2 = parse_range(text)
+    except ValueError:
+        sheet = None
+    if sheet is None or col != c2:
         raise ValueError(f"not a one-column range: {text[:60]}")
-    from openpyxl.utils import column_index_from_string
-    sheet, c1, r1, c2, r2 = m.groups()
-    if c1 != c2:
-        raise ValueError(f"not a one-column range: {text[:60]}")
-    col = column_index_from_string(c1)
-    if int(r2) - int(r1) > 10_000:
+    if r2 - r1 > 10_000:
         raise ValueError(f"a curve of more than 10000 points: {text[:60]}")
-    return sheet, [(r, col) for r in range(int(r1), int(r2) + 1)]
+    return sheet, [(r, col) for r in range(r1, r2 + 1)]
 
 
 def curve_from_cells(value: Callable[[str, int, int], object],

@@ -18,13 +18,13 @@ from pathlib import Path
 from xml.parsers import expat
 from xml.sax.saxutils import escape
 
-from ..engine.address import col_index
+from ..engine.address import COLUMN_UPPER, ROW, col_index
 from ..errors import CacheError
 
 
 #: A formula cell as openpyxl writes it, with its empty value.
 _FORMULA_CELL = re.compile(
-    r'<c r="([A-Z]{1,3})([0-9]+)"([^>]*)>(<f(?:\s[^>]*)?>[^<]*</f>)<v\s*/>(</c>)')
+    rf'<c r="({COLUMN_UPPER})({ROW})"([^>]*)>(<f(?:\s[^>]*)?>[^<]*</f>)<v\s*/>(</c>)')
 
 
 def xml_value(value) -> tuple[str | None, str]:

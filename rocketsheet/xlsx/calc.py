@@ -18,7 +18,7 @@ import tempfile
 import zipfile
 from pathlib import Path
 
-from ..engine.address import cell_ref, col_index
+from ..engine.address import COLUMN_UPPER, ROW, cell_ref, col_index
 from ..engine.core import evaluate
 from ..engine.values import XlErr, number_text
 from ..errors import OutputExists, SheetNotFound
@@ -102,7 +102,7 @@ def as_text(values: dict) -> str:
 
 
 _C = re.compile(r"<((?:\w+:)?)c\b([^>]*?)(/>|>(.*?)</(?:\w+:)?c>)", re.S)
-_R = re.compile(r'\br="([A-Z]{1,3})([0-9]+)"')
+_R = re.compile(rf'\br="({COLUMN_UPPER})({ROW})"')
 _T = re.compile(r'\s+t="[^"]*"')
 _V = re.compile(r"<(?:\w+:)?v\s*/>|<(?:\w+:)?v>.*?</(?:\w+:)?v>", re.S)
 _F = re.compile(r"<(?:\w+:)?f\b")

@@ -8,13 +8,12 @@ given file is ever opened: external references are recorded, never followed.
 
 from __future__ import annotations
 
-import re
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
-from ..engine.address import col_index
+from ..engine.address import parse_range
 from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
 from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _translator, parse_sheet
@@ -40,9 +39,6 @@ class WorkbookData:
     @property
     def formula_count(self) -> int:
         return sum(len(s.formulas) for s in self.sheets.values())
-
-
-_REF_RE = re.compile(r"^'?(.*?)'?!\$?([A-Z]{1,3})\$?(\d+)(?::\$?([A-Z]{1,3})\$?(\d+))?$")
 
 
 def read_workbook(path: str | Path) -> WorkbookData:
@@ -196,12 +192,10 @@ def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetDat
 def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:
     """A defined name's target: (sheet, row1, col1, row2, col2), or None if not a plain ref."""
     text = wb.names.get(name.upper())
-    if not text:
+    if not text or "[" in text:
         return None
-    m = _REF_RE.match(text.strip())
-    if not m or "[" in text:
+    try:
+        sheet, r1, c1, r2, c2 = parse_range(text)
+    except ValueError:
         return None
-    sheet, c1, r1, c2, r2 = m.groups()
-    sheet = sheet.replace("''", "'")
-    c2, r2 = c2 or c1, r2 or r1
-    return (sheet, int(r1), col_index(c1), int(r2), col_index(c2))
+    return None if sheet is None else (sheet, r1, c1, r2, c2)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from xml.parsers import expat
 
-from ..engine.address import cell_ref, col_index
+from ..engine.address import COLUMN_UPPER, ROW, cell_ref, col_index
 from ..errors import SheetFallback, UnreadableWorkbook, XmlRefused
 from .limits import MAX_CELLS
 
@@ -54,7 +54,8 @@ def _local(name: str) -> str:
     return name.rsplit(":", 1)[-1]
 
 
-_CELL_REF = re.compile(r"^\$?([A-Z]{1,3})\$?(\d+)$")
+#: A cell's ``r`` attribute (upper-case letters, as the file format writes them).
+_CELL_REF = re.compile(rf"\$?({COLUMN_UPPER})\$?({ROW})")
 
 
 def _translator(*args):
@@ -83,7 +84,7 @@ _RX_INNER = re.compile(
     rf"(?:(?:<{_NS}v\s*/>()|<{_NS}v\s*>([^<]*)</{_NS}v\s*>)\s*)?"
     rf"(?:<{_NS}is\s*>(?:<{_NS}t(?:\s[^<>]*?)?>([^<]*)</{_NS}t\s*>|(.*?))</{_NS}is\s*>\s*)?",
     re.S)
-_RX_R = re.compile(r'\sr="([A-Z]{1,3})([0-9]+)"')
+_RX_R = re.compile(rf'\sr="({COLUMN_UPPER})({ROW})"')
 _RX_T_ATTR = re.compile(r'\st="(\w*)"')
 #: The pieces of an inline string: text runs, run properties and phonetic runs (skipped).
 _RX_IS_TOKEN = re.compile(
@@ -152,7 +153,7 @@ def _inline_text(body: str) -> str:
 #: Where it matches, _RX_CELL matches the same span (its attributes, then a body that stops at
 #: "</c>"), and the cell means what _RX_CELL's groups say; anything else is left to _RX_CELL,
 #: tried second at the same place (tests/test_xlsx_reader.py holds the two to one reading).
-_RX_PLAIN = (r'<c r="([A-Z]{1,3})([0-9]+)"(?: s="[0-9]+")?(?: t="(\w+)")?'
+_RX_PLAIN = (rf'<c r="({COLUMN_UPPER})({ROW})"(?: s="[0-9]+")?(?: t="(\w+)")?'
              r'(?:/>|>(?:<f>([^<]+)</f>)?(?:<v>([^<]+)</v>|(<v ?/>))?</c>)')
 _RX_ANY_CELL = re.compile(_RX_PLAIN + "|" + _RX_CELL.pattern)
 #: Only a part with one of these can hold a namespace-prefixed cell tag.
@@ -322,7 +323,7 @@ def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> Shee
         if t == "c":
             ref = a.get("r")
             if ref:
-                m = _CELL_REF.match(ref)
+                m = _CELL_REF.fullmatch(ref)
                 if not m:
                     raise ValueError(f"bad cell reference {ref[:20]!r}")
                 st["col"], st["row"] = col_index(m.group(1)), int(m.group(2))
