@@ -18,8 +18,8 @@ from .functions import OUTSIDE, Context, find
 from .functions.math import power
 from .fuse import fused
 from .schedule import _MISSING     # absent, or being computed: ask the book
-from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, XlErr, approx_add, approx_sub,
-                     compare, excel_equal, scalar, text_result, to_bool, to_number, to_text)
+from .values import (NAME, REF, VALUE, Array, Range, XlErr, approx_add, approx_sub, compare,
+                     excel_equal, scalar, text_result, to_bool, to_number, to_text)
 
 
 # ------------------------------------------------------------------------------------------
@@ -28,20 +28,14 @@ from .values import (EXCEL_EQ_TOL, NAME, REF, VALUE, Array, Range, XlErr, approx
 
 def _arith(op):
     def add(a, b):
-        ta, tb = type(a), type(b)
-        if ta is float and tb is float:
-            s = a + b
-            if ((a < 0.0 < b) or (b < 0.0 < a)) and abs(s) < abs(a) * EXCEL_EQ_TOL:
-                return 0.0
+        if type(a) is float and type(b) is float:
+            s = approx_add(a, b)
             return s if s - s == 0.0 else _num_err()
         return _slow(a, b, approx_add)
 
     def sub(a, b):
         if type(a) is float and type(b) is float:
-            s = a - b
-            if ((a < 0.0 and b < 0.0) or (a > 0.0 and b > 0.0)) and \
-                    abs(s) < abs(a) * EXCEL_EQ_TOL:
-                return 0.0
+            s = approx_sub(a, b)
             return s if s - s == 0.0 else _num_err()
         return _slow(a, b, approx_sub)
 
@@ -194,36 +188,20 @@ def range_at(r1, c1, r2, c2, absolute, dr, dc):
     return a, b, c, d
 
 
-def _fast_add(a, b, slow):
-    tol = EXCEL_EQ_TOL
-
-    def f(dr, dc):
-        x = a(dr, dc)
-        y = b(dr, dc)
-        if type(x) is float and type(y) is float:
-            s = x + y
-            if ((x < 0.0 < y) or (y < 0.0 < x)) and abs(s) < abs(x) * tol:
-                return 0.0
-            if s - s == 0.0:
-                return s
-        return slow(x, y)
-    return f
-
-
-def _fast_sub(a, b, slow):
-    tol = EXCEL_EQ_TOL
-
-    def f(dr, dc):
-        x = a(dr, dc)
-        y = b(dr, dc)
-        if type(x) is float and type(y) is float:
-            s = x - y
-            if ((x < 0.0 and y < 0.0) or (x > 0.0 and y > 0.0)) and abs(s) < abs(x) * tol:
-                return 0.0
-            if s - s == 0.0:
-                return s
-        return slow(x, y)
-    return f
+def _fast_sum(rule):
+    """The closure of a sum or difference: ``rule`` (approx_add or approx_sub) on two floats,
+    anything else (and a result that is not finite) by the operator's own slow path."""
+    def make(a, b, slow):
+        def f(dr, dc):
+            x = a(dr, dc)
+            y = b(dr, dc)
+            if type(x) is float and type(y) is float:
+                s = rule(x, y)
+                if s - s == 0.0:
+                    return s
+            return slow(x, y)
+        return f
+    return make
 
 
 def _fast_mul(a, b, slow):
@@ -250,7 +228,8 @@ def _fast_div(a, b, slow):
     return f
 
 
-_FAST = {"+": _fast_add, "-": _fast_sub, "*": _fast_mul, "/": _fast_div}
+_FAST = {"+": _fast_sum(approx_add), "-": _fast_sum(approx_sub), "*": _fast_mul,
+         "/": _fast_div}
 
 
 #: Functions whose result may be a reference (a Range): in a single-value place it is met

@@ -5,8 +5,9 @@ so a cell of the table ``=H26+G27*$B$18`` costs five Python calls. For a shape m
 numbers, single-cell references, ``+ - * / ^ %``, unary minus, comparisons, ``IF`` and
 functions whose arguments are all numbers (``ABS``, ``EXP``, ``POWER`` ...), this module
 writes one function that reads the cells and does the same float operations in the same
-order: Excel's snap of a sum or difference to 0, the same test for a finite result, the
-same ``excel_equal`` in comparisons and the same function bodies.
+order: Excel's snap of a sum or difference to 0 (values.approx_add and approx_sub, called),
+the same test for a finite result, the same ``excel_equal`` in comparisons and the same
+function bodies.
 
 Whenever a value it meets is not a float, or a result is not a finite float, it returns the
 closure tree's value for the cell instead (``slow``). So the closures decide every case but
@@ -26,7 +27,7 @@ from ..errors import NoFuse
 from .functions import OUTSIDE, find
 from .functions.math import power
 from .schedule import _MISSING
-from .values import EXCEL_EQ_TOL, excel_equal
+from .values import approx_add, approx_sub, excel_equal
 
 #: Trees with more nodes than this stay closures (a long formula is rare and not hot).
 MAX_NODES = 48
@@ -35,7 +36,7 @@ MAX_FACTORIES = 512
 
 _FACTORIES: dict = {}
 _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _MISSING,
-            "power": power, "excel_equal": excel_equal, "TOL": EXCEL_EQ_TOL}
+            "power": power, "excel_equal": excel_equal, "add": approx_add, "sub": approx_sub}
 
 #: Functions of references whose body takes a one-cell reference holding a number as it
 #: takes that number (functions.numbers): with float arguments they are called as they are.
@@ -51,12 +52,8 @@ _COMPARE = {
     ">=": "not ({a} < {b} and not {e})",
 }
 
-#: When a sum (difference) of two floats is snapped to 0: operands of opposite (the same)
-#: signs, as compile._fast_add and _fast_sub test them.
-_SNAPS = {
-    "+": "({a} < 0.0 < {b}) or ({b} < 0.0 < {a})",
-    "-": "({a} < 0.0 and {b} < 0.0) or ({a} > 0.0 and {b} > 0.0)",
-}
+#: A sum and a difference of two floats, snapped to 0 by the one rule (values.approx_add, sub).
+_SUMS = {"+": "add", "-": "sub"}
 
 _BAIL = "return slow(dr, dc)"
 
@@ -214,12 +211,9 @@ class _Gen:
             self.emit(d, f"{e} = {a} == {b} or excel_equal({a}, {b})")
             self.emit(d, f"{t} = " + _COMPARE[sym].format(a=a, b=b, e=e))
             return t, "bool"
-        if sym in _SNAPS:                      # Excel's snap of a sum to 0, as _fast_add
-            self.emit(d, f"{t} = {a} {sym} {b}")
-            self.emit(d, f"if ({_SNAPS[sym].format(a=a, b=b)}) and abs({t}) < abs({a}) * TOL:")
-            self.emit(d + 1, f"{t} = 0.0")
-            self.emit(d, f"elif {t} - {t} != 0.0:")
-            self.emit(d + 1, _BAIL)
+        if sym in _SUMS:
+            self.emit(d, f"{t} = {_SUMS[sym]}({a}, {b})")
+            self.bail_if(d, f"{t} - {t} != 0.0")      # not finite
         elif sym in ("*", "/"):
             if sym == "/":
                 self.bail_if(d, f"{b} == 0.0")

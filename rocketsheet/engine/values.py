@@ -14,7 +14,10 @@ declares (see :mod:`rocketsheet.engine.functions`):
 
 Addition and subtraction snap to 0 when the operands cancel to within about 15 significant
 digits, as Excel and LibreOffice do (``1.65 - 1.6500000000000008`` is 0, so
-``IF(Bt-t>=0, ...)`` takes the branch a spreadsheet takes).
+``IF(Bt-t>=0, ...)`` takes the branch a spreadsheet takes): :func:`approx_add` and
+:func:`approx_sub` are that rule, the only place it is written (the compiled operators and the
+fused arithmetic call them), and :func:`snap_to_integer` is the same 15-digit rule for the
+quotient that CEILING and FLOOR round.
 """
 
 from __future__ import annotations
@@ -80,6 +83,13 @@ def approx_sub(a: float, b: float) -> float:
     if ((a < 0.0 and b < 0.0) or (a > 0.0 and b > 0.0)) and abs(s) < abs(a) * EXCEL_EQ_TOL:
         return 0.0
     return s
+
+
+def snap_to_integer(q: float) -> float:
+    """q, or the integer it equals to 15 digits (``0.3 / 0.1`` is 3, as LibreOffice's
+    approxFloor and approxCeil see it)."""
+    r = round(q)
+    return float(r) if excel_equal(q, r) else q
 
 
 def finite(x: float):

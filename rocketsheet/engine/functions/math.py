@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalContext, Decimal
 
-from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, excel_equal, finite
+from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, finite, snap_to_integer
 from . import function, fsum, numbers
 from .criteria import matcher
 
@@ -131,12 +131,6 @@ def trunc(x, digits=0.0):
     return _decimal_round(x, digits, ROUND_DOWN)
 
 
-def _snapped_quotient(x, s):
-    q = x / s
-    r = round(q)
-    return float(r) if excel_equal(q, r) else q
-
-
 @function("CEILING", "number", "number", category=CAT)
 def ceiling(x, significance):
     """Excel's CEILING: a multiple of significance, away from 0 for negative significance."""
@@ -144,7 +138,7 @@ def ceiling(x, significance):
         return 0.0
     if x > 0 and significance < 0:
         return XlErr(NUM)
-    return math.ceil(_snapped_quotient(x, significance)) * significance
+    return math.ceil(snap_to_integer(x / significance)) * significance
 
 
 @function("FLOOR", "number", "number", category=CAT)
@@ -153,7 +147,7 @@ def floor(x, significance):
         return XlErr(DIV0) if x != 0 else 0.0
     if x > 0 and significance < 0:
         return XlErr(NUM)
-    return math.floor(_snapped_quotient(x, significance)) * significance
+    return math.floor(snap_to_integer(x / significance)) * significance
 
 
 @function("CEILING.MATH", "number", "number", "number", category=CAT)
@@ -161,7 +155,7 @@ def ceiling_math(x, significance=1.0, mode=0.0):
     if significance == 0:
         return 0.0
     s = abs(significance)
-    q = _snapped_quotient(x, s)
+    q = snap_to_integer(x / s)
     return (math.floor(q) if (x < 0 and mode != 0) else math.ceil(q)) * s
 
 
@@ -170,7 +164,7 @@ def floor_math(x, significance=1.0, mode=0.0):
     if significance == 0:
         return 0.0
     s = abs(significance)
-    q = _snapped_quotient(x, s)
+    q = snap_to_integer(x / s)
     return (math.ceil(q) if (x < 0 and mode != 0) else math.floor(q)) * s
 
 
