@@ -467,15 +467,15 @@ ISBLANK ISERROR ISNA ISTEXT NA TEXT VALUE CONCAT CONCATENATE LEFT RIGHT LEN""".s
 
 
 def test_every_required_function_is_in_the_registry_with_its_category():
-    from rocketsheet.engine.functions import find
+    from rocketsheet.engine.functions.library import find
     for name in REQUIRED_FUNCTIONS:
         for spelled in (name, "_xlfn." + name, "_xlws." + name.lower()):
             spec = find(spelled)
             assert spec is not None, spelled
         assert spec.category in ("math", "statistics", "logic", "lookup", "text",
                                  "information"), name
-        assert all(k in ("number", "text", "logical", "value", "any", "ref", "array")
-                   for k in spec.kinds), name
+        assert all(k in ("number", "text", "logical", "value", "any", "ref", "array",
+                         "numbers", "numbers_a", "logicals") for k in spec.kinds), name
 
 
 def test_outside_functions_are_errors_never_run():

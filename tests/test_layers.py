@@ -22,17 +22,6 @@ LAYERS = ("errors", "model", "engine", "xlsx", "sheets", "grading", "cli")
 TOP = {"rocketsheet": "errors", "rocketsheet.errors": "errors", "rocketsheet.cli": "cli",
        "rocketsheet.__main__": "cli"}
 
-#: Cycles left for the function registry of the engine (the category modules will import the
-#: registry, not the other way round; the parser will ask the registry for a name): each is
-#: the set of modules of one loop, as this test finds it.
-KNOWN_CYCLES: list[frozenset] = [
-    frozenset({"rocketsheet.engine.functions", "rocketsheet.engine.functions.information",
-               "rocketsheet.engine.functions.logic", "rocketsheet.engine.functions.lookup",
-               "rocketsheet.engine.functions.math", "rocketsheet.engine.functions.statistics",
-               "rocketsheet.engine.functions.text", "rocketsheet.engine.parse"}),
-]
-
-
 def _name(path: Path) -> str:
     parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
     if parts[-1] == "__init__":
@@ -134,10 +123,7 @@ def test_every_arrow_points_left():
 
 def test_no_cycle_between_modules():
     found = cycles(imports())
-    unknown = [sorted(c) for c in found if c not in KNOWN_CYCLES]
-    assert not unknown, unknown
-    # an exception that no longer holds is taken off the list
-    assert set(KNOWN_CYCLES) <= set(found), [sorted(c) for c in set(KNOWN_CYCLES) - set(found)]
+    assert not found, [sorted(c) for c in found]
 
 
 def test_the_walk_sees_deferred_imports():
@@ -147,3 +133,19 @@ def test_the_walk_sees_deferred_imports():
     assert "    from .grading.batch import" in source      # inside a command's function
     assert "rocketsheet.grading.batch" in graph["rocketsheet.cli"]
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [frozenset("abc")]
+
+
+def test_only_the_adapter_imports_formulas():
+    """The reference engine (formulas, and schedula under it) is behind one module."""
+    importers = set()
+    for name, path in _modules().items():
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                roots = [a.name.split(".")[0] for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and not node.level:
+                roots = [(node.module or "").split(".")[0]]
+            else:
+                continue
+            if {"formulas", "schedula"} & set(roots):
+                importers.add(name)
+    assert importers == {"rocketsheet.engine.formulas_adapter"}, sorted(importers)

@@ -8,7 +8,7 @@ import gc
 
 from openpyxl import Workbook
 
-from rocketsheet.engine import parse, reference
+from rocketsheet.engine import formulas_adapter
 from rocketsheet.engine.core import evaluate
 from rocketsheet.xlsx.reader import read_workbook
 
@@ -20,12 +20,12 @@ def test_excel_model_collects_cycles_and_restores_the_setting(tmp_path, monkeypa
     path = tmp_path / "w.xlsx"
     wb.save(path)
     seen = []
-    real = parse.excel_model
+    real = formulas_adapter.excel_model
 
     def spy(p):
         seen.append(gc.isenabled())
         return real(p)
-    monkeypatch.setattr(reference.P, "excel_model", spy)
+    monkeypatch.setattr(formulas_adapter, "excel_model", spy)
     book = read_workbook(path)
     gc.disable()
     try:

@@ -2,11 +2,12 @@
 
 Cells that share a relative (R1C1) shape share one closure, called with the cell's offset
 from the cell it was compiled for; nothing is parsed or dispatched per cell. Functions come
-from the registry of :mod:`rocketsheet.engine.functions`, which says how each argument is
-coerced; operators follow :mod:`rocketsheet.engine.values`.
+from the registry (:mod:`rocketsheet.engine.functions.library`), and their arguments are
+coerced as :mod:`rocketsheet.engine.args` says; operators are
+:mod:`rocketsheet.engine.operators`.
 
 Reaching outside the file is never compiled into anything that runs: a reference to another
-file, a DDE link and the functions in ``functions.OUTSIDE`` compile to #REF! and are recorded
+file, a DDE link and the functions in ``registry.OUTSIDE`` compile to #REF! and are recorded
 in ``Compiler.outside`` for the report. A construct not compiled here raises
 :class:`Unsupported`, and the caller sends the cells of that shape to the reference engine.
 """
@@ -14,162 +15,14 @@ in ``Compiler.outside`` for the report. A construct not compiled here raises
 from __future__ import annotations
 
 from ..errors import Unsupported
-from .functions import OUTSIDE, Context, find
-from .functions.math import power
+from .args import MODE, SCALAR_KINDS, caller, elementwise_one
+from .functions.library import find
+from .functions.registry import OUTSIDE, Context
+from .functions.text import supported_format
 from .fuse import fused
+from .operators import BINARY, FAST, UNARY, elementwise
 from .schedule import _MISSING     # absent, or being computed: ask the book
-from .values import (NAME, REF, VALUE, Array, Range, XlErr, approx_add, approx_sub, compare,
-                     excel_equal, scalar, text_result, to_bool, to_number, to_text)
-
-
-# ------------------------------------------------------------------------------------------
-# Operators on scalars.
-
-
-def _arith(op):
-    def add(a, b):
-        if type(a) is float and type(b) is float:
-            s = approx_add(a, b)
-            return s if s - s == 0.0 else _num_err()
-        return _slow(a, b, approx_add)
-
-    def sub(a, b):
-        if type(a) is float and type(b) is float:
-            s = approx_sub(a, b)
-            return s if s - s == 0.0 else _num_err()
-        return _slow(a, b, approx_sub)
-
-    def mul(a, b):
-        if type(a) is float and type(b) is float:
-            s = a * b
-            return s if s - s == 0.0 else _num_err()
-        return _slow(a, b, lambda x, y: x * y)
-
-    def div(a, b):
-        if type(a) is float and type(b) is float and b != 0.0:
-            s = a / b
-            return s if s - s == 0.0 else _num_err()
-        return _slow(a, b, _divide)
-
-    def pow_(a, b):
-        if type(a) is float and type(b) is float:
-            return power(a, b)
-        return _slow(a, b, power)
-    return {"+": add, "-": sub, "*": mul, "/": div, "^": pow_}[op]
-
-
-def _num_err():
-    return XlErr("#NUM!")
-
-
-def _divide(x, y):
-    if y == 0.0:
-        return XlErr("#DIV/0!")
-    return x / y
-
-
-def _slow(a, b, fn):
-    if type(a) is XlErr:          # the left error wins, before any conversion error
-        return a
-    if type(b) is XlErr:
-        return b
-    x = to_number(a)
-    if type(x) is XlErr:
-        return x
-    y = to_number(b)
-    if type(y) is XlErr:
-        return y
-    r = fn(x, y)
-    if type(r) is float and r - r != 0.0:
-        return _num_err()
-    return r
-
-
-def _comparison(op):
-    tests = {"=": lambda eq, lt: eq, "<>": lambda eq, lt: not eq, "<": lambda eq, lt: lt,
-             "<=": lambda eq, lt: lt or eq, ">": lambda eq, lt: not lt and not eq,
-             ">=": lambda eq, lt: not lt}
-    test = tests[op]
-
-    def f(a, b):
-        if type(a) is float and type(b) is float:
-            eq = a == b or excel_equal(a, b)
-            return test(eq, a < b and not eq)
-        r = compare(a, b)
-        if type(r) is XlErr:
-            return r
-        return test(*r)
-    return f
-
-
-def _concat(a, b):
-    if type(a) is XlErr:
-        return a
-    if type(b) is XlErr:
-        return b
-    x, y = to_text(a), to_text(b)
-    if type(x) is XlErr:
-        return x
-    if type(y) is XlErr:
-        return y
-    return text_result(x + y)
-
-
-BINARY = {op: _arith(op) for op in "+-*/^"}
-BINARY.update({op: _comparison(op) for op in ("=", "<>", "<", "<=", ">", ">=")})
-BINARY["&"] = _concat
-
-
-def _neg(a):
-    if type(a) is float:
-        return -a
-    x = to_number(a)
-    return x if type(x) is XlErr else -x
-
-
-def _pct(a):
-    x = to_number(a)
-    return x if type(x) is XlErr else x / 100.0
-
-
-UNARY = {"u-": _neg, "%": _pct, "u+": lambda a: a}      # unary plus converts nothing
-
-
-# ------------------------------------------------------------------------------------------
-# Array evaluation (SUMPRODUCT's arguments): element by element, with broadcasting.
-
-
-def _as_grid(v):
-    if type(v) is Range:
-        return v.rows()
-    if type(v) is Array:
-        return v.rows
-    return None
-
-
-def _elementwise(fn, *vals):
-    grids = [_as_grid(v) for v in vals]
-    if all(g is None for g in grids):
-        return fn(*vals)
-    nr = max(len(g) for g in grids if g is not None)
-    nc = max(len(g[0]) for g in grids if g is not None)
-    rows = []
-    for i in range(nr):
-        row = []
-        for j in range(nc):
-            args = []
-            for g, v in zip(grids, vals):
-                if g is None:
-                    args.append(v)
-                else:
-                    gi = g[i if len(g) > 1 else 0] if (len(g) > i or len(g) == 1) else None
-                    if gi is None or not (len(gi) > j or len(gi) == 1):
-                        args.append(XlErr("#N/A"))
-                    else:
-                        args.append(gi[j if len(gi) > 1 else 0])
-            row.append(fn(*args))
-        rows.append(row)
-    return Array(rows)
+from .values import NAME, REF, VALUE, Array, Range, XlErr, scalar, to_bool
 
 
 def range_at(r1, c1, r2, c2, absolute, dr, dc):
@@ -187,49 +40,6 @@ def range_at(r1, c1, r2, c2, absolute, dr, dc):
         b, d = d, b
     return a, b, c, d
 
-
-def _fast_sum(rule):
-    """The closure of a sum or difference: ``rule`` (approx_add or approx_sub) on two floats,
-    anything else (and a result that is not finite) by the operator's own slow path."""
-    def make(a, b, slow):
-        def f(dr, dc):
-            x = a(dr, dc)
-            y = b(dr, dc)
-            if type(x) is float and type(y) is float:
-                s = rule(x, y)
-                if s - s == 0.0:
-                    return s
-            return slow(x, y)
-        return f
-    return make
-
-
-def _fast_mul(a, b, slow):
-    def f(dr, dc):
-        x = a(dr, dc)
-        y = b(dr, dc)
-        if type(x) is float and type(y) is float:
-            s = x * y
-            if s - s == 0.0:
-                return s
-        return slow(x, y)
-    return f
-
-
-def _fast_div(a, b, slow):
-    def f(dr, dc):
-        x = a(dr, dc)
-        y = b(dr, dc)
-        if type(x) is float and type(y) is float and y != 0.0:
-            s = x / y
-            if s - s == 0.0:
-                return s
-        return slow(x, y)
-    return f
-
-
-_FAST = {"+": _fast_sum(approx_add), "-": _fast_sum(approx_sub), "*": _fast_mul,
-         "/": _fast_div}
 
 
 #: Functions whose result may be a reference (a Range): in a single-value place it is met
@@ -376,12 +186,12 @@ class Compiler:
         if mode == "array":
             a, b = self.node(n[2], "array"), self.node(n[3], "array")
             f = BINARY[sym]
-            return lambda dr, dc: _elementwise(f, a(dr, dc), b(dr, dc))
+            return lambda dr, dc: elementwise(f, a(dr, dc), b(dr, dc))
         f = BINARY.get(sym)
         if f is None:
             raise Unsupported(f"operator {sym!r}")
         a, b = self.node(n[2], "value"), self.node(n[3], "value")
-        fast = _FAST.get(sym)
+        fast = FAST.get(sym)
         if fast is not None:
             return fast(a, b, f)
         return lambda dr, dc: f(a(dr, dc), b(dr, dc))
@@ -407,7 +217,7 @@ class Compiler:
         f = UNARY[n[1]]
         a = self.node(n[2], "array" if mode == "array" else "value")
         if mode == "array":
-            return lambda dr, dc: _elementwise(f, a(dr, dc))
+            return lambda dr, dc: elementwise(f, a(dr, dc))
         return lambda dr, dc: f(a(dr, dc))
 
     # -- functions -----------------------------------------------------------------------
@@ -431,31 +241,18 @@ class Compiler:
             self._record_outside(f'CELL("{args[0][1]}") (not evaluated)')
             return lambda dr, dc: XlErr(REF)
         if name == "TEXT" and len(args) == 2 and args[1][0] == "str":
-            from .functions.text import supported_format
             if not supported_format(args[1][1]):
                 raise Unsupported(f'TEXT format "{args[1][1][:20]}"')
         if spec.lazy:
             return self.lazy(spec, args, mode)
-        if mode == "array" and all(spec.kind(i) in _SCALAR_KINDS for i in range(len(args))):
+        if mode == "array" and all(spec.kind(i) in SCALAR_KINDS for i in range(len(args))):
             return self.elementwise(spec, args)
-        compiled = []
-        kinds = []
-        for i, a in enumerate(args):
-            kind = spec.kind(i)
-            if kind == "array":
-                compiled.append(self.node(a, "array"))
-            elif kind == "ref":
-                compiled.append(self.node(a, "ref"))
-            else:
-                compiled.append(self.node(a, "value"))
-            kinds.append(kind)
-        impl = spec.impl
-        coerce = [_COERCE[k] for k in kinds]
+        compiled = [self.node(a, MODE[spec.kind(i)]) for i, a in enumerate(args)]
         ctx_fn = None
         if spec.context:
             book, sheet, r0, c0 = self.book, self.sheet, self.row, self.col
             ctx_fn = lambda dr, dc: Context(book, sheet, r0 + dr, c0 + dc)  # noqa: E731
-        f = _call(impl, compiled, coerce, ctx_fn)
+        f = caller(spec, compiled, ctx_fn)
         if mode == "value" and name in RETURNS_REFERENCE:
             return self._scalarised(f)
         return f
@@ -463,18 +260,8 @@ class Compiler:
     def elementwise(self, spec, args):
         """A function of single values applied to each element of array arguments."""
         compiled = [self.node(a, "array") for a in args]
-        coerce = [_COERCE[spec.kind(i)] for i in range(len(args))]
-        impl = spec.impl
-
-        def one(*vals):
-            out = []
-            for v, c in zip(vals, coerce):
-                v = c(v)
-                if type(v) is XlErr:
-                    return v
-                out.append(v)
-            return impl(*out)
-        return lambda dr, dc: _elementwise(one, *[a(dr, dc) for a in compiled])
+        one = elementwise_one(spec, len(args))
+        return lambda dr, dc: elementwise(one, *[a(dr, dc) for a in compiled])
 
     def lazy(self, spec, args, mode):
         inner = "ref" if mode == "ref" else "value"
@@ -515,70 +302,3 @@ class Compiler:
                          max(x.r2, y.r2), max(x.c2, y.c2))
         self.volatile = True          # its extent is known only when evaluated
         return self._scalarised(f) if mode == "value" else f
-
-
-def _value(v):
-    return scalar(v) if type(v) is Range else v
-
-
-def _c_number(v):
-    if type(v) is float:
-        return v
-    return to_number(_value(v))
-
-
-def _c_text(v):
-    return to_text(_value(v))
-
-
-def _c_logical(v):
-    return to_bool(_value(v))
-
-
-def _c_value(v):
-    return _value(v)
-
-
-def _c_raw(v):
-    return v
-
-
-_COERCE = {"number": _c_number, "text": _c_text, "logical": _c_logical, "value": _c_value,
-           "any": _c_value, "ref": _c_raw, "array": _c_raw}
-_SCALAR_KINDS = ("number", "text", "logical", "value")
-_STOPS_AT_ERROR = {_c_number, _c_text, _c_logical, _c_value}
-
-
-def _call(impl, compiled, coerce, ctx_fn):
-    """The closure calling ``impl`` with coerced arguments; a coerced error is returned."""
-    n = len(compiled)
-    checks = [c in _STOPS_AT_ERROR for c in coerce]
-    if ctx_fn is None and n == 1 and coerce[0] is _c_number:
-        a0 = compiled[0]
-
-        def f1(dr, dc):
-            x = a0(dr, dc)
-            if type(x) is not float:
-                x = to_number(_value(x))
-                if type(x) is XlErr:
-                    return x
-            return impl(x)
-        return f1
-    if ctx_fn is None and all(c is _c_raw for c in coerce):
-        if n == 1:
-            a0 = compiled[0]
-            return lambda dr, dc: impl(a0(dr, dc))
-        return lambda dr, dc: impl(*[a(dr, dc) for a in compiled])
-    pairs = list(zip(compiled, coerce, checks))
-
-    def f(dr, dc):
-        vals = []
-        for a, c, check in pairs:
-            v = c(a(dr, dc))
-            if check and type(v) is XlErr:
-                return v
-            vals.append(v)
-        if ctx_fn is not None:
-            return impl(ctx_fn(dr, dc), *vals)
-        return impl(*vals)
-    return f

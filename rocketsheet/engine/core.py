@@ -24,6 +24,7 @@ from ..errors import Cycle, EvaluationError, FormulaError, Unsupported
 from . import guard, reference
 from .address import COLUMN, ROW_IN_TEXT, cell_name, cell_ref, col_index
 from .compile import Compiler, range_at
+from .functions.registry import OUTSIDE
 from .names import Names
 from .parse import parse
 from .schedule import Book, evaluate_on_demand, order, stored
@@ -418,7 +419,6 @@ def _static_checks(wb):
                 elif k == "fn" and leaf[1] in ("INDIRECT", "OFFSET"):
                     dynamic.append(cell_name(title, r, c))
                 elif k == "fn":
-                    from .functions import OUTSIDE
                     if leaf[1] in OUTSIDE:
                         externals.append((title, cell_ref(r, c), leaf[1] + "()"))
                 elif k == "ref":

@@ -24,8 +24,9 @@ structure, and at most :data:`MAX_FACTORIES` are compiled in a process.
 from __future__ import annotations
 
 from ..errors import NoFuse
-from .functions import OUTSIDE, find
-from .functions.math import power
+from .functions.library import find
+from .functions.registry import OUTSIDE
+from .operators import power
 from .schedule import _MISSING
 from .values import approx_add, approx_sub, excel_equal
 
@@ -38,10 +39,11 @@ _FACTORIES: dict = {}
 _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _MISSING,
             "power": power, "excel_equal": excel_equal, "add": approx_add, "sub": approx_sub}
 
-#: Functions of references whose body takes a one-cell reference holding a number as it
-#: takes that number (functions.numbers): with float arguments they are called as they are.
-#: A blank or text cell, or a range, is not a float and is left to the closures.
-_AGGREGATES = {"SUM", "MAX", "MIN", "AVERAGE"}
+#: Kinds of a function that takes all its arguments as one list of numbers (SUM, MAX, ...):
+#: a one-cell reference holding a number gives that number (args.numbers), so with float
+#: arguments the body is called on the list of them. A blank or text cell, or a range, is not
+#: a float and is left to the closures.
+_LISTS = (("numbers",), ("numbers_a",))
 
 _COMPARE = {
     "=": "{e}",
@@ -247,18 +249,19 @@ class _Gen:
         return t, "float"
 
     def call(self, n, d):
-        """A function of number arguments (not lazy, volatile or context-bound), or one of
-        _AGGREGATES over single numbers. That excludes every function Compiler.call
-        compiles with more than its arguments: CELL, INDIRECT and OFFSET (volatile or
-        context-bound), TEXT and INDEX (arguments that are not numbers)."""
+        """A function of number arguments (not lazy, volatile or context-bound), or of one
+        list of numbers (_LISTS) over single numbers. That excludes every function
+        Compiler.call compiles with more than its arguments: CELL, INDIRECT and OFFSET
+        (volatile or context-bound), TEXT and INDEX (arguments that are not numbers)."""
         name, args = n[1], n[2]
         if name in OUTSIDE or name == ":":    # never called; the range operator
             raise NoFuse()
         spec = find(name)
         if spec is None or not spec.accepts(len(args)) or spec.lazy or spec.volatile or \
-                spec.context or not args or \
-                any(spec.kind(i) != "number" for i in range(len(args))) and \
-                name not in _AGGREGATES:
+                spec.context or not args:
+            raise NoFuse()
+        listed = spec.kinds in _LISTS and spec.max_args is None
+        if not listed and any(spec.kind(i) != "number" for i in range(len(args))):
             raise NoFuse()
         vals = []
         for a in args:
@@ -268,7 +271,8 @@ class _Gen:
             vals.append(v)
         fn = self.arg(spec.impl)
         t = self.temp()
-        self.emit(d, f"{t} = {fn}({', '.join(vals)})")
+        self.emit(d, f"{t} = {fn}([{', '.join(vals)}])" if listed else
+                  f"{t} = {fn}({', '.join(vals)})")
         self.bail_if(d, f"type({t}) is not float")
         return t, "float"
 

@@ -1,12 +1,11 @@
-"""Formula text to a plain tree, and the only module that imports ``formulas``.
+"""Formula text to a plain tree: the fast engine's parser.
 
-The fast engine's parser is here (a small Pratt parser of Excel's grammar, no ``formulas``):
-it reads every construct a workbook holds (scientific literals, whole-column and reversed
-ranges, sheet-qualified and quoted references, ``_xlfn.`` names, empty arguments, ``--x``)
-and marks what it does not compile (structured references, array constants, 3-D references,
+A small Pratt parser of Excel's grammar (the reference engine's own parser, in ``formulas``,
+is reached only through :mod:`rocketsheet.engine.formulas_adapter`). It reads every construct
+a workbook holds (scientific literals, whole-column and reversed ranges, sheet-qualified and
+quoted references, ``_xlfn.`` names, empty arguments, ``--x``) and marks what it does not compile (structured references, array constants, 3-D references,
 unions and intersections) as ``("unsupported", why)``, so those shapes go to the reference
-engine. The reference engine's entry points (compiling one formula, or running
-``formulas.ExcelModel`` on a whole file) are at the end.
+engine.
 
 Tree nodes: ``("num", x)`` ``("str", s)`` ``("bool", b)`` ``("err", code)`` ``("empty",)``
 ``("ref", sheet|None, r1, c1, r2, c2, (r1abs, c1abs, r2abs, c2abs))`` ``("name", NAME, sheet)``
@@ -26,6 +25,7 @@ import re
 
 from ..errors import FormulaError, Unsupported
 from .address import COLUMN, QUOTED_SHEET, ROW, col_index, unquote_sheet
+from .functions.registry import canonical_name
 from .values import MAX_COL, MAX_ROW
 
 MAX_FORMULA_CHARS = 8192
@@ -288,7 +288,6 @@ class _Parser:
                 raise FormulaError("not a valid formula: expected ',' or ')' in "
                                    f"{name}()")
         self._leave(True)
-        from .functions import canonical_name
         return ("fn", canonical_name(name), tuple(args))
 
 
@@ -359,86 +358,3 @@ def reference_text(text: str, a1: bool = True):
     if leaf[0] in ("name", "external"):
         return leaf[:2] if leaf[0] == "external" else leaf
     return None
-
-
-# ------------------------------------------------------------------------------------------
-# The reference engine: the formulas package. Nothing below runs unless a formula shape is
-# one the fast engine does not compile, or the formulas engine is asked for.
-
-
-def formulas_compile(text: str):
-    """One formula compiled by the formulas package: (function, input reference texts).
-    Raises ValueError when formulas cannot parse or compile it."""
-    return _formulas_compile(text)
-
-
-@functools.lru_cache(maxsize=2048)
-def _formulas_compile(text: str):
-    import formulas
-    try:
-        fn = formulas.Parser().ast(text)[1].compile()
-    except Exception as e:   # formulas raises many kinds for what it cannot read
-        raise ValueError(f"{type(e).__name__}: {str(e)[:80]}") from None
-    return fn, list(fn.inputs)
-
-
-def formulas_implements(name: str) -> bool:
-    """Whether the formulas package has a working implementation of a function."""
-    from formulas.functions import get_functions, not_implemented
-    f = get_functions().get(name.upper())
-    return f is not None and f is not not_implemented and \
-        getattr(f, "__name__", "") != "not_implemented"
-
-
-def formulas_empty():
-    """formulas' marker of a blank input."""
-    import schedula
-    return schedula.EMPTY
-
-
-def formulas_error(code: str):
-    from formulas.tokens.operand import XlError
-    return XlError(code)
-
-
-@functools.lru_cache(maxsize=1)
-def install_excel_comparisons() -> None:
-    """Make formulas' comparison operators compare numbers at 15 significant digits."""
-    from formulas.functions import operators as ops
-
-    from .values import excel_equal
-
-    def cmp(test):
-        def f(x, y):
-            (tx, vx), (ty, vy) = x, y
-            if tx == ty == 0 and not isinstance(vx, bool) and not isinstance(vy, bool):
-                a, b = float(vx), float(vy)
-                eq = excel_equal(a, b)
-                return test(eq, a < b and not eq)
-            return test(x == y, x < y)
-        return f
-
-    tests = {
-        "=": lambda eq, lt: eq, "<>": lambda eq, lt: not eq, "<": lambda eq, lt: lt,
-        "<=": lambda eq, lt: lt or eq, ">": lambda eq, lt: not lt and not eq,
-        ">=": lambda eq, lt: not lt,
-    }
-    for sym, test in tests.items():
-        ops.LOGIC_OPERATORS[sym] = cmp(test)
-        ops.OPERATORS[sym] = ops.logic_wrap(ops.LOGIC_OPERATORS[sym])
-
-
-def excel_model(path):
-    """formulas.ExcelModel's solution of a whole file (the caller has checked the file
-    reaches nothing outside itself)."""
-    import contextlib
-    import os
-    import warnings
-
-    import formulas
-    install_excel_comparisons()
-    with warnings.catch_warnings(), open(os.devnull, "w") as devnull:
-        warnings.simplefilter("ignore")
-        with contextlib.redirect_stderr(devnull):
-            model = formulas.ExcelModel().loads(str(path)).finish(circular=True)
-            return model.calculate()

@@ -1,5 +1,5 @@
-"""The reference engine, the ``formulas`` package, in two uses (it is imported only by
-:mod:`rocketsheet.engine.parse`):
+"""The reference engine, the ``formulas`` package, in two uses (it is reached only through
+:mod:`rocketsheet.engine.formulas_adapter`):
 
 * :func:`fallback_cell`: one formula the fast engine does not compile, compiled by formulas
   and fed with the fast engine's own cell values. Its inputs are references, read from our
@@ -15,8 +15,11 @@ from __future__ import annotations
 import gc
 import re
 
-from . import parse as P
+from . import formulas_adapter as F
 from .address import COLUMN_UPPER, ROW, cell_name, col_index
+from .functions.library import find
+from .functions.registry import canonical_name
+from .parse import reference_text
 from .values import REF, VALUE, Range, XlErr
 
 #: The largest block fed to formulas for one range input; a whole column is cut to the
@@ -24,79 +27,49 @@ from .values import REF, VALUE, Range, XlErr
 MAX_INPUT_CELLS = 200_000
 
 
-def _formulas_value(v, empty):
-    if v is None:
-        return empty
-    if type(v) is XlErr:
-        return P.formulas_error(v.code)
-    return v
-
-
-def from_formulas(v, origin=None):
-    import numpy as np
-    if isinstance(v, np.ndarray):
-        v = v.ravel()[0] if v.size else None
-    if type(v).__name__ == "XlError":
-        return XlErr(str(v), origin)
-    if isinstance(v, (bool, np.bool_)):
-        return bool(v)
-    if isinstance(v, (int, float, np.integer, np.floating)):
-        x = float(v)
-        return x if x - x == 0 else XlErr("#NUM!", origin)
-    if isinstance(v, str):
-        return v
-    if v is None or type(v).__name__ in ("Token", "EMPTY"):
-        return 0.0
-    return XlErr(VALUE, origin)
-
-
 def fallback_cell(book, sheet, row, col, text):
     """(closure f(dr, dc), references, outside texts) of one cell for formulas, or
     (None, why, outside texts) when formulas cannot evaluate it either."""
-    import numpy as np
     unknown = [f for f in re.findall(r"([A-Za-z_][A-Za-z0-9_.]*)\(", _no_strings(text))
                if not _known(f)]
     if unknown:
         return None, f"{unknown[0].upper()}()", ()
     try:
-        fn, inputs = P.formulas_compile(text)
+        fn, inputs = F.compile_formula(text)
     except ValueError as e:
         return None, f"formulas cannot read it ({e})", ()
     outside, refs, readers = [], [], []
-    empty = P.formulas_empty()
     for name in inputs:
-        target = P.reference_text(name)
+        target = reference_text(name)
         if target is None or target[0] == "name":
-            readers.append(lambda: P.formulas_error(REF))
+            readers.append(lambda: F.error(REF))
             continue
         if target[0] == "external":
             outside.append(name)
-            readers.append(lambda: P.formulas_error(REF))
+            readers.append(lambda: F.error(REF))
             continue
         _, sh, r1, c1, r2, c2 = target
         sh = sh or sheet
         if not book.has_sheet(sh):
-            readers.append(lambda: P.formulas_error(REF))
+            readers.append(lambda: F.error(REF))
             continue
         sh = book.canonical(sh)
         refs.append((sh, r1, c1, r2, c2, (True, True, True, True)))
         if r1 == r2 and c1 == c2:
-            readers.append(lambda sh=sh, r=r1, c=c1: _formulas_value(book.get(sh, r, c), empty))
+            readers.append(lambda sh=sh, r=r1, c=c1: F.to_formulas(book.get(sh, r, c)))
             continue
 
         def read(sh=sh, r1=r1, c1=c1, r2=r2, c2=c2):
             rows = [r for r, _, _ in book.populated(sh, r1, c1, r2, c2)]
             last = min(r2, max(rows) if rows else r1)
             if (last - r1 + 1) * (c2 - c1 + 1) > MAX_INPUT_CELLS:
-                return P.formulas_error(VALUE)
-            grid = Range(book, sh, r1, c1, last, c2).rows()
-            return np.array([[_formulas_value(v, empty) for v in row] for row in grid],
-                            dtype=object)
+                return F.error(VALUE)
+            return F.grid(Range(book, sh, r1, c1, last, c2).rows())
         readers.append(read)
 
     def run(dr, dc):
         try:
-            return from_formulas(fn(*[r() for r in readers]))
+            return F.from_formulas(fn(*[r() for r in readers]))
         except Exception:          # formulas raises for what it cannot compute
             return XlErr(VALUE)
     return run, refs, tuple(outside)
@@ -107,10 +80,9 @@ def _no_strings(text):
 
 
 def _known(name: str) -> bool:
-    from .functions import canonical_name, find
     if find(name) is not None:
         return True
-    return P.formulas_implements(canonical_name(name))
+    return F.implements(canonical_name(name))
 
 
 # ------------------------------------------------------------------------------------------
@@ -119,7 +91,6 @@ def _known(name: str) -> bool:
 def evaluate_formulas(wb, EvaluationError, static_checks):
     """formulas.ExcelModel on the file, with Excel comparisons; never follows external links:
     {sheet: {(row, col): value}} of every cell."""
-    import numpy as np
     externals, dynamic, cycle = static_checks(wb)
     if externals or wb.external_links:
         raise EvaluationError("the workbook has external references, which the formulas "
@@ -136,7 +107,7 @@ def evaluate_formulas(wb, EvaluationError, static_checks):
     collecting = gc.isenabled()
     gc.enable()
     try:
-        solution = _deep_stack(lambda: P.excel_model(wb.path))
+        solution = _deep_stack(lambda: F.excel_model(wb.path))
     except Exception as e:
         raise EvaluationError(f"formulas could not evaluate the workbook: "
                               f"{type(e).__name__}: {str(e)[:100]}") from None
@@ -156,10 +127,7 @@ def evaluate_formulas(wb, EvaluationError, static_checks):
         r, c = int(m.group(3)), col_index(m.group(2))
         if (r, c) not in wb.sheets[sheet].formulas:
             continue
-        v = getattr(rng, "value", rng)
-        v = np.asarray(v, dtype=object)
-        v = v.ravel()[0] if v.size else None
-        values[sheet][(r, c)] = from_formulas(v, cell_name(sheet, r, c))
+        values[sheet][(r, c)] = F.solution_value(rng, cell_name(sheet, r, c))
     for title, sheet in wb.sheets.items():   # cells formulas did not return
         for k in sheet.formulas:
             if k not in values[title] or k in sheet.constants:

@@ -92,6 +92,18 @@ def snap_to_integer(q: float) -> float:
     return float(r) if excel_equal(q, r) else q
 
 
+def fsum(xs) -> float:
+    """A sum accurate to the last bit (math.fsum), as spreadsheets' compensated sums."""
+    if len(xs) < 3:
+        return sum(xs, 0.0)
+    return math.fsum(xs)
+
+
+def mean(xs):
+    """The mean of a list of numbers; #DIV/0! of none."""
+    return fsum(xs) / len(xs) if xs else XlErr(DIV0)
+
+
 def finite(x: float):
     """A float result, or #NUM! for an infinity or NaN (Excel has neither)."""
     if x - x != 0.0:

@@ -1,13 +1,14 @@
-"""Criteria of SUMIF, COUNTIF and AVERAGEIF (``5``, ``">=2"``, ``"<>x"``, ``"a*"``, ``""``)."""
+"""Criteria of SUMIF, COUNTIF and AVERAGEIF (``5``, ``">=2"``, ``"<>x"``, ``"a*"``, ``""``), and the
+cells of a range that meet one."""
 
 from __future__ import annotations
 
 import re
 
-from ..values import XlErr, excel_equal, text_to_number, to_text
+from ..values import VALUE, Range, XlErr, excel_equal, text_to_number, to_text
 
 
-def _wildcard(pattern: str):
+def wildcard(pattern: str):
     """A compiled pattern for Excel's * ? and ~ escapes, or None when there are none."""
     if not any(ch in pattern for ch in "*?~"):
         return None
@@ -73,7 +74,7 @@ def matcher(criterion):
                 return v > num and not eq
             return v > num or eq
         return cmp_num
-    rx = _wildcard(text) if op in ("", "=", "<>") else None
+    rx = wildcard(text) if op in ("", "=", "<>") else None
     u = text.upper()
 
     def cmp_text(v):
@@ -85,3 +86,50 @@ def matcher(criterion):
         w = v.upper()
         return {"<": w < u, "<=": w <= u, ">": w > u, ">=": w >= u}[op]
     return cmp_text
+
+
+def _criteria_cells(rng, criterion, other):
+    """Values of ``other`` (a range the shape of ``rng`` from its corner) where ``rng``
+    meets the criterion."""
+    match = matcher(criterion)
+    if type(match) is XlErr:
+        return match
+    if type(rng) is not Range:
+        return XlErr(VALUE)
+    nr, nc = rng.shape
+    out = []
+    test_blank = match(None)
+    if test_blank:
+        grid = rng.rows()
+        for i in range(nr):
+            for j in range(nc):
+                if match(grid[i][j]):
+                    out.append(other(i, j))
+        return out
+    for r, c, v in rng.cells():
+        if v is not None and match(v):
+            out.append(other(r - rng.r1, c - rng.c1))
+    return out
+
+
+def criteria_values(rng, criterion, target=None):
+    if target is None:
+        target = rng
+    if type(target) is not Range:
+        return XlErr(VALUE)
+    return _criteria_cells(rng, criterion, target.get)
+
+
+def criteria_numbers(rng, criterion, target=None):
+    """The numbers of ``target`` where ``rng`` meets ``criterion`` (SUMIF, AVERAGEIF): text
+    and blanks are skipped, the first error value is the result."""
+    vs = criteria_values(rng, criterion, target)
+    if type(vs) is XlErr:
+        return vs
+    xs = []
+    for v in vs:
+        if type(v) is XlErr:
+            return v
+        if type(v) is float:
+            xs.append(v)
+    return xs

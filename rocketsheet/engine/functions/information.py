@@ -4,59 +4,51 @@ CELL("filename") would reveal where the file is stored: it is an error, reported
 
 from __future__ import annotations
 
+from ..address import cell_ref
 from ..values import NA, VALUE, Range, XlErr, scalar
-from . import function
+from .registry import function
 
 CAT = "information"
 
 
-def _one(v):
-    """The value of an argument given as a reference: its top-left cell."""
-    if type(v) is Range:
-        return v.get(0, 0) if v.shape == (1, 1) else scalar(v)
-    return v
-
-
-@function("ISNUMBER", "ref", category=CAT)
+@function("ISNUMBER", "any", category=CAT)
 def isnumber(v):
-    return type(_one(v)) is float
+    return type(v) is float
 
 
-@function("ISTEXT", "ref", category=CAT)
+@function("ISTEXT", "any", category=CAT)
 def istext(v):
-    return type(_one(v)) is str
+    return type(v) is str
 
 
-@function("ISNONTEXT", "ref", category=CAT)
+@function("ISNONTEXT", "any", category=CAT)
 def isnontext(v):
-    return type(_one(v)) is not str
+    return type(v) is not str
 
 
-@function("ISLOGICAL", "ref", category=CAT)
+@function("ISLOGICAL", "any", category=CAT)
 def islogical(v):
-    return type(_one(v)) is bool
+    return type(v) is bool
 
 
 @function("ISBLANK", "ref", category=CAT)
 def isblank(v):
     """TRUE only for a reference to an empty cell (a formula giving "" is not blank)."""
-    return type(v) is Range and _one(v) is None
+    return type(v) is Range and scalar(v) is None
 
 
-@function("ISERROR", "ref", category=CAT)
+@function("ISERROR", "any", category=CAT)
 def iserror(v):
-    return type(_one(v)) is XlErr
+    return type(v) is XlErr
 
 
-@function("ISERR", "ref", category=CAT)
+@function("ISERR", "any", category=CAT)
 def iserr(v):
-    v = _one(v)
     return type(v) is XlErr and v.code != NA
 
 
-@function("ISNA", "ref", category=CAT)
+@function("ISNA", "any", category=CAT)
 def isna(v):
-    v = _one(v)
     return type(v) is XlErr and v.code == NA
 
 
@@ -65,9 +57,8 @@ def na():
     return XlErr(NA)
 
 
-@function("N", "ref", category=CAT)
+@function("N", "any", category=CAT)
 def n(v):
-    v = _one(v)
     t = type(v)
     if t is XlErr:
         return v
@@ -78,9 +69,8 @@ def n(v):
     return 0.0
 
 
-@function("TYPE", "ref", category=CAT)
+@function("TYPE", "any", category=CAT)
 def type_(v):
-    v = _one(v)
     t = type(v)
     return {float: 1.0, str: 2.0, bool: 4.0, XlErr: 16.0}.get(t, 1.0)
 
@@ -89,7 +79,6 @@ def type_(v):
 def cell(ctx, info, ref=None):
     """CELL("row"|"col"|"address"|"contents", ref); anything else (the file name, the
     format) is #VALUE! and reported by the compiler."""
-    from ..address import cell_ref
     info = info.lower()
     if ref is None:
         r, c = ctx.row, ctx.col

@@ -6,13 +6,9 @@ closures ``f(dr, dc)`` and evaluate only the branch they take, as Excel does."""
 from __future__ import annotations
 
 from ..values import NA, VALUE, Range, XlErr, scalar, to_bool, to_number
-from . import function
+from .registry import function
 
 CAT = "logic"
-
-
-def _value(v):
-    return scalar(v) if type(v) is Range else v
 
 
 @function("IF", lazy=True, min_args=1, max_args=3, category=CAT)
@@ -65,44 +61,19 @@ def choose(args, dr, dc):
     return args[i](dr, dc)        # may be a reference: SUM(CHOOSE(2, A1:A3, B1:B3))
 
 
-def _logicals(args):
-    """Logical values of the arguments: in references numbers and TRUE/FALSE count (text and
-    blanks are skipped); direct text must be TRUE or FALSE."""
-    out = []
-    for a in args:
-        if type(a) is Range:
-            for v in a.values():
-                t = type(v)
-                if t is XlErr:
-                    return v
-                if t is bool:
-                    out.append(v)
-                elif t is float:
-                    out.append(v != 0)
-        else:
-            b = to_bool(a)
-            if type(b) is XlErr:
-                return b
-            out.append(b)
-    return out if out else XlErr(VALUE)
+@function("AND", "logicals", min_args=1, max_args=None, category=CAT)
+def and_(xs):
+    return all(xs)
 
 
-@function("AND", "ref", min_args=1, max_args=None, category=CAT)
-def and_(*args):
-    xs = _logicals(args)
-    return xs if type(xs) is XlErr else all(xs)
+@function("OR", "logicals", min_args=1, max_args=None, category=CAT)
+def or_(xs):
+    return any(xs)
 
 
-@function("OR", "ref", min_args=1, max_args=None, category=CAT)
-def or_(*args):
-    xs = _logicals(args)
-    return xs if type(xs) is XlErr else any(xs)
-
-
-@function("XOR", "ref", min_args=1, max_args=None, category=CAT)
-def xor(*args):
-    xs = _logicals(args)
-    return xs if type(xs) is XlErr else sum(xs) % 2 == 1
+@function("XOR", "logicals", min_args=1, max_args=None, category=CAT)
+def xor(xs):
+    return sum(xs) % 2 == 1
 
 
 @function("NOT", "logical", category=CAT)

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare, to_bool,
                       type_rank)
-from . import function
-from .criteria import _wildcard
+from .criteria import wildcard
+from .registry import function
 
 CAT = "lookup"
 
@@ -60,7 +60,7 @@ def _position(value, values, mode):
         value = 0.0
     rank = type_rank(value)
     if mode == 0:
-        rx = _wildcard(value) if type(value) is str else None
+        rx = wildcard(value) if type(value) is str else None
         for i, v in enumerate(values):
             if v is None or type(v) is XlErr or type_rank(v) != rank:
                 continue
@@ -153,7 +153,7 @@ def lookup(value, lookup_vector, result_vector=None):
     return 0.0 if v is None else v
 
 
-@function("XLOOKUP", "value", "ref", "ref", "any", "number", "number", category=CAT)
+@function("XLOOKUP", "value", "ref", "ref", "value", "number", "number", category=CAT)
 def xlookup(value, lookup_array, return_array, if_not_found=None, match_mode=0.0,
             search_mode=1.0):
     keys = _vector(lookup_array)
@@ -164,7 +164,7 @@ def xlookup(value, lookup_array, return_array, if_not_found=None, match_mode=0.0
     order = range(len(keys)) if sm >= 0 else range(len(keys) - 1, -1, -1)
     if value is None:
         value = 0.0
-    rx = _wildcard(value) if (mm == 2 and type(value) is str) else None
+    rx = wildcard(value) if (mm == 2 and type(value) is str) else None
     best = None
     rank = type_rank(value)
     for i in order:

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalContext, Decimal
 
-from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, finite, snap_to_integer
-from . import function, fsum, numbers
-from .criteria import matcher
+from ..operators import power
+from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, finite, fsum, snap_to_integer
+from .criteria import criteria_numbers
+from .registry import function
 
 CAT = "math"
 
@@ -56,22 +57,6 @@ def log(x, base=10.0):
     if base == 1:
         return XlErr(DIV0)
     return math.log(x) / math.log(base)
-
-
-def power(a: float, b: float):
-    """a ** b as Excel computes it: 0^0 and 0^negative, (-8)^(1/3) are errors."""
-    if a == 0:
-        if b == 0:
-            return XlErr(NUM)
-        if b < 0:
-            return XlErr(DIV0)
-        return 0.0
-    if a < 0 and b != int(b):
-        return XlErr(NUM)
-    try:
-        return finite(float(a ** b))
-    except (OverflowError, ZeroDivisionError):
-        return XlErr(NUM)
 
 
 function("POWER", "number", "number", category=CAT)(power)
@@ -172,10 +157,9 @@ def floor_math(x, significance=1.0, mode=0.0):
 # Sums.
 
 
-@function("SUM", "ref", min_args=1, max_args=None, category=CAT)
-def sum_(*args):
-    xs = numbers(args)
-    return xs if type(xs) is XlErr else finite(fsum(xs))
+@function("SUM", "numbers", min_args=1, max_args=None, category=CAT)
+def sum_(xs):
+    return finite(fsum(xs))
 
 
 @function("SUMPRODUCT", "array", min_args=1, max_args=None, category=CAT)
@@ -205,53 +189,6 @@ def sumproduct(*arrays):
                 p *= v if type(v) is float else 0.0
             terms.append(p)
     return finite(fsum(terms))
-
-
-def _criteria_cells(rng, criterion, other):
-    """Values of ``other`` (a range the shape of ``rng`` from its corner) where ``rng``
-    meets the criterion."""
-    match = matcher(criterion)
-    if type(match) is XlErr:
-        return match
-    if type(rng) is not Range:
-        return XlErr(VALUE)
-    nr, nc = rng.shape
-    out = []
-    test_blank = match(None)
-    if test_blank:
-        grid = rng.rows()
-        for i in range(nr):
-            for j in range(nc):
-                if match(grid[i][j]):
-                    out.append(other(i, j))
-        return out
-    for r, c, v in rng.cells():
-        if v is not None and match(v):
-            out.append(other(r - rng.r1, c - rng.c1))
-    return out
-
-
-def criteria_values(rng, criterion, target=None):
-    if target is None:
-        target = rng
-    if type(target) is not Range:
-        return XlErr(VALUE)
-    return _criteria_cells(rng, criterion, target.get)
-
-
-def criteria_numbers(rng, criterion, target=None):
-    """The numbers of ``target`` where ``rng`` meets ``criterion`` (SUMIF, AVERAGEIF): text
-    and blanks are skipped, the first error value is the result."""
-    vs = criteria_values(rng, criterion, target)
-    if type(vs) is XlErr:
-        return vs
-    xs = []
-    for v in vs:
-        if type(v) is XlErr:
-            return v
-        if type(v) is float:
-            xs.append(v)
-    return xs
 
 
 @function("SUMIF", "ref", "value", "ref", category=CAT)

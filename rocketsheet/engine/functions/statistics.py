@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import math
 
-from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, text_to_number
-from . import fsum, function, mean, numbers
-from .math import criteria_numbers, criteria_values
+from ..args import numbers
+from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, fsum, mean, text_to_number
+from .criteria import criteria_numbers, criteria_values
+from .registry import function
 
 CAT = "statistics"
 
@@ -56,12 +57,8 @@ def averageif(rng, criterion, average_range=None):
     return xs if type(xs) is XlErr else mean(xs)
 
 
-def _agg(name, body, aliases=(), **rules):
-    def impl(*args):
-        xs = numbers(args, **rules)
-        return xs if type(xs) is XlErr else body(xs)
-    impl.__name__ = name
-    function(name, "ref", min_args=1, max_args=None, aliases=aliases, category=CAT)(impl)
+def _agg(name, body, aliases=(), kind="numbers"):
+    function(name, kind, min_args=1, max_args=None, aliases=aliases, category=CAT)(body)
 
 
 def _var(xs, ddof):
@@ -92,15 +89,12 @@ _agg("STDEV", lambda xs: _sqrt(_var(xs, 1)), aliases=("STDEV.S",))
 _agg("STDEV.P", lambda xs: _sqrt(_var(xs, 0)), aliases=("STDEVP",))
 _agg("VAR", lambda xs: _var(xs, 1), aliases=("VAR.S",))
 _agg("VAR.P", lambda xs: _var(xs, 0), aliases=("VARP",))
-_agg("STDEVA", lambda xs: _sqrt(_var(xs, 1)), refs_text_as_zero=True, refs_bools=True)
-_agg("VARA", lambda xs: _var(xs, 1), refs_text_as_zero=True, refs_bools=True)
-_agg("AVERAGEA", mean, refs_text_as_zero=True, refs_bools=True)
+_agg("STDEVA", lambda xs: _sqrt(_var(xs, 1)), kind="numbers_a")
+_agg("VARA", lambda xs: _var(xs, 1), kind="numbers_a")
+_agg("AVERAGEA", mean, kind="numbers_a")
 
 
-def _kth(rng, k, largest):
-    xs = numbers([rng])
-    if type(xs) is XlErr:
-        return xs
+def _kth(xs, k, largest):
     k = math.ceil(k)
     if not 1 <= k <= len(xs):
         return XlErr(NUM)
@@ -108,14 +102,14 @@ def _kth(rng, k, largest):
     return xs[k - 1]
 
 
-@function("LARGE", "ref", "number", category=CAT)
-def large(rng, k):
-    return _kth(rng, k, True)
+@function("LARGE", "numbers", "number", category=CAT)
+def large(xs, k):
+    return _kth(xs, k, True)
 
 
-@function("SMALL", "ref", "number", category=CAT)
-def small(rng, k):
-    return _kth(rng, k, False)
+@function("SMALL", "numbers", "number", category=CAT)
+def small(xs, k):
+    return _kth(xs, k, False)
 
 
 @function("RANK", "number", "ref", "number", aliases=("RANK.EQ",), category=CAT)

@@ -8,7 +8,7 @@ import re
 from decimal import ROUND_HALF_UP, Decimal
 
 from ..values import VALUE, Range, XlErr, number_text, text_result, text_to_number, to_text
-from . import function
+from .registry import function
 
 CAT = "text"
 

@@ -1,0 +1,11 @@
+"""The function library: every category module loaded into the registry, and :func:`find`."""
+
+from __future__ import annotations
+
+from . import information, logic, lookup, math, statistics, text  # noqa: F401  (they register)
+from .registry import REGISTRY, Function, canonical_name
+
+
+def find(name: str) -> Function | None:
+    """The registered function of that name (any case, Excel's prefixes allowed), or None."""
+    return REGISTRY.get(canonical_name(name))
