@@ -19,9 +19,9 @@ import os
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
-from xml.parsers import expat
 
-from ..errors import SecretError, StopParsing
+from ..errors import SecretError, StopParsing, XmlRefused
+from ..xlsx.xmlparser import ExpatError, parse
 
 #: The environment variable that may hold the course secret (instead of --secret-file).
 SECRET_ENV = "ROCKETSHEET_SECRET"
@@ -124,23 +124,6 @@ class Metadata:
     document_id: str = ""         #: workbook.xml xr:revisionPtr documentId (Excel's file id)
 
 
-def _parse(data: bytes, start, end=None, text=None) -> None:
-    def refuse(*args):
-        raise ValueError("document type declarations are refused")
-    p = expat.ParserCreate(namespace_separator=" ")
-    p.StartDoctypeDeclHandler = refuse
-    p.EntityDeclHandler = refuse
-    p.ExternalEntityRefHandler = refuse
-    p.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
-    p.buffer_text = True
-    p.StartElementHandler = start
-    if end:
-        p.EndElementHandler = end
-    if text:
-        p.CharacterDataHandler = text
-    p.Parse(data, True)
-
-
 def _local(tag: str) -> str:
     return tag.rsplit(" ", 1)[-1].rsplit(":", 1)[-1]
 
@@ -174,8 +157,8 @@ def _leaf_texts(data: bytes | None) -> dict[str, str]:
         if stack:
             stack[-1][1].append(d)
     try:
-        _parse(data, start, end, text)
-    except (expat.ExpatError, ValueError):
+        parse(data, start, end, text, namespaces=True)
+    except (ExpatError, XmlRefused, ValueError):
         return {}
     return out
 
@@ -199,8 +182,8 @@ def _custom_props(data: bytes | None) -> dict[str, str]:
         if cur["name"] is not None:
             cur["buf"].append(d)
     try:
-        _parse(data, start, end, text)
-    except (expat.ExpatError, ValueError):
+        parse(data, start, end, text, namespaces=True)
+    except (ExpatError, XmlRefused, ValueError):
         return {}
     return out
 
@@ -215,8 +198,8 @@ def _document_id(data: bytes | None) -> str:
         if _local(tag) == "sheets":
             raise StopParsing
     try:
-        _parse(data or b"", start)
-    except (StopParsing, expat.ExpatError, ValueError):
+        parse(data or b"", start, namespaces=True)
+    except (StopParsing, ExpatError, XmlRefused, ValueError):
         pass
     return found["id"]
 

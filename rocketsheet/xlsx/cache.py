@@ -15,11 +15,11 @@ import posixpath
 import re
 import zipfile
 from pathlib import Path
-from xml.parsers import expat
 from xml.sax.saxutils import escape
 
 from ..engine.address import COLUMN_UPPER, ROW, col_index
 from ..errors import CacheError
+from .xmlparser import parse
 
 
 #: A formula cell as openpyxl writes it, with its empty value.
@@ -46,22 +46,9 @@ def xml_value(value) -> tuple[str | None, str]:
     raise CacheError(f"cannot store a {type(value).__name__} as a cell value")
 
 
-def _refuse_doctype(*args):
-    raise ValueError("XML with a document type declaration")
-
-
-def _xml(data: bytes, start) -> None:
-    p = expat.ParserCreate()
-    p.StartDoctypeDeclHandler = _refuse_doctype
-    p.EntityDeclHandler = _refuse_doctype
-    p.StartElementHandler = start
-    p.Parse(data, True)
-
-
 def sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
-    """Sheet title -> the zip member holding that worksheet (parsed with expat, document type
-    declarations refused: ``calc -o`` uses it on any workbook; sheets whose part is missing are
-    left out)."""
+    """Sheet title -> the zip member holding that worksheet (read with xlsx.xmlparser: ``calc
+    -o`` uses it on any workbook; sheets whose part is missing are left out)."""
     names = set(z.namelist())
     titles, rels = [], {}
 
@@ -73,9 +60,9 @@ def sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
     def rel_start(tag, a):
         if tag.rsplit(":", 1)[-1] == "Relationship":
             rels[a.get("Id")] = a.get("Target", "")
-    _xml(z.read("xl/workbook.xml"), wb_start)
+    parse(z.read("xl/workbook.xml"), wb_start)
     if "xl/_rels/workbook.xml.rels" in names:
-        _xml(z.read("xl/_rels/workbook.xml.rels"), rel_start)
+        parse(z.read("xl/_rels/workbook.xml.rels"), rel_start)
     out = {}
     for title, rid in titles:
         target = rels.get(rid, "")

@@ -11,13 +11,12 @@ from __future__ import annotations
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from xml.parsers import expat
-
 from ..engine.address import parse_range
 from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
-from .sheet import SheetData, _local, _parse_sheet_xml, _parser, _translator, parse_sheet
+from .sheet import SheetData, _local, _parse_sheet_xml, _translator, parse_sheet
 from .split import read_sheets
+from .xmlparser import ExpatError, parse_file
 
 
 @dataclass
@@ -54,7 +53,7 @@ def read_workbook(path: str | Path) -> WorkbookData:
     except XmlRefused:
         raise UnreadableWorkbook(f"{path.name} contains XML entity declarations (refused "
                                  "for safety); save the workbook again from Excel") from None
-    except (expat.ExpatError, KeyError, ValueError, IndexError, zipfile.BadZipFile,
+    except (ExpatError, KeyError, ValueError, IndexError, zipfile.BadZipFile,
             OSError, EOFError, UnicodeDecodeError) as e:
         raise UnreadableWorkbook(f"{path.name} cannot be read as a workbook "
                                  f"({type(e).__name__}: {str(e)[:100]}); save it again as "
@@ -65,9 +64,8 @@ def read_workbook(path: str | Path) -> WorkbookData:
 
 
 def _parse_part(z: zipfile.ZipFile, name: str, start, end=None, text=None) -> None:
-    p = _parser(start, end, text)
     with z.open(name) as f:
-        p.ParseFile(f)
+        parse_file(f, start, end, text)
 
 
 def _rels(z: zipfile.ZipFile, part: str, names: set) -> dict[str, tuple[str, str]]:

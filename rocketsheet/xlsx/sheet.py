@@ -2,8 +2,7 @@
 
 A fast reader on regular expressions for the common, well-formed case, and a streaming one on
 expat for everything else (tests/test_xlsx_reader.py holds them to the same cells on crafted
-parts). Document type declarations are refused outright (OOXML has none), which rules out
-entity expansion and external entities, as defusedxml does.
+parts). The expat reader is xlsx.xmlparser's hardened parser.
 """
 
 from __future__ import annotations
@@ -11,11 +10,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from xml.parsers import expat
 
 from ..engine.address import COLUMN_UPPER, ROW, cell_ref, col_index
-from ..errors import SheetFallback, UnreadableWorkbook, XmlRefused
+from ..errors import SheetFallback, UnreadableWorkbook
 from .limits import MAX_CELLS
+from .xmlparser import parse, parser
 
 
 @dataclass
@@ -27,27 +26,6 @@ class SheetData:
     array_formulas: set = field(default_factory=set)  #: cells holding array formulas
     max_row: int = 0
     max_col: int = 0
-
-
-def _refuse(*args):
-    raise XmlRefused()
-
-
-def _parser(start, end=None, text=None):
-    p = expat.ParserCreate()
-    p.StartDoctypeDeclHandler = _refuse
-    p.EntityDeclHandler = _refuse
-    p.UnparsedEntityDeclHandler = _refuse
-    p.ExternalEntityRefHandler = _refuse
-    p.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
-    p.buffer_text = True
-    if start:
-        p.StartElementHandler = start
-    if end:
-        p.EndElementHandler = end
-    if text:
-        p.CharacterDataHandler = text
-    return p
 
 
 def _local(name: str) -> str:
@@ -288,7 +266,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
 def _well_formed(raw: bytes) -> None:
     """Parse with no handlers (C speed): raise ExpatError on malformed XML, so the fast
     reader never reads a part the expat reader would refuse."""
-    _parser(None).Parse(raw, True)
+    parse(raw)
 
 
 def parse_sheet(raw: bytes, title: str, shared: list, total: list | None = None,
@@ -381,8 +359,7 @@ def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> Shee
             if total[0] > MAX_CELLS:
                 raise UnreadableWorkbook(f"{path.name} is too large: more than {MAX_CELLS} "
                                          "cells")
-    p = _parser(start, end, text)
-    p.Parse(raw, True)
+    parser(start, end, text).Parse(raw, True)
     return sd
 
 
