@@ -144,3 +144,13 @@ def _replace_member(path, member, change):
                 data = change(data.decode()).encode()
             zout.writestr(item, data)
     tmp.replace(path)
+
+
+def test_one_set_of_value_rules_for_build_and_calc():
+    """A blank caches as 0 (Excel's cached value of a formula reading an empty cell), a
+    number that is not finite as #NUM!, and text loses the control characters XML 1.0 cannot
+    hold."""
+    assert xml_value(None) == (None, "0")
+    assert xml_value(float("inf")) == ("e", "#NUM!") and xml_value(float("nan")) == ("e", "#NUM!")
+    assert xml_value("a\x01b\tc") == ("str", "ab\tc")
+    assert xml_value(-0.5) == (None, "-0.5") and float(xml_value(1e15)[1]) == 1e15

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -21,7 +20,7 @@ from .. import __version__
 from ..errors import OutputExists, RocketsheetError, TableTooLarge
 from ..model import solver
 from ..model.params import Inputs, Scenario
-from ..xlsx.atomic import user_file_mode
+from ..xlsx.atomic import staged
 from ..xlsx.cache import write_cached_values
 from ..xlsx.limits import MAX_CELLS, MAX_FILE_BYTES
 from . import layout, style
@@ -214,11 +213,8 @@ def write_workbook(wb: Workbook, path: str | Path, force: bool = False,
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise RocketsheetError(f"folder {parent} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=".rocketsheet-", suffix=".xlsx.part", dir=parent)
-    os.close(fd)
-    os.chmod(tmp, user_file_mode())  # mkstemp makes 0600; a workbook is an ordinary file
     progress = getattr(wb, "_rocketsheet_progress", None)
-    try:
+    with staged(path, prefix=".rocketsheet-", suffix=".xlsx.part", replace=force) as tmp:
         if progress and cached_values:
             progress("computing the cached values")
         values = workbook_values(wb) if cached_values else None
@@ -232,18 +228,4 @@ def write_workbook(wb: Workbook, path: str | Path, force: bool = False,
             raise TableTooLarge(f"the workbook would be {size / 2**20:.0f} MB, more than the "
                                 f"{MAX_FILE_BYTES // 2**20} MB `rocketsheet validate` reads; "
                                 "use a larger --dt")
-        if force:
-            os.replace(tmp, path)
-        else:
-            try:
-                os.link(tmp, path)
-            except FileExistsError:
-                raise OutputExists(f"{path} exists; use --force to overwrite it") from None
-            except OSError:  # a file system without hard links
-                if path.exists():
-                    raise OutputExists(f"{path} exists; use --force to overwrite it") from None
-                os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path

@@ -3,8 +3,8 @@
 :func:`calculate` gives every formula cell's recomputed value; :func:`as_json`, :func:`as_csv`
 and :func:`as_text` present them; :func:`write_with_cached_values` writes a copy of the
 workbook whose formula cells carry the recomputed values as their cached values (what Excel
-or LibreOffice would store after a recalculation), through a temporary file and a rename,
-never over an existing file unless asked.
+or LibreOffice would store after a recalculation) by xlsx.cache's one writer, never over an
+existing file unless asked.
 """
 
 from __future__ import annotations
@@ -12,17 +12,14 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import re
-import tempfile
-import zipfile
 from pathlib import Path
 
-from ..engine.address import COLUMN_UPPER, ROW, cell_ref, col_index
+from ..engine.address import cell_ref
 from ..engine.core import evaluate
 from ..engine.values import XlErr, number_text
 from ..errors import OutputExists, SheetNotFound
-from .cache import sheet_parts
+from .atomic import staged
+from .cache import copy_with_cached_values
 from .safetext import FORMULA_START, terminal
 
 
@@ -101,55 +98,9 @@ def as_text(values: dict) -> str:
 # A copy with cached values.
 
 
-_C = re.compile(r"<((?:\w+:)?)c\b([^>]*?)(/>|>(.*?)</(?:\w+:)?c>)", re.S)
-_R = re.compile(rf'\br="({COLUMN_UPPER})({ROW})"')
-_T = re.compile(r'\s+t="[^"]*"')
-_V = re.compile(r"<(?:\w+:)?v\s*/>|<(?:\w+:)?v>.*?</(?:\w+:)?v>", re.S)
-_F = re.compile(r"<(?:\w+:)?f\b")
-_IS = re.compile(r"<(?:\w+:)?is>.*?</(?:\w+:)?is>", re.S)
-
-
-def _escape(s: str) -> str:
-    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-
-
-def _cached(v, prefix):
-    if isinstance(v, XlErr):
-        return "e", _escape(v.code)
-    if isinstance(v, bool):
-        return "b", "1" if v else "0"
-    if isinstance(v, float):
-        return None, repr(v)
-    if v is None:
-        return None, "0"
-    return "str", _escape(_CONTROL_XML.sub("", str(v)))
-
-
-_CONTROL_XML = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")
-
-
-def _rewrite_sheet(xml: str, values: dict) -> str:
-    def sub(m):
-        prefix, attrs, tail, inner = m.groups()
-        if inner is None or not _F.search(inner):
-            return m.group(0)
-        rm = _R.search(attrs)
-        if rm is None:
-            return m.group(0)
-        key = (int(rm.group(2)), col_index(rm.group(1)))
-        if key not in values:
-            return m.group(0)
-        kind, text = _cached(values[key], prefix)
-        attrs = _T.sub("", attrs)
-        if kind:
-            attrs += f' t="{kind}"'
-        inner = _IS.sub("", _V.sub("", inner))
-        return f"<{prefix}c{attrs}>{inner}<{prefix}v>{text}</{prefix}v></{prefix}c>"
-    return _C.sub(sub, xml)
-
-
 def write_with_cached_values(src: Path, wb, ev, out: Path, force: bool = False) -> Path:
-    """Write a copy of ``src`` whose formula cells cache the recomputed values."""
+    """Write a copy of ``src`` whose formula cells cache the recomputed values (xlsx.cache's
+    rules, written as xlsx.atomic writes a file)."""
     src, out = Path(src), Path(out)
     if out.exists() and out.resolve() == src.resolve():
         raise OutputExists(f"{out} is the input workbook; write the copy elsewhere")
@@ -158,28 +109,8 @@ def write_with_cached_values(src: Path, wb, ev, out: Path, force: bool = False) 
     if out.exists() and out.is_dir():
         raise OutputExists(f"{out} is a directory")
     out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
-    os.close(fd)
-    try:
-        with zipfile.ZipFile(src) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
-            parts = sheet_parts(zin)
-            by_part = {}
-            for title, part in parts.items():
-                if title in wb.sheets:
-                    by_part[part] = {k: ev.get(title, *k) for k in wb.sheets[title].formulas}
-            for item in zin.infolist():
-                data = zin.read(item.filename)
-                if item.filename in by_part:
-                    data = _rewrite_sheet(data.decode("utf-8"), by_part[item.filename]) \
-                        .encode("utf-8")
-                elif item.filename == "xl/calcChain.xml":
-                    pass
-                zout.writestr(item, data)
-        os.replace(tmp, out)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    values = {title: {k: ev.get(title, *k) for k in sd.formulas}
+              for title, sd in wb.sheets.items()}
+    with staged(out, prefix=f".{out.name}.", suffix=".tmp", replace=force) as tmp:
+        copy_with_cached_values(src, tmp, values)
     return out
