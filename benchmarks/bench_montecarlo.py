@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 from rocketsheet.model.flights import FlightModel, monte_carlo
-from rocketsheet.model.motors import load_motor
+from rocketsheet.model.motors import preset_motor
 from rocketsheet.model.presets import load_preset
 
 
@@ -42,7 +42,7 @@ def main() -> None:
     print(f"{'model':<28}{'vectorised':>12}{'one at a time':>16}{'ratio':>9}  reproducible")
     for label, model, subset in (("closed form (numerical)", FlightModel(p), args.samples),
                                  ("thrust curve Estes_D12", FlightModel(
-                                     p, motor=load_motor("Estes_D12")), 50)):
+                                     p, motor=preset_motor("Estes_D12")), 50)):
         vec_s, mc = _median_time(lambda: monte_carlo(model, args.samples, 1), args.runs)
         again = monte_carlo(model, args.samples, 1)
         same = np.array_equal(mc.apogee_m, again.apogee_m) and mc.mean_m == again.mean_m

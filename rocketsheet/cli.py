@@ -99,9 +99,11 @@ def input_options(*, skip: tuple[str, ...] = ()):
 
 def _scenario(preset, config, overrides):
     from .model.presets import resolve_scenario
+    from .xlsx.textfile import read_text
     try:
-        return resolve_scenario(preset, config, {k: v for k, v in overrides.items()
-                                                 if v is not None})
+        text = read_text(config, "config") if config else None
+        return resolve_scenario(preset, text, {k: v for k, v in overrides.items()
+                                               if v is not None}, config_name=str(config))
     except PresetError as e:
         raise _fail(cli_message(e.inputs_error) if e.inputs_error else str(e)) from None
 
@@ -141,7 +143,7 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
     motor, per_column = None, None
     if motor_spec:  # the thrust curve beside the constant thrust, in each column
         from .model.curve import compare_motor
-        from .model.motors import load_motor
+        from .xlsx.textfile import load_motor
         motor = load_motor(motor_spec)
         per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
     from .model import report_flights
@@ -187,7 +189,7 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     scenario = _scenario(preset, config, _split_overrides(kwargs))
     motor = None
     if motor_spec:
-        from .model.motors import load_motor
+        from .xlsx.textfile import load_motor
         motor = load_motor(motor_spec)
     # -- course: a workbook per roster team (rocketsheet/grading/roster.py) ----------------
     if roster:
@@ -531,7 +533,7 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
         raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
     motor = None
     if motor_spec:
-        from .model.motors import load_motor
+        from .xlsx.textfile import load_motor
         motor = load_motor(motor_spec)
     model = fl.FlightModel(load_preset("figure23"), model_name, motor)
     cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,

@@ -11,13 +11,13 @@ import openpyxl
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import feedback
 from rocketsheet.grading.submission import check_submission, submission_json
-from rocketsheet.model.motors import load_motor
+from rocketsheet.model.motors import preset_motor
 from rocketsheet.model.presets import paper_scenario
 from test_validate_motor import _apogee, _curve
 
 
 def test_curve_sheet_feedback(tmp_path):
-    key = write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")),
+    key = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
                          tmp_path / "key.xlsx")
     wb = openpyxl.load_workbook(key)
     ws = wb["Numerical"]

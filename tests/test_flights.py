@@ -85,9 +85,9 @@ def test_fit_reproduces_its_own_optimum(tmp_path):
 def test_fit_with_the_appendix_model_and_the_curve(which):
     p = load_preset("figure23")
     from rocketsheet.model.flights import fit_cd
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     model = FlightModel(p, "fm") if which == "fm" else \
-        FlightModel(p, motor=load_motor("Estes_D12"))
+        FlightModel(p, motor=preset_motor("Estes_D12"))
     fit = fit_cd(model)
     assert abs(fit.mean_residual_m) < 1.0
     for step in (-0.05, 0.05):
@@ -154,11 +154,11 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.xlsx.libreoffice import recalculated_values
     from rocketsheet.model.curve import curve_numerical, motor_inputs
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     from rocketsheet.model.presets import paper_scenario
     from rocketsheet.sheets import flights as fs
     from rocketsheet.sheets import motor as ms
-    motor = load_motor("Estes_D12")
+    motor = preset_motor("Estes_D12")
     scenario = paper_scenario()
     path = write_workbook(build_workbook(scenario, motor=motor), tmp_path / "curve.xlsx")
     lo = recalculated_values(path, tmp_path / "lo")
@@ -213,11 +213,11 @@ def test_model_modules_import_neither_openpyxl_nor_formulas_nor_click():
 
 def test_student_template_with_a_motor():
     from rocketsheet.sheets.builder import build_workbook
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     from rocketsheet.model.presets import paper_scenario
     from rocketsheet.sheets import flights as fs
     from rocketsheet.sheets import motor as ms
-    wb = build_workbook(paper_scenario(), student=True, motor=load_motor("Estes_D12"))
+    wb = build_workbook(paper_scenario(), student=True, motor=preset_motor("Estes_D12"))
     num, fl = wb["Numerical"], wb["Flights"]
     # the curve is given (blue inputs), the impulse column and the table are the student's
     first = ms.CURVE_HEADER_ROW + 1

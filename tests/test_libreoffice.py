@@ -58,9 +58,9 @@ def lo(soffice, tmp_path_factory, paper_template_file):
         books[f"key_{dt}_{bt}"] = write_workbook(build_workbook(_scenario(dt, bt)),
                                                  d / f"key_{dt}_{bt}.xlsx")
     books["template"] = copy_into(paper_template_file, d, "template.xlsx")
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     books["key_motor"] = write_workbook(build_workbook(paper_scenario(),
-                                                       motor=load_motor("Estes_D12")),
+                                                       motor=preset_motor("Estes_D12")),
                                         d / "key_motor.xlsx")
     books["accumulate"] = team_workbook(d / "acc.xlsx", time_style="accumulate")
     wb = Workbook()

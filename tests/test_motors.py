@@ -12,7 +12,8 @@ import pytest
 
 from conftest import DATA, eng_points, run_cli
 from rocketsheet.errors import MotorFileError
-from rocketsheet.model.motors import list_motors, load_motor, parse_eng
+from rocketsheet.model.motors import list_motors, parse_eng, preset_motor
+from rocketsheet.xlsx.textfile import load_motor
 
 #: The Estes D12 curve: a copy of the project's data/Estes_D12.eng, a RASP curve built from the
 #: NAR static test the paper's appendix prints ("Engine Data from the Manufacturer and the NAR":
@@ -48,13 +49,13 @@ def test_d12_impulse_integrates_to_its_header():
 
 def test_shipped_preset_is_the_curve_of_the_tests():
     assert "Estes_D12" in list_motors()
-    shipped = load_motor("estes_d12")
+    shipped = preset_motor("estes_d12")
     assert shipped == load_motor(D12)
     assert any("NAR static-test" in c for c in shipped.comments)
 
 
 def test_interpolation_and_delivered_impulse():
-    motor = load_motor("Estes_D12")
+    motor = preset_motor("Estes_D12")
     t, f = _points(D12)
     x = np.linspace(-0.1, 2.0, 997)
     want = np.interp(x, t, f, left=0.0, right=0.0)

@@ -8,8 +8,9 @@ import pytest
 
 from rocketsheet.errors import InvalidInputs, PresetError
 from rocketsheet.model.params import Inputs, cli_message
-from rocketsheet.model.presets import (list_presets, load_config, load_preset, paper_scenario,
+from rocketsheet.model.presets import (config_inputs, list_presets, load_preset, paper_scenario,
                                        resolve_scenario)
+from rocketsheet.xlsx.textfile import read_text
 
 
 @pytest.mark.parametrize("changes, message", [
@@ -84,6 +85,10 @@ def test_paper_scenario_uses_each_figure():
     assert s.numerical.propellant_mass_kg == 0.021
     assert s.web_numerical.g_mps2 == 9.8
     assert round(s.web_numerical.launch_mass_kg, 4) == 0.2902
+
+
+def load_config(path):
+    return config_inputs(read_text(path, "config"), str(path))
 
 
 def test_overrides_and_config(tmp_path):

@@ -92,10 +92,10 @@ def key(tmp_path_factory):
     other sheets cut, to keep each planted mistake quick; the whole key is checked by
     test_motor_key_passes_with_score_100)."""
     from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     from rocketsheet.model.presets import paper_scenario
     tmp = tmp_path_factory.mktemp("motor")
-    whole = write_workbook(build_workbook(paper_scenario(), motor=load_motor("Estes_D12")),
+    whole = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
                            tmp / "whole.xlsx")
     return _numerical_only(whole, tmp / "key.xlsx")
 

@@ -38,7 +38,7 @@ def printed(soffice, poppler, tmp_path_factory):
     """(xlsx, pdf) of the key and of the template on US Letter, of the key on A4, and of the
     key flown on the Estes D12 thrust curve (``build --motor``) on Letter."""
     from rocketsheet.xlsx.libreoffice import convert_many
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     from rocketsheet.sheets import style
     d = tmp_path_factory.mktemp("print")
     books = {}
@@ -48,7 +48,7 @@ def printed(soffice, poppler, tmp_path_factory):
         style.PAPER_SIZE = paper
         try:
             wb = build_workbook(paper_scenario(), student=student,
-                                motor=load_motor(motor) if motor else None)
+                                motor=preset_motor(motor) if motor else None)
             books[name] = write_workbook(wb, d / f"{name}.xlsx")
         finally:
             style.PAPER_SIZE = None

@@ -19,12 +19,12 @@ from pathlib import Path
 
 from ..errors import InvalidInputs, RosterError
 from ..model.params import Inputs, Scenario
+from ..xlsx.textfile import read_text
 from . import integrity
 
 #: A team id: also a file name, so letters, digits, '.', '_' and '-' only, up to 40 characters.
 TEAM_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,39}$")
 INFO_COLUMNS = ("members", "email", "section", "student_ids", "rocket_id")
-MAX_ROSTER_BYTES = 5 * 2**20
 MAX_TEAMS = 5000
 #: Inputs field name by CLI option name (``rest-mass`` -> ``rest_mass_kg``).
 OPTION_FIELDS = {f.metadata["cli"]: f for f in dataclasses.fields(Inputs)}
@@ -131,18 +131,8 @@ def parse_roster(text: str, base: Scenario, assignment: str | None = None,
 
 
 def load_roster(path: str | Path, base: Scenario, assignment: str | None = None) -> Roster:
-    p = Path(path)
-    try:
-        if p.stat().st_size > MAX_ROSTER_BYTES:
-            raise RosterError(f"roster {p.name} is too large (over {MAX_ROSTER_BYTES >> 20} MB)")
-        data = p.read_bytes()
-    except OSError as e:
-        raise RosterError(f"cannot read roster {path}: {e.strerror}") from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise RosterError(f"roster {p.name} is not UTF-8 text (save it as CSV UTF-8)") from None
-    return parse_roster(text, base, assignment, where=f"roster {p.name}")
+    return parse_roster(read_text(path, "roster"), base, assignment,
+                        where=f"roster {Path(path).name}")
 
 
 # ------------------------------------------------------------------------------------------

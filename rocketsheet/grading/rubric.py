@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import RubricError
+from ..xlsx.textfile import read_text
 
 #: The parts, in report order.
 PART_KEYS = ("simplified", "numerical", "fieldlog", "fm", "web", "comparison")
@@ -121,9 +122,7 @@ def load_rubric(path: str | Path, base: Rubric | None = None) -> Rubric:
     graded). Parts not listed in ``[parts]`` are not graded when the table is there."""
     base = base or Rubric()
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as e:
-        raise RubricError(f"cannot read weights {path}: {e}") from None
+        data = tomllib.loads(read_text(path, "weights"))
     except tomllib.TOMLDecodeError as e:
         raise RubricError(f"weights {path} is not valid TOML: {e}") from None
     weights = dict(base.weight)

@@ -9,7 +9,8 @@ starts at (0 s, 0 N), which RASP leaves implicit; we add that point when the fir
 above 0. Between points the thrust is linear in time (OpenRocket and RASP interpolate so).
 
 Every problem in a file is a :class:`MotorFileError` naming the file and the line. This module
-imports NumPy only.
+imports NumPy only, and reads no user's file: xlsx.textfile reads one and hands its text to
+:func:`parse_eng`.
 """
 
 from __future__ import annotations
@@ -23,8 +24,6 @@ import numpy as np
 
 from ..errors import MotorFileError
 
-#: A thrust-curve file larger than this is refused unread, bytes.
-MAX_FILE_BYTES = 1_000_000
 #: A curve with more points than this is refused.
 MAX_POINTS = 10_000
 
@@ -199,28 +198,6 @@ def parse_eng(text: str, source: str = "<text>") -> Motor:
                  tuple(times), tuple(thrusts), tuple(comments), source)
 
 
-def read_eng(path: str | Path) -> Motor:
-    """The motor of one ``.eng`` file."""
-    p = Path(path)
-    try:
-        if p.is_dir():
-            raise MotorFileError(f"{path} is a folder, not a thrust-curve file")
-        size = p.stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise MotorFileError(f"{path} is {size} bytes; a thrust-curve file is at most "
-                                 f"{MAX_FILE_BYTES}")
-        data = p.read_bytes()
-    except OSError as e:
-        raise MotorFileError(f"cannot read {path}: {e.strerror}") from None
-    if b"\0" in data:
-        raise MotorFileError(f"{path} is not a text file")
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        text = data.decode("latin-1")
-    return parse_eng(text, str(path))
-
-
 def _motor_folder():
     try:
         return resources.files("rocketsheet.templates") / "motors"
@@ -233,11 +210,8 @@ def list_motors() -> list[str]:
     return sorted(p.name[:-4] for p in _motor_folder().iterdir() if p.name.endswith(".eng"))
 
 
-def load_motor(spec: str | Path) -> Motor:
-    """A motor from a file path, or else a shipped preset named without ``.eng`` (any case)."""
-    p = Path(spec)
-    if p.exists():
-        return read_eng(p)
+def preset_motor(spec: str | Path) -> Motor:
+    """A shipped thrust curve (templates/motors), named without ``.eng`` (any case)."""
     by_name = {n.lower(): n for n in list_motors()}
     name = by_name.get(str(spec).lower())
     if name is None:

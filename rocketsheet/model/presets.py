@@ -83,19 +83,10 @@ def load_preset(name: str) -> Inputs:
     return inputs_from_values(_values_from(_read_preset("scenarios", name), name), name)
 
 
-def load_config(path: str | Path) -> Inputs:
-    """The inputs of a user's TOML config file (same form as a scenario preset)."""
-    p = Path(path)
-    try:
-        data = p.read_bytes()
-    except OSError as e:
-        raise PresetError(f"cannot read config {path}: {e.strerror}") from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise PresetError(f"config {path} is not UTF-8 text") from None
-    return inputs_from_values(_values_from(_load_toml_text(text, str(path)), str(path)),
-                              str(path))
+def config_inputs(text: str, where: str) -> Inputs:
+    """The inputs of a user's TOML config file (same form as a scenario preset), given its
+    text (xlsx.textfile reads the file); ``where`` names it in messages."""
+    return inputs_from_values(_values_from(_load_toml_text(text, where), where), where)
 
 
 def paper_scenario() -> Scenario:
@@ -104,13 +95,15 @@ def paper_scenario() -> Scenario:
                     load_preset("figure31"), ("figure22", "figure23", "figure31"))
 
 
-def resolve_scenario(preset: str | None = None, config: str | Path | None = None,
-                     overrides: Mapping[str, Any] | None = None) -> Scenario:
-    """The scenario a command runs: paper's default, a preset or a config, then overrides."""
-    if preset and config:
+def resolve_scenario(preset: str | None = None, config_text: str | None = None,
+                     overrides: Mapping[str, Any] | None = None,
+                     config_name: str = "config") -> Scenario:
+    """The scenario a command runs: paper's default, a preset or a config file's text (named
+    ``config_name``), then overrides."""
+    if preset and config_text is not None:
         raise PresetError("give a preset or a config file, not both")
-    if config:
-        scenario = Scenario.uniform(str(config), load_config(config))
+    if config_text is not None:
+        scenario = Scenario.uniform(config_name, config_inputs(config_text, config_name))
     elif preset:
         scenario = Scenario.uniform(preset, load_preset(preset))
     else:
