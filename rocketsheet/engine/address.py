@@ -23,9 +23,8 @@ ROW = "[0-9]+"
 ROW_IN_TEXT = "[0-9]{1,7}"
 #: A sheet name in quotes, a quote inside doubled (``'It''s'``).
 QUOTED_SHEET = "'(?:[^']|'')+'"
-#: A cell, its "$" marks optional, and a range of two cells.
+#: A cell, its "$" marks optional.
 CELL = rf"\$?{COLUMN}\$?{ROW}"
-RANGE = rf"{CELL}(?::{CELL})?"
 
 _A1 = re.compile(rf"\$?({COLUMN})\$?({ROW})")
 _SHEET_RANGE = re.compile(rf"(?:({QUOTED_SHEET}|[^'!]+)!)?\$?({COLUMN})\$?({ROW})"
