@@ -172,11 +172,92 @@ def _read_ooxml(path: Path, names: set):
 
         sheets = read_sheets(z, path, sheet_list, lambda zf, part, title, total: _read_sheet(
             zf, part, title, shared, total, path, Translator))
+        meta = next((t for kind, t in rels.values() if kind == "sheetMetadata"), None)
+        if meta and meta in names and any(s.cell_metadata for s in sheets.values()):
+            dynamic = _dynamic_array_metadata(z, meta)
+            for sd in sheets.values():
+                _mark_dynamic_arrays(sd, dynamic)
     local_names = {}
     for (index, name), text in local.items():
         if index.isdigit() and int(index) < len(every_sheet):
             local_names[(every_sheet[int(index)], name)] = text
     return sheets, defined, local_names
+
+
+#: The metadata type of Excel's dynamic arrays (XLDAPR: "dynamic array properties").
+DYNAMIC_ARRAY_TYPE = "XLDAPR"
+
+
+def _dynamic_array_metadata(z: zipfile.ZipFile, part: str) -> set[int]:
+    """The cell metadata indexes (``cm``, 1-based) that mark a dynamic array: each cell
+    metadata block names a metadata type (``t``, 1-based) and a record of that type's future
+    metadata (``v``, 0-based), whose dynamicArrayProperties say ``fDynamic="1"``."""
+    types: list[str] = []
+    future: dict[str, list[bool]] = {}
+    blocks: list[list[tuple[int, int]]] = []
+    where = {"future": None, "cell": False}
+
+    def start(tag, a):
+        t = _local(tag)
+        if t == "metadataType":
+            types.append(a.get("name", ""))
+        elif t == "futureMetadata":
+            where["future"] = future.setdefault(a.get("name", ""), [])
+        elif t == "cellMetadata":
+            where["cell"] = True
+        elif t == "bk":
+            if where["future"] is not None:
+                where["future"].append(False)
+            elif where["cell"]:
+                blocks.append([])
+        elif t == "dynamicArrayProperties" and where["future"]:
+            where["future"][-1] = a.get("fDynamic") in ("1", "true")
+        elif t == "rc" and where["cell"] and blocks:
+            try:
+                blocks[-1].append((int(a.get("t", "")), int(a.get("v", ""))))
+            except ValueError:
+                pass
+
+    def end(tag):
+        t = _local(tag)
+        if t == "futureMetadata":
+            where["future"] = None
+        elif t == "cellMetadata":
+            where["cell"] = False
+    _parse_part(z, part, start, end)
+    out = set()
+    for i, records in enumerate(blocks, start=1):
+        for t, v in records:
+            name = types[t - 1] if 1 <= t <= len(types) else ""
+            flags = future.get(name, [])
+            if name == DYNAMIC_ARRAY_TYPE and 0 <= v < len(flags) and flags[v]:
+                out.add(i)
+    return out
+
+
+def _mark_dynamic_arrays(sd: SheetData, dynamic: set[int]) -> None:
+    """The array formulas whose cell metadata is a dynamic array become anchors of
+    ``sd.dynamic_arrays``; the values the file stored over each one's spill are cached
+    values of that anchor, not constants."""
+    for key, cm in sd.cell_metadata.items():
+        if cm not in dynamic or key not in sd.array_formulas:
+            continue
+        try:
+            _, r1, c1, r2, c2 = parse_range(sd.array_refs.get(key, ""))
+        except ValueError:
+            r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
+        r1, r2, c1, c2 = min(r1, r2), max(r1, r2), min(c1, c2), max(c1, c2)
+        if (r1, c1) != key:                  # a spill starts at its anchor
+            r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
+        sd.array_formulas.discard(key)
+        sd.dynamic_arrays[key] = (r1, c1, r2, c2)
+        if (r2 - r1 + 1) * (c2 - c1 + 1) <= len(sd.constants):
+            cells = [(r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)]
+        else:                                   # a stored range larger than the sheet's cells
+            cells = [k for k in sd.constants if r1 <= k[0] <= r2 and c1 <= k[1] <= c2]
+        for k in cells:
+            if k != key and k in sd.constants:
+                sd.cached[k] = sd.constants.pop(k)
 
 
 def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:

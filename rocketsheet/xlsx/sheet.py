@@ -22,8 +22,16 @@ class SheetData:
     title: str
     formulas: dict = field(default_factory=dict)   #: (row, col) -> formula text "=..."
     constants: dict = field(default_factory=dict)  #: (row, col) -> typed value
-    cached: dict = field(default_factory=dict)     #: (row, col) -> cached value of formulas
-    array_formulas: set = field(default_factory=set)  #: cells holding array formulas
+    #: (row, col) -> cached value of formulas, and of the cells a dynamic array spills into
+    cached: dict = field(default_factory=dict)
+    array_formulas: set = field(default_factory=set)  #: cells holding (legacy) array formulas
+    #: (row, col) of an array formula -> the text of its ``ref`` (the range it fills)
+    array_refs: dict = field(default_factory=dict)
+    #: (row, col) of an array formula -> its cell metadata index (``cm``, 1-based)
+    cell_metadata: dict = field(default_factory=dict)
+    #: Excel 365 dynamic arrays: anchor (row, col) -> (r1, c1, r2, c2), the spill the file
+    #: stored (set by xlsx.reader from the cell metadata; see engine.spill)
+    dynamic_arrays: dict = field(default_factory=dict)
     max_row: int = 0
     max_col: int = 0
 
@@ -64,6 +72,7 @@ _RX_INNER = re.compile(
     re.S)
 _RX_R = re.compile(rf'\sr="({COLUMN_UPPER})({ROW})"')
 _RX_T_ATTR = re.compile(r'\st="(\w*)"')
+_RX_CM_ATTR = re.compile(r'\scm="([0-9]+)"')
 #: The pieces of an inline string: text runs, run properties and phonetic runs (skipped).
 _RX_IS_TOKEN = re.compile(
     rf"\s+|<{_NS}t(?:\s[^<>]*?)?(?:/>|>([^<]*)</{_NS}t\s*>)"
@@ -233,9 +242,11 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
                     raise SheetFallback()
                 fa = dict(_RX_ATTR.findall(fattrs))
             if "t" in fa or ftext is None:       # shared, array, data table, or <f/>
+                cmm = _RX_CM_ATTR.search(attrs) if 'cm="' in attrs else None
                 st = {"key": (r, c), "t": kind, "f": unescape(ftext)
                       if ftext is not None else ("" if fa.get("t") != "shared" else None),
-                      "ftype": fa.get("t"), "si": fa.get("si"), "v": v}
+                      "ftype": fa.get("t"), "si": fa.get("si"), "v": v,
+                      "ref": fa.get("ref"), "cm": cmm.group(1) if cmm else None}
                 _store(sd, st, shared, masters, Translator)
                 continue
             text = unescape(ftext)
@@ -293,7 +304,7 @@ def parse_sheet(raw: bytes, title: str, shared: list, total: list | None = None,
 def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> SheetData:
     sd = SheetData(title)
     st = {"row": 0, "col": 0, "t": "n", "key": None, "in": None, "f": None, "ftype": None,
-          "si": None, "v": None, "is": None, "skip": 0, "buf": []}
+          "ref": None, "cm": None, "si": None, "v": None, "is": None, "skip": 0, "buf": []}
     masters: dict[str, tuple[str, int, int]] = {}
 
     def start(tag, a):
@@ -308,6 +319,7 @@ def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> Shee
             else:
                 st["col"] += 1
             st["t"] = a.get("t", "n")
+            st["cm"] = a.get("cm")
             st["key"] = (st["row"], st["col"])
             st["f"] = st["v"] = st["ftype"] = st["si"] = st["is"] = None
             st["in"], st["skip"] = None, 0
@@ -318,7 +330,7 @@ def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> Shee
                 st["col"] = 0
         elif t == "f":
             st["in"], st["buf"] = "f", []
-            st["ftype"], st["si"] = a.get("t"), a.get("si")
+            st["ftype"], st["si"], st["ref"] = a.get("t"), a.get("si"), a.get("ref")
         elif t == "v":
             st["in"], st["buf"] = "v", []
         elif t == "is":
@@ -406,6 +418,10 @@ def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> 
             sd.formulas[key] = "=" + text
             if ftype == "array":
                 sd.array_formulas.add(key)
+                if st.get("ref"):
+                    sd.array_refs[key] = st["ref"]
+                if st.get("cm") and st["cm"].isdigit():
+                    sd.cell_metadata[key] = int(st["cm"])
             elif ftype not in (None, "normal", "shared"):
                 sd.array_formulas.add(key)        # data tables: not evaluated by the fast engine
             cached = _value(st["t"], st["v"], shared)
