@@ -42,9 +42,11 @@ def range_at(r1, c1, r2, c2, absolute, dr, dc):
 
 
 
-#: Functions whose result may be a reference (a Range): in a single-value place it is met
-#: with the formula's row or column.
-RETURNS_REFERENCE = {"INDEX", "OFFSET", "INDIRECT"}
+#: Functions whose result may be a reference (a Range) or an array: in a single-value place
+#: it is met with the formula's row or column (an array: its first element).
+RETURNS_REFERENCE = {"INDEX", "OFFSET", "INDIRECT", "SEQUENCE"}
+#: Functions whose value is an array of their own (not applied element by element to arrays).
+RETURNS_ARRAY = {"SEQUENCE"}
 
 
 class Compiler:
@@ -61,15 +63,17 @@ class Compiler:
         self.outside: list = []
         self.volatile = False
 
-    def compile(self, tree, sheet: str, row: int, col: int):
+    def compile(self, tree, sheet: str, row: int, col: int, mode: str = "value"):
         """The closure of ``tree`` for the cell (sheet, row, col), and its references as
-        (sheet, r1, c1, r2, c2, flags) for the scheduler."""
+        (sheet, r1, c1, r2, c2, flags) for the scheduler. ``mode="array"``: the value of a
+        dynamic array's anchor, an array (engine.spill)."""
         self.sheet, self.row, self.col = sheet, row, col
         self.refs = []
         self.volatile = False
         self._names_seen = []
-        fn = self.node(tree, "value")
-        if self.fuse:
+        self._let_scopes: list = []
+        fn = self.node(tree, mode)
+        if self.fuse and mode == "value":
             fn = fused(self, tree, fn) or fn
         return fn, self.refs
 
@@ -168,6 +172,10 @@ class Compiler:
 
     def name(self, n, mode):
         _, name, qualifier = n
+        if qualifier is None:
+            for scope in reversed(self._let_scopes):     # LET's names hide defined names
+                if name in scope:
+                    return self._let_name(scope[name], mode)
         if (name, qualifier) in self._names_seen:          # a name defined by itself
             return lambda dr, dc: XlErr(NAME)
         tree = self.names(name, qualifier or self.sheet)
@@ -226,6 +234,10 @@ class Compiler:
         name, args = n[1], n[2]
         if name == ":":
             return self.range_operator(args, mode)
+        if name == "ANCHORARRAY":
+            return self.anchor_array(args, mode)
+        if name == "LET":
+            return self.let(args, mode)
         if name in OUTSIDE:
             self._record_outside(f"{name}() (not executed)")
             return lambda dr, dc: XlErr(REF)
@@ -245,7 +257,8 @@ class Compiler:
                 raise Unsupported(f'TEXT format "{args[1][1][:20]}"')
         if spec.lazy:
             return self.lazy(spec, args, mode)
-        if mode == "array" and all(spec.kind(i) in SCALAR_KINDS for i in range(len(args))):
+        if mode == "array" and name not in RETURNS_ARRAY and \
+                all(spec.kind(i) in SCALAR_KINDS for i in range(len(args))):
             return self.elementwise(spec, args)
         compiled = [self.node(a, MODE[spec.kind(i)]) for i, a in enumerate(args)]
         ctx_fn = None
@@ -264,6 +277,13 @@ class Compiler:
         return lambda dr, dc: elementwise(one, *[a(dr, dc) for a in compiled])
 
     def lazy(self, spec, args, mode):
+        if mode == "array":               # element by element, every argument evaluated
+            arrays = [self.node(a, "array") for a in args]
+            impl = spec.impl
+
+            def one(*vals):
+                return impl([lambda dr, dc, v=v: v for v in vals], 0, 0)
+            return lambda dr, dc: elementwise(one, *[a(dr, dc) for a in arrays])
         inner = "ref" if mode == "ref" else "value"
         compiled = [self.node(a, "value" if i == 0 else inner) for i, a in enumerate(args)]
         impl = spec.impl
@@ -302,3 +322,71 @@ class Compiler:
                          max(x.r2, y.r2), max(x.c2, y.c2))
         self.volatile = True          # its extent is known only when evaluated
         return self._scalarised(f) if mode == "value" else f
+
+    # -- dynamic arrays ------------------------------------------------------------------
+
+    def anchor_array(self, args, mode):
+        """ANCHORARRAY(E2), Excel's E2#: the spill range of the dynamic array anchored at E2
+        (engine.spill); #REF! where no dynamic array is anchored."""
+        if len(args) != 1 or args[0][0] != "ref":
+            raise Unsupported("ANCHORARRAY of anything but a cell")
+        _, sh, r1, c1, _, _, flags = args[0]
+        book = self.book
+        sh = sh or self.sheet
+        if not book.has_sheet(sh) or book.spills is None:
+            return lambda dr, dc: XlErr(REF)
+        sh = book.canonical(sh)
+        spills = book.spills
+        self.refs.append((sh, r1, c1, r1, c1, flags))
+        self.volatile = True          # its extent is known only when evaluated
+        cell_flags = (flags[0], flags[1], flags[0], flags[1])
+
+        def f(dr, dc):
+            a, b, _, _ = range_at(r1, c1, r1, c1, cell_flags, dr, dc)
+            return spills.range_of(sh, a, b)
+        return self._scalarised(f) if mode == "value" else f
+
+    def let(self, args, mode):
+        """LET(name1, value1, [name2, value2, ...], calculation): each value evaluated once
+        per evaluation of the cell, in order, each name visible from the next argument on
+        (Excel writes the names as ``_xlpm.name``)."""
+        if len(args) < 3 or len(args) % 2 == 0 or \
+                any(a[0] != "name" or a[2] is not None for a in args[:-1:2]):
+            raise Unsupported(f"LET with {len(args)} arguments")
+        inner = "array" if mode == "array" else "ref"
+        scope: dict = {}
+        bindings = []
+        self._let_scopes.append(scope)
+        try:
+            for name, expr in zip(args[:-1:2], args[1:-1:2]):
+                fn = self.node(expr, inner)
+                slot = [None]
+                bindings.append((slot, fn))
+                scope[name[1]] = slot
+            body = self.node(args[-1], mode)
+        finally:
+            self._let_scopes.pop()
+        slots = [slot for slot, _ in bindings]
+
+        def f(dr, dc):
+            # a cell of the same shape computed on demand inside runs this closure again:
+            # its values must not outlive it
+            saved = [slot[0] for slot in slots]
+            try:
+                for slot, fn in bindings:
+                    slot[0] = fn(dr, dc)
+                return body(dr, dc)
+            finally:
+                for slot, v in zip(slots, saved):
+                    slot[0] = v
+        return f
+
+    def _let_name(self, slot, mode):
+        if mode != "value":
+            return lambda dr, dc: slot[0]
+        r0, c0 = self.row, self.col
+
+        def g(dr, dc):
+            v = slot[0]
+            return scalar(v, r0 + dr, c0 + dc) if type(v) is Range or type(v) is Array else v
+        return g

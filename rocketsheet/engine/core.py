@@ -28,6 +28,7 @@ from .functions.registry import OUTSIDE
 from .names import Names
 from .parse import parse
 from .schedule import Book, evaluate_on_demand, order, stored
+from .spill import Spills
 from .values import NAME, REF, VALUE, XlErr
 
 ENGINES = ("auto", "fast", "formulas")
@@ -56,6 +57,9 @@ class Evaluation:
     #: fast engine's compile (empty from formulas.ExcelModel): two cells of one sheet have one
     #: number exactly when they have one shape key (array formulas have none)
     shape_keys: dict = field(default_factory=dict)
+    #: sheet -> {anchor (row, col): (r1, c1, r2, c2)}: the cells each Excel 365 dynamic array
+    #: spilled into (engine.spill); their values are in ``values`` like any cell's
+    spills: dict = field(default_factory=dict)
 
     def get(self, sheet: str, row: int, col: int):
         vals = self.values.get(sheet)
@@ -230,6 +234,10 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
     constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
     formulas = {t: s.formulas for t, s in wb.sheets.items()}
     book = Book(constants, formulas, names.resolve_reference)
+    anchors = {t: s.dynamic_arrays for t, s in wb.sheets.items()
+               if getattr(s, "dynamic_arrays", None)}
+    if anchors:
+        book.spills = Spills(book, anchors)
     compiler = Compiler(book, names.tree)
     run = _Run(wb, book, compiler, fallback)
     cells = run.compile_all()
@@ -237,7 +245,8 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
         values = evaluate_on_demand(book, cells, cell_name)
     except (RecursionError, Cycle):
         values = _evaluate_in_order(book, constants, cells, run.deps())
-    ev = Evaluation(values, "fast", shape_keys=run.shape_keys)
+    ev = Evaluation(values, "fast", shape_keys=run.shape_keys,
+                    spills=book.spills.spilled() if book.spills is not None else {})
     run.report(ev)
     for sheet, r, c, text in book.external_hits:
         ev.external_refs.append((sheet, cell_ref(r, c), text))
@@ -255,6 +264,8 @@ def _evaluate_in_order(book, constants, cells, deps):
         book.values[t].clear()
         book.values[t].update(v)
     book.external_hits.clear()
+    if book.spills is not None:
+        book.spills.reset()
     try:
         return evaluate_on_demand(book, cells, cell_name, sequence)
     except Cycle as cyc:               # through INDIRECT or OFFSET, known only when run
@@ -285,6 +296,7 @@ class _Run:
         refs_of = self.refs_of = {}          # closure -> its shape's references
         for title, sheet in self.wb.sheets.items():
             arrays = sheet.array_formulas
+            dynamic = getattr(sheet, "dynamic_arrays", None)
             out = cells[title]
             entries = self.entries.setdefault(title, {})
             get = entries.get
@@ -292,7 +304,9 @@ class _Run:
             below: dict = {}                   # column -> _Below of its last cell
             for rc, text in sheet.formulas.items():
                 r, c = rc
-                if arrays and rc in arrays:
+                if dynamic and rc in dynamic:
+                    entry = self._anchor_entry(title, r, c, text)
+                elif arrays and rc in arrays:
                     entry = self._fallback_entry(title, r, c, text, "an array formula")
                 else:
                     b = below.get(c)
@@ -345,6 +359,25 @@ class _Run:
         outside = tuple(t for *_, t in compiler.outside[mark:])
         del compiler.outside[mark:]
         return (fn, tuple(refs), r, c, outside, compiler.volatile, None)
+
+    def _anchor_entry(self, title, r, c, text):
+        """A dynamic array's anchor: its formula evaluated as an array, spilled (engine.spill);
+        a formula the fast engine does not compile is the reference engine's, one value."""
+        tree = self._tree(title, r, c, text)
+        compiler = self.compiler
+        mark = len(compiler.outside)
+        try:
+            fn, refs = compiler.compile(tree, title, r, c, mode="array")
+        except Unsupported as e:
+            del compiler.outside[mark:]
+            fn, refs, r0, c0, outside, _, why = self._fallback_entry(
+                title, r, c, text, f"a dynamic array ({e})")
+        else:
+            outside = tuple(t for *_, t in compiler.outside[mark:])
+            del compiler.outside[mark:]
+            why = None
+        return (self.book.spills.closure(title, r, c, fn), tuple(refs), r, c, outside, True,
+                why)
 
     def _fallback_entry(self, title, r, c, text, why):
         """One cell evaluated by the formulas package, fed with our values."""

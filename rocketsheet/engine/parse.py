@@ -49,6 +49,8 @@ _TOKEN = re.compile(rf"""
 | (?P<op><=|>=|<>|[-+*/^&%=<>:(),;{{}}|@\[\]!])
 """, re.X)
 
+#: An error literal, which a "#" after a reference does not start (E2# is a spill range).
+_ERROR_AT = re.compile(r"\#(?:DIV/0!|N/A|NAME\?|NULL!|NUM!|REF!|VALUE!|GETTING_DATA|SPILL!|CALC!)")
 _CELL = re.compile(rf"(\$?)({COLUMN})(\$?)({ROW})$")
 _COLS = re.compile(rf"(\$?)({COLUMN}):(\$?)({COLUMN})$")
 _ROWS = re.compile(rf"(\$?)({ROW}):(\$?)({ROW})$")
@@ -140,7 +142,12 @@ def tokens(text: str):
             elif m.group("sheet") is None and body.upper() in ("TRUE", "FALSE"):
                 out.append(("bool", body.upper() == "TRUE", None))
             else:
-                out.append(("leaf", _reference(m.group("sheet"), body), None))
+                leaf = _reference(m.group("sheet"), body)
+                if text.startswith("#", pos) and leaf[0] == "ref" and \
+                        not _ERROR_AT.match(text, pos):
+                    pos += 1            # E2#: the spill of E2's dynamic array, as Excel stores it
+                    leaf = ("fn", "ANCHORARRAY", (leaf,))
+                out.append(("leaf", leaf, None))
         else:
             out.append(("op", m.group("op"), None))
     return out

@@ -25,6 +25,7 @@ class Book:
     evaluating (INDIRECT's text): they are #REF!, never opened."""
 
     pending = None          #: title -> {(r, c): compiled cell} still to compute (on demand)
+    spills = None           #: the dynamic arrays (engine.spill.Spills), when there are any
 
     def __init__(self, constants: dict, formulas: dict, names=None):
         self._canon = {t.upper(): t for t in constants}
@@ -35,6 +36,7 @@ class Book:
         self.resolve_name = names or (lambda name, sheet: None)
         self._col_index: dict = {}       # sheet -> {col: sorted rows of populated cells}
         self._fcol_index: dict = {}      # sheet -> {col: sorted rows of formula cells}
+        self._spilled: dict = {}         # sheet -> cells a dynamic array spilled into
 
     def _cols(self, sheet):
         cols = self._col_index.get(sheet)
@@ -44,8 +46,15 @@ class Book:
                 found.setdefault(c, []).append(r)
             for (r, c) in self.formulas.get(sheet, {}):
                 found.setdefault(c, []).append(r)
+            for (r, c) in self._spilled.get(sheet, ()):
+                found.setdefault(c, []).append(r)
             cols = self._col_index[sheet] = {c: sorted(set(rs)) for c, rs in found.items()}
         return cols
+
+    def add_populated(self, sheet: str, keys) -> None:
+        """Cells a dynamic array spilled into: populated from now on, for ranges too."""
+        self._spilled.setdefault(sheet, set()).update(keys)
+        self._col_index.pop(sheet, None)
 
     def has_sheet(self, name: str) -> bool:
         return name.upper() in self._canon
@@ -70,7 +79,7 @@ class Book:
         if cell is None:
             if key in vals:                     # marked as being computed: a cycle
                 raise Cycle([(sheet, key[0], key[1])])
-            return None
+            return None if self.spills is None else self.spills.missing(sheet, key)
         vals[key] = _MISSING                    # being computed
         v = cell[0](cell[1], cell[2])
         if type(v) is not float:
@@ -91,6 +100,8 @@ class Book:
 
     def _keys_in(self, sheet, r1, c1, r2, c2) -> list:
         """The populated (row, col) of a range, row by row."""
+        if self.spills is not None:          # a spill not computed yet populates cells
+            self.spills.ensure(sheet, r2, c2)
         cols = self._col_index.get(sheet) or self._cols(sheet)
         if c1 == c2:
             rows = cols.get(c1)

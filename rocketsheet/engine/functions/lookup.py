@@ -1,5 +1,5 @@
-"""Lookup and reference: INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP OFFSET INDIRECT ROW ROWS
-COLUMN COLUMNS.
+"""Lookup and reference: INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP XMATCH OFFSET INDIRECT ROW
+ROWS COLUMN COLUMNS.
 
 INDIRECT and OFFSET are volatile and reach only the submission itself: a text naming another
 file (``"[alice.xlsx]Numerical!M50"``) is #REF!, and the target is recorded on the book
@@ -7,7 +7,7 @@ file (``"[alice.xlsx]Numerical!M50"``) is #REF!, and the target is recorded on t
 
 from __future__ import annotations
 
-from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Range, XlErr, compare, to_bool,
+from ..values import (MAX_COL, MAX_ROW, NA, REF, VALUE, Array, Range, XlErr, compare, to_bool,
                       type_rank)
 from .criteria import wildcard
 from .registry import function
@@ -17,6 +17,8 @@ CAT = "lookup"
 
 @function("INDEX", "ref", "number", "number", category=CAT)
 def index(rng, row=None, col=None):
+    if type(rng) is Array:
+        return _index_array(rng.rows, row, col)
     if type(rng) is not Range:
         if row in (None, 1.0, 0.0) and col in (None, 1.0, 0.0):
             return rng
@@ -42,6 +44,19 @@ def index(rng, row=None, col=None):
         return Range(rng.book, rng.sheet, rng.r1 + i - 1, rng.c1, rng.r1 + i - 1, rng.c2)
     return Range(rng.book, rng.sheet, rng.r1 + i - 1, rng.c1 + j - 1, rng.r1 + i - 1,
                  rng.c1 + j - 1)
+
+
+def _index_array(rows, row, col):
+    """INDEX of an array value (SEQUENCE's): the element at (row, col), 1-based; one index
+    into a one-row or one-column array."""
+    nr, nc = len(rows), len(rows[0]) if rows else 0
+    i = 1 if row is None else int(row)
+    j = 1 if col is None else int(col)
+    if col is None and nr == 1 and nc > 1:
+        i, j = 1, i
+    if not (1 <= i <= nr and 1 <= j <= nc):
+        return XlErr(REF)
+    return rows[i - 1][j - 1]
 
 
 def _vector(rng):
@@ -153,18 +168,14 @@ def lookup(value, lookup_vector, result_vector=None):
     return 0.0 if v is None else v
 
 
-@function("XLOOKUP", "value", "ref", "ref", "value", "number", "number", category=CAT)
-def xlookup(value, lookup_array, return_array, if_not_found=None, match_mode=0.0,
-            search_mode=1.0):
-    keys = _vector(lookup_array)
-    result = _vector(return_array)
-    if keys is None or result is None or len(keys) != len(result):
-        return XlErr(VALUE)
-    mm, sm = int(match_mode), int(search_mode)
-    order = range(len(keys)) if sm >= 0 else range(len(keys) - 1, -1, -1)
+def _xfind(value, keys, match_mode: int, search_mode: int):
+    """XLOOKUP's and XMATCH's search: the index of ``value`` in ``keys`` (match_mode 0 exact,
+    -1 exact or the next smaller, 1 exact or the next larger, 2 wildcards; search_mode 1
+    first to last, -1 last to first), or None."""
+    order = range(len(keys)) if search_mode >= 0 else range(len(keys) - 1, -1, -1)
     if value is None:
         value = 0.0
-    rx = wildcard(value) if (mm == 2 and type(value) is str) else None
+    rx = wildcard(value) if (match_mode == 2 and type(value) is str) else None
     best = None
     rank = type_rank(value)
     for i in order:
@@ -180,16 +191,37 @@ def xlookup(value, lookup_array, return_array, if_not_found=None, match_mode=0.0
         if eq:
             best = i
             break
-        if mm == -1 and lt and (best is None or compare(keys[best], v)[1]):
+        if match_mode == -1 and lt and (best is None or compare(keys[best], v)[1]):
             best = i
-        elif mm == 1 and not lt and (best is None or compare(v, keys[best])[1]):
+        elif match_mode == 1 and not lt and (best is None or compare(v, keys[best])[1]):
             best = i
+    return best
+
+
+@function("XLOOKUP", "value", "ref", "ref", "value", "number", "number", category=CAT)
+def xlookup(value, lookup_array, return_array, if_not_found=None, match_mode=0.0,
+            search_mode=1.0):
+    keys = _vector(lookup_array)
+    result = _vector(return_array)
+    if keys is None or result is None or len(keys) != len(result):
+        return XlErr(VALUE)
+    best = _xfind(value, keys, int(match_mode), int(search_mode))
     if best is None:
         if if_not_found is not None:
             return if_not_found
         return XlErr(NA)
     v = result[best]
     return 0.0 if v is None else v
+
+
+@function("XMATCH", "value", "ref", "number", "number", category=CAT)
+def xmatch(value, lookup_array, match_mode=0.0, search_mode=1.0):
+    """The position (1-based) of ``value`` in a row or column, by XLOOKUP's search."""
+    keys = _vector(lookup_array)
+    if keys is None:
+        return XlErr(VALUE)
+    best = _xfind(value, keys, int(match_mode), int(search_mode))
+    return XlErr(NA) if best is None else float(best + 1)
 
 
 @function("OFFSET", "ref", "number", "number", "number", "number", category=CAT)

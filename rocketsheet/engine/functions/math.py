@@ -1,4 +1,4 @@
-"""Math and trigonometry: ABS ... FLOOR, SUM, SUMPRODUCT, SUMIF, Excel's rounding."""
+"""Math and trigonometry: ABS ... FLOOR, SUM, SUMPRODUCT, SUMIF, SEQUENCE, Excel's rounding."""
 
 from __future__ import annotations
 
@@ -6,7 +6,8 @@ import math
 from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalContext, Decimal
 
 from ..operators import power
-from ..values import DIV0, NUM, VALUE, Array, Range, XlErr, finite, fsum, snap_to_integer
+from ..values import (DIV0, NUM, VALUE, Array, Range, XlErr, finite, fsum, snap_to_integer,
+                      to_number)
 from .criteria import criteria_numbers
 from .registry import function
 
@@ -196,3 +197,25 @@ def sumif(rng, criterion, sum_range=None):
     xs = criteria_numbers(rng, criterion, sum_range)
     return xs if type(xs) is XlErr else finite(fsum(xs))
 
+
+#: The most elements SEQUENCE makes (a crafted SEQUENCE(1E6, 1E4) would take the memory).
+MAX_SEQUENCE = 2_000_000
+
+
+@function("SEQUENCE", "value", "value", "value", "value", min_args=1, category=CAT)
+def sequence(rows, columns=None, start=None, step=None):
+    """SEQUENCE(rows, [columns], [start], [step]): the array of rows x columns numbers
+    start, start + step, ... row by row; an argument left empty takes its default (1)."""
+    nums = []
+    for v in (rows, columns, start, step):
+        x = 1.0 if v is None else to_number(v)
+        if type(x) is XlErr:
+            return x
+        nums.append(x)
+    n_rows, n_cols, first, inc = int(nums[0]), int(nums[1]), nums[2], nums[3]
+    if n_rows < 0 or n_cols < 0 or n_rows * n_cols > MAX_SEQUENCE:
+        return XlErr(VALUE)
+    if n_rows == 0 or n_cols == 0:
+        return XlErr("#CALC!")                  # an empty array
+    return Array([[first + inc * (i * n_cols + j) for j in range(n_cols)]
+                  for i in range(n_rows)])

@@ -1,0 +1,221 @@
+"""Excel 365 dynamic arrays as Excel stores them, and the functions of a dynamic-array sheet
+(SEQUENCE, LET, ANCHORARRAY, IFS, XLOOKUP, XMATCH with Excel's ``_xlfn.`` prefixes).
+
+The workbook below is written by hand the way Excel 365 writes one (the anchor ``<c cm="1">``
+with ``<f t="array" ref="E2:E6">``, the spilled values as plain cached values, and
+``xl/metadata.xml`` with the XLDAPR dynamic-array property), following [MS-XLSX] 2.6.x
+(CT_CellMetadata, dynamicArrayProperties) and the metadata.xml of a file saved by Excel 365.
+Expected values are Excel's documented results, each row citing its page on
+support.microsoft.com, or worked out by hand in the test.
+"""
+
+from __future__ import annotations
+
+import math
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from test_functions import calc
+
+from rocketsheet.engine.core import evaluate
+from rocketsheet.engine.values import Array, XlErr
+from rocketsheet.xlsx.reader import read_workbook
+
+MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
+REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+
+#: xl/metadata.xml as Excel 365 writes it for a workbook with dynamic arrays.
+METADATA = f"""<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
+<metadata xmlns="{MAIN}" xmlns:xda="http://schemas.microsoft.com/office/spreadsheetml/2017/dynamicarray"><metadataTypes count="1"><metadataType name="XLDAPR" minSupportedVersion="120000" copy="1" pasteAll="1" pasteValues="1" merge="1" splitFirst="1" rowColShift="1" clearFormats="1" clearComments="1" assign="1" coerce="1" cellMeta="1"/></metadataTypes><futureMetadata name="XLDAPR" count="1"><bk><extLst><ext uri="{{bdbb8cdc-fa1e-496e-a857-3c3f30c029c3}}"><xda:dynamicArrayProperties fDynamic="1" fCollapsed="0"/></ext></extLst></bk></futureMetadata><cellMetadata count="1"><bk><rc t="1" v="0"/></bk></cellMetadata></metadata>"""
+
+
+def _cell(ref, body, attrs=""):
+    return f'<c r="{ref}"{attrs}>{body}</c>'
+
+
+def _num(ref, x):
+    return _cell(ref, f"<v>{x!r}</v>")
+
+
+def _str(ref, s):
+    return _cell(ref, f"<is><t>{s}</t></is>", ' t="inlineStr"')
+
+
+def _f(ref, text, cached="0", attrs=""):
+    return _cell(ref, f"<f>{text}</f><v>{cached}</v>", attrs)
+
+
+def _anchor(ref, spill, text, cached="0"):
+    return _cell(ref, f'<f t="array" ref="{spill}">{text}</f><v>{cached}</v>', ' cm="1"')
+
+
+def write_excel365(path: Path, rows: dict[int, list[str]], metadata: bool = True) -> Path:
+    """A workbook of one sheet "Numerical" with these cells (row -> cell XML), written as
+    Excel 365 writes its parts."""
+    sheet = "".join(f'<row r="{r}">{"".join(cells)}</row>' for r, cells in sorted(rows.items()))
+    parts = {
+        "[Content_Types].xml": '<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
+        '<Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types">'
+        '<Default Extension="rels" ContentType="application/vnd.openxmlformats-package.relationships+xml"/>'
+        '<Default Extension="xml" ContentType="application/xml"/>'
+        '<Override PartName="/xl/workbook.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sheet.main+xml"/>'
+        '<Override PartName="/xl/worksheets/sheet1.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.worksheet+xml"/>'
+        '<Override PartName="/xl/metadata.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sheetMetadata+xml"/>'
+        '</Types>',
+        "_rels/.rels": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
+        f'<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">'
+        f'<Relationship Id="rId1" Type="{REL}/officeDocument" Target="xl/workbook.xml"/>'
+        f'</Relationships>',
+        "xl/workbook.xml": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
+        f'<workbook xmlns="{MAIN}" xmlns:r="{REL}"><sheets>'
+        f'<sheet name="Numerical" sheetId="1" r:id="rId1"/></sheets>'
+        f'<calcPr calcId="191029"/></workbook>',
+        "xl/_rels/workbook.xml.rels": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
+        f'<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">'
+        f'<Relationship Id="rId1" Type="{REL}/worksheet" Target="worksheets/sheet1.xml"/>'
+        + (f'<Relationship Id="rId5" Type="{REL}/sheetMetadata" Target="metadata.xml"/>'
+           if metadata else "") + '</Relationships>',
+        "xl/worksheets/sheet1.xml": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
+        f'<worksheet xmlns="{MAIN}" xmlns:r="{REL}"><sheetData>{sheet}</sheetData></worksheet>',
+    }
+    if metadata:
+        parts["xl/metadata.xml"] = METADATA
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, text in parts.items():
+            z.writestr(name, text)
+    return path
+
+
+DT = 0.05
+#: The time column the issue describes: =SEQUENCE(5,1,0,dt) in E2, spilled over E2:E6 (the
+#: file caches the spilled values), read by ordinary formulas, by E2# and by a second spill.
+SHEET = {
+    1: [_str("A1", "dt"), _num("B1", DT), _str("E1", "t")],
+    2: [_anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"), _f("F2", "E3*2"),
+        _f("G2", "SUM(_xlfn.ANCHORARRAY(E2))"), _f("H2", "_xlfn.LET(_xlpm.x,B1*2,_xlpm.x+1)"),
+        _anchor("I2", "I2:I6", "_xlfn.ANCHORARRAY(E2)*10"),
+        _f("J2", "_xlfn.XLOOKUP(0.1,_xlfn.ANCHORARRAY(E2),_xlfn.ANCHORARRAY(I2))"),
+        _f("K2", '_xlfn.IFS(B1&gt;1,"big",TRUE,"small")', "small", ' t="str"'),
+        _f("L2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
+        _f("M2", "_xlfn.XMATCH(0.15,_xlfn.ANCHORARRAY(E2),-1)"),
+        _cell("N2", '<f t="array" ref="N2">_xlfn.SEQUENCE(3)</f><v>#SPILL!</v>',
+              ' t="e" cm="1"')],                   # as Excel stores an anchor that cannot spill
+    3: [_num("E3", DT), _num("I3", 0.5)],
+    4: [_num("E4", 0.1), _num("I4", 1.0), _str("N4", "typed")],     # N4: in N2's way
+    5: [_num("E5", 0.15000000000000002), _num("I5", 1.5)],
+    6: [_num("E6", 0.2), _num("I6", 2.0), _f("F6", "SUM(E2:E6)")],
+}
+
+
+@pytest.fixture(scope="module")
+def excel365(tmp_path_factory):
+    return write_excel365(tmp_path_factory.mktemp("da") / "excel365.xlsx", SHEET)
+
+
+def test_the_reader_sees_anchors_and_their_cached_spill(excel365):
+    sd = read_workbook(excel365).sheets["Numerical"]
+    assert sd.dynamic_arrays == {(2, 5): (2, 5, 6, 5), (2, 9): (2, 9, 6, 9),
+                                 (2, 14): (2, 14, 2, 14)}
+    assert not sd.array_formulas                   # none is a legacy array formula
+    assert (3, 5) not in sd.constants and sd.cached[(3, 5)] == DT    # a spilled value
+    assert sd.constants[(4, 14)] == "typed"        # not N2's: a typed cell
+
+
+def test_a_spill_evaluates_once_and_reads_like_any_cell(excel365):
+    ev = evaluate(read_workbook(excel365))
+    times = [k * DT for k in range(5)]               # SEQUENCE: start + step * k
+    assert [ev.get("Numerical", r, 5) for r in range(2, 7)] == times
+    assert ev.get("Numerical", 2, 6) == times[1] * 2
+    assert ev.get("Numerical", 2, 7) == math.fsum(times)
+    assert ev.get("Numerical", 6, 6) == math.fsum(times)        # a plain range over a spill
+    assert ev.get("Numerical", 2, 8) == DT * 2 + 1
+    assert [ev.get("Numerical", r, 9) for r in range(2, 7)] == [t * 10 for t in times]
+    assert ev.get("Numerical", 2, 10) == 1.0                    # XLOOKUP over two spills
+    assert ev.get("Numerical", 2, 11) == "small"
+    assert ev.get("Numerical", 2, 12) == 5.0
+    assert ev.get("Numerical", 2, 13) == 4.0   # XMATCH: 3 * 0.05 is 0.15 to 15 digits
+    assert ev.spills["Numerical"][(2, 5)] == (2, 5, 6, 5)
+
+
+def test_a_spill_onto_a_typed_cell_is_spill_in_the_anchor(excel365):
+    ev = evaluate(read_workbook(excel365))
+    assert ev.get("Numerical", 2, 14) == XlErr("#SPILL!")
+    assert ev.get("Numerical", 3, 14) is None          # spilled nothing
+    assert ev.get("Numerical", 4, 14) == "typed"
+
+
+def test_the_spill_is_the_arrays_size_not_the_stored_ref(tmp_path):
+    """The file stored E2:E3, the array has 4 rows: E4 and E5 are spilled too."""
+    rows = {2: [_anchor("E2", "E2:E3", "_xlfn.SEQUENCE(4)", "1"), _f("F2", "SUM(E2:E9)")],
+            3: [_num("E3", 2.0)]}
+    ev = evaluate(read_workbook(write_excel365(tmp_path / "grown.xlsx", rows)))
+    assert [ev.get("Numerical", r, 5) for r in range(2, 6)] == [1.0, 2.0, 3.0, 4.0]
+    assert ev.get("Numerical", 2, 6) == 10.0
+
+
+def test_a_spill_read_before_its_anchor_is_computed_first(tmp_path):
+    """A1 is evaluated before E2 (sheet order) and reads E4, a cell of E2's spill."""
+    rows = {1: [_f("A1", "E4+1")], 2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3,1,10)")]}
+    ev = evaluate(read_workbook(write_excel365(tmp_path / "early.xlsx", rows)))
+    assert ev.get("Numerical", 1, 1) == 13.0
+
+
+def test_without_the_metadata_an_array_formula_stays_legacy(tmp_path):
+    rows = {2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1")], 3: [_num("E3", 2.0)]}
+    sd = read_workbook(write_excel365(tmp_path / "cse.xlsx", rows, metadata=False)) \
+        .sheets["Numerical"]
+    assert sd.array_formulas == {(2, 5)} and not sd.dynamic_arrays
+    assert sd.constants[(3, 5)] == 2.0
+
+
+# ------------------------------------------------------------------------------------------
+# The functions, table-driven. Each row: formula, cells, expected, the documentation page.
+
+SEQ = "https://support.microsoft.com/office/sequence-function-57467a98-57e0-4817-9f14-2eb78519ca90"
+LET = "https://support.microsoft.com/office/let-function-34842dd8-b92b-4d3f-b325-b8b8f9908999"
+XMATCH = "https://support.microsoft.com/office/xmatch-function-d966da31-7a6b-4a13-a1c6-5a33ed6a0312"
+IFS = "https://support.microsoft.com/office/ifs-function-36329a26-37b2-467c-972b-4a39bd951d45"
+XLOOKUP = "https://support.microsoft.com/office/xlookup-function-b7fd680e-6d10-43e6-84f9-88eae8bf5929"
+
+CASES = [
+    # SEQUENCE(rows, [columns], [start], [step]), row by row
+    ("SUM(_xlfn.SEQUENCE(4))", {}, 10.0, SEQ),                      # 1+2+3+4
+    ("SUM(_xlfn.SEQUENCE(2,3,3,2))", {}, 48.0, SEQ),                # 3 5 7 / 9 11 13
+    ("INDEX(_xlfn.SEQUENCE(2,3,10,-1),2,3)", {}, 5.0, SEQ),         # 10 9 8 / 7 6 5
+    ("_xlfn.SEQUENCE(3,1,10,5)", {}, 10.0, SEQ),                    # one cell: its first
+    ("SUM(_xlfn.SEQUENCE(,3))", {}, 6.0, SEQ),                      # rows left out: 1
+    ("_xlfn.SEQUENCE(0)", {}, XlErr("#CALC!"), SEQ),                # an empty array
+    ("_xlfn.SEQUENCE(-1)", {}, XlErr("#VALUE!"), SEQ),
+    # LET(name1, value1, ..., calculation)
+    ("_xlfn.LET(_xlpm.x,1,_xlpm.x+1)", {}, 2.0, LET),
+    ("_xlfn.LET(_xlpm.total,A1+A2,_xlpm.half,_xlpm.total/2,_xlpm.half*3)",
+     {"A1": 4, "A2": 6}, 15.0, LET),
+    ("_xlfn.LET(_xlpm.r,A1:A2,SUM(_xlpm.r))", {"A1": 4, "A2": 6}, 10.0, LET),
+    # IFS and XLOOKUP as Excel writes them, _xlfn. and _xlfn._xlws. prefixes
+    ('_xlfn.IFS(A1>89,"A",A1>79,"B",TRUE,"F")', {"A1": 85}, "B", IFS),
+    ("_xlfn.IFS(A1>100,1)", {"A1": 85}, XlErr("#N/A"), IFS),        # no condition TRUE
+    ("_xlfn.XLOOKUP(2,A1:A3,B1:B3)", {"A1": 1, "A2": 2, "A3": 3, "B1": "x", "B2": "y",
+                                      "B3": "z"}, "y", XLOOKUP),
+    ("_xlfn._xlws.XLOOKUP(9,A1:A3,B1:B3,\"none\")", {"A1": 1, "A2": 2, "A3": 3, "B1": "x",
+                                                     "B2": "y", "B3": "z"}, "none", XLOOKUP),
+    # XMATCH(lookup, array, [match_mode], [search_mode])
+    ("_xlfn.XMATCH(3,A1:A4)", {"A1": 1, "A2": 3, "A3": 3, "A4": 5}, 2.0, XMATCH),
+    ("_xlfn.XMATCH(3,A1:A4,0,-1)", {"A1": 1, "A2": 3, "A3": 3, "A4": 5}, 3.0, XMATCH),
+    ("_xlfn.XMATCH(4,A1:A4,1)", {"A1": 1, "A2": 3, "A3": 3, "A4": 5}, 4.0, XMATCH),
+    ("_xlfn.XMATCH(4,A1:A4,-1)", {"A1": 1, "A2": 3, "A3": 3, "A4": 5}, 2.0, XMATCH),
+    ("_xlfn.XMATCH(9,A1:A4)", {"A1": 1, "A2": 3, "A3": 3, "A4": 5}, XlErr("#N/A"), XMATCH),
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected, page", CASES)
+def test_functions_as_excel_documents_them(formula, cells, expected, page):
+    assert calc(formula, cells) == expected, page
+
+
+def test_sequence_is_an_array_row_by_row():
+    from rocketsheet.engine.functions.library import find
+    seq = find("_xlfn.SEQUENCE").impl
+    got = seq(2.0, 3.0, 10.0, -1.0)
+    assert type(got) is Array and got.rows == [[10.0, 9.0, 8.0], [7.0, 6.0, 5.0]]   # SEQ
