@@ -219,3 +219,19 @@ def test_sequence_is_an_array_row_by_row():
     seq = find("_xlfn.SEQUENCE").impl
     got = seq(2.0, 3.0, 10.0, -1.0)
     assert type(got) is Array and got.rows == [[10.0, 9.0, 8.0], [7.0, 6.0, 5.0]]   # SEQ
+
+
+def test_let_in_a_column_that_reads_itself():
+    """Cells of one shape share one compiled LET: each keeps its own values while the cell
+    above it is computed on demand (1, 2, 4, 8, 16)."""
+    cells = {"A1": 1}
+    for r in range(2, 6):
+        cells[f"A{r}"] = f"=_xlfn.LET(_xlpm.p,A{r - 1},_xlpm.q,_xlpm.p+0,_xlpm.q*2)"
+    assert calc("A5", cells) == 16.0
+
+
+def test_if_of_a_spill_is_element_by_element(tmp_path):
+    rows = {2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1"),
+                _anchor("F2", "F2:F4", 'IF(_xlfn.ANCHORARRAY(E2)&gt;1,"big","small")', "small")]}
+    ev = evaluate(read_workbook(write_excel365(tmp_path / "if.xlsx", rows)))
+    assert [ev.get("Numerical", r, 6) for r in (2, 3, 4)] == ["small", "big", "big"]
