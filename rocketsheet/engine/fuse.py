@@ -5,8 +5,8 @@ so a cell of the table ``=H26+G27*$B$18`` costs five Python calls. For a shape m
 numbers, single-cell references, ``+ - * / ^ %``, unary minus, comparisons, ``IF`` and
 functions whose arguments are all numbers (``ABS``, ``EXP``, ``POWER`` ...), this module
 writes one function that reads the cells and does the same float operations in the same
-order: Excel's snap of a sum or difference to 0 (values.approx_add and approx_sub, called),
-the same test for a finite result, the same ``excel_equal`` in comparisons and the same
+order: Excel's snap of a sum or difference to 0 (values.SNAPS, the rule's one text), the same
+test for a finite result, the same ``excel_equal`` in comparisons and the same
 function bodies.
 
 Whenever a value it meets is not a float, or a result is not a finite float, it returns the
@@ -28,7 +28,7 @@ from .functions.library import find
 from .functions.registry import OUTSIDE
 from .operators import power
 from .schedule import _MISSING
-from .values import approx_add, approx_sub, excel_equal
+from .values import EXCEL_EQ_TOL, SNAPS, excel_equal
 
 #: Trees with more nodes than this stay closures (a long formula is rare and not hot).
 MAX_NODES = 48
@@ -37,7 +37,7 @@ MAX_FACTORIES = 512
 
 _FACTORIES: dict = {}
 _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _MISSING,
-            "power": power, "excel_equal": excel_equal, "add": approx_add, "sub": approx_sub}
+            "power": power, "excel_equal": excel_equal, "TOL": EXCEL_EQ_TOL}
 
 #: Kinds of a function that takes all its arguments as one list of numbers (SUM, MAX, ...):
 #: a one-cell reference holding a number gives that number (args.numbers), so with float
@@ -54,8 +54,6 @@ _COMPARE = {
     ">=": "not ({a} < {b} and not {e})",
 }
 
-#: A sum and a difference of two floats, snapped to 0 by the one rule (values.approx_add, sub).
-_SUMS = {"+": "add", "-": "sub"}
 
 _BAIL = "return slow(dr, dc)"
 
@@ -213,9 +211,12 @@ class _Gen:
             self.emit(d, f"{e} = {a} == {b} or excel_equal({a}, {b})")
             self.emit(d, f"{t} = " + _COMPARE[sym].format(a=a, b=b, e=e))
             return t, "bool"
-        if sym in _SUMS:
-            self.emit(d, f"{t} = {_SUMS[sym]}({a}, {b})")
-            self.bail_if(d, f"{t} - {t} != 0.0")      # not finite
+        if sym in SNAPS:                       # Excel's snap of a sum to 0, written inline
+            self.emit(d, f"{t} = {a} {sym} {b}")
+            self.emit(d, f"if {SNAPS[sym].format(a=a, b=b, s=t)}:")
+            self.emit(d + 1, f"{t} = 0.0")
+            self.emit(d, f"elif {t} - {t} != 0.0:")
+            self.emit(d + 1, _BAIL)
         elif sym in ("*", "/"):
             if sym == "/":
                 self.bail_if(d, f"{b} == 0.0")

@@ -69,20 +69,28 @@ def excel_equal(a: float, b: float) -> bool:
     return d < abs(a) * EXCEL_EQ_TOL and d < abs(b) * EXCEL_EQ_TOL
 
 
-def approx_add(a: float, b: float) -> float:
-    """a + b, snapped to 0 when they cancel to 15 digits (LibreOffice's approxAdd)."""
-    s = a + b
-    if ((a < 0.0 < b) or (b < 0.0 < a)) and abs(s) < abs(a) * EXCEL_EQ_TOL:
-        return 0.0
-    return s
+#: The snap of a sum and of a difference to 0 (LibreOffice's approxAdd and approxSub), the one
+#: place the rule is written: when the raw result {s} of {a} + {b} (or {a} - {b}) is 0.
+#: approx_add and approx_sub are made from it, and the fused arithmetic (engine.fuse) writes
+#: it into its generated code, where a call per sum would cost a tenth of a table's time.
+SNAPS = {
+    "+": "(({a} < 0.0 < {b}) or ({b} < 0.0 < {a})) and abs({s}) < abs({a}) * TOL",
+    "-": "(({a} < 0.0 and {b} < 0.0) or ({a} > 0.0 and {b} > 0.0)) and abs({s}) < abs({a}) * TOL",
+}
 
 
-def approx_sub(a: float, b: float) -> float:
-    """a - b, snapped to 0 when they agree to 15 digits (LibreOffice's approxSub)."""
-    s = a - b
-    if ((a < 0.0 and b < 0.0) or (a > 0.0 and b > 0.0)) and abs(s) < abs(a) * EXCEL_EQ_TOL:
-        return 0.0
-    return s
+def _snapped(op: str, doc: str):
+    source = (f"def snapped(a, b):\n    s = a {op} b\n"
+              f"    return 0.0 if {SNAPS[op].format(a='a', b='b', s='s')} else s\n")
+    namespace = {"TOL": EXCEL_EQ_TOL}
+    exec(source, namespace)  # noqa: S102  (this module's own text)
+    f = namespace["snapped"]
+    f.__doc__ = doc
+    return f
+
+
+approx_add = _snapped("+", "a + b, snapped to 0 when they cancel to 15 digits.")
+approx_sub = _snapped("-", "a - b, snapped to 0 when they agree to 15 digits.")
 
 
 def snap_to_integer(q: float) -> float:
