@@ -154,3 +154,9 @@ def test_one_set_of_value_rules_for_build_and_calc():
     assert xml_value(float("inf")) == ("e", "#NUM!") and xml_value(float("nan")) == ("e", "#NUM!")
     assert xml_value("a\x01b\tc") == ("str", "ab\tc")
     assert xml_value(-0.5) == (None, "-0.5") and float(xml_value(1e15)[1]) == 1e15
+
+
+def test_negative_zero_caches_as_zero():
+    """Excel has no negative zero in a cell: -0.0 (e.g. -0.5*rho*v^2 at v = 0) is cached as
+    0, by build and calc -o alike."""
+    assert xml_value(-0.0) == (None, "0")
