@@ -465,43 +465,50 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
 @click.option("--force", is_flag=True, help="Overwrite an existing --output file.")
 @click.option("--engine", type=click.Choice(("auto", "fast", "formulas")), default="auto",
               show_default=True, help="Evaluation engine.")
-def calc(path, as_json, as_csv, sheet, output, force, engine):
+@limit_options
+def calc(path, as_json, as_csv, sheet, output, force, engine, timeout, memory_mb):
     """Recalculate a workbook headlessly: every formula's value.
 
     Prints every formula cell's value, or with -o writes a copy with the values cached.
     Errors print as their Excel text (#DIV/0!), booleans as TRUE/FALSE (JSON: true/false).
-    Exit code 0: done; 2: the file cannot be read or evaluated, or a bad option.
+    The work runs in a worker limited by --timeout and --memory-mb, as validate's does.
+    Exit code 0: done; 2: the file cannot be read or evaluated (or took too long or too
+    much memory), or a bad option; 3: an internal error (a bug).
     """
     from pathlib import Path
 
-    from .xlsx import calc as C
-    from .xlsx.reader import read_workbook
+    from .grading.worker import run_limited
     if as_json and as_csv:
         raise _fail("give --json or --csv, not both")
+    fmt = "json" if as_json else "csv" if as_csv else "text"
+    out = run_limited(_calc_work, (path, sheet, engine, fmt, output, force),
+                      label=Path(path).name, timeout_s=timeout, memory_mb=memory_mb)
+    if out.kind != "ok":
+        raise _fail(out.message, EXIT_INTERNAL if out.is_bug else EXIT_UNUSABLE)
+    text, notes, wrote = out.value
+    if text is not None:
+        click.echo(text, nl=fmt != "csv")
+    for note in notes:
+        click.echo(f"note: {note}", err=True)
+    if wrote:
+        click.echo(wrote, err=fmt != "text")
+
+
+def _calc_work(note, path, sheet, engine, fmt, output, force):
+    """calc in the worker: an Outcome whose value is what to print (xlsx.calc.run)."""
+    from pathlib import Path
+
+    from .grading.worker import Outcome
+    from .xlsx import calc as C
     try:
-        wb = read_workbook(path)
-        ev, values = C.calculate(wb, sheet, engine)
-        if output:
-            C.write_with_cached_values(Path(path), wb, ev, Path(output), force=force)
+        return Outcome("ok", C.run(path, sheet, engine, fmt, output, force))
     except RocketsheetError as e:
-        raise _fail(str(e)) from None
-    except OSError as e:
-        raise _fail(f"cannot write {output}: {e.strerror}") from None
-    except Exception as e:  # an internal bug: a short line, exit code 3
-        click.echo(f"Error: internal error while calculating {Path(path).name}: "
-                   f"{type(e).__name__}", err=True)
-        raise click.exceptions.Exit(3) from None
-    if as_json:
-        click.echo(C.as_json(values))
-    elif as_csv:
-        click.echo(C.as_csv(values), nl=False)
-    elif not output:
-        click.echo(C.as_text(values))
-    for note in ev.notes:
-        click.echo(f"note: {C._printable(note)}", err=True)
-    if output:
-        click.echo(f"wrote {output} ({len(values)} formula cells recalculated)", err=as_json
-                   or as_csv)
+        return Outcome("unusable", message=str(e))
+    except RecursionError:
+        return Outcome("unusable", message=f"{Path(path).name}: formulas nested too deeply "
+                                           "to evaluate")
+    except OSError as e:            # the reader turns its own into RocketsheetError
+        return Outcome("unusable", message=f"cannot write {output}: {e.strerror or e}")
 
 
 @cli.command()

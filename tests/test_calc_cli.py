@@ -72,3 +72,36 @@ def test_errors(tmp_path):
     assert r.returncode == 2 and "no sheet named 'Nope'" in r.stderr
     r = run_cli("calc", str(tmp_path / "b.xlsx"), "--json", "--csv")
     assert r.returncode == 2
+
+
+def test_notes_of_a_fallback_cell_print_with_exit_0(tmp_path):
+    """A cell the fast engine sends to formulas (an array formula) prints a note on stderr,
+    never a traceback: {=SUM(A1:A2*B1:B2)} is 1*3 + 2*4 = 11, computed here by hand."""
+    from openpyxl.worksheet.formula import ArrayFormula
+    wb = Workbook()
+    ws = wb.active
+    ws["A1"], ws["A2"], ws["B1"], ws["B2"] = 1, 2, 3, 4
+    ws["C1"] = ArrayFormula("C1", "=SUM(A1:A2*B1:B2)")
+    wb.save(tmp_path / "k1.xlsx")
+    r = run_cli("calc", str(tmp_path / "k1.xlsx"), "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == {"Sheet!C1": 1 * 3 + 2 * 4}
+    assert "note: " in r.stderr and "Sheet!C1" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_runs_in_the_limited_worker(tmp_path, monkeypatch):
+    """--timeout bounds calc as it bounds validate: the work runs in the same worker."""
+    import time
+
+    from click.testing import CliRunner
+
+    from rocketsheet import cli
+    from rocketsheet.xlsx import calc as C
+    monkeypatch.setattr(C, "run", lambda *a: time.sleep(60))
+    t0 = time.monotonic()
+    r = CliRunner().invoke(cli.cli, ["calc", str(_book(tmp_path / "b.xlsx")), "--timeout", "1"])
+    assert r.exit_code == 2 and "timed out after 1 s" in r.output
+    assert time.monotonic() - t0 < 30
+    monkeypatch.setattr(C, "run", lambda *a: 1 / 0)
+    r = CliRunner().invoke(cli.cli, ["calc", str(tmp_path / "b.xlsx")])
+    assert r.exit_code == 3 and "ZeroDivisionError" in r.output and "Traceback" not in r.output

@@ -39,6 +39,29 @@ def calculate(wb, sheet: str | None = None, engine: str = "auto"):
     return ev, out
 
 
+def run(path, sheet: str | None = None, engine: str = "auto", fmt: str = "text",
+        output=None, force: bool = False):
+    """`calc` on one file: (what goes to stdout, notes, the "wrote" line or None). ``fmt`` is
+    "json", "csv" or "text"; with ``output`` a copy with the values cached is written and
+    nothing is printed for "text". Raises RocketsheetError for a file that cannot be read or
+    evaluated, OutputExists for an output it must not replace."""
+    from .reader import read_workbook
+    wb = read_workbook(path)
+    ev, values = calculate(wb, sheet, engine)
+    if output:
+        write_with_cached_values(Path(path), wb, ev, Path(output), force=force)
+    if fmt == "json":
+        text = as_json(values)
+    elif fmt == "csv":
+        text = as_csv(values)
+    else:
+        text = None if output else as_text(values)
+    notes = [terminal(n, 2000) for n in ev.notes]
+    wrote = f"wrote {terminal(str(output), 500)} ({len(values)} formula cells recalculated)" \
+        if output else None
+    return text, notes, wrote
+
+
 def json_value(v):
     """A value as JSON shows it: numbers, text, booleans; errors as their Excel text;
     blanks as null."""
