@@ -65,6 +65,10 @@ class FormulaError(RocketsheetError):
     """Formula text that is not a valid formula, or past Excel's limits (message says)."""
 
 
+class FormulaLimit(FormulaError):
+    """Formula text past Excel's limits (length, nesting): no spreadsheet wrote it."""
+
+
 class EvaluationError(RocketsheetError):
     """The workbook's formulas cannot be evaluated (one line says why)."""
 

@@ -15,14 +15,14 @@ in ``Compiler.outside`` for the report. A construct not compiled here raises
 from __future__ import annotations
 
 from ..errors import Unsupported
-from .args import MODE, SCALAR_KINDS, caller, elementwise_one
+from .args import LIST_KINDS, MODE, SCALAR_KINDS, caller, elementwise_one
 from .functions.library import find
 from .functions.registry import OUTSIDE, Context
 from .functions.text import supported_format
 from .fuse import fused
 from .operators import BINARY, FAST, UNARY, elementwise
 from .schedule import _MISSING     # absent, or being computed: ask the book
-from .values import NAME, REF, VALUE, Array, Range, XlErr, scalar, to_bool
+from .values import NAME, NULL, REF, VALUE, Array, Range, XlErr, scalar, to_bool
 
 
 def range_at(r1, c1, r2, c2, absolute, dr, dc):
@@ -226,12 +226,17 @@ class Compiler:
         name, args = n[1], n[2]
         if name == ":":
             return self.range_operator(args, mode)
+        if name == " ":
+            return self.intersection(args, mode)
+        if name == ",":
+            raise Unsupported("a union of references outside a list of arguments")
         if name in OUTSIDE:
             self._record_outside(f"{name}() (not executed)")
             return lambda dr, dc: XlErr(REF)
         spec = find(name)
         if spec is None:
             raise Unsupported(f"function {name}()")
+        args = _spliced(spec, args)
         if not spec.accepts(len(args)):
             raise Unsupported(f"{name}() with {len(args)} arguments")
         if spec.volatile:
@@ -302,3 +307,59 @@ class Compiler:
                          max(x.r2, y.r2), max(x.c2, y.c2))
         self.volatile = True          # its extent is known only when evaluated
         return self._scalarised(f) if mode == "value" else f
+
+    def intersection(self, args, mode):
+        """``A1:C3 B2:D4``: the cells both references hold (#NULL! when none), each operand a
+        reference (a union among them was distributed by :func:`_spliced`)."""
+        a, b = self.node(args[0], "ref"), self.node(args[1], "ref")
+
+        def f(dr, dc):
+            x, y = a(dr, dc), b(dr, dc)
+            for v in (x, y):
+                if type(v) is XlErr:
+                    return v
+            if type(x) is not Range or type(y) is not Range or x.sheet != y.sheet:
+                return XlErr(VALUE)
+            r1, c1, r2, c2 = max(x.r1, y.r1), max(x.c1, y.c1), min(x.r2, y.r2), min(x.c2, y.c2)
+            if r1 > r2 or c1 > c2:
+                return XlErr(NULL)
+            return Range(x.book, x.sheet, r1, c1, r2, c2)
+        return self._scalarised(f) if mode == "value" else f
+
+
+def _union_parts(n):
+    """The references of a union node, the intersections with a union distributed:
+    ``A1:B2 (C1,D2)`` is ``(A1:B2 C1, A1:B2 D2)``; None when ``n`` holds no union."""
+    if n[0] != "fn":
+        return None
+    if n[1] == ",":
+        out = []
+        for part in n[2]:
+            out.extend(_union_parts(part) or [part])
+        return out
+    if n[1] == " ":
+        left, right = (_union_parts(x) for x in n[2])
+        if left is None and right is None:
+            return None
+        return [("fn", " ", (x, y)) for x in left or [n[2][0]] for y in right or [n[2][1]]]
+    return None
+
+
+def _spliced(spec, args):
+    """The arguments with each union of references spread into its parts where the function
+    takes a list of all its remaining arguments (SUM((A1:B2,C3)) is SUM(A1:B2,C3)); a union
+    anywhere else is not compiled."""
+    if not any(a[0] == "fn" and a[1] in (",", " ") for a in args):
+        return args
+    tail = len(spec.kinds) - 1 if (spec.max_args is None and spec.kinds and
+                                   spec.kinds[-1] in LIST_KINDS) else None
+    out = []
+    for i, a in enumerate(args):
+        parts = _union_parts(a)
+        if parts is None:
+            out.append(a)
+        elif tail is None or i < tail:
+            raise Unsupported("a union of references")
+        else:
+            out.extend(parts)
+    return tuple(out)

@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from itertools import repeat
 
-from ..errors import Cycle, EvaluationError, FormulaError, Unsupported
+from ..errors import Cycle, EvaluationError, FormulaError, FormulaLimit, Unsupported
 from . import guard, reference
 from .address import COLUMN, ROW_IN_TEXT, cell_name, cell_ref, col_index
 from .compile import Compiler, range_at
@@ -324,14 +324,13 @@ class _Run:
         self.cells = cells
         return cells
 
-    def _tree(self, title, r, c, text):
-        try:
-            return parse(text)
-        except FormulaError as e:
-            raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
-
     def _compile_shape(self, title, r, c, text):
-        tree = self._tree(title, r, c, text)
+        try:
+            tree = parse(text)
+        except FormulaLimit as e:      # no spreadsheet wrote it: the file is refused
+            raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
+        except FormulaError as e:      # that cell's error; the rest is computed
+            return self._unreadable(title, r, c, e)
         compiler = self.compiler
         mark = len(compiler.outside)
         try:
@@ -345,6 +344,18 @@ class _Run:
         outside = tuple(t for *_, t in compiler.outside[mark:])
         del compiler.outside[mark:]
         return (fn, tuple(refs), r, c, outside, compiler.volatile, None)
+
+    def _unreadable(self, title, r, c, e):
+        """A formula our parser cannot read: with the fallback, formulas may read it (cell
+        by cell); else, or when formulas cannot either, the cell is #NAME?, as Excel shows
+        a formula with a name it does not know, with a note naming the cell."""
+        why = "a formula the fast engine's parser cannot read"
+        if self.fallback:
+            return (None, (), r, c, (), False, why)
+        where = cell_name(title, r, c)
+        self.unknown.append(where)
+        self.notes.append(f"{where}: {why} ({e}): #NAME?")
+        return (lambda dr, dc: XlErr(NAME), (), r, c, (), False, None)
 
     def _fallback_entry(self, title, r, c, text, why):
         """One cell evaluated by the formulas package, fed with our values."""

@@ -3,8 +3,10 @@
 A small Pratt parser of Excel's grammar (the reference engine's own parser, in ``formulas``,
 is reached only through :mod:`rocketsheet.engine.formulas_adapter`). It reads every construct
 a workbook holds (scientific literals, whole-column and reversed ranges, sheet-qualified and
-quoted references, ``_xlfn.`` names, empty arguments, ``--x``) and marks what it does not compile (structured references, array constants, 3-D references,
-unions and intersections) as ``("unsupported", why)``, so those shapes go to the reference
+quoted references, ``_xlfn.`` names, empty arguments, ``--x``, the reference operators
+``:``, space (intersection) and ``,`` inside parentheses (union), as ``("fn", ":" | " " |
+",", operands)``) and marks what it does not compile (structured references, array
+constants, 3-D references) as ``("unsupported", why)``, so those shapes go to the reference
 engine.
 
 Tree nodes: ``("num", x)`` ``("str", s)`` ``("bool", b)`` ``("err", code)`` ``("empty",)``
@@ -23,7 +25,7 @@ from __future__ import annotations
 import functools
 import re
 
-from ..errors import FormulaError, Unsupported
+from ..errors import FormulaError, FormulaLimit, Unsupported
 from .address import COLUMN, QUOTED_SHEET, ROW, col_index, unquote_sheet
 from .functions.registry import canonical_name
 from .values import MAX_COL, MAX_ROW
@@ -176,10 +178,10 @@ class _Parser:
         if function:
             self.fdepth += 1
         if self.fdepth > MAX_FUNCTION_NESTING:
-            raise FormulaError(f"nested too deeply (more than {MAX_FUNCTION_NESTING} levels "
+            raise FormulaLimit(f"nested too deeply (more than {MAX_FUNCTION_NESTING} levels "
                                "of nested functions; Excel allows 64)")
         if self.depth > MAX_DEPTH:
-            raise FormulaError(f"nested too deeply (more than {MAX_DEPTH} levels of "
+            raise FormulaLimit(f"nested too deeply (more than {MAX_DEPTH} levels of "
                                "parentheses)")
 
     def _leave(self, function: bool):
@@ -201,8 +203,14 @@ class _Parser:
                 rhs = self.prefix(range_operand=True)
                 items[-1] = ("fn", ":", (items[-1], rhs))
                 continue
-            if t[0] == "ws" or (t[0] in ("leaf", "func") and self._after_ref(items[-1])):
-                return self._fold(items, ops)  # pragma: no cover - defensive
+            if t[0] == "op" and t[1] == " ":      # intersection: after ":", before the rest
+                self.next()
+                rhs = self.prefix(range_operand=True)
+                while self.peek()[0] == "op" and self.peek()[1] == ":":
+                    self.next()
+                    rhs = ("fn", ":", (rhs, self.prefix(range_operand=True)))
+                items[-1] = ("fn", " ", (items[-1], rhs))
+                continue
             if t[0] != "op" or t[1] not in BINARY_POWER:
                 break
             power = BINARY_POWER[t[1]]
@@ -221,10 +229,6 @@ class _Parser:
         return self._fold(items, ops)
 
     @staticmethod
-    def _after_ref(node):
-        return node[0] == "ref"
-
-    @staticmethod
     def _fold(items, ops):
         if not ops:
             return items[0]
@@ -241,8 +245,12 @@ class _Parser:
         if kind == "op" and v == "(":
             self._enter(False)
             inner = self.expression()
-            if self.peek()[0] == "op" and self.peek()[1] == ",":
-                raise Unsupported("a union of references")
+            if self.peek()[0] == "op" and self.peek()[1] == ",":      # (A1:B2,C3): a union
+                parts = [inner]
+                while self.peek()[0] == "op" and self.peek()[1] == ",":
+                    self.next()
+                    parts.append(self.expression())
+                inner = ("fn", ",", tuple(parts))
             self.expect(")")
             self._leave(False)
             return inner
@@ -291,6 +299,33 @@ class _Parser:
         return ("fn", canonical_name(name), tuple(args))
 
 
+def _ends_operand(t) -> bool:
+    return t[0] in ("leaf", "unsupported") or (t[0] == "op" and t[1] == ")")
+
+
+def _starts_operand(t) -> bool:
+    return t[0] in ("leaf", "func", "unsupported") or (t[0] == "op" and t[1] == "(")
+
+
+def _intersections(toks) -> list:
+    """The tokens without whitespace, except Excel's intersection operator: a space between
+    the end of one operand (a reference, a name, a closing parenthesis) and the start of the
+    next (a reference, a function, an opening parenthesis), as in ``SUM(B2:E5 C3:D4)`` and
+    ``COLUMNS((G15:H16) H14:H23)``; it becomes the operator token ``" "``."""
+    out = []
+    pending = False
+    for t in toks:
+        if t[0] == "ws":
+            pending = bool(out)
+            continue
+        if pending and _ends_operand(out[-1]) and _starts_operand(t) and (
+                out[-1][0] != "op" or t[0] != "func"):
+            out.append(("op", " ", None))
+        pending = False
+        out.append(t)
+    return out
+
+
 def _strings_removed(text: str) -> str:
     return re.sub(r'"(?:[^"]|"")*"', '""', text)
 
@@ -301,30 +336,19 @@ def parse(formula: str):
     past Excel's limits; a construct the fast engine does not compile is a node
     ``("unsupported", why)`` (the whole tree, when it is the parser that cannot go on)."""
     if len(formula) > MAX_FORMULA_CHARS:
-        raise FormulaError(f"longer than Excel allows ({len(formula)} > {MAX_FORMULA_CHARS} "
+        raise FormulaLimit(f"longer than Excel allows ({len(formula)} > {MAX_FORMULA_CHARS} "
                            "characters)")
     text = formula[1:] if formula.startswith("=") else formula
     bare = _strings_removed(text)
     if "|" in bare:
         return ("outside", "DDE " + text[:80])         # =App|Topic!Item: a DDE link
-    toks = tokens(text)
-    # whitespace matters only between two references (Excel's intersection operator)
-    cleaned = []
-    for i, t in enumerate(toks):
-        if t[0] == "ws":
-            prev = next((x for x in reversed(toks[:i]) if x[0] != "ws"), None)
-            nxt = next((x for x in toks[i + 1:] if x[0] != "ws"), None)
-            if prev and nxt and prev[0] == "leaf" and nxt[0] in ("leaf", "func"):
-                return ("unsupported", "an intersection of references")
-            continue
-        cleaned.append(t)
-    p = _Parser(cleaned)
+    p = _Parser(_intersections(tokens(text)))
     try:
         tree = p.expression()
     except Unsupported as e:
         return ("unsupported", str(e))
     except RecursionError:
-        raise FormulaError("nested too deeply") from None
+        raise FormulaLimit("nested too deeply") from None
     if p.peek()[0] != "end":
         t = p.peek()
         if t[0] == "op" and t[1] == ",":
