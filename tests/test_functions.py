@@ -474,8 +474,8 @@ def test_every_required_function_is_in_the_registry_with_its_category():
             assert spec is not None, spelled
         assert spec.category in ("math", "statistics", "logic", "lookup", "text",
                                  "information"), name
-        assert all(k in ("number", "text", "logical", "value", "any", "ref", "array",
-                         "numbers", "numbers_a", "logicals") for k in spec.kinds), name
+        assert all(k in ("number", "text", "logical", "value", "criterion", "any", "ref",
+                         "array", "numbers", "numbers_a", "logicals") for k in spec.kinds), name
 
 
 def test_outside_functions_are_errors_never_run():

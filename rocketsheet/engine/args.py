@@ -9,6 +9,9 @@ reference, an array), and the closure :func:`caller` makes coerces it by the rul
     one value, coerced; an error value is returned before the body runs;
 ``value``
     one value as it is (a one-cell reference is its value); an error is returned;
+``criterion``
+    one value as ``value`` evaluates it (a range meets the formula's row or column), its
+    error value included (COUNTIF's criterion: an error matches the cells holding it);
 ``any``
     one value as it is, errors included (ISERROR, ISNUMBER, N, TYPE); a one-cell reference
     is its value, a larger one #VALUE! (no intersection with the formula's row);
@@ -36,10 +39,11 @@ from .values import VALUE, Array, Range, XlErr, scalar, text_to_number, to_bool,
 #: Kinds of one value each, and the kinds that turn arguments into a list.
 SCALAR_KINDS = ("number", "text", "logical", "value")
 LIST_KINDS = ("numbers", "numbers_a", "logicals")
-KINDS = SCALAR_KINDS + ("any", "ref", "array") + LIST_KINDS
+KINDS = SCALAR_KINDS + ("criterion", "any", "ref", "array") + LIST_KINDS
 
 #: How the compiler evaluates an argument of each kind.
 MODE = {"number": "value", "text": "value", "logical": "value", "value": "value",
+        "criterion": "value",
         "any": "ref", "ref": "ref", "array": "array", "numbers": "ref", "numbers_a": "ref",
         "logicals": "ref"}
 
@@ -71,6 +75,7 @@ def _c_raw(v):
 
 
 COERCE = {"number": _c_number, "text": _c_text, "logical": _c_logical, "value": _value,
+          "criterion": _value,
           "any": _value, "ref": _c_raw, "array": _c_raw, "numbers": _c_raw,
           "numbers_a": _c_raw, "logicals": _c_raw}
 #: The kinds whose error value is the function's result before the body runs.

@@ -14,7 +14,8 @@ in ``Compiler.outside`` for the report. A construct not compiled here raises
 
 from __future__ import annotations
 
-from ..errors import Unsupported
+from ..errors import EvaluationError, Unsupported
+from .address import cell_name
 from .args import LIST_KINDS, MODE, SCALAR_KINDS, caller, elementwise_one
 from .functions.library import find
 from .functions.registry import OUTSIDE, Context
@@ -22,7 +23,7 @@ from .functions.text import supported_format
 from .fuse import fused
 from .operators import BINARY, FAST, UNARY, elementwise
 from .schedule import _MISSING     # absent, or being computed: ask the book
-from .values import NAME, NULL, REF, VALUE, Array, Range, XlErr, scalar, to_bool
+from .values import MAX_CELLS, NAME, NULL, REF, VALUE, Array, Range, XlErr, scalar, to_bool
 
 
 def range_at(r1, c1, r2, c2, absolute, dr, dc):
@@ -60,6 +61,7 @@ class Compiler:
         self.names = names
         self.outside: list = []
         self.volatile = False
+        self.name_work = 0          # names compiled, over every shape of the book
 
     def compile(self, tree, sheet: str, row: int, col: int):
         """The closure of ``tree`` for the cell (sheet, row, col), and its references as
@@ -68,6 +70,7 @@ class Compiler:
         self.refs = []
         self.volatile = False
         self._names_seen = []
+        self._names_done = {}
         fn = self.node(tree, "value")
         if self.fuse:
             fn = fused(self, tree, fn) or fn
@@ -167,17 +170,43 @@ class Compiler:
         return g
 
     def name(self, n, mode):
+        """A defined name's tree, compiled once per shape and mode (a name used twice in its
+        own definition would otherwise be compiled 2**depth times), its value kept for the
+        last cell it was evaluated for (likewise evaluated). A name that reaches itself is a
+        circular reference, reported as a cell cycle is."""
         _, name, qualifier = n
-        if (name, qualifier) in self._names_seen:          # a name defined by itself
-            return lambda dr, dc: XlErr(NAME)
+        key = (name, qualifier, mode)
+        done = self._names_done.get(key)
+        if done is not None:
+            return done
+        if any(seen[:2] == (name, qualifier) for seen in self._names_seen):
+            chain = [seen[0] for seen in self._names_seen] + [name]
+            raise EvaluationError(f"circular reference: the defined name {name} refers to "
+                                  f"itself ({' -> '.join(chain[chain.index(name):])}), used "
+                                  f"in {cell_name(self.sheet, self.row, self.col)}")
         tree = self.names(name, qualifier or self.sheet)
         if tree is None:
             return lambda dr, dc: XlErr(NAME)
-        self._names_seen.append((name, qualifier))
+        self.name_work += 1
+        if self.name_work > MAX_CELLS:
+            raise EvaluationError(f"too large: its defined names are compiled into its "
+                                  f"formulas more than {MAX_CELLS:,} times (the cell budget)")
+        self._names_seen.append(key)
         try:
-            return self.node(tree, mode)
+            f = self.node(tree, mode)
         finally:
             self._names_seen.pop()
+        last = [None, None]
+
+        def value_once(dr, dc):
+            k = (dr, dc)
+            if last[0] == k:
+                return last[1]
+            v = f(dr, dc)
+            last[0], last[1] = k, v
+            return v
+        self._names_done[key] = value_once
+        return value_once
 
     # -- operators -----------------------------------------------------------------------
 

@@ -47,6 +47,20 @@ class Book:
             cols = self._col_index[sheet] = {c: sorted(set(rs)) for c, rs in found.items()}
         return cols
 
+    def extent(self) -> tuple:
+        """(last row, last column) holding a value or a formula on any sheet."""
+        got = self.__dict__.get("_extent")
+        if got is None:
+            rows = cols = 0
+            for cells in list(self.constants.values()) + list(self.formulas.values()):
+                for r, c in cells:
+                    if r > rows:
+                        rows = r
+                    if c > cols:
+                        cols = c
+            got = self._extent = (rows, cols)
+        return got
+
     def has_sheet(self, name: str) -> bool:
         return name.upper() in self._canon
 

@@ -54,6 +54,10 @@ DIV0, VALUE, NUM, NA, REF, NAME, NULL = ("#DIV/0!", "#VALUE!", "#NUM!", "#N/A", 
 #: 16 384 columns.
 MAX_TEXT_CHARS = 32_767
 MAX_ROW, MAX_COL = 1_048_576, 16_384
+#: The cells one workbook may hold (the reader's budget), and the same budget for the work the
+#: engine does on them that the cells alone do not bound: the defined names compiled into
+#: the workbook's formula shapes.
+MAX_CELLS = 2_000_000
 
 #: 2**-48, the relative tolerance of LibreOffice's rtl::math::approxEqual (Excel: 15 digits).
 EXCEL_EQ_TOL = 1.0 / (16777216.0 * 16777216.0)
@@ -141,10 +145,18 @@ class Range:
         return (self.r2 - self.r1 + 1) * (self.c2 - self.c1 + 1)
 
     def rows(self):
-        """Every value as a list of rows (blanks as None). Only for small ranges."""
+        """Every value as a list of rows (blanks as None), at most as many rows and columns
+        as the book uses (``book.extent``): the rows and columns cut off are past every
+        populated cell, all blank, so a whole column in an array (SUMPRODUCT(A:A,B:B)) costs
+        what the used rows cost, and two ranges of one shape keep one shape."""
         nr, nc = self.shape
+        extent = getattr(self.book, "extent", None)
+        if extent is not None and (nr > 4096 or nc > 256):
+            last_row, last_col = extent()
+            nr, nc = min(nr, max(last_row, 1)), min(nc, max(last_col, 1))
         grid = [[None] * nc for _ in range(nr)]
-        for r, c, v in self.cells():
+        for r, c, v in self.book.populated(self.sheet, self.r1, self.c1,
+                                           self.r1 + nr - 1, self.c1 + nc - 1):
             grid[r - self.r1][c - self.c1] = v
         return grid
 

@@ -12,6 +12,7 @@ import stat
 import zipfile
 from pathlib import Path
 
+from ..engine.values import MAX_CELLS
 from ..errors import UnreadableWorkbook
 
 #: Limits, generous for real coursework (a dt = 0.001 key is about 4 MB unpacked).
@@ -19,7 +20,6 @@ MAX_FILE_BYTES = 50 * 1024 * 1024
 MAX_ZIP_ENTRIES = 2_000
 MAX_UNCOMPRESSED_BYTES = 300 * 1024 * 1024
 MAX_COMPRESSION_RATIO = 200          # per entry, for entries over 1 MB uncompressed
-MAX_CELLS = 2_000_000
 
 OLE_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"   # legacy .xls, and encrypted OOXML
 

@@ -177,6 +177,11 @@ def sumproduct(*arrays):
             grids.append([[a]])
     shape = (len(grids[0]), len(grids[0][0]))
     if any((len(g), len(g[0])) != shape for g in grids):
+        for g in grids:                # Excel names an error before the sizes' #VALUE!
+            for row in g:
+                for v in row:
+                    if type(v) is XlErr:
+                        return v
         return XlErr(VALUE)
     terms = []
     for i in range(shape[0]):
@@ -191,7 +196,7 @@ def sumproduct(*arrays):
     return finite(fsum(terms))
 
 
-@function("SUMIF", "ref", "value", "ref", category=CAT)
+@function("SUMIF", "ref", "criterion", "ref", category=CAT)
 def sumif(rng, criterion, sum_range=None):
     xs = criteria_numbers(rng, criterion, sum_range)
     return xs if type(xs) is XlErr else finite(fsum(xs))

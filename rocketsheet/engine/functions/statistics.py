@@ -6,7 +6,7 @@ import math
 
 from ..args import numbers
 from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, fsum, mean, text_to_number
-from .criteria import criteria_numbers, criteria_values
+from .criteria import criteria_count, criteria_numbers
 from .registry import function
 
 CAT = "statistics"
@@ -45,13 +45,12 @@ def countblank(rng):
     return float(rng.size - filled)
 
 
-@function("COUNTIF", "ref", "value", category=CAT)
+@function("COUNTIF", "ref", "criterion", category=CAT)
 def countif(rng, criterion):
-    vs = criteria_values(rng, criterion)
-    return vs if type(vs) is XlErr else float(len(vs))
+    return criteria_count(rng, criterion)
 
 
-@function("AVERAGEIF", "ref", "value", "ref", category=CAT)
+@function("AVERAGEIF", "ref", "criterion", "ref", category=CAT)
 def averageif(rng, criterion, average_range=None):
     xs = criteria_numbers(rng, criterion, average_range)
     return xs if type(xs) is XlErr else mean(xs)
@@ -147,7 +146,7 @@ def forecast(x, known_y, known_x):
         return XlErr(NA)
     pairs = []
     for a, b in zip(xs, ys):
-        for v in (a, b):
+        for v in (b, a):               # known_y's error first, as Excel
             if type(v) is XlErr:
                 return v
         if type(a) in (int, float) and type(b) in (int, float):

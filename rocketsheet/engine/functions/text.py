@@ -1,4 +1,4 @@
-"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT.
+"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND.
 
 Every text result is held to Excel's 32 767 characters (#VALUE! beyond)."""
 
@@ -8,6 +8,7 @@ import re
 from decimal import ROUND_HALF_UP, Decimal
 
 from ..values import VALUE, Range, XlErr, number_text, text_result, text_to_number, to_text
+from .criteria import Wildcard
 from .registry import function
 
 CAT = "text"
@@ -188,3 +189,32 @@ def text(v, fmt):
     if fmt == "@":
         return number_text(v)
     return format_number(v, fmt)
+
+
+def _start(within: str, start: float):
+    """SEARCH's and FIND's start_num as an index, or None past the text (#VALUE!, as
+    Microsoft's SEARCH page says for a start_num above the length of within_text)."""
+    if start < 1 or start > max(len(within), 1):
+        return None
+    return int(start) - 1
+
+
+@function("SEARCH", "text", "text", "number", category=CAT)
+def search(find, within, start=1.0):
+    """Case-insensitive, with wildcards, matched by criteria.Wildcard (no backtracking)."""
+    i = _start(within, start)
+    if i is None:
+        return XlErr(VALUE)
+    if find == "":
+        return float(i + 1)
+    j = Wildcard(find).search(within, i)
+    return XlErr(VALUE) if j < 0 else float(j + 1)
+
+
+@function("FIND", "text", "text", "number", category=CAT)
+def find(find_text, within, start=1.0):
+    i = _start(within, start)
+    if i is None:
+        return XlErr(VALUE)
+    j = within.find(find_text, i)
+    return XlErr(VALUE) if j < 0 else float(j + 1)

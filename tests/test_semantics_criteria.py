@@ -1,0 +1,46 @@
+"""COUNTIF, SUMIF and AVERAGEIF criteria against Excel's answers: an error value as the
+criterion (it matches the cells holding that error), a logical compared with <= or >=
+(logicals only), and blank criteria over whole columns and sheets (counted, never listed).
+
+Each expected value is the one Excel cached in the book named beside it (the formulas
+package's test.xlsx, saved by Excel), or the count the row works out."""
+
+from __future__ import annotations
+
+import pytest
+
+from rocketsheet.engine.values import XlErr
+from test_functions import check
+
+E = XlErr
+
+CRITERIA = [
+    # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!AA24
+    ("COUNTIF(J24:K24,J24)", {"J24": "#VALUE!", "K24": "#N/A"}, 1.0),
+    # formulas-1.2.3/test/test_files/test.xlsx!MATH & TRIG!AA72
+    ("SUMIF(J72:K72,J72,L72:M72)", {"J72": "#VALUE!", "K72": "#N/A", "L72": "#DIV/0!",
+                                    "M72": "#NAME?"}, E("#DIV/0!")),
+    # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!AB6
+    ("AVERAGEIF(K6:L6,K6,M6:N6)", {"K6": "#N/A", "L6": "#DIV/0!", "M6": "#NAME?",
+                                   "N6": "#NULL!"}, E("#NAME?")),
+    # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!X24
+    ('COUNTIF(H24:I24,"<=TRUE")', {"H24": "29/02/1900", "I24": True}, 1.0),
+    # formulas-1.2.3/test/test_files/test.xlsx!MATH & TRIG!X72
+    ('SUMIF(H72:I72,"<=TRUE",E72:F72)', {"H72": "ciao", "I72": True, "E72": 10.0,
+                                         "F72": -1.0}, -1.0),
+    # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!X6
+    ('AVERAGEIF(H6:I6,"<=TRUE",E6:F6)', {"H6": "ciao", "I6": True, "E6": 10.0, "F6": -1.0},
+     -1.0),
+    # FALSE < TRUE: one of the two logicals is above FALSE, neither above TRUE
+    ('COUNTIF(A1:A3,">FALSE")', {"A1": True, "A2": False, "A3": 1}, 1.0),
+    ('COUNTIF(A1:A3,">TRUE")', {"A1": True, "A2": False, "A3": 1}, 0.0),
+    # blanks: 1 048 576 rows of column A less the 3 populated; the sum over B's blanks
+    ('COUNTIF(A:A,"")', {"A1": 1, "A2": "x", "A5": 2}, 1_048_576.0 - 3),
+    ('SUMIF(A:A,"",B:B)', {"A1": 1, "B1": 10, "B2": 20, "B3": 30}, 50.0),
+    ('COUNTIF(A1:C3,"=")', {"A1": 1, "B2": ""}, 8.0),        # "" text matches a blank
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected", CRITERIA)
+def test_criteria(formula, cells, expected):
+    check(formula, cells, expected)
