@@ -25,6 +25,8 @@ from __future__ import annotations
 import math
 import re
 
+from .dates import date_text
+
 
 class XlErr:
     """An Excel error value (#DIV/0!, #VALUE!, ...), with the cell it started in."""
@@ -213,10 +215,12 @@ _NUMBER_TEXT = re.compile(
 
 def text_to_number(s: str):
     """The number a text stands for, or #VALUE!: ``"1.5"``, ``" 2e3 "``, ``"50%"`` (0.5),
-    ``"1,000"``, ``"$5"``, ``"-.5"``; never ``"inf"``, ``"nan"``, ``"1_000"`` or ``""``."""
+    ``"1,000"``, ``"$5"``, ``"-.5"``, a date or time (its serial, :mod:`.dates`); never
+    ``"inf"``, ``"nan"``, ``"1_000"`` or ``""``."""
     m = _NUMBER_TEXT.match(s)
     if m is None:
-        return XlErr(VALUE)
+        x = date_text(s) if len(s) < 64 else None
+        return XlErr(VALUE) if x is None else x
     sign, _, digits, exp, pct = m.groups()
     digits = digits.replace(",", "")
     if digits in ("", "."):
