@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import information, logic, lookup, math, statistics, text  # noqa: F401  (they register)
+from . import engineering, information, logic, lookup, math, statistics, text  # noqa: F401
 from .registry import REGISTRY, Function, canonical_name
 
 

@@ -26,6 +26,8 @@ def index(rng, row=None, col=None):
     j = 0 if col is None else int(col)
     if i < 0 or j < 0:
         return XlErr(VALUE)
+    if col is None and nr > 1 and nc > 1:      # a 2-D range needs its column number
+        return XlErr(REF)
     if col is None and nr == 1 and nc > 1:        # INDEX(row range, n): the n-th column
         i, j = 1, i
     if i == 0 and j == 0 and nr == nc == 1:
@@ -142,6 +144,10 @@ def lookup(value, lookup_vector, result_vector=None):
         else:
             keys = Range(r.book, r.sheet, r.r1, r.c1, r.r2, r.c1).vector()
             result = Range(r.book, r.sheet, r.r1, r.c2, r.r2, r.c2).vector()
+        if result_vector is not None:        # the vector form over the first column
+            result = _vector(result_vector)
+            if result is None:
+                return XlErr(NA)
     else:
         result = keys if result_vector is None else _vector(result_vector)
         if result is None:
