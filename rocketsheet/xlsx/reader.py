@@ -14,7 +14,7 @@ from pathlib import Path
 from ..engine.address import parse_range
 from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
-from .sheet import SheetData, _local, _parse_sheet_xml, _translator, parse_sheet
+from .sheet import SheetData, _local, decode_escapes, _parse_sheet_xml, _translator, parse_sheet
 from .split import read_sheets
 from .xmlparser import ExpatError, parse_file
 
@@ -158,7 +158,7 @@ def _read_ooxml(path: Path, names: set):
             def s_end(tag):
                 t = _local(tag)
                 if t == "si":
-                    shared.append("".join(cur["buf"]))
+                    shared.append(decode_escapes("".join(cur["buf"])))
                     cur["in_si"] = False
                 elif t in ("rPh", "phoneticPr"):
                     cur["skip"] -= 1

@@ -192,7 +192,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
                         max_col = c
                     continue
             value = _value(kind or "n", v, shared)
-            if value is None or value == "":
+            if value is None:
                 continue
             constants[key] = value
             if r > max_row:
@@ -248,7 +248,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
                     max_col = c
                 continue
         value = _value(kind, v, shared)
-        if value is None or value == "":
+        if value is None:
             continue
         constants[(r, c)] = value
         if r > max_row:
@@ -363,13 +363,25 @@ def _parse_sheet_xml(raw: bytes, title, shared, total, path, Translator) -> Shee
     return sd
 
 
+_RX_ESCAPE = re.compile(r"_x([0-9A-Fa-f]{4})_")
+
+
+def decode_escapes(text: str) -> str:
+    """ECMA-376's escapes in cell text (Part 1, 22.9.2.19 ST_Xstring): ``_xHHHH_`` is the
+    character U+HHHH (how Excel stores control characters), ``_x005F_`` a literal ``_``, so
+    ``_x005F_x0001_`` is the seven characters ``_x0001_``."""
+    if "_x" not in text:
+        return text
+    return _RX_ESCAPE.sub(lambda m: chr(int(m.group(1), 16)), text)
+
+
 def _value(kind: str, v: str | None, shared: list):
     if v is None or (v == "" and kind not in ("str", "inlineStr", "s")):
         return None
     if kind == "s":
         return shared[int(v)]
     if kind in ("str", "inlineStr"):
-        return v
+        return decode_escapes(v)
     if kind == "b":
         return v.strip() in ("1", "true")
     if kind == "e":
@@ -412,7 +424,7 @@ def _store(sd: SheetData, st: dict, shared: list, masters: dict, Translator) -> 
             sd.cached[key] = cached
     if not is_formula:
         v = _value(st["t"], st["v"], shared)
-        if v is None or v == "":
+        if v is None:
             return
         sd.constants[key] = v
     sd.max_row = max(sd.max_row, r)
