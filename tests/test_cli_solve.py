@@ -90,9 +90,11 @@ def test_solve_preset_applies_to_every_method(tmp_path):
 
 def test_solve_bad_options_exit_2(tmp_path):
     for args, msg in [
-        (("--dt", "0"), "Error: --dt = 0 s: it must be > 0"),
-        (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be > 0"),
-        (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be > 0"),
+        (("--dt", "0"), "Error: --dt = 0 s: it must be >= 0.0001 and <= 1"),
+        (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be >= 1e-09 and "
+                                 "<= 1000"),
+        (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be >= 1e-09 and "
+                                      "<= 100"),
         (("--dt", "0.05", "--burn-time", "0.01"), "Error: --dt = 0.05 s is longer than "
                                                     "--burn-time = 0.01 s"),
         (("--burn-time", "-1"), "Error: --burn-time must be > 0 s, not -1"),

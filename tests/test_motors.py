@@ -77,7 +77,7 @@ BAD = [
     ("D12 24 70 0 0.02 0.04 Estes\n", "no thrust points"),
     ("D12 24 70 0 0.02 0.04 Estes\n0.1 5\n0.05 0\n", ":3: time 0.05 s does not increase"),
     ("D12 24 70 0 0.02 0.04 Estes\n0.1 5 7\n", ":2: expected 'time thrust'"),
-    ("D12 24 70 0 0.02 0.04 Estes\n0.1 -5\n0.2 0\n", ":2: time and thrust must be >= 0"),
+    ("D12 24 70 0 0.02 0.04 Estes\n0.1 -5\n0.2 0\n", ":2: the time must be from 0 to 1000 s and the thrust from 0 to 1e+07 N"),
     ("D12 24 70 0 0.02 0.04 Estes\n0.1 nan\n", ":2: the thrust (N) must be a finite number"),
     ("D12 24 70 0 0.02 0.04 Estes\n0.1 5\n0.2 3\n", "must end at 0 N"),
     ("D12 24 70 0 0.02 0.04 Estes\n0.1 5\n0.2 0\nE9 24 70 0 0.02 0.04 Estes\n",

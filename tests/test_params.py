@@ -14,12 +14,14 @@ from rocketsheet.xlsx.textfile import read_text
 
 
 @pytest.mark.parametrize("changes, message", [
-    ({"rest_mass_kg": 0.0}, "rest_mass_kg = 0 kg: it must be > 0"),
-    ({"rest_mass_kg": -1.0}, "rest_mass_kg = -1 kg: it must be > 0"),
-    ({"dt_s": 0.0}, "dt_s = 0 s: it must be > 0"),
-    ({"dt_s": 2.0, "burn_time_s": 3.0}, "dt_s = 2 s: it must be <= 1"),
+    ({"rest_mass_kg": 0.0}, "rest_mass_kg = 0 kg: it must be >= 0.0001 and <= 100000"),
+    ({"rest_mass_kg": -1.0}, "rest_mass_kg = -1 kg: it must be >= 0.0001 and <= 100000"),
+    ({"dt_s": 0.0}, "dt_s = 0 s: it must be >= 0.0001 and <= 1"),
+    ({"dt_s": 2.0, "burn_time_s": 3.0}, "dt_s = 2 s: it must be >= 0.0001 and <= 1"),
+    ({"drag_coefficient": 1e308}, "drag_coefficient = 1e+308: it must be >= 1e-09 and <= 100"),
+    ({"g_mps2": 1e-300}, "g_mps2 = 1e-300 m/s^2: it must be >= 0.1 and <= 1000"),
     ({"dt_s": 0.5, "burn_time_s": 0.3, "total_impulse_ns": 3}, "dt_s = 0.5 s is longer than burn_time_s = 0.3 s"),
-    ({"burn_time_s": 0.0}, "burn_time_s = 0 s: it must be > 0"),
+    ({"burn_time_s": 0.0}, "burn_time_s = 0 s: it must be > 0 and <= 1000"),
     ({"total_impulse_ns": 1.98}, "the rocket does not leave the pad: thrust 1.2 N < weight 2.413 N"),
     ({"propellant_mass_kg": 0.3}, "propellant mass 0.3 kg is not less than the launch mass 0.246 kg"),
     ({"thrust_cutoff": "after"}, "thrust_cutoff must be one of through, before, not 'after'"),
@@ -46,8 +48,8 @@ def test_messages_name_the_option_on_the_command_line():
 def test_zero_drag_is_refused_with_the_reason(field):
     """The Fehskens-Malewicki equations divide by k = 1/2 rho Cd A: rho = 0 or Cd = 0 was a
     ZeroDivisionError traceback in solve and four #DIV/0! in a built key."""
-    with pytest.raises(InvalidInputs, match="must be > 0 .the Fehskens-Malewicki equations "
-                                            "divide by k"):
+    with pytest.raises(InvalidInputs, match="must be >= 1e-09 and <= 1000? .the "
+                                            "Fehskens-Malewicki equations divide by k"):
         Inputs(**{field: 0.0})
     Inputs(**{field: 1e-9})           # almost drag-free is fine
 

@@ -116,6 +116,10 @@ def parse_parts(text: str | list | tuple) -> tuple:
     return tuple(p for p in PART_KEYS if p in out)
 
 
+#: The largest weight a part may have, in points (NaN and infinity are no weight either).
+MAX_WEIGHT = 1e6
+
+
 def load_rubric(path: str | Path, base: Rubric | None = None) -> Rubric:
     """A weights/rubric TOML file: ``[weights]`` part weights (points), ``[parts]`` the parts
     graded (``numerical = true``, or a number: graded with that weight; 0 or false: not
@@ -134,8 +138,9 @@ def load_rubric(path: str | Path, base: Rubric | None = None) -> Rubric:
         if key not in DEFAULT_WEIGHTS:
             raise RubricError(f"weights {path}: unknown category {k!r}; categories are "
                               f"{', '.join(DEFAULT_WEIGHTS)}")
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or v < 0:
-            raise RubricError(f"weights {path}: {k} must be a number >= 0")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= MAX_WEIGHT:
+            raise RubricError(f"weights {path}: {k} = {v!r}: it must be a number from 0 to "
+                              f"{MAX_WEIGHT:g}")
         weights[key] = float(v)
     parts = base.parts
     if "parts" in data:
@@ -151,13 +156,13 @@ def load_rubric(path: str | Path, base: Rubric | None = None) -> Rubric:
             if isinstance(v, bool):
                 if v:
                     chosen.append(key)
-            elif isinstance(v, (int, float)) and v >= 0:
+            elif isinstance(v, (int, float)) and 0 <= v <= MAX_WEIGHT:
                 if v > 0:
                     chosen.append(key)
                     weights[key] = float(v)
             else:
-                raise RubricError(f"weights {path}: parts.{k} must be true, false or a "
-                                  "number >= 0")
+                raise RubricError(f"weights {path}: parts.{k} = {v!r}: it must be true, false "
+                                  f"or a number from 0 to {MAX_WEIGHT:g}")
         if not chosen:
             raise RubricError(f"weights {path}: [parts] grades no part")
         parts = tuple(p for p in PART_KEYS if p in chosen)

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import NoSolution
+from ..errors import InvalidInputs, MotorFileError, NoSolution
 from .motors import Motor
 from .params import Inputs
 from .solver import rows_to_apogee
@@ -40,11 +40,15 @@ from .units import FT_PER_M
 
 
 def motor_inputs(p: Inputs, motor: Motor) -> Inputs:
-    """``p`` with the motor's name, total impulse, burn time, propellant and motor mass."""
-    return p.replace(engine_name=motor.name, total_impulse_ns=motor.total_impulse_ns,
-                     burn_time_s=motor.burn_time_s,
-                     propellant_mass_kg=motor.propellant_mass_kg,
-                     engine_mass_kg=motor.total_mass_kg)
+    """``p`` with the motor's name, total impulse, burn time, propellant and motor mass (a
+    MotorFileError naming the motor's file when they leave the inputs' physical range)."""
+    try:
+        return p.replace(engine_name=motor.name, total_impulse_ns=motor.total_impulse_ns,
+                         burn_time_s=motor.burn_time_s,
+                         propellant_mass_kg=motor.propellant_mass_kg,
+                         engine_mass_kg=motor.total_mass_kg)
+    except InvalidInputs as e:
+        raise MotorFileError(f"{motor.source}: {e}") from None
 
 
 @dataclass(frozen=True)

@@ -122,6 +122,11 @@ class Motor:
                 f"{self.propellant_mass_kg * 1000:g} g ({len(self.time_s)} points)")
 
 
+#: The physical range of a thrust curve's points: no motor burns longer or pushes harder, or
+#: burns shorter (the methods divide by the burn time).
+MAX_TIME_S, MAX_THRUST_N, MIN_BURN_S = 1000.0, 1e7, 1e-3
+
+
 def _number(text: str, where: str, what: str) -> float:
     try:
         v = float(text)
@@ -170,8 +175,9 @@ def parse_eng(text: str, source: str = "<text>") -> Motor:
             raise MotorFileError(f"{where}: expected 'time thrust', found {len(words)} fields")
         t = _number(words[0], where, "the time (s)")
         f = _number(words[1], where, "the thrust (N)")
-        if t < 0 or f < 0:
-            raise MotorFileError(f"{where}: time and thrust must be >= 0")
+        if not (0 <= t <= MAX_TIME_S and 0 <= f <= MAX_THRUST_N):
+            raise MotorFileError(f"{where}: the time must be from 0 to {MAX_TIME_S:g} s and "
+                                 f"the thrust from 0 to {MAX_THRUST_N:g} N (the physical range)")
         if times and t <= times[-1]:
             raise MotorFileError(f"{where}: time {t:g} s does not increase "
                                  f"(previous {times[-1]:g} s)")
@@ -194,6 +200,9 @@ def parse_eng(text: str, source: str = "<text>") -> Motor:
         thrusts.insert(0, 0.0)
     if len(times) < 3 or max(thrusts) <= 0:
         raise MotorFileError(f"{source}: the curve has no thrust")
+    if times[-1] < MIN_BURN_S:
+        raise MotorFileError(f"{source}: the curve lasts {times[-1]:g} s; a burn lasts at least "
+                             f"{MIN_BURN_S:g} s (the physical range)")
     return Motor(header[0], diameter, length, header[3], propellant, total, header[6],
                  tuple(times), tuple(thrusts), tuple(comments), source)
 

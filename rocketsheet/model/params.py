@@ -14,11 +14,17 @@ from typing import Any
 from ..errors import InvalidInputs
 
 THRUST_CUTOFFS = ("through", "before")
+#: Thrust over weight at lift-off above this is no rocket's (an Estes D12 on a Big Dog: 4.3;
+#: a fast high-power flight: tens), and the explicit sheet methods diverge.
+MAX_THRUST_TO_WEIGHT = 100.0
 
 
 def _input(default: Any, unit: str, doc: str, cli: str, *, minimum: float | None = None,
            maximum: float | None = None, strict: bool = True) -> Any:
-    """A field with its unit, help text and CLI option name kept as metadata."""
+    """A field with its unit, help text and CLI option name kept as metadata, and its
+    physical range: from ``minimum`` (excluded when ``strict``) to ``maximum``, wide enough
+    for any model or high-power rocket and narrow enough that no method overflows or runs
+    without end (a drag coefficient of 1e308, a time step of 1e-9 s, g of 1e-300)."""
     return field(default=default, metadata={
         "unit": unit, "doc": doc, "cli": cli, "minimum": minimum, "maximum": maximum,
         "strict": strict})
@@ -33,36 +39,41 @@ class Inputs:
     """
 
     engine_name: str = _input("D12-5", "", "engine designation", "engine-name")
-    total_impulse_ns: float = _input(17.0, "N*s", "total impulse I", "total-impulse", minimum=0)
-    burn_time_s: float = _input(1.65, "s", "thrust duration (burn time) Bt", "burn-time", minimum=0)
+    total_impulse_ns: float = _input(17.0, "N*s", "total impulse I", "total-impulse", minimum=0, maximum=1e6)
+    burn_time_s: float = _input(1.65, "s", "thrust duration (burn time) Bt", "burn-time", minimum=0, maximum=1000)
     delay_time_s: float = _input(5.0, "s", "ejection delay after burnout", "delay-time",
-                                 minimum=0, strict=False)
+                                 minimum=0, maximum=1000, strict=False)
     engine_mass_kg: float = _input(0.0471, "kg", "loaded engine mass (Figure 22, informative)",
-                                   "engine-mass", minimum=0, strict=False)
+                                   "engine-mass", minimum=0, maximum=1e4, strict=False)
     propellant_mass_kg: float = _input(0.021, "kg", "propellant mass mp", "propellant-mass",
-                                       minimum=0)
+                                       minimum=0, maximum=1e4)
     rocket_name: str = _input("B&D", "", "model rocket name", "rocket-name")
     rest_mass_kg: float = _input(0.235, "kg", "model mass at rest, incl. loaded engine, no payload",
-                                 "rest-mass", minimum=0)
+                                 "rest-mass", minimum=1e-4, maximum=1e5, strict=False)
     payload_mass_kg: float = _input(0.011, "kg", "payload (altimeter + wires)", "payload-mass",
-                                    minimum=0, strict=False)
-    diameter_m: float = _input(0.051, "m", "body tube diameter", "diameter", minimum=0)
+                                    minimum=0, maximum=1e5, strict=False)
+    diameter_m: float = _input(0.051, "m", "body tube diameter", "diameter", minimum=1e-4, maximum=1,
+                            strict=False)
     #: Cd and rho must be > 0: the Fehskens-Malewicki equations divide by k = 1/2 rho Cd A.
     drag_coefficient: float = _input(0.95, "1", "drag coefficient Cd", "drag-coefficient",
-                                     minimum=0)
+                                     minimum=1e-9, maximum=100, strict=False)
     air_density_kgm3: float = _input(1.22, "kg/m^3", "air density rho (at the pad)",
-                                     "air-density", minimum=0)
-    g_mps2: float = _input(9.81, "m/s^2", "acceleration of gravity g", "g", minimum=0)
+                                     "air-density", minimum=1e-9, maximum=1000,
+                                     strict=False)
+    g_mps2: float = _input(9.81, "m/s^2", "acceleration of gravity g", "g", minimum=0.1, maximum=1000,
+                          strict=False)
     drag_factor_d: float = _input(0.5, "1", "drag effect factor d of Figure 22 (0 < d <= 1)",
                                   "drag-factor", minimum=0, maximum=1)
     dt_s: float = _input(0.05, "s", "time step Delta t of the numerical sheets", "dt",
-                         minimum=0, maximum=1)
+                         minimum=1e-4, maximum=1, strict=False)
     thrust_cutoff: str = _input("through", "", "thrust on while t <= Bt ('through') or "
                                 "t < Bt ('before')", "thrust-cutoff")
     density_scale_height_m: float = _input(9500.0, "m", "scale height H of rho = rho0*exp(-y/H) "
-                                           "(Figure 31)", "scale-height", minimum=0)
+                                           "(Figure 31)", "scale-height", minimum=1, maximum=1e7,
+                                           strict=False)
     parachute_diameter_m: float = _input(0.30, "m", "parachute diameter (Figure 31, informative)",
-                                         "parachute-diameter", minimum=0, strict=False)
+                                         "parachute-diameter", minimum=0, maximum=1000,
+                                         strict=False)
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -80,11 +91,13 @@ class Inputs:
             lo, hi, strict = f.metadata["minimum"], f.metadata["maximum"], f.metadata["strict"]
             unit = f.metadata["unit"]
             shown = f"{name} = {value:g}{' ' + unit if unit not in ('', '1') else ''}"
-            if lo is not None and (value <= lo if strict else value < lo):
-                why = _WHY_POSITIVE.get(f.name, "") if lo == 0 and strict else ""
-                raise InvalidInputs(f"{shown}: it must be {'>' if strict else '>='} {lo:g}{why}")
-            if hi is not None and value > hi:
-                raise InvalidInputs(f"{shown}: it must be <= {hi:g}")
+            low = lo is not None and (value <= lo if strict else value < lo)
+            if low or (hi is not None and value > hi):
+                why = _WHY_POSITIVE.get(f.name, "") if low else ""
+                rule = (f"{'>' if strict else '>='} {lo:g}" if lo is not None else "") + \
+                    (" and " if lo is not None and hi is not None else "") + \
+                    (f"<= {hi:g}" if hi is not None else "")
+                raise InvalidInputs(f"{shown}: it must be {rule}{why}")
         if self.thrust_cutoff not in THRUST_CUTOFFS:
             raise InvalidInputs(f"{{thrust_cutoff}} must be one of {', '.join(THRUST_CUTOFFS)}, "
                                 f"not {_braces(self.thrust_cutoff)}")
@@ -98,6 +111,10 @@ class Inputs:
         if self.thrust_n <= weight_n:
             raise InvalidInputs(f"the rocket does not leave the pad: thrust {self.thrust_n:.4g} N "
                                 f"< weight {weight_n:.4g} N")
+        if self.thrust_n > MAX_THRUST_TO_WEIGHT * weight_n:
+            raise InvalidInputs(f"thrust {self.thrust_n:.4g} N is more than "
+                                f"{MAX_THRUST_TO_WEIGHT:g} times the weight {weight_n:.4g} N "
+                                "(the physical range of a rocket's thrust-to-weight ratio)")
 
     # Derived quantities, each the formula the sheets use.
     @property

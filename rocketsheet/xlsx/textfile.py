@@ -24,12 +24,13 @@ class Kind:
     error: type                  #: the RocketsheetError a refusal raises
     fallback: str | None = None  #: the encoding tried when the bytes are not UTF-8
     hint: str = ""               #: said after "is not UTF-8 text"
+    toml: bool = False           #: a TOML file: its nesting is bounded before it is parsed
 
 
 KINDS = {
     "motor": Kind("thrust-curve file", 1_000_000, MotorFileError, fallback="latin-1"),
-    "config": Kind("config", 1_000_000, PresetError),
-    "weights": Kind("weights", 1_000_000, RubricError),
+    "config": Kind("config", 1_000_000, PresetError, toml=True),
+    "weights": Kind("weights", 1_000_000, RubricError, toml=True),
     "roster": Kind("roster", 5 * 2**20, RosterError, hint=" (save it as CSV UTF-8)"),
 }
 
@@ -51,11 +52,51 @@ def read_text(path: str | Path, kind: str) -> str:
     if b"\0" in data:
         raise k.error(f"{path} is not a text file")
     try:
-        return data.decode("utf-8-sig")
+        text = data.decode("utf-8-sig")
     except UnicodeDecodeError:
         if k.fallback:
             return data.decode(k.fallback)
         raise k.error(f"{k.noun} {path} is not UTF-8 text{k.hint}") from None
+    if k.toml and toml_depth(text) > MAX_TOML_NESTING:
+        raise k.error(f"{k.noun} {path} is nested more than {MAX_TOML_NESTING} levels deep "
+                      "(arrays, inline tables or dotted table names)")
+    return text
+
+
+#: How deep the arrays, inline tables and table names of a TOML file may nest (Python's
+#: TOML parser recurses once a level: 5 000 levels were a RecursionError).
+MAX_TOML_NESTING = 32
+
+
+def toml_depth(text: str) -> int:
+    """The deepest nesting of arrays and inline tables in TOML text, or of the dots of a
+    table header, strings and comments skipped (a scan, no parse)."""
+    depth = deepest = 0
+    i, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if ch in "\"'":
+            quote = text[i:i + 3] if text[i:i + 3] in ('"""', "'''") else ch
+            j = i + len(quote)
+            while j < n and not text.startswith(quote, j):
+                j += 2 if quote[0] == '"' and text[j] == "\\" else 1
+            i = j + len(quote)
+            continue
+        if ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        if ch in "[{":
+            depth += 1
+            if ch == "[" and depth == 1:        # a table header: its dotted name's depth
+                end = text.find("]", i)
+                line = text[i:end if end >= 0 else n]
+                deepest = max(deepest, line.count(".") + 1)
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth = max(0, depth - 1)
+        i += 1
+    return deepest
 
 
 def load_motor(spec: str | Path) -> Motor:
