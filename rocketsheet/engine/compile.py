@@ -14,15 +14,16 @@ in ``Compiler.outside`` for the report. A construct not compiled here raises
 
 from __future__ import annotations
 
-from ..errors import Unsupported
-from .args import MODE, SCALAR_KINDS, caller, elementwise_one
+from ..errors import EvaluationError, Unsupported
+from .address import cell_name
+from .args import LIST_KINDS, MODE, SCALAR_KINDS, caller, elementwise_one
 from .functions.library import find
 from .functions.registry import OUTSIDE, Context
 from .functions.text import supported_format
 from .fuse import fused
 from .operators import BINARY, FAST, UNARY, elementwise
 from .schedule import _MISSING     # absent, or being computed: ask the book
-from .values import NAME, REF, VALUE, Array, Range, XlErr, scalar, to_bool
+from .values import MAX_CELLS, NAME, NULL, REF, VALUE, Array, Range, XlErr, scalar, to_bool
 
 
 def range_at(r1, c1, r2, c2, absolute, dr, dc):
@@ -62,6 +63,7 @@ class Compiler:
         self.names = names
         self.outside: list = []
         self.volatile = False
+        self.name_work = 0          # names compiled, over every shape of the book
 
     def compile(self, tree, sheet: str, row: int, col: int, mode: str = "value"):
         """The closure of ``tree`` for the cell (sheet, row, col), and its references as
@@ -72,6 +74,7 @@ class Compiler:
         self.volatile = False
         self._names_seen = []
         self._let_scopes: list = []
+        self._names_done = {}
         fn = self.node(tree, mode)
         if self.fuse and mode == "value":
             fn = fused(self, tree, fn) or fn
@@ -171,21 +174,47 @@ class Compiler:
         return g
 
     def name(self, n, mode):
+        """A defined name's tree, compiled once per shape and mode (a name used twice in its
+        own definition would otherwise be compiled 2**depth times), its value kept for the
+        last cell it was evaluated for (likewise evaluated). A name that reaches itself is a
+        circular reference, reported as a cell cycle is."""
         _, name, qualifier = n
         if qualifier is None:
             for scope in reversed(self._let_scopes):     # LET's names hide defined names
                 if name in scope:
                     return self._let_name(scope[name], mode)
-        if (name, qualifier) in self._names_seen:          # a name defined by itself
-            return lambda dr, dc: XlErr(NAME)
+        key = (name, qualifier, mode)
+        done = self._names_done.get(key)
+        if done is not None:
+            return done
+        if any(seen[:2] == (name, qualifier) for seen in self._names_seen):
+            chain = [seen[0] for seen in self._names_seen] + [name]
+            raise EvaluationError(f"circular reference: the defined name {name} refers to "
+                                  f"itself ({' -> '.join(chain[chain.index(name):])}), used "
+                                  f"in {cell_name(self.sheet, self.row, self.col)}")
         tree = self.names(name, qualifier or self.sheet)
         if tree is None:
             return lambda dr, dc: XlErr(NAME)
-        self._names_seen.append((name, qualifier))
+        self.name_work += 1
+        if self.name_work > MAX_CELLS:
+            raise EvaluationError(f"too large: its defined names are compiled into its "
+                                  f"formulas more than {MAX_CELLS:,} times (the cell budget)")
+        self._names_seen.append(key)
         try:
-            return self.node(tree, mode)
+            f = self.node(tree, mode)
         finally:
             self._names_seen.pop()
+        last = [None, None]
+
+        def value_once(dr, dc):
+            k = (dr, dc)
+            if last[0] == k:
+                return last[1]
+            v = f(dr, dc)
+            last[0], last[1] = k, v
+            return v
+        self._names_done[key] = value_once
+        return value_once
 
     # -- operators -----------------------------------------------------------------------
 
@@ -238,12 +267,17 @@ class Compiler:
             return self.anchor_array(args, mode)
         if name == "LET":
             return self.let(args, mode)
+        if name == " ":
+            return self.intersection(args, mode)
+        if name == ",":
+            raise Unsupported("a union of references outside a list of arguments")
         if name in OUTSIDE:
             self._record_outside(f"{name}() (not executed)")
             return lambda dr, dc: XlErr(REF)
         spec = find(name)
         if spec is None:
             raise Unsupported(f"function {name}()")
+        args = _spliced(spec, args)
         if not spec.accepts(len(args)):
             raise Unsupported(f"{name}() with {len(args)} arguments")
         if spec.volatile:
@@ -390,3 +424,59 @@ class Compiler:
             v = slot[0]
             return scalar(v, r0 + dr, c0 + dc) if type(v) is Range or type(v) is Array else v
         return g
+
+    def intersection(self, args, mode):
+        """``A1:C3 B2:D4``: the cells both references hold (#NULL! when none), each operand a
+        reference (a union among them was distributed by :func:`_spliced`)."""
+        a, b = self.node(args[0], "ref"), self.node(args[1], "ref")
+
+        def f(dr, dc):
+            x, y = a(dr, dc), b(dr, dc)
+            for v in (x, y):
+                if type(v) is XlErr:
+                    return v
+            if type(x) is not Range or type(y) is not Range or x.sheet != y.sheet:
+                return XlErr(VALUE)
+            r1, c1, r2, c2 = max(x.r1, y.r1), max(x.c1, y.c1), min(x.r2, y.r2), min(x.c2, y.c2)
+            if r1 > r2 or c1 > c2:
+                return XlErr(NULL)
+            return Range(x.book, x.sheet, r1, c1, r2, c2)
+        return self._scalarised(f) if mode == "value" else f
+
+
+def _union_parts(n):
+    """The references of a union node, the intersections with a union distributed:
+    ``A1:B2 (C1,D2)`` is ``(A1:B2 C1, A1:B2 D2)``; None when ``n`` holds no union."""
+    if n[0] != "fn":
+        return None
+    if n[1] == ",":
+        out = []
+        for part in n[2]:
+            out.extend(_union_parts(part) or [part])
+        return out
+    if n[1] == " ":
+        left, right = (_union_parts(x) for x in n[2])
+        if left is None and right is None:
+            return None
+        return [("fn", " ", (x, y)) for x in left or [n[2][0]] for y in right or [n[2][1]]]
+    return None
+
+
+def _spliced(spec, args):
+    """The arguments with each union of references spread into its parts where the function
+    takes a list of all its remaining arguments (SUM((A1:B2,C3)) is SUM(A1:B2,C3)); a union
+    anywhere else is not compiled."""
+    if not any(a[0] == "fn" and a[1] in (",", " ") for a in args):
+        return args
+    tail = len(spec.kinds) - 1 if (spec.max_args is None and spec.kinds and
+                                   spec.kinds[-1] in LIST_KINDS) else None
+    out = []
+    for i, a in enumerate(args):
+        parts = _union_parts(a)
+        if parts is None:
+            out.append(a)
+        elif tail is None or i < tail:
+            raise Unsupported("a union of references")
+        else:
+            out.extend(parts)
+    return tuple(out)

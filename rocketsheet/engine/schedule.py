@@ -56,6 +56,20 @@ class Book:
         self._spilled.setdefault(sheet, set()).update(keys)
         self._col_index.pop(sheet, None)
 
+    def extent(self) -> tuple:
+        """(last row, last column) holding a value or a formula on any sheet."""
+        got = self.__dict__.get("_extent")
+        if got is None:
+            rows = cols = 0
+            for cells in list(self.constants.values()) + list(self.formulas.values()):
+                for r, c in cells:
+                    if r > rows:
+                        rows = r
+                    if c > cols:
+                        cols = c
+            got = self._extent = (rows, cols)
+        return got
+
     def has_sheet(self, name: str) -> bool:
         return name.upper() in self._canon
 
