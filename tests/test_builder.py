@@ -158,8 +158,8 @@ def test_names_validation_and_properties(key_path):
     assert "answer key" in wb.properties.title
     ws = wb["Numerical"]
     rules = {str(dv.sqref): dv.formula1 for dv in ws.data_validations.dataValidation}
-    assert rules["B18"] == "AND(ISNUMBER(B18),B18>0,B18<=1)"     # dt in (0, 1]
-    assert rules["B6"] == "AND(ISNUMBER(B6),B6>0)"              # mass > 0
+    assert rules["B18"] == "AND(ISNUMBER(B18),B18>=0.0001,B18<=1)"  # dt in [1e-4, 1] s, the solver's range
+    assert rules["B6"] == "AND(ISNUMBER(B6),B6>=0.0001,B6<=100000)"  # mass in [0.1 g, 100 t]
     assert ws.freeze_panes == f"A{layout.NUMERICAL_TABLE.first_row}"
     assert not ws.sheet_properties.pageSetUpPr.fitToPage and ws.page_setup.scale >= 90
     assert len(ws._charts) == 2
@@ -271,12 +271,12 @@ def test_build_default_output_from_any_folder(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("args, message", [
-    (("--dt", "-1"), "Error: --dt = -1 s: it must be > 0"),
+    (("--dt", "-1"), "Error: --dt = -1 s: it must be >= 0.0001 and <= 1"),
     (("--burn-time", "0.01"), "Error: --dt = 0.05 s is longer than --burn-time = 0.01 s"),
-    (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be > 0 (the "
+    (("--air-density", "0"), "Error: --air-density = 0 kg/m^3: it must be >= 1e-09 and <= 1000 (the "
                              "Fehskens-Malewicki equations divide by k"),
-    (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be > 0"),
-    (("--dt", "1e-5"), "Error: --dt 1e-05 s needs"),
+    (("--drag-coefficient", "0"), "Error: --drag-coefficient = 0: it must be >= 1e-09"),
+    (("--dt", "1e-5"), "Error: --dt = 1e-05 s: it must be >= 0.0001 and <= 1"),
     (("--preset", "figure99"), "Error: no scenario preset 'figure99'"),
     (("--rest-mass", "5"), "Error: the rocket does not leave the pad"),
     (("-o", "/nonexistent/dir/x.xlsx"), "Error: folder /nonexistent/dir does not exist"),
@@ -305,11 +305,13 @@ def test_build_and_solve_do_not_import_formulas():
 
 
 def test_build_refuses_a_table_validate_would_refuse(tmp_path):
-    """--dt 1e-5 would write over 2 000 000 cells (validate's limit, xlsx.limits.MAX_CELLS):
-    refused at once with the limit and a usable --dt, and nothing written."""
+    """A 100 s burn at --dt 1e-4 would write over 2 000 000 cells (validate's limit,
+    xlsx.limits.MAX_CELLS): refused at once with the limit and a usable --dt, and nothing
+    written."""
     import time
     t = time.monotonic()
-    r = run_cli("build", "--dt", "1e-5", "-o", str(tmp_path / "big.xlsx"), cwd=tmp_path)
+    r = run_cli("build", "--dt", "1e-4", "--burn-time", "100", "--total-impulse", "2000",
+                "-o", str(tmp_path / "big.xlsx"), cwd=tmp_path)
     assert r.returncode == 2 and time.monotonic() - t < 30
     assert "more than the 2,000,000 cells `rocketsheet validate` reads; use --dt" in r.stderr
     assert not list(tmp_path.iterdir())
