@@ -55,6 +55,9 @@ class Evaluation:
     #: fast engine's compile (empty from formulas.ExcelModel): two cells of one sheet have one
     #: number exactly when they have one shape key (array formulas have none)
     shape_keys: dict = field(default_factory=dict)
+    #: the fast engine's compiled workbook (engine.program re-evaluates it); None from
+    #: formulas.ExcelModel
+    compiled: object = field(default=None, repr=False, compare=False)
 
     def get(self, sheet: str, row: int, col: int):
         vals = self.values.get(sheet)
@@ -227,6 +230,7 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
     constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
     formulas = {t: s.formulas for t, s in wb.sheets.items()}
     book = Book(constants, formulas, names.resolve_reference)
+    book.trace = []
     compiler = Compiler(book, names.tree)
     run = _Run(wb, book, compiler, fallback)
     cells = run.compile_all()
@@ -234,7 +238,9 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
         values = evaluate_on_demand(book, cells, cell_name)
     except (RecursionError, Cycle):
         values = _evaluate_in_order(book, constants, cells, run.deps())
-    ev = Evaluation(values, "fast", shape_keys=run.shape_keys)
+    trace, book.trace = book.trace, None
+    ev = Evaluation(values, "fast", shape_keys=run.shape_keys,
+                    compiled=Compiled(book, cells, run.refs_of, run.volatile, trace))
     run.report(ev)
     for sheet, r, c, text in book.external_hits:
         ev.external_refs.append((sheet, cell_ref(r, c), text))
@@ -252,6 +258,8 @@ def _evaluate_in_order(book, constants, cells, deps):
         book.values[t].clear()
         book.values[t].update(v)
     book.external_hits.clear()
+    if book.trace is not None:
+        book.trace.clear()
     try:
         return evaluate_on_demand(book, cells, cell_name, sequence)
     except Cycle as cyc:               # through INDIRECT or OFFSET, known only when run
@@ -261,6 +269,21 @@ def _evaluate_in_order(book, constants, cells, deps):
     except RecursionError:
         raise EvaluationError("a chain of INDIRECT or OFFSET references is too deep to "
                               "evaluate") from None
+
+
+@dataclass(frozen=True)
+class Compiled:
+    """What the fast engine compiled, kept for re-evaluation (engine.program): the book of
+    values, each formula cell's (closure, row offset, column offset), each closure's
+    references (refs, row, col compiled at), the closures whose references are known only
+    when they run (INDIRECT, OFFSET, a range operator), and the formula cells in the order
+    they were computed (a dependency order)."""
+
+    book: object
+    cells: dict
+    refs_of: dict
+    volatile: set
+    trace: list
 
 
 class _Run:
@@ -275,6 +298,7 @@ class _Run:
         self.fallback_why: list = []
         self.unknown: list = []
         self.notes: list = []
+        self.volatile: set = set()        # closures whose references are known only when run
 
     def compile_all(self) -> dict:
         cells: dict = {t: {} for t in self.wb.sheets}
@@ -313,6 +337,8 @@ class _Run:
                 fn, refs, r0, c0, outside, volatile, _ = entry
                 if outside or volatile or fn not in refs_of:
                     refs_of[fn] = (refs, r0, c0)
+                    if volatile:
+                        self.volatile.add(fn)
                     if outside:
                         ref = cell_ref(r, c)
                         for t in outside:

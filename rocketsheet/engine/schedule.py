@@ -25,6 +25,9 @@ class Book:
     evaluating (INDIRECT's text): they are #REF!, never opened."""
 
     pending = None          #: title -> {(r, c): compiled cell} still to compute (on demand)
+    #: (title, (r, c)) of each formula cell as it is computed, when a list: a dependency
+    #: order (every precedent comes before its dependents), kept for re-evaluation
+    trace = None
 
     def __init__(self, constants: dict, formulas: dict, names=None):
         self._canon = {t.upper(): t for t in constants}
@@ -76,6 +79,8 @@ class Book:
         if type(v) is not float:
             v = stored(v, (sheet,) + key, self.cell_name)
         vals[key] = v
+        if self.trace is not None:
+            self.trace.append((sheet, key))
         return v
 
     def populated(self, sheet, r1, c1, r2, c2):

@@ -1,0 +1,413 @@
+"""An evaluated workbook as a program: what each formula cell reads, and its evaluation again
+with some inputs replaced.
+
+:class:`Program` is built from a workbook and its :class:`~rocketsheet.engine.core.Evaluation`
+and reuses the fast engine's compiled shapes (one closure per shape, called with each cell's
+offsets). It answers:
+
+* ``areas(cell)``, ``reads(cell)``: the rectangles a formula cell refers to (defined names
+  resolved, as the compiler resolved them) and the populated cells in them;
+* ``dependents(cells)``: every formula cell that depends on any of ``cells``, transitively
+  (an index built once, on first use);
+* ``tree(cell)``: the cell's formula as a parse tree, its references at the cell's own
+  position and its defined names replaced by what they stand for (one parse per shape);
+* ``rerun(changes, forced, want)``: the values again with some constant cells replaced
+  (``changes``) and some formula cells held at a value (``forced``), computing only the
+  formula cells that depend on them (and, with ``want``, only those the wanted cells need).
+  The evaluation's own values are restored afterwards: a report always quotes the file's
+  own values.
+
+A cell is ``(sheet, row, col)``, the sheet as the workbook spells it.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+from .address import cell_name
+from .compile import range_at
+from .names import Names
+from .schedule import evaluate_on_demand, stored
+
+_MISSING = object()
+#: A range spanning more columns than this is indexed once, not column by column.
+WIDE_COLUMNS = 64
+
+
+class Program:
+    """The dependency structure of an evaluated workbook, and its re-evaluation."""
+
+    def __init__(self, wb, ev):
+        compiled = getattr(ev, "compiled", None)
+        shape_keys = getattr(ev, "shape_keys", None) or {}
+        if compiled is None:         # formulas.ExcelModel's values: compile ours to re-run
+            from .core import evaluate_fast
+            own = evaluate_fast(wb, fallback=True)
+            compiled, shape_keys = own.compiled, own.shape_keys
+        self.wb = wb
+        self.book = compiled.book
+        self.cells = compiled.cells
+        self.refs_of = compiled.refs_of
+        self.volatile = compiled.volatile
+        self.trace = compiled.trace
+        self._pos = None
+        self.values = self.book.values
+        self.shape_keys = shape_keys
+        self._names = Names(wb)
+        self._trees: dict = {}
+        self._index: dict = {}
+        self._sheet_readers = None
+        self._closures: dict = {}
+        self._dirty_cache: dict = {}
+
+    # -- cells ---------------------------------------------------------------------------
+
+    def is_formula(self, cell) -> bool:
+        cs = self.cells.get(cell[0])
+        return cs is not None and (cell[1], cell[2]) in cs
+
+    def value(self, cell):
+        vals = self.values.get(cell[0])
+        return None if vals is None else vals.get((cell[1], cell[2]))
+
+    def formula(self, cell) -> str | None:
+        sd = self.wb.sheets.get(cell[0])
+        return None if sd is None else sd.formulas.get((cell[1], cell[2]))
+
+    def constant(self, cell):
+        sd = self.wb.sheets.get(cell[0])
+        return None if sd is None else sd.constants.get((cell[1], cell[2]))
+
+    def shape_id(self, cell):
+        """A number for the cell's formula shape, equal for cells filled from one another."""
+        return (self.shape_keys.get(cell[0]) or {}).get((cell[1], cell[2]))
+
+    def formula_cells(self, sheet: str):
+        return self.cells.get(sheet, {})
+
+    # -- what a formula reads ------------------------------------------------------------
+
+    def areas(self, cell) -> list:
+        """(sheet, top, left, bottom, right) of every reference of a formula cell."""
+        sheet, r, c = cell
+        entry = self.cells.get(sheet, {}).get((r, c))
+        if entry is None:
+            return []
+        fn, dr, dc = entry
+        refs = self.refs_of.get(fn)
+        if refs is None:
+            return []
+        out = []
+        for sh, r1, c1, r2, c2, flags in refs[0]:
+            a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
+            out.append((sh, a, b, e, f))
+        return out
+
+    def reads(self, cell) -> list:
+        """The populated cells (formulas and constants) a formula cell refers to."""
+        out = []
+        book = self.book
+        for sh, a, b, e, f in self.areas(cell):
+            if a == e and b == f:
+                if (a, b) in book.values.get(sh, ()):
+                    out.append((sh, a, b))
+            else:
+                out.extend((sh, r, c) for r, c in book._keys_in(sh, a, b, e, f))
+        return out
+
+    def precedents(self, cells) -> set:
+        """Every populated cell ``cells`` depend on, transitively (``cells`` excluded unless
+        they depend on one another)."""
+        seen: set = set()
+        todo = [x for x in cells if self.is_formula(x)]
+        done: set = set()
+        while todo:
+            x = todo.pop()
+            if x in done:
+                continue
+            done.add(x)
+            for y in self.reads(x):
+                if y not in seen:
+                    seen.add(y)
+                    if self.is_formula(y):
+                        todo.append(y)
+        return seen
+
+    # -- who reads a cell ----------------------------------------------------------------
+
+    def _readers(self) -> dict:
+        """sheet -> the sheets whose formulas refer to it (from each shape's references)."""
+        if self._sheet_readers is None:
+            readers: dict = defaultdict(set)
+            for sheet, cs in self.cells.items():
+                seen = set()
+                for fn, _, _ in cs.values():
+                    if fn in seen:
+                        continue
+                    seen.add(fn)
+                    entry = self.refs_of.get(fn)
+                    for ref in (entry[0] if entry else ()):
+                        readers[ref[0]].add(sheet)
+                    if fn in self.volatile:          # may read any sheet
+                        for other in self.cells:
+                            readers[other].add(sheet)
+            self._sheet_readers = dict(readers)
+        return self._sheet_readers
+
+    def _sheet_index(self, sheet: str):
+        """(single, ranges, wide, volatile) of the formula cells of one sheet: who reads each
+        cell, each column range, each wide range; the cells whose references are known only
+        when they run."""
+        hit = self._index.get(sheet)
+        if hit is not None:
+            return hit
+        single: dict = defaultdict(list)
+        ranges: dict = defaultdict(list)
+        wide: list = []
+        volatile: list = []
+        refs_of, vol = self.refs_of, self.volatile
+        for (r, c), (fn, dr, dc) in self.cells.get(sheet, {}).items():
+            me = (sheet, r, c)
+            if fn in vol:
+                volatile.append(me)
+            entry = refs_of.get(fn)
+            if entry is None:
+                continue
+            for sh, r1, c1, r2, c2, flags in entry[0]:
+                a1, b1, a2, b2 = flags
+                if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:
+                    single[(sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)].append(me)
+                    continue
+                a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
+                if f - b > WIDE_COLUMNS:
+                    wide.append((sh, a, b, e, f, me))
+                else:
+                    for col in range(b, f + 1):
+                        ranges[(sh, col)].append((a, e, me))
+        hit = self._index[sheet] = (dict(single), dict(ranges), wide, volatile)
+        return hit
+
+    def volatile_cells(self) -> list:
+        return [x for sh in self.cells for x in self._sheet_index(sh)[3]] \
+            if self.volatile else []
+
+    def dependents(self, cells) -> set:
+        """Every formula cell that depends on any of ``cells``, transitively."""
+        readers = self._readers()
+        out: set = set()
+        todo = list(cells)
+        left: dict = {}              # column ranges not yet met, per (reader, sheet, col)
+        while todo:
+            x = todo.pop()
+            sh, r, c = x
+            for reader in readers.get(sh, ()):
+                single, ranges, wide, _ = self._sheet_index(reader)
+                for d in single.get(x, ()):
+                    if d not in out:
+                        out.add(d)
+                        todo.append(d)
+                key = (reader, sh, c)
+                lst = left.get(key)
+                if lst is None:
+                    lst = ranges.get((sh, c))
+                if lst:
+                    keep = []
+                    for a, e, d in lst:
+                        if a <= r <= e:
+                            if d not in out:
+                                out.add(d)
+                                todo.append(d)
+                        else:
+                            keep.append((a, e, d))
+                    left[key] = keep
+                for s2, a, b, e, f, d in wide:
+                    if s2 == sh and a <= r <= e and b <= c <= f and d not in out:
+                        out.add(d)
+                        todo.append(d)
+        return out
+
+    def _dirty(self, moved: tuple, forced: tuple, want) -> tuple:
+        """(the formula cells to compute again as [(sheet, (row, col), closure, dr, dc)] in
+        dependency order, whether one of them has references known only when it runs)."""
+        key = (moved, forced, None if want is None else frozenset(want))
+        hit = self._dirty_cache.get(key)
+        if hit is not None:
+            return hit
+        volatile = self.volatile_cells()
+        dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
+        dirty.difference_update(forced)
+        if want is not None:
+            dirty &= self._closure(want)
+        pos = self._positions()
+        far = len(pos)
+        ranked = sorted(((pos.get((sh, (r, c)), far), sh, (r, c)) for sh, r, c in dirty))
+        vals = self.book.values
+        # each entry carries the cell's own value: the book is always restored to it
+        plan = [(vals[sh], k) + self.cells[sh][k] + (sh, vals[sh][k]) for _, sh, k in ranked]
+        index = {(sh,) + k: i for i, (_, sh, k) in enumerate(ranked)}
+        if len(self._dirty_cache) > 64:
+            self._dirty_cache.clear()
+        dynamic = bool(volatile) or bool(ranked) and ranked[-1][0] == far
+        hit = self._dirty_cache[key] = (plan, index, dynamic)
+        return hit
+
+    def _positions(self) -> dict:
+        """(sheet, (row, col)) -> its place in the order the cells were first computed."""
+        if self._pos is None:
+            self._pos = {x: i for i, x in enumerate(self.trace)}
+        return self._pos
+
+    # -- formulas as trees ---------------------------------------------------------------
+
+    def tree(self, cell):
+        """The formula of ``cell`` as a tree (engine.parse's nodes), each reference at the
+        cell's own position with its sheet named, each defined name replaced by its tree;
+        None for a cell without a formula (or one that does not parse)."""
+        text = self.formula(cell)
+        if text is None:
+            return None
+        sheet, r, c = cell
+        sid = self.shape_id(cell)
+        key = (sheet, sid) if sid is not None else cell
+        hit = self._trees.get(key)
+        if hit is None:
+            from ..errors import FormulaError
+            from .parse import parse
+            try:
+                t = parse(text)
+            except FormulaError:
+                t = None
+            hit = self._trees[key] = (r, c, None if t is None else self._resolve(t, sheet, 0))
+        r0, c0, t = hit
+        if t is None:
+            return None
+        return t if (r0, c0) == (r, c) else _shift(t, r - r0, c - c0)
+
+    def _resolve(self, n, sheet, depth):
+        k = n[0]
+        if k == "ref":
+            sh = n[1] or sheet
+            if self.book.has_sheet(sh):
+                sh = self.book.canonical(sh)
+            return ("ref", sh) + n[2:]
+        if k == "name" and depth < 8:
+            t = self._names.tree(n[1], n[2] or sheet)
+            if t is None:
+                return n
+            return self._resolve(t, n[2] or sheet, depth + 1)
+        if k == "op":
+            return ("op", n[1], self._resolve(n[2], sheet, depth), self._resolve(n[3], sheet, depth))
+        if k == "chain":
+            return ("chain", n[1], tuple(self._resolve(x, sheet, depth) for x in n[2]))
+        if k == "un":
+            return ("un", n[1], self._resolve(n[2], sheet, depth))
+        if k == "fn":
+            return ("fn", n[1], tuple(self._resolve(x, sheet, depth) for x in n[2]))
+        return n
+
+    # -- evaluation again ----------------------------------------------------------------
+
+    def rerun(self, changes: dict, forced: dict | None = None, want=None) -> "Values":
+        """The values with the constant cells of ``changes`` replaced and the formula cells
+        of ``forced`` held at their values: every formula cell that depends on them is
+        computed again, in the order of the first evaluation (a dependency order), and with
+        ``want`` only those the wanted cells need. The workbook's own values are restored
+        afterwards."""
+        forced = forced or {}
+        held = dict(changes)
+        held.update(forced)
+        plan, index, dynamic = self._dirty(tuple(sorted(changes)), tuple(sorted(forced)),
+                                           want)
+        vals = self.book.values
+        saved = [(vals[sh], (r, c), vals[sh].get((r, c), _MISSING))
+                 for sh, r, c in held]
+        for (sh, r, c), v in held.items():
+            vals[sh][(r, c)] = v
+        out: list = []
+        try:
+            if dynamic:
+                self._rerun_on_demand(plan)
+                out = [sv.get(k) for sv, k, *_ in plan]
+            else:
+                append = out.append
+                for sv, k, fn, dr, dc, sh, _ in plan:
+                    v = fn(dr, dc)
+                    if type(v) is not float:
+                        v = stored(v, (sh,) + k, cell_name)
+                    sv[k] = v
+                    append(v)
+        finally:
+            self.book.pending = None
+            for sv, k, _, _, _, _, v in plan:
+                sv[k] = v
+            for sv, k, v in saved:
+                if v is _MISSING:
+                    sv.pop(k, None)
+                else:
+                    sv[k] = v
+        return Values(self, index, out, held)
+
+    def _rerun_on_demand(self, plan) -> None:
+        """The plan through the book's on-demand evaluation: for cells whose references are
+        known only when they run (INDIRECT, OFFSET), which may now read other cells."""
+        vals = self.book.values
+        pending: dict = {sh: {} for sh in vals}
+        for sv, k, fn, dr, dc, sh, _ in plan:
+            pending[sh][k] = (fn, dr, dc)
+            sv.pop(k, None)
+        sequence = [(sh,) + k for sv, k, fn, dr, dc, sh, _ in plan]
+        evaluate_on_demand(self.book, pending, cell_name, sequence)
+
+    def _closure(self, want) -> set:
+        key = frozenset(want)
+        hit = self._closures.get(key)
+        if hit is None:
+            hit = self.precedents(want) | {x for x in want if self.is_formula(x)}
+            if len(self._closures) > 32:
+                self._closures.clear()
+            self._closures[key] = hit
+        return hit
+
+
+class Values:
+    """The values of one re-evaluation: the cells it computed, and the workbook's own
+    values for every other cell."""
+
+    __slots__ = ("program", "index", "out", "held")
+
+    def __init__(self, program: Program, index: dict, out: list, held: dict):
+        self.program, self.index, self.out, self.held = program, index, out, held
+
+    def get(self, cell):
+        i = self.index.get(cell)
+        if i is not None and i < len(self.out):
+            return self.out[i]
+        if cell in self.held:
+            return self.held[cell]
+        return self.program.value(cell)
+
+    def changed(self, cell) -> bool:
+        return cell in self.index or cell in self.held
+
+    def count(self) -> int:
+        return len(self.out)
+
+
+def _shift(n, dr: int, dc: int):
+    k = n[0]
+    if k == "ref":
+        _, sh, r1, c1, r2, c2, (a1, b1, a2, b2) = n
+        return ("ref", sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc,
+                r2 if a2 else r2 + dr, c2 if b2 else c2 + dc, n[6])
+    if k == "op":
+        return ("op", n[1], _shift(n[2], dr, dc), _shift(n[3], dr, dc))
+    if k == "chain":
+        return ("chain", n[1], tuple(_shift(x, dr, dc) for x in n[2]))
+    if k == "un":
+        return ("un", n[1], _shift(n[2], dr, dc))
+    if k == "fn":
+        return ("fn", n[1], tuple(_shift(x, dr, dc) for x in n[2]))
+    return n
+
+
+__all__ = ["Program", "Values"]
