@@ -1,0 +1,179 @@
+"""The numerical scheme of Figures 23-26 with its stated variants and its usual mistakes.
+
+:func:`numerical_variant` flies the scheme of :func:`rocketsheet.model.solver.numerical` row by
+row with one or more switches; with none it is that scheme, operation for operation (the same
+floats). A **variant** is a scheme a team may state and follow (judged on its own numbers):
+
+* ``mass="linear"``: the propellant burns in proportion to time during the burn,
+  m(n) = mo - mp t(n)/Bt while the engine burns, mb after;
+* ``integrator="euler"``: explicit Euler, every force of row n from row n's speed, and
+  V(n+1) = V(n) + a(n) dt, H(n+1) = H(n) + V(n) dt;
+* ``integrator="explicit"``: the height from the previous row's speed (a paper team's sheet);
+* the thrust cut-off "before" (t < Bt), through ``Inputs.thrust_cutoff``.
+
+The other switches are **mistakes** the diagnosis names by what they predict: ``drag_sign``
+(+1: drag pushes up, 0: left out), ``drag_power`` 1 (drag proportional to V), ``mass``
+"never" (not reduced at burnout) or "fig22" (mo - mp/2 after burnout), ``burn_weight`` False
+(gravity left out during the burn), ``launch_weight`` True (the weight of the launch mass in
+every row), ``coast_dt`` (a typed step in the coast rows), ``gravity_added`` (g entered as
+negative and still subtracted).
+
+NumPy only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .params import Inputs
+from .solver import NumericalResult, thrust_on
+from .units import FT_PER_M
+
+
+@dataclass(frozen=True)
+class Scheme:
+    """One way of flying the table: a stated variant (or the reference) and any mistakes."""
+
+    mass: str = "step"             #: "step" (mo, then mb), "linear", "never", "fig22"
+    integrator: str = "semi-implicit"   #: "semi-implicit", "explicit", "euler"
+    drag_sign: float = -1.0
+    drag_power: int = 2
+    burn_weight: bool = True
+    launch_weight: bool = False
+    coast_dt: float | None = None
+    gravity_added: bool = False
+
+
+REFERENCE = Scheme()
+
+
+def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> NumericalResult:
+    """The table of ``rows`` rows flown with ``scheme`` (columns as solver.numerical's)."""
+    n = np.arange(rows)
+    t = n * p.dt_s
+    if scheme.coast_dt is not None:
+        t = _coast_times(p, rows, scheme.coast_dt)
+    on = thrust_on(t, p.burn_time_s, p.dt_s, p.thrust_cutoff)
+    thrust = np.where(on, p.thrust_n, 0.0)
+    m0, mb = p.launch_mass_kg, p.burnout_mass_kg
+    if scheme.mass == "never":
+        mass = np.full(rows, m0)
+    elif scheme.mass == "fig22":
+        mass = np.where(on, m0, m0 - p.propellant_mass_kg / 2)
+    elif scheme.mass == "linear":
+        mass = np.where(on, m0 - p.propellant_mass_kg * t / p.burn_time_s, mb)
+    else:
+        mass = np.where(on, m0, mb)
+    k = p.drag_constant_kg_per_m
+    g = -p.g_mps2 if scheme.gravity_added else p.g_mps2
+    dt = p.dt_s
+    thr, ms, ts = thrust.tolist(), mass.tolist(), t.tolist()
+    drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
+    sign, power = scheme.drag_sign, scheme.drag_power
+    if scheme.integrator == "euler":
+        vp = hp = 0.0
+        for i in range(rows):
+            d = (sign * k * vp * vp if power == 2 else sign * k * abs(vp)) if i or vp else 0.0
+            w = (m0 if scheme.launch_weight else ms[i]) * g
+            f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
+            a = f / ms[i]
+            drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vp, hp
+            vp, hp = vp + a * dt, hp + vp * dt
+    else:
+        w0 = (m0 if scheme.launch_weight else ms[0]) * g
+        net[0] = thr[0] - (w0 if scheme.burn_weight or not on[0] else 0.0)
+        acc[0] = net[0] / ms[0]
+        vp = hp = 0.0
+        explicit = scheme.integrator == "explicit"
+        for i in range(1, rows):
+            d = sign * k * vp * vp if power == 2 else sign * k * abs(vp)
+            w = (m0 if scheme.launch_weight else ms[i]) * g
+            f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
+            a = f / ms[i]
+            step = dt if scheme.coast_dt is None or on[i] else scheme.coast_dt
+            vn = vp + a * step
+            hn = hp + (vp if explicit else vn) * step
+            drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vn, hn
+            vp, hp = vn, hn
+            if not math.isfinite(vn) or abs(vn) > 1e12:
+                break
+    neg = np.flatnonzero(v < 0)
+    first_neg = int(neg[0]) if neg.size else -1
+    top = int(np.argmax(h))
+    return NumericalResult(
+        time_s=t, thrust_n=thrust, drag_n=drag, net_force_n=net, mass_kg=mass,
+        acceleration_mps2=acc, speed_mps=v, height_m=h, height_ft=h * FT_PER_M,
+        apogee_m=float(h[top]), apogee_time_s=float(ts[top]), apogee_row=top,
+        first_negative_row=first_neg, max_speed_mps=float(v.max()),
+        max_acceleration_mps2=float(acc.max()), max_acceleration_g=float(acc.max() / g),
+        thrust_rows=int(on[1:].sum()))
+
+
+def _coast_times(p: Inputs, rows: int, coast_dt: float) -> np.ndarray:
+    """Times of a table whose coast rows step by ``coast_dt`` instead of dt."""
+    out = np.zeros(rows)
+    tol = p.dt_s * 1e-6
+    for i in range(1, rows):
+        burning = out[i - 1] + p.dt_s <= p.burn_time_s + tol
+        out[i] = out[i - 1] + (p.dt_s if burning else coast_dt)
+    return out
+
+
+def rows_needed(p: Inputs, scheme: Scheme = REFERENCE, margin_s: float = 1.0,
+                limit: int = 200_000) -> int:
+    """Rows to the first negative speed of ``scheme`` plus ``margin_s`` (at most ``limit``)."""
+    rows = max(64, int((p.burn_time_s + 30.0) / p.dt_s) // 4)
+    while True:
+        r = numerical_variant(p, min(rows, limit), scheme)
+        if r.first_negative_row >= 0:
+            return r.first_negative_row + 1 + int(math.ceil(margin_s / p.dt_s))
+        if rows >= limit:
+            return limit
+        rows *= 4
+
+
+@dataclass(frozen=True)
+class WebScheme:
+    """Figure 31's scheme, a stated variant of it, or a mistake in it."""
+
+    density: str = "varying"      #: "varying" (rho0 exp(-y/H), the height before) or "constant"
+    mass_floor: bool = True       #: the mass stops falling at mo - mp (False: a mistake)
+
+
+WEB_REFERENCE = WebScheme()
+
+
+def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
+    """Figure 31's table (solver.web_numerical's columns) flown with ``scheme``."""
+    from .solver import WebNumericalResult
+    t = np.arange(rows) * p.dt_s
+    m0 = p.launch_mass_kg
+    dec = p.propellant_mass_kg / p.burn_time_s
+    mass = np.maximum(m0 - dec * t, p.burnout_mass_kg) if scheme.mass_floor else m0 - dec * t
+    on = thrust_on(t, p.burn_time_s, p.dt_s, "before")
+    thrust = np.where(on, p.thrust_n, 0.0)
+    half_cd_a = 0.5 * p.drag_coefficient * p.area_m2
+    g, dt = p.g_mps2, p.dt_s
+    drag, net, acc, v, y, rho = (np.zeros(rows) for _ in range(6))
+    vp = yp = 0.0
+    ms = mass.tolist()
+    thr = thrust.tolist()
+    constant = scheme.density == "constant"
+    for i in range(rows):
+        r = p.air_density_kgm3 if constant else \
+            p.air_density_kgm3 * math.exp(-yp / p.density_scale_height_m)
+        d = half_cd_a * r * vp * abs(vp)
+        f = thr[i] - ms[i] * g - d
+        a = f / ms[i] if ms[i] else math.inf
+        vn = vp + a * dt
+        yn = yp + vn * dt + 0.5 * a * dt * dt
+        rho[i], drag[i], net[i], acc[i], v[i], y[i] = r, d, f, a, vn, yn
+        vp, yp = vn, yn
+        if not math.isfinite(vn) or abs(vn) > 1e12:
+            break
+    top = int(np.argmax(y))
+    return WebNumericalResult(t, drag, thrust, net, mass, acc, v, y, rho, dec,
+                              float(y[top]), float(t[top]), float(v.max()))
