@@ -1,0 +1,245 @@
+"""A table's roles (:mod:`.roles`) as the reference solver's inputs, in SI.
+
+What the program alone leaves open is decided here, and each decision is recorded:
+
+* the factors of the drag beside V² are Cd, rho and the area (or a k = 1/2 rho Cd A cell):
+  which is which only labels and values tell, and for the reference only their product
+  matters, so a wrong tie-break cannot change a verdict;
+* the summands of the launch mass are the rest mass and the payload (the larger is the rest
+  mass unless the labels say otherwise); Figure 31's starting mass adds the propellant too;
+* units: a conversion the sheet applies (grams / 1000) is the unit of the typed number; a
+  sheet in consistent imperial units (g near 32.17 ft/s²) has every input in slug, ft, lbf;
+  a number in a unit its cell is not used in (21 g of propellant in a kilogram cell, a 5.1 cm
+  diameter in a metre cell) is a mistake named by the input check, and the reference is run
+  on the value meant.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..errors import InvalidInputs
+from .locate import normalise
+from .vocabulary import names
+
+#: SI per imperial unit of each kind of input (slug, ft, lbf, slug/ft^3)
+SLUG_KG, FT_M, LBF_N, SLUG_FT3 = 14.5939029, 0.3048, 4.4482216, 515.378818
+#: SI per unit of each column of a table in imperial units
+IMPERIAL_COLUMNS = {"thrust": LBF_N, "mass": SLUG_KG, "drag": LBF_N, "net": LBF_N,
+                    "acc": FT_M, "speed": FT_M, "height": FT_M, "alt": FT_M, "time": 1.0,
+                    "rho": SLUG_FT3}
+#: how far an input may be from the assignment's value before a warning (fraction)
+PLAUSIBLE = 0.15
+#: the units a number may have been typed in by mistake: role -> (unit, factor)
+UNIT_SLIPS = {"diameter": (("cm", 100.0), ("mm", 1000.0)), "radius": (("cm", 100.0),),
+              "mp": (("g", 1000.0),), "m0": (("g", 1000.0),), "mb": (("g", 1000.0),),
+              "rest": (("g", 1000.0),), "payload": (("g", 1000.0),),
+              "dt": (("ms", 1000.0),), "burn_time": (("ms", 1000.0),)}
+ROLE_NAMES = {"dt": "Δt", "burn_time": "Burn time", "impulse": "Impulse", "cd": "Cd",
+              "rho": "Air density", "diameter": "Diameter", "radius": "Radius", "area": "Area",
+              "mp": "Propellant mass", "g": "g", "m0": "Launch mass", "mb": "Burnout mass",
+              "rest": "Rocket mass", "payload": "Payload", "thrust": "Thrust", "k": "k",
+              "casing": "Engine casing"}
+
+
+@dataclass
+class Reading:
+    """The reference's inputs as a table's roles give them."""
+
+    values: dict = field(default_factory=dict)      #: Inputs field -> SI value
+    cells: dict = field(default_factory=dict)       #: role key -> [Role]
+    decided: dict = field(default_factory=dict)     #: role key -> how ("label", "tie-break")
+    slips: list = field(default_factory=list)       #: (Role, unit, factor)
+    missing: list = field(default_factory=list)     #: what no cell gave
+    imperial: bool = False
+    #: the launch mass adds the propellant cell itself (Figure 31's starting mass)
+    shared_mp: bool = False
+
+    def inputs(self, base):
+        """The Inputs (base's values for what the sheet does not hold), or None."""
+        try:
+            return base.replace(**self.values)
+        except InvalidInputs:
+            return None
+
+
+def _words(role) -> str:
+    return normalise(role.label)[0] if role.label else ""
+
+
+def _drag_factors(lst, reading: Reading) -> None:
+    """Cd, rho and the area (or k) among the factors of the drag."""
+    left = list(lst)
+    chosen: dict = {}
+    for key in ("k", "area", "rho", "cd", "diameter"):
+        for r in left:
+            if names(key, _words(r)) and key not in chosen:
+                chosen[key] = r
+                reading.decided[key] = "label"
+        left = [r for r in left if r not in chosen.values()]
+    for r in list(left):
+        v = abs(r.si)
+        guess = None
+        if v < 0.05:
+            guess = "area" if v > 1e-4 or "k" in chosen else "k"
+        elif "rho" not in chosen and "cd" not in chosen:
+            guess = "rho" if abs(v - 1.22) < abs(v - 0.95) else "cd"
+        elif "rho" not in chosen:
+            guess = "rho"
+        elif "cd" not in chosen:
+            guess = "cd"
+        if guess and guess not in chosen:
+            chosen[guess] = r
+            reading.decided[guess] = "tie-break"
+            left.remove(r)
+    for key, r in chosen.items():
+        r.key = key
+        reading.cells.setdefault(key, []).append(r)
+
+
+def read(roles, base, kind: str = "numerical") -> Reading:
+    """The reference's inputs from the roles of one table (``kind``: numerical or web)."""
+    rd = Reading()
+    f = roles.found
+    for key in ("dt", "burn_time", "impulse", "thrust", "mp", "mb", "m0", "diameter",
+                "radius", "g", "cd", "rho", "area", "k", "scale_height"):
+        if f.get(key):
+            rd.cells[key] = list(f[key])
+    if f.get("drag_factor"):
+        _drag_factors(f["drag_factor"], rd)
+    parts = list(f.get("m0_part") or [])
+    if parts and "m0" not in rd.cells:
+        mp_cells = {r.cell for r in f.get("mp") or ()}
+        rest = [r for r in parts if r.cell not in mp_cells]
+        if kind == "web" or len(rest) > 2:
+            # Figure 31's starting mass: dry mass + casing + the propellant (its own role),
+            # or a rest mass that holds it all (+ a payload)
+            rd.shared_mp = len(rest) < len(parts)
+            key = "dry" if rd.shared_mp else "rest"
+            for r in rest:
+                r.key = key
+            rd.cells[key] = rest
+        else:
+            pay = [r for r in rest if names("payload", _words(r))]
+            if not pay and len(rest) == 2:
+                pay = [min(rest, key=lambda r: abs(r.si))]
+                rd.decided["payload"] = "tie-break"
+            rest_only = [r for r in rest if r not in pay]
+            for r in rest_only:
+                r.key = "rest"
+            for r in pay:
+                r.key = "payload"
+            rd.cells["rest"], rd.cells["payload"] = rest_only, pay
+    rd.imperial = any(31.0 < abs(r.si) < 33.5 for r in rd.cells.get("g", ()))
+    _units(rd, base)
+    _values(rd, base)
+    return rd
+
+
+def _units(rd: Reading, base) -> None:
+    """Each role's SI factor: the sheet's own conversion, imperial units, or a slip."""
+    for key, lst in rd.cells.items():
+        for r in lst:
+            if r.unit == "g|mm|ms":
+                r.unit = {"dt": "ms", "burn_time": "ms", "diameter": "mm", "radius": "mm"}.get(
+                    key, "g")
+            if rd.imperial and r.factor == 1.0:
+                r.factor, r.unit = _imperial(key)
+    for key, lst in rd.cells.items():
+        assigned = _assigned(base, key)
+        if not assigned or rd.imperial:
+            continue
+        for r in lst:
+            for unit, factor in UNIT_SLIPS.get(key, ()):
+                if r.factor == 1.0 and abs(r.si / (assigned * factor) - 1) < 0.3:
+                    rd.slips.append((r, unit, factor))
+                    r.factor = 1.0 / factor        # grade with the value meant
+                    break
+
+
+def _imperial(key):
+    if key in ("m0", "mb", "mp", "rest", "payload", "casing"):
+        return SLUG_KG, "slug"
+    if key in ("diameter", "radius", "g", "scale_height"):
+        return FT_M, "ft" if key != "g" else "ft/s^2"
+    if key == "area":
+        return FT_M ** 2, "ft^2"
+    if key in ("impulse",):
+        return LBF_N, "lbf s"
+    if key == "thrust":
+        return LBF_N, "lbf"
+    if key == "rho":
+        return SLUG_FT3, "slug/ft^3"
+    if key == "k":
+        return SLUG_FT3 * FT_M ** 2, "slug/ft"
+    return 1.0, ""
+
+
+def _assigned(base, key):
+    return {"diameter": base.diameter_m, "radius": base.diameter_m / 2,
+            "mp": base.propellant_mass_kg, "m0": base.launch_mass_kg,
+            "mb": base.burnout_mass_kg, "rest": base.rest_mass_kg,
+            "payload": base.payload_mass_kg, "dt": base.dt_s,
+            "burn_time": base.burn_time_s}.get(key)
+
+
+def _sum(rd, key):
+    lst = rd.cells.get(key)
+    return sum(r.si for r in lst) if lst else None
+
+
+def _values(rd: Reading, base) -> None:
+    ch = {}
+    m0 = _sum(rd, "m0")
+    rest, pay = _sum(rd, "rest"), _sum(rd, "payload")
+    dry = _sum(rd, "dry")
+    if dry is not None:
+        rest = dry + ((_sum(rd, "mp") or 0.0) if rd.shared_mp else 0.0)
+    if rest is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = rest, pay or 0.0
+    elif m0 is not None:
+        ch["rest_mass_kg"], ch["payload_mass_kg"] = m0, 0.0
+    launch = ch["rest_mass_kg"] + ch["payload_mass_kg"] if ch else None
+    mp, mb = _sum(rd, "mp"), _sum(rd, "mb")
+    if mp is not None:
+        ch["propellant_mass_kg"] = mp
+    elif mb is not None and launch:
+        ch["propellant_mass_kg"] = launch - mb
+    d, r, a, k = (_sum(rd, x) for x in ("diameter", "radius", "area", "k"))
+    cd, rho = _sum(rd, "cd"), _sum(rd, "rho")
+    if cd is not None:
+        ch["drag_coefficient"] = abs(cd)
+    if rho is not None:
+        ch["air_density_kgm3"] = abs(rho)
+    if d is not None:
+        ch["diameter_m"] = abs(d)
+    elif r is not None:
+        ch["diameter_m"] = 2 * abs(r)
+    elif a is not None and a > 0:
+        ch["diameter_m"] = 2 * math.sqrt(a / math.pi)
+    elif k is not None and k > 0:
+        c = ch.get("drag_coefficient", 1.0)
+        rh = ch.get("air_density_kgm3", 1.0)
+        ch["drag_coefficient"], ch["air_density_kgm3"] = c, rh
+        ch["diameter_m"] = 2 * math.sqrt(k / (0.5 * c * rh) / math.pi)
+    g = _sum(rd, "g")
+    if g is not None:
+        ch["g_mps2"] = abs(g)
+    for key, param in (("dt", "dt_s"), ("burn_time", "burn_time_s"),
+                       ("impulse", "total_impulse_ns"), ("scale_height", "density_scale_height_m")):
+        v = _sum(rd, key)
+        if v is not None:
+            ch[param] = v
+    thrust = _sum(rd, "thrust")
+    if "total_impulse_ns" not in ch and thrust and "burn_time_s" in ch:
+        ch["total_impulse_ns"] = thrust * ch["burn_time_s"]
+    if "burn_time_s" not in ch and thrust and "total_impulse_ns" in ch:
+        ch["burn_time_s"] = ch["total_impulse_ns"] / thrust
+    needed = {"total_impulse_ns": "the impulse (or the thrust)", "burn_time_s": "the burn time",
+              "rest_mass_kg": "the launch mass", "propellant_mass_kg":
+              "the propellant or burnout mass", "dt_s": "the time step Δt", "g_mps2": "g",
+              "diameter_m": "the diameter (or the area)", "drag_coefficient": "Cd",
+              "air_density_kgm3": "the air density ρ"}
+    rd.missing = [text for key, text in needed.items() if key not in ch]
+    rd.values = ch

@@ -1,0 +1,127 @@
+"""A table's result cells, by what they read and what they hold.
+
+The apogee is the formula cell outside the table that reads the height column and holds its
+largest value (MAX over one column or over several blocks, a LARGE, an INDEX/MATCH of the
+max ...); the time of apogee reads the time column and holds the time of that row; the max
+speed and max acceleration hold the largest speed and acceleration. A cell that reads the
+column and holds something else (the last row's height) is still a candidate, named by its
+label; a cell that holds the right number but reads nothing of the table is no result at all.
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import vocabulary
+from .locate import normalise
+from .roles import label_of
+
+FT_PER_M = 3.28084
+LABELS = {
+    "apogee": r"apogee( height| altitude)?( m| meters| metres)?|max(imum)? (height|altitude)|"
+              r"peak (height|altitude)|highest point|apogeo|altura maxima|apogee h max|h max|"
+              r"predicted apogee|apogee numerical|numerical apogee|gipfelhohe|max(imale)? hohe|"
+              r"apogee :|apogee",
+    "apogee_time": r"time (of|at|to) apogee|apogee time|t apogee|time to peak|"
+                   r"tiempo (de|al) apogeo|zeit (der|bis zur) gipfelhohe|zeitpunkt.*",
+    "max_speed": r"max(imum)?\.? (speed|velocity)|peak (speed|velocity)|v ?max|"
+                 r"velocidad maxima|max(imale)? geschwindigkeit|hochstgeschwindigkeit",
+    "max_acc": r"max(imum)?\.? acceleration|peak acceleration|a ?max|aceleracion maxima|"
+               r"max(imale)? beschleunigung",
+}
+
+
+def _num(v):
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and \
+        math.isfinite(v) else None
+
+
+def _close(a, b, rel=1e-9):
+    return a is not None and b is not None and abs(a - b) <= rel * max(1.0, abs(b))
+
+
+def _labelled(program, cell, key) -> bool:
+    import re
+    words = normalise(label_of(program, cell))[0]
+    return bool(words) and re.match(rf"^(?:{LABELS[key]})$", words) is not None
+
+
+def find_results(program, table, scale: dict | None = None) -> dict:
+    """{key: cell} of the result cells (apogee, apogee_time, max_speed, max_acc, and
+    apogee_ft where a cell holds the apogee in feet)."""
+    mine = table.all_cells()
+    hkey = "alt" if "alt" in table.cells else "height"
+    cols = {k: [x for x in table.column(hkey if k == "height" else k) if x is not None]
+            for k in ("height", "speed", "acc", "time", "feet")}
+    readers = {k: {x for x in program.readers(v) if x not in mine} for k, v in cols.items()}
+    values = {k: [_num(program.value(x)) if x is not None else None
+                  for x in table.column(hkey if k == "height" else k)]
+              for k in ("height", "speed", "acc", "time")}
+    out: dict = {}
+    hs = values["height"]
+    idx = [i for i, v in enumerate(hs) if v is not None]
+    top = max(idx, key=lambda i: hs[i]) if idx else None
+    h_max = hs[top] if top is not None else None
+    cand_h = sorted(readers["height"] | readers["feet"])
+    direct = [x for x in cand_h if _close(_num(program.value(x)), h_max)]
+    feet = [x for x in cand_h if h_max is not None and
+            _close(_num(program.value(x)), h_max * FT_PER_M, 1e-5) or
+            h_max is not None and _close(_num(program.value(x)), h_max / 0.3048, 1e-9)]
+    out["apogee"] = _pick(program, direct, "apogee", table) or \
+        _pick(program, [x for x in cand_h if _labelled(program, x, "apogee") and x not in feet],
+              "apogee", table, need_label=True) or \
+        _pick(program, [x for x in feet if _labelled(program, x, "apogee") and
+                        not normalise(label_of(program, x))[1] == "ft"], "apogee", table,
+              need_label=True)
+    if feet:
+        out["apogee_ft"] = _pick(program, [x for x in feet if x != out.get("apogee")],
+                                 "apogee", table)
+    ap = out.get("apogee")
+    t_top = values["time"][top] if top is not None and top < len(values["time"]) else None
+    cand_t = sorted(readers["time"])
+    out["apogee_time"] = _pick(program, [x for x in cand_t if _close(
+        _num(program.value(x)), t_top) or t_top is not None and
+        _close(_num(program.value(x)), t_top * 1000.0)], "apogee_time", table) or \
+        _pick(program, [x for x in cand_t if _labelled(program, x, "apogee_time") and
+                        (ap is None or ap in program.reads(x) or readers["height"] & {x})],
+              "apogee_time", table, need_label=True)
+    for key, col in (("max_speed", "speed"), ("max_acc", "acc")):
+        vs = [v for v in values[col] if v is not None]
+        top_v = max(vs) if vs else None
+        cand = sorted(readers[col])
+        out[key] = _pick(program, [x for x in cand if _close(_num(program.value(x)), top_v)],
+                         key, table) or _pick(program, [x for x in cand if _labelled(
+                             program, x, key)], key, table, need_label=True)
+    for key in ("apogee", "apogee_time", "max_speed", "max_acc"):
+        if out.get(key) is None:
+            out[key] = _typed_result(program, table, key, mine)
+    return {k: v for k, v in out.items() if v is not None}
+
+
+def _typed_result(program, table, key, mine):
+    """A result typed in as a number where its formula belongs, by its label on the table's
+    sheet: checked as a result (and named hard-coded)."""
+    import re
+    sd = program.wb.sheets[table.sheet]
+    for (r, c), v in sorted(sd.constants.items()):
+        x = (table.sheet, r, c)
+        if isinstance(v, float) and x not in mine and _labelled(program, x, key) and \
+                normalise(label_of(program, x))[1] != "ft":
+            return x
+    del re
+    return None
+
+
+def _pick(program, cells, key, table, need_label=False):
+    """The best of several candidate cells: labelled as the result, on the table's sheet,
+    first in reading order."""
+    if not cells:
+        return None
+    ranked = sorted(cells, key=lambda x: (not _labelled(program, x, key), x[0] != table.sheet,
+                                          x[1], x[2]))
+    if need_label and not _labelled(program, ranked[0], key):
+        return None
+    return ranked[0]
+
+
+__all__ = ["find_results", "vocabulary"]

@@ -1,0 +1,197 @@
+"""Reading formula trees (engine.program's, references at the cell's own position): the terms
+of a sum, the factors of a product, the cells and numbers a formula holds.
+
+A tree node is engine.parse's: ``("ref", sheet, r1, c1, r2, c2, flags)``, ``("num", x)``,
+``("op", sym, a, b)``, ``("chain", syms, operands)``, ``("un", sym, a)``, ``("fn", NAME, args)``.
+"""
+
+from __future__ import annotations
+
+
+def is_cell(n) -> bool:
+    return n is not None and n[0] == "ref" and n[2] == n[4] and n[3] == n[5]
+
+
+def cell_of(n):
+    """(sheet, row, col) of a one-cell reference node."""
+    return (n[1], n[2], n[3])
+
+
+def unwrap(n):
+    """What a guard computes: IFERROR(x, fallback) and IFNA(x, fallback) are x."""
+    while n is not None and n[0] == "fn" and n[1] in ("IFERROR", "IFNA") and n[2]:
+        n = n[2][0]
+    return n
+
+
+def terms(n, sign: float = 1.0) -> list:
+    """[(sign, node)] of the additive terms of ``n``: ``a - (b + c)`` is a, -b, -c; a unary
+    minus flips the sign of its operand."""
+    n = unwrap(n)
+    k = n[0]
+    if k == "op" and n[1] in "+-":
+        return terms(n[2], sign) + terms(n[3], sign if n[1] == "+" else -sign)
+    if k == "chain" and all(s in "+-" for s in n[1]):
+        out = terms(n[2][0], sign)
+        for s, x in zip(n[1], n[2][1:]):
+            out += terms(x, sign if s == "+" else -sign)
+        return out
+    if k == "un" and n[1] == "u-":
+        return terms(n[2], -sign)
+    if k == "un" and n[1] == "u+":
+        return terms(n[2], sign)
+    if k == "fn" and n[1] == "SUM" and all(x[0] != "ref" or is_cell(x) for x in n[2]):
+        return [t for x in n[2] for t in terms(x, sign)]
+    return [(sign, n)]
+
+
+def factors(n) -> tuple[list, list]:
+    """(numerator factors, denominator factors) of a product/quotient ``n``."""
+    n = unwrap(n)
+    k = n[0]
+    if k == "op" and n[1] in "*/":
+        a_num, a_den = factors(n[2])
+        b_num, b_den = factors(n[3])
+        if n[1] == "*":
+            return a_num + b_num, a_den + b_den
+        return a_num + b_den, a_den + b_num
+    if k == "chain" and all(s in "*/" for s in n[1]):
+        num, den = factors(n[2][0])
+        for s, x in zip(n[1], n[2][1:]):
+            xn, xd = factors(x)
+            if s == "*":
+                num, den = num + xn, den + xd
+            else:
+                num, den = num + xd, den + xn
+        return num, den
+    if k == "un" and n[1] in ("u-", "u+"):
+        num, den = factors(n[2])
+        return ([("num", -1.0)] if n[1] == "u-" else []) + num, den
+    return [n], []
+
+
+def cells(n, out=None) -> list:
+    """Every one-cell reference of ``n`` as (sheet, row, col), in order, once each."""
+    if out is None:
+        out = []
+    k = n[0]
+    if k == "ref":
+        if n[2] == n[4] and n[3] == n[5]:
+            c = (n[1], n[2], n[3])
+            if c not in out:
+                out.append(c)
+    elif k == "op":
+        cells(n[2], out)
+        cells(n[3], out)
+    elif k in ("chain",):
+        for x in n[2]:
+            cells(x, out)
+    elif k == "un":
+        cells(n[2], out)
+    elif k == "fn":
+        for x in n[2]:
+            cells(x, out)
+    return out
+
+
+def ranges(n, out=None) -> list:
+    """Every multi-cell reference of ``n`` as (sheet, r1, c1, r2, c2)."""
+    if out is None:
+        out = []
+    k = n[0]
+    if k == "ref":
+        if not (n[2] == n[4] and n[3] == n[5]):
+            out.append((n[1], min(n[2], n[4]), min(n[3], n[5]), max(n[2], n[4]),
+                        max(n[3], n[5])))
+    elif k == "op":
+        ranges(n[2], out)
+        ranges(n[3], out)
+    elif k == "chain":
+        for x in n[2]:
+            ranges(x, out)
+    elif k == "un":
+        ranges(n[2], out)
+    elif k == "fn":
+        for x in n[2]:
+            ranges(x, out)
+    return out
+
+
+def numbers(n, out=None) -> list:
+    """The numeric literals typed in ``n`` (a unary minus kept with its number)."""
+    if out is None:
+        out = []
+    k = n[0]
+    if k == "num":
+        out.append(float(n[1]))
+    elif k == "un" and n[1] == "u-" and n[2][0] == "num":
+        out.append(-float(n[2][1]))
+    elif k == "op":
+        numbers(n[2], out)
+        numbers(n[3], out)
+    elif k == "chain":
+        for x in n[2]:
+            numbers(x, out)
+    elif k == "un":
+        numbers(n[2], out)
+    elif k == "fn":
+        for x in n[2]:
+            numbers(x, out)
+    return out
+
+
+def functions(n, out=None) -> set:
+    """The names of the functions ``n`` calls."""
+    if out is None:
+        out = set()
+    k = n[0]
+    if k == "fn":
+        out.add(n[1].split(".")[-1])
+        for x in n[2]:
+            functions(x, out)
+    elif k == "op":
+        functions(n[2], out)
+        functions(n[3], out)
+    elif k == "chain":
+        for x in n[2]:
+            functions(x, out)
+    elif k == "un":
+        functions(n[2], out)
+    return out
+
+
+def if_parts(n):
+    """(condition, then, else) of an IF node, else None."""
+    n = unwrap(n)
+    if n[0] == "fn" and n[1] == "IF" and len(n[2]) >= 2:
+        args = n[2]
+        return args[0], args[1], args[2] if len(args) > 2 else ("num", 0.0)
+    return None
+
+
+def squares(n, cell) -> bool:
+    """Whether ``n`` holds ``cell`` squared (x^2, x*x, POWER(x, 2), x*ABS(x))."""
+    k = n[0]
+    if k == "op" and n[1] == "^" and is_cell(n[2]) and cell_of(n[2]) == cell and \
+            n[3][0] == "num" and n[3][1] == 2:
+        return True
+    if k == "fn" and n[1] == "POWER" and len(n[2]) == 2 and is_cell(n[2][0]) and \
+            cell_of(n[2][0]) == cell and n[2][1][0] == "num" and n[2][1][1] == 2:
+        return True
+    if k in ("op", "chain"):
+        num, _ = factors(n)
+        hits = [x for x in num if is_cell(x) and cell_of(x) == cell]
+        absv = [x for x in num if x[0] == "fn" and x[1] == "ABS" and x[2] and
+                is_cell(x[2][0]) and cell_of(x[2][0]) == cell]
+        if len(hits) >= 2 or (hits and absv):
+            return True
+    kids = []
+    if k == "op":
+        kids = [n[2], n[3]]
+    elif k in ("chain",):
+        kids = list(n[2])
+    elif k in ("un",):
+        kids = [n[2]]
+    elif k == "fn":
+        kids = list(n[2])
+    return any(squares(x, cell) for x in kids)
