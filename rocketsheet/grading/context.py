@@ -10,13 +10,25 @@ from .report import Check, Report, Tolerances, fmt, is_num
 
 class Context:
     def __init__(self, wb, ev, tol: Tolerances, report: Report):
+        from ..engine.program import Program
         self.wb, self.ev, self.tol, self.report = wb, ev, tol, report
+        self.program = Program(wb, ev)
+        from ..sheets.flights import TITLE as FLIGHTS
+        #: sheets the builder adds for the grader's own report (the Flights sheet): no part
+        self.report_sheets = {FLIGHTS}
         self.labels = Labels(wb)
         self.tables: dict = {}          #: (sheet, kind) -> FoundTable | None
         self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
         self.apogees: dict = {}         #: part -> Found of the apogee cell it checked
         self.input_cells: dict = {}     #: (sheet, row, col) -> input role (numerical part)
         self.memo: dict = {}            #: what parts derive from the workbook alone, by name
+
+    def tables_found(self) -> list:
+        """The workbook's time-step tables (found once; both table parts ask)."""
+        if "tables" not in self.memo:
+            from .table import find_tables
+            self.memo["tables"] = find_tables(self.program)
+        return self.memo["tables"]
 
     def value(self, f: Found | None):
         if f is None:

@@ -1,21 +1,17 @@
-"""Naming the usual mistake behind a wrong value.
+"""Naming the usual mistake behind a wrong value: a unit slip in one cell, or a mistake of a
+time-step table (each the reference flown with it).
 
-Each mistake is the reference run with that mistake applied. A mistake is named only when its
-prediction matches the student's numbers at several cells (``MIN_MATCHES`` rows of a column
-where the reference and the mistake differ), never on one coincidence: a drag-sign mistake is
-not named on rows where the drag is 0.
+A table's mistake is named only when its prediction matches the student's numbers at several
+cells (``MIN_MATCHES`` rows where the reference and the mistake differ), never on one
+coincidence: a drag-sign mistake is not named on rows where the drag is 0.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ..errors import InvalidInputs, NoSolution
-from ..model import solver
-from ..model.params import Inputs
+from ..model import variants as V
 from ..model.units import FT_PER_M, MPH_PER_MPS
 from .report import fmt, is_num
 
@@ -23,6 +19,13 @@ from .report import fmt, is_num
 DIAGNOSIS_REL_TOL = 1e-4
 #: Rows at which a mistake's prediction must match (and differ from the reference).
 MIN_MATCHES = 3
+
+
+@dataclass
+class Mistake:
+    key: str
+    text: str
+    result: object      #: a NumericalResult-like object with the table's columns
 
 
 def near(a, b, rel: float = DIAGNOSIS_REL_TOL) -> bool:
@@ -47,78 +50,72 @@ def diagnose_value(found, expected, unit, diagnoses) -> tuple[str, str]:
     return "", ""
 
 
-@dataclass
-class Mistake:
-    key: str
-    text: str
-    result: object      #: a NumericalResult-like object with the table's columns
+#: (key, text, scheme changes, input changes as a function of the inputs)
+NUMERICAL = (
+    ("drag_sign", "The drag has the wrong sign: it pushes the rocket up (drag = "
+     "+1/2 Cd rho A V^2).", {"drag_sign": 1.0}, None),
+    ("no_drag", "The drag is left out (missing from the net force).", {"drag_sign": 0.0},
+     None),
+    ("drag_linear", "The drag uses the speed instead of the speed squared (drag "
+     "proportional to V, not V^2).", {"drag_power": 1}, None),
+    ("diameter_as_radius", "The diameter is used as the radius: the area is 4 times too "
+     "large.", {}, lambda p: p.replace(diameter_m=2 * p.diameter_m)),
+    ("no_mass_drop", "The mass is not reduced at burnout: it stays the launch mass (mass "
+     "after burnout = launch mass - propellant).", {"mass": "never"}, None),
+    ("fig22_burnout", "The burnout mass of Figure 22 (mo - mp/2) is used (half the "
+     "propellant): mass after burnout should be mo - mp.", {"mass": "fig22"}, None),
+    ("gravity_twice", "g is entered as negative and still subtracted (the wrong sign applied "
+     "twice): the weight pushes the rocket up.", {"gravity_added": True}, None),
+    ("no_burn_weight", "Gravity is left out during the burn: the net force has no weight "
+     "while the engine burns.", {"burn_weight": False}, None),
+    ("launch_weight", "The weight is the launch mass's in every row: after burnout it should "
+     "be the burnout mass's.", {"launch_weight": True}, None),
+)
+
+_CACHE: dict = {}
 
 
-def _gravity_added(p: Inputs, rows: int) -> solver.NumericalResult:
-    """g entered as -9.81 and still subtracted: the weight pushes the rocket up."""
-    r = solver.numerical(p, rows)
-    g = -p.g_mps2
-    k, dt = p.drag_constant_kg_per_m, p.dt_s
-    thr, ms = r.thrust_n.tolist(), r.mass_kg.tolist()
-    n = len(thr)
-    drag, net, acc, v, h = (np.zeros(n) for _ in range(5))
-    net[0] = thr[0] - ms[0] * g
-    acc[0] = net[0] / ms[0]
-    vp = hp = 0.0
-    for i in range(1, n):
-        d = -k * vp * vp
-        f = thr[i] - ms[i] * g + d
-        a = f / ms[i]
-        vn = vp + a * dt
-        hn = hp + vn * dt
-        drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vn, hn
-        vp, hp = vn, hn
-        if not math.isfinite(vn) or abs(vn) > 1e12:
-            break
-    top = int(np.argmax(h))
-    import dataclasses
-    return dataclasses.replace(r, drag_n=drag, net_force_n=net, acceleration_mps2=acc,
-                               speed_mps=v, height_m=h, height_ft=h * FT_PER_M,
-                               apogee_m=float(h[top]), apogee_time_s=float(r.time_s[top]),
-                               max_speed_mps=float(v.max()),
-                               max_acceleration_mps2=float(acc.max()))
-
-
-def numerical_mistakes(p: Inputs, rows: int) -> list[Mistake]:
-    """The usual mistakes of the numerical sheet, each a reference run with it applied."""
-    out: list[Mistake] = []
-
-    def run(key, text, q=p, **kw):
+def numerical_mistakes(p, rows: int, scheme=V.REFERENCE) -> list:
+    """The usual mistakes of the numerical sheet, each flown on ``p`` (cached per sheet)."""
+    key = (p, rows, scheme)
+    hit = _CACHE.get(key)
+    if hit is not None:
+        return hit
+    out = []
+    for mkey, text, changes, inputs in NUMERICAL:
         try:
-            out.append(Mistake(key, text, solver.numerical(q, rows, **kw)))
+            q = inputs(p) if inputs else p
+            s = V.Scheme(**{**scheme.__dict__, **changes})
+            out.append(Mistake(mkey, text, V.numerical_variant(q, rows, s)))
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             pass
-    run("drag_sign", "The drag has the wrong sign: it pushes the rocket up "
-        "(drag = +1/2 Cd rho A V^2).", drag_sign=+1.0)
-    run("no_drag", "The drag is left out.", drag_sign=0.0)
-    try:
-        run("diameter_as_radius", "The diameter is used as the radius: the area is 4 times "
-            "too large.", p.replace(diameter_m=2 * p.diameter_m))
-    except InvalidInputs:
-        pass
-    run("no_mass_drop", "The mass is not reduced at burnout (mass after burnout = launch "
-        "mass).", mass_drop="never")
-    try:
-        run("fig22_burnout", "The burnout mass of Figure 22 (mo - mp/2) is used: mass after "
-            "burnout should be mo - mp.", p.replace(propellant_mass_kg=p.propellant_mass_kg / 2))
-    except InvalidInputs:
-        pass
-    try:
-        out.append(Mistake("gravity_twice", "g is entered as negative and still subtracted "
-                           "(the wrong sign applied twice): the weight pushes the rocket up.",
-                           _gravity_added(p, rows)))
-    except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
-        pass
+    _CACHE.clear()
+    _CACHE[key] = out
     return out
 
 
-def match_mistake(found: list, expected: np.ndarray, mistakes: list[Mistake], attr: str,
-                  tol) -> Mistake | None:
+WEB = (
+    ("web_no_floor", "The mass keeps falling after burnout (M = m0 - decrement x t, with no "
+     "floor at m0 - mp): use MAX(m0 - decrement x t, m0 - mp).", {"mass_floor": False}),
+    ("web_constant_density", "The density is constant: Figure 31's density falls with the "
+     "altitude of the row before (rho0 exp(-y/9500)).", {"density": "constant"}),
+)
+
+
+def web_mistakes(p, rows: int, scheme=V.WEB_REFERENCE) -> list:
+    out = []
+    for mkey, text, changes in WEB:
+        s = V.WebScheme(**{**scheme.__dict__, **changes})
+        if s == scheme:
+            continue
+        try:
+            out.append(Mistake(mkey, text, V.web_variant(p, rows, s)))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            pass
+    return out
+
+
+def match_mistake(found: list, expected, mistakes: list, attr: str, tol):
     """The mistake whose column ``attr`` matches the student's values at MIN_MATCHES rows or
     more where the reference differs, and nowhere contradicts them by much."""
     best = None
@@ -133,7 +130,7 @@ def match_mistake(found: list, expected: np.ndarray, mistakes: list[Mistake], at
             e, q = float(expected[i]), float(pred[i])
             if tol.close(q, e):
                 continue            # the mistake changes nothing on this row
-            if near(v, q, 1e-6) or tol.close(v, q):
+            if near(v, q, 1e-6) or tol.close(v, q) or (attr == "drag_n" and near(-v, q, 1e-6)):
                 hits += 1
             else:
                 misses += 1

@@ -19,9 +19,10 @@ from . import rubric
 #: Default tolerances: |found - expected| <= max(ABS_TOL, REL_TOL * |expected|).
 REL_TOL = 1e-6
 ABS_TOL = 1e-6
-#: A scheme the paper's own teams used ("before" cut-off, explicit Euler) is judged on its
-#: apogee, which must be within this fraction of the reference apogee.
-SCHEME_REL_TOL = 0.05
+#: A stated variant (the "before" cut-off, explicit Euler, the propellant burned in
+#: proportion to time) is judged on its own numbers; its apogee must be within this
+#: fraction of the reference scheme's (a variant further off is not the assignment's method).
+SCHEME_REL_TOL = 0.10
 
 
 def is_num(v) -> bool:
@@ -149,6 +150,12 @@ class Report:
     #: part -> the whole reference flight its table was compared with (constant thrust or
     #: the workbook's own thrust curve)
     reference_flights: dict = field(default_factory=dict)
+    #: part -> [{role, cell, value, unit, si, label, how}] of the inputs it identified
+    input_roles: dict = field(default_factory=dict)
+    #: part -> [{inputs, results, passed}] of each other input set it was run on
+    input_sets: dict = field(default_factory=dict)
+    #: part -> the scheme (stated variant) it was judged on, by name ("" for the reference)
+    schemes: dict = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -231,7 +238,18 @@ def validation_json(rep: Report, weights: dict | None = None, expected: bool = T
         "warnings": [w.as_dict() for w in rep.warnings],
         "errors": list(rep.errors),
         "notes": list(rep.notes),
+        "inputs": {p: [{k: json_value(v) for k, v in r.items()} for r in rs]
+                   for p, rs in rep.input_roles.items()},
+        "input_sets": {p: [_set_json(s) for s in ss] for p, ss in rep.input_sets.items()},
+        "schemes": dict(rep.schemes),
     }
+
+
+def _set_json(s: dict) -> dict:
+    return {"inputs": {k: json_value(v) for k, v in s.get("inputs", {}).items()},
+            "results": {k: {kk: json_value(vv) for kk, vv in v.items()}
+                        for k, v in s.get("results", {}).items()},
+            "passed": s.get("passed", False)}
 
 
 def validation_text(rep: Report, weights: dict | None = None, expected: bool = True) -> str:
@@ -274,6 +292,7 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
         lines.append("Warnings:")
         for w in rep.warnings:
             lines.append(f"  - {t(w.message, 1000)}")
+    lines += _behaviour_lines(rep, expected)
     w = rep.weights(weights)
     parts = [f"{rubric.PART_TITLES[p]} {w[p] * rep.part_fraction(p):.3g} of {w[p]:g}"
              for p in rep.parts if w.get(p, 0) > 0]
@@ -285,3 +304,29 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
         by = Counter(rubric.PART_TITLES.get(c.part, c.part or "Structure") for c in passed)
         lines.append("Passed: " + ", ".join(f"{t(k)} {v}" for k, v in by.items()))
     return "\n".join(lines)
+
+
+def _behaviour_lines(rep: Report, expected: bool) -> list:
+    """The short section of the inputs each part read and the other inputs it was run on."""
+    from ..xlsx.safetext import terminal as t
+    out = []
+    for part in rep.parts:
+        roles = rep.input_roles.get(part)
+        sets = rep.input_sets.get(part)
+        if not roles and not sets:
+            continue
+        title = rubric.PART_TITLES.get(part, part)
+        if roles:
+            shown = ", ".join(f"{r['role']} {fmt(r['value'])}{' ' + r['unit'] if r['unit'] not in ('', 'SI') else ''}"
+                              f" ({r['cell'] or 'typed in a formula'})" for r in roles[:12])
+            out.append(f"{title} inputs: {t(shown, 1000)}")
+        if sets:
+            ok = sum(1 for s in sets if s.get("passed"))
+            line = f"{title} on other inputs: {ok} of {len(sets)} sets follow the reference"
+            ap = [s["results"].get("apogee") for s in sets if s["results"].get("apogee")]
+            if ap:
+                line += " (apogee " + "; ".join(
+                    f"{fmt(a['found'], 'm')}" + (f" vs {fmt(a['expected'], 'm')}" if expected
+                                                 else "") for a in ap) + ")"
+            out.append(line)
+    return [""] + out if out else []

@@ -68,12 +68,14 @@ NUMERICAL_CHECKS = {
     "formulas": 4.0,        # every computed table cell is a formula
     "reaches_apogee": 4.0,  # the table runs past apogee
     "apogee": 20.0, "apogee_time": 4.0, "max_speed": 4.0, "max_acc": 4.0,
+    "behaviour": 8.0,       # run again on other inputs, the table follows the reference
 }
 WEB_CHECKS = {
     "inputs": 2.0, "parameters": 1.0,
     "time": 3.0, "rho": 2.0, "drag": 3.0, "thrust": 2.0, "mass": 3.0, "net": 2.0,
     "acc": 2.0, "speed": 6.0, "alt": 6.0, "formulas": 3.0,
     "apogee": 12.0, "apogee_time": 3.0, "max_speed": 3.0,
+    "behaviour": 6.0,
 }
 SIMPLIFIED_CHECKS = {"inputs": 1.0, "result": 2.0, "apogee": 4.0}
 FM_CHECKS = {"inputs": 1.0, "result": 2.0, "apogee": 4.0}

@@ -188,12 +188,11 @@ def flight_series(ev, ft, reference: Inputs | None, flight=None) -> dict:
     and the reference's: ``flight`` (the flight the validator compared the table with, a
     thrust curve's included) when given, else the constant-thrust flight of ``reference``."""
     out: dict = {}
-    if ft is not None and "time" in ft.columns:
+    if ft is not None and any(x is not None for x in ft.column("time")):
         pts = []
-        for r in ft.rows:
-            t = ev.get(ft.sheet, r, ft.columns["time"])
-            h = ev.get(ft.sheet, r, ft.columns["height"]) if "height" in ft.columns else None
-            v = ev.get(ft.sheet, r, ft.columns["speed"]) if "speed" in ft.columns else None
+        get = (lambda x: ev.get(*x) if x is not None else None)
+        for tc, hc, vc in zip(ft.column("time"), ft.column("height"), ft.column("speed")):
+            t, h, v = get(tc), get(hc), get(vc)
             if _num(t):
                 pts.append((float(t), float(h) if _num(h) else None,
                             float(v) if _num(v) else None))
@@ -262,9 +261,21 @@ def check_submission(path: str | Path, engine: str = "auto", tol=None,
     what the validator raises."""
     from .. import grading
     path = Path(path)
-    return grading.validate(path, engine, tol or grading.Tolerances(), rubric,
-                            inspect=lambda wb, ev, rep: _course_extras(path, wb, ev, rep,
-                                                                       options))
+    tol = tol or grading.Tolerances()
+
+    def inspect(wb, ev, rep):
+        extras = _course_extras(path, wb, ev, rep, options)
+        scenario = extras.pop("_scenario", None)
+        if scenario is None:
+            return extras, rep
+        # graded on the team's own inputs: a changed input cannot hide a mistake
+        from .substitute import regrade
+        rep2 = regrade(wb, ev, rep, scenario, tol, rubric, grading.validate_workbook)
+        if rep2 is None:
+            return extras, rep
+        return extras, rep2
+    _, (extras, rep) = grading.validate(path, engine, tol, rubric, inspect=inspect)
+    return rep, extras
 
 
 def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
@@ -286,6 +297,7 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
         extras["roster"] = roster_checks(rep, inputs_found, stamp, roster, options.secret,
                                          team, how)
         if team is not None:
+            extras["_scenario"] = roster.scenario(team)
             reference, flight = roster.scenario(team).numerical, None   # the team's inputs
             extras["roster"]["name"] = team.name
             measured = measured_apogee_m(team.info.get("rocket_id", ""))

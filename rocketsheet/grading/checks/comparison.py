@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ...sheets import layout
 from .. import formula, rubric
-from .common import no_sheet, sheet_for
+from ..locate import words
 
 PART = "comparison"
 TITLE = "Comparison"
@@ -54,3 +54,21 @@ def check(ctx, base) -> None:
             rep.add(f"{TITLE}: {label}", sheet, ref.split("!")[1], None, None, True,
                     f"{label}: {ref} links {target.where}", category=PART, part=PART,
                     weight=W)
+
+
+def sheet_for(ctx, sheet_layout, title_words: tuple, avoid=()) -> str | None:
+    """The Comparison sheet: by its title (Table 2 is a sheet of links, found by name)."""
+    for t in ctx.wb.sheets:
+        w = words(t)
+        if any(x in w for x in title_words) and not any(x in w for x in avoid):
+            return t
+    return None
+
+
+def no_sheet(rep, part: str, slots, first: str, rest: str) -> None:
+    """No Comparison sheet: one failing check per slot, the first saying what was looked
+    for and the others marked as wrong only because of it."""
+    for i, (name, weight) in enumerate(slots):
+        c = rep.add(name, None, None, None, None, False, rest if i else first, category=part,
+                    part=part, weight=weight)
+        c.downstream = i > 0

@@ -1,164 +1,234 @@
-"""Field Log part (Table 1): each statistic against the same statistic of its data column.
+"""Field Log part (Table 1): the statistics the paper reports, found by what they compute.
 
-The data region is the block of rows under the header row, found by the header and the rows
-that hold launch data, not by where a blank cell first appears. A launch whose value is not a
-number ("?") is not data; COUNT, AVERAGE, STDEV, MIN and MAX skip it as the sheet's own
-functions do.
+A statistic is a formula that reads a line of launch data: the numbers it reads are matched
+with Table 1's columns (in any layout, transposed, in blocks), and what it computes over them
+says which statistic it is (a count, a mean, a sample or population SD, a minimum, a
+maximum). Required are the statistics the paper reports: the mean and sample SD of the
+apogee and of the thrust time; any other statistic present is checked too. Each is judged
+against Table 1 as the paper prints it (27 launches, the flagged values 82 C and 91 S counted
+as numbers), so a launch left out of the range, a flagged value typed as text (which AVERAGE
+skips), a data-entry error or a population SD is named. Defined names are not required.
 """
 
 from __future__ import annotations
 
 import math
-import re
+import statistics
+from collections import Counter
 
-from ...model.fieldlog import COLUMNS as LOG_COLUMNS
-from ...model.fieldlog import column_stats
-from ...sheets import layout
-from .. import formula, rubric
-from ..locate import words
-from ..report import is_num
-from .common import no_sheet, sheet_for
+from ...engine.address import cell_name
+from ...model.fieldlog import COLUMNS, field_log_stats, read_field_log
+from .. import rubric
+from ..locate import Found
+from ..report import fmt, is_num
+from ..roles import label_of
 
 PART = "fieldlog"
 TITLE = "Field Log"
+#: the statistics the paper reports: (column key, statistic)
+REQUIRED = (("apogee_m", "mean"), ("apogee_m", "stdev"), ("thrust_time_s", "mean"),
+            ("thrust_time_s", "stdev"))
+STAT_NAMES = {"count": "count", "mean": "mean", "stdev": "sample SD",
+              "pstdev": "population SD", "minimum": "minimum", "maximum": "maximum"}
+LABELS = {k: lab for k, lab, _ in COLUMNS}
+UNITS = {k: u for k, _, u in COLUMNS}
+
+
+def _stats(values) -> dict:
+    out = {"count": float(len(values))}
+    if values:
+        out["mean"] = statistics.fmean(values)
+        out["minimum"], out["maximum"] = min(values), max(values)
+        if len(values) > 1:
+            out["stdev"] = statistics.stdev(values)
+            out["pstdev"] = statistics.pstdev(values)
+    return out
+
+
+def _leading_number(text):
+    import re
+    m = re.match(r"^\s*(-?\d+(?:\.\d+)?)\s*[A-Za-z?]", str(text))
+    return float(m.group(1)) if m else None
+
+
+class FieldLog:
+    def __init__(self, ctx, base):
+        self.ctx, self.program, self.rep = ctx, ctx.program, ctx.report
+        self.paper = {k: [ln.values[k] for ln in read_field_log()] for k, _, _ in COLUMNS}
+        self.paper_stats = field_log_stats()
+        self.W = rubric.FIELDLOG_CHECKS["statistic"]
+
+    def add(self, *args, **kw):
+        kw.setdefault("category", PART)
+        kw.setdefault("part", PART)
+        kw.setdefault("weight", self.W)
+        return self.rep.add(*args, **kw)
+
+    def candidates(self) -> list:
+        """(cell, column key, data cells) of each formula that reads a line of launch data."""
+        prog = self.program
+        skip = {x for t in self.ctx.tables_found() for x in t.all_cells()} | self.ctx.claimed
+        out = []
+        for sheet, cs in prog.cells.items():
+            if sheet in self.ctx.report_sheets:
+                continue
+            for (r, c) in cs:
+                x = (sheet, r, c)
+                if x in skip:
+                    continue
+                reads = prog.reads(x)
+                if len(reads) < 10:
+                    continue
+                data = [y for y in reads if y not in skip]
+                key = self.column_of(data)
+                if key is not None:
+                    out.append((x, key, data))
+        return out
+
+    def column_of(self, data):
+        vals = Counter(v for v in (self.program.value(y) for y in data) if is_num(v))
+        texts = [_leading_number(self.program.value(y)) for y in data
+                 if isinstance(self.program.value(y), str)]
+        vals.update(v for v in texts if v is not None)
+        best = None
+        for key, col in self.paper.items():
+            known = Counter(v for v in col if v is not None)
+            hit = sum((vals & known).values())
+            share = hit / max(1, sum(known.values()))
+            if share >= 0.6 and (best is None or share > best[0]):
+                best = (share, key)
+        return best[1] if best else None
+
+    def run(self) -> None:
+        cands = self.candidates()
+        found: dict = {}
+        for x, key, data in sorted(cands):
+            kind = self.kind_of(x, data)
+            if kind is None:
+                continue
+            found.setdefault((key, kind), (x, data))
+        if not cands:
+            self.add(f"{TITLE}: launch data", None, None, None, None, False,
+                     "no statistics of Table 1 found: looked on every sheet for formulas that "
+                     "read a line of the launches' data (apogees, thrust times, ...); typed "
+                     "numbers are not statistics.")
+            for key, stat in REQUIRED:
+                c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, None,
+                             None, False, "not checked: no statistics found.")
+                c.downstream = True
+            return
+        self.data_check(found)
+        required = set(REQUIRED)
+        has_sample = {k for (k, s) in found if s == "stdev"}
+        for (key, kind), (x, data) in sorted(found.items()):
+            want = kind
+            if kind == "pstdev" and key not in has_sample:
+                want = "stdev"                 # the only SD: the sample SD was asked for
+                required.discard((key, "stdev"))
+            required.discard((key, want))
+            self.stat_check(key, want, kind, x, data)
+        for key, stat in sorted(required):
+            self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None,
+                     getattr(self.paper_stats[key], stat), None, False,
+                     f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a formula "
+                     f"computing it over the {LABELS[key].lower()} of the launches).")
+
+    def kind_of(self, x, data):
+        """Which statistic x computes over its data: by its value, then its function."""
+        v = self.program.value(x)
+        if not is_num(v):
+            return None
+        nums = [self.program.value(y) for y in data]
+        nums = [float(n) for n in nums if is_num(n)]
+        for kind, s in _stats(nums).items():
+            if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
+                return kind
+        text = (self.program.formula(x) or "").upper()
+        for fn, kind in (("STDEV.P", "pstdev"), ("STDEVP", "pstdev"), ("STDEV", "stdev"),
+                         ("AVERAGE", "mean"), ("COUNT", "count"), ("MIN", "minimum"),
+                         ("MAX", "maximum")):
+            if fn + "(" in text:
+                return kind
+        return None
+
+    def data_check(self, found) -> None:
+        """The launch data the required statistics read, against Table 1 as printed."""
+        prog = self.program
+        problems = []
+        for key in ("apogee_m", "thrust_time_s"):
+            hit = next((v for (k, s), v in found.items() if k == key), None)
+            if hit is None:
+                continue
+            x, data = hit
+            paper = self.paper[key]
+            nums = [(y, prog.value(y)) for y in data]
+            texts = [(y, v) for y, v in nums if isinstance(v, str) and _leading_number(v)
+                     is not None]
+            values = [float(v) for _, v in nums if is_num(v)]
+            known = [v for v in paper if v is not None]
+            if texts:
+                shown = ", ".join(f"'{v}' ({cell_name(*y)})" for y, v in texts[:3])
+                problems.append(f"the {LABELS[key].lower()} values {shown} are typed as text "
+                                f"(number and flag in one cell), so the statistics skip them "
+                                f"({len(values)} launches instead of {len(known)}): type the "
+                                "number and keep the flag in its own cell")
+                continue
+            missing = Counter(known) - Counter(values)
+            extra = Counter(values) - Counter(known)
+            if missing and not extra:
+                seq = [i + 1 for i, v in enumerate(paper) if v is not None and
+                       v in missing][-1:]
+                where = f"launch {seq[0]}" if seq else "a launch"
+                problems.append(f"the {LABELS[key].lower()} statistics ({cell_name(*x)}) read "
+                                f"{len(values)} launches, not {len(known)}: the range misses "
+                                f"{where} ({fmt(list(missing)[0])}), missing from the range")
+            elif extra:
+                order = [prog.value(y) for y in data]
+                bad = next(((i, v) for i, (v, w) in enumerate(zip(order, paper))
+                            if is_num(v) and w is not None and v != w), None)
+                if bad is not None:
+                    i, v = bad
+                    problems.append(f"a typo in the data: launch {i + 1}'s "
+                                    f"{LABELS[key].lower()} is {fmt(v)} "
+                                    f"({cell_name(*data[i])}) where Table 1 prints "
+                                    f"{fmt(paper[i])}")
+                else:
+                    problems.append(f"the {LABELS[key].lower()} data differ from Table 1 "
+                                    f"({', '.join(fmt(v) for v in list(extra)[:3])} are not "
+                                    "in it)")
+        if problems:
+            msg = problems[0][0].upper() + problems[0][1:] + "."
+            self.data_problem = msg
+            self.add(f"{TITLE}: launch data", None, None, None, None, False, msg, diagnosis=msg)
+        else:
+            self.data_problem = None
+            self.add(f"{TITLE}: launch data", None, None, None, None, True,
+                     "the statistics read Table 1's launches")
+
+    def stat_check(self, key, want, kind, x, data) -> None:
+        expected = getattr(self.paper_stats[key], want)
+        label = f"{LABELS[key]} {STAT_NAMES[want]}"
+        f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
+        unit = "" if want == "count" else UNITS[key]
+        diag = []
+        if want == "stdev":
+            known = [v for v in self.paper[key] if v is not None]
+            diag.append(("The field log uses the population standard deviation (STDEV.P) "
+                         "where the sample standard deviation (STDEV, STDEV.S) is asked.",
+                         statistics.pstdev(known)))
+        c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
+                                 diagnoses=diag)
+        c.name = f"{TITLE}: {label}"
+        if not c.passed and self.data_problem and kind == want:
+            data = next((ch for ch in self.rep.checks if ch.name == f"{TITLE}: launch data"),
+                        None)
+            if data is not None and not data.passed:
+                from ..context import link
+                link(data, c, f"{label} ({c.sheet}!{c.cell})")
 
 
 def check(ctx, base) -> None:
-    W = rubric.FIELDLOG_CHECKS["statistic"]
-    rep = ctx.report
-    sheet = sheet_for(ctx, None, ("field log", "field data", "launch data", "table 1",
-                                  "flight log", "flight data", "datos de vuelo", "datos",
-                                  "launches", "log"))
-    if sheet is None:
-        counts = {t: len(_stat_cells(ctx, t)) for t in ctx.wb.sheets}
-        best = max(counts, key=counts.get) if counts else None
-        if best is not None and counts[best] >= 5:
-            sheet = best
-    if sheet is None:
-        for key, label, unit in LOG_COLUMNS:
-            f = ctx.labels.by_name(layout.field_log_name(key, "mean"))
-            if f is not None:
-                sheet = f.sheet
-                break
-    slots = [(key, label, unit, stat, attr) for key, label, unit in LOG_COLUMNS
-             for stat, _, attr in layout.FIELD_LOG_STATS]
-    if sheet is None:
-        no_sheet(rep, PART, [(f"{TITLE}: {label} {stat.lower()}", W)
-                             for key, label, unit, stat, attr in slots],
-                 "no Field Log sheet found: looked for a sheet named Field Log and the defined "
-                 "names FieldLog_*.", "not checked: no Field Log.")
-        return
-    sd = ctx.wb.sheets[sheet]
-    by_formula = _stat_cells(ctx, sheet)
-    for key, label, unit, stat, attr in slots:
-        f = ctx.labels.by_name(layout.field_log_name(key, attr))
-        if f is not None and f.sheet != sheet:
-            f = None
-        if f is None and (key, attr) in by_formula:
-            f, values = by_formula[(key, attr)]
-        elif f is None:
-            rep.add(f"{TITLE}: {label} {stat.lower()}", sheet, None, None, None, False,
-                    f"{label} {stat.lower()}: not found (looked for the defined name "
-                    f"{layout.field_log_name(key, attr)}).", category=PART, part=PART, weight=W)
-            continue
-        else:
-            values = _data(ctx, sheet, sd, f)
-        expected = getattr(column_stats(values), attr)
-        if isinstance(expected, float) and not math.isfinite(expected):
-            expected = None
-        ctx.check_value(PART, TITLE, f"{label} {stat.lower()}", f,
-                        float(expected) if expected is not None else None,
-                        "" if attr == "count" else unit, weight=W)
+    FieldLog(ctx, base).run()
 
 
-def _data(ctx, sheet, sd, f) -> list[float]:
-    """The numbers of the data rows in the statistic's column: the rows between the header
-    row and the first statistic row that carry launch data in the row's first columns."""
-    top = layout.FIELD_LOG_HEADER_ROW + 1
-    stats_rows = set()
-    for (r, c), text in sd.formulas.items():
-        if c == f.col and r > top and any(fn in text.upper() for fn in
-                                          ("COUNT(", "AVERAGE(", "STDEV", "MIN(", "MAX(")):
-            stats_rows.add(r)
-    bottom = min(stats_rows) if stats_rows else f.row
-    out = []
-    for r in range(top, bottom):
-        v = sd.constants.get((r, f.col))
-        if (r, f.col) in sd.formulas:
-            v = ctx.ev.get(sheet, r, f.col)
-        if is_num(v):
-            out.append(float(v))
-    return out
-
-
-_STAT = re.compile(r"^=\s*(COUNT|AVERAGE|STDEV|STDEV\.S|STDEVA|MIN|MAX)\s*\((.*)\)\s*$", re.I)
-_ATTR = {"COUNT": "count", "AVERAGE": "mean", "STDEV": "stdev", "STDEV.S": "stdev",
-         "STDEVA": "stdev", "MIN": "minimum", "MAX": "maximum"}
-
-
-def _quantity(text: str):
-    """The Table 1 column a header names ("Apogee (m)", "Max. speed")."""
-    w = words(text)
-    best = None
-    for key, label, unit in LOG_COLUMNS:
-        lw = words(label)
-        if w == lw or w.startswith(lw) or (lw in w and len(lw) > 6):
-            if best is None or len(lw) > best[0]:
-                best = (len(lw), key)
-    return best[1] if best else None
-
-
-def _heading_before(sd, start: int, at):
-    """The nearest text naming a quantity before position ``start`` of a line of cells, going
-    back to 1 (``at(i)`` is the cell at position i): (position, text), or None."""
-    for i in range(start - 1, 0, -1):
-        v = sd.constants.get(at(i))
-        if isinstance(v, str) and v.strip() and _quantity(v):
-            return i, v
-    return None
-
-
-def _stat_cells(ctx, sheet) -> dict:
-    """{(column key, statistic): (Found, data values)} from the sheet's own statistic
-    formulas; the data line is the whole row or column from its header to the statistics,
-    whatever range the formula itself covers."""
-    from ..locate import Found
-    sd = ctx.wb.sheets[sheet]
-    out = {}
-    stats = []
-    for (r, c), text in sd.formulas.items():
-        m = _STAT.match(text)
-        if not m:
-            continue
-        rs = [x for x in formula.refs(ctx.wb, sheet, m.group(2)) if not x.is_cell]
-        if len(rs) != 1 or rs[0].sheet != sheet:
-            continue
-        stats.append((r, c, _ATTR[m.group(1).upper()], rs[0]))
-    stat_rows = {r for r, c, _, _ in stats}
-    stat_cols = {c for r, c, _, _ in stats}
-    for r, c, attr, rg in stats:
-        if rg.c1 == rg.c2:          # a column of data
-            col = rg.c1
-            head = _heading_before(sd, rg.r1, lambda i: (i, col))
-            if head is None:
-                continue
-            bottom = min([x for x in stat_rows if x > head[0]] or [r])
-            cells = [(x, col) for x in range(head[0] + 1, bottom)]
-        else:                       # a row of data (Table 1 transposed)
-            row = rg.r1
-            head = _heading_before(sd, rg.c1, lambda i: (row, i))
-            if head is None:
-                continue
-            right = min([x for x in stat_cols if x > head[0]] or [c])
-            cells = [(row, x) for x in range(head[0] + 1, right)]
-        key = _quantity(head[1])
-        values = []
-        for (rr, cc) in cells:
-            v = ctx.ev.get(sheet, rr, cc) if (rr, cc) in sd.formulas else \
-                sd.constants.get((rr, cc))
-            if is_num(v):
-                values.append(float(v))
-        if (key, attr) not in out:
-            lab, un = ctx.labels.label_for(sheet, r, c)
-            out[(key, attr)] = (Found(sheet, r, c, "role", lab, un), values)
-    return out
+__all__ = ["check", "math"]

@@ -1,154 +1,257 @@
-"""Fehskens-Malewicki part (method 3): the closed-form results from the sheet's own inputs."""
+"""Fehskens-Malewicki part (method 3): the appendix's closed form, found as a small program.
+
+Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH, tc an
+ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb and yc, its time adds tc to the burn
+time. Its inputs are found by what they do: each typed number the results read is moved by a
+little and the results' response compared with the reference's response to each input (the
+launch mass, the propellant, the impulse, the burn time, the drag factors, g); Cd, rho and
+the area move the results alike (only k = 1/2 rho Cd A matters), so labels and values tell
+them apart. The intermediate cells (m, mb, the area, k, F) are found by their values; one a
+team did not lay out takes the verdict of the results that use it.
+"""
 
 from __future__ import annotations
 
 import dataclasses
-import re
+import math
 
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
-from ...sheets import layout
-from .. import formula, rubric
-from .common import given_as_input, no_sheet, read_inputs, sheet_for
-from .simplified import _by_value, mark_downstream
+from .. import rubric
+from .. import trees as T
+from ..locate import normalise
+from ..report import is_num
+from ..roles import label_of
+from ..vocabulary import names
+from . import smallpart
 
 PART = "fm"
 TITLE = "Fehskens-Malewicki"
+RESULTS = (("m0", "Launch Mass (mo)", "launch_mass_kg", "kg"),
+           ("m", "Average thrusting mass m = mo - mp/2", "thrusting_mass_kg", "kg"),
+           ("mb", "Burnout mass mb = mo - mp", "burnout_mass_kg", "kg"),
+           ("area", "Frontal area A", "area_m2", "m^2"),
+           ("k", "k = 1/2 rho Cd A", "drag_constant_kg_per_m", "kg/m"),
+           ("f", "Average thrust F = I / tb", "thrust_n", "N"),
+           ("vb", "Burnout velocity vb", "burnout_velocity_mps", "m/s"),
+           ("yb", "Burnout altitude yb", "burnout_altitude_m", "m"),
+           ("yc", "Coast altitude yc", "coast_altitude_m", "m"),
+           ("tc", "Coast time tc", "coast_time_s", "s"),
+           ("apogee", "Apogee = yb + yc", "apogee_m", "m"),
+           ("apogee_time", "Time of apogee = tb + tc", "apogee_time_s", "s"))
+#: intermediate cells: optional (a team may fold them into the results' formulas)
+OPTIONAL = ("m0", "m", "mb", "area", "k", "f", "apogee_time")
+STEP = smallpart.STEP
+
+
+def _moves():
+    def scale(**fields):
+        return lambda p: p.replace(**{f: getattr(p, f) * (1 + STEP) for f in fields})
+    return {"mo": scale(rest_mass_kg=1, payload_mass_kg=1), "mp": scale(propellant_mass_kg=1),
+            "impulse": scale(total_impulse_ns=1), "burn_time": scale(burn_time_s=1),
+            "k": scale(drag_coefficient=1), "g": scale(g_mps2=1)}
+
+
+def _outputs(p):
+    r = solver.fehskens_malewicki(p)
+    return [r.burnout_velocity_mps, r.burnout_altitude_m, r.coast_altitude_m, r.coast_time_s]
+
+
+class FehskensMalewicki(smallpart.SmallPart):
+    part, title = PART, TITLE
+    results = RESULTS
+    weights = rubric.FM_CHECKS
+    LOOKED_FOR = "a burnout velocity with TANH, a burnout altitude with LN(COSH(...)), a coast " \
+                 "time with ATAN"
+    NEEDED = {"total_impulse_ns": "the impulse", "burn_time_s": "the burn time",
+              "rest_mass_kg": "the launch mass", "propellant_mass_kg": "the propellant mass",
+              "diameter_m": "the diameter (or the area)", "drag_coefficient": "Cd",
+              "air_density_kgm3": "the air density ρ", "g_mps2": "g"}
+
+    def slot_weight(self, key) -> float:
+        return self.weights["apogee"] if key == "apogee" else self.weights["result"]
+
+    def find(self):
+        prog = self.program
+        skip = {x for t in self.ctx.tables_found() for x in t.all_cells()}
+        best = None
+        for sheet, cs in prog.cells.items():
+            if sheet in self.ctx.report_sheets:
+                continue
+            cells = {}
+            for (r, c) in sorted(cs):
+                x = (sheet, r, c)
+                if x in skip:
+                    continue
+                t = prog.tree(x)
+                if t is None:
+                    continue
+                fns = T.functions(t)
+                if "COSH" in fns and "LN" in fns or "COSH" in fns and "LOG" in fns:
+                    cells.setdefault("yb", x)
+                elif "TANH" in fns:
+                    cells.setdefault("vb", x)
+                elif "ATAN" in fns:
+                    cells.setdefault("tc", x)
+                elif "LN" in fns or "LOG" in fns or "LOG10" in fns:
+                    cells.setdefault("yc", x)
+            if "yb" in cells and "vb" in cells and (best is None or len(cells) > len(best)):
+                best = cells
+        if best is None:
+            return None
+        for x in sorted(prog.readers([best["yb"]])):
+            if "yc" in best and best["yc"] in prog.reads(x) and len(prog.reads(x)) == 2:
+                best.setdefault("apogee", x)
+        if "tc" in best:
+            for x in sorted(prog.readers([best["tc"]])):
+                if len(prog.reads(x)) == 2:
+                    best.setdefault("apogee_time", x)
+        anchors = [best[k] for k in ("vb", "yb", "yc", "tc") if k in best]
+        cands = smallpart.leaves(prog, anchors, skip)
+        p0 = self.base
+        found = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p0, _outputs,
+                                             threshold=0.9)
+        inputs = self._inputs(found)
+        self._by_label(cands, inputs)
+        try:                 # once more, the directions taken at the sheet's own inputs
+            p1 = self.base.replace(**self.inputs_of(
+                {k: float(prog.value(x)) for k, x in inputs.items()}))
+            again = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p1, _outputs)
+            if len(again) >= len(found) - 1:
+                inputs = self._inputs(again)
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError,
+                TypeError):
+            pass
+        return best, inputs
+
+    def _by_label(self, cands, inputs) -> None:
+        """Inputs the first pass left open (the sheet's values far from the assignment's:
+        imperial units): their labels, for the second pass to confirm."""
+        from ..vocabulary import roles_of
+        taken = set(inputs.values())
+        for x in cands:
+            if x in taken:
+                continue
+            for role in roles_of(normalise(label_of(self.program, x))[0]):
+                key = {"m0": "mo", "cd": "cd", "rho": "rho", "diameter": "diameter",
+                       "mp": "mp", "g": "g", "impulse": "impulse",
+                       "burn_time": "burn_time"}.get(role)
+                if key and key not in inputs:
+                    inputs[key] = x
+                    taken.add(x)
+                    break
+
+    def _inputs(self, found) -> dict:
+        prog = self.program
+        inputs = {}
+        for x, (role, share, cos) in sorted(found.items()):
+            if role == "k":
+                role = self._drag_role(x, share)
+            if role == "mo":
+                inputs.setdefault("mo_parts", []).append(x)
+                continue
+            inputs.setdefault(role, x)
+        parts = inputs.pop("mo_parts", [])
+        if len(parts) == 1:
+            inputs["mo"] = parts[0]
+        elif parts:
+            parts.sort(key=lambda x: -abs(prog.value(x)))
+            inputs["model_mass"], inputs["payload"] = parts[0], parts[1]
+        self.extra_parts = parts[2:]
+        return inputs
+
+    def _drag_role(self, x, share) -> str:
+        """Cd, rho, the diameter or the area among what moves the results as k does."""
+        if abs(share - 2) < 0.2:
+            return "diameter"
+        lab = normalise(label_of(self.program, x))[0]
+        for role in ("rho", "cd", "area", "diameter"):
+            if names(role, lab):
+                return role
+        v = abs(self.program.value(x))
+        return "area" if v < 0.05 else "rho" if abs(v - 1.22) < abs(v - 0.95) else "cd"
+
+    def inputs_of(self, values: dict) -> dict:
+        ch = {}
+        if "model_mass" in values:
+            ch["rest_mass_kg"] = values["model_mass"] + sum(
+                self.program.value(x) for x in getattr(self, "extra_parts", []))
+            ch["payload_mass_kg"] = values.get("payload", 0.0)
+        elif "mo" in values:
+            ch["rest_mass_kg"], ch["payload_mass_kg"] = values["mo"], 0.0
+        for key, field in (("mp", "propellant_mass_kg"), ("g", "g_mps2"),
+                           ("impulse", "total_impulse_ns"), ("burn_time", "burn_time_s"),
+                           ("cd", "drag_coefficient"), ("rho", "air_density_kgm3"),
+                           ("diameter", "diameter_m")):
+            if key in values:
+                ch[field] = abs(values[key])
+        if "diameter" not in values and "area" in values and values["area"] > 0:
+            ch["diameter_m"] = 2 * math.sqrt(values["area"] / math.pi)
+        return ch
+
+    def expected(self, p) -> dict:
+        r = solver.fehskens_malewicki(p)
+        return dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg, "area_m2": p.area_m2}
+
+    def result_checks(self, cells, expected, p) -> None:
+        """The intermediate cells by their values, then the slots."""
+        prog = self.program
+        sheets = {cells[k][0] for k in ("vb", "yb", "yc", "tc") if k in cells}
+        pool = [x for x in prog.precedents([cells[k] for k in ("vb", "yb", "yc", "tc")
+                                            if k in cells])
+                if prog.is_formula(x) and x[0] in sheets and not smallpart._link(prog, x)]
+        for key, label, attr, unit in self.results:
+            if key in cells or key not in OPTIONAL:
+                continue
+            hit = next((x for x in sorted(pool) if self.ctx.tol.close(prog.value(x),
+                                                                      expected[attr])), None)
+            if hit is not None:
+                cells[key] = hit
+        super().result_checks(cells, expected, p)
+        for key, label, attr, unit in self.results:
+            if key in OPTIONAL and key not in cells:
+                feeds = self.checks.get("vb") if key in ("m", "area", "k", "f") else \
+                    self.checks.get("yc") if key in ("mb", "m0") else self.checks.get("tc")
+                c = next((c for c in reversed(self.rep.checks)
+                          if c.name == f"{self.title}: {label}"), None)
+                if c is not None:
+                    self.rep.checks.remove(c)
+                self.ctx.follow(self.part, self.title, label, feeds, self.weights["result"],
+                                f"{label.split(' ')[0].lower()} cell")
+
+    def diagnoses(self, key, p) -> list:
+        out = []
+        if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
+            return out
+        try:
+            mo_burn = solver.fehskens_malewicki(p, thrusting_mass_kg=p.launch_mass_kg)
+            out.append(("The burn phase uses the launch mass mo instead of the average thrusting "
+                        "mass m = mo - mp/2.", getattr(mo_burn, _attr(key))))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
+            pass
+        r = solver.fehskens_malewicki(p)
+        m = p.launch_mass_kg - p.propellant_mass_kg / 2
+        k, g = p.drag_constant_kg_per_m, p.g_mps2
+        if key in ("yc", "apogee"):
+            yc_m = m / (2 * k) * math.log(k * r.burnout_velocity_mps ** 2 / (m * g) + 1)
+            out.append(("The coast altitude yc uses the average thrusting mass m = mo - mp/2 "
+                        "instead of the burnout mass mb = mo - mp.",
+                        yc_m if key == "yc" else r.burnout_altitude_m + yc_m))
+            yc10 = r.coast_altitude_m / math.log(10)
+            out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
+                        "logarithm).", yc10 if key == "yc" else
+                        (r.burnout_altitude_m + r.coast_altitude_m) / math.log(10)))
+        if key == "yb":
+            out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
+                        "logarithm).", r.burnout_altitude_m / math.log(10)))
+        return [x for x in out if x[1] is not None]
+
+
+def _attr(key):
+    return {"vb": "burnout_velocity_mps", "yb": "burnout_altitude_m", "yc": "coast_altitude_m",
+            "tc": "coast_time_s", "apogee": "apogee_m", "apogee_time": "apogee_time_s"}.get(
+        key, "apogee_m")
 
 
 def check(ctx, base) -> None:
-    L = layout.FEHSKENS_MALEWICKI
-    W = rubric.FM_CHECKS
-    rep = ctx.report
-    sheet = sheet_for(ctx, L, ("fehskens", "malewicki", "method 3", "metodo 3",
-                               "closed form"))
-    s_sheet, roles = by_structure(ctx)
-    if s_sheet is not None and (sheet is None or ctx.labels.by_name("Apogee_FM") is None):
-        sheet = s_sheet
-    results = [c for c in L.results() if c.result]
-    if sheet is None:
-        no_sheet(rep, PART, [(f"{TITLE}: {c.label}",
-                              W["apogee"] if c.key == "apogee" else W["result"])
-                             for c in results],
-                 "no Fehskens-Malewicki sheet found: looked for the defined names of the "
-                 "template and a sheet named Fehskens-Malewicki.",
-                 "not checked: no Fehskens-Malewicki sheet.")
-        rep.add(f"{TITLE}: inputs", None, None, None, None, False, "not checked: no sheet.",
-                category=PART, part=PART, weight=W["inputs"]).downstream = True
-        return
-    p, found, missing = read_inputs(ctx, sheet, L, base, roles=roles, needed=(
-        "total_impulse_ns", "burn_time_s", "rest_mass_kg", "propellant_mass_kg",
-        "diameter_m", "drag_coefficient", "air_density_kgm3", "g_mps2"))
-    ok_inputs = p is not None and not missing
-    reads = any(ctx.is_formula(f) for k, f in found.items() if k in {c.key for c in results})
-    rep.add(f"{TITLE}: inputs", sheet, None, None, None, ok_inputs and reads,
-            (f"could not read {', '.join(missing)} on sheet {sheet!r}" if not ok_inputs else
-             "inputs read" if reads else "no result is programmed yet."),
-            category=PART, part=PART, weight=W["inputs"])
-    p = p or base
-    try:
-        r = solver.fehskens_malewicki(p)
-    except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
-        r = solver.fehskens_malewicki(base)
-    values = dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg, "area_m2": p.area_m2}
-    claimed = {(f.sheet, f.row, f.col) for f in found.values()}
-    wrong: dict = {}
-    for c in results:
-        f = found.get(c.key)
-        if f is not None and given_as_input(L, c, found):
-            continue
-        if c.key in ("m0", "area") and f is None:
-            continue        # given directly as inputs
-        expected = values[c.result]
-        if f is None:
-            f = _by_value(ctx, sheet, expected, claimed)
-            if f is not None:
-                claimed.add((f.sheet, f.row, f.col))
-        if f is None and c.key == "apogee_time":
-            tc = next((x for x in rep.checks if x.name == f"{TITLE}: Coast time tc"), None)
-            ctx.follow(PART, TITLE, c.label, tc, W["result"], "time-of-apogee cell")
-            continue
-        if c.key == "apogee" and f is not None:
-            ctx.apogees[PART] = f
-        chk = ctx.check_value(PART, TITLE, c.label, f, expected, c.unit,
-                              weight=W["apogee"] if c.key == "apogee" else W["result"])
-        if f is not None and not chk.passed:
-            mark_downstream(ctx, chk, f, wrong)
-            wrong[(f.sheet, f.row, f.col)] = chk
-
-
-#: FM result cells by what their formula does (applied in order; first match wins)
-_SHAPES = (("yb", r"LN\(COSH\("), ("vb", r"TANH\("), ("tc", r"ATAN\("),
-           ("q", r"^=(SQRT\(|\().*-.*(\)|\^\(?0?\.5\)?)$"),
-           ("yc", r"LN\("))
-#: what each of _SHAPES needs: a formula with none of these matches none of them
-_ANY_SHAPE = re.compile(r"LN\(|TANH\(|ATAN\(|^=(SQRT\(|\()")
-
-
-def by_structure(ctx):
-    """The appendix's cells by their functions (LN(COSH(...)) is yb, TANH vb, ATAN tc, ...),
-    and its inputs as the cells those formulas read that the numerical part identified."""
-    from ..locate import Found
-    for sheet, sd in ctx.wb.sheets.items():
-        cells = {}
-        # only a formula the prefilter admits can match a shape (stripping string literals
-        # never makes a match, so it is tested on the text before that)
-        candidates = [(k, text) for k, text in sd.formulas.items()
-                      if "(" in text and _ANY_SHAPE.search(text.upper().replace(" ", ""))]
-        for (r, c), text in sorted(candidates):
-            t = formula.strip_strings(text).upper().replace(" ", "")
-            for key, pat in _SHAPES:
-                if key not in cells and re.search(pat, t):
-                    cells[key] = (sheet, r, c)
-                    break
-        if "yb" not in cells or "vb" not in cells:
-            continue
-        refs = {k: formula.cell_refs(ctx.wb, sheet, sd.formulas[(v[1], v[2])])
-                for k, v in cells.items()}
-        # apogee = yb + yc; time = tb + tc
-        for (r, c), text in sorted(sd.formulas.items()):
-            rr = formula.cell_refs(ctx.wb, sheet, text)
-            if cells.get("yc") and cells["yb"] in rr and cells["yc"] in rr and len(rr) == 2:
-                cells.setdefault("apogee", (sheet, r, c))
-            if cells.get("tc") and cells["tc"] in rr and len(rr) == 2:
-                cells.setdefault("apogee_time", (sheet, r, c))
-        derived = {}
-        for x in {y for v in refs.values() for y in v}:
-            if x[0] == sheet and (x[1], x[2]) in sd.formulas and x not in cells.values():
-                derived[x] = sd.formulas[(x[1], x[2])]
-        for x, text in derived.items():
-            t = text.upper().replace(" ", "")
-            if ("0.5" in t or "/2" in t) and "*" in t and "-" not in t and "^" not in t:
-                cells.setdefault("k", x)
-            elif "/2" in t and "-" in t:
-                cells.setdefault("m", x)
-            elif "-" in t:
-                cells.setdefault("mb", x)
-            elif "/" in t:
-                cells.setdefault("f", x)
-        out = {}
-        for k, x in cells.items():
-            lab, un = ctx.labels.label_for(*x)
-            out[k] = Found(x[0], x[1], x[2], "role", lab, un)
-        # inputs: the cells these formulas read that the numerical part knows by role
-        known = getattr(ctx, "input_cells", {})
-        keymap = {"rest": "m_rest", "payload": "payload", "mp": "mp", "impulse": "impulse",
-                  "burn_time": "burn_time", "diameter": "diameter", "rho": "rho", "cd": "cd",
-                  "g": "g", "m0": "m0", "area": "area"}
-        todo = [y for v in cells.values() for y in formula.cell_refs(
-            ctx.wb, v[0], ctx.wb.sheets[v[0]].formulas.get((v[1], v[2]), ""))]
-        seen = set()
-        while todo:
-            x = todo.pop()
-            if x in seen:
-                continue
-            seen.add(x)
-            if x in known and keymap.get(known[x]) and keymap[known[x]] not in out:
-                lab, un = ctx.labels.label_for(*x)
-                out[keymap[known[x]]] = Found(x[0], x[1], x[2], "role", lab, un)
-            text = ctx.wb.sheets[x[0]].formulas.get((x[1], x[2])) if x[0] in ctx.wb.sheets \
-                else None
-            if text:
-                todo.extend(formula.cell_refs(ctx.wb, x[0], text))
-        return sheet, out
-    return None, {}
+    FehskensMalewicki(ctx, base).run()

@@ -1,0 +1,293 @@
+"""The behavioural checks: a part run again on other inputs, against the reference.
+
+Each graded part is re-evaluated on :data:`SETS` other input sets, drawn from a generator
+seeded by the file's sha256 (the same file gets the same sets on every run), each input moved
+by 5-15 % (g by 1-2 %) and chosen so that the reference flight still fits in the table's
+rows. The time step and the number of burning rows are kept: they are the table's structure
+(its row count, a burn table and a coast table), so the burn time moves only within its row.
+The new values are substituted into the input cells in the workbook's own units, the
+workbook is re-run (:meth:`rocketsheet.engine.program.Program.rerun`) and its results and
+columns compared with the reference's for the same inputs and scheme.
+
+A result that does not move when its inputs move (while the reference's does) is **typed**:
+a number, a link to a number, or a formula that hides one (``=MAX(H:H)*0+114.283``). It
+earns nothing, and a part whose apogee is typed earns nothing at all: the numbers it shows
+are not the program's.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import random
+
+from ..errors import InvalidInputs, NoSolution
+from .report import fmt, is_num
+
+#: other input sets each part is run on
+SETS = 3
+#: relative moves of the inputs (g moves less: it is a constant of the place)
+MOVE = (0.05, 0.15)
+MOVE_G = (0.01, 0.02)
+#: Inputs fields moved, by the role keys whose cells carry them
+FIELDS = ("rest_mass_kg", "payload_mass_kg", "propellant_mass_kg", "diameter_m",
+          "drag_coefficient", "air_density_kgm3", "g_mps2", "total_impulse_ns", "burn_time_s")
+
+
+def seed_of(path, part: str) -> int:
+    try:
+        digest = hashlib.sha256(open(path, "rb").read()).hexdigest()
+    except OSError:
+        digest = str(path)
+    return int(hashlib.sha256(f"{digest}:{part}".encode()).hexdigest()[:16], 16)
+
+
+def input_sets(seed: int, p, fits) -> list:
+    """SETS Inputs near ``p`` (each accepted by ``fits(q)``), reproducibly from ``seed``."""
+    rng = random.Random(seed)
+    out = []
+    tries = 0
+    while len(out) < SETS and tries < 4 * SETS:
+        tries += 1
+        moves = {}
+        for f in FIELDS:
+            lo, hi = MOVE_G if f == "g_mps2" else MOVE
+            m = rng.uniform(lo, hi) * rng.choice((-1, 1))
+            moves[f] = m * (0.5 ** (tries // (SETS + 1)))
+        ch = {f: getattr(p, f) * (1 + m) for f, m in moves.items() if f != "burn_time_s"}
+        ch["burn_time_s"] = _same_rows(p, moves["burn_time_s"])
+        try:
+            q = p.replace(**ch)
+        except InvalidInputs:
+            continue
+        if fits(q):
+            out.append(q)
+    return out
+
+
+def _same_rows(p, move: float) -> float:
+    """A burn time with as many burning rows as ``p``'s: inside the same row interval."""
+    k = math.floor(p.burn_time_s / p.dt_s + 1e-6)
+    frac = 0.25 + 0.5 * (0.5 + move / (2 * MOVE[1]))
+    return (k + min(max(frac, 0.25), 0.75)) * p.dt_s
+
+
+def ratios(p, q) -> dict:
+    """How each input role's SI value changes from p to q."""
+    r = {}
+    r["rest"] = q.rest_mass_kg / p.rest_mass_kg if p.rest_mass_kg else 1.0
+    r["payload"] = q.payload_mass_kg / p.payload_mass_kg if p.payload_mass_kg else 1.0
+    r["m0"] = q.launch_mass_kg / p.launch_mass_kg
+    r["mp"] = q.propellant_mass_kg / p.propellant_mass_kg if p.propellant_mass_kg else 1.0
+    r["mb"] = r["dry"] = q.burnout_mass_kg / p.burnout_mass_kg
+    r["diameter"] = r["radius"] = q.diameter_m / p.diameter_m
+    r["area"] = r["diameter"] ** 2
+    r["cd"] = q.drag_coefficient / p.drag_coefficient
+    r["rho"] = q.air_density_kgm3 / p.air_density_kgm3
+    r["k"] = r["area"] * r["cd"] * r["rho"]
+    r["g"] = q.g_mps2 / p.g_mps2
+    r["impulse"] = q.total_impulse_ns / p.total_impulse_ns
+    r["burn_time"] = q.burn_time_s / p.burn_time_s
+    r["thrust"] = q.thrust_n / p.thrust_n
+    r["dt"] = 1.0
+    return r
+
+
+def substitutions(reading, p, q) -> dict:
+    """cell -> its value for the inputs q, in the cell's own unit."""
+    rs = ratios(p, q)
+    out = {}
+    for key, lst in reading.cells.items():
+        f = rs.get(key)
+        if f is None:
+            continue
+        for r in lst:
+            if r.cell is not None and is_num(r.raw):
+                out[r.cell] = r.raw * f
+    return out
+
+
+def check_table(part, reading, p, cells) -> None:
+    """The behavioural check of a table part, and the typed-result verdict."""
+    prog, t = part.program, part.t
+    rows = t.n + part.off
+    base = part.p_scheme if getattr(part, "p_scheme", None) is not None else p
+    scheme = part.scheme
+    limit_base = part.limit(part.full, rows)
+
+    def fits(q):
+        try:
+            r = part.flight(q, rows, scheme)
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            return False
+        return 0 <= r.first_negative_row < rows - 1
+    sets = input_sets(seed_of(part.ctx.wb.path, part.part), base, fits) if reading else []
+    hkey = "height" if "height" in t.cells else "alt"
+    want = [x for k in ("speed", hkey) for x in t.column(k) if x is not None]
+    want += list(cells.values())
+    runs = []
+    for q in sets:
+        subs = substitutions(reading, base, q)
+        if not subs:
+            continue
+        forced = {x: v for x, v in subs.items() if prog.is_formula(x)}
+        vals = prog.rerun({x: v for x, v in subs.items() if x not in forced}, forced)
+        ref = part.flight(q, rows, scheme)
+        runs.append((q, subs, vals, ref))
+    typed = _typed(part, cells, runs)
+    record = []
+    ok_all = bool(runs)
+    first_bad = None
+    for n, (q, subs, vals, ref) in enumerate(runs, 1):
+        entry = {"inputs": _shown_inputs(q), "results": {}, "passed": True}
+        for key, attr in (("apogee", "apogee_m"), ("apogee_time", "apogee_time_s"),
+                          ("max_speed", "max_speed_mps")):
+            x = cells.get(key)
+            if x is None:
+                continue
+            found = vals.get(x)
+            found = found * 0.3048 if part.imperial and is_num(found) and key != "apogee_time" \
+                else found
+            expected = getattr(ref, attr)
+            ok = part.ctx.tol.close(found, expected) if key != "apogee_time" or not \
+                (is_num(found) and found > 100 * expected) else \
+                part.ctx.tol.close(found / 1000.0, expected)
+            entry["results"][key] = {"found": found if is_num(found) else None,
+                                     "expected": expected, "passed": ok}
+            entry["passed"] &= ok
+        limit = part.limit(ref, rows)
+        for k in ("speed", hkey):
+            col = t.column(k)
+            attr = part.attr(k)
+            exp = getattr(ref, attr)
+            for i in range(1, min(limit, len(exp))):
+                j = i - part.off
+                x = col[j] if 0 <= j < len(col) else None
+                v = vals.get(x) if x is not None else None
+                if part.imperial and is_num(v):
+                    v *= 0.3048
+                if not part.ctx.tol.close(v, float(exp[i])):
+                    entry["passed"] = False
+                    entry.setdefault("first_wrong", {"column": k, "cell": _name(x),
+                                                     "found": v if is_num(v) else None,
+                                                     "expected": float(exp[i])})
+                    break
+        ok_all &= entry["passed"]
+        if not entry["passed"] and first_bad is None:
+            first_bad = (n, entry)
+        record.append(entry)
+    part.rep.input_sets[part.part] = record
+    _verdict(part, runs, ok_all, first_bad, typed, limit_base)
+
+
+def _name(x):
+    from ..engine.address import cell_name
+    return cell_name(*x) if x is not None else None
+
+
+def _shown_inputs(q) -> dict:
+    return {"launch_mass_kg": q.launch_mass_kg, "propellant_mass_kg": q.propellant_mass_kg,
+            "diameter_m": q.diameter_m, "drag_coefficient": q.drag_coefficient,
+            "air_density_kgm3": q.air_density_kgm3, "g_mps2": q.g_mps2,
+            "total_impulse_ns": q.total_impulse_ns, "burn_time_s": q.burn_time_s}
+
+
+def _typed(part, cells, runs) -> list:
+    """The result cells (and the table) that do not move when the inputs move."""
+    prog = part.program
+    out = []
+    if not runs:
+        return out
+    sp = [x for x in part.t.column("speed") if x is not None]
+    table_moved = any(any(is_num(v.get(x)) and is_num(prog.value(x)) and
+                          v.get(x) != prog.value(x) for x in sp[1:40]) for _, _, v, _ in runs)
+    for key, x in cells.items():
+        base = prog.value(x)
+        if not table_moved and all(is_num(v.get(x)) for _, _, v, _ in runs) and \
+                part.ctx.tol.close(base, _ref_value(part.full, key)):
+            pass                 # nothing moves, not even the table: a typed table
+        elif not table_moved or not is_num(base) or not math.isfinite(base):
+            continue
+        if key == "apogee_ft":
+            continue
+        base = prog.value(x)
+        moved = any(is_num(v.get(x)) and is_num(base) and
+                    abs(v.get(x) - base) > 1e-9 * max(1.0, abs(base)) for _, _, v, _ in runs)
+        ref_moved = any(abs(_ref_value(r, key) - _ref_value(part.full, key)) >
+                        1e-9 * max(1.0, abs(_ref_value(part.full, key))) for *_, r in runs)
+        right = part.ctx.tol.close(base, _ref_value(part.full, key)) or (
+            is_num(base) and abs(base - _ref_value(part.full, key)) <= 1e-3 * max(
+                1.0, abs(_ref_value(part.full, key))))
+        if ref_moved and not moved and right:
+            out.append(key)             # the right number, whatever the inputs: typed
+    return out
+
+
+def _ref_value(r, key) -> float:
+    return {"apogee": r.apogee_m, "apogee_time": r.apogee_time_s,
+            "max_speed": r.max_speed_mps}.get(key, getattr(r, "max_acceleration_mps2", 0.0)
+                                               if key == "max_acc" else 0.0)
+
+
+def _verdict(part, runs, ok_all, first_bad, typed, limit_base) -> None:
+    title = part.title
+    if not runs:
+        c = part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None,
+                     False, "the table could not be run on other inputs: its inputs were not "
+                     "all found.")
+        c.downstream = True
+        return
+    n = len(runs)
+    if ok_all:
+        part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None, True,
+                 f"run again on {n} other sets of inputs, the table and its results follow the "
+                 "reference on each")
+    else:
+        k, entry = first_bad
+        bits = [f"{key.replace('_', ' ')} {fmt(v['found'])}, expected {fmt(v['expected'])}"
+                for key, v in entry["results"].items() if not v["passed"]]
+        fw = entry.get("first_wrong")
+        if fw and not bits:
+            bits.append(f"the {fw['column']} column differs from {fw['cell']} on "
+                        f"({fmt(fw['found'])}, expected {fmt(fw['expected'])})")
+        c = part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None,
+                     False, f"run again on other inputs (set {k} of {n}: "
+                     + ", ".join(f"{_short(key)} {fmt(v)}" for key, v in entry["inputs"].items())
+                     + "), the table does not follow the reference: " + "; ".join(bits) + ".")
+        owner = _root(part)
+        if owner is not None and owner is not c:
+            c.downstream = True               # explained by the mistake the table shows
+    if typed and "apogee" in typed:
+        _uncredit(part, typed)
+
+
+def _short(field: str) -> str:
+    return {"launch_mass_kg": "mo", "propellant_mass_kg": "mp", "diameter_m": "D",
+            "drag_coefficient": "Cd", "air_density_kgm3": "rho", "g_mps2": "g",
+            "total_impulse_ns": "I", "burn_time_s": "Bt"}.get(field, field)
+
+
+def _root(part):
+    roots = [c for c in part.rep.checks if c.part == part.part and not c.passed and
+             not c.downstream and c.name != f"{part.title}: other inputs"]
+    return roots[0] if roots else None
+
+
+def _uncredit(part, typed) -> None:
+    """A typed apogee: the part's numbers are not the program's, so it earns nothing."""
+    cells = part.result_cells
+    what = ", ".join(f"{k.replace('_', ' ')} ({_name(cells[k])})" for k in typed)
+    reason = (f"the {what} do{'es' if len(typed) == 1 else ''} not move when the inputs move: "
+              "a typed number, not the table's result")
+    for c in part.rep.checks:
+        if c.part != part.part:
+            continue
+        if c.passed:
+            c.passed = False
+            c.downstream = True
+            c.message = f"not credited: {reason}."
+            c.student_message = c.message
+    c = part.add("typed_results", f"{part.title}: typed results", cells["apogee"][0],
+                 _name(cells["apogee"]).split("!")[1], None, None, False,
+                 f"The {reason}: hard-coded.", diagnosis="hard-coded", weight=0.0)
+    del c

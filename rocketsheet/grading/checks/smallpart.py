@@ -1,0 +1,397 @@
+"""What the Simplified and Fehskens-Malewicki parts share: a small program of closed-form
+results, its inputs read off its formulas, checked against the reference on the sheet's own
+inputs and on other inputs.
+
+A subclass finds the program (``find``: {slot: cell}, {input role: cell}) and says how the
+roles make the reference's inputs (``inputs_of``), what the reference gives (``expected``)
+and which usual mistakes explain a wrong value (``diagnoses``).
+"""
+
+from __future__ import annotations
+
+import random
+
+from ...engine.address import cell_name
+from ...errors import InvalidInputs, NoSolution
+from .. import trees as T
+from ..behaviour import seed_of
+from ..context import link
+from ..locate import Found
+from ..report import fmt, is_num
+from ..roles import label_of
+
+#: how a role's typed number may be in a unit its formulas do not use: role -> (unit, x)
+SLIPS = {"mp": ("g", 1000.0), "mo": ("g", 1000.0), "model_mass": ("g", 1000.0),
+         "payload": ("g", 1000.0), "diameter": ("cm", 100.0)}
+#: other input sets each part is run on, and how far each input moves
+SETS = 3
+
+
+class SmallPart:
+    part = title = ""
+    results: tuple = ()
+    display: tuple = ()
+    weights: dict = {}
+    NEEDED: dict = {}
+
+    def __init__(self, ctx, base):
+        self.ctx, self.base = ctx, base
+        self.program = ctx.program
+        self.rep = ctx.report
+
+    def add(self, name, *args, weight=1.0, **kw):
+        kw.setdefault("category", self.part)
+        kw.setdefault("part", self.part)
+        return self.rep.add(name, *args, weight=weight, **kw)
+
+    def slot_weight(self, key) -> float:
+        if key in self.display:
+            return 0.0
+        return self.weights["apogee"] if key in ("s", "apogee") else self.weights["result"]
+
+    # -- the part ------------------------------------------------------------------------
+
+    def run(self) -> None:
+        found = self.find()
+        if not found or not found[0]:
+            self.missing()
+            return
+        cells, inputs = found
+        for key in [k for k, x in cells.items() if x in inputs.values()]:
+            del cells[key]                    # a computed input (lb / g) is an input here
+        self.cells = cells
+        self.ctx.claimed.update(cells.values())
+        values, slips = {}, []
+        for role, x in inputs.items():
+            v = self.program.value(x)
+            if not is_num(v):
+                continue
+            v = float(v)
+            conv = self.converted(x)
+            if conv is not None:
+                values[role] = conv
+                continue
+            unit, factor = SLIPS.get(role, (None, None))
+            assigned = self.assigned(role)
+            if factor and assigned and abs(v / (assigned * factor) - 1) < 0.3:
+                slips.append((role, x, v, unit))
+                v = v / factor
+            values[role] = v
+        self.values = values
+        ch = self.inputs_of(values)
+        missing = [text for k, text in self.NEEDED.items() if k not in ch]
+        try:
+            p = self.base.replace(**ch)
+        except InvalidInputs:
+            p = None
+        self.input_check(cells, inputs, missing, slips, p)
+        p = p or self.base
+        self.p = p
+        self.rep.inputs_used[self.part] = p
+        self.rep.input_roles[self.part] = [
+            {"role": k, "cell": cell_name(*x), "value": self.program.value(x),
+             "unit": "SI", "si": values.get(k), "label": label_of(self.program, x),
+             "how": "structure"} for k, x in inputs.items()]
+        try:
+            expected = self.expected(p)
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            expected = self.expected(self.base)
+        self.result_checks(cells, expected, p)
+        self.behaviour(cells, inputs, p)
+
+    def converted(self, x):
+        """The SI value of a typed number the sheet converts (grams / 1000) before use: on
+        its own, or in a sum it adds to ((rest + payload) / 1000)."""
+        from ..roles import _conversion
+        for y in self.program.readers([x]):
+            t = self.program.tree(y)
+            if t is None:
+                continue
+            conv = _conversion(t)
+            if conv is not None and conv[0] == x and is_num(self.program.value(y)):
+                return float(self.program.value(y))
+            num, den = T.factors(t)
+            sums = [f for f in num if f[0] in ("op", "chain") and
+                    any(T.is_cell(z) and T.cell_of(z) == x for _, z in T.terms(f))]
+            lits = [f for f in num + den if f[0] == "num"]
+            if len(sums) == 1 and len(lits) == 1 and len(num) + len(den) == 2:
+                c = float(lits[0][1])
+                f = c if lits[0] in num else 1.0 / c
+                if f in (0.001, 0.01) or abs(f - 0.001) < 1e-12 or abs(f - 0.01) < 1e-12:
+                    return float(self.program.value(x)) * f
+        return None
+
+    def assigned(self, role):
+        b = self.base
+        return {"mp": b.propellant_mass_kg, "mo": b.launch_mass_kg,
+                "model_mass": b.rest_mass_kg, "payload": b.payload_mass_kg,
+                "diameter": b.diameter_m}.get(role)
+
+    def missing(self) -> None:
+        first = True
+        for key, label, attr, unit in self.results:
+            c = self.add(f"{self.title}: {label}", None, None, None, None,
+                         key in self.display,
+                         self.not_found() if first else
+                         f"not checked: no {self.title} program found.",
+                         weight=self.slot_weight(key))
+            c.downstream = not first
+            first = False
+        self.add(f"{self.title}: inputs", None, None, None, None, False,
+                 f"not checked: no {self.title} program found.",
+                 weight=self.weights["inputs"]).downstream = True
+
+    def not_found(self) -> str:
+        return (f"no {self.title} program found: looked for its formulas on every sheet "
+                f"({self.LOOKED_FOR}); typed numbers are not a program: not programmed yet.")
+
+    LOOKED_FOR = ""
+
+    def input_check(self, cells, inputs, missing, slips, p) -> None:
+        title = self.title
+        where = sorted({x[0] for x in cells.values()})[0]
+        if missing:
+            self.add(f"{title}: inputs", where, None, None, None, False,
+                     f"could not find {', '.join(missing)} among the cells the formulas read; "
+                     "the assignment's values were used.", weight=self.weights["inputs"])
+        elif slips:
+            role, x, v, unit = slips[0]
+            lab = label_of(self.program, x) or role
+            msg = (f"{lab} ({cell_name(*x)}) is {fmt(v)}: that is the "
+                   f"{'propellant' if role == 'mp' else role.replace('_', ' ')} in {unit}, "
+                   f"entered in a cell the formulas use as "
+                   f"{'kilograms (grams entered as kilograms)' if unit == 'g' else 'metres'}.")
+            self.add(f"{title}: inputs", x[0], cell_name(*x).split("!")[1], None, v, False,
+                     msg, diagnosis=msg, weight=self.weights["inputs"])
+        elif p is None:
+            self.add(f"{title}: inputs", where, None, None, None, False,
+                     "the inputs the formulas read do not describe a flight.",
+                     weight=self.weights["inputs"])
+        else:
+            self.add(f"{title}: inputs", where, None, None, None, True,
+                     f"{len(inputs)} inputs read from the cells its formulas use",
+                     weight=self.weights["inputs"])
+
+    # -- the results ----------------------------------------------------------------------
+
+    def result_checks(self, cells, expected, p) -> None:
+        wrong: dict = {}
+        self.checks = {}
+        for key, label, attr, unit in self.results:
+            x = cells.get(key)
+            exp = expected.get(attr)
+            if key in self.display and x is None:
+                self.add(f"{self.title}: {label}", None, None, exp, None, True,
+                         f"{label}: not done (a display line: optional).", weight=0.0)
+                continue
+            if x is None:
+                if key == "mo":
+                    continue                    # the lift-off mass typed: an input
+                c = self.add(f"{self.title}: {label}", None, None, exp, None, False,
+                             f"{label}: not found among the formulas of the program.",
+                             weight=self.slot_weight(key))
+                self.checks[key] = c
+                continue
+            f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
+            if key in ("s", "apogee"):
+                self.ctx.apogees[self.part] = f
+            if key in self.display:
+                ok, note = self.display_ok(key, self.program.value(x), exp)
+                if ok:
+                    exp = self.program.value(x)
+                    if note:
+                        self.rep.notes.append(f"{self.title}: {label} ({cell_name(*x)}): {note}")
+            c = self.ctx.check_value(self.part, self.title, label, f, exp, unit,
+                                     weight=self.slot_weight(key),
+                                     diagnoses=self.diagnoses(key, p))
+            c.name = f"{self.title}: {label}"
+            self.checks[key] = c
+            if not c.passed:
+                self.mark_downstream(c, x, wrong)
+                wrong[x] = c
+
+    def display_ok(self, key, found, expected):
+        return False, ""
+
+    def mark_downstream(self, chk, x, wrong: dict) -> None:
+        """A wrong cell whose formula reads a wrong checked cell is downstream of it."""
+        t = self.program.tree(x)
+        for y in T.cells(t) if t is not None else ():
+            if y in wrong:
+                owner = wrong[y]
+                while owner.downstream and getattr(owner, "_owner", None) is not None:
+                    owner = owner._owner
+                link(owner, chk, f"{chk.name.split(': ', 1)[-1]} ({chk.sheet}!{chk.cell})")
+                return
+
+    # -- other inputs ---------------------------------------------------------------------
+
+    def behaviour(self, cells, inputs, p) -> None:
+        """The program run on other inputs: every result must follow the reference; a
+        result that does not move is typed, and a typed apogee earns the part nothing."""
+        rng = random.Random(seed_of(self.ctx.wb.path, self.part))
+        prog = self.program
+        runs = []
+        for _ in range(SETS):
+            new = {}
+            for role, x in inputs.items():
+                v = self.values.get(role)
+                if v is None:
+                    continue
+                lo, hi = (0.01, 0.02) if role == "g" else (0.05, 0.15)
+                m = 1 + rng.uniform(lo, hi) * rng.choice((-1, 1))
+                if role == "d":
+                    m = min(m, 1.0 / v) if v else m
+                new[role] = v * m
+            vals = dict(self.values, **new)
+            try:
+                q = self.base.replace(**self.inputs_of(vals))
+                exp = self.expected(q)
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+                continue
+            subs = {inputs[r]: float(prog.value(inputs[r])) * (new[r] / self.values[r])
+                    for r in new if self.values[r]}
+            forced = {x: v for x, v in subs.items() if prog.is_formula(x)}
+            runs.append((q, exp, prog.rerun({x: v for x, v in subs.items() if x not in forced},
+                                            forced)))
+        record, typed, ok_all = [], [], bool(runs)
+        for key, label, attr, unit in self.results:
+            x = cells.get(key)
+            if x is None or key in self.display:
+                continue
+            base = prog.value(x)
+            moved = any(is_num(v.get(x)) and is_num(base) and
+                        abs(v.get(x) - base) > 1e-12 * max(1.0, abs(base)) for _, _, v in runs)
+            want = self.expected(p)[attr]
+            right = is_num(base) and abs(base - want) <= 1e-3 * max(1.0, abs(want))
+            if runs and not moved and right and (not prog.is_formula(x) or any(
+                    abs(e[attr] - want) > 1e-9 for _, e, _ in runs)):
+                typed.append(key)       # the right number, whatever the inputs: typed
+        for q, exp, vals in runs:
+            res = {}
+            ok = True
+            for key, label, attr, unit in self.results:
+                x = cells.get(key)
+                if x is None or key in self.display:
+                    continue
+                good = self.ctx.tol.close(vals.get(x), exp[attr])
+                res[key] = {"found": vals.get(x) if is_num(vals.get(x)) else None,
+                            "expected": exp[attr], "passed": good}
+                ok &= good
+            ok_all &= ok
+            record.append({"inputs": {"launch_mass_kg": q.launch_mass_kg,
+                                      "propellant_mass_kg": q.propellant_mass_kg,
+                                      "total_impulse_ns": q.total_impulse_ns,
+                                      "burn_time_s": q.burn_time_s, "g_mps2": q.g_mps2},
+                           "results": res, "passed": ok})
+        self.rep.input_sets[self.part] = record
+        apogee = "s" if any(k == "s" for k, *_ in self.results) else "apogee"
+        if apogee in typed:
+            self.uncredit(typed)
+        elif runs and not ok_all and all(c.passed for c in self.checks.values()):
+            bad = next(r for r in record if not r["passed"])
+            k, v = next((k, v) for k, v in bad["results"].items() if not v["passed"])
+            self.add(f"{self.title}: other inputs", None, None, v["expected"], v["found"],
+                     False, f"run again on other inputs, {k} is {fmt(v['found'])}, expected "
+                     f"{fmt(v['expected'])}: a result that does not follow its inputs.",
+                     weight=self.weights["result"])
+
+    def uncredit(self, typed) -> None:
+        what = ", ".join(typed) or "results"
+        reason = (f"the {self.title} results ({what}) do not move when their inputs move: "
+                  "typed numbers, not the program's results")
+        for c in self.rep.checks:
+            if c.part == self.part and c.passed and c.weight > 0:
+                c.passed = False
+                c.downstream = True
+                c.message = c.student_message = f"not credited: {reason}."
+        self.add(f"{self.title}: typed results", None, None, None, None, False,
+                 f"The {reason}: hard-coded.", diagnosis="hard-coded", weight=0.0)
+
+
+# ----------------------------------------------------------------------------------------
+# Inputs by behaviour: what each typed number does to the results
+
+
+#: the values a typed number may have for each role, in any unit a team types it in
+#: (kg or g, m or cm or in, SI or US customary)
+RANGES = {"mo": (0.005, 5000.0), "mp": (0.0005, 500.0), "impulse": (0.5, 2000.0),
+          "burn_time": (0.05, 20.0), "g": (9.0, 33.5), "k": (1e-7, 5.0)}
+
+
+def _plausible(role, v) -> bool:
+    lo, hi = RANGES.get(role, (0.0, float("inf")))
+    return lo <= abs(v) <= hi
+
+
+def leaves(program, anchors, skip=()) -> list:
+    """The inputs of a small program: the cells its formulas read that it does not compute
+    itself (typed numbers; cells computed on another sheet, taken as they are there: a link
+    to the numerical sheet's launch mass is the launch mass)."""
+    sheets = {x[0] for x in anchors}
+    region, todo, out = set(), list(anchors), set()
+    while todo:
+        x = todo.pop()
+        if x in region:
+            continue
+        region.add(x)
+        for y in program.reads(x):
+            if y in skip:
+                continue
+            if program.is_formula(y) and y[0] in sheets and not _link(program, y):
+                todo.append(y)
+            elif is_num(program.value(y)):
+                out.add(y)
+    return sorted(out)
+
+
+def _link(program, y) -> bool:
+    t = program.tree(y)
+    return t is not None and T.is_cell(t) and t[1] != y[0]
+
+#: relative step of each perturbation
+STEP = 1e-3
+
+
+def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outputs,
+                       threshold: float = 0.97) -> dict:
+    """{cell: (role, share, similarity)} of the typed numbers whose perturbation moves the
+    outputs as the reference's role does. ``roles``: role -> a function of Inputs giving the
+    Inputs with that role moved by STEP (relative); ``base_outputs(p)``: the reference's
+    outputs (aligned with the ``outputs`` cells)."""
+    import math
+    ref0 = base_outputs(p0)
+    dirs = {}
+    for role, move in roles.items():
+        try:
+            r1 = base_outputs(move(p0))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            continue
+        dirs[role] = [(b - a) / a / STEP if a else 0.0 for a, b in zip(ref0, r1)]
+    own = [program.value(x) for x in outputs]
+    out = {}
+    for c in candidates:
+        v = program.value(c)
+        if not is_num(v) or v == 0:
+            continue
+        moved = {c: v * (1 + STEP)}
+        vals = program.rerun({}, moved) if program.is_formula(c) else program.rerun(moved)
+        resp = []
+        for x, a in zip(outputs, own):
+            b = vals.get(x)
+            resp.append((b - a) / a / STEP if is_num(a) and is_num(b) and a else 0.0)
+        norm = math.sqrt(sum(x * x for x in resp))
+        if norm < 1e-6:
+            continue
+        best = None
+        for role, d in dirs.items():
+            dn = math.sqrt(sum(x * x for x in d))
+            if dn < 1e-9 or not _plausible(role, v):
+                continue
+            cos = sum(a * b for a, b in zip(resp, d)) / (norm * dn)
+            share = sum(a * b for a, b in zip(resp, d)) / (dn * dn)
+            if best is None or cos > best[2]:
+                best = (role, share, cos)
+        if best is not None and best[2] > threshold:
+            out[c] = best
+    return out

@@ -1,0 +1,383 @@
+"""What the Numerical and Web Numerical parts share: a time-step table judged as a program.
+
+The part's checks, each a fixed slot of the rubric: the inputs the table reads, the parameter
+cells it computes from them (launch mass, burnout mass, area, thrust), every column row by
+row against the reference flown on the workbook's own inputs with the scheme the table
+follows, the table programmed (its cells move when its inputs move), the table reaching
+apogee, the results (apogee, its time, max speed, max acceleration), and the table run again
+on other inputs (:mod:`..behaviour`). A result or column that does not move when its inputs
+move is typed: it earns nothing; a part whose apogee is typed earns nothing at all.
+
+One root cause is named per mistake: the first wrong column in dependency order, the cells
+wrong only because of it summarised in one line.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...engine.address import cell_name
+from ...engine.values import XlErr
+from ...errors import InvalidInputs, NoSolution
+from .. import behaviour
+from .. import diagnose as M
+from ..context import link
+from ..locate import Found, normalise
+from ..report import InputWarning, fmt, is_num
+from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, read
+from ..results import find_results
+from ..roles import RoleFinder, label_of
+from . import tablecheck
+
+
+class TablePart(tablecheck.Columns):
+    """One table part (subclasses: the columns, the reference, the schemes, the mistakes)."""
+
+    kind = "numerical"
+    part = title = ""
+    columns: tuple = ()
+    weights: dict = {}
+    SUMMARY: tuple = ()
+    #: Inputs fields compared with the assignment's values: role -> (field, unit)
+    ASSIGNED = {"dt": ("dt_s", "s"), "burn_time": ("burn_time_s", "s"),
+                "impulse": ("total_impulse_ns", "N-s"), "cd": ("drag_coefficient", ""),
+                "rho": ("air_density_kgm3", "kg/m^3"), "diameter": ("diameter_m", "m"),
+                "mp": ("propellant_mass_kg", "kg"), "g": ("g_mps2", "m/s^2")}
+
+    def __init__(self, ctx, base, table):
+        self.ctx, self.base, self.t = ctx, base, table
+        self.program = ctx.program
+        self.rep = ctx.report
+        self.checks: dict = {}
+        self.scheme_name = ""
+        self.imperial = False
+
+    # -- the part -------------------------------------------------------------------------
+
+    def add(self, key, *args, **kw):
+        kw.setdefault("category", self.part)
+        kw.setdefault("part", self.part)
+        kw.setdefault("weight", self.weights.get(key, 1.0))
+        c = self.rep.add(*args, **kw)
+        self.checks[key] = c
+        return c
+
+    def run(self) -> None:
+        ctx, t = self.ctx, self.t
+        ctx.claimed.update(t.all_cells())
+        roles, reading = self.inputs()
+        p = reading.inputs(self.base) if reading is not None else None
+        self.imperial = bool(reading and reading.imperial)
+        self.input_checks(roles, reading, p)
+        p = p or self.base
+        self.p = p
+        self.rep.inputs_used[self.part] = p
+        self.rep.input_cells[self.part] = {k: Found(r.cell[0], r.cell[1], r.cell[2], "role",
+                                                    r.label) for k, lst in
+                                           (reading.cells.items() if reading else ())
+                                           for r in lst[:1] if r.cell is not None}
+        self.rep.tables[self.part] = t
+        self.dt = p.dt_s
+        self.off = self.starts_at_dt(p)
+        rows = t.n + self.off
+        try:
+            full = self.flight(p, None)
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            full = self.flight(p, max(rows, 2))
+        self.p_scheme = None
+        self.reference_full = full
+        self.scheme, self.scheme_name, ref = self.pick_scheme(p, rows)
+        if self.scheme_name:
+            p = self.p_scheme
+            full = self.flight(p, None, self.scheme)
+        self.full, self.ref = full, ref
+        self.rep.reference_flights[self.part] = full
+        self.parameter_checks(roles, p)
+        limit = self.limit(full, rows)
+        results = self.compare_columns(ref, limit)
+        roots = [c for c in self.params if not c.passed]
+        inp = self.checks.get("inputs")
+        if inp is not None and not inp.passed and inp.diagnosis:
+            for c in roots:
+                link(inp, c, f"{c.name.split(': ', 1)[-1]} ({c.sheet}!{c.cell})")
+            roots = [inp]
+        first_root = self.column_checks(results, ref, p, rows, limit, roots)
+        self.programmed_check()
+        self.reaches_apogee(full)
+        cells = find_results(self.program, t)
+        self.result_cells = cells
+        self.summary(cells, full, results, first_root, roots)
+        self.behaviour(roles, reading, p, cells)
+
+    # -- inputs ---------------------------------------------------------------------------
+
+    def burn_coast(self):
+        """A burning index and a coasting one, from the thrust column (else the masses)."""
+        th = self.values("thrust")
+        on = [i for i, v in enumerate(th) if i > 0 and is_num(v) and v > 0]
+        if on:
+            burn, last = on[0], on[-1]
+            return burn, min(last + 2, self.t.n - 1)
+        return 1, min(self.t.n - 1, max(2, int(1.7 / max(self.dt_guess(), 1e-9)) + 2))
+
+    def dt_guess(self):
+        tv = [v for v in self.raw("time")[:3] if is_num(v)]
+        return tv[1] - tv[0] if len(tv) >= 2 and tv[1] > tv[0] else 0.05
+
+    def inputs(self):
+        burn, coast = self.burn_coast()
+        roles = RoleFinder(self.program, self.t).find(burn, coast)
+        reading = read(roles, self.base, self.kind)
+        self.fallback(roles, reading)
+        return roles, reading
+
+    def fallback(self, roles, reading) -> None:
+        """Roles the table's program does not give, or gives only as a number typed inside a
+        formula: an input cell labelled as that role on the sheets the table reads."""
+        ctx = self.ctx
+        labels = ctx.labels
+        sheets = [self.t.sheet] + sorted({r.cell[0] for lst in reading.cells.values()
+                                          for r in lst if r.cell} - {self.t.sheet})
+        from ..vocabulary import ROLE_WORDS
+        self.unused = []
+        missing = set(reading.missing)
+        wanted = {"cd": "Cd", "rho": "the air density ρ", "diameter": "the diameter (or the area)",
+                  "mp": "the propellant or burnout mass", "g": "g",
+                  "impulse": "the impulse (or the thrust)", "burn_time": "the burn time",
+                  "dt": "the time step Δt"}
+        for key, need in wanted.items():
+            have = reading.cells.get(key)
+            literal = bool(have) and all(r.cell is None for r in have)
+            if need not in missing and not literal:
+                continue
+            words = [ROLE_WORDS[key]] + ([ROLE_WORDS["mb"]] if key == "mp" else [])
+            for s in sheets:
+                hits = [h for h in labels.find(s, words) if
+                        (h.sheet, h.row, h.col) not in self.t.all_cells() and
+                        not ctx.program.is_formula((h.sheet, h.row, h.col))]
+                if not hits:
+                    continue
+                h = hits[0]
+                v = ctx.program.value((h.sheet, h.row, h.col))
+                if not is_num(v):
+                    continue
+                from ..roles import Role
+                from ..vocabulary import names as _names
+                k = "mb" if key == "mp" and _names("mb", normalise(h.label)[0]) else key
+                r = Role(k, (h.sheet, h.row, h.col), float(v), 1.0, "", "label", h.label)
+                self.unused.append((r, have[0] if have else None))
+                reading.cells[k] = [r]
+                reading.decided[k] = "label (not read by the table)"
+                break
+        self.casing = None
+        if self.kind == "web" and reading.cells.get("dry"):
+            mine = {r.cell for lst in reading.cells.values() for r in lst}
+            for s in sheets:
+                hits = [h for h in labels.find(s, [ROLE_WORDS["casing"]])
+                        if (h.sheet, h.row, h.col) not in mine]
+                v = ctx.program.value((hits[0].sheet, hits[0].row, hits[0].col)) \
+                    if hits else None
+                if is_num(v):
+                    from ..roles import Role
+                    h = hits[0]
+                    r = Role("dry", (h.sheet, h.row, h.col), float(v), 1.0, "", "label",
+                             h.label)
+                    reading.cells["dry"].append(r)      # Figure 31's starting mass adds it
+                    self.casing = r
+                    break
+        from ..resolve import _values
+        _values(reading, self.base)
+
+    def input_checks(self, roles, reading, p) -> None:
+        title = self.title
+        program = self.program
+        programmed = sum(1 for x in self.t.column("speed")[1:] if program.is_formula(x))
+        if not programmed:
+            self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
+                     "no formula of the table reads the inputs yet: not programmed yet.")
+            return
+        problems = []
+        for r, unit, factor in reading.slips:
+            name = ROLE_NAMES.get(r.key, r.key)
+            meant = "kilograms" if unit == "g" else "seconds" if unit == "ms" else "metres"
+            problems.append((r, f"{r.label or name} ({cell_name(*r.cell)}) is {fmt(r.raw)}: "
+                             f"that is the {name.lower()} in {unit}, entered in a cell the "
+                             f"formulas use as {meant} ("
+                             + ("grams entered as kilograms" if unit == "g" else
+                                f"{unit} in a {'second' if unit == 'ms' else 'metre'} cell")
+                             + ")."))
+        for r, literal in getattr(self, "unused", []):
+            name = ROLE_NAMES.get(r.key, r.key).lower()
+            if literal is not None and literal.cell is None:
+                problems.append((r, f"the table uses a typed {fmt(literal.raw)} for the {name} "
+                                 f"inside its formulas while the {name} input "
+                                 f"({cell_name(*r.cell)}) says {fmt(r.raw)}: the formulas "
+                                 "should refer to the input cell."))
+        self.warn_plausibility(reading)
+        if reading.missing:
+            self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
+                     f"could not find {', '.join(reading.missing)} among the cells the "
+                     f"table's formulas read, nor by label on sheet {self.t.sheet!r}; the "
+                     "assignment's values were used for them.")
+        elif p is None:
+            self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
+                     "the inputs the table reads do not describe a flight.")
+        elif problems:
+            r, msg = problems[0]
+            self.add("inputs", f"{title}: {ROLE_NAMES.get(r.key, r.key)}", r.cell[0],
+                     cell_name(*r.cell).split("!")[1], None, r.raw, False, msg, diagnosis=msg)
+        else:
+            n = sum(len(v) for v in reading.cells.values())
+            how = [f"{ROLE_NAMES.get(k, k)} by {v}" for k, v in reading.decided.items()
+                   if v != "label"]
+            self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, True,
+                     f"{n} inputs read from the cells the table's formulas use"
+                     + (f" ({'; '.join(how)})" if how else ""))
+        self.rep.input_roles[self.part] = [
+            {"role": k, "cell": cell_name(*r.cell) if r.cell else None, "value": r.raw,
+             "unit": r.unit or "SI", "si": r.si, "label": r.label,
+             "how": reading.decided.get(k, r.how)}
+            for k, lst in reading.cells.items() for r in lst]
+
+    def warn_plausibility(self, reading) -> None:
+        if reading.imperial:
+            return
+        for key, (param, unit) in self.ASSIGNED.items():
+            lst = reading.cells.get(key)
+            ref = getattr(self.base, param)
+            if not lst or not ref or any(r is x[0] for x in reading.slips for r in lst):
+                continue
+            r = lst[0]
+            v = abs(sum(x.si for x in lst)) if key == "g" else sum(x.si for x in lst)
+            self.rep.inputs_compared += 1
+            if abs(v / ref - 1) > PLAUSIBLE:
+                where = f" ({cell_name(*r.cell)})" if r.cell else ""
+                self.rep.warnings.append(InputWarning(
+                    self.part, r.cell[0] if r.cell else None,
+                    cell_name(*r.cell).split("!")[1] if r.cell else None, v, ref,
+                    f"{self.title}: {ROLE_NAMES.get(key, key)}{where} is {fmt(v, unit)}; the "
+                    f"assignment's value is {fmt(ref, unit)}. The sheet is checked against "
+                    "its own value."))
+
+    # -- the parameter cells ----------------------------------------------------------
+
+    def parameter_checks(self, roles, p) -> None:
+        self.params = []
+        spec = (("m0", "Launch mass", p.launch_mass_kg, "kg"),
+                ("mb", "Burnout mass", p.burnout_mass_kg, "kg"),
+                ("area", "Area", p.area_m2, "m^2"), ("thrust", "Thrust", p.thrust_n, "N"))
+        for key, label, expected, unit in spec:
+            x = roles.derived.get(key)
+            if x is None or not self.program.is_formula(x) or self.imperial:
+                continue
+            diag = []
+            if key == "mb":
+                diag.append(("The burnout mass of Figure 22 (mo - mp/2) is used (half the "
+                             "propellant): mass after burnout should be mo - mp.",
+                             p.launch_mass_kg - p.propellant_mass_kg / 2))
+            if key == "area":
+                diag.append(("The diameter is used as the radius: the area is 4 times too "
+                             "large.", math.pi * p.diameter_m ** 2))
+            casing = getattr(self, "casing", None)
+            if key == "m0" and casing is not None:
+                diag.append((f"The starting mass leaves out the engine casing "
+                             f"({cell_name(*casing.cell)} = {fmt(casing.si, 'kg')}): m0 = dry "
+                             "mass + casing + propellant.", expected - casing.si))
+            f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
+            c = self.ctx.check_value(self.part, self.title, f.label or label, f, expected, unit,
+                                     weight=self.weights["parameters"], diagnoses=diag)
+            c.name = f"{self.title}: {label}"
+            self.params.append(c)
+
+    # -- values of the table ---------------------------------------------------------
+
+    def raw(self, key) -> list:
+        return [self.program.value(x) if x is not None else None for x in self.t.column(key)]
+
+    def values(self, key) -> list:
+        """The column's values in SI, with the reference's row 0 first (None where the
+        table starts at t = dt)."""
+        vals = self.raw(key)
+        if key == "time" and self.time_in_ms(vals):
+            vals = [v / 1000.0 if is_num(v) else v for v in vals]
+        if self.imperial and key in IMPERIAL_COLUMNS:
+            f = IMPERIAL_COLUMNS[key]
+            vals = [v * f if is_num(v) else v for v in vals]
+        off = getattr(self, "off", 0)
+        return [None] * off + vals if off >= 0 else vals[-off:]
+
+    def time_in_ms(self, vals) -> bool:
+        dt = getattr(self, "dt", None)
+        nums = [v for v in vals[:3] if is_num(v)]
+        return bool(dt and len(nums) >= 2 and abs((nums[1] - nums[0]) / (1000 * dt) - 1) < 1e-6)
+
+    def starts_at_dt(self, p) -> int:
+        """The reference row of the table's index 0, minus 0: 1 when the table starts at
+        t = dt, -1 when its first row holds the seeds before t = 0 (Figure 31's start row)."""
+        vals = self.raw("time")[:4]
+        nums = [(i, v) for i, v in enumerate(vals) if is_num(v)]
+        if len(nums) < 2:
+            return 0
+        (i, a), (j, b) = nums[0], nums[1]
+        step = (b - a) / (j - i)
+        if step <= 0:
+            return 0
+        scale = 1000.0 if abs(step / (1000 * p.dt_s) - 1) < 1e-6 else 1.0
+        row = round(a / scale / p.dt_s)
+        if abs(a / scale - row * p.dt_s) > 1e-6 * max(p.dt_s, 1e-9) or abs(row - i) > 2:
+            return 0
+        return row - i
+
+    def limit(self, full, rows):
+        if full.first_negative_row >= 0:
+            return min(rows, full.first_negative_row + 1)
+        return rows
+
+    # -- schemes ----------------------------------------------------------------------
+
+    def pick_scheme(self, p, rows):
+        """(scheme, its name or "", its flight cut to the table) the table follows: the
+        reference's, else the stated variant whose speeds and heights the table holds (of
+        several, the one most of its other columns match too)."""
+        ref = self.flight(p, rows)
+        limit = self.limit(ref, rows)
+        if self.follows(ref, limit) and not self.mismatches(ref, limit):
+            return self.REFERENCE, "", ref
+        best = (self.mismatches(ref, limit), 0, self.REFERENCE, "", ref, None) \
+            if self.follows(ref, limit) else None
+        for n, (name, q, scheme) in enumerate(self.variants(p), 1):
+            try:
+                v = self.flight(q, rows, scheme)
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+                continue
+            lim = min(limit, self.limit(v, rows))
+            if self.follows(v, lim):
+                cand = (self.mismatches(v, lim), n, scheme, name, v, q)
+                if best is None or cand[:2] < best[:2]:
+                    best = cand
+        if best is None or not best[3]:
+            return self.REFERENCE, "", ref
+        self.p_scheme = best[5]
+        self.adopt(best[3])
+        return best[2], best[3], best[4]
+
+    def mismatches(self, flight, limit) -> int:
+        return sum(len(self.compare(k, flight, limit)[0]) for k, *_ in self.columns
+                   if k in self.t.cells and any(x is not None for x in self.t.cells[k]))
+
+    def follows(self, flight, limit) -> bool:
+        keys = [k for k in ("speed", "height", "alt") if k in self.t.cells]
+        return all(not self.compare(k, flight, limit)[0] for k in keys)
+
+    def adopt(self, name: str) -> None:
+        self.rep.scheme = name
+        self.rep.schemes[self.part] = name
+        self.rep.notes.append(f"{self.title} sheet follows {name}: judged on that scheme's own "
+                              "numbers, reported by name.")
+
+    # -- behaviour ---------------------------------------------------------------------
+
+    def behaviour(self, roles, reading, p, cells) -> None:
+        behaviour.check_table(self, reading, p, cells)

@@ -1,0 +1,79 @@
+"""engine.program: a workbook as a program, and its re-evaluation on other inputs.
+
+Each re-evaluation is held to a fresh evaluation of the same workbook with the input typed in
+(an independent run of the engine from the file), and the workbook's own values must be left
+as they were."""
+
+from __future__ import annotations
+
+import openpyxl
+
+from rocketsheet.engine.core import evaluate
+from rocketsheet.engine.program import Program
+from rocketsheet.xlsx.reader import read_workbook
+
+
+def _table(path, dt=0.05, cd=0.95, rows=60):
+    """A small numerical table: V(n) = V(n-1) + a dt, H(n) = H(n-1) + V dt, apogee = MAX."""
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "T"
+    for r, v in enumerate((0.246, 0.225, 0.0020428, 1.22, 9.81, cd, dt, 17.0, 1.65), start=1):
+        ws.cell(r, 2, v)
+    ws["B10"] = "=B8/B9"
+    ws["E1"] = f"=MAX(G12:G{11 + rows})"
+    for k in range(rows):
+        r = 12 + k
+        ws[f"A{r}"] = 0 if k == 0 else f"=A{r - 1}+$B$7"
+        ws[f"B{r}"] = f"=IF(A{r}<=$B$9,$B$10,0)"
+        ws[f"C{r}"] = 0 if k == 0 else f"=-0.5*$B$6*$B$4*$B$3*F{r - 1}^2"
+        ws[f"D{r}"] = f"=B{r}-IF(B{r}>0,$B$1,$B$2)*$B$5+C{r}"
+        ws[f"E{r}"] = f"=D{r}/IF(B{r}>0,$B$1,$B$2)"
+        ws[f"F{r}"] = 0 if k == 0 else f"=F{r - 1}+E{r}*$B$7"
+        ws[f"G{r}"] = 0 if k == 0 else f"=G{r - 1}+F{r}*$B$7"
+    wb.save(path)
+    return path
+
+
+def test_rerun_equals_a_fresh_evaluation_and_leaves_the_values(tmp_path):
+    wb = read_workbook(_table(tmp_path / "a.xlsx"))
+    ev = evaluate(wb, "fast")
+    prog = Program(wb, ev)
+    before = {t: dict(v) for t, v in ev.values.items()}
+    new = prog.rerun({("T", 6, 2): 1.1})              # Cd 0.95 -> 1.1
+    fresh = evaluate(read_workbook(_table(tmp_path / "b.xlsx", cd=1.1)), "fast")
+    for r in range(12, 72):
+        for c in range(1, 8):
+            assert new.get(("T", r, c)) == fresh.get("T", r, c), (r, c)
+    assert new.get(("T", 1, 5)) == fresh.get("T", 1, 5) != ev.get("T", 1, 5)
+    assert {t: dict(v) for t, v in ev.values.items()} == before     # the file's own values
+    # only what depends on Cd was computed again: not the time or the thrust column
+    assert not new.changed(("T", 30, 1)) and not new.changed(("T", 30, 2))
+    assert new.changed(("T", 30, 3)) and new.changed(("T", 30, 7))
+
+
+def test_forced_cells_and_wanted_cells(tmp_path):
+    wb = read_workbook(_table(tmp_path / "a.xlsx"))
+    ev = evaluate(wb, "fast")
+    prog = Program(wb, ev)
+    # the speed of row 20 held at 10 m/s: row 21's drag reads it
+    v = prog.rerun({}, {("T", 20, 6): 10.0})
+    assert v.get(("T", 21, 3)) == -0.5 * 0.95 * 1.22 * 0.0020428 * 10.0 ** 2
+    assert v.get(("T", 19, 6)) == ev.get("T", 19, 6)
+    # with want, only the precedents of the wanted cell are computed
+    w = prog.rerun({("T", 7, 2): 0.1}, want=[("T", 15, 1)])
+    assert w.get(("T", 15, 1)) == 0.1 * 3 and not w.changed(("T", 15, 7))
+
+
+def test_dependents_reads_and_trees(tmp_path):
+    wb = read_workbook(_table(tmp_path / "a.xlsx"))
+    ev = evaluate(wb, "fast")
+    prog = Program(wb, ev)
+    deps = prog.dependents([("T", 9, 2)])               # the burn time
+    assert ("T", 10, 2) in deps and ("T", 40, 2) in deps and ("T", 1, 5) in deps
+    assert ("T", 40, 1) not in deps                      # the time does not read it
+    assert set(prog.reads(("T", 1, 5))) >= {("T", 12, 7), ("T", 71, 7)}
+    assert ("T", 1, 5) in prog.readers([("T", 50, 7)])
+    # one parse per shape, references moved to each cell's own row
+    t = prog.tree(("T", 40, 6))
+    assert t[0] == "op" and t[2][1:4] == ("T", 39, 6)
