@@ -493,7 +493,7 @@ def test_three_planted_copies_in_a_class_of_thirty(tmp_path, monkeypatch):
     # t30's included (its tables may be longer than a lone build's: one workbook per class)
     scores = {e["file"]: e["report"]["score"] for e in entries}
     assert all(v == 100.0 for k, v in scores.items() if k not in ("t28.xlsx", "t29.xlsx")), \
-        scores
+        {k: v for k, v in scores.items() if v != 100.0}
     verdicts = {e["file"]: e["report"]["passed"] for e in entries}
     assert not verdicts["t28.xlsx"] and not verdicts["t29.xlsx"]   # t01's and t02's work:
     # the roster's input and token checks fail the verdict (they weigh no points)

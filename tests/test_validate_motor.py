@@ -174,7 +174,7 @@ MISTAKES = {
     "mass by time": (_fill("F", lambda r: f"=$B$8-$B$9*MIN(B{r},$B$20)/$B$20"),
                      "Numerical: Mass column", "F27", "proportion to time"),
     "drag sign": (_fill("G", lambda r: f"=0.5*$B$15*$B$13*$B$12*J{r - 1}^2", first=27),
-                  "Numerical: Net force column", "H28", "wrong sign"),
+                  "Numerical: Drag column", "G28", "wrong sign"),
     "no pad hold": (_fill("H", lambda r: f"=D{r}-F{r}*$B$14+G{r}"),
                     "Numerical: Net force column", "H26", "not held on the pad"),
     "impulse typed": (lambda ws: ws.__setitem__("B19", 17), "Numerical: Engine impulse", "B19",

@@ -14,10 +14,7 @@ CASES = holdout.cases()
 #: Held-out cases the validator gets wrong, measured once when the holdout was written and
 #: kept failing on purpose (strict xfail: a fix makes this test say so). Fixing them by
 #: looking at the case would turn the holdout into tuning data.
-KNOWN_MISSES = {
-    "h24_grams_simplified": "the Simplified part has no unit-slip check for inputs: 25 kg "
-                            "of propellant fails, but the report never says grams",
-}
+KNOWN_MISSES: dict = {}
 
 
 @pytest.mark.parametrize("case_id", [
