@@ -22,6 +22,7 @@ A cell is ``(sheet, row, col)``, the sheet as the workbook spells it.
 
 from __future__ import annotations
 
+import bisect
 from collections import defaultdict
 
 from .address import cell_name
@@ -224,6 +225,35 @@ class Program:
                     if s2 == sh and a <= r <= e and b <= c <= f and d not in out:
                         out.add(d)
                         todo.append(d)
+        return out
+
+    def readers(self, cells) -> set:
+        """The formula cells that refer to any of ``cells`` directly (one level)."""
+        readers = self._readers()
+        out: set = set()
+        by_col: dict = defaultdict(list)
+        by_sheet: dict = defaultdict(list)
+        for x in cells:
+            by_sheet[x[0]].append(x)
+            by_col[(x[0], x[2])].append(x[1])
+        for sh, xs in by_sheet.items():
+            for reader in readers.get(sh, ()):
+                single, _, wide, _ = self._sheet_index(reader)
+                get = single.get
+                for x in xs:
+                    hit = get(x)
+                    if hit:
+                        out.update(hit)
+                for s2, a, b, e, f, d in wide:
+                    if s2 == sh and any(a <= r <= e and b <= c <= f for _, r, c in xs):
+                        out.add(d)
+        for (sh, c), rows in by_col.items():
+            rows.sort()
+            for reader in readers.get(sh, ()):
+                for a, e, d in self._sheet_index(reader)[1].get((sh, c), ()):
+                    i = bisect.bisect_left(rows, a)
+                    if i < len(rows) and rows[i] <= e:
+                        out.add(d)
         return out
 
     def _dirty(self, moved: tuple, forced: tuple, want) -> tuple:

@@ -11,7 +11,7 @@ built on the constant-thrust Numerical layout of :mod:`rocketsheet.sheets.layout
 keys, labels, defined names and summary cells it keeps. :func:`reference_for_workbook` gives the
 reference columns of such a sheet read by its defined names; the validator finds the curve of
 any curve sheet, built or hand-made, by the formulas that read it
-(:func:`rocketsheet.grading.inputs.find_curve`).
+(:func:`rocketsheet.grading.curve.find_curve`).
 """
 
 from __future__ import annotations

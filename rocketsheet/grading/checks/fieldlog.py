@@ -35,13 +35,17 @@ UNITS = {k: u for k, _, u in COLUMNS}
 
 
 def _stats(values) -> dict:
-    out = {"count": float(len(values))}
+    """What each statistic gives over ``values`` (floats: to tell them apart, not to grade)."""
+    n = len(values)
+    out = {"count": float(n)}
     if values:
-        out["mean"] = statistics.fmean(values)
+        mean = math.fsum(values) / n
+        out["mean"] = mean
         out["minimum"], out["maximum"] = min(values), max(values)
-        if len(values) > 1:
-            out["stdev"] = statistics.stdev(values)
-            out["pstdev"] = statistics.pstdev(values)
+        if n > 1:
+            ss = math.fsum((v - mean) ** 2 for v in values)
+            out["stdev"] = math.sqrt(ss / (n - 1))
+            out["pstdev"] = math.sqrt(ss / n)
     return out
 
 
@@ -74,7 +78,8 @@ class FieldLog:
                 continue
             for (r, c) in cs:
                 x = (sheet, r, c)
-                if x in skip:
+                if x in skip or sum((a[3] - a[1] + 1) * (a[4] - a[2] + 1)
+                                    for a in prog.areas(x)) < 10:
                     continue
                 reads = prog.reads(x)
                 if len(reads) < 10:

@@ -102,7 +102,7 @@ class SmallPart:
     def converted(self, x):
         """The SI value of a typed number the sheet converts (grams / 1000) before use: on
         its own, or in a sum it adds to ((rest + payload) / 1000)."""
-        from ..roles import _conversion
+        from ..derive import _conversion
         for y in self.program.readers([x]):
             t = self.program.tree(y)
             if t is None:

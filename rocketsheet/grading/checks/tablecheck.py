@@ -103,8 +103,8 @@ class Columns:
         start = col[m] if m < len(col) else None
         if start is None or not targets:
             return False
-        from ..table import _orientation
-        axis = 1 if _orientation([x for x in t.column("speed") if x]) == "column" else 2
+        from ..chains import orientation
+        axis = 1 if orientation([x for x in t.column("speed") if x]) == "column" else 2
         seen, todo = {start}, [start]
         while todo:
             x = todo.pop()
@@ -329,9 +329,9 @@ class Columns:
             note = ""
             tcol = [x for x in t.column("time") if x is not None]
             if tcol and not any(prog.is_formula(x) for x in tcol[1:]):
-                note = " (the time column is typed, a fill series of n x Δt: accepted)"
-                self.rep.notes.append(f"{self.title}: the time column is typed numbers equal to "
-                                      "n x Δt (a fill series); accepted.")
+                note = " (the time column holds n x Δt as entered values, a fill series: accepted)"
+                self.rep.notes.append(f"{self.title}: the time column holds n x Δt as entered "
+                                      "values (a fill series); accepted.")
             self.add("formulas", f"{self.title}: formulas in the table", t.sheet, None, None,
                      None, True, "every computed table cell is a formula" + note)
 

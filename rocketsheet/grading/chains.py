@@ -1,0 +1,253 @@
+"""The recurrences of a workbook: chains of cells, each the previous one plus something.
+
+A speed column is such a chain (V = V_prev + a dt), so is a height column and a time column
+(t = t_prev + dt). A chain is found on the cell graph, not on sheet columns: it may run down
+a column, across a row, over several sheets, or be cut into blocks (a burn table and a coast
+table): the first cell of each block reads the last one of the block before. A hole of a
+cell or two (a deleted or wrong cell) does not end a chain.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from . import trees as T
+
+#: fewest cells of a chain that make a table
+MIN_ROWS = 8
+
+
+def _accumulation(tree):
+    """(the one-cell term the formula adds to, [(sign, increment term)]) of a formula that
+    is a cell plus something, else None. ``IF(c, V + a dt, V)``: the cell both branches add
+    to."""
+    parts = T.if_parts(tree)
+    if parts is not None:
+        a, b = _accumulation(parts[1]), _accumulation(parts[2])
+        bare = [x for x in (parts[1], parts[2]) if T.is_cell(x)]
+        preds = {x[0] for x in (a, b) if x} | {T.cell_of(x) for x in bare}
+        if len(preds) == 1 and (a or b):
+            return (preds.pop(), (a or b)[1])
+        return None
+    ts = T.terms(tree)
+    if len(ts) < 2:
+        return None
+    bare = [x for s, x in ts if s > 0 and T.is_cell(x)]
+    if not bare:
+        return None
+    if len(bare) > 1:
+        moving = [x for x in bare if not all(x[6])]     # relative: the row before
+        if len(moving) != 1:
+            return None
+        pred = moving[0]
+    else:
+        pred = bare[0]
+    rest = [(s, x) for s, x in ts if x is not pred]
+    return (T.cell_of(pred), rest)
+
+
+def _accumulation_nodes(tree):
+    """(the node of the one-cell term the formula adds to, the increment terms)."""
+    parts = T.if_parts(tree)
+    if parts is not None:
+        a, b = _accumulation_nodes(parts[1]), _accumulation_nodes(parts[2])
+        bare = [x for x in (parts[1], parts[2]) if T.is_cell(x)]
+        nodes = [x[0] for x in (a, b) if x] + bare
+        if nodes and len({T.cell_of(n) for n in nodes}) == 1 and (a or b):
+            return (nodes[0], (a or b)[1])
+        return None
+    acc = _accumulation(tree)
+    if acc is None:
+        return None
+    ts = T.terms(tree)
+    node = next(x for s, x in ts if s > 0 and T.is_cell(x) and T.cell_of(x) == acc[0])
+    return node, acc[1]
+
+
+class _Moved:
+    """A shape's increment terms, moved to one cell when first read."""
+
+    __slots__ = ("terms", "dr", "dc", "_done")
+
+    def __init__(self, terms, dr, dc):
+        self.terms, self.dr, self.dc, self._done = terms, dr, dc, None
+
+    def __iter__(self):
+        if self._done is None:
+            from ..engine.program import _shift
+            self._done = [(s, _shift(t, self.dr, self.dc)) for s, t in self.terms] \
+                if (self.dr or self.dc) else list(self.terms)
+        return iter(self._done)
+
+
+def find_chains(program) -> list:
+    """Every chain of MIN_ROWS cells or more: [(cells, increments)] where ``cells`` starts
+    with the seed (the cell the first formula adds to) and ``increments[i]`` holds the
+    increment terms of cells[i] (None for the seed)."""
+    from ..engine.program import _shift
+    pred: dict = {}
+    inc: dict = {}
+    shapes: dict = {}            # one analysis per formula shape, moved to each cell
+    for sheet, cs in program.cells.items():
+        ids = program.shape_keys.get(sheet) or {}
+        for (r, c) in cs:
+            x = (sheet, r, c)
+            sid = ids.get((r, c))
+            key = (sheet, sid) if sid is not None else x
+            hit = shapes.get(key)
+            if hit is None:
+                t = program.tree(x)
+                acc = _accumulation_nodes(t) if t is not None else None
+                hit = shapes[key] = (r, c, acc)
+            r0, c0, acc = hit
+            if acc is None:
+                continue
+            node, rest = acc
+            dr, dc = r - r0, c - c0
+            p = T.cell_of(_shift(node, dr, dc)) if (dr or dc) else T.cell_of(node)
+            if p == x:
+                continue
+            pred[x] = p
+            inc[x] = _Moved(rest, dr, dc)
+    succ: dict = {}
+    for x, p in pred.items():
+        succ.setdefault(p, []).append(x)
+    chains = []
+    for p, xs in succ.items():
+        if p in pred and p in succ:
+            continue                         # not a start: p is inside a chain
+        if p in pred:
+            continue
+        for x in xs:
+            cells, incs = [p, x], [None, inc[x]]
+            seen = {p, x}
+            cur = x
+            while cur in succ:
+                nxt = _next(program, cur, succ[cur])
+                if nxt is None or nxt in seen:
+                    break
+                seen.add(nxt)
+                cells.append(nxt)
+                incs.append(inc[nxt])
+                cur = nxt
+            chains.append((cells, incs))
+    chains = _merge(program, chains)
+    return [c for c in chains if len(c[0]) >= MIN_ROWS]
+
+
+def _merge(program, chains) -> list:
+    """Chains that continue one another across a hole of a cell or two (a deleted or wrong
+    cell breaks the recurrence there): joined, the hole's cells included."""
+    def step(cells):
+        d = Counter((b[1] - a[1], b[2] - a[2]) for a, b in zip(cells, cells[1:]) if a[0] == b[0])
+        return d.most_common(1)[0][0] if d else None
+    starts = {}
+    for i, (cells, _) in enumerate(chains):
+        starts.setdefault(cells[0], i)
+    merged, used = [], set()
+    for i, (cells, incs) in enumerate(chains):
+        if i in used:
+            continue
+        cells, incs = list(cells), list(incs)
+        while True:
+            st = step(cells)
+            if st is None:
+                break
+            last = cells[-1]
+            nxt = None
+            for gap in (1, 2, 3):
+                x = (last[0], last[1] + gap * st[0], last[2] + gap * st[1])
+                j = starts.get(x)
+                if j is not None and j not in used and j != i and step(chains[j][0]) == st:
+                    nxt = (j, gap)
+                    break
+            if nxt is None:
+                break
+            j, gap = nxt
+            holes = [(last[0], last[1] + k * st[0], last[2] + k * st[1]) for k in range(1, gap)]
+            cells += holes + list(chains[j][0])
+            incs += [None] * len(holes) + list(chains[j][1])
+            used.add(j)
+        used.add(i)
+        merged.append((cells, incs))
+    return merged
+
+
+def _next(program, cur, options):
+    if len(options) == 1:
+        return options[0]
+    sid = program.shape_id(cur)
+    same = [x for x in options if program.shape_id(x) == sid and x[0] == cur[0]]
+    if same:
+        return min(same, key=lambda x: abs(x[1] - cur[1]) + abs(x[2] - cur[2]))
+    return min(options, key=lambda x: (x[0] != cur[0], abs(x[1] - cur[1]) + abs(x[2] - cur[2])))
+
+
+def inc_cells(incs) -> list:
+    out = []
+    for _, t in incs or ():
+        T.cells(t, out)
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# Tables: a speed chain and the height chain that reads it
+
+
+def extend(program, cells, incs):
+    """The chain with the cells before its first one and after its last one (at its own
+    step) that hold numbers or formulas, across holes of a cell or two: a chain broken by a
+    wrong or deleted cell is still one table."""
+    if len(cells) < 3 or cells[1][0] != cells[2][0]:
+        return cells, incs
+    step = (cells[2][1] - cells[1][1], cells[2][2] - cells[1][2])
+    if step == (0, 0):
+        return cells, incs
+
+    def walk(x, sign):
+        out, holes = [], []
+        while len(out) < 100_000:
+            x = (x[0], x[1] + sign * step[0], x[2] + sign * step[1])
+            if x[1] < 1 or x[2] < 1:
+                break
+            v = program.value(x)
+            if program.is_formula(x) or isinstance(v, float):
+                out += holes + [x]
+                holes = []
+            elif v is None and len(holes) < 2:
+                holes.append(x)
+            else:
+                break
+        return out
+    before = walk(cells[0], -1)
+    after = walk(cells[-1], 1)
+    before.reverse()
+    return before + list(cells) + after, [None] * len(before) + list(incs) + [None] * len(after)
+
+
+def orientation(cells) -> str:
+    steps = Counter((b[1] - a[1] != 0, b[2] - a[2] != 0) for a, b in zip(cells, cells[1:])
+                    if a[0] == b[0])
+    return "row" if steps.get((False, True), 0) > steps.get((True, False), 0) else "column"
+
+
+def line(x, orient):
+    return (x[0], x[1]) if orient == "column" else (x[0], -x[2])
+
+
+def alignment(scells, hcells) -> int:
+    """j - i for the speed cell S(j) on the line (row, or column) of H(i), the most common."""
+    orient = orientation(scells)
+    at = {}
+    for j, x in enumerate(scells):
+        at.setdefault(line(x, orient), []).append(j)
+    votes = Counter()
+    for i, x in enumerate(hcells):
+        js = at.get(line(x, orient), [])
+        for j in js:
+            votes[j - i] += 1
+    return votes.most_common(1)[0][0] if votes else 0
+
+
+def step_of(a, b):
+    return (a[0] == b[0], b[1] - a[1], b[2] - a[2])

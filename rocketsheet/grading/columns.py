@@ -1,0 +1,275 @@
+"""The columns of a time-step table, by what each cell of a row computes.
+
+From the speed cell of a row inwards: what the speed multiplies by Δt is the acceleration;
+what that divides is the net force and the mass; the net force's terms are the thrust, the
+weight and the drag (which reads the previous speed squared); the thrust (or the mass)
+compares the row's time with the burn time; Figure 31's density reads the height before
+with EXP. A cell counts only when it sits on the row of its speed cell and repeats in the
+rows beside it. Each column is then the cell at the same place relative to the speed cell
+in every row of its block.
+"""
+
+from __future__ import annotations
+
+from . import trees as T
+from .chains import alignment, inc_cells, line, orientation
+
+
+def classify(program, t, m, scells, sincs, where, orient) -> dict:
+    """The row cells of index m by what they compute: {key: cell}; a cell counts only when
+    it sits on the row of the speed cell (or the row before) and repeats in the rows beside
+    it (a parameter cell is not a column)."""
+    out = _classify_any(program, t, m, scells, sincs, where)
+    return {k: x for k, x in out.items() if k.startswith("_") or
+            _row_cell(program, x, m, scells, orient)}
+
+
+def _row_cell(program, x, m, scells, orient) -> bool:
+    """Whether x is a cell of the table's row m: on the speed cell's row (or the row before)
+    and repeated in the rows beside it: a formula beside formulas, a typed number beside
+    typed numbers (a parameter cell is not a column)."""
+    lines = {line(scells[m], orient)[1]}
+    if m >= 1:
+        lines.add(line(scells[m - 1], orient)[1])
+    if line(x, orient)[1] not in lines:
+        return False
+    base = scells[m]
+    d = (x[1] - base[1], x[2] - base[2])
+
+    def at(nb):
+        if 0 <= nb < len(scells) and scells[nb][0] == base[0]:
+            return (x[0], scells[nb][1] + d[0], scells[nb][2] + d[1])
+        return None
+    if program.is_formula(x):
+        return any(y is not None and program.is_formula(y) for y in (at(m + 1), at(m - 1)))
+    near = [y for y in (at(m - 2), at(m - 1), at(m + 1), at(m + 2)) if y is not None]
+    return len(near) >= 2 and all(isinstance(program.value(y), float) and
+                                  not program.is_formula(y) for y in near)
+
+
+def _classify_any(program, t, m, scells, sincs, where) -> dict:
+    out: dict = {}
+    if m < 1 or m >= len(scells):
+        return out
+    chain_cells = set(where)
+    sp = scells[m]
+    prev = scells[m - 1]
+    # acceleration: the factor of speed's increment that is a row formula
+    for _, term in sincs[m] or ():
+        num, den = T.factors(term)
+        cells = [T.cell_of(f) for f in num if T.is_cell(f)]
+        rows = [x for x in cells if program.is_formula(x) and x not in t.dt_cells and
+                x not in chain_cells]
+        if len(rows) == 1 and not den:
+            out["acc"] = rows[0]
+        elif not rows and len(num) + len(den) > 1:
+            inner = [f for f in num if f[0] in ("op", "chain")]
+            for f in inner:
+                _net_mass(program, f, out, chain_cells)
+        dens = [T.cell_of(f) for f in den if T.is_cell(f) and program.is_formula(T.cell_of(f))]
+        if rows and dens:
+            out["net"], out["mass"] = rows[0], dens[0]
+        elif rows and len(rows) == 1 and den == []:
+            pass
+    acc = out.get("acc")
+    if acc is not None:
+        tree = program.tree(acc)
+        if tree is not None:
+            _net_mass(program, tree, out, chain_cells)
+    net = out.get("net")
+    if net is not None:
+        tree = sum_branch(program.tree(net))
+        for sign, term in T.terms(tree) if tree is not None else ():
+            if T.is_cell(term):
+                x = T.cell_of(term)
+                if not program.is_formula(x) or x in chain_cells:
+                    continue
+                _term(program, x, out, prev, sp)
+            else:
+                num, _ = T.factors(term)
+                for f in num:
+                    if T.is_cell(f) and program.is_formula(T.cell_of(f)) and \
+                            T.cell_of(f) not in chain_cells:
+                        x = T.cell_of(f)
+                        if "mass" not in out and _two_levels(program, x):
+                            out["mass"] = x
+        if "drag" not in out:
+            d = _reads_square(program, tree, prev, sp)
+            if d is not None:
+                out["drag"] = d
+    # cells any of these read that compare the time: thrust (IF t <= Bt) and time itself
+    for key in ("thrust", "mass"):
+        x = out.get(key)
+        tree = program.tree(x) if x is not None else None
+        parts = T.if_parts(tree) if tree is not None else None
+        if parts is not None and "time" not in out:
+            for y in T.cells(parts[0]):
+                if _time_like(program, y, scells, chain_cells, where):
+                    out["time"] = y
+                    break
+    if "time" not in out:
+        for key in ("thrust", "mass"):
+            x = out.get(key)
+            tree = program.tree(x) if x is not None else None
+            for y in (T.cells(tree) if tree is not None else ()):
+                if y in t.dt_cells:
+                    continue
+                if _time_like(program, y, scells, chain_cells, where):
+                    out["time"] = y
+                    break
+            if "time" in out:
+                break
+    # the web sheet's density: a row cell with EXP of the height before
+    drag = out.get("drag")
+    if drag is not None:
+        tree = program.tree(drag)
+        for y in T.cells(tree) if tree is not None else ():
+            if program.is_formula(y) and y not in chain_cells and y != out.get("acc"):
+                yt = program.tree(y)
+                if yt is not None and "EXP" in T.functions(yt):
+                    out["rho"] = y
+    # feet: a row cell reading the height
+    hc = t.cells["height"][m]
+    if hc is not None:
+        for d in _readers_near(program, hc):
+            v, hv = program.value(d), program.value(hc)
+            if isinstance(v, float) and isinstance(hv, float) and hv and \
+                    abs(v / hv - 3.28084) < 0.01:
+                out["feet"] = d
+                break
+    return out
+
+
+def sum_branch(tree):
+    """The sum a formula computes: itself, or the branch of an IF that is a sum (a net
+    force held at 0 on the pad: IF(on the pad, 0, thrust - weight + drag))."""
+    parts = T.if_parts(tree) if tree is not None else None
+    if parts is None:
+        return tree
+    return max(parts[1:], key=lambda b: len(T.terms(b)))
+
+
+def _readers_near(program, cell) -> list:
+    """The formula cells beside ``cell`` (same row or column, near) that read it."""
+    sheet, r, c = cell
+    out = []
+    for (rr, cc) in ((r, c + k) for k in (1, 2, -1, 3, -2)):
+        x = (sheet, rr, cc)
+        if program.is_formula(x) and cell in program.reads(x):
+            out.append(x)
+    for (rr, cc) in ((r + k, c) for k in (1, 2, -1)):
+        x = (sheet, rr, cc)
+        if program.is_formula(x) and cell in program.reads(x) and len(program.reads(x)) == 1:
+            out.append(x)
+    return out
+
+
+def _net_mass(program, tree, out, chain_cells) -> None:
+    """acc = net / mass: the numerator and denominator cells."""
+    num, den = T.factors(tree)
+    nums = [T.cell_of(f) for f in num if T.is_cell(f)]
+    dens = [T.cell_of(f) for f in den if T.is_cell(f)]
+    nf = [x for x in nums if program.is_formula(x) and x not in chain_cells]
+    if len(nf) == 1:
+        out.setdefault("net", nf[0])
+    elif not nf and len(num) == 1 and num[0][0] in ("op", "chain"):
+        out.setdefault("_net_tree", num[0])
+    dfm = [x for x in dens if program.is_formula(x) and x not in chain_cells]
+    if dfm:
+        out.setdefault("mass", dfm[0])
+    parts = [f for f in den if T.if_parts(f)]
+    if parts and "mass" not in out:
+        out.setdefault("_mass_tree", parts[0])
+
+
+def _two_levels(program, x) -> bool:
+    t = program.tree(x)
+    return t is not None and T.if_parts(t) is not None
+
+
+def _term(program, x, out, prev, sp) -> None:
+    """One cell term of the net force: the drag (reads the previous speed squared), the
+    thrust (an IF on the time, or a positive value), a weight cell."""
+    tree = program.tree(x)
+    if tree is None:
+        return
+    if "drag" not in out and (T.squares(tree, prev) or T.squares(tree, sp)):
+        out["drag"] = x
+        return
+    if "drag" not in out and prev in T.cells(tree):
+        out["drag"] = x          # drag proportional to V: named by the comparison
+        return
+    v = program.value(x)
+    if "thrust" not in out and (isinstance(v, float) and v >= 0 or T.if_parts(tree)):
+        out["thrust"] = x
+        return
+    out.setdefault("_weight", x)
+
+
+def _reads_square(program, tree, prev, sp):
+    if tree is None:
+        return None
+    for y in T.cells(tree):
+        if program.is_formula(y):
+            yt = program.tree(y)
+            if yt is not None and (T.squares(yt, prev) or T.squares(yt, sp)):
+                return y
+    return None
+
+
+def _time_like(program, y, scells, chain_cells, where) -> bool:
+    """A cell holding this row's time: rising with the index (a chain, n x dt, typed)."""
+    if y in scells:
+        return False
+    v = program.value(y)
+    return isinstance(v, float) and v >= 0
+
+
+def fill(program, t, key, cell, m, a, b, orient) -> None:
+    """Column ``key`` of indices a..b: the cell at cell's place relative to the speed cell
+    of index m, on the speed cell's own row (a column found on the row before, as the
+    acceleration an explicit Euler speed reads, is moved to the row of its speed)."""
+    if key.startswith("_"):
+        return
+    spd = t.cells["speed"]
+    s0 = spd[m]
+    if m >= 1 and line(cell, orient)[1] == line(spd[m - 1], orient)[1] and \
+            line(cell, orient)[1] != line(s0, orient)[1]:
+        if key == "acc":
+            t.euler_speed = True
+        step = (s0[1] - spd[m - 1][1], s0[2] - spd[m - 1][2])
+        cell = (cell[0], cell[1] + step[0], cell[2] + step[1])
+    dr, dc = cell[1] - s0[1], cell[2] - s0[2]
+    other = cell[0] != s0[0]
+    col = t.cells[key]
+    for i in range(a if a > 0 else 0, b + 1):
+        sp = spd[i]
+        x = (cell[0] if other else sp[0], sp[1] + dr, sp[2] + dc)
+        if col[i] is None and x[1] >= 1 and x[2] >= 1:
+            col[i] = x            # blank or not: a blank cell in a column is a missing one
+
+
+def time_by_chain(program, t, chains, where, s, h) -> None:
+    """A time column not read by the row's formulas (a burn table of constant thrust): the
+    chain beside the speed cells that steps by dt, or the cells beside them that hold n x dt."""
+    col = t.cells["time"]
+    if sum(1 for x in col if x is not None) >= 0.8 * len(col):
+        return
+    spd = t.cells["speed"]
+    for i, (cells, incs) in enumerate(chains):
+        if i in (s, h):
+            continue
+        if not any(x in t.dt_cells for inc in incs[1:3] for x in inc_cells(inc)):
+            continue
+        shift = alignment(spd, cells)          # T(n - shift) sits on the row of S(n)
+        orient = orientation(spd)
+        hits = 0
+        cand = [None] * len(spd)
+        for n, sx in enumerate(spd):
+            j = n - shift
+            if 0 <= j < len(cells) and line(cells[j], orient) == line(sx, orient):
+                cand[n] = cells[j]
+                hits += 1
+        if hits >= 0.8 * len(spd):
+            t.cells["time"] = [o or c for c, o in zip(cand, col)]
+            return

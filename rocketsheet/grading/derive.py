@@ -1,0 +1,299 @@
+"""Following a computed input to the typed numbers it is made of, each with its role.
+
+A launch mass computed as rest + payload is two inputs, a burnout mass mo - mp is the launch
+mass and the propellant, an area pi (D/2)^2 a diameter, a thrust I / Bt an impulse and a burn
+time, k = 1/2 rho Cd A its factors, a weight m g a mass and g; a conversion (grams / 1000,
+feet x 0.3048) gives the typed number's unit. Mixed into :class:`.roles.RoleFinder`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from . import trees as T
+from .locate import normalise
+from .vocabulary import names
+
+CONVERSIONS = {1000.0: "1/1000", 100.0: "1/100", 3.28084: "ft", 3.2808399: "ft",
+               0.3048: "ft", 2.20462: "lb", 0.453592: "lb", 0.45359237: "lb",
+               39.3701: "in", 0.0254: "in"}
+
+
+
+def _num(v):
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and \
+        math.isfinite(v) else None
+
+
+def label_of(program, cell) -> str:
+    """The label text beside a cell: left of it, else above it."""
+    sheet, r, c = cell
+    for dr, dc in ((0, -1), (-1, 0), (0, -2)):
+        v = program.constant((sheet, r + dr, c + dc))
+        if isinstance(v, str) and v.strip():
+            return v.strip()
+    return ""
+
+
+@dataclass
+class Role:
+    """One input of the table: the typed number and what it is."""
+
+    key: str
+    cell: tuple | None           #: (sheet, row, col); None: typed inside a formula
+    raw: float                   #: the number as typed
+    factor: float = 1.0          #: SI per unit of the typed number (0.001: grams)
+    unit: str = ""               #: its unit when not SI ("g", "cm", "ms", "ft")
+    how: str = "structure"       #: "structure", "label", "literal", "tie-break"
+    label: str = ""
+
+    @property
+    def si(self) -> float:
+        return self.raw * self.factor
+
+
+@dataclass
+class Roles:
+    """The inputs of one table by role (a role may have several cells: rest + payload)."""
+
+    found: dict = field(default_factory=dict)        #: key -> [Role]
+    problems: list = field(default_factory=list)     #: (Role, message)
+    notes: list = field(default_factory=list)
+    #: key -> the formula cell that computes a parameter from the inputs (a launch mass,
+    #: a burnout mass, an area, a thrust): checked on its own
+    derived: dict = field(default_factory=dict)
+
+    def add(self, role: Role) -> None:
+        lst = self.found.setdefault(role.key, [])
+        if role.cell is None and any(r.cell is None and r.raw == role.raw for r in lst):
+            return
+        if role.cell is None or all(r.cell != role.cell for r in lst):
+            lst.append(role)
+
+    def value(self, key):
+        lst = self.found.get(key)
+        if not lst:
+            return None
+        return sum(r.si for r in lst)
+
+    def cells(self) -> dict:
+        """cell -> Role of every typed input cell."""
+        return {r.cell: r for lst in self.found.values() for r in lst if r.cell is not None}
+
+    def first(self, key):
+        lst = self.found.get(key)
+        return lst[0] if lst else None
+
+
+def label_of(program, cell) -> str:
+    """The label text beside a cell: left of it, else above it."""
+    sheet, r, c = cell
+    for dr, dc in ((0, -1), (-1, 0), (0, -2)):
+        v = program.constant((sheet, r + dr, c + dc))
+        if isinstance(v, str) and v.strip():
+            return v.strip()
+    return ""
+
+
+def _num(v):
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and \
+        math.isfinite(v) else None
+
+
+class Decompose:
+    """assign(role, cell): the role of a typed number, or of the numbers a formula reads."""
+
+    def assign(self, key: str, x, factor: float = 1.0, unit: str = "", depth: int = 0) -> None:
+        """Role ``key`` for cell (or literal) ``x``; a formula cell is followed inwards."""
+        p = self.p
+        if depth > 6 or x is None:
+            return
+        if isinstance(x, float):
+            self.roles.add(Role(key, None, x, factor, unit, "literal"))
+            return
+        if not p.is_formula(x):
+            v = _num(p.value(x))
+            if v is None:
+                return
+            self.roles.add(Role(key, x, v, factor, unit, "structure", label_of(p, x)))
+            return
+        tree = p.tree(x)
+        if tree is None:
+            return
+        if T.is_cell(tree):                          # =$B$19: the cell it copies
+            self.assign(key, T.cell_of(tree), factor, unit, depth + 1)
+            return
+        conv = _conversion(tree)
+        if conv is not None:
+            inner, f, u = conv
+            self.assign(key, inner, factor * f, u or unit, depth + 1)
+            return
+        split = getattr(self, "_" + key, None)
+        if split is not None and split(x, tree, factor, unit, depth):
+            self.roles.derived.setdefault("area" if key == "drag_factor" and
+                                          _squared(tree) else key, x)
+            return
+        # a formula this role does not decompose: the value it holds stands for the input
+        v = _num(p.value(x))
+        if v is not None:
+            self.roles.add(Role(key, x, v, factor, unit, "structure", label_of(p, x)))
+
+    def _sum_parts(self, tree):
+        ts = T.terms(tree)
+        cells = [(s, T.cell_of(x)) for s, x in ts if T.is_cell(x)]
+        lits = [(s, float(x[1])) for s, x in ts if x[0] == "num"]
+        return ts, cells, lits
+
+    def _m0(self, x, tree, factor, unit, depth) -> bool:
+        """Launch mass = the sum of the masses it adds (rest + payload; Figure 31's dry mass
+        + casing + propellant)."""
+        ts, cells, lits = self._sum_parts(tree)
+        if len(ts) >= 2 and len(cells) == len(ts) and all(s > 0 for s, _ in cells):
+            for _, c in cells:
+                self.assign("m0_part", c, factor, unit, depth + 1)
+            return True
+        return False
+
+    def _mb(self, x, tree, factor, unit, depth) -> bool:
+        """Burnout mass = launch mass - propellant."""
+        ts, cells, lits = self._sum_parts(tree)
+        pos = [c for s, c in cells if s > 0]
+        neg = [c for s, c in cells if s < 0]
+        if len(ts) == 2 and len(pos) == 1 and len(neg) == 1:
+            self.assign("m0", pos[0], factor, unit, depth + 1)
+            self.assign("mp", neg[0], factor, unit, depth + 1)
+            return True
+        if len(ts) == 2 and len(pos) == 1 and not neg:       # mo - mp/2: what it subtracts
+            other = [x for s, x in ts if s < 0]
+            inner = T.cells(other[0]) if other else []
+            if len(inner) == 1:
+                self.assign("m0", pos[0], factor, unit, depth + 1)
+                self.assign("mp", inner[0], factor, unit, depth + 1)
+                return True
+        if len(ts) >= 2 and len(pos) == len(ts):          # dry + casing
+            for c in pos:
+                self.assign("mb_part", c, factor, unit, depth + 1)
+            return True
+        return False
+
+    def _thrust(self, x, tree, factor, unit, depth) -> bool:
+        """Thrust = impulse / burn time."""
+        num, den = T.factors(tree)
+        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
+            self.assign("impulse", T.cell_of(num[0]), 1.0, "", depth + 1)
+            self.assign("burn_time", T.cell_of(den[0]), 1.0, "", depth + 1)
+            return True
+        return False
+
+    def _burn_time(self, x, tree, factor, unit, depth) -> bool:
+        """Burn time = impulse / thrust (Figure 31)."""
+        num, den = T.factors(tree)
+        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
+            self.assign("impulse", T.cell_of(num[0]), 1.0, "", depth + 1)
+            self.assign("thrust", T.cell_of(den[0]), 1.0, "", depth + 1)
+            return True
+        return False
+
+    def _decrement(self, x, tree, factor, unit, depth) -> bool:
+        """Mass decrement = propellant / burn time (Figure 31)."""
+        num, den = T.factors(tree)
+        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
+            self.assign("mp", T.cell_of(num[0]), 1.0, "", depth + 1)
+            self.assign("burn_time", T.cell_of(den[0]), 1.0, "", depth + 1)
+            return True
+        return False
+
+    def _area(self, x, tree, factor, unit, depth) -> bool:
+        """Area = pi (D/2)^2, pi D^2/4 or pi r^2: the diameter (or the radius)."""
+        inner = _squared(tree)
+        if inner is None:
+            return False
+        cell, halved = inner
+        lab = normalise(label_of(self.p, cell))[0] if cell else ""
+        if names("radius", lab) and not names("diameter", lab):
+            key = "radius"
+        elif halved or names("diameter", lab):
+            key = "diameter"
+        else:
+            key = "radius"
+        role_factor = 1.0
+        if not halved and key == "diameter":
+            self.roles.notes.append(("area_of_diameter", cell))
+        self.assign(key, cell, role_factor, "", depth + 1)
+        return True
+
+    def _k(self, x, tree, factor, unit, depth) -> bool:
+        """k = 1/2 rho Cd A: its factors."""
+        num, den = T.factors(tree)
+        cells = [T.cell_of(f) for f in num if T.is_cell(f)]
+        if len(cells) >= 2:
+            for c in cells:
+                self.assign("drag_factor", c, 1.0, "", depth + 1)
+            return True
+        return False
+
+    def _drag_factor(self, x, tree, factor, unit, depth) -> bool:
+        """A computed factor of the drag: an area (from a diameter) or a k cell."""
+        if _squared(tree) is not None:
+            return self._area(x, tree, factor, unit, depth)
+        return self._k(x, tree, factor, unit, depth)
+
+    def _weight(self, x, tree, factor, unit, depth) -> bool:
+        """Weight = mass x g."""
+        num, den = T.factors(tree)
+        cells = [T.cell_of(f) for f in num if T.is_cell(f)]
+        if len(cells) == 2:
+            a, b = (_num(self.p.value(c)) for c in cells)
+            if a is not None and b is not None:
+                gcell, mcell = (cells[0], cells[1]) if abs(a) > abs(b) else (cells[1], cells[0])
+                self.assign("g", gcell, 1.0, "", depth + 1)
+                self.assign("weight_mass", mcell, 1.0, "", depth + 1)
+                return True
+        return False
+
+    # -- the table's slots -------------------------------------------------------------
+
+
+def _conversion(tree):
+    """(cell, factor to SI, unit) of a formula that converts one typed number: X/1000,
+    X*0.001, X/100, X*0.3048, X/3.28084, X/2.20462 ..."""
+    num, den = T.factors(tree)
+    cells = [f for f in num if T.is_cell(f)]
+    if len(cells) != 1 or len(num) + len(den) != 2:
+        return None
+    other = [f for f in num if not T.is_cell(f)] + den
+    if len(other) != 1 or other[0][0] != "num":
+        return None
+    c = float(other[0][1])
+    if c == 0:
+        return None
+    f = 1.0 / c if den else c
+    for known, unit in CONVERSIONS.items():
+        if abs(f / known - 1) < 1e-4 or abs(f * known - 1) < 1e-4:
+            if unit == "1/1000":
+                unit = "g|mm|ms"
+            elif unit == "1/100":
+                unit = "cm"
+            return T.cell_of(cells[0]), f, unit
+    return None
+
+
+def _squared(tree):
+    """(cell, halved) of an area formula: pi (D/2)^2 -> (D, True); pi D^2 / 4 -> (D, True);
+    pi r^2 -> (r, False)."""
+    num, den = T.factors(tree)
+    pi = [f for f in num if f[0] == "fn" and f[1] == "PI" or
+          f[0] == "num" and abs(f[1] - math.pi) < 1e-3]
+    sq = [f for f in num if f[0] == "op" and f[1] == "^" and f[3] == ("num", 2.0)]
+    if not pi or len(sq) != 1:
+        return None
+    base = sq[0][2]
+    quarter = any(f == ("num", 4.0) for f in den)
+    if T.is_cell(base):
+        return T.cell_of(base), quarter
+    bn, bd = T.factors(base)
+    if len(bn) == 1 and T.is_cell(bn[0]) and bd == [("num", 2.0)]:
+        return T.cell_of(bn[0]), True
+    return None
+
