@@ -205,9 +205,10 @@ class Compiler:
         finally:
             self._names_seen.pop()
         last = [None, None]
+        book = self.book
 
         def value_once(dr, dc):
-            k = (dr, dc)
+            k = (dr, dc, book.epoch)        # a new evaluation of the book is a new epoch
             if last[0] == k:
                 return last[1]
             v = f(dr, dc)

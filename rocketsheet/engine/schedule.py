@@ -26,6 +26,12 @@ class Book:
 
     pending = None          #: title -> {(r, c): compiled cell} still to compute (on demand)
     spills = None           #: the dynamic arrays (engine.spill.Spills), when there are any
+    #: (title, (r, c)) of each formula cell as it is computed, when a list: a dependency
+    #: order (every precedent comes before its dependents), kept for re-evaluation
+    trace = None
+    #: bumped by every evaluation again (engine.program.rerun, the in-order retry): values a
+    #: compiled name kept for a cell are valid within one epoch only
+    epoch = 0
 
     def __init__(self, constants: dict, formulas: dict, names=None):
         self._canon = {t.upper(): t for t in constants}
@@ -99,6 +105,8 @@ class Book:
         if type(v) is not float:
             v = stored(v, (sheet,) + key, self.cell_name)
         vals[key] = v
+        if self.trace is not None:
+            self.trace.append((sheet, key))
         return v
 
     def populated(self, sheet, r1, c1, r2, c2):

@@ -1,0 +1,311 @@
+"""The inputs of a time-step table, by what the table does with them.
+
+Each input has a **role** (launch mass, propellant, burnout mass, impulse or thrust, burn
+time, Cd, rho, area or diameter, g, Δt). The roles are read off the table's program, from
+the row's cells inwards:
+
+* Δt is what the speed and height increments multiply by;
+* the thrust is the value the thrust cell takes while the engine burns, the burn time what it
+  compares the time with; the launch and burnout masses are the values of the mass (or what
+  the acceleration divides by) in a burning and a coasting row; g is what the weight
+  multiplies the mass by; Cd, rho and the area are the factors of the drag beside V²;
+* a cell that computes one of these (a launch mass = rest + payload, mb = mo - mp, an area
+  from a diameter, T = I / Bt, k = 1/2 rho Cd A, a conversion from grams) is followed to the
+  typed numbers it reads, each with its own role and unit;
+* what the program leaves open, labels in any language (:mod:`.vocabulary`) and plausible
+  values decide, and the report says so.
+
+Each role's value is the typed number in SI (its unit from the conversion the sheet applies).
+The behavioural checks (:mod:`.behaviour`) then confirm the roles: the table run again on
+other inputs, substituted into these cells, must follow the reference.
+"""
+
+from __future__ import annotations
+
+from . import trees as T
+from .locate import normalise
+from .derive import Decompose, Role, Roles, _num, label_of
+from .vocabulary import names
+
+
+
+#: unit conversions a formula may apply to a typed number: factor -> unit of the number
+class RoleFinder(Decompose):
+    """The roles of one table's inputs (see the module docstring)."""
+
+    def __init__(self, program, table):
+        self.p, self.t = program, table
+        self.table_cells = table.all_cells()
+        self.roles = Roles()
+
+    # -- following a computed cell to the numbers it reads ---------------------------
+
+    def _outside(self, x) -> bool:
+        return x not in self.table_cells
+
+    def find(self, burn: int | None, coast: int | None) -> Roles:
+        """The roles, from a burning row ``burn`` and a coasting row ``coast`` of the table."""
+        t, p = self.t, self.p
+        for x in t.dt_cells:
+            self.assign("dt", x)
+        for i in (burn, coast):
+            if i is None:
+                continue
+            self._thrust_slot(i, burning=i == burn)
+            self._mass_slot(i, "m0" if i == burn else "mb")
+            self._drag_slot(i)
+            self._rho_slot(i)
+            self._g_slot(i)
+        if not t.dt_cells:
+            self._dt_literal()
+        f = self.roles.found
+        m0 = {r.cell for r in f.get("m0", ())}
+        mb_cells = {r.cell for r in f.get("mb", ())} | {r.cell for r in f.get("mb_part", ())}
+        d = self.roles.derived
+        if (f.get("mb") or f.get("mb_part")) and (mb_cells <= m0 or d.get("mb") == d.get("m0")
+                                                  and d.get("mb") is not None):
+            f.pop("mb", None)           # the coasting rows use the launch mass: not reduced
+            f.pop("mb_part", None)
+            if d.get("mb") == d.get("m0"):
+                d.pop("mb")
+            self.roles.notes.append(("mass_not_reduced", None))
+        return self.roles
+
+    def _row(self, key, i):
+        col = self.t.cells.get(key)
+        return col[i] if col and 0 <= i < len(col) else None
+
+    def _outside_reads(self, x) -> list:
+        return [y for y in T.cells(self.p.tree(x)) if self._outside(y)] \
+            if x is not None and self.p.is_formula(x) else []
+
+    def _thrust_slot(self, i, burning: bool) -> None:
+        x = self._row("thrust", i)
+        if x is None or not self.p.is_formula(x):
+            return
+        tree = self.p.tree(x)
+        parts = T.if_parts(tree)
+        tcell = self._row("time", i)
+        if parts is not None:
+            cond, then, other = parts
+            for y in T.cells(cond):
+                if y != tcell and self._outside(y) and y not in self.t.dt_cells:
+                    self.assign("burn_time", y)
+            lits = [v for v in T.numbers(cond) if v > 0.05 and v not in (1000.0,)]
+            if not any(y != tcell and self._outside(y) for y in T.cells(cond)) and lits:
+                self.assign("burn_time", lits[0])
+            value = other if then == ("num", 0.0) else then
+            if T.is_cell(value):
+                if self._outside(T.cell_of(value)):
+                    self.assign("thrust", T.cell_of(value))
+            elif not self._thrust(None, value, 1.0, "", 0):
+                for y in T.cells(value):
+                    if self._outside(y):
+                        self.assign("thrust", y)
+            return
+        if burning:
+            v = _num(self.p.value(x))
+            for y in self._value_source(x, v):
+                self.assign("thrust", y)
+
+    def _value_source(self, x, v) -> list:
+        """The cells outside the table that the formula x reads (directly, or through a
+        lookup's range) holding x's own value ``v``: where a looked-up value comes from."""
+        if v is None:
+            return []
+        out = []
+        for y in self.p.reads(x):
+            if self._outside(y) and _num(self.p.value(y)) is not None and \
+                    abs(_num(self.p.value(y)) - v) <= 1e-12 * max(1.0, abs(v)):
+                out.append(y)
+        return out[:1]
+
+    def _mass_slot(self, i, key) -> None:
+        x = self._row("mass", i)
+        if key == "mb" and x is not None and self._same_mass(i):
+            self.roles.notes.append(("mass_not_reduced", x))
+            return
+        if x is not None and self.p.is_formula(x):
+            v = _num(self.p.value(x))
+            src = self._value_source(x, v)
+            if src:
+                self.assign(key, src[0])
+                return
+            tree = self.p.tree(x)
+            parts = T.if_parts(tree)
+            if parts is not None:
+                self._mass_if(parts)
+            else:
+                self._mass_formula(x, tree, key)
+            return
+        if x is not None:
+            return                           # typed masses: data of the table
+        # no mass column: what the acceleration divides by
+        acc = self._row("acc", i)
+        if acc is not None and self.p.is_formula(acc):
+            _, den = T.factors(self.p.tree(acc))
+            for f in den:
+                if T.is_cell(f) and self._outside(T.cell_of(f)):
+                    self.assign(key, T.cell_of(f))
+                parts = T.if_parts(f)
+                if parts is not None:          # IF(t <= Bt, mo, mb) inside the formula
+                    self._mass_if(parts)
+
+    def _same_mass(self, i) -> bool:
+        """The coasting row's mass is the burning row's (never reduced)."""
+        col = self.t.cells.get("mass") or []
+        vals = [_num(self.p.value(x)) if x is not None else None for x in col]
+        burn = next((v for v in vals[1:] if v is not None), None)
+        return burn is not None and vals[i] is not None and abs(vals[i] - burn) <= 1e-12 and \
+            len({v for v in vals if v is not None}) == 1
+
+    def _mass_if(self, parts) -> None:
+        """IF(burning, mo, mb), or IF(t > Bt, mb, mo): the larger branch is the launch mass."""
+        a, b = parts[1], parts[2]
+        if T.is_cell(a) and T.is_cell(b) and T.cell_of(a) == T.cell_of(b):
+            self._mass_branch(a, "m0")           # the same mass either way: never reduced
+            self.roles.notes.append(("mass_not_reduced", T.cell_of(a)))
+            return
+        if T.is_cell(a) and T.is_cell(b):
+            va, vb = _num(self.p.value(T.cell_of(a))), _num(self.p.value(T.cell_of(b)))
+            if va is not None and vb is not None and va < vb:
+                a, b = b, a
+        self._mass_branch(a, "m0")
+        self._mass_branch(b, "mb")
+
+    def _mass_branch(self, branch, key) -> None:
+        """One branch of the mass IF: a cell (the mass), or mo - mp t / Bt."""
+        if T.is_cell(branch):
+            if self._outside(T.cell_of(branch)):
+                self.assign(key, T.cell_of(branch))
+            return
+        for sign, term in T.terms(branch):
+            if T.is_cell(term) and sign > 0 and self._outside(T.cell_of(term)):
+                self.assign(key, T.cell_of(term))
+            elif sign < 0:
+                self._burning(term)
+
+    def _burning(self, term) -> None:
+        """The term a mass formula subtracts while burning: mp x t / Bt, or a decrement
+        cell (mp / Bt) x t."""
+        num, den = T.factors(term)
+        for f in num + den:
+            if not (T.is_cell(f) and self._outside(T.cell_of(f))):
+                continue
+            y = T.cell_of(f)
+            if self.p.is_formula(y):
+                self.assign("decrement", y)
+                continue
+            v = _num(self.p.value(y))
+            if v is None:
+                continue
+            lab = normalise(label_of(self.p, y))[0]
+            if names("burn_time", lab) or f in den:
+                self.assign("burn_time", y)
+            elif names("mp", lab) or v < 0.5:
+                self.assign("mp", y)
+
+    def _mass_formula(self, x, tree, key) -> None:
+        """A mass column computed in the row (mo - mp t/Bt, MAX(mo - dec t, mb))."""
+        if tree[0] == "fn" and tree[1] == "MAX" and len(tree[2]) == 2:
+            falling, floor = tree[2]
+            for sign, term in T.terms(falling):
+                if sign > 0 and T.is_cell(term) and self._outside(T.cell_of(term)):
+                    self.assign("m0", T.cell_of(term))
+                elif sign < 0:
+                    self._burning(term)
+            if T.is_cell(floor) and self._outside(T.cell_of(floor)):
+                self.assign("mb", T.cell_of(floor))
+            return
+        for y in T.cells(tree):
+            if not self._outside(y):
+                continue
+            v = _num(self.p.value(y))
+            if v is None:
+                continue
+            lab = normalise(label_of(self.p, y))[0]
+            for k in ("m0", "mb", "mp", "burn_time"):
+                if names(k, lab):
+                    self.assign(k, y)
+                    break
+
+    def _rho_slot(self, i) -> None:
+        """Figure 31's density column: rho0 x EXP(-y / H)."""
+        x = self._row("rho", i)
+        if x is None or not self.p.is_formula(x):
+            return
+        tree = self.p.tree(x)
+        num, _ = T.factors(tree)
+        for f in num:
+            if T.is_cell(f) and self._outside(T.cell_of(f)):
+                self.assign("rho", T.cell_of(f))
+            elif f[0] == "fn" and f[1] == "EXP" and f[2]:
+                _, den = T.factors(f[2][0])
+                for d in den:
+                    if T.is_cell(d) and self._outside(T.cell_of(d)):
+                        self.assign("scale_height", T.cell_of(d))
+                    elif d[0] == "num":
+                        self.assign("scale_height", float(d[1]))
+
+    def _drag_slot(self, i) -> None:
+        x = self._row("drag", i)
+        if x is None or not self.p.is_formula(x):
+            return
+        num, den = T.factors(self.p.tree(x))
+        for f in num:
+            if T.is_cell(f) and self._outside(T.cell_of(f)):
+                self.assign("drag_factor", T.cell_of(f))
+            elif f[0] == "num" and abs(f[1]) not in (0.5, 1.0, 2.0):
+                self.assign("drag_factor", float(f[1]))
+        for f in den:
+            if T.is_cell(f) and self._outside(T.cell_of(f)):
+                self.assign("drag_divisor", T.cell_of(f))
+
+    def _g_slot(self, i) -> None:
+        """g: what the weight multiplies the mass by, in the net force or a weight cell."""
+        x = self._row("net", i)
+        if x is None or not self.p.is_formula(x):
+            return
+        from .columns import sum_branch
+        for sign, term in T.terms(sum_branch(self.p.tree(x))):
+            if T.is_cell(term):
+                y = T.cell_of(term)
+                if self._outside(y) and self.p.is_formula(y):
+                    self.assign("weight", y)
+                elif not self._outside(y) and self.p.is_formula(y) and \
+                        y not in (self._row(k, i) for k in ("thrust", "drag", "mass")):
+                    wt = self.p.tree(y)                        # a weight column
+                    for z in T.cells(wt):
+                        if self._outside(z) and _plausible_g(self.p.value(z)):
+                            self.assign("g", z)
+                continue
+            num, _ = T.factors(term)
+            for f in num:
+                if T.is_cell(f) and self._outside(T.cell_of(f)):
+                    v = _num(self.p.value(T.cell_of(f)))
+                    if _plausible_g(v):
+                        self.assign("g", T.cell_of(f))
+                elif f[0] == "num" and _plausible_g(f[1]):
+                    self.assign("g", float(f[1]))
+        acc = self._row("acc", i)
+        if "g" not in self.roles.found and acc is not None and self.p.is_formula(acc):
+            for f in T.numbers(self.p.tree(acc)):
+                if _plausible_g(f):
+                    self.assign("g", float(f))
+
+    def _dt_literal(self) -> None:
+        """A step typed in the increments (0.05 in V + a*0.05)."""
+        i = self.t.blocks[0][2] if self.t.blocks else 1
+        x = self.t.cells["speed"][i]
+        tree = self.p.tree(x)
+        for v in T.numbers(tree) if tree is not None else ():
+            if 0 < v < 1:
+                self.assign("dt", v)
+                return
+
+
+def _plausible_g(v) -> bool:
+    v = _num(v)
+    return v is not None and (9.0 < abs(v) < 10.5 or 31.0 < abs(v) < 33.5)
+
+
