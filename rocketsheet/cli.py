@@ -189,23 +189,14 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     if motor_spec:
         from .model.motors import load_motor
         motor = load_motor(motor_spec)
-    # -- course: a workbook per roster team (rocketsheet/grading/roster.py) ----------------
-    if roster:
-        from .grading.integrity import load_secret
-        from .grading.roster import build_roster, load_roster
+    if roster:      # course: a workbook per roster team
+        from .grading.roster import build_for_roster
         if output or student or motor:
             raise _fail("--roster writes one file per team into --outdir; leave out "
                         "-o/--output, --student and --motor")
-        try:
-            r = load_roster(roster, scenario, assignment)
-            built = build_roster(r, outdir, load_secret(secret_file), keys=keys, force=force)
-        except OSError as e:
-            raise _fail(f"cannot write into {outdir}: {e.strerror}") from None
-        click.echo(f"wrote {len(built)} team template(s)"
-                   + (f" and {len(built)} answer key(s)" if keys else "")
-                   + f" into {outdir} (assignment {r.assignment!r})")
+        click.echo(build_for_roster(roster, scenario, outdir, secret_file, assignment,
+                                    keys=keys, force=force))
         return
-    # ---------------------------------------------------------------------------------------
     if output is None:
         output = "output/rocketsheet-student.xlsx" if student else "output/rocketsheet.xlsx"
         from pathlib import Path
@@ -221,81 +212,58 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
                f"dt = {scenario.numerical.dt_s:g} s)")
 
 
-def tolerance_options(func):
-    from .grading.report import ABS_TOL, REL_TOL, SCHEME_REL_TOL
-    func = click.option("--scheme-tol", type=click.FloatRange(0, 1), default=SCHEME_REL_TOL,
-                        show_default=True,
-                        help="Apogee tolerance (fraction) for the paper teams' scheme "
-                             "variants ('before' cut-off, explicit Euler).")(func)
-    func = click.option("--abs-tol", type=click.FloatRange(0), default=ABS_TOL,
-                        show_default=True, help="Absolute tolerance of a value check.")(func)
-    func = click.option("--rel-tol", type=click.FloatRange(0), default=REL_TOL,
-                        show_default=True, help="Relative tolerance of a value check.")(func)
-    func = click.option("--engine", type=click.Choice(("auto", "fast", "formulas")),
-                        default="auto", show_default=True,
-                        help="Evaluation engine: fast, formulas.ExcelModel, or fast with "
-                             "fallback.")(func)
-    func = click.option("--convert-ods", is_flag=True,
-                        help="Read an .ods file by converting it with LibreOffice first.")(func)
-    return func
+def _options(*options):
+    """One decorator of several click options, listed in the order --help shows them."""
+    def decorate(func):
+        for option in reversed(options):
+            func = option(func)
+        return func
+    return decorate
 
 
-def limit_options(func):
-    func = click.option("--memory-mb", type=click.IntRange(64), default=2048,
-                        show_default=True, help="Resident memory one file may use, MB.")(func)
-    func = click.option("--timeout", type=click.FloatRange(1), default=60.0,
-                        show_default=True, help="Seconds one file may take.")(func)
-    return func
+from .grading.report import ABS_TOL, REL_TOL, SCHEME_REL_TOL  # noqa: E402 - the defaults shown
 
-
-def rubric_options(func):
-    """--parts and --weights: what is graded and what each part weighs (grading/rubric.py)."""
-    func = click.option("--weights", type=click.Path(dir_okay=False),
-                        help="TOML file: a [weights] table of part weights, a [parts] table "
-                             "of the parts graded.")(func)
-    func = click.option("--parts", default=None,
-                        help="Grade only these parts, comma-separated: simplified, numerical, "
-                             "fieldlog, fm, web, comparison (or 'all') [default: the five "
-                             "parts of the student template; comparison only when asked "
-                             "for].")(func)
-    return func
-
-
-def _rubric(parts, weights):
-    """The rubric of --weights and --parts (a RubricError for a bad one)."""
-    from .grading.rubric import Rubric, load_rubric, parse_parts
-    rubric = load_rubric(weights) if weights else Rubric()
-    return rubric.with_parts(parse_parts(parts)) if parts else rubric
-
-
-def roster_options(func):
-    """--roster, --secret-file, --assignment and the assignment's --preset/--config."""
-    func = click.option("--config", "config", type=click.Path(dir_okay=False),
-                        help="With --roster: the assignment's TOML inputs.")(func)
-    func = click.option("--preset", "preset", default=None,
-                        help="With --roster: the assignment's scenario preset.")(func)
-    func = click.option("--assignment", default=None,
-                        help="With --roster: the assignment name signed into the tokens.")(func)
-    func = click.option("--secret-file", type=click.Path(dir_okay=False),
-                        help="With --roster: the course secret [default: "
-                             "$ROCKETSHEET_SECRET].")(func)
-    func = click.option("--roster", type=click.Path(dir_okay=False),
-                        help="The roster CSV: check each file against its team's inputs "
-                             "and integrity token.")(func)
-    return func
-
-
-def _course_options(roster, secret_file, assignment, preset, config, team=None):
-    """The course options of validate/grade (a RocketsheetError for a bad roster or secret)."""
-    from .grading.integrity import load_secret
-    from .grading.roster import load_roster
-    from .grading.submission import CourseOptions
-    scenario = _scenario(preset, config, {})
-    r = load_roster(roster, scenario, assignment)
-    secret = load_secret(secret_file)
-    if team is not None and r.get(team) is None:
-        raise _fail(f"--team {team}: no such team in the roster")
-    return CourseOptions(r, secret, r.get(team).team if team else None)
+tolerance_options = _options(
+    click.option("--convert-ods", is_flag=True,
+                 help="Read an .ods file by converting it with LibreOffice first."),
+    click.option("--engine", type=click.Choice(("auto", "fast", "formulas")), default="auto",
+                 show_default=True,
+                 help="Evaluation engine: fast, formulas.ExcelModel, or fast with fallback."),
+    click.option("--rel-tol", type=click.FloatRange(0), default=REL_TOL, show_default=True,
+                 help="Relative tolerance of a value check."),
+    click.option("--abs-tol", type=click.FloatRange(0), default=ABS_TOL, show_default=True,
+                 help="Absolute tolerance of a value check."),
+    click.option("--scheme-tol", type=click.FloatRange(0, 1), default=SCHEME_REL_TOL,
+                 show_default=True,
+                 help="Apogee tolerance (fraction) for the paper teams' scheme variants "
+                      "('before' cut-off, explicit Euler)."))
+limit_options = _options(
+    click.option("--timeout", type=click.FloatRange(1), default=60.0, show_default=True,
+                 help="Seconds one file may take."),
+    click.option("--memory-mb", type=click.IntRange(64), default=2048, show_default=True,
+                 help="Resident memory one file may use, MB."))
+#: --parts and --weights: what is graded and what each part weighs (grading/rubric.py).
+rubric_options = _options(
+    click.option("--parts", default=None,
+                 help="Grade only these parts, comma-separated: simplified, numerical, "
+                      "fieldlog, fm, web, comparison (or 'all') [default: the five parts of "
+                      "the student template; comparison only when asked for]."),
+    click.option("--weights", type=click.Path(dir_okay=False),
+                 help="TOML file: a [weights] table of part weights, a [parts] table of the "
+                      "parts graded."))
+#: --roster, --secret-file, --assignment and the assignment's --preset/--config.
+roster_options = _options(
+    click.option("--roster", type=click.Path(dir_okay=False),
+                 help="The roster CSV: check each file against its team's inputs and "
+                      "integrity token."),
+    click.option("--secret-file", type=click.Path(dir_okay=False),
+                 help="With --roster: the course secret [default: $ROCKETSHEET_SECRET]."),
+    click.option("--assignment", default=None,
+                 help="With --roster: the assignment name signed into the tokens."),
+    click.option("--preset", "preset", default=None,
+                 help="With --roster: the assignment's scenario preset."),
+    click.option("--config", "config", type=click.Path(dir_okay=False),
+                 help="With --roster: the assignment's TOML inputs."))
 
 
 @cli.command()
@@ -310,43 +278,21 @@ def _course_options(roster, secret_file, assignment, preset, config, team=None):
 @rubric_options
 @click.option("--no-expected", "no_expected", is_flag=True,
               help="Hide the expected values (a report returned before the deadline).")
-def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, memory_mb,
-             as_json, roster, secret_file, assignment, preset, config, team, parts, weights,
-             no_expected):
+def validate(path, **options):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
     evaluated (or took too long or too much memory), or a bad option; 3: an internal error
     (a bug).
     """
-    from .grading.outcome import validate_isolated
-    from .grading.report import validation_json, validation_text
-    from .grading.report import Tolerances
-    tol = Tolerances(rel_tol, abs_tol, scheme_tol)
-    rubric = _rubric(parts, weights)
-    if roster:   # course: against the team's own inputs and token (rocketsheet/grading/)
-        from .grading.outcome import validate_course_isolated
-        course = _course_options(roster, secret_file, assignment, preset, config, team)
-        out = validate_course_isolated(path, engine, tol, course, as_json, rubric=rubric,
-                                       expected=not no_expected, timeout_s=timeout,
-                                       memory_mb=memory_mb)
-    else:
-        def render(rep):
-            return rep.passed, (json.dumps(validation_json(rep, expected=not no_expected),
-                                           indent=2) if as_json
-                                else validation_text(rep, expected=not no_expected))
-        out = validate_isolated(path, engine, tol, convert_ods, timeout_s=timeout,
-                                memory_mb=memory_mb, render=render, rubric=rubric)
-    if out.kind != "ok":
-        if as_json:
-            click.echo(json.dumps({"file": path, "passed": False, "checks": [],
-                                   "apogee_m": {"found": None, "expected": None},
-                                   "warnings": [], "errors": [out.message], "kind": out.kind},
-                                  indent=2))
-        raise _fail(out.message, EXIT_INTERNAL if out.is_bug else EXIT_UNUSABLE)
-    passed, text = out.value
-    _echo(text)
-    raise click.exceptions.Exit(EXIT_OK if passed else EXIT_FAILED)
+    from .grading.options import ValidateOptions, run_validate
+    run = run_validate(path, ValidateOptions(**options))
+    if run.error:
+        if run.text:                        # --json: the failure as a report
+            click.echo(run.text)
+        raise _fail(run.error, run.exit_code)
+    _echo(run.text)
+    raise click.exceptions.Exit(run.exit_code)
 
 
 @cli.command()
@@ -384,49 +330,12 @@ def validate(path, engine, rel_tol, abs_tol, scheme_tol, convert_ods, timeout, m
               show_default=True, help="With --lms: the assignment's points possible.")
 @click.option("--copies/--no-copies", default=True, show_default=True,
               help="Report possible copies in the summary and similar.csv.")
-def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs, timeout,
-          memory_mb, parts, weights, regrade, roster, secret_file, assignment, preset, config,
-          feedback_dir, no_expected, gradescope, submission_dir, results_path, lms, lms_output,
-          lms_column, points, copies):
+def grade(**options):
     """Grade workbooks (files or folders) into one CSV, a row per file.
 
     Every workbook in PATHS is graded, with the files of sub-folders, in name order. Exit
     code 3 when a file met an internal error (a bug)."""
-    from pathlib import Path
-
-    from .grading.batch import grade_batch
-    from .grading.report import Tolerances
-    tol = Tolerances(rel_tol, abs_tol, scheme_tol)
-    rubric = _rubric(parts, weights)
-    # -- course: roster, feedback, Gradescope, LMS, copies (rocketsheet/grading/) ----------
-    course = after = None
-    if roster:
-        course = _course_options(roster, secret_file, assignment, preset, config)
-    if gradescope:
-        from .grading.gradescope import run_gradescope
-        if paths:
-            raise _fail("--gradescope reads --submission-dir; give no PATHS")
-        _echo(run_gradescope(submission_dir, results_path, engine, tol, course, no_expected,
-                             rubric))
-        return
-    if not paths:
-        raise _fail("give the files or folders to grade (or --gradescope)")
-    if feedback_dir or lms or copies or course:
-        import dataclasses
-
-        from .grading.course import BatchOutputs
-        from .grading.submission import CourseOptions
-        course = dataclasses.replace(course or CourseOptions(), lms=lms,
-                                     regrade_all=bool(feedback_dir or lms or roster))
-        beside = Path(output).parent
-        after = BatchOutputs(Path(feedback_dir) if feedback_dir else None, no_expected, lms,
-                             Path(lms_output) if lms_output else
-                             (beside / f"{lms}-grades.csv" if lms else None), lms_column,
-                             points, beside / "similar.csv" if copies else None, course.roster)
-        if copies:
-            from .grading.similarity import check_similar_target
-            check_similar_target(beside / "similar.csv")
-    # ---------------------------------------------------------------------------------------
+    from .grading.options import GradeOptions, run_grade
     bar = click.progressbar(length=1, label="grading") if sys.stderr.isatty() else None
 
     def progress(done, total):
@@ -435,22 +344,13 @@ def grade(paths, output, engine, rel_tol, abs_tol, scheme_tol, convert_ods, jobs
     try:
         if bar is not None:
             bar.__enter__()
-        result = grade_batch(paths, output, engine=engine, tol=tol, jobs=jobs,
-                             timeout_s=timeout, memory_mb=memory_mb, weights=rubric,
-                             regrade=regrade, convert_ods=convert_ods,
-                             on_progress=progress if bar is not None else None,
-                             course=course, after=after)
-    except OSError as e:                    # course outputs not writable
-        raise _fail(str(e)) from None
+        run = run_grade(GradeOptions(**options), progress if bar is not None else None)
     finally:
         if bar is not None:
             bar.__exit__(None, None, None)
-    _echo(result.summary())
-    bugs = result.internal_errors
-    if bugs:
-        raise _fail(f"internal error (a bug in rocketsheet) while checking {len(bugs)} "
-                    f"file(s): {', '.join(bugs[:3])}{', ...' if len(bugs) > 3 else ''}; see "
-                    f"the error column of {output}", EXIT_INTERNAL)
+    _echo(run.text)
+    if run.exit_code:
+        raise _fail(run.error, run.exit_code)
 
 
 @cli.command()

@@ -21,7 +21,8 @@ from pathlib import Path
 import pytest
 
 from course_files import SECRET, patch_zip, roster_text
-from rocketsheet.grading import feedback, gradescope, integrity, lms, similarity
+from rocketsheet.grading import (charts, feedback, gradescope, integrity, lms, page,
+                                 similarity, summary)
 from rocketsheet.errors import RosterError, SecretError
 from rocketsheet.grading.roster import build_roster, parse_roster
 from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
@@ -252,14 +253,14 @@ def test_no_expected_hides_expected_values(small, tmp_path):
 
 
 def test_svg_chart_scales_points_into_the_plot():
-    svg = feedback.svg_line_chart("t", "x", "y", [
+    svg = charts.svg_line_chart("t", "x", "y", [
         {"name": "a", "xs": [0, 1, 2], "ys": [0, 50, 100], "color": "#000"}], 600, 300)
     pts = svg.split('points="')[1].split('"')[0].split()
     xs = [float(p.split(",")[0]) for p in pts]
     ys = [float(p.split(",")[1]) for p in pts]
     assert xs[0] == 64 and xs[-1] == 600 - 16          # left and right edges of the plot
     assert ys[0] == 300 - 48 and ys[-1] == 52           # bottom and top
-    assert feedback.nice_ticks(0, 107) == [0, 25, 50, 75, 100, 125]
+    assert charts.nice_ticks(0, 107) == [0, 25, 50, 75, 100, 125]
 
 
 def test_class_pass_rates_count_every_file():
@@ -267,7 +268,7 @@ def test_class_pass_rates_count_every_file():
                            {"name": "B", "passed": True}]},
                {"checks": [{"name": "A", "passed": True}]},           # B not reached
                {"checks": [], "errors": ["unreadable"]}]              # fails everything
-    assert feedback.check_pass_rates(reports) == [("B", 0, 2, 1), ("A", 2, 1, 0)]
+    assert summary.check_pass_rates(reports) == [("B", 0, 2, 1), ("A", 2, 1, 0)]
 
 
 @pytest.mark.slow
@@ -581,6 +582,6 @@ def test_grade_never_replaces_a_foreign_similar_csv(small, tmp_path):
                                feedback.error_report("z.xlsx", "z.xlsx is an empty file")])
 def test_feedback_renders_any_report_shape(d):
     parse_page(feedback.feedback_html(d))
-    assert feedback.feedback_text(d).startswith(feedback.MARKER)
-    parse_page(feedback.summary_html([d]))
+    assert feedback.feedback_text(d).startswith(page.MARKER)
+    parse_page(summary.summary_html([d]))
     gradescope.gradescope_results(d)

@@ -144,6 +144,6 @@ def test_the_walk_sees_deferred_imports():
     """The walk counts an import inside a function (the arrows a deferred import hides)."""
     graph = imports()
     source = (PACKAGE / "cli.py").read_text(encoding="utf-8")
-    assert "    from .grading.batch import" in source      # inside a command's function
-    assert "rocketsheet.grading.batch" in graph["rocketsheet.cli"]
+    assert "    from .grading.options import" in source      # inside a command's function
+    assert "rocketsheet.grading.options" in graph["rocketsheet.cli"]
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [frozenset("abc")]

@@ -10,7 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import feedback
+from . import feedback, summary
+from .page import MARKER, plain
 from .similarity import find_pairs, write_similar_csv
 
 
@@ -35,7 +36,7 @@ def _write_ours(path: Path, text: str) -> bool:
             head = path.read_text(encoding="utf-8", errors="replace")[:200]
         except OSError:
             return False
-        if feedback.MARKER not in head:
+        if MARKER not in head:
             return False
     tmp = path.with_name("." + path.name + ".part")
     tmp.write_text(text, encoding="utf-8")
@@ -119,9 +120,9 @@ class BatchOutputs:
                 skipped += (not ok1) + (not ok2)
             counted_ds = [ds[i] for i in counted]
             _write_ours(self.feedback_dir / "summary.html",
-                        feedback.summary_html(counted_ds, pairs, superseded))
+                        summary.summary_html(counted_ds, pairs, superseded))
             _write_ours(self.feedback_dir / "summary.txt",
-                        feedback.summary_text(counted_ds, pairs, superseded))
+                        summary.summary_text(counted_ds, pairs, superseded))
             lines.append(f"feedback: {len(files)} page(s) and summary.html in "
                          f"{self.feedback_dir}"
                          + (f"; {skipped} existing file(s) not ours, not overwritten"
@@ -138,5 +139,5 @@ class BatchOutputs:
                          + (f"; {len(superseded)} file(s) not counted (listed in the summary)"
                             if superseded else ""))
             for s in superseded:
-                lines.append(f"  not counted: {feedback.plain(s)}")
+                lines.append(f"  not counted: {plain(s)}")
         return "".join("\n" + x for x in lines)

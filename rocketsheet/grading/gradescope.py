@@ -37,7 +37,8 @@ def rubric_parts(report: dict) -> list[dict]:
 def gradescope_results(report: dict, visibility: str = "visible",
                        no_expected: bool = False) -> dict:
     """Gradescope's results.json for one report (an unreadable file: score 0, one test)."""
-    from .feedback import mistakes, strip_expected
+    from .feedback import mistakes
+    from .page import strip_expected
     if visibility not in GRADESCOPE_VISIBILITY:
         raise ValueError(f"visibility must be one of {', '.join(GRADESCOPE_VISIBILITY)}")
     errors = report.get("errors") or []
@@ -88,7 +89,8 @@ WORKBOOK_SUFFIXES = (".xlsx", ".xlsm", ".ods", ".xls")
 def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None, course=None,
                    no_expected: bool = False, rubric=None, visibility: str = "visible") -> str:
     """Grade the newest workbook of a Gradescope submission folder into results.json."""
-    from .feedback import error_report, plain
+    from .feedback import error_report
+    from .page import plain
     from .outcome import safe_check
     from .submission import CourseOptions, submission_json
     folder = Path(submission_dir)

@@ -278,6 +278,22 @@ def build_roster(roster: Roster, outdir: str | Path, secret: bytes, keys: bool =
     return out
 
 
+def build_for_roster(roster_file, scenario: Scenario, outdir, secret_file=None,
+                     assignment: str | None = None, keys: bool = False,
+                     force: bool = False) -> str:
+    """`build --roster`: every team's files into ``outdir``; the line that says so (a
+    RocketsheetError for a bad roster or secret, or a folder that cannot be written)."""
+    from .integrity import load_secret
+    r = load_roster(roster_file, scenario, assignment)
+    try:
+        built = build_roster(r, outdir, load_secret(secret_file), keys=keys, force=force)
+    except OSError as e:
+        raise RosterError(f"cannot write into {outdir}: {e.strerror}") from None
+    return (f"wrote {len(built)} team template(s)"
+            + (f" and {len(built)} answer key(s)" if keys else "")
+            + f" into {outdir} (assignment {r.assignment!r})")
+
+
 # ------------------------------------------------------------------------------------------
 # Whose submission is this?
 
