@@ -446,58 +446,33 @@ def test_csv_cells_are_neutralised():
 
 # -- copies -----------------------------------------------------------------------------------
 
-@pytest.mark.slow
-def test_three_planted_copies_in_a_class_of_thirty(tmp_path, monkeypatch):
-    import time
-
-    from rocketsheet.grading import roster as roster_module
-    roster = parse_roster(roster_text(30), BASE)
-    built = tmp_path / "built"
-    # The class hands in its keys; the 30 templates are never read here, so they are not
-    # written (the other tests here build and check templates and keys together).
-    targets = roster_module.roster_targets
-    monkeypatch.setattr(roster_module, "roster_targets",
-                        lambda *a: [(team, None, key) for team, _, key in targets(*a)])
-    t0 = time.perf_counter()
-    build_roster(roster, built, SECRET, keys=True)
-    print(f"30 keys built in {time.perf_counter() - t0:.1f} s")
-    assert sorted(p.name for p in built.iterdir()) == ["keys"]
-    assert len(list((built / "keys").iterdir())) == 30
-    cls = tmp_path / "class"
-    cls.mkdir()
-    for i in range(1, 28):   # honest students: their own work, saved by themselves
-        patch_zip(built / "keys" / f"t{i:02d}.xlsx", cls / f"t{i:02d}.xlsx",
-                  strings={"Answer key": f"Student {i}"}, last_by=f"student{i}",
-                  modified=f"2026-11-{i:02d}T10:{i:02d}:00Z")
-    shutil.copy(cls / "t01.xlsx", cls / "t28.xlsx")                     # byte-identical
-    patch_zip(cls / "t02.xlsx", cls / "t29.xlsx",                        # labels, name changed
-              strings={"Student 2": "Student 29", "Mass at rest (m)": "Rest mass",
-                       "Propellant": "Fuel"}, last_by="student29",
-              modified="2026-11-29T09:00:00Z")
-    patch_zip(built / "keys" / "t30.xlsx", cls / "t30.xlsx",            # t03's metadata
-              strings={"Answer key": "Student 30"}, last_by="student3",
-              modified="2026-11-03T10:03:00Z")
-    files = sorted(cls.iterdir())
-    entries = []
-    for f in files:
-        rep, extras = check_submission(f, options=CourseOptions(roster, SECRET))
-        entries.append({"file": f.name, "sha256": hashlib.sha256(f.read_bytes()).hexdigest(),
-                        "report": submission_json(rep, extras)})
-    pairs = similarity.find_pairs(entries, roster)
-    found = {(p.a, p.b): p.kinds for p in pairs}
-    assert set(found) == {("t01.xlsx", "t28.xlsx"), ("t02.xlsx", "t29.xlsx"),
-                          ("t03.xlsx", "t30.xlsx")}, found
-    assert "identical file" in found[("t01.xlsx", "t28.xlsx")]
-    assert {"same formulas and numbers", "same token"} <= set(found[("t02.xlsx", "t29.xlsx")])
-    assert {"same last saved by", "same save time"} == set(found[("t03.xlsx", "t30.xlsx")])
-    # a similarity is no penalty: every file with its own team's work still scores 100,
-    # t30's included (its tables may be longer than a lone build's: one workbook per class)
-    scores = {e["file"]: e["report"]["score"] for e in entries}
-    assert all(v == 100.0 for k, v in scores.items() if k not in ("t28.xlsx", "t29.xlsx")), \
-        scores
-    verdicts = {e["file"]: e["report"]["passed"] for e in entries}
-    assert not verdicts["t28.xlsx"] and not verdicts["t29.xlsx"]   # t01's and t02's work:
-    # the roster's input and token checks fail the verdict (they weigh no points)
+def test_identical_files_metadata_and_tokens_are_evidence_and_generic_values_are_not():
+    """Byte-identical files, one person's save (name and time), one Excel document id and one
+    team's token in two files are evidence; a generic account name, a value shared by many
+    files and one team's own two files are not. (Planted copies of formulas: test_similarity.)"""
+    def entry(name, sha, team, token_team, **meta):
+        return {"file": name, "sha256": sha, "report": {"course": {
+            "metadata": meta, "roster": {"team": team, "token_team": token_team}}}}
+    entries = [entry("a.xlsx", "1" * 64, "t1", "t1"),
+               entry("b.xlsx", "1" * 64, "t2", "t2"),                  # a's bytes
+               entry("c.xlsx", "3" * 64, "t3", "t3", last_modified_by="Jo Park",
+                     modified="2026-11-03T10:03:00Z"),
+               entry("d.xlsx", "4" * 64, "t4", "t4", last_modified_by="Jo Park",
+                     modified="2026-11-03T10:03:00Z"),                 # c's save
+               entry("e.xlsx", "5" * 64, "t5", "t6", document_id="{E1}"),
+               entry("f.xlsx", "6" * 64, "t6", "t6", document_id="{E1}"),  # e: t6's token
+               entry("g.xlsx", "7" * 64, "t7", "t7", last_modified_by="Microsoft Office User"),
+               entry("h.xlsx", "8" * 64, "t8", "t8", last_modified_by="Microsoft Office User"),
+               entry("i.xlsx", "9" * 64, "t9", "t9", last_modified_by="lab"),
+               entry("j.xlsx", "a" * 64, "t10", "t10", last_modified_by="lab"),
+               entry("k.xlsx", "b" * 64, "t11", "t11", last_modified_by="lab"),
+               entry("l.xlsx", "c" * 64, "t12", "t12", last_modified_by="lab"),   # 4: an account
+               entry("m.xlsx", "d" * 64, "t13", "t13", last_modified_by="Al Roy"),
+               entry("m2.xlsx", "e" * 64, "t13", "t13", last_modified_by="Al Roy")]  # one team
+    found = {(p.a, p.b): set(p.kinds) for p in similarity.find_pairs(entries)}
+    assert found == {("a.xlsx", "b.xlsx"): {"identical file"},
+                     ("c.xlsx", "d.xlsx"): {"same last saved by", "same save time"},
+                     ("e.xlsx", "f.xlsx"): {"same document id", "same token"}}, found
 
 
 # -- the CLI ----------------------------------------------------------------------------------

@@ -3,74 +3,135 @@
 Evidence, each stated in words for a person to judge (it never changes a grade):
 
 * byte-identical files (same sha256);
-* the same formulas and numbers once labels are set aside: every formula cell and number
-  cell is hashed by sheet position, row and column (text cells, such as labels and the
-  programmer's name, and sheet titles are left out), then whatever most of the batch shares
-  (the template's numbers, the formulas everyone writes) is removed; two files whose
-  remainders are equal and not small are reported;
+* the same structure (grading/structure.py: each fill-down column's formula, the other
+  formulas, the typed numbers, all normalised so that tab order, position, labels and the
+  spreadsheet that saved the file do not count), once whatever most of the class shares is
+  subtracted: every item weighs log(files / files that have it), and an item more than half
+  the class has weighs nothing. Two scores, each a weighted Jaccard index of the two files'
+  items (counts taken as 1 + log2 n, so a long run of one formula is not a hundred items):
+  formulas alone ("same formulas", which a copy whose inputs were changed keeps), and
+  formulas with numbers ("same formulas and numbers");
 * the same document metadata: last saved by, save time, Excel's document id;
 * the same team's integrity token in two files.
 
 What every copy of our template shares (its creator, its creation time, its own numbers and
 formulas) is not evidence: creator and creation time are never compared, and items shared by
-most files are dropped. Generic account names ("user", "Microsoft Office User", ...) and
+most files weigh nothing. Generic account names ("user", "Microsoft Office User", ...) and
 metadata values shared by many files are not evidence either.
+
+The scores are exact, from an inverted index of the items (only pairs that share an item are
+scored). MinHash (datasketch) was weighed and not taken: it estimates the plain Jaccard index
+of sets, where this needs a weighted one with the class's own weights, its estimate is noisy
+right where a threshold decides, and a class (tens to a few hundred files) is small enough to
+score exactly in milliseconds.
 """
 
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass
 from itertools import combinations
 from pathlib import Path
 
 from ..xlsx.safetext import csv_field
 
-#: A remainder this small (items) is not evidence of anything.
-MIN_ITEMS = 3
+#: Fewest items, not common in the class, that two files must share to be evidence.
+MIN_ITEMS = 5
 #: Items (or metadata values) found in more than this fraction of the files are common.
 COMMON_FRACTION = 0.5
 #: ... and a metadata value shared by at least this many files is a lab account, not a person.
 COMMON_META_FILES = 4
+#: Structure scores (weighted Jaccard, 0-1) from which a pair is reported. An honest class
+#: (corpus20 of tests/data: 30 teams) stays under 0.25, its 13 planted copies score 0.86-1.
+SAME_FORMULAS = 0.6
+SAME_STRUCTURE = 0.6
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
 SIMILAR_FIELDS = ("file_a", "file_b", "kinds", "evidence")
+#: The fingerprint's kinds of items (grading/structure.py), and those that are formulas.
+ITEM_KINDS = ("columns", "shapes", "constants")
+FORMULA_KINDS = ("columns", "shapes")
 
 
 @dataclass(frozen=True)
 class Pair:
     a: str
     b: str
-    kinds: tuple          #: "identical file", "same formulas and numbers", "same last saved by",
-    evidence: tuple       #: ... "same save time", "same document id", "same token"; and words
+    kinds: tuple          #: "identical file", "same formulas", "same formulas and numbers",
+    evidence: tuple       #: "same last saved by", "same save time", "same document id",
+    #:                       "same token"; and the evidence in words
 
 
 def _course(d: dict | None) -> dict:
     return (d or {}).get("course") or {}
 
 
+@dataclass(frozen=True)
+class Likeness:
+    """How alike two files' structures are, common items subtracted."""
+
+    formulas: float = 0.0            #: weighted Jaccard index of the formulas alone, 0-1
+    everything: float = 0.0          #: ... of formulas and numbers
+    shared_formulas: int = 0         #: items not common in the class that both have
+    shared_numbers: int = 0
+
+
+def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]:
+    """The structure scores of every pair of files that shares an item (others are 0)."""
+    n_files = sum(1 for fp in fingerprints if fp)
+    common = max(2.0, COMMON_FRACTION * n_files)
+    postings: dict = {}
+    for i, fp in enumerate(fingerprints):
+        for kind in ITEM_KINDS:
+            for item, count in ((fp or {}).get(kind) or {}).items():
+                postings.setdefault((kind, item), []).append((i, 1.0 + math.log2(max(count, 1))))
+    weight = {k: math.log(n_files / len(v)) for k, v in postings.items()
+              if len(v) <= common and n_files > 1}
+    totals = [[0.0, 0.0] for _ in fingerprints]      # per file: formulas, numbers
+    for key, w in weight.items():
+        slot = 0 if key[0] in FORMULA_KINDS else 1
+        for i, c in postings[key]:
+            totals[i][slot] += w * c
+    inter: dict = {}
+    for key, w in weight.items():
+        plist = postings[key]
+        if len(plist) < 2 or w <= 0:
+            continue
+        slot = 0 if key[0] in FORMULA_KINDS else 1
+        for (i, ci), (j, cj) in combinations(plist, 2):
+            acc = inter.setdefault((i, j), [0.0, 0.0, 0, 0])
+            acc[slot] += w * min(ci, cj)
+            acc[2 + slot] += 1
+    out = {}
+    for (i, j), (f, k, nf, nk) in inter.items():
+        f_union = totals[i][0] + totals[j][0] - f
+        all_union = f_union + totals[i][1] + totals[j][1] - k
+        out[(i, j)] = Likeness(f / f_union if f_union > 0 else 0.0,
+                               (f + k) / all_union if all_union > 0 else 0.0, nf, nk)
+    return out
+
+
+def _same_inputs(roster, ra: dict, rb: dict) -> bool:
+    """Whether the roster gave both files' teams the same inputs."""
+    if roster is None:
+        return False
+    ta, tb = roster.get(ra.get("team")), roster.get(rb.get("team"))
+    return ta is not None and tb is not None and \
+        roster.signed_inputs(ta) == roster.signed_inputs(tb)
+
+
 def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
     """Pairs with evidence. ``entries``: dicts with file, sha256 and report (or None).
 
-    With a ``roster``, two files whose remainder holds only numbers are not evidence when the
-    roster gave both teams the same inputs.
+    With a ``roster``, two files of one team are not a pair (the newer counts), and two files
+    alike only in their numbers are not evidence when the roster gave both teams the same
+    inputs.
     """
     n = len(entries)
     courses = [_course(e.get("report")) for e in entries]
-    # -- fingerprints, without what most of the batch shares --------------------------------
-    sets = []
-    for c in courses:
-        fp = c.get("fingerprint") or {}
-        sets.append((frozenset(fp.get("formulas") or ()), frozenset(fp.get("numbers") or ())))
-    counts: dict = {}
-    for f, nums in sets:
-        for item in f | nums:
-            counts[item] = counts.get(item, 0) + 1
-    have = sum(1 for f, nums in sets if f or nums)
-    limit = max(2, COMMON_FRACTION * have)
-    common = {k for k, v in counts.items() if v > limit}
-    rest = [(f - common, nums - common) for f, nums in sets]
+    alike = likeness([c.get("fingerprint") for c in courses])
     # -- metadata values that are too common to mean anything -------------------------------
     meta_keys = (("last_modified_by", "same last saved by"), ("modified", "same save time"),
                  ("document_id", "same document id"))
@@ -84,23 +145,30 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
     pairs = []
     for i, j in combinations(range(n), 2):
         a, b = entries[i], entries[j]
+        ra, rb = courses[i].get("roster") or {}, courses[j].get("roster") or {}
+        if ra.get("team") and str(ra.get("team")).lower() == str(rb.get("team")).lower():
+            continue        # one team's own files (a resubmission), which the summary orders
         kinds, words = [], []
         if a.get("sha256") and a.get("sha256") == b.get("sha256"):
             kinds.append("identical file")
             words.append(f"byte-identical files (sha256 {a['sha256'][:12]}...)")
-        (fa, na), (fb, nb) = rest[i], rest[j]
-        size = len(fa) + len(na)
-        if size >= MIN_ITEMS and fa == fb and na == nb and "identical file" not in kinds:
-            same_inputs = False
-            if roster is not None and not fa:
-                ta = roster.get((courses[i].get("roster") or {}).get("team"))
-                tb = roster.get((courses[j].get("roster") or {}).get("team"))
-                same_inputs = ta is not None and tb is not None and \
-                    roster.signed_inputs(ta) == roster.signed_inputs(tb)
-            if not same_inputs:
+        like = alike.get((i, j))
+        if like is not None and "identical file" not in kinds:
+            if like.formulas >= SAME_FORMULAS and like.shared_formulas >= MIN_ITEMS:
+                kinds.append("same formulas")
+                words.append(f"the same formulas: {100 * like.formulas:.0f} % alike in the "
+                             f"{like.shared_formulas} formula(s) the rest of the class does "
+                             "not share, whatever their sheets, places and labels"
+                             + ("" if like.everything >= SAME_STRUCTURE else
+                                " (their numbers differ: the inputs were changed)"))
+            if like.everything >= SAME_STRUCTURE and \
+                    like.shared_formulas + like.shared_numbers >= MIN_ITEMS and \
+                    (like.shared_formulas or not _same_inputs(roster, ra, rb)):
                 kinds.append("same formulas and numbers")
-                words.append(f"the same {len(fa)} formula(s) and {len(na)} number(s) that the "
-                             "rest of the class does not share (labels and names aside)")
+                words.append(f"the same formulas and numbers: {100 * like.everything:.0f} % "
+                             f"alike in the {like.shared_formulas} formula(s) and "
+                             f"{like.shared_numbers} number(s) the rest of the class does not "
+                             "share (labels and names aside)")
         ma, mb = courses[i].get("metadata") or {}, courses[j].get("metadata") or {}
         for k, kind in meta_keys:
             va, vb = str(ma.get(k) or "").strip(), str(mb.get(k) or "").strip()
@@ -117,7 +185,6 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
             words.append({"last_modified_by": f"both last saved by {va!r}",
                           "modified": f"both saved at {va}",
                           "document_id": f"the same Excel document id {va}"}[k])
-        ra, rb = courses[i].get("roster") or {}, courses[j].get("roster") or {}
         if ra.get("token_team") and ra.get("token_team") == rb.get("token_team"):
             kinds.append("same token")
             words.append(f"both carry team {ra['token_team']}'s integrity token"

@@ -3,13 +3,13 @@
 :func:`check_submission` is what a grading worker runs for a file when course features are on:
 the validator's report, plus the checks against the team's own inputs and token (with a
 roster), plus what the batch-level features need later (the altitude and speed series for the
-feedback chart, a fingerprint of formulas and numbers, and the document metadata).
+feedback chart, the structural fingerprint of grading/structure.py, and the document
+metadata).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +17,7 @@ from pathlib import Path
 from ..errors import InvalidInputs, NoSolution
 from ..model import solver
 from ..model.params import Inputs
-from . import integrity
+from . import integrity, structure
 from .roster import Roster, Team, team_from_name
 
 #: Points of a chart series kept (longer tables are thinned evenly).
@@ -215,30 +215,6 @@ def flight_series(ev, ft, reference: Inputs | None, flight=None) -> dict:
     return out
 
 
-def fingerprint(wb) -> dict:
-    """Short hashes of each formula cell and each number cell, by sheet position (not title).
-
-    Text cells (labels, names) are left out, so renaming labels changes nothing; sheet titles
-    are replaced by the sheet's position for the same reason.
-    """
-    def h(*parts) -> str:
-        return hashlib.blake2b("\x1f".join(map(str, parts)).encode("utf-8"),
-                               digest_size=8).hexdigest()
-    formulas, numbers = [], []
-    titles = list(wb.sheets)
-    for i, (title, sd) in enumerate(wb.sheets.items()):
-        for (r, c), text in sd.formulas.items():
-            norm = "".join(str(text).split()).upper()
-            for j, other in enumerate(titles):
-                norm = norm.replace(f"'{other.upper()}'!", f"#{j}!").replace(
-                    f"{other.upper()}!", f"#{j}!")
-            formulas.append(h("f", i, r, c, norm))
-        for (r, c), v in sd.constants.items():
-            if _num(v):
-                numbers.append(h("n", i, r, c, repr(float(v))))
-    return {"formulas": sorted(formulas), "numbers": sorted(numbers)}
-
-
 def measured_apogee_m(rocket_id: str) -> float | None:
     """Mean apogee of the field log's launches of one rocket (Table 1), m; None if none."""
     from ..model.fieldlog import read_field_log
@@ -297,7 +273,7 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
                     OverflowError):
                 pass
     extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
-    extras["fingerprint"] = fingerprint(wb)
+    extras["fingerprint"] = structure.fingerprint(wb, rep, getattr(ev, "shape_keys", None))
     return extras
 
 
