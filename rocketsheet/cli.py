@@ -344,7 +344,8 @@ def grade(**options):
     try:
         if bar is not None:
             bar.__enter__()
-        run = run_grade(GradeOptions(**options), progress if bar is not None else None)
+        run = run_grade(GradeOptions(**options), progress if bar is not None else None,
+                        on_wait=lambda line: click.echo(line, err=True))
     finally:
         if bar is not None:
             bar.__exit__(None, None, None)

@@ -14,6 +14,12 @@ import pytest
 HERE = Path(__file__).resolve().parent
 DATA = HERE / "data"
 
+# `grade` records the grade sheets it wrote in the user's state folder (grading/ledger.py):
+# the tests' records go to a folder of their own, never the user's.
+if "ROCKETSHEET_STATE_DIR" not in os.environ:
+    import tempfile
+    os.environ["ROCKETSHEET_STATE_DIR"] = tempfile.mkdtemp(prefix="rocketsheet-test-state-")
+
 
 def soffice_path() -> str | None:
     return shutil.which("soffice") or shutil.which("libreoffice")

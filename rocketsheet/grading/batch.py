@@ -26,7 +26,7 @@ from ..errors import GradeError
 from ..xlsx import safetext, split
 from ..xlsx.atomic import replacing
 from ..xlsx.limits import MAX_FILE_BYTES, file_kind
-from . import worker
+from . import ledger, worker
 from .collect import Item, collect
 from .outcome import check_outcome
 from .report import Tolerances
@@ -223,6 +223,8 @@ class BatchResult:
     skipped_done: int = 0                      #: graded before with the same settings
     skipped_other: dict = field(default_factory=dict)   #: suffix -> files not spreadsheets
     extra: str = ""                            #: the course outputs' line (grading/course.py)
+    kept: int = 0                              #: rows of earlier runs kept (other files)
+    note: str = ""                             #: why no earlier run was read, if one was there
 
     @property
     def internal_errors(self) -> list[str]:
@@ -241,38 +243,70 @@ class BatchResult:
             kinds = ", ".join(f"{k} {s}" for s, k in sorted(self.skipped_other.items()))
             text += (f"\nskipped {n} file(s) that are not spreadsheets ({kinds}); name a file "
                      "to grade it anyway")
-        return text + self.extra
+        if self.kept:
+            text += f"\nkept {self.kept} row(s) of earlier runs for files not graded now"
+        return text + self.note + self.extra
+
+
+def _earlier_rows(output: Path, paths) -> tuple[list[dict], str]:
+    """(rows of the earlier run to reuse or keep, a note on why there are none). Only a grade
+    sheet rocketsheet wrote there is read, never one inside a graded folder."""
+    if not output.exists():
+        return [], ""
+    if any(ledger.inside(Path(p), output) for p in paths if Path(p).is_dir()):
+        _read_previous(output, True)           # still refuses a file that is no grade sheet
+        return [], (f"\n{output} lies inside a graded folder: not read as an earlier run "
+                    "(every file graded), and not graded itself")
+    if not ledger.written_by_us(output):
+        _read_previous(output, True)
+        return [], (f"\n{output} is not a grade sheet rocketsheet wrote there (or it was "
+                    "changed since): not read as an earlier run, every file graded")
+    return _read_previous(output, False), ""
 
 
 def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolerances(),
                 jobs: int | None = None, timeout_s: float = 60.0, memory_mb: int = 2048,
                 weights=None, regrade: bool = False,
                 convert_ods: bool = False, settings_extra: dict | None = None,
-                on_progress=None, course=None, after=None) -> BatchResult:
+                on_progress=None, course=None, after=None, on_wait=None) -> BatchResult:
     """Grade every file; the CSV is kept valid throughout. ``on_progress(done, total)`` is
     called as files finish. ``weights``: a Rubric (load_weights), a dict of part weights, or
     None for the default rubric. ``course`` (grading.submission.CourseOptions) checks each file
     against its team; ``after(files, rows, reports)`` writes the batch-level outputs
     (grading.course.BatchOutputs: feedback pages, LMS gradebook, copies) and returns a line
-    for the summary."""
+    for the summary. Another run on the same CSV is waited for (``on_wait(message)`` says
+    so); the rows of an earlier run for files not graded now are kept."""
     output = Path(output)
     if output.is_dir():
         raise GradeError(f"{output} is a directory; give a CSV file name")
-    if not (output.parent if str(output.parent) else Path(".")).is_dir():
-        raise GradeError(f"folder {output.parent} does not exist")
+    folder = output.parent if str(output.parent) else Path(".")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise GradeError(f"cannot make the folder {folder} of {output}: "
+                         f"{e.strerror or e}") from None
+    with ledger.Lock(output, on_wait):
+        return _grade_locked(paths, output, engine, tol, jobs, timeout_s, memory_mb, weights,
+                             regrade, convert_ods, settings_extra, on_progress, course, after)
+
+
+def _grade_locked(paths, output, engine, tol, jobs, timeout_s, memory_mb, weights, regrade,
+                  convert_ods, settings_extra, on_progress, course, after) -> BatchResult:
     items, skipped_other = collect(paths, output)
     if not items:
         raise GradeError("no files to grade in " + ", ".join(map(str, paths))
                          + ("" if not skipped_other else " (only files that are not "
                             "spreadsheets; name one to grade it)"))
-    previous_rows = _read_previous(output, regrade or (course is not None
-                                                       and course.regrade_all))
+    earlier, note = _earlier_rows(output, paths)
     rubric = as_rubric(weights)
     key = settings_key(engine, tol, rubric, convert_ods, settings_extra)
-    previous = {(r.get("sha256"), r.get("settings")): r for r in previous_rows
-                if r.get("sha256") and r.get("verdict") not in NOT_KEPT
+    reuse = not (regrade or (course is not None and course.regrade_all))
+    previous = {(r.get("sha256"), r.get("settings")): r for r in earlier
+                if reuse and r.get("sha256") and r.get("verdict") not in NOT_KEPT
                 and not r.get("error", "").startswith(worker.DIED)}
-    result = BatchResult(output, skipped_other=skipped_other)
+    ours = {str(item.path) for item in items}
+    kept = [r for r in earlier if r.get("file") not in ours]
+    result = BatchResult(output, skipped_other=skipped_other, kept=len(kept), note=note)
     rows: list[dict | None] = [None] * len(items)
     reports: list[dict | None] = [None] * len(items)   # with course: validate --json dicts
     todo = []
@@ -281,7 +315,11 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
             rows[i] = _row(item.path, "", Outcome("unusable", message=item.problem), key)
         else:
             todo.append(i)
-    _write_atomic(output, [r for r in rows if r is not None])
+
+    def write() -> None:
+        _write_atomic(output, kept + [r for r in rows if r is not None])
+        ledger.remember(output)
+    write()
     jobs = jobs or os.cpu_count() or 1
     _warm_up()
     keys = frozenset(previous)
@@ -315,7 +353,7 @@ def grade_batch(paths, output, *, engine: str = "auto", tol: Tolerances = Tolera
                     else:
                         rows[i] = _row(items[i].path, digest, out, key)
                     done += 1
-                    _write_atomic(output, [r for r in rows if r is not None])
+                    write()
                     if on_progress is not None:
                         on_progress(done, len(todo))
         finally:

@@ -156,8 +156,9 @@ def run_validate(path: str, opts: ValidateOptions) -> "GradeRun":
     return GradeRun(text, EXIT_OK if passed else EXIT_FAILED)
 
 
-def run_grade(opts: GradeOptions, on_progress=None) -> GradeRun:
-    """Grade as ``opts`` asks; ``on_progress(done, total)`` as files finish. Raises a
+def run_grade(opts: GradeOptions, on_progress=None, on_wait=None) -> GradeRun:
+    """Grade as ``opts`` asks; ``on_progress(done, total)`` as files finish, ``on_wait(line)``
+    if another run holds the grade sheet (this one waits for it). Raises a
     RocketsheetError for a bad option or grader-side file (exit code 2)."""
     rubric = rubric_of(opts.parts, opts.weights)
     tol = opts.tolerances
@@ -195,7 +196,7 @@ def run_grade(opts: GradeOptions, on_progress=None) -> GradeRun:
                              jobs=opts.jobs, timeout_s=opts.timeout, memory_mb=opts.memory_mb,
                              weights=rubric, regrade=opts.regrade,
                              convert_ods=opts.convert_ods, on_progress=on_progress,
-                             course=course, after=after)
+                             course=course, after=after, on_wait=on_wait)
     except OSError as e:                    # course outputs not writable
         raise GradeError(str(e)) from None
     bugs = result.internal_errors
