@@ -282,8 +282,7 @@ def validate(path, **options):
     """Check one submitted workbook against the reference solver.
 
     Exit code 0: every check passed; 1: some check failed; 2: the file cannot be read or
-    evaluated (or took too long or too much memory), or a bad option; 3: an internal error
-    (a bug).
+    evaluated (or took too long or too much memory), or a bad option; 3: a bug of ours.
     """
     from .grading.options import ValidateOptions, run_validate
     run = run_validate(path, ValidateOptions(**options))
@@ -319,6 +318,9 @@ def validate(path, **options):
 @click.option("--results", "results_path", type=click.Path(dir_okay=False),
               default="/autograder/results/results.json", show_default=True,
               help="With --gradescope: where results.json goes.")
+@click.option("--metadata", type=click.Path(dir_okay=False), default=None,
+              help="With --gradescope and --roster: Gradescope's submission_metadata.json, "
+                   "whose submitters name the team [default: beside --submission-dir].")
 @click.option("--lms", type=click.Choice(("canvas", "moodle")),
               help="Read student ids from Canvas/Moodle file names; write its gradebook CSV.")
 @click.option("--lms-output", type=click.Path(dir_okay=False),
@@ -330,6 +332,9 @@ def validate(path, **options):
               show_default=True, help="With --lms: the assignment's points possible.")
 @click.option("--copies/--no-copies", default=True, show_default=True,
               help="Report possible copies in the summary and similar.csv.")
+@click.option("--plain-integrity", is_flag=True,
+              help="With --roster: a failed token or team-input check is a plain failed check "
+                   "(no points) instead of holding the recorded score for review.")
 def grade(**options):
     """Grade workbooks (files or folders) into one CSV, a row per file.
 
@@ -478,11 +483,9 @@ def main() -> None:  # pragma: no cover - the console script
 
 
 def _exit_now(e: SystemExit) -> None:
-    """End the process with ``e``'s status without tearing the interpreter down (freeing
-    every module, NumPy's included, takes about 25 ms; nothing of ours needs it: every file
-    is written and closed inside its command). Output is flushed and atexit handlers run
-    first; where either fails, or the status is not a number, returns, and Python's own exit
-    handles it."""
+    """End the process with ``e``'s status without tearing the interpreter down (about 25 ms
+    of freeing modules; every file is already written and closed). Output is flushed and
+    atexit handlers run first; where either fails, or the status is not a number, returns."""
     code = 0 if e.code is None else e.code
     if not isinstance(code, int) or isinstance(code, bool):
         return

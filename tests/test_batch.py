@@ -167,7 +167,8 @@ def test_no_control_character_reaches_the_terminal(graded):
 @pytest.mark.slow
 def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     """The 1 MB name does not break reading the CSV back: a rerun skips what was graded;
-    a rerun with another tolerance grades everything again."""
+    a rerun of a sub-folder with another tolerance grades its files again and keeps the
+    others' rows."""
     subs, out = graded["subs"], graded["out"]
     before = list(csv.DictReader(out.open()))
     kept = [r for r in before if r["sha256"] and r["verdict"] in ("pass", "fail", "error")
@@ -179,8 +180,11 @@ def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     r = driver("grade", str(subs / "sub"), "-o", str(out), "--rel-tol", "1e-5", "--parts",
                "numerical", "--no-copies")
     assert r.returncode == 0 and b"already graded" not in r.stdout, r.stdout
-    rows = list(csv.DictReader(out.open()))
-    assert len(rows) == 2 and rows[0]["settings"] != before[0]["settings"]
+    assert f"kept {len(before) - 2} row(s) of earlier runs".encode() in r.stdout, r.stdout
+    rows = list(csv.DictReader(out.open()))     # no row lost: the other files' rows stay
+    assert len(rows) == len(before)
+    new = [x for x in rows if subs / "sub" in Path(x["file"]).parents]
+    assert len(new) == 2 and {x["settings"] for x in new} != {before[0]["settings"]}
 
 
 @pytest.mark.slow

@@ -59,16 +59,18 @@ def test_a_grade_sheet_rocketsheet_did_not_write_is_not_an_earlier_run(tmp_path)
     out = tmp_path / "grades.csv"
     forged_sheet(out, victim)
     r = run_cli("grade", str(cls), "-o", str(out), "--no-copies", cwd=tmp_path)
+    assert r.returncode == 2 and "not a grade sheet rocketsheet wrote there" in r.stderr
+    assert rows(out)[0]["verdict"] == "pass"                  # refused, left as it was
+    r = run_cli("grade", str(cls), "-o", str(out), "--no-copies", "--regrade", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert [x["verdict"] for x in rows(out)] == ["error"]
-    assert "not a grade sheet rocketsheet wrote there" in r.stdout
     # what rocketsheet wrote is trusted: the rerun reuses the row
     r = run_cli("grade", str(cls), "-o", str(out), "--no-copies", cwd=tmp_path)
     assert "(1 already graded, skipped)" in r.stdout, r.stdout
     # ... until someone edits it
     out.write_text(out.read_text(encoding="utf-8").replace("error", "pass"), encoding="utf-8")
     r = run_cli("grade", str(cls), "-o", str(out), "--no-copies", cwd=tmp_path)
-    assert "already graded" not in r.stdout and rows(out)[0]["verdict"] == "error"
+    assert r.returncode == 2 and rows(out)[0]["verdict"] == "pass"
 
 
 def _class(folder: Path, n: int) -> list[Path]:

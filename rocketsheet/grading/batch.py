@@ -135,6 +135,25 @@ def _grade_work(note, path, previous_keys, key, engine, tol, rubric, convert_ods
                           submission_json(rep, extras)))
 
 
+def reworded(row: dict, path: Path) -> dict:
+    """An earlier run's row reused for ``path`` (same content, same settings), its messages
+    naming ``path`` where they named the file it was graded as."""
+    import re
+    old = str(row.get("file", ""))
+    out = dict(row, file=str(path))
+    if not old or old == str(path):
+        return out
+    old_name = Path(old).name
+    name_re = re.compile(rf"(?<![\w.-]){re.escape(old_name)}(?![\w.-])") if old_name else None
+    for k in ("error", "failed_checks"):
+        text = str(out.get(k) or "")
+        text = text.replace(old, str(path))
+        if name_re is not None:
+            text = name_re.sub(lambda m: path.name, text)
+        out[k] = text
+    return out
+
+
 def cap_names(names: list[str], limit: int = FIELD_CHARS["failed_checks"]) -> str:
     """Names joined by "; " up to about ``limit`` characters, then how many more."""
     out: list[str] = []
@@ -240,7 +259,8 @@ class BatchResult:
                    if self.skipped_done else ""))
         if self.skipped_other:
             n = sum(self.skipped_other.values())
-            kinds = ", ".join(f"{k} {s}" for s, k in sorted(self.skipped_other.items()))
+            kinds = ", ".join(f"{k} {safetext.terminal(s, 40)}"
+                              for s, k in sorted(self.skipped_other.items()))
             text += (f"\nskipped {n} file(s) that are not spreadsheets ({kinds}); name a file "
                      "to grade it anyway")
         if self.kept:
@@ -248,9 +268,10 @@ class BatchResult:
         return text + self.note + self.extra
 
 
-def _earlier_rows(output: Path, paths) -> tuple[list[dict], str]:
+def _earlier_rows(output: Path, paths, regrade: bool) -> tuple[list[dict], str]:
     """(rows of the earlier run to reuse or keep, a note on why there are none). Only a grade
-    sheet rocketsheet wrote there is read, never one inside a graded folder."""
+    sheet rocketsheet wrote there is read, never one inside a graded folder (that one is
+    replaced). Any other grade sheet is replaced only with ``regrade``: GradeError without."""
     if not output.exists():
         return [], ""
     if any(ledger.inside(Path(p), output) for p in paths if Path(p).is_dir()):
@@ -258,9 +279,13 @@ def _earlier_rows(output: Path, paths) -> tuple[list[dict], str]:
         return [], (f"\n{output} lies inside a graded folder: not read as an earlier run "
                     "(every file graded), and not graded itself")
     if not ledger.written_by_us(output):
-        _read_previous(output, True)
-        return [], (f"\n{output} is not a grade sheet rocketsheet wrote there (or it was "
-                    "changed since): not read as an earlier run, every file graded")
+        _read_previous(output, regrade)        # refuses a sheet it cannot read, as before
+        if not regrade:
+            raise GradeError(f"{output} is not a grade sheet rocketsheet wrote there (or it "
+                             "was changed since), so it is not trusted as an earlier run: "
+                             "give --regrade to grade every file again and replace it, or "
+                             "another -o")
+        return [], ""
     return _read_previous(output, False), ""
 
 
@@ -297,14 +322,15 @@ def _grade_locked(paths, output, engine, tol, jobs, timeout_s, memory_mb, weight
         raise GradeError("no files to grade in " + ", ".join(map(str, paths))
                          + ("" if not skipped_other else " (only files that are not "
                             "spreadsheets; name one to grade it)"))
-    earlier, note = _earlier_rows(output, paths)
+    earlier, note = _earlier_rows(output, paths, regrade)
     rubric = as_rubric(weights)
     key = settings_key(engine, tol, rubric, convert_ods, settings_extra)
     reuse = not (regrade or (course is not None and course.regrade_all))
     previous = {(r.get("sha256"), r.get("settings")): r for r in earlier
                 if reuse and r.get("sha256") and r.get("verdict") not in NOT_KEPT
                 and not r.get("error", "").startswith(worker.DIED)}
-    ours = {str(item.path) for item in items}
+    ours = {str(item.path) for item in items} | {          # as the CSV writes them
+        safetext.csv_field(str(item.path), safetext.MAX_CSV_CHARS) for item in items}
     kept = [r for r in earlier if r.get("file") not in ours]
     result = BatchResult(output, skipped_other=skipped_other, kept=len(kept), note=note)
     rows: list[dict | None] = [None] * len(items)
@@ -344,7 +370,7 @@ def _grade_locked(paths, output, engine, tol, jobs, timeout_s, memory_mb, weight
                     del running[i]
                     digest = out.notes[0] if out.notes else ""
                     if out.kind == "ok" and out.value is None:
-                        rows[i] = dict(previous[(digest, key)], file=str(items[i].path))
+                        rows[i] = reworded(previous[(digest, key)], items[i].path)
                         result.skipped_done += 1
                     elif out.kind == "ok" and course is not None:
                         rows[i], reports[i] = out.value

@@ -8,32 +8,62 @@ import math
 
 from .page import esc, is_num
 
+#: Most ticks an axis gets, whatever its values.
+MAX_TICKS = 12
+
+
 def nice_ticks(lo: float, hi: float, n: int = 5) -> list[float]:
-    """About ``n`` round tick values covering [lo, hi]."""
-    if not (is_num(lo) and is_num(hi)) or hi <= lo:
-        hi = lo + 1 if is_num(lo) else 1.0
-        lo = lo if is_num(lo) else 0.0
-    raw = (hi - lo) / max(n, 1)
-    mag = 10 ** math.floor(math.log10(raw))
+    """About ``n`` round tick values covering [lo, hi] (any two numbers, even non-finite,
+    equal, huge or tiny, give a few ticks)."""
+    if not (is_num(lo) and is_num(hi)):
+        lo, hi = 0.0, 1.0
+    if hi < lo:
+        lo, hi = hi, lo
+    span = hi - lo
+    floor = max(abs(lo), abs(hi)) * 1e-9
+    if not span > max(floor, 1e-300) or not math.isfinite(span):
+        mid = lo if math.isfinite(span) else 0.0
+        half = max(abs(mid) * 0.5, 1.0) if math.isfinite(span) else 1.0
+        lo, hi = mid - half, mid + half
+        span = hi - lo
+    raw = span / max(n, 1)
+    mag = 10.0 ** math.floor(math.log10(raw))
     step = next(m * mag for m in (1, 2, 2.5, 5, 10) if m * mag >= raw)
     first = math.floor(lo / step) * step
-    ticks, t = [], first
-    while t <= hi + step * 1e-9:
-        ticks.append(round(t, 10))
-        t += step
-    if ticks[-1] < hi:
-        ticks.append(round(t, 10))
-    return ticks
+    ticks = [first + k * step for k in range(MAX_TICKS + 1) if first + (k - 1) * step < hi]
+    return [round(t, 10) if abs(t) >= 1e-9 else (0.0 if abs(t) < step * 1e-6 else t)
+            for t in ticks]
+
+
+def _tick(t: float) -> str:
+    return f"{t:g}"
 
 
 def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
-                   width: int = 600, height: int = 300) -> str:
+                   width: int = 420, height: int = 280, y_range=None, x_range=None) -> str:
     """An inline SVG line chart. ``series``: dicts with name, xs, ys, color, dash (bool).
 
-    A None in ys breaks the line. Returns "" when no series has two points.
-    """
-    pts_all = [(x, y) for s in series for x, y in zip(s["xs"], s["ys"])
-               if is_num(x) and is_num(y)]
+    A None in ys breaks the line. ``y_range``/``x_range`` (lo, hi): the plausible values;
+    a point beyond them is drawn at the edge, marked with a ring, and the chart says how
+    many were clipped. Returns "" when no series has two points."""
+    def clip(v, rng):
+        if rng is None or not is_num(v):
+            return v, False
+        lo, hi = rng
+        return (min(max(v, lo), hi), not lo <= v <= hi)
+    clipped = 0
+    drawn = []
+    for s in series:
+        pts = []
+        for x, y in zip(s["xs"], s["ys"]):
+            if not (is_num(x) and is_num(y)):
+                pts.append(None)
+                continue
+            (x, cx), (y, cy) = clip(x, x_range), clip(y, y_range)
+            clipped += cx or cy
+            pts.append((x, y, cx or cy))
+        drawn.append(pts)
+    pts_all = [p for pts in drawn for p in pts if p is not None]
     if len(pts_all) < 2:
         return ""
     xs = [p[0] for p in pts_all]
@@ -58,23 +88,26 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
         out.append(f'<line x1="{left}" x2="{left + pw}" y1="{Y(t):.1f}" y2="{Y(t):.1f}" '
                    'stroke="#ddd"/>')
         out.append(f'<text x="{left - 6}" y="{Y(t) + 4:.1f}" text-anchor="end" '
-                   f'font-size="11">{t:g}</text>')
+                   f'font-size="14">{_tick(t)}</text>')
     for t in xt:
         out.append(f'<line x1="{X(t):.1f}" x2="{X(t):.1f}" y1="{top}" y2="{top + ph}" '
                    'stroke="#eee"/>')
         out.append(f'<text x="{X(t):.1f}" y="{top + ph + 16}" text-anchor="middle" '
-                   f'font-size="11">{t:g}</text>')
+                   f'font-size="14">{_tick(t)}</text>')
     out.append(f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="none" '
                'stroke="#444"/>')
     out.append(f'<text x="{left + pw / 2:.0f}" y="{height - 8}" text-anchor="middle" '
                f'font-size="12">{esc(x_label)}</text>')
     out.append(f'<text transform="translate(16,{top + ph / 2:.0f}) rotate(-90)" '
                f'text-anchor="middle" font-size="12">{esc(y_label)}</text>')
-    for k, s in enumerate(series):
+    marks = []
+    for k, (s, pts) in enumerate(zip(series, drawn)):
         runs, cur = [], []
-        for x, y in zip(s["xs"], s["ys"]):
-            if is_num(x) and is_num(y):
-                cur.append(f"{X(x):.1f},{Y(max(min(y, yt[-1]), yt[0])):.1f}")
+        for p in pts:
+            if p is not None:
+                cur.append(f"{X(p[0]):.1f},{Y(max(min(p[1], yt[-1]), yt[0])):.1f}")
+                if p[2]:
+                    marks.append((X(p[0]), Y(max(min(p[1], yt[-1]), yt[0])), s["color"]))
             elif cur:
                 runs.append(cur)
                 cur = []
@@ -84,17 +117,24 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
         for run in runs:
             out.append(f'<polyline fill="none" stroke="{s["color"]}" stroke-width="2"{dash} '
                        f'points="{" ".join(run)}"/>')
-        lx = left + 8 + 140 * k       # the legend, in a row between the title and the plot
+        lx = left + 8 + 150 * k       # the legend, in a row between the title and the plot
         out.append(f'<line x1="{lx}" x2="{lx + 24}" y1="{top - 12}" y2="{top - 12}" '
                    f'stroke="{s["color"]}" stroke-width="2"{dash}/>')
-        out.append(f'<text x="{lx + 30}" y="{top - 8}" font-size="12">'
+        out.append(f'<text x="{lx + 30}" y="{top - 7}" font-size="14">'
                    f'{esc(s["name"])}</text>')
+    for mx, my, color in marks[:50]:          # a ring where a value was clipped
+        out.append(f'<circle cx="{mx:.1f}" cy="{my:.1f}" r="4" fill="none" stroke="{color}" '
+                   'stroke-width="1.5"/>')
+    if clipped:
+        out.append(f'<text x="{left + pw - 4}" y="{top + 16}" text-anchor="end" '
+                   f'font-size="13" fill="#7a1f00">{clipped} value(s) off the scale, drawn '
+                   'at its edge (ringed)</text>')
     out.append("</svg>")
     return "\n".join(out)
 
 
 def svg_bar_chart(title: str, labels: list[str], values: list[int], x_label: str,
-                  y_label: str, width: int = 600, height: int = 260) -> str:
+                  y_label: str, width: int = 420, height: int = 260) -> str:
     left, right, top, bottom = 48, 16, 36, 56
     pw, ph = width - left - right, height - top - bottom
     yt = nice_ticks(0, max(max(values, default=0), 1))
@@ -110,14 +150,14 @@ def svg_bar_chart(title: str, labels: list[str], values: list[int], x_label: str
         y = top + ph - t / top_v * ph
         out.append(f'<line x1="{left}" x2="{left + pw}" y1="{y:.1f}" y2="{y:.1f}" '
                    f'stroke="#ddd"/><text x="{left - 6}" y="{y + 4:.1f}" text-anchor="end" '
-                   f'font-size="11">{t:g}</text>')
+                   f'font-size="14">{_tick(t)}</text>')
     for i, (lab, v) in enumerate(zip(labels, values)):
         h = v / top_v * ph
         x = left + i * bw
         out.append(f'<rect x="{x + 3:.1f}" y="{top + ph - h:.1f}" width="{bw - 6:.1f}" '
                    f'height="{h:.1f}" fill="#4a7ebb"><title>{esc(lab)}: {v}</title></rect>')
         out.append(f'<text x="{x + bw / 2:.1f}" y="{top + ph + 14}" text-anchor="middle" '
-                   f'font-size="10">{esc(lab)}</text>')
+                   f'font-size="11">{esc(lab)}</text>')
     out.append(f'<text x="{left + pw / 2:.0f}" y="{height - 10}" text-anchor="middle" '
                f'font-size="12">{esc(x_label)}</text>')
     out.append(f'<text transform="translate(14,{top + ph / 2:.0f}) rotate(-90)" '

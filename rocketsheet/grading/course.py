@@ -7,7 +7,7 @@ the feedback pages and the class summary, the LMS gradebook, and ``similar.csv``
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import feedback, summary
@@ -15,17 +15,39 @@ from .page import MARKER, plain
 from .similarity import find_pairs, write_similar_csv
 
 
-def _unique_names(files: list[Path]) -> list[str]:
-    """A feedback base name per file: its name, with -2, -3 ... where two names collide."""
-    seen: dict[str, int] = {}
-    out = []
+#: Longest page base name, bytes (room for ".html", a temporary ".part" and a leading dot
+#: within a file system's 255-byte name).
+MAX_PAGE_NAME_BYTES = 120
+#: A long name keeps this many bytes of its stem, then a hash of its path.
+KEPT_STEM_BYTES = 60
+
+
+def _short(text: str, limit: int) -> str:
+    return text.encode("utf-8")[:limit].decode("utf-8", "ignore")
+
+
+def page_names(files: list[Path]) -> list[str]:
+    """A feedback base name per file, unique (case aside) and bounded: the file's name, or,
+    where that is too long or shared with another file's, its first bytes and a short hash
+    of its path as graded (so s2/rocket.xlsx and s3/rocket.xlsx, or two long names alike at
+    the start, never share a page)."""
+    import hashlib
+    counts: dict[str, int] = {}
     for f in files:
-        n = f.name
-        if len(n.encode("utf-8")) > 200:      # room for "-N.html" within a 255-byte name
-            n = n.encode("utf-8")[:200].decode("utf-8", "ignore")
-        k = seen.get(n.lower(), 0) + 1
-        seen[n.lower()] = k
-        out.append(n if k == 1 else f"{f.stem}-{k}{f.suffix}")
+        counts[f.name.lower()] = counts.get(f.name.lower(), 0) + 1
+    out, seen = [], set()
+    for f in files:
+        name = f.name
+        if len(name.encode("utf-8")) > MAX_PAGE_NAME_BYTES or counts[name.lower()] > 1 \
+                or name.lower() in seen or name.lower() in ("summary.html", "summary.txt"):
+            digest = hashlib.sha256(str(f).encode("utf-8", "surrogateescape")).hexdigest()
+            name = f"{_short(f.stem, KEPT_STEM_BYTES)}-{digest[:10]}"
+            k = 1
+            while name.lower() in seen:
+                k += 1
+                name = f"{_short(f.stem, KEPT_STEM_BYTES)}-{digest[:10]}-{k}"
+        seen.add(name.lower())
+        out.append(name)
     return out
 
 
@@ -79,6 +101,8 @@ class BatchOutputs:
     points: float = 100.0
     similar_csv: Path | None = None
     roster: object = None
+    #: what could not be written, one line each (our bugs: the run's exit code says so)
+    failed: list = field(default_factory=list)
 
     def __call__(self, files: list[Path], rows: list, reports: list) -> str:
         from .lms import canvas_csv, moodle_csv, pick_newest
@@ -112,17 +136,27 @@ class BatchOutputs:
         if self.feedback_dir is not None:
             self.feedback_dir.mkdir(parents=True, exist_ok=True)
             skipped = 0
-            for name, d in zip(_unique_names(list(files)), ds):
-                ok1 = _write_ours(self.feedback_dir / f"{name}.html",
-                                  feedback.feedback_html(d, self.no_expected))
-                ok2 = _write_ours(self.feedback_dir / f"{name}.txt",
-                                  feedback.feedback_text(d, self.no_expected))
-                skipped += (not ok1) + (not ok2)
+            for f, name, d in zip(files, page_names(list(files)), ds):
+                for suffix, render in ((".html", feedback.feedback_html),
+                                       (".txt", feedback.feedback_text)):
+                    try:
+                        text = render(d, self.no_expected)
+                    except Exception as e:      # noqa: BLE001 - our bug: this page only
+                        self.failed.append(f"{f}: its feedback page could not be written "
+                                           f"({type(e).__name__}; a bug in rocketsheet)")
+                        text = render(feedback.error_report(
+                            str(f), "this page could not be drawn (a bug in rocketsheet, "
+                                    "reported to the instructor)"), self.no_expected)
+                    skipped += not _write_ours(self.feedback_dir / f"{name}{suffix}", text)
             counted_ds = [ds[i] for i in counted]
-            _write_ours(self.feedback_dir / "summary.html",
-                        summary.summary_html(counted_ds, pairs, superseded))
-            _write_ours(self.feedback_dir / "summary.txt",
-                        summary.summary_text(counted_ds, pairs, superseded))
+            for name, render in (("summary.html", summary.summary_html),
+                                 ("summary.txt", summary.summary_text)):
+                try:
+                    text = render(counted_ds, pairs, superseded)
+                except Exception as e:          # noqa: BLE001 - drawn without the charts
+                    self.failed.append(f"{name}: {type(e).__name__} (a bug in rocketsheet)")
+                    text = render([], pairs, superseded)
+                _write_ours(self.feedback_dir / name, text)
             lines.append(f"feedback: {len(files)} page(s) and summary.html in "
                          f"{self.feedback_dir}"
                          + (f"; {skipped} existing file(s) not ours, not overwritten"
@@ -140,4 +174,6 @@ class BatchOutputs:
                             if superseded else ""))
             for s in superseded:
                 lines.append(f"  not counted: {plain(s)}")
+        for s in self.failed:
+            lines.append(f"  not written: {plain(s)}")
         return "".join("\n" + x for x in lines)

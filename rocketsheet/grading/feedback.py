@@ -12,10 +12,29 @@ from .charts import svg_line_chart
 from .page import MARKER, esc, is_num, page, plain, show, strip_expected
 from .rubric import PART_TITLES
 
-def flight_charts(d: dict) -> str:
-    """Altitude and speed of the sheet against the reference, as two inline SVG charts."""
+#: Plausible ranges of a chart's values when there is no reference to scale by: altitude (m),
+#: speed (m/s) and time (s) of a model rocket, with a wide margin.
+PLAUSIBLE = {"height_m": (-1e4, 1e5), "speed_mps": (-1e4, 1e4), "time_s": (-1.0, 1e4)}
+#: ... and with a reference flight: this many times its largest value either side.
+REFERENCE_MARGIN = 10.0
+
+
+def _plausible(key: str, ref: dict) -> tuple[float, float]:
+    values = [abs(v) for v in ref.get(key) or () if is_num(v)]
+    if not values:
+        return PLAUSIBLE[key]
+    bound = REFERENCE_MARGIN * max(max(values), 1.0)
+    return (-bound, bound) if key != "time_s" else (-1.0, bound)
+
+
+def flight_charts(d: dict, no_expected: bool = False) -> str:
+    """Altitude and speed of the sheet against the reference (left out with
+    ``no_expected``), as two inline SVG charts; values far off any plausible scale are drawn
+    at its edge and said to be. A chart that cannot be drawn is left out, never the page."""
     s = (d.get("course") or {}).get("series") or {}
     found, ref = s.get("found") or {}, s.get("reference") or {}
+    if no_expected:
+        ref = {}
     out = []
     for key, title, unit in (("height_m", "Altitude against time", "Altitude (m)"),
                              ("speed_mps", "Speed against time", "Speed (m/s)")):
@@ -25,8 +44,13 @@ def flight_charts(d: dict) -> str:
                            "color": "#1f5fa8", "dash": True})
         if found.get("time_s"):
             series.append({"name": "your sheet", "xs": found["time_s"],
-                           "ys": found.get(key, []), "color": "#d9480f"})
-        chart = svg_line_chart(title, "Time (s)", unit, series)
+                           "ys": found.get(key, []), "color": "#c2410c"})
+        try:
+            chart = svg_line_chart(title, "Time (s)", unit, series,
+                                   y_range=_plausible(key, ref),
+                                   x_range=_plausible("time_s", ref))
+        except (ArithmeticError, ValueError, TypeError):
+            chart = ""
         if chart:
             out.append(chart)
     return "\n".join(out)
@@ -106,6 +130,10 @@ def feedback_html(d: dict, no_expected: bool = False) -> str:
     body.append(f'<p><span class="verdict {verdict}">{verdict.upper()}</span> '
                 f'score <strong>{esc(show(score) if score is not None else "-")}</strong> '
                 "of 100</p>")
+    held = (d.get("course") or {}).get("held")
+    if held:
+        body.append(f'<p class="held"><strong>Held for review:</strong> your recorded score '
+                    f"waits for your instructor. {esc(held)}</p>")
     ap = _apogees(d)
     if ap["found"] is not None or ap["expected"] is not None:
         line = ("Your apogee: " + (f"<strong>{esc(show(ap['found']))} m</strong>"
@@ -136,11 +164,14 @@ def feedback_html(d: dict, no_expected: bool = False) -> str:
             body.append(f'<tr><td>{esc(k)}</td><td class="num">{p}</td>'
                         f'<td class="num">{t}</td></tr>')
         body.append("</tbody></table>")
-    charts = flight_charts(d)
+    charts = flight_charts(d, no_expected)
     if charts:
-        body.append("<h2>Your flight against the reference</h2>")
+        body.append("<h2>Your flight</h2>" if no_expected else
+                    "<h2>Your flight against the reference</h2>")
         body.append(charts)
     notes = list(d.get("notes") or []) + list(d.get("warnings") or [])
+    if no_expected:
+        notes = [strip_expected(n) for n in notes]
     if notes:
         body.append("<h2>Notes</h2><ul>" + "".join(f"<li>{esc(n)}</li>" for n in notes)
                     + "</ul>")
@@ -160,6 +191,9 @@ def feedback_text(d: dict, no_expected: bool = False) -> str:
     score = d.get("score")
     lines.append(f"verdict: {verdict.upper()}, score {show(score) if score is not None else '-'} "
                  "of 100")
+    if (d.get("course") or {}).get("held"):
+        lines.append("held for review: your recorded score waits for your instructor. "
+                     + plain(d["course"]["held"]))
     ap = _apogees(d)
     if ap["found"] is not None or ap["expected"] is not None:
         lines.append(f"your apogee: {show(ap['found']) + ' m' if is_num(ap['found']) else 'not found'}"
@@ -186,7 +220,7 @@ def feedback_text(d: dict, no_expected: bool = False) -> str:
         lines.append(f"reference flight: apogee {show(s['reference']['apogee_m'])} m "
                      "(the chart is in the HTML page)")
     for n in list(d.get("notes") or []) + list(d.get("warnings") or []):
-        lines.append(f"note: {plain(n)}")
+        lines.append(f"note: {plain(strip_expected(n) if no_expected else n)}")
     return "\n".join(lines) + "\n"
 
 

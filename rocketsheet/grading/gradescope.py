@@ -38,6 +38,7 @@ def gradescope_results(report: dict, visibility: str = "visible",
                        no_expected: bool = False) -> dict:
     """Gradescope's results.json for one report (an unreadable file: score 0, one test)."""
     from .feedback import mistakes
+    from .lms import held_for_review
     from .page import strip_expected
     if visibility not in GRADESCOPE_VISIBILITY:
         raise ValueError(f"visibility must be one of {', '.join(GRADESCOPE_VISIBILITY)}")
@@ -64,12 +65,19 @@ def gradescope_results(report: dict, visibility: str = "visible",
                       "status": "passed" if not p["failed"] else "failed",
                       "output": "\n".join(lines) or "All checks of this part passed.",
                       "visibility": visibility})
+    held = held_for_review(report)
+    if held:                    # the score waits for the instructor, who sees why
+        tests.append({"name": "Held for review", "score": 0.0, "max_score": 0.0,
+                      "status": "failed", "output": held, "visibility": "hidden"})
     verdict = "PASS" if report.get("passed") else "FAIL"
     output = f"{verdict}: score {report.get('score', 0):g} of 100."
     notes = [strip_expected(x) if no_expected else x for x in report.get("notes") or []]
     if notes:
         output += "\n" + "\n".join(notes)
-    return {"score": float(report.get("score") or 0.0), "output": output,
+    if held:
+        output += ("\nYour score is held for review by your instructor: the file's team "
+                   "token or team inputs did not check out.")
+    return {"score": 0.0 if held else float(report.get("score") or 0.0), "output": output,
             "visibility": visibility, "stdout_visibility": "hidden", "tests": tests}
 
 
@@ -86,14 +94,69 @@ def write_json_atomic(path: str | Path, data: dict) -> Path:
 WORKBOOK_SUFFIXES = (".xlsx", ".xlsm", ".ods", ".xls")
 
 
+def submitters(metadata_path) -> list[str]:
+    """The ids of a submission's submitters in Gradescope's submission_metadata.json (each
+    user's sid, email and id), [] when the file is missing or unreadable."""
+    try:
+        data = json.loads(Path(metadata_path).read_text(encoding="utf-8"))
+    except (OSError, ValueError, UnicodeDecodeError):
+        return []
+    users = data.get("users") if isinstance(data, dict) else None
+    ids = []
+    for u in users if isinstance(users, list) else ():
+        if isinstance(u, dict):
+            ids += [str(u[k]).strip() for k in ("sid", "email", "id")
+                    if u.get(k) not in (None, "")]
+    return ids
+
+
+def submitter_team(roster, ids: list[str]):
+    """The roster team whose student_ids list one of the submitters, else None."""
+    wanted = {i.lower() for i in ids}
+    for t in roster.teams:
+        if wanted & {s.lower() for s in t.student_ids}:
+            return t
+    return None
+
+
+def _check_work(note, path, engine, tol, options, rubric):
+    """In the worker: the file's report dict, or the Outcome that says why there is none."""
+    from .outcome import check_outcome
+    from .submission import submission_json
+    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
+    if out.kind != "ok":
+        return out
+    rep, extras = out.value
+    return type(out)("ok", submission_json(rep, extras))
+
+
 def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None, course=None,
-                   no_expected: bool = False, rubric=None, visibility: str = "visible") -> str:
-    """Grade the newest workbook of a Gradescope submission folder into results.json."""
+                   no_expected: bool = False, rubric=None, visibility: str = "visible", *,
+                   metadata_path=None, timeout_s: float = 60.0,
+                   memory_mb: int = 2048) -> str:
+    """Grade the newest workbook of a Gradescope submission folder into results.json, in a
+    worker with the time and memory limits of `grade`. With a roster (in ``course``), the
+    team is the one whose student_ids list a submitter of ``metadata_path``
+    (submission_metadata.json, beside the submission folder by default)."""
+    import dataclasses
+
+    from . import worker
     from .feedback import error_report
     from .page import plain
-    from .outcome import safe_check
-    from .submission import CourseOptions, submission_json
+    from .submission import CourseOptions
     folder = Path(submission_dir)
+    options = course or CourseOptions()
+    who = ""
+    if options.roster is not None:
+        meta = Path(metadata_path) if metadata_path else folder.parent / \
+            "submission_metadata.json"
+        ids = submitters(meta)
+        if ids:
+            team = submitter_team(options.roster, ids)
+            # a submitter in no team: checked against none, so the roster check fails
+            options = dataclasses.replace(options, team=team.team if team else "")
+            who = (f"Submitted by team {team.team}." if team else
+                   "The submitters are in no team of the roster.")
     found = []
     if folder.is_dir():
         for p in folder.rglob("*"):
@@ -107,13 +170,15 @@ def run_gradescope(submission_dir, results_path, engine: str = "auto", tol=None,
         note = ""
     else:
         path = found[-1]
-        rep, extras, error = safe_check(path, engine, tol, course or CourseOptions(), rubric)
-        report = submission_json(rep, extras) if rep is not None else \
-            error_report(str(path), error)
+        out = worker.run_limited(_check_work, (str(path), engine, tol, options, rubric),
+                                 label=path.name, timeout_s=timeout_s, memory_mb=memory_mb)
+        report = out.value if out.kind == "ok" else error_report(str(path), out.message)
         note = (f" (newest of {len(found)} files; the others were not graded)"
                 if len(found) > 1 else "")
     results = gradescope_results(report, visibility, no_expected)
     if note:
         results["output"] += "\n" + plain(f"Graded {Path(report['file']).name}{note}.")
+    if who:
+        results["output"] += "\n" + who
     write_json_atomic(results_path, results)
     return f"wrote {results_path}: score {results['score']:g}"

@@ -101,11 +101,13 @@ class GradeOptions:
     gradescope: bool = False
     submission_dir: str = "/autograder/submission"
     results_path: str = "/autograder/results/results.json"
+    metadata: str | None = None         #: submission_metadata.json [beside submission_dir]
     lms: str | None = None
     lms_output: str | None = None
     lms_column: str = "Rocket apogee"
     points: float = 100.0
     copies: bool = True
+    plain_integrity: bool = False       #: a failed token/team-input check holds no score
 
     @property
     def tolerances(self) -> Tolerances:
@@ -164,14 +166,17 @@ def run_grade(opts: GradeOptions, on_progress=None, on_wait=None) -> GradeRun:
     tol = opts.tolerances
     course = after = None
     if opts.roster:
-        course = course_options(opts.roster, opts.secret_file, opts.assignment, opts.preset,
-                                opts.config)
+        course = dataclasses.replace(
+            course_options(opts.roster, opts.secret_file, opts.assignment, opts.preset,
+                           opts.config), hold_integrity=not opts.plain_integrity)
     if opts.gradescope:
         from .gradescope import run_gradescope
         if opts.paths:
             raise GradeError("--gradescope reads --submission-dir; give no PATHS")
         return GradeRun(run_gradescope(opts.submission_dir, opts.results_path, opts.engine,
-                                       tol, course, opts.no_expected, rubric))
+                                       tol, course, opts.no_expected, rubric,
+                                       metadata_path=opts.metadata, timeout_s=opts.timeout,
+                                       memory_mb=opts.memory_mb))
     if not opts.paths:
         raise GradeError("give the files or folders to grade (or --gradescope)")
     if opts.feedback_dir or opts.lms or opts.copies or course:
@@ -205,4 +210,10 @@ def run_grade(opts: GradeOptions, on_progress=None, on_wait=None) -> GradeRun:
             f"internal error (a bug in rocketsheet) while checking {len(bugs)} file(s): "
             f"{', '.join(bugs[:3])}{', ...' if len(bugs) > 3 else ''}; see the error column "
             f"of {opts.output}"))
+    failed = after.failed if after is not None else []
+    if failed:
+        return GradeRun(result.summary(), EXIT_INTERNAL, (
+            f"internal error (a bug in rocketsheet): {len(failed)} page(s) could not be "
+            "drawn and were written without their content; every other page, the summary "
+            "and every export were written (listed above)"))
     return GradeRun(result.summary())

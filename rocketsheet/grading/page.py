@@ -28,9 +28,9 @@ def esc(value) -> str:
 
 
 def plain(value) -> str:
-    """A value for the text page: control and bidi characters removed, our newlines kept
-    (rocketsheet.safetext.terminal_block)."""
-    return safetext.terminal_block(value)
+    """A student-controlled value for a text output (a text page, the summary, the terminal):
+    one line, control and bidi characters removed (rocketsheet.safetext.terminal)."""
+    return safetext.terminal(value, 2000)
 
 
 def is_num(v) -> bool:
@@ -48,17 +48,24 @@ def strip_expected(message: str) -> str:
     return re.sub(r"\s+\.", ".", _EXPECTED.sub("", message or "")).strip()
 
 
+#: Colours meet WCAG AA contrast (4.5:1 for text, against white or as a badge's background
+#: under white text); on a phone (390 px wide) nothing scrolls sideways: long names and
+#: table cells wrap, charts shrink to the width.
 _CSS = """
 body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,Helvetica,Arial,sans-serif;
- margin:2em auto;max-width:60em;color:#222;line-height:1.4;padding:0 1em}
-h1{font-size:1.5em;margin-bottom:.2em} h2{font-size:1.15em;margin-top:1.6em}
+ margin:1.5em auto;max-width:60em;color:#222;line-height:1.45;padding:0 .8em;
+ overflow-wrap:anywhere}
+h1{font-size:1.45em;margin-bottom:.2em} h2{font-size:1.15em;margin-top:1.6em}
 .verdict{display:inline-block;padding:.2em .7em;border-radius:.3em;font-weight:bold;color:#fff}
-.pass{background:#2b8a3e}.fail{background:#c92a2a}.error{background:#862e9c}
+.pass{background:#1e6f31}.fail{background:#b42323}.error{background:#7b2a8f}
 table{border-collapse:collapse;width:100%;margin:.5em 0}
-th,td{border:1px solid #ccc;padding:.3em .5em;text-align:left;vertical-align:top}
+th,td{border:1px solid #bbb;padding:.3em .45em;text-align:left;vertical-align:top;
+ overflow-wrap:anywhere;word-break:break-word}
 th{background:#eef2f8} td.num{text-align:right;font-variant-numeric:tabular-nums}
-.meta{color:#555} .chart{display:block;margin:1em 0;max-width:100%;height:auto}
+.meta{color:#505050} .held{border-left:.3em solid #b42323;padding-left:.6em}
+.chart{display:block;margin:1em 0;width:100%;max-width:42em;height:auto}
 code{font-family:ui-monospace,Menlo,Consolas,monospace;font-size:.95em}
+@media (max-width:30em){body{margin:.8em auto;font-size:15px} th,td{padding:.25em .3em}}
 @media print{body{margin:0}}
 """
 
@@ -69,5 +76,5 @@ def page(title: str, body: list[str]) -> str:
         '<meta http-equiv="Content-Security-Policy" content="default-src \'none\'; '
         'style-src \'unsafe-inline\'; img-src data:">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
-        f"<title>{esc(title)}</title><style>{_CSS}</style></head><body>",
-        *body, "</body></html>", ""])
+        f"<title>{esc(title)}</title><style>{_CSS}</style></head><body><main>",
+        *body, "</main></body></html>", ""])

@@ -36,6 +36,9 @@ class CourseOptions:
     student_id: str | None = None    #: an LMS id from the file name, to match roster student_ids
     lms: str | None = None           #: "canvas" or "moodle": how file names carry student ids
     regrade_all: bool = True         #: every file needs its report (feedback, LMS, roster)
+    #: a failed token or team-input check holds the recorded score for review (Gradescope 0,
+    #: the LMS cell blank, the reason given); False: a plain failed check, worth no points
+    hold_integrity: bool = True
 
     def for_file(self, path) -> "CourseOptions":
         """These options for one file: its LMS student id read from its name."""
@@ -272,9 +275,19 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
             except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError,
                     OverflowError):
                 pass
+        if options.hold_integrity:
+            extras["held"] = held_reason(rep)
     extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
     extras["fingerprint"] = structure.fingerprint(wb, rep, getattr(ev, "shape_keys", None))
     return extras
+
+
+def held_reason(rep) -> str:
+    """Why the recorded score is held for review: the failed roster checks (team, token,
+    team inputs) in one line, or "" when they passed."""
+    failed = [c for c in rep.checks if c.part == "integrity" and not c.passed
+              and c.name.startswith(("Roster:", "Numerical: team inputs"))]
+    return "; ".join(f"{c.name}: {c.message}" for c in failed)
 
 
 def submission_json(rep, extras: dict, expected: bool = True) -> dict:
