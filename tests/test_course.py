@@ -420,9 +420,14 @@ def test_moodle_names_and_grading_worksheet(tmp_path):
     s = lms.parse_name("moodle", str(f))
     assert s.student_id == "4567" and s.name == "=cmd Jane"
     text = lms.moodle_csv({"4567": f}, {str(f): {"score": 90.0}}, points=20)
-    rows = list(csv.reader(io.StringIO(text)))
-    assert rows[0] == ["Identifier", "Full name", "Grade", "Maximum Grade", "Feedback comments"]
-    assert rows[1][:4] == ["Participant 4567", "'=cmd Jane", "18.00", "20"]
+    rows = list(csv.DictReader(io.StringIO(text)))
+    # the columns of Moodle's own grading worksheet download (mod/assign gradingtable)
+    assert list(rows[0]) == ["Identifier", "Full name", "Email address", "Status", "Grade",
+                             "Maximum Grade", "Grade can be changed",
+                             "Last modified (submission)", "Last modified (grade)",
+                             "Feedback comments"]
+    assert [rows[0][k] for k in ("Identifier", "Full name", "Grade", "Maximum Grade")] == \
+        ["Participant 4567", "'=cmd Jane", "18.00", "20.00"]
 
 
 def test_moodle_folders_and_newest_of_several(tmp_path):

@@ -51,13 +51,14 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
             return v, False
         lo, hi = rng
         return (min(max(v, lo), hi), not lo <= v <= hi)
-    clipped = 0
+    clipped = infinite = 0
     drawn = []
     for s in series:
         pts = []
         for x, y in zip(s["xs"], s["ys"]):
             if not (is_num(x) and is_num(y)):
                 pts.append(None)
+                infinite += any(isinstance(v, float) and not math.isfinite(v) for v in (x, y))
                 continue
             (x, cx), (y, cy) = clip(x, x_range), clip(y, y_range)
             clipped += cx or cy
@@ -125,10 +126,13 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
     for mx, my, color in marks[:50]:          # a ring where a value was clipped
         out.append(f'<circle cx="{mx:.1f}" cy="{my:.1f}" r="4" fill="none" stroke="{color}" '
                    'stroke-width="1.5"/>')
-    if clipped:
-        out.append(f'<text x="{left + pw - 4}" y="{top + 16}" text-anchor="end" '
-                   f'font-size="13" fill="#7a1f00">{clipped} value(s) off the scale, drawn '
-                   'at its edge (ringed)</text>')
+    said = [f"{clipped} value(s) off the scale, drawn at its edge (ringed)"] if clipped \
+        else []
+    if infinite:
+        said.append(f"{infinite} not finite, left out")
+    for k, words in enumerate(said):
+        out.append(f'<text x="{left + pw - 4}" y="{top + 16 + 16 * k}" text-anchor="end" '
+                   f'font-size="13" fill="#7a1f00">{words}</text>')
     out.append("</svg>")
     return "\n".join(out)
 

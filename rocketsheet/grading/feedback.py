@@ -131,6 +131,7 @@ def feedback_html(d: dict, no_expected: bool = False) -> str:
                 f'score <strong>{esc(show(score) if score is not None else "-")}</strong> '
                 "of 100</p>")
     held = (d.get("course") or {}).get("held")
+    held = strip_expected(held) if held and no_expected else held
     if held:
         body.append(f'<p class="held"><strong>Held for review:</strong> your recorded score '
                     f"waits for your instructor. {esc(held)}</p>")
@@ -191,9 +192,10 @@ def feedback_text(d: dict, no_expected: bool = False) -> str:
     score = d.get("score")
     lines.append(f"verdict: {verdict.upper()}, score {show(score) if score is not None else '-'} "
                  "of 100")
-    if (d.get("course") or {}).get("held"):
+    held = (d.get("course") or {}).get("held")
+    if held:
         lines.append("held for review: your recorded score waits for your instructor. "
-                     + plain(d["course"]["held"]))
+                     + plain(strip_expected(held) if no_expected else held))
     ap = _apogees(d)
     if ap["found"] is not None or ap["expected"] is not None:
         lines.append(f"your apogee: {show(ap['found']) + ' m' if is_num(ap['found']) else 'not found'}"

@@ -28,6 +28,8 @@ from .similarity import csv_cell
 CANVAS_NAME = re.compile(r"^(?P<name>[^_]+)_(?P<late>LATE_)?(?P<id>\d+)_(?P<att>\d+)_(?P<orig>.+)$")
 MOODLE_NAME = re.compile(r"^(?P<name>.+?)_(?P<id>\d+)_assignsubmission_(?:file|onlinetext)_"
                          r"(?P<orig>.*)$")
+#: A per-student folder of Moodle's "download submissions in folders".
+MOODLE_FOLDER = re.compile(r"^(?P<name>.+?)_(?P<id>\d+)_assignsubmission_(?:file|onlinetext)_?$")
 CANVAS_FIELDS = ("Student", "ID", "SIS User ID", "SIS Login ID", "Section")
 MOODLE_FIELDS = ("Identifier", "Full name", "Email address", "Status", "Grade", "Maximum Grade",
                  "Grade can be changed", "Last modified (submission)", "Last modified (grade)",
@@ -61,7 +63,7 @@ def parse_name(lms: str, filename: str) -> Submitted:
             return Submitted(m["id"], m["name"], bool(m["late"]), int(m["att"]), m["orig"])
     elif lms == "moodle":
         # "download submissions in folders": the folder carries the name and id, and wins
-        folder = MOODLE_NAME.match(Path(filename).parent.name + "_" + base)
+        folder = MOODLE_FOLDER.match(Path(filename).parent.name)
         m = MOODLE_NAME.match(base)
         if folder:
             claimed = m["id"] if m and m["id"] != folder["id"] else None
