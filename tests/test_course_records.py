@@ -226,3 +226,20 @@ def test_long_colliding_names_get_their_own_rows_and_pages(tmp_path):
     assert r.returncode == 0, r.stderr
     assert len(list(csv.DictReader((tmp_path / "g.csv").open()))) == 5
     assert len(list((tmp_path / "fb").glob("*.html"))) == 5 + 1
+
+
+def test_gradescope_runs_under_the_time_limit_of_grade(tmp_path):
+    import time
+
+    import hostile
+    sub = tmp_path / "submission"
+    sub.mkdir()
+    hostile.distinct_formulas(sub)                   # several seconds of evaluation
+    results = tmp_path / "results.json"
+    t0 = time.monotonic()
+    r = run_cli("grade", "--gradescope", "--submission-dir", str(sub), "--results",
+                str(results), "--timeout", "1")
+    assert r.returncode == 0, r.stderr
+    assert time.monotonic() - t0 < 30
+    out = json.loads(results.read_text())
+    assert out["score"] == 0.0 and "timed out after 1 s" in out["output"], out

@@ -98,9 +98,9 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
     out.append(f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="none" '
                'stroke="#444"/>')
     out.append(f'<text x="{left + pw / 2:.0f}" y="{height - 8}" text-anchor="middle" '
-               f'font-size="12">{esc(x_label)}</text>')
+               f'font-size="14">{esc(x_label)}</text>')
     out.append(f'<text transform="translate(16,{top + ph / 2:.0f}) rotate(-90)" '
-               f'text-anchor="middle" font-size="12">{esc(y_label)}</text>')
+               f'text-anchor="middle" font-size="14">{esc(y_label)}</text>')
     marks = []
     for k, (s, pts) in enumerate(zip(series, drawn)):
         runs, cur = [], []
@@ -163,7 +163,7 @@ def svg_bar_chart(title: str, labels: list[str], values: list[int], x_label: str
         out.append(f'<text x="{x + bw / 2:.1f}" y="{top + ph + 14}" text-anchor="middle" '
                    f'font-size="11">{esc(lab)}</text>')
     out.append(f'<text x="{left + pw / 2:.0f}" y="{height - 10}" text-anchor="middle" '
-               f'font-size="12">{esc(x_label)}</text>')
+               f'font-size="14">{esc(x_label)}</text>')
     out.append(f'<text transform="translate(14,{top + ph / 2:.0f}) rotate(-90)" '
-               f'text-anchor="middle" font-size="12">{esc(y_label)}</text></svg>')
+               f'text-anchor="middle" font-size="14">{esc(y_label)}</text></svg>')
     return "\n".join(out)

@@ -146,14 +146,17 @@ def feedback_html(d: dict, no_expected: bool = False) -> str:
         body.append(f"<p><strong>Could not be checked:</strong> {esc(e)}</p>")
     rows = mistakes(d, no_expected)
     if rows:
-        body.append(f"<h2>Mistakes ({len(rows)})</h2><table><thead><tr><th>Check</th>"
-                    "<th>Cell</th><th>Found</th>" + ("" if no_expected else "<th>Expected</th>")
+        body.append(f'<h2>Mistakes ({len(rows)})</h2><table class="cards"><thead><tr>'
+                    "<th>Check</th><th>Cell</th><th>Found</th>"
+                    + ("" if no_expected else "<th>Expected</th>")
                     + "<th>Diagnosis</th></tr></thead><tbody>")
         for m in rows:
-            body.append(f"<tr><td>{esc(m['name'])}</td><td><code>{esc(m['cell'])}</code></td>"
-                        f'<td class="num">{esc(m["found"])}</td>'
-                        + ("" if no_expected else f'<td class="num">{esc(m["expected"])}</td>')
-                        + f"<td>{esc(m['diagnosis'])}</td></tr>")
+            body.append(f'<tr><td data-label="Check">{esc(m["name"])}</td>'
+                        f'<td data-label="Cell"><code>{esc(m["cell"])}</code></td>'
+                        f'<td class="num" data-label="Found">{esc(m["found"])}</td>'
+                        + ("" if no_expected else f'<td class="num" data-label="Expected">'
+                                                  f'{esc(m["expected"])}</td>')
+                        + f'<td data-label="Diagnosis">{esc(m["diagnosis"])}</td></tr>')
         body.append("</tbody></table>")
     elif d.get("checks"):
         body.append("<h2>Mistakes</h2><p>None: every check passed.</p>")

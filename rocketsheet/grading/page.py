@@ -54,18 +54,22 @@ def strip_expected(message: str) -> str:
 _CSS = """
 body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,Helvetica,Arial,sans-serif;
  margin:1.5em auto;max-width:60em;color:#222;line-height:1.45;padding:0 .8em;
- overflow-wrap:anywhere}
+ overflow-wrap:break-word}
 h1{font-size:1.45em;margin-bottom:.2em} h2{font-size:1.15em;margin-top:1.6em}
 .verdict{display:inline-block;padding:.2em .7em;border-radius:.3em;font-weight:bold;color:#fff}
 .pass{background:#1e6f31}.fail{background:#b42323}.error{background:#7b2a8f}
 table{border-collapse:collapse;width:100%;margin:.5em 0}
-th,td{border:1px solid #bbb;padding:.3em .45em;text-align:left;vertical-align:top;
- overflow-wrap:anywhere;word-break:break-word}
+th,td{border:1px solid #bbb;padding:.3em .45em;text-align:left;vertical-align:top}
 th{background:#eef2f8} td.num{text-align:right;font-variant-numeric:tabular-nums}
 .meta{color:#505050} .held{border-left:.3em solid #b42323;padding-left:.6em}
-.chart{display:block;margin:1em 0;width:100%;max-width:42em;height:auto}
+.chart{display:block;margin:1em 0;width:100%;max-width:34em;height:auto}
 code{font-family:ui-monospace,Menlo,Consolas,monospace;font-size:.95em}
-@media (max-width:30em){body{margin:.8em auto;font-size:15px} th,td{padding:.25em .3em}}
+@media (max-width:30em){body{margin:.8em auto;font-size:15px;overflow-wrap:anywhere}
+ th,td{padding:.25em .3em;overflow-wrap:anywhere}
+ table.cards,table.cards tbody,table.cards tr,table.cards td{display:block;width:auto}
+ table.cards thead{display:none} table.cards tr{border:1px solid #bbb;margin:.6em 0}
+ table.cards td{border:0;text-align:left} table.cards td::before{content:attr(data-label)": ";
+ font-weight:bold}}
 @media print{body{margin:0}}
 """
 

@@ -67,7 +67,7 @@ def summary_html(reports: list[dict], pairs: list | None = None,
             f'<p class="meta">{len(reports)} submission(s): ' + ", ".join(
                 f"{verdicts[v]} {v}" for v in ("pass", "fail", "error") if verdicts[v])
             + (f"; mean score {sum(scores) / len(scores):.1f}" if scores else "") + "</p>"]
-    labels = [f"{lo:g}-{min(hi, 100):.0f}" for lo, hi in SCORE_BINS]
+    labels = [f"{lo:g}+" for lo, _ in SCORE_BINS]       # short enough for a phone
     body.append("<h2>Score distribution</h2>")
     body.append(svg_bar_chart("Scores", labels, score_histogram(scores), "Score",
                               "Submissions"))
