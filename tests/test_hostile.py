@@ -157,7 +157,7 @@ def test_grade_limits_time_and_memory(tmp_path, chain_file):
     row = next(csv.DictReader(out.open()))
     assert row["verdict"] == "timed out" and row["error"] == "timed out after 1 s"
     r = run_cli("grade", str(chain), "-o", str(out), "--memory-mb", "64", "--regrade")
-    row = next(csv.DictReader(out.open()))
+    row = next(x for x in csv.DictReader(out.open()) if x["file"] == str(chain))
     assert row["verdict"] == "too large" and "too large" in row["error"], row
 
 

@@ -15,6 +15,7 @@ import csv
 import dataclasses
 import errno
 import hashlib
+import io
 import json
 import os
 import stat
@@ -213,12 +214,21 @@ def _read_previous(output: Path, regrade: bool = False) -> list[dict]:
 
 
 def _write_atomic(output: Path, rows: list[dict]) -> None:
+    """The grade sheet replaced by ``rows``, recorded as ours (grading/ledger.py) before and
+    after the replacement."""
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, CSV_FIELDS, extrasaction="ignore")
+    w.writeheader()
+    for row in rows:
+        w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
+            k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
+    text = buf.getvalue()
+    new = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    now = ledger.digest(output) if ledger.written_by_us(output) else None
+    ledger.remember(output, [new] + ([now] if now else []))
     with replacing(output, ".grades-", ".csv.part", newline="", encoding="utf-8") as f:
-        w = csv.DictWriter(f, CSV_FIELDS, extrasaction="ignore")
-        w.writeheader()
-        for row in rows:
-            w.writerow({k: safetext.csv_field(row.get(k, ""), FIELD_CHARS.get(
-                k, safetext.MAX_CSV_CHARS)) for k in CSV_FIELDS})
+        f.write(text)
+    ledger.remember(output, [new])
 
 
 # ------------------------------------------------------------------------------------------
@@ -344,7 +354,6 @@ def _grade_locked(paths, output, engine, tol, jobs, timeout_s, memory_mb, weight
 
     def write() -> None:
         _write_atomic(output, kept + [r for r in rows if r is not None])
-        ledger.remember(output)
     write()
     jobs = jobs or os.cpu_count() or 1
     _warm_up()

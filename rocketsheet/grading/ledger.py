@@ -36,35 +36,43 @@ def _record(output: Path) -> Path:
     return state_dir() / "grade-sheets" / f"{key[:32]}.json"
 
 
-def _digest(path: Path) -> str | None:
+def digest(path: Path) -> str | None:
+    """The SHA-256 of a file's bytes (None when it cannot be read)."""
     try:
-        return hashlib.sha256(path.read_bytes()).hexdigest()
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
     except OSError:
         return None
 
 
-def remember(output: Path) -> None:
-    """Record that rocketsheet wrote ``output`` as it is now (no record where the state
-    folder cannot be written: a rerun then grades everything again)."""
-    digest = _digest(output)
-    if digest is None:
-        return
+def recorded(output: Path) -> list[str]:
+    """The SHA-256 digests recorded for ``output`` ([] when none)."""
+    try:
+        data = json.loads(_record(output).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    digests = data.get("sha256") if isinstance(data, dict) else None
+    return [d for d in (digests if isinstance(digests, list) else [digests])
+            if isinstance(d, str)]
+
+
+def remember(output: Path, digests: list[str]) -> None:
+    """Record that ``output`` holds what rocketsheet wrote: one of ``digests`` (both the old
+    and the new bytes while a new grade sheet replaces the old one, so a kill in between
+    leaves a sheet that is still trusted). Without a writable state folder, nothing is
+    recorded (a rerun then refuses the sheet without --regrade)."""
     rec = _record(output)
     try:
         rec.parent.mkdir(parents=True, exist_ok=True)
         with replacing(rec, ".record-", ".json.part", encoding="utf-8") as f:
-            json.dump({"path": str(output.resolve()), "sha256": digest}, f)
+            json.dump({"path": str(output.resolve()), "sha256": list(digests)}, f)
     except OSError:
         pass
 
 
 def written_by_us(output: Path) -> bool:
     """Whether ``output`` holds exactly what rocketsheet last wrote there."""
-    try:
-        data = json.loads(_record(output).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return False
-    return isinstance(data, dict) and data.get("sha256") == _digest(output) is not None
+    now = digest(output)
+    return now is not None and now in recorded(output)
 
 
 def inside(folder_or_file: Path, output: Path) -> bool:
