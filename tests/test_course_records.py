@@ -157,7 +157,7 @@ def test_a_chart_of_any_student_numbers_is_drawn_or_left_out_never_raises(bad):
     page = feedback.feedback_html(d)
     assert not re.search(r"\b(nan|inf)\b", page, re.I)          # no coordinate lost
     if abs(bad) > 1e300 and abs(bad) != float("inf"):
-        assert "off the scale" in page
+        assert "off the scale, ringed" in page
     if not abs(bad) < float("inf"):
         assert "not finite, left out" in page
 
@@ -243,3 +243,44 @@ def test_gradescope_runs_under_the_time_limit_of_grade(tmp_path):
     assert time.monotonic() - t0 < 30
     out = json.loads(results.read_text())
     assert out["score"] == 0.0 and "timed out after 1 s" in out["output"], out
+
+
+def _luminance(hex_colour: str) -> float:
+    """WCAG 2.x relative luminance of #rrggbb."""
+    def channel(c: int) -> float:
+        s = c / 255
+        return s / 12.92 if s <= 0.04045 else ((s + 0.055) / 1.055) ** 2.4
+    r, g, b = (int(hex_colour[i:i + 2], 16) for i in (1, 3, 5))
+    return 0.2126 * channel(r) + 0.7152 * channel(g) + 0.0722 * channel(b)
+
+
+def _contrast(a: str, b: str) -> float:
+    la, lb = sorted((_luminance(a), _luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
+def test_pages_have_a_main_landmark_a_phone_viewport_and_aa_contrast():
+    d = {"file": "x.xlsx", "passed": False, "score": 40, "checks": [{"name": "N: a"}],
+         "course": {"held": "Roster: integrity token: another team's",
+                    "series": {"found": {"time_s": [0, 1, 2], "height_m": [0, 1e308, 3],
+                                         "speed_mps": [0, 1, 0]},
+                               "reference": {"time_s": [0, 1, 2], "height_m": [0, 2, 4],
+                                             "speed_mps": [0, 2, 0]}}}}
+    page = feedback.feedback_html(d)
+    assert page.count("<main>") == 1 and page.count("</main>") == 1
+    assert 'name="viewport" content="width=device-width, initial-scale=1"' in page
+    css = page[page.index("<style>"):page.index("</style>")]
+    badges = {k: re.search(rf"\.{k}{{background:(#[0-9a-f]{{6}})}}", css).group(1)
+              for k in ("pass", "fail", "error")}
+    for colour in badges.values():                     # white bold text on the badge
+        assert _contrast("#ffffff", colour) >= 4.5, colour
+    text = re.search(r"body{[^}]*color:(#[0-9a-f]{3,6})", css).group(1)
+    text = "#" + "".join(c * 2 for c in text[1:]) if len(text) == 4 else text
+    assert _contrast(text, "#ffffff") >= 4.5
+    meta = re.search(r"\.meta{color:(#[0-9a-f]{6})}", css).group(1)
+    assert _contrast(meta, "#ffffff") >= 4.5
+    for colour in set(re.findall(r'(?:stroke|fill)="(#[0-9a-f]{6})"', page)) - {"#dddddd"}:
+        if colour not in ("#444444",):                  # lines and text drawn on white
+            assert _contrast(colour, "#ffffff") >= 3.0, colour
+    assert re.search(r'font-size="(\d+)"', page) and min(
+        int(x) for x in re.findall(r'font-size="(\d+)"', page)) >= 14  # 12 px at 390 px

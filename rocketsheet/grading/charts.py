@@ -126,13 +126,12 @@ def svg_line_chart(title: str, x_label: str, y_label: str, series: list[dict],
     for mx, my, color in marks[:50]:          # a ring where a value was clipped
         out.append(f'<circle cx="{mx:.1f}" cy="{my:.1f}" r="4" fill="none" stroke="{color}" '
                    'stroke-width="1.5"/>')
-    said = [f"{clipped} value(s) off the scale, drawn at its edge (ringed)"] if clipped \
-        else []
+    said = [f"{clipped} off the scale, ringed at its edge"] if clipped else []
     if infinite:
         said.append(f"{infinite} not finite, left out")
     for k, words in enumerate(said):
         out.append(f'<text x="{left + pw - 4}" y="{top + 16 + 16 * k}" text-anchor="end" '
-                   f'font-size="13" fill="#7a1f00">{words}</text>')
+                   f'font-size="14" fill="#7a1f00">{words}</text>')
     out.append("</svg>")
     return "\n".join(out)
 
@@ -161,7 +160,7 @@ def svg_bar_chart(title: str, labels: list[str], values: list[int], x_label: str
         out.append(f'<rect x="{x + 3:.1f}" y="{top + ph - h:.1f}" width="{bw - 6:.1f}" '
                    f'height="{h:.1f}" fill="#4a7ebb"><title>{esc(lab)}: {v}</title></rect>')
         out.append(f'<text x="{x + bw / 2:.1f}" y="{top + ph + 14}" text-anchor="middle" '
-                   f'font-size="11">{esc(lab)}</text>')
+                   f'font-size="13">{esc(lab)}</text>')
     out.append(f'<text x="{left + pw / 2:.0f}" y="{height - 10}" text-anchor="middle" '
                f'font-size="14">{esc(x_label)}</text>')
     out.append(f'<text transform="translate(14,{top + ph / 2:.0f}) rotate(-90)" '
