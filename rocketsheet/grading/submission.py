@@ -3,13 +3,13 @@
 :func:`check_submission` is what a grading worker runs for a file when course features are on:
 the validator's report, plus the checks against the team's own inputs and token (with a
 roster), plus what the batch-level features need later (the altitude and speed series for the
-feedback chart, a fingerprint of formulas and numbers, and the document metadata).
+feedback chart, the structural fingerprint of grading/structure.py, and the document
+metadata).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +17,7 @@ from pathlib import Path
 from ..errors import InvalidInputs, NoSolution
 from ..model import solver
 from ..model.params import Inputs
-from . import integrity
+from . import integrity, structure
 from .roster import Roster, Team, team_from_name
 
 #: Points of a chart series kept (longer tables are thinned evenly).
@@ -36,6 +36,9 @@ class CourseOptions:
     student_id: str | None = None    #: an LMS id from the file name, to match roster student_ids
     lms: str | None = None           #: "canvas" or "moodle": how file names carry student ids
     regrade_all: bool = True         #: every file needs its report (feedback, LMS, roster)
+    #: a failed token or team-input check holds the recorded score for review (Gradescope 0,
+    #: the LMS cell blank, the reason given); False: a plain failed check, worth no points
+    hold_integrity: bool = True
 
     def for_file(self, path) -> "CourseOptions":
         """These options for one file: its LMS student id read from its name."""
@@ -214,30 +217,6 @@ def flight_series(ev, ft, reference: Inputs | None, flight=None) -> dict:
     return out
 
 
-def fingerprint(wb) -> dict:
-    """Short hashes of each formula cell and each number cell, by sheet position (not title).
-
-    Text cells (labels, names) are left out, so renaming labels changes nothing; sheet titles
-    are replaced by the sheet's position for the same reason.
-    """
-    def h(*parts) -> str:
-        return hashlib.blake2b("\x1f".join(map(str, parts)).encode("utf-8"),
-                               digest_size=8).hexdigest()
-    formulas, numbers = [], []
-    titles = list(wb.sheets)
-    for i, (title, sd) in enumerate(wb.sheets.items()):
-        for (r, c), text in sd.formulas.items():
-            norm = "".join(str(text).split()).upper()
-            for j, other in enumerate(titles):
-                norm = norm.replace(f"'{other.upper()}'!", f"#{j}!").replace(
-                    f"{other.upper()}!", f"#{j}!")
-            formulas.append(h("f", i, r, c, norm))
-        for (r, c), v in sd.constants.items():
-            if _num(v):
-                numbers.append(h("n", i, r, c, repr(float(v))))
-    return {"formulas": sorted(formulas), "numbers": sorted(numbers)}
-
-
 def measured_apogee_m(rocket_id: str) -> float | None:
     """Mean apogee of the field log's launches of one rocket (Table 1), m; None if none."""
     from ..model.fieldlog import read_field_log
@@ -308,9 +287,19 @@ def _course_extras(path: Path, wb, ev, rep, options: CourseOptions) -> dict:
             except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError,
                     OverflowError):
                 pass
+        if options.hold_integrity:
+            extras["held"] = held_reason(rep)
     extras["series"] = flight_series(ev, rep.tables.get("numerical"), reference, flight)
-    extras["fingerprint"] = fingerprint(wb)
+    extras["fingerprint"] = structure.fingerprint(wb, rep, getattr(ev, "shape_keys", None))
     return extras
+
+
+def held_reason(rep) -> str:
+    """Why the recorded score is held for review: the failed roster checks (team, token,
+    team inputs) in one line, or "" when they passed."""
+    failed = [c for c in rep.checks if c.part == "integrity" and not c.passed
+              and c.name.startswith(("Roster:", "Numerical: team inputs"))]
+    return "; ".join(f"{c.name}: {c.message}" for c in failed)
 
 
 def submission_json(rep, extras: dict, expected: bool = True) -> dict:
