@@ -144,6 +144,9 @@ def _table(program, chains, s, h, d, where):
         for key, (cell, i) in found.items():
             fill(program, t, key, cell, i, a, b, orient)
     time_by_chain(program, t, chains, where, s, h)
+    # Figure 31's other mark: a density that falls with the height (EXP of it), so a web
+    # sheet that lost its 1/2 a dt^2 term is still the web sheet, with a mistake
+    t.web = t.web or any(x is not None for x in t.cells["rho"])
     mine = t.all_cells()
     t.chains = [chains[i][0] for i in range(len(chains)) if i not in (s, h) and
                 any(x in mine for x in chains[i][0])]

@@ -211,11 +211,13 @@ def pick(tables, web: bool):
     mine = [t for t in tables if t.web == web]
     if not mine:
         return None
-    words = SHEET_WORDS if not web else ("web", "method 4", "metodo 4", "simulator")
+    web_words = ("web", "method 4", "metodo 4", "simulator")
+    words = SHEET_WORDS if not web else web_words
+    other = web_words if not web else ()
 
-    def rank(t):
+    def rank(t):          # "Web Numerical" is the web sheet's name, not the numerical's
         w = normalise(t.sheet)[0]
-        return (not any(x in w for x in words), -t.n)
+        return (any(x in w for x in other), not any(x in w for x in words), -t.n)
     return sorted(mine, key=rank)[0]
 
 
