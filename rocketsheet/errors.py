@@ -169,6 +169,11 @@ class StopParsing(ControlFlow):
     """An XML walk has found what it looks for and ends before the end of the part."""
 
 
+class NotElementwise(ControlFlow):
+    """A dynamic array's formula is not element by element (SORT, an aggregate of the spill):
+    grading keeps it a dynamic array instead of reading it cell by cell."""
+
+
 class Terminated(SystemExit):
     """SIGTERM arrived: unwind (so every child is killed and the output is consistent).
 

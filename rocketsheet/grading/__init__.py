@@ -29,7 +29,9 @@ def validate_workbook(wb: WorkbookData, ev, tol: Tolerances = Tolerances(),
     from .checks import integrity
     from .checks import PARTS
     from .context import Context, finish
+    from .spilled import cell_by_cell
     rubric = rubric or Rubric()
+    wb, ev = cell_by_cell(wb, ev)       # Excel 365 dynamic arrays, as if filled down
     rep = Report(Path(wb.path), engine=ev.engine, parts=tuple(rubric.parts),
                  part_weights=rubric.weight)
     rep.notes.extend(ev.notes)

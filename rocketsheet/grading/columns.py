@@ -98,13 +98,14 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
             if d is not None:
                 out["drag"] = d
     # cells any of these read that compare the time: thrust (IF t <= Bt) and time itself
+    known = set(out.values())      # a mass that switches on the thrust reads no time
     for key in ("thrust", "mass"):
         x = out.get(key)
         tree = program.tree(x) if x is not None else None
         parts = T.if_parts(tree) if tree is not None else None
         if parts is not None and "time" not in out:
             for y in T.cells(parts[0]):
-                if _time_like(program, y, scells, chain_cells, where):
+                if y not in known and _time_like(program, y, scells, chain_cells, where):
                     out["time"] = y
                     break
     if "time" not in out:
@@ -112,7 +113,7 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
             x = out.get(key)
             tree = program.tree(x) if x is not None else None
             for y in (T.cells(tree) if tree is not None else ()):
-                if y in t.dt_cells:
+                if y in t.dt_cells or y in known:
                     continue
                 if _time_like(program, y, scells, chain_cells, where):
                     out["time"] = y

@@ -166,6 +166,12 @@ def if_parts(n):
     if n[0] == "fn" and n[1] == "IF" and len(n[2]) >= 2:
         args = n[2]
         return args[0], args[1], args[2] if len(args) > 2 else ("num", 0.0)
+    if n[0] == "fn" and n[1] == "IFS" and len(n[2]) >= 2 and len(n[2]) % 2 == 0:
+        args = n[2]                 # IFS(c1, v1, c2, v2, ...): IF(c1, v1, IFS(c2, ...))
+        rest = ("fn", "IFS", args[2:]) if len(args) > 2 else ("err", "#N/A")
+        if len(args) == 4 and unwrap(args[2]) == ("bool", True):
+            rest = args[3]
+        return args[0], args[1], rest
     return None
 
 

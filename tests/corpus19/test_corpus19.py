@@ -21,10 +21,7 @@ from rocketsheet.grading.rubric import DEFAULT_WEIGHTS
 from verdicts import NAMING, failed_text, other_text
 
 #: Files the validator cannot grade yet, and why (strict: a fix makes the test say so).
-KNOWN_MISSES = {
-    "Team 5 - Apogee (Excel).xlsx": "Excel 365 dynamic arrays (=SEQUENCE spills read as E2#, "
-                                    "LET, XLOOKUP) are the engine's to evaluate",
-}
+KNOWN_MISSES: dict = {}
 
 
 def _report(proc) -> dict:

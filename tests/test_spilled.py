@@ -1,0 +1,45 @@
+"""grading.spilled: an Excel 365 dynamic array read cell by cell for grading, as if its column
+had been filled down. The expected formulas are worked out by hand from Excel's definitions
+(SEQUENCE(rows, columns, start, step) is start + step * k, row by row; E2# is the spill of
+E2), and the rewritten workbook must evaluate to the original's values."""
+
+from __future__ import annotations
+
+from test_dynamic_arrays import _anchor, _f, _num, write_excel365
+
+from rocketsheet.engine.core import evaluate
+from rocketsheet.grading.spilled import cell_by_cell
+from rocketsheet.xlsx.reader import read_workbook
+
+
+def _book(tmp_path):
+    rows = {1: [_num("B1", 0.05), _num("B2", 1.65)],
+            2: [_anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"),
+                _anchor("F2", "F2:F6", "_xlfn.IFS(_xlfn.ANCHORARRAY(E2)&lt;=0.1,10,TRUE,0)"),
+                _anchor("G2", "G2:G6", "E2:E6*2"), _f("H2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
+                _anchor("I2", "I2:I6", "_xlfn._xlws.SORT(E2:E6,1,-1)")]}
+    return read_workbook(write_excel365(tmp_path / "s.xlsx", rows))
+
+
+def test_element_by_element_arrays_become_formulas_with_the_same_values(tmp_path):
+    wb = _book(tmp_path)
+    ev = evaluate(wb, "auto")
+    wb2, ev2 = cell_by_cell(wb, ev)
+    f = wb2.sheets["Numerical"].formulas
+    assert f[(4, 5)] == "=(0+(B1*2))"                     # start + step * k, k = 2
+    assert f[(4, 6)] == "=_xlfn.IFS((E4<=0.1),10,TRUE,0)"
+    assert f[(6, 7)] == "=(E6*2)"
+    assert f[(2, 8)] == "=ROWS(E2:E6)"                     # E2# is the range it spilled over
+    assert set(wb2.sheets["Numerical"].dynamic_arrays) == {(2, 9)}   # SORT stays an array
+    for r in range(2, 7):
+        for c in range(5, 10):
+            assert ev2.get("Numerical", r, c) == ev.get("Numerical", r, c), (r, c)
+    assert [ev2.get("Numerical", r, 6) for r in range(2, 7)] == [10, 10, 10, 0, 0]
+    assert any("read cell by cell" in n for n in ev2.notes)
+
+
+def test_without_dynamic_arrays_the_workbook_is_left_alone(tmp_path):
+    rows = {1: [_num("B1", 0.05), _f("C1", "B1*2")]}
+    wb = read_workbook(write_excel365(tmp_path / "p.xlsx", rows))
+    ev = evaluate(wb, "auto")
+    assert cell_by_cell(wb, ev) == (wb, ev)
