@@ -1,4 +1,4 @@
-"""Thrust curves (issue 12): the RASP reader, the D12 curve's impulse, and `solve --motor`
+"""Thrust curves: the RASP reader, the D12 curve's impulse and source, and `solve --motor`
 against an integration of the same curve written here."""
 
 from __future__ import annotations
@@ -10,10 +10,13 @@ import re
 import numpy as np
 import pytest
 
-from conftest import SHARED, eng_points, run_cli
+from pathlib import Path
+
+from conftest import eng_points, run_cli
 from rocketsheet.model.motors import MotorFileError, list_motors, load_motor, parse_eng
 
-D12 = SHARED / "data" / "Estes_D12.eng"
+#: thrustcurve.org's Estes D12 curve (its source is cited in the file's header).
+D12 = Path(__file__).parent / "data" / "Estes_D12_thrustcurve.eng"
 
 
 def _points(path):
@@ -42,11 +45,14 @@ def test_d12_impulse_integrates_to_its_header():
         ("D12", 24.0, 70.0, "0-3-5-7", "Estes")
 
 
-def test_shipped_preset_is_the_shared_curve():
+def test_shipped_preset_is_the_cited_curve():
+    """The preset holds thrustcurve.org's points and header, and says where they come from."""
     assert "Estes_D12" in list_motors()
     shipped = load_motor("estes_d12")
-    assert shipped == load_motor(D12)
-    assert any("NAR static-test" in c for c in shipped.comments)
+    assert shipped == load_motor(D12)            # header and points, comments aside
+    source = " ".join(shipped.comments)
+    assert "thrustcurve.org" in source and "made from NAR published data" in source
+    assert "2000-10-03" in source
 
 
 def test_interpolation_and_delivered_impulse():
