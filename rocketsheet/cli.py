@@ -92,31 +92,40 @@ def cli() -> None:
               help="Burn time Bt [s]; repeat for several columns (e.g. 2.16 and 1.65).")
 @click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
               help="Also fly a RASP thrust curve (a .eng file or a preset such as "
-                   "Estes_D12) beside the constant thrust.")
+                   "Estes_D12) beside the constant thrust; it is also the physical "
+                   "reference [default reference: Estes_D12].")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
-    """Print a Table 2 style comparison of every method's apogee."""
+    """Print Table 2: each method's apogee beside the paper's.
+
+    Also each method's mass model, and the physical reference: a thrust curve (the
+    shipped Estes D12, or --motor) with its propellant burned as the impulse is delivered."""
     from . import report
     from .compare import solve_all
+    from .errors import RocketsheetError
     overrides = _split_overrides(kwargs)
     for bt in burn_times:
         if not bt > 0:
             raise _fail(f"--burn-time must be > 0 s, not {bt:g}")
+    motor = None
+    if motor_spec:  # the thrust curve beside the constant thrust, each column
+        from .model.motors import load_motor
+        try:
+            motor = load_motor(motor_spec)
+        except RocketsheetError as e:
+            raise _fail(str(e)) from None
     columns = []
     for bt in burn_times or (None,):
         extra = dict(overrides, burn_time_s=bt) if bt is not None else overrides
         scenario = _scenario(preset, config, extra)
         try:
-            columns.append((bt, solve_all(scenario)))
-        except ValueError as e:
+            columns.append((bt, solve_all(scenario, motor)))
+        except (RocketsheetError, ValueError) as e:
             raise _fail(str(e)) from None
-    motor, per_column = None, None
-    if motor_spec:  # issue 12: the thrust curve beside the constant thrust, each column
-        from .errors import RocketsheetError
+    per_column = None
+    if motor is not None:
         from .model.curve import compare_motor
-        from .model.motors import load_motor
         try:
-            motor = load_motor(motor_spec)
             per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
         except (RocketsheetError, ValueError) as e:
             raise _fail(str(e)) from None

@@ -52,13 +52,15 @@ def motor_table(columns, motor, dt_s: float) -> str:
             (f"2 Numerical (dt {dt_s:g} s) apogee, m", "numerical_apogee_m", "{:.3f}"),
             ("  max speed, m/s", "numerical_max_speed_mps", "{:.3f}"),
             ("  time of apogee, s", "numerical_apogee_time_s", "{:.2f}"),
-            ("2* converged apogee, m", "converged_apogee_m", "{:.3f}"),
+            ("2* converged (own mass model), m", "converged_apogee_m", "{:.3f}"),
             ("  time of apogee, s", "converged_apogee_time_s", "{:.3f}"))
     for label, attr, f in rows:
         lines.append(f"{label:<{width}}" + "".join(
             f"{f.format(getattr(c, attr)):>26}" for c in columns))
     lines.append("Curve: thrust interpolated linearly, propellant burned in proportion to the "
                  "impulse delivered, the rocket held on the pad until thrust exceeds weight.")
+    lines.append("Converged for each column's own mass model: constant thrust keeps the "
+                 "propellant until burnout (the sheet's), the curve burns it with the impulse.")
     return "\n".join(lines)
 
 

@@ -262,6 +262,9 @@ class WebNumericalResult:
     apogee_m: float
     apogee_time_s: float
     max_speed_mps: float
+    #: impulse its rows deliver, sum of thrust * dt, N*s (rows while t < Bt: more than I when
+    #: Bt is not a whole number of steps)
+    delivered_impulse_ns: float
 
 
 def web_numerical_rows_needed(p: Inputs, margin_s: float = 1.0) -> int:
@@ -309,7 +312,8 @@ def web_numerical(p: Inputs, rows: int | None = None) -> WebNumericalResult:
         vp, yp = vn, yn
     top = int(np.argmax(y))
     return WebNumericalResult(t, drag, thrust, net, mass, acc, v, y, rho, dec,
-                              float(y[top]), float(t[top]), float(v.max()))
+                              float(y[top]), float(t[top]), float(v.max()),
+                              float(thrust.sum() * dt))
 
 
 # --------------------------------------------------------------------------------------------
@@ -328,37 +332,56 @@ class ConvergedResult:
 
 
 def _rk4_phase(v: float, h: float, duration: float, steps: int, thrust: float, m: float,
-               k: float, g: float) -> tuple[float, float]:
+               k: float, g: float, mass_rate_kgps: float = 0.0) -> tuple[float, float]:
+    """RK4 over ``duration`` s from speed v and height h: thrust constant, mass
+    m - mass_rate_kgps * (time since the phase began)."""
     dt = duration / steps
 
-    def acc(vv: float) -> float:
-        return (thrust - m * g - k * vv * abs(vv)) / m
+    def acc(tau: float, vv: float) -> float:
+        mass = m - mass_rate_kgps * tau
+        return (thrust - mass * g - k * vv * abs(vv)) / mass
 
-    for _ in range(steps):
-        k1v = acc(v); k1h = v
-        k2v = acc(v + 0.5 * dt * k1v); k2h = v + 0.5 * dt * k1v
-        k3v = acc(v + 0.5 * dt * k2v); k3h = v + 0.5 * dt * k2v
-        k4v = acc(v + dt * k3v); k4h = v + dt * k3v
+    for i in range(steps):
+        tau = i * dt
+        k1v = acc(tau, v); k1h = v
+        k2v = acc(tau + 0.5 * dt, v + 0.5 * dt * k1v); k2h = v + 0.5 * dt * k1v
+        k3v = acc(tau + 0.5 * dt, v + 0.5 * dt * k2v); k3h = v + 0.5 * dt * k2v
+        k4v = acc(tau + dt, v + dt * k3v); k4h = v + dt * k3v
         v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
         h += dt / 6 * (k1h + 2 * k2h + 2 * k3h + k4h)
     return v, h
 
 
-def converged(p: Inputs, tolerance_m: float = 1e-3) -> ConvergedResult:
-    """RK4 of dV/dt = (T - m g - k V|V|)/m, dH/dt = V with the sheet's physics.
+#: The mass models of :func:`converged`: the sheet's, and the propellant burned as it is.
+MASS_MODELS = {
+    "burnout": "propellant kept until burnout (the sheet's mass model: mo, then mo - mp)",
+    "impulse": "propellant burned with the impulse delivered (mo - mp t/Bt at constant "
+               "thrust)",
+}
 
-    Thrust T and mass mo on [0, Bt], no thrust and mass mb after. The burn is integrated in
-    equal steps that end exactly at Bt; the coast is integrated to the time of zero speed, which
-    the constant-mass coast gives in closed form, tc = sqrt(mb/(g k)) * atan(vb*sqrt(k/(g mb))).
-    The step is halved until the apogee moves by less than ``tolerance_m``.
+
+def converged(p: Inputs, tolerance_m: float = 1e-3, mass: str = "burnout") -> ConvergedResult:
+    """RK4 of dV/dt = (T - m g - k V|V|)/m, dH/dt = V for the numerical sheet's inputs.
+
+    Thrust T on [0, Bt], none after; mass by ``mass`` (:data:`MASS_MODELS`): "burnout", the
+    sheet's physics, mo on [0, Bt] and mb after; "impulse", the same inputs with the
+    propellant burned in proportion to the impulse delivered, mo - mp t/Bt on [0, Bt]. The
+    burn is integrated in equal steps that end exactly at Bt; the coast is integrated to the
+    time of zero speed, which the constant-mass coast gives in closed form,
+    tc = sqrt(mb/(g k)) * atan(vb*sqrt(k/(g mb))). The step is halved until the apogee moves
+    by less than ``tolerance_m``.
     """
+    if mass not in MASS_MODELS:
+        raise ValueError(f"unknown mass model {mass!r}")
     k = p.drag_constant_kg_per_m
     g = p.g_mps2
     mb = p.burnout_mass_kg
+    rate = p.propellant_mass_kg / p.burn_time_s if mass == "impulse" else 0.0
     steps = 16
     previous = None
     while True:
-        vb, hb = _rk4_phase(0.0, 0.0, p.burn_time_s, steps, p.thrust_n, p.launch_mass_kg, k, g)
+        vb, hb = _rk4_phase(0.0, 0.0, p.burn_time_s, steps, p.thrust_n, p.launch_mass_kg, k, g,
+                            rate)
         tc = math.sqrt(mb / (g * k)) * math.atan(vb * math.sqrt(k / (g * mb))) if k > 0 \
             else vb / g
         coast_steps = max(1, int(math.ceil(steps * tc / p.burn_time_s)))

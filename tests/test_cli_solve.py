@@ -39,7 +39,7 @@ def test_solve_json_two_burn_times(tmp_path):
     d = json.loads(r.stdout)
     m216, m165 = _methods(d, "Bt 2.16 s"), _methods(d, "Bt 1.65 s")
     assert set(m216) == {"simplified", "numerical", "fehskens_malewicki", "web_numerical",
-                         "converged"}
+                         "converged", "converged_burning", "web_table2", "reference"}
     assert round(m216["simplified"]["apogee_m"], 2) == 95.77     # Table 2 method 1
     assert round(m216["numerical"]["apogee_m"], 3) == 108.998    # REFERENCE.md
     assert round(m165["numerical"]["apogee_m"], 3) == 114.283
@@ -55,7 +55,8 @@ def test_solve_json_has_one_shape(tmp_path):
                              cwd=tmp_path).stdout)
     curve = json.loads(run_cli("solve", "--json", "--motor", "Estes_D12", "--burn-time", "2.16",
                                "--burn-time", "1.65", cwd=tmp_path).stdout)
-    assert set(one) == set(two) == set(curve) == {"scenario", "columns", "field_log", "motor"}
+    assert set(one) == set(two) == set(curve) == {"scenario", "columns", "field_log", "motor",
+                                                  "table2_notes"}
     assert one["motor"] is None and curve["motor"]["name"] == "D12"
     assert len(one["columns"]) == 1 and len(two["columns"]) == 2 == len(curve["columns"])
     for c in one["columns"] + two["columns"] + curve["columns"]:
@@ -77,7 +78,9 @@ def test_solve_preset_applies_to_every_method(tmp_path):
     kg (93.82 m), not Figure 22's 0.025 kg (95.77 m, Table 2's 96): the report says so."""
     d = json.loads(run_cli("solve", "--preset", "figure26", "--json", cwd=tmp_path).stdout)
     m = d["columns"][0]["methods"]
-    assert all(m[k]["inputs"]["burn_time_s"] == 2.16 for k in m)
+    # the physical reference flies its motor's own curve (1.65 s), on the preset's rocket
+    assert all(m[k]["inputs"]["burn_time_s"] == 2.16 for k in m if k != "reference")
+    assert m["reference"]["inputs"]["burn_time_s"] == 1.65
     assert {m[k]["inputs"]["source"] for k in m} == {"figure26"}
     text = run_cli("solve", "--preset", "figure26", cwd=tmp_path).stdout
     assert "own figure" not in text.splitlines()[1]
