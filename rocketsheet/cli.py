@@ -509,17 +509,40 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
                    or as_csv)
 
 
+class LaunchList(click.ParamType):
+    """Launch numbers of Table 1, comma-separated: ``7,12,15``."""
+
+    name = "LAUNCH,..."
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, tuple):
+            return value
+        try:
+            out = tuple(int(x) for x in str(value).split(",") if x.strip())
+        except ValueError:
+            self.fail(f"{value!r}: give launch numbers separated by commas, e.g. 7,12,15",
+                      param, ctx)
+        if not out:
+            self.fail("give at least one launch number", param, ctx)
+        return out
+
+
 @cli.command()
 @click.option("--cd", type=click.FloatRange(0, min_open=True), default=None,
               help="Drag coefficient Cd [default: the rocket's, 0.95].")
-@click.option("--fit", type=click.Choice(["cd"]), default=None,
-              help="Fit Cd to minimise the RMS apogee residual, and report it there.")
+@click.option("--fit", type=click.Choice(["cd", "impulse"]), default=None,
+              help="Fit Cd (the impulse kept) and the impulse (--cd kept), each with its "
+                   "leave-one-out error and the residual study; the table at the one named.")
 @click.option("--model", "model_name", type=click.Choice(["numerical", "fm"]),
               default="numerical", show_default=True,
               help="numerical: the numerical method's physics, exact (mass mo while burning); "
                    "fm: the appendix's Fehskens-Malewicki equations (mo - mp/2).")
 @click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
               help="Fly a RASP thrust curve, stretched to each launch's thrust time.")
+@click.option("--exclude", "exclude", type=LaunchList(), default=(),
+              help="Leave these launches out of the statistics and fits, e.g. 22.")
+@click.option("--exclude-flagged", is_flag=True,
+              help="Leave out the launches Table 1 marks with a letter (7 C, 12 P, 15 S).")
 @click.option("--monte-carlo", "samples", type=click.IntRange(1, 10_000_000), default=None,
               metavar="N", help="Draw N sets of inputs and report the apogee distribution.")
 @click.option("--seed", type=int, default=1, show_default=True,
@@ -527,7 +550,8 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
 @click.option("--cd-range", nargs=2, type=click.FloatRange(0, min_open=True), default=None,
               metavar="LO HI", help="Monte Carlo Cd range [default: 0.77 0.95].")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
+def flights(cd, fit, model_name, motor_spec, exclude, exclude_flagged, samples, seed,
+            cd_range, as_json):
     """The model against the flights of Table 1, with residuals.
 
     Predicted beside measured for each launch, the residuals and their statistics."""
@@ -543,14 +567,14 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
             from .model.motors import load_motor
             motor = load_motor(motor_spec)
         model = fl.FlightModel(load_preset("figure23"), model_name, motor)
-        cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
-                                 tuple(cd_range) if cd_range else fl.CD_RANGE)
+        result = fl.run(model, cd, fit, samples, seed,
+                        tuple(cd_range) if cd_range else fl.CD_RANGE, exclude, exclude_flagged)
     except (RocketsheetError, ValueError) as e:
-        raise _fail(str(e)) from None
+        raise _fail(f"--exclude: {e}" if str(e).startswith("launch ") else str(e)) from None
     if as_json:
-        click.echo(json.dumps(report_flights.flights_json(cmp, result, mc), indent=2))
+        click.echo(json.dumps(report_flights.flights_json(result), indent=2))
     else:
-        click.echo(report_flights.flights_text(cmp, result, mc))
+        click.echo(report_flights.flights_text(result))
 
 
 @cli.command()

@@ -84,7 +84,7 @@ def test_fit_reproduces_its_own_optimum(tmp_path):
 @pytest.mark.parametrize("which", ["fm", pytest.param("curve", marks=pytest.mark.slow)])
 def test_fit_with_the_appendix_model_and_the_curve(which):
     p = load_preset("figure23")
-    from rocketsheet.model.flights import fit_cd
+    from rocketsheet.model.fits import fit_cd
     from rocketsheet.model.motors import load_motor
     model = FlightModel(p, "fm") if which == "fm" else \
         FlightModel(p, motor=load_motor("Estes_D12"))

@@ -1,9 +1,12 @@
-"""The model held against the 27 flights of Table 1 (issue 12).
+"""The model held against the 27 flights of Table 1.
 
 For every launch with a launch mass and a thrust time, the model predicts the apogee, the
 maximum speed and the time to apogee from that launch's own mass and thrust time; the other
 inputs are the rocket's (Figure 23 by default: impulse 17 N*s, propellant 0.021 kg, diameter
-0.051 m, rho 1.22 kg/m^3, g 9.81 m/s^2). Residual = predicted - measured.
+0.051 m, rho 1.22 kg/m^3, g 9.81 m/s^2). Residual = predicted - measured. The statistics (and
+the fits of :mod:`rocketsheet.model.fits`) use the launches not excluded: Table 1 marks three
+flights with letters it does not explain (launch 7 "82 C", 12 "11.9 P", 15 "91 S"), and
+launch 22 repeats launch 3 in every value but one (:func:`likely_duplicates`).
 
 Models:
 
@@ -141,18 +144,99 @@ class FieldFlights:
     apogee_m: np.ndarray
     max_speed_mps: np.ndarray
     apogee_time_s: np.ndarray     #: thrust time + coast time; NaN where the coast is unknown
+    used: np.ndarray              #: bool: the launches the statistics and the fits use
+    notes: tuple[str, ...]        #: per launch: Table 1's flags, a likely duplicate ("" if none)
+
+    @property
+    def sequences(self) -> list[int]:
+        return [ln.sequence for ln in self.launches]
+
+    @property
+    def excluded(self) -> list[int]:
+        return [ln.sequence for ln, u in zip(self.launches, self.used) if not u]
 
 
-def field_flights(launches: list[Launch] | None = None) -> FieldFlights:
+#: Flags of Table 1 that are not letters of a note ("?" unknown, "n/a" not available).
+_NOT_NOTES = ("", "?", "n/a")
+
+
+def table1_flags(launch: Launch) -> list[str]:
+    """Table 1's letters after a value (C, S, P; the paper does not say what they mean), as
+    "apogee 82 C"."""
+    from ..fieldlog import COLUMNS
+    out = []
+    for key, label, _unit in COLUMNS:
+        flag = launch.flags.get(key, "")
+        if flag not in _NOT_NOTES:
+            v = launch.values[key]
+            out.append(f"{label.lower()} {'' if v is None else f'{v:g} '}{flag}")
+    return out
+
+
+def likely_duplicates(launches: list[Launch]) -> dict[int, int]:
+    """Launch -> the earlier launch it repeats: the same rocket ID and every value of Table 1
+    equal but at most one (a row typed twice, or a rocket flown twice to identical figures)."""
+    out: dict[int, int] = {}
+    for i, a in enumerate(launches):
+        for b in launches[:i]:
+            if a.rocket_id != b.rocket_id or b.sequence in out:
+                continue
+            differ = sum(a.values[k] != b.values[k] for k in a.values)
+            if differ <= 1:
+                out[a.sequence] = b.sequence
+                break
+    return out
+
+
+def flagged_launches(launches: list[Launch] | None = None) -> list[int]:
+    """The launches Table 1 marks with a letter (``flights --exclude-flagged``)."""
+    launches = read_field_log() if launches is None else launches
+    return [ln.sequence for ln in launches if table1_flags(ln)]
+
+
+def _notes(launches: list[Launch]) -> dict[int, str]:
+    dup = likely_duplicates(launches)
+    copies = {v: k for k, v in dup.items()}
+    out = {}
+    for ln in launches:
+        parts = [f"Table 1: {f}" for f in table1_flags(ln)]
+        if ln.sequence in dup:
+            parts.append(f"repeats launch {dup[ln.sequence]} (all but one value): a likely "
+                         "duplicate")
+        if ln.sequence in copies:
+            parts.append(f"launch {copies[ln.sequence]} repeats it")
+        out[ln.sequence] = "; ".join(parts)
+    return out
+
+
+def field_flights(launches: list[Launch] | None = None, exclude=(),
+                  exclude_flagged: bool = False) -> FieldFlights:
+    """Table 1's launches with a mass and a thrust time; the statistics and fits leave out the
+    launches in ``exclude`` and, with ``exclude_flagged``, those Table 1 marks with a letter.
+    A launch to exclude that Table 1 does not have, or that has no mass or thrust time,
+    raises ValueError."""
     launches = read_field_log() if launches is None else launches
     use = [ln for ln in launches if ln.values["launch_mass_kg"] is not None
            and ln.values["thrust_time_s"] is not None]
+    known = {ln.sequence for ln in launches}
+    usable = {ln.sequence for ln in use}
+    for n in exclude:
+        if n not in known:
+            raise ValueError(f"launch {n} is not in Table 1 (launches {min(known)}-"
+                             f"{max(known)})")
+        if n not in usable:
+            raise ValueError(f"launch {n} has no launch mass or thrust time: the model never "
+                             "uses it")
+    out = set(exclude) | (set(flagged_launches(launches)) if exclude_flagged else set())
+    notes = _notes(launches)
 
     def col(key):
         return np.array([math.nan if ln.values[key] is None else ln.values[key] for ln in use])
     return FieldFlights(tuple(use), col("launch_mass_kg"), col("thrust_time_s"),
                         col("apogee_m"), col("max_speed_mps"),
-                        col("thrust_time_s") + col("coast_time_s"))
+                        col("thrust_time_s") + col("coast_time_s"),
+                        np.array([ln.sequence not in out for ln in use]),
+                        tuple(notes[ln.sequence] for ln in use))
 
 
 QUANTITIES = (("apogee_m", "apogee", "m"), ("max_speed_mps", "max speed", "m/s"),
@@ -189,113 +273,26 @@ class Comparison:
     cd: float
     field: FieldFlights
     predicted: dict               #: quantity -> array over the launches
-    stats: dict                   #: quantity -> Statistics
+    stats: dict                   #: quantity -> Statistics, over the launches used
+    impulse_factor: float = 1.0   #: the impulse flown, as a share of the model's
+
+    @property
+    def impulse_ns(self) -> float:
+        return self.model.impulse_ns * self.impulse_factor
 
     def residuals(self, key: str) -> np.ndarray:
         return self.predicted[key] - getattr(self.field, key)
 
 
-def compare(model: FlightModel, cd: float, field: FieldFlights | None = None) -> Comparison:
-    """Predicted beside measured for every usable launch, at drag coefficient ``cd``."""
+def compare(model: FlightModel, cd: float, field: FieldFlights | None = None,
+            impulse_factor: float = 1.0) -> Comparison:
+    """Predicted beside measured for every launch, at drag coefficient ``cd`` and the model's
+    impulse times ``impulse_factor``; the statistics over the launches used."""
     field = field_flights() if field is None else field
-    pred = model.predict(field.launch_mass_kg, field.thrust_time_s, cd)
-    stats = {key: statistics(pred[key], getattr(field, key)) for key, _, _ in QUANTITIES}
-    return Comparison(model, float(cd), field, pred, stats)
-
-
-@dataclass(frozen=True)
-class CdFit:
-    """The drag coefficient that minimises the RMS apogee residual."""
-
-    cd: float
-    uncertainty: float            #: 1-sigma, from the residual spread (linearised)
-    rms_residual_m: float
-    mean_residual_m: float
-    correlation: float
-    iterations: int               #: golden-section steps after the scan
-    bracket_width: float          #: final bracket width in Cd
-    cd_zero_mean: float           #: the Cd at which the mean residual is zero
-    method: str
-
-
-def _rms(model, field, cd) -> float:
-    r = model.predict(field.launch_mass_kg, field.thrust_time_s, cd)["apogee_m"] - field.apogee_m
-    return float(np.sqrt(np.mean(r * r)))
-
-
-def fit_cd(model: FlightModel, field: FieldFlights | None = None) -> CdFit:
-    """Scan Cd on FIT_SCAN, then golden-section search the best scan point's neighbours until
-    the bracket is narrower than FIT_TOLERANCE. Uncertainty: s / sqrt(sum (d apogee_i/d Cd)^2),
-    s = sqrt(sum r_i^2 / (n - 1)), the derivative by central differences (h = 1e-5)."""
-    field = field_flights() if field is None else field
-    model = model.with_converged_steps(field)
-    lo, hi, step = FIT_SCAN
-    grid = np.arange(lo, hi + step / 2, step)
-    scan = model.predict(field.launch_mass_kg[None, :], field.thrust_time_s[None, :],
-                         grid[:, None])["apogee_m"] - field.apogee_m[None, :]
-    rms = np.sqrt(np.mean(scan * scan, axis=1))
-    b = int(np.argmin(rms))
-    a, c = grid[max(b - 1, 0)], grid[min(b + 1, len(grid) - 1)]
-    ratio = (math.sqrt(5) - 1) / 2
-    x1, x2 = c - ratio * (c - a), a + ratio * (c - a)
-    f1, f2 = _rms(model, field, x1), _rms(model, field, x2)
-    iterations = 0
-    while c - a > FIT_TOLERANCE:
-        iterations += 1
-        if f1 < f2:
-            c, x2, f2 = x2, x1, f1
-            x1 = c - ratio * (c - a)
-            f1 = _rms(model, field, x1)
-        else:
-            a, x1, f1 = x1, x2, f2
-            x2 = a + ratio * (c - a)
-            f2 = _rms(model, field, x2)
-    cd = (a + c) / 2
-    at = compare(model, cd, field)
-    r = at.residuals("apogee_m")
-    n = r.size
-    h = 1e-5
-    up = model.predict(field.launch_mass_kg, field.thrust_time_s, cd + h)["apogee_m"]
-    down = model.predict(field.launch_mass_kg, field.thrust_time_s, cd - h)["apogee_m"]
-    slope = (up - down) / (2 * h)
-    s = math.sqrt(float(np.sum(r * r)) / (n - 1))
-    sigma = s / math.sqrt(float(np.sum(slope * slope)))
-    st = at.stats["apogee_m"]
-    method = (f"scan of Cd {lo:g}..{hi:g} in steps of {step:g}, then golden-section search "
-              f"of the bracket around the best point to a width of {FIT_TOLERANCE:g}")
-    return CdFit(float(cd), sigma, st.rms_residual, st.mean_residual, st.correlation, iterations,
-                 float(c - a), cd_for_zero_mean(model, field), method)
-
-
-def cd_for_zero_mean(model: FlightModel, field: FieldFlights) -> float:
-    """The Cd at which the mean apogee residual is 0: the Illinois variant of regula falsi on
-    FIT_SCAN's interval (the mean falls with Cd), to a Cd step below FIT_TOLERANCE."""
-    def mean(cd):
-        return float(np.mean(model.predict(field.launch_mass_kg, field.thrust_time_s,
-                                           cd)["apogee_m"] - field.apogee_m))
-    a, b = FIT_SCAN[0], FIT_SCAN[1]
-    fa, fb = mean(a), mean(b)
-    if fa < 0 or fb > 0:
-        return math.nan
-    side = 0
-    for _ in range(100):
-        c = (a * fb - b * fa) / (fb - fa)
-        fc = mean(c)
-        if fc == 0 or abs(b - a) < FIT_TOLERANCE:
-            return c
-        if fc > 0:
-            step, a, fa = abs(c - a), c, fc
-            if side == 1:
-                fb /= 2
-            side = 1
-        else:
-            step, b, fb = abs(c - b), c, fc
-            if side == -1:
-                fa /= 2
-            side = -1
-        if step < FIT_TOLERANCE:
-            return c
-    return c
+    pred = model.predict(field.launch_mass_kg, field.thrust_time_s, cd, impulse_factor)
+    u = field.used
+    stats = {key: statistics(pred[key][u], getattr(field, key)[u]) for key, _, _ in QUANTITIES}
+    return Comparison(model, float(cd), field, pred, stats, float(impulse_factor))
 
 
 # ----------------------------------------------------------------------------------------
@@ -353,17 +350,39 @@ def monte_carlo(model: FlightModel, samples: int, seed: int,
                       float(np.mean(apogee < sa.mean)), apogee)
 
 
-def run(model: FlightModel, cd: float | None = None, fit: bool = False,
+@dataclass(frozen=True)
+class FlightsResult:
+    """What `rocketsheet flights` reports."""
+
+    comparison: Comparison
+    cd_fit: object | None = None          #: rocketsheet.model.fits.CdFit
+    impulse_fit: object | None = None     #: rocketsheet.model.fits.ImpulseFit
+    residual_study: tuple = ()            #: rocketsheet.model.fits.InputEffect, per input
+    monte_carlo: MonteCarlo | None = None
+
+
+def run(model: FlightModel, cd: float | None = None, fit: str | None = None,
         samples: int | None = None, seed: int = 1,
-        cd_range: tuple[float, float] = CD_RANGE) -> tuple[Comparison, CdFit | None,
-                                                            MonteCarlo | None]:
-    """What `rocketsheet flights` prints: the comparison at ``cd`` (the rocket's Cd by
-    default, the fitted one with ``fit``), the fit, and a Monte Carlo run of ``samples``."""
-    field = field_flights()
-    result = fit_cd(model, field) if fit else None
-    if result is not None:
-        cd = result.cd
-    elif cd is None:
-        cd = model.inputs.drag_coefficient
+        cd_range: tuple[float, float] = CD_RANGE, exclude=(),
+        exclude_flagged: bool = False) -> FlightsResult:
+    """What `rocketsheet flights` prints. Without ``fit``: the comparison at ``cd`` (the
+    rocket's Cd by default). With ``fit`` "cd" or "impulse": both fits, the Cd with the
+    model's impulse and the impulse at ``cd``, each cross-validated, the residual study, and
+    the comparison at the fit asked for. A Monte Carlo run of ``samples``."""
+    from .fits import fit_cd, fit_impulse, residual_study
+    field = field_flights(exclude=exclude, exclude_flagged=exclude_flagged)
+    cd = model.inputs.drag_coefficient if cd is None else cd
+    cd_fit = impulse_fit = None
+    study: tuple = ()
+    if fit is not None:
+        cd_fit = fit_cd(model, field)
+        impulse_fit = fit_impulse(model, field, cd)
+        study = residual_study(model, field, cd_fit)
     mc = monte_carlo(model, samples, seed, cd_range) if samples else None
-    return compare(model, cd, field), result, mc
+    if fit == "cd":
+        cmp = compare(model, cd_fit.cd, field)
+    elif fit == "impulse":
+        cmp = compare(model, cd, field, impulse_fit.impulse_ns / model.impulse_ns)
+    else:
+        cmp = compare(model, cd, field)
+    return FlightsResult(cmp, cd_fit, impulse_fit, study, mc)

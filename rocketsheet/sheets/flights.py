@@ -224,7 +224,8 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
     ws["A13"] = ("f = 0: mass mo while thrusting, the Numerical sheet's physics solved exactly "
                  "(rocketsheet flights); f = 0.5: the appendix's mo - mp/2 (--model fm).")
     if note is None and not student:
-        from ..model.flights import FlightModel, fit_cd
+        from ..model.fits import fit_cd
+        from ..model.flights import FlightModel
         fit = fit_cd(FlightModel(p))
         note = (f"rocketsheet flights --fit cd (these inputs, f = 0): Cd = {fit.cd:.3f} "
                 f"+/- {fit.uncertainty:.3f} gives the least RMS residual, "
