@@ -138,6 +138,25 @@ def test_field_log_statistics(key_path, key_values):
     assert row7[5] == 82 and row7[6] == "C"
 
 
+def test_dot_plot_draws_no_line_without_a_value(key_path, student_path):
+    """Each method's mark on the Field Log's dot plot: its apogee twice, at heights 0 and 28;
+    before the method is programmed both the apogee and the heights are #N/A, so the chart
+    draws nothing (a height without an x is drawn at x = 1, 2)."""
+    from rocketsheet.engine.values import XlErr
+    for path, programmed in ((key_path, True), (student_path, False)):
+        ev = evaluate(read_workbook(path), "fast")
+        ws = load_workbook(path)["Field Log"]
+        marks = [r for r in range(1, ws.max_row + 1) if isinstance(ws.cell(r, 6).value, str)
+                 and ws.cell(r, 6).value.startswith("=IF(ISNUMBER(")]
+        assert len(marks) == 10                      # four methods and the field mean, twice
+        for r in marks:
+            x, h = ev.get("Field Log", r, 6), ev.get("Field Log", r, 8)
+            if programmed:
+                assert isinstance(x, float) and h in (0.0, 28.0), (r, x, h)
+            else:
+                assert isinstance(x, XlErr) and isinstance(h, XlErr), (r, x, h)
+
+
 def test_comparison_links_every_method(key_path, key_values):
     ws = load_workbook(key_path)["Comparison"]
     assert ws["B6"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"

@@ -84,7 +84,8 @@ def build_field_log(wb, student: bool):
     style.fit_notes(ws, (("A2", ws["A2"].value),), 13)
 
     # The dot plot's marks: each method's apogee twice (a vertical line from 0 to the last
-    # launch), #N/A until the sheet is programmed, which charts leave out.
+    # launch), #N/A until the sheet is programmed. The heights are #N/A too while the apogee
+    # is: a spreadsheet draws a point with a height and no x at x = 1, 2 (its index).
     top = last_stat + 2
     ws.cell(top, 2, "For the chart: each method's apogee (m), linked live; "
                     "#N/A (not drawn) until programmed").font = style.NOTE
@@ -99,7 +100,8 @@ def build_field_log(wb, student: bool):
         for k, y in enumerate((0, len(launches) + 1)):
             x = ws.cell(r + k, 6, f"=IF(ISNUMBER({ref}),{ref},NA())")
             x.font, x.number_format = style.HELPER, "0.00"
-            ws.cell(r + k, 8, y).font = style.HELPER
+            h = ws.cell(r + k, 8, f"=IF(ISNUMBER(F{r + k}),{y},NA())")
+            h.font, h.number_format = style.HELPER, "0"
         marks.append((label, 6, 8, r))
     helper_last = top + 2 * len(entries)
     chart = charts.dot_plot(ws, apogee_col, 1, first, last, marks,
