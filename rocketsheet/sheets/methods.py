@@ -143,11 +143,19 @@ def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool, cutoff
     ws.freeze_panes = f"A{t.first_row}"
 
 
+#: A label column narrows to no less than this (Excel units) to fit a table on one page width.
+LABEL_MIN_WIDTH = 14.0
+
+
 def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
     """Columns wide enough for their labels, units and numbers (notes excluded: they spill
-    or wrap); table headers wrap over two lines."""
+    or wrap); table headers wrap over two lines. A table sheet too wide for one page at the
+    smallest print scale narrows its label columns instead (their labels wrap, see
+    :func:`_wrap_long_labels`): every page of the table then holds its time column."""
     widths = {i: 6.0 for i in range(1, last_col + 1)}
+    fixed = dict(widths)                        # what cannot wrap: numbers, units, headers
     notes = {ref for ref, _ in sheet.notes} | {"A1"}
+    labels = {c.label_cell() for c in sheet.cells}
     header_row = sheet.table.header_row if sheet.table else None
     for row in ws.iter_rows(min_row=1, max_row=header_row or ws.max_row, max_col=last_col):
         for c in row:
@@ -161,17 +169,37 @@ def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
             else:
                 continue
             widths[c.column] = max(widths[c.column], w)
+            if c.coordinate not in labels:
+                fixed[c.column] = max(fixed[c.column], w)
     for c in sheet.cells:                       # room for the printed numbers
         decimals = len(c.number_format.split(".")[1]) if "." in c.number_format else 0
         i = column_index_from_string(c.column)
         widths[i] = max(widths[i], 6 + decimals + 1.5)
+        fixed[i] = max(fixed[i], 6 + decimals + 1.5)
     if sheet.table:
         for col in sheet.table.columns:
             decimals = len(col.number_format.split(".")[1]) if "." in col.number_format else 0
             i = column_index_from_string(sheet.table.col_letter(col.key))
             widths[i] = max(widths[i], 5 + decimals + 1.5)
+            fixed[i] = max(fixed[i], 5 + decimals + 1.5)
+        _narrow_labels(widths, fixed)
     for i, w in widths.items():
         ws.column_dimensions[get_column_letter(i)].width = round(min(w, 44), 1)
+
+
+def _narrow_labels(widths: dict, fixed: dict) -> None:
+    """Narrow the widest label columns (never below their numbers and headers, nor below
+    LABEL_MIN_WIDTH) until the columns fit one page width at the smallest print scale."""
+    room = (style.PAGE_WIDTH_PT * 100 / style.MIN_SCALE - 3.75 * len(widths)) / \
+        style.POINTS_PER_CHAR
+    while sum(min(w, 44) for w in widths.values()) > room:
+        floor = {i: max(fixed[i], LABEL_MIN_WIDTH) for i in widths}
+        slack = {i: min(w, 44) - floor[i] for i, w in widths.items() if min(w, 44) > floor[i]}
+        if not slack:
+            return
+        i = max(slack, key=slack.get)
+        over = sum(min(w, 44) for w in widths.values()) - room
+        widths[i] = min(widths[i], 44) - min(slack[i], over)
 
 
 def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
