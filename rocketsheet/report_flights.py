@@ -163,14 +163,17 @@ def flights_text(result: FlightsResult) -> str:
         lines += ["", f"Fit: Cd = {fit.cd:.4f} ± {fit.uncertainty:.4f} minimises the RMS apogee "
                   f"residual over {fit.launches_used} launches at {fit.impulse_ns:.6g} N*s: "
                   f"{fit.rms_residual_m:.3f} m in sample, {fit.loo_rms_residual_m:.3f} m "
-                  f"leave-one-out (mean residual {fit.mean_residual_m:+.3f} m, "
+                  f"leave-one-out ({fit.launches_used} refits; linearised, as the Flights "
+                  f"sheet computes it, {fit.linearised_loo_rms_residual_m:.4f} m) "
+                  f"(mean residual {fit.mean_residual_m:+.3f} m, "
                   f"r = {fit.correlation:.3f}); the mean residual is 0 at Cd = "
                   f"{fit.cd_zero_mean:.4f}."]
         lines += _wrap(f"This Cd is {MEANING['cd']}")
         lines += [f"Alternative reading: impulse = {ifit.impulse_ns:.3f} ± "
                   f"{ifit.uncertainty_ns:.3f} N*s at Cd = {ifit.cd:.4g}: "
                   f"{ifit.rms_residual_m:.3f} m in sample, {ifit.loo_rms_residual_m:.3f} m "
-                  f"leave-one-out (mean residual {ifit.mean_residual_m:+.3f} m)."]
+                  f"leave-one-out (linearised {ifit.linearised_loo_rms_residual_m:.4f} m; mean "
+                  f"residual {ifit.mean_residual_m:+.3f} m)."]
         lines += _wrap(_sentence(MEANING["impulse"]))
         lines += _wrap(_sentence(MEANING["loo"]) + " Each launch without it:")
         lines += _wrap(", ".join(f"{o.launch}: Cd {o.value:.4f}, {o.residual_m:+.2f} m"

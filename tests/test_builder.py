@@ -184,6 +184,7 @@ def test_names_validation_and_properties(key_path):
     assert len(ws._charts) == 2
     assert len(wb["Web Numerical"]._charts) == 2          # Figure 32
     assert len(wb["Comparison"]._charts) == 1 and len(wb["Field Log"]._charts) == 1
+    assert len(wb["Flights"]._charts) == 1
 
 
 def test_every_computed_cell_is_a_formula(key_path):
@@ -252,6 +253,7 @@ def test_student_template(student_path, key_path):
     # the charts stay, to fill in as the students program
     assert len(s["Numerical"]._charts) == 2 and len(s["Web Numerical"]._charts) == 2
     assert len(s["Comparison"]._charts) == 1 and len(s["Field Log"]._charts) == 1
+    assert len(s["Flights"]._charts) == 1
     # no error value shows before the template is filled (cached values, no recalculation)
     shown = load_workbook(student_path, data_only=True)
     errors = [(ws.title, c.coordinate, c.value) for ws in shown.worksheets

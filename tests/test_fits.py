@@ -90,6 +90,21 @@ def test_leave_one_out_against_this_tests_own_loop(fitted):
     assert "not the rocket's" in fit["meaning"] and "0.4-0.8" in fit["meaning"]
 
 
+def test_linearised_leave_one_out_is_press(fitted):
+    """The Flights sheet's leave-one-out: each residual r/(1 - h), h = A'^2/SUM(A'^2) at the
+    fit (the PRESS residual), computed here; its RMS within 1e-4 m of the refits'."""
+    mo, bt, meas, _ = _table1(fitted)
+    fit = fitted["fit"]
+    cd = fit["cd"]
+    r = apogee(mo, bt, cd) - meas
+    slope = (apogee(mo, bt, cd + 1e-6) - apogee(mo, bt, cd - 1e-6)) / 2e-6
+    press = r / (1 - slope ** 2 / np.sum(slope ** 2))
+    got = np.array([o["linearised_residual_m"] for o in fit["left_out"]])
+    assert np.max(np.abs(got - press)) < 1e-6
+    assert abs(fit["linearised_loo_rms_residual_m"] - math.sqrt(np.mean(press ** 2))) < 1e-6
+    assert abs(fit["linearised_loo_rms_residual_m"] - fit["loo_rms_residual_m"]) < 1e-4
+
+
 def test_alternative_reading_is_an_impulse_at_cd_095(fitted):
     mo, bt, meas, _ = _table1(fitted)
     ours = best(lambda i: float(np.sum((apogee(mo, bt, 0.95, i) - meas) ** 2)), 10, 20, 0.05)

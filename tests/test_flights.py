@@ -192,6 +192,15 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     assert len(expected) > 150
     for ref_cell, want in expected.items():
         assert _close(fl[ref_cell], want), (ref_cell, fl[ref_cell], want)
+    # the fits: the sheet's Newton steps against model.fits' golden-section search
+    from rocketsheet.sheets import flight_fits as ff
+    fitted = ff.fit_reference_values(scenario.numerical)
+    assert len(fitted) > 100
+    for ref_cell, want in fitted.items():
+        got = fl[ref_cell]
+        assert abs(got - want) < 1e-6 * max(1.0, abs(want)), (ref_cell, got, want)
+    assert fl[ff.study_ref("thrust_time_s", "verdict")] == "worsens the fit"
+    assert fl[ff.study_ref("launch_mass_kg", "verdict")] == "improves the fit"
     first = fs.HEADER_ROW + 1
     for n, row in enumerate(d["launches"]):
         assert _close(fl[f"{fs.column_letter('apogee')}{first + n}"],

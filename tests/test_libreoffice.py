@@ -186,7 +186,8 @@ def test_motor_key_cache_is_libreoffices(lo):
     sheet: every cached value is LibreOffice's."""
     path, values = lo["key_motor"]
     assert assert_cache_is_libreoffices(path, values) > 3000
-    assert isinstance(values["Flights"]["Q16"], float)
+    from rocketsheet.sheets import flight_fits as ff
+    assert isinstance(values["Flights"][ff.fit_ref("cd", "loo")], float)
 
 
 def test_template_cache_is_libreoffices(lo):

@@ -7,7 +7,12 @@ readings of the same shortfall; neither is a measurement of the rocket (:data:`M
 **Leave-one-out cross-validation.** For each launch used, the same fit on the other launches,
 and its residual on the launch left out. The RMS of those residuals is the error to expect on a
 launch the fit has not seen; the in-sample RMS, over the launches the fit was made on, is
-smaller by construction.
+smaller by construction. Beside the refits, the linearised leave-one-out the Flights sheet
+computes: from the fit x, one Gauss-Newton step without the launch, dx = -SUM'(r A')/SUM'(A'^2)
+(SUM' over the other launches, A' = d apogee/dx by central differences of step
+:data:`LINEARISED_STEP`), and the launch's residual predicted linearly, r + A' dx. At the
+minimum that residual is r/(1 - h), h = A'^2/SUM(A'^2): the PRESS residual, exact for a model
+linear in x; on Table 1's flights its RMS is within 1e-4 m of the refits'.
 
 **The residual study.** For each input a launch brings (its launch mass and its thrust time):
 the measured apogee's least-squares slope on that input, the model's own sensitivity to it,
@@ -34,6 +39,9 @@ IMPULSE_SCAN = (0.5, 2.0, 0.01)
 DERIVATIVE_STEP = 1e-5
 #: Relative step of the central differences of the model's sensitivity to an input.
 INPUT_STEP = 1e-6
+#: Step of the central differences of the linearised leave-one-out (Cd; impulse, N*s): the
+#: Flights sheet's.
+LINEARISED_STEP = {"cd": 1e-4, "impulse": 1e-3}
 
 #: What a fitted value means, said wherever one is reported (CLI, JSON, the Flights sheet).
 MEANING = {
@@ -58,6 +66,8 @@ class LeftOut:
     value: float                  #: the fitted parameter (Cd, or impulse N*s) without it
     predicted_apogee_m: float
     residual_m: float             #: predicted - measured
+    linearised_value: float = math.nan       #: one Gauss-Newton step from the fit, without it
+    linearised_residual_m: float = math.nan  #: its residual predicted linearly, r + A' dx
 
 
 @dataclass(frozen=True)
@@ -75,7 +85,8 @@ class CdFit:
     method: str
     impulse_ns: float             #: the impulse the fit keeps, N*s
     launches_used: int
-    loo_rms_residual_m: float     #: leave-one-out RMS residual
+    loo_rms_residual_m: float     #: leave-one-out RMS residual, the refits'
+    linearised_loo_rms_residual_m: float  #: the linearised leave-one-out's
     left_out: tuple[LeftOut, ...] = ()
 
 
@@ -94,6 +105,7 @@ class ImpulseFit:
     method: str
     launches_used: int
     loo_rms_residual_m: float
+    linearised_loo_rms_residual_m: float
     left_out: tuple[LeftOut, ...] = ()
 
 
@@ -162,20 +174,32 @@ def _weights(field: FieldFlights) -> tuple[np.ndarray, list[int]]:
     return np.array(rows), left
 
 
-def _cross_validated(predict, field: FieldFlights, scan, unit: float):
-    """(fitted x, iterations, width, LeftOut tuple, LOO RMS) of the fit on the launches used,
-    and of each leave-one-out fit, in one search; ``unit`` scales x to the reported value."""
+def _cross_validated(predict, field: FieldFlights, scan, unit: float, step: float):
+    """(fitted x, iterations, width, LeftOut tuple, LOO RMS, linearised LOO RMS) of the fit on
+    the launches used and of each leave-one-out fit, in one search; ``unit`` scales x to the
+    reported value, ``step`` (reported units) is the linearised leave-one-out's central
+    difference."""
     weights, left = _weights(field)
     x, iterations, width = search(predict, field.apogee_m, weights, scan)
     out = []
+    h = step / unit
+    at = predict(np.array([x[0], x[0] + h, x[0] - h]))
+    r = at[0] - field.apogee_m
+    slope = (at[1] - at[2]) / (2 * h)
+    u = field.used
+    s_rd, s_dd = float(np.sum(r[u] * slope[u])), float(np.sum(slope[u] ** 2))
     if left:
         pred = predict(x[1:])
         for p, i in enumerate(left):
             a = float(pred[p, i])
+            dx = -(s_rd - r[i] * slope[i]) / (s_dd - slope[i] ** 2)
             out.append(LeftOut(field.launches[i].sequence, float(x[1 + p] * unit), a,
-                               a - float(field.apogee_m[i])))
+                               a - float(field.apogee_m[i]), float((x[0] + dx) * unit),
+                               float(r[i] + slope[i] * dx)))
     loo = math.sqrt(sum(o.residual_m ** 2 for o in out) / len(out)) if out else math.nan
-    return float(x[0]), iterations, float(width[0]), tuple(out), loo
+    lin = math.sqrt(sum(o.linearised_residual_m ** 2 for o in out) / len(out)) if out \
+        else math.nan
+    return float(x[0]), iterations, float(width[0]), tuple(out), loo, lin
 
 
 def _uncertainty(predict, field: FieldFlights, x: float) -> float:
@@ -207,11 +231,12 @@ def fit_cd(model: FlightModel, field: FieldFlights | None = None) -> CdFit:
 
     def predict(cd):
         return model.predict(m, bt, np.asarray(cd)[:, None])["apogee_m"]
-    cd, iterations, width, left, loo = _cross_validated(predict, field, FIT_SCAN, 1.0)
+    cd, iterations, width, left, loo, lin = _cross_validated(predict, field, FIT_SCAN, 1.0,
+                                                             LINEARISED_STEP["cd"])
     st = compare(model, cd, field).stats["apogee_m"]
     return CdFit(cd, _uncertainty(predict, field, cd), st.rms_residual, st.mean_residual,
                  st.correlation, iterations, width, cd_for_zero_mean(model, field),
-                 _method(FIT_SCAN, "Cd"), model.impulse_ns, st.count, loo, left)
+                 _method(FIT_SCAN, "Cd"), model.impulse_ns, st.count, loo, lin, left)
 
 
 def fit_impulse(model: FlightModel, field: FieldFlights | None = None,
@@ -227,12 +252,13 @@ def fit_impulse(model: FlightModel, field: FieldFlights | None = None,
 
     def predict(share):
         return model.predict(m, bt, cd, np.asarray(share)[:, None])["apogee_m"]
-    share, iterations, width, left, loo = _cross_validated(predict, field, IMPULSE_SCAN, i0)
+    share, iterations, width, left, loo, lin = _cross_validated(
+        predict, field, IMPULSE_SCAN, i0, LINEARISED_STEP["impulse"])
     st = compare(model, cd, field, share).stats["apogee_m"]
     return ImpulseFit(share * i0, _uncertainty(predict, field, share) * i0, float(cd),
                       st.rms_residual, st.mean_residual, st.correlation, iterations,
                       width * i0, _method(IMPULSE_SCAN, f"the impulse share of {i0:g} N*s"),
-                      st.count, loo, left)
+                      st.count, loo, lin, left)
 
 
 def cd_for_zero_mean(model: FlightModel, field: FieldFlights) -> float:

@@ -1,15 +1,21 @@
-"""The Flights sheet: the model against the launches of Table 1, live (issue 12).
+"""The Flights sheet: the model against the launches of Table 1, live.
 
-Per launch: the measured values of Table 1 (blue, as on the Field Log sheet), the
-Fehskens-Malewicki closed form on that launch's own launch mass and thrust time (one row of formulas), the
-residuals (predicted - measured), and their statistics; a chart of predicted against measured
-apogee with the line y = x. The sheet's Cd and the share f of the propellant counted as burned
-while thrusting are blue inputs: f = 0 is the numerical method's physics solved exactly (what
-`rocketsheet flights` computes by default), f = 0.5 the appendix's m = mo - mp/2
-(`rocketsheet flights --model fm`).
+Per launch: the measured values of Table 1 (blue, as on the Field Log sheet), whether the
+launch is used (blue, 1 or 0) and what Table 1 notes about it, the Fehskens-Malewicki closed
+form on that launch's own launch mass and thrust time (one row of formulas), the residuals
+(predicted - measured), and their statistics over the launches used. The sheet's Cd and the
+share f of the propellant counted as burned while thrusting are blue inputs: f = 0 is the
+numerical method's physics solved exactly (what `rocketsheet flights` computes by default),
+f = 0.5 the appendix's m = mo - mp/2 (`rocketsheet flights --model fm`).
 
-The layout is data, here: the inputs, the table columns and the statistics are defined once and
-read by the builder below, by :func:`reference_values` and by the tests.
+The fits of :mod:`rocketsheet.model.fits`, live: the Cd (the impulse kept) and the impulse (the
+Cd kept) that minimise the RMS apogee residual over the launches used, each by Gauss-Newton
+steps (Newton's for the impulse), A' by central differences, every step a cell of its own; each cross-validated leave-one-out (a column per launch: the fit without it, its
+prediction and residual); the residual study (the Cd refitted with the launch mass, then the
+thrust time, held at the mean). A chart of predicted against measured apogee with y = x.
+
+The layout is data, here: the inputs, the blocks, the table columns and the statistics are
+defined once and read by the builder below, by :func:`reference_values` and by the tests.
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ CHART_TITLE = "Predicted against measured apogee"
 CHART_AXES = ("Measured apogee, m", "Predicted apogee, m")
 RIGHT = Alignment(horizontal="right")
 CENTER = Alignment(horizontal="center")
+WRAP = Alignment(wrap_text=True, vertical="top")
 
 
 @dataclass(frozen=True)
@@ -71,17 +78,16 @@ class FlightColumn:
     header: str
     formula: str                  #: template: {key} of an input, {col} of this row
     number_format: str = "0.000"
-    measured: bool = False        #: given data (blue), not programmed
+    measured: bool = False        #: given data (blue, or a formula over it), not programmed
     source: str | None = None     #: Field Log value copied (blue): a fieldlog.COLUMNS key,
-    #: or "sequence" / "rocket_id"
+    #: or "sequence" / "rocket_id" / "used" / "note"
 
 
-HEADER_ROW = 15
-FIRST_COL = 1
 
 COLUMNS = (
     FlightColumn("launch", "Launch", "", "0", True, "sequence"),
     FlightColumn("rocket", "Rocket ID", "", "General", True, "rocket_id"),
+    FlightColumn("used", "Used in the statistics and fits (1/0)", "", "0", True, "used"),
     FlightColumn("mass", "Launch mass mo (kg)", "", "0.000", True, "launch_mass_kg"),
     FlightColumn("bt", "Thrust time tb (s)", "", "0.00", True, "thrust_time_s"),
     FlightColumn("apogee_meas", "Measured apogee (m)", "", "0", True, "apogee_m"),
@@ -105,54 +111,80 @@ COLUMNS = (
     FlightColumn("res_apogee", "Apogee residual (m)", "={apogee}-{apogee_meas}", "+0.00;-0.00"),
     FlightColumn("res_speed", "Max speed residual (m/s)", "={vb}-{speed_meas}", "+0.00;-0.00"),
     FlightColumn("res_time", "Time residual (s)",
-                 '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"n/a")',
-                 "+0.00;-0.00"),
-    FlightColumn("time_paired", "Predicted time, launches with a coast time (s)",
-                 '=IF(ISNUMBER({time_meas}),{time},"n/a")', "0.00"),
-    FlightColumn("sq_apogee", "Apogee residual^2", "={res_apogee}^2", "0.00"),
-    FlightColumn("xy_apogee", "Apogee deviations, predicted x measured",
-                 "=({apogee}-{stat:apogee_m:mean_predicted})*({apogee_meas}-"
-                 "{stat:apogee_m:mean_measured})", "0.00"),
-    FlightColumn("sq_speed", "Speed residual^2", "={res_speed}^2", "0.00"),
-    FlightColumn("xy_speed", "Speed deviations, predicted x measured",
-                 "=({vb}-{stat:max_speed_mps:mean_predicted})*({speed_meas}-"
-                 "{stat:max_speed_mps:mean_measured})", "0.00"),
-    FlightColumn("sq_time", "Time residual^2", '=IF(ISNUMBER({res_time}),{res_time}^2,"n/a")',
+                 '=IF(ISNUMBER({time_meas}),{time}-{time_meas},"n/a")', "+0.00;-0.00"),
+    FlightColumn("loo_cd", "Cd without this launch (one Gauss-Newton step)", "fit:loo:cd",
                  "0.0000"),
-    FlightColumn("xy_time", "Time deviations, predicted x measured",
-                 "=IF(ISNUMBER({res_time}),({time_paired}-{stat:apogee_time_s:mean_predicted})*"
-                 '({time_meas}-{stat:apogee_time_s:mean_measured}),"n/a")', "0.0000"),
+    FlightColumn("loo_cd_res", "Leave-one-out residual, Cd fit, linearised (m)",
+                 "fit:loo_res:cd", "+0.00;-0.00"),
+    FlightColumn("loo_imp", "Impulse without this launch (one step, N-s)", "fit:loo:impulse",
+                 "0.000"),
+    FlightColumn("loo_imp_res", "Leave-one-out residual, impulse fit, linearised (m)",
+                 "fit:loo_res:impulse", "+0.00;-0.00"),
+    FlightColumn("note", "Table 1's note", "", "General", True, "note"),
+    # an empty column before the hidden helpers: LibreOffice prints a hidden column's "###"
+    # at the edge of the print range when the helpers follow the last printed column
+    FlightColumn("gap", "", "", "General", True, "gap"),
+    # helpers of the fits: grouped and collapsed, last
+    # what the fits' closed form needs of each launch, whatever the Cd
+    FlightColumn("d", "Excess thrust D = F - m g (N)", "={thrust}-{m}*{g}", "0.0000"),
+    FlightColumn("beta", "tb/m SQRT(D): the closed form's TANH argument is beta SQRT(k)",
+                 "={bt}/{m}*SQRT({d})", "0.00000"),
+    FlightColumn("delta", "D/(mb g)", "={d}/({mb}*{g})", "0.00000"),
+    FlightColumn("mg", "m g (N)", "={m}*{g}", "0.0000"),
+    FlightColumn("gamma", "tb/m (s/kg)", "={bt}/{m}", "0.00000"),
+    FlightColumn("inv_bt", "1/tb (1/s)", "=1/{bt}", "0.00000"),
+    # each launch at the fits: residual r, and D = A(x + h) - A(x - h) = 2h A'
+    FlightColumn("r_cd", "Residual at the fitted Cd (m)", "fit:r:cd", "0.0000"),
+    FlightColumn("d_cd", "A(Cd + h) - A(Cd - h) (m)", "fit:d:cd", "0.000000"),
+    FlightColumn("r_imp", "Residual at the fitted impulse (m)", "fit:r:impulse", "0.0000"),
+    FlightColumn("d_imp", "A(I + h) - A(I - h) (m)", "fit:d:impulse", "0.000000"),
 )
+#: The first helper column: it and the columns after it are grouped and collapsed.
+FIRST_HELPER = "d"
+HELPER_COLUMNS = tuple(c.key for c in COLUMNS[[c.key for c in COLUMNS].index(FIRST_HELPER):])
 
-#: Columns that only feed the statistics, grouped and collapsed on the sheet.
-HELPER_COLUMNS = ("time_paired", "sq_apogee", "xy_apogee", "sq_speed", "xy_speed", "sq_time",
-                  "xy_time")
-#: quantity key of model.flights.QUANTITIES -> (label, predicted, measured, residual, sq, xy)
+#: quantity key of model.flights.QUANTITIES -> (label, predicted, measured, residual column):
+#: the statistics weigh each launch by {w}, 1 where it is used (and for the time measured)
 STAT_QUANTITIES = (
-    ("apogee_m", "Apogee (m)", "apogee", "apogee_meas", "res_apogee", "sq_apogee", "xy_apogee"),
-    ("max_speed_mps", "Max speed (m/s)", "vb", "speed_meas", "res_speed", "sq_speed", "xy_speed"),
-    ("apogee_time_s", "Time to apogee (s)", "time_paired", "time_meas", "res_time", "sq_time",
-     "xy_time"),
+    ("apogee_m", "Apogee (m)", "apogee", "apogee_meas", "res_apogee"),
+    ("max_speed_mps", "Max speed (m/s)", "vb", "speed_meas", "res_speed"),
+    ("apogee_time_s", "Time to apogee (s)", "time", "time_meas", "res_time"),
 )
 STATS_HEADER_ROW = 3
 STATS_FIRST_COL = 4   # D
-#: (Statistics attribute, header, formula template over {p} {m} {r} {sq} {xy} ranges, {n} cell)
+#: (Statistics attribute, header, formula template over the ranges {p} {m} {r}, the weights
+#: {w} and the cells {n} {mean} {pbar} {mbar}); SUMPRODUCT takes the "n/a" of a launch
+#: without a measured time as 0, and its weight is 0
 STATS = (
-    ("count", "n", "=COUNT({r})"),
-    ("mean_residual", "Mean residual", "=AVERAGE({r})"),
-    ("rms_residual", "RMS residual", "=SQRT(SUM({sq})/{n})"),
-    ("sd_residual", "SD of residuals", "=STDEV({r})"),
+    ("count", "n", "=SUMPRODUCT({w})"),
+    ("mean_residual", "Mean residual", "=SUMPRODUCT({w},{r})/{n}"),
+    ("rms_residual", "RMS residual", "=SQRT(SUMPRODUCT({w},{r},{r})/{n})"),
+    ("sd_residual", "SD of residuals", "=SQRT((SUMPRODUCT({w},{r},{r})-{n}*{mean}^2)/({n}-1))"),
     ("correlation", "Correlation r (pred, meas)",
-     "=SUM({xy})/(({n}-1)*STDEV({p})*STDEV({m}))"),
-    ("mean_measured", "Mean measured", "=AVERAGE({m})"),
-    ("mean_predicted", "Mean predicted", "=AVERAGE({p})"),
+     "=(SUMPRODUCT({w},{p},{m})-{n}*{pbar}*{mbar})/SQRT((SUMPRODUCT({w},{p},{p})-{n}*{pbar}^2)"
+     "*(SUMPRODUCT({w},{m},{m})-{n}*{mbar}^2))"),
+    ("mean_measured", "Mean measured", "=SUMPRODUCT({w},{m})/{n}"),
+    ("mean_predicted", "Mean predicted", "=SUMPRODUCT({w},{p})/{n}"),
 )
 LINE_ROWS = (9, 10)   #: the two points of the y = x line, in D:E
 CHART_AXIS_M = (60, 140)  #: both axes of the chart, m (Cd from about 0.7 to 3 stays inside)
 
+#: Rows of the block between the statistics and the table: the fits
+#: (:mod:`rocketsheet.sheets.flight_fits`), then the chart, each a page.
+FITS_ROW = 16
+FITS_LAST_ROW = 38
+CHART_ROW = FITS_LAST_ROW + 3     #: a row of margin above it, on the page of the chart
+CHART_ROWS = 25
+
+HEADER_ROW = CHART_ROW + CHART_ROWS + 1
+FIRST_COL = 1
+
+
+_LETTERS = {c.key: get_column_letter(FIRST_COL + j) for j, c in enumerate(COLUMNS)}
+
 
 def column_letter(key: str) -> str:
-    return get_column_letter(FIRST_COL + [c.key for c in COLUMNS].index(key))
+    return _LETTERS[key]
 
 
 def stat_ref(quantity: str, attr: str) -> str:
@@ -176,28 +208,38 @@ def launch_rows(launches) -> list[tuple[int, object]]:
     return out
 
 
+def _abs(ref: str) -> str:
+    import re
+    col, row = re.match(r"([A-Z]+)(\d+)", ref).groups()
+    return f"${col}${row}"
+
+
+_NAMED: dict[str, str] = {}     #: {key} of a template -> an absolute address (filled once)
+
+
 def _fill(template: str, row: int) -> str:
     import re
-    inputs = {c.key: f"${c.ref[0]}${c.ref[1:]}" for c in INPUTS}
+    if not _NAMED:
+        from .flight_fits import HELD
+        _NAMED.update({c.key: _abs(c.ref) for c in INPUTS}, **HELD)
 
     def sub(m):
         key = m.group(1)
         if key.startswith("stat:"):
-            ref = stat_ref(*key[5:].split(":"))
-            return f"${ref[0]}${ref[1:]}"
-        if key in inputs:
-            return inputs[key]
-        return f"{column_letter(key)}{row}"
+            return _abs(stat_ref(*key[5:].split(":")))
+        return _NAMED.get(key) or f"{column_letter(key)}{row}"
     return re.sub(r"\{([\w:]+)\}", sub, template)
 
 
-def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None):
+def build_flights(wb, p: Inputs, student: bool = False):
     """Add the Flights sheet; ``p`` gives the rocket's inputs (Figure 23's by default).
 
     Styles and print setup of :mod:`rocketsheet.sheets.style`: inputs and Table 1's data blue
-    on a pale blue boxed fill; the inputs and statistics on a page of their own, then the table
-    (its header row and launch column repeated), and the chart in a print range of its own."""
+    on a pale blue boxed fill. Three print ranges: the inputs and statistics (a page), then
+    the fits (a page); the table (its header row and Launch column on every page); the chart."""
     from ..fieldlog import read_field_log
+    from ..model.flights import field_flights
+    from .flight_fits import Fits, write_fits
     ws = wb.create_sheet(TITLE)
     ws["A1"] = "Flights: the model against the launches of Table 1"
     ws["A2"] = ("Inputs are blue on a pale blue boxed cell. Each row: Fehskens-Malewicki closed "
@@ -223,44 +265,69 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
             c.name, attr_text=f"'{TITLE}'!${c.ref[0]}${c.ref[1:]}")
     ws["A13"] = ("f = 0: mass mo while thrusting, the Numerical sheet's physics solved exactly "
                  "(rocketsheet flights); f = 0.5: the appendix's mo - mp/2 (--model fm).")
-    if note is None and not student:
-        from ..model.fits import fit_cd
-        from ..model.flights import FlightModel
-        fit = fit_cd(FlightModel(p))
-        note = (f"rocketsheet flights --fit cd (these inputs, f = 0): Cd = {fit.cd:.3f} "
-                f"+/- {fit.uncertainty:.3f} gives the least RMS residual, "
-                f"{fit.rms_residual_m:.2f} m. Type it into Cd above.")
-    if note:
-        ws["A14"] = note
+    ws["A14"] = ("Statistics and fits over the launches with 1 in the table's Used column "
+                 "(type 0 to leave one out); its last column gives Table 1's notes.")
     rows = launch_rows(read_field_log())
+    field = field_flights()
+    notes = dict(zip(field.sequences, field.notes))
     first, last = HEADER_ROW + 1, HEADER_ROW + len(rows)
+    fits = Fits(first, last)
     for j, col in enumerate(COLUMNS):
-        h = ws.cell(HEADER_ROW, FIRST_COL + j, col.header)
-        style.style_header(h)
+        if col.header:
+            style.style_header(ws.cell(HEADER_ROW, FIRST_COL + j, col.header))
+    helpers = set(HELPER_COLUMNS)
     for n, (_log_row, ln) in enumerate(rows):
         r = first + n
         for j, col in enumerate(COLUMNS):
             cell = ws.cell(r, FIRST_COL + j)
-            cell.alignment = CENTER if col.key in ("launch", "rocket") else RIGHT  # "n/a" too
-            if col.source:
+            shown = col.key not in helpers     # hidden helpers keep the default style
+            if shown:
+                cell.alignment = CENTER if col.key in ("launch", "rocket", "used") else RIGHT
+            if col.source == "gap":
+                continue
+            if col.source == "note":
+                cell.value = notes[ln.sequence] or None
+                cell.alignment = WRAP
+            elif col.source:
                 cell.value = (ln.sequence if col.source == "sequence" else ln.rocket_id
-                              if col.source == "rocket_id" else ln.values[col.source])
+                              if col.source == "rocket_id" else 1 if col.source == "used"
+                              else ln.values[col.source])
                 style.style_input(cell)
             elif student and not col.measured:
-                style.style_student(cell)
+                if shown:
+                    style.style_student(cell)
+            elif col.formula.startswith("fit:"):
+                cell.value = fits.column_formula(col.formula, r)
             else:
                 cell.value = _fill(col.formula, r)
-            cell.number_format = col.number_format
-    # statistics
+            if shown:
+                cell.number_format = col.number_format
+    _write_statistics(wb, ws, first, last, student)
+    write_fits(ws, fits, student)
+    ws.freeze_panes = ws.cell(first, 3)
+    _widths(ws)
+    helpers = [column_letter(k) for k in HELPER_COLUMNS]
+    ws.column_dimensions.group(helpers[0], helpers[-1], hidden=True, outline_level=1)
+    last_col = FIRST_COL + len(COLUMNS) - len(HELPER_COLUMNS) - 2   # the gap, the helpers
+    _print(ws, first, last, last_col)
+    return ws
+
+
+def _write_statistics(wb, ws, first: int, last: int, student: bool) -> None:
     ws.cell(STATS_HEADER_ROW, STATS_FIRST_COL, "STATISTICS").font = style.BOLD
     for s, (_attr, head, _f) in enumerate(STATS, start=1):
         style.style_header(ws.cell(STATS_HEADER_ROW, STATS_FIRST_COL + s, head))
-    for quantity, label, pk, mk, rk, sqk, xyk in STAT_QUANTITIES:
-        rng = {k: f"${column_letter(v)}${first}:${column_letter(v)}${last}"
-               for k, v in (("p", pk), ("m", mk), ("r", rk), ("sq", sqk), ("xy", xyk))}
+    def col(key):
+        return f"${column_letter(key)}${first}:${column_letter(key)}${last}"
+    for quantity, label, pk, mk, rk in STAT_QUANTITIES:
+        rng = {"p": col(pk), "m": col(mk), "r": col(rk)}
+        rng["w"] = f"({col('used')}=1)*" + (f"({col('coast_meas')}>0)"
+                                            if quantity == "apogee_time_s" else "1")
         ref = stat_ref(quantity, "count")
         ws.cell(int(ref[1:]), STATS_FIRST_COL, label).font = style.BOLD
-        rng["n"] = f"${ref[0]}${ref[1:]}"
+        rng.update(n=_abs(ref), mean=_abs(stat_ref(quantity, "mean_residual")),
+                   pbar=_abs(stat_ref(quantity, "mean_predicted")),
+                   mbar=_abs(stat_ref(quantity, "mean_measured")))
         for attr, _h, template in STATS:
             ref = stat_ref(quantity, attr)
             cell = ws[ref]
@@ -270,83 +337,90 @@ def build_flights(wb, p: Inputs, student: bool = False, note: str | None = None)
             else:
                 cell.value = template.format(**rng)
             name = stat_name(quantity, attr)
-            wb.defined_names[name] = DefinedName(name, attr_text=f"'{TITLE}'!${ref[0]}${ref[1:]}")
+            wb.defined_names[name] = DefinedName(name, attr_text=f"'{TITLE}'!{_abs(ref)}")
     meas = f"${column_letter('apogee_meas')}${first}:${column_letter('apogee_meas')}${last}"
     pred = f"${column_letter('apogee')}${first}:${column_letter('apogee')}${last}"
     ws.cell(LINE_ROWS[0] - 1, STATS_FIRST_COL, "Line y = x (chart), m").font = style.BOLD
     for r, func, pad in ((LINE_ROWS[0], "MIN", "-2"), (LINE_ROWS[1], "MAX", "+2")):
         for col in (STATS_FIRST_COL, STATS_FIRST_COL + 1):
             ws.cell(r, col, f"={func}({meas},{pred}){pad}").number_format = "0.0"
-    ws.freeze_panes = ws.cell(first, 3)
-    _widths(ws)
-    # the helper columns of the statistics: grouped, collapsed (they still compute)
-    helpers = [column_letter(k) for k in HELPER_COLUMNS]
-    ws.column_dimensions.group(helpers[0], helpers[-1], hidden=True, outline_level=1)
-    last_col = FIRST_COL + len(COLUMNS) - len(HELPER_COLUMNS) - 1   # helpers: last, hidden
-    assert column_letter(HELPER_COLUMNS[0]) == get_column_letter(last_col + 1)
-    area = f"A1:{get_column_letter(last_col)}{last}"
-    scale = style.print_setup(ws, last_col, print_area=area,
-                              title_rows=f"{HEADER_ROW}:{HEADER_ROW}")
+
+
+#: The first print range's last column: the inputs, statistics and fits fit one page width.
+BLOCK_LAST_COL = STATS_FIRST_COL + len(STATS)
+
+
+def _print(ws, first: int, last: int, last_col: int) -> None:
+    """Two print ranges. The inputs and statistics, the fits, and the chart: a page each, one
+    page wide. The table: its Launch column and header row on every page (the ranges are
+    separate so that no page of the first repeats the Launch column)."""
     from openpyxl.worksheet.pagebreak import Break
-    ws.row_breaks.append(Break(id=HEADER_ROW - 1))   # inputs and statistics: a page
-    page_cols = 1                                    # the columns of the first page
-    while page_cols < last_col and style.width_pt(ws, 1, page_cols + 1) * scale / 100 <= \
-            style.PAGE_WIDTH_PT:
-        page_cols += 1
-    notes = [(ref, ws[ref].value) for ref in ("A1", "A2", "A13", "A14") if ws[ref].value]
-    style.fit_notes(ws, notes, page_cols)   # notes wrap over the first page's columns
+    block = f"A1:{get_column_letter(BLOCK_LAST_COL)}{HEADER_ROW - 2}"
+    table = f"A{HEADER_ROW}:{get_column_letter(last_col)}{last}"
+    style.print_setup(ws, BLOCK_LAST_COL, print_area=block,
+                      title_rows=f"{HEADER_ROW}:{HEADER_ROW}", title_cols="A:A")
+    for row in (FITS_ROW, CHART_ROW - 1):
+        ws.row_breaks.append(Break(id=row - 1))
+    from .flight_fits import NOTE_ROWS, TITLE_ROWS
+    notes = [(f"A{r}", ws[f"A{r}"].value) for r in (1, 2, 13, 14, *NOTE_ROWS)]
+    style.fit_notes(ws, notes, BLOCK_LAST_COL)
+    for r in TITLE_ROWS:
+        style.fit_notes(ws, [(f"A{r}", ws[f"A{r}"].value)], BLOCK_LAST_COL)
+        ws[f"A{r}"].font = style.BOLD
     ws["A1"].font = style.TITLE
-    if not student:
-        chart_col = FIRST_COL + len(COLUMNS) + 1
-        _chart(ws, first, last, f"{get_column_letter(chart_col)}{HEADER_ROW}")
-        for i in range(chart_col, chart_col + 10):
-            ws.column_dimensions[get_column_letter(i)].width = 10
-        ws.print_area = [area, f"{get_column_letter(chart_col)}{HEADER_ROW}:"
-                               f"{get_column_letter(chart_col + 9)}{HEADER_ROW + 30}"]
-    return ws
+    _chart(ws, first, last, f"A{CHART_ROW}")
+    ws.print_area = [block, table]
 
 
 #: width of column A (input labels, launch numbers), Excel units
 LABEL_WIDTH = 22.0
+#: widths of the table's note column and of the fit blocks' header cells, Excel units
+NOTE_WIDTH = 30.0
 
 
 def _wrap_labels(ws) -> None:
-    for c in INPUTS:
-        cell = ws[f"A{c.ref[1:]}"]
-        if style.text_width(c.label) > LABEL_WIDTH - 1:
+    from .flight_fits import FIT_LABELS, FIT_ROWS
+    labels = [(f"A{c.ref[1:]}", c.label) for c in INPUTS] + \
+        [(f"A{r}", FIT_LABELS[k]) for k, r in FIT_ROWS.items()]
+    for ref, text in labels:
+        cell = ws[ref]
+        if style.text_width(text) > LABEL_WIDTH - 1:
             cell.alignment = Alignment(wrap_text=True, vertical="top")
-            lines = -(-style.text_width(c.label) // (LABEL_WIDTH - 1))
+            lines = -(-style.text_width(text) // (LABEL_WIDTH - 1))
             ws.row_dimensions[cell.row].height = lines * style.LINE_PT
 
 
 def _widths(ws) -> None:
-    """Columns wide enough for their labels and numbers; headers wrap (at most 5 lines)."""
+    """Columns wide enough for their labels and numbers; headers wrap (at most 5 lines in
+    the table, 4 in the blocks above)."""
     widths = {j: 6.0 for j in range(1, FIRST_COL + len(COLUMNS))}
     widths[1] = LABEL_WIDTH            # longer input labels wrap (the statistics fit page 1)
     widths[2] = max(len(c.number_format) + 3.5 for c in INPUTS)   # e.g. 0.0012345 and room
-    for row in ws.iter_rows(min_row=STATS_HEADER_ROW, max_row=HEADER_ROW):
+    from .flight_fits import HEADER_ROWS
+    heads = {STATS_HEADER_ROW: 3, **{r: 4 for r in HEADER_ROWS}, HEADER_ROW: 5}
+    for row in ws.iter_rows(min_row=STATS_HEADER_ROW, max_row=HEADER_ROW,
+                            max_col=FIRST_COL + len(COLUMNS) - 1):
         for c in row:
-            if not isinstance(c.value, str) or c.value.startswith("=") or \
-                    c.coordinate in ("A13", "A14"):
+            if not isinstance(c.value, str) or c.value.startswith("=") or c.column == 1:
                 continue
-            if c.row in (HEADER_ROW, STATS_HEADER_ROW):
+            if c.row in heads:
                 words = max(style.text_width(w) for w in c.value.split()) + 1.5
-                w = max(words, style.text_width(c.value) / (5 if c.row == HEADER_ROW else 3)
-                        + 1.5)
-            elif c.column == 1:
-                continue
-            else:
+                w = max(words, style.text_width(c.value) / heads[c.row] + 1.5)
+            elif c.row <= LINE_ROWS[1] + 1:
                 w = style.text_width(c.value) + 1.5
+            else:
+                continue
             widths[c.column] = max(widths[c.column], w)
     for j, col in enumerate(COLUMNS, start=FIRST_COL):
         decimals = len(col.number_format.split(".")[1].split(";")[0]) \
             if "." in col.number_format else 0
         widths[j] = max(widths[j], 6 + decimals + 1.5)
+    widths[FIRST_COL + [c.key for c in COLUMNS].index("note")] = NOTE_WIDTH
     for j, w in widths.items():
         ws.column_dimensions[get_column_letter(j)].width = round(min(w, 44), 1)
-    ws.row_dimensions[HEADER_ROW].height = 5 * style.LINE_PT + 4
+    for row, lines in heads.items():
+        ws.row_dimensions[row].height = lines * style.LINE_PT + 4
     _wrap_labels(ws)
-    ws.row_dimensions[STATS_HEADER_ROW].height = 3 * style.LINE_PT + 4
 
 
 def _chart(ws, first: int, last: int, anchor: str):
@@ -373,14 +447,15 @@ def _chart(ws, first: int, last: int, anchor: str):
 
 def reference_values(p: Inputs, cd: float | None = None) -> dict[str, float]:
     """What the Flights sheet must show, by cell address, from ``rocketsheet flights``'s own
-    computation (model ``numerical``, the sheet's default f = 0)."""
-    from ..fieldlog import read_field_log
-    from ..model.flights import FlightModel, compare
-    cmp = compare(FlightModel(p), p.drag_coefficient if cd is None else cd)
-    rows = launch_rows(read_field_log())
+    computation (model ``numerical``, the sheet's default f = 0, every launch used): the
+    predictions, residuals and statistics, to rounding."""
+    from ..model.flights import FlightModel, compare, field_flights
+    field = field_flights()
+    cmp = compare(FlightModel(p), p.drag_coefficient if cd is None else cd, field)
     out: dict[str, float] = {}
-    for n, _ in enumerate(rows):
-        r = HEADER_ROW + 1 + n
+    first = HEADER_ROW + 1
+    for n in range(len(field.launches)):
+        r = first + n
         for key, quantity in (("apogee", "apogee_m"), ("vb", "max_speed_mps"),
                               ("time", "apogee_time_s")):
             out[f"{column_letter(key)}{r}"] = float(cmp.predicted[quantity][n])
