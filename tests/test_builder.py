@@ -158,13 +158,26 @@ def test_dot_plot_draws_no_line_without_a_value(key_path, student_path):
 
 
 def test_comparison_links_every_method(key_path, key_values):
+    """Table 2 (REFERENCE.md): each method linked from its sheet, beside the paper's values
+    (blue) at both burn times, and computed live at 2.16 s."""
+    from rocketsheet.sheets import comparison as cs
     ws = load_workbook(key_path)["Comparison"]
-    assert ws["B6"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"
-    assert [ws[f"G{r}"].value for r in range(5, 9)] == [96, 106, 118, None]   # numbers
-    assert [ws[f"H{r}"].value for r in range(5, 9)] == [105, 110, 122, 100]
-    assert round(_v(key_values, "Comparison", "B5"), 2) == 105.05
-    assert round(_v(key_values, "Comparison", "C5"), 2) == 97.67
-    assert round(_v(key_values, "Comparison", "E6"), 2) == round(114.283 - 97.667, 2)
+    n = cs.row_of("numerical")
+    assert ws[f"B{n}"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"
+    rows = [cs.row_of(k) for k in ("simplified", "numerical", "fehskens_malewicki",
+                                   "web_numerical")]
+    assert [ws[f"C{r}"].value for r in rows] == [105, 110, 122, 100]     # Table 2, 1.65 s
+    assert [ws[f"F{r}"].value for r in rows] == [96, 106, 118, "N/A"]    # Table 2, 2.16 s
+    assert all(ws[f"C{r}"].font.color.rgb.endswith("0000FF") for r in rows)
+    assert ws["B4"].value == 2.16 and ws["B5"].value == 0.246
+    s, f = cs.row_of("simplified"), cs.row_of("fehskens_malewicki")
+    assert round(_v(key_values, "Comparison", f"B{s}"), 2) == 105.05
+    assert round(_v(key_values, "Comparison", f"E{s}"), 2) == 95.77       # method 1, 2.16 s
+    assert round(_v(key_values, "Comparison", f"E{n}"), 3) == 108.998     # method 2, 2.16 s
+    assert round(_v(key_values, "Comparison", f"E{f}"), 2) == 116.75      # method 3, 2.16 s
+    assert round(_v(key_values, "Comparison", f"H{n}"), 2) == round(114.283 - 97.667, 2)
+    assert round(_v(key_values, "Comparison", f"B{cs.row_of('web_table2')}"), 2) == 123.98
+    assert round(_v(key_values, "Comparison", cs.impulse_ref("impulse")), 3) == 17.357
 
 
 def test_names_validation_and_properties(key_path):
@@ -343,7 +356,7 @@ def test_long_build_reports_progress(tmp_path, monkeypatch):
     seen = []
     wb = build_workbook(paper_scenario(), progress=seen.append)
     write_workbook(wb, tmp_path / "k.xlsx")
-    assert "writing sheet 1 of 7" in seen and "computing the cached values" in seen
+    assert "writing sheet 1 of 8" in seen and "computing the cached values" in seen
     assert any(m.startswith("Numerical: row ") for m in seen)
     assert seen[-1] == "saving k.xlsx"
     seen.clear()

@@ -122,6 +122,18 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     if bt == 1.65:
         expected = {0.05: 114.283, 0.01: 114.244}[dt]
         assert round(lo["Numerical"]["I9"], 3) == expected
+    # Table 2 at both burn times, method 4 on Table 2's mass, the physical reference (the
+    # Runs sheet): LibreOffice's values are the solver's
+    from rocketsheet.model.motors import load_motor
+    from rocketsheet.sheets import comparison as cs
+    from rocketsheet.sheets import runs as rs
+    d12 = load_motor("Estes_D12")
+    for title, want in (("Comparison", cs.reference_values(scenario, d12)),
+                        ("Runs", rs.reference_values(scenario, d12, cs.TABLE2_MASS_KG,
+                                                     cs.OTHER_BURN_TIME_S))):
+        assert len(want) > 10
+        for ref, value in want.items():
+            assert _close(lo[title][ref], value), (title, ref, lo[title][ref], value)
 
 
 def assert_engine_is_libreoffices(wb, ev, lo) -> None:

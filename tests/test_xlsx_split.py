@@ -47,7 +47,7 @@ def _same_both_ways(path, monkeypatch):
 
 def test_key_read_in_two_processes_is_the_key_read_in_order(paper_key_file, monkeypatch):
     reading = _same_both_ways(paper_key_file, monkeypatch)
-    assert len(reading) == 7 + 4
+    assert len(reading) == 8 + 4          # eight sheets, then the names, macros, links
 
 
 def test_the_child_parses_its_half(paper_key_file, monkeypatch):

@@ -32,8 +32,9 @@ from .values import workbook_values
 
 #: Rows of margin the time-step tables run past the first negative speed, in seconds.
 TABLE_MARGIN_S = 1.0
-#: Cells outside the tables, at most (labels, notes, Table 1, Table 2), for the size check.
-FIXED_CELLS = 2_000
+#: Cells outside the time-step tables, at most (labels, notes, Table 1, Table 2, the Flights
+#: sheet, the physical reference of the Runs sheet), for the size check.
+FIXED_CELLS = 6_000
 #: A build with more table cells than this reports its progress.
 PROGRESS_MIN_CELLS = 100_000
 
@@ -103,15 +104,20 @@ def plan_tables(scenario: Scenario, columns: dict[str, int] | None = None) -> di
     """Rows of each time-step table; refuses a workbook `validate` would refuse (over
     MAX_CELLS cells), before any row is written. ``columns`` overrides a table's column count
     (the thrust-curve Numerical table is wider)."""
+    from .runs import ROWS_FACTOR, TIME_STEP_RUNS
     tables = [s for s in layout.SHEETS if s.table]
     width = {s.title: (columns or {}).get(s.title, len(s.table.columns)) for s in tables}
     estimate = {s.title: _estimated_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(estimate[s.title] * width[s.title] for s in tables)
+    # the Runs sheet's time-step tables: each about as long as the longest method table
+    runs_width = sum(len(r.columns) for r in TIME_STEP_RUNS) * ROWS_FACTOR
+    cells = FIXED_CELLS + sum(estimate[s.title] * width[s.title] for s in tables) + \
+        runs_width * max(estimate.values())
     p = scenario.numerical
     if cells > 1.1 * MAX_CELLS:
         raise _too_large(p, sum(estimate.values()), cells)
     rows = {s.title: table_rows(s, _inputs_of(scenario, s)) for s in tables}
-    cells = FIXED_CELLS + sum(rows[s.title] * width[s.title] for s in tables)
+    cells = FIXED_CELLS + sum(rows[s.title] * width[s.title] for s in tables) + \
+        runs_width * max(rows.values())
     if cells > MAX_CELLS:
         raise _too_large(p, sum(rows.values()), cells)
     return rows
@@ -148,6 +154,17 @@ def build_flights_sheet(wb, ctx: BuildContext):
     return build_flights(wb, ctx.flights_inputs or ctx.scenario.numerical, ctx.student)
 
 
+def build_runs_sheet(wb, ctx: BuildContext):
+    """The flights Table 2 needs that no method sheet flies (:mod:`rocketsheet.sheets.runs`):
+    the physical reference flies the build's motor, else the shipped Estes D12."""
+    from ..model.motors import load_motor
+    from .comparison import OTHER_BURN_TIME_S, TABLE2_MASS_KG
+    from .runs import build_runs
+    motor = ctx.motor if ctx.motor is not None else load_motor("Estes_D12")
+    return build_runs(wb, ctx.scenario, motor, ctx.student, TABLE2_MASS_KG, OTHER_BURN_TIME_S,
+                      ctx.rows)
+
+
 #: The sheets, in workbook order. Append (or insert) a builder to add a sheet.
 SHEET_BUILDERS: list[Callable] = [
     _method(layout.SIMPLIFIED),
@@ -155,7 +172,8 @@ SHEET_BUILDERS: list[Callable] = [
     lambda wb, ctx: build_field_log(wb, ctx.student),
     _method(layout.FEHSKENS_MALEWICKI),
     _method(layout.WEB_NUMERICAL),
-    lambda wb, ctx: build_comparison(wb, ctx.scenario),
+    lambda wb, ctx: build_comparison(wb, ctx.scenario, ctx.student, ctx.rows),
+    build_runs_sheet,
     build_flights_sheet,
 ]
 
