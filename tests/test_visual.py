@@ -81,7 +81,9 @@ def test_key_pages_show_the_paper(printed):
                   "Apogee by method, and the field mean ± SD",
                   "Measured apogees (Table 1) and the",
                   "Flights: the model against the launches of Table 1", "MODEL INPUTS",
-                  "Predicted against measured apogee"):
+                  "Predicted against measured apogee", "123.98", "17.357", "121.36",
+                  "Runs for Table 2", "Physical reference", "not the rocket's",
+                  "RESIDUAL STUDY", "worsens the fit"):
         assert words in text, words
 
 
@@ -165,6 +167,40 @@ def test_no_text_cut_at_a_cell_edge(printed, which):
     assert cut == []
 
 
+#: A data row of a table (a line of numbers only, two or more with decimals) must start with
+#: the table's key column: the step and the time, a launch number, or a time (the reference's,
+#: its curve's).
+NUMBER = re.compile(r"^([+-]?\d+(\.\d+)?%?|n/a|N/A)$")
+KEY_COLUMNS = {
+    # a time-step row, or a row of the curve table (time, thrust, impulse)
+    "Numerical": re.compile(r"^\s*(\d+\s+\d+\.\d\d\s"
+                            r"|\d+\.\d{3}\s+\d+\.\d{3}\s+\d+\.\d{4}\s*$)"),
+    "Web Numerical": re.compile(r"^\s*\d+\s+\d+\.\d\d\s"),
+    "Runs": re.compile(r"^\s*(\d+\s+\d+\.\d\d\s|\d+\.\d{3,4}\s)"),
+    "Flights": re.compile(r"^\s*\d+\s"),            # the launch (or a fit's step)
+    "Field Log": re.compile(r"^\s*\d+\s"),
+}
+#: a page holds at least this many words besides its footer (no fragment of a note alone)
+MIN_WORDS = 20
+
+
+@pytest.mark.parametrize("which", ["key", "template", "key-motor"])
+def test_every_page_of_a_table_carries_its_key_column(printed, which):
+    """Each printed page of a table shows its key column beside its numbers (a table split
+    over pages repeats it), and no page holds a stray fragment."""
+    for i, page in enumerate(page_texts(printed[which][1]), start=1):
+        sheet = sheet_of(page)
+        body = page.rstrip().rsplit("\n", 1)[0]
+        assert len(body.split()) >= MIN_WORDS, (which, i, sheet, body[:200])
+        key = KEY_COLUMNS.get(sheet)
+        for line in body.splitlines():
+            tokens = line.split()
+            if key is None or not all(NUMBER.match(t) for t in tokens) or \
+                    sum("." in t for t in tokens) < 2:
+                continue      # a label's row, a note, or a chart's axis (whole numbers)
+            assert key.match(line), (which, i, sheet, line)
+
+
 def test_one_font_family(printed):
     """Cells, charts and footers all in Liberation Sans (Arial's metrics)."""
     out = subprocess.run(["pdffonts", str(printed["key"][1])], capture_output=True, text=True,
@@ -178,8 +214,9 @@ def test_rendered_pictures(printed, tmp_path):
     pictures = render(printed["key"][0], tmp_path / "png", pdf=printed["key"][1])
     assert [p.name for p in pictures] == ["simplified.png", "numerical.png", "field-log.png",
                                           "fehskens-malewicki.png", "web-numerical.png",
-                                          "comparison.png", "flights.png",
+                                          "comparison.png", "runs.png", "flights.png",
                                           "numerical-charts.png", "field-log-charts.png",
-                                          "web-numerical-charts.png", "flights-charts.png"]
+                                          "web-numerical-charts.png", "comparison-charts.png",
+                                          "flights-charts.png", "flights-fits.png"]
     assert all(p.stat().st_size > 5000 for p in pictures)
     assert len(layout.SHEETS) == 4

@@ -6,7 +6,8 @@
 Without arguments it builds the answer key and writes tests/visual/<sheet>.png, the pictures
 in the README. LibreOffice prints the whole workbook once, as a user would; each page's footer
 names its sheet ("Numerical, page 3 of 22"), and the first page of each sheet becomes its
-picture, and a sheet's first page of charts another (<sheet>-charts.png).
+picture, a sheet's first page of charts another (<sheet>-charts.png), and the Flights sheet's
+page of fits a third (flights-fits.png).
 """
 
 from __future__ import annotations
@@ -21,7 +22,9 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 #: Words on a page of charts (its titles): such a page of a sheet gets a picture of its own.
 CHART_MARKERS = ("vs. time (Figure", "Measured apogees (Table 1)",
-                 "Predicted against measured apogee")
+                 "Predicted against measured apogee", "Apogee by method, and the field mean")
+#: Other pages worth a picture of their own: marker -> the picture's suffix.
+PAGE_MARKERS = {"WHAT THE FLIGHTS SAY": "fits"}
 
 
 def page_texts(pdf: Path) -> list[str]:
@@ -49,15 +52,20 @@ def render(workbook: Path, outdir: Path, dpi: int = 80, pdf: Path | None = None)
     pictures = []
     with tempfile.TemporaryDirectory() as tmp:
         pdf = pdf or convert(workbook, tmp, "pdf")
-        first, charts = {}, {}
+        first, charts, extra = {}, {}, {}
         for i, text in enumerate(page_texts(pdf), start=1):
             sheet = sheet_of(text)
             first.setdefault(sheet, i)
             if any(marker in text for marker in CHART_MARKERS) and i != first[sheet]:
                 charts.setdefault(sheet, i)
+            for marker, suffix in PAGE_MARKERS.items():
+                if marker in text:
+                    extra.setdefault((sheet, suffix), i)
         pages = [(title.lower().replace(" ", "-"), first[title]) for title in titles]
         pages += [(title.lower().replace(" ", "-") + "-charts", charts[title])
                   for title in titles if title in charts]
+        pages += [(f"{sheet.lower().replace(' ', '-')}-{suffix}", page)
+                  for (sheet, suffix), page in extra.items()]
         for name, page in pages:
             stem = outdir / name
             subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-f", str(page), "-l",
