@@ -168,6 +168,14 @@ def test_residual_study(fitted):
     assert study["thrust_time_s"]["measured_slope"] > 0 > study["thrust_time_s"]["model_slope"]
 
 
+def test_fit_impulse_flies_the_table_at_the_fitted_impulse(fitted):
+    d = _flights("--fit", "impulse")
+    assert d["drag_coefficient"] == 0.95
+    assert d["impulse_ns"] == fitted["impulse_fit"]["impulse_ns"]
+    assert d["statistics"]["apogee_m"]["rms_residual"] == \
+        pytest.approx(fitted["impulse_fit"]["rms_residual_m"], abs=1e-12)
+
+
 def test_text_says_what_the_fit_means():
     out = CliRunner().invoke(cli, ["flights", "--fit", "cd"]).output
     for words in ("leave-one-out", "effective drag coefficient", "Alternative reading: impulse",
