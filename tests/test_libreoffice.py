@@ -28,6 +28,14 @@ def _close(a, b, rel=1e-9):
     return a == b
 
 
+def _zero_at_fit(title, ref, a, b) -> bool:
+    """A Flights cell that is zero at the fit up to rounding (flight_fits.ZERO_AT_FIT): equal
+    within an absolute tolerance, both near zero."""
+    from rocketsheet.sheets import flight_fits as ff
+    return title == "Flights" and ref in ff.ZERO_AT_FIT and \
+        abs(a) < ff.ZERO_AT_FIT_TOLERANCE and abs(b) < ff.ZERO_AT_FIT_TOLERANCE
+
+
 def _coord(ref):
     from openpyxl.utils.cell import coordinate_from_string, column_index_from_string
     c, r = coordinate_from_string(ref)
@@ -147,7 +155,8 @@ def assert_engine_is_libreoffices(wb, ev, lo) -> None:
             assert not (isinstance(lov, str) and lov.startswith("#")), (title, ref, lov)
             ours = ev.get(title, r, c)
             assert not isinstance(ours, XlErr), (title, ref, ours)
-            assert _close(lov, ours), (ev.engine, title, ref, lov, ours)
+            assert _close(lov, ours) or _zero_at_fit(title, ref, lov, ours), \
+                (ev.engine, title, ref, lov, ours)
             checked += 1
     assert checked == wb.formula_count > 500
 
@@ -186,7 +195,8 @@ def assert_cache_is_libreoffices(path, lo) -> int:
                 if isinstance(ours, float) or isinstance(theirs, float):
                     assert isinstance(ours, (int, float)) and isinstance(theirs, (int, float)), \
                         (ws.title, c.coordinate, ours, theirs)
-                    assert abs(ours - theirs) <= 1e-12 * max(1.0, abs(theirs)), \
+                    assert abs(ours - theirs) <= 1e-12 * max(1.0, abs(theirs)) or \
+                        _zero_at_fit(ws.title, c.coordinate, ours, theirs), \
                         (ws.title, c.coordinate, ours, theirs)
                 else:
                     assert ours == theirs, (ws.title, c.coordinate, ours, theirs)

@@ -38,7 +38,7 @@ IMPULSE_SCAN = (0.5, 2.0, 0.01)
 #: Step of the central differences for an uncertainty, in the fitted parameter's units.
 DERIVATIVE_STEP = 1e-5
 #: Relative step of the central differences of the model's sensitivity to an input.
-INPUT_STEP = 1e-6
+INPUT_STEP = 1e-4
 #: Step of the central differences of the linearised leave-one-out (Cd; impulse, N*s): the
 #: Flights sheet's.
 LINEARISED_STEP = {"cd": 1e-4, "impulse": 1e-3}

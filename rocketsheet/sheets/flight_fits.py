@@ -64,7 +64,7 @@ STEPS = {"cd": 5, "impulse": 4, "launch_mass_kg": 2, "thrust_time_s": 2}
 FIT_STEPS = max(STEPS.values())
 #: central-difference steps of A' (Cd, N*s: the model's LINEARISED_STEP) and of the model's
 #: slope (relative)
-STEP_CD, STEP_IMPULSE, STEP_INPUT = "1E-4", "1E-3", "1E-6"
+STEP_CD, STEP_IMPULSE, STEP_INPUT = "1E-4", "1E-3", "1E-4"
 assert ITER_HEADER_ROW + 1 + FIT_STEPS <= fl.FITS_LAST_ROW
 
 #: At the fits, beside their steps: for the Cd fit SQRT(k) and k at Cd, Cd + h and Cd - h (the
@@ -81,6 +81,13 @@ AT_FIT_COL = 7
 def at_fit_ref(row: str, key: str) -> str:
     col = AT_FIT_COL + [k for k, _ in AT_FIT_COLUMNS].index(key)
     return f"${get_column_letter(col)}${AT_FIT_ROWS[row]}"
+
+
+#: Cells that are zero at a converged fit up to rounding (its gradient SUM(w r D), 26 terms of
+#: some hundreds each): two engines agree on them to about 1e-12 absolute, not relatively
+ZERO_AT_FIT = tuple(at_fit_ref(row, "s_rd").replace("$", "") for row in ("cd", "impulse"))
+#: the absolute difference allowed on them between engines (m^2 per unit of the fitted value)
+ZERO_AT_FIT_TOLERANCE = 1e-9
 
 
 #: the rows of this block that hold a title (bold), a note (wrapped) or a table header
