@@ -25,7 +25,7 @@ from typing import Any
 
 import click
 
-from .errors import PresetError, RocketsheetError
+from .errors import PresetError, RocketsheetError, UnknownLaunch
 from .model.params import THRUST_CUTOFFS, Inputs, cli_message
 
 EXIT_OK, EXIT_FAILED, EXIT_UNUSABLE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -123,26 +123,32 @@ def cli() -> None:
               help="Burn time Bt [s]; repeat for several columns (e.g. 2.16 and 1.65).")
 @click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
               help="Also fly a RASP thrust curve (a .eng file or a preset such as "
-                   "Estes_D12) beside the constant thrust.")
+                   "Estes_D12) beside the constant thrust; it is also the physical "
+                   "reference [default reference: Estes_D12].")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
-    """Print a Table 2 style comparison of every method's apogee."""
+    """Print Table 2: each method's apogee beside the paper's.
+
+    Also each method's mass model, and the physical reference: a thrust curve (the
+    shipped Estes D12, or --motor) with its propellant burned as the impulse is delivered."""
     from .model import report
     from .model.compare import solve_all
     overrides = _split_overrides(kwargs)
     for bt in burn_times:
         if not bt > 0:
             raise _fail(f"--burn-time must be > 0 s, not {bt:g}")
+    motor = None
+    if motor_spec:  # the thrust curve beside the constant thrust, in each column
+        from .model.motors import load_motor
+        motor = load_motor(motor_spec)
     columns = []
     for bt in burn_times or (None,):
         extra = dict(overrides, burn_time_s=bt) if bt is not None else overrides
         scenario = _scenario(preset, config, extra)
-        columns.append((bt, solve_all(scenario)))
-    motor, per_column = None, None
-    if motor_spec:  # the thrust curve beside the constant thrust, in each column
+        columns.append((bt, solve_all(scenario, motor)))
+    per_column = None
+    if motor is not None:
         from .model.curve import compare_motor
-        from .model.motors import load_motor
-        motor = load_motor(motor_spec)
         per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
     from .model import report_flights
     if as_json:
@@ -502,17 +508,40 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
                    or as_csv)
 
 
+class LaunchList(click.ParamType):
+    """Launch numbers of Table 1, comma-separated: ``7,12,15``."""
+
+    name = "LAUNCH,..."
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, tuple):
+            return value
+        try:
+            out = tuple(int(x) for x in str(value).split(",") if x.strip())
+        except ValueError:
+            self.fail(f"{value!r}: give launch numbers separated by commas, e.g. 7,12,15",
+                      param, ctx)
+        if not out:
+            self.fail("give at least one launch number", param, ctx)
+        return out
+
+
 @cli.command()
 @click.option("--cd", type=click.FloatRange(0, min_open=True), default=None,
               help="Drag coefficient Cd [default: the rocket's, 0.95].")
-@click.option("--fit", type=click.Choice(["cd"]), default=None,
-              help="Fit Cd to minimise the RMS apogee residual, and report it there.")
+@click.option("--fit", type=click.Choice(["cd", "impulse"]), default=None,
+              help="Fit Cd (the impulse kept) and the impulse (--cd kept), each with its "
+                   "leave-one-out error and the residual study; the table at the one named.")
 @click.option("--model", "model_name", type=click.Choice(["numerical", "fm"]),
               default="numerical", show_default=True,
               help="numerical: the numerical method's physics, exact (mass mo while burning); "
                    "fm: the appendix's Fehskens-Malewicki equations (mo - mp/2).")
 @click.option("--motor", "motor_spec", default=None, metavar="FILE.eng|PRESET",
               help="Fly a RASP thrust curve, stretched to each launch's thrust time.")
+@click.option("--exclude", "exclude", type=LaunchList(), default=(),
+              help="Leave these launches out of the statistics and fits, e.g. 22.")
+@click.option("--exclude-flagged", is_flag=True,
+              help="Leave out the launches Table 1 marks with a letter (7 C, 12 P, 15 S).")
 @click.option("--monte-carlo", "samples", type=click.IntRange(1, 10_000_000), default=None,
               metavar="N", help="Draw N sets of inputs and report the apogee distribution.")
 @click.option("--seed", type=int, default=1, show_default=True,
@@ -520,10 +549,12 @@ def calc(path, as_json, as_csv, sheet, output, force, engine):
 @click.option("--cd-range", nargs=2, type=click.FloatRange(0, min_open=True), default=None,
               metavar="LO HI", help="Monte Carlo Cd range [default: 0.77 0.95].")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
+def flights(cd, fit, model_name, motor_spec, exclude, exclude_flagged, samples, seed,
+            cd_range, as_json):
     """The model against the flights of Table 1, with residuals.
 
     Predicted beside measured for each launch, the residuals and their statistics."""
+    from .model import fits
     from .model import flights as fl
     from .model import report_flights
     from .model.presets import load_preset
@@ -534,12 +565,15 @@ def flights(cd, fit, model_name, motor_spec, samples, seed, cd_range, as_json):
         from .model.motors import load_motor
         motor = load_motor(motor_spec)
     model = fl.FlightModel(load_preset("figure23"), model_name, motor)
-    cmp, result, mc = fl.run(model, cd, fit == "cd", samples, seed,
-                             tuple(cd_range) if cd_range else fl.CD_RANGE)
+    try:
+        result = fits.run(model, cd, fit, samples, seed,
+                          tuple(cd_range) if cd_range else fl.CD_RANGE, exclude, exclude_flagged)
+    except UnknownLaunch as e:
+        raise _fail(f"--exclude: {e}") from None
     if as_json:
-        click.echo(json.dumps(report_flights.flights_json(cmp, result, mc), indent=2))
+        click.echo(json.dumps(report_flights.flights_json(result), indent=2))
     else:
-        click.echo(report_flights.flights_text(cmp, result, mc))
+        click.echo(report_flights.flights_text(result))
 
 
 @cli.command()

@@ -57,6 +57,10 @@ class MotorFileError(RocketsheetError):
     """A thrust-curve file or motor preset that cannot be used."""
 
 
+class UnknownLaunch(RocketsheetError):
+    """A launch to leave out that Table 1 does not have, or that the model never uses."""
+
+
 # ------------------------------------------------------------------------------------------
 # Formulas and their evaluation
 
