@@ -138,14 +138,46 @@ def test_field_log_statistics(key_path, key_values):
     assert row7[5] == 82 and row7[6] == "C"
 
 
+def test_dot_plot_draws_no_line_without_a_value(key_path, student_path):
+    """Each method's mark on the Field Log's dot plot: its apogee twice, at heights 0 and 28;
+    before the method is programmed both the apogee and the heights are #N/A, so the chart
+    draws nothing (a height without an x is drawn at x = 1, 2)."""
+    from rocketsheet.engine.values import XlErr
+    for path, programmed in ((key_path, True), (student_path, False)):
+        ev = evaluate(read_workbook(path), "fast")
+        ws = load_workbook(path)["Field Log"]
+        marks = [r for r in range(1, ws.max_row + 1) if isinstance(ws.cell(r, 6).value, str)
+                 and ws.cell(r, 6).value.startswith("=IF(ISNUMBER(")]
+        assert len(marks) == 10                      # four methods and the field mean, twice
+        for r in marks:
+            x, h = ev.get("Field Log", r, 6), ev.get("Field Log", r, 8)
+            if programmed:
+                assert isinstance(x, float) and h in (0.0, 28.0), (r, x, h)
+            else:
+                assert isinstance(x, XlErr) and isinstance(h, XlErr), (r, x, h)
+
+
 def test_comparison_links_every_method(key_path, key_values):
+    """Table 2 (REFERENCE.md): each method linked from its sheet, beside the paper's values
+    (blue) at both burn times, and computed live at 2.16 s."""
+    from rocketsheet.sheets import comparison as cs
     ws = load_workbook(key_path)["Comparison"]
-    assert ws["B6"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"
-    assert [ws[f"G{r}"].value for r in range(5, 9)] == [96, 106, 118, None]   # numbers
-    assert [ws[f"H{r}"].value for r in range(5, 9)] == [105, 110, 122, 100]
-    assert round(_v(key_values, "Comparison", "B5"), 2) == 105.05
-    assert round(_v(key_values, "Comparison", "C5"), 2) == 97.67
-    assert round(_v(key_values, "Comparison", "E6"), 2) == round(114.283 - 97.667, 2)
+    n = cs.row_of("numerical")
+    assert ws[f"B{n}"].value == "=IF(ISNUMBER('Numerical'!$I$9),'Numerical'!$I$9,\"\")"
+    rows = [cs.row_of(k) for k in ("simplified", "numerical", "fehskens_malewicki",
+                                   "web_numerical")]
+    assert [ws[f"C{r}"].value for r in rows] == [105, 110, 122, 100]     # Table 2, 1.65 s
+    assert [ws[f"F{r}"].value for r in rows] == [96, 106, 118, "N/A"]    # Table 2, 2.16 s
+    assert all(ws[f"C{r}"].font.color.rgb.endswith("0000FF") for r in rows)
+    assert ws["B4"].value == 2.16 and ws["B5"].value == 0.246
+    s, f = cs.row_of("simplified"), cs.row_of("fehskens_malewicki")
+    assert round(_v(key_values, "Comparison", f"B{s}"), 2) == 105.05
+    assert round(_v(key_values, "Comparison", f"E{s}"), 2) == 95.77       # method 1, 2.16 s
+    assert round(_v(key_values, "Comparison", f"E{n}"), 3) == 108.998     # method 2, 2.16 s
+    assert round(_v(key_values, "Comparison", f"E{f}"), 2) == 116.75      # method 3, 2.16 s
+    assert round(_v(key_values, "Comparison", f"H{n}"), 2) == round(114.283 - 97.667, 2)
+    assert round(_v(key_values, "Comparison", f"B{cs.row_of('web_table2')}"), 2) == 123.98
+    assert round(_v(key_values, "Comparison", cs.impulse_ref("impulse")), 3) == 17.357
 
 
 def test_names_validation_and_properties(key_path):
@@ -165,6 +197,7 @@ def test_names_validation_and_properties(key_path):
     assert len(ws._charts) == 2
     assert len(wb["Web Numerical"]._charts) == 2          # Figure 32
     assert len(wb["Comparison"]._charts) == 1 and len(wb["Field Log"]._charts) == 1
+    assert len(wb["Flights"]._charts) == 1
 
 
 def test_every_computed_cell_is_a_formula(key_path):
@@ -233,6 +266,7 @@ def test_student_template(student_path, key_path):
     # the charts stay, to fill in as the students program
     assert len(s["Numerical"]._charts) == 2 and len(s["Web Numerical"]._charts) == 2
     assert len(s["Comparison"]._charts) == 1 and len(s["Field Log"]._charts) == 1
+    assert len(s["Flights"]._charts) == 1
     # no error value shows before the template is filled (cached values, no recalculation)
     shown = load_workbook(student_path, data_only=True)
     errors = [(ws.title, c.coordinate, c.value) for ws in shown.worksheets
@@ -324,7 +358,7 @@ def test_long_build_reports_progress(tmp_path, monkeypatch):
     seen = []
     wb = build_workbook(paper_scenario(), progress=seen.append)
     write_workbook(wb, tmp_path / "k.xlsx")
-    assert "writing sheet 1 of 7" in seen and "computing the cached values" in seen
+    assert "writing sheet 1 of 8" in seen and "computing the cached values" in seen
     assert any(m.startswith("Numerical: row ") for m in seen)
     assert seen[-1] == "saving k.xlsx"
     seen.clear()

@@ -29,6 +29,14 @@ def _close(a, b, rel=1e-9):
     return a == b
 
 
+def _zero_at_fit(title, ref, a, b) -> bool:
+    """A Flights cell that is zero at the fit up to rounding (sheets.flights.ZERO_AT_FIT): equal
+    within an absolute tolerance, both near zero."""
+    from rocketsheet.sheets import flights as ff
+    return title == "Flights" and ref in ff.ZERO_AT_FIT and \
+        abs(a) < ff.ZERO_AT_FIT_TOLERANCE and abs(b) < ff.ZERO_AT_FIT_TOLERANCE
+
+
 def _coord(ref):
     from openpyxl.utils.cell import coordinate_from_string, column_index_from_string
     c, r = coordinate_from_string(ref)
@@ -123,6 +131,18 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     if bt == 1.65:
         expected = {0.05: 114.283, 0.01: 114.244}[dt]
         assert round(lo["Numerical"]["I9"], 3) == expected
+    # Table 2 at both burn times, method 4 on Table 2's mass, the physical reference (the
+    # Runs sheet): LibreOffice's values are the solver's
+    from rocketsheet.model.motors import load_motor
+    from rocketsheet.sheets import comparison as cs
+    from rocketsheet.sheets import runs as rs
+    d12 = load_motor("Estes_D12")
+    for title, want in (("Comparison", cs.reference_values(scenario, d12)),
+                        ("Runs", rs.reference_values(scenario, d12, cs.TABLE2_MASS_KG,
+                                                     cs.OTHER_BURN_TIME_S))):
+        assert len(want) > 10
+        for ref, value in want.items():
+            assert _close(lo[title][ref], value), (title, ref, lo[title][ref], value)
 
 
 def assert_engine_is_libreoffices(wb, ev, lo) -> None:
@@ -136,7 +156,8 @@ def assert_engine_is_libreoffices(wb, ev, lo) -> None:
             assert not (isinstance(lov, str) and lov.startswith("#")), (title, ref, lov)
             ours = ev.get(title, r, c)
             assert not isinstance(ours, XlErr), (title, ref, ours)
-            assert _close(lov, ours), (ev.engine, title, ref, lov, ours)
+            assert _close(lov, ours) or _zero_at_fit(title, ref, lov, ours), \
+                (ev.engine, title, ref, lov, ours)
             checked += 1
     assert checked == wb.formula_count > 500
 
@@ -175,7 +196,8 @@ def assert_cache_is_libreoffices(path, lo) -> int:
                 if isinstance(ours, float) or isinstance(theirs, float):
                     assert isinstance(ours, (int, float)) and isinstance(theirs, (int, float)), \
                         (ws.title, c.coordinate, ours, theirs)
-                    assert abs(ours - theirs) <= 1e-12 * max(1.0, abs(theirs)), \
+                    assert abs(ours - theirs) <= 1e-12 * max(1.0, abs(theirs)) or \
+                        _zero_at_fit(ws.title, c.coordinate, ours, theirs), \
                         (ws.title, c.coordinate, ours, theirs)
                 else:
                     assert ours == theirs, (ws.title, c.coordinate, ours, theirs)
@@ -187,7 +209,8 @@ def test_motor_key_cache_is_libreoffices(lo):
     sheet: every cached value is LibreOffice's."""
     path, values = lo["key_motor"]
     assert assert_cache_is_libreoffices(path, values) > 3000
-    assert isinstance(values["Flights"]["Q16"], float)
+    from rocketsheet.sheets import flights as ff
+    assert isinstance(values["Flights"][ff.fit_ref("cd", "loo")], float)
 
 
 def test_template_cache_is_libreoffices(lo):

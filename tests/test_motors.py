@@ -1,4 +1,4 @@
-"""Thrust curves: the RASP reader, the D12 curve's impulse, and `solve --motor`
+"""Thrust curves: the RASP reader, the D12 curve's impulse and source, and `solve --motor`
 against an integration of the same curve written here."""
 
 from __future__ import annotations
@@ -15,9 +15,7 @@ from rocketsheet.errors import MotorFileError
 from rocketsheet.model.motors import list_motors, parse_eng, preset_motor
 from rocketsheet.xlsx.textfile import load_motor
 
-#: The Estes D12 curve: a copy of the project's data/Estes_D12.eng, a RASP curve built from the
-#: NAR static test the paper's appendix prints ("Engine Data from the Manufacturer and the NAR":
-#: 16.84 N-s, peak 29.73 N, burn time 1.65 s, 21.1 g of propellant, tested 94-September-17).
+#: thrustcurve.org's Estes D12 curve (its source is cited in the file's header).
 D12 = DATA / "Estes_D12.eng"
 
 
@@ -47,11 +45,14 @@ def test_d12_impulse_integrates_to_its_header():
         ("D12", 24.0, 70.0, "0-3-5-7", "Estes")
 
 
-def test_shipped_preset_is_the_curve_of_the_tests():
+def test_shipped_preset_is_the_cited_curve():
+    """The preset holds thrustcurve.org's points and header, and says where they come from."""
     assert "Estes_D12" in list_motors()
     shipped = preset_motor("estes_d12")
-    assert shipped == load_motor(D12)
-    assert any("NAR static-test" in c for c in shipped.comments)
+    assert shipped == load_motor(D12)            # header and points, comments aside
+    source = " ".join(shipped.comments)
+    assert "thrustcurve.org" in source and "made from NAR published data" in source
+    assert "2000-10-03" in source
 
 
 def test_interpolation_and_delivered_impulse():
