@@ -170,8 +170,7 @@ class StopParsing(ControlFlow):
 
 
 class NotElementwise(ControlFlow):
-    """A dynamic array's formula is not element by element (SORT, an aggregate of the spill):
-    grading keeps it a dynamic array instead of reading it cell by cell."""
+    """A dynamic array's formula that is not element by element: it stays a dynamic array."""
 
 
 class Terminated(SystemExit):

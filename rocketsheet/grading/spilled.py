@@ -21,7 +21,7 @@ from ..engine.address import cell_name, col_letter
 from ..engine.core import evaluate_fast
 from ..engine.parse import parse
 from ..engine.values import XlErr
-from ..errors import FormulaError
+from ..errors import ControlFlow, FormulaError, NotElementwise, RocketsheetError
 
 #: Functions whose arguments are taken element by element over an array (a range as tall as
 #: the spill in one of them is that row's cell).
@@ -32,10 +32,6 @@ ELEMENTWISE = frozenset({"IF", "IFS", "IFERROR", "ABS", "EXP", "LN", "LOG10", "S
 FUTURE = frozenset({"IFS", "XLOOKUP", "XMATCH", "SEQUENCE", "SWITCH", "MAXIFS", "MINIFS",
                     "CONCAT", "TEXTJOIN", "STDEV.S", "STDEV.P", "VAR.S", "VAR.P", "IFNA",
                     "ANCHORARRAY", "LET", "SORT", "FILTER", "UNIQUE"})
-
-
-class _NotElementwise(Exception):
-    pass
 
 
 def cell_by_cell(wb, ev):
@@ -64,7 +60,7 @@ def cell_by_cell(wb, ev):
                 cells = {(r, c): "=" + _text(_element(tree, r - ar, c - ac, r2 - r1 + 1,
                                                       c2 - c1 + 1, True), title)
                          for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)}
-            except (_NotElementwise, FormulaError, ValueError, TypeError, IndexError):
+            except (NotElementwise, FormulaError, ValueError, TypeError, IndexError):
                 continue
             if any(k in formulas and k != (ar, ac) for k in cells):
                 continue
@@ -154,7 +150,7 @@ def _element(n, i, j, h, w, elementwise):
         if name == "ANCHORARRAY":
             ref = args[0]
             if ref[0] != "ref":
-                raise _NotElementwise
+                raise NotElementwise
             _, sh, r1, c1, _, _, flags = ref
             return ("ref", sh, r1 + i, c1 + j, r1 + i, c1 + j, flags)
         if name == "SEQUENCE" and elementwise:
@@ -163,17 +159,17 @@ def _element(n, i, j, h, w, elementwise):
             n_cols = 1.0 if cols is None or cols == ("empty",) else \
                 cols[1] if cols[0] == "num" else None
             if n_cols is None:
-                raise _NotElementwise
+                raise NotElementwise
             start = ("num", 1.0) if vals[2] in (None, ("empty",)) else vals[2]
             step = ("num", 1.0) if vals[3] in (None, ("empty",)) else vals[3]
             return ("op", "+", start, ("op", "*", step, ("num", float(i * int(n_cols) + j))))
         if name in (":", " ", ","):
             if elementwise:
-                raise _NotElementwise
+                raise NotElementwise
             return n
         inner = elementwise and name in ELEMENTWISE
         if name in ("LET", "SORT", "FILTER", "UNIQUE", "TRANSPOSE", "INDIRECT", "OFFSET"):
-            raise _NotElementwise
+            raise NotElementwise
         return ("fn", name, tuple(_element(a, i, j, h, w, inner) for a in args))
     if k == "ref":
         _, sh, r1, c1, r2, c2, flags = n
@@ -182,7 +178,7 @@ def _element(n, i, j, h, w, elementwise):
         if elementwise and (r2 - r1 + 1, c2 - c1 + 1) == (h, w):
             return ("ref", sh, r1 + i, c1 + j, r1 + i, c1 + j, (False, False, False, False))
         if elementwise:
-            raise _NotElementwise
+            raise NotElementwise
         return n
     if k == "op":
         return ("op", n[1], _element(n[2], i, j, h, w, elementwise),
@@ -193,7 +189,7 @@ def _element(n, i, j, h, w, elementwise):
         return ("un", n[1], _element(n[2], i, j, h, w, elementwise))
     if k in ("num", "str", "bool", "err", "empty", "name"):
         return n
-    raise _NotElementwise
+    raise NotElementwise
 
 
 def _text(n, sheet) -> str:
