@@ -133,10 +133,10 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
         assert round(lo["Numerical"]["I9"], 3) == expected
     # Table 2 at both burn times, method 4 on Table 2's mass, the physical reference (the
     # Runs sheet): LibreOffice's values are the solver's
-    from rocketsheet.model.motors import load_motor
+    from rocketsheet.model.motors import preset_motor
     from rocketsheet.sheets import comparison as cs
     from rocketsheet.sheets import runs as rs
-    d12 = load_motor("Estes_D12")
+    d12 = preset_motor("Estes_D12")
     for title, want in (("Comparison", cs.reference_values(scenario, d12)),
                         ("Runs", rs.reference_values(scenario, d12, cs.TABLE2_MASS_KG,
                                                      cs.OTHER_BURN_TIME_S))):

@@ -136,8 +136,8 @@ def solve_all(scenario: Scenario, motor=None) -> MethodResults:
     """Every method on ``scenario``; the physical reference flies ``motor`` (default: the
     shipped Estes D12 curve) on method 2's rocket, at the motor's own burn time."""
     from .curve import curve_converged, motor_inputs
-    from .motors import load_motor
-    motor = load_motor("Estes_D12") if motor is None else motor
+    from .motors import preset_motor
+    motor = preset_motor("Estes_D12") if motor is None else motor
     p = scenario.numerical
     web2 = table2_inputs(scenario.web_numerical, p.launch_mass_kg)
     ref = motor_inputs(p, motor)

@@ -152,10 +152,10 @@ def build_flights_sheet(wb, ctx: BuildContext):
 def build_runs_sheet(wb, ctx: BuildContext):
     """The flights Table 2 needs that no method sheet flies (:mod:`rocketsheet.sheets.runs`):
     the physical reference flies the build's motor, else the shipped Estes D12."""
-    from ..model.motors import load_motor
+    from ..model.motors import preset_motor
     from .comparison import OTHER_BURN_TIME_S, TABLE2_MASS_KG
     from .runs import build_runs
-    motor = ctx.motor if ctx.motor is not None else load_motor("Estes_D12")
+    motor = ctx.motor if ctx.motor is not None else preset_motor("Estes_D12")
     return build_runs(wb, ctx.scenario, motor, ctx.student, TABLE2_MASS_KG, OTHER_BURN_TIME_S,
                       ctx.rows)
 
