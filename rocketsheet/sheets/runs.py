@@ -69,7 +69,9 @@ _STEP = RunColumn("step", "Step (n)", "=0", "={step_p}+1", "0")
 _TIME = RunColumn("time", "Time t (s)", "={step_r}*{dt}", "={step_r}*{dt}", "0.00")
 
 #: Method 2's scheme (the Numerical sheet's), the engine on while t <= Bt (or t < Bt):
-#: a(n) = (thrust - m g - 1/2 Cd rho A V(n-1)^2)/m, V(n) = dt SUM(a(1..n)), H(n) = dt SUM(V(1..n))
+#: a(n) = (thrust - m g - 1/2 Cd rho A V(n-1)^2)/m, V(n) = V(n-1) + a(n) dt, H(n) = H(n-1) + V(n) dt
+#: (recurrences, as the method sheets are: a running SUM from the first row would read n cells
+#: in row n, n^2/2 in all, minutes at dt = 0.001 s)
 _MASS = "IF({thrust_r}>0,{m0},{mb})"
 NUMERICAL_RUN = Run("numerical", "2 Numerical at the other burn time", 1, (
     _STEP, _TIME,
@@ -77,8 +79,8 @@ NUMERICAL_RUN = Run("numerical", "2 Numerical at the other burn time", 1, (
               "=IF({on},{impulse}/{bt},0)"),
     RunColumn("acc", "Acc. a (m/s^2)", f"=({{thrust_r}}-{_MASS}*{{g}})/{_MASS}",
               f"=({{thrust_r}}-{_MASS}*{{g}}-0.5*{{cd}}*{{rho}}*{{area}}*{{speed_p}}^2)/{_MASS}"),
-    RunColumn("speed", "Speed V (m/s)", "=0", "=SUM({acc_row1}:{acc_r})*{dt}"),
-    RunColumn("height", "Height H (m)", "=0", "=SUM({speed_row1}:{speed_r})*{dt}"),
+    RunColumn("speed", "Speed V (m/s)", "=0", "={speed_p}+{acc_r}*{dt}"),
+    RunColumn("height", "Height H (m)", "=0", "={height_p}+{speed_r}*{dt}"),
 ), "height", "speed")
 
 _WEB_ACC = ("=(IF({time_r}<{bt}-{dt}*1E-6,{impulse}/{bt},0)-{mass_r}*{g}-0.5*{cd}*{rho0}*"
@@ -86,7 +88,7 @@ _WEB_ACC = ("=(IF({time_r}<{bt}-{dt}*1E-6,{impulse}/{bt},0)-{mass_r}*{g}-0.5*{cd
 
 
 def _web_run(key: str, title: str, first_col: int) -> Run:
-    """Figure 31's scheme: V(n) = dt SUM(a(0..n)), Y(n) = dt SUM(V(0..n)) + dt^2/2 SUM(a(0..n))."""
+    """Figure 31's scheme: V(n) = V(n-1) + a(n) dt, Y(n) = Y(n-1) + V(n) dt + a(n) dt^2/2."""
     return Run(key, title, first_col, (
         _STEP, _TIME,
         RunColumn("mass", "Mass M (kg)", "=MAX({m0}-{mp}/{bt}*{time_r},{m0}-{mp})",
@@ -95,11 +97,10 @@ def _web_run(key: str, title: str, first_col: int) -> Run:
                   _WEB_ACC.replace("{prev_alt}", "0").replace("{prev_speed}", "0"),
                   _WEB_ACC.replace("{prev_alt}", "{alt_p}").replace("{prev_speed}",
                                                                      "{speed_p}"), "0.00000"),
-        RunColumn("speed", "Velocity V (m/s)", "={acc_r}*{dt}", "=SUM({acc_row0}:{acc_r})*{dt}",
+        RunColumn("speed", "Velocity V (m/s)", "={acc_r}*{dt}", "={speed_p}+{acc_r}*{dt}",
                   "0.00000"),
         RunColumn("alt", "Altitude Y (m)", "={speed_r}*{dt}+0.5*{acc_r}*{dt}^2",
-                  "=SUM({speed_row0}:{speed_r})*{dt}+0.5*SUM({acc_row0}:{acc_r})*{dt}^2",
-                  "0.00000"),
+                  "={alt_p}+{speed_r}*{dt}+0.5*{acc_r}*{dt}^2", "0.00000"),
     ), "alt", "speed")
 
 
@@ -448,7 +449,7 @@ def _write_reference(wb, ws, motor, student: bool) -> int:
                 text = "=0" if step == 0 else f"={row['step_p']}+1"
             elif formula in ("speed", "height"):      # the sum of the steps' increments
                 inc = letters["dv" if formula == "speed" else "dh"]
-                text = "=0" if step == 0 else f"=SUM(${inc}${FIRST_ROW}:{inc}{r - 1})"
+                text = "=0" if step == 0 else f"={letters[formula]}{r - 1}+{inc}{r - 1}"
             else:
                 text = fill_template(formula, row)
             cell = ws[f"{letters[key]}{r}"]
