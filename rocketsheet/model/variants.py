@@ -176,4 +176,5 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
             break
     top = int(np.argmax(y))
     return WebNumericalResult(t, drag, thrust, net, mass, acc, v, y, rho, dec,
-                              float(y[top]), float(t[top]), float(v.max()))
+                              float(y[top]), float(t[top]), float(v.max()),
+                              float(thrust.sum() * dt))
