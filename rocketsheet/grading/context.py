@@ -14,8 +14,10 @@ class Context:
         self.wb, self.ev, self.tol, self.report = wb, ev, tol, report
         self.program = Program(wb, ev)
         from ..sheets.flights import TITLE as FLIGHTS
-        #: sheets the builder adds for the grader's own report (the Flights sheet): no part
-        self.report_sheets = {FLIGHTS}
+        from ..sheets.runs import TITLE as RUNS
+        #: sheets the builder adds for the comparison and the grader's own report (the
+        #: Flights sheet; the Runs sheet's flights at the other burn time): no part's table
+        self.report_sheets = {FLIGHTS, RUNS}
         self.labels = Labels(wb)
         self.tables: dict = {}          #: (sheet, kind) -> FoundTable | None
         self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
@@ -27,7 +29,8 @@ class Context:
         """The workbook's time-step tables (found once; both table parts ask)."""
         if "tables" not in self.memo:
             from .table import find_tables
-            self.memo["tables"] = find_tables(self.program)
+            self.memo["tables"] = [t for t in find_tables(self.program)
+                                   if t.sheet not in self.report_sheets]
         return self.memo["tables"]
 
     def value(self, f: Found | None):
