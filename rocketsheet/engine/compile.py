@@ -343,7 +343,9 @@ class Compiler:
                 return impl(compiled, dr, dc)
         return f
 
-    def range_operator(self, args, mode):
+    def _reference_pair(self, args, combine):
+        """A closure of two references (errors first, #VALUE! unless both are ranges of one
+        sheet) to ``combine(x, y)``, the range it makes of them."""
         a, b = self.node(args[0], "ref"), self.node(args[1], "ref")
 
         def f(dr, dc):
@@ -353,8 +355,14 @@ class Compiler:
                     return v
             if type(x) is not Range or type(y) is not Range or x.sheet != y.sheet:
                 return XlErr(VALUE)
-            return Range(x.book, x.sheet, min(x.r1, y.r1), min(x.c1, y.c1),
-                         max(x.r2, y.r2), max(x.c2, y.c2))
+            return combine(x, y)
+        return f
+
+    def range_operator(self, args, mode):
+        """``A1:B2``: the smallest range holding both references."""
+        f = self._reference_pair(args, lambda x, y: Range(
+            x.book, x.sheet, min(x.r1, y.r1), min(x.c1, y.c1), max(x.r2, y.r2),
+            max(x.c2, y.c2)))
         self.volatile = True          # its extent is known only when evaluated
         return self._scalarised(f) if mode == "value" else f
 
@@ -429,19 +437,12 @@ class Compiler:
     def intersection(self, args, mode):
         """``A1:C3 B2:D4``: the cells both references hold (#NULL! when none), each operand a
         reference (a union among them was distributed by :func:`_spliced`)."""
-        a, b = self.node(args[0], "ref"), self.node(args[1], "ref")
-
-        def f(dr, dc):
-            x, y = a(dr, dc), b(dr, dc)
-            for v in (x, y):
-                if type(v) is XlErr:
-                    return v
-            if type(x) is not Range or type(y) is not Range or x.sheet != y.sheet:
-                return XlErr(VALUE)
+        def both(x, y):
             r1, c1, r2, c2 = max(x.r1, y.r1), max(x.c1, y.c1), min(x.r2, y.r2), min(x.c2, y.c2)
             if r1 > r2 or c1 > c2:
                 return XlErr(NULL)
             return Range(x.book, x.sheet, r1, c1, r2, c2)
+        f = self._reference_pair(args, both)
         return self._scalarised(f) if mode == "value" else f
 
 

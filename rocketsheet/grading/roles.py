@@ -66,7 +66,7 @@ class RoleFinder(Decompose):
                                                   and d.get("mb") is not None):
             f.pop("mb", None)           # the coasting rows use the launch mass: not reduced
             f.pop("mb_part", None)
-            if d.get("mb") == d.get("m0"):
+            if d.get("mb") is not None and d.get("mb") == d.get("m0"):
                 d.pop("mb")
             self.roles.notes.append(("mass_not_reduced", None))
         return self.roles

@@ -70,27 +70,29 @@ def factors(n) -> tuple[list, list]:
     return [n], []
 
 
+def children(n) -> tuple:
+    """The operands of an operator node, the arguments of a function; () for a leaf."""
+    k = n[0]
+    if k == "op":
+        return (n[2], n[3])
+    if k in ("chain", "fn"):
+        return n[2]
+    if k == "un":
+        return (n[2],)
+    return ()
+
+
 def cells(n, out=None) -> list:
     """Every one-cell reference of ``n`` as (sheet, row, col), in order, once each."""
     if out is None:
         out = []
-    k = n[0]
-    if k == "ref":
+    if n[0] == "ref":
         if n[2] == n[4] and n[3] == n[5]:
             c = (n[1], n[2], n[3])
             if c not in out:
                 out.append(c)
-    elif k == "op":
-        cells(n[2], out)
-        cells(n[3], out)
-    elif k in ("chain",):
-        for x in n[2]:
-            cells(x, out)
-    elif k == "un":
-        cells(n[2], out)
-    elif k == "fn":
-        for x in n[2]:
-            cells(x, out)
+    for x in children(n):
+        cells(x, out)
     return out
 
 
@@ -98,22 +100,12 @@ def ranges(n, out=None) -> list:
     """Every multi-cell reference of ``n`` as (sheet, r1, c1, r2, c2)."""
     if out is None:
         out = []
-    k = n[0]
-    if k == "ref":
+    if n[0] == "ref":
         if not (n[2] == n[4] and n[3] == n[5]):
             out.append((n[1], min(n[2], n[4]), min(n[3], n[5]), max(n[2], n[4]),
                         max(n[3], n[5])))
-    elif k == "op":
-        ranges(n[2], out)
-        ranges(n[3], out)
-    elif k == "chain":
-        for x in n[2]:
-            ranges(x, out)
-    elif k == "un":
-        ranges(n[2], out)
-    elif k == "fn":
-        for x in n[2]:
-            ranges(x, out)
+    for x in children(n):
+        ranges(x, out)
     return out
 
 
@@ -121,22 +113,13 @@ def numbers(n, out=None) -> list:
     """The numeric literals typed in ``n`` (a unary minus kept with its number)."""
     if out is None:
         out = []
-    k = n[0]
-    if k == "num":
+    if n[0] == "num":
         out.append(float(n[1]))
-    elif k == "un" and n[1] == "u-" and n[2][0] == "num":
+    elif n[0] == "un" and n[1] == "u-" and n[2][0] == "num":
         out.append(-float(n[2][1]))
-    elif k == "op":
-        numbers(n[2], out)
-        numbers(n[3], out)
-    elif k == "chain":
-        for x in n[2]:
-            numbers(x, out)
-    elif k == "un":
-        numbers(n[2], out)
-    elif k == "fn":
-        for x in n[2]:
-            numbers(x, out)
+        return out
+    for x in children(n):
+        numbers(x, out)
     return out
 
 
@@ -144,19 +127,10 @@ def functions(n, out=None) -> set:
     """The names of the functions ``n`` calls."""
     if out is None:
         out = set()
-    k = n[0]
-    if k == "fn":
+    if n[0] == "fn":
         out.add(n[1].split(".")[-1])
-        for x in n[2]:
-            functions(x, out)
-    elif k == "op":
-        functions(n[2], out)
-        functions(n[3], out)
-    elif k == "chain":
-        for x in n[2]:
-            functions(x, out)
-    elif k == "un":
-        functions(n[2], out)
+    for x in children(n):
+        functions(x, out)
     return out
 
 
