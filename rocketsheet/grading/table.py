@@ -125,9 +125,11 @@ def _table(program, chains, s, h, d, where):
     t = Table(scells[0][0], {"speed": list(scells), "height": height})
     t.euler_height = d - shift == -1
     # dt: what the speed and the height increments both multiply by
-    sd = Counter(x for i in range(1, n) for x in _factor_cells(sincs[i], exclude=set(scells)))
+    s_set = set(scells)                    # once: a set per row made this n^2
+    sh_set = s_set | set(hcells)
+    sd = Counter(x for i in range(1, n) for x in _factor_cells(sincs[i], exclude=s_set))
     hd = Counter(x for i in range(1, len(hcells)) for x in _factor_cells(
-        hincs[i], exclude=set(scells) | set(hcells)))
+        hincs[i], exclude=sh_set))
     common = {x: sd[x] + hd[x] for x in sd if x in hd and x not in where}
     t.dt_cells = [x for x, _ in Counter(common).most_common(1)]
     t.web = _web(program, hcells, hincs)
