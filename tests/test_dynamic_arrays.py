@@ -235,3 +235,15 @@ def test_if_of_a_spill_is_element_by_element(tmp_path):
                 _anchor("F2", "F2:F4", 'IF(_xlfn.ANCHORARRAY(E2)&gt;1,"big","small")', "small")]}
     ev = evaluate(read_workbook(write_excel365(tmp_path / "if.xlsx", rows)))
     assert [ev.get("Numerical", r, 6) for r in (2, 3, 4)] == ["small", "big", "big"]
+
+
+def test_indirect_in_a_dynamic_array_is_its_range(tmp_path):
+    """pycel's tests/fixtures/lookup.xlsx: =INDIRECT("D1:E2") anchored in A1 spills the range
+    D1:E2 (INDIRECT takes its cell's context, so it is not applied element by element; that
+    was a TypeError, exit 3). Excel's answer: each cell of A1:B2 the cell of D1:E2 at its
+    place."""
+    rows = {1: [_anchor("A1", "A1:B2", 'INDIRECT("D1:E2")'), _num("D1", 1.0),
+                _num("E1", 2.0)],
+            2: [_num("D2", 3.0), _num("E2", 4.0)]}
+    ev = evaluate(read_workbook(write_excel365(tmp_path / "ind.xlsx", rows)))
+    assert [ev.get("Numerical", r, c) for r in (1, 2) for c in (1, 2)] == [1.0, 2.0, 3.0, 4.0]

@@ -292,7 +292,7 @@ class Compiler:
                 raise Unsupported(f'TEXT format "{args[1][1][:20]}"')
         if spec.lazy:
             return self.lazy(spec, args, mode)
-        if mode == "array" and name not in RETURNS_ARRAY and \
+        if mode == "array" and name not in RETURNS_ARRAY and not spec.context and \
                 all(spec.kind(i) in SCALAR_KINDS for i in range(len(args))):
             return self.elementwise(spec, args)
         compiled = [self.node(a, MODE[spec.kind(i)]) for i, a in enumerate(args)]
