@@ -105,3 +105,17 @@ def test_runs_in_the_limited_worker(tmp_path, monkeypatch):
     monkeypatch.setattr(C, "run", lambda *a: 1 / 0)
     r = CliRunner().invoke(cli.cli, ["calc", str(tmp_path / "b.xlsx")])
     assert r.exit_code == 3 and "ZeroDivisionError" in r.output and "Traceback" not in r.output
+
+
+def test_a_cell_the_formulas_package_fails_on_prints_no_traceback(tmp_path):
+    """INDIRECT() with no argument goes to the formulas package, whose dispatcher (schedula)
+    logged "Failed DISPATCHING ... Traceback" on stderr (the formula fuzzer's finding): the cell
+    is an error with one note of ours, and stderr holds no traceback."""
+    import openpyxl
+    wb = openpyxl.Workbook()
+    wb.active["A1"] = "=INDIRECT()"
+    wb.active["A2"] = 2
+    wb.save(tmp_path / "f.xlsx")
+    r = run_cli("calc", str(tmp_path / "f.xlsx"))
+    assert r.returncode == 0 and "Traceback" not in r.stderr and "DISPATCHING" not in r.stderr, \
+        r.stderr

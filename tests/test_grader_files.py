@@ -29,6 +29,15 @@ def test_config_drag_coefficient_out_of_range(tmp_path, value):
                ">= 1e-09 and <= 100")
 
 
+def test_config_integer_too_large_for_a_float(tmp_path):
+    """TOML integers have no bound: 10**400 is no float (an OverflowError, exit 3, that the
+    grader-file fuzzer found); it is out of the range like any too large number."""
+    cfg = tmp_path / "c.toml"
+    cfg.write_text("[inputs]\ndrag_coefficient = 1" + "0" * 400 + "\n")
+    _one_error(run_cli("solve", "--config", str(cfg)), "c.toml", "drag_coefficient",
+               "(huge)", ">= 1e-09 and <= 100")
+
+
 def test_roster_drag_coefficient_out_of_range(tmp_path):
     key = team_workbook(tmp_path / "t01.xlsx")
     roster = tmp_path / "r.csv"

@@ -11,8 +11,15 @@ whole file, and :func:`from_formulas` turns what formulas computes back into a c
 from __future__ import annotations
 
 import functools
+import logging
 
 from .values import VALUE, XlErr, excel_equal
+
+# schedula, which formulas dispatches through, logs a function that fails with its traceback
+# ("Failed DISPATCHING ... Traceback") on stderr; the failure is that cell's error, reported
+# in our own notes, so its logs are not a user's to read
+for _name in ("schedula", "formulas"):
+    logging.getLogger(_name).setLevel(logging.CRITICAL + 1)
 
 
 def compile_formula(text: str):

@@ -85,12 +85,19 @@ class Inputs:
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise InvalidInputs(f"{name} must be a number, not {_braces(value)}")
-            if not math.isfinite(value):
-                raise InvalidInputs(f"{name} must be a finite number, not {value!r}")
-            object.__setattr__(self, f.name, float(value))
+            try:                 # a TOML integer has no bound: 10**400 is no float
+                as_float = float(value)
+            except OverflowError:            # out of every range: said as such below
+                as_float = math.inf if value > 0 else -math.inf
+            else:
+                if not math.isfinite(as_float):
+                    raise InvalidInputs(f"{name} must be a finite number, not {value!r}")
+            object.__setattr__(self, f.name, as_float)
             lo, hi, strict = f.metadata["minimum"], f.metadata["maximum"], f.metadata["strict"]
             unit = f.metadata["unit"]
-            shown = f"{name} = {value:g}{' ' + unit if unit not in ('', '1') else ''}"
+            text = f"{value:g}" if math.isfinite(as_float) else f"{str(value)[:12]}... (huge)"
+            value = as_float
+            shown = f"{name} = {text}{' ' + unit if unit not in ('', '1') else ''}"
             low = lo is not None and (value <= lo if strict else value < lo)
             if low or (hi is not None and value > hi):
                 why = _WHY_POSITIVE.get(f.name, "") if low else ""
