@@ -367,13 +367,21 @@ class _Run:
         self.cells = cells
         return cells
 
-    def _compile_shape(self, title, r, c, text):
+    def _parsed(self, title, r, c, text):
+        """(the formula's tree, None), or (None, the entry of a cell the parser cannot read:
+        that cell's error, the rest computed); a formula past Excel's limits refuses the
+        file, as no spreadsheet wrote it."""
         try:
-            tree = parse(text)
-        except FormulaLimit as e:      # no spreadsheet wrote it: the file is refused
+            return parse(text), None
+        except FormulaLimit as e:
             raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
-        except FormulaError as e:      # that cell's error; the rest is computed
-            return self._unreadable(title, r, c, e)
+        except FormulaError as e:
+            return None, self._unreadable(title, r, c, e)
+
+    def _compile_shape(self, title, r, c, text):
+        tree, unreadable = self._parsed(title, r, c, text)
+        if unreadable is not None:
+            return unreadable
         compiler = self.compiler
         mark = len(compiler.outside)
         try:
@@ -391,12 +399,9 @@ class _Run:
     def _anchor_entry(self, title, r, c, text):
         """A dynamic array's anchor: its formula evaluated as an array, spilled (engine.spill);
         a formula the fast engine does not compile is the reference engine's, one value."""
-        try:
-            tree = parse(text)
-        except FormulaLimit as e:      # no spreadsheet wrote it: the file is refused
-            raise EvaluationError(f"formula in {cell_name(title, r, c)} is {e}") from None
-        except FormulaError as e:      # that cell's error; the rest is computed
-            return self._unreadable(title, r, c, e)
+        tree, unreadable = self._parsed(title, r, c, text)
+        if unreadable is not None:
+            return unreadable
         compiler = self.compiler
         mark = len(compiler.outside)
         try:
