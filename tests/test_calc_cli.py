@@ -119,3 +119,15 @@ def test_a_cell_the_formulas_package_fails_on_prints_no_traceback(tmp_path):
     r = run_cli("calc", str(tmp_path / "f.xlsx"))
     assert r.returncode == 0 and "Traceback" not in r.stderr and "DISPATCHING" not in r.stderr, \
         r.stderr
+
+
+def test_a_cycle_through_a_cell_the_formulas_package_computes_is_a_circular_reference():
+    """tests/data/fuzz_cycle_through_fallback.xlsx is the workbook tests/test_fuzz.py generated
+    as case 272 of seed 7 (tests/fuzzing.py). Its S!F2 goes to the formulas package and reads
+    S!F1, whose LOOKUP reads S!F2:F5. The cycle was swallowed as one cell's error and left S!F2
+    marked "being computed"; calc --json then failed on the marker (exit 3). It is now reported
+    as a circular reference, with exit 2."""
+    from conftest import DATA
+    r = run_cli("calc", "--json", str(DATA / "fuzz_cycle_through_fallback.xlsx"))
+    assert r.returncode == 2 and "circular reference" in r.stderr and "S!F2" in r.stderr, \
+        (r.returncode, r.stderr)

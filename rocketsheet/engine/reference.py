@@ -15,6 +15,7 @@ from __future__ import annotations
 import gc
 import re
 
+from ..errors import ControlFlow
 from . import formulas_adapter as F
 from .address import COLUMN_UPPER, ROW, cell_name, col_index
 from .functions.library import find
@@ -70,6 +71,8 @@ def fallback_cell(book, sheet, row, col, text):
     def run(dr, dc):
         try:
             return F.from_formulas(fn(*[r() for r in readers]))
+        except ControlFlow:        # a cycle through its inputs is the book's, not this cell's
+            raise
         except Exception:          # formulas raises for what it cannot compute
             return XlErr(VALUE)
     return run, refs, tuple(outside)

@@ -101,7 +101,11 @@ class Book:
                 raise Cycle([(sheet, key[0], key[1])])
             return None if self.spills is None else self.spills.missing(sheet, key)
         vals[key] = _MISSING                    # being computed
-        v = cell[0](cell[1], cell[2])
+        try:
+            v = cell[0](cell[1], cell[2])
+        except BaseException:                   # never left marked: it is not computed
+            vals.pop(key, None)
+            raise
         if type(v) is not float:
             v = stored(v, (sheet,) + key, self.cell_name)
         vals[key] = v
