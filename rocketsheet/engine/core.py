@@ -26,7 +26,7 @@ from .address import COLUMN, ROW_IN_TEXT, cell_name, cell_ref, col_index
 from .compile import Compiler, range_at
 from .functions.registry import OUTSIDE
 from .names import Names
-from .parse import parse
+from .parse import children, parse
 from .schedule import Book, evaluate_on_demand, order, stored
 from .spill import Spills
 from .values import NAME, REF, VALUE, XlErr
@@ -527,15 +527,7 @@ def _walk(tree):
     while stack:
         n = stack.pop()
         yield n
-        k = n[0]
-        if k == "op":
-            stack += [n[2], n[3]]
-        elif k == "chain":
-            stack += list(n[2])
-        elif k == "un":
-            stack.append(n[2])
-        elif k == "fn":
-            stack += list(n[2])
+        stack += children(n)
 
 
 __all__ = ["evaluate", "evaluate_fast", "Evaluation", "EvaluationError", "ENGINES",

@@ -364,6 +364,30 @@ def parse(formula: str):
     return tree
 
 
+def children(n) -> tuple:
+    """The operands of an operator node, the arguments of a function; () for a leaf."""
+    k = n[0]
+    if k == "op":
+        return (n[2], n[3])
+    if k in ("chain", "fn"):
+        return n[2]
+    if k == "un":
+        return (n[2],)
+    return ()
+
+
+def rebuild(n, f):
+    """The node with ``f`` applied to each of its children (a leaf as it is)."""
+    k = n[0]
+    if k == "op":
+        return ("op", n[1], f(n[2]), f(n[3]))
+    if k in ("chain", "fn"):
+        return (k, n[1], tuple(f(x) for x in n[2]))
+    if k == "un":
+        return ("un", n[1], f(n[2]))
+    return n
+
+
 def reference_text(text: str, a1: bool = True):
     """What INDIRECT's text names: ("ref", sheet, r1, c1, r2, c2), ("name", NAME, sheet),
     ("external", text) for another file, or None when it is no reference."""

@@ -28,6 +28,7 @@ from collections import defaultdict
 from .address import cell_name
 from .compile import range_at
 from .names import Names
+from .parse import rebuild
 from .schedule import evaluate_on_demand, stored
 
 _MISSING = object()
@@ -67,13 +68,10 @@ class Program:
         spills = self.book.spills
         self._anchors = [(sh, r, c) for sh, a in (spills.anchors.items() if spills else ())
                          for r, c in a]
-        for sh, ranges in (spills.ranges.items() if spills is not None else ()):
-            for (ar, ac), (r1, c1, r2, c2) in ranges.items():
-                for r in range(r1, r2 + 1):
-                    for c in range(c1, c2 + 1):
-                        if (r, c) != (ar, ac):
-                            self._anchor_of[(sh, r, c)] = (sh, ar, ac)
-                            self._spilled_of[(sh, ar, ac)].append((sh, r, c))
+        for sh, anchor, key in (spills.cells() if spills is not None else ()):
+            if key != anchor:
+                self._anchor_of[(sh,) + key] = (sh,) + anchor
+                self._spilled_of[(sh,) + anchor].append((sh,) + key)
         self._spilled_of = dict(self._spilled_of)
 
     # -- cells ---------------------------------------------------------------------------
@@ -352,15 +350,7 @@ class Program:
             if t is None:
                 return n
             return self._resolve(t, n[2] or sheet, depth + 1)
-        if k == "op":
-            return ("op", n[1], self._resolve(n[2], sheet, depth), self._resolve(n[3], sheet, depth))
-        if k == "chain":
-            return ("chain", n[1], tuple(self._resolve(x, sheet, depth) for x in n[2]))
-        if k == "un":
-            return ("un", n[1], self._resolve(n[2], sheet, depth))
-        if k == "fn":
-            return ("fn", n[1], tuple(self._resolve(x, sheet, depth) for x in n[2]))
-        return n
+        return rebuild(n, lambda x: self._resolve(x, sheet, depth))
 
     # -- evaluation again ----------------------------------------------------------------
 
@@ -398,11 +388,7 @@ class Program:
                 self._rerun_on_demand(plan)
                 out = [sv.get(k) for sv, k, *_ in plan]
                 if spill_state is not None:
-                    for sh, ranges in spills.ranges.items():
-                        for (ar, ac), (r1, c1, r2, c2) in ranges.items():
-                            for r in range(r1, r2 + 1):
-                                for c in range(c1, c2 + 1):
-                                    extra[(sh, r, c)] = vals[sh].get((r, c))
+                    extra = {(sh,) + k: vals[sh].get(k) for sh, _, k in spills.cells()}
             else:
                 append = out.append
                 for sv, k, fn, dr, dc, sh, _ in plan:
@@ -414,12 +400,9 @@ class Program:
         finally:
             self.book.pending = None
             if spill_state is not None:
-                for sh, ranges in spills.ranges.items():     # what this run spilled
-                    for (ar, ac), (r1, c1, r2, c2) in ranges.items():
-                        for r in range(r1, r2 + 1):
-                            for c in range(c1, c2 + 1):
-                                if (r, c) != (ar, ac):
-                                    vals[sh].pop((r, c), None)
+                for sh, anchor, k in list(spills.cells()):      # what this run spilled
+                    if k != anchor:
+                        vals[sh].pop(k, None)
                 spills.pending, spills.ranges = spill_state[0], spill_state[1]
                 saved = spill_state[2] + saved
             for sv, k, _, _, _, _, v in plan:
@@ -429,7 +412,6 @@ class Program:
                     sv.pop(k, None)
                 else:
                     sv[k] = v
-            self.book.epoch += 1
         return Values(self, index, out, held, extra)
 
     def _rerun_on_demand(self, plan) -> None:
@@ -489,15 +471,7 @@ def _shift(n, dr: int, dc: int):
         _, sh, r1, c1, r2, c2, (a1, b1, a2, b2) = n
         return ("ref", sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc,
                 r2 if a2 else r2 + dr, c2 if b2 else c2 + dc, n[6])
-    if k == "op":
-        return ("op", n[1], _shift(n[2], dr, dc), _shift(n[3], dr, dc))
-    if k == "chain":
-        return ("chain", n[1], tuple(_shift(x, dr, dc) for x in n[2]))
-    if k == "un":
-        return ("un", n[1], _shift(n[2], dr, dc))
-    if k == "fn":
-        return ("fn", n[1], tuple(_shift(x, dr, dc) for x in n[2]))
-    return n
+    return rebuild(n, lambda x: _shift(x, dr, dc))
 
 
 __all__ = ["Program", "Values"]

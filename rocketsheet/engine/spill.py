@@ -116,6 +116,15 @@ class Spills:
             return v
         return Range(self.book, sheet, r1, c1, r2, c2)
 
+    def cells(self):
+        """(sheet, anchor (row, col), (row, col)) of every cell of every spill computed, the
+        anchor's own cell included."""
+        for sheet, ranges in self.ranges.items():
+            for anchor, (r1, c1, r2, c2) in ranges.items():
+                for r in range(r1, r2 + 1):
+                    for c in range(c1, c2 + 1):
+                        yield sheet, anchor, (r, c)
+
     def spilled(self) -> dict:
         """title -> {anchor: (r1, c1, r2, c2)} of the anchors that spilled."""
         return {t: dict(r) for t, r in self.ranges.items() if r}

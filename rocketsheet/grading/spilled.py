@@ -19,7 +19,7 @@ import dataclasses
 
 from ..engine.address import cell_name, col_letter
 from ..engine.core import evaluate_fast
-from ..engine.parse import parse
+from ..engine.parse import parse, rebuild
 from ..engine.values import XlErr
 from ..errors import ControlFlow, FormulaError, NotElementwise, RocketsheetError
 
@@ -128,16 +128,9 @@ def _spill_ranges(n, sheet, moved):
                     hit[0] = True
                     r1, c1, r2, c2 = span
                     return ("ref", sh, r1, c1, r2, c2, (flags[0], flags[1]) * 2)
-            return ("fn", x[1], tuple(walk(a) for a in x[2]))
-        if k == "op":
-            return ("op", x[1], walk(x[2]), walk(x[3]))
-        if k == "chain":
-            return ("chain", x[1], tuple(walk(a) for a in x[2]))
-        if k == "un":
-            return ("un", x[1], walk(x[2]))
         if k == "unsupported":
             raise ValueError(x[1])
-        return x
+        return rebuild(x, walk)
     out = walk(n)
     return out if hit[0] else None
 
@@ -180,13 +173,8 @@ def _element(n, i, j, h, w, elementwise):
         if elementwise:
             raise NotElementwise
         return n
-    if k == "op":
-        return ("op", n[1], _element(n[2], i, j, h, w, elementwise),
-                _element(n[3], i, j, h, w, elementwise))
-    if k == "chain":
-        return ("chain", n[1], tuple(_element(x, i, j, h, w, elementwise) for x in n[2]))
-    if k == "un":
-        return ("un", n[1], _element(n[2], i, j, h, w, elementwise))
+    if k in ("op", "chain", "un"):
+        return rebuild(n, lambda x: _element(x, i, j, h, w, elementwise))
     if k in ("num", "str", "bool", "err", "empty", "name"):
         return n
     raise NotElementwise

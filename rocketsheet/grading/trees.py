@@ -7,6 +7,8 @@ A tree node is engine.parse's: ``("ref", sheet, r1, c1, r2, c2, flags)``, ``("nu
 
 from __future__ import annotations
 
+from ..engine.parse import children
+
 
 def is_cell(n) -> bool:
     return n is not None and n[0] == "ref" and n[2] == n[4] and n[3] == n[5]
@@ -68,18 +70,6 @@ def factors(n) -> tuple[list, list]:
         num, den = factors(n[2])
         return ([("num", -1.0)] if n[1] == "u-" else []) + num, den
     return [n], []
-
-
-def children(n) -> tuple:
-    """The operands of an operator node, the arguments of a function; () for a leaf."""
-    k = n[0]
-    if k == "op":
-        return (n[2], n[3])
-    if k in ("chain", "fn"):
-        return n[2]
-    if k == "un":
-        return (n[2],)
-    return ()
 
 
 def cells(n, out=None) -> list:
