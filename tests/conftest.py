@@ -13,6 +13,12 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 DATA = HERE / "data"
+#: The shared helpers (corpus generators, fuzzers, hand-made and hostile workbooks), imported
+#: by their module names from any test folder.
+HELPERS = HERE / "helpers"
+for _folder in (HELPERS, HELPERS / "handstyle"):
+    if str(_folder) not in sys.path:
+        sys.path.insert(0, str(_folder))
 
 # `grade` records the grade sheets it wrote in the user's state folder (grading/ledger.py):
 # the tests' records go to a folder of their own, never the user's.
@@ -124,3 +130,18 @@ def eng_points(path) -> tuple[list, list]:
             t.append(float(body[0]))
             f.append(float(body[1]))
     return t, f
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Scheduling over the two workers (``--dist loadgroup``): a module's tests run on one
+    worker, so its module fixtures are built once, unless the module is marked ``spread``
+    (independent tests, each doing its own work: they go to whichever worker is free); a test
+    that names its own ``xdist_group`` keeps it. Modules holding a slow test are sent first, so
+    the long ones do not start last and leave one worker idle (each module keeps its order)."""
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None and \
+                item.get_closest_marker("spread") is None:
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))
+    slow_modules = {item.module.__name__ for item in items if item.get_closest_marker("slow")}
+    items.sort(key=lambda item: item.module.__name__ not in slow_modules)

@@ -25,7 +25,7 @@ import pytest
 from conftest import console_script
 from course_files import SECRET, roster_text
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 README = (REPO / "README.md").read_text(encoding="utf-8")
 
 

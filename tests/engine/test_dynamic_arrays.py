@@ -12,100 +12,36 @@ support.microsoft.com, or worked out by hand in the test.
 from __future__ import annotations
 
 import math
-import zipfile
 from pathlib import Path
 
 import pytest
 
-from test_functions import calc
+from excel365 import anchor, cell, formula, num, string, write_excel365
+from formulacheck import calc
 
 from rocketsheet.engine.core import evaluate
 from rocketsheet.engine.values import Array, XlErr
 from rocketsheet.xlsx.reader import read_workbook
-
-MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
-REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
-
-#: xl/metadata.xml as Excel 365 writes it for a workbook with dynamic arrays.
-METADATA = f"""<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
-<metadata xmlns="{MAIN}" xmlns:xda="http://schemas.microsoft.com/office/spreadsheetml/2017/dynamicarray"><metadataTypes count="1"><metadataType name="XLDAPR" minSupportedVersion="120000" copy="1" pasteAll="1" pasteValues="1" merge="1" splitFirst="1" rowColShift="1" clearFormats="1" clearComments="1" assign="1" coerce="1" cellMeta="1"/></metadataTypes><futureMetadata name="XLDAPR" count="1"><bk><extLst><ext uri="{{bdbb8cdc-fa1e-496e-a857-3c3f30c029c3}}"><xda:dynamicArrayProperties fDynamic="1" fCollapsed="0"/></ext></extLst></bk></futureMetadata><cellMetadata count="1"><bk><rc t="1" v="0"/></bk></cellMetadata></metadata>"""
-
-
-def _cell(ref, body, attrs=""):
-    return f'<c r="{ref}"{attrs}>{body}</c>'
-
-
-def _num(ref, x):
-    return _cell(ref, f"<v>{x!r}</v>")
-
-
-def _str(ref, s):
-    return _cell(ref, f"<is><t>{s}</t></is>", ' t="inlineStr"')
-
-
-def _f(ref, text, cached="0", attrs=""):
-    return _cell(ref, f"<f>{text}</f><v>{cached}</v>", attrs)
-
-
-def _anchor(ref, spill, text, cached="0"):
-    return _cell(ref, f'<f t="array" ref="{spill}">{text}</f><v>{cached}</v>', ' cm="1"')
-
-
-def write_excel365(path: Path, rows: dict[int, list[str]], metadata: bool = True) -> Path:
-    """A workbook of one sheet "Numerical" with these cells (row -> cell XML), written as
-    Excel 365 writes its parts."""
-    sheet = "".join(f'<row r="{r}">{"".join(cells)}</row>' for r, cells in sorted(rows.items()))
-    parts = {
-        "[Content_Types].xml": '<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
-        '<Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types">'
-        '<Default Extension="rels" ContentType="application/vnd.openxmlformats-package.relationships+xml"/>'
-        '<Default Extension="xml" ContentType="application/xml"/>'
-        '<Override PartName="/xl/workbook.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sheet.main+xml"/>'
-        '<Override PartName="/xl/worksheets/sheet1.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.worksheet+xml"/>'
-        '<Override PartName="/xl/metadata.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sheetMetadata+xml"/>'
-        '</Types>',
-        "_rels/.rels": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
-        f'<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">'
-        f'<Relationship Id="rId1" Type="{REL}/officeDocument" Target="xl/workbook.xml"/>'
-        f'</Relationships>',
-        "xl/workbook.xml": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
-        f'<workbook xmlns="{MAIN}" xmlns:r="{REL}"><sheets>'
-        f'<sheet name="Numerical" sheetId="1" r:id="rId1"/></sheets>'
-        f'<calcPr calcId="191029"/></workbook>',
-        "xl/_rels/workbook.xml.rels": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
-        f'<Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">'
-        f'<Relationship Id="rId1" Type="{REL}/worksheet" Target="worksheets/sheet1.xml"/>'
-        + (f'<Relationship Id="rId5" Type="{REL}/sheetMetadata" Target="metadata.xml"/>'
-           if metadata else "") + '</Relationships>',
-        "xl/worksheets/sheet1.xml": f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>'
-        f'<worksheet xmlns="{MAIN}" xmlns:r="{REL}"><sheetData>{sheet}</sheetData></worksheet>',
-    }
-    if metadata:
-        parts["xl/metadata.xml"] = METADATA
-    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
-        for name, text in parts.items():
-            z.writestr(name, text)
-    return path
 
 
 DT = 0.05
 #: The time column the issue describes: =SEQUENCE(5,1,0,dt) in E2, spilled over E2:E6 (the
 #: file caches the spilled values), read by ordinary formulas, by E2# and by a second spill.
 SHEET = {
-    1: [_str("A1", "dt"), _num("B1", DT), _str("E1", "t")],
-    2: [_anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"), _f("F2", "E3*2"),
-        _f("G2", "SUM(_xlfn.ANCHORARRAY(E2))"), _f("H2", "_xlfn.LET(_xlpm.x,B1*2,_xlpm.x+1)"),
-        _anchor("I2", "I2:I6", "_xlfn.ANCHORARRAY(E2)*10"),
-        _f("J2", "_xlfn.XLOOKUP(0.1,_xlfn.ANCHORARRAY(E2),_xlfn.ANCHORARRAY(I2))"),
-        _f("K2", '_xlfn.IFS(B1&gt;1,"big",TRUE,"small")', "small", ' t="str"'),
-        _f("L2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
-        _f("M2", "_xlfn.XMATCH(0.15,_xlfn.ANCHORARRAY(E2),-1)"),
-        _cell("N2", '<f t="array" ref="N2">_xlfn.SEQUENCE(3)</f><v>#SPILL!</v>',
+    1: [string("A1", "dt"), num("B1", DT), string("E1", "t")],
+    2: [anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"), formula("F2", "E3*2"),
+        formula("G2", "SUM(_xlfn.ANCHORARRAY(E2))"), formula("H2", "_xlfn.LET(_xlpm.x,B1*2,_xlpm.x+1)"),
+        anchor("I2", "I2:I6", "_xlfn.ANCHORARRAY(E2)*10"),
+        formula("J2", "_xlfn.XLOOKUP(0.1,_xlfn.ANCHORARRAY(E2),_xlfn.ANCHORARRAY(I2))"),
+        formula("K2", '_xlfn.IFS(B1&gt;1,"big",TRUE,"small")', "small", ' t="str"'),
+        formula("L2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
+        formula("M2", "_xlfn.XMATCH(0.15,_xlfn.ANCHORARRAY(E2),-1)"),
+        cell("N2", '<f t="array" ref="N2">_xlfn.SEQUENCE(3)</f><v>#SPILL!</v>',
               ' t="e" cm="1"')],                   # as Excel stores an anchor that cannot spill
-    3: [_num("E3", DT), _num("I3", 0.5)],
-    4: [_num("E4", 0.1), _num("I4", 1.0), _str("N4", "typed")],     # N4: in N2's way
-    5: [_num("E5", 0.15000000000000002), _num("I5", 1.5)],
-    6: [_num("E6", 0.2), _num("I6", 2.0), _f("F6", "SUM(E2:E6)")],
+    3: [num("E3", DT), num("I3", 0.5)],
+    4: [num("E4", 0.1), num("I4", 1.0), string("N4", "typed")],     # N4: in N2's way
+    5: [num("E5", 0.15000000000000002), num("I5", 1.5)],
+    6: [num("E6", 0.2), num("I6", 2.0), formula("F6", "SUM(E2:E6)")],
 }
 
 
@@ -148,8 +84,8 @@ def test_a_spill_onto_a_typed_cell_is_spill_in_the_anchor(excel365):
 
 def test_the_spill_is_the_arrays_size_not_the_stored_ref(tmp_path):
     """The file stored E2:E3, the array has 4 rows: E4 and E5 are spilled too."""
-    rows = {2: [_anchor("E2", "E2:E3", "_xlfn.SEQUENCE(4)", "1"), _f("F2", "SUM(E2:E9)")],
-            3: [_num("E3", 2.0)]}
+    rows = {2: [anchor("E2", "E2:E3", "_xlfn.SEQUENCE(4)", "1"), formula("F2", "SUM(E2:E9)")],
+            3: [num("E3", 2.0)]}
     ev = evaluate(read_workbook(write_excel365(tmp_path / "grown.xlsx", rows)))
     assert [ev.get("Numerical", r, 5) for r in range(2, 6)] == [1.0, 2.0, 3.0, 4.0]
     assert ev.get("Numerical", 2, 6) == 10.0
@@ -157,13 +93,13 @@ def test_the_spill_is_the_arrays_size_not_the_stored_ref(tmp_path):
 
 def test_a_spill_read_before_its_anchor_is_computed_first(tmp_path):
     """A1 is evaluated before E2 (sheet order) and reads E4, a cell of E2's spill."""
-    rows = {1: [_f("A1", "E4+1")], 2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3,1,10)")]}
+    rows = {1: [formula("A1", "E4+1")], 2: [anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3,1,10)")]}
     ev = evaluate(read_workbook(write_excel365(tmp_path / "early.xlsx", rows)))
     assert ev.get("Numerical", 1, 1) == 13.0
 
 
 def test_without_the_metadata_an_array_formula_stays_legacy(tmp_path):
-    rows = {2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1")], 3: [_num("E3", 2.0)]}
+    rows = {2: [anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1")], 3: [num("E3", 2.0)]}
     sd = read_workbook(write_excel365(tmp_path / "cse.xlsx", rows, metadata=False)) \
         .sheets["Numerical"]
     assert sd.array_formulas == {(2, 5)} and not sd.dynamic_arrays
@@ -231,8 +167,8 @@ def test_let_in_a_column_that_reads_itself():
 
 
 def test_if_of_a_spill_is_element_by_element(tmp_path):
-    rows = {2: [_anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1"),
-                _anchor("F2", "F2:F4", 'IF(_xlfn.ANCHORARRAY(E2)&gt;1,"big","small")', "small")]}
+    rows = {2: [anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1"),
+                anchor("F2", "F2:F4", 'IF(_xlfn.ANCHORARRAY(E2)&gt;1,"big","small")', "small")]}
     ev = evaluate(read_workbook(write_excel365(tmp_path / "if.xlsx", rows)))
     assert [ev.get("Numerical", r, 6) for r in (2, 3, 4)] == ["small", "big", "big"]
 
@@ -242,8 +178,8 @@ def test_indirect_in_a_dynamic_array_is_its_range(tmp_path):
     D1:E2 (INDIRECT takes its cell's context, so it is not applied element by element; that
     was a TypeError, exit 3). Excel's answer: each cell of A1:B2 the cell of D1:E2 at its
     place."""
-    rows = {1: [_anchor("A1", "A1:B2", 'INDIRECT("D1:E2")'), _num("D1", 1.0),
-                _num("E1", 2.0)],
-            2: [_num("D2", 3.0), _num("E2", 4.0)]}
+    rows = {1: [anchor("A1", "A1:B2", 'INDIRECT("D1:E2")'), num("D1", 1.0),
+                num("E1", 2.0)],
+            2: [num("D2", 3.0), num("E2", 4.0)]}
     ev = evaluate(read_workbook(write_excel365(tmp_path / "ind.xlsx", rows)))
     assert [ev.get("Numerical", r, c) for r in (1, 2) for c in (1, 2)] == [1.0, 2.0, 3.0, 4.0]

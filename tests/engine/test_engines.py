@@ -7,7 +7,6 @@ the same value: identical, or within 1e-12 relative.
 
 from __future__ import annotations
 
-import math
 import shutil
 import subprocess
 import sys
@@ -55,12 +54,12 @@ def test_random_grids(tmp_path):
 
 
 def _test_suite_workbooks(d, key, template):
-    from test_validate import _fill_template
+    from template_fill import fill_template
     yield copy_into(key, d, "key.xlsx")
     scenario = paper_scenario().map(lambda p: p.replace(burn_time_s=2.16,
                                                         thrust_cutoff="before"))
     yield write_workbook(build_workbook(scenario), d / "key216.xlsx")
-    yield _fill_template(copy_into(template, d, "filled.xlsx"))
+    yield fill_template(copy_into(template, d, "filled.xlsx"))
     for i, kw in enumerate([dict(), dict(mistakes=["feet"]), dict(mistakes=["drag_sign"]),
                             dict(mistakes=["diameter_as_radius", "no_mass_drop"]),
                             dict(cutoff="<", time_style="n_dt"), dict(hard_code_apogee=True),
@@ -177,7 +176,6 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
                          check=True)
     loaded = eval(out.stdout.strip())
     assert loaded == []                   # the fast engine's parser is our own
-    assert math.isfinite(1.0)
 
 
 def _read_both(path):

@@ -102,10 +102,10 @@ def test_rerun_through_a_defined_name(tmp_path):
 def test_rerun_through_a_dynamic_array(tmp_path):
     """An Excel 365 time column =SEQUENCE(5,1,0,dt) read by ordinary formulas and by E2#:
     changing dt spills new times, their readers follow, and the file's own spill is kept."""
-    from test_dynamic_arrays import _anchor, _f, _num, write_excel365
-    rows = {1: [_num("B1", 0.05)],
-            2: [_anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"), _f("F2", "E4*2"),
-                _f("G2", "SUM(_xlfn.ANCHORARRAY(E2))"), _f("H2", "MAX(E2:E6)")]}
+    from excel365 import anchor, formula, num, write_excel365
+    rows = {1: [num("B1", 0.05)],
+            2: [anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"), formula("F2", "E4*2"),
+                formula("G2", "SUM(_xlfn.ANCHORARRAY(E2))"), formula("H2", "MAX(E2:E6)")]}
     book = read_workbook(write_excel365(tmp_path / "s.xlsx", rows))
     ev = evaluate(book, "fast")
     prog = Program(book, ev)

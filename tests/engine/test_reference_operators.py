@@ -12,7 +12,7 @@ import pytest
 
 from rocketsheet.engine import evaluate_fast
 from rocketsheet.engine.values import XlErr
-from test_functions import calc, check
+from formulacheck import calc, check
 
 E = XlErr
 #: formulas-1.2.3/test/test_files/test.xlsx, sheet CORE, B2:H5: the book's own inputs

@@ -13,7 +13,7 @@ from rocketsheet.grading import feedback
 from rocketsheet.grading.submission import check_submission, submission_json
 from rocketsheet.model.motors import preset_motor
 from rocketsheet.model.presets import paper_scenario
-from test_validate_motor import _apogee, _curve
+from curveflight import apogee, curve
 
 
 def test_curve_sheet_feedback(tmp_path):
@@ -32,9 +32,9 @@ def test_curve_sheet_feedback(tmp_path):
     wb.save(tmp_path / "team.xlsx")
     rep, extras = check_submission(tmp_path / "team.xlsx")
     d = submission_json(rep, extras)
-    t, f = _curve()
+    t, f = curve()
     ref = d["course"]["series"]["reference"]
-    assert math.isclose(ref["apogee_m"], _apogee(t, f), rel_tol=1e-9)   # not 114.28 m
+    assert math.isclose(ref["apogee_m"], apogee(t, f), rel_tol=1e-9)   # not 114.28 m
     rows = feedback.mistakes(d)
     assert len(rows) == len(rep.mistakes()) == 1
     assert "in proportion to time" in rows[0]["diagnosis"]

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import random
-from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -126,8 +125,6 @@ def test_an_exception_inside_the_validator_is_exit_3(key, monkeypatch):
 def test_implausible_inputs_warn_and_weigh_only_when_asked(tmp_path):
     """Cd 0.77 (the paper's value before the launch-lug allowance): a warning, judged on
     its own inputs; the plausibility weight is the grader's."""
-    import sys
-    sys.path.insert(0, str(Path(__file__).parent))
     from handmade import team_workbook
     path = team_workbook(tmp_path / "cd.xlsx", values={"cd": 0.77})
     rubric = Rubric(parts=("numerical",))

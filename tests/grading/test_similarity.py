@@ -22,7 +22,7 @@ from rocketsheet.grading.roster import load_roster
 from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
 from rocketsheet.model.presets import paper_scenario
 
-CORPUS = Path(__file__).parent / "data" / "corpus20"
+CORPUS = Path(__file__).resolve().parents[1] / "data" / "corpus20"
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text(encoding="utf-8"))["files"]
 COPIES = {Path(f["file"]).name: f for f in MANIFEST if f["kind"] == "copy"}
 HONEST = sorted(Path(f["file"]).name for f in MANIFEST if f["kind"] == "honest")

@@ -5,7 +5,7 @@ E2), and the rewritten workbook must evaluate to the original's values."""
 
 from __future__ import annotations
 
-from test_dynamic_arrays import _anchor, _f, _num, write_excel365
+from excel365 import anchor, formula, num, write_excel365
 
 from rocketsheet.engine.core import evaluate
 from rocketsheet.grading.spilled import cell_by_cell
@@ -13,11 +13,11 @@ from rocketsheet.xlsx.reader import read_workbook
 
 
 def _book(tmp_path):
-    rows = {1: [_num("B1", 0.05), _num("B2", 1.65)],
-            2: [_anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"),
-                _anchor("F2", "F2:F6", "_xlfn.IFS(_xlfn.ANCHORARRAY(E2)&lt;=0.1,10,TRUE,0)"),
-                _anchor("G2", "G2:G6", "E2:E6*2"), _f("H2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
-                _anchor("I2", "I2:I6", "_xlfn._xlws.SORT(E2:E6,1,-1)")]}
+    rows = {1: [num("B1", 0.05), num("B2", 1.65)],
+            2: [anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"),
+                anchor("F2", "F2:F6", "_xlfn.IFS(_xlfn.ANCHORARRAY(E2)&lt;=0.1,10,TRUE,0)"),
+                anchor("G2", "G2:G6", "E2:E6*2"), formula("H2", "ROWS(_xlfn.ANCHORARRAY(E2))"),
+                anchor("I2", "I2:I6", "_xlfn._xlws.SORT(E2:E6,1,-1)")]}
     return read_workbook(write_excel365(tmp_path / "s.xlsx", rows))
 
 
@@ -39,7 +39,7 @@ def test_element_by_element_arrays_become_formulas_with_the_same_values(tmp_path
 
 
 def test_without_dynamic_arrays_the_workbook_is_left_alone(tmp_path):
-    rows = {1: [_num("B1", 0.05), _f("C1", "B1*2")]}
+    rows = {1: [num("B1", 0.05), formula("C1", "B1*2")]}
     wb = read_workbook(write_excel365(tmp_path / "p.xlsx", rows))
     ev = evaluate(wb, "auto")
     assert cell_by_cell(wb, ev) == (wb, ev)

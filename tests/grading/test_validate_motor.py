@@ -11,66 +11,15 @@ from __future__ import annotations
 
 import json
 import math
-from bisect import bisect_right
-from pathlib import Path
 
 import openpyxl
 import pytest
 
-from conftest import eng_points, run_cli
+from conftest import run_cli
+from curveflight import ROCKET, apogee, curve, flight
 from rocketsheet.grading import Rubric, validate
 
-ROOT = Path(__file__).resolve().parents[1]
-D12 = ROOT / "templates" / "motors" / "Estes_D12.eng"
 NUMERICAL_ONLY = Rubric().with_parts(("numerical",))
-#: Figure 23's rocket (REFERENCE.md) with the D12's propellant (its .eng header, 21.1 g)
-ROCKET = dict(mo=0.235 + 0.011, mp=0.0211, d=0.051, rho=1.22, cd=0.95, g=9.81)
-
-
-def _curve(path=D12):
-    """(0, 0), then every 'time thrust' line of the file, as this test reads it."""
-    return eng_points(path)
-
-
-def _flight(t_pts, f_pts, dt, rows, *, impulse="exact", mo=ROCKET["mo"], mp=ROCKET["mp"],
-            d=ROCKET["d"], rho=ROCKET["rho"], cd=ROCKET["cd"], g=ROCKET["g"]):
-    """Row n at t = n dt: thrust interpolated on the curve (0 from its last time), the impulse
-    delivered (the exact integral of the interpolated curve, or a running trapezoid over the
-    rows), mass mo - mp J / I, drag -1/2 Cd rho A V(n-1)^2, net 0 while on the pad (H(n-1) <= 0
-    and thrust <= m g), semi-implicit Euler. Returns the columns and the apogee."""
-    cum = [0.0]
-    for i in range(1, len(t_pts)):
-        cum.append(cum[-1] + (t_pts[i] - t_pts[i - 1]) * (f_pts[i] + f_pts[i - 1]) / 2)
-    total = cum[-1]
-    area = math.pi * (d / 2) ** 2
-    cols = {k: [] for k in ("thrust", "impulse", "mass", "drag", "net", "acc", "speed",
-                            "height")}
-    v = h = 0.0
-    for n in range(rows):
-        t = n * dt
-        if t >= t_pts[-1]:
-            thrust, j = 0.0, total
-        else:
-            i = bisect_right(t_pts, t) - 1
-            thrust = f_pts[i] + (t - t_pts[i]) * (f_pts[i + 1] - f_pts[i]) / (
-                t_pts[i + 1] - t_pts[i])
-            j = cum[i] + (t - t_pts[i]) * (f_pts[i] + thrust) / 2
-        if impulse == "steps":
-            j = 0.0 if n == 0 else cols["impulse"][-1] + dt * (cols["thrust"][-1] + thrust) / 2
-        m = mo - mp * j / total
-        drag = -0.5 * cd * rho * area * v * v
-        net = 0.0 if (h <= 0 and thrust <= m * g) else thrust - m * g + drag
-        a = net / m
-        if n:
-            v = v + a * dt
-            h = h + v * dt
-        for k, x in zip(cols, (thrust, j, m, drag, net, a, v, h)):
-            cols[k].append(x)
-    return cols, max(cols["height"])
-
-
-def _apogee(t_pts, f_pts, dt=0.05, **kw):
-    return _flight(t_pts, f_pts, dt, int(8 / dt), **kw)[1]
 
 
 def _numerical_only(path, out):
@@ -133,8 +82,8 @@ def test_motor_key_passes_with_score_100(tmp_path):
     assert r.returncode == 0, r.stdout[-2000:]
     out = json.loads(r.stdout)
     assert out["passed"] and out["score"] == 100.0
-    t, f = _curve()
-    want = _apogee(t, f)
+    t, f = curve()
+    want = apogee(t, f)
     assert math.isclose(out["apogee_m"]["expected"], want, rel_tol=1e-9)
     assert math.isclose(out["apogee_m"]["found"], want, rel_tol=1e-9)
     assert 120 < want < 122          # the curve flies higher than the constant 114.283 m
@@ -152,8 +101,8 @@ def test_motor_key_rows_are_the_independent_flight(key):
     from rocketsheet.xlsx.reader import read_workbook
     wb = read_workbook(key)
     ev = evaluate(wb, "fast")
-    t, f = _curve()
-    cols, _ = _flight(t, f, 0.05, 120)
+    t, f = curve()
+    cols, _ = flight(t, f, 0.05, 120)
     for letter, k in (("D", "thrust"), ("E", "impulse"), ("F", "mass"), ("H", "net"),
                       ("J", "speed"), ("K", "height")):
         for n in range(120):
@@ -198,8 +147,8 @@ def test_planted_mistake_is_named(key, tmp_path, mistake):
 
 
 def test_hard_coded_height_is_named(key, tmp_path):
-    t, f = _curve()
-    cols, _ = _flight(t, f, 0.05, 40)
+    t, f = curve()
+    cols, _ = flight(t, f, 0.05, 40)
     typed = round(cols["height"][34], 3)          # K60 is row 34: t = 1.7 s
     rep = _mutated(key, tmp_path, lambda ws: ws.__setitem__("K60", typed))
     assert not rep.passed
@@ -213,10 +162,10 @@ def test_edited_curve_point_moves_the_expected_flight(key, tmp_path):
     """The curve is the sheet's input: a point changed by the team is flown, not flagged."""
     rep = _mutated(key, tmp_path, lambda ws: ws.__setitem__("Z30", 20.0))   # 24.258 N before
     assert rep.passed, [(c.name, c.message) for c in _roots(rep)]
-    t, f = _curve()
-    before = _apogee(t, f)
+    t, f = curve()
+    before = apogee(t, f)
     f[4] = 20.0                                    # Z30 is the curve's fifth point (0.237 s)
-    after = _apogee(t, f)
+    after = apogee(t, f)
     assert math.isclose(rep.apogee_expected_m, after, rel_tol=1e-9)
     assert before - after > 1.0
 
@@ -254,7 +203,7 @@ def _forecast_workbook(path, last=160, mass=None, horizontal=False, iferror=Fals
     in one formula (INDEX/MATCH, no FORECAST). With ``iferror`` the thrust has no IF (IFERROR
     turns the FORECAST past the last point into 0), and the impulse column is the one that
     compares the time in an IF."""
-    t, f = _curve()
+    t, f = curve()
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Flight"
@@ -311,9 +260,9 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
     rep = validate(_forecast_workbook(tmp_path / "team.xlsx", horizontal=layout == "horizontal",
                                       iferror=layout == "iferror"), rubric=NUMERICAL_ONLY)
     assert rep.passed, [(c.name, c.cell, c.message) for c in _roots(rep)]
-    t, f = _curve()
-    assert math.isclose(rep.apogee_expected_m, _apogee(t, f), rel_tol=1e-9)
-    assert math.isclose(rep.apogee_found_m, _apogee(t, f), rel_tol=1e-6)
+    t, f = curve()
+    assert math.isclose(rep.apogee_expected_m, apogee(t, f), rel_tol=1e-9)
+    assert math.isclose(rep.apogee_found_m, apogee(t, f), rel_tol=1e-6)
     inputs = [c for c in rep.checks if c.name == "Numerical: inputs"][0]
     assert where in inputs.message
     assert rep.scheme == "reference"
@@ -348,7 +297,7 @@ def test_hand_made_interpolation_of_their_own_passes_as_a_scheme(tmp_path):
     """Helper columns (i, the two bracketing points) and the team's own interpolation; the
     impulse delivered summed over the rows by the trapezoid rule: the stated scheme variant,
     judged on its apogee."""
-    t, f = _curve()
+    t, f = curve()
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Numerical method"
@@ -396,7 +345,7 @@ def test_hand_made_interpolation_of_their_own_passes_as_a_scheme(tmp_path):
     rep = validate(tmp_path / "own.xlsx", rubric=NUMERICAL_ONLY)
     assert rep.passed, [(c.name, c.cell, c.message) for c in _roots(rep)]
     assert "running trapezoid" in rep.scheme
-    exact, steps = _apogee(t, f), _apogee(t, f, impulse="steps")
+    exact, steps = apogee(t, f), apogee(t, f, impulse="steps")
     assert math.isclose(rep.apogee_found_m, steps, rel_tol=1e-6)
     assert math.isclose(rep.apogee_expected_m, exact, rel_tol=1e-9)
     assert 0 < abs(steps - exact) < 0.05 * exact
@@ -442,8 +391,8 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     rep = validate(path, engine="formulas", rubric=NUMERICAL_ONLY)
     assert rep.engine == "formulas"
     assert rep.passed and rep.score() == 100.0, [(c.name, c.message) for c in _roots(rep)]
-    t, f = _curve()
-    assert math.isclose(rep.apogee_expected_m, _apogee(t, f, dt=0.2), rel_tol=1e-9)
+    t, f = curve()
+    assert math.isclose(rep.apogee_expected_m, apogee(t, f, dt=0.2), rel_tol=1e-9)
 
 
 @pytest.mark.libreoffice

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent / "visual"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "visual"))
 from render import page_texts, render, sheet_of  # noqa: E402
 
 from rocketsheet.sheets import layout  # noqa: E402

@@ -6,10 +6,11 @@
     diff -r BEFORE AFTER
 
 Builds or generates the workbooks (answer keys at several dt, the student template, the
-``--motor`` key, per-team roster builds, the hand-style corpus of tests/handstyle and its
-held-out set, the hostile files of tests/hostile.py, the batch corpus of tests/batchcorpus.py,
-the student-style sheets of benchmarks/bench_eval.py, the random and LibreOffice grids of the
-engine tests, hand-made team sheets with each mistake), then writes per file, into
+``--motor`` key, per-team roster builds, the hand-style corpus of tests/helpers/handstyle and its
+held-out set, the hostile files of tests/helpers/hostile.py, the batch corpus of
+tests/helpers/batchcorpus.py, the student-style sheets of benchmarks/bench_eval.py, the random
+and LibreOffice grids of the engine tests, hand-made team sheets with each mistake), then
+writes per file, into
 ``OUTDIR/<group>/<file>/``:
 
 * ``reader.txt``: the reader's output (every sheet's constants, formulas, array formulas and
@@ -48,7 +49,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 TESTS = HERE.parent
 REPO = TESTS.parent
-for p in (TESTS, TESTS / "handstyle", REPO / "benchmarks"):
+for p in (TESTS, TESTS / "helpers", TESTS / "helpers" / "handstyle", REPO / "benchmarks"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
@@ -106,7 +107,8 @@ def roster(d: Path) -> list[Path]:
 
 
 def handstyle(d: Path, holdout: bool) -> list[Path]:
-    """The corpus as tests/handstyle/conftest.py makes it, LibreOffice's re-saves included."""
+    """The corpus as tests/helpers/handstyle/generate.py writes it, re-saved by LibreOffice
+    where a case asks (as resave.py does for tests/data/handstyle)."""
     import generate
     import holdout as held
     from rocketsheet.xlsx.libreoffice import convert_many

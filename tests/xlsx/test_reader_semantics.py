@@ -11,7 +11,7 @@ from openpyxl import Workbook
 from rocketsheet.engine.core import evaluate
 from rocketsheet.xlsx.reader import read_workbook
 from rocketsheet.xlsx.sheet import decode_escapes, parse_sheet
-from test_xlsx_reader import part
+from xlsxparts import part
 
 
 SST = (b'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n<sst xmlns="http://'

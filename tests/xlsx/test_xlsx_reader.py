@@ -11,16 +11,12 @@ import zipfile
 import pytest
 
 from handmade import team_workbook
+from xlsxparts import NS, part
 from rocketsheet.errors import UnreadableWorkbook
 from rocketsheet.errors import SheetFallback
 from rocketsheet.xlsx.sheet import parse_sheet
 
-NS = 'xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"'
 
-
-def part(cells: str, ns: str = NS, root: str = "worksheet") -> bytes:
-    return (f'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n<{root} {ns}>'
-            f"<sheetData>{cells}</sheetData></{root}>").encode()
 
 
 SHARED = ["zero", "Apogee (m)"]

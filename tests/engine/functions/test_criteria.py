@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import pytest
 
+from formulacheck import check
 from rocketsheet.engine.values import XlErr
-from test_functions import check
+
 
 E = XlErr
 

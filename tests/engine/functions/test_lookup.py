@@ -1,25 +1,77 @@
-"""Lookup, math and engineering functions against Excel's answers: LOOKUP over a 2-D range
-with a result vector, INDEX of a 2-D range without a column, SUMPRODUCT's error before its
-size check, and the base conversions (two's complement of negatives, places checked first).
+"""The lookup functions (engine/functions/lookup.py): (formula, cells, expected), one row each.
 
-Each expected value is the one Excel cached in the book named beside it (pycel's, the formulas
-package's and xlcalculator's test books, saved by Excel)."""
+``LOOKUP``: Excel's documented behaviour (the examples of Microsoft's function reference, and
+Excel's rules for blanks, text, booleans and errors). ``LOOKUP_EXCEL_BOOKS``: LOOKUP over a 2-D
+range with a result vector and INDEX of a 2-D range without a column, each expected value the
+one Excel cached in the book named beside it (pycel's and the formulas package's test books,
+saved by Excel)."""
 
 from __future__ import annotations
 
 import pytest
 
-from rocketsheet.engine.values import XlErr
-from test_functions import check
+from formulacheck import E, check
 
-E = XlErr
+
+LOOKUP = [
+    ("INDEX(A1:B2,2,2)", {"A1": "Apples", "A2": "Bananas", "B1": "Lemons", "B2": "Pears"},
+     "Pears"),
+    ("INDEX(A1:B2,2,1)", {"A1": "Apples", "A2": "Bananas", "B1": "Lemons", "B2": "Pears"},
+     "Bananas"),
+    ("INDEX(A1:A3,4)", {}, E("#REF!")),
+    ("INDEX(A1:C1,2)", {"B1": 9}, 9.0),
+    ("SUM(INDEX(A1:B3,0,2))", {"B1": 1, "B2": 2, "B3": 3}, 6.0),
+    ("MATCH(39,B1:B4,1)", {"B1": 25, "B2": 38, "B3": 40, "B4": 41}, 2.0),
+    ("MATCH(41,B1:B4,0)", {"B1": 25, "B2": 38, "B3": 40, "B4": 41}, 4.0),
+    ("MATCH(40,B1:B4,-1)", {"B1": 25, "B2": 38, "B3": 40, "B4": 41}, E("#N/A")),
+    ("MATCH(1,B1:B4)", {"B1": 25, "B2": 38}, E("#N/A")),
+    ('MATCH("b*",A1:A3,0)', {"A1": "apple", "A2": "Banana", "A3": "berry"}, 2.0),
+    ("MATCH(1.65,A1:A2,0)", {"A1": 1.6, "A2": 1.6500000000000008}, 2.0),
+    ("VLOOKUP(1,A1:C3,3,TRUE)", {"A1": 0.457, "A2": 0.525, "A3": 0.616, "C1": 100, "C2": 200,
+                                 "C3": 300}, 300.0),
+    ("VLOOKUP(0.5,A1:C3,3,TRUE)", {"A1": 0.457, "A2": 0.525, "A3": 0.616, "C1": 100,
+                                   "C2": 200, "C3": 300}, 100.0),
+    ("VLOOKUP(0.1,A1:C3,3,TRUE)", {"A1": 0.457}, E("#N/A")),
+    ("VLOOKUP(0.525,A1:C3,2,FALSE)", {"A1": 0.457, "A2": 0.525, "B2": "x"}, "x"),
+    ("VLOOKUP(0.525,A1:C3,2,FALSE)", {"A1": 0.457, "A2": 0.525}, 0.0),
+    ("VLOOKUP(1,A1:C3,4)", {"A1": 1}, E("#REF!")),
+    ("VLOOKUP(1,A1:C3,0)", {"A1": 1}, E("#VALUE!")),
+    ('HLOOKUP("Bearings",A1:C3,2,TRUE)', {"A1": "Axles", "B1": "Bearings", "C1": "Bolts",
+                                         "A2": 4, "B2": 4, "C2": 9}, 4.0),
+    ('HLOOKUP("B",A1:C3,3,TRUE)', {"A1": "Axles", "B1": "Bearings", "C1": "Bolts",
+                                  "A3": 5, "B3": 7, "C3": 10}, 5.0),
+    ("LOOKUP(4.19,A1:A5,B1:B5)", {"A1": 4.14, "A2": 4.19, "A3": 5.17, "A4": 5.77, "A5": 6.39,
+                                  "B1": "red", "B2": "orange", "B3": "yellow"}, "orange"),
+    ("LOOKUP(5,A1:A5,B1:B5)", {"A1": 4.14, "A2": 4.19, "A3": 5.17, "B2": "orange"}, "orange"),
+    ("LOOKUP(0,A1:A5,B1:B5)", {"A1": 4.14}, E("#N/A")),
+    ('_xlfn.XLOOKUP("b",A1:A3,B1:B3)', {"A1": "a", "A2": "b", "B2": 2}, 2.0),
+    ('_xlfn.XLOOKUP("z",A1:A3,B1:B3,"none")', {"A1": "a"}, "none"),
+    ('_xlfn.XLOOKUP("z",A1:A3,B1:B3)', {"A1": "a"}, E("#N/A")),
+    ("_xlfn.XLOOKUP(25,A1:A3,B1:B3,0,1)", {"A1": 10, "A2": 20, "A3": 30, "B3": 3}, 3.0),
+    ("_xlfn.XLOOKUP(25,A1:A3,B1:B3,0,-1)", {"A1": 10, "A2": 20, "A3": 30, "B2": 2}, 2.0),
+    ("OFFSET(A1,2,1)", {"B3": 7}, 7.0),
+    ("SUM(OFFSET(A1,1,0,2,2))", {"A2": 1, "B2": 2, "A3": 3, "B3": 4}, 10.0),
+    ("OFFSET(A1,-1,0)", {}, E("#REF!")),
+    ("ROW()", {}, 100.0),
+    ("COLUMN()", {}, 26.0),
+    ("ROW(C10)", {}, 10.0),
+    ("COLUMN(D10)", {}, 4.0),
+    ("ROWS(C1:E4)", {}, 4.0),
+    ("COLUMNS(C1:E4)", {}, 3.0),
+    ('INDIRECT("A2")', {"A2": 1.5}, 1.5),
+    ('INDIRECT("A"&B1)', {"A3": 9, "B1": 3}, 9.0),
+    ('SUM(INDIRECT("A1:A3"))', {"A1": 1, "A2": 2, "A3": 3}, 6.0),
+    ('INDIRECT("R2C1",FALSE)', {"A2": 4}, 4.0),
+    ('INDIRECT("no such")', {}, E("#REF!")),
+]
+
 #: pycel-15c8dd1/tests/fixtures/lookup.xlsx, sheet Lookup, B5:E9 (the book's own inputs)
 TABLE = {"B5": 0.0, "C5": "a", "B6": 1.0, "C6": "e", "B7": 2.0, "C7": "i", "B8": 3.0,
          "C8": "o", "B9": 4.0, "C9": "u", "D6": "plugh", "D7": True, "D8": "#VALUE!",
          "D9": "#N/A", "E5": "#DIV/0!", "E6": "#NAME?", "E7": "#NULL!", "E8": "#NUM!",
          "E9": "#REF!"}
 
-LOOKUP = [
+LOOKUP_EXCEL_BOOKS = [
     # pycel-15c8dd1/tests/fixtures/lookup.xlsx!Lookup!C29, D29, C30
     ("LOOKUP(C$3, $B$5:$C$9, $D$5:$D$9)", {"C3": 0.5, **TABLE}, 0.0),
     ("LOOKUP(D$3, $B$5:$C$9, $D$5:$D$9)", {"D3": 2.0, **TABLE}, True),
@@ -27,35 +79,6 @@ LOOKUP = [
     # formulas-1.2.3/test/test_files/test.xlsx!LOOKUP!Q17
     ("INDEX(B16:D17,2)", {"B16": -1.1, "C16": 2.1, "D16": 3.0, "B17": -2.0, "C17": 1.1,
                           "D17": 2.0}, E("#REF!")),
-    # formulas-1.2.3/test/test_files/test.xlsx!MATH & TRIG!AD74, AE74
-    ("SUMPRODUCT(O74:P74,G74:H74,H74:J74)", {"O74": "#NUM!", "P74": "#REF!", "H74": "ciao",
-                                             "I74": True, "J74": "#VALUE!"}, E("#NUM!")),
-    ("SUMPRODUCT(P74:Q74,H74:J74,J74:K74)", {"P74": "#REF!", "Q74": -9.6, "H74": "ciao",
-                                             "I74": True, "J74": "#VALUE!", "K74": "#N/A"},
-     E("#REF!")),
-]
-
-ENGINEERING = [
-    # xlcalculator-0.5.0/tests/resources/BASES.xlsx!places!G27, H27, I27, G38
-    ("DEC2BIN(A27,B27)", {"A27": -25.0, "B27": 1.0}, "1111100111"),
-    ("DEC2OCT(A27,B27)", {"A27": -25.0, "B27": 1.0}, "7777777747"),
-    ("DEC2HEX(A27,B27)", {"A27": -25.0, "B27": 1.0}, "FFFFFFFFE7"),
-    ("DEC2BIN(A38,B38)", {"A38": "E", "B38": 0.0}, E("#NUM!")),
-    # BASES.xlsx!places: row 23 (123, places 7) and row 4 (10, places 4)
-    ("OCT2BIN(123,7)", {}, "1010011"),
-    ("HEX2BIN(123,9)", {}, "100100011"),
-    ("BIN2OCT(10,4)", {}, "0002"),
-    ("HEX2OCT(123,2)", {}, E("#NUM!")),
-    # xlcalculator-0.5.0/tests/resources/BASES.xlsx!non-numeric!H3 (""), M18 ("-A"),
-    # L4 ("A"), B2 (blank)
-    ("DEC2BIN(A3)", {"A3": ""}, E("#VALUE!")),
-    ("HEX2DEC(A18)", {"A18": "-A"}, E("#NUM!")),
-    ("HEX2OCT(A4)", {"A4": "A"}, "12"),
-    ("BIN2OCT(A2)", {}, "0"),
-    # Microsoft's pages: the tenth digit is the sign
-    ('HEX2DEC("FFFFFFFF5B")', {}, -165.0),
-    ('BIN2DEC("1111111111")', {}, -1.0),
-    ("DEC2BIN(512)", {}, E("#NUM!")),
 ]
 
 
@@ -64,6 +87,6 @@ def test_lookup(formula, cells, expected):
     check(formula, cells, expected)
 
 
-@pytest.mark.parametrize("formula, cells, expected", ENGINEERING)
-def test_engineering(formula, cells, expected):
+@pytest.mark.parametrize("formula, cells, expected", LOOKUP_EXCEL_BOOKS)
+def test_lookup_as_excel_cached_it(formula, cells, expected):
     check(formula, cells, expected)

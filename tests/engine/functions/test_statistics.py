@@ -1,6 +1,11 @@
-"""Statistics against Excel's answers: date text where a number is wanted (one rule for
-every locale, the engine/dates.py docstring's: ISO, then month first, then day first when
-that is the only valid reading), and which error FORECAST names first.
+"""The statistics functions (engine/functions/statistics.py): (formula, cells, expected), one
+row each.
+
+``STATISTICS``: Excel's documented behaviour (the examples of Microsoft's function reference,
+and Excel's rules for blanks, text, booleans and errors). ``STATISTICS_EXCEL_BOOKS``: date
+text where a number is wanted (one rule for every locale, the engine/dates.py docstring's: ISO,
+then month first, then day first when that is the only valid reading), and which error
+FORECAST names first.
 
 Each expected value is the one Excel cached in the book named beside it. The formulas books
 were saved by an Excel that reads dates day first (DATEVALUE("26/8/1987 02:00 AM") = 32015
@@ -9,14 +14,72 @@ day-first reading gives."""
 
 from __future__ import annotations
 
+import math
+import statistics
+
 import pytest
 
-from rocketsheet.engine.values import XlErr
-from test_functions import check
+#: Microsoft's STDEV example (strength of 10 tools); stdev 27.46391572
+from formulacheck import E, check
 
-E = XlErr
+
+DATA = [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303, 1299]
 
 STATISTICS = [
+    ("COUNT(A1:A5)", {"A1": 1, "A2": "x", "A3": True, "A5": 2}, 2.0),
+    ('COUNT(1,"2","x",TRUE)', {}, 3.0),
+    ("COUNTA(A1:A5)", {"A1": 1, "A2": "x", "A3": True, "A4": "#N/A"}, 4.0),
+    ("COUNTA(A1:A2)", {"A1": "=\"\""}, 1.0),
+    ("COUNTBLANK(A1:A4)", {"A1": 1, "A2": "=\"\""}, 3.0),
+    ('COUNTIF(A1:A4,"apples")', {"A1": "apples", "A2": "oranges", "A3": "peaches",
+                                 "A4": "Apples"}, 2.0),
+    ('COUNTIF(A1:A4,">55")', {"A1": 32, "A2": 54, "A3": 75, "A4": 86}, 2.0),
+    ('COUNTIF(A1:A4,"<>"&A2)', {"A1": 32, "A2": 54, "A3": 75, "A4": 86}, 3.0),
+    ('COUNTIF(A1:A4,"?pples")', {"A1": "apples", "A2": "oranges", "A4": "Apples"}, 2.0),
+    ('COUNTIF(A1:A4,"")', {"A1": 1, "A2": "=\"\""}, 3.0),
+    ('COUNTIF(A1:A4,"<>")', {"A1": 1, "A2": "x"}, 2.0),
+    ("AVERAGE(A1:A5)", {"A1": 10, "A2": 7, "A3": 9, "A4": 27, "A5": 2}, 11.0),
+    ("AVERAGE(A1:A5,5)", {"A1": 10, "A2": 7, "A3": 9, "A4": 27, "A5": 2}, 10.0),
+    ("AVERAGE(A1:A2)", {"A1": "x"}, E("#DIV/0!")),
+    ('AVERAGEIF(A1:A4,"<95000")', {"A1": 100000, "A2": 200000, "A3": 300000, "A4": 400000},
+     E("#DIV/0!")),
+    ('AVERAGEIF(A1:A4,">250000",B1:B4)', {"A1": 100000, "A2": 200000, "A3": 300000,
+                                          "A4": 400000, "B1": 1, "B2": 2, "B3": 3, "B4": 5},
+     4.0),
+    ("MAX(A1:A5,30)", {"A1": 10, "A2": 7, "A3": 9, "A4": 27, "A5": 2}, 30.0),
+    ("MIN(A1:A5,0)", {"A1": 10, "A2": 7, "A3": 9, "A4": 27, "A5": 2}, 0.0),
+    ("MAX(A1:A2)", {"A1": "x"}, 0.0),
+    ("MEDIAN(1,2,3,4,5)", {}, 3.0),
+    ("MEDIAN(1,2,3,4,5,6)", {}, 3.5),
+    ("MEDIAN(A1:A2)", {}, E("#NUM!")),
+    ("STDEV(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
+                               [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303, 1299])),
+     statistics.stdev(DATA)),
+    ("_xlfn.STDEV.S(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
+                                       [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303,
+                                        1299])), statistics.stdev(DATA)),
+    ("_xlfn.STDEV.P(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
+                                       [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303,
+                                        1299])), statistics.pstdev(DATA)),
+    ("VAR(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
+                             [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303, 1299])),
+     754.2666666666670),
+    ("_xlfn.VAR.P(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
+                                     [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303,
+                                      1299])), 678.84),
+    ("STDEV(A1)", {"A1": 1}, E("#DIV/0!")),
+    ("STDEVA(A1:A3)", {"A1": 1, "A2": "x", "A3": True}, 0.5773502691896258),
+    ("STDEV(A1:A3)", {"A1": 1, "A2": "x", "A3": 3}, math.sqrt(2)),
+    ("LARGE(A1:A5,3)", {"A1": 3, "A2": 5, "A3": 3, "A4": 5, "A5": 4}, 4.0),
+    ("LARGE(A1:A5,6)", {"A1": 3, "A2": 5, "A3": 3, "A4": 5, "A5": 4}, E("#NUM!")),
+    ("SMALL(A1:A5,2)", {"A1": 3, "A2": 5, "A3": 3, "A4": 5, "A5": 4}, 3.0),
+    ("RANK(A3,A1:A5,1)", {"A1": 7, "A2": 3.5, "A3": 3.5, "A4": 1, "A5": 2}, 3.0),
+    ("RANK(A2,A1:A5,1)", {"A1": 7, "A2": 3.5, "A3": 3.5, "A4": 1, "A5": 2}, 3.0),
+    ("RANK(A1,A1:A5)", {"A1": 7, "A2": 3.5, "A3": 3.5, "A4": 1, "A5": 2}, 1.0),
+    ("RANK(42,A1:A5)", {"A1": 7, "A2": 3.5}, E("#N/A")),
+]
+
+STATISTICS_EXCEL_BOOKS = [
     # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!S4
     ('AVERAGE(D4:E4,E4:F4,F4:G4,"29/02/1900")', {"D4": 0.2, "E4": 0.3, "F4": -0.1}, 10.1),
     # formulas-1.2.3/test/test_files/test.xlsx!STATISTICAL!S61
@@ -51,4 +114,9 @@ STATISTICS = [
 
 @pytest.mark.parametrize("formula, cells, expected", STATISTICS)
 def test_statistics(formula, cells, expected):
+    check(formula, cells, expected)
+
+
+@pytest.mark.parametrize("formula, cells, expected", STATISTICS_EXCEL_BOOKS)
+def test_statistics_as_excel_cached_it(formula, cells, expected):
     check(formula, cells, expected)

@@ -1,0 +1,55 @@
+"""The text functions (engine/functions/text.py), one row each: (formula, cells, expected).
+Expected values are Excel's documented behaviour (the examples of Microsoft's function
+reference, and Excel's rules for blanks, text, booleans and errors)."""
+
+from __future__ import annotations
+
+import pytest
+
+from formulacheck import E, calc, check
+from rocketsheet.engine.values import XlErr
+
+
+TEXT = [
+    ('TEXT(1234.567,"$#,##0.00")', {}, "$1,234.57"),
+    ('TEXT(0.285,"0.0%")', {}, "28.5%"),
+    ('TEXT(1234.5678,"0.00E+00")', {}, "1.23E+03"),
+    ('TEXT(0.2335,"0.000")', {}, "0.234"),
+    ('TEXT(-1.5,"0")', {}, "-2"),
+    ('TEXT(3,"0.0##")', {}, "3.0"),
+    ('VALUE("$1,000")', {}, 1000.0),
+    ('VALUE("1e3")', {}, 1000.0),
+    ('VALUE("50%")', {}, 0.5),
+    ('VALUE("x")', {}, E("#VALUE!")),
+    ('_xlfn.CONCAT("The"," ","sun")', {}, "The sun"),
+    ("_xlfn.CONCAT(A1:B2)", {"A1": "a1", "B1": "b1", "A2": "a2", "B2": "b2"}, "a1b1a2b2"),
+    ('CONCATENATE("Stream population for ",A1," is ",A2,"/mile.")',
+     {"A1": "brook trout", "A2": 32}, "Stream population for brook trout is 32/mile."),
+    ('LEFT("Sale Price",4)', {}, "Sale"),
+    ('LEFT("Sweden")', {}, "S"),
+    ('RIGHT("Sale Price",5)', {}, "Price"),
+    ('RIGHT("Stock Number")', {}, "r"),
+    ('LEN("Phoenix, AZ")', {}, 11.0),
+    ("LEN(A1)", {}, 0.0),
+    ("LEN(A1)", {"A1": 12.5}, 4.0),
+    ('MID("Fluid Flow",7,20)', {}, "Flow"),
+    ('TRIM(" First Quarter   Earnings ")', {}, "First Quarter Earnings"),
+    ('UPPER("total")', {}, "TOTAL"),
+    ('REPT("ab",3)', {}, "ababab"),
+    ('REPT("x",40000)', {}, E("#VALUE!")),            # past 32 767 characters
+    ('LEFT("abc",-1)', {}, E("#VALUE!")),
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected", TEXT)
+def test_text(formula, cells, expected):
+    check(formula, cells, expected)
+
+
+def test_text_doubling_stops_at_excels_limit():
+    """=H1&H1 down the rows grows as 2^n: #VALUE! once past 32 767 characters, not GB."""
+    cells = {"A1": "ab"}
+    for r in range(2, 201):
+        cells[f"A{r}"] = f"=A{r - 1}&A{r - 1}"
+    assert calc("A200", cells) == XlErr("#VALUE!")
+    assert calc("LEN(A14)", cells) == 2.0 ** 14 and calc("A15", cells) == XlErr("#VALUE!")
