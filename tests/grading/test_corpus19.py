@@ -12,13 +12,53 @@ helper who never read rocketsheet/grading/; its README says how and what each fi
 from __future__ import annotations
 
 import json
+import os
 import re
+import shutil
 
 import pytest
 
-from corpus19_data import MANIFEST
+from corpus19_data import DATA, MANIFEST
+from hs_cli import run_cli_in_process
 from rocketsheet.grading.rubric import DEFAULT_WEIGHTS
 from verdicts import NAMING, failed_text, other_text
+
+pytestmark = pytest.mark.spread       # one file per test: any worker takes the next
+PARTS = "simplified,numerical,fieldlog,fm,web"
+ODS = [e["file"] for e in MANIFEST if e["file"].endswith(".ods")]
+
+
+def validate_args(path) -> list:
+    return ["validate", "--json", "--parts", PARTS, str(path)]
+
+
+@pytest.fixture(scope="module")
+def converted(tmp_path_factory) -> dict:
+    """The .ods files converted by LibreOffice, all in one run (``--convert-ods`` would start
+    LibreOffice once per file): {name: path of the .xlsx}."""
+    from rocketsheet.errors import LibreOfficeMissing
+    from rocketsheet.xlsx.libreoffice import convert_many, soffice
+    try:
+        soffice()
+    except LibreOfficeMissing:
+        if os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
+            pytest.fail("LibreOffice (soffice) is required here but is not installed")
+        pytest.skip("an .ods file: LibreOffice is not installed")
+    out = tmp_path_factory.mktemp("corpus19")
+    (out / "ods").mkdir()
+    copies = [shutil.copy(DATA / name, out / "ods" / name) for name in ODS]
+    return {name: saved for name, saved in zip(ODS, convert_many(copies, out / "xlsx"))}
+
+
+@pytest.fixture(scope="session")
+def template_score(tmp_path_factory) -> float:
+    """The empty student template's score: what a workbook with nothing programmed earns."""
+    from rocketsheet.grading import validate
+    from rocketsheet.model.presets import paper_scenario
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
+    path = write_workbook(build_workbook(paper_scenario(), student=True),
+                          tmp_path_factory.mktemp("template") / "template.xlsx")
+    return validate(path).score()
 
 #: Files the validator cannot grade yet, and why (strict: a fix makes the test say so).
 KNOWN_MISSES: dict = {}
@@ -42,14 +82,17 @@ def _cases():
     for e in MANIFEST:
         marks = [pytest.mark.xfail(reason=KNOWN_MISSES[e["file"]], strict=True)] \
             if e["file"] in KNOWN_MISSES else []
+        if e["file"] in ODS:        # one worker converts them all in one LibreOffice run
+            marks += [pytest.mark.libreoffice, pytest.mark.xdist_group("corpus19-ods")]
         yield pytest.param(e["file"], marks=marks, id=e["file"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(_cases()))
-def test_corpus19_file(name, corpus19, template_score):
-    entry, proc = corpus19[name]
-    if proc is None:
-        pytest.skip("an .ods file: LibreOffice is not installed")
+def test_corpus19_file(name, request, template_score):
+    entry = next(e for e in MANIFEST if e["file"] == name)
+    path = request.getfixturevalue("converted")[name] if name in ODS else DATA / name
+    proc = run_cli_in_process(validate_args(path))
     rep = _report(proc)
     assert not rep.get("errors"), rep.get("errors")
     failed = [c for c in rep["checks"] if not c["passed"]]

@@ -1,5 +1,5 @@
-"""The held-out hand-style corpus (holdout.py): the same verdicts as test_handstyle.py, over
-layouts the matcher was not tuned on."""
+"""The held-out hand-style corpus (tests/helpers/handstyle/holdout.py): the same verdicts as
+test_handstyle.py, over layouts the matcher was not tuned on."""
 
 from __future__ import annotations
 
@@ -7,9 +7,11 @@ import pytest
 
 import holdout
 from cli_agrees import assert_cli_agrees_on_one_failure
+from corpus import validate_case
 from verdicts import check
 
-CASES = holdout.cases()
+pytestmark = pytest.mark.spread       # one file per test: any worker takes the next
+CASES = {c.id: c for c in holdout.cases()}
 
 #: Held-out cases the validator gets wrong, measured once when the holdout was written and
 #: kept failing on purpose (strict xfail: a fix makes this test say so). Fixing them by
@@ -17,14 +19,15 @@ CASES = holdout.cases()
 KNOWN_MISSES: dict = {}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case_id", [
-    pytest.param(c.id, marks=pytest.mark.xfail(reason=KNOWN_MISSES[c.id], strict=True))
-    if c.id in KNOWN_MISSES else c.id for c in CASES])
-def test_holdout_file(case_id, validated_holdout):
-    meta, proc = validated_holdout[case_id]
-    check(meta, proc)
+    pytest.param(c, marks=pytest.mark.xfail(reason=KNOWN_MISSES[c], strict=True))
+    if c in KNOWN_MISSES else c for c in CASES])
+def test_holdout_file(case_id, tmp_path):
+    check(*validate_case(CASES[case_id], tmp_path))
 
 
-def test_cli_agrees_with_in_process_holdout(validated_holdout):
-    """The console script gives the exit code and report the in-process run gave."""
-    assert_cli_agrees_on_one_failure(validated_holdout)
+@pytest.mark.slow
+def test_cli_agrees_with_in_process_holdout(tmp_path):
+    """The console script gives the exit code and report the in-process run gives."""
+    assert_cli_agrees_on_one_failure(list(CASES.values()), tmp_path)

@@ -215,7 +215,7 @@ DEFAULT = dict(
     # files
     names=None,                # {key: defined name}
     shared=False,              # shared formulas in the numerical table
-    lo_resave=False,           # re-save with LibreOffice at test time
+    lo_resave=False,           # re-saved by LibreOffice (shipped in tests/data/handstyle)
     mistake=None, mistake_row=40,
 )
 
