@@ -1,12 +1,17 @@
-"""Report wording on an unprogrammed table: a count of differing rows never exceeds the rows found."""
+"""Report wording on a table that is not (fully) programmed: the empty template's columns are
+"not programmed", never a count; a column cleared from t = 2 s on is reported as "N of M rows
+differ" with 1 <= N <= M <= the rows the table holds."""
 
 from __future__ import annotations
 
 import re
 
-from rocketsheet.sheets.builder import build_workbook, write_workbook
+from openpyxl import load_workbook
+
 from rocketsheet.grading import validate
 from rocketsheet.model.presets import paper_scenario
+from rocketsheet.sheets import layout
+from rocketsheet.sheets.builder import build_workbook, write_workbook
 
 
 def test_empty_table_is_reported_as_not_programmed(tmp_path):
@@ -15,6 +20,23 @@ def test_empty_table_is_reported_as_not_programmed(tmp_path):
     texts = [c.message for c in rep.failed if c.part == "numerical" and c.name.endswith(" column")]
     assert texts, "the empty template's columns must fail"
     for text in texts:
-        m = re.search(r"(\d+) of (\d+) rows differ", text)
-        assert m is None or int(m.group(1)) <= int(m.group(2)), text
-        assert "not programmed" in text, text
+        assert "not programmed" in text and not re.search(r"\d+ of \d+ rows", text), text
+
+
+def test_a_half_programmed_column_counts_no_more_rows_than_the_table_has(tmp_path):
+    key = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
+    t = layout.NUMERICAL_TABLE
+    wb = load_workbook(key)
+    ws = wb["Numerical"]
+    rows = ws.max_row - t.first_row + 1          # the table is the sheet's last block
+    drag = t.col_letter("drag")
+    for r in range(t.first_row + 40, ws.max_row + 1):          # t = 2 s on (dt = 0.05 s)
+        ws[f"{drag}{r}"] = None
+    wb.save(tmp_path / "half.xlsx")
+    rep = validate(tmp_path / "half.xlsx")
+    counts = [re.search(r"(\d+) of (\d+) rows differ", c.message) for c in rep.failed
+              if c.part == "numerical" and c.name.endswith(" column")]
+    counts = [(int(m.group(1)), int(m.group(2))) for m in counts if m]
+    assert ("Numerical: Drag column" in {c.name for c in rep.failed}) and counts
+    for differ, found in counts:
+        assert 1 <= differ <= found <= rows, (differ, found, rows)
