@@ -11,7 +11,7 @@ MIX = [dict(), dict(mistakes=["feet"]), dict(cutoff="<"), dict(mistakes=["drag_s
        dict(time_style="n_dt"), dict(mistakes=["no_mass_drop"])]
 
 
-def make_class(folder, n=30):
+def make_class(folder, n=12):
     folder.mkdir(exist_ok=True)
     paths = []
     for i in range(n):
@@ -20,7 +20,9 @@ def make_class(folder, n=30):
     return paths
 
 
-def test_class_of_30_into_csv(tmp_path):
+def test_class_into_csv(tmp_path):
+    """A class of 12 (each of the six workbook kinds twice), two workers: one row per file in
+    file order, each verdict and programmer right."""
     make_class(tmp_path / "subs")
     out = tmp_path / "grades.csv"
     w = tmp_path / "numerical.toml"          # the hand-made workbooks: the numerical part
@@ -29,9 +31,9 @@ def test_class_of_30_into_csv(tmp_path):
                 "--weights", str(w), cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(out.open()))
-    assert len(rows) == 30
+    assert len(rows) == 12
     assert [row["file"].rsplit("/", 1)[1] for row in rows] == [f"team{i:02d}.xlsx"
-                                                              for i in range(30)]
+                                                              for i in range(12)]
     for i, row in enumerate(rows):
         assert row["programmer"] == f"Team {i}"
         want = "pass" if i % len(MIX) in (0, 2, 4) else "fail"
@@ -40,7 +42,7 @@ def test_class_of_30_into_csv(tmp_path):
     assert rows[1]["failed_checks"] and "Apogee" in rows[1]["failed_checks"]
     assert round(float(rows[2]["apogee_found_m"]), 3) == 109.582        # 'before' cut-off
     assert float(rows[0]["score"]) == 100 and float(rows[3]["score"]) < 50
-    assert "graded 30 file(s)" in r.stdout and "15 pass, 15 fail" in r.stdout
+    assert "graded 12 file(s)" in r.stdout and "6 pass, 6 fail" in r.stdout
 
 
 def test_weights_from_toml(tmp_path):

@@ -166,10 +166,13 @@ def _digests(folder):
             if p.is_file()}
 
 
-def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
+def test_batch_of_good_and_hostile_files_survives_a_kill(tmp_path):
+    """12 good workbooks (every third with a mistake) and 10 hostile files: killed after its
+    sixth row, the grade sheet is a valid CSV; the rerun grades only the rest, keeps each row
+    once and in order, one error each for the hostile files; the inputs are untouched."""
     subs = tmp_path / "subs"
     subs.mkdir()
-    for i in range(30):
+    for i in range(12):
         team_workbook(subs / f"good{i:02d}.xlsx", programmer=f"Team {i}",
                       **({"mistakes": ["feet"]} if i % 3 == 1 else {}))
     names = ["empty", "truncated", "pdf", "csv", "xls", "encrypted", "zipbomb", "laughs",
@@ -189,18 +192,18 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
-        if out.exists() and len(list(csv.DictReader(out.open()))) >= 12:
+        if out.exists() and len(list(csv.DictReader(out.open()))) >= 6:
             break
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     partial = list(csv.DictReader(out.open()))          # still a valid CSV
-    assert 12 <= len(partial) < 40
+    assert 6 <= len(partial) < 22
     r = run_cli("grade", str(subs), "-o", str(out), "--weights", str(w))
     assert r.returncode == 0, r.stderr
     assert f"({len(partial)} already graded, skipped)" in r.stdout
     rows = list(csv.DictReader(out.open()))
-    assert len(rows) == 40
+    assert len(rows) == 22
     assert [Path(x["file"]).name for x in rows] == sorted(before)
     good = [x for x in rows if Path(x["file"]).name.startswith("good")]
     for i, x in enumerate(good):
@@ -212,4 +215,4 @@ def test_batch_of_30_good_and_10_hostile_survives_a_kill(tmp_path):
     assert _digests(subs) == before                       # inputs untouched
     r = run_cli("grade", str(subs), "-o", str(out), "--regrade", "--jobs", "2", "--weights",
                 str(w))
-    assert "already graded" not in r.stdout and len(list(csv.DictReader(out.open()))) == 40
+    assert "already graded" not in r.stdout and len(list(csv.DictReader(out.open()))) == 22

@@ -10,6 +10,7 @@ import math
 import pytest
 
 from conftest import copy_into
+from xlsxparts import tamper_cached
 from rocketsheet.sheets import layout
 from rocketsheet.model import solver
 from rocketsheet.sheets.builder import build_workbook, write_workbook
@@ -19,7 +20,8 @@ from rocketsheet.xlsx.libreoffice import convert_many, values_of
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.xlsx.reader import read_workbook
 
-pytestmark = pytest.mark.libreoffice
+#: Every test reads the one LibreOffice run of the module fixture (about 10 s).
+pytestmark = [pytest.mark.libreoffice, pytest.mark.slow]
 
 
 def _close(a, b, rel=1e-9):
@@ -43,7 +45,10 @@ def _coord(ref):
     return r, column_index_from_string(c)
 
 
-CONFIGS = [(0.05, 1.65), (0.05, 2.16), (0.01, 1.65)]
+#: The paper's key at both of Table 2's burn times. The check is agreement, cell by cell, so
+#: dt = 0.05 s (161 rows) covers what a finer table would (the same formulas in more rows);
+#: REFERENCE.md's 114.244 m at dt = 0.01 s is held by test_student_functions.py.
+CONFIGS = [(0.05, 1.65), (0.05, 2.16)]
 #: The one whole-key formulas.ExcelModel cross-check runs on a coarse key: the same sheets and
 #: formulas in fewer table rows (ExcelModel takes ~16 s on the dt = 0.05 key, ~5 s on this).
 EXCEL_MODEL_CONFIG = (0.25, 1.65)
@@ -75,7 +80,7 @@ def lo(soffice, tmp_path_factory, paper_template_file):
     wb.active["A1"] = 2
     wb.active["A2"] = "=A1*21"
     wb.save(d / "stale.xlsx")
-    _tamper_cached(d / "stale.xlsx", "A2", 5)
+    tamper_cached(d / "stale.xlsx", "A2", 5)
     books["stale"] = d / "stale.xlsx"
     books["whole"] = hostile.whole_sheet_range(d)
     outs = convert_many(list(books.values()), d / "out")
@@ -129,8 +134,7 @@ def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
                 got = lo["Web Numerical"][f"{tw.col_letter(col.key)}{tw.first_row + n}"]
                 assert _close(got, float(arr[n])), (col.key, n, got, arr[n])
     if bt == 1.65:
-        expected = {0.05: 114.283, 0.01: 114.244}[dt]
-        assert round(lo["Numerical"]["I9"], 3) == expected
+        assert round(lo["Numerical"]["I9"], 3) == 114.283       # REFERENCE.md, dt = 0.05 s
     # Table 2 at both burn times, method 4 on Table 2's mass, the physical reference (the
     # Runs sheet): LibreOffice's values are the solver's
     from rocketsheet.model.motors import preset_motor
@@ -162,7 +166,6 @@ def assert_engine_is_libreoffices(wb, ev, lo) -> None:
     assert checked == wb.formula_count > 500
 
 
-@pytest.mark.slow
 def test_excel_model_agrees_with_libreoffice_on_every_cell(lo):
     """The one whole-key formulas.ExcelModel cross-check: every formula cell of a key (all
     sheets, Flights included) as formulas.ExcelModel computes it is LibreOffice's value, and
@@ -241,22 +244,6 @@ def test_recalculation_is_forced(lo):
     assert lo["Sheet"]["A2"] == 42
 
 
-def _tamper_cached(path, ref, value):
-    """Write a cached value <v> into a formula cell of the first sheet (by editing the XML)."""
-    import re
-    import shutil
-    import zipfile
-    tmp = path.with_suffix(".tmp")
-    with zipfile.ZipFile(path) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
-        for item in zin.infolist():
-            data = zin.read(item.filename)
-            if item.filename == "xl/worksheets/sheet1.xml":
-                text = data.decode()
-                text = re.sub(rf'(<c r="{ref}"[^>]*>\s*<f>[^<]*</f>)(\s*<v>[^<]*</v>|\s*<v\s*/>)?',
-                              rf"\1<v>{value}</v>", text)
-                data = text.encode()
-            zout.writestr(item, data)
-    shutil.move(tmp, path)
 
 
 def test_whole_sheet_range_in_libreoffice(lo):
