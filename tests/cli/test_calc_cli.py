@@ -6,6 +6,7 @@ import csv
 import io
 import json
 
+import pytest
 from openpyxl import Workbook, load_workbook
 
 from conftest import run_cli
@@ -45,6 +46,7 @@ def test_csv_one_sheet_neutralises_formula_text(tmp_path):
     assert rows[6] == ["Sheet", "B6", "'=HYPERLINK(1)"]
 
 
+@pytest.mark.slow
 def test_output_copy_with_cached_values(tmp_path):
     src = _book(tmp_path / "b.xlsx")
     before = src.read_bytes()
@@ -74,6 +76,7 @@ def test_errors(tmp_path):
     assert r.returncode == 2
 
 
+@pytest.mark.slow
 def test_notes_of_a_fallback_cell_print_with_exit_0(tmp_path):
     """A cell the fast engine sends to formulas (an array formula) prints a note on stderr,
     never a traceback: {=SUM(A1:A2*B1:B2)} is 1*3 + 2*4 = 11, computed here by hand."""
@@ -107,6 +110,7 @@ def test_runs_in_the_limited_worker(tmp_path, monkeypatch):
     assert r.exit_code == 3 and "ZeroDivisionError" in r.output and "Traceback" not in r.output
 
 
+@pytest.mark.slow
 def test_a_cell_the_formulas_package_fails_on_prints_no_traceback(tmp_path):
     """INDIRECT() with no argument goes to the formulas package, whose dispatcher (schedula)
     logged "Failed DISPATCHING ... Traceback" on stderr (the formula fuzzer's finding): the cell
@@ -121,6 +125,7 @@ def test_a_cell_the_formulas_package_fails_on_prints_no_traceback(tmp_path):
         r.stderr
 
 
+@pytest.mark.slow
 def test_a_cycle_through_a_cell_the_formulas_package_computes_is_a_circular_reference():
     """tests/data/fuzz_cycle_through_fallback.xlsx is the workbook tests/test_fuzz.py generated
     as case 272 of seed 7 (tests/fuzzing.py). Its S!F2 goes to the formulas package and reads

@@ -12,6 +12,7 @@ import pytest
 from conftest import run_cli, run_console_script
 
 
+@pytest.mark.slow
 def test_same_result_as_the_console_script(tmp_path, paper_key_file):
     bad = tmp_path / "bad.xlsx"
     bad.write_text("not a workbook")
@@ -24,6 +25,7 @@ def test_same_result_as_the_console_script(tmp_path, paper_key_file):
     assert run_cli("bogus-command").returncode == 2 and run_cli("inputs").returncode == 0
 
 
+@pytest.mark.slow
 def test_folder_and_environment_are_the_callers(tmp_path, monkeypatch):
     r = run_cli("build", "--dt", "0.1", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
@@ -45,6 +47,7 @@ def test_time_limit_kills_the_command(tmp_path):
     assert run_cli("inputs").returncode == 0          # the server carries on
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full (Linux)")
 def test_a_full_disk_is_one_line_and_exit_code_2(paper_key_file):
     """Output that cannot be written (stdout on a full device) is reported in one line."""

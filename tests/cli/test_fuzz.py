@@ -74,6 +74,7 @@ def _loop(tmp_path: Path, name: str, one):
     return i, found
 
 
+@pytest.mark.slow
 def test_fuzz_formulas_validate_and_calc(tmp_path):
     def one(rnd, folder):
         path = folder / "f.xlsx"
@@ -105,6 +106,7 @@ def _write(path: Path, content) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_fuzz_grader_files(tmp_path, key_workbook):
     secret = _write(tmp_path / "secret", "course-secret-for-the-fuzzer-0123456789")
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from conftest import run_cli
 from handmade import team_workbook
 
@@ -45,6 +47,7 @@ def test_class_into_csv(tmp_path):
     assert "graded 12 file(s)" in r.stdout and "6 pass, 6 fail" in r.stdout
 
 
+@pytest.mark.slow
 def test_weights_from_toml(tmp_path):
     make_class(tmp_path / "subs", n=2)
     w = tmp_path / "w.toml"

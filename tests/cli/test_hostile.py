@@ -117,6 +117,7 @@ def test_xlsm_is_graded_and_macros_never_run(tmp_path):
     assert "note: the file contains macros (VBA); they were not run" in r["out"]
 
 
+@pytest.mark.slow
 @pytest.mark.libreoffice
 def test_ods_is_read_after_conversion_when_asked(soffice, tmp_path):
     from rocketsheet.xlsx.libreoffice import convert
@@ -134,6 +135,7 @@ def chain_file(tmp_path_factory):
     return hostile.chain(tmp_path_factory.mktemp("chain"))
 
 
+@pytest.mark.slow
 def test_pathological_workbooks_finish_within_bounds(tmp_path, chain_file):
     for path, check in [(hostile.whole_sheet_range(tmp_path), None),
                         (chain_file, None)]:
@@ -148,6 +150,7 @@ def test_pathological_workbooks_finish_within_bounds(tmp_path, chain_file):
     assert ev.get("Chain", 100_000, 1) == 100_000.0
 
 
+@pytest.mark.slow
 def test_grade_limits_time_and_memory(tmp_path, chain_file):
     slow = hostile.distinct_formulas(tmp_path)
     chain = chain_file

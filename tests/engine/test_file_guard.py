@@ -74,6 +74,7 @@ print(json.dumps({"opened": opened, "external": [list(map(str, x)) for x in ev.e
 """
 
 
+@pytest.mark.slow
 def test_no_other_file_opened_with_the_fallback_forced(tmp_path):
     sub = hostile_submission(tmp_path)
     out = subprocess.run([sys.executable, "-c", _AUDIT, str(sub), "auto"],

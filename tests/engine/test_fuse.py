@@ -68,6 +68,7 @@ def _fused_cells(path) -> dict:
             for t, cs in cells.items()}
 
 
+@pytest.mark.slow
 def test_random_grids_fused_equal_closures(tmp_path, monkeypatch):
     path = random_grids(tmp_path / "grids.xlsx", range(200, 260))
     assert assert_fused_same(path, monkeypatch) == 60 * 24
@@ -79,6 +80,7 @@ def test_excel_semantics_grid_fused_equal_closures(tmp_path, monkeypatch):
     assert assert_fused_same(path, monkeypatch) > 200
 
 
+@pytest.mark.slow
 def test_key_fused_equal_closures_and_fused(paper_key_file, monkeypatch):
     assert assert_fused_same(paper_key_file, monkeypatch) > 1000
     fused = _fused_cells(paper_key_file)
@@ -125,6 +127,7 @@ def _edge_book(path):
     return path
 
 
+@pytest.mark.slow
 def test_edge_cases_fused_equal_closures(tmp_path, monkeypatch):
     path = _edge_book(tmp_path / "edges.xlsx")
     assert assert_fused_same(path, monkeypatch) == 400 * 33

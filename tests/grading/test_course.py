@@ -87,6 +87,7 @@ def test_roster_overrides_every_method(small):
     assert s.simplified.total_impulse_ns == BASE.simplified.total_impulse_ns
 
 
+@pytest.mark.slow
 def test_each_key_is_100_against_its_own_team(small):
     roster, out = small
     for t in roster.teams:
@@ -97,6 +98,7 @@ def test_each_key_is_100_against_its_own_team(small):
         assert extras["roster"]["team_from"] == "file name"
 
 
+@pytest.mark.slow
 def test_another_teams_key_reports_the_input_changes_and_token(small):
     roster, out = small
     rep, extras = check_submission(out / "keys" / "t01.xlsx",
@@ -111,6 +113,7 @@ def test_another_teams_key_reports_the_input_changes_and_token(small):
     assert not token.passed and "belongs to team t01, not team t02" in token.message
 
 
+@pytest.mark.slow
 def test_swapped_altered_and_missing_tokens(small, tmp_path):
     roster, out = small
     key = out / "keys" / "t01.xlsx"
@@ -142,6 +145,7 @@ def test_template_carries_team_and_token_where_students_do_not_edit(small):
     assert wb.defined_names[integrity.NAME_TOKEN].hidden
 
 
+@pytest.mark.slow
 def test_reused_workbook_is_the_fresh_build_byte_for_byte(tmp_path):
     """Two teams whose tables have the same length: the workbook built once and given the
     second team's inputs is what a fresh build of that team writes (parts compared, the save
@@ -224,6 +228,7 @@ def _report(small, tmp_path, name="t02.xlsx", hostile=True):
     return submission_json(rep, extras)
 
 
+@pytest.mark.slow
 def test_feedback_page_is_self_contained_escaped_and_has_the_charts(small, tmp_path):
     d = _report(small, tmp_path)
     assert d["programmer"] == HOSTILE
@@ -242,6 +247,7 @@ def test_feedback_page_is_self_contained_escaped_and_has_the_charts(small, tmp_p
     assert "Numerical!B6" in text and "0.206" in text   # the team's own value, expected
 
 
+@pytest.mark.slow
 def test_no_expected_hides_expected_values(small, tmp_path):
     d = _report(small, tmp_path, hostile=False)
     page = feedback.feedback_html(d, no_expected=True)
@@ -482,6 +488,7 @@ def test_identical_files_metadata_and_tokens_are_evidence_and_generic_values_are
 
 # -- the CLI ----------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_cli_build_validate_and_grade_for_lms(small, tmp_path, monkeypatch):
     from click.testing import CliRunner
 

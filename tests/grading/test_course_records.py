@@ -76,6 +76,7 @@ def _gradescope(keys: Path, tmp_path: Path, upload: str, submitter: str, *extra:
     return json.loads(results.read_text())
 
 
+@pytest.mark.slow
 def test_gradescope_a_key_of_another_team_is_held_at_zero_with_the_reason(keys, tmp_path):
     """Team t01's student (id 1001) uploads team t02's key, named t02.xlsx."""
     r = _gradescope(keys, tmp_path / "a", "t02.xlsx", "1001")
@@ -91,6 +92,7 @@ def test_gradescope_a_key_of_another_team_is_held_at_zero_with_the_reason(keys, 
     assert r["score"] == 100.0
 
 
+@pytest.mark.slow
 def test_gradescope_without_a_roster_grades_and_ignores_the_metadata(keys, tmp_path):
     sub = tmp_path / "submission"
     sub.mkdir()
@@ -102,6 +104,7 @@ def test_gradescope_without_a_roster_grades_and_ignores_the_metadata(keys, tmp_p
     assert json.loads(results.read_text())["score"] == 100.0
 
 
+@pytest.mark.slow
 def test_moodle_worksheet_holds_a_failed_token_blank_with_the_reason(keys, tmp_path):
     cls = tmp_path / "class"
     cls.mkdir()
@@ -228,6 +231,7 @@ def test_long_colliding_names_get_their_own_rows_and_pages(tmp_path):
     assert len(list((tmp_path / "fb").glob("*.html"))) == 5 + 1
 
 
+@pytest.mark.slow
 def test_gradescope_runs_under_the_time_limit_of_grade(tmp_path):
     import time
 

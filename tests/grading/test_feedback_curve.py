@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import openpyxl
+import pytest
 
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import feedback
@@ -16,6 +17,7 @@ from rocketsheet.model.presets import paper_scenario
 from curveflight import apogee, curve
 
 
+@pytest.mark.slow
 def test_curve_sheet_feedback(tmp_path):
     key = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
                          tmp_path / "key.xlsx")

@@ -11,6 +11,8 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
+
 from conftest import console_script, run_cli
 from handmade import team_workbook
 from rocketsheet.grading import ledger
@@ -79,6 +81,7 @@ def _class(folder: Path, n: int) -> list[Path]:
             for i in range(n)]
 
 
+@pytest.mark.slow
 def test_two_runs_on_one_grade_sheet_take_turns_and_keep_every_row(tmp_path):
     _class(tmp_path / "a", 6)
     _class(tmp_path / "b", 6)

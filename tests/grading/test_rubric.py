@@ -54,6 +54,7 @@ def test_default_weights_sum_to_100_and_favour_the_numerical_method():
     assert DEFAULT_WEIGHTS["fieldlog"] <= 5
 
 
+@pytest.mark.slow
 def test_key_minus_one_part_loses_exactly_that_parts_weight(key, tmp_path):
     assert validate(key).score() == 100
     for part, sheet in SHEETS.items():
@@ -63,6 +64,7 @@ def test_key_minus_one_part_loses_exactly_that_parts_weight(key, tmp_path):
         assert not rep.passed
 
 
+@pytest.mark.slow
 def test_removing_work_never_raises_the_score(key, tmp_path):
     """Random deletions of the key's formula cells, in a chain: each step's score is at most
     the previous one."""
@@ -97,6 +99,7 @@ def test_parts_option_and_parts_table(key, tmp_path):
     assert res.exit_code == 2 and "unknown part 'bogus'" in res.output
 
 
+@pytest.mark.slow
 def test_no_expected_hides_the_answers(key, tmp_path):
     cells = [("Numerical", "I9")]
     path = _delete(key, tmp_path / "noapogee.xlsx", cells)

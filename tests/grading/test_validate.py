@@ -28,6 +28,7 @@ def key(tmp_path_factory, paper_key_file):
     return copy_into(paper_key_file, tmp_path_factory.mktemp("v"))
 
 
+@pytest.mark.slow
 def test_key_passes(key):
     rep = validate(key, rubric=Rubric())
     assert rep.passed, [c.message for c in rep.failed]
@@ -181,6 +182,7 @@ def test_cached_value_tampering_is_caught(tmp_path, key):
     assert "stored 0.5, recomputed 0.246" in c.message and "edited by hand" in c.message
 
 
+@pytest.mark.slow
 def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
     r = run_cli("validate", str(key), "--json")
     assert r.returncode == 0, r.stderr

@@ -75,6 +75,7 @@ def _fill(col, formula, first=26, last=None):
 # The key
 
 
+@pytest.mark.slow
 def test_motor_key_passes_with_score_100(tmp_path):
     assert run_cli("build", "--motor", "Estes_D12", "--dt", "0.05", "-o", "key.xlsx",
                    cwd=tmp_path).returncode == 0
@@ -272,6 +273,7 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
     assert found["Numerical: Thrust column"] == "B15:B160"
 
 
+@pytest.mark.slow
 def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
     """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
     from rocketsheet.sheets.builder import build_workbook, write_workbook

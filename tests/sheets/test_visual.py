@@ -18,7 +18,8 @@ from rocketsheet.sheets import layout  # noqa: E402
 from rocketsheet.sheets.builder import build_workbook, write_workbook  # noqa: E402
 from rocketsheet.model.presets import paper_scenario  # noqa: E402
 
-pytestmark = pytest.mark.libreoffice
+#: Every test reads the pages one LibreOffice print of the key and the template gives.
+pytestmark = [pytest.mark.libreoffice, pytest.mark.slow]
 
 #: pdftotext's word box is 1.301 x the printed size for Liberation Sans (Arial): a 10 pt word
 #: at a 90 % print scale is 11.71 pt tall (measured).

@@ -118,6 +118,7 @@ def test_template_result_cells_stay_empty(tmp_path, paper_template_file):
             assert wb[sheet.title][c.ref].value is None, (sheet.title, c.ref)
 
 
+@pytest.mark.slow
 def test_validator_reports_a_stale_cache_on_our_own_file(key_path, tmp_path):
     """Our cached values agree with the recomputed ones; an edited one is reported."""
     import shutil

@@ -50,6 +50,7 @@ def _same(ours, lo) -> bool:
     return lo == ours
 
 
+@pytest.mark.slow
 def test_calc_agrees_with_libreoffice(soffice, tmp_path):
     from openpyxl import load_workbook
 

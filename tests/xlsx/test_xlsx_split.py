@@ -156,6 +156,7 @@ def test_one_process_inside_a_busy_batch(paper_key_file, monkeypatch):
         assert split.ENABLED
 
 
+@pytest.mark.slow
 def test_grade_with_several_workers_reads_each_file_in_one_process(tmp_path, paper_key_file,
                                                                    monkeypatch):
     """grade_batch runs its workers inside split.one_process when more than one runs."""
