@@ -14,7 +14,7 @@ from pathlib import Path
 from ..engine.address import parse_range
 from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
-from .sheet import SheetData, _local, decode_escapes, _parse_sheet_xml, _translator, parse_sheet
+from .sheet import SheetData, _local, decode_escapes, _translator, parse_sheet
 from .split import read_sheets
 from .xmlparser import ExpatError, parse_file
 
@@ -40,14 +40,15 @@ class WorkbookData:
         return sum(len(s.formulas) for s in self.sheets.values())
 
 
-def read_workbook(path: str | Path) -> WorkbookData:
-    """Formulas, constants and cached values of every sheet, after the safety checks."""
+def read_workbook(path: str | Path, reader: str = "auto") -> WorkbookData:
+    """Formulas, constants and cached values of every sheet, after the safety checks.
+    ``reader``: the sheet reader, as ``parse_sheet`` takes it ("xml": expat alone)."""
     path = Path(path)
     entries = check_zip(path)
     externals = [n for n in entries if n.startswith("xl/externalLinks/") and n.endswith(".xml")]
     macros = any(n.lower().endswith("vbaproject.bin") for n in entries)
     try:
-        sheets, names, local_names = _read_ooxml(path, set(entries))
+        sheets, names, local_names = _read_ooxml(path, set(entries), reader)
     except UnreadableWorkbook:
         raise
     except XmlRefused:
@@ -99,7 +100,7 @@ def _rels(z: zipfile.ZipFile, part: str, names: set) -> dict[str, tuple[str, str
     return out
 
 
-def _read_ooxml(path: Path, names: set):
+def _read_ooxml(path: Path, names: set, reader: str = "auto"):
     Translator = _translator
     with zipfile.ZipFile(path) as z:
         root = _rels(z, "", names)
@@ -170,8 +171,8 @@ def _read_ooxml(path: Path, names: set):
                     cur["buf"].append(data)
             _parse_part(z, sst, s_start, s_end, s_text)
 
-        sheets = read_sheets(z, path, sheet_list, lambda zf, part, title, total: _read_sheet(
-            zf, part, title, shared, total, path, Translator))
+        sheets = read_sheets(z, path, sheet_list, lambda zf, part, title, total: parse_sheet(
+            zf.read(part), title, shared, total, path, Translator, reader))
         meta = next((t for kind, t in rels.values() if kind == "sheetMetadata"), None)
         if meta and meta in names and any(s.cell_metadata for s in sheets.values()):
             dynamic = _dynamic_array_metadata(z, meta)
@@ -258,14 +259,6 @@ def _mark_dynamic_arrays(sd: SheetData, dynamic: set[int]) -> None:
         for k in cells:
             if k != key and k in sd.constants:
                 sd.cached[k] = sd.constants.pop(k)
-
-
-def _read_sheet(z, part, title, shared, total, path, Translator) -> SheetData:
-    return parse_sheet(z.read(part), title, shared, total, path, Translator)
-
-
-def _read_sheet_xml(z, part, title, shared, total, path, Translator) -> SheetData:
-    return _parse_sheet_xml(z.read(part), title, shared, total, path, Translator)
 
 
 def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:

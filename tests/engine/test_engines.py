@@ -48,6 +48,7 @@ def assert_same(path, overflow_ok: bool = False):
     return n
 
 
+@pytest.mark.slow
 def test_random_grids(tmp_path):
     """41 seeded grids, one sheet each, in one workbook: one formulas.ExcelModel run."""
     assert assert_same(random_grids(tmp_path / "grids.xlsx", list(range(40)) + [73])) == 41 * 24
@@ -70,6 +71,7 @@ def _test_suite_workbooks(d, key, template):
     # to 1 (Excel, LibreOffice and the fast engine: 55; test_libreoffice checks LibreOffice).
 
 
+@pytest.mark.slow
 def test_every_test_workbook_by_the_fast_engine_alone(tmp_path, paper_key_file,
                                                       paper_template_file):
     """Every workbook the suite builds evaluates with the fast engine for every cell: no
@@ -117,6 +119,7 @@ def test_excel_model_compares_as_excel(tmp_path):
     assert ev.get("Sheet", 1, 2) == 1.0 and ev.get("Sheet", 2, 2) == 1.0
 
 
+@pytest.mark.slow
 def test_engine_option_and_report(tmp_path):
     """--engine reaches the evaluation and the report names it (formulas.ExcelModel on a
     small workbook: the one whole-key ExcelModel cross-check is in test_libreoffice)."""
@@ -164,6 +167,7 @@ def test_fallback_is_per_shape_and_named(tmp_path):
         evaluate(read_workbook(tmp_path / "mixed.xlsx"), "fast")
 
 
+@pytest.mark.slow
 def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
     code = ("import sys\nfrom rocketsheet.engine.core import evaluate\n"
             "from rocketsheet.xlsx.reader import read_workbook\n"
@@ -179,15 +183,9 @@ def test_build_imports_no_formulas_fast_engine_imports_no_function_library():
 
 
 def _read_both(path):
-    from rocketsheet.xlsx import reader as W
-    fast = W.read_workbook(path)
-    original = W._read_sheet
-    W._read_sheet = W._read_sheet_xml
-    try:
-        slow = W.read_workbook(path)
-    finally:
-        W._read_sheet = original
-    return fast, slow
+    """The workbook read by the fast sheet reader (where it can) and by expat alone."""
+    from rocketsheet.xlsx.reader import read_workbook
+    return read_workbook(path), read_workbook(path, reader="xml")
 
 
 def _assert_same_cells(a, b):
@@ -208,6 +206,7 @@ def test_regex_reader_matches_xml_reader(tmp_path, paper_key_file):
         _assert_same_cells(*_read_both(path))
 
 
+@pytest.mark.slow
 @pytest.mark.libreoffice
 def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path, paper_key_file):
     """LibreOffice writes shared formulas, cached values and its own attribute order; its

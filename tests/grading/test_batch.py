@@ -260,15 +260,15 @@ def test_killing_the_parent_kills_its_workers(tmp_path):
 def test_worker_never_blocks_on_a_fifo(tmp_path):
     """Even a FIFO that appears after the folder was listed: opened with O_NONBLOCK and
     O_NOFOLLOW, seen for what it is, never read."""
-    from rocketsheet.grading.batch import _open_and_hash
+    from rocketsheet.grading.batch import sha256
     os.mkfifo(tmp_path / "late.xlsx")
     os.symlink(tmp_path / "late.xlsx", tmp_path / "link.xlsx")
     signal.alarm(5)                                     # a blocking open would hang here
     try:
-        digest, problem = _open_and_hash(tmp_path / "late.xlsx")
-        assert digest == "" and "is a FIFO (named pipe)" in problem.message
-        digest, problem = _open_and_hash(tmp_path / "link.xlsx")
-        assert digest == "" and "is a symbolic link; links are not followed" in problem.message
+        with pytest.raises(OSError, match=r"is a FIFO \(named pipe\)"):
+            sha256(tmp_path / "late.xlsx")
+        with pytest.raises(OSError, match="is a symbolic link; links are not followed"):
+            sha256(tmp_path / "link.xlsx")
     finally:
         signal.alarm(0)
 
@@ -297,6 +297,7 @@ def test_validate_limits_and_internal_errors(tmp_path):
     assert r.returncode == 3 and b"SIGSEGV" in r.stderr, r.stderr
 
 
+@pytest.mark.slow
 def test_validate_text_report_is_terminal_safe(tmp_path):
     """A programmer name with a newline and a fake PASS line, a file name holding escape
     sequences and a right-to-left override, a 40 000-character name: the report shows them
@@ -336,6 +337,7 @@ def test_terminal_and_html():
     assert safetext.html('<script>"&\'') == "&lt;script&gt;&quot;&amp;&#x27;"
 
 
+@pytest.mark.slow
 def test_an_existing_output_that_is_not_a_grade_sheet_is_never_overwritten(tmp_path):
     from conftest import run_cli
     team_workbook(tmp_path / "team.xlsx")

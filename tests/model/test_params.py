@@ -74,10 +74,11 @@ def test_presets_are_package_data():
 
 
 def test_engine_presets_state_their_source():
-    from rocketsheet.model.presets import _templates
+    from importlib.resources import files
+    templates = files("rocketsheet.templates")          # the package data pyproject ships
     for kind in ("engines", "rockets", "payloads", "scenarios"):
         for name in list_presets(kind):
-            text = (_templates() / kind / f"{name}.toml").read_text()
+            text = (templates / kind / f"{name}.toml").read_text()
             assert text.startswith("#"), f"{kind}/{name} has no source comment"
 
 

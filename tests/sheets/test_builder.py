@@ -16,6 +16,7 @@ from rocketsheet.errors import OutputExists
 from rocketsheet.engine.core import evaluate
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.xlsx.reader import read_workbook
+from xlsxparts import charts_per_sheet
 
 
 @pytest.fixture(scope="module")
@@ -194,10 +195,9 @@ def test_names_validation_and_properties(key_path):
     assert rules["B6"] == "AND(ISNUMBER(B6),B6>=0.0001,B6<=100000)"  # mass in [0.1 g, 100 t]
     assert ws.freeze_panes == f"A{layout.NUMERICAL_TABLE.first_row}"
     assert not ws.sheet_properties.pageSetUpPr.fitToPage and ws.page_setup.scale >= 90
-    assert len(ws._charts) == 2
-    assert len(wb["Web Numerical"]._charts) == 2          # Figure 32
-    assert len(wb["Comparison"]._charts) == 1 and len(wb["Field Log"]._charts) == 1
-    assert len(wb["Flights"]._charts) == 1
+    charts = charts_per_sheet(key_path)
+    assert charts["Numerical"] == 2 and charts["Web Numerical"] == 2      # Figure 32
+    assert charts["Comparison"] == 1 and charts["Field Log"] == 1 and charts["Flights"] == 1
 
 
 def test_every_computed_cell_is_a_formula(key_path):
@@ -226,6 +226,7 @@ def test_table_runs_past_apogee_with_margin(key_values):
     assert min(speeds) < 0 and speeds[-1] < 0 and sum(s < 0 for s in speeds) >= 20
 
 
+@pytest.mark.slow
 def test_before_cutoff_build(tmp_path):
     """--thrust-cutoff before writes t < Bt formulas: the paper's max speed 45.684 m/s."""
     from rocketsheet.model.params import Scenario
@@ -264,9 +265,9 @@ def test_student_template(student_path, key_path):
         b2 = s[sheet.title]["B2"]
         assert b2.font.color.rgb.endswith("0000FF") and b2.border.left.style == "thin"
     # the charts stay, to fill in as the students program
-    assert len(s["Numerical"]._charts) == 2 and len(s["Web Numerical"]._charts) == 2
-    assert len(s["Comparison"]._charts) == 1 and len(s["Field Log"]._charts) == 1
-    assert len(s["Flights"]._charts) == 1
+    charts = charts_per_sheet(student_path)
+    assert charts["Numerical"] == 2 and charts["Web Numerical"] == 2
+    assert charts["Comparison"] == 1 and charts["Field Log"] == 1 and charts["Flights"] == 1
     # no error value shows before the template is filled (cached values, no recalculation)
     shown = load_workbook(student_path, data_only=True)
     errors = [(ws.title, c.coordinate, c.value) for ws in shown.worksheets
@@ -276,6 +277,7 @@ def test_student_template(student_path, key_path):
     assert errors == []
 
 
+@pytest.mark.slow
 def test_build_never_overwrites(tmp_path):
     out = tmp_path / "book.xlsx"
     r = run_cli("build", "--dt", "0.05", "-o", str(out), cwd=tmp_path)
@@ -292,6 +294,7 @@ def test_build_never_overwrites(tmp_path):
         write_workbook(build_workbook(paper_scenario()), out)
 
 
+@pytest.mark.slow
 def test_build_default_output_from_any_folder(tmp_path, monkeypatch):
     from click.testing import CliRunner
 
@@ -325,6 +328,7 @@ def test_build_bad_input_one_line_exit_2(tmp_path, args, message, monkeypatch):
     assert len(r.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 def test_build_and_solve_do_not_import_formulas():
     code = ("import sys\nfrom rocketsheet.cli import cli\n"
             "try:\n    cli.main(['build', '--dt', '0.05', '-o', sys.argv[1], '--force'],"
@@ -351,6 +355,7 @@ def test_build_refuses_a_table_validate_would_refuse(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
+@pytest.mark.slow
 def test_long_build_reports_progress(tmp_path, monkeypatch):
     """A build over PROGRESS_MIN_CELLS table cells says what it is doing, step by step."""
     from rocketsheet.sheets import builder
