@@ -84,7 +84,7 @@ def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
 
 @pytest.fixture(scope="session", autouse=True)
 def _cli_server():
-    """run_cli's server (tests/cliserver.py) stops when the session ends."""
+    """run_cli's server (tests/helpers/cliserver.py) stops when the session ends."""
     yield
     import cliserver
     cliserver.close()
@@ -99,8 +99,8 @@ def console_script() -> str:
 
 def run_cli(*args: str, cwd: Path | None = None, timeout: float = 300) -> subprocess.CompletedProcess:
     """Run the console script's command in a process of its own: a child forked by a server
-    that has imported rocketsheet.cli once (tests/cliserver.py; the same exit code, stdout and
-    stderr, without ~0.3 s of start-up per call)."""
+    that has imported rocketsheet.cli once (tests/helpers/cliserver.py; the same exit code,
+    stdout and stderr, without ~0.3 s of start-up per call)."""
     import cliserver
     return cliserver.run(console_script(), args, cwd=cwd, timeout=timeout)
 

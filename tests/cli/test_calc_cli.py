@@ -127,9 +127,9 @@ def test_a_cell_the_formulas_package_fails_on_prints_no_traceback(tmp_path):
 
 @pytest.mark.slow
 def test_a_cycle_through_a_cell_the_formulas_package_computes_is_a_circular_reference():
-    """tests/data/fuzz_cycle_through_fallback.xlsx is the workbook tests/test_fuzz.py generated
-    as case 272 of seed 7 (tests/fuzzing.py). Its S!F2 goes to the formulas package and reads
-    S!F1, whose LOOKUP reads S!F2:F5. The cycle was swallowed as one cell's error and left S!F2
+    """tests/data/fuzz_cycle_through_fallback.xlsx is the workbook tests/cli/test_fuzz.py
+    generated as case 272 of seed 7 (tests/helpers/fuzzing.py). Its S!F2 goes to the formulas
+    package and reads S!F1, whose LOOKUP reads S!F2:F5. The cycle was swallowed as one cell's error and left S!F2
     marked "being computed"; calc --json then failed on the marker (exit 3). It is now reported
     as a circular reference, with exit 2."""
     from conftest import DATA

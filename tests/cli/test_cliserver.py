@@ -1,5 +1,5 @@
-"""run_cli (a child forked by tests/cliserver.py's server) gives what the console script in a
-fresh process gives: exit code, stdout and stderr; it runs in the caller's folder with the
+"""run_cli (a child forked by tests/helpers/cliserver.py's server) gives what the console
+script in a fresh process gives: exit code, stdout and stderr; it runs in the caller's folder with the
 caller's environment, and a command over its time limit is killed."""
 
 from __future__ import annotations

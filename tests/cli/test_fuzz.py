@@ -5,7 +5,8 @@ generated grader-side files, each either finishing within its bound or refused w
 The time box of each test is ROCKETSHEET_FUZZ_SECONDS (a few seconds by default, for CI); its
 seed ROCKETSHEET_FUZZ_SEED. Outside CI, run each for 20 minutes or more:
 
-    ROCKETSHEET_FUZZ_SECONDS=1200 ROCKETSHEET_FUZZ_SEED=7 pytest tests/test_fuzz.py -n 0 -k formulas
+    ROCKETSHEET_FUZZ_SECONDS=1200 ROCKETSHEET_FUZZ_SEED=7 \
+        pytest tests/cli/test_fuzz.py -n 0 -k formulas
 
 Every failing input is kept under the test's tmp_path and named in the assertion."""
 

@@ -143,7 +143,7 @@ def test_gradescope_with_a_roster_as_written(autograder):
 
 
 def test_the_moodle_recipe(tmp_path):
-    cmd = block("The recipe, run by `tests/test_readme_recipes.py`:").strip()
+    cmd = block("The recipe, run by `tests/cli/test_readme_recipes.py`:").strip()
     (tmp_path / "submissions").mkdir()
     (tmp_path / "submissions" / "Jane Smith_4567_assignsubmission_file_rocket.xlsx"
      ).write_bytes(b"")

@@ -1,7 +1,7 @@
 """Every engine path has a bound that does not depend on the machine's patience: the cases
 that ran past 30 s (or took gigabytes) where the bound is 15 s, measured as the issue
 measured them (`validate --timeout 30`), and their values against Excel's, worked out in
-tests/boundcorpus.py."""
+tests/helpers/boundcorpus.py."""
 
 from __future__ import annotations
 

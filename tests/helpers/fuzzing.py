@@ -1,4 +1,4 @@
-"""Seeded generators of hostile input for the fuzz tests (tests/test_fuzz.py): formulas from
+"""Seeded generators of hostile input for the fuzz tests (tests/cli/test_fuzz.py): formulas from
 the engine's own grammar and function list, and the grader-side files (config and weights
 TOML, roster CSV, RASP .eng)."""
 

@@ -68,7 +68,7 @@ CONSOLE = Path(sys.executable).parent / "rocketsheet"
 
 
 def _cli(args: list[str], cwd: Path) -> tuple[int, str, str]:
-    """The console script's exit code, stdout and stderr (tests/cliserver.py runs it)."""
+    """The console script's exit code, stdout and stderr (tests/helpers/cliserver.py runs it)."""
     import cliserver
     p = cliserver.run(str(CONSOLE), args, cwd=cwd, timeout=1800)
     return p.returncode, p.stdout, p.stderr

@@ -1,6 +1,6 @@
 """Differential test: `rocketsheet calc --json` against LibreOffice's own recalculation.
 
-One generated workbook (tests/excelgrid.py: about 740 formulas using every implemented
+One generated workbook (tests/helpers/excelgrid.py: about 740 formulas using every implemented
 function over numbers, near-equal floats, text, blanks, typed errors, ranges, reversed and
 whole-column ranges, a workbook name and sheet-scoped names) is recalculated by LibreOffice
 (forced recalculation, one soffice run) and by `calc`. Every cell must be equal within 1e-12

@@ -1,6 +1,6 @@
 """The hand-style corpus: team workbooks laid out the way first-year teams lay them out.
 
-    python tests/handstyle/generate.py OUTDIR
+    python tests/helpers/handstyle/generate.py OUTDIR
 
 writes one .xlsx per case and ``manifest.json`` (the metadata format is in README.md here).
 Each case is a dict of layout choices over ``teams.DEFAULT``; ``teams.build`` writes it. None of

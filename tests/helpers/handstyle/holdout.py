@@ -3,7 +3,7 @@
 The grading helper tunes the matcher against generate.py's corpus only; this set measures
 whether that generalises. Same metadata format (README.md here).
 
-    python tests/handstyle/holdout.py OUTDIR
+    python tests/helpers/handstyle/holdout.py OUTDIR
 """
 
 from __future__ import annotations
