@@ -22,6 +22,7 @@ def make_class(folder, n=12):
     return paths
 
 
+@pytest.mark.slow
 def test_class_into_csv(tmp_path):
     """A class of 12 (each of the six workbook kinds twice), two workers: one row per file in
     file order, each verdict and programmer right."""

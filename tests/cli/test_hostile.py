@@ -39,6 +39,7 @@ def _assert_one_line_error(r, words):
     assert words in lines[0], lines[0]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(hostile.ALL))
 def test_hostile_file_one_line_error_bounded(tmp_path, name):
     maker, code, words = hostile.ALL[name]
@@ -87,6 +88,7 @@ print("OPENED", opened)
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("engine", ["auto", "fast"])
 def test_external_reference_is_reported_never_opened(tmp_path, engine):
     sub, target = hostile.external_reference(tmp_path)
@@ -111,6 +113,7 @@ def test_formulas_engine_refuses_external_references(tmp_path):
     _assert_one_line_error(r, "external references, which the formulas engine would follow")
 
 
+@pytest.mark.slow
 def test_xlsm_is_graded_and_macros_never_run(tmp_path):
     r = measured("validate", str(hostile.xlsm(tmp_path)), "--parts", "numerical")
     assert r["rc"] == 0, r
@@ -169,6 +172,7 @@ def _digests(folder):
             if p.is_file()}
 
 
+@pytest.mark.slow
 def test_batch_of_good_and_hostile_files_survives_a_kill(tmp_path):
     """12 good workbooks (every third with a mistake) and 10 hostile files: killed after its
     sixth row, the grade sheet is a valid CSV; the rerun grades only the rest, keeps each row

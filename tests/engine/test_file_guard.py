@@ -128,6 +128,7 @@ def _cycle_book(path: Path, fallback_cell: bool = True) -> Path:
     return path
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("engine", ["auto", "fast", "formulas"])
 def test_cycle_across_three_sheets_reported_by_every_engine(tmp_path, engine):
     wb = read_workbook(_cycle_book(tmp_path / "cycle.xlsx", fallback_cell=engine != "fast"))

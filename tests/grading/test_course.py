@@ -30,6 +30,9 @@ from rocketsheet.model.presets import paper_scenario
 
 BASE = paper_scenario()
 
+#: Most tests read the module's roster build (three teams, templates and keys: seconds).
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):

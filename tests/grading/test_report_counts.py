@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from openpyxl import load_workbook
 
 from rocketsheet.grading import validate
@@ -14,6 +15,7 @@ from rocketsheet.sheets import layout
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 
 
+@pytest.mark.slow
 def test_empty_table_is_reported_as_not_programmed(tmp_path):
     path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "t.xlsx")
     rep = validate(path)
@@ -23,6 +25,7 @@ def test_empty_table_is_reported_as_not_programmed(tmp_path):
         assert "not programmed" in text and not re.search(r"\d+ of \d+ rows", text), text
 
 
+@pytest.mark.slow
 def test_a_half_programmed_column_counts_no_more_rows_than_the_table_has(tmp_path):
     key = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
     t = layout.NUMERICAL_TABLE

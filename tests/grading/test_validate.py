@@ -36,8 +36,7 @@ def test_key_passes(key):
     assert rep.score() == 100 and len(rep.checks) > 100
 
 
-
-
+@pytest.mark.slow
 def test_filled_student_template_passes(tmp_path, paper_template_file):
     path = copy_into(paper_template_file, tmp_path, "s.xlsx")
     rep = validate(path, rubric=Rubric())
@@ -169,6 +168,7 @@ def test_error_value_names_its_cell_and_source(tmp_path):
     assert c.dependents and "Speed" in c.dependents
 
 
+@pytest.mark.slow
 def test_cached_value_tampering_is_caught(tmp_path, key):
     import shutil
 
@@ -204,6 +204,7 @@ def test_validate_cli_json_schema_and_exit_codes(tmp_path, key):
     assert r.returncode == 2 and r.stderr.strip() == f"Error: {tmp_path / 'nope.xlsx'}: no such file"
 
 
+@pytest.mark.slow
 def test_tolerance_options(tmp_path):
     kw, title = LAYOUTS["A"]
     path = team_workbook(tmp_path / "c.xlsx", title=title, **kw, cutoff="<")

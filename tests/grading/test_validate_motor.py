@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import openpyxl
 import pytest
@@ -134,6 +135,7 @@ MISTAKES = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mistake", list(MISTAKES))
 def test_planted_mistake_is_named(key, tmp_path, mistake):
     edit, name, cell, words = MISTAKES[mistake]

@@ -139,6 +139,7 @@ def test_field_log_statistics(key_path, key_values):
     assert row7[5] == 82 and row7[6] == "C"
 
 
+@pytest.mark.slow
 def test_dot_plot_draws_no_line_without_a_value(key_path, student_path):
     """Each method's mark on the Field Log's dot plot: its apogee twice, at heights 0 and 28;
     before the method is programmed both the apogee and the heights are #N/A, so the chart
@@ -158,6 +159,7 @@ def test_dot_plot_draws_no_line_without_a_value(key_path, student_path):
                 assert isinstance(x, XlErr) and isinstance(h, XlErr), (r, x, h)
 
 
+@pytest.mark.slow
 def test_comparison_links_every_method(key_path, key_values):
     """Table 2 (REFERENCE.md): each method linked from its sheet, beside the paper's values
     (blue) at both burn times, and computed live at 2.16 s."""
@@ -200,6 +202,7 @@ def test_names_validation_and_properties(key_path):
     assert charts["Comparison"] == 1 and charts["Field Log"] == 1 and charts["Flights"] == 1
 
 
+@pytest.mark.slow
 def test_every_computed_cell_is_a_formula(key_path):
     """Each layout result cell holds a formula; the table is formulas from row 0 to the end."""
     wb = load_workbook(key_path)
@@ -237,6 +240,7 @@ def test_before_cutoff_build(tmp_path):
     assert round(_v(ev, "Numerical", "I9"), 3) == 109.582
 
 
+@pytest.mark.slow
 def test_student_template(student_path, key_path):
     """No formula or answer in the cells students program; inputs and names intact."""
     s = load_workbook(student_path)
@@ -342,6 +346,7 @@ def test_build_and_solve_do_not_import_formulas():
     assert out.stdout.strip().endswith("LOADED False")
 
 
+@pytest.mark.slow
 def test_build_refuses_a_table_validate_would_refuse(tmp_path):
     """A 100 s burn at --dt 1e-4 would write over 2 000 000 cells (validate's limit,
     xlsx.limits.MAX_CELLS): refused at once with the limit and a usable --dt, and nothing

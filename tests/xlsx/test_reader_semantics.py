@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import zipfile
 
+import pytest
 from openpyxl import Workbook
 
 from rocketsheet.engine.core import evaluate
@@ -55,6 +56,7 @@ def _book(tmp_path):
     return out
 
 
+@pytest.mark.slow
 def test_empty_text_constant_and_escapes_reach_the_engine(tmp_path):
     ev = evaluate(read_workbook(_book(tmp_path)))
     assert [ev.get("S", r, 1) for r in range(1, 6)] == [2.0, 1.0, 2.0, True, 1.0]

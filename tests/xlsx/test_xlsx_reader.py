@@ -144,6 +144,7 @@ print(json.dumps({"seconds": time.monotonic() - t, "what": what}))
 """
 
 
+@pytest.mark.slow
 def test_quadratic_file_refused_quickly(tmp_path):
     """Took 79 s before; the guard against a hang is loose on purpose (a shared machine)."""
     path = quadratic(tmp_path)
