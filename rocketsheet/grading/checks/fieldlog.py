@@ -7,7 +7,10 @@ maximum). Required are the statistics the paper reports: the mean and sample SD 
 apogee and of the thrust time; any other statistic present is checked too. Each is judged
 against Table 1 as the paper prints it (27 launches, the flagged values 82 C and 91 S counted
 as numbers), so a launch left out of the range, a flagged value typed as text (which AVERAGE
-skips), a data-entry error or a population SD is named. Defined names are not required.
+skips), a data-entry error or a population SD is named. A statistic the paper does not report
+may keep or drop the launches Table 1 flags with a letter (11.9 P), so long as each column's
+statistics do the same; a note says which. A statistic in line with one column that reads
+another is computed over the wrong column. Defined names are not required.
 """
 
 from __future__ import annotations
@@ -16,8 +19,8 @@ import math
 import statistics
 from collections import Counter
 
-from ...engine.address import cell_name
-from ...model.fieldlog import COLUMNS, field_log_stats, read_field_log
+from ...engine.address import cell_name, cell_ref
+from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field_log
 from .. import rubric
 from ..locate import Found
 from ..report import fmt, is_num
@@ -28,6 +31,7 @@ TITLE = "Field Log"
 #: the statistics the paper reports: (column key, statistic)
 REQUIRED = (("apogee_m", "mean"), ("apogee_m", "stdev"), ("thrust_time_s", "mean"),
             ("thrust_time_s", "stdev"))
+REQUIRED_KEYS = {k for k, _ in REQUIRED}
 STAT_NAMES = {"count": "count", "mean": "mean", "stdev": "sample SD",
               "pstdev": "population SD", "minimum": "minimum", "maximum": "maximum"}
 LABELS = {k: lab for k, lab, _ in COLUMNS}
@@ -58,7 +62,15 @@ def _leading_number(text):
 class FieldLog:
     def __init__(self, ctx, base):
         self.ctx, self.program, self.rep = ctx, ctx.program, ctx.report
-        self.paper = {k: [ln.values[k] for ln in read_field_log()] for k, _, _ in COLUMNS}
+        launches = read_field_log()
+        self.paper = {k: [ln.values[k] for ln in launches] for k, _, _ in COLUMNS}
+        #: column key -> {launch number: the value Table 1 prints with a letter after it}
+        #: ("82 C", "11.9 P"; "?" and "n/a" are unknowns, not flags)
+        self.flagged = {k: {ln.sequence: ln.values[k] for ln in launches
+                            if ln.values[k] is not None and ln.flags[k].isalpha()}
+                        for k, _, _ in COLUMNS}
+        self.flag_text = {k: {ln.sequence: ln.flags[k] for ln in launches} for k, _, _ in COLUMNS}
+        self.coverage_seen: dict = {}   #: column key -> {coverage: [statistic label]}
         self.paper_stats = field_log_stats()
         self.W = rubric.FIELDLOG_CHECKS["statistic"]
 
@@ -107,9 +119,14 @@ class FieldLog:
     def run(self) -> None:
         cands = self.candidates()
         found: dict = {}
+        misplaced = []
         for x, key, data in sorted(cands):
             kind = self.kind_of(x, data)
             if kind is None:
+                continue
+            line = self.line_key(x)
+            if line is not None and line != key:
+                misplaced.append((x, key, kind, line, data))
                 continue
             found.setdefault((key, kind), (x, data))
         if not cands:
@@ -132,6 +149,13 @@ class FieldLog:
                 required.discard((key, "stdev"))
             required.discard((key, want))
             self.stat_check(key, want, kind, x, data)
+        for x, key, kind, line, data in misplaced:
+            if (line, kind) in found:
+                continue
+            found[(line, kind)] = (x, data)
+            required.discard((line, kind))
+            self.wrong_column(x, key, kind, line, data)
+        self.flag_notes()
         for key, stat in sorted(required):
             self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None,
                      getattr(self.paper_stats[key], stat), None, False,
@@ -180,7 +204,14 @@ class FieldLog:
                 continue
             missing = Counter(known) - Counter(values)
             extra = Counter(values) - Counter(known)
-            if missing and not extra:
+            flagged = Counter(self.flagged[key].values())
+            if missing and not extra and missing == flagged:
+                problems.append(f"the {LABELS[key].lower()} statistics ({cell_name(*x)}) leave "
+                                "out the launches Table 1 flags, "
+                                f"{self.launches_text(key, sorted(self.flagged[key]))}: "
+                                "flagged rows dropped, while the paper's statistics count "
+                                f"them ({len(known)} launches)")
+            elif missing and not extra:
                 seq = [i + 1 for i, v in enumerate(paper) if v is not None and
                        v in missing][-1:]
                 where = f"launch {seq[0]}" if seq else "a launch"
@@ -210,9 +241,121 @@ class FieldLog:
             self.add(f"{TITLE}: launch data", None, None, None, None, True,
                      "the statistics read Table 1's launches")
 
+    def line_key(self, x):
+        """The Table 1 column of the data a statistic sits in line with: the run of typed
+        values right above it (other statistics and up to 3 empty cells between), or, for a
+        transposed log, right left of it; None when it sits apart (a summary block)."""
+        sheet, r, c = x
+        for step in ((-1, 0), (0, -1)):
+            run, gap, rr, cc = [], 0, r + step[0], c + step[1]
+            while rr >= 1 and cc >= 1 and len(run) < 60:
+                y = (sheet, rr, cc)
+                v = self.program.value(y)
+                if self.program.is_formula(y) and not run:
+                    pass
+                elif v is None or v == "":
+                    if run:
+                        break
+                    gap += 1
+                    if gap > 3:
+                        break
+                elif self.program.is_formula(y):
+                    break
+                else:
+                    run.append(y)
+                rr, cc = rr + step[0], cc + step[1]
+            if len(run) >= 10:
+                key = self.column_of(run)
+                if key is not None:
+                    return key
+        return None
+
+    def wrong_column(self, x, key, kind, line, data) -> None:
+        """A statistic in line with one column of the log that reads another."""
+        label = f"{LABELS[line]} {STAT_NAMES[kind]}"
+        read = ", ".join(f"{cell_ref(a, b)}:{cell_ref(e, f)}"
+                         for _, a, b, e, f in self.program.areas(x)[:2])
+        msg = (f"{label} ({cell_name(*x)}) sits under the {LABELS[line].lower()} data but "
+               f"computes the {STAT_NAMES[kind]} of the {LABELS[key]} column ({read}): the "
+               "statistic is computed over the wrong column.")
+        self.add(f"{TITLE}: {label}", x[0], cell_ref(x[1], x[2]),
+                 getattr(self.paper_stats[line], kind, None), self.program.value(x), False,
+                 msg, diagnosis=f"the {LABELS[line].lower()} {STAT_NAMES[kind]} is computed "
+                 f"over the wrong column ({LABELS[key]})")
+
+    def coverage(self, key, data):
+        """Which of Table 1's launches a statistic reads: ("all", ()); ("dropped",
+        launches) when exactly the launches Table 1 flags with a letter are left out;
+        ("misses", launches) when others are; ("other", ()) when the data differ."""
+        values = Counter(float(v) for v in (self.program.value(y) for y in data) if is_num(v))
+        paper = self.paper[key]
+        missing = Counter(v for v in paper if v is not None) - values
+        if values - Counter(v for v in paper if v is not None):
+            return "other", ()
+        if not missing:
+            return "all", ()
+        flagged = self.flagged[key]
+        if flagged and missing == Counter(flagged.values()):
+            return "dropped", tuple(sorted(flagged))
+        out = []
+        for v, n in missing.items():
+            seq = [i + 1 for i, w in enumerate(paper) if w == v]
+            plain = [i for i in seq if i not in flagged]
+            out.extend((plain or seq)[-n:])
+        return "misses", tuple(sorted(out))
+
+    def launches_text(self, key, which) -> str:
+        return ", ".join(f"{i} ({fmt(self.paper[key][i - 1])}"
+                         + (f" {self.flag_text[key][i]}" if self.flag_text[key][i] else "")
+                         + ")" for i in which)
+
+    def flag_notes(self) -> None:
+        """Flagged launches kept or dropped, per column: a note when each column's statistics
+        agree, a failed check when they do not."""
+        kept, dropped, counted = [], [], []
+        for key, seen in sorted(self.coverage_seen.items()):
+            flagged = tuple(sorted(self.flagged[key]))
+            if not flagged:
+                continue
+            which = self.launches_text(key, flagged)
+            if "all" in seen and "dropped" in seen:
+                msg = (f"The {LABELS[key].lower()} statistics treat Table 1's flagged "
+                       f"launch{'es' if len(flagged) > 1 else ''} {which} two ways: "
+                       f"{', '.join(seen['all'])} keep it, {', '.join(seen['dropped'])} drop "
+                       "it: keep or drop the flagged rows in every statistic.")
+                self.add(f"{TITLE}: {LABELS[key]} flagged launches", None, None, None, None,
+                         False, msg, diagnosis="flagged rows kept in some statistics and "
+                         "dropped in others")
+            elif "dropped" in seen:
+                (counted if key in REQUIRED_KEYS else dropped).append(
+                    f"{LABELS[key]} (launch {which})")
+            elif "all" in seen:
+                kept.append(f"{LABELS[key]} (launch {which})")
+        parts = []
+        if kept:
+            parts.append("kept in the statistics of " + "; ".join(kept))
+        if dropped:
+            parts.append("dropped from the statistics of " + "; ".join(dropped)
+                         + ", which the paper does not report: accepted")
+        if counted:
+            parts.append("dropped from the statistics of " + "; ".join(counted)
+                         + ", which the paper counts")
+        if parts:
+            self.rep.notes.append(f"{TITLE}: Table 1's flagged launches are "
+                                  + "; ".join(parts))
+
     def stat_check(self, key, want, kind, x, data) -> None:
         expected = getattr(self.paper_stats[key], want)
         label = f"{LABELS[key]} {STAT_NAMES[want]}"
+        mode, which = self.coverage(key, data)
+        if mode in ("all", "dropped"):
+            self.coverage_seen.setdefault(key, {}).setdefault(mode, []).append(
+                STAT_NAMES[want])
+        if mode == "dropped" and key not in REQUIRED_KEYS:
+            # the paper reports no statistic of this column: leaving out the launches Table 1
+            # marks with a letter is a choice, judged on the launches it keeps
+            expected = getattr(column_stats([v for i, v in enumerate(self.paper[key])
+                                             if i + 1 not in which]), want)
         f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
         unit = "" if want == "count" else UNITS[key]
         diag = []
@@ -224,6 +367,12 @@ class FieldLog:
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"
+        if not c.passed and mode == "misses" and key not in REQUIRED_KEYS:
+            n = sum(1 for v in self.paper[key] if v is not None)
+            why = (f"the {LABELS[key].lower()} range misses launch "
+                   f"{self.launches_text(key, which)}: {n - len(which)} launches, not {n}")
+            c.message += f" The {why[4:]}."
+            c.diagnosis = why
         if not c.passed and self.data_problem and kind == want:
             data = next((ch for ch in self.rep.checks if ch.name == f"{TITLE}: launch data"),
                         None)

@@ -1,0 +1,139 @@
+"""Field Log statistics over Table 1's flagged launches, and over the wrong column.
+
+Each workbook is written here with openpyxl as a team lays out the field log: one launch per
+row, the paper's columns side by side, COUNT/AVERAGE/STDEV under each. The launch data are
+Table 1 of the paper, read from the repository's copy (templates/fall2015_field_log.csv, typed
+from the paper's Table 1); the expected statistics are computed below with plain Python.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import pytest
+from openpyxl import Workbook
+
+from rocketsheet.grading import validate
+from rocketsheet.grading.rubric import Rubric
+
+CSV = Path(__file__).resolve().parents[2] / "templates" / "fall2015_field_log.csv"
+KEYS = ("apogee_m", "thrust_time_s", "coast_time_s", "total_flight_time_s")
+HEADS = ("Apogee (m)", "Thrust Time (sec)", "Coast Time (sec)", "Total Flight Time (sec)")
+FIRST = 3                       # first launch row
+
+
+def table1() -> list[dict]:
+    with CSV.open() as fh:
+        rows = list(csv.DictReader(ln for ln in fh if not ln.startswith("#")))
+    assert len(rows) == 27      # Table 1: 27 launches
+    return rows
+
+
+def write(path: Path, *, flight_text: bool = True, flight_rows=(FIRST, FIRST + 26),
+          thrust_stats_col: str | None = None) -> Path:
+    """The field log; ``flight_text`` types launch 12's total flight time as printed
+    ("11.9 P", which AVERAGE skips), else as the number with the flag in a note column;
+    ``flight_rows`` is the range the flight-time statistics read; ``thrust_stats_col`` the
+    column the thrust-time statistics read (default: their own)."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    ws["A1"] = "Table 1. Fall 2015 Launch Data"
+    ws.cell(2, 1, "Launch")
+    for j, h in enumerate(HEADS):
+        ws.cell(2, 2 + j, h)
+    ws.cell(2, 2 + len(HEADS), "Notes")
+    for i, row in enumerate(table1()):
+        r = FIRST + i
+        ws.cell(r, 1, i + 1)
+        notes = []
+        for j, k in enumerate(KEYS):
+            text, flag = row[k], row[k + "_flag"]
+            if not text:
+                ws.cell(r, 2 + j, flag)                   # "?" stays text, skipped
+            elif flag and k == "total_flight_time_s" and flight_text:
+                ws.cell(r, 2 + j, f"{text} {flag}")       # as printed: text
+            else:
+                ws.cell(r, 2 + j, float(text))
+                if flag:
+                    notes.append(f"{HEADS[j]}: {flag}")
+        ws.cell(r, 2 + len(KEYS), "; ".join(notes) or None)
+    last = FIRST + 26
+    for j in range(len(KEYS)):
+        col = "BCDE"[j]
+        src, (a, b) = col, (FIRST, last)
+        if KEYS[j] == "total_flight_time_s":
+            a, b = flight_rows
+        if KEYS[j] == "thrust_time_s" and thrust_stats_col:
+            src = thrust_stats_col
+        for k, fn in enumerate(("COUNT", "AVERAGE", "STDEV")):
+            ws[f"{col}{last + 2 + k}"] = f"={fn}({src}{a}:{src}{b})"
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"], ws[f"A{last + 4}"] = "n", "Mean", "SD (sample)"
+    wb.save(path)
+    return path
+
+
+def run(path: Path):
+    return validate(path, rubric=Rubric().with_parts(["fieldlog"]))
+
+
+def column(key: str, drop=()) -> list[float]:
+    return [float(r[key]) for i, r in enumerate(table1()) if r[key] and i + 1 not in drop]
+
+
+def sample_sd(xs) -> float:
+    m = sum(xs) / len(xs)
+    return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
+
+
+def by_name(rep, name):
+    return [c for c in rep.checks if c.name == name]
+
+
+def test_table1_as_the_paper_prints_it():
+    # REFERENCE.md, Table 1: apogee mean 97.67 m, SD 8.63 m; thrust time 2.153 s, 0.202 s
+    assert round(sum(column("apogee_m")) / 27, 2) == 97.67
+    assert round(sample_sd(column("apogee_m")), 2) == 8.63
+    assert round(sum(column("thrust_time_s")) / 27, 3) == 2.153
+    assert table1()[11]["total_flight_time_s_flag"] == "P"       # launch 12: "11.9 P"
+
+
+def test_flagged_flight_time_dropped_passes_with_a_note(tmp_path):
+    rep = run(write(tmp_path / "f.xlsx"))
+    assert rep.passed, [c.message for c in rep.failed]
+    mean = by_name(rep, "Field Log: Total Flight Time mean")[0]
+    assert mean.passed
+    # 26 launches: launch 12 (11.9 P) left out, computed here independently
+    assert mean.found == pytest.approx(sum(column("total_flight_time_s", drop=(12,))) / 26)
+    note = " ".join(rep.notes)
+    assert "launch 12" in note and "dropped" in note and "Total Flight Time" in note
+
+
+def test_flagged_flight_time_kept_passes_with_a_note(tmp_path):
+    rep = run(write(tmp_path / "f.xlsx", flight_text=False))
+    assert rep.passed, [c.message for c in rep.failed]
+    sd = by_name(rep, "Field Log: Total Flight Time sample SD")[0]
+    assert sd.found == pytest.approx(sample_sd(column("total_flight_time_s")))
+    assert "kept" in " ".join(rep.notes)
+
+
+def test_range_missing_an_unflagged_launch_is_named(tmp_path):
+    # the flight-time range stops at launch 26: launch 27 (unflagged) is left out
+    rep = run(write(tmp_path / "f.xlsx", flight_text=False, flight_rows=(FIRST, FIRST + 25)))
+    assert not rep.passed
+    text = " ".join(c.message for c in rep.failed)
+    assert "Total Flight Time" in text and "launch 27" in text and "misses" in text
+
+
+def test_statistic_over_the_wrong_column_is_named(tmp_path):
+    # the thrust-time statistics, under the thrust-time column, read the coast-time column
+    rep = run(write(tmp_path / "f.xlsx", thrust_stats_col="D"))
+    assert not rep.passed
+    failed = [c for c in rep.failed if "Thrust Time" in c.name]
+    assert failed
+    text = " ".join(c.message for c in failed)
+    assert "wrong column" in text and "Coast Time" in text
+    # what the cell computes: the coast times' mean (26 known values, launch 27 is "?")
+    assert sum(column("coast_time_s")) / 26 == pytest.approx(3.1192307692, rel=1e-9)
