@@ -78,7 +78,10 @@ def find_results(program, table, scale: dict | None = None) -> dict:
                                  "apogee", table)
     ap = out.get("apogee")
     t_top = values["time"][top] if top is not None and top < len(values["time"]) else None
-    cand_t = sorted(readers["time"])
+    # the row of the apogee times Δt (MATCH(apogee, heights, 0)*Δt) reads no time cell: a
+    # cell that reads the height column or the apogee cell is a candidate too
+    cand_t = sorted(readers["time"] | {x for x in readers["height"] if x != ap} |
+                    ({x for x in program.readers([ap]) if x not in mine} if ap else set()))
     out["apogee_time"] = _pick(program, [x for x in cand_t if _close(
         _num(program.value(x)), t_top) or t_top is not None and
         _close(_num(program.value(x)), t_top * 1000.0)], "apogee_time", table) or \
