@@ -63,6 +63,7 @@ class FehskensMalewicki(smallpart.SmallPart):
     weights = rubric.FM_CHECKS
     LOOKED_FOR = "a burnout velocity with TANH, a burnout altitude with LN(COSH(...)), a coast " \
                  "time with ATAN"
+    TYPED_SLOTS = ("vb", "yb", "yc", "tc", "apogee")
     NEEDED = {"total_impulse_ns": "the impulse", "burn_time_s": "the burn time",
               "rest_mass_kg": "the launch mass", "propellant_mass_kg": "the propellant mass",
               "diameter_m": "the diameter (or the area)", "drag_coefficient": "Cd",

@@ -76,6 +76,7 @@ class Simplified(smallpart.SmallPart):
     display = DISPLAY
     weights = rubric.SIMPLIFIED_CHECKS
     LOOKED_FOR = "Eq 8, Sc = Vmax^2/(2 g), over Eq 4's Vmax = ((T/W) - 1) g Bt"
+    TYPED_SLOTS = ("vmax", "sb", "sc", "st", "s")
 
     def find(self):
         """{slot: cell} of the program's cells, {role: cell} of its inputs; None if none."""
