@@ -99,6 +99,9 @@ WEB = (
      "floor at m0 - mp): use MAX(m0 - decrement x t, m0 - mp).", {"mass_floor": False}),
     ("web_constant_density", "The density is constant: Figure 31's density falls with the "
      "altitude of the row before (rho0 exp(-y/9500)).", {"density": "constant"}),
+    ("web_density_sign", "The density's exponent has the wrong sign: rho0 exp(+y/9500) makes "
+     "the air denser with altitude; Figure 31's density falls, rho0 exp(-y/9500).",
+     {"density": "rising"}),
 )
 
 

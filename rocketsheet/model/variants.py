@@ -139,7 +139,9 @@ def rows_needed(p: Inputs, scheme: Scheme = REFERENCE, margin_s: float = 1.0,
 class WebScheme:
     """Figure 31's scheme, a stated variant of it, or a mistake in it."""
 
-    density: str = "varying"      #: "varying" (rho0 exp(-y/H), the height before) or "constant"
+    #: "varying" (rho0 exp(-y/H), the height before), "constant", or "rising" (rho0 exp(+y/H):
+    #: the exponent's sign reversed, a mistake)
+    density: str = "varying"
     mass_floor: bool = True       #: the mass stops falling at mo - mp (False: a mistake)
 
 
@@ -162,9 +164,10 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
     ms = mass.tolist()
     thr = thrust.tolist()
     constant = scheme.density == "constant"
+    sign = 1.0 if scheme.density == "rising" else -1.0
     for i in range(rows):
         r = p.air_density_kgm3 if constant else \
-            p.air_density_kgm3 * math.exp(-yp / p.density_scale_height_m)
+            p.air_density_kgm3 * math.exp(sign * yp / p.density_scale_height_m)
         d = half_cd_a * r * vp * abs(vp)
         f = thr[i] - ms[i] * g - d
         a = f / ms[i] if ms[i] else math.inf
