@@ -8,15 +8,17 @@ with a plain-Python loop of the paper's scheme (Figure 23, thrust while t <= Bt)
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
 import pytest
 from openpyxl import Workbook
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+for _p in (Path(__file__).resolve().parent, Path(__file__).resolve().parents[1]):
+    sys.path.insert(0, str(_p))
 from handmade import FIG23, numerical_sheet  # noqa: E402
+
+from fig23_loop import figure23_flight  # noqa: E402
 
 from rocketsheet.grading import validate  # noqa: E402
 from rocketsheet.grading.rubric import Rubric  # noqa: E402
@@ -24,24 +26,7 @@ from rocketsheet.grading.rubric import Rubric  # noqa: E402
 
 def flight():
     """(apogee m, time of apogee s) of Figure 23's scheme, dt 0.05 s, 140 rows."""
-    p = FIG23
-    m0 = p["rest"] + p["payload"]
-    mb = m0 - p["mp"]
-    area = math.pi * (p["d"] / 2) ** 2
-    thrust = p["impulse"] / p["bt"]
-    t = v = h = 0.0
-    best = (0.0, 0.0)
-    for n in range(1, 140):
-        t = t + p["dt"]
-        f = thrust if t <= p["bt"] + 1e-12 else 0.0        # 15-digit compare, as Excel
-        m = m0 if f > 0 else mb
-        drag = -0.5 * p["cd"] * p["rho"] * area * v * v
-        a = (f - m * p["g"] + drag) / m
-        v = v + a * p["dt"]
-        h = h + v * p["dt"]
-        if h > best[0]:
-            best = (h, round(n * p["dt"], 10))
-    return best
+    return figure23_flight(FIG23)
 
 
 def sheet(path: Path, time_formula: str) -> Path:

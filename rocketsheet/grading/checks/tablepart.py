@@ -53,6 +53,7 @@ class TablePart(tablecheck.Columns):
         self.checks: dict = {}
         self.scheme_name = ""
         self.imperial = False
+        self.conversions: list = []     #: inputs converted from a unit with a wrong factor
 
     # -- the part -------------------------------------------------------------------------
 
@@ -131,6 +132,7 @@ class TablePart(tablecheck.Columns):
         roles = RoleFinder(self.program, self.t).find(burn, coast)
         reading = read(roles, self.base, self.kind)
         self.fallback(roles, reading)
+        self.conversions = wrong_conversions(reading, self.base)
         return roles, reading
 
     def fallback(self, roles, reading) -> None:
@@ -208,6 +210,16 @@ class TablePart(tablecheck.Columns):
                              + ("grams entered as kilograms" if unit == "g" else
                                 f"{unit} in a {'second' if unit == 'ms' else 'metre'} cell")
                              + ")."))
+        for r, unit, used, meant in getattr(self, "conversions", []):
+            name = ROLE_NAMES.get(r.key, r.key)
+            si = "kg" if unit in ("g", "oz") else "s" if unit == "ms" else "m"
+            problems.append((r, f"{r.label or name} ({cell_name(*r.cell)}) is {fmt(r.raw)} "
+                             f"{unit}, converted with /{fmt(1 / used)} to "
+                             f"{fmt(r.raw * used, si)}: {fmt(r.raw)} {unit} is "
+                             f"{fmt(r.raw * meant, si)} (/{fmt(1 / meant)}): the unit "
+                             f"conversion of the {name.lower()} is wrong, and the results "
+                             f"respond to it as to a {name.lower()} {fmt(meant / used)} times "
+                             f"too {'small' if used < meant else 'large'}."))
         for r, literal in getattr(self, "unused", []):
             name = ROLE_NAMES.get(r.key, r.key).lower()
             if literal is not None and literal.cell is None:
@@ -244,10 +256,11 @@ class TablePart(tablecheck.Columns):
     def warn_plausibility(self, reading) -> None:
         if reading.imperial:
             return
+        named = {id(x[0]) for x in reading.slips} | {id(x[0]) for x in self.conversions}
         for key, (param, unit) in self.ASSIGNED.items():
             lst = reading.cells.get(key)
             ref = getattr(self.base, param)
-            if not lst or not ref or any(r is x[0] for x in reading.slips for r in lst):
+            if not lst or not ref or any(id(r) in named for r in lst):
                 continue
             r = lst[0]
             v = abs(sum(x.si for x in lst)) if key == "g" else sum(x.si for x in lst)
@@ -381,3 +394,40 @@ class TablePart(tablecheck.Columns):
 
     def behaviour(self, roles, reading, p, cells) -> None:
         behaviour.check_table(self, reading, p, cells)
+
+
+#: SI per unit of the units a measured input is commonly typed in, by role
+COMMON_UNITS = {"length": (("cm", 0.01), ("mm", 0.001), ("in", 0.0254)),
+                "mass": (("g", 0.001),), "time": (("ms", 0.001),)}
+KIND_OF_ROLE = {"diameter": "length", "radius": "length", "mp": "mass", "m0": "mass",
+                "mb": "mass", "rest": "mass", "payload": "mass", "dt": "time",
+                "burn_time": "time"}
+
+
+def wrong_conversions(reading, base) -> list:
+    """(Role, unit, factor used, factor meant) of each input the sheet converts from a common
+    unit (its own formula: 5.1 /1000) to a value far from the assignment's, while the typed
+    number in that unit (5.1 cm = 0.051 m) is the assignment's: the conversion factor is
+    wrong. The reference is then run on the value meant, as for a unit slip."""
+    from ..resolve import _assigned, _values
+    out = []
+    if reading is None or reading.imperial:
+        return out
+    for key, lst in reading.cells.items():
+        assigned = _assigned(base, key)
+        kind = KIND_OF_ROLE.get(key)
+        if not assigned or kind is None:
+            continue
+        for r in lst:
+            if r.factor == 1.0 or r.cell is None or not r.raw or \
+                    abs(r.si / assigned - 1) < 0.5:
+                continue
+            for unit, factor in COMMON_UNITS[kind]:
+                if factor != r.factor and abs(r.raw * factor / assigned - 1) < 0.3:
+                    out.append((r, unit, r.factor, factor))
+                    r.factor, r.unit = factor, unit
+                    break
+    if out:
+        _values(reading, base)
+    return out
+
