@@ -10,7 +10,11 @@ Evidence, each stated in words for a person to judge (it never changes a grade):
   the class has weighs nothing. Two scores, each a weighted Jaccard index of the two files'
   items (counts taken as 1 + log2 n, so a long run of one formula is not a hundred items):
   formulas alone ("same formulas", which a copy whose inputs were changed keeps), and
-  formulas with numbers ("same formulas and numbers");
+  formulas with numbers ("same formulas and numbers"); and, where the whole files are not
+  alike, the formulas of each part alone ("same part formulas": the items of the sheets of
+  one role, weighed as above), so that one or two parts pasted from another file into an
+  otherwise honest workbook are found while an honest class, whose parts share only what
+  most of the class shares, raises no pair;
 * the same document metadata: last saved by, save time, Excel's document id;
 * the same team's integrity token in two files.
 
@@ -35,6 +39,7 @@ from itertools import combinations
 from pathlib import Path
 
 from ..xlsx.safetext import csv_field
+from .structure import item_role
 
 #: Fewest items, not common in the class, that two files must share to be evidence.
 MIN_ITEMS = 5
@@ -46,6 +51,14 @@ COMMON_META_FILES = 4
 #: (corpus20 of tests/data: 30 teams) stays under 0.25, its 13 planted copies score 0.86-1.
 SAME_FORMULAS = 0.6
 SAME_STRUCTURE = 0.6
+#: A part's formulas alone (the items of the sheets of that role), from which a pair is
+#: reported when the whole files are not alike: one or two parts pasted into an otherwise
+#: honest workbook. Set on tests/data/corpus20 (see tests/grading/test_partial_copies.py).
+SAME_PART = 0.8
+#: ... with at least this many of that part's formula items, not common in the class, shared
+#: (an honest pair of corpus20 shares at most 6, in the Field Log; a copied Numerical or Web
+#: Numerical part 7 to 16).
+MIN_PART_ITEMS = 8
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
@@ -53,13 +66,18 @@ SIMILAR_FIELDS = ("file_a", "file_b", "kinds", "evidence")
 #: The fingerprint's kinds of items (grading/structure.py), and those that are formulas.
 ITEM_KINDS = ("columns", "shapes", "constants")
 FORMULA_KINDS = ("columns", "shapes")
+#: The sheet roles compared part by part, and their names in the evidence.
+PART_TITLES = {"simplified": "Simplified", "numerical": "Numerical", "fm": "Fehskens-Malewicki",
+               "web": "Web Numerical", "fieldlog": "Field Log"}
+PART_ROLES = frozenset(PART_TITLES)
 
 
 @dataclass(frozen=True)
 class Pair:
     a: str
     b: str
-    kinds: tuple          #: "identical file", "same formulas", "same formulas and numbers",
+    kinds: tuple          #: "identical file", "same formulas", "same part formulas",
+    #:                       "same formulas and numbers",
     evidence: tuple       #: "same last saved by", "same save time", "same document id",
     #:                       "same token"; and the evidence in words
 
@@ -76,6 +94,8 @@ class Likeness:
     everything: float = 0.0          #: ... of formulas and numbers
     shared_formulas: int = 0         #: items not common in the class that both have
     shared_numbers: int = 0
+    #: per sheet role (part): (role, weighted Jaccard index of its formulas, items shared)
+    parts: tuple = ()
 
 
 def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]:
@@ -90,27 +110,50 @@ def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]
     weight = {k: math.log(n_files / len(v)) for k, v in postings.items()
               if len(v) <= common and n_files > 1}
     totals = [[0.0, 0.0] for _ in fingerprints]      # per file: formulas, numbers
+    by_role: list[dict] = [{} for _ in fingerprints]   # per file: role -> its formulas
     for key, w in weight.items():
         slot = 0 if key[0] in FORMULA_KINDS else 1
+        role = item_role(key[1])
         for i, c in postings[key]:
             totals[i][slot] += w * c
+            if slot == 0 and role in PART_ROLES:
+                by_role[i][role] = by_role[i].get(role, 0.0) + w * c
     inter: dict = {}
     for key, w in weight.items():
         plist = postings[key]
         if len(plist) < 2 or w <= 0:
             continue
         slot = 0 if key[0] in FORMULA_KINDS else 1
+        role = item_role(key[1]) if slot == 0 else ""
         for (i, ci), (j, cj) in combinations(plist, 2):
-            acc = inter.setdefault((i, j), [0.0, 0.0, 0, 0])
+            acc = inter.setdefault((i, j), [0.0, 0.0, 0, 0, {}])
             acc[slot] += w * min(ci, cj)
             acc[2 + slot] += 1
+            if role in PART_ROLES:
+                part = acc[4].setdefault(role, [0.0, 0])
+                part[0] += w * min(ci, cj)
+                part[1] += 1
     out = {}
-    for (i, j), (f, k, nf, nk) in inter.items():
+    for (i, j), (f, k, nf, nk, roles) in inter.items():
         f_union = totals[i][0] + totals[j][0] - f
         all_union = f_union + totals[i][1] + totals[j][1] - k
+        parts = []
+        for role, (pf, n) in sorted(roles.items()):
+            union = by_role[i].get(role, 0.0) + by_role[j].get(role, 0.0) - pf
+            parts.append((role, pf / union if union > 0 else 0.0, n))
         out[(i, j)] = Likeness(f / f_union if f_union > 0 else 0.0,
-                               (f + k) / all_union if all_union > 0 else 0.0, nf, nk)
+                               (f + k) / all_union if all_union > 0 else 0.0, nf, nk,
+                               tuple(parts))
     return out
+
+
+def copied_parts(like: Likeness) -> list:
+    """(role, score, items) of the parts whose formulas alone are alike (SAME_PART, MIN_ITEMS),
+    when one of them is alike in MIN_PART_ITEMS items or more (a copy of that part); else
+    []."""
+    alike = [(role, score, n) for role, score, n in like.parts
+             if score >= SAME_PART and n >= MIN_ITEMS]
+    return alike if any(n >= MIN_PART_ITEMS for _, _, n in alike) else []
 
 
 def _same_inputs(roster, ra: dict, rb: dict) -> bool:
@@ -161,6 +204,15 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                              "not share, whatever their sheets, places and labels"
                              + ("" if like.everything >= SAME_STRUCTURE else
                                 " (their numbers differ: the inputs were changed)"))
+            elif copied_parts(like):
+                parts = copied_parts(like)
+                kinds.append("same part formulas")
+                words.append("the same formulas in " + " and ".join(
+                    f"the {PART_TITLES.get(role, role)} part ({100 * score:.0f} % alike in "
+                    f"{n} formula(s) the rest of the class does not share)"
+                    for role, score, n in parts)
+                    + f", while the whole workbooks are {100 * like.formulas:.0f} % alike: "
+                    "that part pasted into an otherwise different workbook")
             if like.everything >= SAME_STRUCTURE and \
                     like.shared_formulas + like.shared_numbers >= MIN_ITEMS and \
                     (like.shared_formulas or not _same_inputs(roster, ra, rb)):

@@ -13,8 +13,8 @@ copier tries (tabs reordered, rows inserted, cells moved, labels retyped, a Libr
   Excel's and LibreOffice's serialisations of one formula are equal.
 * **Fingerprints.** Each fill-down column's shape once (``columns``), the multiset of the other
   formulas' shapes (``shapes``), and the multiset of typed numbers (``constants``; a run of
-  numbers down a column, such as typed time steps, is one item). Each item is a short hash
-  with its count, by sheet role and never by position.
+  numbers down a column, such as typed time steps, is one item). Each item is its sheet role
+  and a short hash, with its count: by sheet role and never by position.
 
 The fill-down blocks come from the fast engine's shape keys (cells of one key in a column were
 filled from one another) where the evaluation has them, else from each formula's R1C1 shape.
@@ -42,6 +42,18 @@ _SPACE = re.compile(r"\s+")
 
 def _h(text: str) -> str:
     return hashlib.blake2b(text.encode("utf-8"), digest_size=8).hexdigest()
+
+
+def _item(role: str, text: str) -> str:
+    """One fingerprint item: its sheet role in the clear (so that copy detection can compare
+    part by part), then the hash of what it is."""
+    return f"{role}:{_h(role + chr(31) + text)}"
+
+
+def item_role(item: str) -> str:
+    """The sheet role of a fingerprint item ("" for an item without one)."""
+    head, sep, _ = item.partition(":")
+    return head if sep else ""
 
 
 def _num(v) -> bool:
@@ -197,13 +209,13 @@ def fingerprint(wb, rep, shape_keys: dict | None = None) -> dict:
     for title, c, rows in book.groups:
         r = rows[len(rows) // 2]
         norm = book.normalise(title, r, c, wb.sheets[title].formulas[(r, c)])
-        columns[_h(f"{book.roles[title]}\x1f{norm}")] += 1
+        columns[_item(book.roles[title], norm)] += 1
     for title, sd in wb.sheets.items():
         role = book.roles[title]
         for (r, c), text in sd.formulas.items():
             if (title, r, c) in book.in_run:
                 continue
-            shapes[_h(f"{role}\x1f{book.normalise(title, r, c, text)}")] += 1
+            shapes[_item(role, book.normalise(title, r, c, text))] += 1
         bycol: dict = defaultdict(list)
         for (r, c), v in sd.constants.items():
             if _num(v):
@@ -222,9 +234,9 @@ def fingerprint(wb, rep, shape_keys: dict | None = None) -> dict:
                                   max(1.0, abs(step)) for k in range(i, j))
                     key = (f"run {first!r} {step!r} {j - i + 1}" if uniform else
                            "values " + " ".join(repr(v) for _, v in cells[i:j + 1]))
-                    constants[_h(f"{role}\x1f{key}")] += 1
+                    constants[_item(role, key)] += 1
                 else:
                     for _, v in cells[i:j + 1]:
-                        constants[_h(f"{role}\x1f{v!r}")] += 1
+                        constants[_item(role, repr(v))] += 1
                 i = j + 1
     return {"columns": dict(columns), "shapes": dict(shapes), "constants": dict(constants)}
