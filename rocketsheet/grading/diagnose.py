@@ -32,6 +32,15 @@ def near(a, b, rel: float = DIAGNOSIS_REL_TOL) -> bool:
     return is_num(a) and is_num(b) and abs(a - b) <= rel * max(abs(b), 1e-9)
 
 
+def step_off(expected_s: float, dt_s: float) -> list:
+    """(text, value) of a time of apogee one time step late or early."""
+    return [("The time of apogee is one time step late: an off-by-one, as MATCH(apogee, "
+             "heights, 0) x Δt gives, MATCH counting rows from 1 while the table starts at "
+             "t = 0 (use (MATCH(...) - 1) x Δt or INDEX the time column).", expected_s + dt_s),
+            ("The time of apogee is one time step early (an off-by-one in the row it takes).",
+             expected_s - dt_s)]
+
+
 def diagnose_value(found, expected, unit, diagnoses) -> tuple[str, str]:
     """(diagnosis, the same without the expected value) of one wrong value, or ('', '')."""
     if not is_num(found) or not is_num(expected):

@@ -275,7 +275,7 @@ class FieldLog:
         label = f"{LABELS[line]} {STAT_NAMES[kind]}"
         read = ", ".join(f"{cell_ref(a, b)}:{cell_ref(e, f)}"
                          for _, a, b, e, f in self.program.areas(x)[:2])
-        msg = (f"{label} ({cell_name(*x)}) sits under the {LABELS[line].lower()} data but "
+        msg = (f"{label} ({cell_name(*x)}) is in line with the {LABELS[line].lower()} data but "
                f"computes the {STAT_NAMES[kind]} of the {LABELS[key]} column ({read}): the "
                "statistic is computed over the wrong column.")
         self.add(f"{TITLE}: {label}", x[0], cell_ref(x[1], x[2]),

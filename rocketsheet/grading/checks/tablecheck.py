@@ -406,8 +406,7 @@ class Columns:
                 exp_own, unit = expected * 1000.0, "ms"
             c = ctx.check_value(self.part, self.title, f.label or label, f, exp_own, unit,
                                 weight=self.weights[key],
-                                diagnoses=lambda a=attr, k=key, e=exp_own:
-                                self.summary_diagnoses(k, a, e))
+                                diagnoses=lambda k=key, e=exp_own: self.summary_diagnoses(k, e))
             c.name = f"{self.title}: {label}"
             self.checks[key] = c
             if key == "apogee" and self.scheme_name and c.passed:
@@ -421,17 +420,10 @@ class Columns:
             if not c.passed:
                 self.summary_root(key, c, x, col, results, first_root, roots)
 
-    def summary_diagnoses(self, key, attr, expected=None):
-        out = []
+    def summary_diagnoses(self, key, expected=None):
         tv = [t for t in self.values("time") if is_num(t)]
-        if key == "apogee_time" and is_num(expected) and len(tv) > 1:
-            dt = tv[1] - tv[0]
-            out.append(("The time of apogee is one time step late: an off-by-one, as "
-                        "MATCH(apogee, heights, 0) x Δt gives, MATCH counting rows from 1 "
-                        "while the table starts at t = 0 (use (MATCH(...) - 1) x Δt or "
-                        "INDEX the time column).", expected + dt))
-            out.append(("The time of apogee is one time step early (an off-by-one in the row "
-                        "it takes).", expected - dt))
+        out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
+            is_num(expected) and len(tv) > 1 else []
         if key == "apogee":
             hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
             last = next((h for h in reversed(hs) if is_num(h)), None)
