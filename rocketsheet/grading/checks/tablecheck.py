@@ -406,7 +406,7 @@ class Columns:
                 exp_own, unit = expected * 1000.0, "ms"
             c = ctx.check_value(self.part, self.title, f.label or label, f, exp_own, unit,
                                 weight=self.weights[key],
-                                diagnoses=lambda a=attr, k=key: self.summary_diagnoses(k, a))
+                                diagnoses=lambda k=key, e=exp_own: self.summary_diagnoses(k, e))
             c.name = f"{self.title}: {label}"
             self.checks[key] = c
             if key == "apogee" and self.scheme_name and c.passed:
@@ -420,8 +420,10 @@ class Columns:
             if not c.passed:
                 self.summary_root(key, c, x, col, results, first_root, roots)
 
-    def summary_diagnoses(self, key, attr):
-        out = []
+    def summary_diagnoses(self, key, expected=None):
+        tv = [t for t in self.values("time") if is_num(t)]
+        out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
+            is_num(expected) and len(tv) > 1 else []
         if key == "apogee":
             hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
             last = next((h for h in reversed(hs) if is_num(h)), None)
