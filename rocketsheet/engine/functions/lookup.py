@@ -67,6 +67,11 @@ def _vector(rng):
         if nr > 1 and nc > 1:
             return None
         return rng.vector()
+    if type(rng) is Array:
+        nr, nc = rng.shape
+        if nr > 1 and nc > 1:
+            return None
+        return list(rng.rows[0]) if nr == 1 else [row[0] for row in rng.rows]
     return [rng]
 
 
@@ -147,18 +152,31 @@ def hlookup(value, table, row, approx=True):
     return _lookup_table(value, table, row, approx, False)
 
 
-@function("LOOKUP", "value", "ref", "ref", category=CAT)
+def _lookup_2d(table):
+    """LOOKUP's keys and results in a 2-D range or array: its first and last row when it is
+    wider than tall, else its first and last column."""
+    if type(table) is Array:
+        grid = table.rows
+        if len(grid[0]) > len(grid):
+            return list(grid[0]), list(grid[-1])
+        return [row[0] for row in grid], [row[-1] for row in grid]
+    nr, nc = table.shape
+    r = table
+    if nc > nr:
+        return (Range(r.book, r.sheet, r.r1, r.c1, r.r1, r.c2).vector(),
+                Range(r.book, r.sheet, r.r2, r.c1, r.r2, r.c2).vector())
+    return (Range(r.book, r.sheet, r.r1, r.c1, r.r2, r.c1).vector(),
+            Range(r.book, r.sheet, r.r1, r.c2, r.r2, r.c2).vector())
+
+
+@function("LOOKUP", "value", "array", "array", category=CAT)
 def lookup(value, lookup_vector, result_vector=None):
+    """Excel evaluates LOOKUP's vectors as arrays in any cell, which is what makes
+    ``LOOKUP(2, 1/(V>=0), H)`` (the last H whose V is not negative: every key is 1 or
+    #DIV/0!, the errors are skipped and the last 1 is the match) work without Ctrl+Shift+Enter."""
     keys = _vector(lookup_vector)
-    if keys is None:             # a 2-D array: the first row or column, by its shape
-        nr, nc = lookup_vector.shape
-        r = lookup_vector
-        if nc > nr:
-            keys = Range(r.book, r.sheet, r.r1, r.c1, r.r1, r.c2).vector()
-            result = Range(r.book, r.sheet, r.r2, r.c1, r.r2, r.c2).vector()
-        else:
-            keys = Range(r.book, r.sheet, r.r1, r.c1, r.r2, r.c1).vector()
-            result = Range(r.book, r.sheet, r.r1, r.c2, r.r2, r.c2).vector()
+    if keys is None:             # 2-D: the first row or column, by its shape
+        keys, result = _lookup_2d(lookup_vector)
         if result_vector is not None:        # the vector form over the first column
             result = _vector(result_vector)
             if result is None:
