@@ -102,6 +102,10 @@ class FehskensMalewicki(smallpart.SmallPart):
         for x in sorted(prog.readers([best["yb"]])):
             if "yc" in best and best["yc"] in prog.reads(x) and len(prog.reads(x)) == 2:
                 best.setdefault("apogee", x)
+        if "apogee" not in best and "yc" in best:
+            hit = _apogee_by_value(prog, best, skip)
+            if hit is not None:
+                best["apogee"] = hit
         if "tc" in best:
             for x in sorted(prog.readers([best["tc"]])):
                 if len(prog.reads(x)) == 2:
@@ -245,6 +249,28 @@ class FehskensMalewicki(smallpart.SmallPart):
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
         return [x for x in out if x[1] is not None]
+
+
+def _apogee_by_value(prog, best, skip):
+    """An apogee that computes yb + yc again rather than adding the two cells (one LET, or
+    one long formula): the formula cell on the results' sheet whose value is yb + yc and
+    which reads the inputs yb reads; the re-runs on other inputs then confirm it follows
+    them."""
+    yb, yc = prog.value(best["yb"]), prog.value(best["yc"])
+    if not (is_num(yb) and is_num(yc)):
+        return None
+    want = float(yb) + float(yc)
+    taken = set(best.values())
+    inputs = {x for x in prog.precedents([best["yb"]]) if not prog.is_formula(x)}
+    for x in sorted(prog.cells.get(best["yb"][0], ())):
+        x = (best["yb"][0],) + x
+        v = prog.value(x)
+        if x in taken or x in skip or not is_num(v) or \
+                abs(float(v) - want) > 1e-9 * max(1.0, abs(want)):
+            continue
+        if inputs & {y for y in prog.precedents([x]) if not prog.is_formula(y)}:
+            return x
+    return None
 
 
 def _attr(key):
