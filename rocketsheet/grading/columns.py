@@ -274,3 +274,44 @@ def time_by_chain(program, t, chains, where, s, h) -> None:
         if hits >= 0.8 * len(spd):
             t.cells["time"] = [o or c for c, o in zip(cand, col)]
             return
+    time_by_step(program, t, where)
+
+
+def time_by_step(program, t, where) -> None:
+    """A time column computed from a step column (t = n x dt, n counting 0, 1, 2 ...) that no
+    row formula reads: in each block, the formula cells at one place relative to the speed
+    cells that read dt and step by dt from row to row (the place is the block's own: a coast
+    table beside the burn table has its own time column)."""
+    col = t.cells["time"]
+    dts = [x for x in t.dt_cells if isinstance(program.value(x), float)]
+    if not dts or not program.value(dts[0]):
+        return
+    dt_cell, dt = dts[0], program.value(dts[0])
+    spd = t.cells["speed"]
+    orient = orientation(spd)
+    mine = t.all_cells() | set(where)
+    for a, b, m in t.blocks:
+        if b - a < 2 or all(col[i] is not None for i in range(a, b + 1)):
+            continue
+        s0 = spd[m]
+        row = line(s0, orient)
+        offsets = [(x[1] - s0[1], x[2] - s0[2])
+                   for x in ((s0[0], r, c) for r, c in program.formula_cells(s0[0]))
+                   if line(x, orient) == row and x not in mine and dt_cell in program.reads(x)]
+        before = program.value(col[a - 1]) if a >= 1 and col[a - 1] is not None else None
+        start = before + dt if isinstance(before, float) else 0.0
+        best = None
+        for dr, dc in set(offsets):
+            cells = [(spd[i][0], spd[i][1] + dr, spd[i][2] + dc) for i in range(a, b + 1)]
+            vals = [program.value(x) for x in cells]
+            if all(program.is_formula(x) and isinstance(v, float) and v >= 0
+                   for x, v in zip(cells, vals)) and \
+                    all(abs(v2 - v1 - dt) <= 1e-9 * max(1.0, abs(v2))
+                        for v1, v2 in zip(vals, vals[1:])):
+                # the block's time goes on from the block before (the first from 0)
+                rank = (abs(vals[0] - start), abs(dr) + abs(dc), (dr, dc))
+                if best is None or rank < best[0]:
+                    best = (rank, cells)
+        if best is not None:
+            for i, x in zip(range(a, b + 1), best[1]):
+                col[i] = col[i] or x
