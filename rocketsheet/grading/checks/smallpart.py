@@ -369,13 +369,18 @@ def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outpu
             continue
         dirs[role] = [(b - a) / a / STEP if a else 0.0 for a, b in zip(ref0, r1)]
     own = [program.value(x) for x in outputs]
+    # a candidate computed from another (a mass = weight / g on an inputs sheet in US units)
+    # is held at its value while that other one moves: each response is the candidate's own
+    feeds = {y: program.precedents([y]) for y in candidates if program.is_formula(y)}
     out = {}
     for c in candidates:
         v = program.value(c)
         if not is_num(v) or v == 0:
             continue
         moved = {c: v * (1 + STEP)}
-        vals = program.rerun({}, moved) if program.is_formula(c) else program.rerun(moved)
+        hold = {y: program.value(y) for y, pre in feeds.items() if y != c and c in pre}
+        vals = program.rerun({}, {**hold, **moved}) if program.is_formula(c) else \
+            program.rerun(moved, hold or None)
         resp = []
         for x, a in zip(outputs, own):
             b = vals.get(x)
