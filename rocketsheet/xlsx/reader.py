@@ -16,6 +16,7 @@ from ..errors import UnreadableWorkbook, XmlRefused
 from .limits import check_zip
 from .sheet import SheetData, _local, decode_escapes, _parse_sheet_xml, _translator, parse_sheet
 from .split import read_sheets
+from .tables import read_tables, resolve_structured
 from .xmlparser import ExpatError, parse_file
 
 
@@ -172,6 +173,8 @@ def _read_ooxml(path: Path, names: set):
 
         sheets = read_sheets(z, path, sheet_list, lambda zf, part, title, total: _read_sheet(
             zf, part, title, shared, total, path, Translator))
+        resolve_structured(read_tables(z, names, sheet_list, _rels, _parse_part), sheets,
+                           defined, local)
         meta = next((t for kind, t in rels.values() if kind == "sheetMetadata"), None)
         if meta and meta in names and any(s.cell_metadata for s in sheets.values()):
             dynamic = _dynamic_array_metadata(z, meta)
