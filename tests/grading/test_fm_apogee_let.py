@@ -4,12 +4,11 @@ inputs, and graded: REFERENCE.md, method 3 (the appendix's closed form), 1.65 s:
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from openpyxl import load_workbook
 
 from conftest import copy_into
+from fm_appendix import appendix_apogee
 from rocketsheet.grading import Rubric
 from rocketsheet.grading import validate
 
@@ -25,16 +24,6 @@ INLINE = ("=(B16/B19)*LN(COSH(B9*B21/B16))"
           "+(B17/(2*B19))*LN(1+B19*(((B20-B16*B13)/B19)^0.5*TANH(B9*B21/B16))^2/(B17*B13))")
 
 
-def _appendix_apogee(mo, mp, impulse, bt, d, rho, cd, g):
-    """The appendix's closed form, written out here: yb + yc."""
-    k = 0.5 * rho * cd * math.pi * d * d / 4
-    m, mb, f = mo - mp / 2, mo - mp, impulse / bt
-    q = math.sqrt(k * (f - m * g))
-    vb = math.sqrt((f - m * g) / k) * math.tanh(bt / m * q)
-    return m / k * math.log(math.cosh(bt / m * q)) + mb / (2 * k) * math.log(
-        k * vb * vb / (mb * g) + 1)
-
-
 @pytest.mark.parametrize("formula", [LET, INLINE], ids=["let", "inline"])
 def test_fm_apogee_computed_in_one_formula(tmp_path, paper_key_file, formula):
     path = copy_into(paper_key_file, tmp_path)
@@ -48,6 +37,6 @@ def test_fm_apogee_computed_in_one_formula(tmp_path, paper_key_file, formula):
     apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
     assert apogee.passed and apogee.cell == "B26"
     # REFERENCE.md, method 3, 1.65 s (Figure 23's inputs): 120.97 m
-    want = _appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
+    want = appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
     assert round(want, 2) == 120.97
     assert apogee.found == pytest.approx(want, rel=1e-9)

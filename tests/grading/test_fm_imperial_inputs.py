@@ -5,11 +5,10 @@ masses held while g moves, and the part passes in its own units."""
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from openpyxl import Workbook
 
+from fm_appendix import appendix_apogee
 from rocketsheet.grading import Rubric
 from rocketsheet.grading import validate
 
@@ -22,18 +21,8 @@ RHO = 1.22 / 515.379                                    # slug/ft^3
 CD, IMPULSE, BT = 0.95, 17.0 * LBF_PER_N, 1.65
 
 
-def _closed_form(mo, mp, d, rho, cd, impulse, bt, g):
-    """The appendix's yb + yc, in whatever consistent units its inputs are."""
-    k = 0.5 * rho * cd * math.pi * d * d / 4
-    m, mb, f = mo - mp / 2, mo - mp, impulse / bt
-    q = math.sqrt(k * (f - m * g))
-    vb = math.sqrt((f - m * g) / k) * math.tanh(bt / m * q)
-    return m / k * math.log(math.cosh(bt / m * q)) + mb / (2 * k) * math.log(
-        k * vb * vb / (mb * g) + 1)
-
-
 def _feet():
-    return _closed_form(W0 / G, WP / G, D_IN / 12, RHO, CD, IMPULSE, BT, G)
+    return appendix_apogee(W0 / G, WP / G, IMPULSE, BT, D_IN / 12, RHO, CD, G)
 
 
 def _book(path):
@@ -69,8 +58,8 @@ def _book(path):
 
 def test_closed_form_in_feet_is_the_papers_apogee():
     # the same flight in SI (1 slug = 14.5939029 kg, 1 ft = 0.3048 m, 1 lbf = 4.4482216 N)
-    si = _closed_form(W0 / G * 14.5939029, WP / G * 14.5939029, D_IN * 0.0254,
-                      RHO * 515.378818, CD, IMPULSE * 4.4482216, BT, G * 0.3048)
+    si = appendix_apogee(W0 / G * 14.5939029, WP / G * 14.5939029, IMPULSE * 4.4482216, BT,
+                         D_IN * 0.0254, RHO * 515.378818, CD, G * 0.3048)
     assert _feet() * 0.3048 == pytest.approx(si, rel=1e-6)
     # REFERENCE.md, method 3, 1.65 s: 120.97 m at g = 9.81 (32.174 ft/s^2 is 9.8066 m/s^2)
     assert si == pytest.approx(120.97, rel=1e-3)
