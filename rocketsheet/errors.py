@@ -177,6 +177,14 @@ class NotElementwise(ControlFlow):
     """A dynamic array's formula that is not element by element: it stays a dynamic array."""
 
 
+class UnresolvedReference(ControlFlow):
+    """A structured reference that names nothing: its text becomes the error value ``code``."""
+
+    def __init__(self, code: str = "#REF!"):
+        super().__init__(code)
+        self.code = code
+
+
 class Terminated(SystemExit):
     """SIGTERM arrived: unwind (so every child is killed and the output is consistent).
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ..errors import UnresolvedReference as Unresolved
 from .address import col_letter
 
 ROW_ITEMS = ("#all", "#data", "#headers", "#totals", "#this row")
@@ -64,14 +65,6 @@ class TableDef:
     def holds(self, sheet: str, row: int, col: int) -> bool:
         return sheet.lower() == self.sheet.lower() and self.r1 <= row <= self.r2 and \
             self.c1 <= col <= self.c2
-
-
-class Unresolved(Exception):
-    """A structured reference that names nothing: its text becomes an error value."""
-
-    def __init__(self, code: str = "#REF!"):
-        super().__init__(code)
-        self.code = code
 
 
 class Tables:
