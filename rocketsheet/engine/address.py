@@ -55,6 +55,12 @@ def cell_ref(row: int, col: int) -> str:
     return f"{col_letter(col)}{row}"
 
 
+def abs_ref(ref: str) -> str:
+    """'B6' -> '$B$6': a cell a formula template names, fixed when the formula is filled."""
+    row, col = parse_ref(ref)
+    return f"${col_letter(col)}${row}"
+
+
 def cell_name(sheet: str, row: int, col: int) -> str:
     """('Numerical', 6, 2) -> 'Numerical!B6', as the reports name a cell."""
     return f"{sheet}!{cell_ref(row, col)}"

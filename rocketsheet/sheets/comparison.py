@@ -18,10 +18,10 @@ from openpyxl.styles import Alignment
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.pagebreak import Break
 
+from ..engine.address import abs_ref
 from ..model.params import Scenario
 from . import charts, layout, runs, style
 from .fieldlog_sheet import field_log_position
-from .methods import abs_ref
 
 #: Table 2's inputs on this sheet (blue): its other burn time, its launch mass
 INPUTS = (("B4", "Table 2's other burn time", "s", "other_bt"),

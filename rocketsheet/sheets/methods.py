@@ -14,7 +14,7 @@ from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
-from ..engine.address import col_letter, parse_ref
+from ..engine.address import abs_ref, parse_ref
 from ..model.params import Inputs
 from . import charts, layout, style
 
@@ -29,11 +29,6 @@ CHARTS = {
 
 #: Excel holds at most 1026 manual page breaks in a sheet.
 MAX_PAGE_BREAKS = 1000
-
-
-def abs_ref(ref: str) -> str:
-    row, col = parse_ref(ref)
-    return f"${col_letter(col)}${row}"
 
 
 def fill_template(template: str, names: dict[str, str]) -> str:

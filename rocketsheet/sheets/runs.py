@@ -27,10 +27,10 @@ from dataclasses import dataclass
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 
+from ..engine.address import abs_ref
 from ..model import solver
 from ..model.params import Scenario
 from . import layout, style
-from .methods import abs_ref
 
 TITLE = "Runs"
 HEADER_ROW = 8
