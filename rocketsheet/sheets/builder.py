@@ -144,8 +144,8 @@ def build_numerical(wb, ctx: BuildContext):
 
 
 def build_flights_sheet(wb, ctx: BuildContext):
-    """The model against the launches of Table 1 (:mod:`rocketsheet.sheets.flights`)."""
-    from .flights import build_flights
+    """The model against the launches of Table 1 (:mod:`rocketsheet.sheets.flights_sheet`)."""
+    from .flights_sheet import build_flights
     return build_flights(wb, ctx.flights_inputs or ctx.scenario.numerical, ctx.student)
 
 
