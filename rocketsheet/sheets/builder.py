@@ -27,6 +27,7 @@ from . import layout, style
 from .comparison import build_comparison
 from .fieldlog_sheet import build_field_log
 from .methods import build_method_sheet
+from .schema import SheetLayout
 from .values import workbook_values
 
 #: Rows of margin the time-step tables run past the first negative speed, in seconds.
@@ -52,7 +53,7 @@ class BuildContext:
     flights_inputs: Inputs | None = None
 
 
-def table_rows(sheet: layout.SheetLayout, p: Inputs) -> int:
+def table_rows(sheet: SheetLayout, p: Inputs) -> int:
     """Table length: the solver's rows to the first negative speed, plus the margin."""
     if sheet is layout.NUMERICAL:
         rows = solver.numerical_rows_needed(p, TABLE_MARGIN_S)
@@ -63,7 +64,7 @@ def table_rows(sheet: layout.SheetLayout, p: Inputs) -> int:
     return rows
 
 
-def _inputs_of(scenario: Scenario, sheet: layout.SheetLayout) -> Inputs:
+def _inputs_of(scenario: Scenario, sheet: SheetLayout) -> Inputs:
     if sheet is layout.SIMPLIFIED:
         return scenario.simplified
     if sheet is layout.WEB_NUMERICAL:
@@ -71,7 +72,7 @@ def _inputs_of(scenario: Scenario, sheet: layout.SheetLayout) -> Inputs:
     return scenario.numerical
 
 
-def _estimated_rows(sheet: layout.SheetLayout, p: Inputs) -> int:
+def _estimated_rows(sheet: SheetLayout, p: Inputs) -> int:
     """Rows of a table from the flight time at a coarse step (cheap, within a few %)."""
     coarse = p.replace(dt_s=min(max(p.dt_s, 0.01), p.burn_time_s))
     rows = table_rows(sheet, coarse)
@@ -123,7 +124,7 @@ def table_cells(rows: dict[str, int]) -> int:
     return sum(n * len(by_title[t].table.columns) for t, n in rows.items())
 
 
-def _method(sheet: layout.SheetLayout):
+def _method(sheet: SheetLayout):
     def build(wb, ctx: BuildContext):
         return build_method_sheet(wb, sheet, _inputs_of(ctx.scenario, sheet), ctx.student,
                                   ctx.rows.get(sheet.title, 0), ctx.progress)

@@ -22,6 +22,7 @@ from ..engine.address import abs_ref
 from ..model.params import Scenario
 from . import charts, layout, runs, style
 from .fieldlog_sheet import field_log_position
+from .schema import SheetLayout
 
 #: Table 2's inputs on this sheet (blue): its other burn time, its launch mass
 INPUTS = (("B4", "Table 2's other burn time", "s", "other_bt"),
@@ -84,7 +85,7 @@ def _shown(ref: str) -> str:
     return f'=IF(ISNUMBER({ref}),{ref},"")'
 
 
-def _ref(sheet: layout.SheetLayout, key: str) -> str:
+def _ref(sheet: SheetLayout, key: str) -> str:
     return f"'{sheet.title}'!{abs_ref(sheet.cell(key).ref)}"
 
 

@@ -17,6 +17,7 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from ..engine.address import abs_ref, parse_ref
 from ..model.params import Inputs
 from . import charts, layout, style
+from .schema import Cell, SheetLayout, Table
 
 #: Charts of each sheet with a table: (column key, title, y axis title).
 CHARTS = {
@@ -40,7 +41,7 @@ def fill_template(template: str, names: dict[str, str]) -> str:
     return re.sub(r"\{(\w+)\}", sub, template)
 
 
-def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None,
+def cell_names(sheet: SheetLayout, rows: int = 0, row: int | None = None,
                cutoff: str = "through") -> dict:
     """Template substitutions of a sheet: cell keys, and table columns for row ``row`` with
     its engine-on test for the thrust ``cutoff``."""
@@ -59,13 +60,13 @@ def cell_names(sheet: layout.SheetLayout, rows: int = 0, row: int | None = None,
     return names
 
 
-def _input_value(cell: layout.Cell, p: Inputs, student: bool):
+def _input_value(cell: Cell, p: Inputs, student: bool):
     if cell.param is None:
         return None if student else "Answer key"
     return getattr(p, cell.param)
 
 
-def _validation_formula(cell: layout.Cell) -> str | None:
+def _validation_formula(cell: Cell) -> str | None:
     f = {x.name: x for x in dataclasses.fields(Inputs)}.get(cell.param or "")
     if f is None or isinstance(f.default, str):
         return None
@@ -79,7 +80,7 @@ def _validation_formula(cell: layout.Cell) -> str | None:
     return f"AND({','.join(parts)})"
 
 
-def _write_cells(ws, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: int):
+def _write_cells(ws, sheet: SheetLayout, p: Inputs, student: bool, rows: int):
     ws["A1"] = sheet.heading
     ws["A1"].font = style.TITLE
     names = cell_names(sheet, rows)
@@ -114,7 +115,7 @@ def _write_cells(ws, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: 
             ws.add_data_validation(dv)
 
 
-def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool, cutoff: str,
+def _write_table(ws, sheet: SheetLayout, rows: int, student: bool, cutoff: str,
                  progress=None):
     t = sheet.table
     letters = [t.col_letter(col.key) for col in t.columns]
@@ -143,7 +144,7 @@ def _write_table(ws, sheet: layout.SheetLayout, rows: int, student: bool, cutoff
 LABEL_MIN_WIDTH = 14.0
 
 
-def _widths(ws, sheet: layout.SheetLayout, last_col: int) -> None:
+def _widths(ws, sheet: SheetLayout, last_col: int) -> None:
     """Columns wide enough for their labels, units and numbers (notes excluded: they spill
     or wrap); table headers wrap over two lines. A table sheet too wide for one page at the
     smallest print scale narrows its label columns instead (their labels wrap, see
@@ -198,7 +199,7 @@ def _narrow_labels(widths: dict, fixed: dict) -> None:
         widths[i] = min(widths[i], 44) - min(slack[i], over)
 
 
-def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
+def _room_for_notes(ws, sheet: SheetLayout, last: int) -> None:
     """The print area's last column wide enough (up to 50) that each note fits on one line
     from its own column to the last, if the cells between are free."""
     letter = get_column_letter(last)
@@ -212,7 +213,7 @@ def _room_for_notes(ws, sheet: layout.SheetLayout, last: int) -> None:
             dim.width = min((dim.width or 8.43) + need, 50)
 
 
-def _wrap_long_labels(ws, sheet: layout.SheetLayout) -> None:
+def _wrap_long_labels(ws, sheet: SheetLayout) -> None:
     """A label longer than its column wraps, on a taller row."""
     from openpyxl.styles import Alignment
     for c in sheet.cells:
@@ -224,7 +225,7 @@ def _wrap_long_labels(ws, sheet: layout.SheetLayout) -> None:
             ws.row_dimensions[cell.row].height = lines * style.LINE_PT
 
 
-def _table_page_breaks(ws, t: layout.Table, rows: int, scale: int) -> None:
+def _table_page_breaks(ws, t: Table, rows: int, scale: int) -> None:
     """The parameter block on a page of its own, then the table in equal pages (as many rows
     as A4, the shorter page, holds), so no last page holds a few stray rows."""
     from openpyxl.worksheet.pagebreak import Break
@@ -239,7 +240,7 @@ def _table_page_breaks(ws, t: layout.Table, rows: int, scale: int) -> None:
     return min(per, capacity)
 
 
-def _charts_beside_the_table(ws, sheet: layout.SheetLayout, rows: int, last: int, per: int,
+def _charts_beside_the_table(ws, sheet: SheetLayout, rows: int, last: int, per: int,
                              area: str) -> None:
     """The sheet's two charts to the right of the table's first page, stacked, each half its
     height: their own print range, which the table's page breaks never cut."""
@@ -261,14 +262,14 @@ def _charts_beside_the_table(ws, sheet: layout.SheetLayout, rows: int, last: int
                            f"{get_column_letter(chart_last)}{t.first_row - 1 + per}"]
 
 
-def _define_names(wb, ws, sheet: layout.SheetLayout):
+def _define_names(wb, ws, sheet: SheetLayout):
     for c in sheet.cells:
         if c.name:
             wb.defined_names[c.name] = DefinedName(c.name,
                                                    attr_text=f"'{ws.title}'!{abs_ref(c.ref)}")
 
 
-def _last_column(sheet: layout.SheetLayout) -> int:
+def _last_column(sheet: SheetLayout) -> int:
     refs = [c.ref for c in sheet.cells] + [c.label_cell() for c in sheet.cells] + \
         [c.unit_ref for c in sheet.cells if c.unit_ref] + [ref for ref, _ in sheet.notes]
     last = max(parse_ref(r)[1] for r in refs)
@@ -278,7 +279,7 @@ def _last_column(sheet: layout.SheetLayout) -> int:
     return max(last, 5)
 
 
-def build_method_sheet(wb, sheet: layout.SheetLayout, p: Inputs, student: bool, rows: int,
+def build_method_sheet(wb, sheet: SheetLayout, p: Inputs, student: bool, rows: int,
                        progress=None):
     """One method sheet: cells, table, charts, widths, print setup, defined names."""
     ws = wb.create_sheet(sheet.title)

@@ -27,7 +27,9 @@ from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_need
 from ..model.motors import Motor
 from ..model.params import Inputs, Scenario
 from . import layout
-from .layout import Column, SheetLayout, Table, _in, _out
+from .schema import Column, SheetLayout, Table
+from .schema import input_cell as _in
+from .schema import result_cell as _out
 
 #: Defined names of the curve table's three columns.
 CURVE_NAMES = ("CurveTime", "CurveThrust", "CurveImpulse")

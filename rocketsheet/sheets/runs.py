@@ -31,6 +31,7 @@ from ..engine.address import abs_ref
 from ..model import solver
 from ..model.params import Scenario
 from . import layout, style
+from .schema import SheetLayout
 
 TITLE = "Runs"
 HEADER_ROW = 8
@@ -197,7 +198,7 @@ def summary_ref(run: str, key: str) -> str:
     return f"{get_column_letter(col)}{row}"
 
 
-def _sheet_ref(sheet: layout.SheetLayout, key: str) -> str:
+def _sheet_ref(sheet: SheetLayout, key: str) -> str:
     return f"'{sheet.title}'!{abs_ref(sheet.cell(key).ref)}"
 
 
