@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import dataclasses
 import errno
-import json
 import os
 import sys
 
@@ -55,6 +54,8 @@ class _Commands(click.Group):
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)
+        except PresetError as e:            # an input refused: named by its option (--dt)
+            raise _fail(cli_message(e.inputs_error) if e.inputs_error else str(e)) from None
         except RocketsheetError as e:
             raise _fail(str(e)) from None
         except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):
@@ -97,17 +98,6 @@ def input_options(*, skip: tuple[str, ...] = ()):
     return decorate
 
 
-def _scenario(preset, config, overrides):
-    from .model.presets import resolve_scenario
-    from .xlsx.textfile import read_text
-    try:
-        text = read_text(config, "config") if config else None
-        return resolve_scenario(preset, text, {k: v for k, v in overrides.items()
-                                               if v is not None}, config_name=str(config))
-    except PresetError as e:
-        raise _fail(cli_message(e.inputs_error) if e.inputs_error else str(e)) from None
-
-
 def _split_overrides(kwargs: dict) -> dict:
     names = set(Inputs.field_names())
     return {k: kwargs.pop(k) for k in list(kwargs) if k in names}
@@ -133,34 +123,19 @@ def solve(preset, config, burn_times, motor_spec, as_json, **kwargs):
 
     Also each method's mass model, and the physical reference: a thrust curve (the
     shipped Estes D12, or --motor) with its propellant burned as the impulse is delivered."""
-    from .model import report
-    from .model.compare import solve_all
+    from .model.compare import solve_columns
+    from .model.report import solve_output
+    from .xlsx.textfile import load_motor, load_scenario
     overrides = _split_overrides(kwargs)
     for bt in burn_times:
         if not bt > 0:
             raise _fail(f"--burn-time must be > 0 s, not {bt:g}")
-    motor = None
-    if motor_spec:  # the thrust curve beside the constant thrust, in each column
-        from .xlsx.textfile import load_motor
-        motor = load_motor(motor_spec)
-    columns = []
-    for bt in burn_times or (None,):
-        extra = dict(overrides, burn_time_s=bt) if bt is not None else overrides
-        scenario = _scenario(preset, config, extra)
-        columns.append((bt, solve_all(scenario, motor)))
-    per_column = None
-    if motor is not None:
-        from .model.curve import compare_motor
-        per_column = [compare_motor(res.scenario.numerical, motor) for _, res in columns]
-    from .model import report_flights
-    if as_json:
-        out = report_flights.add_motor_to_solve_json(report.solve_json(columns), motor,
-                                                     per_column)
-        click.echo(json.dumps(out, indent=2))
-    else:
-        click.echo(report.solve_table(columns))
-        for (bt, res), mc in zip(columns, per_column or ()):
-            click.echo(report_flights.motor_table(mc, motor, res.scenario.numerical.dt_s))
+    motor = load_motor(motor_spec) if motor_spec else None
+    scenarios = ((bt, load_scenario(preset, config, dict(overrides, burn_time_s=bt)
+                                    if bt is not None else overrides))
+                 for bt in burn_times or (None,))
+    columns, per_column = solve_columns(scenarios, motor)
+    click.echo(solve_output(columns, motor, per_column, as_json))
 
 
 @cli.command()
@@ -192,11 +167,9 @@ def build(preset, config, student, output, force, roster, outdir, keys, secret_f
     stamped with the team id and an integrity token.
     """
     from .sheets.builder import build_workbook, write_workbook
-    scenario = _scenario(preset, config, _split_overrides(kwargs))
-    motor = None
-    if motor_spec:
-        from .xlsx.textfile import load_motor
-        motor = load_motor(motor_spec)
+    from .xlsx.textfile import load_motor, load_scenario
+    scenario = load_scenario(preset, config, _split_overrides(kwargs))
+    motor = load_motor(motor_spec) if motor_spec else None
     if roster:      # course: a workbook per roster team
         from .grading.roster import build_for_roster
         if output or student or motor:
@@ -387,14 +360,12 @@ def calc(path, as_json, as_csv, sheet, output, force, engine, timeout, memory_mb
     Exit code 0: done; 2: the file cannot be read or evaluated (or took too long or too
     much memory), or a bad option; 3: an internal error (a bug).
     """
-    from pathlib import Path
-
-    from .grading.worker import run_limited
+    from .grading.outcome import calc_isolated
     if as_json and as_csv:
         raise _fail("give --json or --csv, not both")
     fmt = "json" if as_json else "csv" if as_csv else "text"
-    out = run_limited(_calc_work, (path, sheet, engine, fmt, output, force),
-                      label=Path(path).name, timeout_s=timeout, memory_mb=memory_mb)
+    out = calc_isolated(path, sheet, engine, fmt, output, force, timeout_s=timeout,
+                        memory_mb=memory_mb)
     if out.kind != "ok":
         raise _fail(out.message, EXIT_INTERNAL if out.is_bug else EXIT_UNUSABLE)
     text, notes, wrote = out.value
@@ -404,23 +375,6 @@ def calc(path, as_json, as_csv, sheet, output, force, engine, timeout, memory_mb
         click.echo(f"note: {note}", err=True)
     if wrote:
         click.echo(wrote, err=fmt != "text")
-
-
-def _calc_work(note, path, sheet, engine, fmt, output, force):
-    """calc in the worker: an Outcome whose value is what to print (xlsx.calc.run)."""
-    from pathlib import Path
-
-    from .grading.worker import Outcome
-    from .xlsx import calc as C
-    try:
-        return Outcome("ok", C.run(path, sheet, engine, fmt, output, force))
-    except RocketsheetError as e:
-        return Outcome("unusable", message=str(e))
-    except RecursionError:
-        return Outcome("unusable", message=f"{Path(path).name}: formulas nested too deeply "
-                                           "to evaluate")
-    except OSError as e:            # the reader turns its own into RocketsheetError
-        return Outcome("unusable", message=f"cannot write {output}: {e.strerror or e}")
 
 
 class LaunchList(click.ParamType):
@@ -473,22 +427,17 @@ def flights(cd, fit, model_name, motor_spec, exclude, exclude_flagged, samples, 
     from .model import flights as fl
     from .model import report_flights
     from .model.presets import load_preset
+    from .xlsx.textfile import load_motor
     if cd_range and not cd_range[0] <= cd_range[1]:
         raise _fail(f"--cd-range {cd_range[0]:g} {cd_range[1]:g}: LO must not exceed HI")
-    motor = None
-    if motor_spec:
-        from .xlsx.textfile import load_motor
-        motor = load_motor(motor_spec)
+    motor = load_motor(motor_spec) if motor_spec else None
     model = fl.FlightModel(load_preset("figure23"), model_name, motor)
     try:
         result = fits.run(model, cd, fit, samples, seed,
                           tuple(cd_range) if cd_range else fl.CD_RANGE, exclude, exclude_flagged)
     except UnknownLaunch as e:
         raise _fail(f"--exclude: {e}") from None
-    if as_json:
-        click.echo(json.dumps(report_flights.flights_json(result), indent=2))
-    else:
-        click.echo(report_flights.flights_text(result))
+    click.echo(report_flights.flights_output(result, as_json))
 
 
 @cli.command()

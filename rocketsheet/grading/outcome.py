@@ -3,7 +3,8 @@ ours.
 
 :func:`check_outcome` is the one place that tells a bad file from a bug, for `validate`,
 `grade`, the course checks and Gradescope alike; :func:`validate_isolated` and
-:func:`validate_course_isolated` run it in a limited worker for `validate`.
+:func:`validate_course_isolated` run it in a limited worker for `validate`, and
+:func:`calc_isolated` runs `calc` in one by the same limits.
 """
 
 from __future__ import annotations
@@ -147,3 +148,26 @@ def validate_course_isolated(path, engine, tol, options: CourseOptions, as_json:
     return worker.run_limited(_course_validate_work,
                        (str(path), engine, tol, options, as_json, rubric, expected),
                        label=Path(path).name, timeout_s=timeout_s, memory_mb=memory_mb)
+
+
+def _calc_work(note, path, sheet, engine, fmt, output, force) -> Outcome:
+    from ..xlsx import calc
+    try:
+        return Outcome("ok", calc.run(path, sheet, engine, fmt, output, force))
+    except RocketsheetError as e:
+        return Outcome("unusable", message=str(e))
+    except RecursionError:
+        return Outcome("unusable", message=f"{Path(path).name}: formulas nested too deeply "
+                                           "to evaluate")
+    except OSError as e:            # the reader turns its own into RocketsheetError
+        return Outcome("unusable", message=f"cannot write {output}: {e.strerror or e}")
+
+
+def calc_isolated(path, sheet: str | None, engine: str, fmt: str, output, force: bool, *,
+                  timeout_s: float = 60.0, memory_mb: int = 2048) -> Outcome:
+    """`calc` in a limited worker, as `validate` runs: Outcome "ok" with what xlsx.calc.run
+    returns (the text to print, its notes, the "wrote" line), else why the file could not
+    be recalculated."""
+    return worker.run_limited(_calc_work, (path, sheet, engine, fmt, output, force),
+                              label=Path(path).name, timeout_s=timeout_s,
+                              memory_mb=memory_mb)

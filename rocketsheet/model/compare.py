@@ -155,6 +155,17 @@ def solve_all(scenario: Scenario, motor=None) -> MethodResults:
     )
 
 
+def solve_columns(scenarios, motor=None):
+    """(columns, per_column) of `solve`: each (burn time, scenario) of ``scenarios`` solved
+    by every method, in order, a scenario made only once the columns before it are solved;
+    with ``motor``, per column the thrust curve against the constant thrust (else None)."""
+    columns = [(bt, solve_all(scenario, motor)) for bt, scenario in scenarios]
+    if motor is None:
+        return columns, None
+    from .curve import compare_motor
+    return columns, [compare_motor(res.scenario.numerical, motor) for _, res in columns]
+
+
 def field_apogee_m() -> tuple[float, float, int]:
     """Table 1 apogee: mean, sample SD and count."""
     s = field_log_stats()["apogee_m"]

@@ -144,3 +144,16 @@ def solve_table(columns: list[tuple[float | None, MethodResults]]) -> str:
                      f"discretisation error), to {res.converged_burning.apogee_m:.4f} m; the "
                      f"physical reference flies {res.reference.apogee_m:.4f} m")
     return "\n".join(lines)
+
+
+def solve_output(columns, motor=None, per_column=None, as_json: bool = False) -> str:
+    """What `solve` prints (:func:`~rocketsheet.model.compare.solve_columns`' columns): one
+    JSON object, or Table 2 and, with a thrust curve, its table per column."""
+    from . import report_flights
+    if as_json:
+        import json
+        return json.dumps(report_flights.add_motor_to_solve_json(solve_json(columns), motor,
+                                                                 per_column), indent=2)
+    return "\n".join([solve_table(columns)]
+                     + [report_flights.motor_table(mc, motor, res.scenario.numerical.dt_s)
+                        for (_bt, res), mc in zip(columns, per_column or ())])

@@ -206,3 +206,11 @@ def flights_text(result: FlightsResult) -> str:
                      f"m; {100 * mc.below_measured_mean:.1f} % of the predictions are below "
                      "the measured mean")
     return "\n".join(lines)
+
+
+def flights_output(result: FlightsResult, as_json: bool = False) -> str:
+    """What `flights` prints: one JSON object, or the text report."""
+    if as_json:
+        import json
+        return json.dumps(flights_json(result), indent=2)
+    return flights_text(result)

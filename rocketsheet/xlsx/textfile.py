@@ -106,3 +106,12 @@ def load_motor(spec: str | Path) -> Motor:
     if p.exists():
         return parse_eng(read_text(p, "motor"), str(p))
     return preset_motor(spec)
+
+
+def load_scenario(preset: str | None, config: str | Path | None, overrides: dict):
+    """The scenario of a preset or a config file's path (PresetError for both), then the
+    ``overrides`` given (an input whose value is None was not given)."""
+    from ..model.presets import resolve_scenario
+    text = read_text(config, "config") if config else None
+    return resolve_scenario(preset, text, {k: v for k, v in overrides.items() if v is not None},
+                            config_name=str(config))
