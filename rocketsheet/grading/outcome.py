@@ -99,19 +99,6 @@ def validate_isolated(path: str | Path, engine: str = "auto", tol: Tolerances = 
                               memory_mb=memory_mb)
 
 
-def safe_check(path: str | Path, engine: str = "auto", tol=None,
-               options: CourseOptions = CourseOptions(), rubric=None):
-    """(report, extras, None) for a file that was checked, or (None, None, one-line error).
-
-    The same outcomes as every other path (:func:`check_outcome`): an exception
-    inside our own code is named as an internal error, never hidden."""
-    out = check_outcome(path, engine, tol, course=options, rubric=rubric)
-    if out.kind != "ok":
-        return None, None, out.message
-    rep, extras = out.value
-    return rep, extras, None
-
-
 def course_text(rep, extras: dict, as_json: bool, expected: bool = True) -> str:
     """What `validate --roster` prints: the report, and the team's token and inputs."""
     import json
