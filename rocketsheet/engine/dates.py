@@ -120,16 +120,3 @@ def date_text(text: str):
             return None
         return _with_time(serial(_year(y), month, int(d)), m.group("rest"))
     return time_fraction(text)
-
-
-def from_serial(x: float):
-    """(year, month, day) of a serial's date part, or None before serial 0 or past 9999."""
-    n = int(x // 1)
-    if n < 0 or n > 2958465:
-        return None
-    if n == 60:
-        return (1900, 2, 29)
-    if n == 0:
-        return (1900, 1, 0)
-    d = _EPOCH + datetime.timedelta(days=n if n > 60 else n + 1)
-    return (d.year, d.month, d.day)

@@ -46,9 +46,6 @@ class Spills:
         #: title -> {anchor: (r1, c1, r2, c2)}, the spill of each anchor computed
         self.ranges: dict = {t: {} for t in self.anchors}
 
-    def is_anchor(self, sheet: str, row: int, col: int) -> bool:
-        return (row, col) in self.anchors.get(sheet, ())
-
     def _occupied(self, sheet: str, key) -> bool:
         """A cell that holds its own content: a constant or a formula (not another spill)."""
         book = self.book

@@ -75,10 +75,6 @@ class RoleFinder(Decompose):
         col = self.t.cells.get(key)
         return col[i] if col and 0 <= i < len(col) else None
 
-    def _outside_reads(self, x) -> list:
-        return [y for y in T.cells(self.p.tree(x)) if self._outside(y)] \
-            if x is not None and self.p.is_formula(x) else []
-
     def _thrust_slot(self, i, burning: bool) -> None:
         x = self._row("thrust", i)
         if x is None or not self.p.is_formula(x):

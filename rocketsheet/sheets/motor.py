@@ -181,12 +181,6 @@ def _write_curve(ws, motor: Motor, student: bool) -> None:
 # For the validator
 
 
-def is_curve_workbook(names: Mapping[str, str]) -> bool:
-    """Whether a workbook's defined names (name -> reference text) mark a curve sheet."""
-    upper = {k.upper() for k in names}
-    return all(n.upper() in upper for n in CURVE_NAMES[:2])
-
-
 def _range_cells(text: str) -> tuple[str, list[tuple[int, int]]]:
     try:
         sheet, r1, col, r2, c2 = parse_range(text)
