@@ -110,6 +110,23 @@ class NumericalResult:
     max_acceleration_g: float
     thrust_rows: int             #: rows n >= 1 with the engine on
 
+    @classmethod
+    def from_table(cls, t, on, thrust, drag, net, mass, acc, v, h,
+                   g: float) -> "NumericalResult":
+        """A table's columns (time s, thrust N, drag N, net force N, mass kg, acceleration
+        m/s^2, speed m/s, height m) and the summary read from them: ``on`` marks the rows with
+        the engine on, and an acceleration in g is one over ``g`` (m/s^2)."""
+        neg = np.flatnonzero(v < 0)
+        first_neg = int(neg[0]) if neg.size else -1
+        top = int(np.argmax(h))
+        return cls(
+            time_s=t, thrust_n=thrust, drag_n=drag, net_force_n=net, mass_kg=mass,
+            acceleration_mps2=acc, speed_mps=v, height_m=h, height_ft=h * FT_PER_M,
+            apogee_m=float(h[top]), apogee_time_s=float(t[top]), apogee_row=top,
+            first_negative_row=first_neg, max_speed_mps=float(v.max()),
+            max_acceleration_mps2=float(acc.max()), max_acceleration_g=float(acc.max() / g),
+            thrust_rows=int(on[1:].sum()))
+
 
 def first_rows_to_try(p: Inputs) -> int:
     """How many rows to fly first when looking for the apogee: to just past the drag-free
@@ -193,16 +210,7 @@ def numerical(p: Inputs, rows: int | None = None, *, mass_drop: str = "burnout",
         hn = hp + (vn if integrator == "semi-implicit" else vp) * dt
         drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vn, hn
         vp, hp = vn, hn
-    neg = np.flatnonzero(v < 0)
-    first_neg = int(neg[0]) if neg.size else -1
-    top = int(np.argmax(h))
-    return NumericalResult(
-        time_s=t, thrust_n=thrust, drag_n=drag, net_force_n=net, mass_kg=mass,
-        acceleration_mps2=acc, speed_mps=v, height_m=h, height_ft=h * FT_PER_M,
-        apogee_m=float(h[top]), apogee_time_s=float(t[top]), apogee_row=top,
-        first_negative_row=first_neg, max_speed_mps=float(v.max()),
-        max_acceleration_mps2=float(acc.max()), max_acceleration_g=float(acc.max() / g),
-        thrust_rows=int(on[1:].sum()))
+    return NumericalResult.from_table(t, on, thrust, drag, net, mass, acc, v, h, g)
 
 
 # --------------------------------------------------------------------------------------------

@@ -30,7 +30,6 @@ import numpy as np
 
 from .params import Inputs
 from .solver import NumericalResult, thrust_on
-from .units import FT_PER_M
 
 
 @dataclass(frozen=True)
@@ -70,7 +69,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     k = p.drag_constant_kg_per_m
     g = -p.g_mps2 if scheme.gravity_added else p.g_mps2
     dt = p.dt_s
-    thr, ms, ts = thrust.tolist(), mass.tolist(), t.tolist()
+    thr, ms = thrust.tolist(), mass.tolist()
     drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
     sign, power = scheme.drag_sign, scheme.drag_power
     if scheme.integrator == "euler":
@@ -100,16 +99,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
             vp, hp = vn, hn
             if not math.isfinite(vn) or abs(vn) > 1e12:
                 break
-    neg = np.flatnonzero(v < 0)
-    first_neg = int(neg[0]) if neg.size else -1
-    top = int(np.argmax(h))
-    return NumericalResult(
-        time_s=t, thrust_n=thrust, drag_n=drag, net_force_n=net, mass_kg=mass,
-        acceleration_mps2=acc, speed_mps=v, height_m=h, height_ft=h * FT_PER_M,
-        apogee_m=float(h[top]), apogee_time_s=float(ts[top]), apogee_row=top,
-        first_negative_row=first_neg, max_speed_mps=float(v.max()),
-        max_acceleration_mps2=float(acc.max()), max_acceleration_g=float(acc.max() / g),
-        thrust_rows=int(on[1:].sum()))
+    return NumericalResult.from_table(t, on, thrust, drag, net, mass, acc, v, h, g)
 
 
 def _coast_times(p: Inputs, rows: int, coast_dt: float) -> np.ndarray:
