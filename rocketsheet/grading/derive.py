@@ -20,7 +20,6 @@ CONVERSIONS = {1000.0: "1/1000", 100.0: "1/100", 3.28084: "ft", 3.2808399: "ft",
                39.3701: "in", 0.0254: "in"}
 
 
-
 def _num(v):
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and \
         math.isfinite(v) else None
@@ -84,21 +83,6 @@ class Roles:
     def first(self, key):
         lst = self.found.get(key)
         return lst[0] if lst else None
-
-
-def label_of(program, cell) -> str:
-    """The label text beside a cell: left of it, else above it."""
-    sheet, r, c = cell
-    for dr, dc in ((0, -1), (-1, 0), (0, -2)):
-        v = program.constant((sheet, r + dr, c + dc))
-        if isinstance(v, str) and v.strip():
-            return v.strip()
-    return ""
-
-
-def _num(v):
-    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and \
-        math.isfinite(v) else None
 
 
 class Decompose:
@@ -177,32 +161,26 @@ class Decompose:
             return True
         return False
 
-    def _thrust(self, x, tree, factor, unit, depth) -> bool:
-        """Thrust = impulse / burn time."""
+    def _cell_over_cell(self, tree, num_key: str, den_key: str, depth: int) -> bool:
+        """A quotient of two cells: role ``num_key`` for the one above, ``den_key`` below."""
         num, den = T.factors(tree)
         if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
-            self.assign("impulse", T.cell_of(num[0]), 1.0, "", depth + 1)
-            self.assign("burn_time", T.cell_of(den[0]), 1.0, "", depth + 1)
+            self.assign(num_key, T.cell_of(num[0]), 1.0, "", depth + 1)
+            self.assign(den_key, T.cell_of(den[0]), 1.0, "", depth + 1)
             return True
         return False
+
+    def _thrust(self, x, tree, factor, unit, depth) -> bool:
+        """Thrust = impulse / burn time."""
+        return self._cell_over_cell(tree, "impulse", "burn_time", depth)
 
     def _burn_time(self, x, tree, factor, unit, depth) -> bool:
         """Burn time = impulse / thrust (Figure 31)."""
-        num, den = T.factors(tree)
-        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
-            self.assign("impulse", T.cell_of(num[0]), 1.0, "", depth + 1)
-            self.assign("thrust", T.cell_of(den[0]), 1.0, "", depth + 1)
-            return True
-        return False
+        return self._cell_over_cell(tree, "impulse", "thrust", depth)
 
     def _decrement(self, x, tree, factor, unit, depth) -> bool:
         """Mass decrement = propellant / burn time (Figure 31)."""
-        num, den = T.factors(tree)
-        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]):
-            self.assign("mp", T.cell_of(num[0]), 1.0, "", depth + 1)
-            self.assign("burn_time", T.cell_of(den[0]), 1.0, "", depth + 1)
-            return True
-        return False
+        return self._cell_over_cell(tree, "mp", "burn_time", depth)
 
     def _area(self, x, tree, factor, unit, depth) -> bool:
         """Area = pi (D/2)^2, pi D^2/4 or pi r^2: the diameter (or the radius)."""
