@@ -27,7 +27,9 @@ from ..model.curve import CurveNumericalResult, curve_numerical, curve_rows_need
 from ..model.motors import Motor
 from ..model.params import Inputs, Scenario
 from . import layout
-from .layout import Column, SheetLayout, Table, _in, _out
+from .schema import Column, SheetLayout, Table
+from .schema import input_cell as _in
+from .schema import result_cell as _out
 
 #: Defined names of the curve table's three columns.
 CURVE_NAMES = ("CurveTime", "CurveThrust", "CurveImpulse")
@@ -177,12 +179,6 @@ def _write_curve(ws, motor: Motor, student: bool) -> None:
 
 # ----------------------------------------------------------------------------------------
 # For the validator
-
-
-def is_curve_workbook(names: Mapping[str, str]) -> bool:
-    """Whether a workbook's defined names (name -> reference text) mark a curve sheet."""
-    upper = {k.upper() for k in names}
-    return all(n.upper() in upper for n in CURVE_NAMES[:2])
 
 
 def _range_cells(text: str) -> tuple[str, list[tuple[int, int]]]:
