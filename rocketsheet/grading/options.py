@@ -30,9 +30,9 @@ def rubric_of(parts: str | None, weights: str | None):
 
 def assignment_scenario(preset: str | None, config: str | None):
     """The assignment's scenario of --preset/--config (GradeError naming the option)."""
-    from ..model.presets import resolve_scenario
+    from ..xlsx.textfile import load_scenario
     try:
-        return resolve_scenario(preset, config, {})
+        return load_scenario(preset, config, {})
     except PresetError as e:
         raise GradeError(cli_message(e.inputs_error) if e.inputs_error else str(e)) from None
 
