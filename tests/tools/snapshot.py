@@ -196,7 +196,36 @@ def make_inputs(root: Path) -> dict[str, list[Path]]:
         "student_style": student_style(root / "student_style"),
         "handmade": handmade(root / "handmade"),
     }
+    for group, paths in groups.items():
+        if group != "hostile":      # a crafted file stays byte for byte as it was made
+            for p in paths:
+                _pin_save_time(p)
     return groups
+
+
+_STAMP = re.compile(rb"(<dcterms:(?:created|modified)[^>]*>)[^<]*(</dcterms:(?:created|modified)>)")
+
+
+def _pin_save_time(path: Path) -> None:
+    """Give a built workbook a fixed save time, in docProps/core.xml and in its zip entries:
+    validate draws its other input sets from the file's sha256, so a file built a second
+    later would be graded on other sets, and two snapshots could not be compared."""
+    import zipfile
+    try:
+        with zipfile.ZipFile(path) as z:
+            entries = [(i, z.read(i.filename)) for i in z.infolist()]
+    except (zipfile.BadZipFile, OSError):
+        return
+    tmp = path.with_name(path.name + ".pin")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as out:
+        for info, data in entries:
+            if info.filename == "docProps/core.xml":
+                data = _STAMP.sub(rb"\g<1>2000-01-01T00:00:00Z\g<2>", data)
+            fixed = zipfile.ZipInfo(info.filename, date_time=(2000, 1, 1, 0, 0, 0))
+            fixed.compress_type = info.compress_type
+            fixed.external_attr = info.external_attr
+            out.writestr(fixed, data)
+    os.replace(tmp, path)
 
 
 # ------------------------------------------------------------------------------------------
