@@ -52,13 +52,12 @@ class Program:
         self.refs_of = compiled.refs_of
         self.volatile = compiled.volatile
         self.trace = compiled.trace
-        self._pos = None
         self.values = self.book.values
         self.shape_keys = shape_keys
         self._names = Names(wb)
         self._trees: dict = {}
-        self._index: dict = {}
-        self._sheet_readers = None
+        self._index = None
+        self._pos = None
         self._closures: dict = {}
         self._dirty_cache: dict = {}
         #: Excel 365 dynamic arrays: each spilled cell -> its anchor, each anchor -> its
@@ -135,146 +134,159 @@ class Program:
         seen: set = set()
         todo = [x for x in cells if self.is_formula(x)]
         done: set = set()
+        book, cells_of, refs_of = self.book, self.cells, self.refs_of
+        values = book.values
+        anchor_of = self._anchor_of
+        pop, push = todo.pop, todo.append
+
+        def meet(y):
+            seen.add(y)
+            if (y[1], y[2]) in cells_of.get(y[0], ()):
+                push(y)
+            elif y in anchor_of:                       # a spilled cell: its anchor's
+                a = anchor_of[y]
+                if a not in seen:
+                    seen.add(a)
+                    push(a)
+
         while todo:
-            x = todo.pop()
+            x = pop()
             if x in done:
                 continue
             done.add(x)
-            for y in self.reads(x):
-                if y not in seen:
-                    seen.add(y)
-                    if self.is_formula(y):
-                        todo.append(y)
-                    elif y in self._anchor_of:          # a spilled cell: its anchor's
-                        a = self._anchor_of[y]
-                        if a not in seen:
-                            seen.add(a)
-                            todo.append(a)
+            sheet, r, c = x
+            entry = cells_of.get(sheet, {}).get((r, c))
+            if entry is None:
+                continue
+            fn, dr, dc = entry
+            refs = refs_of.get(fn)
+            for sh, r1, c1, r2, c2, flags in (refs[0] if refs is not None else ()):
+                a1, b1, a2, b2 = flags
+                if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:     # one cell
+                    k = (r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)
+                    if k in values.get(sh, ()):
+                        y = (sh,) + k
+                        if y not in seen:
+                            meet(y)
+                    continue
+                a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
+                for k in book._keys_in(sh, a, b, e, f):
+                    y = (sh,) + k
+                    if y not in seen:
+                        meet(y)
         return seen
 
     # -- who reads a cell ----------------------------------------------------------------
 
-    def _readers(self) -> dict:
-        """sheet -> the sheets whose formulas refer to it (from each shape's references)."""
-        if self._sheet_readers is None:
-            readers: dict = defaultdict(set)
-            for sheet, cs in self.cells.items():
-                seen = set()
-                for fn, _, _ in cs.values():
-                    if fn in seen:
-                        continue
-                    seen.add(fn)
-                    entry = self.refs_of.get(fn)
-                    for ref in (entry[0] if entry else ()):
-                        readers[ref[0]].add(sheet)
-                    if fn in self.volatile:          # may read any sheet
-                        for other in self.cells:
-                            readers[other].add(sheet)
-            self._sheet_readers = dict(readers)
-        return self._sheet_readers
-
-    def _sheet_index(self, sheet: str):
-        """(single, ranges, wide, volatile) of the formula cells of one sheet: who reads each
-        cell, each column range, each wide range; the cells whose references are known only
-        when they run."""
-        hit = self._index.get(sheet)
-        if hit is not None:
-            return hit
-        single: dict = defaultdict(list)
-        ranges: dict = defaultdict(list)
+    def _reader_index(self):
+        """(single, ranges, wide, volatile) over every formula cell of the book: who reads
+        each cell (sheet, row, col) by a one-cell reference, who reads each column
+        (sheet, col) of a range as (top, bottom, reader), the readers of wide ranges, the
+        cells whose references are known only when they run. Built once, on first use, one
+        index for all sheets (a cell of a table is read from several sheets)."""
+        if self._index is not None:
+            return self._index
+        single: dict = {}
+        ranges: dict = {}
         wide: list = []
         volatile: list = []
+        split: dict = {}             # closure -> (its one-cell refs, its range refs)
         refs_of, vol = self.refs_of, self.volatile
-        for (r, c), (fn, dr, dc) in self.cells.get(sheet, {}).items():
-            me = (sheet, r, c)
-            if fn in vol:
-                volatile.append(me)
-            entry = refs_of.get(fn)
-            if entry is None:
-                continue
-            for sh, r1, c1, r2, c2, flags in entry[0]:
-                a1, b1, a2, b2 = flags
-                if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:
-                    single[(sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)].append(me)
-                    continue
-                a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
-                if f - b > WIDE_COLUMNS:
-                    wide.append((sh, a, b, e, f, me))
-                else:
-                    for col in range(b, f + 1):
-                        ranges[(sh, col)].append((a, e, me))
-        hit = self._index[sheet] = (dict(single), dict(ranges), wide, volatile)
-        return hit
+        get = single.get
+        for sheet, cs in self.cells.items():
+            for (r, c), (fn, dr, dc) in cs.items():
+                refs = split.get(fn)
+                if refs is None:
+                    refs = split[fn] = _split_refs(refs_of.get(fn))
+                me = (sheet, r, c)
+                if fn in vol:
+                    volatile.append(me)
+                ones, areas = refs
+                for sh, r1, c1, a1, b1 in ones:
+                    k = (sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)
+                    lst = get(k)
+                    if lst is None:
+                        single[k] = [me]
+                    else:
+                        lst.append(me)
+                for sh, r1, c1, r2, c2, flags in areas:
+                    a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
+                    if f - b > WIDE_COLUMNS:
+                        wide.append((sh, a, b, e, f, me))
+                    else:
+                        for col in range(b, f + 1):
+                            ranges.setdefault((sh, col), []).append((a, e, me))
+        self._index = (single, ranges, wide, volatile)
+        return self._index
 
     def volatile_cells(self) -> list:
-        return [x for sh in self.cells for x in self._sheet_index(sh)[3]] \
-            if self.volatile else []
+        return list(self._reader_index()[3]) if self.volatile else []
 
     def dependents(self, cells) -> set:
         """Every formula cell that depends on any of ``cells``, transitively."""
-        readers = self._readers()
+        single, ranges, wide, _ = self._reader_index()
         out: set = set()
         todo = list(cells)
-        left: dict = {}              # column ranges not yet met, per (reader, sheet, col)
+        left: dict = {}              # column ranges not yet met, per (sheet, col)
         spilled = self._spilled_of
+        pop, push, add = todo.pop, todo.append, out.add
+        sget, rget = single.get, ranges.get
         while todo:
-            x = todo.pop()
-            sh, r, c = x
+            x = pop()
             if x in spilled:            # an anchor: the cells it spilled are read too
                 todo.extend(spilled[x])
-            for reader in readers.get(sh, ()):
-                single, ranges, wide, _ = self._sheet_index(reader)
-                for d in single.get(x, ()):
+            hit = sget(x)
+            if hit:
+                for d in hit:
                     if d not in out:
-                        out.add(d)
-                        todo.append(d)
-                key = (reader, sh, c)
+                        add(d)
+                        push(d)
+            if ranges or wide:
+                sh, r, c = x
+                key = (sh, c)
                 lst = left.get(key)
                 if lst is None:
-                    lst = ranges.get((sh, c))
+                    lst = rget(key)
                 if lst:
                     keep = []
                     for a, e, d in lst:
                         if a <= r <= e:
                             if d not in out:
-                                out.add(d)
-                                todo.append(d)
-                        else:
+                                add(d)
+                                push(d)
+                        elif d not in out:
                             keep.append((a, e, d))
                     left[key] = keep
                 for s2, a, b, e, f, d in wide:
                     if s2 == sh and a <= r <= e and b <= c <= f and d not in out:
-                        out.add(d)
-                        todo.append(d)
+                        add(d)
+                        push(d)
         return out
 
     def readers(self, cells) -> set:
         """The formula cells that refer to any of ``cells`` directly (one level)."""
-        readers = self._readers()
+        single, ranges, wide, _ = self._reader_index()
         out: set = set()
         by_col: dict = defaultdict(list)
-        by_sheet: dict = defaultdict(list)
+        get = single.get
         for x in cells:
-            by_sheet[x[0]].append(x)
+            hit = get(x)
+            if hit:
+                out.update(hit)
             by_col[(x[0], x[2])].append(x[1])
-        for sh, xs in by_sheet.items():
-            for reader in readers.get(sh, ()):
-                single, _, wide, _ = self._sheet_index(reader)
-                get = single.get
-                for x in xs:
-                    hit = get(x)
-                    if hit:
-                        out.update(hit)
-                for s2, a, b, e, f, d in wide:
-                    if s2 == sh and any(a <= r <= e and b <= c <= f for _, r, c in xs):
-                        out.add(d)
-        for (sh, c), rows in by_col.items():
+        if wide:
+            for s2, a, b, e, f, d in wide:
+                if any(s2 == sh and a <= r <= e and b <= c <= f for sh, r, c in cells):
+                    out.add(d)
+        for key, rows in by_col.items():
+            lst = ranges.get(key)
+            if not lst:
+                continue
             rows.sort()
-            for reader in readers.get(sh, ()):
-                for a, e, d in self._sheet_index(reader)[1].get((sh, c), ()):
-                    i = bisect.bisect_left(rows, a)
-                    if i < len(rows) and rows[i] <= e:
-                        out.add(d)
+            for a, e, d in lst:
+                i = bisect.bisect_left(rows, a)
+                if i < len(rows) and rows[i] <= e:
+                    out.add(d)
         return out
 
     def _dirty(self, moved: tuple, forced: tuple, want) -> tuple:
@@ -293,16 +305,39 @@ class Program:
             anchors = [a for a in self._anchors if a not in forced]
             dirty |= set(anchors) | self.dependents(anchors)
             dirty.difference_update(forced)
-        pos = self._positions()
-        far = len(pos)
-        ranked = sorted(((pos.get((sh, (r, c)), far), sh, (r, c)) for sh, r, c in dirty))
+        # in the order of the first evaluation: the trace filtered by the dirty cells (one
+        # pass over it, no sort of 100 000 cells by their place)
+        wanted: dict = {}
+        for sh, r, c in dirty:
+            ks = wanted.get(sh)
+            if ks is None:
+                ks = wanted[sh] = set()
+            ks.add((r, c))
+        if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
+            pos = self._positions()
+            ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
+                            key=pos.__getitem__)
+        elif len(wanted) > 1:
+            ranked = [x for x in self.trace if x[1] in wanted.get(x[0], ())]
+        else:
+            ranked = self._ranked_one(wanted)
+        late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
+        if late:
+            seen = {(sh,) + k for sh, k in ranked}
+            ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
         vals = self.book.values
+        cells = self.cells
         # each entry carries the cell's own value: the book is always restored to it
-        plan = [(vals[sh], k) + self.cells[sh][k] + (sh, vals[sh][k]) for _, sh, k in ranked]
-        index = {(sh,) + k: i for i, (_, sh, k) in enumerate(ranked)}
+        plan = []
+        append = plan.append
+        for sh, k in ranked:
+            sv = vals[sh]
+            fn, dr, dc = cells[sh][k]
+            append((sv, k, fn, dr, dc, sh, sv[k]))
+        index = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
         if len(self._dirty_cache) > 64:
             self._dirty_cache.clear()
-        dynamic = bool(volatile) or bool(ranked) and ranked[-1][0] == far
+        dynamic = bool(volatile) or late
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
@@ -311,6 +346,13 @@ class Program:
         if self._pos is None:
             self._pos = {x: i for i, x in enumerate(self.trace)}
         return self._pos
+
+    def _ranked_one(self, wanted: dict) -> list:
+        """The trace filtered by the dirty cells of one sheet (or none)."""
+        if not wanted:
+            return []
+        (sheet, ks), = wanted.items()
+        return [x for x in self.trace if x[1] in ks and x[0] == sheet]
 
     # -- formulas as trees ---------------------------------------------------------------
 
@@ -463,6 +505,18 @@ class Values:
 
     def count(self) -> int:
         return len(self.out)
+
+
+def _split_refs(entry) -> tuple:
+    """A shape's references as (one-cell refs (sheet, row, col, $row, $col), range refs)."""
+    ones, areas = [], []
+    for ref in (entry[0] if entry else ()):
+        sh, r1, c1, r2, c2, (a1, b1, a2, b2) = ref
+        if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:
+            ones.append((sh, r1, c1, a1, b1))
+        else:
+            areas.append(ref)
+    return tuple(ones), tuple(areas)
 
 
 def _shift(n, dr: int, dc: int):
