@@ -131,7 +131,10 @@ def check_table(part, reading, p, cells) -> None:
         if not subs:
             continue
         forced = {x: v for x, v in subs.items() if prog.is_formula(x)}
-        vals = prog.rerun({x: v for x, v in subs.items() if x not in forced}, forced)
+        # only what the speed, height and result cells need: a sheet that reads the table
+        # (the builder's Runs sheet, a chart's helper columns) is not computed again
+        vals = prog.rerun({x: v for x, v in subs.items() if x not in forced}, forced,
+                          want=want)
         ref = part.flight(q, rows, scheme)
         runs.append((q, subs, vals, ref))
     typed = _typed(part, cells, runs)
