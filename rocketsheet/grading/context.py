@@ -13,8 +13,7 @@ class Context:
         from ..engine.program import Program
         self.wb, self.ev, self.tol, self.report = wb, ev, tol, report
         self.program = Program(wb, ev)
-        from ..sheets.flights import TITLE as FLIGHTS
-        from ..sheets.runs import TITLE as RUNS
+        from ..sheets.layout import FLIGHTS_TITLE as FLIGHTS, RUNS_TITLE as RUNS
         #: sheets the builder adds for the comparison and the grader's own report (the
         #: Flights sheet; the Runs sheet's flights at the other burn time): no part's table
         self.report_sheets = {FLIGHTS, RUNS}

@@ -49,7 +49,7 @@ from openpyxl.workbook.defined_name import DefinedName
 from ..model.params import Inputs
 from . import charts, layout, style
 
-TITLE = "Flights"
+TITLE = layout.FLIGHTS_TITLE
 #: the chart's title and axis titles (words the print test looks for on one page)
 CHART_TITLE = "Predicted against measured apogee"
 CHART_AXES = ("Measured apogee, m", "Predicted apogee, m")

@@ -495,6 +495,14 @@ FIELD_LOG_STATS = (  # label, spreadsheet function, ColumnStats attribute
 )
 
 # ---------------------------------------------------------------------------------------------
+# The sheets the builder adds for the comparison with measured flights (sheets.flights) and
+# for Table 2's flights at the other burn time (sheets.runs): titles here, where the grader
+# reads them without the builder's openpyxl.
+
+FLIGHTS_TITLE = "Flights"
+RUNS_TITLE = "Runs"
+
+# ---------------------------------------------------------------------------------------------
 # Table 2: the comparison sheet.
 
 COMPARISON_TITLE = "Comparison"

@@ -32,7 +32,7 @@ from ..model.params import Scenario
 from . import layout, style
 from .methods import abs_ref
 
-TITLE = "Runs"
+TITLE = layout.RUNS_TITLE
 HEADER_ROW = 8
 FIRST_ROW = HEADER_ROW + 1
 #: column widths (Excel units): every table's, the curve's
