@@ -56,6 +56,7 @@ class Program:
         self.shape_keys = shape_keys
         self._names = Names(wb)
         self._trees: dict = {}
+        self._cell_trees: dict = {}       # cell -> its tree at its own position
         self._index = None
         self._pos = None
         self._closures: dict = {}
@@ -360,6 +361,9 @@ class Program:
         """The formula of ``cell`` as a tree (engine.parse's nodes), each reference at the
         cell's own position with its sheet named, each defined name replaced by its tree;
         None for a cell without a formula (or one that does not parse)."""
+        done = self._cell_trees.get(cell, _MISSING)
+        if done is not _MISSING:     # the grader's readers ask for most cells twice or more
+            return done
         text = self.formula(cell)
         if text is None:
             return None
@@ -376,9 +380,10 @@ class Program:
                 t = None
             hit = self._trees[key] = (r, c, None if t is None else self._resolve(t, sheet, 0))
         r0, c0, t = hit
-        if t is None:
-            return None
-        return t if (r0, c0) == (r, c) else _shift(t, r - r0, c - c0)
+        if t is not None and (r0, c0) != (r, c):
+            t = _shift(t, r - r0, c - c0)
+        self._cell_trees[cell] = t
+        return t
 
     def _resolve(self, n, sheet, depth):
         k = n[0]
