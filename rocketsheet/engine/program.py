@@ -300,7 +300,11 @@ class Program:
         volatile = self.volatile_cells()
         dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
         dirty.difference_update(forced)
-        if want is not None:
+        # with want, the dirty cells the wanted ones need: found backwards through the
+        # readers of each dirty cell, in reverse order (below) where every reference is
+        # known before the run; else through the wanted cells' precedents
+        backwards = want is not None and not volatile and not self._anchors
+        if want is not None and not backwards:
             dirty &= self._closure(want)
         if dirty and self._anchors:          # every anchor spills again, and what reads it
             anchors = [a for a in self._anchors if a not in forced]
@@ -326,6 +330,9 @@ class Program:
         if late:
             seen = {(sh,) + k for sh, k in ranked}
             ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
+        if backwards:
+            ranked = self._needed(ranked, want) if not late else \
+                [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
         vals = self.book.values
         cells = self.cells
         # each entry carries the cell's own value: the book is always restored to it
@@ -341,6 +348,35 @@ class Program:
         dynamic = bool(volatile) or late
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
+
+    def _needed(self, ranked: list, want) -> list:
+        """The cells of ``ranked`` (a dependency order) that a cell of ``want`` needs: a cell
+        is needed when it is wanted or a needed cell reads it, so one pass from the last
+        cell back decides each (a reader comes after what it reads)."""
+        single, ranges, wide, _ = self._reader_index()
+        wanted = set(want)
+        needed: set = set()
+        sget, rget = single.get, ranges.get
+        for sh, k in reversed(ranked):
+            x = (sh,) + k
+            if x in wanted:
+                needed.add(x)
+                continue
+            hit = sget(x)
+            if hit and not needed.isdisjoint(hit):
+                needed.add(x)
+                continue
+            r, c = k
+            for a, e, d in rget((sh, c), ()):
+                if a <= r <= e and d in needed:
+                    needed.add(x)
+                    break
+            else:
+                for s2, a, b, e, f, d in wide:
+                    if s2 == sh and a <= r <= e and b <= c <= f and d in needed:
+                        needed.add(x)
+                        break
+        return [x for x in ranked if (x[0],) + x[1] in needed]
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""
