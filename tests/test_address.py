@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from rocketsheet.engine.address import cell_ref, col_index, col_letter, parse_range, parse_ref
-from rocketsheet.engine.core import shape_key
+from rocketsheet.engine.shapes import shape_key
 from rocketsheet.engine.parse import parse
 from rocketsheet.grading.formula import refs
 from rocketsheet.xlsx.reader import WorkbookData, resolve_name

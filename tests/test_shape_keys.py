@@ -8,7 +8,7 @@ import random
 from pathlib import Path
 
 from rocketsheet.engine import evaluate
-from rocketsheet.engine.core import shape_key
+from rocketsheet.engine.shapes import shape_key
 from rocketsheet.xlsx.reader import WorkbookData
 from rocketsheet.xlsx.sheet import SheetData
 
