@@ -22,18 +22,16 @@ A cell is ``(sheet, row, col)``, the sheet as the workbook spells it.
 
 from __future__ import annotations
 
-import bisect
 from collections import defaultdict
 
 from .address import cell_name
 from .compile import range_at
 from .names import Names
 from .parse import rebuild
+from .readers import Readers
 from .schedule import evaluate_on_demand, stored
 
 _MISSING = object()
-#: A range spanning more columns than this is indexed once, not column by column.
-WIDE_COLUMNS = 64
 
 
 class Program:
@@ -57,7 +55,6 @@ class Program:
         self._names = Names(wb)
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
-        self._index = None
         self._pos = None
         self._closures: dict = {}
         self._dirty_cache: dict = {}
@@ -73,6 +70,7 @@ class Program:
                 self._anchor_of[(sh,) + key] = (sh,) + anchor
                 self._spilled_of[(sh,) + anchor].append((sh,) + key)
         self._spilled_of = dict(self._spilled_of)
+        self._who = Readers(self.cells, self.refs_of, self.volatile, self._spilled_of)
 
     # -- cells ---------------------------------------------------------------------------
 
@@ -179,116 +177,16 @@ class Program:
 
     # -- who reads a cell ----------------------------------------------------------------
 
-    def _reader_index(self):
-        """(single, ranges, wide, volatile) over every formula cell of the book: who reads
-        each cell (sheet, row, col) by a one-cell reference, who reads each column
-        (sheet, col) of a range as (top, bottom, reader), the readers of wide ranges, the
-        cells whose references are known only when they run. Built once, on first use, one
-        index for all sheets (a cell of a table is read from several sheets)."""
-        if self._index is not None:
-            return self._index
-        single: dict = {}
-        ranges: dict = {}
-        wide: list = []
-        volatile: list = []
-        split: dict = {}             # closure -> (its one-cell refs, its range refs)
-        refs_of, vol = self.refs_of, self.volatile
-        get = single.get
-        for sheet, cs in self.cells.items():
-            for (r, c), (fn, dr, dc) in cs.items():
-                refs = split.get(fn)
-                if refs is None:
-                    refs = split[fn] = _split_refs(refs_of.get(fn))
-                me = (sheet, r, c)
-                if fn in vol:
-                    volatile.append(me)
-                ones, areas = refs
-                for sh, r1, c1, a1, b1 in ones:
-                    k = (sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)
-                    lst = get(k)
-                    if lst is None:
-                        single[k] = [me]
-                    else:
-                        lst.append(me)
-                for sh, r1, c1, r2, c2, flags in areas:
-                    a, b, e, f = range_at(r1, c1, r2, c2, flags, dr, dc)
-                    if f - b > WIDE_COLUMNS:
-                        wide.append((sh, a, b, e, f, me))
-                    else:
-                        for col in range(b, f + 1):
-                            ranges.setdefault((sh, col), []).append((a, e, me))
-        self._index = (single, ranges, wide, volatile)
-        return self._index
-
-    def volatile_cells(self) -> list:
-        return list(self._reader_index()[3]) if self.volatile else []
-
     def dependents(self, cells) -> set:
         """Every formula cell that depends on any of ``cells``, transitively."""
-        single, ranges, wide, _ = self._reader_index()
-        out: set = set()
-        todo = list(cells)
-        left: dict = {}              # column ranges not yet met, per (sheet, col)
-        spilled = self._spilled_of
-        pop, push, add = todo.pop, todo.append, out.add
-        sget, rget = single.get, ranges.get
-        while todo:
-            x = pop()
-            if x in spilled:            # an anchor: the cells it spilled are read too
-                todo.extend(spilled[x])
-            hit = sget(x)
-            if hit:
-                for d in hit:
-                    if d not in out:
-                        add(d)
-                        push(d)
-            if ranges or wide:
-                sh, r, c = x
-                key = (sh, c)
-                lst = left.get(key)
-                if lst is None:
-                    lst = rget(key)
-                if lst:
-                    keep = []
-                    for a, e, d in lst:
-                        if a <= r <= e:
-                            if d not in out:
-                                add(d)
-                                push(d)
-                        elif d not in out:
-                            keep.append((a, e, d))
-                    left[key] = keep
-                for s2, a, b, e, f, d in wide:
-                    if s2 == sh and a <= r <= e and b <= c <= f and d not in out:
-                        add(d)
-                        push(d)
-        return out
+        return self._who.dependents(cells)
 
     def readers(self, cells) -> set:
         """The formula cells that refer to any of ``cells`` directly (one level)."""
-        single, ranges, wide, _ = self._reader_index()
-        out: set = set()
-        by_col: dict = defaultdict(list)
-        get = single.get
-        for x in cells:
-            hit = get(x)
-            if hit:
-                out.update(hit)
-            by_col[(x[0], x[2])].append(x[1])
-        if wide:
-            for s2, a, b, e, f, d in wide:
-                if any(s2 == sh and a <= r <= e and b <= c <= f for sh, r, c in cells):
-                    out.add(d)
-        for key, rows in by_col.items():
-            lst = ranges.get(key)
-            if not lst:
-                continue
-            rows.sort()
-            for a, e, d in lst:
-                i = bisect.bisect_left(rows, a)
-                if i < len(rows) and rows[i] <= e:
-                    out.add(d)
-        return out
+        return self._who.readers(cells)
+
+    def volatile_cells(self) -> list:
+        return self._who.volatile_cells()
 
     def _dirty(self, moved: tuple, forced: tuple, want) -> tuple:
         """(the formula cells to compute again as [(sheet, (row, col), closure, dr, dc)] in
@@ -331,7 +229,7 @@ class Program:
             seen = {(sh,) + k for sh, k in ranked}
             ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
         if backwards:
-            ranked = self._needed(ranked, want) if not late else \
+            ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
         vals = self.book.values
         cells = self.cells
@@ -348,35 +246,6 @@ class Program:
         dynamic = bool(volatile) or late
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
-
-    def _needed(self, ranked: list, want) -> list:
-        """The cells of ``ranked`` (a dependency order) that a cell of ``want`` needs: a cell
-        is needed when it is wanted or a needed cell reads it, so one pass from the last
-        cell back decides each (a reader comes after what it reads)."""
-        single, ranges, wide, _ = self._reader_index()
-        wanted = set(want)
-        needed: set = set()
-        sget, rget = single.get, ranges.get
-        for sh, k in reversed(ranked):
-            x = (sh,) + k
-            if x in wanted:
-                needed.add(x)
-                continue
-            hit = sget(x)
-            if hit and not needed.isdisjoint(hit):
-                needed.add(x)
-                continue
-            r, c = k
-            for a, e, d in rget((sh, c), ()):
-                if a <= r <= e and d in needed:
-                    needed.add(x)
-                    break
-            else:
-                for s2, a, b, e, f, d in wide:
-                    if s2 == sh and a <= r <= e and b <= c <= f and d in needed:
-                        needed.add(x)
-                        break
-        return [x for x in ranked if (x[0],) + x[1] in needed]
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""
@@ -546,18 +415,6 @@ class Values:
 
     def count(self) -> int:
         return len(self.out)
-
-
-def _split_refs(entry) -> tuple:
-    """A shape's references as (one-cell refs (sheet, row, col, $row, $col), range refs)."""
-    ones, areas = [], []
-    for ref in (entry[0] if entry else ()):
-        sh, r1, c1, r2, c2, (a1, b1, a2, b2) = ref
-        if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:
-            ones.append((sh, r1, c1, a1, b1))
-        else:
-            areas.append(ref)
-    return tuple(ones), tuple(areas)
 
 
 def _shift(n, dr: int, dc: int):
