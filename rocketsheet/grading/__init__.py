@@ -12,7 +12,6 @@ Nothing here imports click.
 
 from __future__ import annotations
 
-import gc
 from pathlib import Path
 
 from ..engine.core import evaluate
@@ -61,15 +60,8 @@ def validate(path: str | Path, engine: str = "auto", tol: Tolerances = Tolerance
     returned)``: the course checks look at the same evaluation (grading/submission.py)."""
     wb = read_workbook(path)
     ev = evaluate(wb, engine)
-    # the workbook and its evaluation (millions of objects at dt 0.001) live until the report
-    # is made: the cyclic collector need not walk them again on each of its passes while the
-    # checks run (a quarter of the re-runs' time); unfrozen after, so they are collected
-    gc.freeze()
-    try:
-        rep = validate_workbook(wb, ev, tol, rubric=rubric)
-        return rep if inspect is None else (rep, inspect(wb, ev, rep))
-    finally:
-        gc.unfreeze()
+    rep = validate_workbook(wb, ev, tol, rubric=rubric)
+    return rep if inspect is None else (rep, inspect(wb, ev, rep))
 
 
 def _programmer(ctx) -> str:
