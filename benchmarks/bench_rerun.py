@@ -4,7 +4,8 @@ on the answer key at dt = 0.001 s: the grader re-runs each part on three other i
 one re-run must cost at most a fifth of the first evaluation (issue 19).
 
 Measured in this process, in CPU seconds (the steadier measure on a machine other work
-shares), each the median of --runs runs: the first evaluation is
+shares), with the cyclic garbage collector off as in the grader's worker (grading.worker),
+each the median of --runs runs: the first evaluation is
 ``evaluate(wb, "fast")`` of a freshly read workbook (reading excluded); a re-run changes the
 drag coefficient (every drag, force, speed and height cell depends on it) and, separately,
 every physical input at once (an input set as the grader draws one, dt kept), that input
@@ -20,6 +21,7 @@ first re-run of a part does. Prints the ratios; the ratios are the claim.
 from __future__ import annotations
 
 import argparse
+import gc
 import statistics
 import tempfile
 import time
@@ -57,6 +59,7 @@ def main() -> None:
     ap.add_argument("--dt", type=float, default=0.001)
     ap.add_argument("--runs", type=int, default=5)
     a = ap.parse_args()
+    gc.disable()                   # as every validate and grade runs: in a worker without it
     scenario = resolve_scenario(None, None, {"dt_s": a.dt})
     with tempfile.TemporaryDirectory() as tmp:
         path = write_workbook(build_workbook(scenario), Path(tmp) / "key.xlsx")
