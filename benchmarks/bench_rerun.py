@@ -63,7 +63,7 @@ def main() -> None:
     scenario = resolve_scenario(None, None, {"dt_s": a.dt})
     with tempfile.TemporaryDirectory() as tmp:
         path = write_workbook(build_workbook(scenario), Path(tmp) / "key.xlsx")
-        first, cd_runs, set_runs, want_runs, dt_runs = [], [], [], [], []
+        first, cd_runs, set_runs, want_runs, again_runs, dt_runs = [], [], [], [], [], []
         #: an input set as the grader draws one: every physical input moved, dt kept
         other = {"m_rest": 0.24, "payload": 0.012, "mp": 0.022, "diameter": 0.05,
                  "rho": 1.2, "g": 9.8, "cd": 0.9, "impulse": 17.5, "burn_time": 1.6}
@@ -84,17 +84,22 @@ def main() -> None:
             prog.rerun({_cell(key): v * (1 - 0.001 * k) for key, v in other.items()},
                        want=_wanted(wb))
             want_runs.append(time.process_time() - t)
+            t = time.process_time()          # the grader's next input set: the same cells
+            prog.rerun({_cell(key): v * (1 + 0.002 * k) for key, v in other.items()},
+                       want=_wanted(wb))
+            again_runs.append(time.process_time() - t)
             t = time.process_time()
             prog.rerun({_cell("dt"): a.dt * 1.5})
             dt_runs.append(time.process_time() - t)
             n = wb.formula_count
-    f, c, o, w, d = (statistics.median(x)
-                     for x in (first, cd_runs, set_runs, want_runs, dt_runs))
+    f, c, o, w, g, d = (statistics.median(x)
+                        for x in (first, cd_runs, set_runs, want_runs, again_runs, dt_runs))
     print(f"answer key at dt = {a.dt:g} s: {n} formula cells, median of {a.runs} runs")
     print(f"first evaluation          {f:8.3f} s   1.00")
     print(f"re-run, Cd changed        {c:8.3f} s   {c / f:.2f}")
     print(f"re-run, an input set      {o:8.3f} s   {o / f:.2f}   (every dependent)")
     print(f"re-run, as the grader     {w:8.3f} s   {w / f:.2f}   (what the grader runs)")
+    print(f"  its next input set      {g:8.3f} s   {g / f:.2f}   (the same cells: plan kept)")
     print(f"re-run, dt changed        {d:8.3f} s   {d / f:.2f}   (every cell again)")
     print(f"claim, an input set as the grader runs it at most 0.20 of the first: "
           f"{'met' if w / f <= 0.20 else 'NOT met'}")
