@@ -74,6 +74,7 @@ def main() -> None:
             first.append(time.process_time() - t)
             prog = Program(wb, ev)
             prog.rerun({_cell("cd"): 0.9})        # the first re-run builds the indexes
+            want = _wanted(wb)
             t = time.process_time()
             prog.rerun({_cell("cd"): 0.8 + 0.01 * k})
             cd_runs.append(time.process_time() - t)
@@ -82,11 +83,11 @@ def main() -> None:
             set_runs.append(time.process_time() - t)
             t = time.process_time()
             prog.rerun({_cell(key): v * (1 - 0.001 * k) for key, v in other.items()},
-                       want=_wanted(wb))
+                       want=want)
             want_runs.append(time.process_time() - t)
             t = time.process_time()          # the grader's next input set: the same cells
             prog.rerun({_cell(key): v * (1 + 0.002 * k) for key, v in other.items()},
-                       want=_wanted(wb))
+                       want=want)
             again_runs.append(time.process_time() - t)
             t = time.process_time()
             prog.rerun({_cell("dt"): a.dt * 1.5})
