@@ -57,11 +57,14 @@ def main() -> None:
             key = work / f"key_dt{dt:g}.xlsx"
             subprocess.run([exe, "build", "--dt", f"{dt:g}", "-o", str(key)], check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            cmds = {"this build": [exe, "validate", str(key)],
-                    "baseline": [args.baseline, "validate", str(key)]}
+            # no time limit of validate's own: on a loaded machine a whole run at dt 0.001
+            # may pass its default 60 s, and the benchmark is about the ratio
+            limit = ["--timeout", "3600"]
+            cmds = {"this build": [exe, "validate", str(key), *limit],
+                    "baseline": [args.baseline, "validate", str(key), *limit]}
             for extra in args.also:
                 name, _, other = extra.partition("=")
-                cmds[name] = [other, "validate", str(key)]
+                cmds[name] = [other, "validate", str(key), *limit]
             if soffice:
                 cmds["libreoffice"] = [soffice, f"-env:UserInstallation={profile}",
                                        "--headless", "--norestore", "--convert-to", "xlsx",
@@ -73,7 +76,7 @@ def main() -> None:
                 if m is None:
                     print(f"  {name:12s} failed")
                     continue
-                ratio = "" if name == "this build" else (
+                ratio = "" if name == "this build" or mine is None else (
                     f"   this build / {name}: {mine['seconds'] / m['seconds']:.2f} wall, "
                     f"{mine['cpu_s'] / m['cpu_s']:.2f} CPU")
                 print(f"  {name:12s} {m['seconds']:6.2f} s wall {m['cpu_s']:6.2f} s CPU{ratio}")
