@@ -26,7 +26,7 @@ from ..engine.address import abs_ref
 from ..model.params import Inputs
 from . import layout
 
-TITLE = "Flights"
+TITLE = layout.FLIGHTS_TITLE
 #: the chart's title and axis titles (words the print test looks for on one page)
 CHART_TITLE = "Predicted against measured apogee"
 CHART_AXES = ("Measured apogee, m", "Predicted apogee, m")
