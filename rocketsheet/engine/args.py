@@ -242,13 +242,14 @@ def elementwise_one(spec, n: int):
     """``spec.impl`` of ``n`` single values, each coerced by its kind (the function applied
     to each element of array arguments)."""
     coerce = [COERCE[spec.kind(i)] for i in range(n)]
+    stops = [spec.kind(i) in STOPS_AT_ERROR for i in range(n)]
     impl = spec.impl
 
     def one(*vals):
         out = []
-        for v, c in zip(vals, coerce):
+        for v, c, stop in zip(vals, coerce, stops):
             v = c(v)
-            if type(v) is XlErr:
+            if stop and type(v) is XlErr:
                 return v
             out.append(v)
         return impl(*out)

@@ -48,6 +48,11 @@ def range_at(r1, c1, r2, c2, absolute, dr, dc):
 RETURNS_REFERENCE = {"INDEX", "OFFSET", "INDIRECT", "SEQUENCE"}
 #: Functions whose value is an array of their own (not applied element by element to arrays).
 RETURNS_ARRAY = {"SEQUENCE"}
+#: The functions of one value of any kind (errors included) that an array argument
+#: (SUMPRODUCT's) applies to each element, as Excel and LibreOffice do:
+#: SUMPRODUCT(ISNUMBER(B3:B29)*1) counts the numbers. TYPE and N of a range stay one value.
+ARRAY_ANY = frozenset({"ISNUMBER", "ISTEXT", "ISNONTEXT", "ISLOGICAL", "ISERROR", "ISERR",
+                       "ISNA"})
 
 
 class Compiler:
@@ -293,7 +298,8 @@ class Compiler:
         if spec.lazy:
             return self.lazy(spec, args, mode)
         if mode == "array" and name not in RETURNS_ARRAY and not spec.context and \
-                all(spec.kind(i) in SCALAR_KINDS for i in range(len(args))):
+                all(spec.kind(i) in SCALAR_KINDS or
+                    (spec.kind(i) == "any" and name in ARRAY_ANY) for i in range(len(args))):
             return self.elementwise(spec, args)
         compiled = [self.node(a, MODE[spec.kind(i)]) for i, a in enumerate(args)]
         ctx_fn = None
