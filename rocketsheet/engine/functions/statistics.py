@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from ..args import numbers
-from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, fsum, mean, text_to_number
+from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, finite, fsum, mean, text_to_number
 from .criteria import criteria_count, criteria_numbers
 from .registry import function
 
@@ -161,3 +161,50 @@ def forecast(x, known_y, known_x):
         return XlErr(DIV0)
     sxy = fsum([(a - mx) * (b - my) for a, b in pairs])
     return my + sxy / sxx * (x - mx)
+
+
+def _product(xs):
+    p = 1.0
+    for x in xs:
+        p *= x
+    return finite(p) if xs else 0.0
+
+
+#: SUBTOTAL's function numbers (101-111 are the same functions over the visible rows).
+_SUBTOTAL = {1: mean, 4: lambda xs: max(xs) if xs else 0.0,
+             5: lambda xs: min(xs) if xs else 0.0, 6: _product,
+             7: lambda xs: _sqrt(_var(xs, 1)), 8: lambda xs: _sqrt(_var(xs, 0)),
+             9: lambda xs: finite(fsum(xs)), 10: lambda xs: _var(xs, 1),
+             11: lambda xs: _var(xs, 0)}
+
+
+@function("SUBTOTAL", "number", "ref", min_args=2, max_args=None, category=CAT)
+def subtotal(code, *refs):
+    """SUBTOTAL(n, ref, ...): the n-th aggregate over the references, leaving out the cells
+    that hold a SUBTOTAL themselves (a column's subtotals are not counted twice), as Excel
+    does. The reader does not know which rows are hidden, so 101-111 take every row, as 1-11
+    do: the two agree on any sheet without rows hidden by hand."""
+    n = int(code)
+    base = n - 100 if n > 100 else n
+    if not 1 <= base <= 11 or (n > 11 and n < 101):
+        return XlErr(VALUE)
+    values = []
+    for a in refs:
+        if type(a) is not Range:
+            return XlErr(VALUE)
+        texts = a.book.formulas.get(a.sheet, {})
+        values += [v for r, c, v in a.cells()
+                   if "SUBTOTAL(" not in (texts.get((r, c)) or "").upper()]
+    if base == 3:
+        return float(sum(1 for v in values if v is not None))
+    nums = []
+    for v in values:
+        if type(v) is XlErr:
+            return v
+        if type(v) is float:
+            nums.append(v)
+        elif type(v) is int and type(v) is not bool:
+            nums.append(float(v))
+    if base == 2:
+        return float(len(nums))
+    return _SUBTOTAL[base](nums)
