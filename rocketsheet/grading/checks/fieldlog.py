@@ -97,6 +97,12 @@ class FieldLog:
                 if len(reads) < 10:
                     continue
                 data = [y for y in reads if y not in skip]
+                # a statistic written out by hand (SUM(x)/n, an SD over the mean's cell)
+                # also reads the other statistics of the same launches: those are not data
+                # (and a range it reads twice is one set of launches)
+                inside = set(data)
+                data = [y for y in dict.fromkeys(data) if not (
+                    prog.is_formula(y) and len(inside.intersection(prog.reads(y))) >= 10)]
                 key = self.column_of(data)
                 if key is not None:
                     out.append((x, key, data))

@@ -1,0 +1,61 @@
+"""Field Log statistics written out by hand: the mean as SUM over a COUNT cell, the sample SD
+as SQRT(SUMPRODUCT((x - mean)^2 * ISNUMBER(x)) / (n - 1)) over the mean and count cells, as a
+team that does not trust AVERAGE and STDEV writes them. Such a formula reads the launches and
+the other statistics' cells; the statistic is what it computes over the launches.
+
+The launch data are Table 1 of the paper (templates/fall2015_field_log.csv); the expected
+statistics are computed here with plain Python and checked against REFERENCE.md's Table 1
+figures (apogee 97.67 m, SD 8.63 m; thrust time 2.153 s).
+"""
+
+from __future__ import annotations
+
+import pytest
+from openpyxl import Workbook
+
+from test_fieldlog_flags import FIRST, HEADS, KEYS, column, run, sample_sd, table1
+
+
+def write(path, *, sd_over_population: bool = False):
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Launch data"
+    for j, h in enumerate(HEADS):
+        ws.cell(FIRST - 1, 2 + j, h)
+    for i, row in enumerate(table1()):
+        ws.cell(FIRST + i, 1, i + 1)
+        for j, k in enumerate(KEYS):
+            ws.cell(FIRST + i, 2 + j, float(row[k]) if row[k] else row[k + "_flag"])
+    last = FIRST + 26
+    n, mean, sd = last + 2, last + 3, last + 4
+    for j in range(len(KEYS)):
+        c = "BCDE"[j]
+        rng = f"{c}{FIRST}:{c}{last}"
+        ws[f"{c}{n}"] = f"=COUNT({rng})"
+        ws[f"{c}{mean}"] = f"=SUM({rng})/{c}{n}"
+        denominator = f"{c}{n}" if sd_over_population else f"({c}{n}-1)"
+        ws[f"{c}{sd}"] = (f"=SQRT(SUMPRODUCT(({rng}-{c}{mean})^2*ISNUMBER({rng}))"
+                          f"/{denominator})")
+    ws[f"A{n}"], ws[f"A{mean}"], ws[f"A{sd}"] = "n", "mean", "standard deviation"
+    wb.save(path)
+    return path
+
+
+def test_sum_over_count_and_sumproduct_sd_are_the_statistics(tmp_path):
+    apogee, thrust = column("apogee_m"), column("thrust_time_s")
+    assert round(sum(apogee) / len(apogee), 2) == 97.67          # REFERENCE.md, Table 1
+    assert round(sample_sd(apogee), 2) == 8.63
+    rep = run(write(tmp_path / "f.xlsx"))
+    assert rep.passed, [c.message for c in rep.failed]
+    found = {c.name: c.found for c in rep.checks}
+    assert found["Field Log: Apogee mean"] == pytest.approx(sum(apogee) / len(apogee))
+    assert found["Field Log: Apogee sample SD"] == pytest.approx(sample_sd(apogee))
+    assert found["Field Log: Thrust Time mean"] == pytest.approx(sum(thrust) / len(thrust))
+    assert found["Field Log: Thrust Time sample SD"] == pytest.approx(sample_sd(thrust))
+
+
+def test_a_hand_written_population_sd_is_still_named(tmp_path):
+    rep = run(write(tmp_path / "f.xlsx", sd_over_population=True))
+    assert not rep.passed
+    text = " ".join(f"{c.message} {c.diagnosis or ''}" for c in rep.failed)
+    assert "population" in text
