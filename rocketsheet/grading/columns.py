@@ -120,6 +120,21 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
                     break
             if "time" in out:
                 break
+    if "time" not in out:           # thrust by a phase cell ("burn"/"coast") that tests the time
+        for key in ("thrust", "mass"):
+            x = out.get(key)
+            tree = program.tree(x) if x is not None else None
+            for y in (T.cells(tree) if tree is not None else ()):
+                yt = program.tree(y) if y not in known and program.is_formula(y) else None
+                parts = T.if_parts(yt) if yt is not None else None
+                for z in (T.cells(parts[0]) if parts is not None else ()):
+                    if z not in known and _time_like(program, z, scells, chain_cells, where):
+                        out["time"] = z
+                        break
+                if "time" in out:
+                    break
+            if "time" in out:
+                break
     # the web sheet's density: a row cell with EXP of the height before
     drag = out.get("drag")
     if drag is not None:
