@@ -22,6 +22,8 @@ A cell is ``(sheet, row, col)``, the sheet as the workbook spells it.
 
 from __future__ import annotations
 
+import re
+
 from collections import defaultdict
 
 from .address import cell_name
@@ -33,6 +35,11 @@ from .schedule import evaluate_on_demand, stored
 
 _MISSING = object()
 
+
+#: Functions that may leave some of their references unread (a branch, one cell of a range):
+#: only a cell using one can have been computed before a cell it refers to.
+_READS_SOME = re.compile(r"\b(IFS?|IFERROR|IFNA|CHOOSE|SWITCH|INDEX|OFFSET|INDIRECT|"
+                         r"X?LOOKUP|VLOOKUP|HLOOKUP|X?MATCH|AND|OR|LET)\(")
 
 class Program:
     """The dependency structure of an evaluated workbook, and its re-evaluation."""
@@ -231,6 +238,8 @@ class Program:
         if backwards:
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
+        ranked, ordered = self._in_order(ranked)
+        late = late or not ordered
         vals = self.book.values
         cells = self.cells
         # each entry carries the cell's own value: the book is always restored to it
@@ -246,6 +255,48 @@ class Program:
         dynamic = bool(volatile) or late
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
+
+    def _in_order(self, ranked) -> tuple:
+        """``ranked`` with each cell after every cell of it that it refers to, and whether
+        that order was found. The first evaluation's order is a dependency order of the reads
+        that happened: IF computes one branch (a burnout mass first read at the first coast
+        row), INDEX one cell of a column; on other inputs a cell may read another branch or
+        cell, which must be computed before it, else the re-run reads that cell's value of the
+        first evaluation. A cell placed before a cell it refers to goes after the others,
+        with everything that depends on it, in their order; if that is still not an order,
+        the re-run goes on demand."""
+        for _ in range(3):
+            early = self._early(ranked)
+            if not early:
+                return ranked, True
+            after = self.dependents(early) | set(early)
+            ranked = [x for x in ranked if (x[0],) + x[1] not in after] + \
+                [x for x in ranked if (x[0],) + x[1] in after]
+        return ranked, not self._early(ranked)
+
+    def _early(self, ranked) -> list:
+        """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to."""
+        book, cells = self.book, self.cells
+        lazy = self.__dict__.setdefault("_lazy_shapes", {})
+        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+        early = []
+        for i, (sh, k) in enumerate(ranked):
+            # a cell that reads every reference it has was computed after all of them
+            fn = cells[sh][k][0]
+            z = lazy.get(fn)
+            if z is None:
+                z = lazy[fn] = bool(_READS_SOME.search((self.formula((sh,) + k) or "").upper()))
+            if not z:
+                continue
+            for s2, a, b, e, f in self.areas((sh,) + k):
+                if a == e and b == f:
+                    if place.get((s2, a, b), -1) > i:
+                        early.append((sh,) + k)
+                        break
+                elif any(place.get(y, -1) > i for y in book.formula_cells_in(s2, a, b, e, f)):
+                    early.append((sh,) + k)
+                    break
+        return early
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""
