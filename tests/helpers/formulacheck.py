@@ -44,3 +44,32 @@ def check(formula, cells, expected):
             got, expected, rel_tol=1e-12, abs_tol=1e-15)), (formula, got, expected)
     else:
         assert got == expected and type(got) is type(expected), (formula, got, expected)
+
+
+def file_values(path: Path, sheet: str) -> dict:
+    """{"A1": value} of every formula cell of ``sheet``, as `calc --json` prints them."""
+    import json
+
+    from conftest import run_cli
+    r = run_cli("calc", str(path), "--json", "--engine", "fast")
+    assert r.returncode == 0, r.stderr
+    return {k.split("!", 1)[1]: v for k, v in json.loads(r.stdout).items()
+            if k.startswith(sheet + "!")}
+
+
+def libreoffice_values(path: Path, outdir: Path, sheet: str) -> dict:
+    """{"A1": value} of ``sheet`` after LibreOffice's own recalculation of ``path``."""
+    from openpyxl import load_workbook
+
+    from rocketsheet.xlsx.libreoffice import convert
+    ws = load_workbook(convert(path, outdir, "xlsx"), data_only=True)[sheet]
+    return {c.coordinate: c.value for row in ws.iter_rows() for c in row}
+
+
+def assert_cells(got: dict, expected: dict) -> None:
+    """Each expected cell: an error text equal, a number within 1e-12 relative."""
+    for ref, want in expected.items():
+        v = got.get(ref)
+        ok = v == want if isinstance(want, str) else (
+            isinstance(v, (int, float)) and math.isclose(v, want, rel_tol=1e-12))
+        assert ok, (ref, v, want)

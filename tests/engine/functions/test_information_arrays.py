@@ -7,13 +7,12 @@ test checks the same cells against LibreOffice's own recalculation."""
 
 from __future__ import annotations
 
-import json
 import math
 
 import pytest
 from openpyxl import Workbook
 
-from conftest import run_cli
+from formulacheck import assert_cells, file_values, libreoffice_values
 
 #: a column a team types: numbers, a flag typed as text, a blank, an error
 COLUMN = [97.5, 101.0, "n/a", 88.25, None, 104.0]
@@ -49,21 +48,11 @@ def _expected():
 
 
 def test_is_functions_take_each_element_in_an_array(tmp_path):
-    got = json.loads(run_cli("calc", str(_book(tmp_path / "is.xlsx")), "--json",
-                             "--engine", "fast").stdout)
-    for ref, want in _expected().items():
-        mine = got[f"Log!{ref}"]
-        assert mine == (want if isinstance(want, str) else pytest.approx(want, rel=1e-12)), ref
+    assert_cells(file_values(_book(tmp_path / "is.xlsx"), "Log"), _expected())
 
 
 @pytest.mark.libreoffice
 @pytest.mark.slow
 def test_is_functions_in_arrays_agree_with_libreoffice(soffice, tmp_path):
-    from openpyxl import load_workbook
-
-    from rocketsheet.xlsx.libreoffice import convert
-    path = _book(tmp_path / "is.xlsx")
-    lo = load_workbook(convert(path, tmp_path / "lo", "xlsx"), data_only=True)["Log"]
-    for ref, want in _expected().items():
-        assert lo[ref].value == (want if isinstance(want, str) else
-                                 pytest.approx(want, rel=1e-12)), (ref, lo[ref].value)
+    assert_cells(libreoffice_values(_book(tmp_path / "is.xlsx"), tmp_path / "lo", "Log"),
+                 _expected())

@@ -8,14 +8,13 @@ test checks the same cells against LibreOffice's own recalculation."""
 
 from __future__ import annotations
 
-import json
 import math
 import statistics
 
 import pytest
 from openpyxl import Workbook
 
-from conftest import run_cli
+from formulacheck import assert_cells, file_values, libreoffice_values
 
 DATA = [2.1, 1.9, "?", 2.4, None, 2.05, 2.2]
 
@@ -48,24 +47,12 @@ def _expected():
     return out
 
 
-def _same(got, want):
-    return got == want if isinstance(want, str) else got == pytest.approx(want, rel=1e-12)
-
-
 def test_subtotal_by_function_number(tmp_path):
-    got = json.loads(run_cli("calc", str(_book(tmp_path / "s.xlsx")), "--json",
-                             "--engine", "fast").stdout)
-    for ref, want in _expected().items():
-        assert _same(got[f"Log!{ref}"], want), (ref, got[f"Log!{ref}"], want)
+    assert_cells(file_values(_book(tmp_path / "s.xlsx"), "Log"), _expected())
 
 
 @pytest.mark.libreoffice
 @pytest.mark.slow
 def test_subtotal_agrees_with_libreoffice(soffice, tmp_path):
-    from openpyxl import load_workbook
-
-    from rocketsheet.xlsx.libreoffice import convert
-    lo = load_workbook(convert(_book(tmp_path / "s.xlsx"), tmp_path / "lo", "xlsx"),
-                       data_only=True)["Log"]
-    for ref, want in _expected().items():
-        assert _same(lo[ref].value, want), (ref, lo[ref].value, want)
+    assert_cells(libreoffice_values(_book(tmp_path / "s.xlsx"), tmp_path / "lo", "Log"),
+                 _expected())
