@@ -79,6 +79,9 @@ NUMERICAL = (
      "while the engine burns.", {"burn_weight": False}, None),
     ("launch_weight", "The weight is the launch mass's in every row: after burnout it should "
      "be the burnout mass's.", {"launch_weight": True}, None),
+    ("burnout_divisor", "The acceleration divides the net force by the burnout mass during the "
+     "burn: while the engine burns the mass is the launch mass (a = F / mo).",
+     {"divide_mass": "burnout"}, None),
 )
 
 _CACHE: dict = {}

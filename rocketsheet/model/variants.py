@@ -44,6 +44,8 @@ class Scheme:
     launch_weight: bool = False
     coast_dt: float | None = None
     gravity_added: bool = False
+    #: a mistake: the acceleration divides by the burnout mass in every row ("burnout")
+    divide_mass: str = "row"
 
 
 REFERENCE = Scheme()
@@ -60,6 +62,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     m0, mb = p.launch_mass_kg, p.burnout_mass_kg
     if scheme.mass == "never":
         mass = np.full(rows, m0)
+
     elif scheme.mass == "fig22":
         mass = np.where(on, m0, m0 - p.propellant_mass_kg / 2)
     elif scheme.mass == "linear":
@@ -70,6 +73,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     g = -p.g_mps2 if scheme.gravity_added else p.g_mps2
     dt = p.dt_s
     thr, ms = thrust.tolist(), mass.tolist()
+    div = [mb] * rows if scheme.divide_mass == "burnout" else ms
     drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
     sign, power = scheme.drag_sign, scheme.drag_power
     if scheme.integrator == "euler":
@@ -78,20 +82,20 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
             d = (sign * k * vp * vp if power == 2 else sign * k * abs(vp)) if i or vp else 0.0
             w = (m0 if scheme.launch_weight else ms[i]) * g
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
-            a = f / ms[i]
+            a = f / div[i]
             drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vp, hp
             vp, hp = vp + a * dt, hp + vp * dt
     else:
         w0 = (m0 if scheme.launch_weight else ms[0]) * g
         net[0] = thr[0] - (w0 if scheme.burn_weight or not on[0] else 0.0)
-        acc[0] = net[0] / ms[0]
+        acc[0] = net[0] / div[0]
         vp = hp = 0.0
         explicit = scheme.integrator == "explicit"
         for i in range(1, rows):
             d = sign * k * vp * vp if power == 2 else sign * k * abs(vp)
             w = (m0 if scheme.launch_weight else ms[i]) * g
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
-            a = f / ms[i]
+            a = f / div[i]
             step = dt if scheme.coast_dt is None or on[i] else scheme.coast_dt
             vn = vp + a * step
             hn = hp + (vp if explicit else vn) * step
