@@ -262,24 +262,27 @@ class Program:
         that happened: IF computes one branch (a burnout mass first read at the first coast
         row), INDEX one cell of a column; on other inputs a cell may read another branch or
         cell, which must be computed before it, else the re-run reads that cell's value of the
-        first evaluation. A cell placed before a cell it refers to goes after the others,
-        with everything that depends on it, in their order; if that is still not an order,
-        the re-run goes on demand."""
+        first evaluation. The cells read too early go first, with what they need, in their
+        order; if that is still not an order, the re-run goes on demand."""
         for _ in range(3):
-            early = self._early(ranked)
+            early, late = self._early(ranked)
             if not early:
                 return ranked, True
-            after = self.dependents(early) | set(early)
-            ranked = [x for x in ranked if (x[0],) + x[1] not in after] + \
-                [x for x in ranked if (x[0],) + x[1] in after]
-        return ranked, not self._early(ranked)
+            # what the early cells read too late goes first, with what it needs: usually a
+            # parameter cell (a burnout mass), so this is cheaper than moving every cell
+            # downstream of the early ones
+            first = self.precedents(late) | late
+            ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
+                [x for x in ranked if (x[0],) + x[1] not in first]
+        return ranked, not self._early(ranked)[0]
 
-    def _early(self, ranked) -> list:
-        """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to."""
+    def _early(self, ranked) -> tuple:
+        """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to, and the
+        cells they refer to that come later."""
         book, cells = self.book, self.cells
         lazy = self.__dict__.setdefault("_lazy_shapes", {})
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
-        early = []
+        early, late = [], set()
         for i, (sh, k) in enumerate(ranked):
             # a cell that reads every reference it has was computed after all of them
             fn = cells[sh][k][0]
@@ -288,15 +291,18 @@ class Program:
                 z = lazy[fn] = bool(_READS_SOME.search((self.formula((sh,) + k) or "").upper()))
             if not z:
                 continue
+            ahead = []
             for s2, a, b, e, f in self.areas((sh,) + k):
                 if a == e and b == f:
                     if place.get((s2, a, b), -1) > i:
-                        early.append((sh,) + k)
-                        break
-                elif any(place.get(y, -1) > i for y in book.formula_cells_in(s2, a, b, e, f)):
-                    early.append((sh,) + k)
-                    break
-        return early
+                        ahead.append((s2, a, b))
+                else:
+                    ahead += [y for y in book.formula_cells_in(s2, a, b, e, f)
+                              if place.get(y, -1) > i]
+            if ahead:
+                early.append((sh,) + k)
+                late.update(ahead)
+        return early, late
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""
