@@ -376,6 +376,17 @@ def children(n) -> tuple:
     return ()
 
 
+def functions(n, out=None) -> set:
+    """The names of the functions ``n`` calls (the last part of a dotted name)."""
+    if out is None:
+        out = set()
+    if n[0] == "fn":
+        out.add(n[1].split(".")[-1])
+    for x in children(n):
+        functions(x, out)
+    return out
+
+
 def rebuild(n, f):
     """The node with ``f`` applied to each of its children (a leaf as it is)."""
     k = n[0]

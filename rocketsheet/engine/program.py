@@ -22,24 +22,22 @@ A cell is ``(sheet, row, col)``, the sheet as the workbook spells it.
 
 from __future__ import annotations
 
-import re
-
 from collections import defaultdict
 
 from .address import cell_name
 from .compile import range_at
 from .names import Names
-from .parse import rebuild
+from .functions.registry import REGISTRY
+from .parse import functions, rebuild
 from .readers import Readers
 from .schedule import evaluate_on_demand, stored
 
 _MISSING = object()
 
 
-#: Functions that may leave some of their references unread (a branch, one cell of a range):
-#: only a cell using one can have been computed before a cell it refers to.
-_READS_SOME = re.compile(r"\b(IFS?|IFERROR|IFNA|CHOOSE|SWITCH|INDEX|OFFSET|INDIRECT|"
-                         r"X?LOOKUP|VLOOKUP|HLOOKUP|X?MATCH|AND|OR|LET)\(")
+#: Functions that read one cell of a range, or a place known only when they run; with the
+#: lazy ones of the registry (IF computes one branch) they may leave references unread.
+_READS_PART = frozenset({"INDEX", "VLOOKUP", "HLOOKUP", "XLOOKUP", "OFFSET", "INDIRECT"})
 
 class Program:
     """The dependency structure of an evaluated workbook, and its re-evaluation."""
@@ -62,6 +60,7 @@ class Program:
         self._names = Names(wb)
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
+        self._skips: dict = {}            # compiled shape -> whether it may skip a reference
         self._pos = None
         self._closures: dict = {}
         self._dirty_cache: dict = {}
@@ -279,17 +278,16 @@ class Program:
     def _early(self, ranked) -> tuple:
         """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to, and the
         cells they refer to that come later."""
-        book, cells = self.book, self.cells
-        lazy = self.__dict__.setdefault("_lazy_shapes", {})
+        book, cells, skips = self.book, self.cells, self._skips
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
         early, late = [], set()
         for i, (sh, k) in enumerate(ranked):
             # a cell that reads every reference it has was computed after all of them
             fn = cells[sh][k][0]
-            z = lazy.get(fn)
-            if z is None:
-                z = lazy[fn] = bool(_READS_SOME.search((self.formula((sh,) + k) or "").upper()))
-            if not z:
+            skip = skips.get(fn)
+            if skip is None:
+                skip = skips[fn] = self._may_skip((sh,) + k)
+            if not skip:
                 continue
             ahead = []
             for s2, a, b, e, f in self.areas((sh,) + k):
@@ -303,6 +301,15 @@ class Program:
                 early.append((sh,) + k)
                 late.update(ahead)
         return early, late
+
+    def _may_skip(self, cell) -> bool:
+        """Whether the formula of ``cell`` (its defined names included) calls a function that
+        may leave one of its references unread; a formula that does not parse may."""
+        tree = self.tree(cell)
+        if tree is None:
+            return True
+        called = functions(tree)
+        return any(n in _READS_PART or (n in REGISTRY and REGISTRY[n].lazy) for n in called)
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""

@@ -7,7 +7,7 @@ A tree node is engine.parse's: ``("ref", sheet, r1, c1, r2, c2, flags)``, ``("nu
 
 from __future__ import annotations
 
-from ..engine.parse import children
+from ..engine.parse import children, functions
 
 
 def is_cell(n) -> bool:
@@ -110,17 +110,6 @@ def numbers(n, out=None) -> list:
         return out
     for x in children(n):
         numbers(x, out)
-    return out
-
-
-def functions(n, out=None) -> set:
-    """The names of the functions ``n`` calls."""
-    if out is None:
-        out = set()
-    if n[0] == "fn":
-        out.add(n[1].split(".")[-1])
-    for x in children(n):
-        functions(x, out)
     return out
 
 
