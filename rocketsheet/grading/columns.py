@@ -97,44 +97,26 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
             d = _reads_square(program, tree, prev, sp)
             if d is not None:
                 out["drag"] = d
-    # cells any of these read that compare the time: thrust (IF t <= Bt) and time itself
+    # the time: a cell the thrust or the mass compares (IF t <= Bt), else any cell they read,
+    # else one a phase cell they read compares (IF(t <= Bt, "burn", "coast"))
     known = set(out.values())      # a mass that switches on the thrust reads no time
-    for key in ("thrust", "mass"):
-        x = out.get(key)
-        tree = program.tree(x) if x is not None else None
+    trees = [program.tree(out[k]) for k in ("thrust", "mass") if out.get(k) is not None]
+    trees = [tr for tr in trees if tr is not None]
+
+    def compared(tree):
         parts = T.if_parts(tree) if tree is not None else None
-        if parts is not None and "time" not in out:
-            for y in T.cells(parts[0]):
-                if y not in known and _time_like(program, y, scells, chain_cells, where):
-                    out["time"] = y
-                    break
-    if "time" not in out:
-        for key in ("thrust", "mass"):
-            x = out.get(key)
-            tree = program.tree(x) if x is not None else None
-            for y in (T.cells(tree) if tree is not None else ()):
-                if y in t.dt_cells or y in known:
-                    continue
-                if _time_like(program, y, scells, chain_cells, where):
-                    out["time"] = y
-                    break
-            if "time" in out:
-                break
-    if "time" not in out:           # thrust by a phase cell ("burn"/"coast") that tests the time
-        for key in ("thrust", "mass"):
-            x = out.get(key)
-            tree = program.tree(x) if x is not None else None
-            for y in (T.cells(tree) if tree is not None else ()):
-                yt = program.tree(y) if y not in known and program.is_formula(y) else None
-                parts = T.if_parts(yt) if yt is not None else None
-                for z in (T.cells(parts[0]) if parts is not None else ()):
-                    if z not in known and _time_like(program, z, scells, chain_cells, where):
-                        out["time"] = z
-                        break
-                if "time" in out:
-                    break
-            if "time" in out:
-                break
+        return T.cells(parts[0]) if parts is not None else ()
+
+    passes = (compared,
+              lambda tr: (y for y in T.cells(tr) if y not in t.dt_cells),
+              lambda tr: (z for y in T.cells(tr) if y not in known and program.is_formula(y)
+                          for z in compared(program.tree(y))))
+    for candidates in passes:
+        hit = next((y for tr in trees for y in candidates(tr) if y not in known and
+                    _time_like(program, y, scells, chain_cells, where)), None)
+        if hit is not None:
+            out["time"] = hit
+            break
     # the web sheet's density: a row cell with EXP of the height before
     drag = out.get("drag")
     if drag is not None:
