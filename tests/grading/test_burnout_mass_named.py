@@ -6,13 +6,12 @@ never reduced: the table alone cannot tell the two apart, and the "mass" case st
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from openpyxl import Workbook
 
 from rocketsheet.grading import Rubric, validate
-from test_side_by_side_blocks import INPUTS
+
+from figure23 import flight, write_inputs
 
 ROWS = 143
 
@@ -21,10 +20,7 @@ def _book(path, mistake: str | None):
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
-    for i, (label, value) in enumerate(INPUTS, start=3):
-        ws.cell(i, 1, label)
-        ws.cell(i, 2, value)
-    dt, cd, rho, g, d, rest, pay, mp, imp, bt = (f"$B${r}" for r in range(3, 13))
+    dt, cd, rho, g, d, rest, pay, mp, imp, bt = write_inputs(ws)
     ws["A13"], ws["B13"] = "area (m2)", f"=PI()*({d}/2)^2"
     ws["A14"], ws["B14"] = "launch mass (kg)", f"={rest}+{pay}"
     ws["A15"], ws["B15"] = "burnout mass (kg)", f"=$B$14-{mp}"
@@ -48,18 +44,7 @@ def _book(path, mistake: str | None):
 
 
 def _apogee(mistake: str | None) -> float:
-    dt, cd, rho, g, d, rest, pay, mp, imp, bt = (v for _, v in INPUTS)
-    k, m0, mb = 0.5 * cd * rho * math.pi * (d / 2) ** 2, rest + pay, rest + pay - mp
-    t = v = h = best = 0.0
-    for _ in range(1, ROWS):
-        t += dt
-        on = t <= bt + 1e-12
-        weight_mass = mb if mistake == "mass" or not on else m0
-        f = (imp / bt if on else 0.0) - weight_mass * g - k * v * v
-        v += f / (mb if mistake in ("mass", "divisor") or not on else m0) * dt
-        h += v * dt
-        best = max(best, h)
-    return best
+    return max(flight(ROWS, divide_by_burnout=mistake == "divisor")[0])
 
 
 @pytest.mark.parametrize("mistake", ["divisor"])

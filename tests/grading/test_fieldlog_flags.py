@@ -8,27 +8,12 @@ from the paper's Table 1); the expected statistics are computed below with plain
 
 from __future__ import annotations
 
-import csv
-import math
 from pathlib import Path
 
 import pytest
 from openpyxl import Workbook
 
-from rocketsheet.grading import validate
-from rocketsheet.grading.rubric import Rubric
-
-CSV = Path(__file__).resolve().parents[2] / "templates" / "fall2015_field_log.csv"
-KEYS = ("apogee_m", "thrust_time_s", "coast_time_s", "total_flight_time_s")
-HEADS = ("Apogee (m)", "Thrust Time (sec)", "Coast Time (sec)", "Total Flight Time (sec)")
-FIRST = 3                       # first launch row
-
-
-def table1() -> list[dict]:
-    with CSV.open() as fh:
-        rows = list(csv.DictReader(ln for ln in fh if not ln.startswith("#")))
-    assert len(rows) == 27      # Table 1: 27 launches
-    return rows
+from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
 
 
 def write(path: Path, *, flight_text: bool = True, flight_rows=(FIRST, FIRST + 26),
@@ -73,19 +58,6 @@ def write(path: Path, *, flight_text: bool = True, flight_rows=(FIRST, FIRST + 2
     ws[f"A{last + 2}"], ws[f"A{last + 3}"], ws[f"A{last + 4}"] = "n", "Mean", "SD (sample)"
     wb.save(path)
     return path
-
-
-def run(path: Path):
-    return validate(path, rubric=Rubric().with_parts(["fieldlog"]))
-
-
-def column(key: str, drop=()) -> list[float]:
-    return [float(r[key]) for i, r in enumerate(table1()) if r[key] and i + 1 not in drop]
-
-
-def sample_sd(xs) -> float:
-    m = sum(xs) / len(xs)
-    return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
 
 
 def by_name(rep, name):

@@ -13,7 +13,7 @@ from __future__ import annotations
 import pytest
 from openpyxl import Workbook
 
-from test_fieldlog_flags import FIRST, HEADS, KEYS, column, run, sample_sd, table1
+from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
 
 
 def write(path, *, sd_over_population: bool = False):

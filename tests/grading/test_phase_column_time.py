@@ -9,7 +9,8 @@ import pytest
 from openpyxl import Workbook
 
 from rocketsheet.grading import Rubric, validate
-from test_side_by_side_blocks import INPUTS, _flight
+
+from figure23 import flight, write_inputs
 
 ROWS = 143                       # t = 0 .. 7.1 s, past the apogee
 
@@ -18,10 +19,7 @@ def _book(path):
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
-    for i, (label, value) in enumerate(INPUTS, start=3):
-        ws.cell(i, 1, label)
-        ws.cell(i, 2, value)
-    dt, cd, rho, g, d, rest, pay, mp, imp, bt = (f"$B${r}" for r in range(3, 13))
+    dt, cd, rho, g, d, rest, pay, mp, imp, bt = write_inputs(ws)
     ws["A14"], ws["B14"] = "area (m2)", f"=PI()*({d}/2)^2"
     ws["D2"], ws["E2"], ws["F2"] = "phase", "thrust (N)", "mass (kg)"
     ws["D3"], ws["E3"], ws["F3"] = "burn", f"={imp}/{bt}", f"={rest}+{pay}"
@@ -55,4 +53,4 @@ def test_typed_time_read_through_a_phase_column(tmp_path):
     assert time.passed, time.message
     assert "fill series" in " ".join(rep.notes)
     # the plain-Python flight of Figure 23's scheme: 114.283 m (REFERENCE.md, method 2)
-    assert rep.apogee_found_m == pytest.approx(max(_flight()[0]), rel=1e-12)
+    assert rep.apogee_found_m == pytest.approx(max(flight()[0]), rel=1e-12)

@@ -5,40 +5,13 @@ column is found in each table by what its cells compute, and the part passes."""
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from openpyxl import Workbook
 
 from rocketsheet.grading import Rubric
 from rocketsheet.grading import validate
 
-#: Figure 23's inputs, as the team types them across row 4 (labels on row 3)
-INPUTS = [("dt (s)", 0.05), ("Cd", 0.95), ("rho (kg/m3)", 1.22), ("g (m/s2)", 9.81),
-          ("d (m)", 0.051), ("m rocket (kg)", 0.235), ("m payload (kg)", 0.011),
-          ("propellant (kg)", 0.021), ("impulse (Ns)", 17.0), ("burn (s)", 1.65)]
-BURN_ROWS, COAST_ROWS = 34, 110          # t = 0 .. 1.65 s under thrust, then coasting
-
-
-def _flight():
-    """Figure 23's scheme in plain Python: thrust while t <= Bt, drag from the speed before,
-    V(n) = V(n-1) + a(n) dt, H(n) = H(n-1) + V(n) dt."""
-    dt, cd, rho, g, d, rest, pay, mp, imp, bt = (v for _, v in INPUTS)
-    area, m0 = math.pi * (d / 2) ** 2, rest + pay
-    v = h = 0.0
-    heights = [0.0]
-    speeds = [0.0]
-    for n in range(1, BURN_ROWS + COAST_ROWS):
-        burning = n < BURN_ROWS
-        m = m0 if burning else m0 - mp
-        drag = -0.5 * cd * rho * area * v * v
-        a = ((imp / bt if burning else 0.0) - m * g + drag) / m
-        v = v + a * dt
-        h = h + v * dt
-        speeds.append(v)
-        heights.append(h)
-    return heights, speeds
-
+from figure23 import BURN_ROWS, COAST_ROWS, INPUTS, flight
 
 def _book(path):
     wb = Workbook()
@@ -94,7 +67,7 @@ def _book(path):
 
 
 def test_plain_python_flight_is_figure_23s():
-    heights, speeds = _flight()
+    heights, speeds = flight()
     # REFERENCE.md, method 2, 1.65 s, t <= Bt: apogee 114.283 m, max speed 46.785 m/s
     assert round(max(heights), 3) == 114.283 and round(max(speeds), 3) == 46.785
     assert heights[-1] < max(heights)              # the table runs past the apogee
@@ -105,4 +78,4 @@ def test_side_by_side_burn_and_coast_with_step_columns(tmp_path):
     assert rep.passed, [c.message for c in rep.failed]
     time = next(c for c in rep.checks if c.name.startswith("Numerical: Time column"))
     assert time.passed, time.message
-    assert rep.apogee_found_m == pytest.approx(max(_flight()[0]), rel=1e-12)
+    assert rep.apogee_found_m == pytest.approx(max(flight()[0]), rel=1e-12)
