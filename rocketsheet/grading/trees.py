@@ -7,6 +7,8 @@ A tree node is engine.parse's: ``("ref", sheet, r1, c1, r2, c2, flags)``, ``("nu
 
 from __future__ import annotations
 
+import math
+
 from ..engine.parse import children, functions
 
 
@@ -70,6 +72,50 @@ def factors(n) -> tuple[list, list]:
         num, den = factors(n[2])
         return ([("num", -1.0)] if n[1] == "u-" else []) + num, den
     return [n], []
+
+
+def monomial(n):
+    """(coefficient, {cell: exponent}) of a product of powers of cells and numbers, however it
+    is written: ``x*x/2/g``, ``POWER(x, 2)/(2*g)`` and ``0.5*x^2/g`` are all
+    (0.5, {x: 2, g: -1}). None for anything else (a sum, another function)."""
+    n = unwrap(n)
+    k = n[0]
+    if k == "num":
+        return float(n[1]), {}
+    if is_cell(n):
+        return 1.0, {cell_of(n): 1.0}
+    if k == "fn" and n[1] == "PI" and not n[2]:
+        return math.pi, {}
+    if k == "un" and n[1] in ("u-", "u+"):
+        m = monomial(n[2])
+        return None if m is None else ((-m[0] if n[1] == "u-" else m[0]), m[1])
+    if (k == "op" and n[1] in "*/") or (k == "chain" and all(s in "*/" for s in n[1])):
+        syms, args = ((n[1],), (n[2], n[3])) if k == "op" else (n[1], n[2])
+        out = monomial(args[0])
+        for s, x in zip(syms, args[1:]):
+            m = monomial(x)
+            if out is None or m is None or (s == "/" and m[0] == 0):
+                return None
+            sign = 1.0 if s == "*" else -1.0
+            coef = out[0] * m[0] if s == "*" else out[0] / m[0]
+            ex = dict(out[1])
+            for c, e in m[1].items():
+                ex[c] = ex.get(c, 0.0) + sign * e
+            out = coef, {c: e for c, e in ex.items() if e}
+        return out
+    power = None
+    if k == "op" and n[1] == "^" and n[3][0] == "num":
+        base, power = n[2], float(n[3][1])
+    elif k == "fn" and n[1] == "POWER" and len(n[2]) == 2 and n[2][1][0] == "num":
+        base, power = n[2][0], float(n[2][1][1])
+    elif k == "fn" and n[1] == "SQRT" and len(n[2]) == 1:
+        base, power = n[2][0], 0.5
+    if power is not None:
+        m = monomial(base)
+        if m is None or (m[0] < 0 and power != int(power)) or (m[0] == 0 and power < 0):
+            return None
+        return m[0] ** power, {c: e * power for c, e in m[1].items()}
+    return None
 
 
 def cells(n, out=None) -> list:

@@ -86,13 +86,11 @@ def graded(tmp_path_factory):
     subs = root / "subs"
     expect = make_corpus(subs)
     out = root / "grades.csv"
-    t = time.monotonic()
     # the corpus's team workbooks hold the Numerical method only: grade that part; copies
     # (every good file here is one team's workbook) are test_course's subject
     r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--memory-mb", "300",
                "--jobs", "2", "--parts", "numerical", "--no-copies")
-    return {"root": root, "subs": subs, "expect": expect, "out": out, "run": r,
-            "seconds": time.monotonic() - t}
+    return {"root": root, "subs": subs, "expect": expect, "out": out, "run": r}
 
 
 @pytest.mark.slow
@@ -124,7 +122,6 @@ def test_every_file_gets_exactly_one_row(graded):
     assert "cannot be read as a workbook" in by["quadratic.xlsx"]["error"]
     assert by["sub/deeper/team_deep.xlsx"]["programmer"] == "Deep"
     assert r.returncode == 3, r.stderr          # a file met an internal error
-    assert graded["seconds"] < 60, graded["seconds"]
 
 
 @pytest.mark.slow

@@ -45,7 +45,9 @@ DISPLAY = ("vmax_mph",)
 
 
 def _sc_candidates(program, skip) -> list:
-    """(Sc, Vmax, g) of every formula that is a cell squared over twice something."""
+    """(Sc, Vmax, g) of every formula that is a formula cell squared over (or times) one other
+    cell, however the product is written (``v^2/(2*g)``, ``v*v/2/g``, ``POWER(v,2)/(2*g)``,
+    ``0.5*v*v/g``; a wrong coefficient or ``*g`` is still Eq 8, to be judged)."""
     out = []
     for sheet, cs in program.cells.items():
         for (r, c) in cs:
@@ -55,18 +57,13 @@ def _sc_candidates(program, skip) -> list:
             t = program.tree(x)
             if t is None or t[0] not in ("op", "chain"):
                 continue
-            num, den = T.factors(t)
-            sq = [f for f in num if f[0] == "op" and f[1] == "^" and T.is_cell(f[2]) and
-                  f[3] == ("num", 2.0)]
-            two = [f for f in den if f == ("num", 2.0)] or [f for f in num if f == ("num", 0.5)]
-            inner_two = [f for f in den if f[0] in ("op", "chain") and ("num", 2.0) in
-                         T.factors(f)[0]]
-            if len(sq) != 1 or not (two or inner_two):
+            m = T.monomial(t)
+            if m is None or m[0] <= 0 or len(m[1]) != 2:
                 continue
-            v = T.cell_of(sq[0][2])
-            others = [y for y in T.cells(t) if y != v]
-            if len(others) == 1 and program.is_formula(v):
-                out.append((x, v, others[0]))
+            sq = [y for y, e in m[1].items() if e == 2.0]
+            other = [y for y, e in m[1].items() if abs(e) == 1.0]
+            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]):
+                out.append((x, sq[0], other[0]))
     return out
 
 
@@ -97,6 +94,7 @@ class Simplified(smallpart.SmallPart):
         vt = prog.tree(vmax)
         num, den = T.factors(vt)
         facs = [T.cell_of(f) for f in num if T.is_cell(f) and T.cell_of(f) != g]
+        self._thrust_and_weight(vt, g, cells)
         inner = [f for f in num if f[0] in ("op", "chain") and T.terms(f) != [(1.0, f)]]
         if facs:
             inputs["burn_time"] = facs[0]
@@ -156,6 +154,23 @@ class Simplified(smallpart.SmallPart):
                 inputs["d"] = others[0]
                 break
         return cells, inputs
+
+    def _thrust_and_weight(self, vt, g, cells) -> None:
+        """Eq 3's thrust and Eq 2's weight among the formulas Eq 4 reads, by what they compute
+        (a quotient of two cells; a product of g and one other cell), however Eq 4 arranges
+        them (``(T/W - 1) g Bt``, ``(T - W)/W g Bt``, ...)."""
+        prog = self.program
+        for y in dict.fromkeys(T.cells(vt)):
+            if y == g or not prog.is_formula(y):
+                continue
+            m = T.monomial(prog.tree(y))
+            if m is None or len(m[1]) != 2 or abs(m[0] - 1.0) > 1e-12:
+                continue
+            exps = sorted(m[1].values())
+            if exps == [-1.0, 1.0] and g not in m[1]:
+                cells.setdefault("thrust", y)
+            elif exps == [1.0, 1.0] and g in m[1]:
+                cells.setdefault("wb", y)
 
     def _labelled(self, sheet, role):
         """A typed number labelled as ``role`` on ``sheet`` that no formula reads."""

@@ -1,0 +1,56 @@
+"""Figure 22's program is found by what its formulas compute, however a team writes them:
+Eq 8 as v*v/(2g), v*v/2/g, POWER(v,2)/2/g or 0.5*v*v/g, and Eq 4 as (T - W)/W * g * Bt.
+Before, only v^2 over a literal 2 was recognised, so these correct sheets scored nothing."""
+
+from __future__ import annotations
+
+import pytest
+from openpyxl import load_workbook
+
+from conftest import copy_into
+from template_fill import fill_template
+from rocketsheet.grading import Rubric, validate
+
+SIMPLIFIED = Rubric(parts=("simplified",))
+
+# Figure 22's inputs (REFERENCE.md): I 17 N s, Bt 1.65 s, mp 0.025 kg, g 9.81, d 0.5,
+# mo 0.235 + 0.011 kg. The expected numbers are computed here from the paper's equations.
+MO = 0.235 + 0.011
+MB = MO - 0.025 / 2
+T = 17 / 1.65
+VMAX = (T / (MB * 9.81) - 1) * 9.81 * 1.65
+S = 0.5 * (VMAX / 2 * 1.65 + VMAX ** 2 / (2 * 9.81))
+
+FORMS = {
+    "v*v/2/g": {"C29": "=C22 * C22 / 2 / B11"},
+    "POWER/2/g": {"C29": "=POWER($C$22,2)/2/$B$11"},
+    "(T-W)/W g Bt": {"C22": "=(C21-C20)/C20*B11*B7", "C29": "=C22*C22/(2*B11)"},
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("form", sorted(FORMS))
+def test_simplified_found_in_any_form(tmp_path, paper_template_file, form):
+    path = fill_template(copy_into(paper_template_file, tmp_path, "s.xlsx"))
+    wb = load_workbook(path)
+    for ref, text in FORMS[form].items():
+        wb["Simplified"][ref] = text
+    wb.save(path)
+    rep = validate(path, "fast", rubric=SIMPLIFIED)
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    found = {c.name: c.found for c in rep.checks if c.part == "simplified"}
+    s = [v for k, v in found.items() if k.startswith("Simplified: Eq 10")]
+    assert s and s[0] == pytest.approx(S, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_eq8_without_the_two_is_found_and_named(tmp_path, paper_template_file):
+    """Vmax^2/g (the 2 left out) is Eq 8 written wrong, not a missing program."""
+    path = fill_template(copy_into(paper_template_file, tmp_path, "s.xlsx"))
+    wb = load_workbook(path)
+    wb["Simplified"]["C29"] = "=C22*C22/B11"
+    wb.save(path)
+    rep = validate(path, "fast", rubric=SIMPLIFIED)
+    failed = [c for c in rep.failed if c.part == "simplified"]
+    assert failed and failed[0].name.startswith("Simplified: Eq 8")
+    assert failed[0].found == pytest.approx(VMAX ** 2 / 9.81, rel=1e-12)
