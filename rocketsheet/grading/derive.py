@@ -258,20 +258,17 @@ def _conversion(tree):
 
 
 def _squared(tree):
-    """(cell, halved) of an area formula: pi (D/2)^2 -> (D, True); pi D^2 / 4 -> (D, True);
-    pi r^2 -> (r, False)."""
-    num, den = T.factors(tree)
-    pi = [f for f in num if f[0] == "fn" and f[1] == "PI" or
-          f[0] == "num" and abs(f[1] - math.pi) < 1e-3]
-    sq = [f for f in num if f[0] == "op" and f[1] == "^" and f[3] == ("num", 2.0)]
-    if not pi or len(sq) != 1:
+    """(cell, halved) of an area formula, however the product is written: pi (D/2)^2,
+    pi D^2 / 4, 0.25*PI()*D*D, POWER(D/2, 2)*3.14159 -> (D, True); pi r^2 -> (r, False)."""
+    m = T.monomial(tree)
+    if m is None or len(m[1]) != 1:
         return None
-    base = sq[0][2]
-    quarter = any(f == ("num", 4.0) for f in den)
-    if T.is_cell(base):
-        return T.cell_of(base), quarter
-    bn, bd = T.factors(base)
-    if len(bn) == 1 and T.is_cell(bn[0]) and bd == [("num", 2.0)]:
-        return T.cell_of(bn[0]), True
+    (cell, exponent), = m[1].items()
+    if exponent != 2.0:
+        return None
+    if abs(m[0] * 4 / math.pi - 1) <= 1e-3:
+        return cell, True
+    if abs(m[0] / math.pi - 1) <= 1e-3:
+        return cell, False
     return None
 

@@ -46,6 +46,15 @@ def _labelled(program, cell, key) -> bool:
     return bool(words) and re.match(rf"^(?:{LABELS[key]})$", words) is not None
 
 
+def _in_feet(program, cell) -> bool:
+    """Whether a cell's label says it holds the apogee in feet."""
+    import re
+    words, unit = normalise(label_of(program, cell))
+    text = label_of(program, cell).lower()
+    return (unit == "ft" or re.search(r"\b(feet|ft)\b", text) is not None) and \
+        re.search(r"apogee|altitude|height|max", text) is not None
+
+
 def find_results(program, table, scale: dict | None = None) -> dict:
     """{key: cell} of the result cells (apogee, apogee_time, max_speed, max_acc, and
     apogee_ft where a cell holds the apogee in feet)."""
@@ -77,6 +86,13 @@ def find_results(program, table, scale: dict | None = None) -> dict:
         out["apogee_ft"] = _pick(program, [x for x in feet if x != out.get("apogee")],
                                  "apogee", table)
     ap = out.get("apogee")
+    if out.get("apogee_ft") is None and ap is not None:
+        # a wrong feet line (metres divided by 3.28084) holds no value to find it by: its
+        # label (the apogee, in feet) and what it reads, the apogee or the height column
+        pool = [x for x in sorted(set(cand_h) | set(program.readers([ap])))
+                if x != ap and x not in mine and _in_feet(program, x)]
+        if pool:
+            out["apogee_ft"] = pool[0]
     t_top = values["time"][top] if top is not None and top < len(values["time"]) else None
     # the row of the apogee times Δt (MATCH(apogee, heights, 0)*Δt) reads no time cell: a
     # cell that reads the height column or the apogee cell is a candidate too

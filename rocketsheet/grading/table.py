@@ -186,9 +186,9 @@ def _web(program, hcells, hincs) -> bool:
     """Does the height increment hold a 1/2 a dt^2 term (Figure 31's scheme)?"""
     k = len(hincs) // 2
     for _, term in hincs[k] or ():
-        num, den = T.factors(term)
-        if any(f[0] == "op" and f[1] == "^" and f[3] == ("num", 2.0) for f in num) and \
-                (any(f == ("num", 0.5) for f in num) or any(f == ("num", 2.0) for f in den)):
+        m = T.monomial(term)         # a dt^2 / 2, 0.5*a*dt*dt, a*POWER(dt,2)/2, ...
+        if m is not None and abs(abs(m[0]) - 0.5) < 1e-12 and \
+                sorted(m[1].values()) == [1.0, 2.0]:
             return True
     return False
 

@@ -22,6 +22,7 @@ from .. import trees as T
 from ..locate import normalise
 from ..report import is_num
 from ..roles import label_of
+from ..typedpi import note as pi_note, typed_pi, with_pi
 from ..vocabulary import names
 from . import smallpart
 
@@ -64,6 +65,8 @@ class FehskensMalewicki(smallpart.SmallPart):
     LOOKED_FOR = "a burnout velocity with TANH, a burnout altitude with LN(COSH(...)), a coast " \
                  "time with ATAN"
     TYPED_SLOTS = ("vb", "yb", "yc", "tc", "apogee")
+    #: (value, cell) of the π the part types by hand (typedpi), else None
+    own_pi = None
     NEEDED = {"total_impulse_ns": "the impulse", "burn_time_s": "the burn time",
               "rest_mass_kg": "the launch mass", "propellant_mass_kg": "the propellant mass",
               "diameter_m": "the diameter (or the area)", "drag_coefficient": "Cd",
@@ -127,6 +130,11 @@ class FehskensMalewicki(smallpart.SmallPart):
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError,
                 TypeError):
             pass
+        # 3.14159 for π: the reference uses it too, where the diameter is the input (a typed
+        # area holds its own π)
+        self.own_pi = typed_pi(prog, anchors) if "diameter" in inputs else None
+        if self.own_pi is not None:
+            self.rep.notes.append(pi_note(self.title, *self.own_pi))
         return best, inputs
 
     def _by_label(self, cands, inputs) -> None:
@@ -195,6 +203,8 @@ class FehskensMalewicki(smallpart.SmallPart):
         return ch
 
     def expected(self, p) -> dict:
+        if self.own_pi is not None:         # 3.14159 for π: the reference uses it too
+            p = with_pi(p, self.own_pi[0])
         r = solver.fehskens_malewicki(p)
         return dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg, "area_m2": p.area_m2}
 

@@ -391,8 +391,9 @@ def _plausible(role, v) -> bool:
 
 def leaves(program, anchors, skip=()) -> list:
     """The inputs of a small program: the cells its formulas read that it does not compute
-    itself (typed numbers; cells computed on another sheet, taken as they are there: a link
-    to the numerical sheet's launch mass is the launch mass)."""
+    itself (typed numbers; a formula that reads no cell, ``=51/1000``, which is a typed
+    number written as a formula; cells computed on another sheet, taken as they are there: a
+    link to the numerical sheet's launch mass is the launch mass)."""
     sheets = {x[0] for x in anchors}
     region, todo, out = set(), list(anchors), set()
     while todo:
@@ -403,7 +404,10 @@ def leaves(program, anchors, skip=()) -> list:
         for y in program.reads(x):
             if y in skip:
                 continue
-            if program.is_formula(y) and y[0] in sheets and not _link(program, y):
+            if program.is_formula(y) and not program.reads(y):
+                if is_num(program.value(y)):
+                    out.add(y)
+            elif program.is_formula(y) and y[0] in sheets and not _link(program, y):
                 todo.append(y)
             elif is_num(program.value(y)):
                 out.add(y)

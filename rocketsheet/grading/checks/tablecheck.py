@@ -13,6 +13,7 @@ import numpy as np
 
 from ...engine.address import cell_name, cell_ref
 from ...engine.values import XlErr
+from ...model.units import FT_PER_M
 from .. import diagnose as M
 from ..context import link
 from ..locate import Found
@@ -419,6 +420,30 @@ class Columns:
                                  f"{fmt(ref_ap, 'm')} (more than {ctx.tol.scheme_rel:.0%})")
             if not c.passed:
                 self.summary_root(key, c, x, col, results, first_root, roots)
+        if cells.get("apogee_ft") is not None and self.kind == "numerical" and \
+                not self.imperial:
+            self.feet_line(cells["apogee_ft"], full.apogee_m)
+
+    def feet_line(self, x, apogee_m: float) -> None:
+        """Figure 23's apogee in feet, a display line: checked where present, with the
+        tolerance of a 4-digit factor (x 3.281 passes); weighs nothing, but a wrong one is
+        a mistake to name (metres divided by 3.28084, or metres shown as feet)."""
+        found = self.program.value(x)
+        want = apogee_m * FT_PER_M
+        label = "Apogee in feet"
+        where = cell_name(*x)
+        ok = is_num(found) and want and abs(found / want - 1) <= 1e-4
+        why = ""
+        if not ok and is_num(found) and apogee_m and abs(found * FT_PER_M / apogee_m - 1) < 1e-4:
+            why = (" The metres are divided by 3.28084: feet are metres x 3.28084 "
+                   "(1 ft = 0.3048 m).")
+        elif not ok and is_num(found) and apogee_m and abs(found / apogee_m - 1) < 1e-6:
+            why = " It holds the apogee in metres, not in feet."
+        msg = (f"{label} ({where}) = {fmt(found, 'ft')}" if ok else
+               f"{label} ({where}) is {fmt(found)}; expected {fmt(want, 'ft')}.{why}")
+        self.add("apogee_ft", f"{self.title}: {label}", x[0], cell_ref(x[1], x[2]), want,
+                 found if is_num(found) else None, bool(ok), msg, weight=0.0,
+                 diagnosis="feet conversion" if why else None)
 
     def summary_diagnoses(self, key, expected=None):
         tv = [t for t in self.values("time") if is_num(t)]

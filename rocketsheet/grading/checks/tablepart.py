@@ -29,6 +29,7 @@ from ..report import InputWarning, fmt, is_num
 from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, read
 from ..results import find_results
 from ..roles import RoleFinder, label_of
+from ..typedpi import note as pi_note, typed_pi, with_pi
 from . import tablecheck
 
 
@@ -80,6 +81,12 @@ class TablePart(tablecheck.Columns):
                                            (reading.cells.items() if reading else ())
                                            for r in lst[:1] if r.cell is not None}
         self.rep.tables[self.part] = t
+        own = typed_pi(self.program, [x for k in t.cells for x in t.column(k)[:3]
+                                      if x is not None])
+        if own is not None and reading is not None and \
+                ({"diameter", "radius"} & set(reading.cells)):   # (a typed area holds its π)
+            p = with_pi(p, own[0])
+            self.rep.notes.append(pi_note(self.title, *own))
         self.dt = p.dt_s
         self.off = self.starts_at_dt(p)
         rows = t.n + self.off
