@@ -14,7 +14,9 @@ Evidence, each stated in words for a person to judge (it never changes a grade):
   alike, the formulas of each part alone ("same part formulas": the items of the sheets of
   one role, weighed as above), so that one or two parts pasted from another file into an
   otherwise honest workbook are found while an honest class, whose parts share only what
-  most of the class shares, raises no pair;
+  most of the class shares, raises no pair. One part alike alone must also carry enough
+  rare weight (single_part_evidence): one team habit shapes many formulas of a small part,
+  so two honest teams can write a whole part alike;
 * the same document metadata: last saved by, save time, Excel's document id;
 * the same team's integrity token in two files.
 
@@ -94,8 +96,11 @@ class Likeness:
     everything: float = 0.0          #: ... of formulas and numbers
     shared_formulas: int = 0         #: items not common in the class that both have
     shared_numbers: int = 0
-    #: per sheet role (part): (role, weighted Jaccard index of its formulas, items shared)
+    #: per sheet role (part): (role, weighted Jaccard index of its formulas, items shared,
+    #: their weight: the sum of log(files / files that have it) over the items shared)
     parts: tuple = ()
+    #: one part alike alone is evidence from this shared weight (single_part_evidence)
+    single_part: float = 0.0
 
 
 def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]:
@@ -140,20 +145,37 @@ def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]
         parts = []
         for role, (pf, n) in sorted(roles.items()):
             union = by_role[i].get(role, 0.0) + by_role[j].get(role, 0.0) - pf
-            parts.append((role, pf / union if union > 0 else 0.0, n))
+            parts.append((role, pf / union if union > 0 else 0.0, n, pf))
         out[(i, j)] = Likeness(f / f_union if f_union > 0 else 0.0,
                                (f + k) / all_union if all_union > 0 else 0.0, nf, nk,
-                               tuple(parts))
+                               tuple(parts), single_part_evidence(n_files))
     return out
+
+
+def single_part_evidence(n_files: int) -> float:
+    """The shared weight from which one part alike, alone, is evidence of a copy.
+
+    A part is a dozen small formulas, and two honest teams can write all of them alike: a
+    team's habits (the $ anchoring, spaces, names, the order of a product) each shape many
+    formulas at once, so formulas alike are far from independent evidence. The bound is that
+    of a chance match among every pair and part of the class, ln(pairs x parts), counted
+    twice for that dependence. Two parts alike are evidence at the usual thresholds."""
+    pairs = max(1, n_files * (n_files - 1) // 2)
+    return 2.0 * math.log(pairs * len(PART_ROLES))
 
 
 def copied_parts(like: Likeness) -> list:
     """(role, score, items) of the parts whose formulas alone are alike (SAME_PART, MIN_ITEMS),
-    when one of them is alike in MIN_PART_ITEMS items or more (a copy of that part); else
-    []."""
-    alike = [(role, score, n) for role, score, n in like.parts
+    when one of them is alike in MIN_PART_ITEMS items or more (a copy of that part) and
+    either two parts are alike or the one part's shared weight reaches like.single_part;
+    else []."""
+    alike = [(role, score, n, weight) for role, score, n, weight in like.parts
              if score >= SAME_PART and n >= MIN_ITEMS]
-    return alike if any(n >= MIN_PART_ITEMS for _, _, n in alike) else []
+    if not any(n >= MIN_PART_ITEMS for _, _, n, _ in alike):
+        return []
+    if len(alike) == 1 and alike[0][3] < like.single_part:
+        return []
+    return [(role, score, n) for role, score, n, _ in alike]
 
 
 def _same_inputs(roster, ra: dict, rb: dict) -> bool:

@@ -1,0 +1,75 @@
+"""One part alike, alone, is a copy only with enough rare evidence (similarity): two honest
+teams can write a dozen small formulas alike, because one habit shapes many of them; a part
+pasted from another team carries formulas no one else wrote. Fingerprints are built here
+directly (one item per formula, its sheet role in the clear, as grading.structure makes
+them)."""
+
+from __future__ import annotations
+
+import math
+
+from rocketsheet.grading import similarity
+
+N = 30
+PARTS = ("simplified", "numerical", "fm", "web", "fieldlog")
+
+
+def _class():
+    """N files, each with 10 formulas of its own per part, and the class's common ones."""
+    fps = []
+    for i in range(N):
+        shapes = {f"{p}:common{k}": 1 for p in PARTS for k in range(4)}
+        shapes.update({f"{p}:own{i}-{k}": 1 for p in PARTS for k in range(10)})
+        fps.append({"columns": {}, "shapes": shapes, "constants": {}})
+    return fps
+
+
+def _give(fps, i, items):
+    for it in items:
+        fps[i]["shapes"][it] = 1
+
+
+def _pairs(fps):
+    entries = [{"file": f"t{i:02d}.xlsx", "sha256": str(i),
+                "report": {"course": {"fingerprint": fp}}} for i, fp in enumerate(fps)]
+    return {(p.a, p.b): p.kinds for p in similarity.find_pairs(entries)}
+
+
+def test_one_small_part_alike_by_habit_is_not_a_pair():
+    fps = _class()
+    # t00 and t01 write all 8 Fehskens-Malewicki formulas the same way; each way is also
+    # written by 5 other teams of the class (a habit, not a paste): weight ln(30/7) each
+    habit = [f"fm:habit{k}" for k in range(8)]
+    for i in (0, 1):
+        fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
+                            if not k.startswith("fm:own")}
+        _give(fps, i, habit)
+    for k, it in enumerate(habit):
+        for j in range(5):
+            _give(fps, 2 + (k * 3 + j) % 28, [it])
+    shared = 8 * math.log(N / 7)
+    assert shared < similarity.single_part_evidence(N)       # the case this test is about
+    assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
+
+
+def test_one_part_pasted_is_a_pair():
+    fps = _class()
+    pasted = [f"fm:own0-{k}" for k in range(10)]     # t00's own formulas, nobody else's
+    fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items() if not k.startswith("fm:")}
+    _give(fps, 1, pasted + [f"fm:common{k}" for k in range(4)])
+    assert 10 * math.log(N / 2) >= similarity.single_part_evidence(N)
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def test_two_parts_alike_by_habit_are_a_pair():
+    fps = _class()
+    for part in ("fm", "web"):
+        habit = [f"{part}:habit{k}" for k in range(8)]
+        for i in (0, 1):
+            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
+                                if not k.startswith(f"{part}:own")}
+            _give(fps, i, habit)
+        for k, it in enumerate(habit):
+            for j in range(5):
+                _give(fps, 2 + (k * 3 + j) % 28, [it])
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
