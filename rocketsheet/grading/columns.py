@@ -117,6 +117,13 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
         if hit is not None:
             out["time"] = hit
             break
+    # IF(n*dt <= Bt, ...) compares the step n: the time is the row's cell that holds n x dt
+    hit = out.get("time")
+    for z in sorted(program.readers([hit])) if hit is not None and t.dt_cells else ():
+        tz = program.tree(z) if z not in known else None
+        if tz is not None and T.monomial(tz) == (1.0, {hit: 1.0, t.dt_cells[0]: 1.0}):
+            out["time"] = z
+            break
     # the web sheet's density: a row cell with EXP of the height before
     drag = out.get("drag")
     if drag is not None:

@@ -124,7 +124,7 @@ class Decompose:
             self.roles.add(Role(key, x, v, factor, unit, "structure", label_of(p, x)))
 
     def _sum_parts(self, tree):
-        ts = T.terms(tree)
+        ts = T.terms(tree)                   # SUM(B6:B7): the cells of a short range
         cells = [(s, T.cell_of(x)) for s, x in ts if T.is_cell(x)]
         lits = [(s, float(x[1])) for s, x in ts if x[0] == "num"]
         return ts, cells, lits

@@ -82,13 +82,16 @@ class RoleFinder(Decompose):
         tree = self.p.tree(x)
         parts = T.if_parts(tree)
         tcell = self._row("time", i)
+        # the time as the cell, or as what it computes (IF(n*dt <= Bt): n and dt)
+        timely = {tcell} | (set(self.p.reads(tcell)) if tcell is not None and
+                            self.p.is_formula(tcell) else set())
         if parts is not None:
             cond, then, other = parts
             for y in T.cells(cond):
-                if y != tcell and self._outside(y) and y not in self.t.dt_cells:
+                if y not in timely and self._outside(y) and y not in self.t.dt_cells:
                     self.assign("burn_time", y)
             lits = [v for v in T.numbers(cond) if v > 0.05 and v not in (1000.0,)]
-            if not any(y != tcell and self._outside(y) for y in T.cells(cond)) and lits:
+            if not any(y not in timely and self._outside(y) for y in T.cells(cond)) and lits:
                 self.assign("burn_time", lits[0])
             value = other if then == ("num", 0.0) else then
             if T.is_cell(value):
@@ -205,6 +208,8 @@ class RoleFinder(Decompose):
         """A mass column computed in the row (mo - mp t/Bt, MAX(mo - dec t, mb))."""
         if tree[0] == "fn" and tree[1] == "MAX" and len(tree[2]) == 2:
             falling, floor = tree[2]
+            if T.is_cell(falling) and not T.is_cell(floor):     # MAX(mb, mo - dec t)
+                falling, floor = floor, falling
             for sign, term in T.terms(falling):
                 if sign > 0 and T.is_cell(term) and self._outside(T.cell_of(term)):
                     self.assign("m0", T.cell_of(term))

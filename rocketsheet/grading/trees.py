@@ -44,9 +44,26 @@ def terms(n, sign: float = 1.0) -> list:
         return terms(n[2], -sign)
     if k == "un" and n[1] == "u+":
         return terms(n[2], sign)
-    if k == "fn" and n[1] == "SUM" and all(x[0] != "ref" or is_cell(x) for x in n[2]):
-        return [t for x in n[2] for t in terms(x, sign)]
+    if k == "fn" and n[1] == "SUM" and all(x[0] != "ref" or is_cell(x) or
+                                           _size(x) <= SUM_RANGE_CELLS for x in n[2]):
+        return [t for x in n[2] for t in (terms(x, sign) if x[0] != "ref" or is_cell(x)
+                                          else [(sign, c) for c in _cells_of_range(x)])]
     return [(sign, n)]
+
+
+#: A SUM over a range of at most this many cells (SUM(C26:D26), SUM(B6:B7)) is read as the
+#: sum of its cells
+SUM_RANGE_CELLS = 10
+
+
+def _size(ref) -> int:
+    return (ref[4] - ref[2] + 1) * (ref[5] - ref[3] + 1)
+
+
+def _cells_of_range(ref) -> list:
+    _, sheet, r1, c1, r2, c2, flags = ref
+    return [("ref", sheet, r, c, r, c, flags) for r in range(r1, r2 + 1)
+            for c in range(c1, c2 + 1)]
 
 
 def factors(n) -> tuple[list, list]:
@@ -116,6 +133,57 @@ def monomial(n):
             return None
         return m[0] ** power, {c: e * power for c, e in m[1].items()}
     return None
+
+
+def linear(n):
+    """(constant, {cell: coefficient}) of a sum of cells times numbers, however it is written:
+    ``(2*B17 - B10)/2`` is (0, {B17: 1, B10: -0.5}). None for anything else (a product of
+    two cells, a function other than SUM of cells)."""
+    n = unwrap(n)
+    k = n[0]
+    if k == "num":
+        return float(n[1]), {}
+    if is_cell(n):
+        return 0.0, {cell_of(n): 1.0}
+    if k == "un" and n[1] in ("u-", "u+"):
+        m = linear(n[2])
+        return None if m is None else _scaled(m, -1.0 if n[1] == "u-" else 1.0)
+    if k == "fn" and n[1] == "SUM" and n[2] and all(x[0] != "ref" or is_cell(x) for x in n[2]):
+        parts = [linear(x) for x in n[2]]
+        return None if any(m is None for m in parts) else _added(parts)
+    if (k == "op" and n[1] in "+-*/") or (k == "chain" and n[1] and (
+            all(s in "+-" for s in n[1]) or all(s in "*/" for s in n[1]))):
+        syms, args = ((n[1],), (n[2], n[3])) if k == "op" else (n[1], n[2])
+        out = linear(args[0])
+        for s, x in zip(syms, args[1:]):
+            m = linear(x)
+            if out is None or m is None:
+                return None
+            if s in "+-":
+                out = _added([out, _scaled(m, 1.0 if s == "+" else -1.0)])
+            elif s == "*" and not m[1]:
+                out = _scaled(out, m[0])
+            elif s == "*" and not out[1]:
+                out = _scaled(m, out[0])
+            elif s == "/" and not m[1] and m[0]:
+                out = _scaled(out, 1.0 / m[0])
+            else:
+                return None
+        return out
+    return None
+
+
+def _scaled(m, f: float):
+    return m[0] * f, {c: v * f for c, v in m[1].items()}
+
+
+def _added(parts):
+    const, coef = 0.0, {}
+    for c0, cs in parts:
+        const += c0
+        for c, v in cs.items():
+            coef[c] = coef.get(c, 0.0) + v
+    return const, {c: v for c, v in coef.items() if v}
 
 
 def cells(n, out=None) -> list:

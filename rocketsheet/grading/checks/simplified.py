@@ -141,6 +141,12 @@ class Simplified(smallpart.SmallPart):
         vav = cells.get("vav")
         for y in readers(vav) if vav else ():
             cells.setdefault("sb", y)
+        bt = inputs.get("burn_time")
+        for y in readers(vmax) if "sb" not in cells and bt else ():
+            m = T.monomial(prog.tree(y)) if prog.tree(y) is not None else None
+            if m is not None and abs(m[0] - 0.5) < 1e-12 and m[1] == {vmax: 1.0, bt: 1.0}:
+                cells["sb"] = y               # Sb = Vmax Bt / 2, without the Vav cell
+                break
         sb = cells.get("sb")
         both = set(readers(sb)) & set(readers(sc)) if sb else set(readers(sc))
         for y in sorted(both):
@@ -191,6 +197,10 @@ class Simplified(smallpart.SmallPart):
         ts = T.terms(prog.tree(mb))
         pos = [T.cell_of(x) for s, x in ts if s > 0 and T.is_cell(x)]
         neg = [c for s, x in ts if s < 0 for c in T.cells(x)]
+        lin = T.linear(prog.tree(mb))
+        if not pos and lin is not None:       # (2 mo - mp)/2: mo with 1, mp with a minus
+            pos = [c for c, k in lin[1].items() if abs(k - 1.0) < 1e-12]
+            neg = [c for c, k in lin[1].items() if k < 0]
         if pos:
             mo = pos[0]
             if prog.is_formula(mo):

@@ -356,10 +356,31 @@ class SmallPart:
         elif runs and not ok_all and all(c.passed for c in self.checks.values()):
             bad = next(r for r in record if not r["passed"])
             k, v = next((k, v) for k, v in bad["results"].items() if not v["passed"])
+            typed = self.typed_input(cells.get(k), inputs)
             self.add(f"{self.title}: other inputs", None, None, v["expected"], v["found"],
                      False, f"run again on other inputs, {k} is {fmt(v['found'])}, expected "
-                     f"{fmt(v['expected'])}: a result that does not follow its inputs.",
-                     weight=self.weights["result"])
+                     f"{fmt(v['expected'])}: a result that does not follow its inputs."
+                     + typed, weight=self.weights["result"],
+                     diagnosis="typed input" if typed else None)
+
+    def typed_input(self, x, inputs) -> str:
+        """Why a result does not follow its inputs, where its own formula types the value of
+        one of them (C19*9.81 while g is an input cell): in words, else ""."""
+        prog = self.program
+        tree = prog.tree(x) if x is not None else None
+        if tree is None:
+            return ""
+        read = set(T.cells(tree))
+        for role, y in sorted(inputs.items()):
+            v = prog.value(y)
+            if y in read or not is_num(v) or not v:
+                continue
+            for n in T.numbers(tree):
+                if abs(n - v) <= 1e-12 * abs(v):
+                    return (f" {cell_name(*x)} types {fmt(n)} in its formula where it should "
+                            f"read the {role} input ({cell_name(*y)}), so it does not follow "
+                            "that input.")
+        return ""
 
     def uncredit(self, typed) -> None:
         what = ", ".join(typed) or "results"

@@ -420,19 +420,30 @@ class Columns:
                                  f"{fmt(ref_ap, 'm')} (more than {ctx.tol.scheme_rel:.0%})")
             if not c.passed:
                 self.summary_root(key, c, x, col, results, first_root, roots)
+        ap_check = self.checks.get("apogee")
         if cells.get("apogee_ft") is not None and self.kind == "numerical" and \
-                not self.imperial:
-            self.feet_line(cells["apogee_ft"], full.apogee_m)
+                not self.imperial and (ap_check is None or ap_check.passed):
+            # the line converts the sheet's own apogee: judged on it, and not where the
+            # apogee is wrong (that is the apogee check's mistake, not this line's)
+            own = prog.value(cells["apogee"]) if cells.get("apogee") is not None else None
+            self.feet_line(cells["apogee_ft"], own if is_num(own) and own else full.apogee_m)
 
     def feet_line(self, x, apogee_m: float) -> None:
         """Figure 23's apogee in feet, a display line: checked where present, with the
-        tolerance of a 4-digit factor (x 3.281 passes); weighs nothing, but a wrong one is
-        a mistake to name (metres divided by 3.28084, or metres shown as feet)."""
+        tolerance of a 4-digit factor (x 3.281 passes; x 3.28 passes with a note); weighs
+        nothing, but a wrong one is a mistake to name (metres divided by 3.28084, or metres
+        shown as feet)."""
         found = self.program.value(x)
         want = apogee_m * FT_PER_M
         label = "Apogee in feet"
         where = cell_name(*x)
         ok = is_num(found) and want and abs(found / want - 1) <= 1e-4
+        rounded = not ok and is_num(found) and want and abs(found / want - 1) <= 1e-3
+        if rounded:               # x 3.28: a rounded factor on a display line, with a note
+            ok = True
+            self.rep.notes.append(f"{self.title}: {label} ({where}) uses a rounded factor "
+                                  f"({fmt(found / apogee_m)} ft per m); 1 ft = 0.3048 m gives "
+                                  "3.28084.")
         why = ""
         if not ok and is_num(found) and apogee_m and abs(found * FT_PER_M / apogee_m - 1) < 1e-4:
             why = (" The metres are divided by 3.28084: feet are metres x 3.28084 "

@@ -1,4 +1,4 @@
-"""grading.trees.monomial: a product of powers of cells, however it is written."""
+"""grading.trees: a product of powers (monomial), a weighted sum (linear) and the terms of a sum, however they are written."""
 
 from __future__ import annotations
 
@@ -28,3 +28,19 @@ def test_pi_and_signs():
 @pytest.mark.parametrize("text", ["C22+B11", "C22^B11", "EXP(C22)", "C22/0", "SQRT(-C22)"])
 def test_not_a_monomial(text):
     assert monomial(parse(text)) is None
+
+
+from rocketsheet.grading.trees import linear, terms  # noqa: E402
+
+MO, MP = (None, 17, 2), (None, 10, 2)
+
+
+@pytest.mark.parametrize("text", ["B17-B10/2", "(2*B17-B10)/2", "B17-0.5*B10",
+                                  "-(B10/2)+B17", "SUM(B17,-B10/2)"])
+def test_linear_burnout_mass(text):
+    assert linear(parse(text)) == (0.0, {MO: 1.0, MP: -0.5})
+
+
+def test_sum_of_a_short_range_is_its_cells():
+    assert [(s, n[2]) for s, n in terms(parse("SUM(B6:B7)-B9"))] == [(1, 6), (1, 7), (-1, 9)]
+    assert len(terms(parse("SUM(B1:B100)"))) == 1              # a column: one term
