@@ -61,7 +61,10 @@ class Program:
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
         self._skips: dict = {}            # compiled shape -> whether it may skip a reference
+        self._reads_of_skipping = None    # see _skip_reads
+        self._early_pairs = None          # see _trace_early
         self._pos = None
+        self._flat = None                 # see _trace_cells
         self._closures: dict = {}
         self._dirty_cache: dict = {}
         #: Excel 365 dynamic arrays: each spilled cell -> its anchor, each anchor -> its
@@ -216,20 +219,12 @@ class Program:
             dirty.difference_update(forced)
         # in the order of the first evaluation: the trace filtered by the dirty cells (one
         # pass over it, no sort of 100 000 cells by their place)
-        wanted: dict = {}
-        for sh, r, c in dirty:
-            ks = wanted.get(sh)
-            if ks is None:
-                ks = wanted[sh] = set()
-            ks.add((r, c))
         if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
             pos = self._positions()
             ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
                             key=pos.__getitem__)
-        elif len(wanted) > 1:
-            ranked = [x for x in self.trace if x[1] in wanted.get(x[0], ())]
         else:
-            ranked = self._ranked_one(wanted)
+            ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
         late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
         if late:
             seen = {(sh,) + k for sh, k in ranked}
@@ -237,7 +232,7 @@ class Program:
         if backwards:
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
-        ranked, ordered = self._in_order(ranked)
+        ranked, ordered = self._in_order(ranked, traced=not late)
         late = late or not ordered
         vals = self.book.values
         cells = self.cells
@@ -255,14 +250,19 @@ class Program:
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
-    def _in_order(self, ranked) -> tuple:
+    def _in_order(self, ranked, traced: bool = False) -> tuple:
         """``ranked`` with each cell after every cell of it that it refers to, and whether
         that order was found. The first evaluation's order is a dependency order of the reads
         that happened: IF computes one branch (a burnout mass first read at the first coast
         row), INDEX one cell of a column; on other inputs a cell may read another branch or
         cell, which must be computed before it, else the re-run reads that cell's value of the
         first evaluation. The cells read too early go first, with what they need, in their
-        order; if that is still not an order, the re-run goes on demand."""
+        order; if that is still not an order, the re-run goes on demand.
+
+        ``traced``: ``ranked`` is in the first evaluation's order (the trace filtered), so the
+        cells read too early are those of the pairs found once over the whole trace."""
+        if traced and len(self._positions()) == len(self.trace):
+            return self._in_order_traced(ranked)
         for _ in range(3):
             early, late = self._early(ranked)
             if not early:
@@ -275,32 +275,93 @@ class Program:
                 [x for x in ranked if (x[0],) + x[1] not in first]
         return ranked, not self._early(ranked)[0]
 
+    def _in_order_traced(self, ranked) -> tuple:
+        """_in_order of a plan in the trace's order, with the pairs (cell, a cell it refers
+        to, placed after it) of that order kept as the plan is reordered: the moved cells
+        keep their order and so do the others, so a pair stays a pair while both its cells
+        are on one side, and a moved cell makes a new pair with each unmoved cell it refers
+        to (which now comes after it)."""
+        members = set(ranked)
+        pairs = [(x, y) for x, y in self._trace_early() if x in members and y in members]
+        reads = self._skip_reads()
+        for _ in range(3):
+            if not pairs:
+                return ranked, True
+            late = {(y[0],) + y[1] for _, y in pairs}
+            first = {(sh, (r, c)) for sh, r, c in self.precedents(late) | late}
+            ranked = [x for x in ranked if x in first] + \
+                [x for x in ranked if x not in first]
+            pairs = [(x, y) for x, y in pairs if (x in first) == (y in first)]
+            for x in first:
+                for y in reads.get((x[0],) + x[1], ()):
+                    yk = (y[0], (y[1], y[2]))
+                    if yk in members and yk not in first:
+                        pairs.append((x, yk))
+        return ranked, not pairs
+
+    def _trace_early(self) -> list:
+        """The pairs ((sheet, (row, col)) of a cell that may skip a reference, of a cell it
+        refers to) where the first evaluation computed the second after the first. Found
+        once."""
+        if self._early_pairs is None:
+            pos = self._positions()
+            pairs = []
+            for x, ys in self._skip_reads().items():
+                xk = (x[0], (x[1], x[2]))
+                i = pos.get(xk)
+                if i is None:
+                    continue
+                for y in ys:
+                    yk = (y[0], (y[1], y[2]))
+                    if pos.get(yk, -1) > i:
+                        pairs.append((xk, yk))
+            self._early_pairs = pairs
+        return self._early_pairs
+
     def _early(self, ranked) -> tuple:
         """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to, and the
         cells they refer to that come later."""
-        book, cells, skips = self.book, self.cells, self._skips
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+        reads = self._skip_reads()
         early, late = [], set()
-        for i, (sh, k) in enumerate(ranked):
-            # a cell that reads every reference it has was computed after all of them
-            fn = cells[sh][k][0]
-            skip = skips.get(fn)
-            if skip is None:
-                skip = skips[fn] = self._may_skip((sh,) + k)
-            if not skip:
-                continue
-            ahead = []
-            for s2, a, b, e, f in self.areas((sh,) + k):
-                if a == e and b == f:
-                    if place.get((s2, a, b), -1) > i:
-                        ahead.append((s2, a, b))
-                else:
-                    ahead += [y for y in book.formula_cells_in(s2, a, b, e, f)
-                              if place.get(y, -1) > i]
+        get = place.get
+        # the fewer of the two to walk: the cells that may skip a reference, or the plan
+        if len(reads) <= len(place):
+            candidates = ((x, place[x], ys) for x, ys in reads.items() if x in place)
+        else:
+            candidates = ((x, i, reads[x]) for x, i in place.items() if x in reads)
+        for x, i, ys in candidates:
+            ahead = [y for y in ys if get(y, -1) > i]
             if ahead:
-                early.append((sh,) + k)
+                early.append(x)
                 late.update(ahead)
         return early, late
+
+    def _skip_reads(self) -> dict:
+        """Each formula cell that may leave a reference unread (a cell that reads every
+        reference it has was computed after all of them) -> the cells it refers to that may
+        be formula cells: its one-cell references, and the formula cells of its ranges.
+        Built once: every re-run's plan is checked against it."""
+        if self._reads_of_skipping is not None:
+            return self._reads_of_skipping
+        book, skips = self.book, self._skips
+        out: dict = {}
+        for sh, cs in self.cells.items():
+            for k, (fn, _, _) in cs.items():
+                skip = skips.get(fn)
+                if skip is None:
+                    skip = skips[fn] = self._may_skip((sh,) + k)
+                if not skip:
+                    continue
+                ys = []
+                for s2, a, b, e, f in self.areas((sh,) + k):
+                    if a == e and b == f:
+                        ys.append((s2, a, b))
+                    else:
+                        ys += book.formula_cells_in(s2, a, b, e, f)
+                out[(sh,) + k] = tuple(ys)
+        self._reads_of_skipping = out
+        return out
 
     def _may_skip(self, cell) -> bool:
         """Whether the formula of ``cell`` (its defined names included) calls a function that
@@ -317,12 +378,11 @@ class Program:
             self._pos = {x: i for i, x in enumerate(self.trace)}
         return self._pos
 
-    def _ranked_one(self, wanted: dict) -> list:
-        """The trace filtered by the dirty cells of one sheet (or none)."""
-        if not wanted:
-            return []
-        (sheet, ks), = wanted.items()
-        return [x for x in self.trace if x[1] in ks and x[0] == sheet]
+    def _trace_cells(self) -> list:
+        """The trace's cells as (sheet, row, col), in its order."""
+        if self._flat is None:
+            self._flat = [(sh, r, c) for sh, (r, c) in self.trace]
+        return self._flat
 
     # -- formulas as trees ---------------------------------------------------------------
 
