@@ -61,8 +61,7 @@ class Program:
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
         self._skips: dict = {}            # compiled shape -> whether it may skip a reference
-        self._reads_of_skipping = None    # see _skip_reads
-        self._early_pairs = None          # see _trace_early
+        self._skip_cache: dict = {}       # see _reads_if_skipping
         self._pos = None
         self._flat = None                 # see _trace_cells
         self._closures: dict = {}
@@ -232,7 +231,7 @@ class Program:
         if backwards:
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
-        ranked, ordered = self._in_order(ranked, traced=not late)
+        ranked, ordered = self._in_order(ranked)
         late = late or not ordered
         vals = self.book.values
         cells = self.cells
@@ -250,7 +249,7 @@ class Program:
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
-    def _in_order(self, ranked, traced: bool = False) -> tuple:
+    def _in_order(self, ranked) -> tuple:
         """``ranked`` with each cell after every cell of it that it refers to, and whether
         that order was found. The first evaluation's order is a dependency order of the reads
         that happened: IF computes one branch (a burnout mass first read at the first coast
@@ -259,109 +258,104 @@ class Program:
         first evaluation. The cells read too early go first, with what they need, in their
         order; if that is still not an order, the re-run goes on demand.
 
-        ``traced``: ``ranked`` is in the first evaluation's order (the trace filtered), so the
-        cells read too early are those of the pairs found once over the whole trace."""
-        if traced and len(self._positions()) == len(self.trace):
-            return self._in_order_traced(ranked)
+        The pairs (a cell read too early, a cell it refers to that comes after it) are found
+        once and kept as the plan is reordered: the cells moved first keep their order and so
+        do the others, so a pair stays one while both its cells are on one side, and a moved
+        cell makes a new pair with each unmoved cell it refers to (which now comes after it)."""
+        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+        if len(place) != len(ranked):        # a cell twice: its places are not one order
+            return self._in_order_walked(ranked)
+        pairs = self._early(ranked, place)
         for _ in range(3):
-            early, late = self._early(ranked)
-            if not early:
+            if not pairs:
                 return ranked, True
             # what the early cells read too late goes first, with what it needs: usually a
             # parameter cell (a burnout mass), so this is cheaper than moving every cell
             # downstream of the early ones
+            late = {y for _, y in pairs}
             first = self.precedents(late) | late
             ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
                 [x for x in ranked if (x[0],) + x[1] not in first]
-        return ranked, not self._early(ranked)[0]
-
-    def _in_order_traced(self, ranked) -> tuple:
-        """_in_order of a plan in the trace's order, with the pairs (cell, a cell it refers
-        to, placed after it) of that order kept as the plan is reordered: the moved cells
-        keep their order and so do the others, so a pair stays a pair while both its cells
-        are on one side, and a moved cell makes a new pair with each unmoved cell it refers
-        to (which now comes after it)."""
-        members = set(ranked)
-        pairs = [(x, y) for x, y in self._trace_early() if x in members and y in members]
-        reads = self._skip_reads()
-        for _ in range(3):
-            if not pairs:
-                return ranked, True
-            late = {(y[0],) + y[1] for _, y in pairs}
-            first = {(sh, (r, c)) for sh, r, c in self.precedents(late) | late}
-            ranked = [x for x in ranked if x in first] + \
-                [x for x in ranked if x not in first]
             pairs = [(x, y) for x, y in pairs if (x in first) == (y in first)]
+            reads = self._skip_cache
             for x in first:
-                for y in reads.get((x[0],) + x[1], ()):
-                    yk = (y[0], (y[1], y[2]))
-                    if yk in members and yk not in first:
-                        pairs.append((x, yk))
+                for y in reads.get(x) or ():
+                    if y in place and y not in first:
+                        pairs.append((x, y))
         return ranked, not pairs
 
-    def _trace_early(self) -> list:
-        """The pairs ((sheet, (row, col)) of a cell that may skip a reference, of a cell it
-        refers to) where the first evaluation computed the second after the first. Found
-        once."""
-        if self._early_pairs is None:
-            pos = self._positions()
-            pairs = []
-            for x, ys in self._skip_reads().items():
-                xk = (x[0], (x[1], x[2]))
-                i = pos.get(xk)
-                if i is None:
+    def _in_order_walked(self, ranked) -> tuple:
+        """_in_order with every place of every cell, each round walked again."""
+        for _ in range(3):
+            place: dict = {}
+            early = []
+            for i, (sh, k) in enumerate(ranked):
+                place[(sh,) + k] = i
+            late = set()
+            for i, (sh, k) in enumerate(ranked):
+                ys = self._reads_if_skipping((sh,) + k)
+                if ys is None:
                     continue
-                for y in ys:
-                    yk = (y[0], (y[1], y[2]))
-                    if pos.get(yk, -1) > i:
-                        pairs.append((xk, yk))
-            self._early_pairs = pairs
-        return self._early_pairs
+                ahead = [y for y in ys if place.get(y, -1) > i]
+                if ahead:
+                    early.append((sh,) + k)
+                    late.update(ahead)
+            if not early:
+                return ranked, True
+            first = self.precedents(late) | late
+            ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
+                [x for x in ranked if (x[0],) + x[1] not in first]
+        place = {}
+        for i, (sh, k) in enumerate(ranked):
+            place[(sh,) + k] = i
+        for i, (sh, k) in enumerate(ranked):
+            ys = self._reads_if_skipping((sh,) + k)
+            if ys is not None and any(place.get(y, -1) > i for y in ys):
+                return ranked, False
+        return ranked, True
 
-    def _early(self, ranked) -> tuple:
-        """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to, and the
-        cells they refer to that come later."""
-        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
-        reads = self._skip_reads()
-        early, late = [], set()
-        get = place.get
-        # the fewer of the two to walk: the cells that may skip a reference, or the plan
-        if len(reads) <= len(place):
-            candidates = ((x, place[x], ys) for x, ys in reads.items() if x in place)
-        else:
-            candidates = ((x, i, reads[x]) for x, i in place.items() if x in reads)
-        for x, i, ys in candidates:
-            ahead = [y for y in ys if get(y, -1) > i]
-            if ahead:
-                early.append(x)
-                late.update(ahead)
-        return early, late
+    def _early(self, ranked, place) -> list:
+        """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
+        before), ``place`` each cell's place in ``ranked``."""
+        pairs = []
+        cache, get = self._skip_cache, place.get
+        for i, (sh, k) in enumerate(ranked):
+            x = (sh,) + k
+            ys = cache.get(x, _MISSING)
+            if ys is _MISSING:
+                ys = self._reads_if_skipping(x)
+            if ys is None:
+                continue
+            for y in ys:
+                if get(y, -1) > i:
+                    pairs.append((x, y))
+        return pairs
 
-    def _skip_reads(self) -> dict:
-        """Each formula cell that may leave a reference unread (a cell that reads every
-        reference it has was computed after all of them) -> the cells it refers to that may
-        be formula cells: its one-cell references, and the formula cells of its ranges.
-        Built once: every re-run's plan is checked against it."""
-        if self._reads_of_skipping is not None:
-            return self._reads_of_skipping
-        book, skips = self.book, self._skips
-        out: dict = {}
-        for sh, cs in self.cells.items():
-            for k, (fn, _, _) in cs.items():
-                skip = skips.get(fn)
-                if skip is None:
-                    skip = skips[fn] = self._may_skip((sh,) + k)
-                if not skip:
-                    continue
-                ys = []
-                for s2, a, b, e, f in self.areas((sh,) + k):
-                    if a == e and b == f:
-                        ys.append((s2, a, b))
-                    else:
-                        ys += book.formula_cells_in(s2, a, b, e, f)
-                out[(sh,) + k] = tuple(ys)
-        self._reads_of_skipping = out
-        return out
+    def _reads_if_skipping(self, cell):
+        """For a formula cell that may leave a reference unread, the cells it refers to that
+        may be formula cells (its one-cell references, the formula cells of its ranges); None
+        for a cell that reads every reference it has (it was computed after all of them).
+        Kept per cell: every re-run's plan is checked against them."""
+        cache = self._skip_cache
+        ys = cache.get(cell, _MISSING)
+        if ys is not _MISSING:
+            return ys
+        sh, r, c = cell
+        fn = self.cells[sh][(r, c)][0]
+        skip = self._skips.get(fn)
+        if skip is None:
+            skip = self._skips[fn] = self._may_skip(cell)
+        if not skip:
+            cache[cell] = None
+            return None
+        out = []
+        for s2, a, b, e, f in self.areas(cell):
+            if a == e and b == f:
+                out.append((s2, a, b))
+            else:
+                out += self.book.formula_cells_in(s2, a, b, e, f)
+        ys = cache[cell] = tuple(out)
+        return ys
 
     def _may_skip(self, cell) -> bool:
         """Whether the formula of ``cell`` (its defined names included) calls a function that
