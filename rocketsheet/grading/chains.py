@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections import Counter
 
+from ..engine.parse import children
 from . import trees as T
 
 #: fewest cells of a chain that make a table
@@ -65,12 +66,15 @@ def _accumulation_nodes(tree):
 
 
 class _Moved:
-    """A shape's increment terms, moved to one cell when first read."""
+    """A shape's increment terms, moved to one cell when first read. ``shared`` is one dict
+    for every cell of the shape: what is read from the terms themselves is found there once
+    (``inc_cells``, ``grading.table``'s factors), and only its references are moved."""
 
-    __slots__ = ("terms", "dr", "dc", "_done")
+    __slots__ = ("terms", "dr", "dc", "_done", "shared")
 
-    def __init__(self, terms, dr, dc):
+    def __init__(self, terms, dr, dc, shared=None):
         self.terms, self.dr, self.dc, self._done = terms, dr, dc, None
+        self.shared = {} if shared is None else shared
 
     def __iter__(self):
         if self._done is None:
@@ -78,6 +82,26 @@ class _Moved:
             self._done = [(s, _shift(t, self.dr, self.dc)) for s, t in self.terms] \
                 if (self.dr or self.dc) else list(self.terms)
         return iter(self._done)
+
+    def cell_at(self, n):
+        """The reference node ``n`` of the terms, moved to this cell: (sheet, row, col), or
+        None where it is not one cell there."""
+        _, sh, r1, c1, r2, c2, (a1, b1, a2, b2) = n
+        dr, dc = self.dr, self.dc
+        if dr:
+            r1, r2 = (r1 if a1 else r1 + dr), (r2 if a2 else r2 + dr)
+        if dc:
+            c1, c2 = (c1 if b1 else c1 + dc), (c2 if b2 else c2 + dc)
+        return (sh, r1, c1) if r1 == r2 and c1 == c2 else None
+
+
+def _refs(n, out: list) -> list:
+    """Every reference node of ``n``, in the order trees.cells meets them."""
+    if n[0] == "ref":
+        out.append(n)
+    for x in children(n):
+        _refs(x, out)
+    return out
 
 
 def find_chains(program) -> list:
@@ -98,8 +122,8 @@ def find_chains(program) -> list:
             if hit is None:
                 t = program.tree(x)
                 acc = _accumulation_nodes(t) if t is not None else None
-                hit = shapes[key] = (r, c, acc)
-            r0, c0, acc = hit
+                hit = shapes[key] = (r, c, acc, {})
+            r0, c0, acc, shared = hit
             if acc is None:
                 continue
             node, rest = acc
@@ -108,7 +132,7 @@ def find_chains(program) -> list:
             if p == x:
                 continue
             pred[x] = p
-            inc[x] = _Moved(rest, dr, dc)
+            inc[x] = _Moved(rest, dr, dc, shared)
     succ: dict = {}
     for x, p in pred.items():
         succ.setdefault(p, []).append(x)
@@ -184,7 +208,17 @@ def _next(program, cur, options):
 
 
 def inc_cells(incs) -> list:
+    """Every one-cell reference of the increment terms, in order, once each."""
     out = []
+    if type(incs) is _Moved:
+        refs = incs.shared.get("refs")
+        if refs is None:
+            refs = incs.shared["refs"] = [n for _, t in incs.terms for n in _refs(t, [])]
+        for n in refs:
+            c = incs.cell_at(n)
+            if c is not None and c not in out:
+                out.append(c)
+        return out
     for _, t in incs or ():
         T.cells(t, out)
     return out

@@ -21,7 +21,8 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from . import trees as T
-from .chains import MIN_ROWS, alignment, extend, find_chains, inc_cells, orientation, step_of
+from .chains import (MIN_ROWS, _Moved, alignment, extend, find_chains, inc_cells, orientation,
+                     step_of)
 from .columns import classify, fill, time_by_chain
 
 #: the columns of a numerical table, in dependency order
@@ -173,6 +174,20 @@ def _in_chain(where, x) -> bool:
 def _factor_cells(incs, exclude=()) -> list:
     """The one-cell factors of each increment term (dt in a x dt)."""
     out = []
+    if type(incs) is _Moved:
+        # a product's factors are the same nodes wherever it is moved to; only which of
+        # them are one cell there (and which cells) depends on the place
+        found = incs.shared.get("factors")
+        if found is None:
+            found = incs.shared["factors"] = [
+                (f[0] == "ref", f if f[0] == "ref" else f[2])
+                for _, t in incs.terms for f in T.factors(t)[0]
+                if f[0] == "ref" or f[0] == "op" and f[1] == "^" and f[2][0] == "ref"]
+        for own, n in found:
+            c = incs.cell_at(n)
+            if c is not None and (not own or c not in exclude):
+                out.append(c)
+        return out
     for _, t in incs or ():
         num, den = T.factors(t)
         for f in num:
