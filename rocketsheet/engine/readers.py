@@ -26,18 +26,23 @@ class Readers:
         self._index = None
 
     def index(self):
-        """(single, ranges, wide, volatile) over every formula cell of the book: who reads
-        each cell (sheet, row, col) by a one-cell reference, who reads each column
-        (sheet, col) of a range as (top, bottom, reader), the readers of wide ranges, the
-        cells whose references are known only when they run. Built once, on first use, one
-        index for all sheets (a cell of a table is read from several sheets)."""
+        """(single, ranges, wide, volatile, fixed) over every formula cell of the book: who
+        reads each cell (sheet, row, col) by a one-cell reference with a relative row or
+        column, who reads each column (sheet, col) of a range as (top, bottom, reader), the
+        readers of wide ranges, the cells whose references are known only when they run, and
+        who reads each cell by an absolute one-cell reference, as lists of the cells of each
+        shape that has one (a parameter cell is read so by every row of a table: one entry
+        per shape, not per row). Built once, on first use, one index for all sheets (a cell
+        of a table is read from several sheets)."""
         if self._index is not None:
             return self._index
         single: dict = {}
         ranges: dict = {}
         wide: list = []
         volatile: list = []
-        split: dict = {}             # closure -> (its one-cell refs, its range refs)
+        fixed: dict = {}
+        split: dict = {}             # closure -> split_refs of its references
+        members: dict = {}           # (sheet, closure) -> its cells
         refs_of, vol = self.refs_of, self.volatile
         get = single.get
         for sheet, cs in self.cells.items():
@@ -48,7 +53,15 @@ class Readers:
                 me = (sheet, r, c)
                 if fn in vol:
                     volatile.append(me)
-                ones, areas = refs
+                ones, areas, absolute = refs
+                if absolute:
+                    mine = members.get((sheet, fn))
+                    if mine is None:
+                        mine = members[(sheet, fn)] = [me]
+                        for k in absolute:
+                            fixed.setdefault(k, []).append(mine)
+                    else:
+                        mine.append(me)
                 for sh, r1, c1, a1, b1 in ones:
                     k = (sh, r1 if a1 else r1 + dr, c1 if b1 else c1 + dc)
                     lst = get(k)
@@ -63,7 +76,7 @@ class Readers:
                     else:
                         for col in range(b, f + 1):
                             ranges.setdefault((sh, col), []).append((a, e, me))
-        self._index = (single, ranges, wide, volatile)
+        self._index = (single, ranges, wide, volatile, fixed)
         return self._index
 
     def volatile_cells(self) -> list:
@@ -71,13 +84,13 @@ class Readers:
 
     def dependents(self, cells) -> set:
         """Every formula cell that depends on any of ``cells``, transitively."""
-        single, ranges, wide, _ = self.index()
+        single, ranges, wide, _, fixed = self.index()
         out: set = set()
         todo = list(cells)
         left: dict = {}              # column ranges not yet met, per (sheet, col)
         spilled = self.spilled_of
         pop, push, add = todo.pop, todo.append, out.add
-        sget, rget = single.get, ranges.get
+        sget, rget, fget = single.get, ranges.get, fixed.get
         while todo:
             x = pop()
             if x in spilled:            # an anchor: the cells it spilled are read too
@@ -88,6 +101,13 @@ class Readers:
                     if d not in out:
                         add(d)
                         push(d)
+            shared = fget(x)
+            if shared:
+                for hit in shared:
+                    for d in hit:
+                        if d not in out:
+                            add(d)
+                            push(d)
             if ranges or wide:
                 sh, r, c = x
                 key = (sh, c)
@@ -112,14 +132,18 @@ class Readers:
 
     def readers(self, cells) -> set:
         """The formula cells that refer to any of ``cells`` directly (one level)."""
-        single, ranges, wide, _ = self.index()
+        single, ranges, wide, _, fixed = self.index()
         out: set = set()
         by_col: dict = defaultdict(list)
-        get = single.get
+        get, fget = single.get, fixed.get
         for x in cells:
             hit = get(x)
             if hit:
                 out.update(hit)
+            shared = fget(x)
+            if shared:
+                for hit in shared:
+                    out.update(hit)
             by_col[(x[0], x[2])].append(x[1])
         if wide:
             for s2, a, b, e, f, d in wide:
@@ -140,10 +164,10 @@ class Readers:
         """The cells of ``ranked`` (a dependency order) that a cell of ``want`` needs: a cell
         is needed when it is wanted or a needed cell reads it, so one pass from the last
         cell back decides each (a reader comes after what it reads)."""
-        single, ranges, wide, _ = self.index()
+        single, ranges, wide, _, fixed = self.index()
         wanted = set(want)
         needed: set = set()
-        sget, rget = single.get, ranges.get
+        sget, rget, fget = single.get, ranges.get, fixed.get
         for sh, k in reversed(ranked):
             x = (sh,) + k
             if x in wanted:
@@ -151,6 +175,10 @@ class Readers:
                 continue
             hit = sget(x)
             if hit and not needed.isdisjoint(hit):
+                needed.add(x)
+                continue
+            shared = fget(x)
+            if shared and not all(needed.isdisjoint(hit) for hit in shared):
                 needed.add(x)
                 continue
             r, c = k
@@ -167,15 +195,20 @@ class Readers:
 
 
 def split_refs(entry) -> tuple:
-    """A shape's references as (one-cell refs (sheet, row, col, $row, $col), range refs)."""
-    ones, areas = [], []
+    """A shape's references as (one-cell refs with a relative row or column (sheet, row,
+    col, $row, $col), range refs, the cells of its absolute one-cell refs)."""
+    ones, areas, absolute = [], [], []
     for ref in (entry[0] if entry else ()):
         sh, r1, c1, r2, c2, (a1, b1, a2, b2) = ref
         if r1 == r2 and c1 == c2 and a1 == a2 and b1 == b2:
-            ones.append((sh, r1, c1, a1, b1))
+            if a1 and b1:
+                if (sh, r1, c1) not in absolute:
+                    absolute.append((sh, r1, c1))
+            else:
+                ones.append((sh, r1, c1, a1, b1))
         else:
             areas.append(ref)
-    return tuple(ones), tuple(areas)
+    return tuple(ones), tuple(areas), tuple(absolute)
 
 
 __all__ = ["Readers", "WIDE_COLUMNS"]
