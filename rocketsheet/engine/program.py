@@ -263,8 +263,7 @@ class Program:
         do the others, so a pair stays one while both its cells are on one side, and a moved
         cell makes a new pair with each unmoved cell it refers to (which now comes after it)."""
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
-        if len(place) != len(ranked):        # a cell twice: its places are not one order
-            return self._in_order_walked(ranked)
+        once = len(place) == len(ranked)     # a cell twice: its pairs are found again
         pairs = self._early(ranked, place)
         for _ in range(3):
             if not pairs:
@@ -276,43 +275,18 @@ class Program:
             first = self.precedents(late) | late
             ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
                 [x for x in ranked if (x[0],) + x[1] not in first]
+            if not once:
+                place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+                pairs = self._early(ranked, place)
+                continue
             pairs = [(x, y) for x, y in pairs if (x in first) == (y in first)]
             reads = self._skip_cache
             for x in first:
-                for y in reads.get(x) or ():
-                    if y in place and y not in first:
-                        pairs.append((x, y))
+                if x in place:
+                    for y in reads.get(x) or ():
+                        if y in place and y not in first:
+                            pairs.append((x, y))
         return ranked, not pairs
-
-    def _in_order_walked(self, ranked) -> tuple:
-        """_in_order with every place of every cell, each round walked again."""
-        for _ in range(3):
-            place: dict = {}
-            early = []
-            for i, (sh, k) in enumerate(ranked):
-                place[(sh,) + k] = i
-            late = set()
-            for i, (sh, k) in enumerate(ranked):
-                ys = self._reads_if_skipping((sh,) + k)
-                if ys is None:
-                    continue
-                ahead = [y for y in ys if place.get(y, -1) > i]
-                if ahead:
-                    early.append((sh,) + k)
-                    late.update(ahead)
-            if not early:
-                return ranked, True
-            first = self.precedents(late) | late
-            ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
-                [x for x in ranked if (x[0],) + x[1] not in first]
-        place = {}
-        for i, (sh, k) in enumerate(ranked):
-            place[(sh,) + k] = i
-        for i, (sh, k) in enumerate(ranked):
-            ys = self._reads_if_skipping((sh,) + k)
-            if ys is not None and any(place.get(y, -1) > i for y in ys):
-                return ranked, False
-        return ranked, True
 
     def _early(self, ranked, place) -> list:
         """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
