@@ -61,7 +61,9 @@ class Program:
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
         self._skips: dict = {}            # compiled shape -> whether it may skip a reference
+        self._skip_cache: dict = {}       # see _reads_if_skipping
         self._pos = None
+        self._flat = None                 # see _trace_cells
         self._closures: dict = {}
         self._dirty_cache: dict = {}
         #: Excel 365 dynamic arrays: each spilled cell -> its anchor, each anchor -> its
@@ -216,20 +218,12 @@ class Program:
             dirty.difference_update(forced)
         # in the order of the first evaluation: the trace filtered by the dirty cells (one
         # pass over it, no sort of 100 000 cells by their place)
-        wanted: dict = {}
-        for sh, r, c in dirty:
-            ks = wanted.get(sh)
-            if ks is None:
-                ks = wanted[sh] = set()
-            ks.add((r, c))
         if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
             pos = self._positions()
             ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
                             key=pos.__getitem__)
-        elif len(wanted) > 1:
-            ranked = [x for x in self.trace if x[1] in wanted.get(x[0], ())]
         else:
-            ranked = self._ranked_one(wanted)
+            ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
         late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
         if late:
             seen = {(sh,) + k for sh, k in ranked}
@@ -262,45 +256,80 @@ class Program:
         row), INDEX one cell of a column; on other inputs a cell may read another branch or
         cell, which must be computed before it, else the re-run reads that cell's value of the
         first evaluation. The cells read too early go first, with what they need, in their
-        order; if that is still not an order, the re-run goes on demand."""
+        order; if that is still not an order, the re-run goes on demand.
+
+        The pairs (a cell read too early, a cell it refers to that comes after it) are found
+        once and kept as the plan is reordered: the cells moved first keep their order and so
+        do the others, so a pair stays one while both its cells are on one side, and a moved
+        cell makes a new pair with each unmoved cell it refers to (which now comes after it)."""
+        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+        once = len(place) == len(ranked)     # a cell twice: its pairs are found again
+        pairs = self._early(ranked, place)
         for _ in range(3):
-            early, late = self._early(ranked)
-            if not early:
+            if not pairs:
                 return ranked, True
             # what the early cells read too late goes first, with what it needs: usually a
             # parameter cell (a burnout mass), so this is cheaper than moving every cell
             # downstream of the early ones
+            late = {y for _, y in pairs}
             first = self.precedents(late) | late
             ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
                 [x for x in ranked if (x[0],) + x[1] not in first]
-        return ranked, not self._early(ranked)[0]
-
-    def _early(self, ranked) -> tuple:
-        """The cells of ``ranked`` placed before a cell of ``ranked`` they refer to, and the
-        cells they refer to that come later."""
-        book, cells, skips = self.book, self.cells, self._skips
-        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
-        early, late = [], set()
-        for i, (sh, k) in enumerate(ranked):
-            # a cell that reads every reference it has was computed after all of them
-            fn = cells[sh][k][0]
-            skip = skips.get(fn)
-            if skip is None:
-                skip = skips[fn] = self._may_skip((sh,) + k)
-            if not skip:
+            if not once:
+                place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+                pairs = self._early(ranked, place)
                 continue
-            ahead = []
-            for s2, a, b, e, f in self.areas((sh,) + k):
-                if a == e and b == f:
-                    if place.get((s2, a, b), -1) > i:
-                        ahead.append((s2, a, b))
-                else:
-                    ahead += [y for y in book.formula_cells_in(s2, a, b, e, f)
-                              if place.get(y, -1) > i]
-            if ahead:
-                early.append((sh,) + k)
-                late.update(ahead)
-        return early, late
+            pairs = [(x, y) for x, y in pairs if (x in first) == (y in first)]
+            reads = self._skip_cache
+            for x in first:
+                if x in place:
+                    for y in reads.get(x) or ():
+                        if y in place and y not in first:
+                            pairs.append((x, y))
+        return ranked, not pairs
+
+    def _early(self, ranked, place) -> list:
+        """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
+        before), ``place`` each cell's place in ``ranked``."""
+        pairs = []
+        cache, get = self._skip_cache, place.get
+        for i, (sh, k) in enumerate(ranked):
+            x = (sh,) + k
+            ys = cache.get(x, _MISSING)
+            if ys is _MISSING:
+                ys = self._reads_if_skipping(x)
+            if ys is None:
+                continue
+            for y in ys:
+                if get(y, -1) > i:
+                    pairs.append((x, y))
+        return pairs
+
+    def _reads_if_skipping(self, cell):
+        """For a formula cell that may leave a reference unread, the cells it refers to that
+        may be formula cells (its one-cell references, the formula cells of its ranges); None
+        for a cell that reads every reference it has (it was computed after all of them).
+        Kept per cell: every re-run's plan is checked against them."""
+        cache = self._skip_cache
+        ys = cache.get(cell, _MISSING)
+        if ys is not _MISSING:
+            return ys
+        sh, r, c = cell
+        fn = self.cells[sh][(r, c)][0]
+        skip = self._skips.get(fn)
+        if skip is None:
+            skip = self._skips[fn] = self._may_skip(cell)
+        if not skip:
+            cache[cell] = None
+            return None
+        out = []
+        for s2, a, b, e, f in self.areas(cell):
+            if a == e and b == f:
+                out.append((s2, a, b))
+            else:
+                out += self.book.formula_cells_in(s2, a, b, e, f)
+        ys = cache[cell] = tuple(out)
+        return ys
 
     def _may_skip(self, cell) -> bool:
         """Whether the formula of ``cell`` (its defined names included) calls a function that
@@ -317,12 +346,11 @@ class Program:
             self._pos = {x: i for i, x in enumerate(self.trace)}
         return self._pos
 
-    def _ranked_one(self, wanted: dict) -> list:
-        """The trace filtered by the dirty cells of one sheet (or none)."""
-        if not wanted:
-            return []
-        (sheet, ks), = wanted.items()
-        return [x for x in self.trace if x[1] in ks and x[0] == sheet]
+    def _trace_cells(self) -> list:
+        """The trace's cells as (sheet, row, col), in its order."""
+        if self._flat is None:
+            self._flat = [(sh, r, c) for sh, (r, c) in self.trace]
+        return self._flat
 
     # -- formulas as trees ---------------------------------------------------------------
 
