@@ -35,7 +35,8 @@ MAX_NODES = 48
 #: Distinct generated sources compiled per process; beyond it shapes stay closures.
 MAX_FACTORIES = 512
 
-_FACTORIES: dict = {}
+#: The factories compiled in this process, by generated source (at most MAX_FACTORIES).
+FACTORIES: dict = {}
 _GLOBALS = {"__builtins__": {}, "type": type, "float": float, "abs": abs, "M": _MISSING,
             "power": power, "excel_equal": excel_equal, "TOL": EXCEL_EQ_TOL}
 
@@ -67,13 +68,13 @@ def fused(compiler, tree, slow):
     except NoFuse:
         return None
     source = gen.source()
-    make = _FACTORIES.get(source)
+    make = FACTORIES.get(source)
     if make is None:
-        if len(_FACTORIES) >= MAX_FACTORIES:
+        if len(FACTORIES) >= MAX_FACTORIES:
             return None
         namespace: dict = {}
         exec(compile(source, "<fused formula>", "exec"), _GLOBALS, namespace)  # noqa: S102
-        make = _FACTORIES[source] = namespace["make"]
+        make = FACTORIES[source] = namespace["make"]
     return make(slow, compiler.book.demand, *gen.args)
 
 

@@ -58,7 +58,7 @@ def _translator(*args):
 
 _NS = r"(?:[\w.-]+:)?"
 #: One cell: attributes (no "<" or ">" inside), then "/>" or a body that holds no other cell.
-_RX_CELL = re.compile(
+RX_CELL = re.compile(
     rf"<{_NS}c(\s[^<>]*?)?(?:/>|>([^<]*+(?:<(?!/?{_NS}c[\s/>])[^<]*+)*+)</{_NS}c\s*>)")
 #: Every start of a cell tag, to prove the cell pattern met each one.
 _RX_CELL_START = re.compile(rf"<{_NS}c[\s/>]")
@@ -137,12 +137,12 @@ def _inline_text(body: str) -> str:
 #: ``<c r="B7" s="3" t="n"><f>text</f><v>text</v></c>`` with each attribute and child optional
 #: but r, in this order, no namespace prefix, no other attribute or child, no empty <f>, and
 #: <v> with text or written empty as <v/> or <v /> (openpyxl's way).
-#: Where it matches, _RX_CELL matches the same span (its attributes, then a body that stops at
-#: "</c>"), and the cell means what _RX_CELL's groups say; anything else is left to _RX_CELL,
+#: Where it matches, RX_CELL matches the same span (its attributes, then a body that stops at
+#: "</c>"), and the cell means what RX_CELL's groups say; anything else is left to RX_CELL,
 #: tried second at the same place (tests/test_xlsx_reader.py holds the two to one reading).
-_RX_PLAIN = (rf'<c r="({COLUMN_UPPER})({ROW})"(?: s="[0-9]+")?(?: t="(\w+)")?'
+RX_PLAIN = (rf'<c r="({COLUMN_UPPER})({ROW})"(?: s="[0-9]+")?(?: t="(\w+)")?'
              r'(?:/>|>(?:<f>([^<]+)</f>)?(?:<v>([^<]+)</v>|(<v ?/>))?</c>)')
-_RX_ANY_CELL = re.compile(_RX_PLAIN + "|" + _RX_CELL.pattern)
+RX_ANY_CELL = re.compile(RX_PLAIN + "|" + RX_CELL.pattern)
 #: Only a part with one of these can hold a namespace-prefixed cell tag.
 _RX_PREFIXED_HINT = re.compile(r":c[\s/>]")
 _RX_PLAIN_START = re.compile(r"<c[\s/>]")
@@ -165,10 +165,10 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
     attrs_ok, inner_of = _RX_ATTRS.fullmatch, _RX_INNER.fullmatch
     find_r, find_t = _RX_R.search, _RX_T_ATTR.search
     col_of = _COL_OF
-    matches = _RX_ANY_CELL.findall(data)
+    matches = RX_ANY_CELL.findall(data)
     count = len(matches)
     for letters, row, kind, ftext, vtext, vclosed, attrs, inner in matches:
-        if letters:                     # a plain cell (_RX_PLAIN)
+        if letters:                     # a plain cell (RX_PLAIN)
             if not ftext and not vtext and not vclosed:
                 continue
             r = int(row)
@@ -209,7 +209,7 @@ def _read_sheet_fast(data: str, sd: SheetData, shared, masters, Translator, tota
             if c > max_col:
                 max_col = c
             continue
-        # any other cell (_RX_CELL)
+        # any other cell (RX_CELL)
         if not attrs or attrs_ok(attrs) is None:
             raise SheetFallback()
         cm = find_r(attrs)

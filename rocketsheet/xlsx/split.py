@@ -61,7 +61,7 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
     """(title, part) -> (SheetData, its cells) of the parts parsed without an error, in two
     processes when that is worth it; {} otherwise (everything is then read in order)."""
     sizes = {item: z.getinfo(item[1]).file_size for item in sheet_list}
-    if not ENABLED or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not _can_fork():
+    if not ENABLED or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not can_fork():
         return {}
     theirs, mine = _halves(sizes)
     if not theirs or not mine:
@@ -117,9 +117,10 @@ def one_process(when: bool = True):
         ENABLED = before
 
 
-def _can_fork() -> bool:
-    """Fork is there and this process runs one thread: a child forked while another thread
-    holds a lock (the import lock, say) could wait for it for ever."""
+def can_fork() -> bool:
+    """Whether :func:`read_sheets` may fork now: fork is there and this process runs one
+    thread (a child forked while another thread holds a lock, the import lock say, could
+    wait for it for ever)."""
     return hasattr(os, "fork") and threading.active_count() == 1
 
 

@@ -57,13 +57,7 @@ def assert_fused_same(path, monkeypatch) -> int:
 
 def _fused_cells(path) -> dict:
     """title -> {(r, c): whether its compiled function is a fused one}."""
-    wb = read_workbook(path)
-    names = core.Names(wb)
-    constants = {t: dict(s.constants) for t, s in wb.sheets.items()}
-    book = core.Book(constants, {t: s.formulas for t, s in wb.sheets.items()},
-                     names.resolve_reference)
-    run = core._Run(wb, book, engine_compile.Compiler(book, names.tree), True)
-    cells = run.compile_all()
+    cells = core.evaluate_fast(read_workbook(path), fallback=True).compiled.cells
     return {t: {rc: fn.__code__.co_filename == "<fused formula>" for rc, (fn, _, _) in cs.items()}
             for t, cs in cells.items()}
 
@@ -139,11 +133,11 @@ def test_edge_cases_fused_equal_closures(tmp_path, monkeypatch):
 
 def test_factory_limit_leaves_closures(tmp_path, monkeypatch):
     """Past MAX_FACTORIES distinct structures, shapes stay closures and are still right."""
-    monkeypatch.setattr(fuse, "_FACTORIES", {})
+    monkeypatch.setattr(fuse, "FACTORIES", {})
     monkeypatch.setattr(fuse, "MAX_FACTORIES", 3)
     path = random_grids(tmp_path / "grids.xlsx", range(300, 310))
     assert assert_fused_same(path, monkeypatch) == 10 * 24
-    assert len(fuse._FACTORIES) == 3
+    assert len(fuse.FACTORIES) == 3
 
 
 @pytest.mark.parametrize("text", ["=A1&B1", "=SUM(A1:A3)", "=IFERROR(A1/B1,0)",

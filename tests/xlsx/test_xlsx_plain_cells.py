@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from rocketsheet.xlsx.sheet import _RX_ANY_CELL, _RX_CELL, _RX_PLAIN, parse_sheet
+from rocketsheet.xlsx.sheet import RX_ANY_CELL, RX_CELL, RX_PLAIN, parse_sheet
 
 NS = 'xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"'
 SHARED = ["zero", "Apogee (m)", "a&b"]
@@ -71,7 +71,7 @@ BORDERS = [
 @pytest.mark.parametrize("cell,plain", BORDERS)
 def test_each_border_reads_as_expat_reads_it(cell, plain):
     raw = part(cell)
-    assert bool(re.fullmatch(_RX_PLAIN, cell)) is plain
+    assert bool(re.fullmatch(RX_PLAIN, cell)) is plain
     if plain:                                   # the fast path itself reads it
         fast = parse_sheet(raw, "S", SHARED, reader="fast")
     else:
@@ -83,8 +83,8 @@ def test_plain_match_spans_what_the_general_pattern_spans():
     """Where the plain pattern matches, the general one matches the same span (so every cell
     is read from the same place as by the general pattern alone)."""
     data = "".join(b for b, _ in BORDERS)
-    both = [m.span() for m in re.finditer(_RX_ANY_CELL, data)]
-    general = [m.span() for m in re.finditer(_RX_CELL, data)]
+    both = [m.span() for m in re.finditer(RX_ANY_CELL, data)]
+    general = [m.span() for m in re.finditer(RX_CELL, data)]
     assert both == general and len(both) == len(BORDERS)
 
 

@@ -16,6 +16,7 @@ import pytest
 
 import hostile
 from rocketsheet.errors import UnreadableWorkbook
+from rocketsheet.xlsx import reader as reader_module
 from rocketsheet.xlsx import sheet as sheet_module
 from rocketsheet.xlsx import split
 from rocketsheet.xlsx.reader import read_workbook
@@ -24,8 +25,8 @@ from rocketsheet.xlsx.reader import read_workbook
 @pytest.fixture(autouse=True)
 def _fork_allowed(monkeypatch):
     """The split is taken even where another test left a thread running in this worker
-    (split._can_fork refuses then; test_no_fork_while_another_thread_runs checks that)."""
-    monkeypatch.setattr(split, "_can_fork", lambda: True)
+    (split.can_fork refuses then; test_no_fork_while_another_thread_runs checks that)."""
+    monkeypatch.setattr(split, "can_fork", lambda: True)
 
 
 def _reading(path, monkeypatch, min_bytes):
@@ -50,32 +51,44 @@ def test_key_read_in_two_processes_is_the_key_read_in_order(paper_key_file, monk
     assert len(reading) == 8 + 4          # eight sheets, then the names, macros, links
 
 
-def test_the_child_parses_its_half(paper_key_file, monkeypatch):
-    monkeypatch.setattr(split, "MIN_BYTES", 0)
+def _who_read_each(path) -> tuple[dict, list]:
+    """split.read_sheets over the worksheet parts of ``path`` with a ``read`` that returns,
+    for a SheetData, the process that parsed the part: ({title: pid}, the titles this process
+    read itself)."""
+    read_here = []
     me = os.getpid()
 
     def read(z, part, title, total):
         total[0] += 1
-        return (title, os.getpid())            # stands for a SheetData: who parsed it
+        if os.getpid() == me:
+            read_here.append(title)
+        return os.getpid()
 
-    with zipfile.ZipFile(paper_key_file) as z:
+    with zipfile.ZipFile(path) as z:
         parts = [(f"S{i}", n) for i, n in enumerate(z.namelist()) if "worksheets/sheet" in n]
-        parsed = split._parse_ahead(z, paper_key_file, parts, read)
-    assert set(parsed) == set(parts)                   # every part, none read again
-    pids = {got[0][1] for got in parsed.values()}
-    assert me in pids and len(pids) == 2               # this process and one child
+        return split.read_sheets(z, path, parts, read), read_here
+
+
+def test_the_child_parses_its_half(paper_key_file, monkeypatch):
+    monkeypatch.setattr(split, "MIN_BYTES", 0)
+    me = os.getpid()
+    pids, read_here = _who_read_each(paper_key_file)
+    assert len(pids) == 8 and me in pids.values()
+    assert len(set(pids.values())) == 2                    # this process and one child
+    theirs = [t for t, pid in pids.items() if pid != me]
+    assert sorted(read_here + theirs) == sorted(pids)      # every part once, none read again
 
 
 def _in_the_child(monkeypatch, action) -> None:
-    """Make the forked child run ``action()`` before it parses its parts."""
+    """Make the forked child run ``action()`` before it parses a part."""
     me = os.getpid()
-    original = split._parse_each
+    original = reader_module.parse_sheet
 
-    def parse_each(z, items, read):
+    def parse_sheet(*args, **kw):
         if os.getpid() != me:
             action()
-        return original(z, items, read)
-    monkeypatch.setattr(split, "_parse_each", parse_each)
+        return original(*args, **kw)
+    monkeypatch.setattr(reader_module, "parse_sheet", parse_sheet)
 
 
 def test_a_child_that_dies_leaves_its_parts_to_be_read_in_order(paper_key_file, monkeypatch):
@@ -129,31 +142,30 @@ def test_a_slow_child_is_stopped_and_its_parts_read_here(paper_key_file, monkeyp
 
 def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
     import threading
-    monkeypatch.undo()                          # the real split._can_fork
+    monkeypatch.undo()                          # the real split.can_fork
     monkeypatch.setattr(split, "MIN_BYTES", 0)
     stop = threading.Event()
     other = threading.Thread(target=stop.wait)
     other.start()
     try:
-        assert not split._can_fork()
-        with zipfile.ZipFile(paper_key_file) as z:
-            parts = [("S", n) for n in z.namelist() if "worksheets/sheet" in n]
-            assert split._parse_ahead(z, paper_key_file, parts, None) == {}
+        assert not split.can_fork()
+        pids, read_here = _who_read_each(paper_key_file)
+        assert set(pids.values()) == {os.getpid()} and len(read_here) == len(pids) == 8
     finally:
         stop.set()
         other.join()
-    assert split._can_fork() == (threading.active_count() == 1)
+    assert split.can_fork() == (threading.active_count() == 1)
 
 
 def test_one_process_inside_a_busy_batch(paper_key_file, monkeypatch):
     monkeypatch.setattr(split, "MIN_BYTES", 0)
-    with zipfile.ZipFile(paper_key_file) as z:
-        parts = [(f"S{i}", n) for i, n in enumerate(z.namelist()) if "worksheets/sheet" in n]
-        with split.one_process():
-            assert split._parse_ahead(z, paper_key_file, parts, None) == {}
-        with split.one_process(when=False):
-            assert split.ENABLED
+    with split.one_process():
+        pids, read_here = _who_read_each(paper_key_file)
+        assert set(pids.values()) == {os.getpid()} and len(read_here) == len(pids) == 8
+    with split.one_process(when=False):
         assert split.ENABLED
+        assert len(set(_who_read_each(paper_key_file)[0].values())) == 2
+    assert split.ENABLED
 
 
 @pytest.mark.slow
