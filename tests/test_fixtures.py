@@ -22,3 +22,11 @@ def test_missing_poppler_skips_unless_required(monkeypatch):
 def test_present_tools_pass(monkeypatch):
     monkeypatch.setattr(conftest.shutil, "which", lambda name: "/usr/bin/" + name)
     conftest.require_tools(("pdftoppm",), "poppler-utils")
+
+
+def test_imported_after_sees_what_a_fresh_process_imported():
+    """The layer tests' helper finds a module that was imported (so its ``== []`` can fail)."""
+    from fresh_imports import imported_after
+    assert imported_after(("json",), ("json", "openpyxl", "decimal")) == ["json"]
+    assert imported_after(("decimal", "json"), ("openpyxl", "json", "decimal")) == \
+        ["decimal", "json"]

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import run_cli
+from fresh_imports import imported_after
 from rocketsheet.model.flights import FlightModel, compare, monte_carlo
 from rocketsheet.model.presets import load_preset
 
@@ -211,13 +212,8 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
 
 
 def test_model_modules_import_neither_openpyxl_nor_formulas_nor_click():
-    import subprocess
-    import sys
-    code = ("import sys, rocketsheet.model.flights, rocketsheet.model.curve, "
-            "rocketsheet.model.motors; print(sorted(m for m in ('openpyxl', 'formulas', 'click') "
-            "if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    assert imported_after(("rocketsheet.model.flights", "rocketsheet.model.curve",
+                           "rocketsheet.model.motors"), ("openpyxl", "formulas", "click")) == []
 
 
 def test_student_template_with_a_motor():

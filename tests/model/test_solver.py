@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 
 import pytest
 
 from conftest import shown
+from fresh_imports import imported_after
 from rocketsheet.model import solver
 from rocketsheet.model.presets import load_preset
 from rocketsheet.model.units import MPH_PER_MPS_FIGURE22
@@ -206,8 +205,5 @@ def test_figure31_apogee_and_derived(fig31):
 
 
 def test_solver_imports_neither_openpyxl_nor_formulas():
-    code = ("import sys, rocketsheet.model.solver, rocketsheet.model.compare, "
-            "rocketsheet.model.presets;"
-            "print(sorted(m for m in ('openpyxl', 'formulas') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    assert imported_after(("rocketsheet.model.solver", "rocketsheet.model.compare",
+                           "rocketsheet.model.presets"), ("openpyxl", "formulas")) == []

@@ -6,11 +6,10 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import zipfile
 
 import pytest
 
-from handmade import team_workbook
+from batchcorpus import quadratic
 from xlsxparts import NS, part
 from rocketsheet.errors import UnreadableWorkbook
 from rocketsheet.errors import SheetFallback
@@ -116,21 +115,6 @@ def test_malformed_part_is_refused_by_both():
             parse_sheet(raw, "S", SHARED, reader=reader)
 
 
-def quadratic(folder, n=40_000):
-    """A valid submission with n unclosed <c> tags (11 bytes each, 440 kB) in its first sheet:
-    a regular expression that scans to the next </c> from each of them is quadratic."""
-    good = team_workbook(folder / "_good.xlsx")
-    out = folder / "quadratic.xlsx"
-    with zipfile.ZipFile(good) as zin, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zo:
-        for item in zin.infolist():
-            data = zin.read(item.filename)
-            if item.filename == "xl/worksheets/sheet1.xml":
-                data = data.replace(b"</sheetData>", b'<c r="ZZ9">' * n + b"</sheetData>")
-            zo.writestr(item, data)
-    good.unlink()
-    return out
-
-
 _TIMED = r"""
 import json, sys, time
 from rocketsheet.xlsx.reader import read_workbook
@@ -147,7 +131,7 @@ print(json.dumps({"seconds": time.monotonic() - t, "what": what}))
 @pytest.mark.slow
 def test_quadratic_file_refused_quickly(tmp_path):
     """Took 79 s before; the guard against a hang is loose on purpose (a shared machine)."""
-    path = quadratic(tmp_path)
+    path = quadratic(tmp_path / "quadratic.xlsx")
     out = subprocess.run([sys.executable, "-c", _TIMED, str(path)], capture_output=True,
                          text=True, timeout=60)
     got = json.loads(out.stdout)
