@@ -76,6 +76,15 @@ def paper_template_file(tmp_path_factory) -> Path:
                           tmp_path_factory.mktemp("paper-template") / "student.xlsx")
 
 
+@pytest.fixture(scope="session")
+def recalculated(soffice, tmp_path_factory, request) -> dict:
+    """Every workbook a test module registered with ``lobatch.recalculate``, recalculated by
+    LibreOffice in one run (tests/helpers/lobatch.py): name -> [(file, LibreOffice's .xlsx)].
+    Do not change the files: take a copy with ``copy_into``."""
+    import lobatch
+    return lobatch.run(tmp_path_factory.mktemp("recalculated"), request.getfixturevalue)
+
+
 def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
     """A private copy of a shared built file (so a test that changes it changes only its own)."""
     folder.mkdir(parents=True, exist_ok=True)

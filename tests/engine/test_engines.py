@@ -16,6 +16,7 @@ import pytest
 import hostile
 from conftest import copy_into
 from handmade import team_workbook
+from lobatch import reads_the_run, recalculate
 from randomgrid import random_grid, random_grids
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.engine.core import evaluate, evaluate_fast
@@ -206,18 +207,21 @@ def test_regex_reader_matches_xml_reader(tmp_path, paper_key_file):
         _assert_same_cells(*_read_both(path))
 
 
-@pytest.mark.slow
-@pytest.mark.libreoffice
-def test_regex_reader_matches_xml_reader_on_libreoffice_files(soffice, tmp_path, paper_key_file):
+@recalculate("random_grids")
+def _for_libreoffice(folder):
+    return [random_grid(folder / f"g{i}.xlsx", i, booleans=False) for i in range(6)]
+
+
+@reads_the_run
+def test_regex_reader_matches_xml_reader_on_libreoffice_files(recalculated):
     """LibreOffice writes shared formulas, cached values and its own attribute order; its
     cached values agree with our recomputed ones. (Random grids without booleans: LibreOffice
     treats TRUE and FALSE as numbers. Error codes may differ: LN(-1) is #NUM! in Excel and
     here, #VALUE! in LibreOffice's xlsx export; both are errors.)"""
-    from rocketsheet.xlsx.libreoffice import convert_many
-    srcs = [copy_into(paper_key_file, tmp_path, "k.xlsx"),
-            team_workbook(tmp_path / "t.xlsx", time_style="accumulate"),
-            *[random_grid(tmp_path / f"g{i}.xlsx", i, booleans=False) for i in range(6)]]
-    for out in convert_many(srcs, tmp_path / "lo", "xlsx"):    # one LibreOffice run
+    saved = [out for name in ("paper_key", "accumulate_team", "random_grids")
+             for _, out in recalculated[name]]
+    assert len(saved) == 8
+    for out in saved:
         fast, slow = _read_both(out)
         _assert_same_cells(fast, slow)
         assert any(v is not None for s in fast.sheets.values() for v in s.cached.values())

@@ -12,7 +12,6 @@ helper who never read rocketsheet/grading/; its README says how and what each fi
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 
@@ -20,6 +19,7 @@ import pytest
 
 from corpus19_data import DATA, MANIFEST
 from hs_cli import run_cli_in_process
+from lobatch import MARKS, recalculate
 from rocketsheet.grading.rubric import DEFAULT_WEIGHTS
 from verdicts import NAMING, failed_text, other_text
 
@@ -32,22 +32,11 @@ def validate_args(path) -> list:
     return ["validate", "--json", "--parts", PARTS, str(path)]
 
 
-@pytest.fixture(scope="module")
-def converted(tmp_path_factory) -> dict:
-    """The .ods files converted by LibreOffice, all in one run (``--convert-ods`` would start
-    LibreOffice once per file): {name: path of the .xlsx}."""
-    from rocketsheet.errors import LibreOfficeMissing
-    from rocketsheet.xlsx.libreoffice import convert_many, soffice
-    try:
-        soffice()
-    except LibreOfficeMissing:
-        if os.environ.get("ROCKETSHEET_REQUIRE_LIBREOFFICE") == "1":
-            pytest.fail("LibreOffice (soffice) is required here but is not installed")
-        pytest.skip("an .ods file: LibreOffice is not installed")
-    out = tmp_path_factory.mktemp("corpus19")
-    (out / "ods").mkdir()
-    copies = [shutil.copy(DATA / name, out / "ods" / name) for name in ODS]
-    return {name: saved for name, saved in zip(ODS, convert_many(copies, out / "xlsx"))}
+@recalculate("corpus19_ods")
+def _ods(folder):
+    """The .ods files, converted by LibreOffice in the suite's one run (``--convert-ods``
+    would start LibreOffice once per file)."""
+    return [shutil.copy(DATA / name, folder / name) for name in ODS]
 
 
 @pytest.fixture(scope="session")
@@ -82,8 +71,8 @@ def _cases():
     for e in MANIFEST:
         marks = [pytest.mark.xfail(reason=KNOWN_MISSES[e["file"]], strict=True)] \
             if e["file"] in KNOWN_MISSES else []
-        if e["file"] in ODS:        # one worker converts them all in one LibreOffice run
-            marks += [pytest.mark.libreoffice, pytest.mark.xdist_group("corpus19-ods")]
+        if e["file"] in ODS:        # read from the suite's one LibreOffice run
+            marks += MARKS
         yield pytest.param(e["file"], marks=marks, id=e["file"])
 
 
@@ -91,7 +80,10 @@ def _cases():
 @pytest.mark.parametrize("name", list(_cases()))
 def test_corpus19_file(name, request, template_score):
     entry = next(e for e in MANIFEST if e["file"] == name)
-    path = request.getfixturevalue("converted")[name] if name in ODS else DATA / name
+    path = DATA / name
+    if name in ODS:
+        path = dict(zip(ODS, (out for _, out in request.getfixturevalue("recalculated")
+                              ["corpus19_ods"])))[name]
     proc = run_cli_in_process(validate_args(path))
     rep = _report(proc)
     assert not rep.get("errors"), rep.get("errors")

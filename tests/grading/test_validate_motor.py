@@ -18,6 +18,7 @@ import pytest
 
 from conftest import run_cli
 from curveflight import ROCKET, apogee, curve, flight
+from lobatch import reads_the_run, recalculate
 from rocketsheet.grading import Rubric, validate
 
 NUMERICAL_ONLY = Rubric().with_parts(("numerical",))
@@ -399,16 +400,20 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     assert math.isclose(rep.apogee_expected_m, apogee(t, f, dt=0.2), rel_tol=1e-9)
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(soffice, tmp_path):
+@recalculate("forecast_sheet")
+def _for_libreoffice(folder):
+    return _forecast_workbook(folder / "team.xlsx")
+
+
+@reads_the_run
+def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(recalculated):
     """FORECAST and OFFSET as LibreOffice computes them: the fast engine's thrust and height
     columns of the hand-made sheet within 1e-9."""
     from rocketsheet.engine.core import evaluate
-    from rocketsheet.xlsx.libreoffice import recalculated_values
+    from rocketsheet.xlsx.libreoffice import values_of
     from rocketsheet.xlsx.reader import read_workbook
-    path = _forecast_workbook(tmp_path / "team.xlsx")
-    lo = recalculated_values(path, tmp_path / "lo")["Flight"]
+    [(path, theirs)] = recalculated["forecast_sheet"]
+    lo = values_of(theirs)["Flight"]
     ev = evaluate(read_workbook(path), "fast")
     for r in range(15, 161):
         for col, c in (("B", 2), ("D", 4), ("I", 9)):

@@ -57,12 +57,10 @@ def file_values(path: Path, sheet: str) -> dict:
             if k.startswith(sheet + "!")}
 
 
-def libreoffice_values(path: Path, outdir: Path, sheet: str) -> dict:
-    """{"A1": value} of ``sheet`` after LibreOffice's own recalculation of ``path``."""
+def sheet_values(path: Path, sheet: str) -> dict:
+    """{"A1": value} of ``sheet`` as a file LibreOffice recalculated holds it."""
     from openpyxl import load_workbook
-
-    from rocketsheet.xlsx.libreoffice import convert
-    ws = load_workbook(convert(path, outdir, "xlsx"), data_only=True)[sheet]
+    ws = load_workbook(path, data_only=True)[sheet]
     return {c.coordinate: c.value for row in ws.iter_rows() for c in row}
 
 

@@ -11,6 +11,7 @@ import pytest
 
 from conftest import run_cli
 from fresh_imports import imported_after
+from lobatch import reads_the_run
 from rocketsheet.model.flights import FlightModel, compare, monte_carlo
 from rocketsheet.model.presets import load_preset
 
@@ -149,11 +150,11 @@ def _close(a, b, rel=1e-9):
                                             or abs(a - b) < 1e-12)
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.xlsx.libreoffice import recalculated_values
+@reads_the_run
+def test_libreoffice_recalculates_curve_and_flights_sheets(recalculated, tmp_path):
+    """The key on the Estes D12 curve (lobatch.motor_key, which sheets/test_libreoffice reads
+    too) as LibreOffice recalculates it."""
+    from rocketsheet.xlsx.libreoffice import values_of
     from rocketsheet.model.curve import curve_numerical, motor_inputs
     from rocketsheet.model.motors import preset_motor
     from rocketsheet.model.presets import paper_scenario
@@ -161,8 +162,8 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(soffice, tmp_path):
     from rocketsheet.sheets import motor as ms
     motor = preset_motor("Estes_D12")
     scenario = paper_scenario()
-    path = write_workbook(build_workbook(scenario, motor=motor), tmp_path / "curve.xlsx")
-    lo = recalculated_values(path, tmp_path / "lo")
+    [(_, theirs)] = recalculated["motor_key"]
+    lo = values_of(theirs)
     for title, cells in lo.items():
         bad = [(r, v) for r, v in cells.items() if isinstance(v, str) and v.startswith("#")]
         assert not bad, (title, bad[:5])

@@ -9,19 +9,19 @@ import math
 
 import pytest
 
-from conftest import copy_into
+from lobatch import MARKS, recalculate
 from xlsxparts import tamper_cached
 from rocketsheet.sheets import layout
 from rocketsheet.model import solver
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.engine.core import evaluate
 from rocketsheet.engine.values import XlErr
-from rocketsheet.xlsx.libreoffice import convert_many, values_of
+from rocketsheet.xlsx.libreoffice import values_of
 from rocketsheet.model.presets import paper_scenario
 from rocketsheet.xlsx.reader import read_workbook
 
-#: Every test reads the one LibreOffice run of the module fixture (about 10 s).
-pytestmark = [pytest.mark.libreoffice, pytest.mark.slow]
+#: Every test reads the suite's one LibreOffice run (tests/helpers/lobatch.py).
+pytestmark = MARKS
 
 
 def _close(a, b, rel=1e-9):
@@ -58,33 +58,43 @@ def _scenario(dt, bt):
     return paper_scenario().map(lambda p: p.replace(dt_s=dt, burn_time_s=bt))
 
 
-@pytest.fixture(scope="module")
-def lo(soffice, tmp_path_factory, paper_template_file):
-    """Every workbook of this module, recalculated by LibreOffice in one run (one start-up):
-    name -> (our file, LibreOffice's values)."""
+#: The keys this module checks, in the order _keys writes them.
+KEYS = [f"key_{dt}_{bt}" for dt, bt in [*CONFIGS, EXCEL_MODEL_CONFIG]]
+
+
+@recalculate("paper_keys")
+def _keys(folder):
+    return [write_workbook(build_workbook(_scenario(dt, bt)), folder / f"{name}.xlsx")
+            for name, (dt, bt) in zip(KEYS, [*CONFIGS, EXCEL_MODEL_CONFIG])]
+
+
+@recalculate("paper_template", uses=("paper_template_file",))
+def _template(folder, template):
+    return template
+
+
+@recalculate("stale_and_whole_sheet")
+def _stale_and_whole_sheet(folder):
     import hostile
-    from handmade import team_workbook
     from openpyxl import Workbook
-    d = tmp_path_factory.mktemp("lo")
-    books = {}
-    for dt, bt in [*CONFIGS, EXCEL_MODEL_CONFIG]:
-        books[f"key_{dt}_{bt}"] = write_workbook(build_workbook(_scenario(dt, bt)),
-                                                 d / f"key_{dt}_{bt}.xlsx")
-    books["template"] = copy_into(paper_template_file, d, "template.xlsx")
-    from rocketsheet.model.motors import preset_motor
-    books["key_motor"] = write_workbook(build_workbook(paper_scenario(),
-                                                       motor=preset_motor("Estes_D12")),
-                                        d / "key_motor.xlsx")
-    books["accumulate"] = team_workbook(d / "acc.xlsx", time_style="accumulate")
     wb = Workbook()
     wb.active["A1"] = 2
     wb.active["A2"] = "=A1*21"
-    wb.save(d / "stale.xlsx")
-    tamper_cached(d / "stale.xlsx", "A2", 5)
-    books["stale"] = d / "stale.xlsx"
-    books["whole"] = hostile.whole_sheet_range(d)
-    outs = convert_many(list(books.values()), d / "out")
-    return {name: (path, values_of(out)) for (name, path), out in zip(books.items(), outs)}
+    wb.save(folder / "stale.xlsx")
+    tamper_cached(folder / "stale.xlsx", "A2", 5)
+    return [folder / "stale.xlsx", hostile.whole_sheet_range(folder)]
+
+
+@pytest.fixture(scope="module")
+def lo(recalculated):
+    """Every workbook of this module, from the suite's one LibreOffice run (lobatch): name ->
+    (our file, LibreOffice's values)."""
+    books = {**dict(zip(KEYS, recalculated["paper_keys"])),
+             "template": recalculated["paper_template"][0],
+             "key_motor": recalculated["motor_key"][0],
+             "accumulate": recalculated["accumulate_team"][0],
+             **dict(zip(("stale", "whole"), recalculated["stale_and_whole_sheet"]))}
+    return {name: (path, values_of(out)) for name, (path, out) in books.items()}
 
 
 @pytest.mark.parametrize("dt, bt", CONFIGS)

@@ -17,8 +17,7 @@ import pytest
 
 from conftest import run_cli
 from excelgrid import excel_grid
-
-pytestmark = pytest.mark.libreoffice
+from lobatch import reads_the_run, recalculate
 
 #: LibreOffice exports its "invalid argument" and "no such cell" errors as #VALUE!; Excel
 #: (and the fast engine) say #NUM! (LN(-3), LARGE(r, 0)) or #REF! (INDEX past the range,
@@ -50,13 +49,22 @@ def _same(ours, lo) -> bool:
     return lo == ours
 
 
-@pytest.mark.slow
-def test_calc_agrees_with_libreoffice(soffice, tmp_path):
-    from openpyxl import load_workbook
+#: the grid's (sheet, cell, formula), as excel_grid wrote it for the LibreOffice run
+GRID: dict = {}
 
-    from rocketsheet.xlsx.libreoffice import convert
-    path, cells = excel_grid(tmp_path / "grid.xlsx")
-    lo_book = load_workbook(convert(path, tmp_path / "lo", "xlsx"), data_only=True)
+
+@recalculate("excel_grid")
+def _for_libreoffice(folder):
+    path, GRID["cells"] = excel_grid(folder / "grid.xlsx")
+    return path
+
+
+@reads_the_run
+def test_calc_agrees_with_libreoffice(recalculated):
+    from openpyxl import load_workbook
+    [(path, theirs)] = recalculated["excel_grid"]
+    cells = GRID["cells"]
+    lo_book = load_workbook(theirs, data_only=True)
     r = run_cli("calc", str(path), "--json")
     assert r.returncode == 0, r.stderr
     ours = json.loads(r.stdout)

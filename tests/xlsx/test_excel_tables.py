@@ -15,6 +15,7 @@ from openpyxl import Workbook
 from openpyxl.worksheet.table import Table
 
 from conftest import run_cli
+from lobatch import reads_the_run, recalculate
 
 HEADS = ["Time", "Speed", "Height", "Two words", "Mass [kg]"]
 TIMES = [0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
@@ -104,14 +105,16 @@ def test_structured_references_evaluate_as_excel_defines_them(tmp_path):
     assert not bad
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_structured_references_agree_with_libreoffice(soffice, tmp_path):
-    from openpyxl import load_workbook
+@recalculate("excel_tables")
+def _for_libreoffice(folder):
+    return _book(folder / "tables.xlsx")
 
-    from rocketsheet.xlsx.libreoffice import convert
-    path = _book(tmp_path / "tables.xlsx")
-    lo = load_workbook(convert(path, tmp_path / "lo", "xlsx"), data_only=True)
+
+@reads_the_run
+def test_structured_references_agree_with_libreoffice(recalculated):
+    from openpyxl import load_workbook
+    [(path, theirs)] = recalculated["excel_tables"]
+    lo = load_workbook(theirs, data_only=True)
     got = json.loads(run_cli("calc", str(path), "--json").stdout)
     compared = 0
     for key, mine in got.items():

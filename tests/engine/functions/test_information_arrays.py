@@ -12,7 +12,8 @@ import math
 import pytest
 from openpyxl import Workbook
 
-from formulacheck import assert_cells, file_values, libreoffice_values
+from formulacheck import assert_cells, file_values, sheet_values
+from lobatch import reads_the_run, recalculate
 
 #: a column a team types: numbers, a flag typed as text, a blank, an error
 COLUMN = [97.5, 101.0, "n/a", 88.25, None, 104.0]
@@ -51,8 +52,12 @@ def test_is_functions_take_each_element_in_an_array(tmp_path):
     assert_cells(file_values(_book(tmp_path / "is.xlsx"), "Log"), _expected())
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_is_functions_in_arrays_agree_with_libreoffice(soffice, tmp_path):
-    assert_cells(libreoffice_values(_book(tmp_path / "is.xlsx"), tmp_path / "lo", "Log"),
-                 _expected())
+@recalculate("is_in_arrays")
+def _for_libreoffice(folder):
+    return _book(folder / "is.xlsx")
+
+
+@reads_the_run
+def test_is_functions_in_arrays_agree_with_libreoffice(recalculated):
+    [(_, theirs)] = recalculated["is_in_arrays"]
+    assert_cells(sheet_values(theirs, "Log"), _expected())

@@ -14,6 +14,7 @@ import pytest
 from openpyxl import Workbook
 
 from conftest import run_cli
+from lobatch import reads_the_run, recalculate
 
 #: a coasting flight's speed and height, typed as a student's table would hold them:
 #: V(n) = 30 - 9.81 n dt, H(n) = H(n-1) + V(n) dt, dt = 0.25 s
@@ -91,14 +92,16 @@ def test_lookup_takes_arrays_in_a_plain_cell(tmp_path):
             assert mine == pytest.approx(want, rel=1e-12), ref
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_lookup_agrees_with_libreoffice(soffice, tmp_path):
-    from openpyxl import load_workbook
+@recalculate("lookup_array_form")
+def _for_libreoffice(folder):
+    return _book(folder / "lookup.xlsx")
 
-    from rocketsheet.xlsx.libreoffice import convert
-    path = _book(tmp_path / "lookup.xlsx")
-    lo = load_workbook(convert(path, tmp_path / "lo", "xlsx"), data_only=True)["Flight"]
+
+@reads_the_run
+def test_lookup_agrees_with_libreoffice(recalculated):
+    from openpyxl import load_workbook
+    [(path, theirs)] = recalculated["lookup_array_form"]
+    lo = load_workbook(theirs, data_only=True)["Flight"]
     got = json.loads(run_cli("calc", str(path), "--json", "--engine", "fast").stdout)
     for ref, want in _expected().items():
         assert lo[ref].value == pytest.approx(want, rel=1e-12) if not isinstance(want, str) \

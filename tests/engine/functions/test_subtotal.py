@@ -14,7 +14,8 @@ import statistics
 import pytest
 from openpyxl import Workbook
 
-from formulacheck import assert_cells, file_values, libreoffice_values
+from formulacheck import assert_cells, file_values, sheet_values
+from lobatch import reads_the_run, recalculate
 
 DATA = [2.1, 1.9, "?", 2.4, None, 2.05, 2.2]
 
@@ -51,8 +52,12 @@ def test_subtotal_by_function_number(tmp_path):
     assert_cells(file_values(_book(tmp_path / "s.xlsx"), "Log"), _expected())
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_subtotal_agrees_with_libreoffice(soffice, tmp_path):
-    assert_cells(libreoffice_values(_book(tmp_path / "s.xlsx"), tmp_path / "lo", "Log"),
-                 _expected())
+@recalculate("subtotal")
+def _for_libreoffice(folder):
+    return _book(folder / "s.xlsx")
+
+
+@reads_the_run
+def test_subtotal_agrees_with_libreoffice(recalculated):
+    [(_, theirs)] = recalculated["subtotal"]
+    assert_cells(sheet_values(theirs, "Log"), _expected())
