@@ -18,7 +18,7 @@ import pytest
 
 from conftest import run_cli
 from curveflight import ROCKET, apogee, curve, flight
-from lobatch import reads_the_run, recalculate
+from lobatch import only, reads_the_run, recalculate_file
 from rocketsheet.grading import Rubric, validate
 
 NUMERICAL_ONLY = Rubric().with_parts(("numerical",))
@@ -400,9 +400,7 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     assert math.isclose(rep.apogee_expected_m, apogee(t, f, dt=0.2), rel_tol=1e-9)
 
 
-@recalculate("forecast_sheet")
-def _for_libreoffice(folder):
-    return _forecast_workbook(folder / "team.xlsx")
+recalculate_file("forecast_sheet", _forecast_workbook, "team.xlsx")
 
 
 @reads_the_run
@@ -412,7 +410,7 @@ def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(recalculated):
     from rocketsheet.engine.core import evaluate
     from rocketsheet.xlsx.libreoffice import values_of
     from rocketsheet.xlsx.reader import read_workbook
-    [(path, theirs)] = recalculated["forecast_sheet"]
+    path, theirs = only(recalculated, "forecast_sheet")
     lo = values_of(theirs)["Flight"]
     ev = evaluate(read_workbook(path), "fast")
     for r in range(15, 161):

@@ -47,6 +47,17 @@ def recalculate(name: str, uses: tuple[str, ...] = ()):
     return register
 
 
+def recalculate_file(name: str, write: Callable[[Path], Path], filename: str) -> None:
+    """Register ``write(path) -> path``, which writes one workbook, under ``name``."""
+    recalculate(name)(lambda folder: write(folder / filename))
+
+
+def only(recalculated: dict, name: str) -> tuple[Path, Path]:
+    """The one (file, LibreOffice's .xlsx) registered under ``name``."""
+    [pair] = recalculated[name]
+    return pair
+
+
 def run(folder: Path, fixture: Callable[[str], object]) -> dict[str, list[tuple[Path, Path]]]:
     """Write every registered workbook under ``folder`` (``fixture(name)``: a session
     fixture's value) and recalculate them all in one LibreOffice run: name -> [(file,

@@ -11,7 +11,7 @@ import pytest
 
 from conftest import run_cli
 from fresh_imports import imported_after
-from lobatch import reads_the_run
+from lobatch import only, reads_the_run
 from rocketsheet.model.flights import FlightModel, compare, monte_carlo
 from rocketsheet.model.presets import load_preset
 
@@ -162,7 +162,7 @@ def test_libreoffice_recalculates_curve_and_flights_sheets(recalculated, tmp_pat
     from rocketsheet.sheets import motor as ms
     motor = preset_motor("Estes_D12")
     scenario = paper_scenario()
-    [(_, theirs)] = recalculated["motor_key"]
+    theirs = only(recalculated, "motor_key")[1]
     lo = values_of(theirs)
     for title, cells in lo.items():
         bad = [(r, v) for r, v in cells.items() if isinstance(v, str) and v.startswith("#")]

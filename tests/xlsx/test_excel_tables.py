@@ -15,7 +15,7 @@ from openpyxl import Workbook
 from openpyxl.worksheet.table import Table
 
 from conftest import run_cli
-from lobatch import reads_the_run, recalculate
+from lobatch import only, reads_the_run, recalculate_file
 
 HEADS = ["Time", "Speed", "Height", "Two words", "Mass [kg]"]
 TIMES = [0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
@@ -105,15 +105,13 @@ def test_structured_references_evaluate_as_excel_defines_them(tmp_path):
     assert not bad
 
 
-@recalculate("excel_tables")
-def _for_libreoffice(folder):
-    return _book(folder / "tables.xlsx")
+recalculate_file("excel_tables", _book, "tables.xlsx")
 
 
 @reads_the_run
 def test_structured_references_agree_with_libreoffice(recalculated):
     from openpyxl import load_workbook
-    [(path, theirs)] = recalculated["excel_tables"]
+    path, theirs = only(recalculated, "excel_tables")
     lo = load_workbook(theirs, data_only=True)
     got = json.loads(run_cli("calc", str(path), "--json").stdout)
     compared = 0

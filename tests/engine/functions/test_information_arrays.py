@@ -13,7 +13,7 @@ import pytest
 from openpyxl import Workbook
 
 from formulacheck import assert_cells, file_values, sheet_values
-from lobatch import reads_the_run, recalculate
+from lobatch import only, reads_the_run, recalculate_file
 
 #: a column a team types: numbers, a flag typed as text, a blank, an error
 COLUMN = [97.5, 101.0, "n/a", 88.25, None, 104.0]
@@ -52,12 +52,9 @@ def test_is_functions_take_each_element_in_an_array(tmp_path):
     assert_cells(file_values(_book(tmp_path / "is.xlsx"), "Log"), _expected())
 
 
-@recalculate("is_in_arrays")
-def _for_libreoffice(folder):
-    return _book(folder / "is.xlsx")
+recalculate_file("is_in_arrays", _book, "is.xlsx")
 
 
 @reads_the_run
 def test_is_functions_in_arrays_agree_with_libreoffice(recalculated):
-    [(_, theirs)] = recalculated["is_in_arrays"]
-    assert_cells(sheet_values(theirs, "Log"), _expected())
+    assert_cells(sheet_values(only(recalculated, "is_in_arrays")[1], "Log"), _expected())

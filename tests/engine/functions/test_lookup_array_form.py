@@ -14,7 +14,7 @@ import pytest
 from openpyxl import Workbook
 
 from conftest import run_cli
-from lobatch import reads_the_run, recalculate
+from lobatch import only, reads_the_run, recalculate_file
 
 #: a coasting flight's speed and height, typed as a student's table would hold them:
 #: V(n) = 30 - 9.81 n dt, H(n) = H(n-1) + V(n) dt, dt = 0.25 s
@@ -92,15 +92,13 @@ def test_lookup_takes_arrays_in_a_plain_cell(tmp_path):
             assert mine == pytest.approx(want, rel=1e-12), ref
 
 
-@recalculate("lookup_array_form")
-def _for_libreoffice(folder):
-    return _book(folder / "lookup.xlsx")
+recalculate_file("lookup_array_form", _book, "lookup.xlsx")
 
 
 @reads_the_run
 def test_lookup_agrees_with_libreoffice(recalculated):
     from openpyxl import load_workbook
-    [(path, theirs)] = recalculated["lookup_array_form"]
+    path, theirs = only(recalculated, "lookup_array_form")
     lo = load_workbook(theirs, data_only=True)["Flight"]
     got = json.loads(run_cli("calc", str(path), "--json", "--engine", "fast").stdout)
     for ref, want in _expected().items():

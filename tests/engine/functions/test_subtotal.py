@@ -15,7 +15,7 @@ import pytest
 from openpyxl import Workbook
 
 from formulacheck import assert_cells, file_values, sheet_values
-from lobatch import reads_the_run, recalculate
+from lobatch import only, reads_the_run, recalculate_file
 
 DATA = [2.1, 1.9, "?", 2.4, None, 2.05, 2.2]
 
@@ -52,12 +52,9 @@ def test_subtotal_by_function_number(tmp_path):
     assert_cells(file_values(_book(tmp_path / "s.xlsx"), "Log"), _expected())
 
 
-@recalculate("subtotal")
-def _for_libreoffice(folder):
-    return _book(folder / "s.xlsx")
+recalculate_file("subtotal", _book, "s.xlsx")
 
 
 @reads_the_run
 def test_subtotal_agrees_with_libreoffice(recalculated):
-    [(_, theirs)] = recalculated["subtotal"]
-    assert_cells(sheet_values(theirs, "Log"), _expected())
+    assert_cells(sheet_values(only(recalculated, "subtotal")[1], "Log"), _expected())
