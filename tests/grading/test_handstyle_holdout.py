@@ -6,7 +6,6 @@ from __future__ import annotations
 import pytest
 
 import holdout
-from cli_agrees import assert_cli_agrees_on_one_failure
 from corpus import validate_case
 from verdicts import check
 
@@ -25,9 +24,3 @@ KNOWN_MISSES: dict = {}
     if c in KNOWN_MISSES else c for c in CASES])
 def test_holdout_file(case_id, tmp_path):
     check(*validate_case(CASES[case_id], tmp_path))
-
-
-@pytest.mark.slow
-def test_cli_agrees_with_in_process_holdout(tmp_path):
-    """The console script gives the exit code and report the in-process run gives."""
-    assert_cli_agrees_on_one_failure(list(CASES.values()), tmp_path)

@@ -1,6 +1,7 @@
 """The corpus tests validate in-process (hs_cli.run_cli_in_process); the console script in a
 fresh process must give the same exit code, the same JSON report and the same stderr. One file
-of each verdict, one re-saved by LibreOffice, and one held-out file."""
+of each verdict and one re-saved by LibreOffice (the layout, held out or not, is the corpus
+tests' concern: this checks the runner)."""
 
 from __future__ import annotations
 
@@ -19,16 +20,16 @@ def _sample(cases) -> list:
     return list(picked.values())
 
 
-def _same(case, folder):
+def _same(case, folder, again: bool = False):
     meta = write_case(case, folder)
     args = validate_cmd(meta, folder)
     inproc = run_cli_in_process(args)
     cli = run_cli_subprocess(args)
     assert (cli.returncode, cli.stderr) == (inproc.returncode, inproc.stderr), meta["file"]
     assert json.loads(cli.stdout) == json.loads(inproc.stdout), meta["file"]
-    # and the in-process runner is repeatable (no state left behind by an earlier run)
-    again = run_cli_in_process(args)
-    assert (again.returncode, again.stdout) == (inproc.returncode, inproc.stdout)
+    if again:          # the in-process runner is repeatable (no state left by earlier runs)
+        rerun = run_cli_in_process(args)
+        assert (rerun.returncode, rerun.stdout) == (inproc.returncode, inproc.stdout)
     return meta
 
 
@@ -37,9 +38,5 @@ def assert_cli_agrees(cases, folder) -> None:
     assert {c.verdict for c in sample} >= {"pass", "fail"}
     assert any(c.options.get("lo_resave") for c in sample) or not any(
         c.options.get("lo_resave") for c in cases)
-    for case in sample:
-        _same(case, folder / case.id)
-
-
-def assert_cli_agrees_on_one_failure(cases, folder) -> None:
-    _same(next(c for c in cases if c.verdict == "fail"), folder)
+    for n, case in enumerate(sample, start=1):
+        _same(case, folder / case.id, again=n == len(sample))     # after the most runs
