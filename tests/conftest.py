@@ -68,6 +68,17 @@ def paper_key_file(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
+def motor_key_file(tmp_path_factory) -> Path:
+    """The paper's answer key flown on the Estes D12 thrust curve (``build --motor
+    Estes_D12``), built once per session; take a copy with ``copy_into``."""
+    from rocketsheet.model.motors import preset_motor
+    from rocketsheet.model.presets import paper_scenario
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
+    return write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
+                          tmp_path_factory.mktemp("motor-key") / "key_motor.xlsx")
+
+
+@pytest.fixture(scope="session")
 def paper_template_file(tmp_path_factory) -> Path:
     """The paper's student template, built once per session; take a copy with ``copy_into``."""
     from rocketsheet.sheets.builder import build_workbook, write_workbook

@@ -40,14 +40,10 @@ def _ods(folder):
 
 
 @pytest.fixture(scope="session")
-def template_score(tmp_path_factory) -> float:
+def template_score(paper_template_file) -> float:
     """The empty student template's score: what a workbook with nothing programmed earns."""
     from rocketsheet.grading import validate
-    from rocketsheet.model.presets import paper_scenario
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    path = write_workbook(build_workbook(paper_scenario(), student=True),
-                          tmp_path_factory.mktemp("template") / "template.xlsx")
-    return validate(path).score()
+    return validate(paper_template_file).score()
 
 #: Files the validator cannot grade yet, and why (strict: a fix makes the test say so).
 KNOWN_MISSES: dict = {}

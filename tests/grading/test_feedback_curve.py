@@ -9,19 +9,14 @@ import math
 import openpyxl
 import pytest
 
-from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.grading import feedback
 from rocketsheet.grading.submission import check_submission, submission_json
-from rocketsheet.model.motors import preset_motor
-from rocketsheet.model.presets import paper_scenario
 from curveflight import apogee, curve
 
 
 @pytest.mark.slow
-def test_curve_sheet_feedback(tmp_path):
-    key = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
-                         tmp_path / "key.xlsx")
-    wb = openpyxl.load_workbook(key)
+def test_curve_sheet_feedback(tmp_path, motor_key_file):
+    wb = openpyxl.load_workbook(motor_key_file)
     ws = wb["Numerical"]
     planted = 0
     for row in ws.iter_rows():

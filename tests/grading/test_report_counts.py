@@ -10,15 +10,12 @@ import pytest
 from openpyxl import load_workbook
 
 from rocketsheet.grading import validate
-from rocketsheet.model.presets import paper_scenario
 from rocketsheet.sheets import layout
-from rocketsheet.sheets.builder import build_workbook, write_workbook
 
 
 @pytest.mark.slow
-def test_empty_table_is_reported_as_not_programmed(tmp_path):
-    path = write_workbook(build_workbook(paper_scenario(), student=True), tmp_path / "t.xlsx")
-    rep = validate(path)
+def test_empty_table_is_reported_as_not_programmed(paper_template_file):
+    rep = validate(paper_template_file)
     texts = [c.message for c in rep.failed if c.part == "numerical" and c.name.endswith(" column")]
     assert texts, "the empty template's columns must fail"
     for text in texts:
@@ -26,10 +23,10 @@ def test_empty_table_is_reported_as_not_programmed(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_half_programmed_column_counts_no_more_rows_than_the_table_has(tmp_path):
-    key = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
+def test_a_half_programmed_column_counts_no_more_rows_than_the_table_has(tmp_path,
+                                                                         paper_key_file):
     t = layout.NUMERICAL_TABLE
-    wb = load_workbook(key)
+    wb = load_workbook(paper_key_file)
     ws = wb["Numerical"]
     rows = ws.max_row - t.first_row + 1          # the table is the sheet's last block
     drag = t.col_letter("drag")

@@ -38,17 +38,11 @@ def _numerical_only(path, out):
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory):
+def key(tmp_path_factory, motor_key_file):
     """The Numerical sheet of the `build --motor Estes_D12` answer key at dt 0.05 s (the
     other sheets cut, to keep each planted mistake quick; the whole key is checked by
     test_motor_key_passes_with_score_100)."""
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.model.motors import preset_motor
-    from rocketsheet.model.presets import paper_scenario
-    tmp = tmp_path_factory.mktemp("motor")
-    whole = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
-                           tmp / "whole.xlsx")
-    return _numerical_only(whole, tmp / "key.xlsx")
+    return _numerical_only(motor_key_file, tmp_path_factory.mktemp("motor") / "key.xlsx")
 
 
 def _roots(rep):
@@ -277,12 +271,9 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
 
 
 @pytest.mark.slow
-def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
+def test_constant_thrust_key_is_not_read_as_a_curve(paper_key_file):
     """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.model.presets import paper_scenario
-    path = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
-    rep = validate(path, rubric=NUMERICAL_ONLY)
+    rep = validate(paper_key_file, rubric=NUMERICAL_ONLY)
     assert rep.passed and round(rep.apogee_expected_m, 3) == 114.283
     assert not any("Engine impulse" in c.name or "curve" in c.message for c in rep.checks)
 

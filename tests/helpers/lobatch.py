@@ -77,15 +77,11 @@ def run(folder: Path, fixture: Callable[[str], object]) -> dict[str, list[tuple[
     return {name: [(p, next(outs)) for p in paths] for name, paths in written.items()}
 
 
-@recalculate("motor_key")
-def motor_key(folder: Path) -> Path:
-    """The paper's key flown on the Estes D12 thrust curve (sheets/test_libreoffice and
-    model/test_flights read LibreOffice's recalculation of it)."""
-    from rocketsheet.model.motors import preset_motor
-    from rocketsheet.model.presets import paper_scenario
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    return write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
-                          folder / "key_motor.xlsx")
+@recalculate("motor_key", uses=("motor_key_file",))
+def motor_key(folder: Path, key: Path) -> Path:
+    """The paper's key flown on the Estes D12 thrust curve (conftest's motor_key_file;
+    sheets/test_libreoffice and model/test_flights read LibreOffice's recalculation of it)."""
+    return key
 
 
 @recalculate("paper_key", uses=("paper_key_file",))
