@@ -96,6 +96,22 @@ def recalculated(soffice, tmp_path_factory, request) -> dict:
     return lobatch.run(tmp_path_factory.mktemp("recalculated"), request.getfixturevalue)
 
 
+@pytest.fixture(scope="session")
+def paper_key_report(paper_key_file):
+    """``grading.validate`` of the paper's key, the default rubric (every part), once per
+    session: several tests start from it. Read it; do not change it."""
+    from rocketsheet.grading import validate
+    return validate(paper_key_file)
+
+
+@pytest.fixture(scope="session")
+def paper_template_report(paper_template_file):
+    """``grading.validate`` of the empty student template, the default rubric, once per
+    session. Read it; do not change it."""
+    from rocketsheet.grading import validate
+    return validate(paper_template_file)
+
+
 def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:
     """A private copy of a shared built file (so a test that changes it changes only its own)."""
     folder.mkdir(parents=True, exist_ok=True)

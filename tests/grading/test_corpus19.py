@@ -40,10 +40,9 @@ def _ods(folder):
 
 
 @pytest.fixture(scope="session")
-def template_score(paper_template_file) -> float:
+def template_score(paper_template_report) -> float:
     """The empty student template's score: what a workbook with nothing programmed earns."""
-    from rocketsheet.grading import validate
-    return validate(paper_template_file).score()
+    return paper_template_report.score()
 
 #: Files the validator cannot grade yet, and why (strict: a fix makes the test say so).
 KNOWN_MISSES: dict = {}

@@ -14,8 +14,8 @@ from rocketsheet.sheets import layout
 
 
 @pytest.mark.slow
-def test_empty_table_is_reported_as_not_programmed(paper_template_file):
-    rep = validate(paper_template_file)
+def test_empty_table_is_reported_as_not_programmed(paper_template_report):
+    rep = paper_template_report
     texts = [c.message for c in rep.failed if c.part == "numerical" and c.name.endswith(" column")]
     assert texts, "the empty template's columns must fail"
     for text in texts:

@@ -26,6 +26,12 @@ def key(tmp_path_factory, paper_key_file):
     return copy_into(paper_key_file, tmp_path_factory.mktemp("r"))
 
 
+@pytest.fixture(scope="module")
+def key_cells(key) -> tuple:
+    """(sheet, "B6") of every formula cell of the key, read once for the module."""
+    return tuple(_formula_cells(key))
+
+
 def _delete(src, dst, cells):
     wb = load_workbook(src)
     for sheet, ref in cells:
@@ -34,12 +40,10 @@ def _delete(src, dst, cells):
     return dst
 
 
-def _formula_cells(path, sheet=None):
+def _formula_cells(path):
     wb = load_workbook(path)
     out = []
     for ws in wb.worksheets:
-        if sheet and ws.title != sheet:
-            continue
         for row in ws.iter_rows():
             for c in row:
                 if isinstance(c.value, str) and c.value.startswith("="):
@@ -55,21 +59,23 @@ def test_default_weights_sum_to_100_and_favour_the_numerical_method():
 
 
 @pytest.mark.slow
-def test_key_minus_one_part_loses_exactly_that_parts_weight(key, tmp_path):
-    assert validate(key).score() == 100
+def test_key_minus_one_part_loses_exactly_that_parts_weight(key, key_cells, tmp_path,
+                                                             paper_key_report):
+    assert paper_key_report.score() == 100
     for part, sheet in SHEETS.items():
-        path = _delete(key, tmp_path / f"no-{part}.xlsx", _formula_cells(key, sheet))
+        path = _delete(key, tmp_path / f"no-{part}.xlsx",
+                       [c for c in key_cells if c[0] == sheet])
         rep = validate(path)
         assert rep.score() == pytest.approx(100 - DEFAULT_WEIGHTS[part], abs=0.05), part
         assert not rep.passed
 
 
 @pytest.mark.slow
-def test_removing_work_never_raises_the_score(key, tmp_path):
+def test_removing_work_never_raises_the_score(key, key_cells, tmp_path):
     """Random deletions of the key's formula cells, in a chain: each step's score is at most
     the previous one."""
     rng = random.Random(9)
-    cells = _formula_cells(key)
+    cells = list(key_cells)
     rng.shuffle(cells)
     path, previous = key, 100.0
     for step in range(5):

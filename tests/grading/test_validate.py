@@ -29,20 +29,20 @@ def key(tmp_path_factory, paper_key_file):
 
 
 @pytest.mark.slow
-def test_key_passes(key):
-    rep = validate(key, rubric=Rubric())
+def test_key_passes(paper_key_report):
+    rep = paper_key_report                        # the default rubric: every part
     assert rep.passed, [c.message for c in rep.failed]
     assert round(rep.apogee_found_m, 3) == 114.283 == round(rep.apogee_expected_m, 3)
     assert rep.score() == 100 and len(rep.checks) > 100
 
 
 @pytest.mark.slow
-def test_filled_student_template_passes(tmp_path, paper_template_file):
-    path = copy_into(paper_template_file, tmp_path, "s.xlsx")
-    rep = validate(path, rubric=Rubric())
+def test_filled_student_template_passes(tmp_path, paper_template_file, paper_template_report):
+    rep = paper_template_report                 # the default rubric: every part
     assert not rep.passed                       # the empty template does not pass
     assert any("not programmed yet" in c.message for c in rep.failed)
     assert rep.score() < 5
+    path = copy_into(paper_template_file, tmp_path, "s.xlsx")
     rep = validate(fill_template(path), rubric=Rubric())
     assert rep.passed, [c.message for c in rep.failed][:5]
     assert rep.programmer == "Team 7"
