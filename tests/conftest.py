@@ -68,12 +68,48 @@ def paper_key_file(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
+def motor_key_file(tmp_path_factory) -> Path:
+    """The paper's answer key flown on the Estes D12 thrust curve (``build --motor
+    Estes_D12``), built once per session; take a copy with ``copy_into``."""
+    from rocketsheet.model.motors import preset_motor
+    from rocketsheet.model.presets import paper_scenario
+    from rocketsheet.sheets.builder import build_workbook, write_workbook
+    return write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
+                          tmp_path_factory.mktemp("motor-key") / "key_motor.xlsx")
+
+
+@pytest.fixture(scope="session")
 def paper_template_file(tmp_path_factory) -> Path:
     """The paper's student template, built once per session; take a copy with ``copy_into``."""
     from rocketsheet.sheets.builder import build_workbook, write_workbook
     from rocketsheet.model.presets import paper_scenario
     return write_workbook(build_workbook(paper_scenario(), student=True),
                           tmp_path_factory.mktemp("paper-template") / "student.xlsx")
+
+
+@pytest.fixture(scope="session")
+def recalculated(soffice, tmp_path_factory, request) -> dict:
+    """Every workbook a test module registered with ``lobatch.recalculate``, recalculated by
+    LibreOffice in one run (tests/helpers/lobatch.py): name -> [(file, LibreOffice's .xlsx)].
+    Do not change the files: take a copy with ``copy_into``."""
+    import lobatch
+    return lobatch.run(tmp_path_factory.mktemp("recalculated"), request.getfixturevalue)
+
+
+@pytest.fixture(scope="session")
+def paper_key_report(paper_key_file):
+    """``grading.validate`` of the paper's key, the default rubric (every part), once per
+    session: several tests start from it. Read it; do not change it."""
+    from rocketsheet.grading import validate
+    return validate(paper_key_file)
+
+
+@pytest.fixture(scope="session")
+def paper_template_report(paper_template_file):
+    """``grading.validate`` of the empty student template, the default rubric, once per
+    session. Read it; do not change it."""
+    from rocketsheet.grading import validate
+    return validate(paper_template_file)
 
 
 def copy_into(src: Path, folder: Path, name: str | None = None) -> Path:

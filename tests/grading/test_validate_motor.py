@@ -18,6 +18,7 @@ import pytest
 
 from conftest import run_cli
 from curveflight import ROCKET, apogee, curve, flight
+from lobatch import only, reads_the_run, recalculate_file
 from rocketsheet.grading import Rubric, validate
 
 NUMERICAL_ONLY = Rubric().with_parts(("numerical",))
@@ -37,17 +38,11 @@ def _numerical_only(path, out):
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory):
+def key(tmp_path_factory, motor_key_file):
     """The Numerical sheet of the `build --motor Estes_D12` answer key at dt 0.05 s (the
     other sheets cut, to keep each planted mistake quick; the whole key is checked by
     test_motor_key_passes_with_score_100)."""
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.model.motors import preset_motor
-    from rocketsheet.model.presets import paper_scenario
-    tmp = tmp_path_factory.mktemp("motor")
-    whole = write_workbook(build_workbook(paper_scenario(), motor=preset_motor("Estes_D12")),
-                           tmp / "whole.xlsx")
-    return _numerical_only(whole, tmp / "key.xlsx")
+    return _numerical_only(motor_key_file, tmp_path_factory.mktemp("motor") / "key.xlsx")
 
 
 def _roots(rep):
@@ -276,12 +271,9 @@ def test_hand_made_curve_sheet_passes(tmp_path, layout, where):
 
 
 @pytest.mark.slow
-def test_constant_thrust_key_is_not_read_as_a_curve(tmp_path):
+def test_constant_thrust_key_is_not_read_as_a_curve(paper_key_file):
     """The paper's key: no curve, the constant-thrust reference (Figure 23, 114.283 m)."""
-    from rocketsheet.sheets.builder import build_workbook, write_workbook
-    from rocketsheet.model.presets import paper_scenario
-    path = write_workbook(build_workbook(paper_scenario()), tmp_path / "key.xlsx")
-    rep = validate(path, rubric=NUMERICAL_ONLY)
+    rep = validate(paper_key_file, rubric=NUMERICAL_ONLY)
     assert rep.passed and round(rep.apogee_expected_m, 3) == 114.283
     assert not any("Engine impulse" in c.name or "curve" in c.message for c in rep.checks)
 
@@ -399,16 +391,18 @@ def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     assert math.isclose(rep.apogee_expected_m, apogee(t, f, dt=0.2), rel_tol=1e-9)
 
 
-@pytest.mark.libreoffice
-@pytest.mark.slow
-def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(soffice, tmp_path):
+recalculate_file("forecast_sheet", _forecast_workbook, "team.xlsx")
+
+
+@reads_the_run
+def test_libreoffice_agrees_with_the_hand_made_forecast_sheet(recalculated):
     """FORECAST and OFFSET as LibreOffice computes them: the fast engine's thrust and height
     columns of the hand-made sheet within 1e-9."""
     from rocketsheet.engine.core import evaluate
-    from rocketsheet.xlsx.libreoffice import recalculated_values
+    from rocketsheet.xlsx.libreoffice import values_of
     from rocketsheet.xlsx.reader import read_workbook
-    path = _forecast_workbook(tmp_path / "team.xlsx")
-    lo = recalculated_values(path, tmp_path / "lo")["Flight"]
+    path, theirs = only(recalculated, "forecast_sheet")
+    lo = values_of(theirs)["Flight"]
     ev = evaluate(read_workbook(path), "fast")
     for r in range(15, 161):
         for col, c in (("B", 2), ("D", 4), ("I", 9)):
