@@ -10,22 +10,13 @@
 from __future__ import annotations
 
 import pytest
-from openpyxl import load_workbook
-
-from conftest import copy_into
-from template_fill import fill_template
+from template_fill import filled_and_edited
 from rocketsheet.grading import Rubric, validate
 from rocketsheet.sheets import layout
 
-ALL = Rubric()
-
 
 def _filled(tmp_path, template, edit):
-    path = fill_template(copy_into(template, tmp_path, "s.xlsx"))
-    wb = load_workbook(path)
-    edit(wb)
-    wb.save(path)
-    return validate(path, "fast", rubric=ALL)
+    return validate(filled_and_edited(template, tmp_path, edit), "fast", rubric=Rubric())
 
 
 def _by_hand(wb):

@@ -5,10 +5,7 @@ Before, only v^2 over a literal 2 was recognised, so these correct sheets scored
 from __future__ import annotations
 
 import pytest
-from openpyxl import load_workbook
-
-from conftest import copy_into
-from template_fill import fill_template
+from template_fill import filled_and_edited
 from rocketsheet.grading import Rubric, validate
 
 SIMPLIFIED = Rubric(parts=("simplified",))
@@ -31,12 +28,11 @@ FORMS = {
 @pytest.mark.slow
 @pytest.mark.parametrize("form", sorted(FORMS))
 def test_simplified_found_in_any_form(tmp_path, paper_template_file, form):
-    path = fill_template(copy_into(paper_template_file, tmp_path, "s.xlsx"))
-    wb = load_workbook(path)
-    for ref, text in FORMS[form].items():
-        wb["Simplified"][ref] = text
-    wb.save(path)
-    rep = validate(path, "fast", rubric=SIMPLIFIED)
+    def edit(wb):
+        for ref, text in FORMS[form].items():
+            wb["Simplified"][ref] = text
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=SIMPLIFIED)
     assert rep.passed, [c.message for c in rep.failed][:3]
     found = {c.name: c.found for c in rep.checks if c.part == "simplified"}
     s = [v for k, v in found.items() if k.startswith("Simplified: Eq 10")]
@@ -46,11 +42,10 @@ def test_simplified_found_in_any_form(tmp_path, paper_template_file, form):
 @pytest.mark.slow
 def test_eq8_without_the_two_is_found_and_named(tmp_path, paper_template_file):
     """Vmax^2/g (the 2 left out) is Eq 8 written wrong, not a missing program."""
-    path = fill_template(copy_into(paper_template_file, tmp_path, "s.xlsx"))
-    wb = load_workbook(path)
-    wb["Simplified"]["C29"] = "=C22*C22/B11"
-    wb.save(path)
-    rep = validate(path, "fast", rubric=SIMPLIFIED)
+    def edit(wb):
+        wb["Simplified"]["C29"] = "=C22*C22/B11"
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=SIMPLIFIED)
     failed = [c for c in rep.failed if c.part == "simplified"]
     assert failed and failed[0].name.startswith("Simplified: Eq 8")
     assert failed[0].found == pytest.approx(VMAX ** 2 / 9.81, rel=1e-12)

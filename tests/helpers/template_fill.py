@@ -93,3 +93,17 @@ def fill_template(path):
             fl[f"{col}{hr + 29 + k}"] = f"={fn}({col}{hr + 1}:{col}{hr + 27})"
     wb.save(path)
     return path
+
+
+def filled_and_edited(template, folder, edit):
+    """A copy of the student template in ``folder``, programmed by fill_template, then
+    changed by ``edit(workbook)`` (a team's own way of writing some cells)."""
+    import shutil
+    from pathlib import Path
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = fill_template(Path(shutil.copy2(template, folder / "s.xlsx")))
+    wb = load_workbook(path)
+    edit(wb)
+    wb.save(path)
+    return path
