@@ -38,6 +38,12 @@ class Team:
     student_ids: tuple = ()
     info: dict = field(default_factory=dict)
 
+    @property
+    def members(self) -> tuple:
+        """The members' names (the roster's ``members`` column, separated by ``;``)."""
+        return tuple(x.strip() for x in str(self.info.get("members") or "").split(";")
+                     if x.strip())
+
 
 @dataclass(frozen=True)
 class Roster:

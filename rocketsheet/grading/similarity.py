@@ -187,6 +187,15 @@ def _same_inputs(roster, ra: dict, rb: dict) -> bool:
         roster.signed_inputs(ta) == roster.signed_inputs(tb)
 
 
+def _member_of_both(roster, ra: dict, rb: dict, name: str) -> bool:
+    """Whether the roster lists a member of this name in both files' teams."""
+    if roster is None:
+        return False
+    teams = [roster.get(r.get("team")) for r in (ra, rb)]
+    return all(t is not None and name.strip().lower() in {m.lower() for m in t.members}
+               for t in teams)
+
+
 def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
     """Pairs with evidence. ``entries``: dicts with file, sha256 and report (or None).
 
@@ -250,6 +259,8 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                 continue
             if k == "last_modified_by" and va.lower() in GENERIC_NAMES:
                 continue
+            if k == "last_modified_by" and _member_of_both(roster, ra, rb, va):
+                continue    # two students of one name, each in the team that saved its file
             if k == "modified" and not (ma.get("last_modified_by") or mb.get("last_modified_by")):
                 continue    # never saved by a person: the build time the template carries
             if meta_counts.get((k, va.lower()), 0) >= COMMON_META_FILES or \

@@ -73,3 +73,25 @@ def test_two_parts_alike_by_habit_are_a_pair():
             for j in range(5):
                 _give(fps, 2 + (k * 3 + j) % 28, [it])
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def test_two_students_of_one_name_in_two_teams_are_not_a_pair(tmp_path):
+    """A roster can hold two students of one name, one in each team: each file last saved
+    by its own team's member is no evidence. The same name saving the other team's file,
+    where only one team has such a member, still is."""
+    from rocketsheet.grading.roster import load_roster
+    from rocketsheet.model.presets import paper_scenario
+    (tmp_path / "teams.csv").write_text(
+        "team,name,members\n"
+        "t01,A,Owen Patel;Ruth Haddad\nt02,B,Liam Lopez;Owen Patel\nt03,C,Nia Moreau\n",
+        encoding="utf-8")
+    roster = load_roster(tmp_path / "teams.csv", paper_scenario())
+
+    def entry(name, team, saved_by):
+        return {"file": name, "sha256": name, "report": {"course": {
+            "roster": {"team": team}, "metadata": {"last_modified_by": saved_by}}}}
+    both = [entry("a.xlsx", "t01", "Owen Patel"), entry("b.xlsx", "t02", "Owen Patel")]
+    assert similarity.find_pairs(both, roster) == []
+    assert similarity.find_pairs(both) != []             # without a roster: evidence
+    other = [entry("a.xlsx", "t01", "Owen Patel"), entry("c.xlsx", "t03", "Owen Patel")]
+    assert [p.kinds for p in similarity.find_pairs(other, roster)] == [("same last saved by",)]
