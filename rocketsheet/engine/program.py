@@ -61,6 +61,9 @@ class Program:
         self._trees: dict = {}
         self._cell_trees: dict = {}       # cell -> its tree at its own position
         self._skips: dict = {}            # compiled shape -> whether it may skip a reference
+        #: tree keys whose OFFSET(ref, n, m) was read as the cell it points at (tree), which
+        #: still reads a cell its references do not list (_may_skip)
+        self._offset_keys: set = set()
         self._skip_cache: dict = {}       # see _reads_if_skipping
         self._pos = None
         self._flat = None                 # see _trace_cells
@@ -337,6 +340,9 @@ class Program:
         tree = self.tree(cell)
         if tree is None:
             return True
+        sid = self.shape_id(cell)
+        if ((cell[0], sid) if sid is not None else cell) in self._offset_keys:
+            return True
         called = functions(tree)
         return any(n in _READS_PART or (n in REGISTRY and REGISTRY[n].lazy) for n in called)
 
@@ -375,7 +381,10 @@ class Program:
                 t = parse(text)
             except FormulaError:
                 t = None
+            self._offset_seen = False
             hit = self._trees[key] = (r, c, None if t is None else self._resolve(t, sheet, 0))
+            if self._offset_seen:
+                self._offset_keys.add(key)
         r0, c0, t = hit
         if t is not None and (r0, c0) != (r, c):
             t = _shift(t, r - r0, c - c0)
@@ -394,6 +403,10 @@ class Program:
             if t is None:
                 return n
             return self._resolve(t, n[2] or sheet, depth + 1)
+        moved = _static_offset(n)
+        if moved is not None:          # OFFSET(H26, -1, 0) reads H25: the tree says so
+            self._offset_seen = True
+            return self._resolve(moved, sheet, depth)
         return rebuild(n, lambda x: self._resolve(x, sheet, depth))
 
     # -- evaluation again ----------------------------------------------------------------
@@ -519,3 +532,31 @@ def _shift(n, dr: int, dc: int):
 
 
 __all__ = ["Program", "Values"]
+
+
+def _int_arg(n):
+    """The integer a constant argument holds (1, -1), else None."""
+    sign = 1.0
+    if n[0] == "un" and n[1] in ("u-", "u+"):
+        sign, n = (-1.0 if n[1] == "u-" else 1.0), n[2]
+    if n[0] == "num" and float(n[1]).is_integer():
+        return int(sign * n[1])
+    return None
+
+
+def _static_offset(n):
+    """The reference OFFSET(ref, rows, cols[, height, width]) points at, where rows and cols
+    are constant integers and the size is the reference's own; else None."""
+    if n[0] != "fn" or n[1] != "OFFSET" or not 3 <= len(n[2]) <= 5 or n[2][0][0] != "ref":
+        return None
+    ref = n[2][0]
+    dr, dc = _int_arg(n[2][1]), _int_arg(n[2][2])
+    if dr is None or dc is None:
+        return None
+    size = (ref[4] - ref[2] + 1, ref[5] - ref[3] + 1)
+    for i, want in ((3, size[0]), (4, size[1])):
+        if len(n[2]) > i and _int_arg(n[2][i]) != want:
+            return None
+    if ref[2] + dr < 1 or ref[3] + dc < 1:
+        return None
+    return ("ref", ref[1], ref[2] + dr, ref[3] + dc, ref[4] + dr, ref[5] + dc, ref[6])

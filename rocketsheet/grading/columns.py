@@ -105,7 +105,10 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
 
     def compared(tree):
         parts = T.if_parts(tree) if tree is not None else None
-        return T.cells(parts[0]) if parts is not None else ()
+        if parts is not None:
+            return T.cells(parts[0])
+        # a comparison outside an IF: T * (t < Bt)
+        return [y for c in _comparisons(tree) for y in T.cells(c)] if tree is not None else ()
 
     passes = (compared,
               lambda tr: (y for y in T.cells(tr) if y not in t.dt_cells),
@@ -220,6 +223,15 @@ def _reads_square(program, tree, prev, sp):
             if yt is not None and (T.squares(yt, prev) or T.squares(yt, sp)):
                 return y
     return None
+
+
+def _comparisons(tree) -> list:
+    """The comparison nodes (t < Bt, t <= Bt, ...) anywhere in a formula tree."""
+    from ..engine.parse import children
+    out = [tree] if tree[0] == "op" and tree[1] in ("<", "<=", ">", ">=") else []
+    for c in children(tree):
+        out += _comparisons(c)
+    return out
 
 
 def _time_like(program, y, scells, chain_cells, where) -> bool:

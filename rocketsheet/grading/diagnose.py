@@ -114,6 +114,11 @@ WEB = (
     ("web_density_sign", "The density's exponent has the wrong sign: rho0 exp(+y/9500) makes "
      "the air denser with altitude; Figure 31's density falls, rho0 exp(-y/9500).",
      {"density": "rising"}),
+    ("web_mass_never_falls", "The mass never falls: it is the launch mass in every row; "
+     "Figure 31's mass falls by the decrement (mp / burn time) each second of the burn, then "
+     "stays at m0 - mp.", {"mass_falls": False}),
+    ("web_no_half_term", "The altitude step leaves out the 1/2 a dt^2 term: Figure 31's "
+     "altitude is y + v dt + 1/2 a dt^2.", {"half_term": False}),
 )
 
 
@@ -138,8 +143,17 @@ def match_mistake(found: list, expected, mistakes: list, attr: str, tol):
         pred = getattr(m.result, attr, None)
         if pred is None:
             continue
+        # only the rows up to the mistake's apogee decide it (after it, the drag's sign
+        # convention of the falling rows may differ without being a mistake)
+        heights = getattr(m.result, "altitude_m", None)
+        if heights is None:
+            heights = getattr(m.result, "height_m", None)
+        last = int(max(range(len(heights)), key=lambda j: heights[j])) + 1 \
+            if heights is not None and len(heights) else None
         hits = misses = 0
         for i, v in enumerate(found):
+            if last is not None and i > last:
+                break
             if i >= len(pred) or i >= len(expected) or not is_num(v):
                 continue
             e, q = float(expected[i]), float(pred[i])

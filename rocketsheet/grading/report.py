@@ -266,6 +266,10 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
     if rep.apogee_expected_m is not None or rep.apogee_found_m is not None:
         shown = rep.apogee_shown if rep.apogee_shown is not None else rep.apogee_found_m
         apogee = f"; apogee {t(fmt(shown, 'm'))} found"
+        found = rep.apogee_found_m
+        if is_num(shown) and is_num(found) and abs(shown - found) > 1e-9 * abs(found):
+            # a sheet in US units shows its apogee in feet: said so, with the metres
+            apogee = f"; apogee {t(fmt(shown, 'ft'))} ({fmt(found, 'm')}) found"
         if expected and rep.apogee_expected_m is not None:
             apogee += f", {fmt(rep.apogee_expected_m, 'm')} expected"
     verdict = "PASS" if rep.passed else "FAIL"

@@ -137,6 +137,10 @@ class WebScheme:
     #: the exponent's sign reversed, a mistake)
     density: str = "varying"
     mass_floor: bool = True       #: the mass stops falling at mo - mp (False: a mistake)
+    #: the mass falls during the burn (False: the launch mass in every row, a mistake)
+    mass_falls: bool = True
+    #: the altitude step holds Figure 31's 1/2 a dt^2 term (False: y + v dt, a mistake)
+    half_term: bool = True
 
 
 WEB_REFERENCE = WebScheme()
@@ -149,6 +153,8 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
     m0 = p.launch_mass_kg
     dec = p.propellant_mass_kg / p.burn_time_s
     mass = np.maximum(m0 - dec * t, p.burnout_mass_kg) if scheme.mass_floor else m0 - dec * t
+    if not scheme.mass_falls:
+        mass = np.full(rows, m0)
     on = thrust_on(t, p.burn_time_s, p.dt_s, "before")
     thrust = np.where(on, p.thrust_n, 0.0)
     half_cd_a = 0.5 * p.drag_coefficient * p.area_m2
@@ -166,7 +172,7 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
         f = thr[i] - ms[i] * g - d
         a = f / ms[i] if ms[i] else math.inf
         vn = vp + a * dt
-        yn = yp + vn * dt + 0.5 * a * dt * dt
+        yn = yp + vn * dt + (0.5 * a * dt * dt if scheme.half_term else 0.0)
         rho[i], drag[i], net[i], acc[i], v[i], y[i] = r, d, f, a, vn, yn
         vp, yp = vn, yn
         if not math.isfinite(vn) or abs(vn) > 1e12:

@@ -53,9 +53,31 @@ def _moves():
             "k": scale(drag_coefficient=1), "g": scale(g_mps2=1)}
 
 
-def _outputs(p):
-    r = solver.fehskens_malewicki(p)
-    return [r.burnout_velocity_mps, r.burnout_altitude_m, r.coast_altitude_m, r.coast_time_s]
+#: the results whose response to each input tells the inputs apart, and their solver fields
+ANCHORS = {"vb": "burnout_velocity_mps", "yb": "burnout_altitude_m",
+           "yc": "coast_altitude_m", "tc": "coast_time_s", "apogee": "apogee_m"}
+
+
+def _outputs(keys):
+    """The reference's values of the anchor results ``keys``, in that order, as a function of
+    the inputs (aligned with the sheet's cells of those results)."""
+    def outputs(p):
+        r = solver.fehskens_malewicki(p)
+        return [getattr(r, ANCHORS[k]) for k in keys]
+    return outputs
+
+
+def _calls(tree, names) -> int:
+    """How many times ``tree`` calls one of the functions ``names``."""
+    from ...engine.parse import children
+    n = 1 if tree[0] == "fn" and tree[1] in names else 0
+    return n + sum(_calls(c, names) for c in children(tree))
+
+
+def _holds(program, x, key) -> bool:
+    """Whether formula ``x`` computes result ``key`` inside it (TANH: vb; ATAN: tc)."""
+    t = program.tree(x) if x is not None else None
+    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in T.functions(t)
 
 
 class FehskensMalewicki(smallpart.SmallPart):
@@ -91,7 +113,10 @@ class FehskensMalewicki(smallpart.SmallPart):
                 if t is None:
                     continue
                 fns = T.functions(t)
-                if "COSH" in fns and "LN" in fns or "COSH" in fns and "LOG" in fns:
+                logs = "LN" in fns or "LOG" in fns
+                if "COSH" in fns and logs and ("TANH" in fns or _calls(t, ("LN", "LOG")) >= 2):
+                    cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
+                elif "COSH" in fns and logs:
                     cells.setdefault("yb", x)
                 elif "TANH" in fns:
                     cells.setdefault("vb", x)
@@ -99,11 +124,23 @@ class FehskensMalewicki(smallpart.SmallPart):
                     cells.setdefault("tc", x)
                 elif "LN" in fns or "LOG" in fns or "LOG10" in fns:
                     cells.setdefault("yc", x)
-            if "yb" in cells and "vb" in cells and (best is None or len(cells) > len(best)):
+            if "yb" not in cells and "whole" in cells and any(
+                    y[0] != sheet for y in T.cells(prog.tree(cells["whole"]))):
+                continue        # one formula over another sheet's inputs: a comparison
+            if ("yb" in cells or "whole" in cells) and ("vb" in cells or "whole" in cells) \
+                    and (best is None or len(cells) > len(best)):
                 best = cells
         if best is None:
             return None
-        for x in sorted(prog.readers([best["yb"]])):
+        whole = best.pop("whole", None)
+        self.folded = ()
+        if "yb" not in best:                   # the apogee in one formula: yb, yc inside it
+            best["apogee"] = whole
+            self.folded = tuple(k for k in ("yb", "yc") if k not in best)
+            for key in ("vb", "tc"):
+                if key not in best and _holds(prog, whole, key):
+                    self.folded += (key,)
+        for x in sorted(prog.readers([best["yb"]])) if "yb" in best else ():
             if "yc" in best and best["yc"] in prog.reads(x) and len(prog.reads(x)) == 2:
                 best.setdefault("apogee", x)
         if "apogee" not in best and "yc" in best:
@@ -114,19 +151,23 @@ class FehskensMalewicki(smallpart.SmallPart):
             for x in sorted(prog.readers([best["tc"]])):
                 if len(prog.reads(x)) == 2:
                     best.setdefault("apogee_time", x)
-        anchors = [best[k] for k in ("vb", "yb", "yc", "tc") if k in best]
+        keys = [k for k in ("vb", "yb", "yc", "tc") if k in best] + \
+            (["apogee"] if self.folded else [])
+        anchors = [best[k] for k in keys]
+        outputs = _outputs(keys)
         cands = smallpart.leaves(prog, anchors, skip)
         p0 = self.base
-        found = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p0, _outputs,
+        found = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p0, outputs,
                                              threshold=0.9)
         inputs = self._inputs(found)
         self._by_label(cands, inputs)
         try:                 # once more, the directions taken at the sheet's own inputs
             p1 = self.base.replace(**self.inputs_of(
                 {k: float(prog.value(x)) for k, x in inputs.items()}))
-            again = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p1, _outputs)
+            again = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p1, outputs)
             if len(again) >= len(found) - 1:
                 inputs = self._inputs(again)
+                self._by_label(cands, inputs)
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError,
                 TypeError):
             pass
@@ -146,6 +187,11 @@ class FehskensMalewicki(smallpart.SmallPart):
             if x in taken:
                 continue
             for role in roles_of(normalise(label_of(self.program, x))[0]):
+                if role == "payload" and "mo" in inputs and "model_mass" not in inputs:
+                    # a payload too light to move the results much: the launch mass's part
+                    inputs["model_mass"], inputs["payload"] = inputs.pop("mo"), x
+                    taken.add(x)
+                    break
                 key = {"m0": "mo", "cd": "cd", "rho": "rho", "diameter": "diameter",
                        "mp": "mp", "g": "g", "impulse": "impulse",
                        "burn_time": "burn_time"}.get(role)

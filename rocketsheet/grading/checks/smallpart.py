@@ -249,6 +249,14 @@ class SmallPart:
                 self.add(f"{self.title}: {label}", None, None, exp, None, True,
                          f"{label}: not done (a display line: optional).", weight=0.0)
                 continue
+            if x is None and key in getattr(self, "folded", ()):
+                y = cells.get("apogee") or cells.get("s")
+                c = self.add(f"{self.title}: {label}", None, None, exp, None, True,
+                             f"{label}: computed inside the apogee's formula"
+                             + (f" ({cell_name(*y)})" if y else "") + ", which is checked "
+                             "on this and other inputs.", weight=self.slot_weight(key))
+                self.checks[key] = c
+                continue
             if x is None:
                 if key == "mo":
                     continue                    # the lift-off mass typed: an input

@@ -243,7 +243,10 @@ class Columns:
         nbs = [col[j] for j in (i - 1, i + 1, i - 2, i + 2) if 0 <= j < len(col) and col[j]]
         same = [y for y in nbs if prog.shape_id(y) == sid]
         other = [y for y in nbs if prog.is_formula(y) and prog.shape_id(y) != sid]
-        if len(other) >= 2 and not same and prog.shape_id(other[0]) == prog.shape_id(other[1]):
+        above = any(y in other for y in col[max(0, i - 2):i])
+        below = any(y in other for y in col[i + 1:i + 3])
+        if len(other) >= 2 and not same and above and below and \
+                prog.shape_id(other[0]) == prog.shape_id(other[1]):
             from ..formula import shifted
             y = other[0]
             want = shifted(prog.formula(y), y[1], y[2], x[1], x[2])
@@ -287,6 +290,13 @@ class Columns:
                      and not prog.is_formula(a)]           # an input, not a helper column
             if moved and len(before) == len(outside):
                 a, b = moved[0]
+                if prog.value(a) == 0 and prog.value(b) == 0:
+                    head = _header(prog, a)
+                    what = "drag" if "drag" in head.lower() or "luftwid" in head.lower() \
+                        else "a term"
+                    return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*b)}, a column of "
+                            f"typed zeros{' (' + head + ')' if head else ''}: the {what} is "
+                            "left out (0 in every row, not computed)")
                 lab = label_of(prog, a) or cell_name(*a)
                 short = cell_name(*a).split("!")[1]
                 return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*b)} where the row "
@@ -534,3 +544,13 @@ def _factor(vals, expected, unit, bad):
 
 
 __all__ = ["Columns", "ROW0_FREE", "np"]
+
+
+def _header(prog, cell, up: int = 40) -> str:
+    """The text heading a column: the first text cell above ``cell``."""
+    sheet, r, c = cell
+    for rr in range(r - 1, max(0, r - up), -1):
+        v = prog.constant((sheet, rr, c))
+        if isinstance(v, str) and v.strip():
+            return v.strip()
+    return ""

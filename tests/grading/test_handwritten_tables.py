@@ -1,0 +1,77 @@
+"""More ways teams write the tables and the closed form, each read for what it computes:
+- the row before as OFFSET(H26, -1, 0) (the table was not found at all);
+- Figure 31's thrust as T x (t < Bt), a comparison outside an IF (no time column found);
+- Fehskens-Malewicki's apogee in one formula, yb and yc inside it (not separate cells);
+- and the mistakes they hide, named: a drag column of typed zeros, Figure 31's altitude
+  without its 1/2 a dt^2 term, Figure 31's mass never falling."""
+
+from __future__ import annotations
+
+import pytest
+
+from template_fill import filled_and_edited
+from rocketsheet.grading import Rubric, validate
+from rocketsheet.sheets import layout
+
+NT, WT = layout.NUMERICAL_TABLE, layout.WEB_TABLE
+
+
+def _report(tmp_path, template, edit):
+    return validate(filled_and_edited(template, tmp_path, edit), "fast", rubric=Rubric())
+
+
+def _offsets_and_one_formula(wb):
+    n = wb["Numerical"]
+    for r in range(NT.first_row + 1, NT.first_row + 126):
+        n[f"H{r}"] = f"=OFFSET(H{r},-1,0)+G{r}*$B$18"
+        n[f"I{r}"] = f"=OFFSET(I{r},-1,0)+H{r}*$B$18"
+    w = wb["Web Numerical"]
+    for r in range(WT.first_row, WT.first_row + 121):
+        w[f"E{r}"] = f"=$B$12*(B{r}<$B$11)"          # the thrust as T x (t < Bt)
+    f = wb["Fehskens-Malewicki"]
+    f["B26"] = "=(B16/B19)*LN(COSH(B9*B21/B16))+(B17/(2*B19))*LN(1+B19*B22^2/(B17*B13))"
+    f["B23"] = f["B24"] = None
+
+
+@pytest.mark.slow
+def test_offset_rows_and_one_formula_apogee_pass(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _offsets_and_one_formula)
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    folded = [c for c in rep.checks if c.name in ("Fehskens-Malewicki: Burnout altitude yb",
+                                                  "Fehskens-Malewicki: Coast altitude yc")]
+    assert len(folded) == 2 and all("inside the apogee's formula" in c.message for c in folded)
+    for part in ("numerical", "web"):
+        runs = rep.input_sets[part]
+        assert len(runs) >= 3 and all(r["passed"] for r in runs)
+
+
+def _hidden_mistakes(wb):
+    n = wb["Numerical"]
+    for r in range(NT.first_row, NT.first_row + 126):
+        n[f"D{r}"] = 0
+    w = wb["Web Numerical"]
+    for r in range(WT.first_row, WT.first_row + 121):
+        w[f"F{r}"] = "=$B$7"
+
+
+@pytest.mark.slow
+def test_hidden_mistakes_are_named(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _hidden_mistakes)
+    text = {c.name: c.message for c in rep.failed if not c.downstream}
+    assert "typed zeros" in text["Numerical: Net force column"]
+    assert "drag is left out" in text["Numerical: Net force column"]
+    web = " ".join(v for k, v in text.items() if k.startswith("Web Numerical"))
+    assert "The mass never falls" in web
+
+
+@pytest.mark.slow
+def test_web_altitude_without_the_half_term_is_named(tmp_path, paper_template_file):
+    def no_half(wb):
+        w = wb["Web Numerical"]
+        for r in range(WT.first_row, WT.first_row + 121):
+            w[f"J{r}"] = f"=I{r}*$B$20" if r == WT.first_row else f"=J{r - 1}+I{r}*$B$20"
+    rep = _report(tmp_path, paper_template_file, no_half)
+    bad = [c for c in rep.failed if c.name == "Web Numerical: Altitude column"]
+    assert bad and "leaves out the 1/2 a dt^2 term" in bad[0].message
+    assert "differs from the rows above and below" not in bad[0].message   # the first row
