@@ -108,7 +108,8 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
         if parts is not None:
             return T.cells(parts[0])
         # a comparison outside an IF: T * (t < Bt)
-        return [y for c in _comparisons(tree) for y in T.cells(c)] if tree is not None else ()
+        return [y for c in T.nodes(tree, _is_comparison) for y in T.cells(c)] \
+            if tree is not None else ()
 
     passes = (compared,
               lambda tr: (y for y in T.cells(tr) if y not in t.dt_cells),
@@ -225,13 +226,8 @@ def _reads_square(program, tree, prev, sp):
     return None
 
 
-def _comparisons(tree) -> list:
-    """The comparison nodes (t < Bt, t <= Bt, ...) anywhere in a formula tree."""
-    from ..engine.parse import children
-    out = [tree] if tree[0] == "op" and tree[1] in ("<", "<=", ">", ">=") else []
-    for c in children(tree):
-        out += _comparisons(c)
-    return out
+def _is_comparison(n) -> bool:
+    return n[0] == "op" and n[1] in ("<", "<=", ">", ">=")
 
 
 def _time_like(program, y, scells, chain_cells, where) -> bool:

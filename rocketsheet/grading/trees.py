@@ -213,6 +213,14 @@ def ranges(n, out=None) -> list:
     return out
 
 
+def nodes(n, keep) -> list:
+    """The nodes of ``n`` (itself included, in pre-order) for which ``keep(node)`` holds."""
+    out = [n] if keep(n) else []
+    for x in children(n):
+        out += nodes(x, keep)
+    return out
+
+
 def numbers(n, out=None) -> list:
     """The numeric literals typed in ``n`` (a unary minus kept with its number)."""
     if out is None:

@@ -44,3 +44,9 @@ def test_linear_burnout_mass(text):
 def test_sum_of_a_short_range_is_its_cells():
     assert [(s, n[2]) for s, n in terms(parse("SUM(B6:B7)-B9"))] == [(1, 6), (1, 7), (-1, 9)]
     assert len(terms(parse("SUM(B1:B100)"))) == 1              # a column: one term
+
+
+def test_nodes_in_pre_order():
+    from rocketsheet.grading.trees import nodes
+    t = parse("LN(COSH(A1))+LN(1+B2)")
+    assert [n[1] for n in nodes(t, lambda n: n[0] == "fn")] == ["LN", "COSH", "LN"]

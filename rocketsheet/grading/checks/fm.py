@@ -67,11 +67,8 @@ def _outputs(keys):
     return outputs
 
 
-def _calls(tree, names) -> int:
-    """How many times ``tree`` calls one of the functions ``names``."""
-    from ...engine.parse import children
-    n = 1 if tree[0] == "fn" and tree[1] in names else 0
-    return n + sum(_calls(c, names) for c in children(tree))
+def _is_log(n) -> bool:
+    return n[0] == "fn" and n[1] in ("LN", "LOG")
 
 
 def _holds(program, x, key) -> bool:
@@ -114,7 +111,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                     continue
                 fns = T.functions(t)
                 logs = "LN" in fns or "LOG" in fns
-                if "COSH" in fns and logs and ("TANH" in fns or _calls(t, ("LN", "LOG")) >= 2):
+                if "COSH" in fns and logs and ("TANH" in fns or len(T.nodes(t, _is_log)) >= 2):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
                 elif "COSH" in fns and logs:
                     cells.setdefault("yb", x)
