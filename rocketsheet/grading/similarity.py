@@ -61,6 +61,8 @@ SAME_PART = 0.8
 #: (an honest pair of corpus20 shares at most 6, in the Field Log; a copied Numerical or Web
 #: Numerical part 7 to 16).
 MIN_PART_ITEMS = 8
+#: ... and each of two parts alike together, when neither is alike in MIN_PART_ITEMS alone.
+MIN_CORROBORATING_ITEMS = 2
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
@@ -165,17 +167,25 @@ def single_part_evidence(n_files: int) -> float:
 
 
 def copied_parts(like: Likeness) -> list:
-    """(role, score, items) of the parts whose formulas alone are alike (SAME_PART, MIN_ITEMS),
-    when one of them is alike in MIN_PART_ITEMS items or more (a copy of that part) and
-    either two parts are alike or the one part's shared weight reaches like.single_part;
-    else []."""
+    """(role, score, items) of the parts whose formulas alone are alike (SAME_PART), else [].
+
+    Either one part is alike in MIN_PART_ITEMS items or more (a copy of that part; alone, its
+    shared weight must also reach like.single_part), beside any other part alike in MIN_ITEMS;
+    or two parts or more are alike in MIN_CORROBORATING_ITEMS each, MIN_PART_ITEMS together,
+    and together carry the shared weight one part alone must carry. The second case is a copy
+    of two small parts (a Fehskens-Malewicki sheet and a Field Log, say), each of which has few
+    formulas the class does not share: two parts alike at once are two separate habits alike,
+    which an honest pair does not show."""
     alike = [(role, score, n, weight) for role, score, n, weight in like.parts
-             if score >= SAME_PART and n >= MIN_ITEMS]
-    if not any(n >= MIN_PART_ITEMS for _, _, n, _ in alike):
-        return []
-    if len(alike) == 1 and alike[0][3] < like.single_part:
-        return []
-    return [(role, score, n) for role, score, n, _ in alike]
+             if score >= SAME_PART and n >= MIN_CORROBORATING_ITEMS]
+    strong = [a for a in alike if a[2] >= MIN_ITEMS]
+    if any(n >= MIN_PART_ITEMS for _, _, n, _ in strong) and \
+            (len(strong) > 1 or strong[0][3] >= like.single_part):
+        return [(role, score, n) for role, score, n, _ in strong]
+    if len(alike) > 1 and sum(n for _, _, n, _ in alike) >= MIN_PART_ITEMS and \
+            sum(w for _, _, _, w in alike) >= like.single_part:
+        return [(role, score, n) for role, score, n, _ in alike]
+    return []
 
 
 def _same_inputs(roster, ra: dict, rb: dict) -> bool:

@@ -75,6 +75,45 @@ def test_two_parts_alike_by_habit_are_a_pair():
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
 
 
+def _small_parts_class(own: dict):
+    """N files whose parts have ``own[part]`` formulas of their own each; the rest of each
+    part is formulas the class shares."""
+    fps = _class()
+    for fp in fps:
+        for part, n in own.items():
+            fp["shapes"] = {k: v for k, v in fp["shapes"].items()
+                            if not (k.startswith(f"{part}:own") and int(k.rsplit("-", 1)[1]) >= n)}
+    return fps
+
+
+def test_two_small_parts_pasted_together_are_a_pair():
+    # A Fehskens-Malewicki sheet with 6 formulas of its own and a Field Log with 2 (the rest
+    # is what every team writes), pasted from t00 into t01: neither part alone reaches
+    # MIN_PART_ITEMS, both together do, with the weight one part alone would need.
+    fps = _small_parts_class({"fm": 6, "fieldlog": 2})
+    for part in ("fm", "fieldlog"):
+        fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items()
+                            if not k.startswith(f"{part}:own")}
+        _give(fps, 1, [k for k in fps[0]["shapes"] if k.startswith(f"{part}:own")])
+    assert 8 * math.log(N / 2) >= similarity.single_part_evidence(N)
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def test_two_small_parts_alike_in_a_few_habits_are_not_a_pair():
+    # Three formulas alike in each of two parts, each written so by 5 other teams as well
+    fps = _small_parts_class({"fm": 3, "fieldlog": 3})
+    for part in ("fm", "fieldlog"):
+        habit = [f"{part}:habit{k}" for k in range(3)]
+        for i in (0, 1):
+            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
+                                if not k.startswith(f"{part}:own")}
+            _give(fps, i, habit)
+        for k, it in enumerate(habit):
+            for j in range(5):
+                _give(fps, 2 + (k * 3 + j) % 28, [it])
+    assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
+
+
 def test_two_students_of_one_name_in_two_teams_are_not_a_pair(tmp_path):
     """A roster can hold two students of one name, one in each team: each file last saved
     by its own team's member is no evidence. The same name saving the other team's file,
