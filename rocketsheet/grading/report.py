@@ -132,7 +132,11 @@ class Report:
     engine: str = ""
     programmer: str = ""
     apogee_found_m: float | None = None
+    #: the expected apogee on the scheme the Numerical sheet is judged on (a stated variant's)
     apogee_expected_m: float | None = None
+    #: ... and on the reference scheme (the paper's, or a curve's exact impulse), where the
+    #: sheet follows a stated variant
+    apogee_reference_scheme_m: float | None = None
     scheme: str = "reference"
     #: what the workbook shows as its apogee: a number, an error value (#NUM!) or None
     apogee_shown: object = None
@@ -233,7 +237,9 @@ def validation_json(rep: Report, weights: dict | None = None, expected: bool = T
         "parts": rep.part_scores(weights),
         "apogee_m": {"found": json_value(rep.apogee_found_m),
                      "shown": json_value(rep.apogee_shown),
-                     "expected": json_value(rep.apogee_expected_m) if expected else None},
+                     "expected": json_value(rep.apogee_expected_m) if expected else None,
+                     "reference_scheme": json_value(rep.apogee_reference_scheme_m)
+                     if expected else None},
         "checks": [c.as_dict(expected) for c in rep.checks],
         "warnings": [w.as_dict() for w in rep.warnings],
         "errors": list(rep.errors),
@@ -272,6 +278,9 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
             apogee = f"; apogee {t(fmt(shown, 'ft'))} ({fmt(found, 'm')}) found"
         if expected and rep.apogee_expected_m is not None:
             apogee += f", {fmt(rep.apogee_expected_m, 'm')} expected"
+            if rep.apogee_reference_scheme_m is not None:
+                apogee += (f" on the sheet's scheme "
+                           f"({fmt(rep.apogee_reference_scheme_m, 'm')} on the reference scheme)")
     verdict = "PASS" if rep.passed else "FAIL"
     graded = [c for c in rep.checks if c.part in rep.parts or c.part == "integrity"]
     n_mistakes = f", {len(roots)} mistake{'s' if len(roots) != 1 else ''}" if roots else ""

@@ -12,6 +12,7 @@ from handmade import team_workbook
 from template_fill import fill_template
 from rocketsheet.sheets.builder import build_workbook, write_workbook
 from rocketsheet.model.presets import paper_scenario
+from rocketsheet.grading.report import validation_text
 from rocketsheet.grading import Rubric
 from rocketsheet.grading import validate as _validate
 
@@ -137,7 +138,12 @@ def test_paper_team_schemes_are_named_and_judged_on_apogee(tmp_path, cutoff, mis
     assert rep.passed, [c.message for c in rep.failed]
     assert scheme in rep.scheme and any(scheme in n for n in rep.notes)
     if cutoff == "<":
-        assert round(rep.apogee_found_m, 3) == 109.582        # REFERENCE.md
+        # REFERENCE.md: 109.582 m with t < Bt, 114.283 m on the paper's scheme (t <= Bt);
+        # the headline's expected apogee is the scheme's the sheet is judged on
+        assert round(rep.apogee_found_m, 3) == 109.582 == round(rep.apogee_expected_m, 3)
+        assert round(rep.apogee_reference_scheme_m, 3) == 114.283
+        assert "109.582 m expected on the sheet's scheme (114.283 m on the reference scheme)" in \
+            validation_text(rep)
 
 
 def test_table_too_short_says_extend(tmp_path):

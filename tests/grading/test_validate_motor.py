@@ -343,7 +343,9 @@ def test_hand_made_interpolation_of_their_own_passes_as_a_scheme(tmp_path):
     assert "running trapezoid" in rep.scheme
     exact, steps = apogee(t, f), apogee(t, f, impulse="steps")
     assert math.isclose(rep.apogee_found_m, steps, rel_tol=1e-6)
-    assert math.isclose(rep.apogee_expected_m, exact, rel_tol=1e-9)
+    # expected on the sheet's own scheme, with the exact integral's apogee beside it
+    assert math.isclose(rep.apogee_expected_m, steps, rel_tol=1e-6)
+    assert math.isclose(rep.apogee_reference_scheme_m, exact, rel_tol=1e-9)
     assert 0 < abs(steps - exact) < 0.05 * exact
 
 

@@ -383,7 +383,10 @@ class Columns:
             x = cells.get(key)
             expected = getattr(full, attr)
             if key == "apogee" and self.kind == "numerical":
-                self.rep.apogee_expected_m = self.reference_full.apogee_m
+                # the apogee of the scheme the sheet is judged on; the paper's beside it
+                self.rep.apogee_expected_m = full.apogee_m
+                if self.scheme_name:
+                    self.rep.apogee_reference_scheme_m = self.reference_full.apogee_m
                 shown = prog.value(x) if x is not None else None
                 if not (is_num(shown) or isinstance(shown, XlErr)):
                     shown = None
