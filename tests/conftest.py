@@ -58,6 +58,14 @@ def poppler() -> None:
 
 
 @pytest.fixture(scope="session")
+def chromium() -> str:
+    """Chromium (headless, to render pages as a reader sees them), or a skip (a failure in
+    CI)."""
+    require_tools(("chromium",), "chromium")
+    return shutil.which("chromium")
+
+
+@pytest.fixture(scope="session")
 def paper_key_file(tmp_path_factory) -> Path:
     """The paper's answer key (dt = 0.05 s), built once per session (per xdist worker). Do not
     change it: take a copy with ``copy_into``."""

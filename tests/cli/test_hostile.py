@@ -51,14 +51,20 @@ def test_hostile_file_one_line_error_bounded(tmp_path, name):
     assert r["maxrss_kb"] < MEMORY_BOUND_KB, r["maxrss_kb"]
 
 
-def test_zip_bomb_rejected_within_a_second(tmp_path):
+def test_zip_bomb_rejected_before_any_entry_is_expanded(tmp_path, monkeypatch):
+    """Refused from the zip's directory alone: not one byte of an entry is decompressed."""
+    import zipfile
     path = hostile.zip_bomb(tmp_path)
     from rocketsheet.errors import UnreadableWorkbook
     from rocketsheet.xlsx.reader import read_workbook
-    t = time.monotonic()
+    opened = []
+    real_open = zipfile.ZipFile.open
+    monkeypatch.setattr(zipfile.ZipFile, "open",
+                        lambda self, name, *a, **k: opened.append(name) or
+                        real_open(self, name, *a, **k))
     with pytest.raises(UnreadableWorkbook, match="zip bomb"):
         read_workbook(path)
-    assert time.monotonic() - t < 1.0
+    assert opened == []
 
 
 def test_directory_and_missing_path(tmp_path):

@@ -281,7 +281,8 @@ def test_class_pass_rates_count_every_file():
 
 
 @pytest.mark.slow
-def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
+def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path, chromium,
+                                                               poppler):
     from click.testing import CliRunner
 
     from rocketsheet.cli import cli
@@ -315,9 +316,6 @@ def test_grade_feedback_on_a_mixed_folder_renders_in_chromium(small, tmp_path):
     txt = (fb / "summary.txt").read_text()
     assert re.search(r"t01\.xlsx t01: [\d.]+ / [\d.]+ / 96\n", txt), txt
     assert (tmp_path / "similar.csv").exists()
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if chromium is None or shutil.which("pdftotext") is None:
-        pytest.skip("chromium or pdftotext is not installed")
     for page, words, colour in (
             ("t01.xlsx.html", ["Feedback: t01.xlsx", "Altitude against time",
                                "Speed against time", "reference"], (0xd9, 0x48, 0x0f)),
