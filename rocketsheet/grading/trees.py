@@ -138,7 +138,7 @@ def monomial(n):
 def linear(n):
     """(constant, {cell: coefficient}) of a sum of cells times numbers, however it is written:
     ``(2*B17 - B10)/2`` is (0, {B17: 1, B10: -0.5}). None for anything else (a product of
-    two cells, a function other than SUM of cells)."""
+    two cells, a function other than SUM of cells and short ranges)."""
     n = unwrap(n)
     k = n[0]
     if k == "num":
@@ -148,8 +148,11 @@ def linear(n):
     if k == "un" and n[1] in ("u-", "u+"):
         m = linear(n[2])
         return None if m is None else _scaled(m, -1.0 if n[1] == "u-" else 1.0)
-    if k == "fn" and n[1] == "SUM" and n[2] and all(x[0] != "ref" or is_cell(x) for x in n[2]):
-        parts = [linear(x) for x in n[2]]
+    if k == "fn" and n[1] == "SUM" and n[2] and all(x[0] != "ref" or is_cell(x) or
+                                                    _size(x) <= SUM_RANGE_CELLS for x in n[2]):
+        # a short range is the sum of its cells, as in terms()
+        parts = [linear(c) for x in n[2]
+                 for c in ([x] if x[0] != "ref" or is_cell(x) else _cells_of_range(x))]
         return None if any(m is None for m in parts) else _added(parts)
     if (k == "op" and n[1] in "+-*/") or (k == "chain" and n[1] and (
             all(s in "+-" for s in n[1]) or all(s in "*/" for s in n[1]))):

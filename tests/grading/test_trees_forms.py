@@ -46,6 +46,13 @@ def test_sum_of_a_short_range_is_its_cells():
     assert len(terms(parse("SUM(B1:B100)"))) == 1              # a column: one term
 
 
+def test_linear_reads_a_short_range_as_terms_does():
+    # a launch mass of rest + payload written SUM(B6:B7), less half the propellant
+    assert linear(parse("SUM(B6:B7)-B10/2")) == (0.0, {(None, 6, 2): 1.0, (None, 7, 2): 1.0,
+                                                      MP: -0.5})
+    assert linear(parse("SUM(B1:B100)")) is None               # a column is not a weighted sum
+
+
 def test_nodes_in_pre_order():
     from rocketsheet.grading.trees import nodes
     t = parse("LN(COSH(A1))+LN(1+B2)")
