@@ -253,7 +253,11 @@ def extend(program, cells, incs):
             else:
                 break
         return out
-    before = walk(cells[0], -1)
+    # a seed that sits elsewhere (V0 = 0 in a header block above a table starting at t = dt)
+    # is not at the chain's step: the cells around it are not rows of the table
+    seeded_here = cells[0][0] == cells[1][0] and \
+        (cells[1][1] - cells[0][1], cells[1][2] - cells[0][2]) == step
+    before = walk(cells[0], -1) if seeded_here else []
     after = walk(cells[-1], 1)
     before.reverse()
     return before + list(cells) + after, [None] * len(before) + list(incs) + [None] * len(after)

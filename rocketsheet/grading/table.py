@@ -208,9 +208,14 @@ def _web(program, hcells, hincs) -> bool:
     return False
 
 def _blocks(scells) -> list:
-    """(first, last, representative) index of each run of speed cells stepping alike."""
+    """(first, last, representative) index of each run of speed cells stepping alike. A seed
+    away from the rows (V0 in a header block above a table that starts at t = dt) is a
+    block of its own: the cells beside it are not a row of the table."""
     out = []
     start = 0
+    if len(scells) >= 3 and step_of(scells[0], scells[1]) != step_of(scells[1], scells[2]):
+        out.append((0, 0, 0))
+        start = 1
     for i in range(1, len(scells) + 1):
         if i == len(scells) or i >= 2 and step_of(scells[i - 1], scells[i]) != \
                 step_of(scells[i - 2], scells[i - 1]) and i - 1 > start:

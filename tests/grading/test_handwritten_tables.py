@@ -75,3 +75,27 @@ def test_web_altitude_without_the_half_term_is_named(tmp_path, paper_template_fi
     bad = [c for c in rep.failed if c.name == "Web Numerical: Altitude column"]
     assert bad and "leaves out the 1/2 a dt^2 term" in bad[0].message
     assert "differs from the rows above and below" not in bad[0].message   # the first row
+
+
+def test_table_from_t_dt_with_the_launch_values_in_a_header_block(tmp_path):
+    """The table's first row is t = dt; t0, V0 and H0 (zeros) sit in a block above, read by
+    the first row. The seed is not a row of the table: the cells beside it are not typed
+    table cells."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    first = a["first"]
+    ws["I1"], ws["J1"], ws["K1"], ws["L1"] = "t0 (s)", 0, "H0 (m)", 0
+    ws["I2"], ws["J2"] = "V0 (m/s)", 0
+    # columns A time, B thrust, C drag, D net, E acc, F speed, G height
+    ws[f"A{first}"] = f"=$J$1+{a['dt']}"
+    ws[f"C{first}"] = f"=-0.5*{a['cd']}*{a['rho']}*{a['area']}*$J$2^2"
+    ws[f"F{first}"] = f"=$J$2+E{first}*{a['dt']}"
+    ws[f"G{first}"] = f"=$L$1+F{first}*{a['dt']}"
+    rep = validate(save(wb, tmp_path / "from_dt.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
