@@ -9,19 +9,17 @@ which is known by construction.
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import pytest
 from openpyxl import load_workbook
 
+import corpus20_class
 from rocketsheet.grading import similarity
-from rocketsheet.grading.integrity import load_secret
-from rocketsheet.grading.roster import load_roster
-from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
-from rocketsheet.model.presets import paper_scenario
 
-CORPUS = Path(__file__).resolve().parents[1] / "data" / "corpus20"
+CORPUS = corpus20_class.CORPUS
+#: on the worker of test_similarity, whose reports of the class it reuses
+pytestmark = pytest.mark.xdist_group("corpus20")
 CLASS = [f"t{n:02d}.xlsx" for n in range(1, 17)] + ["t21.xlsx"]
 COPIER, ORIGINAL = "t01.xlsx", "t21.xlsx"
 
@@ -43,14 +41,13 @@ def paste_parts(copier: Path, original: Path, sheets, out: Path) -> Path:
 
 
 def pairs_of(files: list[Path]) -> dict:
-    roster = load_roster(CORPUS / "teams.csv", paper_scenario())
-    options = CourseOptions(roster, load_secret(CORPUS / "secret"))
-    entries = []
-    for f in files:
-        rep, extras = check_submission(f, options=options)
-        entries.append({"file": f.name, "sha256": hashlib.sha256(f.read_bytes()).hexdigest(),
-                        "report": submission_json(rep, extras)})
-    return {frozenset((p.a, p.b)): p for p in similarity.find_pairs(entries, roster)}
+    """The pairs of these files: the class's own files from its shared reports, the others
+    checked here."""
+    handed_in = corpus20_class.submissions()
+    entries = [handed_in[f.name] if f.parent == CORPUS / "submissions" else
+               corpus20_class.entry(f) for f in files]
+    return {frozenset((p.a, p.b)): p for p in similarity.find_pairs(entries,
+                                                                    corpus20_class.course()[0])}
 
 
 @pytest.fixture(scope="module")

@@ -9,20 +9,18 @@ The truth is the corpus's own manifest.json, written by its generator: which fil
 from __future__ import annotations
 
 import csv
-import hashlib
 import json
 from itertools import combinations
 from pathlib import Path
 
 import pytest
 
+import corpus20_class
 from rocketsheet.grading import similarity
-from rocketsheet.grading.integrity import load_secret
-from rocketsheet.grading.roster import load_roster
-from rocketsheet.grading.submission import CourseOptions, check_submission, submission_json
-from rocketsheet.model.presets import paper_scenario
 
-CORPUS = Path(__file__).resolve().parents[1] / "data" / "corpus20"
+CORPUS = corpus20_class.CORPUS
+#: one worker for both modules that check this class: its reports are made once
+pytestmark = pytest.mark.xdist_group("corpus20")
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text(encoding="utf-8"))["files"]
 COPIES = {Path(f["file"]).name: f for f in MANIFEST if f["kind"] == "copy"}
 HONEST = sorted(Path(f["file"]).name for f in MANIFEST if f["kind"] == "honest")
@@ -30,14 +28,9 @@ HONEST = sorted(Path(f["file"]).name for f in MANIFEST if f["kind"] == "honest")
 
 @pytest.fixture(scope="module")
 def pairs():
-    roster = load_roster(CORPUS / "teams.csv", paper_scenario())
-    options = CourseOptions(roster, load_secret(CORPUS / "secret"))
-    entries = []
-    for f in sorted((CORPUS / "submissions").iterdir()):
-        rep, extras = check_submission(f, options=options)
-        entries.append({"file": f.name, "sha256": hashlib.sha256(f.read_bytes()).hexdigest(),
-                        "report": submission_json(rep, extras)})
-    return {frozenset((p.a, p.b)): p for p in similarity.find_pairs(entries, roster)}
+    entries = list(corpus20_class.submissions().values())
+    return {frozenset((p.a, p.b)): p for p in similarity.find_pairs(entries,
+                                                                    corpus20_class.course()[0])}
 
 
 def test_the_corpus_is_what_its_manifest_says():
