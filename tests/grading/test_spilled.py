@@ -43,3 +43,18 @@ def test_without_dynamic_arrays_the_workbook_is_left_alone(tmp_path):
     wb = read_workbook(write_excel365(tmp_path / "p.xlsx", rows))
     ev = evaluate(wb, "auto")
     assert cell_by_cell(wb, ev) == (wb, ev)
+
+
+def test_a_cell_in_error_either_way_does_not_keep_the_arrays(tmp_path):
+    """A cell that is an error in the original and in the rewrite changes no number: the
+    columns are still read cell by cell. MMULT of a one-column spill is #VALUE! over the
+    range it spilled over, #NAME? over E2# (the formulas package, which computes MMULT for
+    the fast engine, knows no ANCHORARRAY)."""
+    rows = {1: [num("B1", 0.05)],
+            2: [anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"),
+                formula("H2", "MMULT(_xlfn.ANCHORARRAY(E2),_xlfn.ANCHORARRAY(E2))")]}
+    wb = read_workbook(write_excel365(tmp_path / "e.xlsx", rows))
+    ev = evaluate(wb, "auto")
+    wb2, ev2 = cell_by_cell(wb, ev)
+    assert wb2.sheets["Numerical"].formulas[(4, 5)] == "=(0+(B1*2))"
+    assert any("read cell by cell" in n for n in ev2.notes)

@@ -1,5 +1,5 @@
-"""Lookup and reference: INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP XMATCH OFFSET INDIRECT ROW
-ROWS COLUMN COLUMNS.
+"""Lookup and reference: INDEX MATCH VLOOKUP HLOOKUP LOOKUP XLOOKUP XMATCH FILTER OFFSET
+INDIRECT ROW ROWS COLUMN COLUMNS.
 
 INDIRECT and OFFSET are volatile and reach only the submission itself: a text naming another
 file (``"[alice.xlsx]Numerical!M50"``) is #REF!, and the target is recorded on the book
@@ -246,6 +246,47 @@ def xmatch(value, lookup_array, match_mode=0.0, search_mode=1.0):
         return XlErr(VALUE)
     best = _xfind(value, keys, int(match_mode), int(search_mode))
     return XlErr(NA) if best is None else float(best + 1)
+
+
+def _grid(v):
+    """A range, an array or one value as rows of values (a blank is None)."""
+    if type(v) is Range:
+        return v.rows()
+    if type(v) is Array:
+        return v.rows
+    return [[v]]
+
+
+@function("FILTER", "array", "array", "value", min_args=2, category=CAT)
+def filter_(array, include, if_empty=None):
+    """FILTER(array, include, [if_empty]), as Microsoft's page says: the rows of ``array``
+    whose ``include`` (a column as tall as it) is true, or its columns when ``include`` is a
+    row as wide as it; an error in ``include`` is the result, text in it #VALUE!; nothing
+    kept is ``if_empty``, or #CALC! without it. A student's time of apogee,
+    FILTER(t, H = MAX(H))."""
+    rows, keep = _grid(array), _grid(include)
+    nr, nc = len(rows), len(rows[0]) if rows else 0
+    kr, kc = len(keep), len(keep[0]) if keep else 0
+    if kc == 1 and kr == nr:
+        flags, by_rows = [r[0] for r in keep], True
+    elif kr == 1 and kc == nc:
+        flags, by_rows = keep[0], False
+    else:
+        return XlErr(VALUE)
+    chosen = []
+    for f in flags:
+        if type(f) is XlErr:
+            return f
+        b = to_bool(f)
+        if type(b) is XlErr:
+            return b
+        chosen.append(b)
+    out = [r for r, b in zip(rows, chosen) if b] if by_rows else \
+        [[x for x, b in zip(r, chosen) if b] for r in rows]
+    if not out or not out[0]:
+        return XlErr("#CALC!") if if_empty is None else if_empty
+    out = [[0.0 if x is None else x for x in r] for r in out]
+    return out[0][0] if len(out) == 1 and len(out[0]) == 1 else Array(out)
 
 
 @function("OFFSET", "ref", "number", "number", "number", "number", category=CAT)

@@ -63,6 +63,18 @@ LOOKUP = [
     ('SUM(INDIRECT("A1:A3"))', {"A1": 1, "A2": 2, "A3": 3}, 6.0),
     ('INDIRECT("R2C1",FALSE)', {"A2": 4}, 4.0),
     ('INDIRECT("no such")', {}, E("#REF!")),
+    # FILTER, as Microsoft's page for it says (the time of apogee as a team writes it)
+    ("_xlfn._xlws.FILTER(A1:A4,B1:B4=MAX(B1:B4))", {"A1": 0, "A2": 0.05, "A3": 0.1, "A4": 0.15,
+                                                   "B1": 0, "B2": 3, "B3": 4, "B4": 2}, 0.1),
+    ("SUM(_xlfn._xlws.FILTER(A1:A4,B1:B4>1))", {"A1": 1, "A2": 2, "A3": 3, "A4": 4,
+                                               "B1": 0, "B2": 3, "B3": 4, "B4": 2}, 9.0),
+    ("INDEX(_xlfn._xlws.FILTER(A1:C1,A2:C2),2)", {"A1": 5, "B1": 6, "C1": 7, "A2": True,
+                                                   "B2": False, "C2": 1}, 7.0),
+    ('_xlfn._xlws.FILTER(A1:A2,B1:B2,"none")', {"A1": 1, "A2": 2, "B1": 0, "B2": 0}, "none"),
+    ("_xlfn._xlws.FILTER(A1:A2,B1:B2)", {"A1": 1, "A2": 2, "B1": 0, "B2": 0}, E("#CALC!")),
+    ("_xlfn._xlws.FILTER(A1:A2,B1:B2)", {"A1": 1, "A2": 2, "B1": "x", "B2": 1}, E("#VALUE!")),
+    ("_xlfn._xlws.FILTER(A1:A2,B1:B2)", {"A1": 1, "A2": 2, "B1": 1, "B2": "#N/A"}, E("#N/A")),
+    ("_xlfn._xlws.FILTER(A1:A3,B1:B2)", {"A1": 1, "B1": 1}, E("#VALUE!")),
 ]
 
 #: pycel-15c8dd1/tests/fixtures/lookup.xlsx, sheet Lookup, B5:E9 (the book's own inputs)
