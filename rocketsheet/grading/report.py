@@ -278,7 +278,8 @@ def validation_text(rep: Report, weights: dict | None = None, expected: bool = T
             apogee = f"; apogee {t(fmt(shown, 'ft'))} ({fmt(found, 'm')}) found"
         if expected and rep.apogee_expected_m is not None:
             apogee += f", {fmt(rep.apogee_expected_m, 'm')} expected"
-            if rep.apogee_reference_scheme_m is not None:
+            if rep.apogee_reference_scheme_m is not None and \
+                    fmt(rep.apogee_reference_scheme_m, 'm') != fmt(rep.apogee_expected_m, 'm'):
                 apogee += (f" on the sheet's scheme "
                            f"({fmt(rep.apogee_reference_scheme_m, 'm')} on the reference scheme)")
     verdict = "PASS" if rep.passed else "FAIL"

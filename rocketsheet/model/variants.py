@@ -9,7 +9,9 @@ floats). A **variant** is a scheme a team may state and follow (judged on its ow
 * ``integrator="euler"``: explicit Euler, every force of row n from row n's speed, and
   V(n+1) = V(n) + a(n) dt, H(n+1) = H(n) + V(n) dt;
 * ``integrator="explicit"``: the height from the previous row's speed (a paper team's sheet);
-* the thrust cut-off "before" (t < Bt), through ``Inputs.thrust_cutoff``.
+* the thrust cut-off "before" (t < Bt), through ``Inputs.thrust_cutoff``;
+* ``drag_opposes_motion``: the drag written -k V|V|, against the motion after apogee too (the
+  paper's -k V^2 points down in every row); the same rows until the speed turns negative.
 
 The other switches are **mistakes** the diagnosis names by what they predict: ``drag_sign``
 (+1: drag pushes up, 0: left out), ``drag_power`` 1 (drag proportional to V), ``mass``
@@ -44,6 +46,8 @@ class Scheme:
     launch_weight: bool = False
     coast_dt: float | None = None
     gravity_added: bool = False
+    #: the drag -k V|V| (opposes the motion) instead of -k V^2 (always down)
+    drag_opposes_motion: bool = False
     #: a mistake: the acceleration divides by the burnout mass in every row ("burnout")
     divide_mass: str = "row"
 
@@ -76,10 +80,12 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     div = [mb] * rows if scheme.divide_mass == "burnout" else ms
     drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
     sign, power = scheme.drag_sign, scheme.drag_power
+    opp = scheme.drag_opposes_motion      # -k V|V| against the motion, not -k V^2 down
     if scheme.integrator == "euler":
         vp = hp = 0.0
         for i in range(rows):
-            d = (sign * k * vp * vp if power == 2 else sign * k * abs(vp)) if i or vp else 0.0
+            d = (sign * k * vp * (abs(vp) if opp else vp) if power == 2 else
+                 sign * k * (vp if opp else abs(vp))) if i or vp else 0.0
             w = (m0 if scheme.launch_weight else ms[i]) * g
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]
@@ -92,7 +98,8 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
         vp = hp = 0.0
         explicit = scheme.integrator == "explicit"
         for i in range(1, rows):
-            d = sign * k * vp * vp if power == 2 else sign * k * abs(vp)
+            d = sign * k * vp * (abs(vp) if opp else vp) if power == 2 else \
+                sign * k * (vp if opp else abs(vp))
             w = (m0 if scheme.launch_weight else ms[i]) * g
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]

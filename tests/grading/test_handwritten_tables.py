@@ -99,3 +99,43 @@ def test_table_from_t_dt_with_the_launch_values_in_a_header_block(tmp_path):
                    rubric=Rubric().with_parts(("numerical",)))
     assert rep.passed, [c.message for c in rep.failed][:3]
     assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+
+
+def _euler_apogee(v, opposes=True):
+    """Explicit Euler with every force from the row's own speed (an independent loop): the
+    apogee (m). Figure 23's inputs; thrust while t <= Bt (n dt <= Bt within 1e-6 dt)."""
+    import math
+    m0, mb = v["rest"] + v["payload"], v["rest"] + v["payload"] - v["mp"]
+    k = 0.5 * v["cd"] * v["rho"] * math.pi * (v["d"] / 2) ** 2
+    speed = height = top = 0.0
+    for n in range(400):
+        on = n * v["dt"] <= v["bt"] + 1e-6 * v["dt"]
+        m = m0 if on else mb
+        drag = -k * speed * (abs(speed) if opposes else speed)
+        a = ((v["impulse"] / v["bt"] if on else 0.0) - m * v["g"] + drag) / m
+        top = max(top, height)
+        speed, height = speed + a * v["dt"], height + speed * v["dt"]
+    return top
+
+
+def test_explicit_euler_with_the_drag_against_the_motion_passes(tmp_path):
+    """Explicit Euler, drag -k V|V| from the row's own speed: at the apogee row the speed is
+    already negative and the drag points up, as it should; the sheet is judged on that."""
+    from handmade import FIG23, numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    first = a["first"]
+    k = f"0.5*{a['cd']}*{a['rho']}*{a['area']}"
+    for r in range(first, first + 140):
+        ws[f"C{r}"] = f"=-{k}*F{r}*ABS(F{r})"
+        if r > first:
+            ws[f"F{r}"] = f"=F{r - 1}+E{r - 1}*{a['dt']}"
+            ws[f"G{r}"] = f"=G{r - 1}+F{r - 1}*{a['dt']}"
+    rep = validate(save(wb, tmp_path / "euler.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert "explicit Euler" in rep.scheme
+    assert abs(rep.apogee_found_m - _euler_apogee(FIG23)) < 1e-9

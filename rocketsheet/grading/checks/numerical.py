@@ -16,6 +16,8 @@ summed over the rows (a running trapezoid) is a stated variant.
 
 from __future__ import annotations
 
+import dataclasses
+
 from ...engine.address import cell_ref
 from ...model import variants as V
 from ...model.curve import curve_numerical
@@ -54,8 +56,27 @@ class Numerical(TablePart):
                ("max_acc", "max_acceleration_mps2", "m/s^2", "Max acceleration", "acc"))
 
     def flight(self, p, rows, scheme=None):
-        scheme = scheme or self.REFERENCE
+        scheme = self.own_drag(scheme or self.REFERENCE)
         return V.numerical_variant(p, rows or V.rows_needed(p, scheme), scheme)
+
+    def own_drag(self, scheme):
+        """The scheme with the sheet's own drag convention: a drag written -k V|V| (or with
+        SIGN(V)) opposes the motion after apogee too, where the paper's -k V^2 points down;
+        the rows differ only once the speed a row's drag reads is negative (the apogee row
+        of explicit Euler, which reads its own row's speed)."""
+        if scheme.drag_opposes_motion or not self._drag_follows_speed_sign():
+            return scheme
+        return dataclasses.replace(scheme, drag_opposes_motion=True)
+
+    def _drag_follows_speed_sign(self) -> bool:
+        hit = getattr(self, "_drag_abs", None)
+        if hit is None:
+            col = [x for x in self.t.column("drag") if x is not None] \
+                if getattr(self, "t", None) is not None else []
+            tree = self.program.tree(col[len(col) // 2]) if col else None
+            hit = self._drag_abs = tree is not None and \
+                bool({"ABS", "SIGN"} & set(T.functions(tree)))
+        return hit
 
     def variants(self, p):
         before = p.replace(thrust_cutoff="before")
@@ -73,7 +94,7 @@ class Numerical(TablePart):
             V.Scheme(mass="linear")
 
     def mistakes(self, p, rows):
-        return M.numerical_mistakes(p, rows, self.scheme)
+        return M.numerical_mistakes(p, rows, self.own_drag(self.scheme))
 
 
 # ----------------------------------------------------------------------------------------
