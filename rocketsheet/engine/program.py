@@ -231,11 +231,14 @@ class Program:
         if late:
             seen = {(sh,) + k for sh, k in ranked}
             ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
+        # a dependency order first: needed() reads the plan backwards, a reader after what it
+        # reads, which the first evaluation's order is not where an IF skipped a reference
+        # (a row past the apogee shown as "": on other inputs it is computed)
+        ranked, ordered = self._in_order(ranked)
+        late = late or not ordered
         if backwards:
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
-        ranked, ordered = self._in_order(ranked)
-        late = late or not ordered
         vals = self.book.values
         cells = self.cells
         # each entry carries the cell's own value: the book is always restored to it

@@ -118,3 +118,40 @@ def test_rerun_through_a_dynamic_array(tmp_path):
     assert ev.get("Numerical", 4, 5) == 0.05 * 2 and ev.get("Numerical", 2, 6) == 0.2
     again = prog.rerun({("Numerical", 1, 2): 0.2})
     assert again.get(("Numerical", 2, 8)) == 0.2 * 4
+
+
+def _blank_past_the_top(path, v0):
+    """A coasting table that shows "" past its top (a team's IF(..., "", ...) guard), with
+    its summary cells above it, the height's first: the first evaluation reaches each row's
+    height before its speed and acceleration, and the guard reads neither past the top."""
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "T"
+    ws["B1"] = v0
+    ws["D1"], ws["D2"], ws["D3"] = "=MAX(G5:G30)", "=MAX(F5:F30)", "=MIN(E5:E30)"
+    ws["E5"], ws["F5"], ws["G5"] = -1, "=$B$1", 0
+    for r in range(6, 31):
+        p = r - 1
+        ws[f"E{r}"] = f'=IF(G{p}="","",-1)'
+        ws[f"F{r}"] = f'=IF(G{p}="","",IF(F{p}<0,"",F{p}+E{r}))'
+        ws[f"G{r}"] = f'=IF(G{p}="","",IF(F{p}<0,"",G{p}+F{r}))'
+    wb.save(path)
+    return path
+
+
+def test_rerun_computes_rows_a_guard_left_blank(tmp_path):
+    """On a higher start the rows past the first top are computed: the cells each needs come
+    before it in the re-run, though the first evaluation reached them after it."""
+    wb = read_workbook(_blank_past_the_top(tmp_path / "a.xlsx", 3))
+    prog = Program(wb, evaluate(wb, "fast"))
+    heights = [("T", r, 7) for r in range(5, 31)]
+    new = prog.rerun({("T", 1, 2): 6.0}, want=heights + [("T", 1, 4)])
+    # the table by hand: V(n) = V(n-1) - 1, H(n) = H(n-1) + V(n), blank after the first V < 0
+    v, h, top = 6.0, 0.0, 0.0
+    while v >= 0:
+        v -= 1
+        h += v
+        top = max(top, h)
+    assert new.get(("T", 1, 4)) == top == 15.0
+    fresh = evaluate(read_workbook(_blank_past_the_top(tmp_path / "b.xlsx", 6)), "fast")
+    assert [new.get(x) for x in heights] == [fresh.get(*x) for x in heights]
