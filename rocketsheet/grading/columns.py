@@ -199,7 +199,7 @@ def _two_levels(program, x) -> bool:
 def _term(program, x, out, prev, sp) -> None:
     """One cell term of the net force: the drag (reads the previous speed squared), the
     thrust (an IF on the time, or a positive value), a weight cell."""
-    tree = program.tree(x)
+    tree = T.unwrap(program.tree(x))         # a display guard's condition is no input
     if tree is None:
         return
     if "drag" not in out and (T.squares(tree, prev) or T.squares(tree, sp)):

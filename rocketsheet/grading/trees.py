@@ -22,9 +22,17 @@ def cell_of(n):
 
 
 def unwrap(n):
-    """What a guard computes: IFERROR(x, fallback) and IFNA(x, fallback) are x."""
-    while n is not None and n[0] == "fn" and n[1] in ("IFERROR", "IFNA") and n[2]:
-        n = n[2][0]
+    """What a guard computes: IFERROR(x, fallback) and IFNA(x, fallback) are x, and so are
+    the display guards IF(cond, "", x) and IF(cond, x, "") (a table that shows nothing past
+    its apogee, or before its inputs are typed)."""
+    while n is not None and n[0] == "fn":
+        if n[1] in ("IFERROR", "IFNA") and n[2]:
+            n = n[2][0]
+        elif n[1] == "IF" and len(n[2]) == 3 and \
+                (n[2][1][0] == "str") != (n[2][2][0] == "str"):
+            n = n[2][2] if n[2][1][0] == "str" else n[2][1]
+        else:
+            break
     return n
 
 

@@ -139,3 +139,26 @@ def test_explicit_euler_with_the_drag_against_the_motion_passes(tmp_path):
     assert rep.passed, [c.message for c in rep.failed][:3]
     assert "explicit Euler" in rep.scheme
     assert abs(rep.apogee_found_m - _euler_apogee(FIG23)) < 1e-9
+
+
+def test_every_column_guarded_to_show_nothing_past_the_apogee(tmp_path):
+    """Each formula of the table wrapped IF(A(n-1)="", "", IF(V(n-1)<0, "", ...)), the mass
+    inline: the guard's condition is no input and no column; the table ends at the apogee."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1), columns=("time", "thrust", "drag", "net", "acc",
+                                                       "speed", "height"))
+    first = a["first"]
+    for r in range(first + 1, first + 140):
+        for col in "ABCDEFG":
+            body = ws[f"{col}{r}"].value[1:]
+            ws[f"{col}{r}"] = f'=IF(A{r - 1}="","",IF(F{r - 1}<0,"",{body}))'
+    rep = validate(save(wb, tmp_path / "guarded.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    runs = rep.input_sets["numerical"]
+    assert len(runs) >= 3 and all(r["passed"] for r in runs)
