@@ -410,7 +410,53 @@ class Program:
         if moved is not None:          # OFFSET(H26, -1, 0) reads H25: the tree says so
             self._offset_seen = True
             return self._resolve(moved, sheet, depth)
+        found = self._static_lookup(n, sheet)
+        if found is not None:          # VLOOKUP("Delta t", Inputs!A4:B60, 2, FALSE): one cell
+            return self._resolve(found, sheet, depth)
         return rebuild(n, lambda x: self._resolve(x, sheet, depth))
+
+    def _static_lookup(self, n, sheet):
+        """The one cell an exact lookup of a typed key in a column of typed labels returns:
+        VLOOKUP(key, table, col, FALSE) and INDEX(column, MATCH(key, labels, 0)), a team's
+        inputs looked up by name. The references the formula lists hold that cell, so the
+        re-run order is unchanged; None for any other form (a key that is a formula or holds
+        a wildcard, a label column with a formula, no match)."""
+        if n[0] != "fn" or n[1] not in ("VLOOKUP", "INDEX"):
+            return None
+        a = n[2]
+        if n[1] == "VLOOKUP":
+            if len(a) != 4 or a[1][0] != "ref" or not _exact(a[3]):
+                return None
+            key, table, col = a[0], a[1], _int_arg(a[2])
+            if col is None or not 1 <= col <= table[5] - table[3] + 1:
+                return None
+            labels = ("ref", table[1], table[2], table[3], table[4], table[3], table[6])
+            out_col = table[3] + col - 1
+            rows_of = (table[2], table[4])
+        else:
+            if len(a) != 2 or a[0][0] != "ref" or a[0][3] != a[0][5] or a[1][0] != "fn" or \
+                    a[1][1] != "MATCH" or len(a[1][2]) != 3 or _int_arg(a[1][2][2]) != 0:
+                return None
+            key, labels = a[1][2][0], a[1][2][1]
+            if labels[0] != "ref" or labels[3] != labels[5] or \
+                    (labels[2], labels[4]) != (a[0][2], a[0][4]) or labels[1] != a[0][1]:
+                return None
+            out_col, rows_of, table = a[0][3], (labels[2], labels[4]), a[0]
+        if key[0] != "str" or any(ch in key[1] for ch in "*?~"):
+            return None
+        sh = labels[1] or sheet
+        if not self.book.has_sheet(sh):
+            return None
+        sh = self.book.canonical(sh)
+        want = key[1].lower()
+        for r in range(rows_of[0], min(rows_of[1], rows_of[0] + 999) + 1):
+            x = (sh, r, labels[3])
+            if self.is_formula(x):
+                return None
+            v = self.value(x)
+            if isinstance(v, str) and v.lower() == want:
+                return ("ref", table[1], r, out_col, r, out_col, (True, True, True, True))
+        return None
 
     # -- evaluation again ----------------------------------------------------------------
 
@@ -545,6 +591,12 @@ def _int_arg(n):
     if n[0] == "num" and float(n[1]).is_integer():
         return int(sign * n[1])
     return None
+
+
+def _exact(n) -> bool:
+    """VLOOKUP's range_lookup argument asks for an exact match: FALSE, FALSE() or 0."""
+    return n[0] == "num" and n[1] == 0 or n[0] == "bool" and n[1] is False or \
+        n[0] == "fn" and n[1] == "FALSE" and not n[2]
 
 
 def _static_offset(n):

@@ -162,3 +162,38 @@ def test_every_column_guarded_to_show_nothing_past_the_apogee(tmp_path):
     assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
     runs = rep.input_sets["numerical"]
     assert len(runs) >= 3 and all(r["passed"] for r in runs)
+
+
+@pytest.mark.parametrize("lookup", ["vlookup", "index_match"])
+def test_inputs_looked_up_by_name_in_every_formula(tmp_path, lookup):
+    """The inputs on their own sheet as a name/value table, each formula of the table looking
+    its inputs up by name, VLOOKUP("Cd", Inputs!$A$3:$B$16, 2, FALSE) or INDEX/MATCH: each
+    lookup is the input cell it returns."""
+    import re
+
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    inputs = wb.create_sheet("Inputs")
+    a = numerical_sheet(ws, params_at=(3, 1))
+    for r in range(3, 17):                     # the parameter block moves to Inputs!A3:B16
+        inputs[f"A{r}"], inputs[f"B{r}"] = ws[f"A{r}"].value, ws[f"B{r}"].value
+        ws[f"A{r}"] = ws[f"B{r}"] = None
+
+    def by_name(m):
+        label = inputs[f"A{m.group(1)}"].value
+        if lookup == "vlookup":
+            return f'VLOOKUP("{label}",Inputs!$A$3:$B$16,2,FALSE)'
+        return f'INDEX(Inputs!$B$3:$B$16,MATCH("{label}",Inputs!$A$3:$A$16,0))'
+    for row in list(ws.iter_rows()) + list(inputs.iter_rows()):
+        for c in row:
+            if isinstance(c.value, str) and c.value.startswith("="):
+                c.value = re.sub(r"\$B\$(\d+)", by_name, c.value)
+    rep = validate(save(wb, tmp_path / "lookup.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    cells = {r["role"]: r["cell"] for r in rep.input_roles["numerical"]}
+    assert cells["dt"] == "Inputs!B13" and cells["cd"] == "Inputs!B12"   # by their cells
