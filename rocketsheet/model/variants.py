@@ -9,6 +9,8 @@ floats). A **variant** is a scheme a team may state and follow (judged on its ow
 * ``integrator="euler"``: explicit Euler, every force of row n from row n's speed, and
   V(n+1) = V(n) + a(n) dt, H(n+1) = H(n) + V(n) dt;
 * ``integrator="explicit"``: the height from the previous row's speed (a paper team's sheet);
+* ``integrator="trapezoid"``: the height from the mean of the two rows' speeds,
+  H(n) = H(n-1) + (V(n-1) + V(n))/2 dt (the trapezoid rule);
 * the thrust cut-off "before" (t < Bt), through ``Inputs.thrust_cutoff``;
 * ``drag_opposes_motion``: the drag written -k V|V|, against the motion after apogee too (the
   paper's -k V^2 points down in every row); the same rows until the speed turns negative.
@@ -39,7 +41,7 @@ class Scheme:
     """One way of flying the table: a stated variant (or the reference) and any mistakes."""
 
     mass: str = "step"             #: "step" (mo, then mb), "linear", "never", "fig22"
-    integrator: str = "semi-implicit"   #: "semi-implicit", "explicit", "euler"
+    integrator: str = "semi-implicit"   #: "semi-implicit", "explicit", "euler", "trapezoid"
     drag_sign: float = -1.0
     drag_power: int = 2
     burn_weight: bool = True
@@ -97,6 +99,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
         acc[0] = net[0] / div[0]
         vp = hp = 0.0
         explicit = scheme.integrator == "explicit"
+        trapezoid = scheme.integrator == "trapezoid"
         for i in range(1, rows):
             d = sign * k * vp * (abs(vp) if opp else vp) if power == 2 else \
                 sign * k * (vp if opp else abs(vp))
@@ -105,7 +108,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
             a = f / div[i]
             step = dt if scheme.coast_dt is None or on[i] else scheme.coast_dt
             vn = vp + a * step
-            hn = hp + (vp if explicit else vn) * step
+            hn = hp + (vp + vn) / 2 * step if trapezoid else hp + (vp if explicit else vn) * step
             drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vn, hn
             vp, hp = vn, hn
             if not math.isfinite(vn) or abs(vn) > 1e12:

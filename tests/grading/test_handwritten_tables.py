@@ -197,3 +197,35 @@ def test_inputs_looked_up_by_name_in_every_formula(tmp_path, lookup):
     assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
     cells = {r["role"]: r["cell"] for r in rep.input_roles["numerical"]}
     assert cells["dt"] == "Inputs!B13" and cells["cd"] == "Inputs!B12"   # by their cells
+
+
+def test_trapezoid_rule_for_the_height_is_a_stated_variant(tmp_path):
+    """H(n) = H(n-1) + (V(n-1) + V(n))/2 dt: judged on its own numbers (an independent loop
+    here) and named."""
+    import math
+
+    from handmade import FIG23, numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    first = a["first"]
+    for r in range(first + 1, first + 140):
+        ws[f"G{r}"] = f"=G{r - 1}+(F{r - 1}+F{r})/2*{a['dt']}"
+    rep = validate(save(wb, tmp_path / "trapezoid.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert "trapezoid" in rep.scheme
+    v = FIG23
+    m0, mb = v["rest"] + v["payload"], v["rest"] + v["payload"] - v["mp"]
+    k = 0.5 * v["cd"] * v["rho"] * math.pi * (v["d"] / 2) ** 2
+    speed = height = top = 0.0
+    for n in range(1, 140):
+        on = n * v["dt"] <= v["bt"] + 1e-6 * v["dt"]
+        m = m0 if on else mb
+        a_n = ((v["impulse"] / v["bt"] if on else 0.0) - m * v["g"] - k * speed * speed) / m
+        new = speed + a_n * v["dt"]
+        height += (speed + new) / 2 * v["dt"]
+        speed, top = new, max(top, height)
+    assert abs(rep.apogee_found_m - top) < 1e-9

@@ -92,6 +92,8 @@ class Numerical(TablePart):
             before, V.Scheme(integrator="euler")
         yield "the mass burned in proportion to time during the burn", p, \
             V.Scheme(mass="linear")
+        yield "the trapezoid rule for the height (H from the mean of the two speeds)", p, \
+            V.Scheme(integrator="trapezoid")
 
     def mistakes(self, p, rows):
         return M.numerical_mistakes(p, rows, self.own_drag(self.scheme))
