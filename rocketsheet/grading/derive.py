@@ -187,7 +187,7 @@ class Decompose:
         inner = _squared(tree)
         if inner is None:
             return False
-        cell, halved = inner
+        cell, halved, role_factor, length_unit = inner
         lab = normalise(label_of(self.p, cell))[0] if cell else ""
         if names("radius", lab) and not names("diameter", lab):
             key = "radius"
@@ -195,10 +195,9 @@ class Decompose:
             key = "diameter"
         else:
             key = "radius"
-        role_factor = 1.0
         if not halved and key == "diameter":
             self.roles.notes.append(("area_of_diameter", cell))
-        self.assign(key, cell, role_factor, "", depth + 1)
+        self.assign(key, cell, role_factor, length_unit, depth + 1)
         return True
 
     def _k(self, x, tree, factor, unit, depth) -> bool:
@@ -257,18 +256,26 @@ def _conversion(tree):
     return None
 
 
+#: a length converted to metres inside an area formula (pi (D/100)^2): factor -> unit
+LENGTH_FACTORS = {1.0: "", 0.01: "cm", 0.001: "mm", 0.0254: "in", 0.3048: "ft"}
+
+
 def _squared(tree):
-    """(cell, halved) of an area formula, however the product is written: pi (D/2)^2,
-    pi D^2 / 4, 0.25*PI()*D*D, POWER(D/2, 2)*3.14159 -> (D, True); pi r^2 -> (r, False)."""
+    """(cell, halved, factor to metres, unit) of an area formula, however the product is
+    written: pi (D/2)^2, pi D^2 / 4, 0.25*PI()*D*D, POWER(D/2, 2)*3.14159 -> (D, True, 1, "");
+    pi r^2 -> (r, False, 1, ""); a length converted inside it, pi (D/100)^2 -> (D, False,
+    0.01, "cm")."""
     m = T.monomial(tree)
     if m is None or len(m[1]) != 1:
         return None
     (cell, exponent), = m[1].items()
     if exponent != 2.0:
         return None
-    if abs(m[0] * 4 / math.pi - 1) <= 1e-3:
-        return cell, True
-    if abs(m[0] / math.pi - 1) <= 1e-3:
-        return cell, False
+    for f, unit in LENGTH_FACTORS.items():
+        c = m[0] / (f * f)
+        if abs(c * 4 / math.pi - 1) <= 1e-3:
+            return cell, True, f, unit
+        if abs(c / math.pi - 1) <= 1e-3:
+            return cell, False, f, unit
     return None
 

@@ -229,3 +229,25 @@ def test_trapezoid_rule_for_the_height_is_a_stated_variant(tmp_path):
         height += (speed + new) / 2 * v["dt"]
         speed, top = new, max(top, height)
     assert abs(rep.apogee_found_m - top) < 1e-9
+
+
+@pytest.mark.parametrize("area, right", [("=PI()*($B$8/200)^2", True),
+                                         ("=PI()*($B$8/100)^2", False)])
+def test_area_from_a_diameter_in_centimetres(tmp_path, area, right):
+    """The diameter typed in cm and converted inside the area formula: pi (D/200)^2 is right;
+    pi (D/100)^2 uses the diameter as the radius (four times the area), and says so."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    numerical_sheet(ws, params_at=(3, 1))
+    ws["A8"], ws["B8"], ws["B9"] = "Diameter (cm)", 5.1, area
+    rep = validate(save(wb, tmp_path / "cm.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    if right:
+        assert rep.passed, [c.message for c in rep.failed][:3]
+        assert round(rep.apogee_found_m, 3) == 114.283             # REFERENCE.md, method 2
+    else:
+        [root] = rep.mistakes()
+        assert root.cell == "B9" and "diameter is used as the radius" in root.message
