@@ -180,7 +180,8 @@ def check_table(part, reading, p, cells) -> None:
             first_bad = (n, entry)
         record.append(entry)
     part.rep.input_sets[part.part] = record
-    _verdict(part, runs, ok_all, first_bad, typed, limit_base)
+    _verdict(part, runs, ok_all, first_bad, typed, limit_base,
+             _typed_constant(part, reading) if not ok_all and reading else "")
 
 
 def _name(x):
@@ -232,7 +233,59 @@ def _ref_value(r, key) -> float:
                                                if key == "max_acc" else 0.0)
 
 
-def _verdict(part, runs, ok_all, first_bad, typed, limit_base) -> None:
+#: numbers a formula types for their own sake (a half, a square, unit factors), never taken
+#: for an input typed in
+_NOT_INPUTS = frozenset({0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 10.0, 100.0, 1000.0, 0.1, 0.01, 0.001,
+                         0.25, 3.28084, 0.3048, 2.23694, 0.44704})
+
+
+_ROLE_WORDS = {"g": "g (gravity)", "rho": "rho (air density)", "cd": "Cd", "dt": "Δt",
+               "mp": "the propellant mass", "burn_time": "the burn time",
+               "impulse": "the impulse", "thrust": "the thrust", "diameter": "the diameter"}
+
+
+def _typed_constant(part, reading) -> str:
+    """Why a table does not follow its inputs, where one of its columns types a number for an
+    input instead of reading the input's cell (9.81 for g while the g cell says 9.8, 1.2 for
+    rho): in words, else ""."""
+    from ..engine.address import cell_name
+    from . import trees as T
+    prog, t = part.program, part.t
+    inputs = {k: lst[0].cell for k, lst in reading.cells.items()
+              if lst and lst[0].cell is not None and is_num(prog.value(lst[0].cell))}
+    literal = {k: lst[0].raw for k, lst in reading.cells.items()
+               if lst and lst[0].cell is None and lst[0].how == "literal" and is_num(lst[0].raw)}
+    for key in ("thrust", "mass", "drag", "net", "acc", "speed", "height", "alt", "rho"):
+        xs = [x for x in t.column(key) if x is not None]
+        if len(xs) < 3:
+            continue
+        x = xs[len(xs) // 2]
+        tree = prog.tree(x)
+        if tree is None:
+            continue
+        for role, raw in sorted(literal.items()):     # the role is this typed number
+            if any(abs(n - raw) <= 1e-12 * abs(raw) for n in T.numbers(tree)):
+                what = _ROLE_WORDS.get(role, role)
+                return (f" {cell_name(*x)} (the {key} column) types {fmt(raw)} for {what} in "
+                        f"its formula, hard-coded where it should read an input cell: the "
+                        f"table does not follow {what}.")
+        read = set(T.cells(tree))
+        nums = [n for n in T.numbers(tree) if abs(n) not in _NOT_INPUTS and
+                abs(abs(n) - math.pi) > 1e-3]
+        for role, y in sorted(inputs.items()):
+            v = abs(prog.value(y))
+            if y in read or not v:
+                continue
+            for n in nums:
+                if abs(abs(n) - v) <= 0.02 * v:
+                    return (f" {cell_name(*x)} (the {key} column) types {fmt(abs(n))} in its "
+                            f"formula, hard-coded where it should read the "
+                            f"{_ROLE_WORDS.get(role, role)} input ({cell_name(*y)} = "
+                            f"{fmt(v)}), so the table does not follow that input.")
+    return ""
+
+
+def _verdict(part, runs, ok_all, first_bad, typed, limit_base, why: str = "") -> None:
     title = part.title
     if not runs:
         c = part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None,
@@ -256,7 +309,8 @@ def _verdict(part, runs, ok_all, first_bad, typed, limit_base) -> None:
         c = part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None,
                      False, f"run again on other inputs (set {k} of {n}: "
                      + ", ".join(f"{_short(key)} {fmt(v)}" for key, v in entry["inputs"].items())
-                     + "), the table does not follow the reference: " + "; ".join(bits) + ".")
+                     + "), the table does not follow the reference: " + "; ".join(bits) + "."
+                     + why, diagnosis="typed input" if why else None)
         owner = _root(part)
         if owner is not None and owner is not c:
             c.downstream = True               # explained by the mistake the table shows

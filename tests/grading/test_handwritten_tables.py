@@ -251,3 +251,63 @@ def test_area_from_a_diameter_in_centimetres(tmp_path, area, right):
     else:
         [root] = rep.mistakes()
         assert root.cell == "B9" and "diameter is used as the radius" in root.message
+
+
+def test_apogee_over_too_short_a_range_is_named(tmp_path):
+    """MAX over the first 81 rows only (to t = 4 s, before the apogee at 5.25 s, REFERENCE.md):
+    the apogee is the height at 4 s, and the report says the range stops short."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    first = a["first"]
+    ws[a["apogee"]] = f"=MAX(G{first}:G{first + 80})"
+    rep = validate(save(wb, tmp_path / "short.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    [root] = rep.mistakes()
+    assert root.name == "Numerical: Apogee"
+    assert f"range (Numerical!G{first}:G{first + 80}) stops at Numerical!G{first + 80} " \
+           "(t = 4 s)" in root.message
+
+
+def test_g_typed_in_the_net_force_is_named(tmp_path):
+    """The net force types 9.81 while the g cell says 9.8: on other inputs the table does not
+    follow g, and the report says which column types it."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    ws["B11"] = 9.8
+    for r in range(a["first"], a["first"] + 140):
+        ws[f"D{r}"] = ws[f"D{r}"].value.replace(a["g"], "9.81")
+    rep = validate(save(wb, tmp_path / "g.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    assert not rep.passed
+    text = " ".join(c.message for c in rep.failed)
+    assert "(the net column) types 9.81 in its formula, hard-coded where it should read the " \
+        "g (gravity) input (Numerical!B11 = 9.8)" in text
+
+
+def _web_g_typed(wb):
+    w = wb["Web Numerical"]
+    for r in range(WT.first_row, WT.first_row + 121):
+        v = w[f"G{r}"].value
+        if isinstance(v, str):
+            w[f"G{r}"] = v.replace("$B$19", "9.81")       # the net force types g
+    w["A19"] = w["B19"] = w["C19"] = None                  # and the sheet has no g input
+
+
+@pytest.mark.slow
+def test_web_g_typed_in_the_net_force_is_named(tmp_path, paper_template_file):
+    """Figure 31's net force with 9.81 typed for g, and no g input on the sheet: the g the
+    table uses is that number, so on other inputs the table does not follow g, and the
+    report names the column that types it."""
+    rep = _report(tmp_path, paper_template_file, _web_g_typed)
+    web = [c for c in rep.failed if c.part == "web"]
+    assert web and not rep.passed
+    assert any("types 9.81 for g (gravity) in its formula, hard-coded" in c.message
+               for c in web), [c.message for c in web]

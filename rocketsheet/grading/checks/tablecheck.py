@@ -469,11 +469,40 @@ class Columns:
                  found if is_num(found) else None, bool(ok), msg, weight=0.0,
                  diagnosis="feet conversion" if why else None)
 
+    def _short_range(self):
+        """(the words, the value it predicts) of an apogee cell whose MAX covers only the first
+        rows of the height column; else None."""
+        x = (getattr(self, "result_cells", None) or {}).get("apogee")
+        tree = self.program.tree(x) if x is not None else None
+        if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA", "LARGE") or \
+                not tree[2] or tree[2][0][0] != "ref":
+            return None
+        ref = tree[2][0]
+        key = "height" if "height" in self.t.cells else "alt"
+        col = self.t.column(key)
+        inside = [i for i, c in enumerate(col) if c is not None and c[0] == ref[1] and
+                  ref[2] <= c[1] <= ref[4] and ref[3] <= c[2] <= ref[5]]
+        if not inside or inside[-1] == max(i for i, c in enumerate(col) if c is not None):
+            return None
+        hs = [h for i in inside if is_num(h := self.program.value(col[i]))]
+        if not hs:
+            return None
+        times = self.values("time")
+        i = inside[-1]
+        at = f" (t = {fmt(times[i], 's')})" if i < len(times) and is_num(times[i]) else ""
+        span = f"{cell_name(*col[inside[0]])}:{cell_ref(col[i][1], col[i][2])}"
+        return (f"The apogee's {tree[1]} range ({span}) stops at {cell_name(*col[i])}{at}, "
+                "before the rocket reaches apogee: the range must cover every row of the "
+                "height column.", max(hs))
+
     def summary_diagnoses(self, key, expected=None):
         tv = [t for t in self.values("time") if is_num(t)]
         out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
             is_num(expected) and len(tv) > 1 else []
         if key == "apogee":
+            short = self._short_range()
+            if short is not None:
+                out.append(short)
             hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
             last = next((h for h in reversed(hs) if is_num(h)), None)
             if last is not None:
