@@ -1,9 +1,11 @@
 """Class-scale grading of a hostile class folder: graded
-with `--timeout 10 --memory-mb 300` gets exactly one row per file, no formula in the CSV, no
+with `--timeout 60 --memory-mb 300` gets exactly one row per file, no formula in the CSV, no
 control character on the terminal, and workers that die with their parent.
 
 The corpus is built and graded once per module (about 6 s on an idle machine: one file goes
-through the formulas engine); the tests marked slow read that run or start the CLI again."""
+through the formulas engine, and took over 10 s on a loaded one, hence the loose time limit:
+no file of this corpus is meant to time out; test_validate_limits_and_internal_errors checks
+the limit itself); the tests marked slow read that run or start the CLI again."""
 
 from __future__ import annotations
 
@@ -88,7 +90,7 @@ def graded(tmp_path_factory):
     out = root / "grades.csv"
     # the corpus's team workbooks hold the Numerical method only: grade that part; copies
     # (every good file here is one team's workbook) are test_course's subject
-    r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--memory-mb", "300",
+    r = driver("grade", str(subs), "-o", str(out), "--timeout", "60", "--memory-mb", "300",
                "--jobs", "2", "--parts", "numerical", "--no-copies")
     return {"root": root, "subs": subs, "expect": expect, "out": out, "run": r}
 
@@ -170,7 +172,7 @@ def test_rerun_reuses_rows_and_other_settings_regrade(graded):
     before = list(csv.DictReader(out.open()))
     kept = [r for r in before if r["sha256"] and r["verdict"] in ("pass", "fail", "error")
             and not r["error"].startswith("the worker checking")]
-    r = driver("grade", str(subs), "-o", str(out), "--timeout", "10", "--jobs", "2",
+    r = driver("grade", str(subs), "-o", str(out), "--timeout", "60", "--jobs", "2",
                "--parts", "numerical", "--no-copies")
     assert f"({len(kept)} already graded, skipped)" in r.stdout.decode(), r.stdout
     assert len(list(csv.DictReader(out.open()))) == len(before)
