@@ -77,6 +77,7 @@ def test_web_altitude_without_the_half_term_is_named(tmp_path, paper_template_fi
     assert "differs from the rows above and below" not in bad[0].message   # the first row
 
 
+@pytest.mark.slow
 def test_table_from_t_dt_with_the_launch_values_in_a_header_block(tmp_path):
     """The table's first row is t = dt; t0, V0 and H0 (zeros) sit in a block above, read by
     the first row. The seed is not a row of the table: the cells beside it are not typed
@@ -118,6 +119,7 @@ def _euler_apogee(v, opposes=True):
     return top
 
 
+@pytest.mark.slow
 def test_explicit_euler_with_the_drag_against_the_motion_passes(tmp_path):
     """Explicit Euler, drag -k V|V| from the row's own speed: at the apogee row the speed is
     already negative and the drag points up, as it should; the sheet is judged on that."""
@@ -141,6 +143,7 @@ def test_explicit_euler_with_the_drag_against_the_motion_passes(tmp_path):
     assert abs(rep.apogee_found_m - _euler_apogee(FIG23)) < 1e-9
 
 
+@pytest.mark.slow
 def test_every_column_guarded_to_show_nothing_past_the_apogee(tmp_path):
     """Each formula of the table wrapped IF(A(n-1)="", "", IF(V(n-1)<0, "", ...)), the mass
     inline: the guard's condition is no input and no column; the table ends at the apogee."""
@@ -164,6 +167,7 @@ def test_every_column_guarded_to_show_nothing_past_the_apogee(tmp_path):
     assert len(runs) >= 3 and all(r["passed"] for r in runs)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("lookup", ["vlookup", "index_match"])
 def test_inputs_looked_up_by_name_in_every_formula(tmp_path, lookup):
     """The inputs on their own sheet as a name/value table, each formula of the table looking
@@ -199,6 +203,7 @@ def test_inputs_looked_up_by_name_in_every_formula(tmp_path, lookup):
     assert cells["dt"] == "Inputs!B13" and cells["cd"] == "Inputs!B12"   # by their cells
 
 
+@pytest.mark.slow
 def test_trapezoid_rule_for_the_height_is_a_stated_variant(tmp_path):
     """H(n) = H(n-1) + (V(n-1) + V(n))/2 dt: judged on its own numbers (an independent loop
     here) and named."""
@@ -231,6 +236,7 @@ def test_trapezoid_rule_for_the_height_is_a_stated_variant(tmp_path):
     assert abs(rep.apogee_found_m - top) < 1e-9
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("area, right", [("=PI()*($B$8/200)^2", True),
                                          ("=PI()*($B$8/100)^2", False)])
 def test_area_from_a_diameter_in_centimetres(tmp_path, area, right):
@@ -253,6 +259,7 @@ def test_area_from_a_diameter_in_centimetres(tmp_path, area, right):
         assert root.cell == "B9" and "diameter is used as the radius" in root.message
 
 
+@pytest.mark.slow
 def test_apogee_over_too_short_a_range_is_named(tmp_path):
     """MAX over the first 81 rows only (to t = 4 s, before the apogee at 5.25 s, REFERENCE.md):
     the apogee is the height at 4 s, and the report says the range stops short."""
@@ -272,6 +279,7 @@ def test_apogee_over_too_short_a_range_is_named(tmp_path):
            "(t = 4 s)" in root.message
 
 
+@pytest.mark.slow
 def test_g_typed_in_the_net_force_is_named(tmp_path):
     """The net force types 9.81 while the g cell says 9.8: on other inputs the table does not
     follow g, and the report says which column types it."""
