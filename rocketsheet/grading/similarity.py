@@ -103,6 +103,8 @@ class Likeness:
     parts: tuple = ()
     #: one part alike alone is evidence from this shared weight (single_part_evidence)
     single_part: float = 0.0
+    #: ... and two small parts alike together from this one (two_parts_evidence)
+    two_parts: float = 0.0
 
 
 def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]:
@@ -150,7 +152,8 @@ def likeness(fingerprints: list[dict | None]) -> dict[tuple[int, int], Likeness]
             parts.append((role, pf / union if union > 0 else 0.0, n, pf))
         out[(i, j)] = Likeness(f / f_union if f_union > 0 else 0.0,
                                (f + k) / all_union if all_union > 0 else 0.0, nf, nk,
-                               tuple(parts), single_part_evidence(n_files))
+                               tuple(parts), single_part_evidence(n_files),
+                               two_parts_evidence(n_files))
     return out
 
 
@@ -172,10 +175,9 @@ def copied_parts(like: Likeness) -> list:
     Either one part is alike in MIN_PART_ITEMS items or more (a copy of that part; alone, its
     shared weight must also reach like.single_part), beside any other part alike in MIN_ITEMS;
     or two parts or more are alike in MIN_CORROBORATING_ITEMS each, MIN_PART_ITEMS together,
-    and together carry the shared weight one part alone must carry. The second case is a copy
-    of two small parts (a Fehskens-Malewicki sheet and a Field Log, say), each of which has few
-    formulas the class does not share: two parts alike at once are two separate habits alike,
-    which an honest pair does not show."""
+    and together carry like.two_parts. The second case is a copy of two small parts (a
+    Fehskens-Malewicki sheet and a Field Log, say), each of which has few formulas the class
+    does not share: two parts alike at once are two separate habits alike."""
     alike = [(role, score, n, weight) for role, score, n, weight in like.parts
              if score >= SAME_PART and n >= MIN_CORROBORATING_ITEMS]
     strong = [a for a in alike if a[2] >= MIN_ITEMS]
@@ -183,9 +185,20 @@ def copied_parts(like: Likeness) -> list:
             (len(strong) > 1 or strong[0][3] >= like.single_part):
         return [(role, score, n) for role, score, n, _ in strong]
     if len(alike) > 1 and sum(n for _, _, n, _ in alike) >= MIN_PART_ITEMS and \
-            sum(w for _, _, _, w in alike) >= like.single_part:
+            sum(w for _, _, _, w in alike) >= like.two_parts:
         return [(role, score, n) for role, score, n, _ in alike]
     return []
+
+
+def two_parts_evidence(n_files: int) -> float:
+    """The shared weight from which two parts alike together, neither enough alone, are
+    evidence: the bound of a chance match of two parts at once among every pair and pair of
+    parts of the class, ln(pairs x C(parts, 2)). Unlike one part's bound it is not doubled:
+    two parts are written by two sets of habits, so their likeness is two pieces of evidence,
+    not one."""
+    pairs = max(1, n_files * (n_files - 1) // 2)
+    k = len(PART_ROLES)
+    return math.log(pairs * k * (k - 1) // 2)
 
 
 def _same_inputs(roster, ra: dict, rb: dict) -> bool:

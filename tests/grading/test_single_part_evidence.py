@@ -99,6 +99,25 @@ def test_two_small_parts_pasted_together_are_a_pair():
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
 
 
+def test_two_parts_alike_with_less_weight_than_one_part_needs_are_a_pair():
+    # Simplified alike in 4 formulas that 1 other team writes too, Fehskens-Malewicki in 4
+    # that 6 others write: less rare weight than one part alone needs, more than two parts
+    # at once need (two_parts_evidence)
+    fps = _small_parts_class({"simplified": 4, "fm": 4})
+    for part, others in (("simplified", 1), ("fm", 6)):
+        habit = [f"{part}:habit{k}" for k in range(4)]
+        for i in (0, 1):
+            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
+                                if not k.startswith(f"{part}:own")}
+            _give(fps, i, habit)
+        for k, it in enumerate(habit):
+            for j in range(others):
+                _give(fps, 2 + (k * 7 + j) % 28, [it])
+    shared = 4 * math.log(N / 3) + 4 * math.log(N / 8)
+    assert similarity.two_parts_evidence(N) <= shared < similarity.single_part_evidence(N)
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
 def test_two_small_parts_alike_in_a_few_habits_are_not_a_pair():
     # Three formulas alike in each of two parts, each written so by 5 other teams as well
     fps = _small_parts_class({"fm": 3, "fieldlog": 3})
