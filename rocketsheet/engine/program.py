@@ -29,6 +29,7 @@ from .compile import range_at
 from .names import Names
 from .functions.registry import REGISTRY
 from .parse import functions, rebuild
+from .colruns import drop
 from .readers import Readers
 from .schedule import evaluate_on_demand, stored
 
@@ -66,6 +67,7 @@ class Program:
         self._offset_keys: set = set()
         self._skip_cache: dict = {}       # see _reads_if_skipping
         self._pos = None
+        self._all_traced = None           # see _traced_all
         self._flat = None                 # see _trace_cells
         self._closures: dict = {}
         self._dirty_cache: dict = {}
@@ -207,33 +209,49 @@ class Program:
         if hit is not None:
             return hit
         volatile = self.volatile_cells()
-        dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
-        dirty.difference_update(forced)
-        # with want, the dirty cells the wanted ones need: found backwards through the
-        # readers of each dirty cell, in reverse order (below) where every reference is
-        # known before the run; else through the wanted cells' precedents
-        backwards = want is not None and not volatile and not self._anchors
-        if want is not None and not backwards:
-            dirty &= self._closure(want)
-        if dirty and self._anchors:          # every anchor spills again, and what reads it
-            anchors = [a for a in self._anchors if a not in forced]
-            dirty |= set(anchors) | self.dependents(anchors)
-            dirty.difference_update(forced)
-        # in the order of the first evaluation: the trace filtered by the dirty cells (one
-        # pass over it, no sort of 100 000 cells by their place)
-        if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
-            pos = self._positions()
-            ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
-                            key=pos.__getitem__)
+        runs = None if volatile or self._anchors or not self._traced_all() else \
+            self._who.run_index()
+        if runs is not None:
+            # a column run at a time: the dirty rows of each run, less the forced cells, and
+            # with want the rows of them the wanted cells need (through dirty cells only)
+            found = runs.dependents(list(moved) + list(forced))
+            if forced:
+                drop(found, forced)
+            if want is not None:
+                found = runs.needed(found, want)
+            # in the order of the first evaluation, which computed each cell once
+            ranked = [(run.sheet, (r, run.col)) for run, ivs in found.items()
+                      for a, b in ivs for r in range(a, b + 1)]
+            ranked.sort(key=self._positions().__getitem__)
+            late = False
         else:
-            ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
-        late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
-        if late:
-            seen = {(sh,) + k for sh, k in ranked}
-            ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
-        if backwards:
-            ranked = self._who.needed(ranked, want) if not late else \
-                [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
+            dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
+            dirty.difference_update(forced)
+            # with want, the dirty cells the wanted ones need: found backwards through the
+            # readers of each dirty cell, in reverse order (below) where every reference is
+            # known before the run; else through the wanted cells' precedents
+            backwards = want is not None and not volatile and not self._anchors
+            if want is not None and not backwards:
+                dirty &= self._closure(want)
+            if dirty and self._anchors:      # every anchor spills again, and what reads it
+                anchors = [a for a in self._anchors if a not in forced]
+                dirty |= set(anchors) | self.dependents(anchors)
+                dirty.difference_update(forced)
+            # in the order of the first evaluation: the trace filtered by the dirty cells
+            # (one pass over it, no sort of 100 000 cells by their place)
+            if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
+                pos = self._positions()
+                ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
+                                key=pos.__getitem__)
+            else:
+                ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
+            late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
+            if late:
+                seen = {(sh,) + k for sh, k in ranked}
+                ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
+            if backwards:
+                ranked = self._who.needed(ranked, want) if not late else \
+                    [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
         ranked, ordered = self._in_order(ranked)
         late = late or not ordered
         vals = self.book.values
@@ -345,6 +363,15 @@ class Program:
             return True
         called = functions(tree)
         return any(n in _READS_PART or (n in REGISTRY and REGISTRY[n].lazy) for n in called)
+
+    def _traced_all(self) -> bool:
+        """Whether the first evaluation computed every formula cell, each once (a plan in its
+        order then misses none, and is the dirty cells sorted by their place in it)."""
+        if self._all_traced is None:
+            cells, pos = self.cells, self._positions()
+            self._all_traced = len(pos) == len(self.trace) and \
+                sum(1 for sh, k in pos if k in cells.get(sh, ())) == sum(map(len, cells.values()))
+        return self._all_traced
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 import bisect
 from collections import defaultdict
 
+from .colruns import RunIndex, cells_of
 from .compile import range_at
 
 #: A range spanning more columns than this is indexed once, not column by column.
@@ -24,6 +25,7 @@ class Readers:
         self.cells, self.refs_of, self.volatile = cells, refs_of, volatile
         self.spilled_of = spilled_of
         self._index = None
+        self._runs = None
 
     def index(self):
         """(single, ranges, wide, volatile, fixed) over every formula cell of the book: who
@@ -79,11 +81,28 @@ class Readers:
         self._index = (single, ranges, wide, volatile, fixed)
         return self._index
 
+    def run_index(self) -> RunIndex | None:
+        """The same view a column run at a time (engine.colruns), built once, on first use;
+        None for a book with dynamic arrays (a spilled cell is read through its anchor, which
+        the runs do not follow)."""
+        if self.spilled_of:
+            return None
+        if self._runs is None:
+            self._runs = RunIndex(self.cells, self.refs_of, split_refs, WIDE_COLUMNS)
+        return self._runs
+
     def volatile_cells(self) -> list:
         return list(self.index()[3]) if self.volatile else []
 
     def dependents(self, cells) -> set:
         """Every formula cell that depends on any of ``cells``, transitively."""
+        runs = self.run_index()
+        if runs is not None:
+            return cells_of(runs.dependents(cells))
+        return self.dependents_by_cell(cells)
+
+    def dependents_by_cell(self, cells) -> set:
+        """:meth:`dependents` one cell at a time, through the per-cell index."""
         single, ranges, wide, _, fixed = self.index()
         out: set = set()
         todo = list(cells)
