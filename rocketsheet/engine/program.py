@@ -418,6 +418,12 @@ class Program:
         self._cell_trees[cell] = t
         return t
 
+    def shape_key(self, cell):
+        """What :meth:`tree` parses once for: the cells of one key have one tree, moved to
+        each cell's place."""
+        sid = self.shape_id(cell)
+        return (cell[0], sid) if sid is not None else cell
+
     def _resolve(self, n, sheet, depth):
         k = n[0]
         if k == "ref":

@@ -70,10 +70,11 @@ class _Moved:
     for every cell of the shape: what is read from the terms themselves is found there once
     (``inc_cells``, ``grading.table``'s factors), and only its references are moved."""
 
-    __slots__ = ("terms", "dr", "dc", "_done", "shared")
+    __slots__ = ("terms", "dr", "dc", "_done", "shared", "cells")
 
     def __init__(self, terms, dr, dc, shared=None):
         self.terms, self.dr, self.dc, self._done = terms, dr, dc, None
+        self.cells = None                # inc_cells, kept: the table search asks again
         self.shared = {} if shared is None else shared
 
     def __iter__(self):
@@ -108,7 +109,6 @@ def find_chains(program) -> list:
     """Every chain of MIN_ROWS cells or more: [(cells, increments)] where ``cells`` starts
     with the seed (the cell the first formula adds to) and ``increments[i]`` holds the
     increment terms of cells[i] (None for the seed)."""
-    from ..engine.program import _shift
     pred: dict = {}
     inc: dict = {}
     shapes: dict = {}            # one analysis per formula shape, moved to each cell
@@ -128,7 +128,9 @@ def find_chains(program) -> list:
                 continue
             node, rest = acc
             dr, dc = r - r0, c - c0
-            p = T.cell_of(_shift(node, dr, dc)) if (dr or dc) else T.cell_of(node)
+            # the node moved to this cell, as _shift moves it: its first corner
+            p = (node[1], node[2] if node[6][0] else node[2] + dr,
+                 node[3] if node[6][1] else node[3] + dc)
             if p == x:
                 continue
             pred[x] = p
@@ -208,9 +210,12 @@ def _next(program, cur, options):
 
 
 def inc_cells(incs) -> list:
-    """Every one-cell reference of the increment terms, in order, once each."""
+    """Every one-cell reference of the increment terms, in order, once each (not to be
+    changed: a shape's moved terms keep it)."""
     out = []
     if type(incs) is _Moved:
+        if incs.cells is not None:
+            return incs.cells
         refs = incs.shared.get("refs")
         if refs is None:
             refs = incs.shared["refs"] = [n for _, t in incs.terms for n in _refs(t, [])]
@@ -218,6 +223,7 @@ def inc_cells(incs) -> list:
             c = incs.cell_at(n)
             if c is not None and c not in out:
                 out.append(c)
+        incs.cells = out
         return out
     for _, t in incs or ():
         T.cells(t, out)

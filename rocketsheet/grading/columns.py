@@ -15,11 +15,12 @@ from . import trees as T
 from .chains import alignment, inc_cells, line, orientation
 
 
-def classify(program, t, m, scells, sincs, where, orient) -> dict:
+def classify(program, t, m, scells, sincs, where, orient, memo=None) -> dict:
     """The row cells of index m by what they compute: {key: cell}; a cell counts only when
     it sits on the row of the speed cell (or the row before) and repeats in the rows beside
-    it (a parameter cell is not a column)."""
-    out = _classify_any(program, t, m, scells, sincs, where)
+    it (a parameter cell is not a column). ``memo``: a dict kept across the rows of one
+    table, for what does not depend on the row."""
+    out = _classify_any(program, t, m, scells, sincs, where, {} if memo is None else memo)
     return {k: x for k, x in out.items() if k.startswith("_") or
             _row_cell(program, x, m, scells, orient)}
 
@@ -47,11 +48,11 @@ def _row_cell(program, x, m, scells, orient) -> bool:
                                   not program.is_formula(y) for y in near)
 
 
-def _classify_any(program, t, m, scells, sincs, where) -> dict:
+def _classify_any(program, t, m, scells, sincs, where, memo) -> dict:
     out: dict = {}
     if m < 1 or m >= len(scells):
         return out
-    chain_cells = set(where)
+    chain_cells = where              # a cell of a chain: the index's keys
     sp = scells[m]
     prev = scells[m - 1]
     # acceleration: the factor of speed's increment that is a row formula
@@ -123,7 +124,7 @@ def _classify_any(program, t, m, scells, sincs, where) -> dict:
             break
     # IF(n*dt <= Bt, ...) compares the step n: the time is the row's cell that holds n x dt
     hit = out.get("time")
-    for z in sorted(program.readers([hit])) if hit is not None and t.dt_cells else ():
+    for z in _products_reading(program, hit, memo) if hit is not None and t.dt_cells else ():
         tz = program.tree(z) if z not in known else None
         if tz is not None and T.monomial(tz) == (1.0, {hit: 1.0, t.dt_cells[0]: 1.0}):
             out["time"] = z
@@ -156,6 +157,39 @@ def sum_branch(tree):
     if parts is None:
         return tree
     return max(parts[1:], key=lambda b: len(T.terms(b)))
+
+
+def _products_reading(program, cell, memo: dict) -> list:
+    """The readers of ``cell``, in order, less the cells of shapes that are no product of
+    cells anywhere (a thrust column's IF reading the burn time): found once per table, in
+    ``memo``, for every row it classifies."""
+    hit = memo.get(cell)
+    if hit is not None:
+        return hit
+    not_products: set = set()
+    seen: set = set()
+    out = []
+    for z in sorted(program.readers([cell])):
+        key = program.shape_key(z)
+        if key in not_products:
+            continue
+        if key not in seen:
+            seen.add(key)
+            tz = program.tree(z)
+            if tz is None or T.monomial(tz) is None and _moves_alike(tz):
+                not_products.add(key)
+                continue
+        out.append(z)
+    memo[cell] = out
+    return out
+
+
+def _moves_alike(tree) -> bool:
+    """Whether each reference of ``tree`` is one cell at every place the tree is moved to, or
+    at none (its two corners are both fixed or both move, in rows and in columns): then
+    whether trees.monomial finds a product is the same for every cell of its shape."""
+    return all(n[6][0] == n[6][2] and n[6][1] == n[6][3]
+               for n in T.nodes(tree, lambda x: x[0] == "ref"))
 
 
 def _readers_near(program, cell) -> list:

@@ -138,11 +138,13 @@ def _table(program, chains, s, h, d, where):
     orient = orientation(scells)
     for key in ("time", "thrust", "mass", "rho", "drag", "net", "acc", "feet"):
         t.cells[key] = [None] * n
+    memo: dict = {}
     for a, b, m in t.blocks:
         found: dict = {}
         for i in dict.fromkeys((a + 1, m, b - 1, (a + b) // 4 + 1)):
             if a <= i <= b and 1 <= i < n:
-                for key, cell in classify(program, t, i, scells, sincs, where, orient).items():
+                for key, cell in classify(program, t, i, scells, sincs, where, orient,
+                                          memo).items():
                     found.setdefault(key, (cell, i))
         for key, (cell, i) in found.items():
             fill(program, t, key, cell, i, a, b, orient)
