@@ -93,7 +93,7 @@ class RunIndex:
         self.column: dict = {}
         self.fixed: dict = {}
         self.wide: list = []
-        self.own: dict = {}              # run -> (one-cell (sheet, col, offset) refs, cells, ranges)
+        self.own: dict = {}              # run -> (one-cell (sheet, col, k) refs, cells, ranges)
         self.by_col: dict = {}           # (sheet, col) -> its runs, by top row
         #: runs that read their own column one row up (a recurrence, k = -1) or down (+1)
         self.down: set = set()
@@ -198,6 +198,30 @@ class RunIndex:
                     if rows is not None:
                         mark(run, *rows)
         return dirty
+
+    def readers(self, cells) -> set:
+        """The formula cells that refer to any of ``cells`` (sheet, row, col) directly."""
+        out: set = set()
+        column, fixed, wide = self.column, self.fixed, self.wide
+        for sh, r, c in cells:
+            for run, k in column.get((sh, c), ()):
+                if type(k) is int:
+                    if run.top <= r - k <= run.bottom:
+                        out.add((run.sheet, r - k, run.col))
+                    continue
+                rows = run.rows_reading(k, r, r)
+                if rows is not None:
+                    out.update((run.sheet, x, run.col) for x in range(rows[0], rows[1] + 1))
+            for row, run in fixed.get((sh, c), ()):
+                if row == r:
+                    out.update((run.sheet, x, run.col) for x in range(run.top, run.bottom + 1))
+            for s2, b, f, run, ref in wide:
+                if s2 == sh and b <= c <= f:
+                    rows = run.rows_reading(ref, r, r)
+                    if rows is not None:
+                        out.update((run.sheet, x, run.col)
+                                   for x in range(rows[0], rows[1] + 1))
+        return out
 
     def needed(self, dirty: dict, want) -> dict:
         """run -> the row intervals of ``dirty`` (as :meth:`dependents` gives) that a cell of

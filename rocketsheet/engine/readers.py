@@ -151,6 +151,13 @@ class Readers:
 
     def readers(self, cells) -> set:
         """The formula cells that refer to any of ``cells`` directly (one level)."""
+        runs = self.run_index()
+        if runs is not None:
+            return runs.readers(cells)
+        return self.readers_by_cell(cells)
+
+    def readers_by_cell(self, cells) -> set:
+        """:meth:`readers` through the per-cell index."""
         single, ranges, wide, _, fixed = self.index()
         out: set = set()
         by_col: dict = defaultdict(list)

@@ -1,4 +1,4 @@
-"""engine.colruns: the dependents and the needed cells found a column run at a time are the
+"""engine.colruns: the readers, dependents and needed cells found a column run at a time are the
 sets the per-cell walk of engine.readers finds (the independent calculation: every reader of
 every cell, one at a time), on the paper key and on a sheet of every kind of reference a run can
 hold."""
@@ -72,6 +72,9 @@ def test_dependents_are_the_per_cell_walks(programs):
             [rng.sample(constants, min(8, len(constants))) for _ in range(5)]
         for cells in sources:
             assert who.dependents(cells) == who.dependents_by_cell(cells), cells
+            assert who.readers(cells) == who.readers_by_cell(cells), cells
+        for x in rng.sample(formulas, min(300, len(formulas))):
+            assert who.readers([x]) == who.readers_by_cell([x]), x
 
 
 def _needed_by_cell(prog, dirty, want) -> set:
