@@ -224,7 +224,14 @@ class Program:
                       for a, b in ivs for r in range(a, b + 1)]
             ranked.sort(key=self._positions().__getitem__)
             late = False
+            # the cells that may leave a reference unread: the runs of such shapes
+            skipping = []
+            for run, ivs in found.items():
+                if self._shape_skips(run.fn, (run.sheet, run.top, run.col)):
+                    skipping += [(run.sheet, r, run.col) for a, b in ivs
+                                 for r in range(a, b + 1)]
         else:
+            skipping = None
             dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
             dirty.difference_update(forced)
             # with want, the dirty cells the wanted ones need: found backwards through the
@@ -252,7 +259,7 @@ class Program:
             if backwards:
                 ranked = self._who.needed(ranked, want) if not late else \
                     [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
-        ranked, ordered = self._in_order(ranked)
+        ranked, ordered = self._in_order(ranked, skipping)
         late = late or not ordered
         vals = self.book.values
         cells = self.cells
@@ -270,7 +277,7 @@ class Program:
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
-    def _in_order(self, ranked) -> tuple:
+    def _in_order(self, ranked, skipping=None) -> tuple:
         """``ranked`` with each cell after every cell of it that it refers to, and whether
         that order was found. The first evaluation's order is a dependency order of the reads
         that happened: IF computes one branch (a burnout mass first read at the first coast
@@ -282,10 +289,12 @@ class Program:
         The pairs (a cell read too early, a cell it refers to that comes after it) are found
         once and kept as the plan is reordered: the cells moved first keep their order and so
         do the others, so a pair stays one while both its cells are on one side, and a moved
-        cell makes a new pair with each unmoved cell it refers to (which now comes after it)."""
+        cell makes a new pair with each unmoved cell it refers to (which now comes after it).
+        ``skipping``: the cells of ``ranked`` that may leave a reference unread, where known
+        (the others need no look)."""
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
         once = len(place) == len(ranked)     # a cell twice: its pairs are found again
-        pairs = self._early(ranked, place)
+        pairs = self._early(ranked, place, skipping)
         for _ in range(3):
             if not pairs:
                 return ranked, True
@@ -309,13 +318,15 @@ class Program:
                             pairs.append((x, y))
         return ranked, not pairs
 
-    def _early(self, ranked, place) -> list:
+    def _early(self, ranked, place, skipping=None) -> list:
         """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
-        before), ``place`` each cell's place in ``ranked``."""
+        before), ``place`` each cell's place in ``ranked``; with ``skipping``, only the pairs
+        of those cells of it."""
         pairs = []
         cache, get = self._skip_cache, place.get
-        for i, (sh, k) in enumerate(ranked):
-            x = (sh,) + k
+        cells = ((place[x], x) for x in skipping) if skipping is not None else \
+            ((i, (sh,) + k) for i, (sh, k) in enumerate(ranked))
+        for i, x in cells:
             ys = cache.get(x, _MISSING)
             if ys is _MISSING:
                 ys = self._reads_if_skipping(x)
@@ -336,11 +347,7 @@ class Program:
         if ys is not _MISSING:
             return ys
         sh, r, c = cell
-        fn = self.cells[sh][(r, c)][0]
-        skip = self._skips.get(fn)
-        if skip is None:
-            skip = self._skips[fn] = self._may_skip(cell)
-        if not skip:
+        if not self._shape_skips(self.cells[sh][(r, c)][0], cell):
             cache[cell] = None
             return None
         out = []
@@ -351,6 +358,14 @@ class Program:
                 out += self.book.formula_cells_in(s2, a, b, e, f)
         ys = cache[cell] = tuple(out)
         return ys
+
+    def _shape_skips(self, fn, cell) -> bool:
+        """Whether the cells of the compiled shape ``fn`` may leave a reference unread, from
+        ``cell``, one of them (kept per shape: one formula in R1C1, one answer)."""
+        skip = self._skips.get(fn)
+        if skip is None:
+            skip = self._skips[fn] = self._may_skip(cell)
+        return skip
 
     def _may_skip(self, cell) -> bool:
         """Whether the formula of ``cell`` (its defined names included) calls a function that
@@ -368,9 +383,10 @@ class Program:
         """Whether the first evaluation computed every formula cell, each once (a plan in its
         order then misses none, and is the dirty cells sorted by their place in it)."""
         if self._all_traced is None:
-            cells, pos = self.cells, self._positions()
-            self._all_traced = len(pos) == len(self.trace) and \
-                sum(1 for sh, k in pos if k in cells.get(sh, ())) == sum(map(len, cells.values()))
+            # the trace holds formula cells only (engine.schedule adds a cell as it computes
+            # it): as many distinct ones as the book has is all of them
+            n = sum(map(len, self.cells.values()))
+            self._all_traced = len(self.trace) == n and len(self._positions()) == n
         return self._all_traced
 
     def _positions(self) -> dict:
