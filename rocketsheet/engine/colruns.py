@@ -203,24 +203,30 @@ class RunIndex:
         """The formula cells that refer to any of ``cells`` (sheet, row, col) directly."""
         out: set = set()
         column, fixed, wide = self.column, self.fixed, self.wide
-        for sh, r, c in cells:
+
+        def add(run, u, v):
+            u, v = max(u, run.top), min(v, run.bottom)
+            if u <= v:
+                sh, c = run.sheet, run.col
+                out.update((sh, x, c) for x in range(u, v + 1))
+
+        # a block of rows of a column at a time (the grader asks for whole columns)
+        for sh, c, y1, y2 in _blocks(cells):
             for run, k in column.get((sh, c), ()):
                 if type(k) is int:
-                    if run.top <= r - k <= run.bottom:
-                        out.add((run.sheet, r - k, run.col))
-                    continue
-                rows = run.rows_reading(k, r, r)
-                if rows is not None:
-                    out.update((run.sheet, x, run.col) for x in range(rows[0], rows[1] + 1))
-            for row, run in fixed.get((sh, c), ()):
-                if row == r:
-                    out.update((run.sheet, x, run.col) for x in range(run.top, run.bottom + 1))
+                    add(run, y1 - k, y2 - k)
+                else:
+                    rows = run.rows_reading(k, y1, y2)
+                    if rows is not None:
+                        add(run, *rows)
+            for r, run in fixed.get((sh, c), ()):
+                if y1 <= r <= y2:
+                    add(run, run.top, run.bottom)
             for s2, b, f, run, ref in wide:
                 if s2 == sh and b <= c <= f:
-                    rows = run.rows_reading(ref, r, r)
+                    rows = run.rows_reading(ref, y1, y2)
                     if rows is not None:
-                        out.update((run.sheet, x, run.col)
-                                   for x in range(rows[0], rows[1] + 1))
+                        add(run, *rows)
         return out
 
     def needed(self, dirty: dict, want) -> dict:

@@ -75,6 +75,9 @@ def test_dependents_are_the_per_cell_walks(programs):
             assert who.readers(cells) == who.readers_by_cell(cells), cells
         for x in rng.sample(formulas, min(300, len(formulas))):
             assert who.readers([x]) == who.readers_by_cell([x]), x
+        for sh, r, c in rng.sample(formulas, 20):       # a block of a column, as one
+            block = [(sh, r + k, c) for k in range(-3, 40)]
+            assert who.readers(block) == who.readers_by_cell(block), (sh, r, c)
 
 
 def _needed_by_cell(prog, dirty, want) -> set:
