@@ -275,12 +275,19 @@ def line(x, orient):
     return (x[0], x[1]) if orient == "column" else (x[0], -x[2])
 
 
-def alignment(scells, hcells) -> int:
-    """j - i for the speed cell S(j) on the line (row, or column) of H(i), the most common."""
+def line_index(scells) -> tuple:
+    """(the orientation of ``scells``, line -> the indices j of the cells S(j) on it)."""
     orient = orientation(scells)
-    at = {}
+    at: dict = {}
     for j, x in enumerate(scells):
         at.setdefault(line(x, orient), []).append(j)
+    return orient, at
+
+
+def alignment(scells, hcells, lines=None) -> int:
+    """j - i for the speed cell S(j) on the line (row, or column) of H(i), the most common.
+    ``lines``: line_index(scells), where it is already made."""
+    orient, at = lines if lines is not None else line_index(scells)
     votes = Counter()
     for i, x in enumerate(hcells):
         js = at.get(line(x, orient), [])

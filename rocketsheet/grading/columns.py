@@ -12,7 +12,7 @@ in every row of its block.
 from __future__ import annotations
 
 from . import trees as T
-from .chains import alignment, inc_cells, line, orientation
+from .chains import alignment, inc_cells, line, line_index, orientation
 
 
 def classify(program, t, m, scells, sincs, where, orient, memo=None) -> dict:
@@ -303,13 +303,15 @@ def time_by_chain(program, t, chains, where, s, h) -> None:
     if sum(1 for x in col if x is not None) >= 0.8 * len(col):
         return
     spd = t.cells["speed"]
+    lines = None                   # the speed cells' lines, made once for every chain
     for i, (cells, incs) in enumerate(chains):
         if i in (s, h):
             continue
         if not any(x in t.dt_cells for inc in incs[1:3] for x in inc_cells(inc)):
             continue
-        shift = alignment(spd, cells)          # T(n - shift) sits on the row of S(n)
-        orient = orientation(spd)
+        lines = lines or line_index(spd)
+        shift = alignment(spd, cells, lines)   # T(n - shift) sits on the row of S(n)
+        orient = lines[0]
         hits = 0
         cand = [None] * len(spd)
         for n, sx in enumerate(spd):
