@@ -114,18 +114,26 @@ def find_chains(program) -> list:
     shapes: dict = {}            # one analysis per formula shape, moved to each cell
     for sheet, cs in program.cells.items():
         ids = program.shape_keys.get(sheet) or {}
-        for (r, c) in cs:
-            x = (sheet, r, c)
-            sid = ids.get((r, c))
-            key = (sheet, sid) if sid is not None else x
-            hit = shapes.get(key)
+        mine: dict = {}              # this sheet's shapes by id: most cells are no chain's
+        for rc in cs:
+            sid = ids.get(rc)
+            hit = mine.get(sid) if sid is not None else None
             if hit is None:
-                t = program.tree(x)
-                acc = _accumulation_nodes(t) if t is not None else None
-                hit = shapes[key] = (r, c, acc, {})
+                r, c = rc
+                x = (sheet, r, c)
+                key = (sheet, sid) if sid is not None else x
+                hit = shapes.get(key)
+                if hit is None:
+                    t = program.tree(x)
+                    acc = _accumulation_nodes(t) if t is not None else None
+                    hit = shapes[key] = (r, c, acc, {})
+                if sid is not None:
+                    mine[sid] = hit
             r0, c0, acc, shared = hit
             if acc is None:
                 continue
+            r, c = rc
+            x = (sheet, r, c)
             node, rest = acc
             dr, dc = r - r0, c - c0
             # the node moved to this cell, as _shift moves it: its first corner
