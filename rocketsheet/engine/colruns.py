@@ -155,7 +155,6 @@ class RunIndex:
         (sheet, row, col), transitively."""
         dirty: dict = {}
         todo = [(sh, c, r, r) for sh, r, c in cells]
-        column, fixed, wide = self.column, self.fixed, self.wide
         down, up = self.down, self.up
         pop = todo.pop
 
@@ -181,52 +180,40 @@ class RunIndex:
                 todo.append((run.sheet, run.col, a, b))
 
         while todo:
-            sh, c, y1, y2 = pop()
-            for run, k in column.get((sh, c), ()):
-                if type(k) is int:
-                    mark(run, y1 - k, y2 - k)
-                else:
-                    rows = run.rows_reading(k, y1, y2)
-                    if rows is not None:
-                        mark(run, *rows)
-            for r, run in fixed.get((sh, c), ()):
-                if y1 <= r <= y2:
-                    mark(run, run.top, run.bottom)
-            for s2, b, f, run, ref in wide:
-                if s2 == sh and b <= c <= f:
-                    rows = run.rows_reading(ref, y1, y2)
-                    if rows is not None:
-                        mark(run, *rows)
+            for run, u, v in self._reading(*pop()):
+                mark(run, u, v)
         return dirty
+
+    def _reading(self, sh, c, y1: int, y2: int):
+        """(run, first row, last row) of the rows of each run that read a row of y1..y2 of
+        column ``c`` of sheet ``sh`` (the rows of a one-cell reference not yet cut to the
+        run's own)."""
+        for run, k in self.column.get((sh, c), ()):
+            if type(k) is int:
+                yield run, y1 - k, y2 - k
+            else:
+                rows = run.rows_reading(k, y1, y2)
+                if rows is not None:
+                    yield run, rows[0], rows[1]
+        for r, run in self.fixed.get((sh, c), ()):
+            if y1 <= r <= y2:
+                yield run, run.top, run.bottom
+        for s2, b, f, run, ref in self.wide:
+            if s2 == sh and b <= c <= f:
+                rows = run.rows_reading(ref, y1, y2)
+                if rows is not None:
+                    yield run, rows[0], rows[1]
 
     def readers(self, cells) -> set:
         """The formula cells that refer to any of ``cells`` (sheet, row, col) directly."""
         out: set = set()
-        column, fixed, wide = self.column, self.fixed, self.wide
-
-        def add(run, u, v):
-            u, v = max(u, run.top), min(v, run.bottom)
-            if u <= v:
-                sh, c = run.sheet, run.col
-                out.update((sh, x, c) for x in range(u, v + 1))
-
         # a block of rows of a column at a time (the grader asks for whole columns)
-        for sh, c, y1, y2 in _blocks(cells):
-            for run, k in column.get((sh, c), ()):
-                if type(k) is int:
-                    add(run, y1 - k, y2 - k)
-                else:
-                    rows = run.rows_reading(k, y1, y2)
-                    if rows is not None:
-                        add(run, *rows)
-            for r, run in fixed.get((sh, c), ()):
-                if y1 <= r <= y2:
-                    add(run, run.top, run.bottom)
-            for s2, b, f, run, ref in wide:
-                if s2 == sh and b <= c <= f:
-                    rows = run.rows_reading(ref, y1, y2)
-                    if rows is not None:
-                        add(run, *rows)
+        for block in _blocks(cells):
+            for run, u, v in self._reading(*block):
+                u, v = max(u, run.top), min(v, run.bottom)
+                if u <= v:
+                    sh, c = run.sheet, run.col
+                    out.update((sh, x, c) for x in range(u, v + 1))
         return out
 
     def needed(self, dirty: dict, want) -> dict:
