@@ -303,8 +303,8 @@ class Program:
             # downstream of the early ones
             late = {y for _, y in pairs}
             first = self.precedents(late) | late
-            ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
-                [x for x in ranked if (x[0],) + x[1] not in first]
+            keys = {(y[0], (y[1], y[2])) for y in first}     # as ranked holds them
+            ranked = [x for x in ranked if x in keys] + [x for x in ranked if x not in keys]
             if not once:
                 place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
                 pairs = self._early(ranked, place)
