@@ -29,6 +29,7 @@ from .compile import range_at
 from .names import Names
 from .functions.registry import REGISTRY
 from .parse import functions, rebuild
+from .colruns import drop
 from .readers import Readers
 from .schedule import evaluate_on_demand, stored
 
@@ -66,6 +67,7 @@ class Program:
         self._offset_keys: set = set()
         self._skip_cache: dict = {}       # see _reads_if_skipping
         self._pos = None
+        self._all_traced = None           # see _traced_all
         self._flat = None                 # see _trace_cells
         self._closures: dict = {}
         self._dirty_cache: dict = {}
@@ -207,36 +209,59 @@ class Program:
         if hit is not None:
             return hit
         volatile = self.volatile_cells()
-        dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
-        dirty.difference_update(forced)
-        # with want, the dirty cells the wanted ones need: found backwards through the
-        # readers of each dirty cell, in reverse order (below) where every reference is
-        # known before the run; else through the wanted cells' precedents
-        backwards = want is not None and not volatile and not self._anchors
-        if want is not None and not backwards:
-            dirty &= self._closure(want)
-        if dirty and self._anchors:          # every anchor spills again, and what reads it
-            anchors = [a for a in self._anchors if a not in forced]
-            dirty |= set(anchors) | self.dependents(anchors)
-            dirty.difference_update(forced)
-        # in the order of the first evaluation: the trace filtered by the dirty cells (one
-        # pass over it, no sort of 100 000 cells by their place)
-        if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
-            pos = self._positions()
-            ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
-                            key=pos.__getitem__)
+        runs = None if volatile or self._anchors or not self._traced_all() else \
+            self._who.run_index()
+        if runs is not None:
+            # a column run at a time: the dirty rows of each run, less the forced cells, and
+            # with want the rows of them the wanted cells need (through dirty cells only)
+            found = runs.dependents(list(moved) + list(forced))
+            if forced:
+                drop(found, forced)
+            if want is not None:
+                found = runs.needed(found, want)
+            # in the order of the first evaluation, which computed each cell once
+            ranked = [(run.sheet, (r, run.col)) for run, ivs in found.items()
+                      for a, b in ivs for r in range(a, b + 1)]
+            ranked.sort(key=self._positions().__getitem__)
+            late = False
+            # the cells that may leave a reference unread: the runs of such shapes
+            skipping = []
+            for run, ivs in found.items():
+                if self._shape_skips(run.fn, (run.sheet, run.top, run.col)):
+                    skipping += [(run.sheet, r, run.col) for a, b in ivs
+                                 for r in range(a, b + 1)]
         else:
-            ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
-        late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
-        if late:
-            seen = {(sh,) + k for sh, k in ranked}
-            ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
-        # a dependency order first: needed() reads the plan backwards, a reader after what it
-        # reads, which the first evaluation's order is not where an IF skipped a reference
-        # (a row past the apogee shown as "": on other inputs it is computed)
-        ranked, ordered = self._in_order(ranked)
+            skipping = None
+            dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
+            dirty.difference_update(forced)
+            # with want, the dirty cells the wanted ones need: found backwards through the
+            # readers of each dirty cell, in reverse order (below) where every reference is
+            # known before the run; else through the wanted cells' precedents
+            backwards = want is not None and not volatile and not self._anchors
+            if want is not None and not backwards:
+                dirty &= self._closure(want)
+            if dirty and self._anchors:      # every anchor spills again, and what reads it
+                anchors = [a for a in self._anchors if a not in forced]
+                dirty |= set(anchors) | self.dependents(anchors)
+                dirty.difference_update(forced)
+            # in the order of the first evaluation: the trace filtered by the dirty cells
+            # (one pass over it, no sort of 100 000 cells by their place)
+            if 16 * len(dirty) < len(self.trace):      # a few cells: sorted by their place
+                pos = self._positions()
+                ranked = sorted(((sh, (r, c)) for sh, r, c in dirty if (sh, (r, c)) in pos),
+                                key=pos.__getitem__)
+            else:
+                ranked = [x for x, y in zip(self.trace, self._trace_cells()) if y in dirty]
+            late = len(ranked) < len(dirty)     # cells the first evaluation did not trace
+            if late:
+                seen = {(sh,) + k for sh, k in ranked}
+                ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
+        ranked, ordered = self._in_order(ranked, skipping)
         late = late or not ordered
-        if backwards:
+        if runs is None and backwards:
+            # after the dependency order: needed() reads the plan backwards, a reader after
+            # what it reads, which the first evaluation's order is not where an IF skipped a
+            # reference (a row past the apogee shown as "": on other inputs it is computed)
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
         vals = self.book.values
@@ -255,7 +280,7 @@ class Program:
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
-    def _in_order(self, ranked) -> tuple:
+    def _in_order(self, ranked, skipping=None) -> tuple:
         """``ranked`` with each cell after every cell of it that it refers to, and whether
         that order was found. The first evaluation's order is a dependency order of the reads
         that happened: IF computes one branch (a burnout mass first read at the first coast
@@ -267,10 +292,12 @@ class Program:
         The pairs (a cell read too early, a cell it refers to that comes after it) are found
         once and kept as the plan is reordered: the cells moved first keep their order and so
         do the others, so a pair stays one while both its cells are on one side, and a moved
-        cell makes a new pair with each unmoved cell it refers to (which now comes after it)."""
+        cell makes a new pair with each unmoved cell it refers to (which now comes after it).
+        ``skipping``: the cells of ``ranked`` that may leave a reference unread, where known
+        (the others need no look)."""
         place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
         once = len(place) == len(ranked)     # a cell twice: its pairs are found again
-        pairs = self._early(ranked, place)
+        pairs = self._early(ranked, place, skipping)
         for _ in range(3):
             if not pairs:
                 return ranked, True
@@ -279,8 +306,8 @@ class Program:
             # downstream of the early ones
             late = {y for _, y in pairs}
             first = self.precedents(late) | late
-            ranked = [x for x in ranked if (x[0],) + x[1] in first] + \
-                [x for x in ranked if (x[0],) + x[1] not in first]
+            keys = {(y[0], (y[1], y[2])) for y in first}     # as ranked holds them
+            ranked = [x for x in ranked if x in keys] + [x for x in ranked if x not in keys]
             if not once:
                 place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
                 pairs = self._early(ranked, place)
@@ -294,13 +321,15 @@ class Program:
                             pairs.append((x, y))
         return ranked, not pairs
 
-    def _early(self, ranked, place) -> list:
+    def _early(self, ranked, place, skipping=None) -> list:
         """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
-        before), ``place`` each cell's place in ``ranked``."""
+        before), ``place`` each cell's place in ``ranked``; with ``skipping``, only the pairs
+        of those cells of it."""
         pairs = []
         cache, get = self._skip_cache, place.get
-        for i, (sh, k) in enumerate(ranked):
-            x = (sh,) + k
+        cells = ((place[x], x) for x in skipping) if skipping is not None else \
+            ((i, (sh,) + k) for i, (sh, k) in enumerate(ranked))
+        for i, x in cells:
             ys = cache.get(x, _MISSING)
             if ys is _MISSING:
                 ys = self._reads_if_skipping(x)
@@ -321,11 +350,7 @@ class Program:
         if ys is not _MISSING:
             return ys
         sh, r, c = cell
-        fn = self.cells[sh][(r, c)][0]
-        skip = self._skips.get(fn)
-        if skip is None:
-            skip = self._skips[fn] = self._may_skip(cell)
-        if not skip:
+        if not self._shape_skips(self.cells[sh][(r, c)][0], cell):
             cache[cell] = None
             return None
         out = []
@@ -336,6 +361,14 @@ class Program:
                 out += self.book.formula_cells_in(s2, a, b, e, f)
         ys = cache[cell] = tuple(out)
         return ys
+
+    def _shape_skips(self, fn, cell) -> bool:
+        """Whether the cells of the compiled shape ``fn`` may leave a reference unread, from
+        ``cell``, one of them (kept per shape: one formula in R1C1, one answer)."""
+        skip = self._skips.get(fn)
+        if skip is None:
+            skip = self._skips[fn] = self._may_skip(cell)
+        return skip
 
     def _may_skip(self, cell) -> bool:
         """Whether the formula of ``cell`` (its defined names included) calls a function that
@@ -348,6 +381,16 @@ class Program:
             return True
         called = functions(tree)
         return any(n in _READS_PART or (n in REGISTRY and REGISTRY[n].lazy) for n in called)
+
+    def _traced_all(self) -> bool:
+        """Whether the first evaluation computed every formula cell, each once (a plan in its
+        order then misses none, and is the dirty cells sorted by their place in it)."""
+        if self._all_traced is None:
+            # the trace holds formula cells only (engine.schedule adds a cell as it computes
+            # it): as many distinct ones as the book has is all of them
+            n = sum(map(len, self.cells.values()))
+            self._all_traced = len(self.trace) == n and len(self._positions()) == n
+        return self._all_traced
 
     def _positions(self) -> dict:
         """(sheet, (row, col)) -> its place in the order the cells were first computed."""
@@ -393,6 +436,12 @@ class Program:
             t = _shift(t, r - r0, c - c0)
         self._cell_trees[cell] = t
         return t
+
+    def shape_key(self, cell):
+        """What :meth:`tree` parses once for: the cells of one key have one tree, moved to
+        each cell's place."""
+        sid = self.shape_id(cell)
+        return (cell[0], sid) if sid is not None else cell
 
     def _resolve(self, n, sheet, depth):
         k = n[0]

@@ -70,10 +70,11 @@ class _Moved:
     for every cell of the shape: what is read from the terms themselves is found there once
     (``inc_cells``, ``grading.table``'s factors), and only its references are moved."""
 
-    __slots__ = ("terms", "dr", "dc", "_done", "shared")
+    __slots__ = ("terms", "dr", "dc", "_done", "shared", "cells")
 
     def __init__(self, terms, dr, dc, shared=None):
         self.terms, self.dr, self.dc, self._done = terms, dr, dc, None
+        self.cells = None                # inc_cells, kept: the table search asks again
         self.shared = {} if shared is None else shared
 
     def __iter__(self):
@@ -108,27 +109,36 @@ def find_chains(program) -> list:
     """Every chain of MIN_ROWS cells or more: [(cells, increments)] where ``cells`` starts
     with the seed (the cell the first formula adds to) and ``increments[i]`` holds the
     increment terms of cells[i] (None for the seed)."""
-    from ..engine.program import _shift
     pred: dict = {}
     inc: dict = {}
     shapes: dict = {}            # one analysis per formula shape, moved to each cell
     for sheet, cs in program.cells.items():
         ids = program.shape_keys.get(sheet) or {}
-        for (r, c) in cs:
-            x = (sheet, r, c)
-            sid = ids.get((r, c))
-            key = (sheet, sid) if sid is not None else x
-            hit = shapes.get(key)
+        mine: dict = {}              # this sheet's shapes by id: most cells are no chain's
+        for rc in cs:
+            sid = ids.get(rc)
+            hit = mine.get(sid) if sid is not None else None
             if hit is None:
-                t = program.tree(x)
-                acc = _accumulation_nodes(t) if t is not None else None
-                hit = shapes[key] = (r, c, acc, {})
+                r, c = rc
+                x = (sheet, r, c)
+                key = (sheet, sid) if sid is not None else x
+                hit = shapes.get(key)
+                if hit is None:
+                    t = program.tree(x)
+                    acc = _accumulation_nodes(t) if t is not None else None
+                    hit = shapes[key] = (r, c, acc, {})
+                if sid is not None:
+                    mine[sid] = hit
             r0, c0, acc, shared = hit
             if acc is None:
                 continue
+            r, c = rc
+            x = (sheet, r, c)
             node, rest = acc
             dr, dc = r - r0, c - c0
-            p = T.cell_of(_shift(node, dr, dc)) if (dr or dc) else T.cell_of(node)
+            # the node moved to this cell, as _shift moves it: its first corner
+            p = (node[1], node[2] if node[6][0] else node[2] + dr,
+                 node[3] if node[6][1] else node[3] + dc)
             if p == x:
                 continue
             pred[x] = p
@@ -208,9 +218,12 @@ def _next(program, cur, options):
 
 
 def inc_cells(incs) -> list:
-    """Every one-cell reference of the increment terms, in order, once each."""
+    """Every one-cell reference of the increment terms, in order, once each (not to be
+    changed: a shape's moved terms keep it)."""
     out = []
     if type(incs) is _Moved:
+        if incs.cells is not None:
+            return incs.cells
         refs = incs.shared.get("refs")
         if refs is None:
             refs = incs.shared["refs"] = [n for _, t in incs.terms for n in _refs(t, [])]
@@ -218,6 +231,7 @@ def inc_cells(incs) -> list:
             c = incs.cell_at(n)
             if c is not None and c not in out:
                 out.append(c)
+        incs.cells = out
         return out
     for _, t in incs or ():
         T.cells(t, out)
@@ -273,12 +287,19 @@ def line(x, orient):
     return (x[0], x[1]) if orient == "column" else (x[0], -x[2])
 
 
-def alignment(scells, hcells) -> int:
-    """j - i for the speed cell S(j) on the line (row, or column) of H(i), the most common."""
+def line_index(scells) -> tuple:
+    """(the orientation of ``scells``, line -> the indices j of the cells S(j) on it)."""
     orient = orientation(scells)
-    at = {}
+    at: dict = {}
     for j, x in enumerate(scells):
         at.setdefault(line(x, orient), []).append(j)
+    return orient, at
+
+
+def alignment(scells, hcells, lines=None) -> int:
+    """j - i for the speed cell S(j) on the line (row, or column) of H(i), the most common.
+    ``lines``: line_index(scells), where it is already made."""
+    orient, at = lines if lines is not None else line_index(scells)
     votes = Counter()
     for i, x in enumerate(hcells):
         js = at.get(line(x, orient), [])
