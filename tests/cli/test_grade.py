@@ -41,7 +41,10 @@ def test_class_into_csv(tmp_path):
         assert row["programmer"] == f"Team {i}"
         want = "pass" if i % len(MIX) in (0, 2, 4) else "fail"
         assert row["verdict"] == want, (i, row)
-        assert round(float(row["apogee_expected_m"]), 3) == 114.283
+        # expected on the scheme each sheet is judged on (REFERENCE.md: t <= Bt 114.283 m,
+        # the 'before' cut-off t < Bt 109.582 m)
+        before = MIX[i % len(MIX)].get("cutoff") == "<"
+        assert round(float(row["apogee_expected_m"]), 3) == (109.582 if before else 114.283)
     assert rows[1]["failed_checks"] and "Apogee" in rows[1]["failed_checks"]
     assert round(float(rows[2]["apogee_found_m"]), 3) == 109.582        # 'before' cut-off
     assert float(rows[0]["score"]) == 100 and float(rows[3]["score"]) < 50
