@@ -29,6 +29,19 @@ def _give(fps, i, items):
         fps[i]["shapes"][it] = 1
 
 
+def _share_habit(fps, part, n, others, stride=3):
+    """t00 and t01 write ``n`` formulas of ``part`` alike (in place of their own), each of
+    which ``others`` other teams of the class write too."""
+    habit = [f"{part}:habit{k}" for k in range(n)]
+    for i in (0, 1):
+        fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
+                            if not k.startswith(f"{part}:own")}
+        _give(fps, i, habit)
+    for k, it in enumerate(habit):
+        for j in range(others):
+            _give(fps, 2 + (k * stride + j) % 28, [it])
+
+
 def _pairs(fps):
     entries = [{"file": f"t{i:02d}.xlsx", "sha256": str(i),
                 "report": {"course": {"fingerprint": fp}}} for i, fp in enumerate(fps)]
@@ -39,14 +52,7 @@ def test_one_small_part_alike_by_habit_is_not_a_pair():
     fps = _class()
     # t00 and t01 write all 8 Fehskens-Malewicki formulas the same way; each way is also
     # written by 5 other teams of the class (a habit, not a paste): weight ln(30/7) each
-    habit = [f"fm:habit{k}" for k in range(8)]
-    for i in (0, 1):
-        fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
-                            if not k.startswith("fm:own")}
-        _give(fps, i, habit)
-    for k, it in enumerate(habit):
-        for j in range(5):
-            _give(fps, 2 + (k * 3 + j) % 28, [it])
+    _share_habit(fps, "fm", 8, 5)
     shared = 8 * math.log(N / 7)
     assert shared < similarity.single_part_evidence(N)       # the case this test is about
     assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
@@ -64,14 +70,7 @@ def test_one_part_pasted_is_a_pair():
 def test_two_parts_alike_by_habit_are_a_pair():
     fps = _class()
     for part in ("fm", "web"):
-        habit = [f"{part}:habit{k}" for k in range(8)]
-        for i in (0, 1):
-            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
-                                if not k.startswith(f"{part}:own")}
-            _give(fps, i, habit)
-        for k, it in enumerate(habit):
-            for j in range(5):
-                _give(fps, 2 + (k * 3 + j) % 28, [it])
+        _share_habit(fps, part, 8, 5)
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
 
 
@@ -105,14 +104,7 @@ def test_two_parts_alike_with_less_weight_than_one_part_needs_are_a_pair():
     # at once need (two_parts_evidence)
     fps = _small_parts_class({"simplified": 4, "fm": 4})
     for part, others in (("simplified", 1), ("fm", 6)):
-        habit = [f"{part}:habit{k}" for k in range(4)]
-        for i in (0, 1):
-            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
-                                if not k.startswith(f"{part}:own")}
-            _give(fps, i, habit)
-        for k, it in enumerate(habit):
-            for j in range(others):
-                _give(fps, 2 + (k * 7 + j) % 28, [it])
+        _share_habit(fps, part, 4, others, stride=7)
     shared = 4 * math.log(N / 3) + 4 * math.log(N / 8)
     assert similarity.two_parts_evidence(N) <= shared < similarity.single_part_evidence(N)
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
@@ -122,14 +114,7 @@ def test_two_small_parts_alike_in_a_few_habits_are_not_a_pair():
     # Three formulas alike in each of two parts, each written so by 5 other teams as well
     fps = _small_parts_class({"fm": 3, "fieldlog": 3})
     for part in ("fm", "fieldlog"):
-        habit = [f"{part}:habit{k}" for k in range(3)]
-        for i in (0, 1):
-            fps[i]["shapes"] = {k: v for k, v in fps[i]["shapes"].items()
-                                if not k.startswith(f"{part}:own")}
-            _give(fps, i, habit)
-        for k, it in enumerate(habit):
-            for j in range(5):
-                _give(fps, 2 + (k * 3 + j) % 28, [it])
+        _share_habit(fps, part, 3, 5)
     assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
 
 
