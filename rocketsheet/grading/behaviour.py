@@ -21,7 +21,9 @@ import hashlib
 import math
 import random
 
+from ..engine.address import cell_name
 from ..errors import InvalidInputs, NoSolution
+from . import trees as T
 from .report import fmt, is_num
 
 #: other input sets each part is run on
@@ -185,7 +187,6 @@ def check_table(part, reading, p, cells) -> None:
 
 
 def _name(x):
-    from ..engine.address import cell_name
     return cell_name(*x) if x is not None else None
 
 
@@ -248,8 +249,6 @@ def _typed_constant(part, reading) -> str:
     """Why a table does not follow its inputs, where one of its columns types a number for an
     input instead of reading the input's cell (9.81 for g while the g cell says 9.8, 1.2 for
     rho): in words, else ""."""
-    from ..engine.address import cell_name
-    from . import trees as T
     prog, t = part.program, part.t
     inputs = {k: lst[0].cell for k, lst in reading.cells.items()
               if lst and lst[0].cell is not None and is_num(prog.value(lst[0].cell))}

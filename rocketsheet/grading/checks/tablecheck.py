@@ -383,7 +383,7 @@ class Columns:
             x = cells.get(key)
             expected = getattr(full, attr)
             if key == "apogee" and self.kind == "numerical":
-                # the apogee of the scheme the sheet is judged on; the paper's beside it
+                # the apogee of the scheme the sheet is judged on; the reference scheme's beside it
                 self.rep.apogee_expected_m = full.apogee_m
                 if self.scheme_name:
                     self.rep.apogee_reference_scheme_m = self.reference_full.apogee_m
