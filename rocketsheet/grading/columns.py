@@ -243,10 +243,30 @@ def _term(program, x, out, prev, sp) -> None:
         out["drag"] = x          # drag proportional to V: named by the comparison
         return
     v = program.value(x)
-    if "thrust" not in out and (isinstance(v, float) and v >= 0 or T.if_parts(tree)):
+    if "thrust" not in out and (isinstance(v, float) and v >= 0 or T.if_parts(tree)) and \
+            not _mass_times_g(program, tree):
         out["thrust"] = x
         return
     out.setdefault("_weight", x)
+
+
+#: the values g may be typed with (m/s^2, ft/s^2)
+G_VALUES = ((9.7, 9.9), (32.0, 32.3))
+
+
+def _mass_times_g(program, tree) -> bool:
+    """Whether a net-force term is a mass times g, whatever its sign (+m g in a coast table
+    is the weight with the wrong sign, not the thrust): a product of two cells, one of them
+    holding a value of g."""
+    m = T.monomial(tree)
+    if m is None or abs(abs(m[0]) - 1.0) > 1e-12 or len(m[1]) != 2 or \
+            any(e != 1.0 for e in m[1].values()):
+        return False
+    vals = [program.value(c) for c in m[1]]
+    if not all(isinstance(v, float) for v in vals):
+        return False
+    g_like = [any(lo <= abs(v) <= hi for lo, hi in G_VALUES) for v in vals]
+    return g_like.count(True) == 1
 
 
 def _reads_square(program, tree, prev, sp):

@@ -75,6 +75,9 @@ NUMERICAL = (
      "propellant): mass after burnout should be mo - mp.", {"mass": "fig22"}, None),
     ("gravity_twice", "g is entered as negative and still subtracted (the wrong sign applied "
      "twice): the weight pushes the rocket up.", {"gravity_added": True}, None),
+    ("coast_gravity_sign", "The weight has the wrong sign in the coast rows (+m g): after "
+     "burnout gravity pushes the rocket up, so it never slows down; the weight is -m g in "
+     "every row.", {"coast_gravity_added": True}, None),
     ("no_burn_weight", "Gravity is left out during the burn: the net force has no weight "
      "while the engine burns.", {"burn_weight": False}, None),
     ("launch_weight", "The weight is the launch mass's in every row: after burnout it should "

@@ -20,7 +20,8 @@ The other switches are **mistakes** the diagnosis names by what they predict: ``
 "never" (not reduced at burnout) or "fig22" (mo - mp/2 after burnout), ``burn_weight`` False
 (gravity left out during the burn), ``launch_weight`` True (the weight of the launch mass in
 every row), ``coast_dt`` (a typed step in the coast rows), ``gravity_added`` (g entered as
-negative and still subtracted).
+negative and still subtracted), ``coast_gravity_added`` (the weight's sign reversed in the
+coast rows only: +m g after burnout).
 
 NumPy only.
 """
@@ -48,6 +49,8 @@ class Scheme:
     launch_weight: bool = False
     coast_dt: float | None = None
     gravity_added: bool = False
+    #: a mistake: +m g in the coast rows (gravity pushes up after burnout)
+    coast_gravity_added: bool = False
     #: the drag -k V|V| (opposes the motion) instead of -k V^2 (always down)
     drag_opposes_motion: bool = False
     #: a mistake: the acceleration divides by the burnout mass in every row ("burnout")
@@ -83,12 +86,14 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
     sign, power = scheme.drag_sign, scheme.drag_power
     opp = scheme.drag_opposes_motion      # -k V|V| against the motion, not -k V^2 down
+    coast_up = scheme.coast_gravity_added
     if scheme.integrator == "euler":
         vp = hp = 0.0
         for i in range(rows):
             d = (sign * k * vp * (abs(vp) if opp else vp) if power == 2 else
                  sign * k * (vp if opp else abs(vp))) if i or vp else 0.0
-            w = (m0 if scheme.launch_weight else ms[i]) * g
+            w = (m0 if scheme.launch_weight else ms[i]) * (
+                -g if coast_up and not on[i] else g)
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]
             drag[i], net[i], acc[i], v[i], h[i] = d, f, a, vp, hp
@@ -103,7 +108,8 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
         for i in range(1, rows):
             d = sign * k * vp * (abs(vp) if opp else vp) if power == 2 else \
                 sign * k * (vp if opp else abs(vp))
-            w = (m0 if scheme.launch_weight else ms[i]) * g
+            w = (m0 if scheme.launch_weight else ms[i]) * (
+                -g if coast_up and not on[i] else g)
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]
             step = dt if scheme.coast_dt is None or on[i] else scheme.coast_dt

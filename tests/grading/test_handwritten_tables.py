@@ -319,3 +319,28 @@ def test_web_g_typed_in_the_net_force_is_named(tmp_path, paper_template_file):
     assert web and not rep.passed
     assert any("types 9.81 for g (gravity) in its formula, hard-coded" in c.message
                for c in web), [c.message for c in web]
+
+
+@pytest.mark.slow
+def test_weight_with_the_wrong_sign_after_burnout_is_named(tmp_path):
+    """A weight column, -m0 g while the engine burns and +mb g after (the coast rows' sign
+    reversed): the positive product of a mass and g is the weight, not the thrust, and the
+    mistake is named."""
+    from handmade import numerical_sheet, save
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    a = numerical_sheet(ws, params_at=(3, 1))
+    first = a["first"]
+    ws["I20"] = "Weight (N)"
+    for n in range(140):
+        r = first + n
+        burning = n * 0.05 <= 1.65 + 1e-9              # Figure 23: 34 rows with thrust
+        ws[f"I{r}"] = f"=-{a['m0']}*{a['g']}" if burning else f"={a['mb']}*{a['g']}"
+        ws[f"D{r}"] = f"=B{r}+I{r}+C{r}"
+    rep = validate(save(wb, tmp_path / "coast_sign.xlsx"), "fast",
+                   rubric=Rubric().with_parts(("numerical",)))
+    [root] = rep.mistakes()
+    assert root.name == "Numerical: Net force column"
+    assert "The weight has the wrong sign in the coast rows (+m g)" in root.message
