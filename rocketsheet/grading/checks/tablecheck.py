@@ -1,4 +1,5 @@
-"""A table's columns and results against the reference: row by row, the root cause first.
+"""A table's columns against the reference: row by row, the root cause first (its result
+cells: :mod:`.tableresults`).
 
 Mixed into :class:`.tablepart.TablePart`. Every column is compared up to the first row past
 apogee (the paper keeps the drag's sign after apogee; a team that turns it is not wrong about
@@ -9,14 +10,10 @@ links to typed numbers) is named so, whatever it holds.
 
 from __future__ import annotations
 
-import numpy as np
-
 from ...engine.address import cell_name, cell_ref
 from ...engine.values import XlErr
-from ...model.units import FT_PER_M
 from .. import diagnose as M
 from ..context import link
-from ..locate import Found
 from ..report import fmt, is_num
 from ..roles import label_of
 
@@ -372,182 +369,6 @@ class Columns:
                  f"{more}: extend the table.", student_message=f"the table is too short: it "
                  f"ends at {at} before apogee{sign}: extend the table.",
                  diagnosis="table too short")
-
-    # -- results ------------------------------------------------------------------------
-
-    def summary(self, cells, full, results, first_root, roots) -> None:
-        ctx, t, prog = self.ctx, self.t, self.program
-        for key, attr, unit, label, col in self.SUMMARY:
-            if key not in self.weights:
-                continue
-            x = cells.get(key)
-            expected = getattr(full, attr)
-            if key == "apogee" and self.kind == "numerical":
-                # the apogee of the scheme the sheet is judged on; the reference scheme's beside it
-                self.rep.apogee_expected_m = full.apogee_m
-                if self.scheme_name:
-                    self.rep.apogee_reference_scheme_m = self.reference_full.apogee_m
-                shown = prog.value(x) if x is not None else None
-                if not (is_num(shown) or isinstance(shown, XlErr)):
-                    shown = None
-                self.rep.apogee_shown = shown
-                scale = 0.3048 if self.imperial else 1.0
-                self.rep.apogee_found_m = float(shown) * scale if is_num(shown) else None
-            if x is None:
-                if key == "apogee":
-                    hs = [h for h in self.values(col) if is_num(h)]
-                    top = max(hs, default=None)
-                    msg = ("no apogee cell found: looked for a formula outside the table that "
-                           "reads the height column and holds its largest value")
-                    self.add(key, f"{self.title}: {label}", t.sheet, None, expected, None, False,
-                             f"{msg}; expected {fmt(expected, 'm')} (the table's largest "
-                             f"height is {fmt(top, 'm')}).",
-                             student_message=msg + ".")
-                else:
-                    self.checks[key] = ctx.follow(self.part, self.title, label,
-                                                  self.checks.get(col), self.weights[key],
-                                                  f"{label.lower()} cell")
-                continue
-            if key == "apogee":
-                ctx.apogees[self.part] = Found(x[0], x[1], x[2], "role")
-            f = Found(x[0], x[1], x[2], "role", label_of(prog, x))
-            exp_own = expected
-            if self.imperial and unit in ("m", "m/s", "m/s^2"):
-                exp_own = expected / 0.3048
-                unit = {"m": "ft", "m/s": "ft/s", "m/s^2": "ft/s^2"}[unit]
-            if key == "apogee_time" and is_num(prog.value(x)) and is_num(expected) and \
-                    abs(prog.value(x) - expected * 1000) < 1e-6 * max(1, expected * 1000):
-                exp_own, unit = expected * 1000.0, "ms"
-            c = ctx.check_value(self.part, self.title, f.label or label, f, exp_own, unit,
-                                weight=self.weights[key],
-                                diagnoses=lambda k=key, e=exp_own: self.summary_diagnoses(k, e))
-            c.name = f"{self.title}: {label}"
-            self.checks[key] = c
-            if key == "apogee" and self.scheme_name and c.passed:
-                ref_ap = self.reference_full.apogee_m
-                off = abs(full.apogee_m - ref_ap) / abs(ref_ap)
-                if off > ctx.tol.scheme_rel:
-                    c.passed = False
-                    c.message = (f"{c.message}; the sheet follows {self.scheme_name}, whose "
-                                 f"apogee is {off:.1%} from the reference scheme's "
-                                 f"{fmt(ref_ap, 'm')} (more than {ctx.tol.scheme_rel:.0%})")
-            if not c.passed:
-                self.summary_root(key, c, x, col, results, first_root, roots)
-        ap_check = self.checks.get("apogee")
-        if cells.get("apogee_ft") is not None and self.kind == "numerical" and \
-                not self.imperial and (ap_check is None or ap_check.passed):
-            # the line converts the sheet's own apogee: judged on it, and not where the
-            # apogee is wrong (that is the apogee check's mistake, not this line's)
-            own = prog.value(cells["apogee"]) if cells.get("apogee") is not None else None
-            self.feet_line(cells["apogee_ft"], own if is_num(own) and own else full.apogee_m)
-
-    def feet_line(self, x, apogee_m: float) -> None:
-        """Figure 23's apogee in feet, a display line: checked where present, with the
-        tolerance of a 4-digit factor (x 3.281 passes; x 3.28 passes with a note); weighs
-        nothing, but a wrong one is a mistake to name (metres divided by 3.28084, or metres
-        shown as feet)."""
-        found = self.program.value(x)
-        want = apogee_m * FT_PER_M
-        label = "Apogee in feet"
-        where = cell_name(*x)
-        ok = is_num(found) and want and abs(found / want - 1) <= 1e-4
-        rounded = not ok and is_num(found) and want and abs(found / want - 1) <= 1e-3
-        if rounded:               # x 3.28: a rounded factor on a display line, with a note
-            ok = True
-            self.rep.notes.append(f"{self.title}: {label} ({where}) uses a rounded factor "
-                                  f"({fmt(found / apogee_m)} ft per m); 1 ft = 0.3048 m gives "
-                                  "3.28084.")
-        why = ""
-        if not ok and is_num(found) and apogee_m and abs(found * FT_PER_M / apogee_m - 1) < 1e-4:
-            why = (" The metres are divided by 3.28084: feet are metres x 3.28084 "
-                   "(1 ft = 0.3048 m).")
-        elif not ok and is_num(found) and apogee_m and abs(found / apogee_m - 1) < 1e-6:
-            why = " It holds the apogee in metres, not in feet."
-        msg = (f"{label} ({where}) = {fmt(found, 'ft')}" if ok else
-               f"{label} ({where}) is {fmt(found)}; expected {fmt(want, 'ft')}.{why}")
-        self.add("apogee_ft", f"{self.title}: {label}", x[0], cell_ref(x[1], x[2]), want,
-                 found if is_num(found) else None, bool(ok), msg, weight=0.0,
-                 diagnosis="feet conversion" if why else None)
-
-    def _short_range(self):
-        """(the words, the value it predicts) of an apogee cell whose MAX covers only the first
-        rows of the height column; else None."""
-        x = (getattr(self, "result_cells", None) or {}).get("apogee")
-        tree = self.program.tree(x) if x is not None else None
-        if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA", "LARGE") or \
-                not tree[2] or tree[2][0][0] != "ref":
-            return None
-        ref = tree[2][0]
-        key = "height" if "height" in self.t.cells else "alt"
-        col = self.t.column(key)
-        inside = [i for i, c in enumerate(col) if c is not None and c[0] == ref[1] and
-                  ref[2] <= c[1] <= ref[4] and ref[3] <= c[2] <= ref[5]]
-        if not inside or inside[-1] == max(i for i, c in enumerate(col) if c is not None):
-            return None
-        hs = [h for i in inside if is_num(h := self.program.value(col[i]))]
-        if not hs:
-            return None
-        times = self.values("time")
-        i = inside[-1]
-        at = f" (t = {fmt(times[i], 's')})" if i < len(times) and is_num(times[i]) else ""
-        span = f"{cell_name(*col[inside[0]])}:{cell_ref(col[i][1], col[i][2])}"
-        return (f"The apogee's {tree[1]} range ({span}) stops at {cell_name(*col[i])}{at}, "
-                "before the rocket reaches apogee: the range must cover every row of the "
-                "height column.", max(hs))
-
-    def summary_diagnoses(self, key, expected=None):
-        tv = [t for t in self.values("time") if is_num(t)]
-        out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
-            is_num(expected) and len(tv) > 1 else []
-        if key == "apogee":
-            short = self._short_range()
-            if short is not None:
-                out.append(short)
-            hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
-            last = next((h for h in reversed(hs) if is_num(h)), None)
-            if last is not None:
-                t_last = self.values("time")[-1]
-                out.append((f"The apogee is taken from the last row of the table (t = "
-                            f"{fmt(t_last, 's')}, the rocket already falling) instead of the "
-                            "maximum height.", last))
-        return out
-
-    def summary_root(self, key, c, x, col, results, first_root, roots):
-        """A wrong result that only reflects a wrong column (or a short table)."""
-        v = self.program.value(x)
-        if isinstance(v, XlErr) and (roots or first_root):
-            owner = roots[0] if roots else first_root[1]
-            if owner is not c:
-                link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell}, {v})")
-            return
-        vals = [y for y in self.values(col) if is_num(y)]
-        if self.imperial:
-            vals = [y / 0.3048 for y in vals]
-        shown = None
-        if key in ("apogee", "max_speed", "max_acc") and vals:
-            shown = max(vals)
-        if key == "apogee_time":
-            hs = self.values("height" if "height" in self.t.cells else "alt")
-            idx = [i for i, h in enumerate(hs) if is_num(h)]
-            if idx:
-                top = max(idx, key=lambda i: hs[i])
-                tv = self.values("time")
-                shown = tv[top] if top < len(tv) else None
-                if is_num(shown) and is_num(v) and abs(v - shown * 1000) < 1e-6 * max(1, abs(v)):
-                    shown = v
-        if not (is_num(v) and is_num(shown) and abs(v - shown) <= 1e-9 * max(1, abs(v))):
-            return
-        short = self.checks.get("reaches_apogee")
-        owner = None
-        if short is not None and not short.passed:
-            owner = short
-        elif roots:
-            owner = roots[0]
-        elif first_root is not None:
-            owner = first_root[1]
-        if owner is None or owner is c:
-            return
-        link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell})")
 
 
 def _what(key) -> str:

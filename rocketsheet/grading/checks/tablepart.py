@@ -30,10 +30,10 @@ from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, read
 from ..results import find_results
 from ..roles import RoleFinder, label_of
 from ..typedpi import note as pi_note, typed_pi, with_pi
-from . import tablecheck
+from . import tablecheck, tableresults
 
 
-class TablePart(tablecheck.Columns):
+class TablePart(tablecheck.Columns, tableresults.Results):
     """One table part (subclasses: the columns, the reference, the schemes, the mistakes)."""
 
     kind = "numerical"
