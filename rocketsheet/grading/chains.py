@@ -267,11 +267,8 @@ def extend(program, cells, incs):
             else:
                 break
         return out
-    # a seed that sits elsewhere (V0 = 0 in a header block above a table starting at t = dt)
-    # is not at the chain's step: the cells around it are not rows of the table
-    seeded_here = cells[0][0] == cells[1][0] and \
-        (cells[1][1] - cells[0][1], cells[1][2] - cells[0][2]) == step
-    before = walk(cells[0], -1) if seeded_here else []
+    # the cells around a seed away from the rows are not rows of the table
+    before = [] if seed_apart(cells) else walk(cells[0], -1)
     after = walk(cells[-1], 1)
     before.reverse()
     return before + list(cells) + after, [None] * len(before) + list(incs) + [None] * len(after)
@@ -310,3 +307,9 @@ def alignment(scells, hcells, lines=None) -> int:
 
 def step_of(a, b):
     return (a[0] == b[0], b[1] - a[1], b[2] - a[2])
+
+
+def seed_apart(cells) -> bool:
+    """Whether a chain's seed sits away from its rows (V0 = 0 in a header block above a table
+    that starts at t = dt): not at the step its first cells take."""
+    return len(cells) >= 3 and step_of(cells[0], cells[1]) != step_of(cells[1], cells[2])

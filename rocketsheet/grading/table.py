@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 from . import trees as T
 from .chains import (MIN_ROWS, _Moved, alignment, extend, find_chains, inc_cells, orientation,
-                     step_of)
+                     seed_apart, step_of)
 from .columns import classify, fill, time_by_chain
 
 #: the columns of a numerical table, in dependency order
@@ -215,7 +215,7 @@ def _blocks(scells) -> list:
     block of its own: the cells beside it are not a row of the table."""
     out = []
     start = 0
-    if len(scells) >= 3 and step_of(scells[0], scells[1]) != step_of(scells[1], scells[2]):
+    if seed_apart(scells):
         out.append((0, 0, 0))
         start = 1
     for i in range(1, len(scells) + 1):
