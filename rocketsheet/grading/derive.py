@@ -25,6 +25,12 @@ def _num(v):
         math.isfinite(v) else None
 
 
+def plausible_g(v) -> bool:
+    """A value g may have: in m/s^2, or in ft/s^2 for a sheet in imperial units."""
+    v = _num(v)
+    return v is not None and (9.0 < abs(v) < 10.5 or 31.0 < abs(v) < 33.5)
+
+
 def label_of(program, cell) -> str:
     """The label text beside a cell: left of it, else above it."""
     sheet, r, c = cell
@@ -227,6 +233,13 @@ class Decompose:
                 self.assign("g", gcell, 1.0, "", depth + 1)
                 self.assign("weight_mass", mcell, 1.0, "", depth + 1)
                 return True
+        # a weight column: the mass of the row's phase, IF(t <= Bt, mo, mb), times g (the
+        # masses are the acceleration's to find; g is the one cell beside the IF)
+        others = [f for f in num if not T.is_cell(f) and f[0] != "num"]
+        if len(cells) == 1 and others and all(f[0] == "fn" and f[1] == "IF" for f in others) \
+                and plausible_g(self.p.value(cells[0])):
+            self.assign("g", cells[0], 1.0, "", depth + 1)
+            return True
         return False
 
     # -- the table's slots -------------------------------------------------------------

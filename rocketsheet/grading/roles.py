@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from . import trees as T
 from .locate import normalise
-from .derive import Decompose, Role, Roles, _num, label_of
+from .derive import Decompose, Role, Roles, _num, label_of, plausible_g as _plausible_g
 from .vocabulary import names
 
 
@@ -303,10 +303,3 @@ class RoleFinder(Decompose):
             if 0 < v < 1:
                 self.assign("dt", v)
                 return
-
-
-def _plausible_g(v) -> bool:
-    v = _num(v)
-    return v is not None and (9.0 < abs(v) < 10.5 or 31.0 < abs(v) < 33.5)
-
-
