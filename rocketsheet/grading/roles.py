@@ -205,7 +205,8 @@ class RoleFinder(Decompose):
                 self.assign("mp", y)
 
     def _mass_formula(self, x, tree, key) -> None:
-        """A mass column computed in the row (mo - mp t/Bt, MAX(mo - dec t, mb))."""
+        """A mass column computed in the row (mo - mp t/Bt, MAX(mo - dec t, mb),
+        mo - dec MIN(t, Bt))."""
         if tree[0] == "fn" and tree[1] == "MAX" and len(tree[2]) == 2:
             falling, floor = tree[2]
             if T.is_cell(falling) and not T.is_cell(floor):     # MAX(mb, mo - dec t)
@@ -217,6 +218,13 @@ class RoleFinder(Decompose):
                     self._burning(term)
             if T.is_cell(floor) and self._outside(T.cell_of(floor)):
                 self.assign("mb", T.cell_of(floor))
+            return
+        ts = T.terms(tree)                  # mo - dec MIN(t, Bt): the burn ends the fall
+        if len(ts) == 2 and ts[0][0] > 0 and T.is_cell(ts[0][1]) and ts[1][0] < 0 and \
+                self._outside(T.cell_of(ts[0][1])) and \
+                any(f[0] == "fn" and f[1] == "MIN" for f in T.factors(ts[1][1])[0]):
+            self.assign("m0", T.cell_of(ts[0][1]))
+            self._burning(ts[1][1])
             return
         for y in T.cells(tree):
             if not self._outside(y):

@@ -1,6 +1,9 @@
 """More ways teams write a table's rows, each read for what it computes:
 - a weight column IF(t <= Bt, mo, mb) * g with no mass column, the acceleration dividing by
   the same IF (g was not found, so the re-runs on other inputs kept g = 9.81);
+- Figure 31's mass as mo - decrement x MIN(t, Bt), with a starting mass that adds the
+  propellant to the dry mass and the casing (the propellant was taken for a third part of
+  the dry mass as well, so no input set could be written into the sheet);
 """
 
 from __future__ import annotations
@@ -11,7 +14,7 @@ from template_fill import filled_and_edited
 from rocketsheet.grading import Rubric, validate
 from rocketsheet.sheets import layout
 
-NT = layout.NUMERICAL_TABLE
+NT, WT = layout.NUMERICAL_TABLE, layout.WEB_TABLE
 
 
 def _report(tmp_path, template, edit):
@@ -36,3 +39,24 @@ def test_weight_column_of_the_phase_mass_times_g(tmp_path, paper_template_file):
     assert ("g", "Numerical!B14") in {(r["role"], r["cell"]) for r in rep.input_roles["numerical"]}
     runs = rep.input_sets["numerical"]
     assert len(runs) >= 3 and all(r["passed"] for r in runs)
+
+
+def _web_mass_min(wb):
+    w = wb["Web Numerical"]
+    w["A5"], w["B5"] = "Dry mass", 0.245                       # Figure 31's three masses
+    w["A6"], w["B6"] = "Engine casing", 0.0241
+    w["B7"] = "=$B$5+$B$6+$B$8"
+    for r in range(WT.first_row, WT.first_row + 121):
+        w[f"F{r}"] = f"=$B$7-$B$13*MIN(B{r},$B$11)"
+
+
+@pytest.mark.slow
+def test_web_mass_falling_until_the_burn_time_by_min(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _web_mass_min)
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    web = {c.name: c for c in rep.checks if c.part == "web"}
+    apogee = next(c for n, c in web.items() if n.endswith("Apogee"))
+    assert round(apogee.found, 3) == 100.347                       # REFERENCE.md, Figure 31
+    roles = {(r["role"], r["cell"]) for r in rep.input_roles["web"]}
+    assert ("mp", "Web Numerical!B8") in roles and ("dry", "Web Numerical!B5") in roles
+    assert all(r["passed"] for r in rep.input_sets["web"]) and len(rep.input_sets["web"]) >= 3
