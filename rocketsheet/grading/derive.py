@@ -156,6 +156,11 @@ class Decompose:
             return True
         if len(ts) == 2 and len(pos) == 1 and not neg:       # mo - mp/2: what it subtracts
             other = [x for s, x in ts if s < 0]
+            conv = _conversion(other[0]) if other else None
+            if conv is not None:                   # mo - mp/1000: a propellant in grams
+                self.assign("m0", pos[0], factor, unit, depth + 1)
+                self.assign("mp", conv[0], factor * conv[1], conv[2] or unit, depth + 1)
+                return True
             inner = T.cells(other[0]) if other else []
             if len(inner) == 1:
                 self.assign("m0", pos[0], factor, unit, depth + 1)

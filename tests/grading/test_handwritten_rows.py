@@ -4,6 +4,9 @@
 - Figure 31's mass as mo - decrement x MIN(t, Bt), with a starting mass that adds the
   propellant to the dry mass and the casing (the propellant was taken for a third part of
   the dry mass as well, so no input set could be written into the sheet);
+- the propellant typed in grams and converted where it is subtracted, mo - mp/1000 and
+  Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
+  kilograms", though the sheet converts them);
 """
 
 from __future__ import annotations
@@ -60,3 +63,24 @@ def test_web_mass_falling_until_the_burn_time_by_min(tmp_path, paper_template_fi
     roles = {(r["role"], r["cell"]) for r in rep.input_roles["web"]}
     assert ("mp", "Web Numerical!B8") in roles and ("dry", "Web Numerical!B5") in roles
     assert all(r["passed"] for r in rep.input_sets["web"]) and len(rep.input_sets["web"]) >= 3
+
+
+def _propellant_in_grams(wb):
+    n = wb["Numerical"]
+    n["A9"], n["B9"], n["C9"] = "Propellant", 21, "g"
+    n["B10"] = "=$B$8-$B$9/1000"
+    s = wb["Simplified"]
+    s["A10"], s["B10"], s["C10"] = "Propellant Mass", 25, "g"
+    s["C19"] = "=$B$17-($B$10/1000)/2"
+
+
+@pytest.mark.slow
+def test_propellant_in_grams_converted_where_it_is_subtracted(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _propellant_in_grams)
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    simplified = next(c for c in rep.checks if c.part == "simplified" and
+                      c.name.startswith("Simplified: Eq 10"))
+    assert round(simplified.found, 2) == 105.05                    # REFERENCE.md, Figure 22
+    roles = {r["role"]: r for r in rep.input_roles["numerical"]}
+    assert roles["mp"]["cell"] == "Numerical!B9" and roles["mp"]["si"] == 0.021

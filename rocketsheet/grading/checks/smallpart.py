@@ -127,6 +127,9 @@ class SmallPart:
             conv = _conversion(t)
             if conv is not None and conv[0] == x and is_num(self.program.value(y)):
                 return float(self.program.value(y))
+            inner = _converted_inside(t, x)     # mo - (mp / 1000) / 2: inside a formula
+            if inner is not None:
+                return float(self.program.value(x)) * inner
             num, den = T.factors(t)
             sums = [f for f in num if f[0] in ("op", "chain") and
                     any(T.is_cell(z) and T.cell_of(z) == x for _, z in T.terms(f))]
@@ -498,3 +501,18 @@ def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outpu
         if best is not None and best[2] > threshold:
             out[c] = best
     return out
+
+
+def _converted_inside(tree, x):
+    """The factor to SI of a conversion of cell ``x`` (x / 1000, x * 0.3048 ...) somewhere
+    inside ``tree``, or None."""
+    from ..derive import _conversion
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        if n[0] in ("op", "chain", "un"):
+            conv = _conversion(n)
+            if conv is not None and conv[0] == x:
+                return conv[1]
+        stack.extend(T.children(n))
+    return None
