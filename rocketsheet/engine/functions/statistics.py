@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 
 from ..args import numbers
-from ..values import DIV0, NA, NUM, VALUE, Range, XlErr, finite, fsum, mean, text_to_number
+from ..values import (DIV0, NA, NUM, VALUE, Array, Range, XlErr, finite, fsum, mean,
+                      text_to_number)
 from .criteria import criteria_count, criteria_numbers
 from .registry import function
 
@@ -208,3 +209,108 @@ def subtotal(code, *refs):
     if base == 2:
         return float(len(nums))
     return _SUBTOTAL[base](nums)
+
+
+def _percentile(xs, p, exclusive):
+    """PERCENTILE.INC / .EXC of ``xs`` at the fraction ``p``: Excel's linear interpolation."""
+    n = len(xs)
+    if not n or not 0 <= p <= 1:
+        return XlErr(NUM)
+    s = sorted(xs)
+    rank = p * (n + 1) - 1 if exclusive else p * (n - 1)
+    if rank < 0 or rank > n - 1 or (exclusive and not 1 / (n + 1) <= p <= n / (n + 1)):
+        return XlErr(NUM)
+    lo = math.floor(rank)
+    hi = min(lo + 1, n - 1)
+    return s[lo] + (rank - lo) * (s[hi] - s[lo])
+
+
+def _mode(xs):
+    """MODE.SNGL: the value that repeats most, the first to occur among equals; #N/A when
+    none repeats."""
+    counts = {}
+    for x in xs:
+        counts[x] = counts.get(x, 0) + 1
+    best = max(counts.values(), default=0)
+    if best < 2:
+        return XlErr(NA)
+    return next(x for x in xs if counts[x] == best)
+
+
+#: AGGREGATE's function numbers 1-13 (over references); 14-19 take a k after the array.
+_AGGREGATE = {**{k: v for k, v in _SUBTOTAL.items()}, 12: _median, 13: _mode}
+_AGGREGATE_K = {14: lambda xs, k: _kth(xs, k, True), 15: lambda xs, k: _kth(xs, k, False),
+                16: lambda xs, k: _percentile(xs, k, False),
+                17: lambda xs, k: _percentile(xs, k / 4, False),
+                18: lambda xs, k: _percentile(xs, k, True),
+                19: lambda xs, k: _percentile(xs, k / 4, True)}
+
+
+def _aggregate_values(a, skip_nested):
+    """The values AGGREGATE reads of one argument (a reference, an array or a value)."""
+    if type(a) is Range:
+        texts = a.book.formulas.get(a.sheet, {}) if skip_nested else {}
+        return [v for r, c, v in a.cells()
+                if not skip_nested or not any(f in (texts.get((r, c)) or "").upper()
+                                              for f in ("SUBTOTAL(", "AGGREGATE("))]
+    if type(a) is Array:
+        return [v for row in a.rows for v in row]
+    return [a]
+
+
+@function("AGGREGATE", "number", "number", "array", min_args=3, max_args=None, category=CAT)
+def aggregate(code, options, *args):
+    """AGGREGATE(n, options, ref, ...) and AGGREGATE(n, options, array, k) for n = 14-19, as
+    Excel's page says: options 0-3 leave out nested SUBTOTAL and AGGREGATE cells, options 2,
+    3, 6 and 7 leave out error values. Hidden rows (options 1, 3, 5, 7) are not known to the
+    reader: every row counts, as with SUBTOTAL's 101-111."""
+    n, opt = int(code), int(options)
+    if not 0 <= opt <= 7 or not (n in _AGGREGATE or n in (2, 3) or n in _AGGREGATE_K):
+        return XlErr(VALUE)
+    k = None
+    if n in _AGGREGATE_K:
+        if len(args) != 2:
+            return XlErr(VALUE)
+        args, k = args[:1], args[1]
+        k = scalar_number(k)
+        if type(k) is XlErr:
+            return k
+    values = []
+    for a in args:
+        if type(a) is XlErr:
+            if opt in (2, 3, 6, 7):
+                continue
+            return a
+        values += _aggregate_values(a, opt <= 3)
+    if n == 3:
+        return float(sum(1 for v in values if v is not None and
+                         not (type(v) is XlErr and opt in (2, 3, 6, 7))))
+    nums = []
+    for v in values:
+        t = type(v)
+        if t is XlErr:
+            if opt in (2, 3, 6, 7):
+                continue
+            return v
+        if t is float:
+            nums.append(v)
+        elif t is int:
+            nums.append(float(v))
+    if n == 2:
+        return float(len(nums))
+    if k is not None:
+        return _AGGREGATE_K[n](nums, k)
+    return _AGGREGATE[n](nums)
+
+
+def scalar_number(v):
+    """A number argument that came through an array-kind slot (a value, or a 1x1 array)."""
+    if type(v) is Array:
+        v = v.rows[0][0] if v.rows and v.rows[0] else None
+    elif type(v) is Range:
+        v = v.get(0, 0)
+    if type(v) is XlErr:
+        return v
+    if type(v) in (int, float) and type(v) is not bool:
+        return float(v)
+    return XlErr(VALUE)
