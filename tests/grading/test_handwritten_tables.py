@@ -78,6 +78,18 @@ def test_web_altitude_without_the_half_term_is_named(tmp_path, paper_template_fi
 
 
 @pytest.mark.slow
+def test_web_altitude_with_a_dt2_for_half_a_dt2_is_named(tmp_path, paper_template_file):
+    def whole_term(wb):
+        w = wb["Web Numerical"]
+        for r in range(WT.first_row, WT.first_row + 121):
+            before = "0" if r == WT.first_row else f"J{r - 1}"
+            w[f"J{r}"] = f"={before}+I{r}*$B$20+H{r}*$B$20^2"
+    rep = _report(tmp_path, paper_template_file, whole_term)
+    bad = [c for c in rep.failed if c.name == "Web Numerical: Altitude column"]
+    assert bad and "the 1/2 is missing" in bad[0].message
+
+
+@pytest.mark.slow
 def test_table_from_t_dt_with_the_launch_values_in_a_header_block(tmp_path):
     """The table's first row is t = dt; t0, V0 and H0 (zeros) sit in a block above, read by
     the first row. The seed is not a row of the table: the cells beside it are not typed
