@@ -7,6 +7,8 @@
 - the propellant typed in grams and converted where it is subtracted, mo - mp/1000 and
   Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
   kilograms", though the sheet converts them);
+- and a mistake they hide, named: the thrust compared with the delay time instead of the
+  burn time (the thrust column was found wrong, with no word of why).
 """
 
 from __future__ import annotations
@@ -84,3 +86,19 @@ def test_propellant_in_grams_converted_where_it_is_subtracted(tmp_path, paper_te
     assert round(simplified.found, 2) == 105.05                    # REFERENCE.md, Figure 22
     roles = {r["role"]: r for r in rep.input_roles["numerical"]}
     assert roles["mp"]["cell"] == "Numerical!B9" and roles["mp"]["si"] == 0.021
+
+
+def _thrust_until_the_delay(wb):
+    n = wb["Numerical"]
+    n["A22"], n["B22"], n["C22"] = "Delay time", 5, "s"
+    for r in range(NT.first_row, NT.first_row + 126):
+        n[f"C{r}"] = f"=(B{r}<=$B$22)*$B$21"
+
+
+@pytest.mark.slow
+def test_thrust_compared_with_the_delay_time_is_named(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _thrust_until_the_delay)
+    bad = [c for c in rep.failed if c.name == "Numerical: Thrust column"]
+    assert bad, [c.name for c in rep.failed]
+    assert "stays on until t = 5 s" in bad[0].message            # 100 steps of 0.05 s
+    assert "Numerical!B22 (Delay time, 5)" in bad[0].message

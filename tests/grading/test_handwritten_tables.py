@@ -3,7 +3,7 @@
 - Figure 31's thrust as T x (t < Bt), a comparison outside an IF (no time column found);
 - Fehskens-Malewicki's apogee in one formula, yb and yc inside it (not separate cells);
 - and the mistakes they hide, named: a drag column of typed zeros, Figure 31's altitude
-  without its 1/2 a dt^2 term, Figure 31's mass never falling."""
+  without its 1/2 a dt^2 term or with a dt^2 for it, Figure 31's mass never falling."""
 
 from __future__ import annotations
 

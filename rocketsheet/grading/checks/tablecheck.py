@@ -210,6 +210,8 @@ class Columns:
                     + (" (in the burn table)" if only_burn and len(flipped) < len(bad) else "")
                     + ": +1/2 Cd rho A V^2 pushes the rocket up; drag must point down, "
                       "-1/2 Cd rho A V^2")
+        if diag is None and diagnose and key == "thrust":
+            diag = self.thrust_cutoff(vals, ref, p)
         if diag is None and diagnose:
             diag = self.structural_mistake(key, i - self.off)
         if diag is None and diagnose:
@@ -250,6 +252,45 @@ class Columns:
             return (f"{cell_name(*x).split('!')[1]}'s formula differs from the rows above and "
                     f"below it ({prog.formula(x)} instead of {want})")
         return None
+
+    def thrust_cutoff(self, vals, ref, p):
+        """A thrust that stops at another time than the burn time: the time its IF compares
+        with, and the typed input that holds it (the delay time, say)."""
+        from .. import trees as T
+        thrust = list(getattr(ref, "thrust_n", []))
+        times = list(ref.time_s)
+        on = [times[j] for j, v in enumerate(vals[:len(thrust)]) if is_num(v) and v > 0]
+        ref_on = [times[j] for j, v in enumerate(thrust) if v > 0]
+        if not on or not ref_on or abs(on[-1] - ref_on[-1]) < p.dt_s / 2:
+            return None
+        stop = on[-1]
+        text = (f"The thrust stays on until t = {fmt(stop)} s, while the engine burns "
+                f"{fmt(p.burn_time_s)} s" if stop > ref_on[-1] else
+                f"The thrust stops after t = {fmt(stop)} s, while the engine burns "
+                f"{fmt(p.burn_time_s)} s")
+        prog, mine = self.program, self.t.all_cells()
+        for x in self.t.column("thrust")[1:4]:
+            tree = prog.tree(x) if x is not None and prog.is_formula(x) else None
+            if tree is None:
+                continue
+            compared, stack = [], [tree]          # IF(t <= X, T, 0) or (t <= X) * T
+            while stack:
+                n = stack.pop()
+                if n[0] == "op" and n[1] in ("<", "<=", ">", ">=", "="):
+                    compared += T.cells(n)
+                else:
+                    stack.extend(T.children(n))
+            for y in compared:
+                v = prog.value(y)
+                if y in mine or not is_num(v) or abs(float(v) - p.burn_time_s) < 1e-9:
+                    continue
+                if abs(float(v) - stop) <= p.dt_s * 1.01:
+                    lab = label_of(prog, y)
+                    return (f"{text}: its formula compares the time with {cell_name(*y)} "
+                            f"({lab + ', ' if lab else ''}{fmt(float(v))}) instead of the burn "
+                            f"time")
+            break
+        return text
 
     def typed_step(self):
         """A number typed in the time column's step instead of Δt."""
