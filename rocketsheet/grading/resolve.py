@@ -159,7 +159,7 @@ def _units(rd: Reading, base) -> None:
 
 
 def _imperial(key):
-    if key in ("m0", "mb", "mp", "rest", "payload", "casing"):
+    if key in ("m0", "mb", "mp", "rest", "payload", "casing", "dry"):
         return SLUG_KG, "slug"
     if key in ("diameter", "radius", "g", "scale_height"):
         return FT_M, "ft" if key != "g" else "ft/s^2"

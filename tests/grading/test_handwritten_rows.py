@@ -4,6 +4,8 @@
 - Figure 31's mass as mo - decrement x MIN(t, Bt), with a starting mass that adds the
   propellant to the dry mass and the casing (the propellant was taken for a third part of
   the dry mass as well, so no input set could be written into the sheet);
+- Figure 31's sheet in consistent US units (slug, ft, lbf, g in ft/s^2) with a starting
+  mass of dry + casing + propellant (the dry mass and the casing were read in kilograms);
 - the propellant typed in grams and converted where it is subtracted, mo - mp/1000 and
   Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
   kilograms", though the sheet converts them);
@@ -102,3 +104,30 @@ def test_thrust_compared_with_the_delay_time_is_named(tmp_path, paper_template_f
     assert bad, [c.name for c in rep.failed]
     assert "stays on until t = 5 s" in bad[0].message            # 100 steps of 0.05 s
     assert "Numerical!B22 (Delay time, 5)" in bad[0].message
+
+
+#: 1 slug, 1 ft, 1 lbf and 1 slug/ft^3 in SI (NIST SP 811)
+SLUG, FT, LBF, SLUG_FT3 = 14.59390294, 0.3048, 4.4482216152605, 515.3788184
+
+
+def _web_in_us_units(wb):
+    w = wb["Web Numerical"]
+    for ref, label, value, unit in (
+            ("5", "Dry mass", 0.245 / SLUG, "slug"), ("6", "Engine casing", 0.0241 / SLUG, "slug"),
+            ("8", "Propellant Mass", 0.0211 / SLUG, "slug"),
+            ("10", "Impulse", 17 / LBF, "lbf s"), ("14", "Rocket Diameter", 0.051 / FT, "ft"),
+            ("16", "Air Density", 1.22 / SLUG_FT3, "slug/ft^3"),
+            ("17", "Density scale height", 9500 / FT, "ft"),
+            ("19", "Gravitational Constant", 9.8 / FT, "ft/s^2")):
+        w[f"A{ref}"], w[f"B{ref}"], w[f"C{ref}"] = label, value, unit
+    w["B7"] = "=$B$5+$B$6+$B$8"
+
+
+@pytest.mark.slow
+def test_web_sheet_in_us_units_with_dry_casing_and_propellant(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _web_in_us_units)
+    web = [c for c in rep.checks if c.part == "web"]
+    assert web and all(c.passed for c in web), [c.message for c in web if not c.passed][:3]
+    apogee = next(c for c in web if c.name.endswith("Apogee"))
+    assert round(apogee.found * FT, 3) == 100.347                  # REFERENCE.md, Figure 31
+    assert all(r["passed"] for r in rep.input_sets["web"]) and len(rep.input_sets["web"]) >= 3
