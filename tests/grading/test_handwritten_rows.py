@@ -9,8 +9,10 @@
 - the propellant typed in grams and converted where it is subtracted, mo - mp/1000 and
   Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
   kilograms", though the sheet converts them);
-- and a mistake they hide, named: the thrust compared with the delay time instead of the
-  burn time (the thrust column was found wrong, with no word of why).
+- and mistakes they hide, named: the thrust compared with the delay time instead of the
+  burn time (the thrust column was found wrong, with no word of why); the burnout mass as
+  the launch mass less the whole engine's mass, the propellant input beside it unread (it
+  passed: the table was judged on a propellant of 0.0471 kg).
 """
 
 from __future__ import annotations
@@ -131,3 +133,18 @@ def test_web_sheet_in_us_units_with_dry_casing_and_propellant(tmp_path, paper_te
     apogee = next(c for c in web if c.name.endswith("Apogee"))
     assert round(apogee.found * FT, 3) == 100.347                  # REFERENCE.md, Figure 31
     assert all(r["passed"] for r in rep.input_sets["web"]) and len(rep.input_sets["web"]) >= 3
+
+
+def _engine_mass_burned(wb):
+    n = wb["Numerical"]
+    n["A22"], n["B22"], n["C22"] = "Engine mass (full)", 0.0471, "kg"
+    n["B10"] = "=$B$8-$B$22"
+
+
+@pytest.mark.slow
+def test_burnout_mass_less_the_whole_engine_is_named(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _engine_mass_burned)
+    assert not rep.passed
+    bad = [c for c in rep.failed if c.part == "numerical" and not c.downstream]
+    assert bad and "whole engine's mass" in bad[0].message, [c.message for c in bad]
+    assert "Numerical!B22" in bad[0].message and "Numerical!B9" in bad[0].message

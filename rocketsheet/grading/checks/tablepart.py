@@ -180,6 +180,7 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                 reading.cells[k] = [r]
                 reading.decided[k] = "label (not read by the table)"
                 break
+        self.engine_mass = self._engine_for_propellant(reading, sheets)
         self.casing = None
         if self.kind == "web" and reading.cells.get("dry"):
             mine = {r.cell for lst in reading.cells.values() for r in lst}
@@ -198,6 +199,29 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                     break
         from ..resolve import _values
         _values(reading, self.base)
+
+    def _engine_for_propellant(self, reading, sheets):
+        """(the cell the table burns as its propellant, the propellant input it leaves unread)
+        where the first is labelled as the engine's whole mass (propellant, casing and
+        delay charge) and a typed propellant mass with another value sits on the sheets."""
+        import re
+        from ..vocabulary import ROLE_WORDS, names as _names
+        mp = [r for r in reading.cells.get("mp") or () if r.cell is not None]
+        if len(mp) != 1 or mp[0].how == "label":
+            return None
+        lab = normalise(mp[0].label or "")[0]
+        if _names("mp", lab) or not re.search(r"\b(engine|motor)\b", lab):
+            return None
+        ctx = self.ctx
+        for s in sheets:
+            for h in ctx.labels.find(s, [ROLE_WORDS["mp"]]):
+                x = (h.sheet, h.row, h.col)
+                v = ctx.program.value(x)
+                if x != mp[0].cell and x not in self.t.all_cells() and \
+                        not ctx.program.is_formula(x) and is_num(v) and \
+                        abs(float(v) - mp[0].raw) > 1e-9 * max(1.0, abs(float(v))):
+                    return mp[0], (x, float(v), h.label)
+        return None
 
     def input_checks(self, roles, reading, p) -> None:
         title = self.title
@@ -234,6 +258,13 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"inside its formulas while the {name} input "
                                  f"({cell_name(*r.cell)}) says {fmt(r.raw)}: the formulas "
                                  "should refer to the input cell."))
+        if getattr(self, "engine_mass", None):
+            r, (x, v, lab) = self.engine_mass
+            problems.insert(0, (r, f"The burnout mass subtracts {cell_name(*r.cell)} "
+                                f"({r.label}, {fmt(r.raw)}) from the launch mass: that is the "
+                                f"whole engine's mass; what burns is the propellant "
+                                f"({cell_name(*x)}, {lab}, {fmt(v)}), so the burnout mass is "
+                                f"mo - mp."))
         self.warn_plausibility(reading)
         if reading.missing:
             self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
