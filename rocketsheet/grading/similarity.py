@@ -61,8 +61,12 @@ SAME_PART = 0.8
 #: (an honest pair of corpus20 shares at most 6, in the Field Log; a copied Numerical or Web
 #: Numerical part 7 to 16).
 MIN_PART_ITEMS = 8
-#: ... and each of two parts alike together, when neither is alike in MIN_PART_ITEMS alone.
+#: ... and each of two parts alike together, when neither is alike in MIN_PART_ITEMS alone:
+#: in this many items, each part whole (every formula of it the class does not share alike:
+#: a pasted part is; two honest teams alike in two parts at once differ somewhere, as
+#: corpus28's honest look-alikes alike in a Field Log and 83 % of a Simplified sheet do).
 MIN_CORROBORATING_ITEMS = 2
+WHOLE_PART = 0.999
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
@@ -174,8 +178,8 @@ def copied_parts(like: Likeness) -> list:
 
     Either one part is alike in MIN_PART_ITEMS items or more (a copy of that part; alone, its
     shared weight must also reach like.single_part), beside any other part alike in MIN_ITEMS;
-    or two parts or more are alike in MIN_CORROBORATING_ITEMS each, MIN_PART_ITEMS together,
-    and together carry like.two_parts. The second case is a copy of two small parts (a
+    or two parts or more are alike whole (WHOLE_PART) in MIN_CORROBORATING_ITEMS each,
+    MIN_PART_ITEMS together, and together carry like.two_parts. The second case is a copy of two small parts (a
     Fehskens-Malewicki sheet and a Field Log, say), each of which has few formulas the class
     does not share: two parts alike at once are two separate habits alike."""
     alike = [(role, score, n, weight) for role, score, n, weight in like.parts
@@ -184,9 +188,10 @@ def copied_parts(like: Likeness) -> list:
     if any(n >= MIN_PART_ITEMS for _, _, n, _ in strong) and \
             (len(strong) > 1 or strong[0][3] >= like.single_part):
         return [(role, score, n) for role, score, n, _ in strong]
-    if len(alike) > 1 and sum(n for _, _, n, _ in alike) >= MIN_PART_ITEMS and \
-            sum(w for _, _, _, w in alike) >= like.two_parts:
-        return [(role, score, n) for role, score, n, _ in alike]
+    whole = [a for a in alike if a[1] >= WHOLE_PART]
+    if len(whole) > 1 and sum(n for _, _, n, _ in whole) >= MIN_PART_ITEMS and \
+            sum(w for _, _, _, w in whole) >= like.two_parts:
+        return [(role, score, n) for role, score, n, _ in whole]
     return []
 
 

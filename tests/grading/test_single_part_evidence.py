@@ -110,6 +110,21 @@ def test_two_parts_alike_with_less_weight_than_one_part_needs_are_a_pair():
     assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
 
 
+def test_two_small_parts_one_of_them_not_whole_are_not_a_pair():
+    # A Field Log alike in its 3 rare formulas, a Simplified sheet in 6 of its 7: with
+    # weight enough, but honest teams alike in two parts at once differ somewhere, and a
+    # pasted pair of parts does not
+    fps = _small_parts_class({"fieldlog": 3, "simplified": 7})
+    fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items()
+                        if not k.startswith(("fieldlog:own", "simplified:own"))}
+    _give(fps, 1, [k for k in fps[0]["shapes"] if k.startswith("fieldlog:own")])
+    _give(fps, 1, [f"simplified:own0-{k}" for k in range(6)])     # 6 of 7: 83 % alike
+    assert 9 * math.log(N / 2) >= similarity.two_parts_evidence(N)
+    assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
+    _give(fps, 1, ["simplified:own0-6"])           # the seventh alike too: both parts whole
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
 def test_two_small_parts_alike_in_a_few_habits_are_not_a_pair():
     # Three formulas alike in each of two parts, each written so by 5 other teams as well
     fps = _small_parts_class({"fm": 3, "fieldlog": 3})
