@@ -12,10 +12,14 @@ from __future__ import annotations
 from collections import Counter
 
 from ..engine.parse import children
+from ..sheets import layout
 from . import trees as T
 
 #: fewest cells of a chain that make a table
 MIN_ROWS = 8
+#: the builder's own sheets of flights (sheets/runs.py writes its tables as running sums so
+#: that no column reads its own previous row): no team's table, not searched for one
+REPORT_SHEETS = frozenset({layout.RUNS_TITLE, layout.FLIGHTS_TITLE})
 
 
 def _accumulation(tree):
@@ -63,6 +67,35 @@ def _accumulation_nodes(tree):
     ts = T.terms(tree)
     node = next(x for s, x in ts if s > 0 and T.is_cell(x) and T.cell_of(x) == acc[0])
     return node, acc[1]
+
+
+def _running_sum(tree, sheet, r, c):
+    """(the node of the cell before, [(+1, increment)]) of a running sum at (r, c):
+    ``SUM($E$20:E20) * dt`` down a column (or across a row) is V(n) = V(n-1) + E(n) dt, the
+    cell before synthesised as the one the formula adds to. Else None."""
+    if tree is None:
+        return None
+    num, den = T.factors(tree)
+    sums = [f for f in num if f[0] == "fn" and f[1] == "SUM" and len(f[2]) == 1 and
+            f[2][0][0] == "ref"]
+    if len(sums) != 1:
+        return None
+    rng = sums[0][2][0]
+    _, sh, r1, c1, r2, c2, (a1, b1, a2, b2) = rng
+    if c1 == c2 and r2 == r and a1 and not a2 and r1 <= r2:
+        last, before = (sh, r2, c2), (sheet, r - 1, c)           # down a column
+    elif r1 == r2 and c2 == c and b1 and not b2 and c1 <= c2:
+        last, before = (sh, r2, c2), (sheet, r, c - 1)           # across a row
+    else:
+        return None
+    flags = (False, False, False, False)
+    inc = ("ref", last[0], last[1], last[2], last[1], last[2], flags)
+    for f in num:
+        if f is not sums[0]:
+            inc = ("op", "*", inc, f)
+    for f in den:
+        inc = ("op", "/", inc, f)
+    return ("ref", before[0], before[1], before[2], before[1], before[2], flags), [(1.0, inc)]
 
 
 class _Moved:
@@ -126,6 +159,8 @@ def find_chains(program) -> list:
                 if hit is None:
                     t = program.tree(x)
                     acc = _accumulation_nodes(t) if t is not None else None
+                    if acc is None and sheet not in REPORT_SHEETS:
+                        acc = _running_sum(t, sheet, r, c)
                     hit = shapes[key] = (r, c, acc, {})
                 if sid is not None:
                     mine[sid] = hit

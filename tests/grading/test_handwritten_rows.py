@@ -6,6 +6,8 @@
   the dry mass as well, so no input set could be written into the sheet);
 - Figure 31's sheet in consistent US units (slug, ft, lbf, g in ft/s^2) with a starting
   mass of dry + casing + propellant (the dry mass and the casing were read in kilograms);
+- speed and height as running sums, V = SUM(a from the first row to this one) x dt (no
+  column reads its own previous row: no table was found);
 - the propellant typed in grams and converted where it is subtracted, mo - mp/1000 and
   Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
   kilograms", though the sheet converts them);
@@ -148,3 +150,20 @@ def test_burnout_mass_less_the_whole_engine_is_named(tmp_path, paper_template_fi
     bad = [c for c in rep.failed if c.part == "numerical" and not c.downstream]
     assert bad and "whole engine's mass" in bad[0].message, [c.message for c in bad]
     assert "Numerical!B22" in bad[0].message and "Numerical!B9" in bad[0].message
+
+
+def _running_sums(wb):
+    n = wb["Numerical"]
+    first = NT.first_row + 1
+    for r in range(first, NT.first_row + 126):
+        n[f"H{r}"] = f"=SUM($G${first}:G{r})*$B$18"
+        n[f"I{r}"] = f"=SUM($H${first}:H{r})*$B$18"
+
+
+@pytest.mark.slow
+def test_speed_and_height_as_running_sums(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _running_sums)
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    runs = rep.input_sets["numerical"]
+    assert len(runs) >= 3 and all(r["passed"] for r in runs)
