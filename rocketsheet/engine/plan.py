@@ -15,6 +15,8 @@ its trace and its indexes.
 
 from __future__ import annotations
 
+from operator import itemgetter
+
 from .colruns import drop
 from .functions.registry import REGISTRY
 from .parse import functions
@@ -48,10 +50,22 @@ class RerunPlan:
                 drop(found, forced)
             if want is not None:
                 found = runs.needed(found, want)
-            # in the order of the first evaluation, which computed each cell once
-            ranked = [(run.sheet, (r, run.col)) for run, ivs in found.items()
-                      for a, b in ivs for r in range(a, b + 1)]
-            ranked.sort(key=self._positions().__getitem__)
+            # each dirty cell's plan entry at once (its closure and offsets follow from its
+            # run), in the order of the first evaluation, which computed each cell once
+            pos = self._positions()
+            vals = self.book.values
+            keyed = []
+            append = keyed.append
+            for run, ivs in found.items():
+                sh, col, fn, dc = run.sheet, run.col, run.fn, run.dc
+                d0 = run.dr - run.top
+                sv = vals[sh]
+                for a, b in ivs:
+                    for r in range(a, b + 1):
+                        k = (r, col)
+                        append((pos[(sh, k)], (sv, k, fn, d0 + r, dc, sh, sv[k])))
+            keyed.sort(key=itemgetter(0))
+            plan = [e for _, e in keyed]
             late = False
             # the cells that may leave a reference unread: the runs of such shapes
             skipping = []
@@ -85,62 +99,59 @@ class RerunPlan:
             if late:
                 seen = {(sh,) + k for sh, k in ranked}
                 ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
-        ranked, ordered = self._in_order(ranked, skipping)
+            plan = self._entries(ranked)
+        plan, ordered, index = self._in_order(plan, skipping, _places(plan))
         late = late or not ordered
         if runs is None and backwards:
             # after the dependency order: needed() reads the plan backwards, a reader after
             # what it reads, which the first evaluation's order is not where an IF skipped a
             # reference (a row past the apogee shown as "": on other inputs it is computed)
+            ranked = [(e[5], e[1]) for e in plan]
             ranked = self._who.needed(ranked, want) if not late else \
                 [x for x in ranked if (x[0],) + x[1] in self._closure(want)]
-        vals = self.book.values
-        cells = self.cells
-        # each entry carries the cell's own value: the book is always restored to it
-        plan = []
-        append = plan.append
-        for sh, k in ranked:
-            sv = vals[sh]
-            fn, dr, dc = cells[sh][k]
-            append((sv, k, fn, dr, dc, sh, sv[k]))
-        index = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+            plan = self._entries(ranked)
+            index = _places(plan)
         if len(self._dirty_cache) > 64:
             self._dirty_cache.clear()
         dynamic = bool(volatile) or late
         hit = self._dirty_cache[key] = (plan, index, dynamic)
         return hit
 
-    def _in_order(self, ranked, skipping=None) -> tuple:
-        """``ranked`` with each cell after every cell of it that it refers to, and whether
-        that order was found. The first evaluation's order is a dependency order of the reads
-        that happened: IF computes one branch (a burnout mass first read at the first coast
-        row), INDEX one cell of a column; on other inputs a cell may read another branch or
-        cell, which must be computed before it, else the re-run reads that cell's value of the
-        first evaluation. The cells read too early go first, with what they need, in their
-        order; if that is still not an order, the re-run goes on demand.
+    def _in_order(self, ranked, skipping=None, place=None) -> tuple:
+        """``ranked`` (plan entries) with each cell after every cell of it that it refers to,
+        and whether that order was found. The first evaluation's order is a dependency order
+        of the reads that happened: IF computes one branch (a burnout mass first read at the
+        first coast row), INDEX one cell of a column; on other inputs a cell may read another
+        branch or cell, which must be computed before it, else the re-run reads that cell's
+        value of the first evaluation. The cells read too early go first, with what they
+        need, in their order; if that is still not an order, the re-run goes on demand.
 
         The pairs (a cell read too early, a cell it refers to that comes after it) are found
         once and kept as the plan is reordered: the cells moved first keep their order and so
         do the others, so a pair stays one while both its cells are on one side, and a moved
         cell makes a new pair with each unmoved cell it refers to (which now comes after it).
         ``skipping``: the cells of ``ranked`` that may leave a reference unread, where known
-        (the others need no look)."""
-        place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+        (the others need no look); ``place``: each cell's place in ``ranked``, where known.
+        Returns (the plan, whether it is in order, each cell's place in it)."""
+        if place is None:
+            place = _places(ranked)
         once = len(place) == len(ranked)     # a cell twice: its pairs are found again
         pairs = self._early(ranked, place, skipping)
         for _ in range(3):
             if not pairs:
-                return ranked, True
+                return ranked, True, place
             # what the early cells read too late goes first, with what it needs: usually a
             # parameter cell (a burnout mass), so this is cheaper than moving every cell
             # downstream of the early ones
             late = {y for _, y in pairs}
             first = self.precedents(late) | late
-            keys = {(y[0], (y[1], y[2])) for y in first}     # as ranked holds them
-            ranked = [x for x in ranked if x in keys] + [x for x in ranked if x not in keys]
             if not once:
-                place = {(sh,) + k: i for i, (sh, k) in enumerate(ranked)}
+                ranked = [x for x in ranked if (x[5],) + x[1] in first] + \
+                    [x for x in ranked if (x[5],) + x[1] not in first]
+                place = _places(ranked)
                 pairs = self._early(ranked, place)
                 continue
+            ranked = _to_front(ranked, place, first)
             pairs = [(x, y) for x, y in pairs if (x in first) == (y in first)]
             reads = self._skip_cache
             for x in first:
@@ -148,7 +159,7 @@ class RerunPlan:
                     for y in reads.get(x) or ():
                         if y in place and y not in first:
                             pairs.append((x, y))
-        return ranked, not pairs
+        return ranked, not pairs, place
 
     def _early(self, ranked, place, skipping=None) -> list:
         """The pairs (a cell of ``ranked``, a cell of ``ranked`` it refers to and is placed
@@ -157,7 +168,7 @@ class RerunPlan:
         pairs = []
         cache, get = self._skip_cache, place.get
         cells = ((place[x], x) for x in skipping) if skipping is not None else \
-            ((i, (sh,) + k) for i, (sh, k) in enumerate(ranked))
+            ((i, (e[5],) + e[1]) for i, e in enumerate(ranked))
         for i, x in cells:
             ys = cache.get(x, MISSING)
             if ys is MISSING:
@@ -211,6 +222,20 @@ class RerunPlan:
         called = functions(tree)
         return any(n in _READS_PART or (n in REGISTRY and REGISTRY[n].lazy) for n in called)
 
+    def _entries(self, ranked) -> list:
+        """The plan entries (values of the sheet, (row, col), closure, dr, dc, sheet, the
+        cell's own value) of the cells (sheet, (row, col)) of ``ranked``, in its order: each
+        carries the cell's own value, to which the book is always restored."""
+        vals = self.book.values
+        cells = self.cells
+        plan = []
+        append = plan.append
+        for sh, k in ranked:
+            sv = vals[sh]
+            fn, dr, dc = cells[sh][k]
+            append((sv, k, fn, dr, dc, sh, sv[k]))
+        return plan
+
     def _traced_all(self) -> bool:
         """Whether the first evaluation computed every formula cell, each once (a plan in its
         order then misses none, and is the dirty cells sorted by their place in it)."""
@@ -232,3 +257,30 @@ class RerunPlan:
         if self._flat is None:
             self._flat = [(sh, r, c) for sh, (r, c) in self.trace]
         return self._flat
+
+
+def _places(plan) -> dict:
+    """(sheet, row, col) -> its place in ``plan`` (a list of plan entries)."""
+    return {(e[5],) + e[1]: i for i, e in enumerate(plan)}
+
+
+def _to_front(plan: list, place: dict, cells) -> list:
+    """``plan`` (each cell once) with the entries of ``cells`` first, both parts in their
+    order; ``place`` is updated to the new places (only the entries up to the last one moved
+    have another)."""
+    ps = sorted(place[x] for x in cells if x in place)
+    if not ps:
+        return plan
+    front = [plan[p] for p in ps]
+    if len(ps) <= 64:                 # usually a few parameter cells: no pass over the rest
+        rest = list(plan)
+        for p in reversed(ps):
+            del rest[p]
+    else:
+        gone = set(ps)
+        rest = [e for i, e in enumerate(plan) if i not in gone]
+    plan = front + rest
+    for i in range(ps[-1] + 1):
+        e = plan[i]
+        place[(e[5],) + e[1]] = i
+    return plan
