@@ -15,6 +15,7 @@ its trace and its indexes.
 
 from __future__ import annotations
 
+from collections import Counter
 from operator import itemgetter
 
 from .colruns import drop
@@ -33,8 +34,9 @@ class RerunPlan:
     """The plan of a re-run: the cells to compute again, in a dependency order."""
 
     def _dirty(self, moved: tuple, forced: tuple, want) -> tuple:
-        """(the formula cells to compute again as [(sheet, (row, col), closure, dr, dc)] in
-        dependency order, whether one of them has references known only when it runs)."""
+        """(the plan: the entries of the formula cells to compute again in a dependency
+        order (see :meth:`_entries`), each cell's place in it, whether one of them has
+        references known only when it runs, how the book is restored after it)."""
         key = (moved, forced, None if want is None else frozenset(want))
         hit = self._dirty_cache.get(key)
         if hit is not None:
@@ -114,8 +116,17 @@ class RerunPlan:
         if len(self._dirty_cache) > 64:
             self._dirty_cache.clear()
         dynamic = bool(volatile) or late
-        hit = self._dirty_cache[key] = (plan, index, dynamic)
+        hit = self._dirty_cache[key] = (plan, index, dynamic, self._restore(plan))
         return hit
+
+    def _restore(self, plan) -> tuple:
+        """How the book is restored after a run of ``plan``: (the sheets whose values are
+        copied before it and put back after, the entries put back one at a time). A C copy
+        of a sheet's 60 000 values costs what a loop over 4 000 of them does."""
+        counts = Counter(map(itemgetter(5), plan))
+        vals = self.book.values
+        whole = tuple(sh for sh, n in counts.items() if 8 * n >= len(vals[sh]))
+        return whole, ([e for e in plan if e[5] not in whole] if whole else plan)
 
     def _in_order(self, ranked, skipping=None, place=None) -> tuple:
         """``ranked`` (plan entries) with each cell after every cell of it that it refers to,

@@ -309,8 +309,8 @@ class Program(RerunPlan):
         forced = forced or {}
         held = dict(changes)
         held.update(forced)
-        plan, index, dynamic = self._dirty(tuple(sorted(changes)), tuple(sorted(forced)),
-                                           want)
+        plan, index, dynamic, (whole, rest) = self._dirty(
+            tuple(sorted(changes)), tuple(sorted(forced)), want)
         self.book.epoch += 1
         vals = self.book.values
         saved = [(vals[sh], (r, c), vals[sh].get((r, c), _MISSING))
@@ -325,6 +325,8 @@ class Program(RerunPlan):
             for sh, r, c in self._anchor_of:
                 vals[sh].pop((r, c), None)
             spills.reset()
+        # a sheet the plan writes a good part of is restored from a copy of its values
+        copies = [] if dynamic else [(vals[sh], vals[sh].copy()) for sh in whole]
         for (sh, r, c), v in held.items():
             vals[sh][(r, c)] = v
         out: list = []
@@ -351,7 +353,11 @@ class Program(RerunPlan):
                         vals[sh].pop(k, None)
                 spills.pending, spills.ranges = spill_state[0], spill_state[1]
                 saved = spill_state[2] + saved
-            for sv, k, _, _, _, _, v in plan:
+            if copies:
+                for sv, before in copies:
+                    sv.clear()
+                    sv.update(before)
+            for sv, k, _, _, _, _, v in (rest if copies else plan):
                 sv[k] = v
             for sv, k, v in saved:
                 if v is _MISSING:
