@@ -204,15 +204,30 @@ class RunIndex:
                 if rows is not None:
                     yield run, rows[0], rows[1]
 
-    def readers(self, cells) -> set:
-        """The formula cells that refer to any of ``cells`` (sheet, row, col) directly."""
+    def readers(self, cells, besides=None) -> set:
+        """The formula cells that refer to any of ``cells`` (sheet, row, col) directly; less
+        those of ``besides`` (a :class:`LeftOut`), where given."""
         out: set = set()
+        skip = besides.intervals if besides is not None else {}
         # a block of rows of a column at a time (the grader asks for whole columns)
         for block in _blocks(cells):
             for run, u, v in self._reading(*block):
                 u, v = max(u, run.top), min(v, run.bottom)
                 if u <= v:
                     sh, c = run.sheet, run.col
+                    ivs = skip.get((sh, c))
+                    if ivs is None:
+                        out.update((sh, x, c) for x in range(u, v + 1))
+                        continue
+                    # the rows of u..v between the intervals left out, without a look at
+                    # each row of them (a table reads its own columns)
+                    for a, b in ivs:
+                        if b < u:
+                            continue
+                        if a > v:
+                            break
+                        out.update((sh, x, c) for x in range(u, a))
+                        u = b + 1
                     out.update((sh, x, c) for x in range(u, v + 1))
         return out
 
@@ -264,6 +279,41 @@ def cells_of(intervals: dict) -> set:
     """The cells (sheet, row, col) of run -> row intervals."""
     return {(run.sheet, r, run.col) for run, ivs in intervals.items()
             for a, b in ivs for r in range(a, b + 1)}
+
+
+class LeftOut:
+    """Cells a readers() answer leaves out (a table's own, when the grader looks for the
+    cells outside it that read it): the set, and its row intervals per column, made once for
+    several questions."""
+
+    __slots__ = ("cells", "intervals")
+
+    def __init__(self, cells):
+        self.cells = cells
+        self.intervals = row_intervals(cells)
+
+
+def row_intervals(cells) -> dict:
+    """(sheet, col) -> the sorted disjoint intervals (first row, last row) of ``cells``."""
+    rows: dict = {}
+    for sh, r, c in cells:
+        lst = rows.get((sh, c))
+        if lst is None:
+            rows[(sh, c)] = [r]
+        else:
+            lst.append(r)
+    out = {}
+    for key, lst in rows.items():
+        lst.sort()
+        ivs = []
+        for r in lst:
+            if ivs and r <= ivs[-1][1] + 1:
+                if r > ivs[-1][1]:
+                    ivs[-1][1] = r
+            else:
+                ivs.append([r, r])
+        out[key] = [tuple(x) for x in ivs]
+    return out
 
 
 def _blocks(cells) -> list:
@@ -324,4 +374,4 @@ def _add(ivs: list, u: int, v: int) -> list:
     return new
 
 
-__all__ = ["Run", "RunIndex", "column_runs", "cells_of", "drop"]
+__all__ = ["Run", "RunIndex", "column_runs", "cells_of", "drop", "LeftOut", "row_intervals"]

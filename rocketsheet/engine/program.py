@@ -25,6 +25,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from .address import cell_name
+from .colruns import LeftOut
 from .compile import range_at
 from .names import Names
 from .parse import rebuild
@@ -188,9 +189,14 @@ class Program(RerunPlan):
         """Every formula cell that depends on any of ``cells``, transitively."""
         return self._who.dependents(cells)
 
-    def readers(self, cells) -> set:
-        """The formula cells that refer to any of ``cells`` directly (one level)."""
-        return self._who.readers(cells)
+    def readers(self, cells, besides=None) -> set:
+        """The formula cells that refer to any of ``cells`` directly (one level), less those
+        of ``besides`` (as :meth:`left_out` makes it), where given."""
+        return self._who.readers(cells, besides)
+
+    def left_out(self, cells) -> LeftOut:
+        """``cells`` (a set) made ready to be left out of several :meth:`readers` answers."""
+        return LeftOut(cells)
 
     def volatile_cells(self) -> list:
         return self._who.volatile_cells()

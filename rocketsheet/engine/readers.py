@@ -149,12 +149,14 @@ class Readers:
                         push(d)
         return out
 
-    def readers(self, cells) -> set:
-        """The formula cells that refer to any of ``cells`` directly (one level)."""
+    def readers(self, cells, besides=None) -> set:
+        """The formula cells that refer to any of ``cells`` directly (one level), less those
+        of ``besides`` (an engine.colruns.LeftOut), where given."""
         runs = self.run_index()
         if runs is not None:
-            return runs.readers(cells)
-        return self.readers_by_cell(cells)
+            return runs.readers(cells, besides)
+        out = self.readers_by_cell(cells)
+        return out.difference(besides.cells) if besides is not None else out
 
     def readers_by_cell(self, cells) -> set:
         """:meth:`readers` through the per-cell index."""

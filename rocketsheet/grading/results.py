@@ -62,7 +62,8 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     hkey = "alt" if "alt" in table.cells else "height"
     cols = {k: [x for x in table.column(hkey if k == "height" else k) if x is not None]
             for k in ("height", "speed", "acc", "time", "feet")}
-    readers = {k: {x for x in program.readers(v) if x not in mine} for k, v in cols.items()}
+    outside = program.left_out(mine)
+    readers = {k: program.readers(v, outside) for k, v in cols.items()}
     values = {k: [_num(program.value(x)) if x is not None else None
                   for x in table.column(hkey if k == "height" else k)]
               for k in ("height", "speed", "acc", "time")}
@@ -97,7 +98,7 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     # the row of the apogee times Δt (MATCH(apogee, heights, 0)*Δt) reads no time cell: a
     # cell that reads the height column or the apogee cell is a candidate too
     cand_t = sorted(readers["time"] | {x for x in readers["height"] if x != ap} |
-                    ({x for x in program.readers([ap]) if x not in mine} if ap else set()))
+                    (program.readers([ap], outside) if ap else set()))
     out["apogee_time"] = _pick(program, [x for x in cand_t if _close(
         _num(program.value(x)), t_top) or t_top is not None and
         _close(_num(program.value(x)), t_top * 1000.0)], "apogee_time", table) or \

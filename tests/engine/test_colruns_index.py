@@ -80,6 +80,28 @@ def test_dependents_are_the_per_cell_walks(programs):
             assert who.readers(block) == who.readers_by_cell(block), (sh, r, c)
 
 
+def test_readers_less_cells_left_out_are_the_per_cell_walk_less_them(programs):
+    rng = random.Random(5)
+    kept = dropped = 0
+    for wb, prog in programs:
+        who = prog._who
+        formulas = sorted((sh, r, c) for sh, cs in prog.cells.items() for r, c in cs)
+        for _ in range(12):
+            sh, r, c = rng.choice(formulas)
+            block = [(sh, r + k, c) for k in range(-3, 40)]
+            every = who.readers_by_cell(block)
+            # blocks of rows of the readers' own columns, a few rows apart, and single cells
+            mine = {(s2, r2 + k, c2) for s2, r2, c2 in rng.sample(sorted(every),
+                                                                  min(6, len(every)))
+                    for k in range(-rng.randrange(30), rng.randrange(30))}
+            mine |= set(rng.sample(formulas, 20))
+            got = prog.readers(block, prog.left_out(mine))
+            assert got == every - mine, (sh, r, c)
+            kept += len(got)
+            dropped += len(every & mine)
+    assert kept and dropped             # the cases both find readers and leave some out
+
+
 def _needed_by_cell(prog, dirty, want) -> set:
     """The dirty cells a wanted cell needs, one cell at a time: from each wanted dirty cell
     back through what each cell reads, while it is dirty."""
