@@ -331,13 +331,14 @@ def time_by_chain(program, t, chains, where, s, h) -> None:
             continue
         lines = lines or line_index(spd)
         shift = alignment(spd, cells, lines)   # T(n - shift) sits on the row of S(n)
-        orient = lines[0]
+        # on the line of S(n): the same sheet and row (a column layout) or column
+        k = 1 if lines[0] == "column" else 2
         hits = 0
         cand = [None] * len(spd)
-        for n, sx in enumerate(spd):
-            j = n - shift
-            if 0 <= j < len(cells) and line(cells[j], orient) == line(sx, orient):
-                cand[n] = cells[j]
+        for n in range(max(shift, 0), min(len(spd), len(cells) + shift)):
+            sx, x = spd[n], cells[n - shift]
+            if x[k] == sx[k] and x[0] == sx[0]:
+                cand[n] = x
                 hits += 1
         if hits >= 0.8 * len(spd):
             t.cells["time"] = [o or c for c, o in zip(cand, col)]

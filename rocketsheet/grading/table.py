@@ -154,7 +154,7 @@ def _table(program, chains, s, h, d, where):
     t.web = t.web or any(x is not None for x in t.cells["rho"])
     mine = t.all_cells()
     t.chains = [chains[i][0] for i in range(len(chains)) if i not in (s, h) and
-                any(x in mine for x in chains[i][0])]
+                not mine.isdisjoint(chains[i][0])]
     return t
 
 def _fill_gaps(program, scells, height) -> None:
