@@ -28,8 +28,7 @@ class Context:
         """The workbook's time-step tables (found once; both table parts ask)."""
         if "tables" not in self.memo:
             from .table import find_tables
-            self.memo["tables"] = [t for t in find_tables(self.program)
-                                   if t.sheet not in self.report_sheets]
+            self.memo["tables"] = find_tables(self.program, skip=self.report_sheets)
         return self.memo["tables"]
 
     def value(self, f: Found | None):

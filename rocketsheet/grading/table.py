@@ -74,8 +74,10 @@ class Table:
 # Chains
 
 
-def find_tables(program) -> list:
-    """Every table of the workbook, the longest first."""
+def find_tables(program, skip=()) -> list:
+    """Every table of the workbook, the longest first; with ``skip``, none on those sheets
+    (their chains are paired all the same, so the other tables are the ones found without
+    it)."""
     chains = find_chains(program)
     where = {}
     for i, (cells, _) in enumerate(chains):
@@ -103,16 +105,18 @@ def find_tables(program) -> list:
         if s in used or h in used:
             continue
         used |= {s, h}
-        t = _table(program, chains, s, h, d, where)
+        t = _table(program, chains, s, h, d, where, skip)
         if t is not None:
             tables.append(t)
     return tables
 
-def _table(program, chains, s, h, d, where):
+def _table(program, chains, s, h, d, where, skip=()):
     scells, sincs = chains[s]
     hcells, hincs = chains[h]
     # a chain broken by a wrong cell starts again at that cell: the rows above belong too
     scells, sincs = extend(program, scells, sincs)
+    if scells[0][0] in skip:
+        return None
     n = len(scells)
     # H(i) reads S(i + d); the two chains' indices line up where their cells share a row
     # (a column layout) or a column (a row layout)
