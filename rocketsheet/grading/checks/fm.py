@@ -71,10 +71,51 @@ def _is_log(n) -> bool:
     return n[0] == "fn" and n[1] in ("LN", "LOG")
 
 
+def _exp_sum(n):
+    """The signs of the terms of ``n`` when it adds EXPs and numbers, at least one EXP
+    (``EXP(a) + EXP(-a)``, ``EXP(2a) - 1``), else None."""
+    ts = T.terms(n)
+    if len(ts) < 2 or not all(x[0] == "num" or (x[0] == "fn" and x[1] == "EXP")
+                              for _, x in ts):
+        return None
+    return [s for s, x in ts] if any(x[0] == "fn" for _, x in ts) else None
+
+
+def _spelled_tanh(n) -> bool:
+    """A tanh written with EXP: a quotient of a difference of EXPs (and numbers) by their
+    sum, ``(EXP(2x)-1)/(EXP(2x)+1)`` or ``(EXP(x)-EXP(-x))/(EXP(x)+EXP(-x))``."""
+    if n[0] not in ("op", "chain"):
+        return False
+    num, den = T.factors(n)
+    diff = any((s := _exp_sum(f)) is not None and -1.0 in s for f in num)
+    total = any((s := _exp_sum(f)) is not None and -1.0 not in s for f in den)
+    return diff and total
+
+
+def _spelled_cosh(n) -> bool:
+    """A cosh written with EXP: a sum of two EXPs, ``EXP(x) + EXP(-x)`` (halved or not)."""
+    s = _exp_sum(n)
+    return s is not None and -1.0 not in s and len(s) == 2 and \
+        all(x[0] == "fn" for _, x in T.terms(n))
+
+
+def _functions(t) -> set:
+    """The functions formula ``t`` calls, with TANH and COSH where it spells them out with
+    EXP (the appendix's closed form in terms of e^x): a student who writes the definition
+    computes the same vb and yb."""
+    fns = set(T.functions(t))
+    if "EXP" in fns:
+        if T.nodes(t, _spelled_tanh):
+            fns.add("TANH")
+        if any(T.nodes(x, _spelled_cosh) for x in T.nodes(t, _is_log)):
+            fns.add("COSH")
+    return fns
+
+
 def _holds(program, x, key) -> bool:
     """Whether formula ``x`` computes result ``key`` inside it (TANH: vb; ATAN: tc)."""
     t = program.tree(x) if x is not None else None
-    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in T.functions(t)
+    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in _functions(t)
 
 
 class FehskensMalewicki(smallpart.SmallPart):
@@ -109,7 +150,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                 t = prog.tree(x)
                 if t is None:
                     continue
-                fns = T.functions(t)
+                fns = _functions(t)
                 logs = "LN" in fns or "LOG" in fns
                 if "COSH" in fns and logs and ("TANH" in fns or len(T.nodes(t, _is_log)) >= 2):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
