@@ -36,6 +36,7 @@ def _spelled(tmp_path, paper_key_file, **cells):
     return validate(path, rubric=Rubric(parts=("fm",)))
 
 
+@pytest.mark.slow
 def test_fm_with_exp_for_tanh_and_cosh_passes(tmp_path, paper_key_file):
     rep = _spelled(tmp_path, paper_key_file)
     assert rep.passed, [c.message for c in rep.failed]
@@ -48,6 +49,7 @@ def test_fm_with_exp_for_tanh_and_cosh_passes(tmp_path, paper_key_file):
     assert apogee.passed and apogee.found == pytest.approx(want, rel=1e-9)
 
 
+@pytest.mark.slow
 def test_fm_with_exp_names_a_coast_over_the_thrusting_mass(tmp_path, paper_key_file):
     rep = _spelled(tmp_path, paper_key_file, B24=YC_M)
     assert not rep.passed

@@ -19,6 +19,7 @@ from ...errors import InvalidInputs, NoSolution
 from ...model import solver
 from .. import rubric
 from .. import trees as T
+from ..diagnose import near
 from ..locate import normalise
 from ..report import is_num
 from ..roles import label_of
@@ -304,6 +305,11 @@ class FehskensMalewicki(smallpart.SmallPart):
                 continue
             hit = next((x for x in sorted(pool) if self.ctx.tol.close(prog.value(x),
                                                                       expected[attr])), None)
+            if hit is None:
+                # a cell computing it with a usual mistake (k without its 1/2) is that
+                # result, to be named where it is wrong
+                hit = next((x for x in sorted(pool) if x not in cells.values() and any(
+                    near(prog.value(x), v) for _, v in self.diagnoses(key, p))), None)
             if hit is not None:
                 cells[key] = hit
         super().result_checks(cells, expected, p)
@@ -320,6 +326,17 @@ class FehskensMalewicki(smallpart.SmallPart):
 
     def diagnoses(self, key, p) -> list:
         out = []
+        for text, q in ((NO_HALF, lambda: p.replace(drag_coefficient=2 * p.drag_coefficient)),
+                        (RADIUS, lambda: p.replace(diameter_m=2 * p.diameter_m))):
+            if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time") or \
+                    (key == "area" and text is NO_HALF):
+                continue
+            try:
+                q = q()
+                out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
+                            if key == "k" else getattr(solver.fehskens_malewicki(q), _attr(key))))
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
+                pass
         if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
             return out
         try:
@@ -343,7 +360,19 @@ class FehskensMalewicki(smallpart.SmallPart):
         if key == "yb":
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
+        if key in ("tc", "apogee_time"):
+            tc = math.degrees(r.coast_time_s)
+            out.append((DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]
+
+
+NO_HALF = ("k is computed as rho Cd A, without the factor 1/2: k = 1/2 rho Cd A, so the "
+           "drag is twice what it is.")
+RADIUS = ("The diameter is used as the radius: the frontal area A = pi (d/2)^2 is 4 times too "
+          "large, and so is k = 1/2 rho Cd A.")
+DEGREES = ("The coast time converts the ATAN to degrees (DEGREES or *180/PI()): tc = SQRT(mb/"
+           "(g k)) ATAN(...) needs the angle in radians, as ATAN gives it, so the coast time is "
+           "57.3 times too large.")
 
 
 def _apogee_by_value(prog, best, skip):

@@ -1,0 +1,64 @@
+"""The usual mistakes of a Fehskens-Malewicki program are named in words, at the cell that
+makes them: k without its 1/2, a coast time in degrees. The values compared are the appendix's
+closed form worked out here (REFERENCE.md, method 3, 1.65 s: 120.97 m)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from openpyxl import load_workbook
+
+from conftest import copy_into
+from rocketsheet.grading import Rubric
+from rocketsheet.grading import validate
+
+SHEET = "Fehskens-Malewicki"
+#: Figure 23's inputs, as the key types them: mo, mp, impulse, tb, d, rho, Cd, g
+MO, MP, IMPULSE, TB, D, RHO, CD, G = 0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81
+
+
+def _changed(tmp_path, paper_key_file, **cells):
+    """The key's Fehskens-Malewicki sheet (B11 rho, B12 Cd, B18 A, B19 k, B22 vb, B25 tc)
+    with ``cells`` written over."""
+    path = copy_into(paper_key_file, tmp_path)
+    wb = load_workbook(path)
+    ws = wb[SHEET]
+    assert ws["B19"].value.replace("$", "") == "=0.5*B11*B12*B18"
+    assert "ATAN" in ws["B25"].value
+    for cell, formula in cells.items():
+        ws[cell] = formula
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("fm",)))
+    return rep, {c.name.split(": ", 1)[-1]: c for c in rep.checks}
+
+
+def _coast_time(k):
+    m, mb, f = MO - MP / 2, MO - MP, IMPULSE / TB
+    vb = math.sqrt((f - m * G) / k) * math.tanh(TB / m * math.sqrt(k * (f - m * G)))
+    return math.sqrt(mb / (G * k)) * math.atan(vb * math.sqrt(k / (G * mb)))
+
+
+@pytest.mark.slow
+def test_k_without_its_half_is_named_at_k(tmp_path, paper_key_file):
+    rep, by = _changed(tmp_path, paper_key_file, B19="=B11*B12*B18")
+    assert not rep.passed
+    k = by["k = 1/2 rho Cd A"]
+    assert not k.passed and k.cell == "B19"
+    assert k.found == pytest.approx(RHO * CD * math.pi * D * D / 4, rel=1e-12)
+    assert "without the factor 1/2" in k.message
+    # what it makes wrong is wrong only because of it
+    vb = by["Burnout velocity vb"]
+    assert not vb.passed and vb.downstream
+
+
+@pytest.mark.slow
+def test_coast_time_in_degrees_is_named(tmp_path, paper_key_file):
+    rep, by = _changed(tmp_path, paper_key_file,
+                       B25="=SQRT(B17/(B13*B19))*DEGREES(ATAN(B22*SQRT(B19/(B13*B17))))")
+    tc = by["Coast time tc"]
+    assert not tc.passed and tc.cell == "B25"
+    k = 0.5 * RHO * CD * math.pi * D * D / 4
+    assert tc.found == pytest.approx(_coast_time(k) * 180 / math.pi, rel=1e-9)
+    assert "degrees" in tc.message and "radians" in tc.message
+    assert by["Apogee = yb + yc"].passed      # the altitudes take no angle
