@@ -49,3 +49,19 @@ def test_eq8_without_the_two_is_found_and_named(tmp_path, paper_template_file):
     failed = [c for c in rep.failed if c.part == "simplified"]
     assert failed and failed[0].name.startswith("Simplified: Eq 8")
     assert failed[0].found == pytest.approx(VMAX ** 2 / 9.81, rel=1e-12)
+    assert "instead of 2g" in failed[0].message and failed[0].diagnosis
+
+
+@pytest.mark.slow
+def test_eq7_over_vmax_is_found_through_eq9_and_named(tmp_path, paper_template_file):
+    """Sb = Vmax x Bt (Vmax where Vav = Vmax/2 belongs) reads no Vav cell: it is still Eq 7,
+    the cell Eq 9 adds to Sc, and the mistake is named there, not at St."""
+    def edit(wb):
+        wb["Simplified"]["C26"] = "=C22*B7"
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=SIMPLIFIED)
+    failed = [c for c in rep.failed if c.part == "simplified" and not c.downstream]
+    assert [c.name for c in failed] == ["Simplified: Eq 7 Sb = where the burnout occurs"]
+    assert failed[0].cell == "C26"
+    assert failed[0].found == pytest.approx(VMAX * 1.65, rel=1e-12)
+    assert "Vmax/2" in failed[0].message and "average" in failed[0].message

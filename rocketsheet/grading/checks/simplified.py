@@ -148,6 +148,16 @@ class Simplified(smallpart.SmallPart):
                 cells["sb"] = y               # Sb = Vmax Bt / 2, without the Vav cell
                 break
         sb = cells.get("sb")
+        for y in readers(sc) if sb is None else ():
+            # Eq 9 adds Sb to Sc: the formula it adds is Sb, whatever Eq 7 multiplies
+            t = prog.tree(y)
+            ts = T.terms(t) if t is not None else []
+            adds = [T.cell_of(x) for sign, x in ts if sign > 0 and T.is_cell(x)]
+            if len(ts) == 2 and len(adds) == 2 and sc in adds:
+                other = next(z for z in adds if z != sc)
+                if other != sc and prog.is_formula(other) and other not in cells.values():
+                    cells["sb"] = sb = other
+                    break
         both = set(readers(sb)) & set(readers(sc)) if sb else set(readers(sc))
         for y in sorted(both):
             cells.setdefault("st", y)
@@ -253,9 +263,15 @@ class Simplified(smallpart.SmallPart):
             return [("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
                      "burnout mass is mo - mp/2.", p.launch_mass_kg - p.propellant_mass_kg)]
         if key == "sc":
+            v2 = r.burnout_velocity_mps ** 2
             return [("Eq 8 is typed as Vmax^2/2*g, which is (Vmax^2/2) x g: the parentheses "
-                     "around 2g are missing (Vmax^2/(2*g)).",
-                     r.burnout_velocity_mps ** 2 / 2 * p.g_mps2)]
+                     "around 2g are missing (Vmax^2/(2*g)).", v2 / 2 * p.g_mps2),
+                    ("Eq 8 divides Vmax^2 by g instead of 2g: the coasting distance Sc = "
+                     "Vmax^2/(2 g) comes out twice what it is.", v2 / p.g_mps2)]
+        if key == "sb":
+            return [("Eq 7 multiplies the burnout speed Vmax by the burn time instead of the "
+                     "average speed Vav = Vmax/2: Sb = Vav x Bt comes out twice what it is.",
+                     r.burnout_velocity_mps * p.burn_time_s)]
         return []
 
     def display_ok(self, key, found, expected):
