@@ -109,3 +109,47 @@ def test_statistic_over_the_wrong_column_is_named(tmp_path):
     assert "wrong column" in text and "Coast Time" in text
     # what the cell computes: the coast times' mean (26 known values, launch 27 is "?")
     assert sum(column("coast_time_s")) / 26 == pytest.approx(3.1192307692, rel=1e-9)
+
+
+def write_block(path: Path, thrust_src: str) -> Path:
+    """The field log with its statistics in a summary block beside the data, one column per
+    statistic's heading ("Apogee (m)", "Thrust time (s)"), the thrust time's over column
+    ``thrust_src``."""
+    from openpyxl import load_workbook
+    write(path, flight_text=False)
+    wb = load_workbook(path)
+    ws = wb["Field Log"]
+    last = FIRST + 26
+    for r in range(last + 2, last + 5):
+        for c in "ABCDE":
+            ws[f"{c}{r}"] = None
+    ws["H2"], ws["I2"], ws["J2"] = "Statistics", "Apogee (m)", "Thrust time (s)"
+    for k, (name, fn) in enumerate((("n", "COUNT"), ("Mean", "AVERAGE"),
+                                    ("Sample SD", "STDEV"))):
+        ws[f"H{3 + k}"] = name
+        ws[f"I{3 + k}"] = f"={fn}(B{FIRST}:B{last})"
+        ws[f"J{3 + k}"] = f"={fn}({thrust_src}{FIRST}:{thrust_src}{last})"
+    wb.save(path)
+    return path
+
+
+def test_summary_block_statistics_pass(tmp_path):
+    rep = run(write_block(tmp_path / "f.xlsx", "C"))
+    assert rep.passed, [c.message for c in rep.failed]
+    found = {c.name: c.found for c in rep.checks}
+    thrust = column("thrust_time_s")
+    assert round(sum(thrust) / len(thrust), 3) == 2.153             # REFERENCE.md, Table 1
+    assert found["Field Log: Thrust Time mean"] == pytest.approx(sum(thrust) / len(thrust))
+
+
+def test_summary_block_statistic_over_the_wrong_column_is_named(tmp_path):
+    # the block's thrust-time statistics, headed "Thrust time (s)", read the coast times
+    rep = run(write_block(tmp_path / "f.xlsx", "D"))
+    assert not rep.passed
+    mean = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
+    assert mean.cell == "J4"
+    assert "wrong column" in mean.message and "Coast Time" in mean.message
+    assert "Thrust time (s)" in mean.message
+    # what the cell computes: the coast times' mean (26 known values, launch 27 is "?")
+    coast = column("coast_time_s")
+    assert len(coast) == 26 and mean.found == pytest.approx(sum(coast) / 26, rel=1e-12)

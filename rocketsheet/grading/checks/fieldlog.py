@@ -10,7 +10,8 @@ as numbers), so a launch left out of the range, a flagged value typed as text (w
 skips), a data-entry error or a population SD is named. A statistic the paper does not report
 may keep or drop the launches Table 1 flags with a letter (11.9 P), so long as each column's
 statistics do the same; a note says which. A statistic in line with one column that reads
-another is computed over the wrong column. Defined names are not required.
+another, or headed with one column's name in a summary block while it reads another, is
+computed over the wrong column. Defined names are not required.
 """
 
 from __future__ import annotations
@@ -59,6 +60,29 @@ def _leading_number(text):
     return float(m.group(1)) if m else None
 
 
+#: the words that name each column in a heading, beyond its label's ("Burn time" is the
+#: thrust time); "time" alone names none
+HEADING_WORDS = {"thrust_time_s": (("burn",),), "max_speed_mps": (("max", "speed"),),
+                 "launch_mass_kg": (("mass",),)}
+
+
+def _column_named(text):
+    """The Table 1 column a heading names ("Thrust time (s)": the thrust time), by the most
+    words of a column's label it holds; None when it names none, or two equally."""
+    import re
+    words = set(re.findall(r"[a-z]+", re.sub(r"\(.*?\)", " ", text.lower())))
+    best, tie = (0, None), False
+    for key, label, _ in COLUMNS:
+        for need in ((tuple(w for w in label.lower().split() if w != "time"),)
+                     + HEADING_WORDS.get(key, ())):
+            if need and set(need) <= words:
+                if len(need) > best[0]:
+                    best, tie = (len(need), key), False
+                elif len(need) == best[0] and key != best[1]:
+                    tie = True
+    return None if tie else best[1]
+
+
 class FieldLog:
     def __init__(self, ctx, base):
         self.ctx, self.program, self.rep = ctx, ctx.program, ctx.report
@@ -73,6 +97,7 @@ class FieldLog:
         self.coverage_seen: dict = {}   #: column key -> {coverage: [statistic label]}
         self.paper_stats = field_log_stats()
         self.W = rubric.FIELDLOG_CHECKS["statistic"]
+        self.headings: dict = {}        #: statistic cell -> the heading that names its column
 
     def add(self, *args, **kw):
         kw.setdefault("category", PART)
@@ -274,16 +299,38 @@ class FieldLog:
                 key = self.column_of(run)
                 if key is not None:
                     return key
-        return None
+        return self.heading_key(x)
+
+    def heading_key(self, x):
+        """The Table 1 column a statistic in a summary block is headed with: the text above
+        its column of statistics, or left of its row of them, naming one column of the log
+        ("Thrust time (s)"); None when neither names one, or they name two."""
+        sheet, r, c = x
+        keys = set()
+        for dr, dc in ((-1, 0), (0, -1)):
+            rr, cc = r + dr, c + dc
+            while rr >= 1 and cc >= 1 and self.program.is_formula((sheet, rr, cc)):
+                rr, cc = rr + dr, cc + dc
+            text = self.program.constant((sheet, rr, cc)) if rr >= 1 and cc >= 1 else None
+            key = _column_named(text) if isinstance(text, str) else None
+            if key is not None:
+                keys.add(key)
+                self.headings[x] = text.strip()
+        if len(keys) != 1:
+            self.headings.pop(x, None)
+            return None
+        return keys.pop()
 
     def wrong_column(self, x, key, kind, line, data) -> None:
         """A statistic in line with one column of the log that reads another."""
         label = f"{LABELS[line]} {STAT_NAMES[kind]}"
         read = ", ".join(f"{cell_ref(a, b)}:{cell_ref(e, f)}"
                          for _, a, b, e, f in self.program.areas(x)[:2])
-        msg = (f"{label} ({cell_name(*x)}) is in line with the {LABELS[line].lower()} data but "
-               f"computes the {STAT_NAMES[kind]} of the {LABELS[key]} column ({read}): the "
-               "statistic is computed over the wrong column.")
+        where = f"is headed '{self.headings[x]}'" if x in self.headings else \
+            f"is in line with the {LABELS[line].lower()} data"
+        msg = (f"{label} ({cell_name(*x)}) {where} but computes the {STAT_NAMES[kind]} of the "
+               f"{LABELS[key]} column ({read}): the statistic is computed over the wrong "
+               "column.")
         self.add(f"{TITLE}: {label}", x[0], cell_ref(x[1], x[2]),
                  getattr(self.paper_stats[line], kind, None), self.program.value(x), False,
                  msg, diagnosis=f"the {LABELS[line].lower()} {STAT_NAMES[kind]} is computed "

@@ -1,7 +1,7 @@
 """Fehskens-Malewicki part (method 3): the appendix's closed form, found as a small program.
 
-Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH, tc an
-ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb and yc, its time adds tc to the burn
+Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH (either
+may be written out with EXP), tc an ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb and yc, its time adds tc to the burn
 time. Its inputs are found by what they do: each typed number the results read is moved by a
 little and the results' response compared with the reference's response to each input (the
 launch mass, the propellant, the impulse, the burn time, the drag factors, g); Cd, rho and
