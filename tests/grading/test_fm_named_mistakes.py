@@ -62,3 +62,13 @@ def test_coast_time_in_degrees_is_named(tmp_path, paper_key_file):
     assert tc.found == pytest.approx(_coast_time(k) * 180 / math.pi, rel=1e-9)
     assert "degrees" in tc.message and "radians" in tc.message
     assert by["Apogee = yb + yc"].passed      # the altitudes take no angle
+
+
+@pytest.mark.slow
+def test_diameter_as_radius_is_named_at_the_area(tmp_path, paper_key_file):
+    rep, by = _changed(tmp_path, paper_key_file, B18="=PI()*B10^2")
+    area = by["Frontal area A"]
+    assert not area.passed and area.cell == "B18"
+    assert area.found == pytest.approx(math.pi * D * D, rel=1e-12)
+    assert "diameter is used as the radius" in area.message
+    assert by["k = 1/2 rho Cd A"].downstream

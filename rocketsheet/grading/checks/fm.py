@@ -1,8 +1,8 @@
 """Fehskens-Malewicki part (method 3): the appendix's closed form, found as a small program.
 
 Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH (either
-may be written out with EXP), tc an ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb and yc, its time adds tc to the burn
-time. Its inputs are found by what they do: each typed number the results read is moved by a
+may be written out with EXP), tc an ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb
+and yc, its time adds tc to the burn time. Its inputs are found by what they do: each typed number the results read is moved by a
 little and the results' response compared with the reference's response to each input (the
 launch mass, the propellant, the impulse, the burn time, the drag factors, g); Cd, rho and
 the area move the results alike (only k = 1/2 rho Cd A matters), so labels and values tell
@@ -325,18 +325,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                                 f"{label.split(' ')[0].lower()} cell")
 
     def diagnoses(self, key, p) -> list:
-        out = []
-        for text, q in ((NO_HALF, lambda: p.replace(drag_coefficient=2 * p.drag_coefficient)),
-                        (RADIUS, lambda: p.replace(diameter_m=2 * p.diameter_m))):
-            if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time") or \
-                    (key == "area" and text is NO_HALF):
-                continue
-            try:
-                q = q()
-                out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
-                            if key == "k" else getattr(solver.fehskens_malewicki(q), _attr(key))))
-            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
-                pass
+        out = _drag_slips(key, p)
         if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
             return out
         try:
@@ -373,6 +362,25 @@ RADIUS = ("The diameter is used as the radius: the frontal area A = pi (d/2)^2 i
 DEGREES = ("The coast time converts the ATAN to degrees (DEGREES or *180/PI()): tc = SQRT(mb/"
            "(g k)) ATAN(...) needs the angle in radians, as ATAN gives it, so the coast time is "
            "57.3 times too large.")
+
+
+def _drag_slips(key, p) -> list:
+    """(text, value) of result ``key`` with k twice what it is (without its 1/2) or 4 times
+    (the diameter as the radius: the area too)."""
+    if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time"):
+        return []
+    out = []
+    for text, field, x in ((NO_HALF, "drag_coefficient", p.drag_coefficient),
+                           (RADIUS, "diameter_m", p.diameter_m)):
+        if key == "area" and text is NO_HALF:
+            continue
+        try:
+            q = p.replace(**{field: 2 * x})
+            out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
+                        if key == "k" else getattr(solver.fehskens_malewicki(q), _attr(key))))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
+            pass
+    return out
 
 
 def _apogee_by_value(prog, best, skip):

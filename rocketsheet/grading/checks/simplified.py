@@ -155,7 +155,7 @@ class Simplified(smallpart.SmallPart):
             adds = [T.cell_of(x) for sign, x in ts if sign > 0 and T.is_cell(x)]
             if len(ts) == 2 and len(adds) == 2 and sc in adds:
                 other = next(z for z in adds if z != sc)
-                if other != sc and prog.is_formula(other) and other not in cells.values():
+                if prog.is_formula(other) and other not in cells.values():
                     cells["sb"] = sb = other
                     break
         both = set(readers(sb)) & set(readers(sc)) if sb else set(readers(sc))
