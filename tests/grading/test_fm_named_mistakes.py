@@ -24,6 +24,8 @@ def _changed(tmp_path, paper_key_file, **cells):
     path = copy_into(paper_key_file, tmp_path)
     wb = load_workbook(path)
     ws = wb[SHEET]
+    for other in [w for w in wb.worksheets if w is not ws]:
+        wb.remove(other)            # the part alone: the other sheets only cost time
     assert ws["B19"].value.replace("$", "") == "=0.5*B11*B12*B18"
     assert "ATAN" in ws["B25"].value
     for cell, formula in cells.items():
@@ -39,7 +41,6 @@ def _coast_time(k):
     return math.sqrt(mb / (G * k)) * math.atan(vb * math.sqrt(k / (G * mb)))
 
 
-@pytest.mark.slow
 def test_k_without_its_half_is_named_at_k(tmp_path, paper_key_file):
     rep, by = _changed(tmp_path, paper_key_file, B19="=B11*B12*B18")
     assert not rep.passed
@@ -52,7 +53,6 @@ def test_k_without_its_half_is_named_at_k(tmp_path, paper_key_file):
     assert not vb.passed and vb.downstream
 
 
-@pytest.mark.slow
 def test_coast_time_in_degrees_is_named(tmp_path, paper_key_file):
     rep, by = _changed(tmp_path, paper_key_file,
                        B25="=SQRT(B17/(B13*B19))*DEGREES(ATAN(B22*SQRT(B19/(B13*B17))))")
@@ -64,7 +64,6 @@ def test_coast_time_in_degrees_is_named(tmp_path, paper_key_file):
     assert by["Apogee = yb + yc"].passed      # the altitudes take no angle
 
 
-@pytest.mark.slow
 def test_diameter_as_radius_is_named_at_the_area(tmp_path, paper_key_file):
     rep, by = _changed(tmp_path, paper_key_file, B18="=PI()*B10^2")
     area = by["Frontal area A"]

@@ -28,6 +28,8 @@ def _spelled(tmp_path, paper_key_file, **cells):
     path = copy_into(paper_key_file, tmp_path)
     wb = load_workbook(path)
     ws = wb[SHEET]
+    for other in [w for w in wb.worksheets if w is not ws]:
+        wb.remove(other)            # the part alone: the other sheets only cost time
     assert "TANH" in ws["B22"].value and "COSH" in ws["B23"].value
     ws["B22"], ws["B23"] = VB, YB
     for cell, formula in cells.items():
@@ -36,7 +38,6 @@ def _spelled(tmp_path, paper_key_file, **cells):
     return validate(path, rubric=Rubric(parts=("fm",)))
 
 
-@pytest.mark.slow
 def test_fm_with_exp_for_tanh_and_cosh_passes(tmp_path, paper_key_file):
     rep = _spelled(tmp_path, paper_key_file)
     assert rep.passed, [c.message for c in rep.failed]
@@ -49,7 +50,6 @@ def test_fm_with_exp_for_tanh_and_cosh_passes(tmp_path, paper_key_file):
     assert apogee.passed and apogee.found == pytest.approx(want, rel=1e-9)
 
 
-@pytest.mark.slow
 def test_fm_with_exp_names_a_coast_over_the_thrusting_mass(tmp_path, paper_key_file):
     rep = _spelled(tmp_path, paper_key_file, B24=YC_M)
     assert not rep.passed
