@@ -1,8 +1,8 @@
 """Fehskens-Malewicki part (method 3): the appendix's closed form, found as a small program.
 
-Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH, tc an
-ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb and yc, its time adds tc to the burn
-time. Its inputs are found by what they do: each typed number the results read is moved by a
+Its results are recognised by their functions: vb holds a TANH, yb the LN of a COSH (either
+may be written out with EXP), tc an ATAN, yc the LN of k vb²/(mb g) + 1; the apogee adds yb
+and yc, its time adds tc to the burn time. Its inputs are found by what they do: each typed number the results read is moved by a
 little and the results' response compared with the reference's response to each input (the
 launch mass, the propellant, the impulse, the burn time, the drag factors, g); Cd, rho and
 the area move the results alike (only k = 1/2 rho Cd A matters), so labels and values tell
@@ -19,6 +19,7 @@ from ...errors import InvalidInputs, NoSolution
 from ...model import solver
 from .. import rubric
 from .. import trees as T
+from ..diagnose import near
 from ..locate import normalise
 from ..report import is_num
 from ..roles import label_of
@@ -71,10 +72,51 @@ def _is_log(n) -> bool:
     return n[0] == "fn" and n[1] in ("LN", "LOG")
 
 
+def _exp_sum(n):
+    """The signs of the terms of ``n`` when it adds EXPs and numbers, at least one EXP
+    (``EXP(a) + EXP(-a)``, ``EXP(2a) - 1``), else None."""
+    ts = T.terms(n)
+    if len(ts) < 2 or not all(x[0] == "num" or (x[0] == "fn" and x[1] == "EXP")
+                              for _, x in ts):
+        return None
+    return [s for s, x in ts] if any(x[0] == "fn" for _, x in ts) else None
+
+
+def _spelled_tanh(n) -> bool:
+    """A tanh written with EXP: a quotient of a difference of EXPs (and numbers) by their
+    sum, ``(EXP(2x)-1)/(EXP(2x)+1)`` or ``(EXP(x)-EXP(-x))/(EXP(x)+EXP(-x))``."""
+    if n[0] not in ("op", "chain"):
+        return False
+    num, den = T.factors(n)
+    diff = any((s := _exp_sum(f)) is not None and -1.0 in s for f in num)
+    total = any((s := _exp_sum(f)) is not None and -1.0 not in s for f in den)
+    return diff and total
+
+
+def _spelled_cosh(n) -> bool:
+    """A cosh written with EXP: a sum of two EXPs, ``EXP(x) + EXP(-x)`` (halved or not)."""
+    s = _exp_sum(n)
+    return s is not None and -1.0 not in s and len(s) == 2 and \
+        all(x[0] == "fn" for _, x in T.terms(n))
+
+
+def _functions(t) -> set:
+    """The functions formula ``t`` calls, with TANH and COSH where it spells them out with
+    EXP (the appendix's closed form in terms of e^x): a student who writes the definition
+    computes the same vb and yb."""
+    fns = set(T.functions(t))
+    if "EXP" in fns:
+        if T.nodes(t, _spelled_tanh):
+            fns.add("TANH")
+        if any(T.nodes(x, _spelled_cosh) for x in T.nodes(t, _is_log)):
+            fns.add("COSH")
+    return fns
+
+
 def _holds(program, x, key) -> bool:
     """Whether formula ``x`` computes result ``key`` inside it (TANH: vb; ATAN: tc)."""
     t = program.tree(x) if x is not None else None
-    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in T.functions(t)
+    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in _functions(t)
 
 
 class FehskensMalewicki(smallpart.SmallPart):
@@ -109,7 +151,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                 t = prog.tree(x)
                 if t is None:
                     continue
-                fns = T.functions(t)
+                fns = _functions(t)
                 logs = "LN" in fns or "LOG" in fns
                 if "COSH" in fns and logs and ("TANH" in fns or len(T.nodes(t, _is_log)) >= 2):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
@@ -263,6 +305,11 @@ class FehskensMalewicki(smallpart.SmallPart):
                 continue
             hit = next((x for x in sorted(pool) if self.ctx.tol.close(prog.value(x),
                                                                       expected[attr])), None)
+            if hit is None:
+                # a cell computing it with a usual mistake (k without its 1/2) is that
+                # result, to be named where it is wrong
+                hit = next((x for x in sorted(pool) if x not in cells.values() and any(
+                    near(prog.value(x), v) for _, v in self.diagnoses(key, p))), None)
             if hit is not None:
                 cells[key] = hit
         super().result_checks(cells, expected, p)
@@ -278,7 +325,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                                 f"{label.split(' ')[0].lower()} cell")
 
     def diagnoses(self, key, p) -> list:
-        out = []
+        out = _drag_slips(key, p)
         if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
             return out
         try:
@@ -302,7 +349,38 @@ class FehskensMalewicki(smallpart.SmallPart):
         if key == "yb":
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
+        if key in ("tc", "apogee_time"):
+            tc = math.degrees(r.coast_time_s)
+            out.append((DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]
+
+
+NO_HALF = ("k is computed as rho Cd A, without the factor 1/2: k = 1/2 rho Cd A, so the "
+           "drag is twice what it is.")
+RADIUS = ("The diameter is used as the radius: the frontal area A = pi (d/2)^2 is 4 times too "
+          "large, and so is k = 1/2 rho Cd A.")
+DEGREES = ("The coast time converts the ATAN to degrees (DEGREES or *180/PI()): tc = SQRT(mb/"
+           "(g k)) ATAN(...) needs the angle in radians, as ATAN gives it, so the coast time is "
+           "57.3 times too large.")
+
+
+def _drag_slips(key, p) -> list:
+    """(text, value) of result ``key`` with k twice what it is (without its 1/2) or 4 times
+    (the diameter as the radius: the area too)."""
+    if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time"):
+        return []
+    out = []
+    for text, field, x in ((NO_HALF, "drag_coefficient", p.drag_coefficient),
+                           (RADIUS, "diameter_m", p.diameter_m)):
+        if key == "area" and text is NO_HALF:
+            continue
+        try:
+            q = p.replace(**{field: 2 * x})
+            out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
+                        if key == "k" else getattr(solver.fehskens_malewicki(q), _attr(key))))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
+            pass
+    return out
 
 
 def _apogee_by_value(prog, best, skip):
