@@ -32,6 +32,15 @@ def _report(tmp_path, template, edit):
     return validate(filled_and_edited(template, tmp_path, edit), "fast", rubric=Rubric())
 
 
+def _passes_with_the_papers_apogee(rep) -> None:
+    """The sheet passes, with Figure 23's apogee (REFERENCE.md, method 2: 114.283 m), and
+    follows the reference on every other input set it was run on."""
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    assert round(rep.apogee_found_m, 3) == 114.283
+    runs = rep.input_sets["numerical"]
+    assert len(runs) >= 3 and all(r["passed"] for r in runs)
+
+
 def _weight_column(wb):
     n = wb["Numerical"]
     n["A14"] = "Local constant"                  # a label that names no role: g by structure
@@ -45,11 +54,8 @@ def _weight_column(wb):
 @pytest.mark.slow
 def test_weight_column_of_the_phase_mass_times_g(tmp_path, paper_template_file):
     rep = _report(tmp_path, paper_template_file, _weight_column)
-    assert rep.passed, [c.message for c in rep.failed][:3]
-    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
+    _passes_with_the_papers_apogee(rep)
     assert ("g", "Numerical!B14") in {(r["role"], r["cell"]) for r in rep.input_roles["numerical"]}
-    runs = rep.input_sets["numerical"]
-    assert len(runs) >= 3 and all(r["passed"] for r in runs)
 
 
 def _web_mass_min(wb):
@@ -162,8 +168,4 @@ def _running_sums(wb):
 
 @pytest.mark.slow
 def test_speed_and_height_as_running_sums(tmp_path, paper_template_file):
-    rep = _report(tmp_path, paper_template_file, _running_sums)
-    assert rep.passed, [c.message for c in rep.failed][:3]
-    assert round(rep.apogee_found_m, 3) == 114.283                 # REFERENCE.md, method 2
-    runs = rep.input_sets["numerical"]
-    assert len(runs) >= 3 and all(r["passed"] for r in runs)
+    _passes_with_the_papers_apogee(_report(tmp_path, paper_template_file, _running_sums))

@@ -46,6 +46,19 @@ def check(formula, cells, expected):
         assert got == expected and type(got) is type(expected), (formula, got, expected)
 
 
+def column_book(data: list, title: str = "Log"):
+    """(workbook, its one sheet ``title``) with ``data`` typed down column A from A1, a
+    None left blank: the typed cells a function table's formulas read."""
+    from openpyxl import Workbook
+    wb = Workbook()
+    ws = wb.active
+    ws.title = title
+    for i, v in enumerate(data, start=1):
+        if v is not None:
+            ws.cell(i, 1, v)
+    return wb, ws
+
+
 def file_values(path: Path, sheet: str) -> dict:
     """{"A1": value} of every formula cell of ``sheet``, as `calc --json` prints them."""
     import json

@@ -12,21 +12,14 @@ from __future__ import annotations
 import math
 import statistics
 
-from openpyxl import Workbook
-
-from formulacheck import assert_cells, file_values, sheet_values
+from formulacheck import assert_cells, column_book, file_values, sheet_values
 from lobatch import only, reads_the_run, recalculate_file
 
 DATA = [3.0, 1.0, "x", 4.0, None, 1.0, 5.0]
 
 
 def _book(path):
-    wb = Workbook()
-    ws = wb.active
-    ws.title = "Log"
-    for i, v in enumerate(DATA, start=1):
-        if v is not None:
-            ws.cell(i, 1, v)
+    wb, ws = column_book(DATA)
     ws["A8"] = "=1/0"
     ws["A9"] = "=SUBTOTAL(9,A1:A7)"
     cells = {"C1": "4,6,A1:A8", "C2": "4,4,A1:A8", "C3": "14,6,A1:A8,2", "C4": "9,6,A1:A8",

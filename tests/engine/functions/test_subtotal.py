@@ -12,21 +12,14 @@ import math
 import statistics
 
 import pytest
-from openpyxl import Workbook
-
-from formulacheck import assert_cells, file_values, sheet_values
+from formulacheck import assert_cells, column_book, file_values, sheet_values
 from lobatch import only, reads_the_run, recalculate_file
 
 DATA = [2.1, 1.9, "?", 2.4, None, 2.05, 2.2]
 
 
 def _book(path):
-    wb = Workbook()
-    ws = wb.active
-    ws.title = "Log"
-    for i, v in enumerate(DATA, start=1):
-        if v is not None:
-            ws.cell(i, 1, v)
+    wb, ws = column_book(DATA)
     ws["A8"] = "=SUBTOTAL(9,A1:A7)"          # a subtotal inside the ranges below
     for j, code in enumerate((1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 101, 107, 109)):
         ws.cell(j + 1, 3, f"=SUBTOTAL({code},A1:A8)")
