@@ -55,6 +55,8 @@ class Reading:
     imperial: bool = False
     #: the launch mass adds the propellant cell itself (Figure 31's starting mass)
     shared_mp: bool = False
+    #: (role key, the Role kept, a Role of another value the table also reads in that role)
+    conflicts: list = field(default_factory=list)
 
     def inputs(self, base):
         """The Inputs (base's values for what the sheet does not hold), or None."""
@@ -106,6 +108,7 @@ def read(roles, base, kind: str = "numerical") -> Reading:
                 "radius", "g", "cd", "rho", "area", "k", "scale_height"):
         if f.get(key):
             rd.cells[key] = list(f[key])
+    _one_burn_time(rd)
     if f.get("drag_factor"):
         _drag_factors(f["drag_factor"], rd)
     parts = list(f.get("m0_part") or [])
@@ -182,6 +185,23 @@ def _assigned(base, key):
             "mb": base.burnout_mass_kg, "rest": base.rest_mass_kg,
             "payload": base.payload_mass_kg, "dt": base.dt_s,
             "burn_time": base.burn_time_s}.get(key)
+
+
+def _one_burn_time(rd: Reading) -> None:
+    """One burn time where the table reads two typed times in that role with other values
+    (its thrust compares the time with the delay time, say, while the thrust is the impulse
+    over the burn time): the one labelled as the burn time is kept, the other is a conflict
+    the report names. Two cells of one value are one burn time."""
+    lst = rd.cells.get("burn_time") or []
+    cells = {r.cell for r in lst}
+    if len(lst) < 2 or len(cells) < 2 or None in cells:
+        return
+    named = [r for r in lst if names("burn_time", _words(r))]
+    keep = named[0] if len(named) == 1 else lst[-1]
+    rd.cells["burn_time"] = [keep]
+    for r in lst:
+        if r is not keep and abs(r.si - keep.si) > 1e-9 * max(1.0, abs(keep.si)):
+            rd.conflicts.append(("burn_time", keep, r))
 
 
 def _sum(rd, key):

@@ -12,7 +12,9 @@
   Figure 22's mo - (mp/1000)/2 (read as a propellant of 21 kg, "grams entered as
   kilograms", though the sheet converts them);
 - and mistakes they hide, named: the thrust compared with the delay time instead of the
-  burn time (the thrust column was found wrong, with no word of why); the burnout mass as
+  burn time, as (t <= delay) x T (the thrust column was found wrong, with no word of why)
+  and as IF(t <= delay, T, 0) with T = I / Bt (the two times were added into a burn time of
+  6.65 s, and every column failed); the burnout mass as
   the launch mass less the whole engine's mass, the propellant input beside it unread (it
   passed: the table was judged on a propellant of 0.0471 kg).
 """
@@ -169,3 +171,18 @@ def _running_sums(wb):
 @pytest.mark.slow
 def test_speed_and_height_as_running_sums(tmp_path, paper_template_file):
     _passes_with_the_papers_apogee(_report(tmp_path, paper_template_file, _running_sums))
+
+
+@pytest.mark.slow
+def test_thrust_if_on_the_delay_time_with_the_thrust_over_the_burn_time_is_named(
+        tmp_path, paper_template_file):
+    def edit(wb):
+        _thrust_until_the_delay(wb)
+        n = wb["Numerical"]
+        for r in range(NT.first_row, NT.first_row + 126):
+            n[f"C{r}"] = f"=IF(B{r}<=$B$22,$B$21,0)"
+    rep = _report(tmp_path, paper_template_file, edit)
+    roots = [c for c in rep.failed if not c.downstream]
+    assert [c.name for c in roots] == ["Numerical: Burn time"], [c.message for c in roots]
+    assert "Numerical!B22 (Delay time, 5)" in roots[0].message
+    assert "Numerical!B20 (1.65 s)" in roots[0].message                # Figure 23's burn time

@@ -258,6 +258,13 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"inside its formulas while the {name} input "
                                  f"({cell_name(*r.cell)}) says {fmt(r.raw)}: the formulas "
                                  "should refer to the input cell."))
+        for key, keep, other in reading.conflicts:
+            problems.insert(0, (other, f"The thrust compares the time with "
+                                f"{cell_name(*other.cell)} ({other.label + ', ' if other.label else ''}"
+                                f"{fmt(other.raw)}) while the burn time the impulse is spread "
+                                f"over is {cell_name(*keep.cell)} ({fmt(keep.raw)} s): the "
+                                f"engine burns {fmt(keep.raw)} s; compare the time with the "
+                                f"burn time."))
         if getattr(self, "engine_mass", None):
             r, (x, v, lab) = self.engine_mass
             problems.insert(0, (r, f"The burnout mass subtracts {cell_name(*r.cell)} "
