@@ -153,3 +153,41 @@ def test_summary_block_statistic_over_the_wrong_column_is_named(tmp_path):
     # what the cell computes: the coast times' mean (26 known values, launch 27 is "?")
     coast = column("coast_time_s")
     assert len(coast) == 26 and mean.found == pytest.approx(sum(coast) / 26, rel=1e-12)
+
+
+def write_labelled_under_apogee(path: Path, thrust_src: str) -> Path:
+    """The field log with every statistic under the apogee column, each labelled in the
+    column left of it ("Mean thrust time (s)"), the thrust time's over column
+    ``thrust_src``: a team's block of results below its table."""
+    from openpyxl import load_workbook
+    write(path, flight_text=False)
+    wb = load_workbook(path)
+    ws = wb["Field Log"]
+    last = FIRST + 26
+    for r in range(last + 2, last + 5):
+        for c in "ABCDE":
+            ws[f"{c}{r}"] = None
+    for k, (label, fn, src) in enumerate((
+            ("Mean apogee (m)", "AVERAGE", "B"), ("SD apogee (m)", "STDEV", "B"),
+            ("Mean thrust time (s)", "AVERAGE", thrust_src),
+            ("SD thrust time (s)", "STDEV", thrust_src))):
+        ws[f"A{last + 2 + k}"] = label
+        ws[f"B{last + 2 + k}"] = f"={fn}({src}{FIRST}:{src}{last})"
+    wb.save(path)
+    return path
+
+
+def test_statistics_labelled_beside_them_under_another_column_pass(tmp_path):
+    # the thrust time's statistics sit under the apogee data, labelled as the thrust time's
+    rep = run(write_labelled_under_apogee(tmp_path / "f.xlsx", "C"))
+    assert rep.passed, [c.message for c in rep.failed]
+    thrust = column("thrust_time_s")
+    found = {c.name: c.found for c in rep.checks}
+    assert found["Field Log: Thrust Time mean"] == pytest.approx(sum(thrust) / len(thrust))
+    assert round(sum(thrust) / len(thrust), 3) == 2.153             # REFERENCE.md, Table 1
+
+
+def test_statistic_labelled_for_one_column_over_another_is_named(tmp_path):
+    rep = run(write_labelled_under_apogee(tmp_path / "f.xlsx", "D"))
+    mean = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
+    assert "Mean thrust time (s)" in mean.message and "Coast Time" in mean.message

@@ -155,7 +155,8 @@ class FieldLog:
             kind = self.kind_of(x, data)
             if kind is None:
                 continue
-            line = self.line_key(x)
+            label = self.row_label_key(x)
+            line = label if label is not None else self.line_key(x)
             if line is not None and line != key:
                 misplaced.append((x, key, kind, line, data))
                 continue
@@ -300,6 +301,21 @@ class FieldLog:
                 if key is not None:
                     return key
         return self.heading_key(x)
+
+    def row_label_key(self, x):
+        """The Table 1 column the label left of a statistic names ("Mean thrust time (s)"),
+        the first text within 3 cells; None when it names none. A statistic labelled with a
+        column is meant for that column, wherever it sits (under another column's data, say):
+        it is that column's when it reads it, and over the wrong column when it does not."""
+        sheet, r, c = x
+        for cc in range(c - 1, max(0, c - 4), -1):
+            text = self.program.constant((sheet, r, cc))
+            if isinstance(text, str) and text.strip():
+                key = _column_named(text)
+                if key is not None:
+                    self.headings[x] = text.strip()
+                return key
+        return None
 
     def heading_key(self, x):
         """The Table 1 column a statistic in a summary block is headed with: the text above
