@@ -16,7 +16,9 @@
   and as IF(t <= delay, T, 0) with T = I / Bt (the two times were added into a burn time of
   6.65 s, and every column failed); the burnout mass as
   the launch mass less the whole engine's mass, the propellant input beside it unread (it
-  passed: the table was judged on a propellant of 0.0471 kg).
+  passed: the table was judged on a propellant of 0.0471 kg); the time of apogee taken at
+  the row of the max speed (it passed: a cell reading no height was not taken for the time
+  of apogee, and the time column was judged instead).
 """
 
 from __future__ import annotations
@@ -186,3 +188,16 @@ def test_thrust_if_on_the_delay_time_with_the_thrust_over_the_burn_time_is_named
     assert [c.name for c in roots] == ["Numerical: Burn time"], [c.message for c in roots]
     assert "Numerical!B22 (Delay time, 5)" in roots[0].message
     assert "Numerical!B20 (1.65 s)" in roots[0].message                # Figure 23's burn time
+
+
+def _time_of_max_speed(wb):
+    n = wb["Numerical"]
+    n["I11"] = "=INDEX($B$26:$B$152,MATCH(MAX($H$26:$H$152),$H$26:$H$152,0))"
+
+
+@pytest.mark.slow
+def test_time_of_apogee_at_the_max_speed_row_is_named(tmp_path, paper_template_file):
+    rep = _report(tmp_path, paper_template_file, _time_of_max_speed)
+    bad = [c for c in rep.failed if c.name == "Numerical: Time of apogee"]
+    assert bad and bad[0].cell == "I11", [c.message for c in rep.failed]
+    assert "row of the max speed" in bad[0].message

@@ -49,6 +49,8 @@ class Results:
                              f"{msg}; expected {fmt(expected, 'm')} (the table's largest "
                              f"height is {fmt(top, 'm')}).",
                              student_message=msg + ".")
+                elif key == "apogee_time" and self._labelled_time(expected, label):
+                    pass
                 else:
                     self.checks[key] = ctx.follow(self.part, self.title, label,
                                                   self.checks.get(col), self.weights[key],
@@ -157,6 +159,34 @@ class Results:
                             f"{fmt(t_last, 's')}, the rocket already falling) instead of the "
                             "maximum height.", last))
         return out
+
+    def _labelled_time(self, expected, label) -> bool:
+        """A formula labelled as the time of apogee that reads no height (the results did not
+        take it for one): checked as the time of apogee, and named when it holds the time of
+        the max speed (MATCH of the speed's MAX). True when such a cell was checked."""
+        ctx, prog, t = self.ctx, self.program, self.t
+        mine = t.all_cells()
+        hits = [f for f in ctx.labels.find(t.sheet, [r"time (of|at|to) (the )?apogee|apogee "
+                                                      r"time|t apogee"])
+                if (f.sheet, f.row, f.col) not in mine and prog.is_formula((f.sheet, f.row, f.col))
+                and is_num(prog.value((f.sheet, f.row, f.col)))]
+        if len(hits) != 1 or not is_num(expected):
+            return False
+        f = hits[0]
+        speeds, times = self.values("speed"), self.values("time")
+        idx = [i for i, v in enumerate(speeds) if is_num(v)]
+        diagnoses = []
+        if idx:
+            top = max(idx, key=lambda i: speeds[i])
+            if top < len(times) and is_num(times[top]):
+                diagnoses.append(("The time of apogee is taken at the row of the max speed "
+                                  "(the burnout), not at the row of the max height.",
+                                  float(times[top])))
+        c = ctx.check_value(self.part, self.title, f.label or label, f, expected, "s",
+                            weight=self.weights["apogee_time"], diagnoses=diagnoses)
+        c.name = f"{self.title}: {label}"
+        self.checks["apogee_time"] = c
+        return True
 
     def summary_root(self, key, c, x, col, results, first_root, roots):
         """A wrong result that only reflects a wrong column (or a short table)."""
