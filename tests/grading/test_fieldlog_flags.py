@@ -111,10 +111,9 @@ def test_statistic_over_the_wrong_column_is_named(tmp_path):
     assert sum(column("coast_time_s")) / 26 == pytest.approx(3.1192307692, rel=1e-9)
 
 
-def write_block(path: Path, thrust_src: str) -> Path:
-    """The field log with its statistics in a summary block beside the data, one column per
-    statistic's heading ("Apogee (m)", "Thrust time (s)"), the thrust time's over column
-    ``thrust_src``."""
+def _log_without_statistics(path: Path):
+    """(workbook, its Field Log sheet, the last launch row) of the field log written with
+    its statistics in line, those statistics cleared."""
     from openpyxl import load_workbook
     write(path, flight_text=False)
     wb = load_workbook(path)
@@ -123,6 +122,14 @@ def write_block(path: Path, thrust_src: str) -> Path:
     for r in range(last + 2, last + 5):
         for c in "ABCDE":
             ws[f"{c}{r}"] = None
+    return wb, ws, last
+
+
+def write_block(path: Path, thrust_src: str) -> Path:
+    """The field log with its statistics in a summary block beside the data, one column per
+    statistic's heading ("Apogee (m)", "Thrust time (s)"), the thrust time's over column
+    ``thrust_src``."""
+    wb, ws, last = _log_without_statistics(path)
     ws["H2"], ws["I2"], ws["J2"] = "Statistics", "Apogee (m)", "Thrust time (s)"
     for k, (name, fn) in enumerate((("n", "COUNT"), ("Mean", "AVERAGE"),
                                     ("Sample SD", "STDEV"))):
@@ -159,14 +166,7 @@ def write_labelled_under_apogee(path: Path, thrust_src: str) -> Path:
     """The field log with every statistic under the apogee column, each labelled in the
     column left of it ("Mean thrust time (s)"), the thrust time's over column
     ``thrust_src``: a team's block of results below its table."""
-    from openpyxl import load_workbook
-    write(path, flight_text=False)
-    wb = load_workbook(path)
-    ws = wb["Field Log"]
-    last = FIRST + 26
-    for r in range(last + 2, last + 5):
-        for c in "ABCDE":
-            ws[f"{c}{r}"] = None
+    wb, ws, last = _log_without_statistics(path)
     for k, (label, fn, src) in enumerate((
             ("Mean apogee (m)", "AVERAGE", "B"), ("SD apogee (m)", "STDEV", "B"),
             ("Mean thrust time (s)", "AVERAGE", thrust_src),
