@@ -121,9 +121,9 @@ WEB = (
      "Figure 31's mass falls by the decrement (mp / burn time) each second of the burn, then "
      "stays at m0 - mp.", {"mass_falls": False}),
     ("web_no_half_term", "The altitude step leaves out the 1/2 a dt^2 term: Figure 31's "
-     "altitude is y + v dt + 1/2 a dt^2.", {"half_term": False}),
+     "altitude is y + v dt + 1/2 a dt^2.", {"dt2_factor": 0.0}),
     ("web_whole_term", "The altitude step adds a dt^2 where Figure 31 adds 1/2 a dt^2: the "
-     "1/2 is missing (y + v dt + 1/2 a dt^2).", {"whole_term": True}),
+     "1/2 is missing (y + v dt + 1/2 a dt^2).", {"dt2_factor": 1.0}),
 )
 
 

@@ -155,10 +155,9 @@ class WebScheme:
     mass_floor: bool = True       #: the mass stops falling at mo - mp (False: a mistake)
     #: the mass falls during the burn (False: the launch mass in every row, a mistake)
     mass_falls: bool = True
-    #: the altitude step holds Figure 31's 1/2 a dt^2 term (False: y + v dt, a mistake)
-    half_term: bool = True
-    #: the altitude step's term is a dt^2, without its 1/2 (a mistake)
-    whole_term: bool = False
+    #: the factor of the altitude step's a dt^2 term: Figure 31's 1/2; 0 (y + v dt) and 1
+    #: (a dt^2, without its 1/2) are mistakes
+    dt2_factor: float = 0.5
 
 
 WEB_REFERENCE = WebScheme()
@@ -190,8 +189,7 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
         f = thr[i] - ms[i] * g - d
         a = f / ms[i] if ms[i] else math.inf
         vn = vp + a * dt
-        yn = yp + vn * dt + ((a * dt * dt if scheme.whole_term else 0.5 * a * dt * dt)
-                             if scheme.half_term else 0.0)
+        yn = yp + vn * dt + (scheme.dt2_factor * a * dt * dt if scheme.dt2_factor else 0.0)
         rho[i], drag[i], net[i], acc[i], v[i], y[i] = r, d, f, a, vn, yn
         vp, yp = vn, yn
         if not math.isfinite(vn) or abs(vn) > 1e12:
