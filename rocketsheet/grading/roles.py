@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from . import trees as T
 from .locate import normalise
-from .derive import Decompose, Role, Roles, _num, label_of, plausible_g as _plausible_g
+from .derive import Decompose, Role, Roles, _num, label_of, plausible_g
 from .vocabulary import names
 
 
@@ -285,21 +285,21 @@ class RoleFinder(Decompose):
                         y not in (self._row(k, i) for k in ("thrust", "drag", "mass")):
                     wt = self.p.tree(y)                        # a weight column
                     for z in T.cells(wt):
-                        if self._outside(z) and _plausible_g(self.p.value(z)):
+                        if self._outside(z) and plausible_g(self.p.value(z)):
                             self.assign("g", z)
                 continue
             num, _ = T.factors(term)
             for f in num:
                 if T.is_cell(f) and self._outside(T.cell_of(f)):
                     v = _num(self.p.value(T.cell_of(f)))
-                    if _plausible_g(v):
+                    if plausible_g(v):
                         self.assign("g", T.cell_of(f))
-                elif f[0] == "num" and _plausible_g(f[1]):
+                elif f[0] == "num" and plausible_g(f[1]):
                     self.assign("g", float(f[1]))
         acc = self._row("acc", i)
         if "g" not in self.roles.found and acc is not None and self.p.is_formula(acc):
             for f in T.numbers(self.p.tree(acc)):
-                if _plausible_g(f):
+                if plausible_g(f):
                     self.assign("g", float(f))
 
     def _dt_literal(self) -> None:

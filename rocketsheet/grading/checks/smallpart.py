@@ -507,12 +507,8 @@ def _converted_inside(tree, x):
     """The factor to SI of a conversion of cell ``x`` (x / 1000, x * 0.3048 ...) somewhere
     inside ``tree``, or None."""
     from ..derive import _conversion
-    stack = [tree]
-    while stack:
-        n = stack.pop()
-        if n[0] in ("op", "chain", "un"):
-            conv = _conversion(n)
-            if conv is not None and conv[0] == x:
-                return conv[1]
-        stack.extend(T.children(n))
+    for n in T.nodes(tree, lambda n: n[0] in ("op", "chain", "un")):
+        conv = _conversion(n)
+        if conv is not None and conv[0] == x:
+            return conv[1]
     return None

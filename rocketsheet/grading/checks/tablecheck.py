@@ -273,13 +273,8 @@ class Columns:
             tree = prog.tree(x) if x is not None and prog.is_formula(x) else None
             if tree is None:
                 continue
-            compared, stack = [], [tree]          # IF(t <= X, T, 0) or (t <= X) * T
-            while stack:
-                n = stack.pop()
-                if n[0] == "op" and n[1] in ("<", "<=", ">", ">=", "="):
-                    compared += T.cells(n)
-                else:
-                    stack.extend(T.children(n))
+            compared = [y for n in T.nodes(tree, _compares)    # IF(t <= X, T, 0), (t <= X) T
+                        for y in T.cells(n)]
             for y in compared:
                 v = prog.value(y)
                 if y in mine or not is_num(v) or abs(float(v) - p.burn_time_s) < 1e-9:
@@ -418,6 +413,10 @@ def _what(key) -> str:
             "height": "whose height adds speed x Δt to the row above",
             "alt": "whose altitude adds speed x Δt (+ 1/2 a Δt²) to the row above"}.get(
         key, "that compute it")
+
+
+def _compares(n) -> bool:
+    return n[0] == "op" and n[1] in ("<", "<=", ">", ">=", "=")
 
 
 def _factor(vals, expected, unit, bad):
