@@ -193,22 +193,40 @@ def subtotal(code, *refs):
     for a in refs:
         if type(a) is not Range:
             return XlErr(VALUE)
-        texts = a.book.formulas.get(a.sheet, {})
-        values += [v for r, c, v in a.cells()
-                   if "SUBTOTAL(" not in (texts.get((r, c)) or "").upper()]
+        values += _range_values(a, ("SUBTOTAL(",))
     if base == 3:
         return float(sum(1 for v in values if v is not None))
-    nums = []
-    for v in values:
-        if type(v) is XlErr:
-            return v
-        if type(v) is float:
-            nums.append(v)
-        elif type(v) is int and type(v) is not bool:
-            nums.append(float(v))
+    nums = _numbers_of(values)
+    if type(nums) is XlErr:
+        return nums
     if base == 2:
         return float(len(nums))
     return _SUBTOTAL[base](nums)
+
+
+def _range_values(a, nested=()):
+    """The values of the populated cells of a reference, less the cells whose formula calls
+    one of ``nested`` ("SUBTOTAL(": a column's subtotals are not counted twice)."""
+    if not nested:
+        return [v for _, _, v in a.cells()]
+    texts = a.book.formulas.get(a.sheet, {})
+    return [v for r, c, v in a.cells()
+            if not any(f in (texts.get((r, c)) or "").upper() for f in nested)]
+
+
+def _numbers_of(values, skip_errors: bool = False):
+    """The numbers among ``values`` (text, blanks and logical values skipped), or the first
+    error value among them, unless ``skip_errors`` leaves errors out too."""
+    nums = []
+    for v in values:
+        t = type(v)
+        if t is float:
+            nums.append(v)
+        elif t is int:
+            nums.append(float(v))
+        elif t is XlErr and not skip_errors:
+            return v
+    return nums
 
 
 def _percentile(xs, p, exclusive):
@@ -238,7 +256,7 @@ def _mode(xs):
 
 
 #: AGGREGATE's function numbers 1-13 (over references); 14-19 take a k after the array.
-_AGGREGATE = {**{k: v for k, v in _SUBTOTAL.items()}, 12: _median, 13: _mode}
+_AGGREGATE = {**_SUBTOTAL, 12: _median, 13: _mode}
 _AGGREGATE_K = {14: lambda xs, k: _kth(xs, k, True), 15: lambda xs, k: _kth(xs, k, False),
                 16: lambda xs, k: _percentile(xs, k, False),
                 17: lambda xs, k: _percentile(xs, k / 4, False),
@@ -249,10 +267,7 @@ _AGGREGATE_K = {14: lambda xs, k: _kth(xs, k, True), 15: lambda xs, k: _kth(xs, 
 def _aggregate_values(a, skip_nested):
     """The values AGGREGATE reads of one argument (a reference, an array or a value)."""
     if type(a) is Range:
-        texts = a.book.formulas.get(a.sheet, {}) if skip_nested else {}
-        return [v for r, c, v in a.cells()
-                if not skip_nested or not any(f in (texts.get((r, c)) or "").upper()
-                                              for f in ("SUBTOTAL(", "AGGREGATE("))]
+        return _range_values(a, ("SUBTOTAL(", "AGGREGATE(") if skip_nested else ())
     if type(a) is Array:
         return [v for row in a.rows for v in row]
     return [a]
@@ -272,7 +287,7 @@ def aggregate(code, options, *args):
         if len(args) != 2:
             return XlErr(VALUE)
         args, k = args[:1], args[1]
-        k = scalar_number(k)
+        k = _scalar_number(k)
         if type(k) is XlErr:
             return k
     values = []
@@ -285,17 +300,9 @@ def aggregate(code, options, *args):
     if n == 3:
         return float(sum(1 for v in values if v is not None and
                          not (type(v) is XlErr and opt in (2, 3, 6, 7))))
-    nums = []
-    for v in values:
-        t = type(v)
-        if t is XlErr:
-            if opt in (2, 3, 6, 7):
-                continue
-            return v
-        if t is float:
-            nums.append(v)
-        elif t is int:
-            nums.append(float(v))
+    nums = _numbers_of(values, skip_errors=opt in (2, 3, 6, 7))
+    if type(nums) is XlErr:
+        return nums
     if n == 2:
         return float(len(nums))
     if k is not None:
@@ -303,7 +310,7 @@ def aggregate(code, options, *args):
     return _AGGREGATE[n](nums)
 
 
-def scalar_number(v):
+def _scalar_number(v):
     """A number argument that came through an array-kind slot (a value, or a 1x1 array)."""
     if type(v) is Array:
         v = v.rows[0][0] if v.rows and v.rows[0] else None
