@@ -247,6 +247,10 @@ class Program(RerunPlan):
             if self.book.has_sheet(sh):
                 sh = self.book.canonical(sh)
             return ("ref", sh) + n[2:]
+        if k == "fn" and n[1] == "LET":
+            inlined = _inline_let(n)
+            if inlined is not None:    # LET(m, IF(t <= Bt, mo, mb), F - m*g): the IF in place of m
+                return self._resolve(inlined, sheet, depth)
         if k == "name" and depth < 8:
             t = self._names.tree(n[1], n[2] or sheet)
             if t is None:
@@ -467,3 +471,23 @@ def _static_offset(n):
     if ref[2] + dr < 1 or ref[3] + dc < 1:
         return None
     return ("ref", ref[1], ref[2] + dr, ref[3] + dc, ref[4] + dr, ref[5] + dc, ref[6])
+
+
+def _inline_let(n):
+    """LET(name1, value1, ..., calculation) as the calculation with each name replaced by its
+    value's tree (a later value may use an earlier name), so the grader reads the formula a
+    LET names its parts in as the formula written out; None for a LET of any other form."""
+    args = n[2]
+    if len(args) < 3 or len(args) % 2 == 0 or any(a[0] != "name" or a[2] is not None
+                                                  for a in args[:-1:2]):
+        return None
+    env = {}
+
+    def put(x):
+        if x[0] == "name" and x[2] is None and x[1] in env:
+            return env[x[1]]
+        return rebuild(x, put)
+
+    for name, value in zip(args[:-1:2], args[1:-1:2]):
+        env[name[1]] = put(value)
+    return put(args[-1])
