@@ -71,3 +71,15 @@ def test_diameter_as_radius_is_named_at_the_area(tmp_path, paper_key_file):
     assert area.found == pytest.approx(math.pi * D * D, rel=1e-12)
     assert "diameter is used as the radius" in area.message
     assert by["k = 1/2 rho Cd A"].downstream
+
+
+def test_coast_time_with_atan2_is_the_coast_time(tmp_path, paper_key_file):
+    # ATAN2(1, x) is ATAN(x) (Excel's ATAN2(x_num, y_num)): the same coast time
+    rep, by = _changed(tmp_path, paper_key_file,
+                       B25="=SQRT(B17/(B13*B19))*ATAN2(1,B22*SQRT(B19/(B13*B17)))")
+    assert rep.passed, [c.message for c in rep.failed]
+    tc = by["Coast time tc"]
+    assert tc.passed and tc.cell == "B25"
+    k = 0.5 * RHO * CD * math.pi * D * D / 4
+    assert tc.found == pytest.approx(_coast_time(k), rel=1e-12)
+    assert round(_coast_time(k), 2) == 3.72           # REFERENCE.md, method 3: 3.72 s

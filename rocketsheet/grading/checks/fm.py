@@ -102,9 +102,11 @@ def _spelled_cosh(n) -> bool:
 
 def _functions(t) -> set:
     """The functions formula ``t`` calls, with TANH and COSH where it spells them out with
-    EXP (the appendix's closed form in terms of e^x): a student who writes the definition
-    computes the same vb and yb."""
+    EXP (the appendix's closed form in terms of e^x), and ATAN where it calls ATAN2: a student
+    who writes the definition computes the same vb, yb and tc."""
     fns = set(T.functions(t))
+    if "ATAN2" in fns:           # ATAN2(1, x) is ATAN(x): the same angle, in radians
+        fns.add("ATAN")
     if "EXP" in fns:
         if T.nodes(t, _spelled_tanh):
             fns.add("TANH")
