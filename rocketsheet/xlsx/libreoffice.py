@@ -22,6 +22,15 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 </oor:items>
 """
 
+#: ... and formula groups calculated on one thread. LibreOffice 7.4's threaded group calculation
+#: races on a time-step table whose rows read each other across columns (a density column
+#: that the drag reads, from the height of the row before): on one .ods of Figure 31's scheme
+#: it left #VALUE! in 1 to 20 cells, a different number each run, where one thread gives none.
+#: A file we convert or cross-check must get LibreOffice's values, not a race's.
+_ONE_THREAD = _RECALC_ALWAYS.replace("</oor:items>", """\
+<item oor:path="/org.openoffice.Office.Calc/Formula/Calculation"><prop oor:name="UseThreadedCalculationForFormulaGroups" oor:op="fuse"><value>false</value></prop></item>
+</oor:items>""")
+
 
 def soffice() -> str:
     exe = shutil.which("soffice") or shutil.which("libreoffice")
@@ -48,7 +57,7 @@ def convert_many(srcs: list, outdir: str | Path, to: str = "xlsx",
     with tempfile.TemporaryDirectory(prefix="rocketsheet-lo-") as profile:
         user = Path(profile) / "user"
         user.mkdir()
-        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS)
+        (user / "registrymodifications.xcu").write_text(_ONE_THREAD)
         # Convert copies under neutral names, so that an output of the same stem as an input
         # can never overwrite the input.
         work = Path(profile) / "in"
