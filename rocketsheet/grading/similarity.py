@@ -181,7 +181,10 @@ def copied_parts(like: Likeness) -> list:
     or two parts or more are alike whole (WHOLE_PART) in MIN_CORROBORATING_ITEMS each,
     MIN_PART_ITEMS together, and together carry like.two_parts. The second case is a copy of two small parts (a
     Fehskens-Malewicki sheet and a Field Log, say), each of which has few formulas the class
-    does not share: two parts alike at once are two separate habits alike."""
+    does not share: two parts alike at once are two separate habits alike. Or, third, one part
+    whole in MIN_PART_ITEMS items and another whole in any number, with like.single_part
+    together: a large part pasted with a part that is the class's common way but for a
+    formula or two."""
     alike = [(role, score, n, weight) for role, score, n, weight in like.parts
              if score >= SAME_PART and n >= MIN_CORROBORATING_ITEMS]
     strong = [a for a in alike if a[2] >= MIN_ITEMS]
@@ -192,6 +195,16 @@ def copied_parts(like: Likeness) -> list:
     if len(whole) > 1 and sum(n for _, _, n, _ in whole) >= MIN_PART_ITEMS and \
             sum(w for _, _, _, w in whole) >= like.two_parts:
         return [(role, score, n) for role, score, n, _ in whole]
+    # a large part whole, with a second part whole in even one rare formula, and one part's
+    # weight together: a Numerical sheet pasted with a Field Log that is the class's common
+    # way but for one formula (two habits alike at once, the second a small one)
+    big = [(role, score, n, w) for role, score, n, w in like.parts
+           if score >= WHOLE_PART and n >= MIN_PART_ITEMS]
+    if big:
+        others = [(role, score, n, w) for role, score, n, w in like.parts
+                  if score >= WHOLE_PART and (role, score, n, w) != big[0]]
+        if others and big[0][3] + sum(w for *_, w in others) >= like.single_part:
+            return [(role, score, n) for role, score, n, _ in [big[0]] + others]
     return []
 
 

@@ -153,3 +153,33 @@ def test_two_students_of_one_name_in_two_teams_are_not_a_pair(tmp_path):
     assert similarity.find_pairs(both) != []             # without a roster: evidence
     other = [entry("a.xlsx", "t01", "Owen Patel"), entry("c.xlsx", "t03", "Owen Patel")]
     assert [p.kinds for p in similarity.find_pairs(other, roster)] == [("same last saved by",)]
+
+
+def test_a_large_part_pasted_with_a_common_part_is_a_pair():
+    # t01 pastes t00's Numerical sheet, 8 formulas that 3 other teams write too, and its
+    # Field Log, which is the class's common way but for one formula of t00's own: the
+    # Numerical sheet alone weighs less than one part alone needs, with the Field Log's one
+    # rare formula it is enough, and both parts are alike whole
+    fps = _small_parts_class({"numerical": 8, "fieldlog": 1})
+    _share_habit(fps, "numerical", 8, 3)
+    _give_field_log(fps)
+    big = 8 * math.log(N / 5)
+    assert big < similarity.single_part_evidence(N) <= big + math.log(N / 2)
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def test_a_large_part_alike_with_a_common_part_not_whole_is_not_a_pair():
+    # the same, but t01's Field Log keeps its own rare formula beside t00's: not whole
+    fps = _small_parts_class({"numerical": 8, "fieldlog": 1})
+    _share_habit(fps, "numerical", 8, 3)
+    _give(fps, 1, ["fieldlog:own0-0"])
+    assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
+    _give_field_log(fps)                     # its own formula gone: both parts whole
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def _give_field_log(fps):
+    """t01's Field Log made t00's: t00's one rare formula in place of its own."""
+    fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items()
+                        if not k.startswith("fieldlog:own")}
+    _give(fps, 1, ["fieldlog:own0-0"])
