@@ -16,7 +16,7 @@ from openpyxl import Workbook
 from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
 
 
-def write(path, *, sd_over_population: bool = False):
+def write(path, *, sd_over_population: bool = False, one_count: bool = False):
     wb = Workbook()
     ws = wb.active
     ws.title = "Launch data"
@@ -32,8 +32,9 @@ def write(path, *, sd_over_population: bool = False):
         c = "BCDE"[j]
         rng = f"{c}{FIRST}:{c}{last}"
         ws[f"{c}{n}"] = f"=COUNT({rng})"
-        ws[f"{c}{mean}"] = f"=SUM({rng})/{c}{n}"
-        denominator = f"{c}{n}" if sd_over_population else f"({c}{n}-1)"
+        count = f"B{n}" if one_count else f"{c}{n}"   # one count cell for every column
+        ws[f"{c}{mean}"] = f"=SUM({rng})/{count}"
+        denominator = count if sd_over_population else f"({count}-1)"
         ws[f"{c}{sd}"] = (f"=SQRT(SUMPRODUCT(({rng}-{c}{mean})^2*ISNUMBER({rng}))"
                           f"/{denominator})")
     ws[f"A{n}"], ws[f"A{mean}"], ws[f"A{sd}"] = "n", "mean", "standard deviation"
@@ -41,11 +42,14 @@ def write(path, *, sd_over_population: bool = False):
     return path
 
 
-def test_sum_over_count_and_sumproduct_sd_are_the_statistics(tmp_path):
+@pytest.mark.parametrize("one_count", [False, True], ids=["own-count", "first-column-count"])
+def test_sum_over_count_and_sumproduct_sd_are_the_statistics(tmp_path, one_count):
+    # one_count: every column's mean and SD divide by the first column's COUNT (the
+    # launches are the same 27), so a statistic reads another column's count cell
     apogee, thrust = column("apogee_m"), column("thrust_time_s")
     assert round(sum(apogee) / len(apogee), 2) == 97.67          # REFERENCE.md, Table 1
     assert round(sample_sd(apogee), 2) == 8.63
-    rep = run(write(tmp_path / "f.xlsx"))
+    rep = run(write(tmp_path / "f.xlsx", one_count=one_count))
     assert rep.passed, [c.message for c in rep.failed]
     found = {c.name: c.found for c in rep.checks}
     assert found["Field Log: Apogee mean"] == pytest.approx(sum(apogee) / len(apogee))

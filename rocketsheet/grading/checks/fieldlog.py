@@ -128,6 +128,11 @@ class FieldLog:
                 inside = set(data)
                 data = [y for y in dict.fromkeys(data) if not (
                     prog.is_formula(y) and len(inside.intersection(prog.reads(y))) >= 10)]
+                # ... and a count or mean of another column of the same launches
+                # (SUM(C5:C31)/F1, F1 = COUNT(B5:B31)) is not a launch either
+                over = [y for y in data if prog.is_formula(y) and len(prog.reads(y)) >= 10]
+                if over and len(over) <= 3 and len(data) - len(over) >= 10:
+                    data = [y for y in data if y not in over]
                 key = self.column_of(data)
                 if key is not None:
                     out.append((x, key, data))
