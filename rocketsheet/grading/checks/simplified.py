@@ -121,6 +121,17 @@ class Simplified(smallpart.SmallPart):
                 inputs["thrust"] = th
                 del cells["thrust"]
         wb = cells.get("wb")
+        if wb is not None and prog.is_formula(wb) and len(T.terms(prog.tree(wb))) > 1:
+            # Vmax = (T/m - g) Bt divides by the mass itself (mo - mp/2), not by a weight:
+            # that is Eq 1, and Eq 2 is the mass times g, wherever it sits
+            del cells["wb"]
+            self._mass(wb, cells, inputs)
+            for y in sorted(prog.readers([wb])):
+                m = T.monomial(prog.tree(y)) if prog.tree(y) is not None else None
+                if m is not None and m[1] == {wb: 1.0, g: 1.0} and abs(m[0] - 1.0) < 1e-12:
+                    cells["wb"] = y
+                    break
+            wb = None
         if wb is not None and prog.is_formula(wb):
             wn, _ = T.factors(prog.tree(wb))
             ms = [T.cell_of(f) for f in wn if T.is_cell(f) and T.cell_of(f) != g]
@@ -160,6 +171,15 @@ class Simplified(smallpart.SmallPart):
                     break
         both = set(readers(sb)) & set(readers(sc)) if sb else set(readers(sc))
         for y in sorted(both):
+            t = prog.tree(y)
+            num, den = T.factors(t) if t is not None else ([], [])
+            typed = [T.cell_of(f) for f in num if T.is_cell(f) and not prog.is_formula(
+                T.cell_of(f))]
+            sums = [f for f in num if len(T.terms(f)) == 2]
+            if sb and len(num) == 2 and not den and len(typed) == 1 and len(sums) == 1 and \
+                    set(T.cells(sums[0])) == {sb, sc}:
+                cells["s"], inputs["d"] = y, typed[0]     # S = d (Sb + Sc), no St cell
+                continue
             cells.setdefault("st", y)
         st = cells.get("st")
         for y in readers(st) if st else ():
@@ -211,6 +231,11 @@ class Simplified(smallpart.SmallPart):
         if not pos and lin is not None:       # (2 mo - mp)/2: mo with 1, mp with a minus
             pos = [c for c, k in lin[1].items() if abs(k - 1.0) < 1e-12]
             neg = [c for c, k in lin[1].items() if k < 0]
+            if not pos and len(lin[1]) == 2:   # (mo - mp/2)/1000: one scale over both
+                pos = [c for c, k in lin[1].items() if k > 0]
+                neg = [c for c, k in lin[1].items() if k < 0]
+                if len(pos) != 1 or len(neg) != 1:
+                    pos, neg = [], []
         if pos:
             mo = pos[0]
             if prog.is_formula(mo):

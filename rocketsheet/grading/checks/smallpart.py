@@ -132,7 +132,7 @@ class SmallPart:
                 return float(self.program.value(x)) * inner
             num, den = T.factors(t)
             sums = [f for f in num if f[0] in ("op", "chain") and
-                    any(T.is_cell(z) and T.cell_of(z) == x for _, z in T.terms(f))]
+                    any(_scaled_cell(z) == x for _, z in T.terms(f))]
             lits = [f for f in num + den if f[0] == "num"]
             if len(sums) == 1 and len(lits) == 1 and len(num) + len(den) == 2:
                 c = float(lits[0][1])
@@ -511,4 +511,16 @@ def _converted_inside(tree, x):
         conv = _conversion(n)
         if conv is not None and conv[0] == x:
             return conv[1]
+    return None
+
+
+def _scaled_cell(term):
+    """The cell of a term that is one cell times or over numbers (mp, mp/2, 0.5*mp), else
+    None: the terms of (mo - mp/2)/1000 that one conversion applies to."""
+    if T.is_cell(term):
+        return T.cell_of(term)
+    num, den = T.factors(term)
+    cells = [f for f in num if T.is_cell(f)]
+    if len(cells) == 1 and all(f[0] == "num" for f in num + den if f is not cells[0]):
+        return T.cell_of(cells[0])
     return None

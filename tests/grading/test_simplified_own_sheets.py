@@ -1,0 +1,62 @@
+"""Figure 22's program on a sheet a team lays out itself (labels in column A, values in B),
+in forms the paper's sheet does not use: Vmax from the mass, (T/m - g) Bt, with the weight
+beside it; the masses typed in grams and converted inside Eq 1, (mo - mp/2)/1000; S as
+d (Sb + Sc) with no St cell and Sb as Vmax Bt / 2 with no Vav cell. The expected numbers are
+Figure 22's equations worked out here (REFERENCE.md, method 1: S = 105.05 m)."""
+
+from __future__ import annotations
+
+import openpyxl
+import pytest
+
+from rocketsheet.grading import Rubric, validate
+
+I, BT, MP, G, D, MO = 17.0, 1.65, 0.025, 9.81, 0.5, 0.246
+MB = MO - MP / 2
+VMAX = (I / BT / (MB * G) - 1) * G * BT
+S = D * (VMAX / 2 * BT + VMAX ** 2 / (2 * G))
+INPUTS = [("Total impulse (N s)", I), ("Burn time (s)", BT), ("Propellant mass (kg)", MP),
+          ("g (m/s2)", G), ("Drag factor d", D), ("Lift-off mass (kg)", MO)]
+FORMS = {
+    "mass form": INPUTS + [
+        ("Average mass (kg)", "=B6-B3/2"), ("Weight (N)", "=B7*B4"), ("Thrust (N)", "=B1/B2"),
+        ("Vmax (m/s)", "=(B9/B7-B4)*B2"), ("Vmax (mph)", "=B10*2.237"),
+        ("Vavg (m/s)", "=B10/2"), ("Sb (m)", "=B12*B2"), ("Sc (m)", "=B10^2/(2*B4)"),
+        ("St (m)", "=B13+B14"), ("S (m)", "=B5*B15")],
+    "grams": [(lab.replace("(kg)", "(g)"), v * 1000 if "(kg)" in lab else v)
+              for lab, v in INPUTS] + [
+        ("mb (kg)", "=(B6-B3/2)/1000"), ("Wb (N)", "=B7*B4"), ("T (N)", "=B1/B2"),
+        ("Vmax (m/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10/0.447"),
+        ("Vavg (m/s)", "=B10/2"), ("Sb (m)", "=B12*B2"), ("Sc (m)", "=B10^2/(2*B4)"),
+        ("St (m)", "=B13+B14"), ("S (m)", "=B15*B5")],
+    "no St": INPUTS + [
+        ("mb (kg)", "=B6-B3/2"), ("Wb (N)", "=B7*B4"), ("T (N)", "=B1/B2"),
+        ("Vmax (m/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10*2.23694"),
+        ("Sb (m)", "=0.5*B10*B2"), ("Sc (m)", "=B10*B10/2/B4"), ("S (m)", "=B5*(B12+B13)")],
+}
+
+
+def _sheet(path, rows):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Method 1"
+    for r, (label, v) in enumerate(rows, start=1):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    wb.save(path)
+    return path
+
+
+@pytest.mark.parametrize("form", sorted(FORMS))
+def test_a_teams_own_simplified_sheet_is_graded(tmp_path, form):
+    assert round(S, 2) == 105.05                       # REFERENCE.md, method 1
+    rep = validate(_sheet(tmp_path / "s.xlsx", FORMS[form]), rubric=Rubric(parts=("simplified",)))
+    by = {c.name.split(": ", 1)[1]: c for c in rep.checks if c.part == "simplified"}
+    s = next(c for k, c in by.items() if k.startswith("Eq 10"))
+    assert s.passed and s.found == pytest.approx(S, rel=1e-12) and s.cell == f"B{len(FORMS[form])}"
+    assert by["inputs"].passed, by["inputs"].message
+    assert all(st["passed"] for st in rep.input_sets["simplified"])
+    assert len(rep.input_sets["simplified"]) >= 3
+    failed = sorted(k.split(" ", 2)[1] for k, c in by.items() if not c.passed)
+    # the lines the sheet leaves out are not done; every line it has is right
+    assert failed == (["6", "9"] if form == "no St" else [])
