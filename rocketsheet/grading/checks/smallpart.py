@@ -506,11 +506,19 @@ def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outpu
 def _converted_inside(tree, x):
     """The factor to SI of a conversion of cell ``x`` (x / 1000, x * 0.3048 ...) somewhere
     inside ``tree``, or None."""
-    from ..derive import _conversion
+    from ..derive import CONVERSIONS, _conversion
     for n in T.nodes(tree, lambda n: n[0] in ("op", "chain", "un")):
         conv = _conversion(n)
         if conv is not None and conv[0] == x:
             return conv[1]
+        m = T.monomial(n)
+        if m is None or m[1] != {x: 1.0} or m[0] <= 0:
+            continue
+        for f in (m[0], 2.0 * m[0]):      # D/100/2: centimetres, halved to a radius
+            for known in CONVERSIONS:
+                for k in (known, 1.0 / known):
+                    if abs(f / k - 1) < 1e-4:
+                        return k
     return None
 
 

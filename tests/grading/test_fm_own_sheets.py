@@ -1,0 +1,57 @@
+"""The Fehskens-Malewicki program on a sheet a team lays out itself, in forms the key does
+not use: vb as q/k tanh(q tb/m) with q = SQRT(k (F - m g)) and m = (mo + mb)/2; and every
+result in one long formula over the inputs, the diameter typed in centimetres and converted
+inside k (PI()*(D/100/2)^2). The expected apogee is the appendix's closed form worked out
+here (REFERENCE.md, method 3, 1.65 s: 120.97 m)."""
+
+from __future__ import annotations
+
+import openpyxl
+import pytest
+
+from fm_appendix import appendix_apogee
+from rocketsheet.grading import Rubric, validate
+
+MO, MP, I, BT, D, RHO, CD, G = 0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81
+INPUTS = [("Launch mass (kg)", MO), ("Propellant (kg)", MP), ("Impulse (N s)", I),
+          ("Burn time (s)", BT), ("Diameter (m)", D), ("Air density (kg/m3)", RHO),
+          ("Cd", CD), ("g (m/s2)", G)]
+M = "(B1-B2/2)"
+Q = f"SQRT(B9*(B3/B4-{M}*B8))"
+FORMS = {
+    "q over k": INPUTS + [
+        ("Area (m2)", "=PI()*B5^2/4"), ("k", "=0.5*B6*B7*B9"), ("F (N)", "=B3/B4"),
+        ("m (kg)", "=(B1+(B1-B2))/2"), ("mb (kg)", "=B1-B2"), ("q", "=SQRT(B10*(B11-B12*B8))"),
+        ("vb (m/s)", "=B14/B10*TANH(B14*B4/B12)"), ("yb (m)", "=B12/B10*LN(COSH(B14*B4/B12))"),
+        ("yc (m)", "=B13/(2*B10)*LN((B13*B8+B10*B15^2)/(B13*B8))"),
+        ("tc (s)", "=SQRT(B13/(B8*B10))*ATAN(B15*SQRT(B10/(B13*B8)))"),
+        ("Apogee (m)", "=B16+B17")],
+    "one long formula each, cm": [(lab.replace("(m)", "(cm)"), v * 100 if lab.startswith(
+        "Diameter") else v) for lab, v in INPUTS] + [
+        ("k", "=0.5*B6*B7*PI()*(B5/100/2)^2"),
+        ("vb (m/s)", f"=SQRT((B3/B4-{M}*B8)/B9)*TANH(B4/{M}*{Q})"),
+        ("yb (m)", f"={M}/B9*LN(COSH(B4/{M}*{Q}))"),
+        ("yc (m)", "=(B1-B2)/(2*B9)*LN(B9*B10^2/((B1-B2)*B8)+1)"),
+        ("tc (s)", "=SQRT((B1-B2)/(B8*B9))*ATAN(B10*SQRT(B9/((B1-B2)*B8)))"),
+        ("Apogee (m)", "=B11+B12")],
+}
+
+
+@pytest.mark.parametrize("form", sorted(FORMS))
+def test_a_teams_own_fm_sheet_is_graded(tmp_path, form):
+    want = appendix_apogee(MO, MP, I, BT, D, RHO, CD, G)
+    assert round(want, 2) == 120.97                   # REFERENCE.md, method 3, 1.65 s
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Method 3"
+    for r, (label, v) in enumerate(FORMS[form], start=1):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    wb.save(tmp_path / "fm.xlsx")
+    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
+    assert apogee.found == pytest.approx(want, rel=1e-12)
+    diameter = next(r for r in rep.input_roles["fm"] if r["cell"] == "Method 3!B5")
+    assert diameter["si"] == pytest.approx(D, rel=1e-12)
+    assert len(rep.input_sets["fm"]) >= 3 and all(s["passed"] for s in rep.input_sets["fm"])
