@@ -60,3 +60,25 @@ def test_a_teams_own_simplified_sheet_is_graded(tmp_path, form):
     failed = sorted(k.split(" ", 2)[1] for k, c in by.items() if not c.passed)
     # the lines the sheet leaves out are not done; every line it has is right
     assert failed == (["6", "9"] if form == "no St" else [])
+
+
+def test_mph_from_feet_per_second_with_the_metric_factor_is_named(tmp_path):
+    # A sheet in US units (lbf s, slug, ft/s^2): Vmax comes out in ft/s, and Eq 5 divides it
+    # by 0.44704, the m/s-per-mph factor; ft/s to mph is x 3600/5280
+    g = 32.174
+    slug = 14.5939029
+    rows = [("Total impulse (lbf s)", round(I * 0.224809, 4)), ("Burn time (s)", BT),
+            ("Propellant mass (slug)", round(MP / slug, 7)), ("g (ft/s2)", g),
+            ("Drag factor d", D), ("Lift-off mass (slug)", round(MO / slug, 7)),
+            ("mb (slug)", "=B6-B3/2"), ("Wb (lbf)", "=B7*B4"), ("T (lbf)", "=B1/B2"),
+            ("Vmax (ft/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10/0.44704"),
+            ("Vavg (ft/s)", "=B10/2"), ("Sb (ft)", "=B12*B2"), ("Sc (ft)", "=B10^2/(2*B4)"),
+            ("St (ft)", "=B13+B14"), ("S (ft)", "=B15*B5")]
+    rep = validate(_sheet(tmp_path / "us.xlsx", rows), rubric=Rubric(parts=("simplified",)))
+    mph = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 5"))
+    mb = rows[5][1] - rows[2][1] / 2
+    vmax_ftps = (rows[0][1] / BT / (mb * g) - 1) * g * BT
+    assert not mph.passed and mph.found == pytest.approx(vmax_ftps / 0.44704, rel=1e-12)
+    assert mph.expected == pytest.approx(vmax_ftps * 3600 / 5280, rel=1e-12)
+    assert "ft/s to mph" in mph.message
+    assert [c.name for c in rep.failed] == [mph.name]

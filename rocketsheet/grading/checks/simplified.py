@@ -281,9 +281,15 @@ class Simplified(smallpart.SmallPart):
     def diagnoses(self, key, p) -> list:
         r = solver.simplified(p)
         if key == "vmax_mph":
-            return [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
-                     f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per m/s.",
-                     r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22)]
+            out = [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
+                    f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per m/s.",
+                    r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22)]
+            if 31.0 < p.g_mps2 < 33.5:        # US customary units: Vmax is in ft/s
+                out.append((f"Vmax is in ft/s here ({fmt(r.burnout_velocity_mps)} ft/s), and "
+                            "Eq 5 converts it with the factor for m/s (/0.44704 or x 2.237): "
+                            "ft/s to mph is x 3600/5280 = 0.681818.",
+                            r.burnout_velocity_mps * MPH_PER_MPS))
+            return out
         if key == "mb":
             return [("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
                      "burnout mass is mo - mp/2.", p.launch_mass_kg - p.propellant_mass_kg)]
