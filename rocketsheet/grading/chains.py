@@ -25,7 +25,8 @@ REPORT_SHEETS = frozenset({layout.RUNS_TITLE, layout.FLIGHTS_TITLE})
 def _accumulation(tree):
     """(the one-cell term the formula adds to, [(sign, increment term)]) of a formula that
     is a cell plus something, else None. ``IF(c, V + a dt, V)``: the cell both branches add
-    to."""
+    to; ``MAX(0, H + V dt)``: a floor at the ground, the sum inside it."""
+    tree = _unfloored(tree)
     parts = T.if_parts(tree)
     if parts is not None:
         a, b = _accumulation(parts[1]), _accumulation(parts[2])
@@ -51,8 +52,21 @@ def _accumulation(tree):
     return (T.cell_of(pred), rest)
 
 
+def _unfloored(tree):
+    """The sum a MAX(0, sum) or MIN(sum, 0) bounds (a height kept above the ground), else the
+    tree itself."""
+    if tree[0] == "fn" and tree[1] in ("MAX", "MIN") and len(tree[2]) == 2:
+        a, b = tree[2]
+        if a[0] == "num" and b[0] != "num":
+            return b
+        if b[0] == "num" and a[0] != "num":
+            return a
+    return tree
+
+
 def _accumulation_nodes(tree):
     """(the node of the one-cell term the formula adds to, the increment terms)."""
+    tree = _unfloored(tree)
     parts = T.if_parts(tree)
     if parts is not None:
         a, b = _accumulation_nodes(parts[1]), _accumulation_nodes(parts[2])

@@ -131,6 +131,8 @@ class RoleFinder(Decompose):
                 self.assign(key, src[0])
                 return
             tree = self.p.tree(x)
+            if key == "m0":
+                self._mass_seed()
             parts = T.if_parts(tree)
             if parts is not None:
                 self._mass_if(parts)
@@ -149,6 +151,17 @@ class RoleFinder(Decompose):
                 parts = T.if_parts(f)
                 if parts is not None:          # IF(t <= Bt, mo, mb) inside the formula
                     self._mass_if(parts)
+
+    def _mass_seed(self) -> None:
+        """A mass column that subtracts from the row before it (m = m_prev - mp/Bt dt while
+        burning) starts from the launch mass: its first row's value, read from a cell."""
+        col = [x for x in self.t.cells.get("mass") or [] if x is not None]
+        if len(col) < 2 or not set(self.p.reads(col[1])) & set(col):
+            return
+        seed = col[0]
+        if self.p.is_formula(seed):
+            for y in self._value_source(seed, _num(self.p.value(seed))):
+                self.assign("m0", y)
 
     def _same_mass(self, i) -> bool:
         """The coasting row's mass is the burning row's (never reduced)."""
@@ -192,6 +205,8 @@ class RoleFinder(Decompose):
             if not (T.is_cell(f) and self._outside(T.cell_of(f))):
                 continue
             y = T.cell_of(f)
+            if y in self.t.dt_cells:
+                continue                      # (mp / Bt) x dt: the step, a row's burn
             if self.p.is_formula(y):
                 self.assign("decrement", y)
                 continue
