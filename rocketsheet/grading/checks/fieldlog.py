@@ -23,6 +23,7 @@ from collections import Counter
 from ...engine.address import cell_name, cell_ref
 from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field_log
 from .. import rubric
+from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
 from ..roles import label_of
@@ -155,11 +156,20 @@ class FieldLog:
     def run(self) -> None:
         cands = self.candidates()
         found: dict = {}
+        picked = set()           #: statistics over the launches a condition keeps
         misplaced = []
         for x, key, data in sorted(cands):
-            kind = self.kind_of(x, data)
+            kind, chosen = self.kind_of(x, data), False
+            if kind is None:
+                kept = self.without_flagged(x, key, data)
+                kind = self.kind_of(x, kept) if kept else None
+                data, chosen = (kept, True) if kind is not None else (data, False)
             if kind is None:
                 continue
+            if chosen:
+                picked.add(x)
+            elif found.get((key, kind), (None,))[0] in picked:
+                del found[(key, kind)]     # a statistic of every launch beside one of some
             label = self.row_label_key(x)
             line = label if label is not None else self.line_key(x)
             if line is not None and line != key:
@@ -199,6 +209,22 @@ class FieldLog:
                      f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a formula "
                      f"computing it over the {LABELS[key].lower()} of the launches).")
 
+    def without_flagged(self, x, key, data):
+        """The data of a statistic that picks its launches by a condition (AVERAGEIF over a
+        "use?" column, AVERAGE(IF(...))) less the launches Table 1 flags, where its numbers
+        are the column's launches in order; else None."""
+        fns = set(T.functions(self.program.tree(x))) if self.program.tree(x) is not None \
+            else set()
+        if not fns & {"AVERAGEIF", "AVERAGEIFS", "SUMIF", "SUMIFS", "COUNTIF", "COUNTIFS",
+                      "IF", "FILTER", "_xlfn.FILTER"} or not self.flagged[key]:
+            return None
+        nums = [y for y in data if is_num(self.program.value(y))]
+        known = [(i + 1, w) for i, w in enumerate(self.paper[key]) if w is not None]
+        if len(nums) != len(known) or any(float(self.program.value(y)) != w
+                                          for y, (_, w) in zip(nums, known)):
+            return None
+        return [y for y, (seq, _) in zip(nums, known) if seq not in self.flagged[key]]
+
     def kind_of(self, x, data):
         """Which statistic x computes over its data: by its value, then its function."""
         v = self.program.value(x)
@@ -210,12 +236,13 @@ class FieldLog:
             if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
                 return kind
         text = (self.program.formula(x) or "").upper()
-        for fn, kind in (("STDEV.P", "pstdev"), ("STDEVP", "pstdev"), ("STDEV", "stdev"),
-                         ("AVERAGE", "mean"), ("COUNT", "count"), ("MIN", "minimum"),
-                         ("MAX", "maximum")):
-            if fn + "(" in text:
-                return kind
-        return None
+        named = [kind for fn, kind in (("STDEV.P", "pstdev"), ("STDEVP", "pstdev"),
+                                       ("STDEV", "stdev"), ("AVERAGE", "mean"),
+                                       ("COUNT", "count"), ("MIN", "minimum"),
+                                       ("MAX", "maximum")) if fn + "(" in text]
+        if len(set(named)) > 1 and set(named) != {"pstdev", "stdev"}:
+            return None          # MAX(...) - MIN(...): a range, none of these statistics
+        return named[0] if named else None
 
     def data_check(self, found) -> None:
         """The launch data the required statistics read, against Table 1 as printed."""
