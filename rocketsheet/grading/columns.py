@@ -77,6 +77,9 @@ def _classify_any(program, t, m, scells, sincs, where, memo) -> dict:
         tree = program.tree(acc)
         if tree is not None:
             _net_mass(program, tree, out, chain_cells)
+            if out.get("net") is None:
+                for x in _inline_forces(program, tree, out, chain_cells):
+                    _term(program, x, out, prev, sp)
     net = out.get("net")
     if net is not None:
         tree = sum_branch(program.tree(net))
@@ -223,6 +226,40 @@ def _net_mass(program, tree, out, chain_cells) -> None:
     parts = [f for f in den if T.if_parts(f)]
     if parts and "mass" not in out:
         out.setdefault("_mass_tree", parts[0])
+
+
+def inline_forces(tree):
+    """The force terms of an acceleration written in one formula, with no net-force cell:
+    (T - D - m g)/m, or (T - D)/m - g; [] for any other form."""
+    num, den = T.factors(tree)
+    if len(num) == 1 and num[0][0] in ("op", "chain") and den:
+        return [x for _, x in T.terms(num[0])]             # (T - D - m g) / m
+    out = []
+    for _, term in T.terms(tree):                          # (T - D)/m - g
+        n, d = T.factors(term)
+        if d and len(n) == 1 and n[0][0] in ("op", "chain"):
+            out.extend(x for _, x in T.terms(n[0]))
+        elif d and len(n) == 1:
+            out.append(n[0])                               # T/m - D/m - g
+    return out
+
+
+def _inline_forces(program, tree, out, chain_cells) -> list:
+    """The row cells among an inline acceleration's force terms (the thrust column), and its
+    mass: what the force terms divide by."""
+    forces = inline_forces(tree)
+    if not forces:
+        return []
+    if "mass" not in out:
+        for _, term in T.terms(tree):
+            _, d = T.factors(term)
+            cells = [T.cell_of(f) for f in d if T.is_cell(f) and program.is_formula(T.cell_of(f))
+                     and T.cell_of(f) not in chain_cells]
+            if cells:
+                out["mass"] = cells[0]
+                break
+    return [T.cell_of(f) for f in forces if T.is_cell(f) and program.is_formula(T.cell_of(f))
+            and T.cell_of(f) not in chain_cells and T.cell_of(f) != out.get("mass")]
 
 
 def _two_levels(program, x) -> bool:

@@ -218,6 +218,10 @@ class Decompose:
         if len(cells) >= 2:
             for c in cells:
                 self.assign("drag_factor", c, 1.0, "", depth + 1)
+            area = _area_inside(tree)
+            if area is not None:      # 0.5 rho Cd PI()*(D/1000)^2/4: the area written in k
+                cell, key, f, length_unit = area
+                self.assign(key, cell, f, length_unit, depth + 1)
             return True
         return False
 
@@ -276,6 +280,23 @@ def _conversion(tree):
 
 #: a length converted to metres inside an area formula (pi (D/100)^2): factor -> unit
 LENGTH_FACTORS = {1.0: "", 0.01: "cm", 0.001: "mm", 0.0254: "in", 0.3048: "ft"}
+
+
+def _area_inside(tree):
+    """(cell, "diameter" or "radius", factor to metres, unit) of the one length squared in a
+    k written out with its area (0.5*rho*Cd*PI()*(D/1000)^2/4), else None."""
+    m = T.monomial(tree)
+    if m is None:
+        return None
+    sq = [c for c, e in m[1].items() if e == 2.0]
+    if len(sq) != 1 or any(e != 1.0 for c, e in m[1].items() if c != sq[0]):
+        return None
+    for f, unit in LENGTH_FACTORS.items():
+        for half in (0.5, 1.0):                       # k with or without its 1/2
+            for shape, key in ((math.pi / 4, "diameter"), (math.pi, "radius")):
+                if abs(m[0] / (half * shape * f * f) - 1) <= 1e-3:
+                    return sq[0], key, f, unit
+    return None
 
 
 def _squared(tree):

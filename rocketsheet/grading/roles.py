@@ -274,8 +274,12 @@ class RoleFinder(Decompose):
     def _drag_slot(self, i) -> None:
         x = self._row("drag", i)
         if x is None or not self.p.is_formula(x):
-            return
-        num, den = T.factors(self.p.tree(x))
+            term = self._inline_drag(i) if x is None else None
+            if term is None:
+                return
+            num, den = T.factors(term)
+        else:
+            num, den = T.factors(self.p.tree(x))
         for f in num:
             if T.is_cell(f) and self._outside(T.cell_of(f)):
                 self.assign("drag_factor", T.cell_of(f))
@@ -289,6 +293,7 @@ class RoleFinder(Decompose):
         """g: what the weight multiplies the mass by, in the net force or a weight cell."""
         x = self._row("net", i)
         if x is None or not self.p.is_formula(x):
+            self._g_inline(i)
             return
         from .columns import sum_branch
         for sign, term in T.terms(sum_branch(self.p.tree(x))):
@@ -316,6 +321,36 @@ class RoleFinder(Decompose):
             for f in T.numbers(self.p.tree(acc)):
                 if plausible_g(f):
                     self.assign("g", float(f))
+
+    def _g_inline(self, i) -> None:
+        """g in an acceleration written in one formula, (T - D)/m - g or (T - D - m g)/m:
+        the number outside the table that a term holds, or multiplies the mass by, with a
+        value g may have."""
+        acc = self._row("acc", i)
+        tree = self.p.tree(acc) if acc is not None and self.p.is_formula(acc) else None
+        if tree is None:
+            return
+        from .columns import inline_forces
+        if not inline_forces(tree):
+            return
+        for y in T.cells(tree):
+            if self._outside(y) and plausible_g(self.p.value(y)):
+                self.assign("g", y)
+                return
+
+    def _inline_drag(self, i):
+        """The drag term of an acceleration written in one formula (k V_prev^2), or None."""
+        acc = self._row("acc", i)
+        tree = self.p.tree(acc) if acc is not None and self.p.is_formula(acc) else None
+        if tree is None:
+            return None
+        from .columns import inline_forces
+        speed = self.t.cells.get("speed") or []
+        prev = speed[i - 1] if 0 < i < len(speed) else None
+        for term in inline_forces(tree):
+            if prev is not None and T.squares(term, prev):
+                return term
+        return None
 
     def _dt_literal(self) -> None:
         """A step typed in the increments (0.05 in V + a*0.05)."""
