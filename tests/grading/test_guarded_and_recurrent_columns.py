@@ -13,6 +13,7 @@ import openpyxl
 import pytest
 
 from rocketsheet.grading import Rubric, validate
+from rowtable import fill_down
 
 MO, MP, D, RHO, G, CD, DT, I, BT = 0.246, 0.021, 0.051, 1.22, 9.81, 0.95, 0.05, 17.0, 1.65
 ROWS = 170
@@ -52,24 +53,15 @@ def _book(path, *, recurrent_mass=False, ground=False):
     for j, h in enumerate(("t (s)", "m (kg)", "T (N)", "D (N)", "F (N)", "a (m/s2)", "V (m/s)",
                            "H (m)")):
         ws.cell(14, 4 + j, h)
-    for i in range(ROWS):
-        r, p = 15 + i, 14 + i
-        ws[f"D{r}"] = 0 if i == 0 else f"=D{p}+$B$7"
-        if recurrent_mass:
-            ws[f"E{r}"] = "=$B$1" if i == 0 else f"=IF(D{r}<=$B$9,E{p}-$B$2/$B$9*$B$7,$B$12)"
-        else:
-            ws[f"E{r}"] = f"=IF(D{r}<=$B$9,$B$1,$B$12)"
-        ws[f"F{r}"] = f"=IF(D{r}<=$B$9,$B$11,0)"
-        ws[f"G{r}"] = 0 if i == 0 else f"=0.5*$B$4*$B$6*$B$10*J{p}^2"
-        ws[f"H{r}"] = f"=F{r}-G{r}-E{r}*$B$5"
-        ws[f"I{r}"] = f"=H{r}/E{r}"
-        step = f"J{p}+I{r}*$B$7"
-        if ground:
-            ws[f"J{r}"] = 0 if i == 0 else f"=IF(AND(K{p}<=0,{step}<0),0,{step})"
-            ws[f"K{r}"] = 0 if i == 0 else f"=MAX(0,K{p}+J{r}*$B$7)"
-        else:
-            ws[f"J{r}"] = 0 if i == 0 else f"={step}"
-            ws[f"K{r}"] = 0 if i == 0 else f"=K{p}+J{r}*$B$7"
+    step = "J{q}+I{r}*$B$7"
+    fill_down(ws, 15, ROWS, {
+        "D": (0, "=D{q}+$B$7"),
+        "E": ("=$B$1", "=IF(D{r}<=$B$9,E{q}-$B$2/$B$9*$B$7,$B$12)") if recurrent_mass
+        else "=IF(D{r}<=$B$9,$B$1,$B$12)",
+        "F": "=IF(D{r}<=$B$9,$B$11,0)", "G": (0, "=0.5*$B$4*$B$6*$B$10*J{q}^2"),
+        "H": "=F{r}-G{r}-E{r}*$B$5", "I": "=H{r}/E{r}",
+        "J": (0, f"=IF(AND(K{{q}}<=0,{step}<0),0,{step})" if ground else "=" + step),
+        "K": (0, "=MAX(0,K{q}+J{r}*$B$7)" if ground else "=K{q}+J{r}*$B$7")})
     ws["A13"], ws["B13"] = "Apogee (m)", f"=MAX(K15:K{14 + ROWS})"
     wb.save(path)
     return path

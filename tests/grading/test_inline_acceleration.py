@@ -12,6 +12,7 @@ import pytest
 
 from fig23_loop import figure23_flight
 from rocketsheet.grading import Rubric, validate
+from rowtable import fill_down
 
 INPUTS = {"rest": 0.1989, "payload": 0.0471, "mp": 0.021, "d": 0.051, "rho": 1.22, "g": 9.81,
           "cd": 0.95, "dt": 0.05, "impulse": 17.0, "bt": 1.65}
@@ -35,14 +36,10 @@ def _book(path, acc):
         ws.cell(r, 2, v)
     for j, h in enumerate(("t (s)", "T (N)", "m (kg)", "a (m/s2)", "V (m/s)", "H (m)")):
         ws.cell(15, 4 + j, h)
-    for i in range(ROWS):
-        r, q = 16 + i, 15 + i
-        ws[f"D{r}"] = f"={i}*$B$8"
-        ws[f"E{r}"] = f"=IF(D{r}<=$B$10,$B$12,0)"
-        ws[f"F{r}"] = f"=IF(D{r}<=$B$10,$B$11,$B$11-$B$3)"
-        ws[f"G{r}"] = acc.format(r=r, q=q) if i else 0
-        ws[f"H{r}"] = f"=H{q}+G{r}*$B$8" if i else 0
-        ws[f"I{r}"] = f"=I{q}+H{r}*$B$8" if i else 0
+    fill_down(ws, 16, ROWS, {
+        "D": "={i}*$B$8", "E": "=IF(D{r}<=$B$10,$B$12,0)",
+        "F": "=IF(D{r}<=$B$10,$B$11,$B$11-$B$3)", "G": (0, acc),
+        "H": (0, "=H{q}+G{r}*$B$8"), "I": (0, "=I{q}+H{r}*$B$8")})
     ws["A14"], ws["B14"] = "Apogee (m)", f"=MAX(I16:I{15 + ROWS})"
     wb.save(path)
     return path

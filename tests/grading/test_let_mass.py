@@ -10,6 +10,7 @@ import openpyxl
 import pytest
 
 from fig23_loop import figure23_flight
+from rowtable import fill_down
 from rocketsheet.grading import Rubric, validate
 
 INPUTS = {"rest": 0.225, "payload": 0.0, "mp": 0.021, "d": 0.051, "rho": 1.22, "g": 9.81,
@@ -37,16 +38,12 @@ def _sheet(path):
     for c, h in zip("ABCDEFGH", ("n", "t (s)", "Thrust (N)", "Drag (N)", "Net force (N)",
                                  "Acceleration (m/s2)", "Speed (m/s)", "Height (m)")):
         ws[f"{c}20"] = h
-    for r in range(21, 21 + ROWS):
-        m = MASS.format(r=r)
-        ws[f"A{r}"] = r - 21
-        ws[f"B{r}"] = f"=A{r}*$B$12"
-        ws[f"C{r}"] = f"=IF(B{r}<=$B$10,$B$15,0)"
-        ws[f"D{r}"] = 0 if r == 21 else f"=-0.5*$B$9*$B$7*$B$14*G{r - 1}^2"
-        ws[f"E{r}"] = f"=_xlfn.LET(_xlpm.m,{m},C{r}-_xlpm.m*$B$8+D{r})"
-        ws[f"F{r}"] = f"=_xlfn.LET(_xlpm.m,{m},E{r}/_xlpm.m)"
-        ws[f"G{r}"] = 0 if r == 21 else f"=G{r - 1}+F{r}*$B$12"
-        ws[f"H{r}"] = 0 if r == 21 else f"=H{r - 1}+G{r}*$B$12"
+    fill_down(ws, 21, ROWS, {
+        "A": lambda i: i, "B": "=A{r}*$B$12", "C": "=IF(B{r}<=$B$10,$B$15,0)",
+        "D": (0, "=-0.5*$B$9*$B$7*$B$14*G{q}^2"),
+        "E": "=_xlfn.LET(_xlpm.m," + MASS + ",C{r}-_xlpm.m*$B$8+D{r})",
+        "F": "=_xlfn.LET(_xlpm.m," + MASS + ",E{r}/_xlpm.m)",
+        "G": (0, "=G{q}+F{r}*$B$12"), "H": (0, "=H{q}+G{r}*$B$12")})
     wb.save(path)
     return path
 
