@@ -1,6 +1,7 @@
 """The Fehskens-Malewicki program on a sheet a team lays out itself, in forms the key does
-not use: vb as q/k tanh(q tb/m) with q = SQRT(k (F - m g)) and m = (mo + mb)/2; and every
-result in one long formula over the inputs, the diameter typed in centimetres and converted
+not use: vb as q/k tanh(q tb/m) with q = SQRT(k (F - m g)) and m = (mo + mb)/2; tanh, ln cosh
+and atan spelled with SINH/COSH, EXP and ASIN; and every result in one long formula over the
+inputs, the diameter typed in centimetres and converted
 inside k (PI()*(D/100/2)^2). The expected apogee is the appendix's closed form worked out
 here (REFERENCE.md, method 3, 1.65 s: 120.97 m)."""
 
@@ -34,6 +35,16 @@ FORMS = {
         ("yc (m)", "=(B1-B2)/(2*B9)*LN(B9*B10^2/((B1-B2)*B8)+1)"),
         ("tc (s)", "=SQRT((B1-B2)/(B8*B9))*ATAN(B10*SQRT(B9/((B1-B2)*B8)))"),
         ("Apogee (m)", "=B11+B12")],
+    # tanh x = SINH(x)/COSH(x); ln cosh x = x + LN((1 + EXP(-2x))/2), which no large x
+    # overflows; atan u = ASIN(u / SQRT(1 + u^2))
+    "sinh, cosh, asin": INPUTS + [
+        ("F (N)", "=B3/B4"), ("m (kg)", "=B1-B2/2"), ("mb (kg)", "=B1-B2"),
+        ("k", "=0.5*B6*B7*PI()*B5^2/4"), ("q", "=SQRT(B12*(B9-B10*B8))"), ("x", "=B4/B10*B13"),
+        ("vb (m/s)", "=SQRT((B9-B10*B8)/B12)*SINH(B14)/COSH(B14)"),
+        ("yb (m)", "=B10/B12*(B14+LN((1+EXP(-2*B14))/2))"),
+        ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)"),
+        ("tc (s)", "=SQRT(B11/(B8*B12))*ASIN(B15*SQRT(B12/(B8*B11))/SQRT(1+B15^2*B12/(B8*B11)))"),
+        ("Apogee (m)", "=B16+B17")],
 }
 
 

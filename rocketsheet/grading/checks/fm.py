@@ -105,14 +105,31 @@ def _functions(t) -> set:
     EXP (the appendix's closed form in terms of e^x), and ATAN where it calls ATAN2: a student
     who writes the definition computes the same vb, yb and tc."""
     fns = set(T.functions(t))
-    if "ATAN2" in fns:           # ATAN2(1, x) is ATAN(x): the same angle, in radians
+    if fns & {"ATAN2", "ASIN", "ACOS"}:  # ATAN2(1, x), ASIN(x/SQRT(1+x^2)): ATAN(x), radians
         fns.add("ATAN")
+    if {"SINH", "COSH"} <= fns and any(_sinh_over_cosh(n) for n in T.nodes(
+            t, lambda n: n[0] in ("op", "chain"))):
+        fns.add("TANH")                # SINH(x)/COSH(x)
     if "EXP" in fns:
         if T.nodes(t, _spelled_tanh):
             fns.add("TANH")
-        if any(T.nodes(x, _spelled_cosh) for x in T.nodes(t, _is_log)):
-            fns.add("COSH")
+        if any(T.nodes(x, _spelled_cosh) or T.nodes(x, _one_plus_exp)
+               for x in T.nodes(t, _is_log)):
+            fns.add("COSH")            # ln cosh x = x + LN((1 + EXP(-2x))/2), overflow-free
     return fns
+
+
+def _sinh_over_cosh(n) -> bool:
+    num, den = T.factors(n)
+    return any(f[0] == "fn" and f[1] == "SINH" for f in num) and \
+        any(f[0] == "fn" and f[1] == "COSH" for f in den)
+
+
+def _one_plus_exp(n) -> bool:
+    """1 + EXP(x) (in either order): the sum inside an overflow-free ln cosh."""
+    s = _exp_sum(n)
+    return s is not None and len(s) == 2 and -1.0 not in s and \
+        any(x[0] == "num" for _, x in T.terms(n))
 
 
 def _holds(program, x, key) -> bool:
