@@ -82,3 +82,29 @@ def test_mph_from_feet_per_second_with_the_metric_factor_is_named(tmp_path):
     assert mph.expected == pytest.approx(vmax_ftps * 3600 / 5280, rel=1e-12)
     assert "ft/s to mph" in mph.message
     assert [c.name for c in rep.failed] == [mph.name]
+
+
+#: Vmax from the acceleration during the burn, a = (T - mb g)/mb, and S in one formula over
+#: Vmax: Eq 2 and Eq 6 to 9 are computed inside S, not in cells of their own
+ONE_FORMULA = INPUTS + [
+    ("mb (kg)", "=B6-B3/2"), ("T (N)", "=B1/B2"), ("a (m/s2)", "=(B8-B7*B4)/B7"),
+    ("Vmax (m/s)", "=B9*B2"), ("S (m)", "=(B10/2*B2+B10^2/(2*B4))*B5")]
+
+
+@pytest.mark.parametrize("d_typo", [False, True], ids=["right", "S-wrong"])
+def test_equations_computed_inside_s_are_credited_as_s_is(tmp_path, d_typo):
+    rows = list(ONE_FORMULA)
+    if d_typo:                                       # S over 0.55 typed in place of d
+        rows[-1] = ("S (m)", "=(B10/2*B2+B10^2/(2*B4))*0.55")
+    rep = validate(_sheet(tmp_path / "s.xlsx", rows), rubric=Rubric(parts=("simplified",)))
+    by = {c.name.split(": ", 1)[1].split(" ")[1]: c for c in rep.checks
+          if c.part == "simplified" and c.name.split(": ", 1)[1].startswith("Eq")}
+    inside = [by[k] for k in ("2", "6", "7", "8", "9")]
+    assert all("computed inside" in c.message for c in inside)
+    if not d_typo:
+        assert rep.passed, [c.message for c in rep.failed]
+        assert by["10"].found == pytest.approx(S, rel=1e-12) and by["10"].cell == "B11"
+        assert by["4"].found == pytest.approx(VMAX, rel=1e-12)
+    else:
+        assert not by["10"].passed
+        assert not any(c.passed for c in inside)

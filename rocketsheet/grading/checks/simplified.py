@@ -67,6 +67,28 @@ def _sc_candidates(program, skip) -> list:
     return out
 
 
+def _inline_sc_candidates(program, skip) -> list:
+    """(S, Vmax, g) of every formula that computes Vmax^2/(2 g) inside it, with no cell of its
+    own for Sc: S = (Vmax/2 Bt + Vmax^2/(2 g)) d in one formula."""
+    out = []
+    for sheet, cs in program.cells.items():
+        for (r, c) in cs:
+            x = (sheet, r, c)
+            t = program.tree(x) if x not in skip else None
+            if t is None or t[0] not in ("op", "chain"):
+                continue
+            for n in T.nodes(t, lambda n: n[0] in ("op", "chain")):
+                m = T.monomial(n) if n is not t else None
+                if m is None or m[0] <= 0 or len(m[1]) != 2:
+                    continue
+                sq = [y for y, e in m[1].items() if e == 2.0]
+                other = [y for y, e in m[1].items() if e == -1.0]
+                if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]):
+                    out.append((x, sq[0], other[0]))
+                    break
+    return out
+
+
 class Simplified(smallpart.SmallPart):
     part, title = PART, TITLE
     results = RESULTS
@@ -81,19 +103,30 @@ class Simplified(smallpart.SmallPart):
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()}
         skip |= {(s, r, c) for s in self.ctx.report_sheets for (r, c) in prog.formula_cells(s)}
         best = None
+        self.folded = ()
         for sc, vmax, g in _sc_candidates(prog, skip):
             cells, inputs = self.trace(sc, vmax, g)
             if best is None or len(cells) > len(best[0]):
                 best = (cells, inputs)
+        if best is None:
+            for s, vmax, g in _inline_sc_candidates(prog, skip):
+                cells, inputs = self.trace(None, vmax, g, s)
+                if "s" in cells and (best is None or len(cells) > len(best[0])):
+                    best = (cells, inputs)
+            if best is not None:    # the equations S computes inside its one formula
+                self.folded = tuple(k for k in ("wb", "vav", "sb", "sc", "st")
+                                    if k not in best[0])
         return best
 
-    def trace(self, sc, vmax, g):
+    def trace(self, sc, vmax, g, s=None):
         prog = self.program
-        cells = {"sc": sc, "vmax": vmax}
+        cells = {"sc": sc, "vmax": vmax} if sc is not None else {"vmax": vmax}
         inputs = {"g": g}
         vt = prog.tree(vmax)
         num, den = T.factors(vt)
         facs = [T.cell_of(f) for f in num if T.is_cell(f) and T.cell_of(f) != g]
+        acc = [y for y in facs if prog.is_formula(y) and self._acceleration(y, g, cells)]
+        facs = [y for y in facs if y not in acc]       # Vmax = a Bt, a = (T - mb g)/mb
         self._thrust_and_weight(vt, g, cells)
         inner = [f for f in num if f[0] in ("op", "chain") and T.terms(f) != [(1.0, f)]]
         if facs:
@@ -120,6 +153,8 @@ class Simplified(smallpart.SmallPart):
             else:
                 inputs["thrust"] = th
                 del cells["thrust"]
+        if "mb" in cells:
+            self._mass(cells["mb"], cells, inputs)
         wb = cells.get("wb")
         if wb is not None and prog.is_formula(wb) and len(T.terms(prog.tree(wb))) > 1:
             # Vmax = (T/m - g) Bt divides by the mass itself (mo - mp/2), not by a weight:
@@ -149,6 +184,16 @@ class Simplified(smallpart.SmallPart):
                 cells["vav"] = y
             elif ys == [vmax] and "vmax_mph" not in cells:
                 cells["vmax_mph"] = y
+        if s is not None:
+            # S = (Vmax/2 Bt + Vmax^2/(2 g)) d: the typed factor outside the sum is d
+            sn, sd = T.factors(prog.tree(s))
+            typed = [T.cell_of(f) for f in sn if T.is_cell(f) and not prog.is_formula(
+                T.cell_of(f))]
+            if len(sn) == 2 and not sd and any(len(T.terms(f)) == 2 for f in sn):
+                cells["s"] = s
+                if len(typed) == 1:
+                    inputs["d"] = typed[0]
+            return cells, inputs
         vav = cells.get("vav")
         for y in readers(vav) if vav else ():
             cells.setdefault("sb", y)
@@ -190,6 +235,37 @@ class Simplified(smallpart.SmallPart):
                 inputs["d"] = others[0]
                 break
         return cells, inputs
+
+    def _acceleration(self, y, g, cells) -> bool:
+        """Whether Vmax's factor ``y`` is the acceleration during the burn, (T - mb g)/mb or
+        T/mb - g: then its thrust is Eq 3 and its mass Eq 1 (set in ``cells``)."""
+        prog = self.program
+        t = prog.tree(y)
+        if t is None:
+            return False
+        num, den = T.factors(t)
+        if len(num) == 1 and len(den) == 1 and T.is_cell(den[0]) and \
+                len(T.terms(num[0])) == 2:                      # (T - mb g) / mb
+            mass = T.cell_of(den[0])
+            pos = [x for sgn, x in T.terms(num[0]) if sgn > 0 and T.is_cell(x)]
+            neg = [x for sgn, x in T.terms(num[0]) if sgn < 0]
+            if len(pos) == 1 and len(neg) == 1 and \
+                    T.monomial(neg[0]) == (1.0, {mass: 1.0, g: 1.0}):
+                cells.setdefault("thrust", T.cell_of(pos[0]))
+                cells.setdefault("mb", mass)
+                return True
+        ts = T.terms(t)                                          # T/mb - g
+        if len(ts) == 2 and any(sgn < 0 and T.is_cell(x) and T.cell_of(x) == g
+                                for sgn, x in ts):
+            q = next(x for sgn, x in ts if sgn > 0)
+            m = T.monomial(q)
+            if m is not None and m[0] == 1.0 and sorted(m[1].values()) == [-1.0, 1.0]:
+                thrust = next(c for c, e in m[1].items() if e == 1.0)
+                mass = next(c for c, e in m[1].items() if e == -1.0)
+                cells.setdefault("thrust", thrust)
+                cells.setdefault("mb", mass)
+                return True
+        return False
 
     def _thrust_and_weight(self, vt, g, cells) -> None:
         """Eq 3's thrust and Eq 2's weight among the formulas Eq 4 reads, by what they compute

@@ -115,6 +115,25 @@ class SmallPart:
             expected = self.expected(self.base)
         self.result_checks(cells, expected, p)
         self.behaviour(cells, inputs, p)
+        self.folded_follow()
+
+    def folded_follow(self) -> None:
+        """Results computed inside the apogee's one formula are credited as the apogee is:
+        not where it is wrong, here or on other inputs."""
+        folded = getattr(self, "folded", ())
+        final = self.checks.get("s") or self.checks.get("apogee")
+        other = any(c.part == self.part and c.name == f"{self.title}: other inputs" and
+                    not c.passed for c in self.rep.checks)
+        if not folded or final is not None and final.passed and not other:
+            return
+        for key in folded:
+            c = self.checks.get(key)
+            if c is not None and c.passed and c.weight > 0:
+                c.passed = False
+                c.downstream = True
+                c.message = c.student_message = (
+                    f"{c.name.split(': ', 1)[-1]}: computed inside the apogee's formula, "
+                    "which is wrong: not credited.")
 
     def converted(self, x):
         """The SI value of a typed number the sheet converts (grams / 1000) before use: on
