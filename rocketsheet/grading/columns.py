@@ -404,13 +404,17 @@ def time_by_step(program, t, where) -> None:
         offsets = [(x[1] - s0[1], x[2] - s0[2])
                    for x in ((s0[0], r, c) for r, c in program.formula_cells(s0[0]))
                    if line(x, orient) == row and x not in mine and dt_cell in program.reads(x)]
+        # ... or typed there, as a fill series (0, 0.05, 0.1 ...) that no formula reads
+        offsets += [(x[1] - s0[1], x[2] - s0[2]) for x in _typed_on(program, s0, orient)
+                    if x not in mine]
         before = program.value(col[a - 1]) if a >= 1 and col[a - 1] is not None else None
         start = before + dt if isinstance(before, float) else 0.0
         best = None
         for dr, dc in set(offsets):
             cells = [(spd[i][0], spd[i][1] + dr, spd[i][2] + dc) for i in range(a, b + 1)]
             vals = [program.value(x) for x in cells]
-            if all(program.is_formula(x) and isinstance(v, float) and v >= 0
+            typed = not program.is_formula(cells[0])
+            if all(program.is_formula(x) != typed and isinstance(v, float) and v >= 0
                    for x, v in zip(cells, vals)) and \
                     all(abs(v2 - v1 - dt) <= 1e-9 * max(1.0, abs(v2))
                         for v1, v2 in zip(vals, vals[1:])):
@@ -421,3 +425,13 @@ def time_by_step(program, t, where) -> None:
         if best is not None:
             for i, x in zip(range(a, b + 1), best[1]):
                 col[i] = col[i] or x
+
+
+def _typed_on(program, s0, orient) -> list:
+    """The typed numbers on the line of the speed cell s0 (its row, in a column layout), a
+    few cells either side."""
+    sheet, r, c = s0
+    near = [(sheet, r, c + k) for k in range(-12, 13) if k] if orient == "column" else \
+        [(sheet, r + k, c) for k in range(-12, 13) if k]
+    return [x for x in near if x[1] >= 1 and x[2] >= 1 and not program.is_formula(x) and
+            isinstance(program.value(x), float)]
