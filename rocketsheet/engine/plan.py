@@ -25,9 +25,11 @@ from .parse import functions
 #: a value not in a cache
 MISSING = object()
 
-#: Functions that read one cell of a range, or a place known only when they run; with the
-#: lazy ones of the registry (IF computes one branch) they may leave references unread.
-_READS_PART = frozenset({"INDEX", "VLOOKUP", "HLOOKUP", "XLOOKUP", "OFFSET", "INDIRECT"})
+#: Functions that read one cell of a range (SUMIF: the cells of its sum range that match), or
+#: a place known only when they run; with the lazy ones of the registry (IF computes one
+#: branch) they may leave references unread.
+_READS_PART = frozenset({"INDEX", "VLOOKUP", "HLOOKUP", "XLOOKUP", "OFFSET", "INDIRECT",
+                         "SUMIF", "AVERAGEIF"})
 
 
 class RerunPlan:
