@@ -108,3 +108,20 @@ def test_equations_computed_inside_s_are_credited_as_s_is(tmp_path, d_typo):
     else:
         assert not by["10"].passed
         assert not any(c.passed for c in inside)
+
+
+def test_a_column_of_a_table_is_not_an_equation_of_figure_22(tmp_path):
+    # beside the Simplified sheet, a table column 0.5 rho V^2 (a dynamic pressure): a cell
+    # squared times another, as Sc is, but one of a filled column, not Eq 8
+    path = _sheet(tmp_path / "s.xlsx", ONE_FORMULA)
+    wb = openpyxl.load_workbook(path)
+    ws = wb.create_sheet("Table")
+    ws["D1"] = 1.22
+    for r in range(1, 21):
+        ws[f"A{r}"] = 0 if r == 1 else f"=A{r - 1}+2.5"
+        ws[f"B{r}"] = f"=0.5*$D$1*A{r}^2"
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
+    assert s.sheet == "Method 1" and s.found == pytest.approx(S, rel=1e-12)

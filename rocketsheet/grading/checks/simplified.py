@@ -62,9 +62,20 @@ def _sc_candidates(program, skip) -> list:
                 continue
             sq = [y for y, e in m[1].items() if e == 2.0]
             other = [y for y, e in m[1].items() if abs(e) == 1.0]
-            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]):
+            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
+                    not _filled(program, x):
                 out.append((x, sq[0], other[0]))
     return out
+
+
+def _filled(program, x) -> bool:
+    """Whether formula cell x is one of a filled run (a cell beside it has its formula, moved):
+    a column of a table (0.5 rho V^2, a dynamic pressure), not an equation of Figure 22."""
+    sheet, r, c = x
+    key = program.shape_key(x)
+    return any(program.is_formula(y) and program.shape_key(y) == key
+               for y in ((sheet, r - 1, c), (sheet, r + 1, c), (sheet, r, c - 1),
+                         (sheet, r, c + 1)) if y[1] >= 1 and y[2] >= 1)
 
 
 def _inline_sc_candidates(program, skip) -> list:
@@ -83,7 +94,8 @@ def _inline_sc_candidates(program, skip) -> list:
                     continue
                 sq = [y for y, e in m[1].items() if e == 2.0]
                 other = [y for y, e in m[1].items() if e == -1.0]
-                if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]):
+                if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
+                        not _filled(program, x):
                     out.append((x, sq[0], other[0]))
                     break
     return out
