@@ -215,18 +215,28 @@ class SmallPart:
         wanted = [(label, exp.get(attr)) for key, label, attr, _ in self.results
                   if key in self.TYPED_SLOTS and is_num(exp.get(attr))]
         hits, seen = [], set()
-        for sheet, sd in self.program.wb.sheets.items():
+        for x, v in self.typed_numbers():
+            for label, e in wanted:
+                if label not in seen and _shown_equal(float(v), float(e)):
+                    hits.append((label, x, v))
+                    seen.add(label)
+                    break
+        return hits
+
+    def typed_numbers(self) -> list:
+        """(cell, value) of every number typed outside the report sheets: typed in the cell,
+        or as a formula that reads no cell (=120.970993, =105.05*1)."""
+        prog = self.program
+        out = []
+        for sheet, sd in prog.wb.sheets.items():
             if sheet in self.ctx.report_sheets:
                 continue
-            for (r, c), v in sorted(sd.constants.items()):
-                if not is_num(v):
-                    continue
-                for label, e in wanted:
-                    if label not in seen and _shown_equal(float(v), float(e)):
-                        hits.append((label, (sheet, r, c), v))
-                        seen.add(label)
-                        break
-        return hits
+            out += [((sheet, r, c), v) for (r, c), v in sorted(sd.constants.items())
+                    if is_num(v)]
+            out += [((sheet, r, c), prog.value((sheet, r, c)))
+                    for r, c in sorted(prog.formula_cells(sheet))
+                    if is_num(prog.value((sheet, r, c))) and not prog.reads((sheet, r, c))]
+        return out
 
     def not_found(self) -> str:
         return (f"no {self.title} program found: looked for its formulas on every sheet "
@@ -282,6 +292,21 @@ class SmallPart:
             if x is None:
                 if key == "mo":
                     continue                    # the lift-off mass typed: an input
+                typed = self.typed_hits({attr: exp}) if key in self.TYPED_SLOTS else []
+                if typed:
+                    _, y, v = typed[0]
+                    text = self.program.formula(y)
+                    c = self.add(f"{self.title}: {label}", y[0], cell_name(*y).split("!")[1],
+                                 exp, v, False,
+                                 f"{label}: {cell_name(*y)} holds the right answer as a typed "
+                                 f"number ({text or fmt(v)}"
+                                 + (", a formula that reads no cell" if text else "")
+                                 + "), not computed from the program's cells, so it does not "
+                                 "follow the inputs; typed results earn nothing.",
+                                 weight=self.slot_weight(key),
+                                 diagnosis="hard-coded: a typed result")
+                    self.checks[key] = c
+                    continue
                 c = self.add(f"{self.title}: {label}", None, None, exp, None, False,
                              f"{label}: not found among the formulas of the program.",
                              weight=self.slot_weight(key))
