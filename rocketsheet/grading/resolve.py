@@ -31,6 +31,9 @@ IMPERIAL_COLUMNS = {"thrust": LBF_N, "mass": SLUG_KG, "drag": LBF_N, "net": LBF_
                     "rho": SLUG_FT3}
 #: how far an input may be from the assignment's value before a warning (fraction)
 PLAUSIBLE = 0.15
+#: the scale heights H of rho0 exp(-y/H) an atmosphere has, m: Figure 31's tool uses 9500 m,
+#: the standard atmosphere's is about 8.4 km; one outside these is a slip (950 for 9500)
+SCALE_HEIGHT_M = (5000.0, 15000.0)
 #: the units a number may have been typed in by mistake: role -> (unit, factor)
 UNIT_SLIPS = {"diameter": (("cm", 100.0), ("mm", 1000.0)), "radius": (("cm", 100.0),),
               "mp": (("g", 1000.0),), "m0": (("g", 1000.0),), "mb": (("g", 1000.0),),
@@ -40,7 +43,7 @@ ROLE_NAMES = {"dt": "Δt", "burn_time": "Burn time", "impulse": "Impulse", "cd":
               "rho": "Air density", "diameter": "Diameter", "radius": "Radius", "area": "Area",
               "mp": "Propellant mass", "g": "g", "m0": "Launch mass", "mb": "Burnout mass",
               "rest": "Rocket mass", "payload": "Payload", "thrust": "Thrust", "k": "k",
-              "casing": "Engine casing"}
+              "casing": "Engine casing", "scale_height": "Scale height"}
 
 
 @dataclass

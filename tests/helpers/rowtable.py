@@ -8,7 +8,7 @@ from __future__ import annotations
 def fill_down(ws, first: int, rows: int, columns: dict) -> int:
     """Write ``rows`` rows from row ``first``: ``columns`` maps a column letter to its
     formula (``{r}`` this row, ``{q}`` the row before, ``{i}`` the row's index from 0), or to
-    (first row's value, formula) where the first row differs, or to a function of the row's
+    (first row's value or formula, formula) where the first row differs, or to a function of the row's
     index giving its value (a step number). Returns the last row."""
     for i in range(rows):
         r = first + i
@@ -17,6 +17,6 @@ def fill_down(ws, first: int, rows: int, columns: dict) -> int:
                 ws[f"{col}{r}"] = spec(i)
                 continue
             seed, formula = spec if isinstance(spec, tuple) else (None, spec)
-            ws[f"{col}{r}"] = seed if i == 0 and seed is not None else \
-                formula.format(r=r, q=r - 1, i=i)
+            text = seed if i == 0 and seed is not None else formula
+            ws[f"{col}{r}"] = text.format(r=r, q=r - 1, i=i) if isinstance(text, str) else text
     return first + rows - 1

@@ -26,7 +26,7 @@ from .. import diagnose as M
 from ..context import link
 from ..locate import Found, normalise
 from ..report import InputWarning, fmt, is_num
-from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, read
+from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M, read
 from ..results import find_results
 from ..roles import RoleFinder, label_of
 from ..typedpi import note as pi_note, typed_pi, with_pi
@@ -258,6 +258,14 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"inside its formulas while the {name} input "
                                  f"({cell_name(*r.cell)}) says {fmt(r.raw)}: the formulas "
                                  "should refer to the input cell."))
+        for r in reading.cells.get("scale_height") or ():
+            h = r.si
+            if h and not SCALE_HEIGHT_M[0] <= h <= SCALE_HEIGHT_M[1]:
+                where = f" ({cell_name(*r.cell)})" if r.cell else " (typed in its formula)"
+                problems.append((r, f"The density's scale height H of rho0 exp(-y/H) is "
+                                 f"{fmt(h, 'm')}{where}: the air's is about 8 to 10 km "
+                                 f"(Figure 31's tool: {fmt(9500.0, 'm')}), so the air density "
+                                 f"falls {fmt(9500.0 / h)} times too fast with the height."))
         for key, keep, other in reading.conflicts:
             problems.insert(0, (other, f"The thrust compares the time with "
                                 f"{cell_name(*other.cell)} ({other.label + ', ' if other.label else ''}"
@@ -283,8 +291,11 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                      "the inputs the table reads do not describe a flight.")
         elif problems:
             r, msg = problems[0]
-            self.add("inputs", f"{title}: {ROLE_NAMES.get(r.key, r.key)}", r.cell[0],
-                     cell_name(*r.cell).split("!")[1], None, r.raw, False, msg, diagnosis=msg)
+            at = r.cell or next((x for x in self.t.column("rho") if x is not None), None) \
+                if r.key == "scale_height" else r.cell
+            self.add("inputs", f"{title}: {ROLE_NAMES.get(r.key, r.key)}",
+                     at[0] if at else self.t.sheet, cell_name(*at).split("!")[1] if at else None,
+                     None, r.raw, False, msg, diagnosis=msg)
         else:
             n = sum(len(v) for v in reading.cells.values())
             how = [f"{ROLE_NAMES.get(k, k)} by {v}" for k, v in reading.decided.items()
