@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from ...engine.address import cell_ref
+from ...engine.address import cell_name, cell_ref
 from ...model import variants as V
 from ...model.curve import curve_numerical
 from .. import diagnose as M
@@ -264,6 +264,17 @@ def typed_table(ctx, words) -> str:
                     not prog.is_formula(T.cell_of(t)):
                 links.setdefault(t[1], 0)
                 links[t[1]] += 1
+        zeroed = [(r, c) for (r, c) in sorted(sd.formulas)
+                  if _zeroed(prog.tree((sheet, r, c)))]
+        if len(zeroed) >= 30:
+            r, c = zeroed[0]
+            adds = sorted({y for rc in zeroed for y in _added(prog.tree((sheet,) + rc))
+                           if not prog.is_formula(y)})
+            where = f" ({cell_name(*adds[0])} ...)" if adds else ""
+            return (f" On sheet {sheet!r}, {len(zeroed)} formulas multiply their computation "
+                    f"by 0 ({cell_name(sheet, r, c)}: {prog.formula((sheet, r, c))}) and add a "
+                    f"typed number{where}: the values are typed numbers, not computed; "
+                    "nothing is programmed.")
         if links and max(links.values()) >= 30:
             other = max(links, key=links.get)
             return (f" The table on sheet {sheet!r} is {links[other]} links (=\'{other}\'!...) "
@@ -273,6 +284,21 @@ def typed_table(ctx, words) -> str:
             return (f" Sheet {sheet!r} holds a table of typed values, no formulas (pasted as "
                     "values?): it computes nothing.")
     return ""
+
+
+def _zeroed(t) -> bool:
+    """Whether formula tree t adds a term multiplied by a literal 0 to a cell
+    (=Z26+0*(G25+F26*dt)): a computation switched off, the value the cell's."""
+    if t is None or t[0] not in ("op", "chain"):
+        return False
+    ts = T.terms(t)
+    return len(ts) >= 2 and any(T.is_cell(z) for _, z in ts) and any(
+        any(f == ("num", 0.0) for f in T.factors(z)[0]) for _, z in ts)
+
+
+def _added(t) -> list:
+    """The cells a formula tree adds as terms of its own."""
+    return [T.cell_of(z) for _, z in T.terms(t) if T.is_cell(z)] if t is not None else []
 
 
 def no_table(ctx, part, title, weights, what, columns=COLUMNS) -> None:
