@@ -163,6 +163,11 @@ def sum_(xs):
     return finite(fsum(xs))
 
 
+@function("SUMSQ", "numbers", min_args=1, max_args=None, category=CAT)
+def sumsq(xs):
+    return finite(fsum([x * x for x in xs]))
+
+
 @function("SUMPRODUCT", "array", min_args=1, max_args=None, category=CAT)
 def sumproduct(*arrays):
     """Products of the arrays' elements, summed; text, blanks and logicals count as 0."""

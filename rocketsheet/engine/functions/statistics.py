@@ -92,6 +92,16 @@ _agg("VAR.P", lambda xs: _var(xs, 0), aliases=("VARP",))
 _agg("STDEVA", lambda xs: _sqrt(_var(xs, 1)), kind="numbers_a")
 _agg("VARA", lambda xs: _var(xs, 1), kind="numbers_a")
 _agg("AVERAGEA", mean, kind="numbers_a")
+#: the sum of the squared deviations from the mean (the sample variance times n - 1), and of
+#: the squares: a team's SD written out, SQRT(DEVSQ(x)/(COUNT(x)-1))
+def _devsq(xs):
+    if not xs:
+        return XlErr(NUM)
+    m = fsum(xs) / len(xs)
+    return fsum([(x - m) * (x - m) for x in xs])
+
+
+_agg("DEVSQ", _devsq)
 
 
 def _kth(xs, k, largest):

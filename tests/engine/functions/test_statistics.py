@@ -67,6 +67,13 @@ STATISTICS = [
     ("_xlfn.VAR.P(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)],
                                      [1345, 1301, 1368, 1322, 1310, 1370, 1318, 1350, 1303,
                                       1299])), 678.84),
+    # Microsoft's DEVSQ example: 4, 5, 8, 7, 11, 4, 3 -> 48; SUMSQ(3, 4) = 25
+    ("DEVSQ(A1:A7)", dict(zip([f"A{i}" for i in range(1, 8)], [4, 5, 8, 7, 11, 4, 3])), 48.0),
+    ("DEVSQ(A1:A2)", {"A1": "x"}, E("#NUM!")),
+    ("DEVSQ(A1:A10)", dict(zip([f"A{i}" for i in range(1, 11)], DATA)),
+     statistics.variance(DATA) * 9),
+    ("SUMSQ(3,4)", {}, 25.0),
+    ("SUMSQ(A1:A3)", {"A1": 3, "A2": "x", "A3": 4}, 25.0),
     ("STDEV(A1)", {"A1": 1}, E("#DIV/0!")),
     ("STDEVA(A1:A3)", {"A1": 1, "A2": "x", "A3": True}, 0.5773502691896258),
     ("STDEV(A1:A3)", {"A1": 1, "A2": "x", "A3": 3}, math.sqrt(2)),
