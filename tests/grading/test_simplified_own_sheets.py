@@ -128,10 +128,12 @@ def test_a_column_of_a_table_is_not_an_equation_of_figure_22(tmp_path):
 
 
 def test_a_result_typed_as_a_formula_of_a_constant_is_named_and_earns_nothing(tmp_path):
-    # Eq 1-9 computed, and S typed as =105.049131, a formula that reads no cell
+    # Eq 1-9 computed, and S typed as =105.049131, a formula that reads no cell: the part's
+    # answer typed in, so the part earns nothing (as a typed apogee does)
     rows = FORMS["mass form"][:-1] + [("S (m)", f"={round(S, 6)}")]
     rep = validate(_sheet(tmp_path / "s.xlsx", rows), rubric=Rubric(parts=("simplified",)))
     s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
     assert not s.passed and s.cell == f"B{len(rows)}" and s.found == round(S, 6)
     assert "typed number" in s.message and "reads no cell" in s.message
-    assert [c.name for c in rep.failed if c.name.startswith("Simplified: Eq")] == [s.name]
+    assert rep.part_fraction("simplified") == 0.0
+    assert any("hard-coded" in c.message for c in rep.failed)

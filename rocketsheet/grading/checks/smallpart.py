@@ -113,9 +113,12 @@ class SmallPart:
             expected = self.expected(p)
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             expected = self.expected(self.base)
+        self.typed_final = None
         self.result_checks(cells, expected, p)
         self.behaviour(cells, inputs, p)
         self.folded_follow()
+        if self.typed_final:            # the part's answer typed in: the part earns nothing
+            self.uncredit([self.typed_final])
 
     def folded_follow(self) -> None:
         """Results computed inside the apogee's one formula are credited as the apogee is:
@@ -306,6 +309,8 @@ class SmallPart:
                                  weight=self.slot_weight(key),
                                  diagnosis="hard-coded: a typed result")
                     self.checks[key] = c
+                    if key in ("s", "apogee"):
+                        self.typed_final = key
                     continue
                 c = self.add(f"{self.title}: {label}", None, None, exp, None, False,
                              f"{label}: not found among the formulas of the program.",
