@@ -67,6 +67,9 @@ MIN_PART_ITEMS = 8
 #: corpus28's honest look-alikes alike in a Field Log and 83 % of a Simplified sheet do).
 MIN_CORROBORATING_ITEMS = 2
 WHOLE_PART = 0.999
+#: ... or, whatever their number of formulas, two parts alike whole that together carry this
+#: many times one part's weight (honest pairs of seven held-out classes: at most 1.08)
+TWO_WHOLE_PARTS = 1.5
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
@@ -184,7 +187,8 @@ def copied_parts(like: Likeness) -> list:
     does not share: two parts alike at once are two separate habits alike. Or, third, one part
     whole in MIN_PART_ITEMS items and another whole in any number, with like.single_part
     together: a large part pasted with a part that is the class's common way but for a
-    formula or two."""
+    formula or two. Or, fourth, two parts whole, each with like.two_parts, together
+    TWO_WHOLE_PARTS times like.single_part."""
     alike = [(role, score, n, weight) for role, score, n, weight in like.parts
              if score >= SAME_PART and n >= MIN_CORROBORATING_ITEMS]
     strong = [a for a in alike if a[2] >= MIN_ITEMS]
@@ -205,6 +209,13 @@ def copied_parts(like: Likeness) -> list:
                   if score >= WHOLE_PART and (role, score, n, w) != big[0]]
         if others and big[0][3] + sum(w for *_, w in others) >= like.single_part:
             return [(role, score, n) for role, score, n, _ in [big[0]] + others]
+    # two parts alike whole, each with the weight two parts at once need, together half as
+    # much again as one part alone: a rare formula pasted with each (a copied mistake's
+    # statistics row in the Field Log, say), however few formulas each part has
+    weights = sorted((w for _, score, _, w in like.parts if score >= WHOLE_PART), reverse=True)
+    if len(weights) > 1 and weights[1] >= like.two_parts and \
+            sum(weights) >= TWO_WHOLE_PARTS * like.single_part:
+        return [(role, score, n) for role, score, n, _ in like.parts if score >= WHOLE_PART]
     return []
 
 

@@ -183,3 +183,35 @@ def _give_field_log(fps):
     fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items()
                         if not k.startswith("fieldlog:own")}
     _give(fps, 1, ["fieldlog:own0-0"])
+
+
+def test_two_parts_whole_with_one_rare_row_each_are_a_pair():
+    # t01 pastes t00's Web Numerical sheet (5 formulas of its own) and its Field Log, whose
+    # one rare formula is a statistics row of 11 cells (a copied STDEVP row): neither part
+    # reaches MIN_PART_ITEMS, the Field Log has one formula, and together they weigh over
+    # half as much again as one part alone needs
+    fps = _small_parts_class({"web": 5, "fieldlog": 0})
+    fps[0]["shapes"]["fieldlog:row0"] = 11          # one shape filled along a row
+    for part in ("web", "fieldlog"):
+        fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items()
+                            if not k.startswith((f"{part}:own", f"{part}:row"))}
+    _give(fps, 1, [k for k in fps[0]["shapes"] if k.startswith("web:own")])
+    fps[1]["shapes"]["fieldlog:row0"] = 11
+    rare = math.log(N / 2)
+    row = rare * (1 + math.log2(11))
+    assert row >= similarity.two_parts_evidence(N) and 5 * rare >= similarity.two_parts_evidence(N)
+    assert row + 5 * rare >= similarity.TWO_WHOLE_PARTS * similarity.single_part_evidence(N)
+    assert _pairs(fps).get(("t00.xlsx", "t01.xlsx")) == ("same part formulas",)
+
+
+def test_one_heavy_part_and_a_stray_formula_are_not_a_pair():
+    # a Field Log row alike (a habit of the class's few) and one rare formula alike in the
+    # Web Numerical sheet, each part whole: the second part weighs less than two parts at once
+    # need, so it corroborates nothing
+    fps = _small_parts_class({"web": 1, "fieldlog": 0})
+    for i in (0, 1):
+        fps[i]["shapes"]["fieldlog:row0"] = 11
+    fps[1]["shapes"] = {k: v for k, v in fps[1]["shapes"].items() if not k.startswith("web:own")}
+    _give(fps, 1, ["web:own0-0"])
+    assert math.log(N / 2) < similarity.two_parts_evidence(N)
+    assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
