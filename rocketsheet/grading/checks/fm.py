@@ -17,7 +17,7 @@ import math
 
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
-from .. import rubric
+from .. import perturbation, rubric
 from .. import trees as T
 from ..diagnose import near
 from ..locate import normalise
@@ -43,7 +43,7 @@ RESULTS = (("m0", "Launch Mass (mo)", "launch_mass_kg", "kg"),
            ("apogee_time", "Time of apogee = tb + tc", "apogee_time_s", "s"))
 #: intermediate cells: optional (a team may fold them into the results' formulas)
 OPTIONAL = ("m0", "m", "mb", "area", "k", "f", "apogee_time")
-STEP = smallpart.STEP
+STEP = perturbation.STEP
 
 
 def _moves():
@@ -213,16 +213,16 @@ class FehskensMalewicki(smallpart.SmallPart):
             (["apogee"] if self.folded else [])
         anchors = [best[k] for k in keys]
         outputs = _outputs(keys)
-        cands = smallpart.leaves(prog, anchors, skip)
+        cands = perturbation.leaves(prog, anchors, skip)
         p0 = self.base
-        found = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p0, outputs,
+        found = perturbation.perturbation_roles(prog, cands, anchors, _moves(), p0, outputs,
                                              threshold=0.9)
         inputs = self._inputs(found)
         self._by_label(cands, inputs)
         try:                 # once more, the directions taken at the sheet's own inputs
             p1 = self.base.replace(**self.inputs_of(
                 {k: float(prog.value(x)) for k, x in inputs.items()}))
-            again = smallpart.perturbation_roles(prog, cands, anchors, _moves(), p1, outputs)
+            again = perturbation.perturbation_roles(prog, cands, anchors, _moves(), p1, outputs)
             if len(again) >= len(found) - 1:
                 inputs = self._inputs(again)
                 self._by_label(cands, inputs)
@@ -318,7 +318,7 @@ class FehskensMalewicki(smallpart.SmallPart):
         sheets = {cells[k][0] for k in ("vb", "yb", "yc", "tc") if k in cells}
         pool = [x for x in prog.precedents([cells[k] for k in ("vb", "yb", "yc", "tc")
                                             if k in cells])
-                if prog.is_formula(x) and x[0] in sheets and not smallpart._link(prog, x)]
+                if prog.is_formula(x) and x[0] in sheets and not perturbation._link(prog, x)]
         for key, label, attr, unit in self.results:
             if key in cells or key not in OPTIONAL:
                 continue
