@@ -194,6 +194,12 @@ class Program(RerunPlan):
         of ``besides`` (as :meth:`left_out` makes it), where given."""
         return self._who.readers(cells, besides)
 
+    def column_runs(self) -> list | None:
+        """The column runs of the formula cells (engine.colruns), in the order of their first
+        cells; None for a book with dynamic arrays, which has no run index."""
+        index = self._who.run_index()
+        return None if index is None else index.runs
+
     def left_out(self, cells) -> LeftOut:
         """``cells`` (a set) made ready to be left out of several :meth:`readers` answers."""
         return LeftOut(cells)

@@ -145,63 +145,111 @@ def find_chains(program) -> list:
     pred: dict = {}
     inc: dict = {}
     shapes: dict = {}            # one analysis per formula shape, moved to each cell
+    runs = program.column_runs()
+    by_sheet: dict = {}
+    for run in runs or ():
+        by_sheet.setdefault(run.sheet, []).append(run)
     for sheet, cs in program.cells.items():
         ids = program.shape_keys.get(sheet) or {}
-        mine: dict = {}              # this sheet's shapes by id: most cells are no chain's
-        for rc in cs:
-            sid = ids.get(rc)
-            hit = mine.get(sid) if sid is not None else None
+        if runs is None:
+            _links(program, sheet, cs, ids, shapes, pred, inc)
+            continue
+        # a column run at a time: most runs are of shapes that add to no cell, and are
+        # passed over whole; the cells of the others are then taken in the sheet's order
+        mine: dict = {}
+        order = []
+        for run in by_sheet.get(sheet, ()):
+            sid = ids.get((run.top, run.col))
+            if sid is None:              # a cell of its own (an array formula)
+                order.append(run)
+                continue
+            hit = mine.get(sid)
             if hit is None:
-                r, c = rc
-                x = (sheet, r, c)
-                key = (sheet, sid) if sid is not None else x
-                hit = shapes.get(key)
-                if hit is None:
-                    t = program.tree(x)
-                    acc = _accumulation_nodes(t) if t is not None else None
-                    if acc is None and sheet not in REPORT_SHEETS:
-                        acc = _running_sum(t, sheet, r, c)
-                    hit = shapes[key] = (r, c, acc, {})
-                if sid is not None:
-                    mine[sid] = hit
-            r0, c0, acc, shared = hit
-            if acc is None:
-                continue
-            r, c = rc
-            x = (sheet, r, c)
-            node, rest = acc
-            dr, dc = r - r0, c - c0
-            # the node moved to this cell, as _shift moves it: its first corner
-            p = (node[1], node[2] if node[6][0] else node[2] + dr,
-                 node[3] if node[6][1] else node[3] + dc)
-            if p == x:
-                continue
-            pred[x] = p
-            inc[x] = _Moved(rest, dr, dc, shared)
+                hit = mine[sid] = _shape(program, sheet, run.top, run.col, sid, shapes)
+            if hit[2] is not None:
+                order.append(run)
+        if not order:
+            continue
+        keys = [(r, run.col) for run in order for r in range(run.top, run.bottom + 1)]
+        keys.sort()
+        if len(order) > 1 and list(cs) != sorted(cs):
+            # a sheet whose cells were not read in row order (its XML's): the cells in
+            # their own order, as the rest of the search meets them
+            wanted = set(keys)
+            keys = [k for k in cs if k in wanted]
+        _links(program, sheet, keys, ids, shapes, pred, inc)
     succ: dict = {}
     for x, p in pred.items():
-        succ.setdefault(p, []).append(x)
+        xs = succ.get(p)
+        if xs is None:
+            succ[p] = [x]
+        else:
+            xs.append(x)
     chains = []
+    after = succ.get
     for p, xs in succ.items():
-        if p in pred and p in succ:
-            continue                         # not a start: p is inside a chain
         if p in pred:
-            continue
+            continue                         # not a start: p is inside a chain
         for x in xs:
-            cells, incs = [p, x], [None, inc[x]]
+            cells = [p, x]
             seen = {p, x}
             cur = x
-            while cur in succ:
-                nxt = _next(program, cur, succ[cur])
+            options = after(cur)
+            while options is not None:
+                nxt = options[0] if len(options) == 1 else _next(program, cur, options)
                 if nxt is None or nxt in seen:
                     break
                 seen.add(nxt)
                 cells.append(nxt)
-                incs.append(inc[nxt])
                 cur = nxt
+                options = after(cur)
+            incs = [None]
+            incs += map(inc.__getitem__, cells[1:])      # the seed's is None
             chains.append((cells, incs))
     chains = _merge(program, chains)
     return [c for c in chains if len(c[0]) >= MIN_ROWS]
+
+
+def _shape(program, sheet, r, c, sid, shapes):
+    """(row, col, accumulation, shared) of the shape of cell (r, c), analysed at the first
+    of its cells met."""
+    key = (sheet, sid) if sid is not None else (sheet, r, c)
+    hit = shapes.get(key)
+    if hit is None:
+        x = (sheet, r, c)
+        t = program.tree(x)
+        acc = _accumulation_nodes(t) if t is not None else None
+        if acc is None and sheet not in REPORT_SHEETS:
+            acc = _running_sum(t, sheet, r, c)
+        hit = shapes[key] = (r, c, acc, {})
+    return hit
+
+
+def _links(program, sheet, keys, ids, shapes, pred, inc) -> None:
+    """Each cell of ``keys`` (row, col) of ``sheet`` whose formula adds to another cell:
+    that cell in ``pred``, the increment terms in ``inc``."""
+    mine: dict = {}              # this sheet's shapes by id: most cells are no chain's
+    for rc in keys:
+        sid = ids.get(rc)
+        hit = mine.get(sid) if sid is not None else None
+        if hit is None:
+            hit = _shape(program, sheet, rc[0], rc[1], sid, shapes)
+            if sid is not None:
+                mine[sid] = hit
+        r0, c0, acc, shared = hit
+        if acc is None:
+            continue
+        r, c = rc
+        x = (sheet, r, c)
+        node, rest = acc
+        dr, dc = r - r0, c - c0
+        # the node moved to this cell, as _shift moves it: its first corner
+        p = (node[1], node[2] if node[6][0] else node[2] + dr,
+             node[3] if node[6][1] else node[3] + dc)
+        if p == x:
+            continue
+        pred[x] = p
+        inc[x] = _Moved(rest, dr, dc, shared)
 
 
 def _merge(program, chains) -> list:
