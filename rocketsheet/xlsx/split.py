@@ -35,6 +35,9 @@ from .sheet import SheetData
 MIN_BYTES = 4_000_000
 #: Whether a big workbook may be read by two processes (see one_process).
 ENABLED = True
+#: How much of a core the load average may hold beyond this process's own, and a core still
+#: be taken for idle (see core_free).
+IDLE_SLACK = 0.5
 #: How long this process waits for the child once its own parts are parsed (a backstop: the
 #: child's parts are about as big as its own, and a worker's time limit stops both).
 WAIT_S = 120.0
@@ -61,7 +64,8 @@ def _parse_ahead(z, path, sheet_list, read) -> dict:
     """(title, part) -> (SheetData, its cells) of the parts parsed without an error, in two
     processes when that is worth it; {} otherwise (everything is then read in order)."""
     sizes = {item: z.getinfo(item[1]).file_size for item in sheet_list}
-    if not ENABLED or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not can_fork():
+    if not ENABLED or len(sizes) < 2 or sum(sizes.values()) < MIN_BYTES or not can_fork() \
+            or not core_free():
         return {}
     theirs, mine = _halves(sizes)
     if not theirs or not mine:
@@ -122,6 +126,18 @@ def can_fork() -> bool:
     thread (a child forked while another thread holds a lock, the import lock say, could
     wait for it for ever)."""
     return hasattr(os, "fork") and threading.active_count() == 1
+
+
+def core_free() -> bool:
+    """Whether a core is idle for the child (the load average of the last minute below the
+    number of cores less one, this process's own): on a machine whose cores are all busy the
+    child finishes no sooner and only adds its pickling, about a fifth of the CPU time of
+    reading the parts it reads."""
+    try:
+        load = os.getloadavg()[0]
+    except (OSError, AttributeError):          # no load average here: as if idle
+        return True
+    return load < (os.cpu_count() or 1) - 1 + IDLE_SLACK
 
 
 def _receive(fd: int, wait_s: float) -> bytes | None:

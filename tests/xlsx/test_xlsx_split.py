@@ -25,8 +25,10 @@ from rocketsheet.xlsx.reader import read_workbook
 @pytest.fixture(autouse=True)
 def _fork_allowed(monkeypatch):
     """The split is taken even where another test left a thread running in this worker
-    (split.can_fork refuses then; test_no_fork_while_another_thread_runs checks that)."""
+    (split.can_fork refuses then; test_no_fork_while_another_thread_runs checks that), and
+    on a machine whose cores are busy (split.core_free refuses then; tested below)."""
     monkeypatch.setattr(split, "can_fork", lambda: True)
+    monkeypatch.setattr(split, "core_free", lambda: True)
 
 
 def _reading(path, monkeypatch, min_bytes):
@@ -155,6 +157,24 @@ def test_no_fork_while_another_thread_runs(paper_key_file, monkeypatch):
         stop.set()
         other.join()
     assert split.can_fork() == (threading.active_count() == 1)
+
+
+@pytest.mark.parametrize("busy", [0, 1, 2])
+def test_no_child_while_every_core_is_busy(paper_key_file, monkeypatch, busy):
+    """With the load average at the cores less one (this process), a core is idle and a
+    child parses half the parts; with a core or two more, every part is read here."""
+    monkeypatch.undo()
+    monkeypatch.setattr(split, "can_fork", lambda: True)
+    monkeypatch.setattr(split, "MIN_BYTES", 0)
+    cores = 4
+    monkeypatch.setattr(os, "cpu_count", lambda: cores)
+    monkeypatch.setattr(os, "getloadavg", lambda: (cores - 1.0 + busy, 0.0, 0.0))
+    pids, read_here = _who_read_each(paper_key_file)
+    assert len(pids) == 8
+    if busy:                                       # every part, in order, by this process
+        assert read_here == list(pids) and set(pids.values()) == {os.getpid()}
+    else:
+        assert len(set(pids.values())) == 2 and 0 < len(read_here) < len(pids)
 
 
 def test_one_process_inside_a_busy_batch(paper_key_file, monkeypatch):
