@@ -10,6 +10,7 @@ cell or two (a deleted or wrong cell) does not end a chain.
 from __future__ import annotations
 
 from collections import Counter
+from operator import itemgetter
 
 from ..engine.parse import children
 from ..sheets import layout
@@ -161,23 +162,33 @@ def find_chains(program) -> list:
         for run in by_sheet.get(sheet, ()):
             sid = ids.get((run.top, run.col))
             if sid is None:              # a cell of its own (an array formula)
-                order.append(run)
+                order.append((run, None))
                 continue
             hit = mine.get(sid)
             if hit is None:
                 hit = mine[sid] = _shape(program, sheet, run.top, run.col, sid, shapes)
             if hit[2] is not None:
-                order.append(run)
+                order.append((run, hit))
         if not order:
             continue
-        keys = [(r, run.col) for run in order for r in range(run.top, run.bottom + 1)]
-        keys.sort()
         if len(order) > 1 and list(cs) != sorted(cs):
             # a sheet whose cells were not read in row order (its XML's): the cells in
             # their own order, as the rest of the search meets them
-            wanted = set(keys)
-            keys = [k for k in cs if k in wanted]
-        _links(program, sheet, keys, ids, shapes, pred, inc)
+            wanted = {(r, run.col) for run, _ in order for r in range(run.top, run.bottom + 1)}
+            _links(program, sheet, [k for k in cs if k in wanted], ids, shapes, pred, inc)
+            continue
+        found: list = []
+        for run, hit in order:
+            if hit is not None:
+                _run_links(sheet, run.col, run.top, run.bottom, hit, found)
+                continue
+            for r in range(run.top, run.bottom + 1):
+                _run_links(sheet, run.col, r, r, _shape(program, sheet, r, run.col, None,
+                                                        shapes), found)
+        found.sort(key=itemgetter(0))    # in row order, as the sheet's cells are
+        for _, x, p, moved in found:
+            pred[x] = p
+            inc[x] = moved
     succ: dict = {}
     for x, p in pred.items():
         xs = succ.get(p)
@@ -225,6 +236,25 @@ def _shape(program, sheet, r, c, sid, shapes):
     return hit
 
 
+def _run_links(sheet, col, top, bottom, hit, out: list) -> None:
+    """((row, col), cell, the cell it adds to, its increment terms) of rows top..bottom of
+    column ``col``, cells of the shape ``hit`` (as _shape gives it) that add to another."""
+    r0, c0, acc, shared = hit
+    if acc is None:
+        return
+    node, rest = acc
+    nsh, nr, nc, flags = node[1], node[2], node[3], node[6]
+    dc = col - c0
+    pc = nc if flags[1] else nc + dc        # the node moved to each cell, as _shift moves it
+    append = out.append
+    for r in range(top, bottom + 1):
+        dr = r - r0
+        p = (nsh, nr if flags[0] else nr + dr, pc)
+        x = (sheet, r, col)
+        if p != x:
+            append(((r, col), x, p, _Moved(rest, dr, dc, shared)))
+
+
 def _links(program, sheet, keys, ids, shapes, pred, inc) -> None:
     """Each cell of ``keys`` (row, col) of ``sheet`` whose formula adds to another cell:
     that cell in ``pred``, the increment terms in ``inc``."""
@@ -256,6 +286,9 @@ def _merge(program, chains) -> list:
     """Chains that continue one another across a hole of a cell or two (a deleted or wrong
     cell breaks the recurrence there): joined, the hole's cells included."""
     def step(cells):
+        if len(cells) == 2:                  # most chains: one step, no count to make
+            a, b = cells
+            return (b[1] - a[1], b[2] - a[2]) if a[0] == b[0] else None
         d = Counter((b[1] - a[1], b[2] - a[2]) for a, b in zip(cells, cells[1:]) if a[0] == b[0])
         return d.most_common(1)[0][0] if d else None
     starts = {}
