@@ -176,16 +176,51 @@ def eng_points(path) -> tuple[list, list]:
     return t, f
 
 
+#: Set to 1 to run the tests marked ``on_demand`` as well: every file of each corpus (the
+#: default run keeps a subset that covers every mistake and layout kind, listed in the test)
+#: and the second cross-check of a kind (the default run keeps the most demanding one).
+FULL_RUN = os.environ.get("ROCKETSHEET_FULL") == "1"
+
+
+def on_demand_cases(cases, default) -> list:
+    """``cases`` (ids, or ``pytest.param``s) with those not in ``default`` marked
+    ``on_demand``: they run only with ROCKETSHEET_FULL=1."""
+    default = set(default)
+    out = []
+    for case in cases:
+        case_id = case.values[0] if hasattr(case, "values") else case
+        if case_id in default:
+            out.append(case)
+        elif hasattr(case, "values"):
+            out.append(pytest.param(*case.values, id=case.id,
+                                    marks=[*case.marks, pytest.mark.on_demand]))
+        else:
+            out.append(pytest.param(case, marks=pytest.mark.on_demand))
+    return out
+
+
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Scheduling over the two workers (``--dist loadgroup``): a module's tests run on one
     worker, so its module fixtures are built once, unless the module is marked ``spread``
     (independent tests, each doing its own work: they go to whichever worker is free); a test
     that names its own ``xdist_group`` keeps it. Modules holding a slow test are sent first, so
-    the long ones do not start last and leave one worker idle (each module keeps its order)."""
+    the long ones do not start last and leave one worker idle (each module keeps its order).
+    The tests marked ``on_demand`` are deselected unless ROCKETSHEET_FULL=1."""
+    if not FULL_RUN:
+        later = [item for item in items if item.get_closest_marker("on_demand")]
+        if later:
+            config.hook.pytest_deselected(items=later)
+            items[:] = [item for item in items if not item.get_closest_marker("on_demand")]
     for item in items:
         if item.get_closest_marker("xdist_group") is None and \
                 item.get_closest_marker("spread") is None:
             item.add_marker(pytest.mark.xdist_group(item.module.__name__))
     slow_modules = {item.module.__name__ for item in items if item.get_closest_marker("slow")}
     items.sort(key=lambda item: item.module.__name__ not in slow_modules)
+
+
+def pytest_report_header(config):
+    if not FULL_RUN:
+        return ("on-demand tests (marked on_demand: the rest of each corpus, repeated "
+                "cross-checks) are deselected; ROCKETSHEET_FULL=1 runs them")
