@@ -380,9 +380,13 @@ def test_forecast_is_the_least_squares_line():
 
 
 @pytest.mark.slow
+@pytest.mark.on_demand
 def test_motor_key_passes_on_the_formulas_engine(tmp_path):
     """The independent engine (formulas.ExcelModel) on the key's Numerical sheet alone (the
-    other sheets cut: the engine takes ~20 s on the whole book), at dt 0.2 s."""
+    other sheets cut: the engine takes ~20 s on the whole book), at dt 0.2 s. On demand: the
+    default run's ExcelModel cross-check of a key is the whole one in
+    tests/sheets/test_libreoffice.py, whose Runs sheet flies the D12 curve (INDEX over the
+    curve's points), and the curve key's cached values are held to LibreOffice's there."""
     assert run_cli("build", "--motor", "Estes_D12", "--dt", "0.2", "-o", "key.xlsx",
                    cwd=tmp_path).returncode == 0
     path = _numerical_only(tmp_path / "key.xlsx", tmp_path / "numerical.xlsx")
