@@ -10,6 +10,7 @@ modules the layers leave there.
 from __future__ import annotations
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "rocketsheet"
@@ -33,14 +34,24 @@ def _modules() -> dict[str, Path]:
     return {_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
 
 
+@lru_cache(maxsize=1)
+def _trees() -> tuple:
+    """(module, path, syntax tree) of every module, parsed once for the module's tests (the
+    package is ~300 files: each parse of all of them is most of a second). Read only."""
+    return tuple((name, path, ast.parse(path.read_text(encoding="utf-8")))
+                 for name, path in _modules().items())
+
+
+@lru_cache(maxsize=1)
 def imports() -> dict[str, set[str]]:
-    """{module: the rocketsheet modules it imports}, every import statement counted."""
+    """{module: the rocketsheet modules it imports}, every import statement counted; made once
+    for the module's tests, which only read it."""
     modules = _modules()
     graph: dict[str, set[str]] = {}
-    for name, path in modules.items():
+    for name, path, tree in _trees():
         package = name if path.name == "__init__.py" else name.rpartition(".")[0]
         out = graph[name] = set()
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        for node in ast.walk(tree):
             if isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
             elif isinstance(node, ast.ImportFrom):
@@ -138,8 +149,8 @@ def test_the_walk_sees_deferred_imports():
 def test_only_the_adapter_imports_formulas():
     """The reference engine (formulas, and schedula under it) is behind one module."""
     importers = set()
-    for name, path in _modules().items():
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for name, _path, tree in _trees():
+        for node in ast.walk(tree):
             if isinstance(node, ast.Import):
                 roots = [a.name.split(".")[0] for a in node.names]
             elif isinstance(node, ast.ImportFrom) and not node.level:
