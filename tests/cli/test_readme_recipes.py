@@ -59,7 +59,11 @@ def offline_env(tmp: Path) -> dict:
     return env
 
 
+#: On demand: a fresh venv and a non-editable ``pip install`` of a bare source copy is what
+#: setup.sh does below in the default run (and .ci/run itself on the repository); this line's
+#: own build command is held by tests/sheets/test_builder.py.
 @pytest.mark.slow
+@pytest.mark.on_demand
 def test_the_install_recipe(tmp_path):
     line = re.search(r"Install and build the default workbook.*?\n\n\s+(python3 -m venv [^\n]*)\n",
                      README, re.S).group(1)
