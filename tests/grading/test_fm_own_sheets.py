@@ -45,6 +45,16 @@ FORMS = {
         ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)"),
         ("tc (s)", "=SQRT(B11/(B8*B12))*ASIN(B15*SQRT(B12/(B8*B11))/SQRT(1+B15^2*B12/(B8*B11)))"),
         ("Apogee (m)", "=B16+B17")],
+    # tanh x = 1 - 2/(EXP(2x) + 1) and ln cosh x = x - LN(2) + LN(1 + EXP(-2x)): forms the
+    # finder does not spell, found by their values; the LN(2) is no second log
+    "1 - 2/(e^2x + 1), LN(2)": INPUTS + [
+        ("F (N)", "=B3/B4"), ("m (kg)", "=B1-B2/2"), ("mb (kg)", "=B1-B2"),
+        ("k", "=0.5*B6*B7*PI()*B5^2/4"), ("q", "=SQRT(B12*(B9-B10*B8))"), ("x", "=B4/B10*B13"),
+        ("vb (m/s)", "=SQRT((B9-B10*B8)/B12)*(1-2/(EXP(2*B14)+1))"),
+        ("yb (m)", "=B10/B12*(B14-LN(2)+LN(1+EXP(-2*B14)))"),
+        ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)"),
+        ("tc (s)", "=SQRT(B11/(B8*B12))*ATAN(B15*SQRT(B12/(B8*B11)))"),
+        ("Apogee (m)", "=B16+B17")],
 }
 
 

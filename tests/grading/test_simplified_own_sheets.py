@@ -29,6 +29,12 @@ FORMS = {
         ("Vmax (m/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10/0.447"),
         ("Vavg (m/s)", "=B10/2"), ("Sb (m)", "=B12*B2"), ("Sc (m)", "=B10^2/(2*B4)"),
         ("St (m)", "=B13+B14"), ("S (m)", "=B15*B5")],
+    # Sc over a denominator the finder does not read as 2 g (g + g): found by its values
+    "by value": INPUTS + [
+        ("mb (kg)", "=B6-B3/2"), ("Wb (N)", "=B7*B4"), ("T (N)", "=B1/B2"),
+        ("Vmax (m/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10*2.237"),
+        ("Vavg (m/s)", "=B10/2"), ("Sb (m)", "=B12*B2"), ("Sc (m)", "=B10*B10/(B4+B4)"),
+        ("St (m)", "=B13+B14"), ("S (m)", "=B5*B15")],
     "no St": INPUTS + [
         ("mb (kg)", "=B6-B3/2"), ("Wb (N)", "=B7*B4"), ("T (N)", "=B1/B2"),
         ("Vmax (m/s)", "=((B9/B8)-1)*B4*B2"), ("Vmax (mph)", "=B10*2.23694"),

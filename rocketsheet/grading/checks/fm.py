@@ -119,6 +119,16 @@ def _functions(t) -> set:
     return fns
 
 
+def _two_logs(t) -> bool:
+    """Whether formula ``t`` takes yb's log and yc's: a log of a cosh (or of EXPs) and a log
+    of cells with no EXP in it, LN(k vb^2/(mb g) + 1). LN(2) in an overflow-free ln cosh,
+    x - LN(2) + LN(1 + EXP(-2x)), is no second log."""
+    logs = T.nodes(t, _is_log)
+    coshy = [n for n in logs if {"COSH", "EXP"} & set(T.functions(n))]
+    plain = [n for n in logs if n not in coshy and T.cells(n)]
+    return bool(coshy) and bool(plain)
+
+
 def _sinh_over_cosh(n) -> bool:
     num, den = T.factors(n)
     return any(f[0] == "fn" and f[1] == "SINH" for f in num) and \
@@ -172,7 +182,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                     continue
                 fns = _functions(t)
                 logs = "LN" in fns or "LOG" in fns
-                if "COSH" in fns and logs and ("TANH" in fns or len(T.nodes(t, _is_log)) >= 2):
+                if "COSH" in fns and logs and ("TANH" in fns or _two_logs(t)):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
                 elif "COSH" in fns and logs:
                     cells.setdefault("yb", x)
@@ -189,10 +199,14 @@ class FehskensMalewicki(smallpart.SmallPart):
                     and (best is None or len(cells) > len(best)):
                 best = cells
         if best is None:
-            return None
+            # no TANH, COSH or ATAN the finder knows: the results by their values, if two of
+            # them are there (the inputs are found by behaviour below, in any case)
+            best = self.cells_by_value(("vb", "yb", "yc", "tc", "apogee"), skip)
+            if len(best) < 2 or not {"vb", "yb", "apogee"} & set(best):
+                return None
         whole = best.pop("whole", None)
         self.folded = ()
-        if "yb" not in best:                   # the apogee in one formula: yb, yc inside it
+        if "yb" not in best and whole is not None:   # the apogee in one formula: yb, yc in it
             best["apogee"] = whole
             self.folded = tuple(k for k in ("yb", "yc") if k not in best)
             for key in ("vb", "tc"):

@@ -18,7 +18,7 @@ import dataclasses
 
 from ...model import solver
 from ...model.units import MPH_PER_MPS, MPH_PER_MPS_FIGURE22
-from .. import rubric
+from .. import perturbation, rubric
 from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
@@ -128,7 +128,38 @@ class Simplified(smallpart.SmallPart):
             if best is not None:    # the equations S computes inside its one formula
                 self.folded = tuple(k for k in ("wb", "vav", "sb", "sc", "st")
                                     if k not in best[0])
+        if best is None:
+            best = self._by_value(skip)
         return best
+
+    def _by_value(self, skip):
+        """The program found by its values (smallpart.cells_by_value) where no form of Eq 8
+        over Eq 4 is recognised: Vmax and S at least, the inputs by behaviour."""
+        prog = self.program
+        cells = self.cells_by_value([k for k, *_ in RESULTS if k not in DISPLAY + ("mo",)],
+                                    skip)
+        if not {"vmax", "s"} <= set(cells):
+            return None
+        keys = [k for k in ("vmax", "sc", "sb", "s") if k in cells]
+        anchors = [cells[k] for k in keys]
+        attr = {k: a for k, _, a, _ in RESULTS}
+
+        def outputs(p):
+            r = solver.simplified(p)
+            return [getattr(r, attr[k]) for k in keys]
+
+        def scale(**fields):
+            return lambda p: p.replace(**{f: getattr(p, f) * (1 + perturbation.STEP)
+                                          for f in fields})
+        moves = {"mo": scale(rest_mass_kg=1, payload_mass_kg=1), "mp": scale(propellant_mass_kg=1),
+                 "impulse": scale(total_impulse_ns=1), "burn_time": scale(burn_time_s=1),
+                 "g": scale(g_mps2=1), "d": scale(drag_factor_d=1)}
+        found = perturbation.perturbation_roles(prog, perturbation.leaves(prog, anchors, skip),
+                                                anchors, moves, self.base, outputs, 0.9)
+        inputs = {}
+        for x, (role, share, cos) in sorted(found.items()):
+            inputs.setdefault(role, x)
+        return cells, inputs
 
     def trace(self, sc, vmax, g, s=None):
         prog = self.program

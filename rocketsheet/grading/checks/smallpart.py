@@ -13,6 +13,7 @@ import random
 
 from ...engine.address import cell_name
 from ...errors import InvalidInputs, NoSolution
+from .. import byvalue
 from .. import trees as T
 from ..behaviour import seed_of
 from ..context import link
@@ -227,19 +228,23 @@ class SmallPart:
         return hits
 
     def typed_numbers(self) -> list:
-        """(cell, value) of every number typed outside the report sheets: typed in the cell,
-        or as a formula that reads no cell (=120.970993, =105.05*1)."""
-        prog = self.program
-        out = []
-        for sheet, sd in prog.wb.sheets.items():
-            if sheet in self.ctx.report_sheets:
+        """(cell, value) of every number typed outside the report sheets (byvalue)."""
+        return byvalue.typed_numbers(self.program, self.ctx.report_sheets)
+
+    def cells_by_value(self, keys, skip) -> dict:
+        """{slot: cell} of the formula cells holding the reference's results ``keys`` on the
+        assignment's inputs (byvalue.cells_by_value)."""
+        from ...model.presets import paper_scenario
+        sc = paper_scenario()
+        attrs = {key: attr for key, label, attr, unit in self.results}
+        sets = []
+        for p in (self.base, sc.simplified, sc.numerical):   # as typed_results tries them
+            try:
+                exp = self.expected(p)
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
                 continue
-            out += [((sheet, r, c), v) for (r, c), v in sorted(sd.constants.items())
-                    if is_num(v)]
-            out += [((sheet, r, c), prog.value((sheet, r, c)))
-                    for r, c in sorted(prog.formula_cells(sheet))
-                    if is_num(prog.value((sheet, r, c))) and not prog.reads((sheet, r, c))]
-        return out
+            sets.append({k: exp.get(attrs.get(k)) for k in keys})
+        return byvalue.cells_by_value(self.program, self.ctx.report_sheets, sets, skip)
 
     def not_found(self) -> str:
         return (f"no {self.title} program found: looked for its formulas on every sheet "

@@ -1,0 +1,52 @@
+"""Cells found by their values: the numbers typed anywhere (in a cell, or as a formula that
+reads no cell), and the formula cells that hold a part's results on the assignment's inputs,
+for the small parts to find a program whose form their finders do not know."""
+
+from __future__ import annotations
+
+from .report import is_num
+
+
+def typed_numbers(program, report_sheets) -> list:
+    """(cell, value) of every number typed outside ``report_sheets``: typed in the cell, or as
+    a formula that reads no cell (=120.970993, =105.05*1)."""
+    out = []
+    for sheet, sd in program.wb.sheets.items():
+        if sheet in report_sheets:
+            continue
+        out += [((sheet, r, c), v) for (r, c), v in sorted(sd.constants.items()) if is_num(v)]
+        out += [((sheet, r, c), program.value((sheet, r, c)))
+                for r, c in sorted(program.formula_cells(sheet))
+                if is_num(program.value((sheet, r, c))) and not program.reads((sheet, r, c))]
+    return out
+
+
+def cells_by_value(program, report_sheets, sets, skip) -> dict:
+    """{slot: cell} of the formula cells (each reading other cells, outside ``skip`` and
+    ``report_sheets``) that hold, to 1e-9, the results of one of ``sets`` ({slot: value}, the
+    reference on one set of inputs): the set that finds the most. The caller finds the inputs
+    by behaviour and runs the part on other inputs, so a cell that only equals a result on
+    these inputs fails there."""
+    index: dict = {}
+    for sheet in program.cells:
+        if sheet in report_sheets:
+            continue
+        for r, c in sorted(program.formula_cells(sheet)):
+            x = (sheet, r, c)
+            v = program.value(x)
+            if x not in skip and is_num(v) and v and program.reads(x):
+                index.setdefault(float(f"{float(v):.6g}"), []).append(x)
+    best: dict = {}
+    for want in sets:
+        out, used = {}, set()
+        for key, w in want.items():
+            if not is_num(w) or not w:
+                continue
+            for x in index.get(float(f"{float(w):.6g}"), ()):
+                if x not in used and abs(program.value(x) - w) <= 1e-9 * max(1.0, abs(w)):
+                    out[key] = x
+                    used.add(x)
+                    break
+        if len(out) > len(best):
+            best = out
+    return best
