@@ -143,3 +143,21 @@ def test_a_result_typed_as_a_formula_of_a_constant_is_named_and_earns_nothing(tm
     assert "typed number" in s.message and "reads no cell" in s.message
     assert rep.part_fraction("simplified") == 0.0
     assert any("hard-coded" in c.message for c in rep.failed)
+
+
+def test_links_to_typed_answers_on_a_hidden_sheet_are_no_program(tmp_path):
+    # every result a link (=Data!A7 ...) to the right answers typed on a very-hidden sheet:
+    # they equal the results, but no input moves them, so they are not found by value either
+    answers = [MB, MB * G, I / BT, VMAX, VMAX * 2.23694, VMAX / 2, VMAX / 2 * BT,
+               VMAX ** 2 / (2 * G), VMAX / 2 * BT + VMAX ** 2 / (2 * G), S]
+    path = _sheet(tmp_path / "s.xlsx", INPUTS + [(f"result {k}", f"=Data!A{7 + k}")
+                                                 for k in range(len(answers))])
+    wb = openpyxl.load_workbook(path)
+    data = wb.create_sheet("Data")
+    data.sheet_state = "veryHidden"
+    for k, v in enumerate(answers):
+        data.cell(7 + k, 1, v)
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("simplified",)))
+    assert rep.part_fraction("simplified") == 0.0
+    assert any("typed numbers" in c.message for c in rep.failed)

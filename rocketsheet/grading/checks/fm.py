@@ -198,7 +198,8 @@ class FehskensMalewicki(smallpart.SmallPart):
             if ("yb" in cells or "whole" in cells) and ("vb" in cells or "whole" in cells) \
                     and (best is None or len(cells) > len(best)):
                 best = cells
-        if best is None:
+        by_value = best is None
+        if by_value:
             # no TANH, COSH or ATAN the finder knows: the results by their values, if two of
             # them are there (the inputs are found by behaviour below, in any case)
             best = self.cells_by_value(("vb", "yb", "yc", "tc", "apogee"), skip)
@@ -243,6 +244,8 @@ class FehskensMalewicki(smallpart.SmallPart):
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError,
                 TypeError):
             pass
+        if by_value and len(inputs) < 4:
+            return None          # values that follow no inputs: links to typed numbers
         # 3.14159 for π: the reference uses it too, where the diameter is the input (a typed
         # area holds its own π)
         self.own_pi = typed_pi(prog, anchors) if "diameter" in inputs else None

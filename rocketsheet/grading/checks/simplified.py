@@ -159,6 +159,8 @@ class Simplified(smallpart.SmallPart):
         inputs = {}
         for x, (role, share, cos) in sorted(found.items()):
             inputs.setdefault(role, x)
+        if len(inputs) < 4:
+            return None          # values that follow no inputs: links to typed numbers
         return cells, inputs
 
     def trace(self, sc, vmax, g, s=None):
