@@ -19,6 +19,11 @@ INPUTS = [("Launch mass (kg)", MO), ("Propellant (kg)", MP), ("Impulse (N s)", I
           ("Cd", CD), ("g (m/s2)", G)]
 M = "(B1-B2/2)"
 Q = f"SQRT(B9*(B3/B4-{M}*B8))"
+#: F, m, mb, k, q = SQRT(k (F - m g)) and x = tb q / m in B9:B14; yc and the apogee after vb, yb
+STEPS = [("F (N)", "=B3/B4"), ("m (kg)", "=B1-B2/2"), ("mb (kg)", "=B1-B2"),
+         ("k", "=0.5*B6*B7*PI()*B5^2/4"), ("q", "=SQRT(B12*(B9-B10*B8))"), ("x", "=B4/B10*B13")]
+YC = ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)")
+APOGEE = ("Apogee (m)", "=B16+B17")
 FORMS = {
     "q over k": INPUTS + [
         ("Area (m2)", "=PI()*B5^2/4"), ("k", "=0.5*B6*B7*B9"), ("F (N)", "=B3/B4"),
@@ -37,24 +42,18 @@ FORMS = {
         ("Apogee (m)", "=B11+B12")],
     # tanh x = SINH(x)/COSH(x); ln cosh x = x + LN((1 + EXP(-2x))/2), which no large x
     # overflows; atan u = ASIN(u / SQRT(1 + u^2))
-    "sinh, cosh, asin": INPUTS + [
-        ("F (N)", "=B3/B4"), ("m (kg)", "=B1-B2/2"), ("mb (kg)", "=B1-B2"),
-        ("k", "=0.5*B6*B7*PI()*B5^2/4"), ("q", "=SQRT(B12*(B9-B10*B8))"), ("x", "=B4/B10*B13"),
+    "sinh, cosh, asin": INPUTS + STEPS + [
         ("vb (m/s)", "=SQRT((B9-B10*B8)/B12)*SINH(B14)/COSH(B14)"),
         ("yb (m)", "=B10/B12*(B14+LN((1+EXP(-2*B14))/2))"),
-        ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)"),
+        YC,
         ("tc (s)", "=SQRT(B11/(B8*B12))*ASIN(B15*SQRT(B12/(B8*B11))/SQRT(1+B15^2*B12/(B8*B11)))"),
-        ("Apogee (m)", "=B16+B17")],
+        APOGEE],
     # tanh x = 1 - 2/(EXP(2x) + 1) and ln cosh x = x - LN(2) + LN(1 + EXP(-2x)): forms the
     # finder does not spell, found by their values; the LN(2) is no second log
-    "1 - 2/(e^2x + 1), LN(2)": INPUTS + [
-        ("F (N)", "=B3/B4"), ("m (kg)", "=B1-B2/2"), ("mb (kg)", "=B1-B2"),
-        ("k", "=0.5*B6*B7*PI()*B5^2/4"), ("q", "=SQRT(B12*(B9-B10*B8))"), ("x", "=B4/B10*B13"),
+    "1 - 2/(e^2x + 1), LN(2)": INPUTS + STEPS + [
         ("vb (m/s)", "=SQRT((B9-B10*B8)/B12)*(1-2/(EXP(2*B14)+1))"),
         ("yb (m)", "=B10/B12*(B14-LN(2)+LN(1+EXP(-2*B14)))"),
-        ("yc (m)", "=B11/(2*B12)*LN(B12*B15^2/(B11*B8)+1)"),
-        ("tc (s)", "=SQRT(B11/(B8*B12))*ATAN(B15*SQRT(B12/(B8*B11)))"),
-        ("Apogee (m)", "=B16+B17")],
+        YC, ("tc (s)", "=SQRT(B11/(B8*B12))*ATAN(B15*SQRT(B12/(B8*B11)))"), APOGEE],
 }
 
 
