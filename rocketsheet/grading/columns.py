@@ -67,6 +67,17 @@ def _classify_any(program, t, m, scells, sincs, where, memo) -> dict:
             inner = [f for f in num if f[0] in ("op", "chain")]
             for f in inner:
                 _net_mass(program, f, out, chain_cells)
+            dm = [T.cell_of(f) for f in den if T.is_cell(f) and program.is_formula(
+                T.cell_of(f)) and T.cell_of(f) not in chain_cells]
+            if inner and dm and "mass" not in out:
+                # V + dt (T - D - m g)/m, the acceleration in the speed's own formula: the
+                # forces are the sum's terms, the mass what it divides by
+                out["mass"] = dm[0]
+                for f in inner:
+                    for _, x in T.terms(f):
+                        if T.is_cell(x) and program.is_formula(T.cell_of(x)) and \
+                                T.cell_of(x) not in chain_cells and T.cell_of(x) != dm[0]:
+                            _term(program, T.cell_of(x), out, prev, sp)
         dens = [T.cell_of(f) for f in den if T.is_cell(f) and program.is_formula(T.cell_of(f))]
         if rows and dens:
             out["net"], out["mass"] = rows[0], dens[0]

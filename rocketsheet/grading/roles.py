@@ -328,11 +328,17 @@ class RoleFinder(Decompose):
         value g may have."""
         acc = self._row("acc", i)
         tree = self.p.tree(acc) if acc is not None and self.p.is_formula(acc) else None
-        if tree is None:
+        if tree is None and acc is None:        # V + dt (T - D - m g)/m: the speed's own
+            sp = self._row("speed", i)
+            tree = self.p.tree(sp) if sp is not None and self.p.is_formula(sp) else None
+            if tree is None or self._row("mass", i) is None:
+                return
+        elif tree is None:
             return
-        from .columns import inline_forces
-        if not inline_forces(tree):
-            return
+        else:
+            from .columns import inline_forces
+            if not inline_forces(tree):
+                return
         for y in T.cells(tree):
             if self._outside(y) and plausible_g(self.p.value(y)):
                 self.assign("g", y)

@@ -57,3 +57,35 @@ def test_an_acceleration_written_in_one_formula_is_graded(tmp_path, form):
     assert roles["diameter"]["si"] == pytest.approx(INPUTS["d"], rel=1e-12)
     assert len(rep.input_sets["numerical"]) >= 3
     assert all(s["passed"] for s in rep.input_sets["numerical"])
+
+
+#: the acceleration inside the speed's own formula, with no acceleration column either
+SPEED_FORMS = {"V + dt (T - D - m g)/m": "=E{q}+$B$7*(B{r}-C{r}-D{r}*$B$5)/D{r}",
+               "V + (T - D)/m dt - g dt": "=E{q}+(B{r}-C{r})/D{r}*$B$7-$B$5*$B$7"}
+
+
+@pytest.mark.parametrize("form", sorted(SPEED_FORMS))
+def test_an_acceleration_inside_the_speed_formula_is_graded(tmp_path, form):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    typed = [("Launch mass (kg)", 0.246), ("Propellant (kg)", 0.021), ("Diameter (m)", 0.051),
+             ("rho", 1.22), ("g", 9.81), ("Cd", 0.95), ("dt", 0.05), ("Impulse", 17.0),
+             ("Burn time", 1.65), ("Thrust", "=B8/B9"), ("Area", "=PI()*B3^2/4")]
+    for r, (label, v) in enumerate(typed, start=1):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    fill_down(ws, 20, ROWS, {
+        "A": (0, "=A{q}+$B$7"), "B": "=IF(A{r}<=$B$9,$B$10,0)",
+        "C": (0, "=0.5*$B$4*$B$6*$B$11*E{q}^2"), "D": "=IF(A{r}<=$B$9,$B$1,$B$1-$B$2)",
+        "E": (0, SPEED_FORMS[form]), "F": (0, "=F{q}+E{r}*$B$7")})
+    ws["A14"], ws["B14"] = "Apogee", f"=MAX(F20:F{19 + ROWS})"
+    wb.save(tmp_path / "v.xlsx")
+    rep = validate(tmp_path / "v.xlsx", rubric=Rubric(parts=("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed][:3]
+    apogee, _ = figure23_flight(dict(INPUTS, rest=0.246, payload=0.0), rows=ROWS)
+    assert round(apogee, 3) == 114.283                      # REFERENCE.md, method 2
+    assert rep.apogee_found_m == pytest.approx(apogee, rel=1e-9)
+    roles = {r["role"]: r["cell"] for r in rep.input_roles["numerical"]}
+    assert roles.get("g") == "Numerical!B5" and roles.get("m0") == "Numerical!B1"
+    assert all(s["passed"] for s in rep.input_sets["numerical"])

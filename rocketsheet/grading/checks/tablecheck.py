@@ -69,7 +69,15 @@ class Columns:
         t = self.t
         for m in [b[2] for b in t.blocks] or [t.n // 2]:
             net, drag = t.column("net")[m], t.column("drag")[m]
-            if net is None or drag is None:
+            if drag is None:
+                continue
+            if net is None:           # no net-force cell: the sum the drag is a term of
+                where = t.column("acc")[m] or t.column("speed")[m]
+                tree = self.program.tree(where) if where is not None else None
+                for n in T.nodes(tree, lambda n: n[0] in ("op", "chain")) if tree else ():
+                    for sign, term in T.terms(n):
+                        if T.is_cell(term) and T.cell_of(term) == drag:
+                            return sign < 0
                 continue
             tree = self.program.tree(net)
             for sign, term in T.terms(tree) if tree is not None else ():
