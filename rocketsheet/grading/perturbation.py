@@ -46,7 +46,11 @@ def leaves(program, anchors, skip=()) -> list:
                 todo.append(y)
             elif is_num(program.value(y)):
                 out.add(y)
-    return sorted(out)
+    # a link whose cell the program also reads directly is that cell, not an input of its
+    # own (tb = Numerical!B11 beside F = Numerical!B10/Numerical!B11): moving the cell moves
+    # the link with it, as it moves the burn time on every row that reads it
+    linked = {y for y in out if _link(program, y) and T.cell_of(program.tree(y)) in out}
+    return sorted(out - linked)
 
 
 def _link(program, y) -> bool:

@@ -75,3 +75,31 @@ def test_a_teams_own_fm_sheet_is_graded(tmp_path, form):
     diameter = next(r for r in rep.input_roles["fm"] if r["cell"] == "Method 3!B5")
     assert diameter["si"] == pytest.approx(D, rel=1e-12)
     assert len(rep.input_sets["fm"]) >= 3 and all(s["passed"] for s in rep.input_sets["fm"])
+
+
+def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
+    # the FM sheet links its burn time (tb = Inputs!B4) and also reads the cell it links in
+    # F = Inputs!B3/Inputs!B4: the burn time is Inputs!B4, whose move moves both
+    wb = openpyxl.Workbook()
+    inputs = wb.active
+    inputs.title = "Inputs"
+    for r, (label, v) in enumerate(INPUTS, start=1):
+        inputs.cell(r, 1, label)
+        inputs.cell(r, 2, v)
+    ws = wb.create_sheet("Method 3")
+    rows = [("F (N)", "=Inputs!$B$3/Inputs!$B$4"), ("tb (s)", "=Inputs!$B$4"),
+            ("m (kg)", "=Inputs!$B$1-Inputs!$B$2/2"), ("mb (kg)", "=Inputs!$B$1-Inputs!$B$2"),
+            ("k", "=0.5*Inputs!$B$6*Inputs!$B$7*PI()*Inputs!$B$5^2/4"), ("g", "=Inputs!$B$8"),
+            ("q", "=SQRT(B5*(B1-B3*B6))"), ("vb (m/s)", "=SQRT((B1-B3*B6)/B5)*TANH(B2/B3*B7)"),
+            ("yb (m)", "=B3/B5*LN(COSH(B2/B3*B7))"), ("yc (m)", "=B4/(2*B5)*LN(B5*B8^2/(B4*B6)+1)"),
+            ("tc (s)", "=SQRT(B4/(B6*B5))*ATAN(B8*SQRT(B5/(B6*B4)))"), ("Apogee (m)", "=B9+B10")]
+    for r, (label, v) in enumerate(rows, start=1):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    wb.save(tmp_path / "fm.xlsx")
+    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    roles = {r["role"]: r["cell"] for r in rep.input_roles["fm"]}
+    assert roles.get("burn_time") == "Inputs!B4"
+    apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
+    assert apogee.found == pytest.approx(appendix_apogee(MO, MP, I, BT, D, RHO, CD, G), rel=1e-12)
