@@ -13,10 +13,11 @@ class Context:
         from ..engine.program import Program
         self.wb, self.ev, self.tol, self.report = wb, ev, tol, report
         self.program = Program(wb, ev)
-        from ..sheets.layout import FLIGHTS_TITLE as FLIGHTS, RUNS_TITLE as RUNS
         #: sheets the builder adds for the comparison and the grader's own report (the
-        #: Flights sheet; the Runs sheet's flights at the other burn time): no part's table
-        self.report_sheets = {FLIGHTS, RUNS}
+        #: Flights sheet; the Runs sheet's flights at the other burn time): no part's table.
+        #: Known by their name and their title, so a team's own "Flights" sheet (its field
+        #: log, say) is looked at like any other
+        self.report_sheets = report_sheets(wb)
         self.labels = Labels(wb)
         self.tables: dict = {}          #: (sheet, kind) -> FoundTable | None
         self.claimed: set = set()       #: (sheet, row, col) of cells some part checks
@@ -157,3 +158,16 @@ def finish(report: Report) -> None:
             shown = deps[:6]
             more = f" and {len(deps) - 6} more" if len(deps) > 6 else ""
             c.dependents = "Wrong only because of it: " + ", ".join(shown) + more + "."
+
+
+def report_sheets(wb) -> set:
+    """The builder's own report sheets of ``wb``: a sheet named as one whose A1 holds its
+    title (sheets/runs.py, sheets/flights_sheet.py)."""
+    from ..sheets import flights_sheet, runs
+    from ..sheets.layout import FLIGHTS_TITLE, RUNS_TITLE
+    out = set()
+    for title, heading in ((FLIGHTS_TITLE, flights_sheet.HEADING), (RUNS_TITLE, runs.HEADING)):
+        sd = wb.sheets.get(title)
+        if sd is not None and sd.constants.get((1, 1)) == heading:
+            out.add(title)
+    return out

@@ -31,6 +31,10 @@ WRAP = Alignment(wrap_text=True, vertical="top")
 _NAMED = {**{c.key: abs_ref(c.ref) for c in INPUTS}, **HELD}
 
 
+
+#: the sheet's title in A1, by which the grader knows the builder's own sheet
+HEADING = "Flights: the model against the launches of Table 1"
+
 def _fill(template: str, row: int) -> str:
     def sub(m):
         key = m.group(1)
@@ -47,7 +51,7 @@ def build_flights(wb, p: Inputs, student: bool = False):
     from ..model.fieldlog import read_field_log
     from ..model.flights import field_flights
     ws = wb.create_sheet(TITLE)
-    ws["A1"] = "Flights: the model against the launches of Table 1"
+    ws["A1"] = HEADING
     ws["A2"] = ("Inputs are blue on a pale blue boxed cell. Each row: Fehskens-Malewicki closed "
                 "form on that launch's own launch mass and thrust time. Residual = predicted - "
                 "measured.")

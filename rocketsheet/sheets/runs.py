@@ -88,6 +88,10 @@ _WEB_ACC = ("=(IF({time_r}<{bt}-{dt}*1E-6,{impulse}/{bt},0)-{mass_r}*{g}-0.5*{cd
             "EXP(-{prev_alt}/{scale})*{area}*{prev_speed}*ABS({prev_speed}))/{mass_r}")
 
 
+
+#: the sheet's title in A1, by which the grader knows the builder's own sheet
+HEADING = "Runs for Table 2: the flights no method sheet flies"
+
 def _web_run(key: str, title: str, first_col: int) -> Run:
     """Figure 31's scheme: V(n) = V(n-1) + a(n) dt, Y(n) = Y(n-1) + V(n) dt + a(n) dt^2/2."""
     return Run(key, title, first_col, (
@@ -248,7 +252,7 @@ def build_runs(wb, scenario: Scenario, motor, student: bool, table2_mass_kg: flo
     """Add the Runs sheet (after the Comparison sheet, whose inputs it reads); ``table_rows``:
     the method tables' rows, by sheet title."""
     ws = wb.create_sheet(TITLE)
-    ws["A1"] = "Runs for Table 2: the flights no method sheet flies"
+    ws["A1"] = HEADING
     ws["A2"] = ("Each table: its method sheet's inputs, with Table 2's burn time or launch mass "
                 "from the Comparison sheet (blue there). The physical reference: the blue "
                 "thrust curve on the Numerical sheet's rocket, RK4.")

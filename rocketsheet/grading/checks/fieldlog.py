@@ -230,11 +230,15 @@ class FieldLog:
         v = self.program.value(x)
         if not is_num(v):
             return None
-        nums = [self.program.value(y) for y in data]
-        nums = [float(n) for n in nums if is_num(n)]
-        for kind, s in _stats(nums).items():
-            if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
-                return kind
+        nums = [float(n) for n in (self.program.value(y) for y in data) if is_num(n)]
+        # ... or over the typed launches alone, where helper columns of the same rows are read
+        # too (an SD as SQRT(SUM(dev^2)/(COUNT(x)-1)) reads the squared deviations and x)
+        typed = [float(n) for y in data if not self.program.is_formula(y)
+                 for n in [self.program.value(y)] if is_num(n)]
+        for values in (nums, typed) if len(typed) < len(nums) else (nums,):
+            for kind, s in _stats(values).items():
+                if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
+                    return kind
         text = (self.program.formula(x) or "").upper()
         named = [kind for fn, kind in (("STDEV.P", "pstdev"), ("STDEVP", "pstdev"),
                                        ("STDEV", "stdev"), ("AVERAGE", "mean"),
