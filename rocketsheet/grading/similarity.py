@@ -230,6 +230,13 @@ def two_parts_evidence(n_files: int) -> float:
     return math.log(pairs * k * (k - 1) // 2)
 
 
+def _whole_minute(stamp: str) -> bool:
+    """Whether a save time has no seconds (2026-11-10T06:08:00Z): a clock rounded to the
+    minute, which two teams' files of a week share by chance one class in twenty."""
+    body = stamp.rstrip("Zz").split("+")[0].split(".")[0]
+    return len(body) >= 19 and body[16:19] == ":00"
+
+
 def _same_inputs(roster, ra: dict, rb: dict) -> bool:
     """Whether the roster gave both files' teams the same inputs."""
     if roster is None:
@@ -315,6 +322,8 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                 continue    # two students of one name, each in the team that saved its file
             if k == "modified" and not (ma.get("last_modified_by") or mb.get("last_modified_by")):
                 continue    # never saved by a person: the build time the template carries
+            if k == "modified" and _whole_minute(va) and not kinds:
+                continue    # a time to the minute (:00 s) is shared by chance: not alone
             if meta_counts.get((k, va.lower()), 0) >= COMMON_META_FILES or \
                     meta_counts.get((k, va.lower()), 0) > COMMON_FRACTION * n and n > 2:
                 continue

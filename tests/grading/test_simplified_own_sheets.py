@@ -64,8 +64,12 @@ def test_a_teams_own_simplified_sheet_is_graded(tmp_path, form):
     assert all(st["passed"] for st in rep.input_sets["simplified"])
     assert len(rep.input_sets["simplified"]) >= 3
     failed = sorted(k.split(" ", 2)[1] for k, c in by.items() if not c.passed)
-    # the lines the sheet leaves out are not done; every line it has is right
-    assert failed == (["6", "9"] if form == "no St" else [])
+    # every line is right; the "no St" sheet computes Vav inside Sb = Vmax Bt / 2 and St
+    # inside S = d (Sb + Sc), each credited as the cell it is computed in
+    assert failed == []
+    if form == "no St":
+        inside = [c for k, c in by.items() if k.startswith(("Eq 6", "Eq 9"))]
+        assert len(inside) == 2 and all("computed inside" in c.message for c in inside)
 
 
 def test_mph_from_feet_per_second_with_the_metric_factor_is_named(tmp_path):

@@ -215,3 +215,25 @@ def test_one_heavy_part_and_a_stray_formula_are_not_a_pair():
     _give(fps, 1, ["web:own0-0"])
     assert math.log(N / 2) < similarity.two_parts_evidence(N)
     assert ("t00.xlsx", "t01.xlsx") not in _pairs(fps)
+
+
+def _saved(fps, stamps):
+    """The pairs of the class with each file saved by its own student at ``stamps[i]`` (a day
+    of its own where not given)."""
+    entries = []
+    for i, fp in enumerate(fps):
+        meta = {"last_modified_by": f"Student {i}",
+                "modified": stamps.get(i, f"2026-11-{i + 1:02d}T10:{i:02d}:{i + 7:02d}Z")}
+        entries.append({"file": f"t{i:02d}.xlsx", "sha256": str(i),
+                        "report": {"course": {"fingerprint": fp, "metadata": meta}}})
+    return {(p.a, p.b): p.kinds for p in similarity.find_pairs(entries)}
+
+
+def test_one_save_time_to_the_second_is_evidence_and_to_the_minute_alone_is_not():
+    fps = _class()
+    # two teams' files saved at the same second: one file re-saved as the other
+    assert _saved(fps, {0: "2026-11-10T06:08:17Z", 1: "2026-11-10T06:08:17Z"}).get(
+        ("t00.xlsx", "t01.xlsx")) == ("same save time",)
+    # ... at the same minute of a clock that keeps no seconds: chance, not evidence alone
+    assert ("t00.xlsx", "t01.xlsx") not in _saved(
+        fps, {0: "2026-11-10T06:08:00Z", 1: "2026-11-10T06:08:00Z"})

@@ -115,7 +115,7 @@ class Simplified(smallpart.SmallPart):
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()}
         skip |= {(s, r, c) for s in self.ctx.report_sheets for (r, c) in prog.formula_cells(s)}
         best = None
-        self.folded = ()
+        self.folded, self.folded_into = (), {}
         for sc, vmax, g in _sc_candidates(prog, skip):
             cells, inputs = self.trace(sc, vmax, g)
             if best is None or len(cells) > len(best[0]):
@@ -130,6 +130,18 @@ class Simplified(smallpart.SmallPart):
                                     if k not in best[0])
         if best is None:
             best = self._by_value(skip)
+        if best is not None and "sb" in best[0] and "vav" not in best[0]:
+            sb, vmax = best[0]["sb"], best[0]["vmax"]
+            m = T.monomial(prog.tree(sb)) if prog.tree(sb) is not None else None
+            if m is not None and abs(m[0] - 0.5) < 1e-12 and m[1].get(vmax) == 1.0:
+                self.folded_into["vav"] = "sb"         # Sb = Vmax Bt / 2: Vav inside it
+                self.folded = tuple(self.folded) + ("vav",)
+        if best is not None and {"s", "sb", "sc"} <= set(best[0]) and "st" not in best[0] \
+                and "st" not in self.folded:
+            t = prog.tree(best[0]["s"])
+            if t is not None and any(set(T.cells(f)) == {best[0]["sb"], best[0]["sc"]}
+                                     for f in T.factors(t)[0]):
+                self.folded = tuple(self.folded) + ("st",)   # S = d (Sb + Sc): St inside S
         return best
 
     def _by_value(self, skip):

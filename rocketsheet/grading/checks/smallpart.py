@@ -121,16 +121,22 @@ class SmallPart:
         if self.typed_final:            # the part's answer typed in: the part earns nothing
             self.uncredit([self.typed_final])
 
+    def host(self, key) -> str:
+        """The slot whose formula computes the folded result ``key`` (the apogee's, unless
+        the part says another: Vav inside Sb = Vmax Bt / 2)."""
+        return getattr(self, "folded_into", {}).get(key) or (
+            "s" if any(k == "s" for k, *_ in self.results) else "apogee")
+
     def folded_follow(self) -> None:
         """Results computed inside the apogee's one formula are credited as the apogee is:
         not where it is wrong, here or on other inputs."""
         folded = getattr(self, "folded", ())
-        final = self.checks.get("s") or self.checks.get("apogee")
         other = any(c.part == self.part and c.name == f"{self.title}: other inputs" and
                     not c.passed for c in self.rep.checks)
-        if not folded or final is not None and final.passed and not other:
-            return
         for key in folded:
+            host = self.checks.get(self.host(key))
+            if host is not None and host.passed and not other:
+                continue
             c = self.checks.get(key)
             if c is not None and c.passed and c.weight > 0:
                 c.passed = False
@@ -290,9 +296,11 @@ class SmallPart:
                          f"{label}: not done (a display line: optional).", weight=0.0)
                 continue
             if x is None and key in getattr(self, "folded", ()):
-                y = cells.get("apogee") or cells.get("s")
+                y = cells.get(self.host(key))
                 c = self.add(f"{self.title}: {label}", None, None, exp, None, True,
-                             f"{label}: computed inside the apogee's formula"
+                             f"{label}: computed inside the "
+                             + ("apogee's" if self.host(key) in ("s", "apogee") else
+                                "formula of " + self.host(key)) + " formula"
                              + (f" ({cell_name(*y)})" if y else "") + ", which is checked "
                              "on this and other inputs.", weight=self.slot_weight(key))
                 self.checks[key] = c
