@@ -21,21 +21,32 @@ def typed_numbers(program, report_sheets) -> list:
     return out
 
 
-def cells_by_value(program, report_sheets, sets, skip) -> dict:
-    """{slot: cell} of the formula cells (each reading other cells, outside ``skip`` and
-    ``report_sheets``) that hold, to 1e-9, the results of one of ``sets`` ({slot: value}, the
-    reference on one set of inputs): the set that finds the most. The caller finds the inputs
-    by behaviour and runs the part on other inputs, so a cell that only equals a result on
-    these inputs fails there."""
+#: a sheet of more formula cells than this is a table, not a small part's few results
+SMALL_SHEET_CELLS = 20_000
+
+
+def value_index(program, report_sheets) -> dict:
+    """The formula cells outside ``report_sheets`` (and off sheets of more than
+    SMALL_SHEET_CELLS formulas) that read other cells and hold a number, by that number to 6
+    digits (made once per workbook)."""
     index: dict = {}
     for sheet in program.cells:
-        if sheet in report_sheets:
+        if sheet in report_sheets or len(program.cells[sheet]) > SMALL_SHEET_CELLS:
             continue
         for r, c in sorted(program.formula_cells(sheet)):
             x = (sheet, r, c)
             v = program.value(x)
-            if x not in skip and is_num(v) and v and program.reads(x):
+            if is_num(v) and v and program.reads(x):
                 index.setdefault(float(f"{float(v):.6g}"), []).append(x)
+    return index
+
+
+def cells_by_value(program, index, sets, skip) -> dict:
+    """{slot: cell} of the formula cells of ``index`` (value_index), outside ``skip``, that
+    hold, to 1e-9, the results of one of ``sets`` ({slot: value}, the reference on one set of
+    inputs): the set that finds the most. The caller finds the inputs by behaviour and runs
+    the part on other inputs, so a cell that only equals a result on these inputs fails
+    there."""
     best: dict = {}
     for want in sets:
         out, used = {}, set()
@@ -43,7 +54,8 @@ def cells_by_value(program, report_sheets, sets, skip) -> dict:
             if not is_num(w) or not w:
                 continue
             for x in index.get(float(f"{float(w):.6g}"), ()):
-                if x not in used and abs(program.value(x) - w) <= 1e-9 * max(1.0, abs(w)):
+                if x not in used and x not in skip and \
+                        abs(program.value(x) - w) <= 1e-9 * max(1.0, abs(w)):
                     out[key] = x
                     used.add(x)
                     break

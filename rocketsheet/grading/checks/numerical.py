@@ -265,6 +265,7 @@ def typed_table(ctx, words) -> str:
                 links.setdefault(t[1], 0)
                 links[t[1]] += 1
         zeroed = [(r, c) for (r, c) in sorted(sd.formulas)
+                  if "0*" in (text := prog.formula((sheet, r, c)) or "") or "*0" in text
                   if _zeroed(prog.tree((sheet, r, c)))]
         if len(zeroed) >= 30:
             r, c = zeroed[0]

@@ -85,7 +85,10 @@ def _inline_sc_candidates(program, skip) -> list:
     for sheet, cs in program.cells.items():
         for (r, c) in cs:
             x = (sheet, r, c)
-            t = program.tree(x) if x not in skip else None
+            text = program.formula(x) or ""
+            if x in skip or "^" not in text and "*" not in text and "POWER" not in text:
+                continue                # no square in it: no Vmax^2 / (2 g)
+            t = program.tree(x)
             if t is None or t[0] not in ("op", "chain"):
                 continue
             for n in T.nodes(t, lambda n: n[0] in ("op", "chain")):

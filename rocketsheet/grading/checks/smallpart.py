@@ -235,7 +235,10 @@ class SmallPart:
 
     def typed_numbers(self) -> list:
         """(cell, value) of every number typed outside the report sheets (byvalue)."""
-        return byvalue.typed_numbers(self.program, self.ctx.report_sheets)
+        memo = self.ctx.memo
+        if "typed_numbers" not in memo:      # one scan per workbook, whatever asks
+            memo["typed_numbers"] = byvalue.typed_numbers(self.program, self.ctx.report_sheets)
+        return memo["typed_numbers"]
 
     def cells_by_value(self, keys, skip) -> dict:
         """{slot: cell} of the formula cells holding the reference's results ``keys`` on the
@@ -250,7 +253,10 @@ class SmallPart:
             except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
                 continue
             sets.append({k: exp.get(attrs.get(k)) for k in keys})
-        return byvalue.cells_by_value(self.program, self.ctx.report_sheets, sets, skip)
+        memo = self.ctx.memo
+        if "value_index" not in memo:
+            memo["value_index"] = byvalue.value_index(self.program, self.ctx.report_sheets)
+        return byvalue.cells_by_value(self.program, memo["value_index"], sets, skip)
 
     def not_found(self) -> str:
         return (f"no {self.title} program found: looked for its formulas on every sheet "
