@@ -49,13 +49,23 @@ def cells_by_value(program, index, sets, skip) -> dict:
     there."""
     best: dict = {}
     for want in sets:
-        out, used = {}, set()
+        hits = {}
         for key, w in want.items():
-            if not is_num(w) or not w:
-                continue
-            for x in index.get(float(f"{float(w):.6g}"), ()):
-                if x not in used and x not in skip and \
-                        abs(program.value(x) - w) <= 1e-9 * max(1.0, abs(w)):
+            if is_num(w) and w:
+                hits[key] = [x for x in index.get(float(f"{float(w):.6g}"), ())
+                             if x not in skip and
+                             abs(program.value(x) - w) <= 1e-9 * max(1.0, abs(w))]
+        # the part's results sit together: on the sheet most of them are found on (a thrust
+        # of 10.303 N is in many cells of a workbook, the Simplified's is on its sheet)
+        count: dict = {}
+        for xs in hits.values():
+            for sheet in {x[0] for x in xs}:
+                count[sheet] = count.get(sheet, 0) + 1
+        home = max(count, key=count.get) if count else None
+        out, used = {}, set()
+        for key, xs in hits.items():
+            for x in sorted(xs, key=lambda x: x[0] != home):
+                if x not in used:
                     out[key] = x
                     used.add(x)
                     break

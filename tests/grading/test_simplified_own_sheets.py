@@ -165,3 +165,20 @@ def test_links_to_typed_answers_on_a_hidden_sheet_are_no_program(tmp_path):
     rep = validate(path, rubric=Rubric(parts=("simplified",)))
     assert rep.part_fraction("simplified") == 0.0
     assert any("typed numbers" in c.message for c in rep.failed)
+
+
+def test_a_program_found_by_value_is_found_on_its_own_sheet(tmp_path):
+    # beside the "by value" sheet, a sheet (first in order) whose column holds the thrust in
+    # every row: the thrust the program uses is its own sheet's, as its other results are
+    path = _sheet(tmp_path / "s.xlsx", FORMS["by value"])
+    wb = openpyxl.load_workbook(path)
+    ws = wb.create_sheet("A table", 0)
+    ws["A1"] = 17.0
+    ws["B1"] = 1.65
+    for r in range(2, 22):
+        ws[f"C{r}"] = "=$A$1/$B$1"
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    thrust = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 3"))
+    assert thrust.sheet == "Method 1" and thrust.found == pytest.approx(I / BT, rel=1e-15)
