@@ -12,6 +12,7 @@ import pytest
 
 from fm_appendix import appendix_apogee
 from rocketsheet.grading import Rubric, validate
+from rowtable import labelled
 
 MO, MP, I, BT, D, RHO, CD, G = 0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81
 INPUTS = [("Launch mass (kg)", MO), ("Propellant (kg)", MP), ("Impulse (N s)", I),
@@ -64,9 +65,7 @@ def test_a_teams_own_fm_sheet_is_graded(tmp_path, form):
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Method 3"
-    for r, (label, v) in enumerate(FORMS[form], start=1):
-        ws.cell(r, 1, label)
-        ws.cell(r, 2, v)
+    labelled(ws, FORMS[form])
     wb.save(tmp_path / "fm.xlsx")
     rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
     assert rep.passed, [c.message for c in rep.failed]
@@ -83,9 +82,7 @@ def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
     wb = openpyxl.Workbook()
     inputs = wb.active
     inputs.title = "Inputs"
-    for r, (label, v) in enumerate(INPUTS, start=1):
-        inputs.cell(r, 1, label)
-        inputs.cell(r, 2, v)
+    labelled(inputs, INPUTS)
     ws = wb.create_sheet("Method 3")
     rows = [("F (N)", "=Inputs!$B$3/Inputs!$B$4"), ("tb (s)", "=Inputs!$B$4"),
             ("m (kg)", "=Inputs!$B$1-Inputs!$B$2/2"), ("mb (kg)", "=Inputs!$B$1-Inputs!$B$2"),
@@ -93,9 +90,7 @@ def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
             ("q", "=SQRT(B5*(B1-B3*B6))"), ("vb (m/s)", "=SQRT((B1-B3*B6)/B5)*TANH(B2/B3*B7)"),
             ("yb (m)", "=B3/B5*LN(COSH(B2/B3*B7))"), ("yc (m)", "=B4/(2*B5)*LN(B5*B8^2/(B4*B6)+1)"),
             ("tc (s)", "=SQRT(B4/(B6*B5))*ATAN(B8*SQRT(B5/(B6*B4)))"), ("Apogee (m)", "=B9+B10")]
-    for r, (label, v) in enumerate(rows, start=1):
-        ws.cell(r, 1, label)
-        ws.cell(r, 2, v)
+    labelled(ws, rows)
     wb.save(tmp_path / "fm.xlsx")
     rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
     assert rep.passed, [c.message for c in rep.failed]

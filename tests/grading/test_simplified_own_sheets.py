@@ -10,6 +10,7 @@ import openpyxl
 import pytest
 
 from rocketsheet.grading import Rubric, validate
+from rowtable import labelled
 
 I, BT, MP, G, D, MO = 17.0, 1.65, 0.025, 9.81, 0.5, 0.246
 MB = MO - MP / 2
@@ -46,9 +47,7 @@ def _sheet(path, rows):
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Method 1"
-    for r, (label, v) in enumerate(rows, start=1):
-        ws.cell(r, 1, label)
-        ws.cell(r, 2, v)
+    labelled(ws, rows)
     wb.save(path)
     return path
 

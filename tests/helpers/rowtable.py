@@ -20,3 +20,11 @@ def fill_down(ws, first: int, rows: int, columns: dict) -> int:
             text = seed if i == 0 and seed is not None else formula
             ws[f"{col}{r}"] = text.format(r=r, q=r - 1, i=i) if isinstance(text, str) else text
     return first + rows - 1
+
+
+def labelled(ws, rows, first: int = 1) -> None:
+    """(label, value) pairs down columns A and B from row ``first``: a team's inputs and
+    results block."""
+    for r, (label, v) in enumerate(rows, start=first):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
