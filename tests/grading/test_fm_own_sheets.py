@@ -98,3 +98,27 @@ def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
     assert roles.get("burn_time") == "Inputs!B4"
     apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
     assert apogee.found == pytest.approx(appendix_apogee(MO, MP, I, BT, D, RHO, CD, G), rel=1e-12)
+
+
+def test_an_apogee_in_one_formula_over_another_sheets_inputs_beside_its_vb(tmp_path):
+    # vb, then yb + yc in one formula, each reading the Inputs sheet directly: a program (its
+    # vb is on its sheet), not a comparison sheet's lone formula over another sheet's inputs
+    wb = openpyxl.Workbook()
+    inputs = wb.active
+    inputs.title = "Inputs"
+    labelled(inputs, INPUTS)
+    ws = wb.create_sheet("Method 3")
+    q = "SQRT(B1*(B4-B2*Inputs!$B$8))"
+    vb = f"SQRT((B4-B2*Inputs!$B$8)/B1)*TANH(Inputs!$B$4/B2*{q})"
+    labelled(ws, [("k", "=0.5*Inputs!$B$6*Inputs!$B$7*PI()*Inputs!$B$5^2/4"),
+                  ("m", "=Inputs!$B$1-Inputs!$B$2/2"), ("mb", "=Inputs!$B$1-Inputs!$B$2"),
+                  ("F", "=Inputs!$B$3/Inputs!$B$4"), ("vb (m/s)", "=" + vb),
+                  ("Apogee (m)", f"=B2/B1*LN(COSH(Inputs!$B$4/B2*{q}))"
+                                 f"+B3/(2*B1)*LN(B1*({vb})^2/(B3*Inputs!$B$8)+1)"),
+                  ("tc (s)", "=SQRT(B3/(Inputs!$B$8*B1))*ATAN(B5*SQRT(B1/(Inputs!$B$8*B3)))")])
+    wb.save(tmp_path / "fm.xlsx")
+    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
+    assert apogee.cell == "B6"
+    assert apogee.found == pytest.approx(appendix_apogee(MO, MP, I, BT, D, RHO, CD, G), rel=1e-12)

@@ -192,7 +192,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                     cells.setdefault("tc", x)
                 elif "LN" in fns or "LOG" in fns or "LOG10" in fns:
                     cells.setdefault("yc", x)
-            if "yb" not in cells and "whole" in cells and any(
+            if "yb" not in cells and "vb" not in cells and "whole" in cells and any(
                     y[0] != sheet for y in T.cells(prog.tree(cells["whole"]))):
                 continue        # one formula over another sheet's inputs: a comparison
             if ("yb" in cells or "whole" in cells) and ("vb" in cells or "whole" in cells) \
