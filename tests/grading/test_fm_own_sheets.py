@@ -79,20 +79,13 @@ def test_a_teams_own_fm_sheet_is_graded(tmp_path, form):
 def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
     # the FM sheet links its burn time (tb = Inputs!B4) and also reads the cell it links in
     # F = Inputs!B3/Inputs!B4: the burn time is Inputs!B4, whose move moves both
-    wb = openpyxl.Workbook()
-    inputs = wb.active
-    inputs.title = "Inputs"
-    labelled(inputs, INPUTS)
-    ws = wb.create_sheet("Method 3")
     rows = [("F (N)", "=Inputs!$B$3/Inputs!$B$4"), ("tb (s)", "=Inputs!$B$4"),
             ("m (kg)", "=Inputs!$B$1-Inputs!$B$2/2"), ("mb (kg)", "=Inputs!$B$1-Inputs!$B$2"),
             ("k", "=0.5*Inputs!$B$6*Inputs!$B$7*PI()*Inputs!$B$5^2/4"), ("g", "=Inputs!$B$8"),
             ("q", "=SQRT(B5*(B1-B3*B6))"), ("vb (m/s)", "=SQRT((B1-B3*B6)/B5)*TANH(B2/B3*B7)"),
             ("yb (m)", "=B3/B5*LN(COSH(B2/B3*B7))"), ("yc (m)", "=B4/(2*B5)*LN(B5*B8^2/(B4*B6)+1)"),
             ("tc (s)", "=SQRT(B4/(B6*B5))*ATAN(B8*SQRT(B5/(B6*B4)))"), ("Apogee (m)", "=B9+B10")]
-    labelled(ws, rows)
-    wb.save(tmp_path / "fm.xlsx")
-    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
+    rep = _over_an_inputs_sheet(tmp_path, rows)
     assert rep.passed, [c.message for c in rep.failed]
     roles = {r["role"]: r["cell"] for r in rep.input_roles["fm"]}
     assert roles.get("burn_time") == "Inputs!B4"
@@ -103,22 +96,27 @@ def test_inputs_linked_from_another_sheet_and_read_there_too(tmp_path):
 def test_an_apogee_in_one_formula_over_another_sheets_inputs_beside_its_vb(tmp_path):
     # vb, then yb + yc in one formula, each reading the Inputs sheet directly: a program (its
     # vb is on its sheet), not a comparison sheet's lone formula over another sheet's inputs
-    wb = openpyxl.Workbook()
-    inputs = wb.active
-    inputs.title = "Inputs"
-    labelled(inputs, INPUTS)
-    ws = wb.create_sheet("Method 3")
     q = "SQRT(B1*(B4-B2*Inputs!$B$8))"
     vb = f"SQRT((B4-B2*Inputs!$B$8)/B1)*TANH(Inputs!$B$4/B2*{q})"
-    labelled(ws, [("k", "=0.5*Inputs!$B$6*Inputs!$B$7*PI()*Inputs!$B$5^2/4"),
+    rep = _over_an_inputs_sheet(tmp_path, [
+                  ("k", "=0.5*Inputs!$B$6*Inputs!$B$7*PI()*Inputs!$B$5^2/4"),
                   ("m", "=Inputs!$B$1-Inputs!$B$2/2"), ("mb", "=Inputs!$B$1-Inputs!$B$2"),
                   ("F", "=Inputs!$B$3/Inputs!$B$4"), ("vb (m/s)", "=" + vb),
                   ("Apogee (m)", f"=B2/B1*LN(COSH(Inputs!$B$4/B2*{q}))"
                                  f"+B3/(2*B1)*LN(B1*({vb})^2/(B3*Inputs!$B$8)+1)"),
                   ("tc (s)", "=SQRT(B3/(Inputs!$B$8*B1))*ATAN(B5*SQRT(B1/(Inputs!$B$8*B3)))")])
-    wb.save(tmp_path / "fm.xlsx")
-    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
     assert rep.passed, [c.message for c in rep.failed]
     apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
     assert apogee.cell == "B6"
     assert apogee.found == pytest.approx(appendix_apogee(MO, MP, I, BT, D, RHO, CD, G), rel=1e-12)
+
+
+def _over_an_inputs_sheet(tmp_path, rows):
+    """validate (the FM part) of a workbook of INPUTS on a sheet "Inputs" and ``rows`` on a
+    sheet "Method 3"."""
+    wb = openpyxl.Workbook()
+    wb.active.title = "Inputs"
+    labelled(wb.active, INPUTS)
+    labelled(wb.create_sheet("Method 3"), rows)
+    wb.save(tmp_path / "fm.xlsx")
+    return validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
