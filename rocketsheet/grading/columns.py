@@ -67,17 +67,14 @@ def _classify_any(program, t, m, scells, sincs, where, memo) -> dict:
             inner = [f for f in num if f[0] in ("op", "chain")]
             for f in inner:
                 _net_mass(program, f, out, chain_cells)
-            dm = [T.cell_of(f) for f in den if T.is_cell(f) and program.is_formula(
-                T.cell_of(f)) and T.cell_of(f) not in chain_cells]
+            dm = _row_formulas(program, den, chain_cells)
             if inner and dm and "mass" not in out:
                 # V + dt (T - D - m g)/m, the acceleration in the speed's own formula: the
                 # forces are the sum's terms, the mass what it divides by
                 out["mass"] = dm[0]
-                for f in inner:
-                    for _, x in T.terms(f):
-                        if T.is_cell(x) and program.is_formula(T.cell_of(x)) and \
-                                T.cell_of(x) not in chain_cells and T.cell_of(x) != dm[0]:
-                            _term(program, T.cell_of(x), out, prev, sp)
+                forces = [x for f in inner for _, x in T.terms(f)]
+                for x in _row_formulas(program, forces, chain_cells, but=dm[0]):
+                    _term(program, x, out, prev, sp)
         dens = [T.cell_of(f) for f in den if T.is_cell(f) and program.is_formula(T.cell_of(f))]
         if rows and dens:
             out["net"], out["mass"] = rows[0], dens[0]
@@ -263,14 +260,17 @@ def _inline_forces(program, tree, out, chain_cells) -> list:
         return []
     if "mass" not in out:
         for _, term in T.terms(tree):
-            _, d = T.factors(term)
-            cells = [T.cell_of(f) for f in d if T.is_cell(f) and program.is_formula(T.cell_of(f))
-                     and T.cell_of(f) not in chain_cells]
+            cells = _row_formulas(program, T.factors(term)[1], chain_cells)
             if cells:
                 out["mass"] = cells[0]
                 break
-    return [T.cell_of(f) for f in forces if T.is_cell(f) and program.is_formula(T.cell_of(f))
-            and T.cell_of(f) not in chain_cells and T.cell_of(f) != out.get("mass")]
+    return _row_formulas(program, forces, chain_cells, but=out.get("mass"))
+
+
+def _row_formulas(program, nodes, chain_cells, but=None) -> list:
+    """The formula cells among ``nodes`` (tree nodes) that are no chain's and not ``but``."""
+    return [T.cell_of(f) for f in nodes if T.is_cell(f) and program.is_formula(T.cell_of(f))
+            and T.cell_of(f) not in chain_cells and T.cell_of(f) != but]
 
 
 def _two_levels(program, x) -> bool:

@@ -75,6 +75,11 @@ class RoleFinder(Decompose):
         col = self.t.cells.get(key)
         return col[i] if col and 0 <= i < len(col) else None
 
+    def _row_tree(self, key, i):
+        """The formula tree of column ``key``'s cell in row ``i``; None for no formula."""
+        x = self._row(key, i)
+        return self.p.tree(x) if x is not None and self.p.is_formula(x) else None
+
     def _thrust_slot(self, i, burning: bool) -> None:
         x = self._row("thrust", i)
         if x is None or not self.p.is_formula(x):
@@ -326,18 +331,14 @@ class RoleFinder(Decompose):
         """g in an acceleration written in one formula, (T - D)/m - g or (T - D - m g)/m:
         the number outside the table that a term holds, or multiplies the mass by, with a
         value g may have."""
-        acc = self._row("acc", i)
-        tree = self.p.tree(acc) if acc is not None and self.p.is_formula(acc) else None
-        if tree is None and acc is None:        # V + dt (T - D - m g)/m: the speed's own
-            sp = self._row("speed", i)
-            tree = self.p.tree(sp) if sp is not None and self.p.is_formula(sp) else None
-            if tree is None or self._row("mass", i) is None:
+        from .columns import inline_forces
+        if self._row("acc", i) is not None:
+            tree = self._row_tree("acc", i)
+            if tree is None or not inline_forces(tree):
                 return
-        elif tree is None:
-            return
-        else:
-            from .columns import inline_forces
-            if not inline_forces(tree):
+        else:                                    # V + dt (T - D - m g)/m: the speed's own
+            tree = self._row_tree("speed", i)
+            if tree is None or self._row("mass", i) is None:
                 return
         for y in T.cells(tree):
             if self._outside(y) and plausible_g(self.p.value(y)):
@@ -346,8 +347,7 @@ class RoleFinder(Decompose):
 
     def _inline_drag(self, i):
         """The drag term of an acceleration written in one formula (k V_prev^2), or None."""
-        acc = self._row("acc", i)
-        tree = self.p.tree(acc) if acc is not None and self.p.is_formula(acc) else None
+        tree = self._row_tree("acc", i)
         if tree is None:
             return None
         from .columns import inline_forces
