@@ -21,8 +21,11 @@ import hashlib
 import math
 import random
 
+import numpy as np
+
 from ..engine.address import cell_name
 from ..errors import InvalidInputs, NoSolution
+from ..model.solver import thrust_on
 from . import trees as T
 from .report import fmt, is_num
 
@@ -68,8 +71,13 @@ def input_sets(seed: int, p, fits) -> list:
 
 
 def _same_rows(p, move: float) -> float:
-    """A burn time with as many burning rows as ``p``'s: inside the same row interval."""
-    k = math.floor(p.burn_time_s / p.dt_s + 1e-6)
+    """A burn time with as many burning rows as ``p``'s under its thrust cut-off: inside the
+    same row interval (a burn time of a whole number of steps is the interval's upper end
+    under t < Bt, its lower end under t <= Bt)."""
+    n = math.floor(p.burn_time_s / p.dt_s) + 2
+    burning = int(np.count_nonzero(thrust_on(np.arange(n) * p.dt_s, p.burn_time_s, p.dt_s,
+                                             p.thrust_cutoff)))
+    k = burning - 1
     frac = 0.25 + 0.5 * (0.5 + move / (2 * MOVE[1]))
     return (k + min(max(frac, 0.25), 0.75)) * p.dt_s
 

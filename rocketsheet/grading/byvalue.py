@@ -4,7 +4,9 @@ for the small parts to find a program whose form their finders do not know."""
 
 from __future__ import annotations
 
-from .report import is_num
+from ..errors import InvalidInputs, NoSolution
+from ..engine.address import cell_name
+from .report import fmt, is_num
 
 
 def typed_numbers(program, report_sheets) -> list:
@@ -72,3 +74,93 @@ def cells_by_value(program, index, sets, skip) -> dict:
         if len(out) > len(best):
             best = out
     return best
+
+
+def _shown_equal(typed: float, exact: float) -> bool:
+    """A typed number equal to an exact result to the digits it shows (at least 3
+    significant ones): 105.05 for 105.0491."""
+    text = repr(typed)
+    if "e" in text or "E" in text or not exact:
+        return False
+    digits = len(text.split(".")[1]) if "." in text else 0
+    if digits and text.endswith(".0"):
+        digits = 0
+    significant = len(text.replace("-", "").replace(".", "").lstrip("0"))
+    if significant < 3 or not digits:
+        return False
+    return abs(typed - exact) <= 0.5 * 10.0 ** -digits + 1e-12 * abs(exact)
+
+
+class ByValue:
+    """What a small part finds by its values: its results typed in as numbers, and a program
+    whose form its finder does not know, by the cells that hold its results (a subclass
+    gives ``results``, ``expected``, ``title``, ``ctx``, ``rep``, ``base``, ``program``)."""
+
+    #: the slots whose numbers mark the part's results when they are typed in
+    TYPED_SLOTS: tuple = ()
+
+    def typed_results(self) -> str:
+        """Where no program computes the part: typed numbers that hold at least two of its
+        results on the assignment's inputs, to the digits shown, named as typed results
+        that do not follow the inputs ("" when there are none)."""
+        hits: list = []
+        for exp in self.reference_results():
+            found = self.typed_hits(exp)
+            if len(found) > len(hits):
+                hits = found
+        if len(hits) < 2:
+            return ""
+        shown = ", ".join(f"{cell_name(*x)} = {fmt(v)} ({label.split(' = ')[0]})"
+                          for label, x, v in hits[:6])
+        return (f"the {self.title} results are typed numbers, not formulas: {shown} hold the "
+                "right answers on the assignment's inputs to the digits shown, but no formula "
+                "computes them, so they do not follow the inputs; typed results earn nothing.")
+
+    def reference_results(self):
+        """The reference's results of this part on the input sets a workbook is likely to
+        hold: the assignment's, the inputs the parts graded before found in this workbook
+        (a team's own launch mass, read by the Numerical table), the paper's two, and the
+        paper's with a launch mass found."""
+        from ..model.presets import paper_scenario
+        sc = paper_scenario()
+        found = [p for p in self.rep.inputs_used.values() if p is not None]
+        paper = (sc.simplified, sc.numerical)
+        # a team weighs its own rocket: the paper's other inputs with a found launch mass
+        own_mass = [q.replace(rest_mass_kg=p.rest_mass_kg, payload_mass_kg=p.payload_mass_kg)
+                    for p in found for q in paper]
+        for p in (self.base, *found, *paper, *own_mass):
+            try:
+                yield self.expected(p)
+            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+                continue
+
+    def typed_hits(self, exp) -> list:
+        """(label, cell, value) of the typed numbers equal to one of the results in ``exp``
+        to the digits they show, one cell per result."""
+        wanted = [(label, exp.get(attr)) for key, label, attr, _ in self.results
+                  if key in self.TYPED_SLOTS and is_num(exp.get(attr))]
+        hits, seen = [], set()
+        for x, v in self.typed_numbers():
+            for label, e in wanted:
+                if label not in seen and _shown_equal(float(v), float(e)):
+                    hits.append((label, x, v))
+                    seen.add(label)
+                    break
+        return hits
+
+    def typed_numbers(self) -> list:
+        """(cell, value) of every number typed outside the report sheets."""
+        memo = self.ctx.memo
+        if "typed_numbers" not in memo:      # one scan per workbook, whatever asks
+            memo["typed_numbers"] = typed_numbers(self.program, self.ctx.report_sheets)
+        return memo["typed_numbers"]
+
+    def cells_by_value(self, keys, skip) -> dict:
+        """{slot: cell} of the formula cells holding the reference's results ``keys`` on the
+        input sets of reference_results (cells_by_value)."""
+        attrs = {key: attr for key, label, attr, unit in self.results}
+        sets = [{k: exp.get(attrs.get(k)) for k in keys} for exp in self.reference_results()]
+        memo = self.ctx.memo
+        if "value_index" not in memo:
+            memo["value_index"] = value_index(self.program, self.ctx.report_sheets)
+        return cells_by_value(self.program, memo["value_index"], sets, skip)

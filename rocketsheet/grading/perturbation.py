@@ -61,6 +61,10 @@ def _link(program, y) -> bool:
 STEP = 1e-3
 
 
+#: a response this many times larger or smaller than the reference's is not that role's
+SIZE_RATIO = 3.0
+
+
 def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outputs,
                        threshold: float = 0.97) -> dict:
     """{cell: (role, share, similarity)} of the typed numbers whose perturbation moves the
@@ -95,15 +99,21 @@ def perturbation_roles(program, candidates, outputs, roles: dict, p0, base_outpu
         norm = math.sqrt(sum(x * x for x in resp))
         if norm < 1e-6:
             continue
-        best = None
+        fits = []
         for role, d in dirs.items():
             dn = math.sqrt(sum(x * x for x in d))
             if dn < 1e-9 or not _plausible(role, v):
                 continue
             cos = sum(a * b for a, b in zip(resp, d)) / (norm * dn)
             share = sum(a * b for a, b in zip(resp, d)) / (dn * dn)
-            if best is None or cos > best[2]:
-                best = (role, share, cos)
-        if best is not None and best[2] > threshold:
+            fits.append((role, share, cos))
+        # outputs that all move one way (every Simplified result grows with the impulse and
+        # shrinks with the mass) leave several roles at the same direction: of those, the one
+        # whose response is as large as the reference's (relative moves and responses, so
+        # whatever the unit) is the role; the direction alone decides among the others
+        aligned = [f for f in fits if f[2] > threshold]
+        sized = [f for f in aligned if 1 / SIZE_RATIO <= f[1] <= SIZE_RATIO]
+        best = max(sized or aligned, key=lambda f: f[2], default=None)
+        if best is not None:
             out[c] = best
     return out

@@ -70,6 +70,25 @@ def column_stats(values: list[float | None]) -> ColumnStats:
     return ColumnStats(len(known), statistics.fmean(known), sd, min(known), max(known))
 
 
+def statistics_of(values: list[float]) -> dict[str, float]:
+    """What each statistic a team may compute gives over ``values``, by name: count, mean,
+    minimum, maximum, sample SD (stdev) and population SD (pstdev), then the variances
+    (variance, pvariance: an SD with its square root left out). Floats, to tell a cell's
+    statistic by its value."""
+    n = len(values)
+    out = {"count": float(n)}
+    if values:
+        mean = math.fsum(values) / n
+        out["mean"] = mean
+        out["minimum"], out["maximum"] = min(values), max(values)
+        if n > 1:
+            ss = math.fsum((v - mean) ** 2 for v in values)
+            out["stdev"] = math.sqrt(ss / (n - 1))
+            out["pstdev"] = math.sqrt(ss / n)
+            out["variance"], out["pvariance"] = ss / (n - 1), ss / n
+    return out
+
+
 def field_log_stats(launches: list[Launch] | None = None) -> dict[str, ColumnStats]:
     launches = read_field_log() if launches is None else launches
     return {k: column_stats([ln.values[k] for ln in launches]) for k, _, _ in COLUMNS}

@@ -16,7 +16,8 @@ from openpyxl import Workbook
 from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
 
 
-def write(path, *, sd_over_population: bool = False, one_count: bool = False):
+def write(path, *, sd_over_population: bool = False, one_count: bool = False,
+          variance_for: str = ""):
     wb = Workbook()
     ws = wb.active
     ws.title = "Launch data"
@@ -37,6 +38,8 @@ def write(path, *, sd_over_population: bool = False, one_count: bool = False):
         denominator = count if sd_over_population else f"({count}-1)"
         ws[f"{c}{sd}"] = (f"=SQRT(SUMPRODUCT(({rng}-{c}{mean})^2*ISNUMBER({rng}))"
                           f"/{denominator})")
+        if KEYS[j] == variance_for:        # the square root left out: the variance
+            ws[f"{c}{sd}"] = f"=_xlfn.VAR.S({rng})"
     ws[f"A{n}"], ws[f"A{mean}"], ws[f"A{sd}"] = "n", "mean", "standard deviation"
     wb.save(path)
     return path
@@ -63,3 +66,13 @@ def test_a_hand_written_population_sd_is_still_named(tmp_path):
     assert not rep.passed
     text = " ".join(f"{c.message} {c.diagnosis or ''}" for c in rep.failed)
     assert "population" in text
+
+
+def test_a_variance_for_the_sd_is_named_with_its_missing_square_root(tmp_path):
+    rep = run(write(tmp_path / "f.xlsx", variance_for="thrust_time_s"))
+    thrust = column("thrust_time_s")
+    sd = next(c for c in rep.failed if c.name == "Field Log: Thrust Time sample SD")
+    assert sd.found == pytest.approx(sample_sd(thrust) ** 2, rel=1e-12)
+    assert sd.expected == pytest.approx(sample_sd(thrust), rel=1e-12)
+    assert "variance" in sd.message and "square root" in sd.message
+    assert [c.name for c in rep.failed] == ["Field Log: Thrust Time sample SD"]

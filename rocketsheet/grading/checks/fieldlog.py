@@ -16,12 +16,12 @@ computed over the wrong column. Defined names are not required.
 
 from __future__ import annotations
 
-import math
 import statistics
 from collections import Counter
 
 from ...engine.address import cell_name, cell_ref
-from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field_log
+from ...model.fieldlog import (COLUMNS, column_stats, field_log_stats, read_field_log,
+                               statistics_of)
 from .. import rubric
 from .. import trees as T
 from ..locate import Found
@@ -35,24 +35,12 @@ REQUIRED = (("apogee_m", "mean"), ("apogee_m", "stdev"), ("thrust_time_s", "mean
             ("thrust_time_s", "stdev"))
 REQUIRED_KEYS = {k for k, _ in REQUIRED}
 STAT_NAMES = {"count": "count", "mean": "mean", "stdev": "sample SD",
-              "pstdev": "population SD", "minimum": "minimum", "maximum": "maximum"}
+              "pstdev": "population SD", "minimum": "minimum", "maximum": "maximum",
+              "variance": "sample variance", "pvariance": "population variance"}
 LABELS = {k: lab for k, lab, _ in COLUMNS}
+#: a variance where an SD is asked: the square root left out
+VARIANCES = ("variance", "pvariance")
 UNITS = {k: u for k, _, u in COLUMNS}
-
-
-def _stats(values) -> dict:
-    """What each statistic gives over ``values`` (floats: to tell them apart, not to grade)."""
-    n = len(values)
-    out = {"count": float(n)}
-    if values:
-        mean = math.fsum(values) / n
-        out["mean"] = mean
-        out["minimum"], out["maximum"] = min(values), max(values)
-        if n > 1:
-            ss = math.fsum((v - mean) ** 2 for v in values)
-            out["stdev"] = math.sqrt(ss / (n - 1))
-            out["pstdev"] = math.sqrt(ss / n)
-    return out
 
 
 def _leading_number(text):
@@ -191,6 +179,11 @@ class FieldLog:
         has_sample = {k for (k, s) in found if s == "stdev"}
         for (key, kind), (x, data) in sorted(found.items()):
             want = kind
+            if kind in VARIANCES:
+                if key in has_sample:
+                    continue                   # a variance beside the SD: not a statistic asked
+                want = "stdev"                 # the SD asked, squared
+                required.discard((key, "stdev"))
             if kind == "pstdev" and key not in has_sample:
                 want = "stdev"                 # the only SD: the sample SD was asked for
                 required.discard((key, "stdev"))
@@ -236,7 +229,7 @@ class FieldLog:
         typed = [float(n) for y in data if not self.program.is_formula(y)
                  for n in [self.program.value(y)] if is_num(n)]
         for values in (nums, typed) if len(typed) < len(nums) else (nums,):
-            for kind, s in _stats(values).items():
+            for kind, s in statistics_of(values).items():
                 if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
                     return kind
         text = (self.program.formula(x) or "").upper()
@@ -469,6 +462,12 @@ class FieldLog:
             diag.append(("The field log uses the population standard deviation (STDEV.P) "
                          "where the sample standard deviation (STDEV, STDEV.S) is asked.",
                          statistics.pstdev(known)))
+            diag.append((f"The {LABELS[key].lower()} SD is the sample variance (VAR.S), the "
+                         "SD squared: the SD is its square root, SQRT(VAR.S(...)) or STDEV.S.",
+                         statistics.variance(known)))
+            diag.append((f"The {LABELS[key].lower()} SD is the population variance (VAR.P), "
+                         "the population SD squared: the sample SD STDEV.S is asked.",
+                         statistics.pvariance(known)))
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"

@@ -51,7 +51,10 @@ def _moves():
         return lambda p: p.replace(**{f: getattr(p, f) * (1 + STEP) for f in fields})
     return {"mo": scale(rest_mass_kg=1, payload_mass_kg=1), "mp": scale(propellant_mass_kg=1),
             "impulse": scale(total_impulse_ns=1), "burn_time": scale(burn_time_s=1),
-            "k": scale(drag_coefficient=1), "g": scale(g_mps2=1)}
+            "k": scale(drag_coefficient=1), "g": scale(g_mps2=1),
+            # a burn time read beside a thrust cell computed from it (F = I / Bt linked from
+            # another sheet, held while the burn time moves): a longer burn at that thrust
+            "burn_time_at_thrust": scale(burn_time_s=1, total_impulse_ns=1)}
 
 
 #: the results whose response to each input tells the inputs apart, and their solver fields
@@ -234,6 +237,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                                              threshold=0.9)
         inputs = self._inputs(found)
         self._by_label(cands, inputs)
+        self._thrust(inputs)
         try:                 # once more, the directions taken at the sheet's own inputs
             p1 = self.base.replace(**self.inputs_of(
                 {k: float(prog.value(x)) for k, x in inputs.items()}))
@@ -241,6 +245,7 @@ class FehskensMalewicki(smallpart.SmallPart):
             if len(again) >= len(found) - 1:
                 inputs = self._inputs(again)
                 self._by_label(cands, inputs)
+                self._thrust(inputs)
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError,
                 TypeError):
             pass
@@ -281,6 +286,8 @@ class FehskensMalewicki(smallpart.SmallPart):
         for x, (role, share, cos) in sorted(found.items()):
             if role == "k":
                 role = self._drag_role(x, share)
+            if role == "burn_time_at_thrust":
+                role = "burn_time"
             if role == "mo":
                 inputs.setdefault("mo_parts", []).append(x)
                 continue
@@ -293,6 +300,34 @@ class FehskensMalewicki(smallpart.SmallPart):
             inputs["model_mass"], inputs["payload"] = parts[0], parts[1]
         self.extra_parts = parts[2:]
         return inputs
+
+    def _thrust(self, inputs) -> None:
+        """The impulse's cell renamed the thrust where it is the thrust I / Bt (_is_thrust)."""
+        if "impulse" in inputs and "burn_time" in inputs and \
+                self._is_thrust(inputs["impulse"], inputs["burn_time"]):
+            inputs["thrust"] = inputs.pop("impulse")
+
+    def _is_thrust(self, x, bt) -> bool:
+        """Whether ``x`` (what moves the results as the impulse does) is the thrust I / Bt
+        computed elsewhere (F = Numerical!B14, itself =B12/B13) over the burn time ``bt`` the
+        sheet reads too: the same response, the impulse divided by the burn time."""
+        prog = self.program
+
+        def target(y):
+            seen = set()
+            while y not in seen:
+                seen.add(y)
+                t = prog.tree(y)
+                if t is None or not T.is_cell(t):
+                    return y, t
+                y = T.cell_of(t)
+            return y, None
+        z, t = target(x)
+        if t is None:
+            return False
+        num, den = T.factors(t)
+        cells = [target(T.cell_of(f))[0] for f in den if T.is_cell(f)]
+        return len(num) == 1 and T.is_cell(num[0]) and target(bt)[0] in cells
 
     def _drag_role(self, x, share) -> str:
         """Cd, rho, the diameter or the area among what moves the results as k does."""
@@ -319,6 +354,8 @@ class FehskensMalewicki(smallpart.SmallPart):
                            ("diameter", "diameter_m")):
             if key in values:
                 ch[field] = abs(values[key])
+        if "thrust" in values and "burn_time" in values:     # F = I / Bt, linked
+            ch["total_impulse_ns"] = abs(values["thrust"] * values["burn_time"])
         if "diameter" not in values and "area" in values and values["area"] > 0:
             ch["diameter_m"] = 2 * math.sqrt(values["area"] / math.pi)
         return ch
@@ -386,6 +423,12 @@ class FehskensMalewicki(smallpart.SmallPart):
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
         if key in ("tc", "apogee_time"):
+            for name, mass in (("the average thrusting mass m = mo - mp/2", m),
+                               ("the launch mass mo", p.launch_mass_kg)):
+                tc = math.sqrt(mass / (g * k)) * math.atan(
+                    r.burnout_velocity_mps * math.sqrt(k / (g * mass)))
+                out.append((f"The coast time tc uses {name} instead of the burnout mass "
+                            "mb = mo - mp.", tc if key == "tc" else p.burn_time_s + tc))
             tc = math.degrees(r.coast_time_s)
             out.append((DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]

@@ -26,26 +26,11 @@ SLIPS = {"mp": ("g", 1000.0), "mo": ("g", 1000.0), "model_mass": ("g", 1000.0),
          "payload": ("g", 1000.0), "diameter": ("cm", 100.0)}
 
 
-def _shown_equal(typed: float, exact: float) -> bool:
-    """A typed number equal to an exact result to the digits it shows (at least 3
-    significant ones): 105.05 for 105.0491."""
-    text = repr(typed)
-    if "e" in text or "E" in text or not exact:
-        return False
-    digits = len(text.split(".")[1]) if "." in text else 0
-    if digits and text.endswith(".0"):
-        digits = 0
-    significant = len(text.replace("-", "").replace(".", "").lstrip("0"))
-    if significant < 3 or not digits:
-        return False
-    return abs(typed - exact) <= 0.5 * 10.0 ** -digits + 1e-12 * abs(exact)
-
-
 #: other input sets each part is run on, and how far each input moves
 SETS = 3
 
 
-class SmallPart:
+class SmallPart(byvalue.ByValue):
     part = title = ""
     results: tuple = ()
     display: tuple = ()
@@ -192,71 +177,6 @@ class SmallPart:
         self.add(f"{self.title}: inputs", None, None, None, None, False,
                  f"not checked: no {self.title} program found.",
                  weight=self.weights["inputs"]).downstream = True
-
-    #: the slots whose numbers mark the part's results when they are typed in
-    TYPED_SLOTS: tuple = ()
-
-    def typed_results(self) -> str:
-        """Where no program computes the part: typed numbers that hold at least two of its
-        results on the assignment's inputs, to the digits shown, named as typed results
-        that do not follow the inputs ("" when there are none)."""
-        from ...model.presets import paper_scenario
-        sc = paper_scenario()
-        hits: list = []
-        for p in (self.base, sc.simplified, sc.numerical):
-            try:
-                exp = self.expected(p)
-            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
-                continue
-            found = self.typed_hits(exp)
-            if len(found) > len(hits):
-                hits = found
-        if len(hits) < 2:
-            return ""
-        shown = ", ".join(f"{cell_name(*x)} = {fmt(v)} ({label.split(' = ')[0]})"
-                          for label, x, v in hits[:6])
-        return (f"the {self.title} results are typed numbers, not formulas: {shown} hold the "
-                "right answers on the assignment's inputs to the digits shown, but no formula "
-                "computes them, so they do not follow the inputs; typed results earn nothing.")
-
-    def typed_hits(self, exp) -> list:
-        """(label, cell, value) of the typed numbers equal to one of the results in ``exp``
-        to the digits they show, one cell per result."""
-        wanted = [(label, exp.get(attr)) for key, label, attr, _ in self.results
-                  if key in self.TYPED_SLOTS and is_num(exp.get(attr))]
-        hits, seen = [], set()
-        for x, v in self.typed_numbers():
-            for label, e in wanted:
-                if label not in seen and _shown_equal(float(v), float(e)):
-                    hits.append((label, x, v))
-                    seen.add(label)
-                    break
-        return hits
-
-    def typed_numbers(self) -> list:
-        """(cell, value) of every number typed outside the report sheets (byvalue)."""
-        memo = self.ctx.memo
-        if "typed_numbers" not in memo:      # one scan per workbook, whatever asks
-            memo["typed_numbers"] = byvalue.typed_numbers(self.program, self.ctx.report_sheets)
-        return memo["typed_numbers"]
-
-    def cells_by_value(self, keys, skip) -> dict:
-        """{slot: cell} of the formula cells holding the reference's results ``keys`` on the
-        assignment's inputs (byvalue.cells_by_value)."""
-        from ...model.presets import paper_scenario
-        sc = paper_scenario()
-        attrs = {key: attr for key, label, attr, unit in self.results}
-        sets = []
-        for p in (self.base, sc.simplified, sc.numerical):   # as typed_results tries them
-            try:
-                exp = self.expected(p)
-            except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
-                continue
-            sets.append({k: exp.get(attrs.get(k)) for k in keys})
-        memo = self.ctx.memo
-        if "value_index" not in memo:
-            memo["value_index"] = byvalue.value_index(self.program, self.ctx.report_sheets)
-        return byvalue.cells_by_value(self.program, memo["value_index"], sets, skip)
 
     def not_found(self) -> str:
         return (f"no {self.title} program found: looked for its formulas on every sheet "
