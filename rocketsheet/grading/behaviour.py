@@ -353,5 +353,5 @@ def _uncredit(part, typed) -> None:
             c.student_message = c.message
     c = part.add("typed_results", f"{part.title}: typed results", cells["apogee"][0],
                  _name(cells["apogee"]).split("!")[1], None, None, False,
-                 f"The {reason}: hard-coded.", diagnosis="hard-coded", weight=0.0)
+                 f"{reason[0].upper()}{reason[1:]}: hard-coded.", diagnosis="hard-coded", weight=0.0)
     del c

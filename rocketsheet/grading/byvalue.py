@@ -76,7 +76,7 @@ def cells_by_value(program, index, sets, skip) -> dict:
     return best
 
 
-def _shown_equal(typed: float, exact: float) -> bool:
+def shown_equal(typed: float, exact: float) -> bool:
     """A typed number equal to an exact result to the digits it shows (at least 3
     significant ones): 105.05 for 105.0491."""
     text = repr(typed)
@@ -142,7 +142,7 @@ class ByValue:
         hits, seen = [], set()
         for x, v in self.typed_numbers():
             for label, e in wanted:
-                if label not in seen and _shown_equal(float(v), float(e)):
+                if label not in seen and shown_equal(float(v), float(e)):
                     hits.append((label, x, v))
                     seen.add(label)
                     break

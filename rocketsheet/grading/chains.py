@@ -84,6 +84,25 @@ def _accumulation_nodes(tree):
     return node, acc[1]
 
 
+def _adjacent_sum(program, tree, sheet, r, c):
+    """(the node of the cell before, the other terms) of a sum of two or more relative
+    cells, one of them the cell before (r, c) along its run: Y = Y_prev + dY, a height that
+    adds a helper column's increment. The run is the way the formula is filled: down a
+    column where the cell below has its shape, along a row where the cell right of it has.
+    Else None."""
+    ts = T.terms(_unfloored(tree))
+    bare = [x for s, x in ts if s > 0 and T.is_cell(x) and not all(x[6])]
+    if len(bare) < 2:
+        return None
+    key = program.shape_key((sheet, r, c))
+    before = (r - 1, c) if program.shape_key((sheet, r + 1, c)) == key else \
+        (r, c - 1) if program.shape_key((sheet, r, c + 1)) == key else None
+    near = [x for x in bare if x[1] == sheet and (x[2], x[3]) == before]
+    if key is None or len(near) != 1:
+        return None
+    return near[0], [(s, x) for s, x in ts if x is not near[0]]
+
+
 def _running_sum(tree, sheet, r, c):
     """(the node of the cell before, [(+1, increment)]) of a running sum at (r, c):
     ``SUM($E$20:E20) * dt`` down a column (or across a row) is V(n) = V(n-1) + E(n) dt, the
@@ -244,6 +263,8 @@ def _shape(program, sheet, r, c, sid, shapes):
         x = (sheet, r, c)
         t = program.tree(x)
         acc = _accumulation_nodes(t) if t is not None else None
+        if acc is None and t is not None:
+            acc = _adjacent_sum(program, t, sheet, r, c)
         if acc is None and sheet not in REPORT_SHEETS:
             acc = _running_sum(t, sheet, r, c)
         hit = shapes[key] = (r, c, acc, {})

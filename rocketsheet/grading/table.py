@@ -83,6 +83,7 @@ def find_tables(program, skip=()) -> list:
     for i, (cells, _) in enumerate(chains):
         for n, x in enumerate(cells):
             where.setdefault(x, (i, n))
+    chains = [_inline_helpers(program, cells, incs, where) for cells, incs in chains]
     pairs = []
     for h, (hcells, hincs) in enumerate(chains):
         reads = Counter()
@@ -160,6 +161,27 @@ def _table(program, chains, s, h, d, where, skip=()):
     t.chains = [chains[i][0] for i in range(len(chains)) if i not in (s, h) and
                 not mine.isdisjoint(chains[i][0])]
     return t
+
+def _inline_helpers(program, cells, incs, where) -> tuple:
+    """A chain that adds a helper column (Y = Y_prev + dY, with dY = V dt + 1/2 a dt^2 in a
+    cell of its own in each row): its increments read through that cell, as if its formula
+    were written in the chain's. A cell every row adds (a typed or linked Δt) stays."""
+    helpers = []
+    for inc in incs[1:]:
+        terms = list(inc) if inc is not None else []
+        y = T.cell_of(terms[0][1]) if len(terms) == 1 and terms[0][0] > 0 and \
+            T.is_cell(terms[0][1]) else None
+        helpers.append(y if y is not None and y not in where and program.is_formula(y)
+                       else None)
+    named = [y for y in helpers if y is not None]
+    if len(named) < 0.7 * len(helpers) or len(set(named)) < 0.7 * len(named):
+        return cells, incs
+    out = [incs[0]]
+    for inc, y in zip(incs[1:], helpers):
+        t = program.tree(y) if y is not None else None
+        out.append(inc if t is None else T.terms(t))
+    return cells, out
+
 
 def _fill_gaps(program, scells, height) -> None:
     """Height cells the chain does not give (a broken row): the cell at the place the

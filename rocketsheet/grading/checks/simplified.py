@@ -193,6 +193,7 @@ class Simplified(smallpart.SmallPart):
             inputs["burn_time"] = facs[0]
         for term in inner[:1]:
             for sign, x in T.terms(term):
+                x = self._ratio_cell(x)
                 tn, td = T.factors(x)
                 for f in tn:
                     if T.is_cell(f) and T.cell_of(f) not in inputs.values():
@@ -296,6 +297,18 @@ class Simplified(smallpart.SmallPart):
                 break
         return cells, inputs
 
+    def _ratio_cell(self, x):
+        """The formula of a thrust-to-weight helper cell in (T/W - 1) g Bt: a cell computing
+        one cell over another stands for that quotient (``x`` itself otherwise)."""
+        if not T.is_cell(x) or not self.program.is_formula(T.cell_of(x)):
+            return x
+        t = self.program.tree(T.cell_of(x))
+        tn, td = T.factors(t) if t is not None else ([], [])
+        if len(tn) == 1 and len(td) == 1 and T.is_cell(tn[0]) and T.is_cell(td[0]) and \
+                all(self.program.is_formula(T.cell_of(f)) for f in (tn[0], td[0])):
+            return t
+        return x
+
     def _acceleration(self, y, g, cells) -> bool:
         """Whether Vmax's factor ``y`` is the acceleration during the burn, (T - mb g)/mb or
         T/mb - g: then its thrust is Eq 3 and its mass Eq 1 (set in ``cells``)."""
@@ -340,6 +353,13 @@ class Simplified(smallpart.SmallPart):
                 continue
             exps = sorted(m[1].values())
             if exps == [-1.0, 1.0] and g not in m[1]:
+                top = next(c for c, e in m[1].items() if e == 1.0)
+                den = next(c for c, e in m[1].items() if e == -1.0)
+                t = prog.tree(den) if prog.is_formula(den) else None
+                if t is not None and g in T.cells(t):       # a T/W helper cell: T over W
+                    cells.setdefault("thrust", top)
+                    cells.setdefault("wb", den)
+                    continue
                 cells.setdefault("thrust", y)
             elif exps == [1.0, 1.0] and g in m[1]:
                 cells.setdefault("wb", y)

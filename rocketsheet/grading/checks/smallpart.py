@@ -391,7 +391,7 @@ class SmallPart(byvalue.ByValue):
                 c.downstream = True
                 c.message = c.student_message = f"not credited: {reason}."
         self.add(f"{self.title}: typed results", None, None, None, None, False,
-                 f"The {reason}: hard-coded.", diagnosis="hard-coded", weight=0.0)
+                 f"{reason[0].upper()}{reason[1:]}: hard-coded.", diagnosis="hard-coded", weight=0.0)
 
 
 def _converted_inside(tree, x):

@@ -115,6 +115,10 @@ class TablePart(tablecheck.Columns, tableresults.Results):
         self.programmed_check()
         self.reaches_apogee(full)
         cells = find_results(self.program, t)
+        if "apogee" not in cells:
+            typed = self.typed_apogee(full)
+            if typed is not None:        # judged as the apogee: it does not move, so typed
+                cells["apogee"] = typed
         self.result_cells = cells
         self.summary(cells, full, results, first_root, roots)
         self.behaviour(roles, reading, p, cells)

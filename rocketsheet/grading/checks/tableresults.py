@@ -21,6 +21,21 @@ from ..roles import label_of
 class Results:
     """The result checks of a table part."""
 
+    def typed_apogee(self, full):
+        """Where no formula reduces the height column: a number on the table's sheet, outside
+        the table, that holds the reference's apogee to the digits it shows, as a formula that
+        reads no cell (=ApogeeResult, a name for 114.283; =114.283) or typed beside an apogee
+        label; else None."""
+        from ..byvalue import shown_equal, typed_numbers
+        mine = self.t.all_cells()
+        for x, v in typed_numbers(self.program, self.ctx.report_sheets):
+            if x[0] != self.t.sheet or x in mine or not shown_equal(float(v), full.apogee_m):
+                continue
+            if self.program.is_formula(x) or "apogee" in (label_of(self.program, x) or
+                                                            "").lower():
+                return x
+        return None
+
     def summary(self, cells, full, results, first_root, roots) -> None:
         ctx, t, prog = self.ctx, self.t, self.program
         for key, attr, unit, label, col in self.SUMMARY:

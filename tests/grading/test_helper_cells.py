@@ -1,0 +1,109 @@
+"""Helper cells a team adds between the paper's steps, each sheet laid out here by hand:
+
+* Figure 22 with a thrust-to-weight cell, Vmax = (T/W - 1) g Bt over it;
+* Figure 31 with its altitude step in a column of its own, dY = V dt + 1/2 a dt^2 and
+  Y = Y_prev + dY (the height adds a helper column, which sits just left of it);
+* an apogee cell that reads a defined name holding a typed 114.283 while the table beside
+  it gives another number: the apogee is typed, and the part earns nothing.
+
+The expected numbers are REFERENCE.md's (Figure 22: S = 105.05 m; Figure 31: 100.347 m at
+5.05 s) and each sheet's own recurrence worked out in a loop here.
+"""
+
+from __future__ import annotations
+
+import math
+
+import openpyxl
+import pytest
+from openpyxl.workbook.defined_name import DefinedName
+
+from handmade import numerical_sheet
+from rocketsheet.grading import Rubric, validate
+from rowtable import fill_down, labelled
+
+
+def test_simplified_with_a_thrust_to_weight_cell(tmp_path):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Simplified"
+    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
+                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+                  ("T/W", "=B9/B8"), ("Eq 4 Vmax", "=(B10-1)*B4*B2"), ("Eq 6 Vav", "=B11/2"),
+                  ("Eq 7 Sb", "=B12*B2"), ("Eq 8 Sc", "=B11^2/(2*B4)"), ("Eq 9 St", "=B13+B14"),
+                  ("Eq 10 S", "=B15*B5")])
+    wb.save(tmp_path / "s.xlsx")
+    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    s = next(c for c in rep.checks if c.cell == "B16")
+    mb = 0.246 - 0.025 / 2                               # Figure 22, Eq 1 to Eq 10
+    vmax = (17.0 / 1.65 / (mb * 9.81) - 1) * 9.81 * 1.65
+    want = 0.5 * (vmax / 2 * 1.65 + vmax ** 2 / (2 * 9.81))
+    assert round(want, 2) == 105.05                      # REFERENCE.md, Figure 22
+    assert s.found == pytest.approx(want, rel=1e-12)
+    thrust = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 3"))
+    assert thrust.cell == "B9"
+
+
+def _web_flight(dt=0.05, rows=161):
+    """Figure 31's scheme (REFERENCE.md), row by row: (apogee m, its time s)."""
+    m0, mp, thrust, impulse, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, \
+        0.95, 9.8, 9500.0
+    bt, area = impulse / thrust, math.pi * d * d / 4
+    v = y = 0.0
+    best = (0.0, 0.0)
+    for n in range(rows):
+        t = n * dt
+        m = max(m0 - mp / bt * t, m0 - mp)
+        rho = rho0 * math.exp(-y / h)
+        drag = 0.5 * cd * rho * area * v * abs(v)
+        a = ((thrust if t < bt else 0.0) - m * g - drag) / m
+        v += a * dt
+        y += v * dt + 0.5 * a * dt * dt
+        best = max(best, (y, t))
+    return best
+
+
+def test_web_altitude_step_in_a_column_of_its_own(tmp_path):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Method 4"
+    labelled(ws, [("Starting mass", 0.2902), ("Propellant", 0.0211), ("Thrust", 10.21),
+                  ("Impulse", 17.0), ("Diameter", 0.051), ("rho0", 1.22), ("Cd", 0.95),
+                  ("g", 9.8), ("dt", 0.05), ("Scale height", 9500), ("Burn time", "=B4/B3"),
+                  ("Mass decrement", "=B2/B11"), ("Burnout mass", "=B1-B2"),
+                  ("Area", "=PI()*(B5/2)^2")])
+    ws["D1"], ws["E1"] = "Apogee (m)", "=MAX(M21:M181)"
+    ws["D2"], ws["E2"] = "at t (s)", "=INDEX(D21:D181,MATCH(E1,M21:M181,0))"
+    for col, head in zip("DEFGHIJKLM", ("t", "M", "Thrust", "rho", "Fd", "F", "a", "V", "dY",
+                                        "Y")):
+        ws[f"{col}20"] = head
+    fill_down(ws, 21, 161, {
+        "D": ("=0", "=D{q}+$B$9"), "E": "=MAX($B$1-$B$12*D{r},$B$13)",
+        "F": "=IF(D{r}<$B$11,$B$3,0)", "G": ("=$B$6", "=$B$6*EXP(-M{q}/$B$10)"),
+        "H": ("=0", "=0.5*$B$7*G{r}*$B$14*K{q}*ABS(K{q})"), "I": "=F{r}-E{r}*$B$8-H{r}",
+        "J": "=I{r}/E{r}", "K": ("=0+J{r}*$B$9", "=K{q}+J{r}*$B$9"),
+        "L": "=K{r}*$B$9+0.5*J{r}*$B$9^2", "M": ("=0+L{r}", "=M{q}+L{r}")})
+    wb.save(tmp_path / "w.xlsx")
+    rep = validate(tmp_path / "w.xlsx", rubric=Rubric(parts=("web",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee, when = _web_flight()
+    assert round(apogee, 3) == 100.347 and round(when, 2) == 5.05    # REFERENCE.md
+    found = next(c for c in rep.checks if c.cell == "E1")
+    assert found.found == pytest.approx(apogee, rel=1e-12)
+    assert all(s["passed"] for s in rep.input_sets["web"]) and len(rep.input_sets["web"]) >= 3
+
+
+def test_an_apogee_read_from_a_name_holding_a_typed_number_earns_nothing(tmp_path):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, mistakes=("no_drag",))     # its own apogee: far above 114 m
+    ws[addr["apogee"]] = "=ApogeeResult"
+    wb.defined_names["ApogeeResult"] = DefinedName("ApogeeResult", attr_text="114.283")
+    wb.save(tmp_path / "n.xlsx")
+    rep = validate(tmp_path / "n.xlsx", rubric=Rubric(parts=("numerical",)))
+    typed = next(c for c in rep.failed if c.name == "Numerical: typed results")
+    assert typed.message.startswith("The apogee") and "hard-coded" in typed.message
+    assert rep.score() == 0.0
