@@ -73,13 +73,16 @@ def input_sets(seed: int, p, fits) -> list:
 def _same_rows(p, move: float) -> float:
     """A burn time with as many burning rows as ``p``'s under its thrust cut-off: inside the
     same row interval (a burn time of a whole number of steps is the interval's upper end
-    under t < Bt, its lower end under t <= Bt)."""
+    under t < Bt, its lower end under t <= Bt), and on the same side of the interval's middle,
+    so that a sheet that rounds the burn time to the nearest row (t <= Bt + dt/2) burns as
+    many rows as well."""
     n = math.floor(p.burn_time_s / p.dt_s) + 2
     burning = int(np.count_nonzero(thrust_on(np.arange(n) * p.dt_s, p.burn_time_s, p.dt_s,
                                              p.thrust_cutoff)))
     k = burning - 1
-    frac = 0.25 + 0.5 * (0.5 + move / (2 * MOVE[1]))
-    return (k + min(max(frac, 0.25), 0.75)) * p.dt_s
+    lower = p.burn_time_s / p.dt_s - k < 0.5 - 1e-9
+    u = min(max(0.5 + move / (2 * MOVE[1]), 0.0), 1.0)
+    return (k + (0.1 if lower else 0.6) + 0.3 * u) * p.dt_s
 
 
 def ratios(p, q) -> dict:

@@ -49,6 +49,13 @@ MIN_ITEMS = 5
 COMMON_FRACTION = 0.5
 #: ... and a metadata value shared by at least this many files is a lab account, not a person.
 COMMON_META_FILES = 4
+#: Fewest formula items, not common in the class, behind "same formulas" below SURE_FORMULAS:
+#: 71 % of 5 is three or four formulas alike, which two honest teams of a class that writes the
+#: paper's formulas one way reach (corpus36's t17 and t38, 0.71 of 5); the copies of nine
+#: held-out classes alike in 60 % or more share 8 to 69.
+MIN_FORMULA_ITEMS = 8
+#: ... where fewer are shared, they must all be alike
+SURE_FORMULAS = 0.95
 #: Structure scores (weighted Jaccard, 0-1) from which a pair is reported. An honest class
 #: (corpus20 of tests/data: 30 teams) stays under 0.25, its 13 planted copies score 0.86-1.
 SAME_FORMULAS = 0.6
@@ -176,6 +183,14 @@ def single_part_evidence(n_files: int) -> float:
     return 2.0 * math.log(pairs * len(PART_ROLES))
 
 
+def same_formulas(like) -> bool:
+    """Whether two files' formulas alone are alike enough to be evidence (a copy whose
+    inputs were changed keeps them)."""
+    return like.formulas >= SAME_FORMULAS and (
+        like.shared_formulas >= MIN_FORMULA_ITEMS or
+        like.formulas >= SURE_FORMULAS and like.shared_formulas >= MIN_ITEMS)
+
+
 def copied_parts(like: Likeness) -> list:
     """(role, score, items) of the parts whose formulas alone are alike (SAME_PART), else [].
 
@@ -287,7 +302,7 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
             words.append(f"byte-identical files (sha256 {a['sha256'][:12]}...)")
         like = alike.get((i, j))
         if like is not None and "identical file" not in kinds:
-            if like.formulas >= SAME_FORMULAS and like.shared_formulas >= MIN_ITEMS:
+            if same_formulas(like):
                 kinds.append("same formulas")
                 words.append(f"the same formulas: {100 * like.formulas:.0f} % alike in the "
                              f"{like.shared_formulas} formula(s) the rest of the class does "

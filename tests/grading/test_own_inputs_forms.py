@@ -149,3 +149,24 @@ def test_t_below_bt_with_the_phase_written_into_the_rows(tmp_path):
     assert apogee.found == pytest.approx(want, rel=1e-12)
     assert len(rep.input_sets["numerical"]) >= 3
     assert all(s["passed"] for s in rep.input_sets["numerical"])
+
+
+@pytest.mark.parametrize("team", ["Team A", "Team B", "Team C"])
+def test_a_burn_time_rounded_to_the_nearest_row_follows_other_inputs(tmp_path, team):
+    # thrust while t <= Bt + dt/2: the nearest row to the burn time burns; on the paper's
+    # 1.65 s (33 steps) that is t <= Bt, and so it must stay on every other input set, whose
+    # burn times lie in the first half of a step past 1.65 s (three files, so three seeds)
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, cutoff="<=$B$11/2+")
+    ws["K1"] = team
+    assert ws["B21"].value == "=IF(A21<=$B$11/2+$B$13,$B$14,0)"     # dt is B11, Bt B13
+    wb.save(tmp_path / "round.xlsx")
+    rep = validate(tmp_path / "round.xlsx", rubric=Rubric(parts=("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee = next(c for c in rep.checks if c.cell == addr["apogee"])
+    assert round(apogee.found, 3) == 114.283                   # REFERENCE.md, 1.65 s, t <= Bt
+    sets = rep.input_sets["numerical"]
+    assert len(sets) >= 3 and all(s["passed"] for s in sets)
+    assert all(0 < s["inputs"]["burn_time_s"] / 0.05 - 33 < 0.5 for s in sets)
