@@ -1,4 +1,5 @@
-"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND.
+"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND,
+and LibreOffice's REGEX.
 
 Every text result is held to Excel's 32 767 characters (#VALUE! beyond)."""
 
@@ -7,7 +8,7 @@ from __future__ import annotations
 import re
 from decimal import ROUND_HALF_UP, Decimal
 
-from ..values import VALUE, Range, XlErr, number_text, text_result, text_to_number, to_text
+from ..values import NA, VALUE, Range, XlErr, number_text, text_result, text_to_number, to_text
 from .criteria import Wildcard
 from .registry import function
 
@@ -218,3 +219,73 @@ def find(find_text, within, start=1.0):
         return XlErr(VALUE)
     j = within.find(find_text, i)
     return XlErr(VALUE) if j < 0 else float(j + 1)
+
+
+#: REGEX patterns longer than this, or with a quantified group that holds a quantifier (which
+#: can take exponential time on a crafted text), are refused (#VALUE!): a student's file must
+#: not stall the grader
+REGEX_MAX_PATTERN = 256
+_NESTED_QUANTIFIER = re.compile(r"\((?:[^()\\]|\\.)*[+*}](?:[^()\\]|\\.)*\)\s*[+*{]")
+
+
+def _regex_template(rep: str):
+    """ICU's replacement text ($1 a group, \\$ a dollar) as a function of a match."""
+    parts: list = []
+    i = 0
+    while i < len(rep):
+        ch = rep[i]
+        if ch == "\\" and i + 1 < len(rep):
+            parts.append(rep[i + 1])
+            i += 2
+        elif ch == "$" and i + 1 < len(rep) and rep[i + 1].isdigit():
+            j = i + 1
+            while j < len(rep) and rep[j].isdigit():
+                j += 1
+            parts.append(int(rep[i + 1:j]))
+            i = j
+        else:
+            parts.append(ch)
+            i += 1
+
+    def expand(m):
+        return "".join(p if isinstance(p, str) else (m.group(p) or "")
+                       if p <= (m.re.groups or 0) else "" for p in parts)
+    return expand
+
+
+@function("ORG.LIBREOFFICE.REGEX", "text", "text", "value", "value", aliases=("REGEX",),
+          category=CAT)
+def regex(text, expression, replacement=None, flags=None):
+    """LibreOffice's REGEX(Text; Expression; [Replacement]; [Flags or Occurrence]): the match
+    (no replacement; #N/A where none), or the text with the first match replaced, every match
+    with flags "g", or the n-th with occurrence n."""
+    if len(expression) > REGEX_MAX_PATTERN or _NESTED_QUANTIFIER.search(expression):
+        return XlErr(VALUE)
+    try:
+        pat = re.compile(expression)
+    except (re.error, OverflowError, RecursionError):
+        return XlErr(VALUE)
+    every, nth = False, 1
+    if isinstance(flags, str):
+        if flags.strip().lower() not in ("", "g"):
+            return XlErr(VALUE)
+        every = flags.strip().lower() == "g"
+    elif type(flags) is float:
+        if flags < 1:
+            return XlErr(VALUE)
+        nth = int(flags)
+    elif flags is not None and type(flags) is not bool:
+        return XlErr(VALUE)
+    matches = list(pat.finditer(text))
+    if replacement is None:
+        return matches[nth - 1].group(0) if len(matches) >= nth else XlErr(NA)
+    rep = replacement if isinstance(replacement, str) else to_text(replacement)
+    if type(rep) is XlErr:
+        return rep
+    expand = _regex_template(rep)
+    if every:
+        return text_result(pat.sub(expand, text))
+    if len(matches) < nth:
+        return text
+    m = matches[nth - 1]
+    return text_result(text[:m.start()] + expand(m) + text[m.end():])
