@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import InvalidInputs, NoSolution
+from ..model import solver
 from ..model import variants as V
 from ..model.units import FT_PER_M, MPH_PER_MPS
 from .report import fmt, is_num
@@ -171,3 +172,33 @@ def match_mistake(found: list, expected, mistakes: list, attr: str, tol):
         if hits >= MIN_MATCHES and misses <= hits // 10 and (best is None or hits > best[0]):
             best = (hits, m)
     return best[1] if best else None
+
+
+# -- Fehskens-Malewicki ------------------------------------------------------------------
+
+NO_HALF = ("k is computed as rho Cd A, without the factor 1/2: k = 1/2 rho Cd A, so the "
+           "drag is twice what it is.")
+RADIUS = ("The diameter is used as the radius: the frontal area A = pi (d/2)^2 is 4 times too "
+          "large, and so is k = 1/2 rho Cd A.")
+DEGREES = ("The coast time converts the ATAN to degrees (DEGREES or *180/PI()): tc = SQRT(mb/"
+           "(g k)) ATAN(...) needs the angle in radians, as ATAN gives it, so the coast time is "
+           "57.3 times too large.")
+
+
+def fm_drag_slips(key, p, attr) -> list:
+    """(text, value) of result ``key`` with k twice what it is (without its 1/2) or 4 times
+    (the diameter as the radius: the area too)."""
+    if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time"):
+        return []
+    out = []
+    for text, field, x in ((NO_HALF, "drag_coefficient", p.drag_coefficient),
+                           (RADIUS, "diameter_m", p.diameter_m)):
+        if key == "area" and text is NO_HALF:
+            continue
+        try:
+            q = p.replace(**{field: 2 * x})
+            out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
+                        if key == "k" else getattr(solver.fehskens_malewicki(q), attr)))
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
+            pass
+    return out

@@ -20,11 +20,12 @@ import math
 from dataclasses import dataclass, field
 
 from ..errors import InvalidInputs
+from ..model.units import KG_PER_SLUG, KGM3_PER_SLUGFT3, M_PER_FT, N_PER_LBF
 from .locate import normalise
 from .vocabulary import names
 
 #: SI per imperial unit of each kind of input (slug, ft, lbf, slug/ft^3)
-SLUG_KG, FT_M, LBF_N, SLUG_FT3 = 14.5939029, 0.3048, 4.4482216, 515.378818
+SLUG_KG, FT_M, LBF_N, SLUG_FT3 = KG_PER_SLUG, M_PER_FT, N_PER_LBF, KGM3_PER_SLUGFT3
 #: SI per unit of each column of a table in imperial units
 IMPERIAL_COLUMNS = {"thrust": LBF_N, "mass": SLUG_KG, "drag": LBF_N, "net": LBF_N,
                     "acc": FT_M, "speed": FT_M, "height": FT_M, "alt": FT_M, "time": 1.0,

@@ -17,3 +17,11 @@ MPH_PER_MPS_FIGURE22 = 2.25
 KG_PER_G = 1e-3
 #: standard gravity, m/s^2, for "G" units of acceleration in Table 1.
 STANDARD_GRAVITY_MPS2 = 9.81
+#: kilograms per avoirdupois pound (exact, by definition).
+KG_PER_LB = 0.45359237
+#: newtons per pound-force: a pound under standard gravity, 9.80665 m/s^2 (exact).
+N_PER_LBF = KG_PER_LB * 9.80665
+#: kilograms per slug: the mass a pound-force accelerates at 1 ft/s^2.
+KG_PER_SLUG = N_PER_LBF / M_PER_FT
+#: kg/m^3 per slug/ft^3.
+KGM3_PER_SLUGFT3 = KG_PER_SLUG / M_PER_FT ** 3

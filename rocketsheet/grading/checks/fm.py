@@ -17,8 +17,9 @@ import math
 
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
-from .. import perturbation, rubric
+from .. import perturbation, rubric, sheetunits
 from .. import trees as T
+from .. import diagnose as M
 from ..diagnose import near
 from ..locate import normalise
 from ..report import is_num
@@ -283,9 +284,12 @@ class FehskensMalewicki(smallpart.SmallPart):
     def _inputs(self, found) -> dict:
         prog = self.program
         inputs = {}
+        imperial = any(role == "g" and is_num(prog.value(x)) and
+                       sheetunits.G_FT[0] < abs(prog.value(x)) < sheetunits.G_FT[1]
+                       for x, (role, share, cos) in found.items())
         for x, (role, share, cos) in sorted(found.items()):
             if role == "k":
-                role = self._drag_role(x, share)
+                role = self._drag_role(x, share, imperial)
             if role == "burn_time_at_thrust":
                 role = "burn_time"
             if role == "mo":
@@ -329,15 +333,25 @@ class FehskensMalewicki(smallpart.SmallPart):
         cells = [target(T.cell_of(f))[0] for f in den if T.is_cell(f)]
         return len(num) == 1 and T.is_cell(num[0]) and target(bt)[0] in cells
 
-    def _drag_role(self, x, share) -> str:
-        """Cd, rho, the diameter or the area among what moves the results as k does."""
+    def _drag_role(self, x, share, imperial=False) -> str:
+        """Cd, rho, the diameter or the area among what moves the results as k does: by its
+        label (or the unit beside it), else by its value (in slug/ft^3 and ft^2 on a sheet
+        in imperial units: rho about 0.0024, a model's area 0.005 to 0.1)."""
         if abs(share - 2) < 0.2:
             return "diameter"
-        lab = normalise(label_of(self.program, x))[0]
+        text = label_of(self.program, x) or ""
+        lab = normalise(text)[0]
         for role in ("rho", "cd", "area", "diameter"):
             if names(role, lab):
                 return role
+        unit = text.replace(" ", "").lower().replace("^", "").replace("³", "3").replace("²", "2")
+        if unit in ("kg/m3", "slug/ft3", "lb/ft3", "g/cm3"):
+            return "rho"
+        if unit in ("m2", "ft2", "in2", "cm2", "mm2"):
+            return "area"
         v = abs(self.program.value(x))
+        if imperial:
+            return "rho" if v < 0.004 else "area" if v < 0.5 else "cd"
         return "area" if v < 0.05 else "rho" if abs(v - 1.22) < abs(v - 0.95) else "cd"
 
     def inputs_of(self, values: dict) -> dict:
@@ -398,7 +412,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                                 f"{label.split(' ')[0].lower()} cell")
 
     def diagnoses(self, key, p) -> list:
-        out = _drag_slips(key, p)
+        out = M.fm_drag_slips(key, p, _attr(key))
         if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
             return out
         try:
@@ -430,36 +444,11 @@ class FehskensMalewicki(smallpart.SmallPart):
                 out.append((f"The coast time tc uses {name} instead of the burnout mass "
                             "mb = mo - mp.", tc if key == "tc" else p.burn_time_s + tc))
             tc = math.degrees(r.coast_time_s)
-            out.append((DEGREES, tc if key == "tc" else p.burn_time_s + tc))
+            out.append((M.DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]
 
 
-NO_HALF = ("k is computed as rho Cd A, without the factor 1/2: k = 1/2 rho Cd A, so the "
-           "drag is twice what it is.")
-RADIUS = ("The diameter is used as the radius: the frontal area A = pi (d/2)^2 is 4 times too "
-          "large, and so is k = 1/2 rho Cd A.")
-DEGREES = ("The coast time converts the ATAN to degrees (DEGREES or *180/PI()): tc = SQRT(mb/"
-           "(g k)) ATAN(...) needs the angle in radians, as ATAN gives it, so the coast time is "
-           "57.3 times too large.")
 
-
-def _drag_slips(key, p) -> list:
-    """(text, value) of result ``key`` with k twice what it is (without its 1/2) or 4 times
-    (the diameter as the radius: the area too)."""
-    if key not in ("area", "k", "vb", "yb", "yc", "tc", "apogee", "apogee_time"):
-        return []
-    out = []
-    for text, field, x in ((NO_HALF, "drag_coefficient", p.drag_coefficient),
-                           (RADIUS, "diameter_m", p.diameter_m)):
-        if key == "area" and text is NO_HALF:
-            continue
-        try:
-            q = p.replace(**{field: 2 * x})
-            out.append((text, q.area_m2 if key == "area" else q.drag_constant_kg_per_m
-                        if key == "k" else getattr(solver.fehskens_malewicki(q), _attr(key))))
-        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError):
-            pass
-    return out
 
 
 def _apogee_by_value(prog, best, skip):

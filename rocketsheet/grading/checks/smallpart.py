@@ -13,7 +13,7 @@ import random
 
 from ...engine.address import cell_name
 from ...errors import InvalidInputs, NoSolution
-from .. import byvalue
+from .. import byvalue, sheetunits
 from .. import trees as T
 from ..behaviour import seed_of
 from ..context import link
@@ -80,6 +80,12 @@ class SmallPart(byvalue.ByValue):
                 slips.append((role, x, v, unit))
                 v = v / factor
             values[role] = v
+        self.imperial = sheetunits.is_imperial(values)
+        self.weights_of = {}             # mass roles typed as weights, W / g where read
+        if self.imperial:                # slug, ft, lbf: the reference in the sheet's units
+            self.weights_of = sheetunits.weights_in_lb(self.program, inputs, values)
+            values = sheetunits.inputs_in_si({**values, **self.weights_of})
+            self._in_sheet_units()
         self.values = values
         ch = self.inputs_of(values)
         missing = [text for k, text in self.NEEDED.items() if k not in ch]
@@ -105,6 +111,17 @@ class SmallPart(byvalue.ByValue):
         self.folded_follow()
         if self.typed_final:            # the part's answer typed in: the part earns nothing
             self.uncredit([self.typed_final])
+
+    def _in_sheet_units(self) -> None:
+        """The reference's results and the values of its likely mistakes in the units of a
+        sheet in imperial units, wherever this part asks for them."""
+        units = {attr: unit for _, _, attr, unit in self.results}
+        by_key = {key: unit for key, _, _, unit in self.results}
+        expected, diagnoses = self.expected, self.diagnoses
+        self.expected = lambda p: sheetunits.in_sheet_units(expected(p), units)
+        self.diagnoses = lambda key, p: [
+            (text, v / sheetunits.RESULT_UNITS.get(by_key.get(key), (1.0,))[0])
+            for text, v in diagnoses(key, p)]
 
     def host(self, key) -> str:
         """The slot whose formula computes the folded result ``key`` (the apogee's, unless
@@ -265,7 +282,8 @@ class SmallPart(byvalue.ByValue):
                     exp = self.program.value(x)
                     if note:
                         self.rep.notes.append(f"{self.title}: {label} ({cell_name(*x)}): {note}")
-            c = self.ctx.check_value(self.part, self.title, label, f, exp, unit,
+            c = self.ctx.check_value(self.part, self.title, label, f, exp,
+                                     sheetunits.unit_name(unit) if self.imperial else unit,
                                      weight=self.slot_weight(key),
                                      diagnoses=self.diagnoses(key, p))
             c.name = f"{self.title}: {label}"
@@ -313,7 +331,10 @@ class SmallPart(byvalue.ByValue):
                 exp = self.expected(q)
             except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
                 continue
-            subs = {inputs[r]: float(prog.value(inputs[r])) * (new[r] / self.values[r])
+            # a mass typed as a weight W (= m g) moves with g as well
+            g_ratio = new["g"] / self.values["g"] if "g" in new and self.values.get("g") else 1.0
+            subs = {inputs[r]: float(prog.value(inputs[r])) * (new[r] / self.values[r]) *
+                    (g_ratio if r in self.weights_of else 1.0)
                     for r in new if self.values[r]}
             forced = {x: v for x, v in subs.items() if prog.is_formula(x)}
             runs.append((q, exp, prog.rerun({x: v for x, v in subs.items() if x not in forced},

@@ -1,0 +1,71 @@
+"""A small part (Simplified, Fehskens-Malewicki) worked in consistent imperial units: g of
+about 32.17 ft/s^2, masses in slug, lengths in ft, forces in lbf, ρ in slug/ft^3. Its inputs
+are taken to SI for the reference, and the reference's results back to the sheet's units to
+be compared with its cells, so a team that works in feet is judged in feet."""
+
+from __future__ import annotations
+
+from . import trees as T
+from .resolve import FT_M, LBF_N, SLUG_FT3, SLUG_KG
+
+#: g in ft/s^2 marks a sheet in imperial units (9.81 m/s^2 is 32.17 ft/s^2)
+G_FT = (31.0, 33.5)
+#: SI per sheet unit of each small-part input role
+ROLE_FACTORS = {"mo": SLUG_KG, "model_mass": SLUG_KG, "payload": SLUG_KG, "mp": SLUG_KG,
+                "g": FT_M, "impulse": LBF_N, "thrust": LBF_N, "diameter": FT_M,
+                "area": FT_M ** 2, "rho": SLUG_FT3, "k": SLUG_FT3 * FT_M ** 2}
+#: a result's SI unit -> (SI per sheet unit, the sheet's unit)
+RESULT_UNITS = {"kg": (SLUG_KG, "slug"), "m": (FT_M, "ft"), "m/s": (FT_M, "ft/s"),
+                "N": (LBF_N, "lbf"), "m^2": (FT_M ** 2, "ft^2"),
+                "kg/m": (SLUG_FT3 * FT_M ** 2, "slug/ft")}
+
+
+def is_imperial(values: dict) -> bool:
+    """Whether the inputs read (role -> number as typed) are a sheet in imperial units."""
+    g = values.get("g")
+    return g is not None and G_FT[0] < abs(g) < G_FT[1]
+
+
+def inputs_in_si(values: dict) -> dict:
+    """The inputs of an imperial sheet in SI (Cd, d and times have no unit to change)."""
+    return {role: v * ROLE_FACTORS.get(role, 1.0) for role, v in values.items()}
+
+
+def in_sheet_units(results: dict, units: dict) -> dict:
+    """The reference's results (attr -> SI value) in the imperial sheet's units, by each
+    attr's SI unit in ``units``."""
+    out = dict(results)
+    for attr, unit in units.items():
+        f = RESULT_UNITS.get(unit, (1.0, unit))[0]
+        if isinstance(out.get(attr), float):
+            out[attr] = out[attr] / f
+    return out
+
+
+def unit_name(unit: str) -> str:
+    """The imperial name of an SI unit of a result (``m/s`` -> ``ft/s``)."""
+    return RESULT_UNITS.get(unit, (1.0, unit))[1]
+
+
+#: the masses a sheet in US units may type as weights in lb and divide by g where it uses them
+MASS_ROLES = ("mo", "model_mass", "payload", "mp")
+
+
+def weights_in_lb(program, inputs: dict, values: dict) -> dict:
+    """The mass inputs of an imperial sheet typed as weights (lb) that its formulas divide by
+    g where they read them (mb = mo - (mp / g) / 2): their values in slug, by role (only
+    those)."""
+    g = inputs.get("g")
+    out = {}
+    for role in MASS_ROLES:
+        x = inputs.get(role)
+        if x is None or g is None or role not in values or not values.get("g"):
+            continue
+        for y in program.readers([x]):
+            t = program.tree(y)
+            if t is not None and T.nodes(t, lambda n: n[0] == "op" and n[1] == "/" and
+                                        T.is_cell(n[2]) and T.cell_of(n[2]) == x and
+                                        T.is_cell(n[3]) and T.cell_of(n[3]) == g):
+                out[role] = values[role] / values["g"]
+                break
+    return out
