@@ -16,6 +16,7 @@ ROLE_FACTORS = {"mo": SLUG_KG, "model_mass": SLUG_KG, "payload": SLUG_KG, "mp": 
                 "area": FT_M ** 2, "rho": SLUG_FT3, "k": SLUG_FT3 * FT_M ** 2}
 #: a result's SI unit -> (SI per sheet unit, the sheet's unit)
 RESULT_UNITS = {"kg": (SLUG_KG, "slug"), "m": (FT_M, "ft"), "m/s": (FT_M, "ft/s"),
+                "m/sec": (FT_M, "ft/sec"),
                 "N": (LBF_N, "lbf"), "m^2": (FT_M ** 2, "ft^2"),
                 "kg/m": (SLUG_FT3 * FT_M ** 2, "slug/ft")}
 

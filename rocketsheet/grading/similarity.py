@@ -17,6 +17,9 @@ Evidence, each stated in words for a person to judge (it never changes a grade):
   most of the class shares, raises no pair. One part alike alone must also carry enough
   rare weight (single_part_evidence): one team habit shapes many formulas of a small part,
   so two honest teams can write a whole part alike;
+* the same mistake (a failed check with the same wrong value) that no other file of a class
+  of 8 or more makes, where the two files' formulas are also alike whole in parts weighing
+  half a part: a pasted part carries its original's mistakes ("same mistake");
 * the same document metadata: last saved by, save time, Excel's document id;
 * the same team's integrity token in two files.
 
@@ -77,6 +80,13 @@ WHOLE_PART = 0.999
 #: ... or, whatever their number of formulas, two parts alike whole that together carry this
 #: many times one part's weight (honest pairs of seven held-out classes: at most 1.08)
 TWO_WHOLE_PARTS = 1.5
+#: A mistake two files make with the same wrong value, and no other file of the class, is
+#: evidence where their formulas are also alike whole in parts weighing this much of one
+#: part's weight (corpus36's partial copy of a Numerical part and a Field Log that carried
+#: its original's population SD: 0.99; nine held-out classes share no rare mistake honestly)
+SHARED_MISTAKE_PARTS = 0.5
+#: ... in a class of at least this many files (in a smaller one, rare means little)
+SHARED_MISTAKE_CLASS = 8
 GENERIC_NAMES = {"", "user", "users", "admin", "administrator", "owner", "student", "guest",
                  "microsoft office user", "windows user", "office user", "utilisateur",
                  "benutzer", "usuario", "unknown", "openpyxl", "rocketsheet"}
@@ -95,13 +105,41 @@ class Pair:
     a: str
     b: str
     kinds: tuple          #: "identical file", "same formulas", "same part formulas",
-    #:                       "same formulas and numbers",
+    #:                       "same mistake", "same formulas and numbers",
     evidence: tuple       #: "same last saved by", "same save time", "same document id",
     #:                       "same token"; and the evidence in words
 
 
 def _course(d: dict | None) -> dict:
     return (d or {}).get("course") or {}
+
+
+def _mistakes(report: dict | None) -> dict:
+    """{(check, wrong value to 6 digits): its words} of a report's own mistakes: the failed
+    checks no other failed check explains, with a number found (the course's checks aside)."""
+    out = {}
+    for c in (report or {}).get("checks") or ():
+        name, found = str(c.get("name") or ""), c.get("found")
+        if c.get("passed") or c.get("downstream") or name.startswith("Roster") or \
+                "team inputs" in name or isinstance(found, bool) or \
+                not isinstance(found, (int, float)) or not math.isfinite(found):
+            continue
+        out[(name, float(f"{found:.6g}"))] = f"{name.split(': ', 1)[-1]} = {found:.6g}"
+    return out
+
+
+def _shared_mistake(like, mine: dict, theirs: dict, counts: dict, n: int) -> str:
+    """The words of a mistake only these two files make, where their formulas are alike
+    whole in parts weighing SHARED_MISTAKE_PARTS of a part ("" where not)."""
+    shared = sorted(k for k in mine.keys() & theirs.keys() if counts.get(k) == 2)
+    whole = [(role, w) for role, score, _, w in like.parts if score >= WHOLE_PART]
+    if n < SHARED_MISTAKE_CLASS or not shared or \
+            sum(w for _, w in whole) < SHARED_MISTAKE_PARTS * like.single_part:
+        return ""
+    return ("the same mistake, which no other file of the class makes: "
+            + "; ".join(mine[k] for k in shared[:2]) + " in both, and the same formulas in "
+            + " and ".join(f"the {PART_TITLES.get(role, role)} part" for role, _ in whole)
+            + " (alike whole in the formulas the rest of the class does not share)")
 
 
 @dataclass(frozen=True)
@@ -290,6 +328,11 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
             v = str(m.get(k) or "").strip()
             if v:
                 meta_counts[(k, v.lower())] = meta_counts.get((k, v.lower()), 0) + 1
+    mistakes = [_mistakes(e.get("report")) for e in entries]
+    mistake_counts: dict = {}
+    for m in mistakes:
+        for k in m:
+            mistake_counts[k] = mistake_counts.get(k, 0) + 1
     pairs = []
     for i, j in combinations(range(n), 2):
         a, b = entries[i], entries[j]
@@ -309,6 +352,10 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                              "not share, whatever their sheets, places and labels"
                              + ("" if like.everything >= SAME_STRUCTURE else
                                 " (their numbers differ: the inputs were changed)"))
+            elif not copied_parts(like) and _shared_mistake(like, mistakes[i], mistakes[j],
+                                                            mistake_counts, n):
+                kinds.append("same mistake")
+                words.append(_shared_mistake(like, mistakes[i], mistakes[j], mistake_counts, n))
             elif copied_parts(like):
                 parts = copied_parts(like)
                 kinds.append("same part formulas")

@@ -17,7 +17,7 @@ from __future__ import annotations
 import dataclasses
 
 from ...model import solver
-from ...model.units import MPH_PER_MPS, MPH_PER_MPS_FIGURE22
+from ...model.units import FT_PER_M, MPH_PER_MPS, MPH_PER_MPS_FIGURE22
 from .. import perturbation, rubric
 from .. import trees as T
 from ..locate import Found
@@ -429,10 +429,7 @@ class Simplified(smallpart.SmallPart):
 
     def expected(self, p) -> dict:
         r = solver.simplified(p)
-        out = dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg}
-        if 31.0 < p.g_mps2 < 33.5:           # US customary units: Vmax in ft/s
-            out["burnout_velocity_mph"] = r.burnout_velocity_mps * 3600 / 5280
-        return out
+        return dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg}
 
     def diagnoses(self, key, p) -> list:
         r = solver.simplified(p)
@@ -440,11 +437,11 @@ class Simplified(smallpart.SmallPart):
             out = [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
                     f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per m/s.",
                     r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22)]
-            if 31.0 < p.g_mps2 < 33.5:        # US customary units: Vmax is in ft/s
-                out.append((f"Vmax is in ft/s here ({fmt(r.burnout_velocity_mps)} ft/s), and "
+            if getattr(self, "imperial", False):      # US customary units: Vmax in ft/s
+                ftps = r.burnout_velocity_mps * FT_PER_M
+                out.append((f"Vmax is in ft/s here ({fmt(ftps)} ft/s), and "
                             "Eq 5 converts it with the factor for m/s (/0.44704 or x 2.237): "
-                            "ft/s to mph is x 3600/5280 = 0.681818.",
-                            r.burnout_velocity_mps * MPH_PER_MPS))
+                            "ft/s to mph is x 3600/5280 = 0.681818.", ftps * MPH_PER_MPS))
             return out
         if key == "mb":
             return [("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
