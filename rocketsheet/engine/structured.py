@@ -72,6 +72,10 @@ class Tables:
 
     def __init__(self, tables):
         self.by_name = {t.name.lower(): t for t in tables}
+        # one search for any table's name (a formula of a workbook with no table is passed
+        # over at the "[" test: 258 000 of them in a dt = 0.001 answer key)
+        self._any_name = re.compile("|".join(map(re.escape, sorted(self.by_name)))) \
+            if self.by_name else None
 
     def at(self, sheet: str, row: int, col: int) -> TableDef | None:
         return next((t for t in self.by_name.values() if t.holds(sheet, row, col)), None)
@@ -80,8 +84,7 @@ class Tables:
         """Whether a formula may hold a structured reference (a cheap test, before parsing)."""
         if "[" in text:
             return True
-        low = text.lower()
-        return any(name in low for name in self.by_name)
+        return self._any_name is not None and self._any_name.search(text.lower()) is not None
 
     def rewrite(self, text: str, sheet: str | None, row: int = 0, col: int = 0) -> str:
         """``text`` (a formula) with its structured references as A1 references; ``sheet``

@@ -84,3 +84,15 @@ def test_a_table_the_file_does_not_define_is_ref():
     assert none.rewrite("=SUM(tblFlight[Speed])+1", HOME, 1, 1) == "=SUM(#REF!)+1"
     assert none.rewrite("=[@Speed]*2", HOME, 1, 1) == "=#REF!*2"
     assert none.rewrite("=[1]Sheet1!A1", HOME, 1, 1) == "=[1]Sheet1!A1"
+
+
+@pytest.mark.parametrize("tables, formula, want", [
+    (TABLES, "=SUM(B3:B8)", False),              # no table's name, no bracket
+    (TABLES, "=SUM(TBLFLIGHT)", True),           # a name in any case, no bracket
+    (TABLES, "=bare*2", True),                   # the second table's name
+    (TABLES, "=BAR*2", False),                   # a name's start is not the name
+    (Tables([]), "=SUM(tblFlight)", False),      # no table defined: no name to find
+    (Tables([]), "=[@Speed]*2", True),           # a bracket is looked at, tables or not
+])
+def test_mentioned_is_a_table_name_or_a_bracket(tables, formula, want):
+    assert tables.mentioned(formula) is want
