@@ -13,6 +13,7 @@ per-cell walk of engine.readers (tests/engine/test_colruns_index.py holds them t
 from __future__ import annotations
 
 import bisect
+from itertools import repeat
 
 from .compile import range_at
 
@@ -275,6 +276,38 @@ class RunIndex:
         return needed
 
 
+def kept_cells(runs, cells: dict, shape_keys: dict, keep, leave_out=()) -> list:
+    """The formula cells (sheet, row, col) of the column runs ``runs`` (column_runs of
+    ``cells``) that ``keep(run, sid)`` keeps, in the book's order, none of the sheets
+    ``leave_out``; ``sid`` is the shape id (``shape_keys``: sheet -> (row, col) -> id) every
+    cell of the run has, None where they have none or not one. A scan for a few formulas
+    passes over a filled-down column whole."""
+    by_sheet: dict = {}
+    for run in runs:
+        if run.sheet in leave_out:
+            continue
+        ids = shape_keys.get(run.sheet) or {}
+        col = run.col
+        sid = ids.get((run.top, col))
+        if sid is not None and run.bottom > run.top and set(
+                map(ids.get, zip(range(run.top + 1, run.bottom + 1), repeat(col)))) != {sid}:
+            sid = None
+        if keep(run, sid):
+            by_sheet.setdefault(run.sheet, []).append(run)
+    out = []
+    for sheet, cs in cells.items():
+        kept = by_sheet.get(sheet)
+        if not kept:
+            continue
+        if all(run.bottom == run.top for run in kept):
+            # runs come in the order of their first cells: one-cell runs in the book's order
+            out += [(sheet, run.top, run.col) for run in kept]
+        else:
+            want = {(r, run.col) for run in kept for r in range(run.top, run.bottom + 1)}
+            out += [(sheet, r, c) for (r, c) in cs if (r, c) in want]
+    return out
+
+
 def cells_of(intervals: dict) -> set:
     """The cells (sheet, row, col) of run -> row intervals."""
     return {(run.sheet, r, run.col) for run, ivs in intervals.items()
@@ -374,4 +407,5 @@ def _add(ivs: list, u: int, v: int) -> list:
     return new
 
 
-__all__ = ["Run", "RunIndex", "column_runs", "cells_of", "drop", "LeftOut", "row_intervals"]
+__all__ = ["Run", "RunIndex", "column_runs", "kept_cells", "cells_of", "drop", "LeftOut",
+           "row_intervals"]

@@ -10,7 +10,7 @@ import random
 import openpyxl
 import pytest
 
-from rocketsheet.engine.colruns import cells_of, column_runs
+from rocketsheet.engine.colruns import cells_of, column_runs, kept_cells
 from rocketsheet.engine.core import evaluate
 from rocketsheet.engine.program import Program
 from rocketsheet.xlsx.reader import read_workbook
@@ -142,3 +142,43 @@ def test_rerun_of_the_reference_sheet_equals_a_fresh_evaluation(programs, tmp_pa
     for sh, r, c in want:
         assert new.get((sh, r, c)) == fresh.get(sh, r, c), (r, c)
     assert fresh.get("R", 40, 5) != prog.value(("R", 40, 5))
+
+
+def test_kept_cells_are_those_of_the_kept_runs_in_the_books_order():
+    """kept_cells against a walk of every cell: the cells of the runs kept, in the order of
+    the book's dict; sid is a run's one shape id, None where its cells have several (one
+    closure can serve two shapes: a defined name's, say) or none."""
+    fa, fb = object(), object()
+    cells = {"S": {}, "T": {}}
+    ids = {"S": {}, "T": {}}
+    for r in range(1, 9):                            # row by row, as a sheet is read
+        cells["S"][(r, 1)] = (fa, r, 0)
+        ids["S"][(r, 1)] = 0 if r != 5 else 7        # one closure, two shapes at row 5
+        cells["S"][(r, 2)] = (fb, r, 0)
+        ids["S"][(r, 2)] = 1
+        if r % 3 == 0:
+            cells["S"][(r, 3)] = (object(), 0, 0)    # a cell of its own, no shape id
+    cells["T"][(1, 1)] = (fa, 0, 0)
+    ids["T"][(1, 1)] = 0
+    runs = column_runs(cells)
+
+    def walk(keep, leave_out=()):
+        by_run = {(run.sheet, r, run.col): run for run in runs
+                  for r in range(run.top, run.bottom + 1)}
+        out = []
+        for sh, cs in cells.items():
+            for (r, c) in cs:
+                run = by_run[(sh, r, c)]
+                got = {ids[sh].get((y, c)) for y in range(run.top, run.bottom + 1)}
+                sid = got.pop() if len(got) == 1 else None
+                if sh not in leave_out and keep(run, sid):
+                    out.append((sh, r, c))
+        return out
+    for keep in (lambda run, sid: True, lambda run, sid: sid is None,
+                 lambda run, sid: run.bottom == run.top, lambda run, sid: sid == 1,
+                 lambda run, sid: run.col != 2):
+        assert kept_cells(runs, cells, ids, keep) == walk(keep)
+        assert kept_cells(runs, cells, ids, keep, {"T"}) == walk(keep, {"T"})
+    # column A's run holds two shapes: no shape id; B's one
+    assert kept_cells(runs, cells, ids, lambda run, sid: sid is None and run.col == 1) == \
+        [("S", r, 1) for r in range(1, 9)]

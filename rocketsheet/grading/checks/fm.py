@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from ...engine.colruns import kept_cells
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
 from .. import perturbation, rubric
@@ -119,6 +120,34 @@ def _functions(t) -> set:
     return fns
 
 
+#: The functions one of which a formula of vb, yb, yc or tc calls, as _functions finds them
+#: (ATAN2, ASIN, ACOS for ATAN; EXP, SINH for TANH and COSH spelled out).
+_ITS_FUNCTIONS = frozenset({"TANH", "COSH", "SINH", "ATAN", "ATAN2", "ASIN", "ACOS", "EXP",
+                            "LN", "LOG", "LOG10"})
+
+
+def _looked_at(prog, report_sheets) -> dict | None:
+    """sheet -> the (row, col) of its formula cells that may call one of _ITS_FUNCTIONS,
+    sorted, the report sheets left out; found a column run at a time (the cells of a run of
+    one shape share a tree, moved); None for a book without column runs (every cell is
+    looked at)."""
+    runs = prog.column_runs()
+    if runs is None:
+        return None
+
+    def keep(run, sid):
+        if sid is None:
+            return True
+        t = prog.tree((run.sheet, run.top, run.col))
+        return t is not None and not _ITS_FUNCTIONS.isdisjoint(T.functions(t))
+    out: dict = {}
+    for sheet, r, c in kept_cells(runs, prog.cells, prog.shape_keys, keep, report_sheets):
+        out.setdefault(sheet, []).append((r, c))
+    for rcs in out.values():
+        rcs.sort()
+    return out
+
+
 def _two_logs(t) -> bool:
     """Whether formula ``t`` takes yb's log and yc's: a log of a cosh (or of EXPs) and a log
     of cells with no EXP in it, LN(k vb^2/(mb g) + 1). LN(2) in an overflow-free ln cosh,
@@ -169,11 +198,12 @@ class FehskensMalewicki(smallpart.SmallPart):
         prog = self.program
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()}
         best = None
+        looked = _looked_at(prog, self.ctx.report_sheets)
         for sheet, cs in prog.cells.items():
             if sheet in self.ctx.report_sheets:
                 continue
             cells = {}
-            for (r, c) in sorted(cs):
+            for (r, c) in (sorted(cs) if looked is None else looked.get(sheet, ())):
                 x = (sheet, r, c)
                 if x in skip:
                     continue

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from ...engine.colruns import kept_cells
 from ...model import solver
 from ...model.units import MPH_PER_MPS, MPH_PER_MPS_FIGURE22
 from .. import perturbation, rubric
@@ -44,28 +45,39 @@ RESULTS = (("mo", "Lift-off mass of model (mo)", "launch_mass_kg", "kg"),
 DISPLAY = ("vmax_mph",)
 
 
-def _sc_candidates(program, skip) -> list:
+def _sc_candidates(program, skip, skip_sheets=()) -> list:
     """(Sc, Vmax, g) of every formula that is a formula cell squared over (or times) one other
     cell, however the product is written (``v^2/(2*g)``, ``v*v/2/g``, ``POWER(v,2)/(2*g)``,
     ``0.5*v*v/g``; a wrong coefficient or ``*g`` is still Eq 8, to be judged)."""
     out = []
-    for sheet, cs in program.cells.items():
-        for (r, c) in cs:
-            x = (sheet, r, c)
-            if x in skip:
-                continue
-            t = program.tree(x)
-            if t is None or t[0] not in ("op", "chain"):
-                continue
-            m = T.monomial(t)
-            if m is None or m[0] <= 0 or len(m[1]) != 2:
-                continue
-            sq = [y for y, e in m[1].items() if e == 2.0]
-            other = [y for y, e in m[1].items() if abs(e) == 1.0]
-            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
-                    not _filled(program, x):
-                out.append((x, sq[0], other[0]))
+    for x in _unfilled(program, skip_sheets):
+        if x in skip:
+            continue
+        t = program.tree(x)
+        if t is None or t[0] not in ("op", "chain"):
+            continue
+        m = T.monomial(t)
+        if m is None or m[0] <= 0 or len(m[1]) != 2:
+            continue
+        sq = [y for y, e in m[1].items() if e == 2.0]
+        other = [y for y, e in m[1].items() if abs(e) == 1.0]
+        if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
+                not _filled(program, x):
+            out.append((x, sq[0], other[0]))
     return out
+
+
+def _unfilled(program, skip_sheets) -> list:
+    """The formula cells (sheet, row, col), in the book's order, less those of the sheets
+    ``skip_sheets`` (whose every formula cell is skipped) and those of the column runs of two
+    or more cells of one shape: each of those is _filled (the cell above or below it has its
+    shape), so no candidate, and a big table's columns are passed over whole."""
+    runs = program.column_runs()
+    if runs is None:
+        return [(sheet, r, c) for sheet, cs in program.cells.items()
+                if sheet not in skip_sheets for (r, c) in cs]
+    return kept_cells(runs, program.cells, program.shape_keys,
+                      lambda run, sid: sid is None or run.bottom == run.top, skip_sheets)
 
 
 def _filled(program, x) -> bool:
@@ -78,29 +90,27 @@ def _filled(program, x) -> bool:
                          (sheet, r, c + 1)) if y[1] >= 1 and y[2] >= 1)
 
 
-def _inline_sc_candidates(program, skip) -> list:
+def _inline_sc_candidates(program, skip, skip_sheets=()) -> list:
     """(S, Vmax, g) of every formula that computes Vmax^2/(2 g) inside it, with no cell of its
     own for Sc: S = (Vmax/2 Bt + Vmax^2/(2 g)) d in one formula."""
     out = []
-    for sheet, cs in program.cells.items():
-        for (r, c) in cs:
-            x = (sheet, r, c)
-            text = program.formula(x) or ""
-            if x in skip or "^" not in text and "*" not in text and "POWER" not in text:
-                continue                # no square in it: no Vmax^2 / (2 g)
-            t = program.tree(x)
-            if t is None or t[0] not in ("op", "chain"):
+    for x in _unfilled(program, skip_sheets):
+        text = program.formula(x) or ""
+        if x in skip or "^" not in text and "*" not in text and "POWER" not in text:
+            continue                # no square in it: no Vmax^2 / (2 g)
+        t = program.tree(x)
+        if t is None or t[0] not in ("op", "chain"):
+            continue
+        for n in T.nodes(t, lambda n: n[0] in ("op", "chain")):
+            m = T.monomial(n) if n is not t else None
+            if m is None or m[0] <= 0 or len(m[1]) != 2:
                 continue
-            for n in T.nodes(t, lambda n: n[0] in ("op", "chain")):
-                m = T.monomial(n) if n is not t else None
-                if m is None or m[0] <= 0 or len(m[1]) != 2:
-                    continue
-                sq = [y for y, e in m[1].items() if e == 2.0]
-                other = [y for y, e in m[1].items() if e == -1.0]
-                if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
-                        not _filled(program, x):
-                    out.append((x, sq[0], other[0]))
-                    break
+            sq = [y for y, e in m[1].items() if e == 2.0]
+            other = [y for y, e in m[1].items() if e == -1.0]
+            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
+                    not _filled(program, x):
+                out.append((x, sq[0], other[0]))
+                break
     return out
 
 
@@ -119,12 +129,12 @@ class Simplified(smallpart.SmallPart):
         skip |= {(s, r, c) for s in self.ctx.report_sheets for (r, c) in prog.formula_cells(s)}
         best = None
         self.folded, self.folded_into = (), {}
-        for sc, vmax, g in _sc_candidates(prog, skip):
+        for sc, vmax, g in _sc_candidates(prog, skip, self.ctx.report_sheets):
             cells, inputs = self.trace(sc, vmax, g)
             if best is None or len(cells) > len(best[0]):
                 best = (cells, inputs)
         if best is None:
-            for s, vmax, g in _inline_sc_candidates(prog, skip):
+            for s, vmax, g in _inline_sc_candidates(prog, skip, self.ctx.report_sheets):
                 cells, inputs = self.trace(None, vmax, g, s)
                 if "s" in cells and (best is None or len(cells) > len(best[0])):
                     best = (cells, inputs)
