@@ -56,9 +56,11 @@ def resolve_structured(tables: list, sheets: dict, names: dict, local: dict) -> 
     (``sheets``: title -> SheetData; ``names``, ``local``: name -> text)."""
     from ..engine.structured import Tables
     book = Tables(tables)      # none: a reference to a table is then #REF!
+    # with no table only a "[" is one (most workbooks: one test per formula, no call)
+    named = bool(book.by_name)
     for title, sd in sheets.items():
         for (r, c), text in sd.formulas.items():
-            if book.mentioned(text):
+            if (named or "[" in text) and book.mentioned(text):
                 sd.formulas[(r, c)] = book.rewrite(text, title, r, c)
     for d in (names, local):
         for k, text in d.items():
