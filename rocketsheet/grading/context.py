@@ -163,10 +163,9 @@ def finish(report: Report) -> None:
 def report_sheets(wb) -> set:
     """The builder's own report sheets of ``wb``: a sheet named as one whose A1 holds its
     title (sheets/runs.py, sheets/flights_sheet.py)."""
-    from ..sheets import flights_sheet, runs
-    from ..sheets.layout import FLIGHTS_TITLE, RUNS_TITLE
+    from ..sheets.layout import FLIGHTS_HEADING, FLIGHTS_TITLE, RUNS_HEADING, RUNS_TITLE
     out = set()
-    for title, heading in ((FLIGHTS_TITLE, flights_sheet.HEADING), (RUNS_TITLE, runs.HEADING)):
+    for title, heading in ((FLIGHTS_TITLE, FLIGHTS_HEADING), (RUNS_TITLE, RUNS_HEADING)):
         sd = wb.sheets.get(title)
         if sd is not None and sd.constants.get((1, 1)) == heading:
             out.add(title)

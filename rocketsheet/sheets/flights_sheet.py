@@ -20,6 +20,7 @@ from .flights import (CHART_AXES, CHART_AXIS_M, CHART_ROW, COLUMNS, FIRST_COL, F
                       STATS_HEADER_ROW, TITLE, TITLE_ROWS, CHART_TITLE, column_letter,
                       launch_rows, stat_name, stat_ref)
 from .flights_fits import Fits, write_fits
+from .layout import FLIGHTS_HEADING
 
 RIGHT = Alignment(horizontal="right")
 CENTER = Alignment(horizontal="center")
@@ -32,8 +33,7 @@ _NAMED = {**{c.key: abs_ref(c.ref) for c in INPUTS}, **HELD}
 
 
 
-#: the sheet's title in A1, by which the grader knows the builder's own sheet
-HEADING = "Flights: the model against the launches of Table 1"
+HEADING = FLIGHTS_HEADING
 
 def _fill(template: str, row: int) -> str:
     def sub(m):

@@ -405,6 +405,9 @@ FIELD_LOG_STATS = (  # label, spreadsheet function, ColumnStats attribute
 
 FLIGHTS_TITLE = "Flights"
 RUNS_TITLE = "Runs"
+#: each sheet's title in A1, by which the grader knows the builder's own sheet
+FLIGHTS_HEADING = "Flights: the model against the launches of Table 1"
+RUNS_HEADING = "Runs for Table 2: the flights no method sheet flies"
 
 # ---------------------------------------------------------------------------------------------
 # Table 2: the comparison sheet.

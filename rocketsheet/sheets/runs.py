@@ -31,6 +31,7 @@ from ..engine.address import abs_ref
 from ..model import solver
 from ..model.params import Scenario
 from . import layout, style
+from .layout import RUNS_HEADING
 from .schema import SheetLayout
 
 TITLE = layout.RUNS_TITLE
@@ -89,8 +90,7 @@ _WEB_ACC = ("=(IF({time_r}<{bt}-{dt}*1E-6,{impulse}/{bt},0)-{mass_r}*{g}-0.5*{cd
 
 
 
-#: the sheet's title in A1, by which the grader knows the builder's own sheet
-HEADING = "Runs for Table 2: the flights no method sheet flies"
+HEADING = RUNS_HEADING
 
 def _web_run(key: str, title: str, first_col: int) -> Run:
     """Figure 31's scheme: V(n) = V(n-1) + a(n) dt, Y(n) = Y(n-1) + V(n) dt + a(n) dt^2/2."""
