@@ -15,7 +15,6 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from ...engine.colruns import kept_cells
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
 from .. import perturbation, rubric, sheetunits
@@ -28,6 +27,7 @@ from ..roles import label_of
 from ..typedpi import note as pi_note, typed_pi, with_pi
 from ..vocabulary import names
 from . import smallpart
+from .fmforms import functions_of, holds, looked_at, two_logs
 
 PART = "fm"
 TITLE = "Fehskens-Malewicki"
@@ -73,114 +73,6 @@ def _outputs(keys):
     return outputs
 
 
-def _is_log(n) -> bool:
-    return n[0] == "fn" and n[1] in ("LN", "LOG")
-
-
-def _exp_sum(n):
-    """The signs of the terms of ``n`` when it adds EXPs and numbers, at least one EXP
-    (``EXP(a) + EXP(-a)``, ``EXP(2a) - 1``), else None."""
-    ts = T.terms(n)
-    if len(ts) < 2 or not all(x[0] == "num" or (x[0] == "fn" and x[1] == "EXP")
-                              for _, x in ts):
-        return None
-    return [s for s, x in ts] if any(x[0] == "fn" for _, x in ts) else None
-
-
-def _spelled_tanh(n) -> bool:
-    """A tanh written with EXP: a quotient of a difference of EXPs (and numbers) by their
-    sum, ``(EXP(2x)-1)/(EXP(2x)+1)`` or ``(EXP(x)-EXP(-x))/(EXP(x)+EXP(-x))``."""
-    if n[0] not in ("op", "chain"):
-        return False
-    num, den = T.factors(n)
-    diff = any((s := _exp_sum(f)) is not None and -1.0 in s for f in num)
-    total = any((s := _exp_sum(f)) is not None and -1.0 not in s for f in den)
-    return diff and total
-
-
-def _spelled_cosh(n) -> bool:
-    """A cosh written with EXP: a sum of two EXPs, ``EXP(x) + EXP(-x)`` (halved or not)."""
-    s = _exp_sum(n)
-    return s is not None and -1.0 not in s and len(s) == 2 and \
-        all(x[0] == "fn" for _, x in T.terms(n))
-
-
-def _functions(t) -> set:
-    """The functions formula ``t`` calls, with TANH and COSH where it spells them out with
-    EXP (the appendix's closed form in terms of e^x), and ATAN where it calls ATAN2: a student
-    who writes the definition computes the same vb, yb and tc."""
-    fns = set(T.functions(t))
-    if fns & {"ATAN2", "ASIN", "ACOS"}:  # ATAN2(1, x), ASIN(x/SQRT(1+x^2)): ATAN(x), radians
-        fns.add("ATAN")
-    if {"SINH", "COSH"} <= fns and any(_sinh_over_cosh(n) for n in T.nodes(
-            t, lambda n: n[0] in ("op", "chain"))):
-        fns.add("TANH")                # SINH(x)/COSH(x)
-    if "EXP" in fns:
-        if T.nodes(t, _spelled_tanh):
-            fns.add("TANH")
-        if any(T.nodes(x, _spelled_cosh) or T.nodes(x, _one_plus_exp)
-               for x in T.nodes(t, _is_log)):
-            fns.add("COSH")            # ln cosh x = x + LN((1 + EXP(-2x))/2), overflow-free
-    return fns
-
-
-#: The functions one of which a formula of vb, yb, yc or tc calls, as _functions finds them
-#: (ATAN2, ASIN, ACOS for ATAN; EXP, SINH for TANH and COSH spelled out).
-_ITS_FUNCTIONS = frozenset({"TANH", "COSH", "SINH", "ATAN", "ATAN2", "ASIN", "ACOS", "EXP",
-                            "LN", "LOG", "LOG10"})
-
-
-def _looked_at(prog, report_sheets) -> dict | None:
-    """sheet -> the (row, col) of its formula cells that may call one of _ITS_FUNCTIONS,
-    sorted, the report sheets left out; found a column run at a time (the cells of a run of
-    one shape share a tree, moved); None for a book without column runs (every cell is
-    looked at)."""
-    runs = prog.column_runs()
-    if runs is None:
-        return None
-
-    def keep(run, sid):
-        if sid is None:
-            return True
-        t = prog.tree((run.sheet, run.top, run.col))
-        return t is not None and not _ITS_FUNCTIONS.isdisjoint(T.functions(t))
-    out: dict = {}
-    for sheet, r, c in kept_cells(runs, prog.cells, prog.shape_keys, keep, report_sheets):
-        out.setdefault(sheet, []).append((r, c))
-    for rcs in out.values():
-        rcs.sort()
-    return out
-
-
-def _two_logs(t) -> bool:
-    """Whether formula ``t`` takes yb's log and yc's: a log of a cosh (or of EXPs) and a log
-    of cells with no EXP in it, LN(k vb^2/(mb g) + 1). LN(2) in an overflow-free ln cosh,
-    x - LN(2) + LN(1 + EXP(-2x)), is no second log."""
-    logs = T.nodes(t, _is_log)
-    coshy = [n for n in logs if {"COSH", "EXP"} & set(T.functions(n))]
-    plain = [n for n in logs if n not in coshy and T.cells(n)]
-    return bool(coshy) and bool(plain)
-
-
-def _sinh_over_cosh(n) -> bool:
-    num, den = T.factors(n)
-    return any(f[0] == "fn" and f[1] == "SINH" for f in num) and \
-        any(f[0] == "fn" and f[1] == "COSH" for f in den)
-
-
-def _one_plus_exp(n) -> bool:
-    """1 + EXP(x) (in either order): the sum inside an overflow-free ln cosh."""
-    s = _exp_sum(n)
-    return s is not None and len(s) == 2 and -1.0 not in s and \
-        any(x[0] == "num" for _, x in T.terms(n))
-
-
-def _holds(program, x, key) -> bool:
-    """Whether formula ``x`` computes result ``key`` inside it (TANH: vb; ATAN: tc)."""
-    t = program.tree(x) if x is not None else None
-    return t is not None and {"vb": "TANH", "tc": "ATAN"}[key] in _functions(t)
-
-
 class FehskensMalewicki(smallpart.SmallPart):
     part, title = PART, TITLE
     results = RESULTS
@@ -202,7 +94,7 @@ class FehskensMalewicki(smallpart.SmallPart):
         prog = self.program
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()}
         best = None
-        looked = _looked_at(prog, self.ctx.report_sheets)
+        looked = looked_at(prog, self.ctx.report_sheets)
         for sheet, cs in prog.cells.items():
             if sheet in self.ctx.report_sheets:
                 continue
@@ -214,9 +106,9 @@ class FehskensMalewicki(smallpart.SmallPart):
                 t = prog.tree(x)
                 if t is None:
                     continue
-                fns = _functions(t)
+                fns = functions_of(t)
                 logs = "LN" in fns or "LOG" in fns
-                if "COSH" in fns and logs and ("TANH" in fns or _two_logs(t)):
+                if "COSH" in fns and logs and ("TANH" in fns or two_logs(t)):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
                 elif "COSH" in fns and logs:
                     cells.setdefault("yb", x)
@@ -245,7 +137,7 @@ class FehskensMalewicki(smallpart.SmallPart):
             best["apogee"] = whole
             self.folded = tuple(k for k in ("yb", "yc") if k not in best)
             for key in ("vb", "tc"):
-                if key not in best and _holds(prog, whole, key):
+                if key not in best and holds(prog, whole, key):
                     self.folded += (key,)
         for x in sorted(prog.readers([best["yb"]])) if "yb" in best else ():
             if "yc" in best and best["yc"] in prog.reads(x) and len(prog.reads(x)) == 2:
