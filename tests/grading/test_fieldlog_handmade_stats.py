@@ -17,7 +17,7 @@ from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
 
 
 def write(path, *, sd_over_population: bool = False, one_count: bool = False,
-          variance_for: str = ""):
+          variance_for: str = "", deviation_columns: bool = False):
     wb = Workbook()
     ws = wb.active
     ws.title = "Launch data"
@@ -40,6 +40,13 @@ def write(path, *, sd_over_population: bool = False, one_count: bool = False,
                           f"/{denominator})")
         if KEYS[j] == variance_for:        # the square root left out: the variance
             ws[f"{c}{sd}"] = f"=_xlfn.VAR.S({rng})"
+        if deviation_columns:              # dev = x - mean and dev^2 beside each launch
+            dev, sq = "HIJK"[j], "LMNO"[j]
+            for i, row in enumerate(table1()):
+                r = FIRST + i
+                ws[f"{dev}{r}"] = f"={c}{r}-${c}${mean}"
+                ws[f"{sq}{r}"] = f"={dev}{r}^2"
+            ws[f"{c}{sd}"] = f"=SQRT(SUM({sq}{FIRST}:{sq}{last})/({c}{n}-1))"
     ws[f"A{n}"], ws[f"A{mean}"], ws[f"A{sd}"] = "n", "mean", "standard deviation"
     wb.save(path)
     return path
@@ -76,3 +83,14 @@ def test_a_variance_for_the_sd_is_named_with_its_missing_square_root(tmp_path):
     assert sd.expected == pytest.approx(sample_sd(thrust), rel=1e-12)
     assert "variance" in sd.message and "square root" in sd.message
     assert [c.name for c in rep.failed] == ["Field Log: Thrust Time sample SD"]
+
+
+def test_an_sd_summed_over_a_squared_deviation_column_is_the_sample_sd(tmp_path):
+    # SQRT(SUM(dev^2)/(n-1)): the SD reads the helper column and the count cell, not the
+    # launches; the launches are behind the helpers, one per row
+    rep = run(write(tmp_path / "f.xlsx", deviation_columns=True))
+    assert rep.passed, [c.message for c in rep.failed]
+    found = {c.name: c.found for c in rep.checks}
+    assert found["Field Log: Apogee sample SD"] == pytest.approx(sample_sd(column("apogee_m")))
+    assert found["Field Log: Thrust Time sample SD"] == pytest.approx(
+        sample_sd(column("thrust_time_s")))

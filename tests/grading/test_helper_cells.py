@@ -46,6 +46,33 @@ def test_simplified_with_a_thrust_to_weight_cell(tmp_path):
     assert thrust.cell == "B9"
 
 
+def test_simplified_beside_a_column_of_differences_from_the_paper(tmp_path):
+    # a team checks each equation against Figure 22's printed value: E holds the paper's
+    # number, F = B - E; a Summary sheet links Vmax; neither is an equation of the method
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Simplified"
+    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
+                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+                  ("Eq 4 Vmax", "=(B9/B8-1)*B4*B2"), ("Eq 6 Vav", "=B10/2"),
+                  ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
+                  ("Eq 10 S", "=B14*B5")])
+    paper = {7: 0.2335, 8: 2.291, 9: 10.303, 10: 56.62, 11: 28.31, 12: 46.71, 13: 163.39,
+             14: 210.10, 15: 105.05}                      # REFERENCE.md, Figure 22
+    for r, v in paper.items():
+        ws[f"E{r}"], ws[f"F{r}"] = v, f"=B{r}-E{r}"
+    summary = wb.create_sheet("Summary")
+    summary["A1"], summary["B1"] = "Vmax (m/s)", "=Simplified!B10"
+    wb.save(tmp_path / "s.xlsx")
+    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
+    assert s.cell == "B15" and round(s.found, 2) == 105.05
+    roles = {r["role"]: r["cell"] for r in rep.input_roles["simplified"]}
+    assert roles["d"] == "Simplified!B5"
+
+
 def _web_flight(dt=0.05, rows=161):
     """Figure 31's scheme (REFERENCE.md), row by row: (apogee m, its time s)."""
     m0, mp, thrust, impulse, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, \

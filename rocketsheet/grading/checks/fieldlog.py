@@ -23,6 +23,7 @@ from ...engine.address import cell_name, cell_ref
 from ...model.fieldlog import (COLUMNS, column_stats, field_log_stats, read_field_log,
                                statistics_of)
 from .. import rubric
+from .fieldlog_cells import column_named, launch_cells, leading_number
 from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
@@ -41,35 +42,6 @@ LABELS = {k: lab for k, lab, _ in COLUMNS}
 #: a variance where an SD is asked: the square root left out
 VARIANCES = ("variance", "pvariance")
 UNITS = {k: u for k, _, u in COLUMNS}
-
-
-def _leading_number(text):
-    import re
-    m = re.match(r"^\s*(-?\d+(?:\.\d+)?)\s*[A-Za-z?]", str(text))
-    return float(m.group(1)) if m else None
-
-
-#: the words that name each column in a heading, beyond its label's ("Burn time" is the
-#: thrust time); "time" alone names none
-HEADING_WORDS = {"thrust_time_s": (("burn",),), "max_speed_mps": (("max", "speed"),),
-                 "launch_mass_kg": (("mass",),)}
-
-
-def _column_named(text):
-    """The Table 1 column a heading names ("Thrust time (s)": the thrust time), by the most
-    words of a column's label it holds; None when it names none, or two equally."""
-    import re
-    words = set(re.findall(r"[a-z]+", re.sub(r"\(.*?\)", " ", text.lower())))
-    best, tie = (0, None), False
-    for key, label, _ in COLUMNS:
-        for need in ((tuple(w for w in label.lower().split() if w != "time"),)
-                     + HEADING_WORDS.get(key, ())):
-            if need and set(need) <= words:
-                if len(need) > best[0]:
-                    best, tie = (len(need), key), False
-                elif len(need) == best[0] and key != best[1]:
-                    tie = True
-    return None if tie else best[1]
 
 
 class FieldLog:
@@ -123,13 +95,16 @@ class FieldLog:
                 if over and len(over) <= 3 and len(data) - len(over) >= 10:
                     data = [y for y in data if y not in over]
                 key = self.column_of(data)
+                if key is None:          # SQRT(SUM(dev^2)/(n-1)) over a helper column
+                    data = launch_cells(prog, data) or data
+                    key = self.column_of(data)
                 if key is not None:
                     out.append((x, key, data))
         return out
 
     def column_of(self, data):
         vals = Counter(v for v in (self.program.value(y) for y in data) if is_num(v))
-        texts = [_leading_number(self.program.value(y)) for y in data
+        texts = [leading_number(self.program.value(y)) for y in data
                  if isinstance(self.program.value(y), str)]
         vals.update(v for v in texts if v is not None)
         best = None
@@ -252,7 +227,7 @@ class FieldLog:
             x, data = hit
             paper = self.paper[key]
             nums = [(y, prog.value(y)) for y in data]
-            texts = [(y, v) for y, v in nums if isinstance(v, str) and _leading_number(v)
+            texts = [(y, v) for y, v in nums if isinstance(v, str) and leading_number(v)
                      is not None]
             values = [float(v) for _, v in nums if is_num(v)]
             known = [v for v in paper if v is not None]
@@ -340,7 +315,7 @@ class FieldLog:
         for cc in range(c - 1, max(0, c - 4), -1):
             text = self.program.constant((sheet, r, cc))
             if isinstance(text, str) and text.strip():
-                key = _column_named(text)
+                key = column_named(text)
                 if key is not None:
                     self.headings[x] = text.strip()
                 return key
@@ -357,7 +332,7 @@ class FieldLog:
             while rr >= 1 and cc >= 1 and self.program.is_formula((sheet, rr, cc)):
                 rr, cc = rr + dr, cc + dc
             text = self.program.constant((sheet, rr, cc)) if rr >= 1 and cc >= 1 else None
-            key = _column_named(text) if isinstance(text, str) else None
+            key = column_named(text) if isinstance(text, str) else None
             if key is not None:
                 keys.add(key)
                 self.headings[x] = text.strip()

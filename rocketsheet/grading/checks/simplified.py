@@ -253,8 +253,9 @@ class Simplified(smallpart.SmallPart):
             if ys == [vmax] and (2.0 in nums or 0.5 in nums) and "vav" not in cells and \
                     not any(abs(n - 2.237) < 0.02 or abs(n - 0.447) < 0.001 for n in nums):
                 cells["vav"] = y
-            elif ys == [vmax] and "vmax_mph" not in cells:
-                cells["vmax_mph"] = y
+            elif ys == [vmax] and "vmax_mph" not in cells and \
+                    (nums or "CONVERT" in (prog.formula(y) or "").upper()):
+                cells["vmax_mph"] = y         # a conversion factor, not a link (a summary)
         if s is not None:
             # S = (Vmax/2 Bt + Vmax^2/(2 g)) d: the typed factor outside the sum is d
             sn, sd = T.factors(prog.tree(s))
@@ -267,7 +268,8 @@ class Simplified(smallpart.SmallPart):
             return cells, inputs
         vav = cells.get("vav")
         for y in readers(vav) if vav else ():
-            cells.setdefault("sb", y)
+            if self._product_of(y, vav):          # Sb = Vav Bt, not Vav - 28.31 (a check)
+                cells.setdefault("sb", y)
         bt = inputs.get("burn_time")
         for y in readers(vmax) if "sb" not in cells and bt else ():
             m = T.monomial(prog.tree(y)) if prog.tree(y) is not None else None
@@ -301,11 +303,18 @@ class Simplified(smallpart.SmallPart):
         for y in readers(st) if st else ():
             t = prog.tree(y)
             others = [z for z in T.cells(t) if z != st] if t is not None else []
-            if len(others) == 1 and not prog.is_formula(others[0]):
+            if len(others) == 1 and not prog.is_formula(others[0]) and self._product_of(y, st):
                 cells["s"] = y
                 inputs["d"] = others[0]
                 break
         return cells, inputs
+
+    def _product_of(self, y, x) -> bool:
+        """Whether formula cell ``y`` multiplies ``x`` by something (Sb = Vav Bt, S = St d),
+        rather than comparing it with a number typed beside it (Vav - 28.31, the paper's)."""
+        t = self.program.tree(y)
+        m = T.monomial(t) if t is not None else None
+        return m is not None and m[1].get(x) == 1.0 and len(m[1]) >= 2
 
     def _ratio_cell(self, x):
         """The formula of a thrust-to-weight helper cell in (T/W - 1) g Bt: a cell computing
