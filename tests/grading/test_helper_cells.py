@@ -134,3 +134,33 @@ def test_an_apogee_read_from_a_name_holding_a_typed_number_earns_nothing(tmp_pat
     typed = next(c for c in rep.failed if c.name == "Numerical: typed results")
     assert typed.message.startswith("The apogee") and "hard-coded" in typed.message
     assert rep.score() == 0.0
+
+
+def _given_work(tmp_path, mb_formula):
+    """A GIVEN/WORK layout: mb, T/W = (I/Bt)/(mb g) with Eq 2 and Eq 3 inside it, Vmax over
+    it, and S in one formula."""
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "M1 Analytical"
+    labelled(ws, [("Total impulse", 17.0), ("Burn time", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag factor d", 0.5), ("Lift-off mass mo", 0.246),
+                  ("mb", mb_formula), ("T/W", "=($B$1/$B$2)/(B7*$B$4)"),
+                  ("Vmax", "=(B8-1)*$B$4*$B$2"),
+                  ("S (answer)", "=(B9/2*$B$2+B9^2/(2*$B$4))*$B$5")])
+    wb.save(tmp_path / "gw.xlsx")
+    return validate(tmp_path / "gw.xlsx", rubric=Rubric(parts=("simplified",)))
+
+
+def test_a_thrust_to_weight_cell_with_eq_2_and_3_inside_it(tmp_path):
+    rep = _given_work(tmp_path, "=$B$6-$B$3/2")
+    assert rep.passed, [c.message for c in rep.failed]
+    s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
+    assert s.cell == "B10" and round(s.found, 2) == 105.05       # REFERENCE.md, Figure 22
+    roles = {r["role"]: r["cell"] for r in rep.input_roles["simplified"]}
+    assert roles["impulse"] == "M1 Analytical!B1" and roles["burn_time"] == "M1 Analytical!B2"
+
+
+def test_a_wrong_mass_under_a_thrust_to_weight_cell_is_named(tmp_path):
+    rep = _given_work(tmp_path, "=$B$6-$B$3")                     # mo - mp, not mo - mp/2
+    eq1 = next(c for c in rep.failed if c.name.startswith("Simplified: Eq 1"))
+    assert eq1.cell == "B7" and "mo - mp" in eq1.message

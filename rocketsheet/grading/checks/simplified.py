@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 
-from ...engine.colruns import kept_cells
 from ...model import solver
 from ...model.units import FT_PER_M, MPH_PER_MPS, MPH_PER_MPS_FIGURE22
 from .. import perturbation, rubric
@@ -25,6 +24,7 @@ from ..locate import Found
 from ..report import fmt, is_num
 from ..roles import label_of
 from . import smallpart
+from .simplifiedforms import inline_sc_candidates, sc_candidates
 
 PART = "simplified"
 TITLE = "Simplified"
@@ -45,75 +45,6 @@ RESULTS = (("mo", "Lift-off mass of model (mo)", "launch_mass_kg", "kg"),
 DISPLAY = ("vmax_mph",)
 
 
-def _sc_candidates(program, skip, skip_sheets=()) -> list:
-    """(Sc, Vmax, g) of every formula that is a formula cell squared over (or times) one other
-    cell, however the product is written (``v^2/(2*g)``, ``v*v/2/g``, ``POWER(v,2)/(2*g)``,
-    ``0.5*v*v/g``; a wrong coefficient or ``*g`` is still Eq 8, to be judged)."""
-    out = []
-    for x in _unfilled(program, skip_sheets):
-        if x in skip:
-            continue
-        t = program.tree(x)
-        if t is None or t[0] not in ("op", "chain"):
-            continue
-        m = T.monomial(t)
-        if m is None or m[0] <= 0 or len(m[1]) != 2:
-            continue
-        sq = [y for y, e in m[1].items() if e == 2.0]
-        other = [y for y, e in m[1].items() if abs(e) == 1.0]
-        if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
-                not _filled(program, x):
-            out.append((x, sq[0], other[0]))
-    return out
-
-
-def _unfilled(program, skip_sheets) -> list:
-    """The formula cells (sheet, row, col), in the book's order, less those of the sheets
-    ``skip_sheets`` (whose every formula cell is skipped) and those of the column runs of two
-    or more cells of one shape: each of those is _filled (the cell above or below it has its
-    shape), so no candidate, and a big table's columns are passed over whole."""
-    runs = program.column_runs()
-    if runs is None:
-        return [(sheet, r, c) for sheet, cs in program.cells.items()
-                if sheet not in skip_sheets for (r, c) in cs]
-    return kept_cells(runs, program.cells, program.shape_keys,
-                      lambda run, sid: sid is None or run.bottom == run.top, skip_sheets)
-
-
-def _filled(program, x) -> bool:
-    """Whether formula cell x is one of a filled run (a cell beside it has its formula, moved):
-    a column of a table (0.5 rho V^2, a dynamic pressure), not an equation of Figure 22."""
-    sheet, r, c = x
-    key = program.shape_key(x)
-    return any(program.is_formula(y) and program.shape_key(y) == key
-               for y in ((sheet, r - 1, c), (sheet, r + 1, c), (sheet, r, c - 1),
-                         (sheet, r, c + 1)) if y[1] >= 1 and y[2] >= 1)
-
-
-def _inline_sc_candidates(program, skip, skip_sheets=()) -> list:
-    """(S, Vmax, g) of every formula that computes Vmax^2/(2 g) inside it, with no cell of its
-    own for Sc: S = (Vmax/2 Bt + Vmax^2/(2 g)) d in one formula."""
-    out = []
-    for x in _unfilled(program, skip_sheets):
-        text = program.formula(x) or ""
-        if x in skip or "^" not in text and "*" not in text and "POWER" not in text:
-            continue                # no square in it: no Vmax^2 / (2 g)
-        t = program.tree(x)
-        if t is None or t[0] not in ("op", "chain"):
-            continue
-        for n in T.nodes(t, lambda n: n[0] in ("op", "chain")):
-            m = T.monomial(n) if n is not t else None
-            if m is None or m[0] <= 0 or len(m[1]) != 2:
-                continue
-            sq = [y for y, e in m[1].items() if e == 2.0]
-            other = [y for y, e in m[1].items() if e == -1.0]
-            if len(sq) == 1 and len(other) == 1 and program.is_formula(sq[0]) and \
-                    not _filled(program, x):
-                out.append((x, sq[0], other[0]))
-                break
-    return out
-
-
 class Simplified(smallpart.SmallPart):
     part, title = PART, TITLE
     results = RESULTS
@@ -129,12 +60,12 @@ class Simplified(smallpart.SmallPart):
         skip |= {(s, r, c) for s in self.ctx.report_sheets for (r, c) in prog.formula_cells(s)}
         best = None
         self.folded, self.folded_into = (), {}
-        for sc, vmax, g in _sc_candidates(prog, skip, self.ctx.report_sheets):
+        for sc, vmax, g in sc_candidates(prog, skip, self.ctx.report_sheets):
             cells, inputs = self.trace(sc, vmax, g)
             if best is None or len(cells) > len(best[0]):
                 best = (cells, inputs)
         if best is None:
-            for s, vmax, g in _inline_sc_candidates(prog, skip, self.ctx.report_sheets):
+            for s, vmax, g in inline_sc_candidates(prog, skip, self.ctx.report_sheets):
                 cells, inputs = self.trace(None, vmax, g, s)
                 if "s" in cells and (best is None or len(cells) > len(best[0])):
                     best = (cells, inputs)
@@ -143,6 +74,9 @@ class Simplified(smallpart.SmallPart):
                                     if k not in best[0])
         if best is None:
             best = self._by_value(skip)
+        if best is not None and "_folded" in best[0]:   # Eq 2, Eq 3 inside a T/W cell
+            self.folded = tuple(self.folded) + best[0].pop("_folded")
+            self.folded_into.update({k: "vmax" for k in self.folded if k in ("wb", "thrust")})
         if best is not None and "sb" in best[0] and "vav" not in best[0]:
             sb, vmax = best[0]["sb"], best[0]["vmax"]
             m = T.monomial(prog.tree(sb)) if prog.tree(sb) is not None else None
@@ -203,6 +137,8 @@ class Simplified(smallpart.SmallPart):
             inputs["burn_time"] = facs[0]
         for term in inner[:1]:
             for sign, x in T.terms(term):
+                if self._inline_tw(x, g, cells, inputs):
+                    continue
                 x = self._ratio_cell(x)
                 tn, td = T.factors(x)
                 for f in tn:
@@ -308,6 +244,37 @@ class Simplified(smallpart.SmallPart):
                 inputs["d"] = others[0]
                 break
         return cells, inputs
+
+    def _inline_tw(self, x, g, cells, inputs) -> bool:
+        """A thrust-to-weight cell that computes Eq 3 and Eq 2 inside it, (I/Bt)/(mb g) or
+        T/(mb g): the impulse and burn time (or the thrust cell) over it, and Eq 1's mass
+        (set in ``cells``, ``inputs``; the folded equations in ``cells["_folded"]``)."""
+        prog = self.program
+        if not T.is_cell(x) or not prog.is_formula(T.cell_of(x)):
+            return False
+        t = prog.tree(T.cell_of(x))
+        num, den = T.factors(t) if t is not None else ([], [])
+        if not all(T.is_cell(f) for f in num + den):
+            return False
+        tops, bottoms = [T.cell_of(f) for f in num], [T.cell_of(f) for f in den]
+        if g not in bottoms or len(bottoms) < 2:
+            return False
+        masses = [y for y in bottoms if y != g and prog.is_formula(y)]
+        typed_bottoms = [y for y in bottoms if y != g and not prog.is_formula(y)]
+        folded = ["wb"]
+        if len(tops) == 1 and prog.is_formula(tops[0]) and not typed_bottoms:
+            cells.setdefault("thrust", tops[0])               # T / (mb g)
+        elif len(tops) == 1 and len(typed_bottoms) == 1:
+            inputs["impulse"] = tops[0]                       # (I / Bt) / (mb g)
+            inputs.setdefault("burn_time", typed_bottoms[0])
+            folded.append("thrust")
+        else:
+            return False
+        if len(masses) != 1:
+            return False
+        cells.setdefault("mb", masses[0])
+        cells["_folded"] = tuple(folded)
+        return True
 
     def _product_of(self, y, x) -> bool:
         """Whether formula cell ``y`` multiplies ``x`` by something (Sb = Vav Bt, S = St d),
