@@ -195,6 +195,10 @@ def check_table(part, reading, p, cells) -> None:
     part.rep.input_sets[part.part] = record
     _verdict(part, runs, ok_all, first_bad, typed, limit_base,
              _typed_constant(part, reading) if not ok_all and reading else "")
+    ap = part.checks.get("apogee")
+    if ap is not None and (ap.diagnosis or "").startswith("hard-coded") and \
+            not (typed and "apogee" in typed):
+        _uncredit(part, ["apogee"])      # =MAX(H:H) + a typed allowance: not the table's
 
 
 def _name(x):

@@ -164,3 +164,39 @@ def test_a_wrong_mass_under_a_thrust_to_weight_cell_is_named(tmp_path):
     rep = _given_work(tmp_path, "=$B$6-$B$3")                     # mo - mp, not mo - mp/2
     eq1 = next(c for c in rep.failed if c.name.startswith("Simplified: Eq 1"))
     assert eq1.cell == "B7" and "mo - mp" in eq1.message
+
+
+def _figure23_heights(rows, dt=0.05):
+    """Heights of handmade.numerical_sheet's table on Figure 23's inputs, row by row (its
+    own recurrence: thrust while t <= Bt, drag from the row before)."""
+    m0, mb, g, bt = 0.246, 0.225, 9.81, 1.65
+    k = 0.5 * 0.95 * 1.22 * math.pi * (0.051 / 2) ** 2
+    v = h = 0.0
+    out = [0.0]
+    for n in range(1, rows):
+        on = n * dt <= bt + 1e-9
+        m = m0 if on else mb
+        a = ((17.0 / bt if on else 0.0) - m * g - k * v * v) / m
+        v += a * dt
+        h += v * dt
+        out.append(h)
+    return out
+
+
+def test_an_apogee_that_adds_a_typed_allowance_to_a_short_table_earns_nothing(tmp_path):
+    # the table stops at 2 s; the apogee cell adds a typed "coast allowance" that makes it
+    # the right answer: more than any row of the table reaches
+    full, short = max(_figure23_heights(200)), max(_figure23_heights(41))
+    assert round(full, 3) == 114.283                  # REFERENCE.md, 1.65 s, t <= Bt
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, rows=41)
+    ws["J1"], ws["K1"] = "Coast allowance (m)", full - short
+    ws[addr["apogee"]] = f"=MAX(G21:G61)+K1"
+    wb.save(tmp_path / "short.xlsx")
+    rep = validate(tmp_path / "short.xlsx", rubric=Rubric(parts=("numerical",)))
+    apogee = next(c for c in rep.checks if c.name == "Numerical: Apogee")
+    assert apogee.found == pytest.approx(full, rel=1e-9) and not apogee.passed
+    assert "typed allowance" in apogee.message
+    assert rep.score() == 0.0

@@ -86,6 +86,18 @@ class Results:
                                 diagnoses=lambda k=key, e=exp_own: self.summary_diagnoses(k, e))
             c.name = f"{self.title}: {label}"
             self.checks[key] = c
+            if key == "apogee" and c.passed:
+                hs = [h for h in self.values(col) if is_num(h)]
+                top = max(hs, default=None)
+                shown = prog.value(x)
+                if top is not None and is_num(shown) and shown > top * (1 + 1e-3) + 1e-6:
+                    # =MAX(H:H) + 57.12: more than any row of the table reaches
+                    c.passed = False
+                    c.message = (f"{c.message}; but the table's largest height is "
+                                 f"{fmt(top, unit)}: the apogee cell adds to it what the "
+                                 "table does not compute (a typed allowance), so it is not "
+                                 "the table's result: hard-coded.")
+                    c.diagnosis = "hard-coded: more than the table's largest height"
             if key == "apogee" and self.scheme_name and c.passed:
                 ref_ap = self.reference_full.apogee_m
                 off = abs(full.apogee_m - ref_ap) / abs(ref_ap)
