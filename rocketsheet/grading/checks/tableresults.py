@@ -90,11 +90,13 @@ class Results:
                 hs = [h for h in self.values(col) if is_num(h)]
                 top = max(hs, default=None)
                 shown = prog.value(x)
+                if is_num(shown) and self.imperial:
+                    shown = shown * 0.3048            # the heights are read in metres
                 if top is not None and is_num(shown) and shown > top * (1 + 1e-3) + 1e-6:
                     # =MAX(H:H) + 57.12: more than any row of the table reaches
                     c.passed = False
                     c.message = (f"{c.message}; but the table's largest height is "
-                                 f"{fmt(top, unit)}: the apogee cell adds to it what the "
+                                 f"{fmt(top, 'm')}: the apogee cell adds to it what the "
                                  "table does not compute (a typed allowance), so it is not "
                                  "the table's result: hard-coded.")
                     c.diagnosis = "hard-coded: more than the table's largest height"
