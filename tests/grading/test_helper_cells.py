@@ -23,13 +23,17 @@ from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
 
 
+#: Figure 22's inputs in B1:B6 and Eq 1 to Eq 3 in B7:B9
+FIGURE22_TOP = [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
+                ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2")]
+
+
 def test_simplified_with_a_thrust_to_weight_cell(tmp_path):
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Simplified"
-    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
-                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
-                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+    labelled(ws, FIGURE22_TOP + [
                   ("T/W", "=B9/B8"), ("Eq 4 Vmax", "=(B10-1)*B4*B2"), ("Eq 6 Vav", "=B11/2"),
                   ("Eq 7 Sb", "=B12*B2"), ("Eq 8 Sc", "=B11^2/(2*B4)"), ("Eq 9 St", "=B13+B14"),
                   ("Eq 10 S", "=B15*B5")])
@@ -52,9 +56,7 @@ def test_simplified_beside_a_column_of_differences_from_the_paper(tmp_path):
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Simplified"
-    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
-                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
-                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+    labelled(ws, FIGURE22_TOP + [
                   ("Eq 4 Vmax", "=(B9/B8-1)*B4*B2"), ("Eq 6 Vav", "=B10/2"),
                   ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
                   ("Eq 10 S", "=B14*B5")])

@@ -8,6 +8,8 @@ from ...model.fieldlog import COLUMNS
 
 #: a formula that reads this many cells or more is a statistic, not a launch's helper
 STATISTIC_READS = 10
+#: the most formula cells one launch's helper is made of (x - mean, its square, ...)
+HELPER_CELLS = 8
 
 
 def leading_number(text):
@@ -48,18 +50,22 @@ def launch_cells(program, data) -> list:
     for y in data:
         if not program.is_formula(y):
             return []
-        found, todo, seen = set(), [y], set()
-        while todo:
-            z = todo.pop()
-            if z in seen:
-                continue
-            seen.add(z)
-            for w in program.reads(z):
-                if not program.is_formula(w):
-                    found.add(w)
-                elif len(program.reads(w)) < STATISTIC_READS:
-                    todo.append(w)
+        found = _typed_behind(program, y)
         if len(found) != 1:
             return []
         out.append(found.pop())
     return out if len(set(out)) == len(out) else []
+
+
+def _typed_behind(program, y) -> set:
+    """The typed cells formula ``y`` is made of, through formulas that are no statistic,
+    within HELPER_CELLS formulas (a helper is a few cells; a long chain is no helper)."""
+    out, seen, todo = set(), {y}, [y]
+    while todo and len(seen) <= HELPER_CELLS:
+        for w in program.reads(todo.pop()):
+            if not program.is_formula(w):
+                out.add(w)
+            elif w not in seen and len(program.reads(w)) < STATISTIC_READS:
+                seen.add(w)
+                todo.append(w)
+    return out if not todo else set()
