@@ -296,7 +296,7 @@ class FehskensMalewicki(smallpart.SmallPart):
             ch["diameter_m"] = 2 * math.sqrt(values["area"] / math.pi)
         return ch
 
-    def expected(self, p) -> dict:
+    def reference(self, p) -> dict:
         if self.own_pi is not None:         # 3.14159 for π: the reference uses it too
             p = with_pi(p, self.own_pi[0])
         r = solver.fehskens_malewicki(p)
@@ -333,7 +333,7 @@ class FehskensMalewicki(smallpart.SmallPart):
                 self.ctx.follow(self.part, self.title, label, feeds, self.weights["result"],
                                 f"{label.split(' ')[0].lower()} cell")
 
-    def diagnoses(self, key, p) -> list:
+    def mistakes(self, key, p) -> list:
         out = M.fm_drag_slips(key, p, _attr(key))
         if key not in ("vb", "yb", "yc", "tc", "apogee", "apogee_time"):
             return out

@@ -413,11 +413,11 @@ class Simplified(smallpart.SmallPart):
               "rest_mass_kg": "the lift-off mass", "propellant_mass_kg": "the propellant mass",
               "g_mps2": "g", "drag_factor_d": "the drag factor d"}
 
-    def expected(self, p) -> dict:
+    def reference(self, p) -> dict:
         r = solver.simplified(p)
         return dataclasses.asdict(r) | {"launch_mass_kg": p.launch_mass_kg}
 
-    def diagnoses(self, key, p) -> list:
+    def mistakes(self, key, p) -> list:
         r = solver.simplified(p)
         if key == "vmax_mph":
             out = [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "

@@ -3,8 +3,9 @@ results, its inputs read off its formulas, checked against the reference on the 
 inputs and on other inputs.
 
 A subclass finds the program (``find``: {slot: cell}, {input role: cell}) and says how the
-roles make the reference's inputs (``inputs_of``), what the reference gives (``expected``)
-and which usual mistakes explain a wrong value (``diagnoses``).
+roles make the reference's inputs (``inputs_of``), what the reference gives (``reference``,
+in SI) and which usual mistakes explain a wrong value (``mistakes``); ``expected`` and
+``diagnoses`` give those in the sheet's own units.
 """
 
 from __future__ import annotations
@@ -85,7 +86,6 @@ class SmallPart(byvalue.ByValue):
         if self.imperial:                # slug, ft, lbf: the reference in the sheet's units
             self.weights_of = sheetunits.weights_in_lb(self.program, inputs, values)
             values = sheetunits.inputs_in_si({**values, **self.weights_of})
-            self._in_sheet_units()
         self.values = values
         ch = self.inputs_of(values)
         missing = [text for k, text in self.NEEDED.items() if k not in ch]
@@ -112,16 +112,26 @@ class SmallPart(byvalue.ByValue):
         if self.typed_final:            # the part's answer typed in: the part earns nothing
             self.uncredit([self.typed_final])
 
-    def _in_sheet_units(self) -> None:
-        """The reference's results and the values of its likely mistakes in the units of a
-        sheet in imperial units, wherever this part asks for them."""
-        units = {attr: unit for _, _, attr, unit in self.results}
-        by_key = {key: unit for key, _, _, unit in self.results}
-        expected, diagnoses = self.expected, self.diagnoses
-        self.expected = lambda p: sheetunits.in_sheet_units(expected(p), units)
-        self.diagnoses = lambda key, p: [
-            (text, v / sheetunits.RESULT_UNITS.get(by_key.get(key), (1.0,))[0])
-            for text, v in diagnoses(key, p)]
+    #: a sheet in consistent US units (slug, ft, lbf): set by run once its inputs are read
+    imperial = False
+
+    def expected(self, p) -> dict:
+        """The reference's results on inputs ``p`` (the subclass's ``reference``, in SI), in
+        the sheet's own units where it works in US units."""
+        r = self.reference(p)
+        if not self.imperial:
+            return r
+        return sheetunits.in_sheet_units(r, {attr: unit for _, _, attr, unit in self.results})
+
+    def diagnoses(self, key, p) -> list:
+        """(text, value) of the likely mistakes behind a wrong result ``key`` (the subclass's
+        ``mistakes``, in SI), in the sheet's own units where it works in US units."""
+        out = self.mistakes(key, p)
+        if not self.imperial:
+            return out
+        unit = next((u for k, _, _, u in self.results if k == key), "")
+        f = sheetunits.RESULT_UNITS.get(unit, (1.0,))[0]
+        return [(text, v / f) for text, v in out]
 
     def host(self, key) -> str:
         """The slot whose formula computes the folded result ``key`` (the apogee's, unless
