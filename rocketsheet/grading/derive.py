@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from . import trees as T
 from .locate import normalise
+from .resolve import g_in_feet
 from .vocabulary import names
 
 CONVERSIONS = {1000.0: "1/1000", 100.0: "1/100", 3.28084: "ft", 3.2808399: "ft",
@@ -28,7 +29,7 @@ def _num(v):
 def plausible_g(v) -> bool:
     """A value g may have: in m/s^2, or in ft/s^2 for a sheet in imperial units."""
     v = _num(v)
-    return v is not None and (9.0 < abs(v) < 10.5 or 31.0 < abs(v) < 33.5)
+    return v is not None and (9.0 < abs(v) < 10.5 or g_in_feet(v))
 
 
 def label_of(program, cell) -> str:

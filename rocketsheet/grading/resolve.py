@@ -26,6 +26,15 @@ from .vocabulary import names
 
 #: SI per imperial unit of each kind of input (slug, ft, lbf, slug/ft^3)
 SLUG_KG, FT_M, LBF_N, SLUG_FT3 = KG_PER_SLUG, M_PER_FT, N_PER_LBF, KGM3_PER_SLUGFT3
+#: g in ft/s^2 (9.81 m/s^2 is 32.17 ft/s^2): a sheet in consistent imperial units
+G_FT_PER_S2 = (31.0, 33.5)
+
+
+def g_in_feet(v) -> bool:
+    """Whether a value of g is in ft/s^2."""
+    return G_FT_PER_S2[0] < abs(v) < G_FT_PER_S2[1]
+
+
 #: SI per unit of each column of a table in imperial units
 IMPERIAL_COLUMNS = {"thrust": LBF_N, "mass": SLUG_KG, "drag": LBF_N, "net": LBF_N,
                     "acc": FT_M, "speed": FT_M, "height": FT_M, "alt": FT_M, "time": 1.0,
@@ -138,7 +147,7 @@ def read(roles, base, kind: str = "numerical") -> Reading:
             for r in pay:
                 r.key = "payload"
             rd.cells["rest"], rd.cells["payload"] = rest_only, pay
-    rd.imperial = any(31.0 < abs(r.si) < 33.5 for r in rd.cells.get("g", ()))
+    rd.imperial = any(g_in_feet(r.si) for r in rd.cells.get("g", ()))
     _units(rd, base)
     _values(rd, base)
     return rd

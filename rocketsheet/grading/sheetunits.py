@@ -6,10 +6,8 @@ be compared with its cells, so a team that works in feet is judged in feet."""
 from __future__ import annotations
 
 from . import trees as T
-from .resolve import FT_M, LBF_N, SLUG_FT3, SLUG_KG
+from .resolve import FT_M, LBF_N, SLUG_FT3, SLUG_KG, g_in_feet
 
-#: g in ft/s^2 marks a sheet in imperial units (9.81 m/s^2 is 32.17 ft/s^2)
-G_FT = (31.0, 33.5)
 #: SI per sheet unit of each small-part input role
 ROLE_FACTORS = {"mo": SLUG_KG, "model_mass": SLUG_KG, "payload": SLUG_KG, "mp": SLUG_KG,
                 "g": FT_M, "impulse": LBF_N, "thrust": LBF_N, "diameter": FT_M,
@@ -24,7 +22,7 @@ RESULT_UNITS = {"kg": (SLUG_KG, "slug"), "m": (FT_M, "ft"), "m/s": (FT_M, "ft/s"
 def is_imperial(values: dict) -> bool:
     """Whether the inputs read (role -> number as typed) are a sheet in imperial units."""
     g = values.get("g")
-    return g is not None and G_FT[0] < abs(g) < G_FT[1]
+    return g is not None and g_in_feet(g)
 
 
 def inputs_in_si(values: dict) -> dict:

@@ -17,12 +17,13 @@ import math
 
 from ...errors import InvalidInputs, NoSolution
 from ...model import solver
-from .. import perturbation, rubric, sheetunits
+from .. import perturbation, rubric
 from .. import trees as T
 from .. import diagnose as M
 from ..diagnose import near
 from ..locate import normalise
 from ..report import is_num
+from ..resolve import g_in_feet
 from ..roles import label_of
 from ..typedpi import note as pi_note, typed_pi, with_pi
 from ..vocabulary import names
@@ -206,8 +207,7 @@ class FehskensMalewicki(smallpart.SmallPart):
     def _inputs(self, found) -> dict:
         prog = self.program
         inputs = {}
-        imperial = any(role == "g" and is_num(prog.value(x)) and
-                       sheetunits.G_FT[0] < abs(prog.value(x)) < sheetunits.G_FT[1]
+        imperial = any(role == "g" and is_num(prog.value(x)) and g_in_feet(prog.value(x))
                        for x, (role, share, cos) in found.items())
         for x, (role, share, cos) in sorted(found.items()):
             if role == "k":
@@ -368,9 +368,6 @@ class FehskensMalewicki(smallpart.SmallPart):
             tc = math.degrees(r.coast_time_s)
             out.append((M.DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]
-
-
-
 
 
 def _apogee_by_value(prog, best, skip):
