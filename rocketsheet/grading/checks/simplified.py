@@ -139,7 +139,6 @@ class Simplified(smallpart.SmallPart):
             for sign, x in T.terms(term):
                 if self._inline_tw(x, g, cells, inputs):
                     continue
-                x = self._ratio_cell(x)
                 tn, td = T.factors(x)
                 for f in tn:
                     if T.is_cell(f) and T.cell_of(f) not in inputs.values():
@@ -283,18 +282,6 @@ class Simplified(smallpart.SmallPart):
         m = T.monomial(t) if t is not None else None
         return m is not None and m[1].get(x) == 1.0 and len(m[1]) >= 2
 
-    def _ratio_cell(self, x):
-        """The formula of a thrust-to-weight helper cell in (T/W - 1) g Bt: a cell computing
-        one cell over another stands for that quotient (``x`` itself otherwise)."""
-        if not T.is_cell(x) or not self.program.is_formula(T.cell_of(x)):
-            return x
-        t = self.program.tree(T.cell_of(x))
-        tn, td = T.factors(t) if t is not None else ([], [])
-        if len(tn) == 1 and len(td) == 1 and T.is_cell(tn[0]) and T.is_cell(td[0]) and \
-                all(self.program.is_formula(T.cell_of(f)) for f in (tn[0], td[0])):
-            return t
-        return x
-
     def _acceleration(self, y, g, cells) -> bool:
         """Whether Vmax's factor ``y`` is the acceleration during the burn, (T - mb g)/mb or
         T/mb - g: then its thrust is Eq 3 and its mass Eq 1 (set in ``cells``)."""
@@ -423,7 +410,7 @@ class Simplified(smallpart.SmallPart):
             out = [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
                     f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per m/s.",
                     r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22)]
-            if getattr(self, "imperial", False):      # US customary units: Vmax in ft/s
+            if self.imperial:                  # US customary units: Vmax in ft/s
                 ftps = r.burnout_velocity_mps * FT_PER_M
                 out.append((f"Vmax is in ft/s here ({fmt(ftps)} ft/s), and "
                             "Eq 5 converts it with the factor for m/s (/0.44704 or x 2.237): "
