@@ -345,6 +345,7 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
             words.append(f"byte-identical files (sha256 {a['sha256'][:12]}...)")
         like = alike.get((i, j))
         if like is not None and "identical file" not in kinds:
+            parts = copied_parts(like)
             if same_formulas(like):
                 kinds.append("same formulas")
                 words.append(f"the same formulas: {100 * like.formulas:.0f} % alike in the "
@@ -352,12 +353,7 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                              "not share, whatever their sheets, places and labels"
                              + ("" if like.everything >= SAME_STRUCTURE else
                                 " (their numbers differ: the inputs were changed)"))
-            elif not copied_parts(like) and _shared_mistake(like, mistakes[i], mistakes[j],
-                                                            mistake_counts, n):
-                kinds.append("same mistake")
-                words.append(_shared_mistake(like, mistakes[i], mistakes[j], mistake_counts, n))
-            elif copied_parts(like):
-                parts = copied_parts(like)
+            elif parts:
                 kinds.append("same part formulas")
                 words.append("the same formulas in " + " and ".join(
                     f"the {PART_TITLES.get(role, role)} part ({100 * score:.0f} % alike in "
@@ -365,6 +361,9 @@ def find_pairs(entries: list[dict], roster=None) -> list[Pair]:
                     for role, score, n in parts)
                     + f", while the whole workbooks are {100 * like.formulas:.0f} % alike: "
                     "that part pasted into an otherwise different workbook")
+            elif slip := _shared_mistake(like, mistakes[i], mistakes[j], mistake_counts, n):
+                kinds.append("same mistake")
+                words.append(slip)
             if like.everything >= SAME_STRUCTURE and \
                     like.shared_formulas + like.shared_numbers >= MIN_ITEMS and \
                     (like.shared_formulas or not _same_inputs(roster, ra, rb)):

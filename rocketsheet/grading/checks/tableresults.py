@@ -91,7 +91,7 @@ class Results:
                 top = max(hs, default=None)
                 shown = prog.value(x)
                 if is_num(shown) and self.imperial:
-                    shown = shown * 0.3048            # the heights are read in metres
+                    shown = shown / FT_PER_M          # the heights are read in metres
                 if top is not None and is_num(shown) and shown > top * (1 + 1e-3) + 1e-6:
                     # =MAX(H:H) + 57.12: more than any row of the table reaches
                     c.passed = False
