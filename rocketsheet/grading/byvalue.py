@@ -23,6 +23,13 @@ def typed_numbers(program, report_sheets) -> list:
     return out
 
 
+def typed_numbers_of(ctx) -> list:
+    """typed_numbers of the context's workbook, scanned once whatever part asks."""
+    if "typed_numbers" not in ctx.memo:
+        ctx.memo["typed_numbers"] = typed_numbers(ctx.program, ctx.report_sheets)
+    return ctx.memo["typed_numbers"]
+
+
 #: a sheet of more formula cells than this is a table, not a small part's few results
 SMALL_SHEET_CELLS = 20_000
 
@@ -150,10 +157,7 @@ class ByValue:
 
     def typed_numbers(self) -> list:
         """(cell, value) of every number typed outside the report sheets."""
-        memo = self.ctx.memo
-        if "typed_numbers" not in memo:      # one scan per workbook, whatever asks
-            memo["typed_numbers"] = typed_numbers(self.program, self.ctx.report_sheets)
-        return memo["typed_numbers"]
+        return typed_numbers_of(self.ctx)
 
     def cells_by_value(self, keys, skip) -> dict:
         """{slot: cell} of the formula cells holding the reference's results ``keys`` on the

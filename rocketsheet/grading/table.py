@@ -166,13 +166,7 @@ def _inline_helpers(program, cells, incs, where) -> tuple:
     """A chain that adds a helper column (Y = Y_prev + dY, with dY = V dt + 1/2 a dt^2 in a
     cell of its own in each row): its increments read through that cell, as if its formula
     were written in the chain's. A cell every row adds (a typed or linked Δt) stays."""
-    helpers = []
-    for inc in incs[1:]:
-        terms = list(inc) if inc is not None else []
-        y = T.cell_of(terms[0][1]) if len(terms) == 1 and terms[0][0] > 0 and \
-            T.is_cell(terms[0][1]) else None
-        helpers.append(y if y is not None and y not in where and program.is_formula(y)
-                       else None)
+    helpers = [_helper(program, inc, where) for inc in incs[1:]]
     named = [y for y in helpers if y is not None]
     if len(named) < 0.7 * len(helpers) or len(set(named)) < 0.7 * len(named):
         return cells, incs
@@ -181,6 +175,20 @@ def _inline_helpers(program, cells, incs, where) -> tuple:
         t = program.tree(y) if y is not None else None
         out.append(inc if t is None else T.terms(t))
     return cells, out
+
+
+def _helper(program, inc, where):
+    """The one cell a chain cell adds (+ dY), where it is a formula of no chain; else None.
+    A shape's terms are read unmoved and only that reference moved (_Moved.cell_at): a
+    chain of thousands of rows is not shifted tree by tree to find that it adds none."""
+    if inc is None:
+        return None
+    moved = type(inc) is _Moved
+    terms = inc.terms if moved else list(inc)
+    if len(terms) != 1 or terms[0][0] <= 0 or not T.is_cell(terms[0][1]):
+        return None
+    y = inc.cell_at(terms[0][1]) if moved else T.cell_of(terms[0][1])
+    return y if y is not None and y not in where and program.is_formula(y) else None
 
 
 def _fill_gaps(program, scells, height) -> None:

@@ -26,9 +26,9 @@ class Results:
         the table, that holds the reference's apogee to the digits it shows, as a formula that
         reads no cell (=ApogeeResult, a name for 114.283; =114.283) or typed beside an apogee
         label; else None."""
-        from ..byvalue import shown_equal, typed_numbers
+        from ..byvalue import shown_equal, typed_numbers_of
         mine = self.t.all_cells()
-        for x, v in typed_numbers(self.program, self.ctx.report_sheets):
+        for x, v in typed_numbers_of(self.ctx):
             if x[0] != self.t.sheet or x in mine or not shown_equal(float(v), full.apogee_m):
                 continue
             if self.program.is_formula(x) or "apogee" in (label_of(self.program, x) or
