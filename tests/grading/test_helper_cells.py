@@ -18,6 +18,7 @@ import openpyxl
 import pytest
 from openpyxl.workbook.defined_name import DefinedName
 
+from figure23 import flight
 from handmade import numerical_sheet
 from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
@@ -168,27 +169,10 @@ def test_a_wrong_mass_under_a_thrust_to_weight_cell_is_named(tmp_path):
     assert eq1.cell == "B7" and "mo - mp" in eq1.message
 
 
-def _figure23_heights(rows, dt=0.05):
-    """Heights of handmade.numerical_sheet's table on Figure 23's inputs, row by row (its
-    own recurrence: thrust while t <= Bt, drag from the row before)."""
-    m0, mb, g, bt = 0.246, 0.225, 9.81, 1.65
-    k = 0.5 * 0.95 * 1.22 * math.pi * (0.051 / 2) ** 2
-    v = h = 0.0
-    out = [0.0]
-    for n in range(1, rows):
-        on = n * dt <= bt + 1e-9
-        m = m0 if on else mb
-        a = ((17.0 / bt if on else 0.0) - m * g - k * v * v) / m
-        v += a * dt
-        h += v * dt
-        out.append(h)
-    return out
-
-
 def test_an_apogee_that_adds_a_typed_allowance_to_a_short_table_earns_nothing(tmp_path):
     # the table stops at 2 s; the apogee cell adds a typed "coast allowance" that makes it
     # the right answer: more than any row of the table reaches
-    full, short = max(_figure23_heights(200)), max(_figure23_heights(41))
+    full, short = max(flight(200)[0]), max(flight(41)[0])   # the table's own recurrence
     assert round(full, 3) == 114.283                  # REFERENCE.md, 1.65 s, t <= Bt
     wb = openpyxl.Workbook()
     ws = wb.active
