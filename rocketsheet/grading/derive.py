@@ -240,6 +240,9 @@ class Decompose:
             a, b = (_num(self.p.value(c)) for c in cells)
             if a is not None and b is not None:
                 gcell, mcell = (cells[0], cells[1]) if abs(a) > abs(b) else (cells[1], cells[0])
+                if plausible_g(a) != plausible_g(b):   # (m/1000) g: a mass in grams is larger
+                    gcell, mcell = (cells[0], cells[1]) if plausible_g(a) else \
+                        (cells[1], cells[0])
                 self.assign("g", gcell, 1.0, "", depth + 1)
                 self.assign("weight_mass", mcell, 1.0, "", depth + 1)
                 return True

@@ -27,9 +27,68 @@ from .locate import normalise
 from .derive import Decompose, Role, Roles, _num, label_of, plausible_g
 from .vocabulary import names
 
+#: a mass column kept in grams: its values (g) and what its readers divide them by
+GRAMS_RANGE = (20.0, 20000.0)
 
 
-#: unit conversions a formula may apply to a typed number: factor -> unit of the number
+def _uses(n, x) -> tuple:
+    """(converted, bare): how many references to cell ``x`` in tree ``n`` sit in a product
+    that takes it from grams to kilograms (x / 1000, x * 0.001, g x / 1000, F / (x / 1000)),
+    and how many are x as it is."""
+    if T.is_cell(n):
+        return (0, 1) if T.cell_of(n) == x else (0, 0)
+    if n[0] in ("op", "chain", "un"):
+        num, den = T.factors(n)
+        if len(num) + len(den) > 1:
+            top = [f for f in num if T.is_cell(f) and T.cell_of(f) == x]
+            low = [f for f in den if T.is_cell(f) and T.cell_of(f) == x]
+            nums = [float(f[1]) for f in num if f[0] == "num"]
+            dens = [float(f[1]) for f in den if f[0] == "num"]
+            scaled = (1000.0 in dens or 0.001 in nums) if top else \
+                (1000.0 in nums or 0.001 in dens) if low else False
+            c, b = (1, 0) if len(top) + len(low) == 1 and scaled else \
+                (0, len(top) + len(low))
+            for f in num + den:
+                if not T.is_cell(f):
+                    fc, fb = _uses(f, x)
+                    c, b = c + fc, b + fb
+            return (c, b)
+    c = b = 0
+    for o in T.children(n):
+        oc, ob = _uses(o, x)
+        c, b = c + oc, b + ob
+    return (c, b)
+
+
+def mass_factor(program, table) -> float:
+    """SI per unit of the table's mass column: 0.001 for a column kept in grams that every
+    formula of its row reads as m / 1000 (the weight (m/1000) g, the acceleration
+    F / (m/1000)), else 1."""
+    memo = table.__dict__.setdefault("_mass_factor", [])
+    if memo:
+        return memo[0]
+    f = 1.0
+    col = table.cells.get("mass") or []
+    x = col[len(col) // 2] if col else None
+    v = _num(program.value(x)) if x is not None else None
+    if v is not None and GRAMS_RANGE[0] < v < GRAMS_RANGE[1]:
+        from .chains import orientation
+        along = orientation([y for y in table.column("speed") if y]) == "column"
+        sheet, r, c = x
+        near = [(sheet, r, c + k) if along else (sheet, r + k, c) for k in range(-12, 13) if k]
+        conv = bare = 0
+        for y in near:
+            if program.is_formula(y) and x in program.reads(y):
+                tree = program.tree(y)
+                if tree is not None:
+                    a, b = _uses(tree, x)
+                    conv, bare = conv + a, bare + b
+        if conv and not bare:
+            f = 0.001
+    memo.append(f)
+    return f
+
+
 class RoleFinder(Decompose):
     """The roles of one table's inputs (see the module docstring)."""
 
@@ -125,6 +184,22 @@ class RoleFinder(Decompose):
         return out[:1]
 
     def _mass_slot(self, i, key) -> None:
+        """The masses of row ``i`` (``key``: m0 burning, mb coasting); in a column kept in
+        grams, each number they are made of has its factor taken times 0.001."""
+        f = mass_factor(self.p, self.t)
+        before = {k: list(v) for k, v in self.roles.found.items()} if f != 1.0 else None
+        self._mass_roles(i, key)
+        if before is None:
+            return
+        for k, lst in self.roles.found.items():
+            for r in lst:
+                if k in ("m0", "mb", "mp", "m0_part", "mb_part", "decrement") and \
+                        all(r is not b for b in before.get(k, ())):
+                    r.factor *= f
+                    r.unit = "" if abs(r.factor - 1) < 1e-9 else \
+                        "g" if abs(r.factor / 0.001 - 1) < 1e-9 else r.unit
+
+    def _mass_roles(self, i, key) -> None:
         x = self._row("mass", i)
         if key == "mb" and x is not None and self._same_mass(i):
             self.roles.notes.append(("mass_not_reduced", x))

@@ -28,7 +28,7 @@ from ..locate import Found, normalise
 from ..report import InputWarning, fmt, is_num
 from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M, read
 from ..results import find_results
-from ..roles import RoleFinder, label_of
+from ..roles import RoleFinder, label_of, mass_factor
 from ..typedpi import note as pi_note, typed_pi, with_pi
 from . import tablecheck, tableresults
 
@@ -377,6 +377,9 @@ class TablePart(tablecheck.Columns, tableresults.Results):
             vals = [v / 1000.0 if is_num(v) else v for v in vals]
         if self.imperial and key in IMPERIAL_COLUMNS:
             f = IMPERIAL_COLUMNS[key]
+            vals = [v * f if is_num(v) else v for v in vals]
+        elif key == "mass" and mass_factor(self.program, self.t) != 1.0:
+            f = mass_factor(self.program, self.t)        # a mass column kept in grams
             vals = [v * f if is_num(v) else v for v in vals]
         off = getattr(self, "off", 0)
         return [None] * off + vals if off >= 0 else vals[-off:]
