@@ -62,3 +62,30 @@ def test_fm_with_exp_names_a_coast_over_the_thrusting_mass(tmp_path, paper_key_f
     vb = math.sqrt((f - m * g) / k) * math.tanh(1.65 / m * math.sqrt(k * (f - m * g)))
     assert yc.found == pytest.approx(m / (2 * k) * math.log(k * vb * vb / (m * g) + 1),
                                      rel=1e-9)
+
+
+#: the appendix's q, x form: yb as the log of a ratio of forces, -m/(2k) LN((F - m g - k vb^2)
+#: / (F - m g)), and vb with the weight left out of q (q = SQRT(F/k)): a team's slip
+YB_Q = "=-B16/(2*B19)*LN((B20-B16*B13-B19*B22^2)/(B20-B16*B13))"
+VB_NO_WEIGHT = ("=SQRT(B20/B19)*(1-EXP(-2*B19*SQRT(B20/B19)/B16*B9))"
+                "/(1+EXP(-2*B19*SQRT(B20/B19)/B16*B9))")
+
+
+def test_fm_in_the_q_x_form_passes(tmp_path, paper_key_file):
+    rep = _spelled(tmp_path, paper_key_file, B23=YB_Q)
+    assert rep.passed, [c.message for c in rep.failed]
+    by = {c.name: c for c in rep.checks}
+    assert by["Fehskens-Malewicki: Burnout altitude yb"].cell == "B23"
+    want = appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
+    assert by["Fehskens-Malewicki: Apogee = yb + yc"].found == pytest.approx(want, rel=1e-9)
+
+
+def test_fm_q_x_form_names_a_burnout_velocity_without_the_weight(tmp_path, paper_key_file):
+    rep = _spelled(tmp_path, paper_key_file, B22=VB_NO_WEIGHT, B23=YB_Q)
+    vb = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Burnout velocity vb")
+    assert not vb.passed and vb.cell == "B22"
+    assert "leaves out the weight" in vb.message
+    k = 0.5 * 1.22 * 0.95 * math.pi * 0.051 ** 2 / 4
+    m, f = 0.246 - 0.021 / 2, 17.0 / 1.65
+    q = math.sqrt(f / k)                                  # the slip, computed here
+    assert vb.found == pytest.approx(q * math.tanh(k * q * 1.65 / m), rel=1e-9)

@@ -99,7 +99,7 @@ class FehskensMalewicki(smallpart.SmallPart):
         for sheet, cs in prog.cells.items():
             if sheet in self.ctx.report_sheets:
                 continue
-            cells = {}
+            cells, ln_cells = {}, []
             for (r, c) in (sorted(cs) if looked is None else looked.get(sheet, ())):
                 x = (sheet, r, c)
                 if x in skip:
@@ -119,6 +119,9 @@ class FehskensMalewicki(smallpart.SmallPart):
                     cells.setdefault("tc", x)
                 elif "LN" in fns or "LOG" in fns or "LOG10" in fns:
                     cells.setdefault("yc", x)
+                    ln_cells.append(x)
+            if "vb" in cells and "yb" not in cells and "whole" not in cells:
+                cells.update(_force_ratio_logs(prog, ln_cells, cells["vb"]))
             if "yb" not in cells and "vb" not in cells and "whole" in cells and any(
                     y[0] != sheet for y in T.cells(prog.tree(cells["whole"]))):
                 continue        # one formula over another sheet's inputs: a comparison
@@ -355,6 +358,12 @@ class FehskensMalewicki(smallpart.SmallPart):
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", yc10 if key == "yc" else
                         (r.burnout_altitude_m + r.coast_altitude_m) / math.log(10)))
+        if key == "vb":
+            thrust = p.thrust_n                   # the weight left out: F - m g -> F
+            q0 = math.sqrt(thrust / k)
+            out.append(("The burnout velocity leaves out the weight: q = sqrt((F - m g)/k), "
+                        "not sqrt(F/k), so vb is too high.",
+                        q0 * math.tanh(k * q0 * p.burn_time_s / m)))
         if key == "yb":
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
@@ -400,3 +409,21 @@ def _attr(key):
 
 def check(ctx, base) -> None:
     FehskensMalewicki(ctx, base).run()
+
+
+def _force_ratio_logs(prog, logs, vb) -> dict:
+    """yb and yc written as logs of force ratios beside a vb (the appendix's q, x form):
+    yb = -m/(2k) LN((F - m g - k vb^2)/(F - m g)) takes vb^2 away inside its log, yc =
+    mb/(2k) LN((mb g + k vb^2)/(mb g)) adds it. {} where the logs are not of that shape."""
+    out = {}
+    for x in logs:
+        for node in T.nodes(prog.tree(x), lambda n: n[0] == "fn" and n[1] in ("LN", "LOG")):
+            if not node[2]:
+                continue
+            num, den = T.factors(node[2][0])
+            signs = {s for f in num + den for s, term in T.terms(f) if T.squares(term, vb)}
+            if signs == {-1.0}:
+                out.setdefault("yb", x)
+            elif signs == {1.0}:
+                out.setdefault("yc", x)
+    return out if "yb" in out else {}
