@@ -75,8 +75,9 @@ class Simplified(smallpart.SmallPart):
         if best is None:
             best = self._by_value(skip)
         if best is not None and "_folded" in best[0]:   # Eq 2, Eq 3 inside a T/W cell
-            self.folded = tuple(self.folded) + best[0].pop("_folded")
-            self.folded_into.update({k: "vmax" for k in self.folded if k in ("wb", "thrust")})
+            self.folded = tuple(dict.fromkeys(tuple(self.folded) + best[0].pop("_folded")))
+            self.folded_into.update({k: "vmax" for k in self.folded
+                                     if k in ("wb", "thrust", "mb")})
         if best is not None and "sb" in best[0] and "vav" not in best[0]:
             sb, vmax = best[0]["sb"], best[0]["vmax"]
             m = T.monomial(prog.tree(sb)) if prog.tree(sb) is not None else None
@@ -143,9 +144,14 @@ class Simplified(smallpart.SmallPart):
                 for f in tn:
                     if T.is_cell(f) and T.cell_of(f) not in inputs.values():
                         cells.setdefault("thrust", T.cell_of(f))
+                sums = [f for f in td if not T.is_cell(f) and len(T.terms(f)) == 2]
                 for f in td:
-                    if T.is_cell(f):
+                    if T.is_cell(f) and not (sums and T.cell_of(f) == g):
                         cells.setdefault("wb", T.cell_of(f))
+                if len(sums) == 1 and g in [T.cell_of(f) for f in td if T.is_cell(f)]:
+                    # T/(mo - mp/2)/g: Eq 1's mass and Eq 2's weight inside Eq 4
+                    self._mass_terms(sums[0], cells, inputs)
+                    cells["_folded"] = tuple(cells.get("_folded", ())) + ("mb", "wb")
         th = cells.get("thrust")
         if th is not None and prog.is_formula(th):
             tn, td = T.factors(prog.tree(th))
@@ -353,10 +359,15 @@ class Simplified(smallpart.SmallPart):
             inputs["mb"] = mb
             return
         cells["mb"] = mb
-        ts = T.terms(prog.tree(mb))
+        self._mass_terms(prog.tree(mb), cells, inputs)
+
+    def _mass_terms(self, tree, cells, inputs) -> None:
+        """Eq 1's inputs from the formula of the burnout mass (mo - mp/2, however written)."""
+        prog = self.program
+        ts = T.terms(tree)
         pos = [T.cell_of(x) for s, x in ts if s > 0 and T.is_cell(x)]
         neg = [c for s, x in ts if s < 0 for c in T.cells(x)]
-        lin = T.linear(prog.tree(mb))
+        lin = T.linear(tree)
         if not pos and lin is not None:       # (2 mo - mp)/2: mo with 1, mp with a minus
             pos = [c for c, k in lin[1].items() if abs(k - 1.0) < 1e-12]
             neg = [c for c, k in lin[1].items() if k < 0]

@@ -252,8 +252,10 @@ class SmallPart(byvalue.ByValue):
                 y = cells.get(self.host(key))
                 c = self.add(f"{self.title}: {label}", None, None, exp, None, True,
                              f"{label}: computed inside the "
-                             + ("apogee's" if self.host(key) in ("s", "apogee") else
-                                "formula of " + self.host(key)) + " formula"
+                             + ("apogee's formula" if self.host(key) in ("s", "apogee") else
+                                "formula of " + next((lab for k, lab, *_ in self.results
+                                                      if k == self.host(key)),
+                                                     self.host(key)))
                              + (f" ({cell_name(*y)})" if y else "") + ", which is checked "
                              "on this and other inputs.", weight=self.slot_weight(key))
                 self.checks[key] = c
