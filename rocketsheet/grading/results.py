@@ -74,6 +74,12 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     h_max = hs[top] if top is not None else None
     cand_h = sorted(readers["height"] | readers["feet"])
     direct = [x for x in cand_h if _close(_num(program.value(x)), h_max)]
+    # a helper column over the heights (an apex flag IF(v crosses 0, h, ""), an altitude
+    # above sea level h + elevation) read whole by the apogee cell (MAX(N:N) - elevation)
+    helpers = set(readers["height"])
+    direct += sorted(y for y in program.readers(helpers, outside) if y not in direct and
+                     y not in helpers and _close(_num(program.value(y)), h_max) and
+                     len(helpers.intersection(program.reads(y))) >= 3)
     feet = [x for x in cand_h if h_max is not None and
             _close(_num(program.value(x)), h_max * FT_PER_M, 1e-5) or
             h_max is not None and _close(_num(program.value(x)), h_max / 0.3048, 1e-9)]
