@@ -219,3 +219,52 @@ def criteria_numbers(rng, criterion, target=None):
 
 _ORDER = {"=": lambda a, b: a == b, "<": lambda a, b: a < b, "<=": lambda a, b: a <= b,
           ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+
+
+def criteria_cells_all(pairs, target):
+    """The values of ``target`` where every (range, criterion) of ``pairs`` holds, in reading
+    order, and how many more such cells are blank in every range (COUNTIFS, SUMIFS ...); or
+    an XlErr. The ranges must all have ``target``'s shape, as Excel requires."""
+    if not pairs or type(target) is not Range:
+        return XlErr(VALUE)
+    shape = target.shape
+    tests, filled = [], []
+    for rng, criterion in pairs:
+        if type(rng) is not Range or rng.shape != shape:
+            return XlErr(VALUE)
+        match = matcher(criterion)
+        if type(match) is XlErr:
+            return match
+        tests.append(match)
+        filled.append({(r - rng.r1, c - rng.c1): v for r, c, v in rng.cells()})
+    seen = set().union(*filled)
+    blank_ok = all(m(None) for m in tests)
+    if blank_ok:                      # a blank in every range may still hold a target value
+        seen |= {(r - target.r1, c - target.c1) for r, c, v in target.cells()}
+    out = [target.get(*off) for off in sorted(seen)
+           if all(m(f.get(off)) for m, f in zip(tests, filled))]
+    blanks = shape[0] * shape[1] - len(seen) if blank_ok else 0
+    return out, blanks
+
+
+def pairs_of(args):
+    """(range, criterion) pairs of COUNTIFS-style arguments; None for an odd count."""
+    if len(args) % 2:
+        return None
+    return [(args[i], args[i + 1]) for i in range(0, len(args), 2)]
+
+
+def numbers_where(target, args):
+    """The numbers of ``target`` where all the criteria of ``args`` hold (SUMIFS,
+    AVERAGEIFS, MAXIFS, MINIFS: the target first); the first error value is the result."""
+    pairs = pairs_of(args)
+    got = XlErr(VALUE) if pairs is None else criteria_cells_all(pairs, target)
+    if type(got) is XlErr:
+        return got
+    xs = []
+    for v in got[0]:
+        if type(v) is XlErr:
+            return v
+        if type(v) is float:
+            xs.append(v)
+    return xs

@@ -8,7 +8,7 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, ROUND_UP, Context as _DecimalCont
 from ..operators import power
 from ..values import (DIV0, NUM, VALUE, Array, Range, XlErr, finite, fsum, snap_to_integer,
                       to_number)
-from .criteria import criteria_numbers
+from .criteria import criteria_numbers, numbers_where
 from .registry import function
 
 CAT = "math"
@@ -205,6 +205,13 @@ def sumproduct(*arrays):
 @function("SUMIF", "ref", "criterion", "ref", category=CAT)
 def sumif(rng, criterion, sum_range=None):
     xs = criteria_numbers(rng, criterion, sum_range)
+    return xs if type(xs) is XlErr else finite(fsum(xs))
+
+
+@function("SUMIFS", "ref", *(("ref", "criterion") * 127), min_args=3, max_args=255,
+          category=CAT)
+def sumifs(target, *args):
+    xs = numbers_where(target, args)
     return xs if type(xs) is XlErr else finite(fsum(xs))
 
 

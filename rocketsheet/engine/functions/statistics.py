@@ -7,7 +7,8 @@ import math
 from ..args import numbers
 from ..values import (DIV0, NA, NUM, VALUE, Array, Range, XlErr, finite, fsum, mean,
                       text_to_number)
-from .criteria import criteria_count, criteria_numbers
+from .criteria import (criteria_cells_all, criteria_count, criteria_numbers, numbers_where,
+                       pairs_of)
 from .registry import function
 
 CAT = "statistics"
@@ -55,6 +56,37 @@ def countif(rng, criterion):
 def averageif(rng, criterion, average_range=None):
     xs = criteria_numbers(rng, criterion, average_range)
     return xs if type(xs) is XlErr else mean(xs)
+
+
+#: the argument kinds of the *IFS functions: (range, criterion) pairs, up to Excel's 127
+_PAIRS = ("ref", "criterion") * 127
+
+
+@function("COUNTIFS", *_PAIRS, min_args=2, max_args=254, category=CAT)
+def countifs(*args):
+    pairs = pairs_of(args)
+    if pairs is None:
+        return XlErr(VALUE)
+    got = criteria_cells_all(pairs, pairs[0][0])
+    return got if type(got) is XlErr else float(len(got[0]) + got[1])
+
+
+@function("AVERAGEIFS", "ref", *_PAIRS, min_args=3, max_args=255, category=CAT)
+def averageifs(target, *args):
+    xs = numbers_where(target, args)
+    return xs if type(xs) is XlErr else mean(xs)
+
+
+@function("MAXIFS", "ref", *_PAIRS, min_args=3, max_args=255, category=CAT)
+def maxifs(target, *args):
+    xs = numbers_where(target, args)
+    return xs if type(xs) is XlErr else (max(xs) if xs else 0.0)
+
+
+@function("MINIFS", "ref", *_PAIRS, min_args=3, max_args=255, category=CAT)
+def minifs(target, *args):
+    xs = numbers_where(target, args)
+    return xs if type(xs) is XlErr else (min(xs) if xs else 0.0)
 
 
 def _agg(name, body, aliases=(), kind="numbers"):

@@ -42,6 +42,32 @@ CRITERIA = [
 ]
 
 
+#: the *IFS functions over a long-format log (quantity in A, value in B, flag in C): the
+#: counts and sums worked out by hand from the rows
+LONG = {"A1": "Apogee", "B1": 103.0, "C1": "ok", "A2": "Burn", "B2": 2.7, "C2": "ok",
+        "A3": "apogee", "B3": 82.0, "C3": "C", "A4": "Apogee", "C4": "?",
+        "A5": "Burn", "B5": 1.9, "C5": "ok"}
+IFS = [
+    ('COUNTIFS(A1:A5,"Apogee")', LONG, 3.0),              # text criteria ignore case
+    ('COUNTIFS(A1:A5,"Apogee",B1:B5,"<>")', LONG, 2.0),   # the blank B4 left out
+    ('COUNTIFS(A1:A5,"Burn",C1:C5,"ok")', LONG, 2.0),
+    ('SUMIFS(B1:B5,A1:A5,"Apogee")', LONG, 185.0),
+    ('AVERAGEIFS(B1:B5,A1:A5,"Apogee")', LONG, 92.5),     # (103 + 82) / 2: blanks skipped
+    ('AVERAGEIFS(B1:B5,A1:A5,"Apogee",C1:C5,"ok")', LONG, 103.0),
+    ('MAXIFS(B1:B5,A1:A5,"Burn")', LONG, 2.7),
+    ('MINIFS(B1:B5,A1:A5,"Burn")', LONG, 1.9),
+    ('MAXIFS(B1:B5,A1:A5,"none")', LONG, 0.0),            # no cell meets it: 0
+    ('AVERAGEIFS(B1:B5,A1:A5,"none")', LONG, E("#DIV/0!")),
+    ('COUNTIFS(A1:A5,"Apogee",B1:B4,">0")', LONG, E("#VALUE!")),   # ranges of two sizes
+    ('COUNTIFS(A:A,"",B:B,"")', LONG, 1_048_576.0 - 5),   # blank in both columns
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected", IFS)
+def test_criteria_of_several_ranges(formula, cells, expected):
+    check(formula, cells, expected)
+
+
 @pytest.mark.parametrize("formula, cells, expected", CRITERIA)
 def test_criteria(formula, cells, expected):
     check(formula, cells, expected)
