@@ -23,7 +23,7 @@ from ...engine.address import cell_name, cell_ref
 from ...model.fieldlog import (COLUMNS, column_stats, field_log_stats, read_field_log,
                                statistics_of)
 from .. import rubric
-from .fieldlog_cells import column_named, launch_cells, leading_number
+from .fieldlog_cells import column_named, conditional_cells, launch_cells, leading_number
 from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
@@ -59,6 +59,8 @@ class FieldLog:
         self.paper_stats = field_log_stats()
         self.W = rubric.FIELDLOG_CHECKS["statistic"]
         self.headings: dict = {}        #: statistic cell -> the heading that names its column
+        #: statistics that keep their launches by a condition on a column beside them
+        self.conditional: set = set()
 
     def add(self, *args, **kw):
         kw.setdefault("category", PART)
@@ -94,6 +96,10 @@ class FieldLog:
                 over = [y for y in data if prog.is_formula(y) and len(prog.reads(y)) >= 10]
                 if over and len(over) <= 3 and len(data) - len(over) >= 10:
                     data = [y for y in data if y not in over]
+                kept = conditional_cells(prog, x)
+                if len(kept) >= 10:      # the rows a condition keeps: one quantity of a
+                    data = kept          # long-format log, the launches marked for use
+                    self.conditional.add(x)
                 key = self.column_of(data)
                 if key is None:          # SQRT(SUM(dev^2)/(n-1)) over a helper column
                     data = launch_cells(prog, data) or data
@@ -122,7 +128,7 @@ class FieldLog:
         picked = set()           #: statistics over the launches a condition keeps
         misplaced = []
         for x, key, data in sorted(cands):
-            kind, chosen = self.kind_of(x, data), False
+            kind, chosen = self.kind_of(x, data), x in self.conditional
             if kind is None:
                 kept = self.without_flagged(x, key, data)
                 kind = self.kind_of(x, kept) if kept else None

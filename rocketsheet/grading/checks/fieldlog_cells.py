@@ -69,3 +69,101 @@ def _typed_behind(program, y) -> set:
                 seen.add(w)
                 todo.append(w)
     return out if not todo else set()
+
+
+#: the most cells a conditional statistic's range is searched over (a whole column is cut
+#: to its sheet's used rows first)
+PICKED_CELLS = 20_000
+#: the criteria functions: name -> (index of the range averaged or summed, or None where the
+#: first criteria range is counted; index of the first criteria range)
+CRITERIA_FUNCTIONS = {"AVERAGEIFS": (0, 1), "SUMIFS": (0, 1), "MAXIFS": (0, 1),
+                      "MINIFS": (0, 1), "COUNTIFS": (None, 0), "AVERAGEIF": (2, 0),
+                      "SUMIF": (2, 0), "COUNTIF": (None, 0)}
+
+
+def _range(n):
+    """(sheet, r1, c1, r2, c2) of a reference node; None for anything else."""
+    if n is None or n[0] != "ref":
+        return None
+    return (n[1], min(n[2], n[4]), min(n[3], n[5]), max(n[2], n[4]), max(n[3], n[5]))
+
+
+def _same(a, b) -> bool:
+    """A criterion's plain equality, as the criteria functions compare: text without case."""
+    if isinstance(a, str) and isinstance(b, str):
+        return a.strip().upper() == b.strip().upper()
+    return a == b and a is not None
+
+
+def _criterion(program, n):
+    """The value a criterion node asks for equality with (a cell's, or a literal); None for
+    a comparison (">5", "<>"), a blank or anything computed."""
+    from .. import trees as T
+    if T.is_cell(n):
+        v = program.value(T.cell_of(n))
+    elif n[0] in ("str", "num"):
+        v = n[1]
+    else:
+        return None
+    if isinstance(v, str) and (not v.strip() or v.lstrip()[:1] in "<>="):
+        return None
+    return v
+
+
+def _picked(program, target, pairs) -> list:
+    """The cells of range ``target`` at the offsets where every (range, value) of ``pairs``
+    holds that value."""
+    s, r1, c1, r2, c2 = target
+    out = []
+    if (r2 - r1 + 1) * (c2 - c1 + 1) > PICKED_CELLS:
+        sd = program.wb.sheets.get(s)
+        used = [r for r, _ in (sd.constants if sd is not None else ())] + \
+            [r for r, _ in program.cells.get(s, ())]
+        r2 = min(r2, max(used, default=r1))
+        if (r2 - r1 + 1) * (c2 - c1 + 1) > PICKED_CELLS:
+            return out
+    for i in range(r2 - r1 + 1):
+        for j in range(c2 - c1 + 1):
+            if all(_same(program.value((rs, rr + i, rc + j)), want)
+                   for (rs, rr, rc, _, _), want in pairs):
+                out.append((s, r1 + i, c1 + j))
+    return out
+
+
+def conditional_cells(program, x) -> list:
+    """The launch cells a statistic keeps by a condition on a label column beside them, as a
+    Field Log kept in long format (one row per launch and quantity) does:
+    AVERAGEIFS(D:D, C:C, "Apogee (m)"), COUNTIFS(C:C, H3, D:D, "<>"), STDEV(IF(C2:C298 = H3,
+    D2:D298)); [] where it keeps none that way."""
+    from .. import trees as T
+    tree = program.tree(x)
+    if tree is None:
+        return []
+    for n in T.nodes(tree, lambda n: n[0] == "fn" and n[1] in CRITERIA_FUNCTIONS):
+        args = n[2]
+        at, first = CRITERIA_FUNCTIONS[n[1]]
+        pairs = [(_range(args[i]), _criterion(program, args[i + 1]))
+                 for i in range(first, len(args) - 1, 2)]
+        pairs = [(r, v) for r, v in pairs if r is not None and v is not None]
+        target = _range(args[at]) if at is not None and at < len(args) else None
+        if at is None:      # COUNTIFS: the other criteria ranges are the counted values
+            others = [_range(args[i]) for i in range(first, len(args) - 1, 2)]
+            target = next((r for r in others if r is not None and
+                           all(r != p for p, _ in pairs)), None)
+        if n[1] in ("AVERAGEIF", "SUMIF") and target is None:
+            target = _range(args[0])
+        if target is not None and pairs and all(
+                (p[3] - p[1], p[4] - p[2]) == (target[3] - target[1], target[4] - target[2])
+                for p, _ in pairs):
+            return _picked(program, target, pairs)
+    for n in T.nodes(tree, lambda n: n[0] == "fn" and n[1] == "IF" and len(n[2]) >= 2):
+        cond, then = n[2][0], n[2][1]
+        if cond[0] != "op" or cond[1] != "=":
+            continue
+        for rng, crit in ((cond[2], cond[3]), (cond[3], cond[2])):
+            r, want = _range(rng), _criterion(program, crit)
+            targets = [t for t in T.ranges(then) if r is not None and
+                       (t[3] - t[1], t[4] - t[2]) == (r[3] - r[1], r[4] - r[2])]
+            if r is not None and want is not None and targets:
+                return _picked(program, targets[0], [(r, want)])
+    return []

@@ -1,0 +1,53 @@
+"""A Field Log kept in long format, one row per launch and quantity (launch, "Apogee (m)",
+103), its statistics picked by the quantity's name: AVERAGEIFS, COUNTIFS and an array
+STDEV(IF(quantity = name, value)). Each statistic is the one of the rows it picks, judged
+against Table 1 (templates/fall2015_field_log.csv, computed here in plain Python)."""
+
+from __future__ import annotations
+
+import openpyxl
+import pytest
+from openpyxl.worksheet.formula import ArrayFormula
+
+from table1_log import HEADS, KEYS, column, run, sample_sd, table1
+
+
+def _long_log(path, sd="STDEV"):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    ws.append(["Launch", "Quantity", "Value"])
+    for i, row in enumerate(table1(), start=1):
+        for key, head in zip(KEYS, HEADS):
+            ws.append([i, head, float(row[key]) if row[key] else None])
+    last = ws.max_row
+    ws["F1"], ws["G1"], ws["H1"], ws["I1"] = "Statistics", "n", "mean", "sample SD"
+    for r, head in ((2, HEADS[0]), (3, HEADS[1])):
+        ws[f"F{r}"] = head
+        ws[f"G{r}"] = f'=COUNTIFS($B$2:$B${last},F{r},$C$2:$C${last},"<>")'
+        ws[f"H{r}"] = f"=AVERAGEIFS($C$2:$C${last},$B$2:$B${last},F{r})"
+        ws[f"I{r}"] = ArrayFormula(f"I{r}", f"={sd}(IF($B$2:$B${last}=F{r},$C$2:$C${last}))")
+    wb.save(path)
+    return run(path)
+
+
+def _check(rep, name):
+    return next(c for c in rep.checks if c.name == f"Field Log: {name}")
+
+
+def test_statistics_of_a_long_format_log(tmp_path):
+    rep = _long_log(tmp_path / "long.xlsx")
+    assert rep.passed, [c.message for c in rep.failed]
+    apogees, burns = column("apogee_m"), column("thrust_time_s")
+    assert (round(sum(apogees) / len(apogees), 2), round(sample_sd(apogees), 2)) == \
+        (97.67, 8.63)                                      # the paper's Table 1 statistics
+    assert _check(rep, "Apogee mean").cell == "H2"
+    assert _check(rep, "Apogee sample SD").found == pytest.approx(sample_sd(apogees))
+    assert _check(rep, "Thrust Time sample SD").found == pytest.approx(sample_sd(burns))
+
+
+def test_a_population_sd_in_a_long_format_log_is_named(tmp_path):
+    rep = _long_log(tmp_path / "long.xlsx", sd="STDEVP")
+    sd = _check(rep, "Apogee sample SD")
+    assert not sd.passed and sd.cell == "I2"
+    assert "population" in sd.message
