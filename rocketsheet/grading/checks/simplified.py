@@ -140,18 +140,15 @@ class Simplified(smallpart.SmallPart):
             for sign, x in T.terms(term):
                 if self._inline_tw(x, g, cells, inputs):
                     continue
+                if self._inline_mass(x, g, cells, inputs):
+                    continue
                 tn, td = T.factors(x)
                 for f in tn:
                     if T.is_cell(f) and T.cell_of(f) not in inputs.values():
                         cells.setdefault("thrust", T.cell_of(f))
-                sums = [f for f in td if not T.is_cell(f) and len(T.terms(f)) == 2]
                 for f in td:
-                    if T.is_cell(f) and not (sums and T.cell_of(f) == g):
+                    if T.is_cell(f):
                         cells.setdefault("wb", T.cell_of(f))
-                if len(sums) == 1 and g in [T.cell_of(f) for f in td if T.is_cell(f)]:
-                    # T/(mo - mp/2)/g: Eq 1's mass and Eq 2's weight inside Eq 4
-                    self._mass_terms(sums[0], cells, inputs)
-                    cells["_folded"] = tuple(cells.get("_folded", ())) + ("mb", "wb")
         th = cells.get("thrust")
         if th is not None and prog.is_formula(th):
             tn, td = T.factors(prog.tree(th))
@@ -279,6 +276,34 @@ class Simplified(smallpart.SmallPart):
             return False
         cells.setdefault("mb", masses[0])
         cells["_folded"] = tuple(folded)
+        return True
+
+    def _inline_mass(self, x, g, cells, inputs) -> bool:
+        """Eq 1 and Eq 2 written inside Eq 4's thrust-to-weight term, T/((mo - mp/2) g) or
+        (I/Bt)/((mo - mp/2) g): the thrust cell (or the impulse and burn time over it) and
+        Eq 1's inputs from the sum (set in ``cells``, ``inputs``; the folded equations in
+        ``cells["_folded"]``)."""
+        prog = self.program
+        num, den = T.factors(x)
+        sums = [f for f in den if not T.is_cell(f) and len(T.terms(f)) == 2]
+        below = [T.cell_of(f) for f in den if T.is_cell(f)]
+        tops = [T.cell_of(f) for f in num if T.is_cell(f)]
+        if len(sums) != 1 or g not in below or len(tops) != 1 or \
+                len(num) + len(den) != len(tops) + len(below) + 1:
+            return False
+        others = [y for y in below if y != g]
+        folded = ("mb", "wb")
+        if not others:
+            cells.setdefault("thrust", tops[0])                 # T/((mo - mp/2) g)
+        elif len(others) == 1 and not prog.is_formula(tops[0]) and \
+                not prog.is_formula(others[0]):
+            inputs["impulse"] = tops[0]                         # (I/Bt)/((mo - mp/2) g)
+            inputs.setdefault("burn_time", others[0])
+            folded += ("thrust",)
+        else:
+            return False
+        self._mass_terms(sums[0], cells, inputs)
+        cells["_folded"] = tuple(cells.get("_folded", ())) + folded
         return True
 
     def _product_of(self, y, x) -> bool:
