@@ -23,14 +23,14 @@ from rowtable import labelled
 COLUMNS = ("time", "thrust", "drag", "net", "acc", "speed", "height")   # A..G, rows 21..160
 
 
-def _simplified(path, burnout="B6-B3/2"):
+def _simplified(path, burnout="B6-B3/2", thrust="B7"):
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Method 1"
     labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
                   ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
                   ("Thrust", "=B1/B2"),
-                  ("Vmax", f"=(B7/(B4*({burnout}))-1)*B4*B2"),
+                  ("Vmax", f"=({thrust}/(B4*({burnout}))-1)*B4*B2"),
                   ("Apogee S", "=B5*(B8^2/(2*B4)+B8*B2/2)")])
     wb.save(path)
     return validate(path, rubric=Rubric(parts=("simplified",)))
@@ -46,6 +46,13 @@ def test_eq_1_and_eq_2_inside_vmax_are_credited_with_it(tmp_path):
     eq = {c.name.split(" ")[2]: c for c in rep.checks if c.name.startswith("Simplified: Eq ")}
     assert eq["1"].passed and "Eq 4" in eq["1"].message
     assert eq["10"].found == pytest.approx(want, rel=1e-12)
+
+
+def test_eq_1_to_eq_3_inside_vmax_are_credited_with_it(tmp_path):
+    rep = _simplified(tmp_path / "s.xlsx", thrust="(B1/B2)")       # B7 left unread
+    assert rep.passed, [c.message for c in rep.failed]
+    eq3 = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 3"))
+    assert "Eq 4" in eq3.message
 
 
 def test_eq_1_inside_vmax_with_the_whole_propellant_is_wrong(tmp_path):
