@@ -276,3 +276,29 @@ def _values(rd: Reading, base) -> None:
               "air_density_kgm3": "the air density ρ"}
     rd.missing = [text for key, text in needed.items() if key not in ch]
     rd.values = ch
+
+
+def cutoff_problems(rd: Reading) -> list:
+    """(Role, message) of a thrust cut-off that compares the time with another number than
+    the burn time: a second typed time (the delay time), or the impulse itself, with which
+    the engine burns on to the end of the table."""
+    from ..engine.address import cell_name
+    from .report import fmt
+    imp = {r.cell for r in rd.cells.get("impulse") or () if r.cell is not None}
+
+    def what(r):
+        return f"{cell_name(*r.cell)} ({r.label + ', ' if r.label else ''}{fmt(r.raw)})"
+    out = []
+    for key, keep, other in rd.conflicts:
+        out.append((other, f"The thrust compares the time with {what(other)}"
+                    + (", the impulse," if other.cell in imp else "")
+                    + f" while the burn time the impulse is spread over is "
+                    f"{cell_name(*keep.cell)} ({fmt(keep.raw)} s): the engine burns "
+                    f"{fmt(keep.raw)} s; compare the time with the burn time."))
+    for r in rd.cells.get("burn_time") or ():
+        if r.cell in imp:
+            out.append((r, f"The thrust compares the time with {what(r)}, the impulse, not "
+                        "the burn time: the thrust cut-off never comes within the flight, so "
+                        "the engine burns to the end of the table; compare the time with the "
+                        "burn time."))
+    return out

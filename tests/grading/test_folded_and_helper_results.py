@@ -105,3 +105,19 @@ def test_an_altitude_above_sea_level_is_no_apogee(tmp_path):
     rep = _numerical(tmp_path / "asl.xlsx", lambda r: f"=$K$1+G{r}", "=MAX(H21:H160)", SITE)
     assert not rep.passed
     assert not _apogee(rep).passed
+
+
+def test_a_thrust_cut_off_at_the_impulse_cell_is_named(tmp_path):
+    # the thrust compares the time with the impulse (17) instead of the burn time (1.65 s)
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, columns=COLUMNS)
+    for r in range(21, 161):
+        ws[f"B{r}"] = f"=IF(A{r}<={addr['impulse']},{addr['thrust']},0)"
+    wb.save(tmp_path / "cut.xlsx")
+    rep = validate(tmp_path / "cut.xlsx", rubric=Rubric(parts=("numerical",)))
+    assert not rep.passed
+    burn = next(c for c in rep.checks if c.name == "Numerical: Burn time")
+    assert not burn.passed and "the impulse" in burn.message and "burn time" in burn.message
+    assert burn.cell == addr["impulse"].replace("$", "")

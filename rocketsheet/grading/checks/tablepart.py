@@ -26,7 +26,8 @@ from .. import diagnose as M
 from ..context import link
 from ..locate import Found, normalise
 from ..report import InputWarning, fmt, is_num
-from ..resolve import IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M, read
+from ..resolve import (IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M,
+                       cutoff_problems, read)
 from ..results import find_results
 from ..roles import RoleFinder, label_of, mass_factor
 from ..typedpi import note as pi_note, typed_pi, with_pi
@@ -270,13 +271,8 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"{fmt(h, 'm')}{where}: the air's is about 8 to 10 km "
                                  f"(Figure 31's tool: {fmt(9500.0, 'm')}), so the air density "
                                  f"falls {fmt(9500.0 / h)} times too fast with the height."))
-        for key, keep, other in reading.conflicts:
-            problems.insert(0, (other, f"The thrust compares the time with "
-                                f"{cell_name(*other.cell)} ({other.label + ', ' if other.label else ''}"
-                                f"{fmt(other.raw)}) while the burn time the impulse is spread "
-                                f"over is {cell_name(*keep.cell)} ({fmt(keep.raw)} s): the "
-                                f"engine burns {fmt(keep.raw)} s; compare the time with the "
-                                f"burn time."))
+        cuts = cutoff_problems(reading)
+        problems[:0] = cuts
         if getattr(self, "engine_mass", None):
             r, (x, v, lab) = self.engine_mass
             problems.insert(0, (r, f"The burnout mass subtracts {cell_name(*r.cell)} "
@@ -290,7 +286,7 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                      f"could not find {', '.join(reading.missing)} among the cells the "
                      f"table's formulas read, nor by label on sheet {self.t.sheet!r}; the "
                      "assignment's values were used for them.")
-        elif p is None:
+        elif p is None and not cuts:
             self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
                      "the inputs the table reads do not describe a flight.")
         elif problems:
