@@ -121,3 +121,18 @@ def test_a_thrust_cut_off_at_the_impulse_cell_is_named(tmp_path):
     burn = next(c for c in rep.checks if c.name == "Numerical: Burn time")
     assert not burn.passed and "the impulse" in burn.message and "burn time" in burn.message
     assert burn.cell == addr["impulse"].replace("$", "")
+
+
+def test_a_coast_time_step_typed_in_is_named(tmp_path):
+    # the coast rows' time adds a typed 0.1 where the burn rows add the Δt cell (0.05 s)
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    numerical_sheet(ws, columns=COLUMNS)
+    for r in range(56, 161):                     # row 55 is t = 1.7 s, the first coasting
+        ws[f"A{r}"] = f"=A{r - 1}+0.1"
+    wb.save(tmp_path / "dt.xlsx")
+    rep = validate(tmp_path / "dt.xlsx", rubric=Rubric(parts=("numerical",)))
+    time = next(c for c in rep.checks if c.name == "Numerical: Time column")
+    assert not time.passed and time.cell == "A56"
+    assert "typed 0.1" in time.message and "coast rows" in time.message

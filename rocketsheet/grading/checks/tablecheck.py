@@ -189,9 +189,11 @@ class Columns:
         if isinstance(v, XlErr):
             diag = (diag + "; " if diag else "") + f"{short} is {v}{ctx.error_reason(v, where)}"
         if diag is None and key == "time" and i > 0 and is_num(v) and is_num(vals[i - 1]):
-            lit = self.typed_step()
+            lit = self.typed_step(cell)
             diag = (f"the time column steps by a typed {fmt(lit)} instead of referring to Δt "
-                    f"({fmt(p.dt_s)} s)" if lit is not None else
+                    f"({fmt(p.dt_s)} s)" + ((" in the coast rows" if _coasting(ref, i) else
+                                             " from this row on") if i > 3 else "")
+                    if lit is not None else
                     f"the time step is not uniform: {where} is {fmt(v - vals[i - 1])} s after "
                     f"the row above; Δt is {fmt(p.dt_s)} s")
         if diag is None and diagnose:
@@ -295,11 +297,12 @@ class Columns:
             break
         return text
 
-    def typed_step(self):
-        """A number typed in the time column's step instead of Δt."""
+    def typed_step(self, first_wrong=None):
+        """A number typed in the time column's step instead of Δt: in its first rows, or in
+        the first wrong one (a coast table that steps by a typed 0.1)."""
         from .. import trees as T
         col = [x for x in self.t.column("time") if x is not None]
-        for x in col[1:4]:
+        for x in ([first_wrong] if first_wrong is not None else []) + col[1:4]:
             tree = self.program.tree(x)
             if tree is None:
                 continue
@@ -425,6 +428,12 @@ def _what(key) -> str:
 
 def _compares(n) -> bool:
     return n[0] == "op" and n[1] in ("<", "<=", ">", ">=", "=")
+
+
+def _coasting(ref, i) -> bool:
+    """Whether the reference's row ``i`` is after the burn (no thrust)."""
+    thrust = getattr(ref, "thrust_n", None)
+    return thrust is not None and i < len(thrust) and float(thrust[i]) == 0.0
 
 
 def _factor(vals, expected, unit, bad):
