@@ -136,3 +136,33 @@ def test_a_coast_time_step_typed_in_is_named(tmp_path):
     time = next(c for c in rep.checks if c.name == "Numerical: Time column")
     assert not time.passed and time.cell == "A56"
     assert "typed 0.1" in time.message and "coast rows" in time.message
+
+
+def _vmax_by_impulse(path, mass="B8"):
+    # Vmax = I/mb - g Bt: Eq 4 written with the impulse, a form the finder does not read
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Method 1"
+    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
+                  ("Thrust", "=B1/B2"), ("mb", "=B6-B3/2"), ("Vmax", f"=B1/{mass}-B4*B2"),
+                  ("Apogee S", "=B5*(B9^2/(2*B4)+B9*B2/2)")])
+    wb.save(path)
+    return validate(path, rubric=Rubric(parts=("simplified",)))
+
+
+def test_a_simplified_in_a_form_no_finder_reads_is_graded_by_its_values(tmp_path):
+    rep = _vmax_by_impulse(tmp_path / "s.xlsx")
+    assert rep.passed, [c.message for c in rep.failed]
+    s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
+    mb = 0.246 - 0.025 / 2
+    vmax = 17.0 / mb - 9.81 * 1.65                      # (T/mb - g) Bt, T = I/Bt
+    assert s.found == pytest.approx(0.5 * (vmax ** 2 / (2 * 9.81) + vmax * 1.65 / 2))
+    runs = rep.input_sets["simplified"]                 # run again on other inputs
+    assert len(runs) >= 3 and all(run["passed"] for run in runs)
+
+
+def test_the_same_form_over_the_launch_mass_is_wrong(tmp_path):
+    rep = _vmax_by_impulse(tmp_path / "s.xlsx", mass="B6")
+    assert not rep.passed
+    assert not next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10")).passed

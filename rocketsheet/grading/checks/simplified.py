@@ -74,6 +74,18 @@ class Simplified(smallpart.SmallPart):
                                     if k not in best[0])
         if best is None:
             best = self._by_value(skip)
+        elif not self.reading_agrees(best, "s"):
+            # the formulas read in a way that gives another S than the sheet's: where its
+            # results are the reference's by value and follow their inputs, it is a form the
+            # finder misreads, and the steps no cell holds are S's (checked with it)
+            alt = self._by_value(skip)
+            if alt is not None:          # the results on S's own sheet
+                alt = ({k: x for k, x in alt[0].items() if x[0] == alt[0]["s"][0]}, alt[1])
+            if alt is not None and self.reading_agrees(alt, "s"):
+                best = alt
+                self.folded = tuple(k for k in ("mb", "wb", "thrust", "vav", "sb", "sc", "st")
+                                    if k not in alt[0])
+                self.folded_into = {}
         if best is not None and "_folded" in best[0]:   # Eq 2, Eq 3 inside a T/W cell
             self.folded = tuple(dict.fromkeys(tuple(self.folded) + best[0].pop("_folded")))
             self.folded_into.update({k: "vmax" for k in self.folded
@@ -119,6 +131,11 @@ class Simplified(smallpart.SmallPart):
         inputs = {}
         for x, (role, share, cos) in sorted(found.items()):
             inputs.setdefault(role, x)
+        masses = sorted((x for x, (role, *_) in found.items() if role == "mo"),
+                        key=lambda x: -abs(float(prog.value(x))))
+        if len(masses) == 2:            # a model mass and a payload, moved as one
+            del inputs["mo"]
+            inputs["model_mass"], inputs["payload"] = masses
         if len(inputs) < 4:
             return None          # values that follow no inputs: links to typed numbers
         return cells, inputs

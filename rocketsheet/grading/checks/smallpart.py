@@ -182,6 +182,34 @@ class SmallPart(byvalue.ByValue):
                     return float(self.program.value(x)) * f
         return None
 
+    def reading_agrees(self, found, key) -> bool:
+        """Whether result ``key``'s cell of a reading ``found`` ({slot: cell}, {role: cell})
+        holds the reference's value on the inputs that reading gives (typed numbers, or the
+        SI value a sheet converts them to): False where it reads the part wrongly or the
+        part is wrong. A sheet in US units is not judged here."""
+        cells, inputs = found
+        x = cells.get(key)
+        attr = next((a for k, _, a, _ in self.results if k == key), None)
+        v = self.program.value(x) if x is not None else None
+        if not is_num(v) or attr is None:
+            return False
+        values = {}
+        for role, y in inputs.items():
+            w = self.program.value(y)
+            if is_num(w):
+                conv = self.converted(y)
+                values[role] = conv if conv is not None else float(w)
+        if sheetunits.is_imperial(values):
+            return True
+        ch = self.inputs_of(values)
+        if any(k not in ch for k in getattr(self, "NEEDED", ())):
+            return False                 # an input the reading misses: the assignment's
+        try:
+            want = self.reference(self.base.replace(**ch)).get(attr)
+        except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
+            return False
+        return is_num(want) and abs(float(v) - want) <= 1e-9 * max(1.0, abs(want))
+
     def assigned(self, role):
         b = self.base
         return {"mp": b.propellant_mass_kg, "mo": b.launch_mass_kg,
