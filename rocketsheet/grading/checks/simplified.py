@@ -151,6 +151,8 @@ class Simplified(smallpart.SmallPart):
         facs = [y for y in facs if y not in acc]       # Vmax = a Bt, a = (T - mb g)/mb
         self._thrust_and_weight(vt, g, cells)
         inner = [f for f in num if f[0] in ("op", "chain") and T.terms(f) != [(1.0, f)]]
+        if self._impulse_momentum(vt, g, cells, inputs):
+            inner = []
         if facs:
             inputs["burn_time"] = facs[0]
         for term in inner[:1]:
@@ -293,6 +295,39 @@ class Simplified(smallpart.SmallPart):
             return False
         cells.setdefault("mb", masses[0])
         cells["_folded"] = tuple(folded)
+        return True
+
+    def _impulse_momentum(self, vt, g, cells, inputs) -> bool:
+        """Eq 4 as impulse and momentum, Vmax = (I - W Bt)/mb: the impulse, the weight cell
+        (Eq 2) and the burn time in the sum, Eq 1's mass below it; Eq 3 is the cell that
+        divides the same impulse by the same burn time (set in ``cells``, ``inputs``)."""
+        prog = self.program
+        num, den = T.factors(vt)
+        sums = [f for f in num if f[0] in ("op", "chain") and len(T.terms(f)) == 2]
+        masses = [T.cell_of(f) for f in den if T.is_cell(f)]
+        if len(num) != 1 or len(sums) != 1 or len(den) != 1 or len(masses) != 1:
+            return False
+        (s1, a), (s2, b) = T.terms(sums[0])
+        if s1 < 0:
+            (s1, a), (s2, b) = (s2, b), (s1, a)
+        if not (s1 > 0 > s2 and T.is_cell(a)):
+            return False
+        m = T.monomial(b)
+        if m is None or abs(m[0] - 1.0) > 1e-12 or sorted(m[1].values()) != [1.0, 1.0]:
+            return False
+        impulse = T.cell_of(a)
+        weight = [y for y in m[1] if prog.is_formula(y) or y == g]
+        times = [y for y in m[1] if y not in weight]
+        if len(weight) != 1 or len(times) != 1 or weight[0] == g:
+            return False
+        inputs["impulse"], inputs["burn_time"] = impulse, times[0]
+        cells.setdefault("wb", weight[0])
+        cells.setdefault("mb", masses[0])
+        for y in sorted(prog.readers([impulse])):
+            ym = T.monomial(prog.tree(y)) if prog.tree(y) is not None else None
+            if ym is not None and ym == (1.0, {impulse: 1.0, times[0]: -1.0}):
+                cells.setdefault("thrust", y)
+                break
         return True
 
     def _inline_mass(self, x, g, cells, inputs) -> bool:
