@@ -220,7 +220,7 @@ def find_chains(program) -> list:
                                                         shapes), found)
         found.sort(key=itemgetter(0))    # in row order, as the sheet's cells are
         for _, x, p, moved in found:
-            pred[x] = p
+            pred[x] = _through_lag(program, p)
             inc[x] = moved
     succ: dict = {}
     for x, p in pred.items():
@@ -252,6 +252,18 @@ def find_chains(program) -> list:
             chains.append((cells, incs))
     chains = _merge(program, chains)
     return [c for c in chains if len(c[0]) >= MIN_ROWS]
+
+
+def _through_lag(program, p):
+    """The cell a lag cell copies (V_prev = V of the row before, a column of its own that
+    the speed adds to): a formula that is one relative reference to another cell on its
+    sheet, one row or column back; else ``p`` itself."""
+    t = program.tree(p) if program.is_formula(p) else None
+    if t is None or not T.is_cell(t) or any(t[6]) or t[1] != p[0]:
+        return p
+    q = T.cell_of(t)
+    down, across = q[1] == p[1] - 1, q[2] == p[2] - 1     # the row before, or the column
+    return q if down != across else p
 
 
 def _shape(program, sheet, r, c, sid, shapes):
