@@ -122,6 +122,8 @@ class FehskensMalewicki(smallpart.SmallPart):
                     ln_cells.append(x)
             if "vb" in cells and "yb" not in cells and "whole" not in cells:
                 cells.update(_force_ratio_logs(prog, ln_cells, cells["vb"]))
+            if "tc" in cells:
+                cells["tc"] = _scaled_angle(prog, cells["tc"])
             if "yb" not in cells and "vb" not in cells and "whole" in cells and any(
                     y[0] != sheet for y in T.cells(prog.tree(cells["whole"]))):
                 continue        # one formula over another sheet's inputs: a comparison
@@ -427,3 +429,16 @@ def _force_ratio_logs(prog, logs, vb) -> dict:
             elif signs == {1.0}:
                 out.setdefault("yc", x)
     return out if "yb" in out else {}
+
+
+def _scaled_angle(prog, x):
+    """tc where the ATAN cell is the coast angle θ = atan(vb sqrt(k/(mb g))) that the coast
+    time scales, tc = sqrt(mb/(g k)) θ: the cell on the same sheet that multiplies θ by
+    other factors; else ``x``."""
+    for y in sorted(prog.readers([x])):
+        t = prog.tree(y)
+        m = T.monomial(t) if t is not None and y[0] == x[0] else None
+        if m is not None and m[1].get(x) == 1.0 and len(m[1]) >= 2 and \
+                not {"LN", "LOG", "ATAN", "TANH"} & set(T.functions(t)):
+            return y
+    return x
