@@ -1,0 +1,107 @@
+"""Correct parts in forms a team may choose, each laid out here by hand, with its numbers
+from REFERENCE.md or worked out here:
+
+* Figure 22's Eq 4 as impulse and momentum, Vmax = (I - W Bt)/mb (the same Vmax);
+* Figure 31's table with lag columns, V_prev = V of the row before and Y_prev, that the
+  speed and the altitude add to (100.347 m at 5.05 s);
+* the Fehskens-Malewicki coast through the angle θ = atan(vb sqrt(k/(mb g))): tc = sqrt(mb/
+  (g k)) θ and yc = -(mb/k) ln cos θ, the appendix's coast in other words (120.97 m)."""
+
+from __future__ import annotations
+
+import math
+
+import openpyxl
+import pytest
+from openpyxl import load_workbook
+
+from conftest import copy_into
+from fm_appendix import appendix_apogee
+from rocketsheet.grading import Rubric, validate
+from rowtable import fill_down, labelled
+
+
+@pytest.mark.parametrize("mo", [0.246, 0.25])      # the paper's lift-off mass; a team's own
+def test_vmax_by_impulse_and_momentum(tmp_path, mo):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Simplified"
+    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", mo),
+                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+                  ("Eq 4 Vmax = (I - W Bt)/mb", "=(B1-B8*B2)/B7"), ("Eq 6 Vav", "=B10/2"),
+                  ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
+                  ("Eq 10 S", "=B14*B5")])
+    wb.save(tmp_path / "s.xlsx")
+    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    by = {c.name.split(" ")[2]: c for c in rep.checks if c.name.startswith("Simplified: Eq ")}
+    assert by["3"].cell == "B9" and by["4"].cell == "B10"
+    mb = mo - 0.025 / 2
+    vmax = (17.0 - mb * 9.81 * 1.65) / mb                  # = (T/(mb g) - 1) g Bt
+    s = 0.5 * (vmax / 2 * 1.65 + vmax ** 2 / (2 * 9.81))
+    assert mo != 0.246 or round(s, 2) == 105.05             # REFERENCE.md, Figure 22
+    assert by["10"].found == pytest.approx(s, rel=1e-12)
+
+
+def _web_flight(dt=0.05, rows=161):
+    """Figure 31's scheme (REFERENCE.md), row by row: (apogee m, its time s)."""
+    m0, mp, thrust, imp, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, 0.95, \
+        9.8, 9500.0
+    bt, area = imp / thrust, math.pi * (d / 2) ** 2
+    v = y = 0.0
+    best = (0.0, 0.0)
+    for n in range(rows):
+        t = n * dt
+        m = max(m0 - mp / bt * t, m0 - mp)
+        a = ((thrust if t < bt else 0.0) - m * g - 0.5 * cd * rho0 * math.exp(-y / h) * area *
+             v * abs(v)) / m
+        v, y = v + a * dt, y + (v + a * dt) * dt + 0.5 * a * dt * dt
+        best = max(best, (y, t))
+    return best
+
+
+def test_web_table_with_lag_columns(tmp_path):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Web"
+    labelled(ws, [("Starting mass", 0.2902), ("Propellant", 0.0211), ("Thrust", 10.21),
+                  ("Impulse", 17.0), ("Diameter", 0.051), ("rho0", 1.22), ("Cd", 0.95),
+                  ("g", 9.8), ("dt", 0.05), ("Scale height", 9500), ("Burn time", "=B4/B3"),
+                  ("Mass decrement", "=B2/B11"), ("Burnout mass", "=B1-B2"),
+                  ("Area", "=PI()*(B5/2)^2")])
+    ws["D1"], ws["E1"] = "Apogee (m)", "=MAX(N21:N181)"
+    for col, head in zip("DEFGHIJKLMN", ("t", "V prev", "Y prev", "M", "Thrust", "rho", "Fd",
+                                         "F", "a", "V", "Y")):
+        ws[f"{col}20"] = head
+    fill_down(ws, 21, 161, {
+        "D": ("=0", "=D{q}+$B$9"), "E": ("=0", "=M{q}"), "F": ("=0", "=N{q}"),
+        "G": "=MAX($B$1-$B$12*D{r},$B$13)", "H": "=IF(D{r}<$B$11,$B$3,0)",
+        "I": "=$B$6*EXP(-F{r}/$B$10)", "J": "=0.5*$B$7*I{r}*$B$14*E{r}*ABS(E{r})",
+        "K": "=H{r}-G{r}*$B$8-J{r}", "L": "=K{r}/G{r}", "M": "=E{r}+L{r}*$B$9",
+        "N": "=F{r}+M{r}*$B$9+0.5*L{r}*$B$9^2"})
+    wb.save(tmp_path / "w.xlsx")
+    rep = validate(tmp_path / "w.xlsx", rubric=Rubric(parts=("web",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee, when = _web_flight()
+    assert round(apogee, 3) == 100.347 and round(when, 2) == 5.05          # REFERENCE.md
+    assert next(c for c in rep.checks if c.cell == "E1").found == pytest.approx(apogee)
+
+
+def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
+    path = copy_into(paper_key_file, tmp_path)
+    wb = load_workbook(path)
+    ws = wb["Fehskens-Malewicki"]
+    for other in [w for w in wb.worksheets if w is not ws]:
+        wb.remove(other)
+    ws["A28"], ws["B28"] = "theta", "=ATAN($B$22*SQRT($B$19/($B$17*$B$13)))"
+    ws["B24"] = "=-$B$17/$B$19*LN(COS($B$28))"                 # yc = -(mb/k) ln cos θ
+    ws["B25"] = "=SQRT($B$17/($B$13*$B$19))*$B$28"             # tc = sqrt(mb/(g k)) θ
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("fm",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    tc = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Coast time tc")
+    assert tc.cell == "B25" and round(tc.found, 2) == 3.72              # REFERENCE.md
+    want = appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
+    apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
+    assert round(want, 2) == 120.97 and apogee.found == pytest.approx(want, rel=1e-9)
