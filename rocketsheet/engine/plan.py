@@ -19,6 +19,7 @@ from collections import Counter
 from operator import itemgetter
 
 from .colruns import drop
+from .compile import range_at
 from .functions.registry import REGISTRY
 from .parse import functions
 
@@ -58,25 +59,28 @@ class RerunPlan:
             # run), in the order of the first evaluation, which computed each cell once
             pos = self._positions()
             vals = self.book.values
-            keyed = []
-            append = keyed.append
+            entries: list = []
+            cells: list = []
+            skipping = []            # the cells that may leave a reference unread
             for run, ivs in found.items():
                 sh, col, fn, dc = run.sheet, run.col, run.fn, run.dc
                 d0 = run.dr - run.top
                 sv = vals[sh]
+                skips = self._shape_skips(fn, (sh, run.top, col))
                 for a, b in ivs:
-                    for r in range(a, b + 1):
-                        k = (r, col)
-                        append((pos[(sh, k)], (sv, k, fn, d0 + r, dc, sh, sv[k])))
-            keyed.sort(key=itemgetter(0))
-            plan = [e for _, e in keyed]
+                    ks = [(r, col) for r in range(a, b + 1)]
+                    entries += [(sv, k, fn, d0 + k[0], dc, sh, sv[k]) for k in ks]
+                    xs = [(sh, r, col) for r in range(a, b + 1)]
+                    cells += xs
+                    if skips:
+                        self._run_reads(run, a, b)
+                        skipping += xs
+            where = [pos[(x[0], (x[1], x[2]))] for x in cells]
+            # a run's cells come in its rows' order: the sort merges a few sorted runs
+            order = sorted(range(len(entries)), key=where.__getitem__)
+            plan = [entries[i] for i in order]
+            place = dict(zip([cells[i] for i in order], range(len(order))))
             late = False
-            # the cells that may leave a reference unread: the runs of such shapes
-            skipping = []
-            for run, ivs in found.items():
-                if self._shape_skips(run.fn, (run.sheet, run.top, run.col)):
-                    skipping += [(run.sheet, r, run.col) for a, b in ivs
-                                 for r in range(a, b + 1)]
         else:
             skipping = None
             dirty = self.dependents(list(moved) + list(forced) + volatile) | set(volatile)
@@ -104,7 +108,8 @@ class RerunPlan:
                 seen = {(sh,) + k for sh, k in ranked}
                 ranked += sorted((sh, (r, c)) for sh, r, c in dirty if (sh, r, c) not in seen)
             plan = self._entries(ranked)
-        plan, ordered, index = self._in_order(plan, skipping, _places(plan))
+        plan, ordered, index = self._in_order(plan, skipping,
+                                              _places(plan) if runs is None else place)
         late = late or not ordered
         if runs is None and backwards:
             # after the dependency order: needed() reads the plan backwards, a reader after
@@ -214,6 +219,37 @@ class RerunPlan:
                 out += self.book.formula_cells_in(s2, a, b, e, f)
         ys = cache[cell] = tuple(out)
         return ys
+
+    def _run_reads(self, run, a: int, b: int) -> None:
+        """:meth:`_reads_if_skipping` of rows a..b of a run whose shape may skip a reference,
+        kept as it keeps them, at once: every cell of a run has the shape's references
+        moved by its row, a one-cell reference to one cell and a fixed range to the same
+        formula cells from every row."""
+        cache = self._skip_cache
+        sh, col, dc = run.sheet, run.col, run.dc
+        d0 = run.dr - run.top
+        refs = self.refs_of.get(run.fn)
+        refs = refs[0] if refs is not None else ()
+        formula_cells_in = self.book.formula_cells_in
+        fixed: dict = {}         # a range that does not move with the row: its cells, once
+        for r in range(a, b + 1):
+            x = (sh, r, col)
+            if x in cache:
+                continue
+            dr = d0 + r
+            out = []
+            for i, (s2, r1, c1, r2, c2, flags) in enumerate(refs):
+                e, f, g, h = range_at(r1, c1, r2, c2, flags, dr, dc)
+                if e == g and f == h:
+                    out.append((s2, e, f))
+                elif flags[0] and flags[2]:          # its rows fixed; a run's columns are
+                    got = fixed.get(i)
+                    if got is None:
+                        got = fixed[i] = list(formula_cells_in(s2, e, f, g, h))
+                    out += got
+                else:
+                    out += formula_cells_in(s2, e, f, g, h)
+            cache[x] = tuple(out)
 
     def _shape_skips(self, fn, cell) -> bool:
         """Whether the cells of the compiled shape ``fn`` may leave a reference unread, from
