@@ -10,7 +10,8 @@ cell or two (a deleted or wrong cell) does not end a chain.
 from __future__ import annotations
 
 from collections import Counter
-from operator import itemgetter
+from itertools import islice
+from operator import itemgetter, lt
 
 from ..engine.parse import children
 from ..sheets import layout
@@ -204,7 +205,7 @@ def find_chains(program) -> list:
                 order.append((run, hit))
         if not order:
             continue
-        if len(order) > 1 and list(cs) != sorted(cs):
+        if len(order) > 1 and not _in_row_order(cs):
             # a sheet whose cells were not read in row order (its XML's): the cells in
             # their own order, as the rest of the search meets them
             wanted = {(r, run.col) for run, _ in order for r in range(run.top, run.bottom + 1)}
@@ -252,6 +253,13 @@ def find_chains(program) -> list:
             chains.append((cells, incs))
     chains = _merge(program, chains)
     return [c for c in chains if len(c[0]) >= MIN_ROWS]
+
+
+def _in_row_order(cells) -> bool:
+    """Whether the (row, col) keys of ``cells`` (each once) come in row order: each after the
+    one before, one comparison a key and no sorted copy of a sheet's 100 000 keys."""
+    keys = list(cells)
+    return all(map(lt, keys, islice(keys, 1, None)))
 
 
 def _shape(program, sheet, r, c, sid, shapes):

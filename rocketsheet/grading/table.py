@@ -85,13 +85,13 @@ def find_tables(program, skip=()) -> list:
             where.setdefault(x, (i, n))
     chains = [_inline_helpers(program, cells, incs, where) for cells, incs in chains]
     pairs = []
+    get = where.get
     for h, (hcells, hincs) in enumerate(chains):
-        reads = Counter()
-        for n in range(1, len(hcells)):
-            for x in inc_cells(hincs[n]):
-                w = where.get(x)
-                if w is not None and w[0] != h:
-                    reads[(w[0], w[1] - n)] += 1
+        # (chain, index offset) of each cell of another chain an increment reads, counted
+        # in one C pass (the order of first meeting kept: most_common breaks ties by it)
+        reads = Counter([(w[0], w[1] - n) for n in range(1, len(hcells))
+                         for x in inc_cells(hincs[n]) for w in (get(x),)
+                         if w is not None and w[0] != h])
         for (s, d), k in reads.most_common(2):
             if k >= 0.7 * (len(hcells) - 1) and d in (0, -1) and s != h:
                 # the speed must not add the height the same way (height reads speed)
