@@ -23,17 +23,26 @@ from rowtable import labelled
 COLUMNS = ("time", "thrust", "drag", "net", "acc", "speed", "height")   # A..G, rows 21..160
 
 
-def _simplified(path, burnout="B6-B3/2", thrust="B7"):
+#: Figure 22's inputs in B1:B6 (REFERENCE.md: S = 105.05 m)
+FIGURE22_INPUTS = [("Total impulse", 17.0), ("Thrust duration", 1.65),
+                   ("Propellant mass", 0.025), ("g", 9.81), ("Drag effect factor d", 0.5),
+                   ("Lift-off mass mo", 0.246)]
+
+
+def _method1(path, rows):
+    """A Method 1 sheet of Figure 22's inputs and ``rows`` below them, validated alone."""
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Method 1"
-    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
-                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
-                  ("Thrust", "=B1/B2"),
-                  ("Vmax", f"=({thrust}/(B4*({burnout}))-1)*B4*B2"),
-                  ("Apogee S", "=B5*(B8^2/(2*B4)+B8*B2/2)")])
+    labelled(ws, FIGURE22_INPUTS + rows)
     wb.save(path)
     return validate(path, rubric=Rubric(parts=("simplified",)))
+
+
+def _simplified(path, burnout="B6-B3/2", thrust="B7"):
+    return _method1(path, [("Thrust", "=B1/B2"),
+                           ("Vmax", f"=({thrust}/(B4*({burnout}))-1)*B4*B2"),
+                           ("Apogee S", "=B5*(B8^2/(2*B4)+B8*B2/2)")])
 
 
 def test_eq_1_and_eq_2_inside_vmax_are_credited_with_it(tmp_path):
@@ -140,15 +149,9 @@ def test_a_coast_time_step_typed_in_is_named(tmp_path):
 
 def _vmax_by_impulse(path, mass="B8"):
     # Vmax = I/mb - g Bt: Eq 4 written with the impulse, a form the finder does not read
-    wb = openpyxl.Workbook()
-    ws = wb.active
-    ws.title = "Method 1"
-    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
-                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
-                  ("Thrust", "=B1/B2"), ("mb", "=B6-B3/2"), ("Vmax", f"=B1/{mass}-B4*B2"),
-                  ("Apogee S", "=B5*(B9^2/(2*B4)+B9*B2/2)")])
-    wb.save(path)
-    return validate(path, rubric=Rubric(parts=("simplified",)))
+    return _method1(path, [("Thrust", "=B1/B2"), ("mb", "=B6-B3/2"),
+                           ("Vmax", f"=B1/{mass}-B4*B2"),
+                           ("Apogee S", "=B5*(B9^2/(2*B4)+B9*B2/2)")])
 
 
 def test_a_simplified_in_a_form_no_finder_reads_is_graded_by_its_values(tmp_path):

@@ -12,13 +12,12 @@ The expected numbers are REFERENCE.md's (Figure 22: S = 105.05 m; Figure 31: 100
 
 from __future__ import annotations
 
-import math
-
 import openpyxl
 import pytest
 from openpyxl.workbook.defined_name import DefinedName
 
 from figure23 import flight
+from figure31 import web_flight, web_sheet
 from handmade import numerical_sheet
 from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
@@ -76,39 +75,10 @@ def test_simplified_beside_a_column_of_differences_from_the_paper(tmp_path):
     assert roles["d"] == "Simplified!B5"
 
 
-def _web_flight(dt=0.05, rows=161):
-    """Figure 31's scheme (REFERENCE.md), row by row: (apogee m, its time s)."""
-    m0, mp, thrust, impulse, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, \
-        0.95, 9.8, 9500.0
-    bt, area = impulse / thrust, math.pi * d * d / 4
-    v = y = 0.0
-    best = (0.0, 0.0)
-    for n in range(rows):
-        t = n * dt
-        m = max(m0 - mp / bt * t, m0 - mp)
-        rho = rho0 * math.exp(-y / h)
-        drag = 0.5 * cd * rho * area * v * abs(v)
-        a = ((thrust if t < bt else 0.0) - m * g - drag) / m
-        v += a * dt
-        y += v * dt + 0.5 * a * dt * dt
-        best = max(best, (y, t))
-    return best
-
-
 def test_web_altitude_step_in_a_column_of_its_own(tmp_path):
-    wb = openpyxl.Workbook()
-    ws = wb.active
-    ws.title = "Method 4"
-    labelled(ws, [("Starting mass", 0.2902), ("Propellant", 0.0211), ("Thrust", 10.21),
-                  ("Impulse", 17.0), ("Diameter", 0.051), ("rho0", 1.22), ("Cd", 0.95),
-                  ("g", 9.8), ("dt", 0.05), ("Scale height", 9500), ("Burn time", "=B4/B3"),
-                  ("Mass decrement", "=B2/B11"), ("Burnout mass", "=B1-B2"),
-                  ("Area", "=PI()*(B5/2)^2")])
-    ws["D1"], ws["E1"] = "Apogee (m)", "=MAX(M21:M181)"
+    wb, ws = web_sheet("Method 4", dict(zip("DEFGHIJKLM", ("t", "M", "Thrust", "rho", "Fd", "F",
+                                                          "a", "V", "dY", "Y"))), "M")
     ws["D2"], ws["E2"] = "at t (s)", "=INDEX(D21:D181,MATCH(E1,M21:M181,0))"
-    for col, head in zip("DEFGHIJKLM", ("t", "M", "Thrust", "rho", "Fd", "F", "a", "V", "dY",
-                                        "Y")):
-        ws[f"{col}20"] = head
     fill_down(ws, 21, 161, {
         "D": ("=0", "=D{q}+$B$9"), "E": "=MAX($B$1-$B$12*D{r},$B$13)",
         "F": "=IF(D{r}<$B$11,$B$3,0)", "G": ("=$B$6", "=$B$6*EXP(-M{q}/$B$10)"),
@@ -118,7 +88,7 @@ def test_web_altitude_step_in_a_column_of_its_own(tmp_path):
     wb.save(tmp_path / "w.xlsx")
     rep = validate(tmp_path / "w.xlsx", rubric=Rubric(parts=("web",)))
     assert rep.passed, [c.message for c in rep.failed]
-    apogee, when = _web_flight()
+    apogee, when = web_flight()
     assert round(apogee, 3) == 100.347 and round(when, 2) == 5.05    # REFERENCE.md
     found = next(c for c in rep.checks if c.cell == "E1")
     assert found.found == pytest.approx(apogee, rel=1e-12)

@@ -9,13 +9,12 @@ from REFERENCE.md or worked out here:
 
 from __future__ import annotations
 
-import math
-
 import openpyxl
 import pytest
 from openpyxl import load_workbook
 
 from conftest import copy_into
+from figure31 import web_flight, web_sheet
 from fm_appendix import appendix_apogee
 from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
@@ -44,36 +43,9 @@ def test_vmax_by_impulse_and_momentum(tmp_path, mo):
     assert by["10"].found == pytest.approx(s, rel=1e-12)
 
 
-def _web_flight(dt=0.05, rows=161):
-    """Figure 31's scheme (REFERENCE.md), row by row: (apogee m, its time s)."""
-    m0, mp, thrust, imp, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, 0.95, \
-        9.8, 9500.0
-    bt, area = imp / thrust, math.pi * (d / 2) ** 2
-    v = y = 0.0
-    best = (0.0, 0.0)
-    for n in range(rows):
-        t = n * dt
-        m = max(m0 - mp / bt * t, m0 - mp)
-        a = ((thrust if t < bt else 0.0) - m * g - 0.5 * cd * rho0 * math.exp(-y / h) * area *
-             v * abs(v)) / m
-        v, y = v + a * dt, y + (v + a * dt) * dt + 0.5 * a * dt * dt
-        best = max(best, (y, t))
-    return best
-
-
 def test_web_table_with_lag_columns(tmp_path):
-    wb = openpyxl.Workbook()
-    ws = wb.active
-    ws.title = "Web"
-    labelled(ws, [("Starting mass", 0.2902), ("Propellant", 0.0211), ("Thrust", 10.21),
-                  ("Impulse", 17.0), ("Diameter", 0.051), ("rho0", 1.22), ("Cd", 0.95),
-                  ("g", 9.8), ("dt", 0.05), ("Scale height", 9500), ("Burn time", "=B4/B3"),
-                  ("Mass decrement", "=B2/B11"), ("Burnout mass", "=B1-B2"),
-                  ("Area", "=PI()*(B5/2)^2")])
-    ws["D1"], ws["E1"] = "Apogee (m)", "=MAX(N21:N181)"
-    for col, head in zip("DEFGHIJKLMN", ("t", "V prev", "Y prev", "M", "Thrust", "rho", "Fd",
-                                         "F", "a", "V", "Y")):
-        ws[f"{col}20"] = head
+    wb, ws = web_sheet("Web", dict(zip("DEFGHIJKLMN", ("t", "V prev", "Y prev", "M", "Thrust",
+                                                       "rho", "Fd", "F", "a", "V", "Y"))), "N")
     fill_down(ws, 21, 161, {
         "D": ("=0", "=D{q}+$B$9"), "E": ("=0", "=M{q}"), "F": ("=0", "=N{q}"),
         "G": "=MAX($B$1-$B$12*D{r},$B$13)", "H": "=IF(D{r}<$B$11,$B$3,0)",
@@ -83,7 +55,7 @@ def test_web_table_with_lag_columns(tmp_path):
     wb.save(tmp_path / "w.xlsx")
     rep = validate(tmp_path / "w.xlsx", rubric=Rubric(parts=("web",)))
     assert rep.passed, [c.message for c in rep.failed]
-    apogee, when = _web_flight()
+    apogee, when = web_flight()
     assert round(apogee, 3) == 100.347 and round(when, 2) == 5.05          # REFERENCE.md
     assert next(c for c in rep.checks if c.cell == "E1").found == pytest.approx(apogee)
 

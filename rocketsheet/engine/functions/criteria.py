@@ -206,10 +206,14 @@ def criteria_numbers(rng, criterion, target=None):
     """The numbers of ``target`` where ``rng`` meets ``criterion`` (SUMIF, AVERAGEIF): text
     and blanks are skipped, the first error value is the result."""
     got = _criteria_cells(rng, criterion, rng if target is None else target)
-    if type(got) is XlErr:
-        return got
+    return got if type(got) is XlErr else _numbers(got[0])
+
+
+def _numbers(values):
+    """The numbers among the values a criterion keeps (text and blanks skipped); the first
+    error value instead, where there is one."""
     xs = []
-    for v in got[0]:
+    for v in values:
         if type(v) is XlErr:
             return v
         if type(v) is float:
@@ -259,12 +263,4 @@ def numbers_where(target, args):
     AVERAGEIFS, MAXIFS, MINIFS: the target first); the first error value is the result."""
     pairs = pairs_of(args)
     got = XlErr(VALUE) if pairs is None else criteria_cells_all(pairs, target)
-    if type(got) is XlErr:
-        return got
-    xs = []
-    for v in got[0]:
-        if type(v) is XlErr:
-            return v
-        if type(v) is float:
-            xs.append(v)
-    return xs
+    return got if type(got) is XlErr else _numbers(got[0])
