@@ -51,3 +51,27 @@ def test_a_population_sd_in_a_long_format_log_is_named(tmp_path):
     sd = _check(rep, "Apogee sample SD")
     assert not sd.passed and sd.cell == "I2"
     assert "population" in sd.message
+
+
+def test_averagea_over_flags_typed_as_text_is_named(tmp_path):
+    # "82 C" and "91 S" typed with their flags: AVERAGEA and STDEVA count those cells as 0
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    ws.append(["Launch", "Apogee (m)", "Thrust time (s)"])
+    zeros = []
+    for i, row in enumerate(table1(), start=1):
+        flag = row["apogee_m_flag"]
+        value = float(row["apogee_m"])
+        ws.append([i, f"{value:g} {flag}" if flag.isalpha() else value,
+                   float(row["thrust_time_s"])])
+        zeros.append(0.0 if flag.isalpha() else value)
+    ws["E2"], ws["F2"] = "Mean apogee", "=AVERAGEA(B2:B28)"
+    ws["E3"], ws["F3"] = "SD apogee", "=STDEVA(B2:B28)"
+    ws["E4"], ws["F4"] = "Mean thrust time", "=AVERAGE(C2:C28)"
+    ws["E5"], ws["F5"] = "SD thrust time", "=STDEV(C2:C28)"
+    wb.save(tmp_path / "a.xlsx")
+    rep = run(tmp_path / "a.xlsx")
+    data = _check(rep, "launch data")
+    assert not data.passed and "count them as 0" in data.message and "82 C" in data.message
+    assert _check(rep, "Apogee mean").found == pytest.approx(sum(zeros) / len(zeros))

@@ -61,6 +61,8 @@ class FieldLog:
         self.headings: dict = {}        #: statistic cell -> the heading that names its column
         #: statistics that keep their launches by a condition on a column beside them
         self.conditional: set = set()
+        #: statistics (AVERAGEA, STDEVA) that count the launches typed as text as 0
+        self.text_as_zero: set = set()
 
     def add(self, *args, **kw):
         kw.setdefault("category", PART)
@@ -214,6 +216,14 @@ class FieldLog:
                 if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
                     return kind
         text = (self.program.formula(x) or "").upper()
+        if any(fn + "(" in text for fn in ("AVERAGEA", "STDEVA", "STDEVPA", "VARA", "VARPA")):
+            # AVERAGEA and STDEVA count a text cell ("82 C") as 0
+            zeros = [float(n) if is_num(n) else 0.0 for n in
+                     (self.program.value(y) for y in data) if is_num(n) or isinstance(n, str)]
+            for kind, s in statistics_of(zeros).items():
+                if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
+                    self.text_as_zero.add(x)
+                    return kind
         named = [kind for fn, kind in (("STDEV.P", "pstdev"), ("STDEVP", "pstdev"),
                                        ("STDEV", "stdev"), ("AVERAGE", "mean"),
                                        ("COUNT", "count"), ("MIN", "minimum"),
@@ -239,9 +249,11 @@ class FieldLog:
             known = [v for v in paper if v is not None]
             if texts:
                 shown = ", ".join(f"'{v}' ({cell_name(*y)})" for y, v in texts[:3])
+                how = (f"and {cell_name(*x)}'s AVERAGEA/STDEVA count them as 0" if
+                       x in self.text_as_zero else "so the statistics skip them "
+                       f"({len(values)} launches instead of {len(known)})")
                 problems.append(f"the {LABELS[key].lower()} values {shown} are typed as text "
-                                f"(number and flag in one cell), so the statistics skip them "
-                                f"({len(values)} launches instead of {len(known)}): type the "
+                                f"(number and flag in one cell), {how}: type the "
                                 "number and keep the flag in its own cell")
                 continue
             missing = Counter(known) - Counter(values)
