@@ -64,3 +64,12 @@ def test_a_range_is_not_a_minimum(tmp_path):
     assert not any("minimum" in c.name for c in rep.checks)
     assert sample_sd(every) == pytest.approx(next(
         c.found for c in rep.checks if c.name == "Field Log: Apogee sample SD"))
+
+
+def test_a_median_labelled_as_the_mean_is_named(tmp_path):
+    every = column("apogee_m")
+    median = sorted(every)[len(every) // 2]                 # 27 launches: the 14th
+    rep = run(write(tmp_path / "f.xlsx", {"Mean apogee": "=MEDIAN(B2:B28)"} | EVERY))
+    mean = next(c for c in rep.checks if c.name == "Field Log: Apogee mean")
+    assert not mean.passed and mean.cell == "G2" and mean.found == median
+    assert "MEDIAN" in mean.message

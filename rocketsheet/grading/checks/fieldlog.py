@@ -216,6 +216,11 @@ class FieldLog:
                 if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
                     return kind
         text = (self.program.formula(x) or "").upper()
+        if nums and "MEDIAN(" in text and \
+                abs(statistics.median(nums) - v) <= 1e-9 * max(1.0, abs(v)):
+            # a median where the label asks for the mean is the mean, computed wrongly
+            words = (label_of(self.program, x) or "").lower()
+            return "mean" if "mean" in words or "average" in words else None
         if any(fn + "(" in text for fn in ("AVERAGEA", "STDEVA", "STDEVPA", "VARA", "VARPA")):
             # AVERAGEA and STDEVA count a text cell ("82 C") as 0
             zeros = [float(n) if is_num(n) else 0.0 for n in
@@ -450,8 +455,11 @@ class FieldLog:
         f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
         unit = "" if want == "count" else UNITS[key]
         diag = []
+        known = [v for v in self.paper[key] if v is not None]
+        if want == "mean" and known:
+            diag.append((f"The cell labelled as the mean computes the MEDIAN of the "
+                         f"{LABELS[key].lower()}s, not their AVERAGE.", statistics.median(known)))
         if want == "stdev":
-            known = [v for v in self.paper[key] if v is not None]
             diag.append(("The field log uses the population standard deviation (STDEV.P) "
                          "where the sample standard deviation (STDEV, STDEV.S) is asked.",
                          statistics.pstdev(known)))
