@@ -20,6 +20,7 @@ import statistics
 from collections import Counter
 
 from ...engine.address import cell_name, cell_ref
+from ...engine.colruns import kept_cells
 from ...model.fieldlog import (COLUMNS, column_stats, field_log_stats, read_field_log,
                                statistics_of)
 from .. import rubric
@@ -75,40 +76,50 @@ class FieldLog:
         prog = self.program
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()} | self.ctx.claimed
         out = []
-        for sheet, cs in prog.cells.items():
-            if sheet in self.ctx.report_sheets:
+        for x in self._wide_cells():
+            if x in skip or _read_size(prog, x) < 10:
                 continue
-            for (r, c) in cs:
-                x = (sheet, r, c)
-                if x in skip or sum((a[3] - a[1] + 1) * (a[4] - a[2] + 1)
-                                    for a in prog.areas(x)) < 10:
-                    continue
-                reads = prog.reads(x)
-                if len(reads) < 10:
-                    continue
-                data = [y for y in reads if y not in skip]
-                # a statistic written out by hand (SUM(x)/n, an SD over the mean's cell)
-                # also reads the other statistics of the same launches: those are not data
-                # (and a range it reads twice is one set of launches)
-                inside = set(data)
-                data = [y for y in dict.fromkeys(data) if not (
-                    prog.is_formula(y) and len(inside.intersection(prog.reads(y))) >= 10)]
-                # ... and a count or mean of another column of the same launches
-                # (SUM(C5:C31)/F1, F1 = COUNT(B5:B31)) is not a launch either
-                over = [y for y in data if prog.is_formula(y) and len(prog.reads(y)) >= 10]
-                if over and len(over) <= 3 and len(data) - len(over) >= 10:
-                    data = [y for y in data if y not in over]
-                kept = conditional_cells(prog, x)
-                if len(kept) >= 10:      # the rows a condition keeps: one quantity of a
-                    data = kept          # long-format log, the launches marked for use
-                    self.conditional.add(x)
+            reads = prog.reads(x)
+            if len(reads) < 10:
+                continue
+            data = [y for y in reads if y not in skip]
+            # a statistic written out by hand (SUM(x)/n, an SD over the mean's cell)
+            # also reads the other statistics of the same launches: those are not data
+            # (and a range it reads twice is one set of launches)
+            inside = set(data)
+            data = [y for y in dict.fromkeys(data) if not (
+                prog.is_formula(y) and len(inside.intersection(prog.reads(y))) >= 10)]
+            # ... and a count or mean of another column of the same launches
+            # (SUM(C5:C31)/F1, F1 = COUNT(B5:B31)) is not a launch either
+            over = [y for y in data if prog.is_formula(y) and len(prog.reads(y)) >= 10]
+            if over and len(over) <= 3 and len(data) - len(over) >= 10:
+                data = [y for y in data if y not in over]
+            kept = conditional_cells(prog, x)
+            if len(kept) >= 10:      # the rows a condition keeps: one quantity of a
+                data = kept          # long-format log, the launches marked for use
+                self.conditional.add(x)
+            key = self.column_of(data)
+            if key is None:          # SQRT(SUM(dev^2)/(n-1)) over a helper column
+                data = launch_cells(prog, data) or data
                 key = self.column_of(data)
-                if key is None:          # SQRT(SUM(dev^2)/(n-1)) over a helper column
-                    data = launch_cells(prog, data) or data
-                    key = self.column_of(data)
-                if key is not None:
-                    out.append((x, key, data))
+            if key is not None:
+                out.append((x, key, data))
         return out
+
+    def _wide_cells(self):
+        """The formula cells worth looking at for a statistic, in the book's order: a
+        filled-down run of one shape is passed over whole where neither of its ends reads
+        ten cells (its ranges grow or shrink from one end to the other, if at all)."""
+        prog = self.program
+        runs = prog.column_runs()
+        if runs is None:
+            return [(s, r, c) for s, cs in prog.cells.items()
+                    if s not in self.ctx.report_sheets for (r, c) in cs]
+
+        def keep(run, sid):
+            return sid is None or max(_read_size(prog, (run.sheet, run.top, run.col)),
+                                      _read_size(prog, (run.sheet, run.bottom, run.col))) >= 10
+        return kept_cells(runs, prog.cells, prog.shape_keys, keep, self.ctx.report_sheets)
 
     def column_of(self, data):
         vals = Counter(v for v in (self.program.value(y) for y in data) if is_num(v))
@@ -484,6 +495,11 @@ class FieldLog:
             if data is not None and not data.passed:
                 from ..context import link
                 link(data, c, f"{label} ({c.sheet}!{c.cell})")
+
+
+def _read_size(prog, x) -> int:
+    """How many cells formula ``x``'s references span."""
+    return sum((a[3] - a[1] + 1) * (a[4] - a[2] + 1) for a in prog.areas(x))
 
 
 def check(ctx, base) -> None:

@@ -68,6 +68,8 @@ def _typed_behind(program, y) -> set:
             elif w not in seen and len(program.reads(w)) < STATISTIC_READS:
                 seen.add(w)
                 todo.append(w)
+                if len(seen) > HELPER_CELLS:
+                    return set()         # a long chain, no helper: the rest unread
     return out if not todo else set()
 
 
