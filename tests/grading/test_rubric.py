@@ -26,10 +26,23 @@ def key(tmp_path_factory, paper_key_file):
     return copy_into(paper_key_file, tmp_path_factory.mktemp("r"))
 
 
+#: The deletion tests change and validate a key five times each: they take the paper's key at
+#: dt = 0.25 s (the same sheets, parts and formulas in a fifth of the table rows; validate
+#: judges a key on its own inputs, so it scores 100 like the paper's), which openpyxl loads and
+#: saves and validate checks in about two thirds of the dt = 0.05 s key's time.
+SHORT_DT_S = 0.25
+
+
 @pytest.fixture(scope="module")
-def key_cells(key) -> tuple:
-    """(sheet, "B6") of every formula cell of the key, read once for the module."""
-    return tuple(_formula_cells(key))
+def short_key(tmp_path_factory):
+    scenario = paper_scenario().map(lambda p: p.replace(dt_s=SHORT_DT_S))
+    return write_workbook(build_workbook(scenario), tmp_path_factory.mktemp("r") / "short.xlsx")
+
+
+@pytest.fixture(scope="module")
+def key_cells(short_key) -> tuple:
+    """(sheet, "B6") of every formula cell of the short key, read once for the module."""
+    return tuple(_formula_cells(short_key))
 
 
 def _delete(src, dst, cells):
@@ -59,11 +72,11 @@ def test_default_weights_sum_to_100_and_favour_the_numerical_method():
 
 
 @pytest.mark.slow
-def test_key_minus_one_part_loses_exactly_that_parts_weight(key, key_cells, tmp_path,
+def test_key_minus_one_part_loses_exactly_that_parts_weight(short_key, key_cells, tmp_path,
                                                              paper_key_report):
     assert paper_key_report.score() == 100
     for part, sheet in SHEETS.items():
-        path = _delete(key, tmp_path / f"no-{part}.xlsx",
+        path = _delete(short_key, tmp_path / f"no-{part}.xlsx",
                        [c for c in key_cells if c[0] == sheet])
         rep = validate(path)
         assert rep.score() == pytest.approx(100 - DEFAULT_WEIGHTS[part], abs=0.05), part
@@ -71,13 +84,13 @@ def test_key_minus_one_part_loses_exactly_that_parts_weight(key, key_cells, tmp_
 
 
 @pytest.mark.slow
-def test_removing_work_never_raises_the_score(key, key_cells, tmp_path):
+def test_removing_work_never_raises_the_score(short_key, key_cells, tmp_path):
     """Random deletions of the key's formula cells, in a chain: each step's score is at most
     the previous one."""
     rng = random.Random(9)
     cells = list(key_cells)
     rng.shuffle(cells)
-    path, previous = key, 100.0
+    path, previous = short_key, 100.0
     for step in range(5):
         chunk = cells[step * 40:(step + 1) * 40] if step < 4 else cells[160:400]
         path = _delete(path, tmp_path / f"step{step}.xlsx", chunk)
