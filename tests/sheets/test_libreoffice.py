@@ -50,10 +50,10 @@ def _coord(ref):
 #: REFERENCE.md's 114.244 m at dt = 0.01 s is held by test_student_functions.py.
 CONFIGS = [(0.05, 1.65), (0.05, 2.16)]
 #: The one whole-key formulas.ExcelModel cross-check runs on a coarse key: the same sheets and
-#: formulas in fewer table rows. ExcelModel still takes ~25 s of CPU on it (about 8 ms a formula
-#: cell): more than half of its 3,014 are the Runs sheet's reference flight on the thrust curve and
-#: the Flights sheet's Table 1 launches, whose rows are set by the curve's points and the
-#: launches, not by dt (a coarser step or a shorter flight leaves them as they are).
+#: formulas in fewer table rows. ExcelModel still takes ~25 s of CPU on it (about 8 ms a
+#: formula cell): more than half of its 3,014 cells are the Runs sheet's reference flight on
+#: the thrust curve and the Flights sheet's Table 1 launches, whose rows are set by the curve's
+#: points and the launches, not by dt (a coarser step or a shorter flight leaves them).
 EXCEL_MODEL_CONFIG = (0.25, 1.65)
 
 
