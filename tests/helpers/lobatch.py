@@ -86,7 +86,8 @@ def motor_key(folder: Path, key: Path) -> Path:
 
 @recalculate("paper_key", uses=("paper_key_file",))
 def paper_key(folder: Path, key: Path) -> Path:
-    """The paper's answer key (conftest's paper_key_file): LibreOffice's re-save of it."""
+    """The paper's answer key (conftest's paper_key_file): LibreOffice's re-save of it
+    (sheets/test_libreoffice checks it cell by cell, engine/test_engines reads it)."""
     return key
 
 

@@ -49,6 +49,10 @@ def _coord(ref):
 #: dt = 0.05 s (161 rows) covers what a finer table would (the same formulas in more rows);
 #: REFERENCE.md's 114.244 m at dt = 0.01 s is held by test_student_functions.py.
 CONFIGS = [(0.05, 1.65), (0.05, 2.16)]
+#: At 1.65 s it is the paper's key itself (conftest's paper_key_file, Figure 31's own burn time
+#: on the Web Numerical sheet), which the suite's LibreOffice run recalculates anyway
+#: (lobatch's paper_key): not built and recalculated a second time here.
+PAPER_CONFIG = (0.05, 1.65)
 #: The one whole-key formulas.ExcelModel cross-check runs on a coarse key: the same sheets and
 #: formulas in fewer table rows. ExcelModel still takes ~25 s of CPU on it (about 8 ms a
 #: formula cell): more than half of its 3,014 cells are the Runs sheet's reference flight on
@@ -58,17 +62,23 @@ EXCEL_MODEL_CONFIG = (0.25, 1.65)
 
 
 def _scenario(dt, bt):
+    if (dt, bt) == PAPER_CONFIG:
+        return paper_scenario()
     return paper_scenario().map(lambda p: p.replace(dt_s=dt, burn_time_s=bt))
 
 
-#: The keys this module checks, in the order _keys writes them.
-KEYS = [f"key_{dt}_{bt}" for dt, bt in [*CONFIGS, EXCEL_MODEL_CONFIG]]
+def _name(dt, bt) -> str:
+    return f"key_{dt}_{bt}"
+
+
+#: The keys this module builds, in the order _keys writes them.
+BUILT = [c for c in [*CONFIGS, EXCEL_MODEL_CONFIG] if c != PAPER_CONFIG]
 
 
 @recalculate("paper_keys")
 def _keys(folder):
-    return [write_workbook(build_workbook(_scenario(dt, bt)), folder / f"{name}.xlsx")
-            for name, (dt, bt) in zip(KEYS, [*CONFIGS, EXCEL_MODEL_CONFIG])]
+    return [write_workbook(build_workbook(_scenario(dt, bt)), folder / f"{_name(dt, bt)}.xlsx")
+            for dt, bt in BUILT]
 
 
 @recalculate("paper_template", uses=("paper_template_file",))
@@ -92,7 +102,8 @@ def _stale_and_whole_sheet(folder):
 def lo(recalculated):
     """Every workbook of this module, from the suite's one LibreOffice run (lobatch): name ->
     (our file, LibreOffice's values)."""
-    books = {**dict(zip(KEYS, recalculated["paper_keys"])),
+    books = {**{_name(*c): pair for c, pair in zip(BUILT, recalculated["paper_keys"])},
+             _name(*PAPER_CONFIG): recalculated["paper_key"][0],
              "template": recalculated["paper_template"][0],
              "key_motor": recalculated["motor_key"][0],
              "accumulate": recalculated["accumulate_team"][0],
@@ -103,7 +114,7 @@ def lo(recalculated):
 @pytest.mark.parametrize("dt, bt", CONFIGS)
 def test_libreoffice_agrees_with_reference_and_evaluator(lo, dt, bt):
     scenario = _scenario(dt, bt)
-    path, lo = lo[f"key_{dt}_{bt}"]
+    path, lo = lo[_name(dt, bt)]
     wb = read_workbook(path)
     assert_cache_is_libreoffices(path, lo)
     assert_engine_is_libreoffices(wb, evaluate(wb, "fast"), lo)
@@ -183,7 +194,7 @@ def test_excel_model_agrees_with_libreoffice_on_every_cell(lo):
     """The one whole-key formulas.ExcelModel cross-check: every formula cell of a key (all
     sheets, Flights included) as formulas.ExcelModel computes it is LibreOffice's value, and
     so is the fast engine's and the cached value."""
-    path, values = lo["key_%s_%s" % EXCEL_MODEL_CONFIG]
+    path, values = lo[_name(*EXCEL_MODEL_CONFIG)]
     wb = read_workbook(path)
     assert {"Numerical", "Web Numerical", "Flights"} <= set(wb.sheets)
     assert_cache_is_libreoffices(path, values)
