@@ -20,11 +20,11 @@ import statistics
 from collections import Counter
 
 from ...engine.address import cell_name, cell_ref
-from ...engine.colruns import kept_cells
 from ...model.fieldlog import (COLUMNS, column_stats, field_log_stats, read_field_log,
                                statistics_of)
 from .. import rubric
-from .fieldlog_cells import column_named, conditional_cells, launch_cells, leading_number
+from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
+                             read_size, wide_cells)
 from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
@@ -76,8 +76,8 @@ class FieldLog:
         prog = self.program
         skip = {x for t in self.ctx.tables_found() for x in t.all_cells()} | self.ctx.claimed
         out = []
-        for x in self._wide_cells():
-            if x in skip or _read_size(prog, x) < 10:
+        for x in wide_cells(prog, self.ctx.report_sheets):
+            if x in skip or read_size(prog, x) < 10:
                 continue
             reads = prog.reads(x)
             if len(reads) < 10:
@@ -105,21 +105,6 @@ class FieldLog:
             if key is not None:
                 out.append((x, key, data))
         return out
-
-    def _wide_cells(self):
-        """The formula cells worth looking at for a statistic, in the book's order: a
-        filled-down run of one shape is passed over whole where neither of its ends reads
-        ten cells (its ranges grow or shrink from one end to the other, if at all)."""
-        prog = self.program
-        runs = prog.column_runs()
-        if runs is None:
-            return [(s, r, c) for s, cs in prog.cells.items()
-                    if s not in self.ctx.report_sheets for (r, c) in cs]
-
-        def keep(run, sid):
-            return sid is None or max(_read_size(prog, (run.sheet, run.top, run.col)),
-                                      _read_size(prog, (run.sheet, run.bottom, run.col))) >= 10
-        return kept_cells(runs, prog.cells, prog.shape_keys, keep, self.ctx.report_sheets)
 
     def column_of(self, data):
         vals = Counter(v for v in (self.program.value(y) for y in data) if is_num(v))
@@ -496,10 +481,6 @@ class FieldLog:
                 from ..context import link
                 link(data, c, f"{label} ({c.sheet}!{c.cell})")
 
-
-def _read_size(prog, x) -> int:
-    """How many cells formula ``x``'s references span."""
-    return sum((a[3] - a[1] + 1) * (a[4] - a[2] + 1) for a in prog.areas(x))
 
 
 def check(ctx, base) -> None:

@@ -4,6 +4,7 @@ deviation per launch, summed by the SD's formula)."""
 
 from __future__ import annotations
 
+from ...engine.colruns import kept_cells
 from ...model.fieldlog import COLUMNS
 
 #: a formula that reads this many cells or more is a statistic, not a launch's helper
@@ -169,3 +170,25 @@ def conditional_cells(program, x) -> list:
             if r is not None and want is not None and targets:
                 return _picked(program, targets[0], [(r, want)])
     return []
+
+
+def read_size(prog, x) -> int:
+    """How many cells formula ``x``'s references span."""
+    return sum((a[3] - a[1] + 1) * (a[4] - a[2] + 1) for a in prog.areas(x))
+
+
+def wide_cells(prog, report_sheets) -> list:
+    """The formula cells worth looking at for a statistic, in the book's order, none of
+    ``report_sheets``: a filled-down run of one shape is passed over whole where neither of
+    its ends reads STATISTIC_READS cells (its ranges grow or shrink from one end to the
+    other, if at all)."""
+    runs = prog.column_runs()
+    if runs is None:
+        return [(s, r, c) for s, cs in prog.cells.items() if s not in report_sheets
+                for (r, c) in cs]
+
+    def keep(run, sid):
+        return sid is None or max(read_size(prog, (run.sheet, run.top, run.col)),
+                                  read_size(prog, (run.sheet, run.bottom, run.col))) \
+            >= STATISTIC_READS
+    return kept_cells(runs, prog.cells, prog.shape_keys, keep, report_sheets)
