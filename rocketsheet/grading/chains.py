@@ -180,6 +180,7 @@ def find_chains(program) -> list:
     pred: dict = {}
     inc: dict = {}
     shapes: dict = {}            # one analysis per formula shape, moved to each cell
+    lags: dict = {}              # formula shape -> the offset of the cell a lag cell copies
     runs = program.column_runs()
     by_sheet: dict = {}
     for run in runs or ():
@@ -221,8 +222,11 @@ def find_chains(program) -> list:
                                                         shapes), found)
         found.sort(key=itemgetter(0))    # in row order, as the sheet's cells are
         for _, x, p, moved in found:
-            pred[x] = _through_lag(program, p)
+            pred[x] = p
             inc[x] = moved
+    for x, p in pred.items():
+        if p not in pred:        # a chain's seed, or a lag cell: V + a dt over V_prev
+            pred[x] = _through_lag(program, p, lags)
     succ: dict = {}
     for x, p in pred.items():
         xs = succ.get(p)
@@ -255,16 +259,25 @@ def find_chains(program) -> list:
     return [c for c in chains if len(c[0]) >= MIN_ROWS]
 
 
-def _through_lag(program, p):
+def _through_lag(program, p, memo: dict):
     """The cell a lag cell copies (V_prev = V of the row before, a column of its own that
     the speed adds to): a formula that is one relative reference to another cell on its
-    sheet, one row or column back; else ``p`` itself."""
-    t = program.tree(p) if program.is_formula(p) else None
-    if t is None or not T.is_cell(t) or any(t[6]) or t[1] != p[0]:
+    sheet, one row or column back; else ``p`` itself. ``memo``: formula shape -> the
+    reference's offset (None: no lag), so a filled-down column is read once."""
+    if not program.is_formula(p):
         return p
-    q = T.cell_of(t)
-    down, across = q[1] == p[1] - 1, q[2] == p[2] - 1     # the row before, or the column
-    return q if down != across else p
+    key = program.shape_key(p)
+    off = memo.get(key, False) if key is not None else False
+    if off is False:
+        t = program.tree(p)
+        off = None
+        if t is not None and T.is_cell(t) and not any(t[6]) and t[1] == p[0]:
+            off = (t[2] - p[1], t[3] - p[2])
+        if key is not None:
+            memo[key] = off
+    if off is None or (off[0] == -1) == (off[1] == -1):   # the row before, or the column
+        return p
+    return (p[0], p[1] + off[0], p[2] + off[1])
 
 
 def _in_row_order(cells) -> bool:
