@@ -209,7 +209,11 @@ class Simplified(smallpart.SmallPart):
                 continue
             ys = T.cells(t)
             nums = T.numbers(t)
-            if ys == [vmax] and (2.0 in nums or 0.5 in nums) and "vav" not in cells and \
+            # Vmax/2, or the mean of the speeds at lift-off and burnout: AVERAGE(0, Vmax)
+            mean_of = t[0] == "fn" and t[1] == "AVERAGE" and len(t[2]) == 2 and \
+                sorted(a[0] for a in t[2]) == ["num", "ref"] and 0.0 in nums
+            if ys == [vmax] and (2.0 in nums or 0.5 in nums or mean_of) and \
+                    "vav" not in cells and \
                     not any(abs(n - 2.237) < 0.02 or abs(n - 0.447) < 0.001 for n in nums):
                 cells["vav"] = y
             elif ys == [vmax] and "vmax_mph" not in cells and \
