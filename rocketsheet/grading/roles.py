@@ -139,8 +139,10 @@ class RoleFinder(Decompose):
         x = self._row(key, i)
         return self.p.tree(x) if x is not None and self.p.is_formula(x) else None
 
-    def _thrust_slot(self, i, burning: bool) -> None:
-        x = self._row("thrust", i)
+    def _thrust_slot(self, i, burning: bool, x=None) -> None:
+        """The thrust and burn time from row ``i``'s thrust cell (``x``, else the thrust
+        column's)."""
+        x = x if x is not None else self._row("thrust", i)
         if x is None or not self.p.is_formula(x):
             return
         tree = self.p.tree(x)
@@ -221,10 +223,22 @@ class RoleFinder(Decompose):
             return
         if x is not None:
             return                           # typed masses: data of the table
-        # no mass column: what the acceleration divides by
+        # no mass column: what the acceleration divides by, or what the accelerations it
+        # adds up divide by (a = T/m - g - k V^2/m over a thrust and a drag column)
         acc = self._row("acc", i)
         if acc is not None and self.p.is_formula(acc):
             _, den = T.factors(self.p.tree(acc))
+            if not den:
+                for _, term in T.terms(self.p.tree(acc)):
+                    y = T.cell_of(term) if T.is_cell(term) else None
+                    if y is not None and y[0] == acc[0] and self.p.is_formula(y) and \
+                            (y[1] == acc[1] or y[2] == acc[2]):     # a cell of its row
+                        num, more = T.factors(self.p.tree(y))
+                        den = den + more
+                        for z in (T.cell_of(f) for f in num if T.is_cell(f)):
+                            if self._row("thrust", i) is None and self.p.is_formula(z) and \
+                                    T.if_parts(self.p.tree(z)) is not None:
+                                self._thrust_slot(i, key == "m0", z)   # T of T/m
             for f in den:
                 if T.is_cell(f) and self._outside(T.cell_of(f)):
                     self.assign(key, T.cell_of(f))

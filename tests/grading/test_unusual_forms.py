@@ -4,6 +4,9 @@ from REFERENCE.md or worked out here:
 * Figure 22's Eq 4 as impulse and momentum, Vmax = (I - W Bt)/mb (the same Vmax);
 * Figure 31's table with lag columns, V_prev = V of the row before and Y_prev, that the
   speed and the altitude add to (100.347 m at 5.05 s);
+* Eq 6 as the mean of the speeds at lift-off and burnout, AVERAGE(0, Vmax);
+* a Numerical table of accelerations, T/m - g - k V^2/m, with no force or mass column
+  (114.283 m, tests/helpers/figure23.flight);
 * the Fehskens-Malewicki coast through the angle θ = atan(vb sqrt(k/(mb g))): tc = sqrt(mb/
   (g k)) θ and yc = -(mb/k) ln cos θ, the appendix's coast in other words (120.97 m)."""
 
@@ -14,6 +17,7 @@ import pytest
 from openpyxl import load_workbook
 
 from conftest import copy_into
+from figure23 import BURN_ROWS, COAST_ROWS, flight, write_inputs
 from figure31 import web_flight, web_sheet
 from fm_appendix import appendix_apogee
 from rocketsheet.grading import Rubric, validate
@@ -77,3 +81,45 @@ def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
     want = appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
     apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
     assert round(want, 2) == 120.97 and apogee.found == pytest.approx(want, rel=1e-9)
+
+
+def test_vav_as_the_mean_of_the_speeds_at_lift_off_and_burnout(tmp_path):
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Simplified"
+    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
+                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
+                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
+                  ("Eq 4 Vmax", "=(B9/B8-1)*B4*B2"), ("Eq 6 Vav", "=AVERAGE(0,B10)"),
+                  ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
+                  ("Eq 10 S", "=B14*B5")])
+    wb.save(tmp_path / "s.xlsx")
+    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    vav = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 6"))
+    mb = 0.246 - 0.025 / 2
+    assert vav.cell == "B11" and vav.found == pytest.approx((17 / 1.65 / (mb * 9.81) - 1) *
+                                                            9.81 * 1.65 / 2)
+
+
+def test_a_table_of_accelerations_with_no_force_column(tmp_path):
+    # a = T/m - g - k V^2/m, the mass of the row's phase inside the thrust's and the drag's
+    # acceleration columns; no mass, force or net-force column
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    dt, cd, rho, g, d, rest, pay, mp, imp, bt = write_inputs(ws)
+    m = f"IF(A{{r}}<={bt},{rest}+{pay},{rest}+{pay}-{mp})"
+    k = f"0.5*{rho}*{cd}*PI()*({d}/2)^2"
+    fill_down(ws, 21, BURN_ROWS + COAST_ROWS, {
+        "A": ("=0", f"=A{{q}}+{dt}"), "B": f"=IF(A{{r}}<={bt},{imp}/{bt},0)",
+        "C": f"=B{{r}}/{m}", "D": ("=0", f"={k}*F{{q}}^2/{m}"), "E": f"=C{{r}}-{g}-D{{r}}",
+        "F": ("=0", f"=F{{q}}+E{{r}}*{dt}"), "G": ("=0", f"=G{{q}}+F{{r}}*{dt}")})
+    ws["D1"], ws["E1"] = "Apogee (m)", f"=MAX(G21:G{20 + BURN_ROWS + COAST_ROWS})"
+    wb.save(tmp_path / "a.xlsx")
+    rep = validate(tmp_path / "a.xlsx", rubric=Rubric(parts=("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    heights, _ = flight()
+    assert round(max(heights), 3) == 114.283                        # REFERENCE.md
+    assert next(c for c in rep.checks if c.name == "Numerical: Apogee").found == \
+        pytest.approx(max(heights), rel=1e-12)
