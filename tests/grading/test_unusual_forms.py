@@ -24,19 +24,24 @@ from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
 
 
-@pytest.mark.parametrize("mo", [0.246, 0.25])      # the paper's lift-off mass; a team's own
-def test_vmax_by_impulse_and_momentum(tmp_path, mo):
+def _figure22(path, vmax="=(B9/B8-1)*B4*B2", vav="=B10/2", mo=0.246):
+    """Figure 22 in B1:B15 (inputs B1:B6, Eq 1 to Eq 10 below; no Eq 5), Eq 4 and Eq 6 as
+    given, validated alone."""
     wb = openpyxl.Workbook()
     ws = wb.active
     ws.title = "Simplified"
     labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
                   ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", mo),
                   ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
-                  ("Eq 4 Vmax = (I - W Bt)/mb", "=(B1-B8*B2)/B7"), ("Eq 6 Vav", "=B10/2"),
-                  ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
-                  ("Eq 10 S", "=B14*B5")])
-    wb.save(tmp_path / "s.xlsx")
-    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+                  ("Eq 4 Vmax", vmax), ("Eq 6 Vav", vav), ("Eq 7 Sb", "=B11*B2"),
+                  ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"), ("Eq 10 S", "=B14*B5")])
+    wb.save(path)
+    return validate(path, rubric=Rubric(parts=("simplified",)))
+
+
+@pytest.mark.parametrize("mo", [0.246, 0.25])      # the paper's lift-off mass; a team's own
+def test_vmax_by_impulse_and_momentum(tmp_path, mo):
+    rep = _figure22(tmp_path / "s.xlsx", vmax="=(B1-B8*B2)/B7", mo=mo)    # (I - W Bt)/mb
     assert rep.passed, [c.message for c in rep.failed]
     by = {c.name.split(" ")[2]: c for c in rep.checks if c.name.startswith("Simplified: Eq ")}
     assert by["3"].cell == "B9" and by["4"].cell == "B10"
@@ -84,17 +89,7 @@ def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
 
 
 def test_vav_as_the_mean_of_the_speeds_at_lift_off_and_burnout(tmp_path):
-    wb = openpyxl.Workbook()
-    ws = wb.active
-    ws.title = "Simplified"
-    labelled(ws, [("Total impulse", 17.0), ("Thrust duration", 1.65), ("Propellant mass", 0.025),
-                  ("g", 9.81), ("Drag effect factor d", 0.5), ("Lift-off mass mo", 0.246),
-                  ("Eq 1 mb", "=B6-B3/2"), ("Eq 2 W", "=B7*B4"), ("Eq 3 T", "=B1/B2"),
-                  ("Eq 4 Vmax", "=(B9/B8-1)*B4*B2"), ("Eq 6 Vav", "=AVERAGE(0,B10)"),
-                  ("Eq 7 Sb", "=B11*B2"), ("Eq 8 Sc", "=B10^2/(2*B4)"), ("Eq 9 St", "=B12+B13"),
-                  ("Eq 10 S", "=B14*B5")])
-    wb.save(tmp_path / "s.xlsx")
-    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    rep = _figure22(tmp_path / "s.xlsx", vav="=AVERAGE(0,B10)")
     assert rep.passed, [c.message for c in rep.failed]
     vav = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 6"))
     mb = 0.246 - 0.025 / 2
