@@ -53,8 +53,8 @@ def cell_by_cell(wb, ev):
         converted = False
         for (ar, ac), (r1, c1, r2, c2) in sorted(ranges.items()):
             text = formulas.get((ar, ac))
-            if text is None:
-                continue
+            if text is None or (r1, c1) == (r2, c2):
+                continue                # a one-cell array (an XLOOKUP's answer) is its value
             try:
                 tree = parse(text)
                 cells = {(r, c): "=" + _text(_element(tree, r - ar, c - ac, r2 - r1 + 1,

@@ -58,3 +58,21 @@ def test_a_cell_in_error_either_way_does_not_keep_the_arrays(tmp_path):
     wb2, ev2 = cell_by_cell(wb, ev)
     assert wb2.sheets["Numerical"].formulas[(4, 5)] == "=(0+(B1*2))"
     assert any("read cell by cell" in n for n in ev2.notes)
+
+
+def test_a_one_cell_array_beside_the_columns_keeps_its_own_formula(tmp_path):
+    """XLOOKUP over E2#, saved by Excel as a one-cell dynamic array, is no column to read
+    cell by cell: the columns beside it still are, and it reads the range E2 spilled over
+    (the time of the largest of F = E (0.3 - E) over E = 0, 0.05 ... 0.2, by hand: 0.15)."""
+    rows = {1: [num("B1", 0.05)],
+            2: [anchor("E2", "E2:E6", "_xlfn.SEQUENCE(5,1,0,B1)"),
+                anchor("F2", "F2:F6", "_xlfn.ANCHORARRAY(E2)*(0.3-_xlfn.ANCHORARRAY(E2))"),
+                anchor("H2", "H2:H2",
+                       "_xlfn.XLOOKUP(MAX(F2:F6),F2:F6,_xlfn.ANCHORARRAY(E2))")]}
+    wb = read_workbook(write_excel365(tmp_path / "x.xlsx", rows))
+    ev = evaluate(wb, "auto")
+    wb2, ev2 = cell_by_cell(wb, ev)
+    assert any("read cell by cell" in n for n in ev2.notes)
+    assert wb2.sheets["Numerical"].formulas[(4, 6)] == "=(E4*(0.3-E4))"
+    assert ev2.get("Numerical", 2, 8) == ev.get("Numerical", 2, 8)
+    assert abs(ev2.get("Numerical", 2, 8) - 0.15) < 1e-12
