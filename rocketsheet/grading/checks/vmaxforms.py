@@ -83,21 +83,29 @@ def impulse_momentum(prog, vt, g, cells, inputs) -> bool:
     if not (s1 > 0 > s2 and T.is_cell(a)):
         return False
     m = T.monomial(b)
-    if m is None or abs(m[0] - 1.0) > 1e-12 or sorted(m[1].values()) != [1.0, 1.0]:
+    if m is None or abs(m[0] - 1.0) > 1e-12 or set(m[1].values()) != {1.0}:
         return False
     impulse = T.cell_of(a)
-    weight = [y for y in m[1] if prog.is_formula(y) or y == g]
-    times = [y for y in m[1] if y not in weight]
-    if len(weight) != 1 or len(times) != 1 or weight[0] == g:
-        return False
+    if len(m[1]) == 3 and masses[0] in m[1] and g in m[1]:
+        # (I - mb g Bt)/mb: Eq 2's weight inside the sum too
+        times = [y for y in m[1] if y not in (masses[0], g)]
+        cells["_folded"] = tuple(cells.get("_folded", ())) + ("wb",)
+    else:
+        weight = [y for y in m[1] if prog.is_formula(y) or y == g]
+        times = [y for y in m[1] if y not in weight]
+        if len(m[1]) != 2 or len(weight) != 1 or len(times) != 1 or weight[0] == g:
+            return False
+        cells.setdefault("wb", weight[0])
     inputs["impulse"], inputs["burn_time"] = impulse, times[0]
-    cells.setdefault("wb", weight[0])
     cells.setdefault("mb", masses[0])
     for y in sorted(prog.readers([impulse])):
         ym = T.monomial(prog.tree(y)) if prog.tree(y) is not None else None
         if ym is not None and ym == (1.0, {impulse: 1.0, times[0]: -1.0}):
             cells.setdefault("thrust", y)
             break
+    else:
+        if "thrust" not in cells:          # no T = I/Bt cell: Eq 3 is inside the sum too
+            cells["_folded"] = tuple(cells.get("_folded", ())) + ("thrust",)
     return True
 
 
