@@ -80,6 +80,12 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     direct += sorted(y for y in program.readers(helpers, outside) if y not in direct and
                      y not in helpers and _close(_num(program.value(y)), h_max) and
                      len(helpers.intersection(program.reads(y))) >= 3)
+    # a running maximum down a column, MAX(O_prev, H): its cells from the apogee's row on all
+    # hold the apogee, and only its last is the table's (on other inputs the apogee moves);
+    # a labelled cell that links to it is the apogee cell
+    direct = _last_of_runs(program, direct)
+    direct += sorted(y for y in program.readers(set(direct), outside) if y not in direct and
+                     _close(_num(program.value(y)), h_max) and _labelled(program, y, "apogee"))
     feet = [x for x in cand_h if h_max is not None and
             _close(_num(program.value(x)), h_max * FT_PER_M, 1e-5) or
             h_max is not None and _close(_num(program.value(x)), h_max / 0.3048, 1e-9)]
@@ -122,6 +128,18 @@ def find_results(program, table, scale: dict | None = None) -> dict:
         if out.get(key) is None:
             out[key] = _typed_result(program, table, key, mine)
     return {k: v for k, v in out.items() if v is not None}
+
+
+def _last_of_runs(program, cells) -> list:
+    """``cells`` with each run of one formula shape down a column (a running maximum) cut to
+    its last cell."""
+    out = []
+    for x in cells:
+        below = (x[0], x[1] + 1, x[2])
+        if below in cells and program.shape_key(below) == program.shape_key(x):
+            continue
+        out.append(x)
+    return out
 
 
 def _typed_result(program, table, key, mine):
