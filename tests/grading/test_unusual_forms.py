@@ -20,6 +20,7 @@ from conftest import copy_into
 from figure23 import BURN_ROWS, COAST_ROWS, flight, write_inputs
 from figure31 import web_flight, web_sheet
 from fm_appendix import appendix_apogee
+from handmade import numerical_sheet
 from rocketsheet.grading import Rubric, validate
 from rowtable import fill_down, labelled
 
@@ -118,3 +119,51 @@ def test_a_table_of_accelerations_with_no_force_column(tmp_path):
     assert round(max(heights), 3) == 114.283                        # REFERENCE.md
     assert next(c for c in rep.checks if c.name == "Numerical: Apogee").found == \
         pytest.approx(max(heights), rel=1e-12)
+
+
+def test_vmax_by_impulse_and_momentum_with_the_weight_inside(tmp_path):
+    # (I - mb g Bt)/mb with no weight or thrust cell; a team's own lift-off mass
+    rep = _figure22(tmp_path / "s.xlsx", vmax="=(B1-B7*B4*B2)/B7", mo=0.25)
+    assert rep.passed, [c.message for c in rep.failed]
+    mb = 0.25 - 0.025 / 2
+    vmax = (17.0 - mb * 9.81 * 1.65) / mb
+    s = next(c for c in rep.checks if c.name.startswith("Simplified: Eq 10"))
+    assert s.found == pytest.approx(0.5 * (vmax / 2 * 1.65 + vmax ** 2 / (2 * 9.81)), rel=1e-12)
+
+
+def test_fm_coast_over_the_terminal_velocity(tmp_path, paper_key_file):
+    # yb as a log of forces, yc = mb/(2k) LN(1 + (vb/vt)^2) with vt = sqrt(mb g/k) in a cell
+    path = copy_into(paper_key_file, tmp_path)
+    wb = load_workbook(path)
+    ws = wb["Fehskens-Malewicki"]
+    for other in [w for w in wb.worksheets if w is not ws]:
+        wb.remove(other)
+    ws["A28"], ws["B28"] = "vt", "=SQRT($B$17*$B$13/$B$19)"
+    ws["B23"] = "=-$B$16/(2*$B$19)*LN(($B$20-$B$16*$B$13-$B$19*$B$22^2)/($B$20-$B$16*$B$13))"
+    ws["B24"] = "=$B$17/(2*$B$19)*LN(1+($B$22/$B$28)^2)"
+    wb.save(path)
+    rep = validate(path, rubric=Rubric(parts=("fm",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    yc = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Coast altitude yc")
+    assert yc.cell == "B24"
+    want = appendix_apogee(0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81)
+    apogee = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Apogee = yb + yc")
+    assert round(want, 2) == 120.97 and apogee.found == pytest.approx(want, rel=1e-9)
+
+
+def test_an_apogee_linked_to_a_running_maximum_column(tmp_path):
+    # H = the highest so far, MAX(H_prev, h), down the table; the apogee cell links its last
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, columns=("time", "thrust", "drag", "net", "acc", "speed",
+                                        "height"))
+    last = 20 + 140
+    fill_down(ws, 21, 140, {"H": ("=G21", "=MAX(H{q},G{r})")})
+    ws[addr["apogee"]] = f"=H{last}"
+    wb.save(tmp_path / "m.xlsx")
+    rep = validate(tmp_path / "m.xlsx", rubric=Rubric(parts=("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    apogee = next(c for c in rep.checks if c.name == "Numerical: Apogee")
+    assert apogee.cell == addr["apogee"] and round(apogee.found, 3) == 114.283   # REFERENCE.md
+    assert all(run["passed"] for run in rep.input_sets["numerical"])
