@@ -70,17 +70,26 @@ def test_web_table_with_lag_columns(tmp_path):
     assert next(c for c in rep.checks if c.cell == "E1").found == pytest.approx(apogee)
 
 
-def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
+def _fm_key(tmp_path, paper_key_file, cells: dict):
+    """The key's Fehskens-Malewicki sheet alone, with ``cells`` ({ref: value}) written over
+    it, validated alone (the key's sheet: B13 g, B16 m, B17 mb, B19 k, B20 F, B22 vb, B23 yb,
+    B24 yc, B25 tc)."""
     path = copy_into(paper_key_file, tmp_path)
     wb = load_workbook(path)
     ws = wb["Fehskens-Malewicki"]
     for other in [w for w in wb.worksheets if w is not ws]:
         wb.remove(other)
-    ws["A28"], ws["B28"] = "theta", "=ATAN($B$22*SQRT($B$19/($B$17*$B$13)))"
-    ws["B24"] = "=-$B$17/$B$19*LN(COS($B$28))"                 # yc = -(mb/k) ln cos θ
-    ws["B25"] = "=SQRT($B$17/($B$13*$B$19))*$B$28"             # tc = sqrt(mb/(g k)) θ
+    for ref, value in cells.items():
+        ws[ref] = value
     wb.save(path)
-    rep = validate(path, rubric=Rubric(parts=("fm",)))
+    return validate(path, rubric=Rubric(parts=("fm",)))
+
+
+def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
+    rep = _fm_key(tmp_path, paper_key_file, {
+        "A28": "theta", "B28": "=ATAN($B$22*SQRT($B$19/($B$17*$B$13)))",
+        "B24": "=-$B$17/$B$19*LN(COS($B$28))",                 # yc = -(mb/k) ln cos θ
+        "B25": "=SQRT($B$17/($B$13*$B$19))*$B$28"})            # tc = sqrt(mb/(g k)) θ
     assert rep.passed, [c.message for c in rep.failed]
     tc = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Coast time tc")
     assert tc.cell == "B25" and round(tc.found, 2) == 3.72              # REFERENCE.md
@@ -133,16 +142,10 @@ def test_vmax_by_impulse_and_momentum_with_the_weight_inside(tmp_path):
 
 def test_fm_coast_over_the_terminal_velocity(tmp_path, paper_key_file):
     # yb as a log of forces, yc = mb/(2k) LN(1 + (vb/vt)^2) with vt = sqrt(mb g/k) in a cell
-    path = copy_into(paper_key_file, tmp_path)
-    wb = load_workbook(path)
-    ws = wb["Fehskens-Malewicki"]
-    for other in [w for w in wb.worksheets if w is not ws]:
-        wb.remove(other)
-    ws["A28"], ws["B28"] = "vt", "=SQRT($B$17*$B$13/$B$19)"
-    ws["B23"] = "=-$B$16/(2*$B$19)*LN(($B$20-$B$16*$B$13-$B$19*$B$22^2)/($B$20-$B$16*$B$13))"
-    ws["B24"] = "=$B$17/(2*$B$19)*LN(1+($B$22/$B$28)^2)"
-    wb.save(path)
-    rep = validate(path, rubric=Rubric(parts=("fm",)))
+    rep = _fm_key(tmp_path, paper_key_file, {
+        "A28": "vt", "B28": "=SQRT($B$17*$B$13/$B$19)",
+        "B23": "=-$B$16/(2*$B$19)*LN(($B$20-$B$16*$B$13-$B$19*$B$22^2)/($B$20-$B$16*$B$13))",
+        "B24": "=$B$17/(2*$B$19)*LN(1+($B$22/$B$28)^2)"})
     assert rep.passed, [c.message for c in rep.failed]
     yc = next(c for c in rep.checks if c.name == "Fehskens-Malewicki: Coast altitude yc")
     assert yc.cell == "B24"
