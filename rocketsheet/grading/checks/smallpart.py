@@ -67,17 +67,12 @@ class SmallPart(byvalue.ByValue):
         self.ctx.claimed.update(cells.values())
         values, slips = {}, []
         for role, x in inputs.items():
-            v = self.program.value(x)
-            if not is_num(v):
-                continue
-            v = float(v)
-            conv = self.converted(x)
-            if conv is not None:
-                values[role] = conv
+            v, converted = self.input_value(x)
+            if v is None:
                 continue
             unit, factor = SLIPS.get(role, (None, None))
             assigned = self.assigned(role)
-            if factor and assigned and abs(v / (assigned * factor) - 1) < 0.3:
+            if not converted and factor and assigned and abs(v / (assigned * factor) - 1) < 0.3:
                 slips.append((role, x, v, unit))
                 v = v / factor
             values[role] = v
@@ -182,6 +177,16 @@ class SmallPart(byvalue.ByValue):
                     return float(self.program.value(x)) * f
         return None
 
+    def input_value(self, x) -> tuple:
+        """(value, converted) of input cell ``x``: the SI value a sheet converts its typed
+        number to (grams / 1000) and True, else the number as typed and False; (None, False)
+        for a cell that holds no number."""
+        v = self.program.value(x)
+        if not is_num(v):
+            return None, False
+        conv = self.converted(x)
+        return (conv, True) if conv is not None else (float(v), False)
+
     def reading_agrees(self, found, key) -> bool:
         """Whether result ``key``'s cell of a reading ``found`` ({slot: cell}, {role: cell})
         holds the reference's value on the inputs that reading gives (typed numbers, or the
@@ -193,12 +198,8 @@ class SmallPart(byvalue.ByValue):
         v = self.program.value(x) if x is not None else None
         if not is_num(v) or attr is None:
             return False
-        values = {}
-        for role, y in inputs.items():
-            w = self.program.value(y)
-            if is_num(w):
-                conv = self.converted(y)
-                values[role] = conv if conv is not None else float(w)
+        values = {role: v for role, y in inputs.items() for v, _ in [self.input_value(y)]
+                  if v is not None}
         if sheetunits.is_imperial(values):
             return True
         ch = self.inputs_of(values)
