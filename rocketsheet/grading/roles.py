@@ -64,9 +64,9 @@ def mass_factor(program, table) -> float:
     """SI per unit of the table's mass column: 0.001 for a column kept in grams that every
     formula of its row reads as m / 1000 (the weight (m/1000) g, the acceleration
     F / (m/1000)), else 1."""
-    memo = table.__dict__.setdefault("_mass_factor", [])
-    if memo:
-        return memo[0]
+    f = table.__dict__.get("_mass_factor")
+    if f is not None:
+        return f
     f = 1.0
     col = table.cells.get("mass") or []
     x = col[len(col) // 2] if col else None
@@ -75,17 +75,18 @@ def mass_factor(program, table) -> float:
         from .chains import orientation
         along = orientation([y for y in table.column("speed") if y]) == "column"
         sheet, r, c = x
-        near = [(sheet, r, c + k) if along else (sheet, r + k, c) for k in range(-12, 13) if k]
+        row = [y for y in program.readers([x]) if y[0] == sheet and (
+            y[1] == r and 0 < abs(y[2] - c) <= 12 if along else
+            y[2] == c and 0 < abs(y[1] - r) <= 12)]        # its row's cells that read it
         conv = bare = 0
-        for y in near:
-            if program.is_formula(y) and x in program.reads(y):
-                tree = program.tree(y)
-                if tree is not None:
-                    a, b = _uses(tree, x)
-                    conv, bare = conv + a, bare + b
+        for y in row:
+            tree = program.tree(y)
+            if tree is not None:
+                a, b = _uses(tree, x)
+                conv, bare = conv + a, bare + b
         if conv and not bare:
             f = 0.001
-    memo.append(f)
+    table.__dict__["_mass_factor"] = f
     return f
 
 
