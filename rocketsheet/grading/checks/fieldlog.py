@@ -482,7 +482,6 @@ class FieldLog:
                 link(data, c, f"{label} ({c.sheet}!{c.cell})")
 
 
-
 def check(ctx, base) -> None:
     FieldLog(ctx, base).run()
 

@@ -428,10 +428,9 @@ def _force_ratio_logs(prog, logs, vb) -> dict:
                 out.setdefault("yb", x)
             elif signs == {1.0}:
                 out.setdefault("yc", x)
-    if "yb" in out and "yc" not in out:   # LN(1 + (vb/vt)^2): the other log is the coast's
-        out["yc"] = next((x for x in logs if x != out["yb"]), out["yb"])
-        if out["yc"] == out["yb"]:
-            del out["yc"]
+    other = next((x for x in logs if x != out.get("yb")), None)
+    if "yb" in out and "yc" not in out and other is not None:
+        out["yc"] = other                 # LN(1 + (vb/vt)^2): the other log is the coast's
     return out if "yb" in out else {}
 
 
