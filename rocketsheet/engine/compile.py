@@ -21,6 +21,7 @@ from .functions.library import find
 from .functions.registry import OUTSIDE, Context
 from .functions.text import supported_format
 from .fuse import fused
+from . import lambdas
 from .operators import BINARY, FAST, UNARY, elementwise
 from .schedule import _MISSING     # absent, or being computed: ask the book
 from .values import MAX_CELLS, NAME, NULL, REF, VALUE, Array, Range, XlErr, scalar, to_bool
@@ -273,6 +274,8 @@ class Compiler:
             return self.anchor_array(args, mode)
         if name == "LET":
             return self.let(args, mode)
+        if name in lambdas.HELPERS:
+            return lambdas.compile_helper(self, name, args, mode)
         if name == " ":
             return self.intersection(args, mode)
         if name == ",":

@@ -28,7 +28,7 @@ from .names import Names
 from .parse import children, parse
 from .schedule import Book, evaluate_on_demand, order, stored
 from .spill import Spills
-from .values import NAME, REF, VALUE, XlErr
+from .values import NAME, REF, VALUE, Array, Range, XlErr
 
 ENGINES = ("auto", "fast", "formulas")
 
@@ -210,7 +210,7 @@ class _Run:
                     if entry[0] is None:         # unreadable: formulas tries the cell
                         entry = self._fallback_entry(title, r, c, text, entry[6])
                 elif arrays and rc in arrays:
-                    entry = self._fallback_entry(title, r, c, text, "an array formula")
+                    entry = self._array_entry(title, r, c, text, sheet.array_refs.get(rc))
                 else:
                     b = below.get(c)
                     if b is not None and b.text_at(r) == text:
@@ -292,6 +292,30 @@ class _Run:
             why = None
         return (self.book.spills.closure(title, r, c, fn), tuple(refs), r, c, outside, True,
                 why)
+
+    def _array_entry(self, title, r, c, text, ref):
+        """A (legacy) array formula of one cell, ``{=SUM(--(A19:A138<B11))}``: its formula
+        evaluated as an array, the cell showing the result's first element, as Excel and
+        LibreOffice show it. One over several cells, or a data table, is the reference
+        engine's."""
+        why = "an array formula"
+        if ref is not None and ref.replace("$", "").upper() == cell_ref(r, c):
+            tree, unreadable = self._parsed(title, r, c, text)
+            if unreadable is not None:
+                return unreadable
+            compiler = self.compiler
+            mark = len(compiler.outside)
+            try:
+                fn, refs = compiler.compile(tree, title, r, c, mode="array")
+            except Unsupported as e:
+                del compiler.outside[mark:]
+                why = f"an array formula ({e})"
+            else:
+                outside = tuple(t for *_, t in compiler.outside[mark:])
+                del compiler.outside[mark:]
+                return (_first_element(fn), tuple(refs), r, c, outside, compiler.volatile,
+                        None)
+        return self._fallback_entry(title, r, c, text, why)
 
     def _unreadable(self, title, r, c, e):
         """A formula our parser cannot read: with the fallback, formulas may read it (cell
@@ -408,3 +432,15 @@ def _walk(tree):
 
 __all__ = ["evaluate", "evaluate_fast", "Evaluation", "EvaluationError", "ENGINES",
            "stored", "REF", "VALUE"]
+
+
+def _first_element(fn):
+    """The closure of an array formula's cell: the first element of its array result."""
+    def first(dr, dc):
+        v = fn(dr, dc)
+        if type(v) is Array:
+            return v.rows[0][0] if v.rows and v.rows[0] else XlErr(VALUE)
+        if type(v) is Range:
+            return v.get(0, 0)
+        return v
+    return first

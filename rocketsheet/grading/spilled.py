@@ -27,11 +27,13 @@ from ..errors import ControlFlow, FormulaError, NotElementwise, RocketsheetError
 #: the spill in one of them is that row's cell).
 ELEMENTWISE = frozenset({"IF", "IFS", "IFERROR", "ABS", "EXP", "LN", "LOG10", "SQRT", "SIGN",
                          "ROUND", "ROUNDUP", "ROUNDDOWN", "INT", "SIN", "COS", "TAN", "PI",
-                         "POWER", "NOT", "ISNUMBER", "ISBLANK", "N"})
+                         "POWER", "NOT", "ISNUMBER", "ISBLANK", "N", "VALUE", "TEXTBEFORE",
+                         "TEXTAFTER", "LEFT", "RIGHT", "MID", "TRIM", "SUBSTITUTE", "LEN"})
 #: Functions Excel writes with the _xlfn. prefix (the rewritten text keeps it).
 FUTURE = frozenset({"IFS", "XLOOKUP", "XMATCH", "SEQUENCE", "SWITCH", "MAXIFS", "MINIFS",
                     "CONCAT", "TEXTJOIN", "STDEV.S", "STDEV.P", "VAR.S", "VAR.P", "IFNA",
-                    "ANCHORARRAY", "LET", "SORT", "FILTER", "UNIQUE"})
+                    "ANCHORARRAY", "LET", "SORT", "FILTER", "UNIQUE", "TEXTBEFORE",
+                    "TEXTAFTER", "SCAN", "LAMBDA"})
 
 
 def cell_by_cell(wb, ev):
@@ -57,8 +59,8 @@ def cell_by_cell(wb, ev):
                 continue                # a one-cell array (an XLOOKUP's answer) is its value
             try:
                 tree = parse(text)
-                cells = {(r, c): "=" + _text(_element(tree, r - ar, c - ac, r2 - r1 + 1,
-                                                      c2 - c1 + 1, True), title)
+                cells = {(r, c): "=" + _text(_cell_tree(tree, r - ar, c - ac, r2 - r1 + 1,
+                                                        c2 - c1 + 1, (ar, ac)), title)
                          for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)}
             except (NotElementwise, FormulaError, ValueError, TypeError, IndexError):
                 continue
@@ -135,6 +137,31 @@ def _spill_ranges(n, sheet, moved):
         return rebuild(x, walk)
     out = walk(n)
     return out if hit[0] else None
+
+
+def _cell_tree(n, i, j, h, w, anchor):
+    """The tree of element (i, j) of the dynamic array anchored at ``anchor`` (row, column),
+    h x w, whose formula is n. A running SCAN(init, array, LAMBDA(acc, x, body)) down a
+    column or along a row is its body with acc the element before (init for the first) and
+    x the array's element: I20 = I19 + H20*dt."""
+    if n[0] == "fn" and n[1] == "SCAN" and len(n[2]) == 3 and n[2][2][0] == "fn" and \
+            n[2][2][1] == "LAMBDA" and len(n[2][2][2]) == 3 and n[2][0] != ("empty",):
+        init, array, (_, _, (acc, x, body)) = n[2]
+        if (h != 1 and w != 1) or acc[0] != "name" or x[0] != "name":
+            raise NotElementwise
+        first = (i if w == 1 else j) == 0
+        r, c = anchor[0] + i - (w == 1), anchor[1] + j - (w != 1)
+        before = init if first else ("ref", None, r, c, r, c, (False,) * 4)
+        put = {acc[1]: before, x[1]: _element(array, i, j, h, w, True)}
+
+        def walk(t):
+            if t[0] == "name" and t[2] is None and t[1] in put:
+                return put[t[1]]
+            if t[0] == "fn" and t[1] in ("LET", "LAMBDA"):
+                raise NotElementwise        # a name of its own may hide the parameters
+            return rebuild(t, walk)
+        return walk(body)
+    return _element(n, i, j, h, w, True)
 
 
 def _element(n, i, j, h, w, elementwise):

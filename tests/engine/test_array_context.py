@@ -1,7 +1,9 @@
 """An expression given to a function that reads a reference (MAX's) is an array inside
 SUMPRODUCT's arguments, and implicitly intersected outside them, as Excel and LibreOffice do:
 SUMPRODUCT(MAX(H * (V >= 0))) is the largest height where the speed is not negative (the
-idiom that spares a Ctrl+Shift+Enter), MAX(H * (V >= 0)) alone takes the row it sits on.
+idiom that spares a Ctrl+Shift+Enter), MAX(H * (V >= 0)) alone takes the row it sits on. A
+one-cell array formula (Ctrl+Shift+Enter, ``{=SUM(--(H < 4))}``) is an array context too,
+the cell showing the first element of its result.
 
 The expected values are computed here from the typed cells; the LibreOffice test checks the
 same cells against LibreOffice's own recalculation."""
@@ -9,6 +11,7 @@ same cells against LibreOffice's own recalculation."""
 from __future__ import annotations
 
 from openpyxl import Workbook
+from openpyxl.worksheet.formula import ArrayFormula
 
 from formulacheck import assert_cells, file_values, sheet_values
 from lobatch import only, reads_the_run, recalculate_file
@@ -28,6 +31,9 @@ def _book(path):
     ws["D11"] = "=SUMPRODUCT(MIN(A1:A3+(B1:B3<0)*100))"
     ws["D2"] = "=MAX(A1:A3*(B1:B3>=0))"        # row 2: A2 * (B2 >= 0)
     ws["D12"] = "=MAX(A1:A3*(B1:B3>=0))"       # row 12 meets no row of A1:A3
+    ws["D13"] = ArrayFormula("D13", "=SUM(--(A1:A3<4))")
+    ws["D14"] = ArrayFormula("D14", "=SUM(A1:A3*(B1:B3>=0))")
+    ws["D15"] = ArrayFormula("D15", "=A1:A3*2")    # the first element: A1 * 2
     wb.save(path)
     return path
 
@@ -35,7 +41,8 @@ def _book(path):
 def _expected():
     up = [h for h, v in zip(HEIGHTS, SPEEDS) if v >= 0]
     return {"D10": max(h * (v >= 0) for h, v in zip(HEIGHTS, SPEEDS)), "D11": min(up),
-            "D2": HEIGHTS[1] * (SPEEDS[1] >= 0), "D12": "#VALUE!"}
+            "D2": HEIGHTS[1] * (SPEEDS[1] >= 0), "D12": "#VALUE!",
+            "D13": float(sum(h < 4 for h in HEIGHTS)), "D14": sum(up), "D15": HEIGHTS[0] * 2}
 
 
 def test_expressions_are_arrays_inside_sumproduct(tmp_path):

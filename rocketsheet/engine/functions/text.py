@@ -1,5 +1,5 @@
-"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND,
-and LibreOffice's REGEX.
+"""Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND
+TEXTBEFORE TEXTAFTER, and LibreOffice's REGEX.
 
 Every text result is held to Excel's 32 767 characters (#VALUE! beyond)."""
 
@@ -219,6 +219,46 @@ def find(find_text, within, start=1.0):
         return XlErr(VALUE)
     j = within.find(find_text, i)
     return XlErr(VALUE) if j < 0 else float(j + 1)
+
+
+def _split_at(text, delimiter, instance, match_mode, match_end):
+    """(before, after) of TEXTBEFORE/TEXTAFTER's ``instance``-th delimiter (from the end when
+    negative; the end of the text counts as one with ``match_end``), None when there is no
+    such delimiter, or #VALUE! for an instance of 0 or longer than the text."""
+    n = int(instance)
+    if n == 0 or abs(n) > max(len(text), 1):
+        return XlErr(VALUE)
+    hay, d = (text.lower(), delimiter.lower()) if int(match_mode) else (text, delimiter)
+    if not d:
+        return ("", text) if n > 0 else (text, "")
+    starts, i = [], hay.find(d)
+    while i >= 0:
+        starts.append(i)
+        i = hay.find(d, i + len(d))
+    k = abs(n)
+    if len(starts) >= k:
+        p = starts[k - 1] if n > 0 else starts[-k]
+        return text[:p], text[p + len(d):]
+    if int(match_end) and len(starts) == k - 1:
+        return (text, "") if n > 0 else ("", text)
+    return None
+
+
+@function("TEXTBEFORE", "text", "text", "number", "number", "number", "value", category=CAT)
+def textbefore(text, delimiter, instance=1.0, match_mode=0.0, match_end=0.0,
+               if_not_found=XlErr(NA)):
+    """Excel 365's TEXTBEFORE: the text before a delimiter (#N/A, or ``if_not_found``, where
+    there is none)."""
+    cut = _split_at(text, delimiter, instance, match_mode, match_end)
+    return if_not_found if cut is None else cut if type(cut) is XlErr else cut[0]
+
+
+@function("TEXTAFTER", "text", "text", "number", "number", "number", "value", category=CAT)
+def textafter(text, delimiter, instance=1.0, match_mode=0.0, match_end=0.0,
+              if_not_found=XlErr(NA)):
+    """Excel 365's TEXTAFTER: the text after a delimiter."""
+    cut = _split_at(text, delimiter, instance, match_mode, match_end)
+    return if_not_found if cut is None else cut if type(cut) is XlErr else cut[1]
 
 
 #: REGEX patterns longer than this, or with a quantified group that holds a quantifier (which

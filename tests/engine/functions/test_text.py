@@ -53,3 +53,30 @@ def test_text_doubling_stops_at_excels_limit():
         cells[f"A{r}"] = f"=A{r - 1}&A{r - 1}"
     assert calc("A200", cells) == XlErr("#VALUE!")
     assert calc("LEN(A14)", cells) == 2.0 ** 14 and calc("A15", cells) == XlErr("#VALUE!")
+
+
+#: Excel 365's TEXTBEFORE and TEXTAFTER: the examples of Microsoft's function reference
+#: ("Red riding hood's, red hood"), and its rules for instance 0 (#VALUE!), a delimiter not
+#: found (#N/A, or if_not_found) and match_end (the end of the text is a delimiter)
+HOOD = "Red riding hood's, red hood"
+TEXT_SPLIT = [
+    (f'_xlfn.TEXTBEFORE("{HOOD}","hood")', {}, "Red riding "),
+    (f'_xlfn.TEXTBEFORE("{HOOD}","hood",2)', {}, "Red riding hood's, red "),
+    (f'_xlfn.TEXTBEFORE("{HOOD}","HOOD",1,1)', {}, "Red riding "),
+    (f'_xlfn.TEXTBEFORE("{HOOD}","HOOD")', {}, E("#N/A")),
+    (f'_xlfn.TEXTBEFORE("{HOOD}","hood",-1)', {}, "Red riding hood's, red "),
+    (f'_xlfn.TEXTBEFORE("{HOOD}","hood",0)', {}, E("#VALUE!")),
+    (f'_xlfn.TEXTAFTER("{HOOD}","hood")', {}, "'s, red hood"),
+    (f'_xlfn.TEXTAFTER("{HOOD}","hood",-1)', {}, ""),
+    (f'_xlfn.TEXTAFTER("{HOOD}","basket",1,0,0,"Not found")', {}, "Not found"),
+    ('_xlfn.TEXTBEFORE("abc"," ",1,0,1)', {}, "abc"),
+    ('_xlfn.TEXTAFTER("abc"," ",-1,0,1)', {}, "abc"),
+    # Table 1's flagged apogee, "82 C": the number before the letter
+    ('VALUE(_xlfn.TEXTBEFORE(A1," "))', {"A1": "82 C"}, 82.0),
+    ('_xlfn.TEXTBEFORE(A1," ")', {"A1": 103}, E("#N/A")),
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected", TEXT_SPLIT)
+def test_text_before_and_after(formula, cells, expected):
+    check(formula, cells, expected)
