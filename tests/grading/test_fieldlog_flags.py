@@ -191,3 +191,22 @@ def test_statistic_labelled_for_one_column_over_another_is_named(tmp_path):
     rep = run(write_labelled_under_apogee(tmp_path / "f.xlsx", "D"))
     mean = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
     assert "Mean thrust time (s)" in mean.message and "Coast Time" in mean.message
+
+
+def test_the_launch_count_beside_its_own_label_under_another_column_passes(tmp_path):
+    """A team's "n =" with COUNT(apogees) to its right, in the statistics row under the
+    coast-time data: the number of launches is the log's, not a coast-time statistic over
+    the wrong column (Table 1: 27 launches)."""
+    wb, ws, last = _log_without_statistics(tmp_path / "f.xlsx")
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"] = "Mean", "SD (sample)"
+    for col in "BC":
+        ws[f"{col}{last + 2}"] = f"=AVERAGE({col}{FIRST}:{col}{last})"
+        ws[f"{col}{last + 3}"] = f"=STDEV({col}{FIRST}:{col}{last})"
+    ws[f"D{last + 1}"], ws[f"E{last + 1}"] = "n =", f"=COUNT(B{FIRST}:B{last})"
+    ws[f"D{last + 2}"] = "n ="
+    ws[f"E{last + 2}"] = f"=COUNT(B{FIRST}:B{last})"
+    wb.save(tmp_path / "f.xlsx")
+    rep = run(tmp_path / "f.xlsx")
+    assert rep.passed, [c.message for c in rep.failed]
+    assert len(column("apogee_m")) == 27
+    assert any(c.found == 27 and c.passed for c in rep.checks if "count" in c.name)

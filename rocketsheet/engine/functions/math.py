@@ -1,4 +1,4 @@
-"""Math and trigonometry: ABS ... FLOOR, SUM, SUMPRODUCT, SUMIF, SEQUENCE, Excel's rounding."""
+"""Math and trigonometry: ABS ... FLOOR, SUM, PRODUCT, SUMPRODUCT, SUMIF, SEQUENCE, Excel's rounding."""
 
 from __future__ import annotations
 
@@ -166,6 +166,17 @@ def sum_(xs):
 @function("SUMSQ", "numbers", min_args=1, max_args=None, category=CAT)
 def sumsq(xs):
     return finite(fsum([x * x for x in xs]))
+
+
+@function("PRODUCT", "numbers", min_args=1, max_args=None, category=CAT)
+def product(xs):
+    """The numbers multiplied in order (0 where there are none, as Excel gives)."""
+    if not xs:
+        return 0.0
+    p = 1.0
+    for x in xs:
+        p *= x
+    return finite(p)
 
 
 @function("SUMPRODUCT", "array", min_args=1, max_args=None, category=CAT)

@@ -1,5 +1,5 @@
 """Text: TEXT VALUE CONCAT CONCATENATE LEFT RIGHT MID LEN TRIM UPPER LOWER REPT EXACT SEARCH FIND
-TEXTBEFORE TEXTAFTER, and LibreOffice's REGEX.
+SUBSTITUTE REPLACE TEXTBEFORE TEXTAFTER, and LibreOffice's REGEX.
 
 Every text result is held to Excel's 32 767 characters (#VALUE! beyond)."""
 
@@ -219,6 +219,31 @@ def find(find_text, within, start=1.0):
         return XlErr(VALUE)
     j = within.find(find_text, i)
     return XlErr(VALUE) if j < 0 else float(j + 1)
+
+
+@function("SUBSTITUTE", "text", "text", "text", "number", category=CAT)
+def substitute(text, old, new, instance=None):
+    """Every ``old`` in ``text`` replaced by ``new``, or only the ``instance``-th."""
+    if instance is None:
+        return text_result(text.replace(old, new)) if old else text
+    n = int(instance)
+    if n < 1:
+        return XlErr(VALUE)
+    i = -1
+    for _ in range(n):
+        i = text.find(old, i + 1) if old else -1
+        if i < 0:
+            return text
+    return text_result(text[:i] + new + text[i + len(old):])
+
+
+@function("REPLACE", "text", "number", "number", "text", category=CAT)
+def replace(text, start, count, new):
+    """``count`` characters of ``text`` from position ``start`` (1-based) replaced by ``new``."""
+    if start < 1 or count < 0:
+        return XlErr(VALUE)
+    i = int(start) - 1
+    return text_result(text[:i] + new + text[i + int(count):])
 
 
 def _split_at(text, delimiter, instance, match_mode, match_end):

@@ -149,7 +149,9 @@ class FieldLog:
             elif found.get((key, kind), (None,))[0] in picked:
                 del found[(key, kind)]     # a statistic of every launch beside one of some
             label = self.row_label_key(x)
-            line = label if label is not None else self.line_key(x)
+            # a count of the launches ("n =") is the log's, wherever it sits: only a label
+            # that names a column ties it to one
+            line = label if label is not None or kind == "count" else self.line_key(x)
             if line is not None and line != key:
                 misplaced.append((x, key, kind, line, data))
                 continue

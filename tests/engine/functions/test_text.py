@@ -80,3 +80,25 @@ TEXT_SPLIT = [
 @pytest.mark.parametrize("formula, cells, expected", TEXT_SPLIT)
 def test_text_before_and_after(formula, cells, expected):
     check(formula, cells, expected)
+
+
+#: SUBSTITUTE and REPLACE: Microsoft's examples ("Sales Data", "Quarter 1, 2008",
+#: "abcdefghijk", "2009"), and Table 1's flag stripped the way teams strip it
+SUBSTITUTING = [
+    ('SUBSTITUTE("Sales Data","Sales","Cost")', {}, "Cost Data"),
+    ('SUBSTITUTE("Quarter 1, 2008","1","2",1)', {}, "Quarter 2, 2008"),
+    ('SUBSTITUTE("Quarter 1, 2011","1","2",3)', {}, "Quarter 1, 2012"),
+    ('SUBSTITUTE("Quarter 1, 2011","1","2",9)', {}, "Quarter 1, 2011"),
+    ('SUBSTITUTE("abc","","x")', {}, "abc"),
+    ('SUBSTITUTE("abc","b","x",0)', {}, E("#VALUE!")),
+    ('VALUE(SUBSTITUTE(SUBSTITUTE(A1," C","")," S",""))', {"A1": "91 S"}, 91.0),
+    ('REPLACE("abcdefghijk",6,5,"*")', {}, "abcde*k"),
+    ('REPLACE("2009",3,2,"10")', {}, "2010"),
+    ('REPLACE("123456",1,3,"@")', {}, "@456"),
+    ('REPLACE("abc",0,1,"x")', {}, E("#VALUE!")),
+]
+
+
+@pytest.mark.parametrize("formula, cells, expected", SUBSTITUTING)
+def test_substitute_and_replace(formula, cells, expected):
+    check(formula, cells, expected)
