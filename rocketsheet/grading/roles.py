@@ -43,7 +43,7 @@ class RoleFinder(MassRoles, Decompose):
     def find(self, burn: int | None, coast: int | None) -> Roles:
         """The roles, from a burning row ``burn`` and a coasting row ``coast`` of the table."""
         t, p = self.t, self.p
-        for x in t.dt_cells:
+        for x in t.dt_cells[:1]:        # a second: the coast's own step, a stated variant
             self.assign("dt", x)
         for i in (burn, coast):
             if i is None:

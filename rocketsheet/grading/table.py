@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 from . import trees as T
 from .chains import (MIN_ROWS, _Moved, alignment, extend, find_chains, inc_cells, orientation,
                      seed_apart, step_of)
-from .columns import classify, fill, time_by_chain
+from .columns import classify, fill
+from .timecolumn import time_by_chain
 
 #: the columns of a numerical table, in dependency order
 KEYS = ("time", "thrust", "mass", "rho", "drag", "net", "acc", "speed", "height")
@@ -161,6 +162,12 @@ def _table(program, chains, s, h, d, where, skip=()):
         hincs[i], exclude=sh_set))
     common = {x: sd[x] + hd[x] for x in sd if x in hd and x not in where}
     t.dt_cells = [x for x, _ in Counter(common).most_common(1)]
+    first = next((x for i in range(1, n) for x in _factor_cells(sincs[i], exclude=s_set)
+                  if x in common), None)
+    if first is not None and t.dt_cells and first != t.dt_cells[0] and common[first] >= 4:
+        # a burn block stepping by a dt cell of its own, the coast by another: the first
+        # block's is the table's Δt (the coast's own step a stated variant)
+        t.dt_cells = [first, t.dt_cells[0]]
     t.web = _web(program, hcells, hincs)
     t.blocks = _blocks(scells)
     orient = orientation(scells)

@@ -55,6 +55,10 @@ class Scheme:
     burn_weight: bool = True
     launch_weight: bool = False
     coast_dt: float | None = None
+    #: with ``coast_dt``: "time" (the row after one before the burn time steps by dt) or
+    #: "rows" (a burn table's rows step by dt while the next row still burns, a coast
+    #: table's by coast_dt from the last burning row)
+    coast_switch: str = "time"
     gravity_added: bool = False
     #: a mistake: +m g in the coast rows (gravity pushes up after burnout)
     coast_gravity_added: bool = False
@@ -78,7 +82,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     n = np.arange(rows)
     t = n * p.dt_s
     if scheme.coast_dt is not None:
-        t = _coast_times(p, rows, scheme.coast_dt)
+        t = _coast_times(p, rows, scheme.coast_dt, scheme.coast_switch)
     on = thrust_on(t, p.burn_time_s, p.dt_s, p.thrust_cutoff)
     thrust = np.where(on, p.thrust_n, 0.0)
     if scheme.thrust in ("averaged", "averaged_time"):
@@ -156,13 +160,19 @@ def _averaged_thrust(p: Inputs, t: np.ndarray):
     return thrust, thrust > 0
 
 
-def _coast_times(p: Inputs, rows: int, coast_dt: float) -> np.ndarray:
+def _coast_times(p: Inputs, rows: int, coast_dt: float, switch: str = "time") -> np.ndarray:
     """Times of a table that steps by dt from a time before the burn time and by
-    ``coast_dt`` from one at or after it (t(n) = t(n-1) + IF(t(n-1) < Bt, dt, dt_coast))."""
+    ``coast_dt`` from one at or after it (t(n) = t(n-1) + IF(t(n-1) < Bt, dt, dt_coast));
+    ``switch="rows"``: by dt while the row it reaches still burns (the thrust's cut-off
+    rule), by ``coast_dt`` after the last burning row."""
     out = [0.0] * rows
     tol = time_tolerance_s(p.dt_s)
     for i in range(1, rows):
-        burning = out[i - 1] < p.burn_time_s - tol
+        if switch == "rows":
+            burning = bool(thrust_on(np.array([out[i - 1] + p.dt_s]), p.burn_time_s, p.dt_s,
+                                     p.thrust_cutoff)[0])
+        else:
+            burning = out[i - 1] < p.burn_time_s - tol
         out[i] = out[i - 1] + (p.dt_s if burning else coast_dt)
     return np.array(out)
 

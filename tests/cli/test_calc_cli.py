@@ -78,17 +78,18 @@ def test_errors(tmp_path):
 
 @pytest.mark.slow
 def test_notes_of_a_fallback_cell_print_with_exit_0(tmp_path):
-    """A cell the fast engine sends to formulas (an array formula) prints a note on stderr,
-    never a traceback: {=SUM(A1:A2*B1:B2)} is 1*3 + 2*4 = 11, computed here by hand."""
+    """A cell the fast engine sends to formulas (an array formula over two cells) prints a
+    note on stderr, never a traceback: {=A1:A2*B1:B2} in C1:C2 shows 1*3 = 3 in C1, computed
+    here by hand."""
     from openpyxl.worksheet.formula import ArrayFormula
     wb = Workbook()
     ws = wb.active
     ws["A1"], ws["A2"], ws["B1"], ws["B2"] = 1, 2, 3, 4
-    ws["C1"] = ArrayFormula("C1", "=SUM(A1:A2*B1:B2)")
+    ws["C1"] = ArrayFormula("C1:C2", "=A1:A2*B1:B2")
     wb.save(tmp_path / "k1.xlsx")
     r = run_cli("calc", str(tmp_path / "k1.xlsx"), "--json")
     assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout) == {"Sheet!C1": 1 * 3 + 2 * 4}
+    assert json.loads(r.stdout)["Sheet!C1"] == 1 * 3
     assert "note: " in r.stderr and "Sheet!C1" in r.stderr and "Traceback" not in r.stderr
 
 

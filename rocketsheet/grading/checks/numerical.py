@@ -100,8 +100,11 @@ class Numerical(TablePart):
         yield averaged + ", the launch mass while t <= Bt", p, V.Scheme(thrust="averaged_time")
         coast = self._stated_coast_step(p)
         if coast is not None:
-            yield (f"two stated time steps ({fmt(p.dt_s)} s while burning, {fmt(coast)} s "
-                   "coasting, from their own input cells)"), p, V.Scheme(coast_dt=coast)
+            two = (f"two stated time steps ({fmt(p.dt_s)} s while burning, {fmt(coast)} s "
+                   "coasting, from their own input cells)")
+            yield two, p, V.Scheme(coast_dt=coast)
+            yield two + ", the coast step from the last burning row", p, \
+                V.Scheme(coast_dt=coast, coast_switch="rows")
         # the stated schemes with the paper's own cut-off too
         yield "the mass burned in proportion to time during the burn, thrust while t < Bt", \
             before, V.Scheme(mass="linear")
