@@ -113,10 +113,10 @@ class FehskensMalewicki(smallpart.SmallPart):
                     cells.setdefault("whole", x)      # yb + yc in one formula (or a LET)
                 elif "COSH" in fns and logs:
                     cells.setdefault("yb", x)
+                elif "ATAN" in fns:           # vb's TANH inside it: tc in one formula
+                    cells.setdefault("tc", x)
                 elif "TANH" in fns:
                     cells.setdefault("vb", x)
-                elif "ATAN" in fns:
-                    cells.setdefault("tc", x)
                 elif "LN" in fns or "LOG" in fns or "LOG10" in fns:
                     cells.setdefault("yc", x)
                     ln_cells.append(x)

@@ -75,19 +75,17 @@ class Simplified(smallpart.SmallPart):
                 self.folded = tuple(k for k in ("wb", "vav", "sb", "sc", "st")
                                     if k not in best[0])
         if best is None:
-            best = self._by_value(skip)
+            best = self._by_value_on_its_sheet(skip)
+            if best is not None:
+                self.folded, self.folded_into = _unheld(best[0]), {}
         elif not self.reading_agrees(best, "s"):
             # the formulas read in a way that gives another S than the sheet's: where its
             # results are the reference's by value and follow their inputs, it is a form the
             # finder misreads, and the steps no cell holds are S's (checked with it)
-            alt = self._by_value(skip)
-            if alt is not None:          # the results on S's own sheet
-                alt = ({k: x for k, x in alt[0].items() if x[0] == alt[0]["s"][0]}, alt[1])
+            alt = self._by_value_on_its_sheet(skip)
             if alt is not None and self.reading_agrees(alt, "s"):
                 best = alt
-                self.folded = tuple(k for k in ("mb", "wb", "thrust", "vav", "sb", "sc", "st")
-                                    if k not in alt[0])
-                self.folded_into = {}
+                self.folded, self.folded_into = _unheld(alt[0]), {}
         if best is not None and "_folded" in best[0]:   # Eq 2, Eq 3 inside a T/W cell
             self.folded = tuple(dict.fromkeys(tuple(self.folded) + best[0].pop("_folded")))
             self.folded_into.update({k: "vmax" for k in self.folded
@@ -105,6 +103,15 @@ class Simplified(smallpart.SmallPart):
                                      for f in T.factors(t)[0]):
                 self.folded = tuple(self.folded) + ("st",)   # S = d (Sb + Sc): St inside S
         return best
+
+    def _by_value_on_its_sheet(self, skip):
+        """The program found by its values (_by_value), its results on S's own sheet (a
+        cell of another part that holds one of them, the Numerical sheet's thrust, is not
+        this part's); None."""
+        found = self._by_value(skip)
+        if found is None or "s" not in found[0]:
+            return found
+        return {k: x for k, x in found[0].items() if x[0] == found[0]["s"][0]}, found[1]
 
     def _by_value(self, skip):
         """The program found by its values (smallpart.cells_by_value) where no form of Eq 8
@@ -381,3 +388,8 @@ def check(ctx, base) -> None:
 
 
 __all__ = ["check", "Found", "label_of"]
+
+
+def _unheld(cells) -> tuple:
+    """The steps of S that no cell of a program found by value holds: S's (checked with it)."""
+    return tuple(k for k in ("mb", "wb", "thrust", "vav", "sb", "sc", "st") if k not in cells)
