@@ -48,6 +48,8 @@ def validate_workbook(wb: WorkbookData, ev, tol: Tolerances = Tolerances(),
             PARTS[key].check(ctx, base)
     if {"numerical", "fm", "web"} <= set(rubric.parts):
         consistency.check(ctx)
+    if "numerical" in rubric.parts:
+        consistency.check_typed(ctx)
     integrity.check(ctx)
     finish(rep)
     return rep

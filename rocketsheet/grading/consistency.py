@@ -3,13 +3,17 @@
 A team that keeps two candidates for one input on the Numerical sheet (the body's Cd and the
 Cd with the launch lug) and whose table reads the one that neither the Fehskens-Malewicki nor
 the Web part uses, while the other sits unread beside it, has pointed the table at the wrong
-input cell. Judged on its own inputs the table is right, so only this check tells.
+input cell. A table that types a number inside its formulas for an input (the burnout mass
+as =B5-0.0471) while the input's own labelled cell (the propellant, 0.021 kg) sits unread
+on its sheet has typed the wrong number. Judged on its own inputs the table is right, so
+only these checks tell.
 """
 
 from __future__ import annotations
 
 from ..engine.address import cell_name
 from . import rubric
+from . import trees as T
 from .locate import normalise
 from .report import fmt, is_num
 from .roles import label_of
@@ -54,6 +58,44 @@ def check(ctx) -> None:
                            w, v, False, msg, category="numerical", part="numerical",
                            weight=rubric.NUMERICAL_CHECKS["inputs"], diagnosis=msg)
             break
+
+
+def check_typed(ctx) -> None:
+    """The Numerical table's burnout mass, a formula of the launch mass and a typed number
+    (=B5-0.0471), where the propellant input's own labelled cell on its sheet, which no
+    formula reads, gives another burnout mass: the wrong number typed for the propellant."""
+    mine = {r["role"]: r for r in ctx.report.input_roles.get("numerical") or []}
+    mb = mine.get("mb")
+    prog = ctx.program
+    if mb is None or not mb["cell"] or "mp" in mine or not is_num(mb["si"]):
+        return
+    sheet, ref = mb["cell"].rsplit("!", 1)
+    sheet = sheet.strip("'")
+    x_mb = next(((sheet, r, c) for (r, c) in prog.formula_cells(sheet)
+                 if cell_name(sheet, r, c) == mb["cell"]), None)
+    m0 = sum(r["si"] for k, r in mine.items() if k in ("m0", "rest", "payload"))
+    if x_mb is None or not m0 or not [n for n in T.numbers(prog.tree(x_mb)) if n not in
+                                      (0.0, 1.0, 2.0)]:
+        return
+    sd = ctx.wb.sheets.get(sheet)
+    for (r, c), value in sorted(sd.constants.items()) if sd is not None else ():
+        x = (sheet, r, c)
+        if not is_num(value) or prog.readers([x]):
+            continue
+        label = label_of(prog, x) or ""
+        words = normalise(label)[0]
+        if not (names("mp", words) or names("mp", words.split(" ")[0])) or \
+                _same(m0 - float(value), mb["si"]):
+            continue
+        msg = (f"The burnout mass {mb['cell']} ({prog.formula(x_mb)}) is {fmt(mb['si'])} kg, "
+               f"the launch mass less {fmt(m0 - mb['si'])} kg typed in its formula, while "
+               f"the propellant input {cell_name(*x)} ({label}, {fmt(float(value))} kg), "
+               f"which no formula reads, gives {fmt(m0 - float(value))} kg: the burnout mass "
+               "subtracts a typed number (the engine's whole mass?), not the propellant.")
+        ctx.report.add("Numerical: burnout mass", sheet, ref, m0 - float(value), mb["si"],
+                       False, msg, category="numerical", part="numerical",
+                       weight=rubric.NUMERICAL_CHECKS["inputs"], diagnosis=msg)
+        return
 
 
 def role_name(role) -> str:

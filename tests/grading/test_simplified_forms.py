@@ -65,3 +65,30 @@ def test_eq7_over_vmax_is_found_through_eq9_and_named(tmp_path, paper_template_f
     assert failed[0].cell == "C26"
     assert failed[0].found == pytest.approx(VMAX * 1.65, rel=1e-12)
     assert "Vmax/2" in failed[0].message and "average" in failed[0].message
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("factor", ["1.609", "3.6"])
+def test_eq5_with_another_units_factor_is_named(tmp_path, paper_template_file, factor):
+    """Vmax x 1.609 (km per mile) or x 3.6 (km/h) in the mph line: the factor is named
+    (a display line: the verdict fails, the score keeps its weight of 0)."""
+    def edit(wb):
+        wb["Simplified"]["C23"] = f"=C22*{factor}"
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=SIMPLIFIED)
+    bad = next(c for c in rep.failed if c.name.startswith("Simplified: Eq 5"))
+    assert bad.found == pytest.approx(VMAX * float(factor), rel=1e-12)
+    assert factor in bad.message and "mph" in bad.message
+
+
+@pytest.mark.slow
+def test_eq1_less_the_engine_mass_is_named(tmp_path, paper_template_file):
+    """mo - engine mass (B9, 0.0471 kg) for Eq 1: named as the engine's mass, not as
+    mo - mp (Figure 22: mb = mo - mp/2 = 0.2335 kg)."""
+    def edit(wb):
+        wb["Simplified"]["C19"] = "=$B$17-$B$9"
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=SIMPLIFIED)
+    bad = next(c for c in rep.failed if c.name.startswith("Simplified: Eq 1"))
+    assert bad.found == pytest.approx(MO - 0.0471, rel=1e-12)
+    assert "engine mass" in bad.message and "B9" in bad.message

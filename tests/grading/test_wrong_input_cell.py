@@ -38,3 +38,33 @@ def test_table_reading_the_other_cd_cell_is_named(tmp_path, paper_key_file):
 def test_an_unread_second_cd_cell_alone_is_no_mistake(tmp_path, paper_key_file):
     rep = _key_with_two_cd(tmp_path, paper_key_file, read_body=False)
     assert rep.passed, [c.message for c in rep.failed]
+
+
+def _typed_burnout(tmp_path, formula):
+    from openpyxl import load_workbook
+    from handmade import team_workbook
+    path = team_workbook(tmp_path / "t.xlsx", params_at=(3, 1), table_at=(20, 1))
+    wb = load_workbook(path)
+    ws = wb["Numerical"]
+    assert ws["A6"].value.startswith("Propellant") and ws["B7"].value == "=$B$5-$B$6"
+    ws["B7"] = formula
+    wb.save(path)
+    from rocketsheet.grading import Rubric, validate
+    return validate(path, rubric=Rubric(parts=("numerical",)))
+
+
+def test_a_burnout_mass_less_a_typed_engine_mass_is_named(tmp_path):
+    """=B5-0.0471 (the D12's whole mass, REFERENCE.md's 47 g engine) while the propellant
+    input B6 (0.021 kg) sits unread: judged on its own inputs the table is right, but its
+    burnout mass is Figure 23's launch mass less the wrong number (0.225 kg wanted)."""
+    rep = _typed_burnout(tmp_path, "=$B$5-0.0471")
+    assert not rep.passed
+    bad = next(c for c in rep.failed if c.name == "Numerical: burnout mass")
+    assert abs(bad.expected - (0.246 - 0.021)) < 1e-12 and abs(bad.found - 0.1989) < 1e-12
+    assert "propellant" in bad.message and "0.0471" in bad.message
+
+
+def test_a_burnout_mass_with_the_propellant_typed_in_passes(tmp_path):
+    """=B5-0.021: the propellant typed where its cell says the same is no mistake here."""
+    rep = _typed_burnout(tmp_path, "=$B$5-0.021")
+    assert not [c for c in rep.failed if c.name == "Numerical: burnout mass"]

@@ -331,6 +331,12 @@ class Simplified(smallpart.SmallPart):
             out = [(f"{fmt(r.burnout_velocity_mps)} m/s x 2.25 is the rounded factor of "
                     f"Figure 22's sheet; the exact factor is 1/0.44704 = 2.23694 mph per m/s.",
                     r.burnout_velocity_mps * MPH_PER_MPS_FIGURE22)]
+            for factor, what in ((1.609, "1.609 (km per mile)"), (1.609344, "1.609 (km per "
+                                 "mile)"), (1 / 1.609344, "1/1.609 (miles per km)"),
+                                 (3.6, "3.6 (km/h per m/s)"), (FT_PER_M, "3.28084 (ft per m)")):
+                out.append((f"Eq 5 converts Vmax with {what} instead of 2.23694 mph per m/s "
+                            "(1/0.44704): the mph factor is wrong.",
+                            r.burnout_velocity_mps * factor))
             if self.imperial:                  # US customary units: Vmax in ft/s
                 ftps = r.burnout_velocity_mps * FT_PER_M
                 out.append((f"Vmax is in ft/s here ({fmt(ftps)} ft/s), and "
@@ -338,6 +344,15 @@ class Simplified(smallpart.SmallPart):
                             "ft/s to mph is x 3600/5280 = 0.681818.", ftps * MPH_PER_MPS))
             return out
         if key == "mb":
+            prop = next((r for r in self.rep.input_roles.get(self.part, ())
+                         if r["role"] == "mp"), None)
+            words = (prop or {}).get("label", "").lower()
+            if prop is not None and "engine" in words and "propel" not in words:
+                # the cell Eq 1 subtracts is labelled the engine's mass
+                return [(f"Eq 1 subtracts the whole engine mass ({prop['cell']}, "
+                         f"{prop['label']}, {fmt(prop['si'])} kg) from mo: the burnout mass "
+                         "is mo - mp/2, half the propellant burned, not the engine.",
+                         p.launch_mass_kg - p.propellant_mass_kg)]
             return [("Eq 1 uses mo - mp (the numerical sheet's burnout mass); Figure 22's "
                      "burnout mass is mo - mp/2.", p.launch_mass_kg - p.propellant_mass_kg)]
         if key == "sc":
