@@ -135,6 +135,9 @@ WEB = (
     ("web_decrement_times", "The mass decrement is the propellant mass times the burn time; "
      "Figure 31's decrement is mp / burn time (kg/s), so the propellant burns off over the "
      "burn.", {"decrement": "times"}),
+    ("web_decrement_per_row", "The mass decrement multiplies the row's number, not its "
+     "time: Figure 31's mass is m0 - decrement x t (kg/s times seconds), so here the "
+     "propellant is gone after 1/dt times too few rows.", {"decrement": "row"}),
 )
 
 

@@ -203,7 +203,8 @@ class WebScheme:
     #: the factor of the altitude step's a dt^2 term: Figure 31's 1/2; 0 (y + v dt), 1
     #: (a dt^2, without its 1/2) and -1/2 (the term subtracted) are mistakes
     dt2_factor: float = 0.5
-    #: the mass decrement: "per" (mp / burn time, kg/s) or "times" (mp x burn time, a mistake)
+    #: the mass decrement: "per" (mp / burn time, kg/s), "times" (mp x burn time, a mistake)
+    #: or "row" (mp / burn time times the row's number, not its time: a mistake)
     decrement: str = "per"
     #: the power of dt in the altitude step's a dt^2 term (1: 1/2 a dt, a mistake)
     dt2_power: int = 2
@@ -217,9 +218,11 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
     from .solver import WebNumericalResult
     t = np.arange(rows) * p.dt_s
     m0 = p.launch_mass_kg
-    dec = p.propellant_mass_kg / p.burn_time_s if scheme.decrement == "per" else \
-        p.propellant_mass_kg * p.burn_time_s
-    mass = np.maximum(m0 - dec * t, p.burnout_mass_kg) if scheme.mass_floor else m0 - dec * t
+    dec = p.propellant_mass_kg * p.burn_time_s if scheme.decrement == "times" else \
+        p.propellant_mass_kg / p.burn_time_s
+    clock = np.arange(rows, dtype=float) if scheme.decrement == "row" else t
+    mass = np.maximum(m0 - dec * clock, p.burnout_mass_kg) if scheme.mass_floor else \
+        m0 - dec * clock
     if not scheme.mass_falls:
         mass = np.full(rows, m0)
     on = thrust_on(t, p.burn_time_s, p.dt_s, "before")

@@ -104,3 +104,21 @@ def test_density_exponent_sign_is_named(tmp_path):
     roots = rep.mistakes()
     text = " ".join(c.message for c in roots)
     assert "density" in text.lower() and "exponent" in text and "sign" in text, text
+
+
+def test_mass_decrement_times_the_row_number_is_named(tmp_path):
+    """M = MAX(m0 - decrement x n, m0 - mp) with n the row's number, not its time: the
+    propellant burns off 20 times too fast at dt = 0.05 s; named by the mass decrement."""
+    from openpyxl import load_workbook
+    path = sheet(tmp_path / "row.xlsx")
+    wb = load_workbook(path)
+    ws = wb["Web"]
+    for n in range(ROWS):
+        r = 21 + n
+        assert ws[f"E{r}"].value == f"=MAX($B$14-$B$16*A{r},$B$18)"
+        ws[f"E{r}"] = f"=MAX($B$14-$B$16*(ROW()-21),$B$18)"
+    wb.save(path)
+    rep = run(path)
+    assert not rep.passed
+    text = " ".join(c.message for c in rep.mistakes())
+    assert "decrement" in text and "row's number" in text, text
