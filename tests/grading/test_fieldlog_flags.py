@@ -210,3 +210,18 @@ def test_the_launch_count_beside_its_own_label_under_another_column_passes(tmp_p
     assert rep.passed, [c.message for c in rep.failed]
     assert len(column("apogee_m")) == 27
     assert any(c.found == 27 and c.passed for c in rep.checks if "count" in c.name)
+
+
+def test_statistics_typed_as_numbers_are_named(tmp_path):
+    """Table 1's apogee mean and SD typed as =97.67 and =8.63 (REFERENCE.md's values) under
+    the log: no statistic computed, and the report says which cell holds a typed number."""
+    wb, ws, last = _log_without_statistics(tmp_path / "f.xlsx")
+    ws[f"A{last + 2}"], ws[f"B{last + 2}"] = "Mean", "=97.67"
+    ws[f"A{last + 3}"], ws[f"B{last + 3}"] = "SD (sample)", "=8.63"
+    wb.save(tmp_path / "f.xlsx")
+    rep = run(tmp_path / "f.xlsx")
+    assert not rep.passed
+    mean = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
+    assert f"B{last + 2} holds 97.67 typed" in mean.message and "hard-coded" in mean.message
+    xs = column("apogee_m")
+    assert round(sum(xs) / len(xs), 2) == 97.67 and round(sample_sd(xs), 2) == 8.63
