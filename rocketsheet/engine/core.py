@@ -258,19 +258,29 @@ class _Run:
         tree, unreadable = self._parsed(title, r, c, text)
         if unreadable is not None:
             return unreadable
-        compiler = self.compiler
-        mark = len(compiler.outside)
         try:
-            fn, refs = compiler.compile(tree, title, r, c)
+            fn, refs, outside = self._compiled(title, r, c, tree, "value")
         except Unsupported as e:
-            del compiler.outside[mark:]
             if not self.fallback:
                 e.where = cell_name(title, r, c)
                 raise Unsupported(f"{e} in {e.where}") from None
             return (None, (), r, c, (), False, str(e))
+        return (fn, refs, r, c, outside, self.compiler.volatile, None)
+
+    def _compiled(self, title, r, c, tree, mode):
+        """(closure, references, what it reaches outside the file) of ``tree`` compiled for
+        cell (title, r, c) in ``mode``; Unsupported as the compiler raises it, with nothing it
+        met recorded."""
+        compiler = self.compiler
+        mark = len(compiler.outside)
+        try:
+            fn, refs = compiler.compile(tree, title, r, c, mode=mode)
+        except Unsupported:
+            del compiler.outside[mark:]
+            raise
         outside = tuple(t for *_, t in compiler.outside[mark:])
         del compiler.outside[mark:]
-        return (fn, tuple(refs), r, c, outside, compiler.volatile, None)
+        return fn, tuple(refs), outside
 
     def _anchor_entry(self, title, r, c, text):
         """A dynamic array's anchor: its formula evaluated as an array, spilled (engine.spill);
@@ -278,18 +288,12 @@ class _Run:
         tree, unreadable = self._parsed(title, r, c, text)
         if unreadable is not None:
             return unreadable
-        compiler = self.compiler
-        mark = len(compiler.outside)
         try:
-            fn, refs = compiler.compile(tree, title, r, c, mode="array")
+            fn, refs, outside = self._compiled(title, r, c, tree, "array")
+            why = None
         except Unsupported as e:
-            del compiler.outside[mark:]
             fn, refs, r0, c0, outside, _, why = self._fallback_entry(
                 title, r, c, text, f"a dynamic array ({e})")
-        else:
-            outside = tuple(t for *_, t in compiler.outside[mark:])
-            del compiler.outside[mark:]
-            why = None
         return (self.book.spills.closure(title, r, c, fn), tuple(refs), r, c, outside, True,
                 why)
 
@@ -303,18 +307,12 @@ class _Run:
             tree, unreadable = self._parsed(title, r, c, text)
             if unreadable is not None:
                 return unreadable
-            compiler = self.compiler
-            mark = len(compiler.outside)
             try:
-                fn, refs = compiler.compile(tree, title, r, c, mode="array")
+                fn, refs, outside = self._compiled(title, r, c, tree, "array")
             except Unsupported as e:
-                del compiler.outside[mark:]
                 why = f"an array formula ({e})"
             else:
-                outside = tuple(t for *_, t in compiler.outside[mark:])
-                del compiler.outside[mark:]
-                return (_first_element(fn), tuple(refs), r, c, outside, compiler.volatile,
-                        None)
+                return (_first_element(fn), refs, r, c, outside, self.compiler.volatile, None)
         return self._fallback_entry(title, r, c, text, why)
 
     def _unreadable(self, title, r, c, e):
