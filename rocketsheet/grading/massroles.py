@@ -277,9 +277,10 @@ class MassRoles:
                 self.assign("mb", T.cell_of(floor))
             return
         ts = T.terms(tree)                  # mo - dec MIN(t, Bt): the burn ends the fall
+        # ... or mo - dec t in a burn table of its own, where the table ends the fall
         if len(ts) == 2 and ts[0][0] > 0 and T.is_cell(ts[0][1]) and ts[1][0] < 0 and \
-                self._outside(T.cell_of(ts[0][1])) and \
-                any(f[0] == "fn" and f[1] == "MIN" for f in T.factors(ts[1][1])[0]):
+                self._outside(T.cell_of(ts[0][1])) and (key == "m0" or any(
+                    f[0] == "fn" and f[1] == "MIN" for f in T.factors(ts[1][1])[0])):
             self.assign("m0", T.cell_of(ts[0][1]))
             self._burning(ts[1][1])
             return

@@ -156,3 +156,35 @@ def test_an_apogee_that_adds_a_typed_allowance_to_a_short_table_earns_nothing(tm
     assert apogee.found == pytest.approx(full, rel=1e-9) and not apogee.passed
     assert "typed allowance" in apogee.message
     assert rep.score() == 0.0
+
+
+def test_web_burn_table_of_constant_thrust_and_a_coast_table(tmp_path):
+    """Figure 31's table as a burn table with no IF (t = 0 ... 1.65 s, before the burn time
+    1.665 s: the thrust cell, M = m0 - decrement x t) and, four rows below, a coast table
+    (thrust 0, the burnout mass). The burn time (impulse / thrust) and the impulse are read
+    through the decrement, mp / Bt; the flight is Figure 31's, 100.347 m at 5.05 s
+    (REFERENCE.md)."""
+    from figure31 import validated_figure31, web_sheet
+    heads = dict(zip("ABCDEFGHI", ("t", "M", "Thrust", "rho", "Fd", "F", "a", "V", "Y")))
+    wb, ws = web_sheet("Web", heads, "I")
+    assert ws["B11"].value == "=B4/B3" and ws["B12"].value == "=B2/B11"
+    # a French team's labels, which name no role: the roles come from the formulas
+    ws["A3"], ws["A4"] = "Poussée moyenne", "Impulsion totale"
+    ws["A11"], ws["A12"] = "Durée de poussée = I/F", "Décrément de masse"
+    rows = [21 + n if n <= 33 else 25 + n for n in range(161)]   # a gap after the burn
+    for n, r in enumerate(rows):
+        burn = n <= 33                          # 33 x 0.05 = 1.65 < 17 / 10.21
+        q = rows[n - 1] if n else None
+        row = {"A": 0 if n == 0 else f"=A{q}+$B$9",
+               "B": f"=$B$1-$B$12*A{r}" if burn else "=$B$13",
+               "C": "=$B$3" if burn else 0,
+               "D": "=$B$6" if n == 0 else f"=$B$6*EXP(-I{q}/$B$10)",
+               "E": 0 if n == 0 else f"=0.5*$B$7*D{r}*$B$14*H{q}^2",
+               "F": f"=C{r}-B{r}*$B$8-E{r}", "G": f"=F{r}/B{r}",
+               "H": f"=G{r}*$B$9" if n == 0 else f"=H{q}+G{r}*$B$9",
+               "I": f"=H{r}*$B$9+0.5*G{r}*$B$9^2" if n == 0
+               else f"=I{q}+H{r}*$B$9+0.5*G{r}*$B$9^2"}
+        for col, v in row.items():
+            ws[f"{col}{r}"] = v
+    ws["E1"] = f"=MAX(I21:I54,I59:I{rows[-1]})"
+    validated_figure31(wb, tmp_path / "web.xlsx")
