@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import console_script
+from conftest import console_script, run_cli
 from course_files import SECRET, roster_text
 
 REPO = Path(__file__).resolve().parents[2]
@@ -111,8 +111,8 @@ def _run_autograder(ag) -> dict:
 def test_gradescope_without_a_roster_as_written(autograder):
     sub = autograder["root"] / "submission"
     sub.mkdir(parents=True, exist_ok=True)
-    subprocess.run([console_script(), "build", "-o", str(sub / "rocket.xlsx"), "--force"],
-                   check=True, capture_output=True)
+    built = run_cli("build", "-o", str(sub / "rocket.xlsx"), "--force")
+    assert built.returncode == 0, built.stderr
     results = _run_autograder(autograder)
     # an answer key passes every check: 100 of 100, each rubric part a passed test
     assert results["score"] == 100.0, results["output"]
@@ -128,9 +128,9 @@ def test_gradescope_with_a_roster_as_written(autograder):
         roster_text(2).replace("rocket_id\n", "rocket_id,student_ids\n", 1)
         .replace("W1\n", "W1,1001\n").replace("W2\n", "W2,2002\n"))
     (src / "secret").write_bytes(SECRET)
-    subprocess.run([console_script(), "build", "--roster", str(src / "teams.csv"),
-                    "--secret-file", str(src / "secret"), "--outdir", str(tmp / "built"),
-                    "--key"], check=True, capture_output=True)
+    built = run_cli("build", "--roster", str(src / "teams.csv"), "--secret-file",
+                    str(src / "secret"), "--outdir", str(tmp / "built"), "--key")
+    assert built.returncode == 0, built.stderr
     sub = root / "submission"
     if sub.exists():
         shutil.rmtree(sub)

@@ -19,7 +19,7 @@ CONFIG = 'engine = "d12-5_paper"\nrocket = "skytrax"\npayload = "altimeter_two"\
 
 
 def test_validate_with_roster_and_config(tmp_path):
-    (tmp_path / "r.csv").write_text(roster_text(2))
+    (tmp_path / "r.csv").write_text(roster_text(1))      # t01 is the team both keys are for
     (tmp_path / "s").write_bytes(SECRET)
     (tmp_path / "c.toml").write_text(CONFIG)
     course = ("--roster", str(tmp_path / "r.csv"), "--secret-file", str(tmp_path / "s"))
