@@ -156,12 +156,14 @@ def test_reused_workbook_is_the_fresh_build_byte_for_byte(tmp_path):
     import zipfile
 
     from rocketsheet.grading.roster import plan_builds, table_lengths
-    roster = parse_roster("team,name,payload-mass,drag-coefficient\nt1,A,0.011,0.95\n"
-                          "t2,B,0.0111,0.951\n", BASE)
+    header, t2 = "team,name,payload-mass,drag-coefficient\n", "t2,B,0.0111,0.951\n"
+    roster = parse_roster(header + "t1,A,0.011,0.95\n" + t2, BASE)
     a, b = (table_lengths(roster.scenario(t)) for t in roster.teams)
     assert a == b and set(plan_builds(roster).values()) == {"t1"}
     build_roster(roster, tmp_path / "reused", SECRET, keys=True)
-    build_roster(roster, tmp_path / "fresh", SECRET, keys=True, reuse=False)
+    # the fresh build of t2 alone (t1's fresh files are t1's reused ones: never compared)
+    build_roster(parse_roster(header + t2, BASE), tmp_path / "fresh", SECRET, keys=True,
+                 reuse=False)
     for rel in ("t2.xlsx", "keys/t2.xlsx"):
         with zipfile.ZipFile(tmp_path / "reused" / rel) as x, \
                 zipfile.ZipFile(tmp_path / "fresh" / rel) as y:
