@@ -95,6 +95,11 @@ def fill_template(path):
     return path
 
 
+#: (template path, mtime, size) -> the bytes fill_template makes of it: the same for every
+#: team that starts from that template, so each process fills a template once.
+_FILLED: dict[tuple, bytes] = {}
+
+
 def filled_and_edited(template, folder, edit):
     """A copy of the student template in ``folder``, programmed by fill_template, then
     changed by ``edit(workbook)`` (a team's own way of writing some cells)."""
@@ -102,7 +107,12 @@ def filled_and_edited(template, folder, edit):
     from pathlib import Path
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    path = fill_template(Path(shutil.copy2(template, folder / "s.xlsx")))
+    path = folder / "s.xlsx"
+    st = Path(template).stat()
+    key = (str(Path(template).resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _FILLED:
+        _FILLED[key] = fill_template(Path(shutil.copy2(template, path))).read_bytes()
+    path.write_bytes(_FILLED[key])
     wb = load_workbook(path)
     edit(wb)
     wb.save(path)
