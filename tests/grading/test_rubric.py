@@ -22,8 +22,10 @@ SHEETS = {"simplified": "Simplified", "numerical": "Numerical", "fieldlog": "Fie
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory, paper_key_file):
-    return copy_into(paper_key_file, tmp_path_factory.mktemp("r"))
+def key(tmp_path_factory, method_key_file):
+    """The paper's key without the report sheets no part reads (conftest.method_key_file):
+    the tests below validate it, or a copy with a cell deleted, one part at a time."""
+    return copy_into(method_key_file, tmp_path_factory.mktemp("r"))
 
 
 #: The deletion tests change and validate a key five times each: they take the paper's key at
