@@ -65,11 +65,12 @@ def test_web_table_with_lag_columns(tmp_path):
     validated_figure31(wb, tmp_path / "w.xlsx")
 
 
-def _fm_key(tmp_path, paper_key_file, cells: dict):
+def _fm_key(tmp_path, method_key_file, cells: dict):
     """The key's Fehskens-Malewicki sheet alone, with ``cells`` ({ref: value}) written over
     it, validated alone (the key's sheet: B13 g, B16 m, B17 mb, B19 k, B20 F, B22 vb, B23 yb,
-    B24 yc, B25 tc)."""
-    path = copy_into(paper_key_file, tmp_path)
+    B24 yc, B25 tc). It starts from the method key (conftest), the same sheet in a smaller
+    file to load."""
+    path = copy_into(method_key_file, tmp_path)
     wb = load_workbook(path)
     ws = wb["Fehskens-Malewicki"]
     for other in [w for w in wb.worksheets if w is not ws]:
@@ -80,8 +81,8 @@ def _fm_key(tmp_path, paper_key_file, cells: dict):
     return validate(path, rubric=Rubric(parts=("fm",)))
 
 
-def test_fm_coast_through_its_angle(tmp_path, paper_key_file):
-    rep = _fm_key(tmp_path, paper_key_file, {
+def test_fm_coast_through_its_angle(tmp_path, method_key_file):
+    rep = _fm_key(tmp_path, method_key_file, {
         "A28": "theta", "B28": "=ATAN($B$22*SQRT($B$19/($B$17*$B$13)))",
         "B24": "=-$B$17/$B$19*LN(COS($B$28))",                 # yc = -(mb/k) ln cos θ
         "B25": "=SQRT($B$17/($B$13*$B$19))*$B$28"})            # tc = sqrt(mb/(g k)) θ
@@ -135,9 +136,9 @@ def test_vmax_by_impulse_and_momentum_with_the_weight_inside(tmp_path):
     assert s.found == pytest.approx(0.5 * (vmax / 2 * 1.65 + vmax ** 2 / (2 * 9.81)), rel=1e-12)
 
 
-def test_fm_coast_over_the_terminal_velocity(tmp_path, paper_key_file):
+def test_fm_coast_over_the_terminal_velocity(tmp_path, method_key_file):
     # yb as a log of forces, yc = mb/(2k) LN(1 + (vb/vt)^2) with vt = sqrt(mb g/k) in a cell
-    rep = _fm_key(tmp_path, paper_key_file, {
+    rep = _fm_key(tmp_path, method_key_file, {
         "A28": "vt", "B28": "=SQRT($B$17*$B$13/$B$19)",
         "B23": "=-$B$16/(2*$B$19)*LN(($B$20-$B$16*$B$13-$B$19*$B$22^2)/($B$20-$B$16*$B$13))",
         "B24": "=$B$17/(2*$B$19)*LN(1+($B$22/$B$28)^2)"})

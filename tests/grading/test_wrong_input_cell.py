@@ -12,8 +12,10 @@ from conftest import copy_into
 from rocketsheet.grading import validate
 
 
-def _key_with_two_cd(tmp_path, paper_key_file, read_body: bool):
-    path = copy_into(paper_key_file, tmp_path)
+def _key_with_two_cd(tmp_path, method_key_file, read_body: bool):
+    """The method key (conftest: the parts' sheets as the key has them) with a second Cd
+    cell on its Numerical sheet, validated on every default part."""
+    path = copy_into(method_key_file, tmp_path)
     wb = load_workbook(path)
     ws = wb["Numerical"]
     assert ws["A15"].value.startswith("C (drag") and ws["B15"].value == 0.95
@@ -27,14 +29,14 @@ def _key_with_two_cd(tmp_path, paper_key_file, read_body: bool):
 
 
 @pytest.mark.slow
-def test_table_reading_the_other_cd_cell_is_named(tmp_path, paper_key_file):
-    rep = _key_with_two_cd(tmp_path, paper_key_file, read_body=True)
+def test_table_reading_the_other_cd_cell_is_named(tmp_path, method_key_file):
+    rep = _key_with_two_cd(tmp_path, method_key_file, read_body=True)
     assert not rep.passed
     c = next(c for c in rep.failed if c.name == "Numerical: Cd")
     assert c.cell == "K15" and "wrong input cell" in c.message and "0.77" in c.message
 
 
 @pytest.mark.slow
-def test_an_unread_second_cd_cell_alone_is_no_mistake(tmp_path, paper_key_file):
-    rep = _key_with_two_cd(tmp_path, paper_key_file, read_body=False)
+def test_an_unread_second_cd_cell_alone_is_no_mistake(tmp_path, method_key_file):
+    rep = _key_with_two_cd(tmp_path, method_key_file, read_body=False)
     assert rep.passed, [c.message for c in rep.failed]
