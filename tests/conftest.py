@@ -124,6 +124,20 @@ def paper_template_file(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
+def roster3_files(tmp_path_factory) -> Path:
+    """A course of three teams (tests/helpers/course_files.roster_text(3), the tests'
+    SECRET): each team's template and key as ``build --roster --key`` writes them, built once
+    per session for test_course and test_course_records (one xdist group, "roster3"). A roster
+    file's student_ids column changes none of these bytes. Read them; do not change them."""
+    from course_files import SECRET, roster_text
+    from rocketsheet.grading.roster import build_roster, parse_roster
+    from rocketsheet.model.presets import paper_scenario
+    out = tmp_path_factory.mktemp("roster3")
+    build_roster(parse_roster(roster_text(3), paper_scenario()), out, SECRET, keys=True)
+    return out
+
+
+@pytest.fixture(scope="session")
 def recalculated(soffice, tmp_path_factory, request) -> dict:
     """Every workbook a test module registered with ``lobatch.recalculate``, recalculated by
     LibreOffice in one run (tests/helpers/lobatch.py): name -> [(file, LibreOffice's .xlsx)].

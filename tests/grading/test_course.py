@@ -30,17 +30,15 @@ from rocketsheet.model.presets import paper_scenario
 
 BASE = paper_scenario()
 
-#: Most tests read the module's roster build (three teams, templates and keys: seconds).
-pytestmark = pytest.mark.slow
+#: Most tests read the roster build (three teams, templates and keys: seconds), which
+#: test_course_records shares (conftest.roster3_files): one xdist group, built once.
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("roster3")]
 
 
 @pytest.fixture(scope="module")
-def small(tmp_path_factory):
-    """Three teams: templates and keys."""
-    out = tmp_path_factory.mktemp("roster3")
-    roster = parse_roster(roster_text(3), BASE)
-    build_roster(roster, out, SECRET, keys=True)
-    return roster, out
+def small(roster3_files):
+    """Three teams: the roster, and the folder of their templates and keys (read only)."""
+    return parse_roster(roster_text(3), BASE), roster3_files
 
 
 # -- tokens and roster ------------------------------------------------------------------------

@@ -15,7 +15,7 @@ import pytest
 from conftest import run_cli
 from course_files import SECRET, roster_text
 from rocketsheet.grading import course, feedback, gradescope, lms
-from rocketsheet.grading.roster import build_roster, parse_roster
+from rocketsheet.grading.roster import parse_roster
 from rocketsheet.model.presets import paper_scenario
 
 #: The headers Moodle's worksheet upload requires (importgradeslib.php: get_string('recordid',
@@ -28,8 +28,15 @@ MOODLE_DATE = re.compile(r"^(Mon|Tues|Wednes|Thurs|Fri|Satur|Sun)day, \d\d (Janu
                          r"December) \d{4}, \d\d:\d\d [AP]M$")
 
 
+#: On the worker of test_course, whose roster build (conftest.roster3_files) it shares.
+pytestmark = pytest.mark.xdist_group("roster3")
+
+
 @pytest.fixture(scope="module")
-def keys(tmp_path_factory):
+def keys(tmp_path_factory, roster3_files):
+    """The three teams' roster with each team's student ids, the secret, and the teams'
+    templates and keys as ``build --roster --key`` writes them (the student ids change none
+    of their bytes: conftest.roster3_files's build, copied)."""
     out = tmp_path_factory.mktemp("keys3")
     roster_csv = out / "teams.csv"
     text = roster_text(3).splitlines()
@@ -37,7 +44,8 @@ def keys(tmp_path_factory):
     text[1:] = [line + f",{1000 + i};{2000 + i}" for i, line in enumerate(text[1:], start=1)]
     roster_csv.write_text("\n".join(text) + "\n")
     (out / "secret").write_bytes(SECRET)
-    build_roster(parse_roster(roster_csv.read_text(), paper_scenario()), out, SECRET, keys=True)
+    parse_roster(roster_csv.read_text(), paper_scenario())    # the roster the CLI reads parses
+    shutil.copytree(roster3_files, out, dirs_exist_ok=True)
     return out
 
 
