@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import console_script, run_cli
+from conftest import console_script, copy_into, run_cli
 from course_files import SECRET, roster_text
 
 REPO = Path(__file__).resolve().parents[2]
@@ -108,11 +108,10 @@ def _run_autograder(ag) -> dict:
 
 
 @pytest.mark.slow
-def test_gradescope_without_a_roster_as_written(autograder):
+def test_gradescope_without_a_roster_as_written(autograder, paper_key_file):
     sub = autograder["root"] / "submission"
     sub.mkdir(parents=True, exist_ok=True)
-    built = run_cli("build", "-o", str(sub / "rocket.xlsx"), "--force")
-    assert built.returncode == 0, built.stderr
+    copy_into(paper_key_file, sub, "rocket.xlsx")       # what `rocketsheet build` writes
     results = _run_autograder(autograder)
     # an answer key passes every check: 100 of 100, each rubric part a passed test
     assert results["score"] == 100.0, results["output"]
