@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import console_script
+from conftest import console_script, copy_into, run_cli
 from course_files import SECRET, roster_text
 
 REPO = Path(__file__).resolve().parents[2]
@@ -108,11 +108,10 @@ def _run_autograder(ag) -> dict:
 
 
 @pytest.mark.slow
-def test_gradescope_without_a_roster_as_written(autograder):
+def test_gradescope_without_a_roster_as_written(autograder, paper_key_file):
     sub = autograder["root"] / "submission"
     sub.mkdir(parents=True, exist_ok=True)
-    subprocess.run([console_script(), "build", "-o", str(sub / "rocket.xlsx"), "--force"],
-                   check=True, capture_output=True)
+    copy_into(paper_key_file, sub, "rocket.xlsx")       # what `rocketsheet build` writes
     results = _run_autograder(autograder)
     # an answer key passes every check: 100 of 100, each rubric part a passed test
     assert results["score"] == 100.0, results["output"]
@@ -128,9 +127,9 @@ def test_gradescope_with_a_roster_as_written(autograder):
         roster_text(2).replace("rocket_id\n", "rocket_id,student_ids\n", 1)
         .replace("W1\n", "W1,1001\n").replace("W2\n", "W2,2002\n"))
     (src / "secret").write_bytes(SECRET)
-    subprocess.run([console_script(), "build", "--roster", str(src / "teams.csv"),
-                    "--secret-file", str(src / "secret"), "--outdir", str(tmp / "built"),
-                    "--key"], check=True, capture_output=True)
+    built = run_cli("build", "--roster", str(src / "teams.csv"), "--secret-file",
+                    str(src / "secret"), "--outdir", str(tmp / "built"), "--key")
+    assert built.returncode == 0, built.stderr
     sub = root / "submission"
     if sub.exists():
         shutil.rmtree(sub)
