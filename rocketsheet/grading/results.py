@@ -111,6 +111,9 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     # cell that reads the height column or the apogee cell is a candidate too
     cand_t = sorted(readers["time"] | {x for x in readers["height"] if x != ap} |
                     (program.readers([ap], outside) if ap else set()))
+    # a cell of a filled-down column (a copy of the time column on another sheet, an apex
+    # flag) holds one row's time, not the apogee's
+    cand_t = [x for x in cand_t if not _in_run(program, x)]
     out["apogee_time"] = _pick(program, [x for x in cand_t if _close(
         _num(program.value(x)), t_top) or t_top is not None and
         _close(_num(program.value(x)), t_top * 1000.0)], "apogee_time", table) or \
@@ -128,6 +131,13 @@ def find_results(program, table, scale: dict | None = None) -> dict:
         if out.get(key) is None:
             out[key] = _typed_result(program, table, key, mine)
     return {k: v for k, v in out.items() if v is not None}
+
+
+def _in_run(program, x) -> bool:
+    """Whether the cell above or below x holds a formula of x's own shape (a column run)."""
+    key = program.shape_key(x)
+    return key is not None and any(program.shape_key((x[0], x[1] + d, x[2])) == key
+                                   for d in (-1, 1))
 
 
 def _last_of_runs(program, cells) -> list:
