@@ -187,7 +187,17 @@ class Decompose:
         return self._cell_over_cell(tree, "impulse", "burn_time", depth)
 
     def _burn_time(self, x, tree, factor, unit, depth) -> bool:
-        """Burn time = impulse / thrust (Figure 31)."""
+        """Burn time = impulse / thrust (Figure 31); or the burn in steps, Bt / Δt or
+        ROUND(Bt / Δt, 0), that a step-number column is compared with: the burn time is Bt."""
+        dts = getattr(getattr(self, "t", None), "dt_cells", None) or ()
+        inner = tree[2][0] if tree[0] == "fn" and tree[1] == "ROUND" and len(tree[2]) == 2 \
+            and tree[2][1] == ("num", 0.0) else tree
+        num, den = T.factors(inner)
+        if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]) and \
+                T.cell_of(den[0]) in dts:
+            self.assign("burn_time", T.cell_of(num[0]), factor, unit, depth + 1)
+            self.roles.notes.append(("burn_steps", inner is not tree))
+            return True
         return self._cell_over_cell(tree, "impulse", "thrust", depth)
 
     def _decrement(self, x, tree, factor, unit, depth) -> bool:

@@ -67,7 +67,8 @@ class Scheme:
     #: a mistake: the acceleration divides by the burnout mass ("burnout") or the launch mass
     #: ("launch") in every row
     divide_mass: str = "row"
-    #: "step" (T while the engine burns, by the cut-off rule), "averaged" (each row's
+    #: "step" (T while the engine burns, by the cut-off rule), "nearest" (T while the step
+    #: number is at most ROUND(Bt / dt): the burn rounded to whole steps), "averaged" (each row's
     #: thrust averaged over its step: T times the share of (t(n-1), t(n)] before Bt; mo
     #: while a row's thrust is above zero) or "averaged_time" (the same thrust, mo while
     #: t <= Bt)
@@ -84,6 +85,8 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     if scheme.coast_dt is not None:
         t = _coast_times(p, rows, scheme.coast_dt, scheme.coast_switch)
     on = thrust_on(t, p.burn_time_s, p.dt_s, p.thrust_cutoff)
+    if scheme.thrust == "nearest":     # step n while n <= ROUND(Bt / dt), Excel's rounding
+        on = n <= math.floor(p.burn_time_s / p.dt_s + 0.5)
     thrust = np.where(on, p.thrust_n, 0.0)
     if scheme.thrust in ("averaged", "averaged_time"):
         thrust, burning = _averaged_thrust(p, t)

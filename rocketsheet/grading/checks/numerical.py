@@ -98,6 +98,9 @@ class Numerical(TablePart):
                     "before the burn time: the whole impulse, the last step a part of it)")
         yield averaged, p, V.Scheme(thrust="averaged")
         yield averaged + ", the launch mass while t <= Bt", p, V.Scheme(thrust="averaged_time")
+        if self._rounded_steps():
+            yield "the thrust while the step number is at most ROUND(Bt/Δt), the burn " \
+                "rounded to whole steps", p, V.Scheme(thrust="nearest")
         coast = self._stated_coast_step(p)
         if coast is not None:
             two = (f"two stated time steps ({fmt(p.dt_s)} s while burning, {fmt(coast)} s "
@@ -110,6 +113,15 @@ class Numerical(TablePart):
             before, V.Scheme(mass="linear")
         yield "the trapezoid rule for the height, thrust while t < Bt", before, \
             V.Scheme(integrator="trapezoid")
+
+    def _rounded_steps(self) -> bool:
+        """Whether the thrust compares a step number with a cell ROUND(Bt/Δt, 0)."""
+        t = getattr(self, "t", None)
+        col = [x for x in t.column("thrust") if x is not None] if t is not None else []
+        tree = self.program.tree(col[len(col) // 2]) if col else None
+        return tree is not None and any(
+            (self.program.formula(y) or "").upper().replace(" ", "").startswith("=ROUND(")
+            for y in T.cells(tree))
 
     def _stated_coast_step(self, p):
         """The coast rows' own time step, s, where the time column steps by Δt during the burn
