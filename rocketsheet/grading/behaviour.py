@@ -206,7 +206,7 @@ def _judge(part, runs, cells, hkey, rows):
                 continue
             found = vals.get(x)
             found = found * 0.3048 if part.imperial and is_num(found) and key != "apogee_time" \
-                else found
+                and x not in getattr(part, "metres_cells", ()) else found
             expected = getattr(ref, attr)
             ok = part.ctx.tol.close(found, expected) if key != "apogee_time" or not \
                 (is_num(found) and found > 100 * expected) else \

@@ -89,7 +89,11 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     feet = [x for x in cand_h if h_max is not None and
             _close(_num(program.value(x)), h_max * FT_PER_M, 1e-5) or
             h_max is not None and _close(_num(program.value(x)), h_max / 0.3048, 1e-9)]
+    # a US-units table's heights in feet, the apogee cell reading a metres copy of them
+    metres = [x for x in sorted(program.readers(helpers, outside)) if h_max is not None and
+              _close(_num(program.value(x)), h_max * 0.3048) and _labelled(program, x, "apogee")]
     out["apogee"] = _pick(program, direct, "apogee", table) or \
+        _pick(program, metres, "apogee", table, need_label=True) or \
         _pick(program, [x for x in cand_h if _labelled(program, x, "apogee") and x not in feet],
               "apogee", table, need_label=True) or \
         _pick(program, [x for x in feet if _labelled(program, x, "apogee") and

@@ -22,6 +22,18 @@ from ..roles import label_of
 class Results:
     """The result checks of a table part."""
 
+    def in_metres(self, key, x, expected) -> bool:
+        """Whether a US-units table's apogee cell ``x`` holds the apogee in metres (a metres
+        copy of its heights in feet): it is judged in metres, here and on the other input
+        sets."""
+        prog = self.program
+        hit = bool(self.imperial and key == "apogee" and x is not None and
+                   is_num(prog.value(x)) and is_num(expected) and
+                   abs(prog.value(x) - expected) <= 1e-6 * abs(expected))
+        if hit:
+            self.metres_cells = getattr(self, "metres_cells", set()) | {x}
+        return hit
+
     def typed_apogee(self, full):
         """Where no formula reduces the height column: a number on the table's sheet, outside
         the table, that holds the reference's apogee to the digits it shows, as a formula that
@@ -78,7 +90,8 @@ class Results:
                 if not (is_num(shown) or isinstance(shown, XlErr)):
                     shown = None
                 self.rep.apogee_shown = shown
-                scale = 0.3048 if self.imperial else 1.0
+                scale = 0.3048 if self.imperial and not self.in_metres(key, x, expected) \
+                    else 1.0
                 self.rep.apogee_found_m = float(shown) * scale if is_num(shown) else None
             if x is None:
                 if key == "apogee":
@@ -106,7 +119,8 @@ class Results:
                 ctx.apogees[self.part] = Found(x[0], x[1], x[2], "role")
             f = Found(x[0], x[1], x[2], "role", label_of(prog, x))
             exp_own = expected
-            if self.imperial and unit in ("m", "m/s", "m/s^2"):
+            in_metres = self.in_metres(key, x, expected)
+            if self.imperial and unit in ("m", "m/s", "m/s^2") and not in_metres:
                 exp_own = expected / 0.3048
                 unit = {"m": "ft", "m/s": "ft/s", "m/s^2": "ft/s^2"}[unit]
             if key == "apogee_time" and is_num(prog.value(x)) and is_num(expected) and \
@@ -121,7 +135,7 @@ class Results:
                 hs = [h for h in self.values(col) if is_num(h)]
                 top = max(hs, default=None)
                 shown = prog.value(x)
-                if is_num(shown) and self.imperial:
+                if is_num(shown) and self.imperial and not in_metres:
                     shown = shown / FT_PER_M          # the heights are read in metres
                 if top is not None and is_num(shown) and \
                         abs(shown - top) > 1e-3 * abs(top) + 1e-6:
