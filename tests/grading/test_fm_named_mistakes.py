@@ -83,3 +83,39 @@ def test_coast_time_with_atan2_is_the_coast_time(tmp_path, method_key_file):
     k = 0.5 * RHO * CD * math.pi * D * D / 4
     assert tc.found == pytest.approx(_coast_time(k), rel=1e-12)
     assert round(_coast_time(k), 2) == 3.72           # REFERENCE.md, method 3: 3.72 s
+
+
+def test_a_gas_law_density_with_the_temperature_in_celsius_is_named(tmp_path):
+    """rho = p/(R T) with T typed as 15 (degrees Celsius): 23.5 kg/m^3, no air density; the
+    report names the temperature's unit (in kelvin, 288.15 K, the density is 1.225)."""
+    from openpyxl import Workbook
+    from rocketsheet.grading import Rubric, validate
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "FM"
+    rows = [("Launch Mass", 0.246), ("Propellant Mass", 0.021), ("Diameter", 0.051),
+            ("Air pressure p (Pa)", 101325), ("Air temperature (C)", 15),
+            ("Gas constant R", 287.05), ("Cd", 0.95), ("g", 9.81), ("Total Impulse", 17),
+            ("Thrust Duration", 1.65)]
+    for r, (label, v) in enumerate(rows, start=3):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    cells = {"B14": "=$B$6/($B$8*$B$7)", "B15": "=PI()*$B$5^2/4", "B16": "=0.5*B14*$B$9*B15",
+             "B17": "=$B$11/$B$12", "B18": "=$B$3-$B$4/2", "B19": "=$B$3-$B$4",
+             "B20": "=SQRT(B16*(B17-B18*$B$10))",
+             "B21": "=SQRT((B17-B18*$B$10)/B16)*TANH($B$12/B18*B20)",
+             "B22": "=B18/B16*LN(COSH($B$12/B18*B20))",
+             "B23": "=B19/(2*B16)*LN(B16*B21^2/(B19*$B$10)+1)",
+             "B24": "=SQRT(B19/($B$10*B16))*ATAN(B21*SQRT(B16/($B$10*B19)))",
+             "B25": "=B22+B23"}
+    labels = {"B14": "rho = p/(R T)", "B21": "vb", "B22": "yb", "B23": "yc", "B24": "tc",
+              "B25": "Apogee = yb + yc"}
+    for ref, text in cells.items():
+        ws[ref] = text
+        ws[ref.replace("B", "A")] = labels.get(ref, "")
+    wb.save(tmp_path / "fm.xlsx")
+    rep = validate(tmp_path / "fm.xlsx", rubric=Rubric(parts=("fm",)))
+    assert not rep.passed
+    text = " ".join(c.message for c in rep.failed)
+    assert "Celsius" in text and "kelvin" in text, text
+    assert round(101325 / (287.05 * 288.15), 3) == 1.225          # sea level, in kelvin

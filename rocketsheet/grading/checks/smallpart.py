@@ -244,9 +244,12 @@ class SmallPart(byvalue.ByValue):
         title = self.title
         where = sorted({x[0] for x in cells.values()})[0]
         if missing:
+            msg = (f"could not find {', '.join(missing)} among the cells the formulas read; "
+                   "the assignment's values were used.")
+            gas = _celsius_gas_law(self.program, cells.values())
             self.add(f"{title}: inputs", where, None, None, None, False,
-                     f"could not find {', '.join(missing)} among the cells the formulas read; "
-                     "the assignment's values were used.", weight=self.weights["inputs"])
+                     msg + (" " + gas if gas else ""), weight=self.weights["inputs"],
+                     diagnosis=gas or None)
         elif slips:
             role, x, v, unit = slips[0]
             lab = label_of(self.program, x) or role
@@ -485,3 +488,27 @@ def _scaled_cell(term):
     if len(cells) == 1 and all(f[0] == "num" for f in num + den if f is not cells[0]):
         return T.cell_of(cells[0])
     return None
+
+
+def _celsius_gas_law(program, results) -> str:
+    """Where no air density was found: a density the results read computed as p/(R T) with
+    T a typed temperature in degrees Celsius (no air density, 19 times sea level's), in
+    words; else ""."""
+    from .. import trees as T
+    from ..resolve import ZERO_C_K
+    for x in sorted(program.precedents(list(results))):
+        tree = program.tree(x) if program.is_formula(x) else None
+        v = program.value(x)
+        if tree is None or not is_num(v) or v < 2.0:
+            continue
+        num, den = T.factors(tree)
+        for f in den:
+            y = T.cell_of(f) if T.is_cell(f) else None
+            t = program.value(y) if y is not None and not program.is_formula(y) else None
+            if is_num(t) and -60.0 <= t <= 60.0 and 0.5 <= v * t / (t + ZERO_C_K) <= 1.5:
+                return (f"The air density p/(R T) ({cell_name(*x)}) is {fmt(v)} kg/m^3: its "
+                        f"temperature {cell_name(*y)} ({fmt(float(t))}) is in degrees "
+                        f"Celsius; the gas law needs kelvin, T + 273.15 = "
+                        f"{fmt(t + ZERO_C_K)} K, which gives {fmt(v * t / (t + ZERO_C_K))} "
+                        "kg/m^3.")
+    return ""
