@@ -342,6 +342,31 @@ def density_problems(rd: Reading, program) -> list:
     return out
 
 
+def celsius_gas_law(program, results) -> str:
+    """Where no air density was found: a density the results read computed as p/(R T) with
+    T a typed temperature in degrees Celsius (no air density, 19 times sea level's), in
+    words; else ""."""
+    from ..engine.address import cell_name
+    from . import trees as T
+    from .report import fmt, is_num
+    for x in sorted(program.precedents(list(results))):
+        tree = program.tree(x) if program.is_formula(x) else None
+        v = program.value(x)
+        if tree is None or not is_num(v) or v < 2.0:
+            continue
+        num, den = T.factors(tree)
+        for f in den:
+            y = T.cell_of(f) if T.is_cell(f) else None
+            t = program.value(y) if y is not None and not program.is_formula(y) else None
+            if is_num(t) and -60.0 <= t <= 60.0 and 0.5 <= v * t / (t + ZERO_C_K) <= 1.5:
+                return (f"The air density p/(R T) ({cell_name(*x)}) is {fmt(v)} kg/m^3: its "
+                        f"temperature {cell_name(*y)} ({fmt(float(t))}) is in degrees "
+                        f"Celsius; the gas law needs kelvin, T + 273.15 = "
+                        f"{fmt(t + ZERO_C_K)} K, which gives {fmt(v * t / (t + ZERO_C_K))} "
+                        "kg/m^3.")
+    return ""
+
+
 def radius_problems(rd: Reading) -> list:
     """(Role, message) of a cell labelled as the diameter that the area formula squares as
     the radius (PI() d^2): the frontal area comes out four times too large."""

@@ -20,6 +20,7 @@ from ..behaviour import seed_of
 from ..context import link
 from ..locate import Found
 from ..report import fmt, is_num
+from ..resolve import celsius_gas_law
 from ..roles import label_of
 
 #: how a role's typed number may be in a unit its formulas do not use: role -> (unit, x)
@@ -246,7 +247,7 @@ class SmallPart(byvalue.ByValue):
         if missing:
             msg = (f"could not find {', '.join(missing)} among the cells the formulas read; "
                    "the assignment's values were used.")
-            gas = _celsius_gas_law(self.program, cells.values())
+            gas = celsius_gas_law(self.program, cells.values())
             self.add(f"{title}: inputs", where, None, None, None, False,
                      msg + (" " + gas if gas else ""), weight=self.weights["inputs"],
                      diagnosis=gas or None)
@@ -489,26 +490,3 @@ def _scaled_cell(term):
         return T.cell_of(cells[0])
     return None
 
-
-def _celsius_gas_law(program, results) -> str:
-    """Where no air density was found: a density the results read computed as p/(R T) with
-    T a typed temperature in degrees Celsius (no air density, 19 times sea level's), in
-    words; else ""."""
-    from .. import trees as T
-    from ..resolve import ZERO_C_K
-    for x in sorted(program.precedents(list(results))):
-        tree = program.tree(x) if program.is_formula(x) else None
-        v = program.value(x)
-        if tree is None or not is_num(v) or v < 2.0:
-            continue
-        num, den = T.factors(tree)
-        for f in den:
-            y = T.cell_of(f) if T.is_cell(f) else None
-            t = program.value(y) if y is not None and not program.is_formula(y) else None
-            if is_num(t) and -60.0 <= t <= 60.0 and 0.5 <= v * t / (t + ZERO_C_K) <= 1.5:
-                return (f"The air density p/(R T) ({cell_name(*x)}) is {fmt(v)} kg/m^3: its "
-                        f"temperature {cell_name(*y)} ({fmt(float(t))}) is in degrees "
-                        f"Celsius; the gas law needs kelvin, T + 273.15 = "
-                        f"{fmt(t + ZERO_C_K)} K, which gives {fmt(v * t / (t + ZERO_C_K))} "
-                        "kg/m^3.")
-    return ""
