@@ -41,7 +41,7 @@ ROLE_WORDS = {
     "radius": r"radius|r|radio|rayon",
     "area": r"(frontal |cross section(al)? |reference )?area( a)?( of rocket)?|a|area|"
             r"(quer|stirn)?flache|surface",
-    "rho": r"(air )?density( rho)?( of air)?|rho|air density rho|rho( of)? air|air rho|"
+    "rho": r"(air )?density( rho)?( of air)?|rho|air density rho|rho( of)? air( density)?|air rho|"
            r"densidad( del aire)?|"
            r"(luft)?dichte|masse volumique|rho0",
     "cd": r"(drag )?coefficient( of drag)?( cd| c)?|cd|c|c d|coeficiente de arrastre|"

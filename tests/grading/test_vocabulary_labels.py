@@ -11,7 +11,7 @@ from rocketsheet.grading.vocabulary import names
 
 
 @pytest.mark.parametrize("label", ["rho air", "Rho of air", "air rho", "Air density (kg/m^3)",
-                                   "rho (slug/ft^3)", "Luftdichte"])
+                                   "rho (slug/ft^3)", "Luftdichte", "rho air density"])
 def test_air_density_labels(label):
     assert names("rho", normalise(label)[0])
 
