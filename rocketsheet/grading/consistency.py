@@ -87,7 +87,9 @@ def check_typed(ctx) -> None:
         if not (names("mp", words) or names("mp", words.split(" ")[0])) or \
                 _same(m0 - float(value), mb["si"]):
             continue
-        msg = (f"The burnout mass {mb['cell']} ({prog.formula(x_mb)}) is {fmt(mb['si'])} kg, "
+        text = prog.formula(x_mb) or ""
+        text = text if len(text) <= 60 else text[:57] + "..."
+        msg = (f"The burnout mass {mb['cell']} ({text}) is {fmt(mb['si'])} kg, "
                f"the launch mass less {fmt(m0 - mb['si'])} kg typed in its formula, while "
                f"the propellant input {cell_name(*x)} ({label}, {fmt(float(value))} kg), "
                f"which no formula reads, gives {fmt(m0 - float(value))} kg: the burnout mass "
