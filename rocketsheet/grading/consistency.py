@@ -11,7 +11,7 @@ only these checks tell.
 
 from __future__ import annotations
 
-from ..engine.address import cell_name
+from ..engine.address import cell_name, parse_ref
 from . import rubric
 from . import trees as T
 from .locate import normalise
@@ -69,13 +69,11 @@ def check_typed(ctx) -> None:
     prog = ctx.program
     if mb is None or not mb["cell"] or "mp" in mine or not is_num(mb["si"]):
         return
-    sheet, ref = mb["cell"].rsplit("!", 1)
-    sheet = sheet.strip("'")
-    x_mb = next(((sheet, r, c) for (r, c) in prog.formula_cells(sheet)
-                 if cell_name(sheet, r, c) == mb["cell"]), None)
+    sheet, ref = mb["cell"].rsplit("!", 1)        # cell_name's "Sheet!B7", unquoted
+    x_mb = (sheet,) + parse_ref(ref)
     m0 = sum(r["si"] for k, r in mine.items() if k in ("m0", "rest", "payload"))
-    if x_mb is None or not m0 or not [n for n in T.numbers(prog.tree(x_mb)) if n not in
-                                      (0.0, 1.0, 2.0)]:
+    if not prog.is_formula(x_mb) or not m0 or not [
+            n for n in T.numbers(prog.tree(x_mb)) if n not in (0.0, 1.0, 2.0)]:
         return
     sd = ctx.wb.sheets.get(sheet)
     for (r, c), value in sorted(sd.constants.items()) if sd is not None else ():

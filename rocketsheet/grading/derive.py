@@ -196,7 +196,6 @@ class Decompose:
         if len(num) == 1 and len(den) == 1 and T.is_cell(num[0]) and T.is_cell(den[0]) and \
                 T.cell_of(den[0]) in dts:
             self.assign("burn_time", T.cell_of(num[0]), factor, unit, depth + 1)
-            self.roles.notes.append(("burn_steps", inner is not tree))
             return True
         return self._cell_over_cell(tree, "impulse", "thrust", depth)
 

@@ -314,7 +314,6 @@ def density_problems(rd: Reading, program) -> list:
     computed as p/(R T) with the temperature in degrees Celsius is named so, where T + 273.15
     gives an air density."""
     from ..engine.address import cell_name
-    from . import trees as T
     from .report import fmt, is_num
     out = []
     lo, hi = AIR_DENSITY_KGM3
@@ -323,21 +322,10 @@ def density_problems(rd: Reading, program) -> list:
         if not is_num(rho) or lo <= rho <= hi:
             continue
         where = f" ({cell_name(*r.cell)})" if r.cell else ""
-        msg = (f"The air density{where} is {fmt(rho, 'kg/m^3')}: no launch site has that "
-               f"(sea level {fmt(1.225, 'kg/m^3')}), so the drag is "
-               f"{fmt(rho / 1.225)} times what it is.")
-        tree = program.tree(r.cell) if r.cell is not None and program.is_formula(r.cell) \
-            else None
-        num, den = T.factors(tree) if tree is not None else ([], [])
-        for f in den:
-            y = T.cell_of(f) if T.is_cell(f) else None
-            v = program.value(y) if y is not None else None
-            if is_num(v) and -60.0 <= v <= 60.0 and lo <= rho * v / (v + ZERO_C_K) <= hi:
-                msg = (f"The air density p/(R T){where} is {fmt(rho, 'kg/m^3')}: its "
-                       f"temperature {cell_name(*y)} ({fmt(float(v))}) is in degrees Celsius; "
-                       f"the gas law needs kelvin, T + 273.15 = {fmt(v + ZERO_C_K, 'K')}, "
-                       f"which gives {fmt(rho * v / (v + ZERO_C_K), 'kg/m^3')}.")
-                break
+        msg = _celsius_gas_law(program, r.cell, rho) or (
+            f"The air density{where} is {fmt(rho, 'kg/m^3')}: no launch site has that "
+            f"(sea level {fmt(1.225, 'kg/m^3')}), so the drag is "
+            f"{fmt(rho / 1.225)} times what it is.")
         out.append((r, msg))
     return out
 
@@ -346,24 +334,34 @@ def celsius_gas_law(program, results) -> str:
     """Where no air density was found: a density the results read computed as p/(R T) with
     T a typed temperature in degrees Celsius (no air density, 19 times sea level's), in
     words; else ""."""
+    from .report import is_num
+    lo, hi = AIR_DENSITY_KGM3
+    for x in sorted(program.precedents(list(results))):
+        v = program.value(x)
+        if program.is_formula(x) and is_num(v) and not lo <= v <= hi:
+            msg = _celsius_gas_law(program, x, float(v))
+            if msg:
+                return msg
+    return ""
+
+
+def _celsius_gas_law(program, x, rho) -> str:
+    """Why formula cell ``x``, an air density of ``rho`` kg/m^3, is none: it divides by a
+    temperature in degrees Celsius (-60 to 60), with which T + 273.15 gives an air density;
+    in words, else ""."""
     from ..engine.address import cell_name
     from . import trees as T
     from .report import fmt, is_num
-    for x in sorted(program.precedents(list(results))):
-        tree = program.tree(x) if program.is_formula(x) else None
-        v = program.value(x)
-        if tree is None or not is_num(v) or v < 2.0:
-            continue
-        num, den = T.factors(tree)
-        for f in den:
-            y = T.cell_of(f) if T.is_cell(f) else None
-            t = program.value(y) if y is not None and not program.is_formula(y) else None
-            if is_num(t) and -60.0 <= t <= 60.0 and 0.5 <= v * t / (t + ZERO_C_K) <= 1.5:
-                return (f"The air density p/(R T) ({cell_name(*x)}) is {fmt(v)} kg/m^3: its "
-                        f"temperature {cell_name(*y)} ({fmt(float(t))}) is in degrees "
-                        f"Celsius; the gas law needs kelvin, T + 273.15 = "
-                        f"{fmt(t + ZERO_C_K)} K, which gives {fmt(v * t / (t + ZERO_C_K))} "
-                        "kg/m^3.")
+    lo, hi = AIR_DENSITY_KGM3
+    tree = program.tree(x) if x is not None and program.is_formula(x) else None
+    for f in T.factors(tree)[1] if tree is not None else ():
+        y = T.cell_of(f) if T.is_cell(f) else None
+        v = program.value(y) if y is not None else None
+        if is_num(v) and -60.0 <= v <= 60.0 and lo <= rho * v / (v + ZERO_C_K) <= hi:
+            return (f"The air density p/(R T) ({cell_name(*x)}) is {fmt(rho, 'kg/m^3')}: its "
+                    f"temperature {cell_name(*y)} ({fmt(float(v))}) is in degrees Celsius; "
+                    f"the gas law needs kelvin, T + 273.15 = {fmt(v + ZERO_C_K, 'K')}, "
+                    f"which gives {fmt(rho * v / (v + ZERO_C_K), 'kg/m^3')}.")
     return ""
 
 

@@ -24,7 +24,7 @@ from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field
 from .. import rubric
 from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
                              read_size, wide_cells)
-from .fieldlog_kinds import paper_stat, statistic_kind
+from .fieldlog_kinds import paper_stat, statistic_kind, typed_statistic, typed_text
 from .. import trees as T
 from ..locate import Found
 from ..report import fmt, is_num
@@ -162,13 +162,10 @@ class FieldLog:
                      "read a line of the launches' data (apogees, thrust times, ...); typed "
                      "numbers are not statistics.")
             for key, stat in REQUIRED:
-                typed = self.typed_statistic(getattr(self.paper_stats[key], stat))
+                typed = typed_statistic(self.ctx, getattr(self.paper_stats[key], stat))
                 c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, None,
-                             None, False, "not checked: no statistics found." + (
-                                 f" {cell_name(*typed)} holds "
-                                 f"{fmt(self.program.value(typed))} typed, a number that "
-                                 "reads no launch: hard-coded, not computed."
-                                 if typed is not None else ""))
+                             None, False, "not checked: no statistics found."
+                             + typed_text(self.program, typed))
                 c.downstream = typed is None
             return
         self.data_check(found)
@@ -195,30 +192,10 @@ class FieldLog:
         self.flag_notes()
         for key, stat in sorted(required):
             want = getattr(self.paper_stats[key], stat)
-            typed = self.typed_statistic(want)
             self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
                      False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
                      f"formula computing it over the {LABELS[key].lower()} of the launches)."
-                     + (f" {cell_name(*typed)} holds {fmt(self.program.value(typed))} typed, "
-                        "a number that reads no launch: hard-coded, not computed."
-                        if typed is not None else ""))
-
-    def typed_statistic(self, want):
-        """A number typed for a statistic, as a formula that reads no cell (=97.67) or in a
-        cell labelled as one, that shows the paper's value to its digits and that no formula
-        reads (a launch's own value is data); None."""
-        from ..byvalue import shown_equal, typed_numbers_of
-        if not is_num(want):
-            return None
-        for x, v in typed_numbers_of(self.ctx):
-            if not is_num(v) or not shown_equal(float(v), float(want)) or \
-                    self.program.readers([x]):
-                continue
-            words = (label_of(self.program, x) or "").lower()
-            if self.program.is_formula(x) or any(w in words for w in (
-                    "mean", "average", "sd", "std", "dev", "mittel", "moyenne", "media")):
-                return x
-        return None
+                     + typed_text(self.program, typed_statistic(self.ctx, want)))
 
     def without_flagged(self, x, key, data):
         """The data of a statistic that picks its launches by a condition (AVERAGEIF over a

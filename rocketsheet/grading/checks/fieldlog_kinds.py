@@ -8,7 +8,8 @@ import math
 import statistics
 
 from ...model.fieldlog import statistics_of
-from ..report import is_num
+from ...engine.address import cell_name
+from ..report import fmt, is_num
 from ..roles import label_of
 from .fieldlog_cells import line_groups
 
@@ -61,3 +62,30 @@ def paper_stat(stats, want) -> float:
         n = stats.count
         return stats.stdev * math.sqrt((n - 1) / n) if n > 1 else math.nan
     return getattr(stats, want)
+
+
+def typed_statistic(ctx, want):
+    """A number typed for a statistic, as a formula that reads no cell (=97.67) or in a
+    cell labelled as one, that shows the paper's value ``want`` to its digits and that no
+    formula reads (a launch's own value is data); None."""
+    from ..byvalue import shown_equal, typed_numbers_of
+    if not is_num(want):
+        return None
+    program = ctx.program
+    for x, v in typed_numbers_of(ctx):
+        if not is_num(v) or not shown_equal(float(v), float(want)) or program.readers([x]):
+            continue
+        words = (label_of(program, x) or "").lower()
+        if program.is_formula(x) or any(w in words for w in (
+                "mean", "average", "sd", "std", "dev", "mittel", "moyenne", "media")):
+            return x
+    return None
+
+
+def typed_text(program, typed) -> str:
+    """The words a missing statistic's message adds for the cell typed in its place."""
+    if typed is None:
+        return ""
+    return (f" {cell_name(*typed)} holds {fmt(program.value(typed))} typed, a number that "
+            "reads no launch: hard-coded, not computed.")
+

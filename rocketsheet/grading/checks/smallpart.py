@@ -489,4 +489,3 @@ def _scaled_cell(term):
     if len(cells) == 1 and all(f[0] == "num" for f in num + den if f is not cells[0]):
         return T.cell_of(cells[0])
     return None
-
