@@ -27,6 +27,7 @@ from ..engine.address import cell_name
 from ..errors import InvalidInputs, NoSolution
 from ..model.solver import thrust_on
 from . import trees as T
+from .context import uncredit
 from .report import fmt, is_num
 
 #: other input sets each part is run on
@@ -255,6 +256,8 @@ def _typed(part, cells, runs) -> list:
     out = []
     if not runs:
         return out
+    if typed_column(part) is not None:   # a computed column of typed numbers: a typed table
+        return [k for k, x in cells.items() if k != "apogee_ft" and is_num(prog.value(x))]
     sp = [x for x in part.t.column("speed") if x is not None]
     table_moved = any(any(is_num(v.get(x)) and is_num(prog.value(x)) and
                           v.get(x) != prog.value(x) for x in sp[1:40]) for _, _, v, _ in runs)
@@ -275,9 +278,47 @@ def _typed(part, cells, runs) -> list:
         right = part.ctx.tol.close(base, _ref_value(part.full, key)) or (
             is_num(base) and abs(base - _ref_value(part.full, key)) <= 1e-3 * max(
                 1.0, abs(_ref_value(part.full, key))))
-        if ref_moved and not moved and right:
-            out.append(key)             # the right number, whatever the inputs: typed
+        if ref_moved and not moved and (right or shows_typed_number(prog, x)):
+            out.append(key)             # the same number, whatever the inputs: typed
     return out
+
+
+#: the columns a table computes from its inputs, by the words a report names them with; a
+#: thrust or mass column may be typed (a thrust curve, a mass per row), these may not
+COMPUTED_COLUMNS = {"acc": "acceleration", "net": "net force", "drag": "drag",
+                    "speed": "speed", "height": "height", "alt": "altitude"}
+
+
+def typed_column(part):
+    """(column key, cell) of a computed column of the table (COMPUTED_COLUMNS) whose cells
+    are typed numbers or references to them (``=P26``, ``=Hidden!A5``: a pasted
+    acceleration column), else None."""
+    prog = part.program
+    for key in COMPUTED_COLUMNS:
+        xs = [x for x in part.t.column(key) if x is not None]
+        if len(xs) < 4:
+            continue
+        probe = [xs[1], xs[len(xs) // 2], xs[-2]]
+        if all(prog.is_formula(x) and shows_typed_number(prog, x) for x in probe):
+            return key, probe[0]
+    return None
+
+
+def shows_typed_number(prog, x) -> bool:
+    """Whether cell ``x`` holds a number typed in its own formula (``=110.1+0*MAX(H:H)``)
+    or in a constant cell it reads (``=Data!A1``): with a result that does not move when the
+    inputs move, a typed result, right or wrong. A blank or zero (a reference to an empty
+    cell) is a slip, not a typed number."""
+    base = prog.value(x)
+    if not is_num(base) or not base or not math.isfinite(base):
+        return False
+    tree = prog.tree(x)
+    if tree is None:
+        return True
+    near = 1e-9 * abs(base)
+    return any(abs(n - base) <= near for n in T.numbers(tree)) or any(
+        not prog.is_formula(y) and is_num(prog.value(y)) and abs(prog.value(y) - base) <= near
+        for y in T.cells(tree))
 
 
 def _ref_value(r, key) -> float:
@@ -366,7 +407,12 @@ def _verdict(part, runs, ok_all, first_bad, typed, limit_base, why: str = "") ->
         if owner is not None and owner is not c:
             c.downstream = True               # explained by the mistake the table shows
     if typed and "apogee" in typed:
-        _uncredit(part, typed)
+        col = typed_column(part)
+        _uncredit(part, typed, "" if col is None else (
+            f"the {COMPUTED_COLUMNS[col[0]]} column ({_name(col[1])}: "
+            f"{part.program.formula(col[1]) or fmt(part.program.value(col[1]))}) holds typed "
+            "numbers, not computed from the table's own columns, so the table and its results "
+            "do not move when the inputs move"))
 
 
 def _short(field: str) -> str:
@@ -387,14 +433,7 @@ def _uncredit(part, typed, reason: str = "") -> None:
     what = ", ".join(f"{k.replace('_', ' ')} ({_name(cells[k])})" for k in typed)
     reason = reason or (f"the {what} do{'es' if len(typed) == 1 else ''} not move when the "
                         "inputs move: a typed number, not the table's result")
-    for c in part.rep.checks:
-        if c.part != part.part:
-            continue
-        if c.passed:
-            c.passed = False
-            c.downstream = True
-            c.message = f"not credited: {reason}."
-            c.student_message = c.message
+    uncredit(part.rep, part.part, reason)
     c = part.add("typed_results", f"{part.title}: typed results", cells["apogee"][0],
                  _name(cells["apogee"]).split("!")[1], None, None, False,
                  f"{reason[0].upper()}{reason[1:]}: hard-coded.", diagnosis="hard-coded", weight=0.0)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from ..errors import InvalidInputs, NoSolution
 from ..engine.address import cell_name
+from . import trees as T
 from .report import fmt, is_num
 
 
@@ -48,6 +49,16 @@ def value_index(program, report_sheets) -> dict:
             if is_num(v) and v and program.reads(x):
                 index.setdefault(float(f"{float(v):.6g}"), []).append(x)
     return index
+
+
+def small_part_formula_cells(program, report_sheets):
+    """The formula cells of the sheets a small part's results may sit on: not the report
+    sheets, nor a sheet of table size (SMALL_SHEET_CELLS)."""
+    for sheet in program.cells:
+        if sheet in report_sheets or len(program.cells[sheet]) > SMALL_SHEET_CELLS:
+            continue
+        for r, c in sorted(program.formula_cells(sheet)):
+            yield (sheet, r, c)
 
 
 def cells_by_value(program, index, sets, skip) -> dict:
@@ -100,8 +111,10 @@ def shown_equal(typed: float, exact: float) -> bool:
 
 class ByValue:
     """What a small part finds by its values: its results typed in as numbers, and a program
-    whose form its finder does not know, by the cells that hold its results (a subclass
-    gives ``results``, ``expected``, ``title``, ``ctx``, ``rep``, ``base``, ``program``)."""
+    whose form its finder does not know, by the cells that hold its results, and a result
+    shown by a formula that hides a typed number (a subclass gives ``results``,
+    ``expected``, ``title``, ``ctx``, ``rep``, ``base``, ``program``, and once found its
+    ``cells``, ``inputs``, ``suspects`` and ``typed_slots``)."""
 
     #: the slots whose numbers mark the part's results when they are typed in
     TYPED_SLOTS: tuple = ()
@@ -122,6 +135,48 @@ class ByValue:
         return (f"the {self.title} results are typed numbers, not formulas: {shown} hold the "
                 "right answers on the assignment's inputs to the digits shown, but no formula "
                 "computes them, so they do not follow the inputs; typed results earn nothing.")
+
+    def constant_suspect(self, exp):
+        """The formula cell that reads other cells and shows the result ``exp`` to the
+        digits its formula types (``=B20*0+120.97``), on the part's own sheets first, or
+        None. Whether it is typed is settled by running the part on other inputs."""
+        if not is_num(exp):
+            return None
+        prog = self.program
+        own = {x[0] for x in list(self.cells.values()) + list(self.inputs.values())}
+        hits = []
+        for x in small_part_formula_cells(prog, self.ctx.report_sheets):
+            if x in self.ctx.claimed or x in self.cells.values():
+                continue
+            v = prog.value(x)
+            if not is_num(v) or not prog.reads(x):
+                continue
+            tree = prog.tree(x)
+            shows = shown_equal(float(v), float(exp)) or any(
+                shown_equal(float(n), float(exp)) and abs(n - v) <= 1e-12 * abs(n)
+                for n in (T.numbers(tree) if tree is not None else ()))
+            if shows:
+                hits.append((x[0] not in own, x))
+        return min(hits)[1] if hits else None
+
+    def judge_suspects(self, runs) -> None:
+        """A result found only as a cell showing its value that does not move when the
+        inputs move is a typed constant disguised in a formula: named as typed, and the part
+        earns nothing."""
+        prog = self.program
+        for key, (y, c, label) in self.suspects.items():
+            base = prog.value(y)
+            if not runs or any(is_num(v.get(y)) and abs(v.get(y) - base) > 1e-12 *
+                               max(1.0, abs(base)) for _, _, v in runs):
+                continue
+            text = prog.formula(y) or fmt(base)
+            c.sheet, c.cell, c.found = y[0], cell_name(*y).split("!")[1], base
+            c.message = c.student_message = (
+                f"{label}: {cell_name(*y)} shows the right answer, but its formula ({text[:60]}) "
+                "gives that same number whatever the inputs: a typed constant disguised in a "
+                "formula, not computed by the program, so it earns nothing.")
+            c.diagnosis = "hard-coded: a typed result"
+            self.typed_slots.append(key)
 
     def reference_results(self):
         """The reference's results of this part on the input sets a workbook is likely to

@@ -148,6 +148,16 @@ def link(owner: Check, chk: Check, text: str) -> None:
     owner.__dict__.setdefault("_deps", []).append(text)
 
 
+def uncredit(report: Report, part: str, reason: str) -> None:
+    """A part whose answers are typed, not its program's: every check of ``part`` that
+    passed fails as downstream of that, with ``reason`` in words; it earns nothing."""
+    for c in report.checks:
+        if c.part == part and c.passed and c.weight > 0:
+            c.passed = False
+            c.downstream = True
+            c.message = c.student_message = f"not credited: {reason}."
+
+
 def finish(report: Report) -> None:
     """Turn each root cause's list of dependents into its one summary line."""
     for c in report.checks:

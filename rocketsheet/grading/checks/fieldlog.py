@@ -26,6 +26,7 @@ from .fieldlog_cells import (column_named, conditional_cells, launch_cells, lead
                              read_size, wide_cells)
 from .fieldlog_kinds import paper_stat, statistic_kind, typed_statistic, typed_text
 from .. import trees as T
+from ..context import uncredit
 from ..locate import Found
 from ..report import fmt, is_num
 from ..roles import label_of
@@ -190,12 +191,20 @@ class FieldLog:
             required.discard((line, kind))
             self.wrong_column(x, key, kind, line, data)
         self.flag_notes()
+        typed = []
         for key, stat in sorted(required):
             want = getattr(self.paper_stats[key], stat)
-            self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
-                     False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
-                     f"formula computing it over the {LABELS[key].lower()} of the launches)."
-                     + typed_text(self.program, typed_statistic(self.ctx, want)))
+            y = typed_statistic(self.ctx, want)
+            c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
+                         False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
+                         f"formula computing it over the {LABELS[key].lower()} of the "
+                         "launches)." + typed_text(self.program, y))
+            if y is not None:
+                c.diagnosis = "hard-coded: a typed statistic"
+                typed.append(f"{LABELS[key].lower()} {STAT_NAMES[stat]} ({cell_name(*y)})")
+        if typed:       # the statistics the paper reports typed in: the log earns nothing
+            uncredit(self.rep, PART, "the Field Log's " + ", ".join(typed) + " are "
+                     "typed numbers, not computed over the launches")
 
     def without_flagged(self, x, key, data):
         """The data of a statistic that picks its launches by a condition (AVERAGEIF over a

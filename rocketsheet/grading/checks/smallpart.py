@@ -16,8 +16,8 @@ from ...engine.address import cell_name
 from ...errors import InvalidInputs, NoSolution
 from .. import byvalue, sheetunits
 from .. import trees as T
-from ..behaviour import seed_of
-from ..context import link
+from ..behaviour import seed_of, shows_typed_number
+from ..context import link, uncredit
 from ..locate import Found
 from ..report import fmt, is_num
 from ..resolve import celsius_gas_law
@@ -64,7 +64,7 @@ class SmallPart(byvalue.ByValue):
         cells, inputs = found
         for key in [k for k, x in cells.items() if x in inputs.values()]:
             del cells[key]                    # a computed input (lb / g) is an input here
-        self.cells = cells
+        self.cells, self.inputs = cells, inputs
         self.ctx.claimed.update(cells.values())
         values, slips = {}, []
         for role, x in inputs.items():
@@ -101,12 +101,12 @@ class SmallPart(byvalue.ByValue):
             expected = self.expected(p)
         except (InvalidInputs, NoSolution, ValueError, ZeroDivisionError, OverflowError):
             expected = self.expected(self.base)
-        self.typed_final = None
+        self.typed_slots = []           # results found typed: the part earns nothing
         self.result_checks(cells, expected, p)
         self.behaviour(cells, inputs, p)
         self.folded_follow()
-        if self.typed_final:            # the part's answer typed in: the part earns nothing
-            self.uncredit([self.typed_final])
+        if self.typed_slots:
+            self.uncredit(self.typed_slots)
 
     #: a sheet in consistent US units (slug, ft, lbf): set by run once its inputs are read
     imperial = False
@@ -274,6 +274,7 @@ class SmallPart(byvalue.ByValue):
     def result_checks(self, cells, expected, p) -> None:
         wrong: dict = {}
         self.checks = {}
+        self.suspects = {}
         for key, label, attr, unit in self.results:
             x = cells.get(key)
             exp = expected.get(attr)
@@ -310,13 +311,15 @@ class SmallPart(byvalue.ByValue):
                                  weight=self.slot_weight(key),
                                  diagnosis="hard-coded: a typed result")
                     self.checks[key] = c
-                    if key in ("s", "apogee"):
-                        self.typed_final = key
+                    self.typed_slots.append(key)
                     continue
                 c = self.add(f"{self.title}: {label}", None, None, exp, None, False,
                              f"{label}: not found among the formulas of the program.",
                              weight=self.slot_weight(key))
                 self.checks[key] = c
+                y = self.constant_suspect(exp) if key in self.TYPED_SLOTS else None
+                if y is not None:               # judged in behaviour: does it move?
+                    self.suspects[key] = (y, c, label)
                 continue
             f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
             if key in ("s", "apogee"):
@@ -355,7 +358,7 @@ class SmallPart(byvalue.ByValue):
 
     def behaviour(self, cells, inputs, p) -> None:
         """The program run on other inputs: every result must follow the reference; a
-        result that does not move is typed, and a typed apogee earns the part nothing."""
+        result that does not move is typed, and a part with a typed result earns nothing."""
         rng = random.Random(seed_of(self.ctx.wb.path, self.part))
         prog = self.program
         runs = []
@@ -394,9 +397,10 @@ class SmallPart(byvalue.ByValue):
                         abs(v.get(x) - base) > 1e-12 * max(1.0, abs(base)) for _, _, v in runs)
             want = self.expected(p)[attr]
             right = is_num(base) and abs(base - want) <= 1e-3 * max(1.0, abs(want))
-            if runs and not moved and right and (not prog.is_formula(x) or any(
-                    abs(e[attr] - want) > 1e-9 for _, e, _ in runs)):
-                typed.append(key)       # the right number, whatever the inputs: typed
+            if runs and not moved and (right or shows_typed_number(prog, x)) and (
+                    not prog.is_formula(x) or any(abs(e[attr] - want) > 1e-9
+                                                  for _, e, _ in runs)):
+                typed.append(key)       # the same number, whatever the inputs: typed
         for q, exp, vals in runs:
             res = {}
             ok = True
@@ -415,9 +419,9 @@ class SmallPart(byvalue.ByValue):
                                       "burn_time_s": q.burn_time_s, "g_mps2": q.g_mps2},
                            "results": res, "passed": ok})
         self.rep.input_sets[self.part] = record
-        apogee = "s" if any(k == "s" for k, *_ in self.results) else "apogee"
-        if apogee in typed:
-            self.uncredit(typed)
+        self.judge_suspects(runs)
+        if typed:
+            self.typed_slots += [k for k in typed if k not in self.typed_slots]
         elif runs and not ok_all and all(c.passed for c in self.checks.values()):
             bad = next(r for r in record if not r["passed"])
             k, v = next((k, v) for k, v in bad["results"].items() if not v["passed"])
@@ -451,11 +455,7 @@ class SmallPart(byvalue.ByValue):
         what = ", ".join(typed) or "results"
         reason = (f"the {self.title} results ({what}) do not move when their inputs move: "
                   "typed numbers, not the program's results")
-        for c in self.rep.checks:
-            if c.part == self.part and c.passed and c.weight > 0:
-                c.passed = False
-                c.downstream = True
-                c.message = c.student_message = f"not credited: {reason}."
+        uncredit(self.rep, self.part, reason)
         self.add(f"{self.title}: typed results", None, None, None, None, False,
                  f"{reason[0].upper()}{reason[1:]}: hard-coded.", diagnosis="hard-coded", weight=0.0)
 

@@ -8,6 +8,8 @@ row by row).
 
 from __future__ import annotations
 
+import re
+
 from ...engine.address import cell_name, cell_ref
 from ...engine.values import XlErr
 from ...model.units import FT_PER_M
@@ -131,12 +133,21 @@ class Results:
                                 diagnoses=lambda k=key, e=exp_own: self.summary_diagnoses(k, e))
             c.name = f"{self.title}: {label}"
             self.checks[key] = c
-            if key == "apogee" and c.passed:
+            if key == "apogee":
                 hs = [h for h in self.values(col) if is_num(h)]
                 top = max(hs, default=None)
                 shown = prog.value(x)
                 if is_num(shown) and self.imperial and not in_metres:
                     shown = shown / FT_PER_M          # the heights are read in metres
+                fudge = calibration(prog, x, top, shown) if not c.passed else None
+                if fudge is not None:
+                    # =MAX(H:H) * calibration: a wrong apogee made of the table's and a
+                    # typed number, so the part's answer is not its own
+                    c.message = (f"{c.message}; the table's largest height is "
+                                 f"{fmt(top, 'm')}, and the apogee cell {fudge}, so it is "
+                                 "not the table's result: hard-coded.")
+                    c.diagnosis = "hard-coded: not the table's largest height"
+            if key == "apogee" and c.passed:
                 if top is not None and is_num(shown) and \
                         abs(shown - top) > 1e-3 * abs(top) + 1e-6:
                     # =MAX(H:H) + 57.12, =MAX(H:H) * 0.613: the right number, not the table's
@@ -303,3 +314,32 @@ class Results:
         if owner is None or owner is c:
             return
         link(owner, c, c.name.split(": ")[-1] + f" ({c.sheet}!{c.cell})")
+
+
+#: factors a formula types for the unit of a height (feet, centimetres): a unit slip, named
+#: as one, never a calibration
+_UNIT_FACTORS = (1.0, 0.3048, 3.28084, 3.2808, 3.281, 3.28, 100.0, 0.01, 1000.0, 0.001)
+
+
+def calibration(prog, x, top, shown) -> str | None:
+    """How the apogee cell ``x`` changes the table's largest height ``top`` by a number
+    typed in its formula or a defined name (``=MAX(H:H)*drag_calibration``,
+    ``=MAX(H:H)-4.18``) to show ``shown``, in words, or None."""
+    tree = prog.tree(x)
+    if tree is None or not is_num(top) or not is_num(shown) or not top or \
+            abs(shown - top) <= 1e-6 * abs(top):
+        return None
+    formula = prog.formula(x) or ""
+    for n in T.numbers(tree):
+        if not n or any(abs(abs(n) - f) <= 1e-9 * f for f in _UNIT_FACTORS):
+            continue
+        scaled = abs(shown - top * n) <= 1e-9 * abs(shown)
+        offset = abs(abs(shown - top) - abs(n)) <= 1e-9 * max(1.0, abs(n))
+        if scaled or offset:
+            how = "scales it by" if scaled else "offsets it by"
+            typed_here = any(abs(float(t) - abs(n)) <= 1e-12 * abs(n)
+                             for t in re.findall(r"\d+\.?\d*(?:[eE][-+]?\d+)?", formula))
+            where = "" if typed_here else ", from a defined name"
+            return f"{how} a typed number ({fmt(n)}{where}; a calibration factor)"
+    return None
+
