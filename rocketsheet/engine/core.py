@@ -116,7 +116,8 @@ def evaluate_fast(wb, fallback: bool = False) -> Evaluation:
     anchors = {t: s.dynamic_arrays for t, s in wb.sheets.items()
                if getattr(s, "dynamic_arrays", None)}
     if anchors:
-        book.spills = Spills(book, anchors)
+        book.spills = Spills(book, anchors, {t: s.fixed_arrays for t, s in wb.sheets.items()
+                                             if getattr(s, "fixed_arrays", None)})
     book.trace = []
     compiler = Compiler(book, names.tree)
     run = _Run(wb, book, compiler, fallback)

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from .address import cell_name
 from .schedule import stored
-from .values import MAX_COL, MAX_ROW, REF, Array, Range, XlErr
+from .values import MAX_COL, MAX_ROW, NA, REF, Array, Range, XlErr
 
 SPILL = "#SPILL!"
 #: The largest array an anchor spills (Excel's limit is the sheet; this keeps a crafted
@@ -39,8 +39,11 @@ def grid(v):
 class Spills:
     """The dynamic arrays of one evaluation. ``anchors``: title -> {(row, col): stored ref}."""
 
-    def __init__(self, book, anchors: dict):
+    def __init__(self, book, anchors: dict, fixed: dict | None = None):
         self.book = book
+        #: title -> anchors of legacy array formulas over several cells: they fill the
+        #: range the file stored (``anchors``), not the result's size
+        self.fixed = {t: set(a) for t, a in (fixed or {}).items() if a}
         self.pending = {t: set(a) for t, a in anchors.items() if a}
         self.anchors = {t: dict(a) for t, a in anchors.items() if a}
         #: title -> {anchor: (r1, c1, r2, c2)}, the spill of each anchor computed
@@ -55,6 +58,9 @@ class Spills:
         """The compiled cell of an anchor: ``fn`` (its formula, evaluated as an array), spilled
         into the book; the anchor's own value is the array's first element."""
         book = self.book
+
+        if (row, col) in self.fixed.get(sheet, ()):
+            return self._fixed_closure(sheet, row, col, fn)
 
         def f(dr, dc):
             self.pending[sheet].discard((row, col))
@@ -75,6 +81,35 @@ class Spills:
                 vals[(r, c)] = stored(rows[r - row][c - col], (sheet, r, c), cell_name)
             book.add_populated(sheet, targets)
             ranges[(row, col)] = (row, col, row + h - 1, col + w - 1)
+            return rows[0][0]
+        return f
+
+    def _fixed_closure(self, sheet: str, row: int, col: int, fn):
+        """A legacy array formula over the range (row, col):(r2, c2) the file stored: each
+        cell its element of the result; a one-row or one-column result repeated across the
+        range, and #N/A past a larger result's edge, as Excel fills it."""
+        book = self.book
+        _, _, r2, c2 = self.anchors[sheet][(row, col)]
+        h, w = r2 - row + 1, c2 - col + 1
+
+        def f(dr, dc):
+            self.pending[sheet].discard((row, col))
+            self.ranges[sheet][(row, col)] = (row, col, r2, c2)
+            rows = grid(fn(dr, dc))
+            if not rows or not rows[0]:
+                rows = [[XlErr(NA)]]
+            rh, rw = len(rows), len(rows[0])
+            vals = book.values[sheet]
+            targets = []
+            for i in range(h):
+                for j in range(w):
+                    if i or j:
+                        ii, jj = (0 if rh == 1 else i), (0 if rw == 1 else j)
+                        v = rows[ii][jj] if ii < rh and jj < rw else XlErr(NA)
+                        vals[(row + i, col + j)] = stored(v, (sheet, row + i, col + j),
+                                                          cell_name)
+                        targets.append((row + i, col + j))
+            book.add_populated(sheet, targets)
             return rows[0][0]
         return f
 

@@ -28,7 +28,11 @@ from ..errors import ControlFlow, FormulaError, NotElementwise, RocketsheetError
 ELEMENTWISE = frozenset({"IF", "IFS", "IFERROR", "ABS", "EXP", "LN", "LOG10", "SQRT", "SIGN",
                          "ROUND", "ROUNDUP", "ROUNDDOWN", "INT", "SIN", "COS", "TAN", "PI",
                          "POWER", "NOT", "ISNUMBER", "ISBLANK", "N", "VALUE", "TEXTBEFORE",
-                         "TEXTAFTER", "LEFT", "RIGHT", "MID", "TRIM", "SUBSTITUTE", "LEN"})
+                         "TEXTAFTER", "LEFT", "RIGHT", "MID", "TRIM", "SUBSTITUTE", "LEN",
+                         "REPLACE", "UPPER", "LOWER", "ISTEXT", "ISERROR", "ISERR", "ISNA",
+                         "IFNA", "TEXT", "FIND", "SEARCH", "EXACT", "NUMBERVALUE", "DEGREES",
+                         "RADIANS", "ATAN", "ASIN", "ACOS", "SINH", "COSH", "TANH", "MOD",
+                         "TRUNC"})
 #: Functions Excel writes with the _xlfn. prefix (the rewritten text keeps it).
 FUTURE = frozenset({"IFS", "XLOOKUP", "XMATCH", "SEQUENCE", "SWITCH", "MAXIFS", "MINIFS",
                     "CONCAT", "TEXTJOIN", "STDEV.S", "STDEV.P", "VAR.S", "VAR.P", "IFNA",
@@ -143,7 +147,9 @@ def _cell_tree(n, i, j, h, w, anchor):
     """The tree of element (i, j) of the dynamic array anchored at ``anchor`` (row, column),
     h x w, whose formula is n. A running SCAN(init, array, LAMBDA(acc, x, body)) down a
     column or along a row is its body with acc the element before (init for the first) and
-    x the array's element: I20 = I19 + H20*dt."""
+    x the array's element: I20 = I19 + H20*dt. Google's ARRAYFORMULA(x) is x."""
+    while n[0] == "fn" and n[1] == "ARRAYFORMULA" and len(n[2]) == 1:
+        n = n[2][0]
     if n[0] == "fn" and n[1] == "SCAN" and len(n[2]) == 3 and n[2][2][0] == "fn" and \
             n[2][2][1] == "LAMBDA" and len(n[2][2][2]) == 3 and n[2][0] != ("empty",):
         init, array, (_, _, (acc, x, body)) = n[2]

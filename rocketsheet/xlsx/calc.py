@@ -24,17 +24,22 @@ from .safetext import FORMULA_START, terminal
 
 
 def calculate(wb, sheet: str | None = None, engine: str = "auto"):
-    """(evaluation, {(sheet title, row, col): value}) of every formula cell, in sheet and row
-    order; ``sheet`` limits it to one sheet (case-insensitive)."""
+    """(evaluation, {(sheet title, row, col): value}) of every formula cell and every cell
+    an array formula fills, in sheet and row order; ``sheet`` limits it to one sheet
+    (case-insensitive)."""
     if sheet is not None and wb.sheet(sheet) is None:
         raise SheetNotFound(f"no sheet named {sheet!r}; the sheets are "
                             + ", ".join(repr(t) for t in wb.sheets))
     ev = evaluate(wb, engine)
+    spills = getattr(ev, "spills", None) or {}
     out = {}
     for title, sd in wb.sheets.items():
         if sheet is not None and title.lower() != sheet.lower():
             continue
-        for (r, c) in sorted(sd.formulas):
+        cells = set(sd.formulas)         # and the cells an array formula fills
+        for r1, c1, r2, c2 in spills.get(title, {}).values():
+            cells.update((r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1))
+        for (r, c) in sorted(cells):
             out[(title, r, c)] = ev.get(title, r, c)
     return ev, out
 

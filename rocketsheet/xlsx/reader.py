@@ -181,6 +181,9 @@ def _read_ooxml(path: Path, names: set, reader: str = "auto"):
             dynamic = _dynamic_array_metadata(z, meta)
             for sd in sheets.values():
                 _mark_dynamic_arrays(sd, dynamic)
+        for sd in sheets.values():
+            if sd.array_refs:
+                mark_fixed_arrays(sd)
     local_names = {}
     for (index, name), text in local.items():
         if index.isdigit() and int(index) < len(every_sheet):
@@ -244,24 +247,43 @@ def _mark_dynamic_arrays(sd: SheetData, dynamic: set[int]) -> None:
     ``sd.dynamic_arrays``; the values the file stored over each one's spill are cached
     values of that anchor, not constants."""
     for key, cm in sd.cell_metadata.items():
-        if cm not in dynamic or key not in sd.array_formulas:
-            continue
+        if cm in dynamic and key in sd.array_formulas:
+            _anchor(sd, key)
+
+
+def mark_fixed_arrays(sd: SheetData) -> None:
+    """The legacy array formulas entered over several cells become anchors of
+    ``sd.dynamic_arrays`` that fill their stored range (``sd.fixed_arrays``); the values
+    the file stored over the range are that anchor's cached values, not constants."""
+    for key in sorted(sd.array_formulas):
         try:
             _, r1, c1, r2, c2 = parse_range(sd.array_refs.get(key, ""))
         except ValueError:
-            r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
-        r1, r2, c1, c2 = min(r1, r2), max(r1, r2), min(c1, c2), max(c1, c2)
-        if (r1, c1) != key:                  # a spill starts at its anchor
-            r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
-        sd.array_formulas.discard(key)
-        sd.dynamic_arrays[key] = (r1, c1, r2, c2)
-        if (r2 - r1 + 1) * (c2 - c1 + 1) <= len(sd.constants):
-            cells = [(r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)]
-        else:                                   # a stored range larger than the sheet's cells
-            cells = [k for k in sd.constants if r1 <= k[0] <= r2 and c1 <= k[1] <= c2]
-        for k in cells:
-            if k != key and k in sd.constants:
-                sd.cached[k] = sd.constants.pop(k)
+            continue
+        if (min(r1, r2), min(c1, c2)) == key and (r1, c1) != (r2, c2):
+            _anchor(sd, key)
+            sd.fixed_arrays.add(key)
+
+
+def _anchor(sd: SheetData, key) -> None:
+    """Array formula ``key`` of ``sd`` made an anchor of ``sd.dynamic_arrays`` over the
+    range the file stored."""
+    try:
+        _, r1, c1, r2, c2 = parse_range(sd.array_refs.get(key, ""))
+    except ValueError:
+        r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
+    r1, r2, c1, c2 = min(r1, r2), max(r1, r2), min(c1, c2), max(c1, c2)
+    if (r1, c1) != key:                  # a spill starts at its anchor
+        r1, c1, r2, c2 = key[0], key[1], key[0], key[1]
+    sd.array_formulas.discard(key)
+    sd.dynamic_arrays[key] = (r1, c1, r2, c2)
+    if (r2 - r1 + 1) * (c2 - c1 + 1) <= len(sd.constants):
+        cells = [(r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)]
+    else:                                   # a stored range larger than the sheet's cells
+        cells = [k for k in sd.constants if r1 <= k[0] <= r2 and c1 <= k[1] <= c2]
+    for k in cells:
+        if k != key and k in sd.constants:
+            sd.cached[k] = sd.constants.pop(k)
 
 
 def resolve_name(wb: WorkbookData, name: str) -> tuple[str, int, int, int, int] | None:

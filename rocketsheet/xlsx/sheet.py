@@ -32,6 +32,10 @@ class SheetData:
     #: Excel 365 dynamic arrays: anchor (row, col) -> (r1, c1, r2, c2), the spill the file
     #: stored (set by xlsx.reader from the cell metadata; see engine.spill)
     dynamic_arrays: dict = field(default_factory=dict)
+    #: the anchors of ``dynamic_arrays`` that are legacy array formulas over several cells
+    #: (``{=A1:A9*2}`` entered over B1:B9): they fill their stored range, whatever the
+    #: result's size, as Excel and LibreOffice fill it
+    fixed_arrays: set = field(default_factory=set)
     max_row: int = 0
     max_col: int = 0
 

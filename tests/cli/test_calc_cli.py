@@ -78,18 +78,21 @@ def test_errors(tmp_path):
 
 @pytest.mark.slow
 def test_notes_of_a_fallback_cell_print_with_exit_0(tmp_path):
-    """A cell the fast engine sends to formulas (an array formula over two cells) prints a
-    note on stderr, never a traceback: {=A1:A2*B1:B2} in C1:C2 shows 1*3 = 3 in C1, computed
-    here by hand."""
+    """A cell the fast engine sends to formulas (GCD, a function it does not compile) prints
+    a note on stderr, never a traceback: =GCD(12, A2*B2) in C1 is GCD(12, 8) = 4, and the
+    array formula {=A1:A2*B1:B2} entered over D1:D2 shows 1*3 and 2*4, computed here by
+    hand."""
     from openpyxl.worksheet.formula import ArrayFormula
     wb = Workbook()
     ws = wb.active
     ws["A1"], ws["A2"], ws["B1"], ws["B2"] = 1, 2, 3, 4
-    ws["C1"] = ArrayFormula("C1:C2", "=A1:A2*B1:B2")
+    ws["C1"] = "=GCD(12,A2*B2)"
+    ws["D1"] = ArrayFormula("D1:D2", "=A1:A2*B1:B2")
     wb.save(tmp_path / "k1.xlsx")
     r = run_cli("calc", str(tmp_path / "k1.xlsx"), "--json")
     assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["Sheet!C1"] == 1 * 3
+    out = json.loads(r.stdout)
+    assert (out["Sheet!C1"], out["Sheet!D1"], out["Sheet!D2"]) == (4, 1 * 3, 2 * 4)
     assert "note: " in r.stderr and "Sheet!C1" in r.stderr and "Traceback" not in r.stderr
 
 

@@ -99,11 +99,15 @@ def test_a_spill_read_before_its_anchor_is_computed_first(tmp_path):
 
 
 def test_without_the_metadata_an_array_formula_stays_legacy(tmp_path):
-    rows = {2: [anchor("E2", "E2:E4", "_xlfn.SEQUENCE(3)", "1")], 3: [num("E3", 2.0)]}
-    sd = read_workbook(write_excel365(tmp_path / "cse.xlsx", rows, metadata=False)) \
-        .sheets["Numerical"]
-    assert sd.array_formulas == {(2, 5)} and not sd.dynamic_arrays
-    assert sd.constants[(3, 5)] == 2.0
+    # a legacy array formula over E2:E4 fills its range, whatever its result's size: the
+    # value stored in E3 is its cached value, not a constant
+    rows = {2: [anchor("E2", "E2:E4", "_xlfn.SEQUENCE(2)", "1")], 3: [num("E3", 2.0)]}
+    wb = read_workbook(write_excel365(tmp_path / "cse.xlsx", rows, metadata=False))
+    sd = wb.sheets["Numerical"]
+    assert sd.fixed_arrays == {(2, 5)} and (3, 5) not in sd.constants
+    ev = evaluate(wb)
+    assert [ev.get("Numerical", r, 5) for r in (2, 3)] == [1.0, 2.0]
+    assert ev.get("Numerical", 4, 5) == XlErr("#N/A")      # past the result's edge
 
 
 # ------------------------------------------------------------------------------------------
