@@ -274,13 +274,9 @@ class Compiler:
             return self.anchor_array(args, mode)
         if name == "LET":
             return self.let(args, mode)
-        if name == "ARRAYFORMULA":      # Google Sheets: its argument in array context
-            if len(args) != 1:
-                raise Unsupported(f"ARRAYFORMULA() with {len(args)} arguments")
+        if name == "ARRAYFORMULA" and len(args) == 1:     # Google's: x in array context
             a = self.node(args[0], "array")
-            if mode == "array":
-                return a
-            return lambda dr, dc: scalar(a(dr, dc))
+            return a if mode == "array" else (lambda dr, dc: scalar(a(dr, dc)))
         if name in lambdas.HELPERS:
             return lambdas.compile_helper(self, name, args, mode)
         if name == " ":

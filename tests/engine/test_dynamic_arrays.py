@@ -12,7 +12,6 @@ support.microsoft.com, or worked out by hand in the test.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
 
