@@ -202,7 +202,7 @@ def test_an_apogee_pointing_at_an_empty_cell_is_a_slip_not_typed(tmp_path):
 # -- the Field Log ------------------------------------------------------------------------
 
 
-def field_log(path, typed=False):
+def field_log(path, typed=False, padded=False):
     wb = Workbook()
     ws = wb.active
     ws.title = "Flights"
@@ -220,6 +220,9 @@ def field_log(path, typed=False):
         ws[f"{c}{last + 2}"] = f"=COUNT({rng})"
         if typed and c in shown:
             ws[f"{c}{last + 3}"], ws[f"{c}{last + 4}"] = (f"={x}" for x in shown[c])
+        elif padded and c in shown:      # the right digits, made to read the launches
+            ws[f"{c}{last + 3}"], ws[f"{c}{last + 4}"] = (f"={x}+0*SUM({rng})"
+                                                          for x in shown[c])
         else:
             ws[f"{c}{last + 3}"] = f"=AVERAGE({rng})"
             ws[f"{c}{last + 4}"] = f"=STDEV({rng})"
@@ -238,3 +241,13 @@ def test_typed_statistics_beside_live_counts_earn_nothing(tmp_path):
     assert rep.part_fraction("fieldlog") == 0
     text = " ".join(c.message for c in rep.failed)
     assert "typed" in text and "Flights!B32" in text, text
+
+
+def test_typed_statistics_made_to_read_the_launches_earn_nothing(tmp_path):
+    # =97.67+0*SUM(B3:B29): it reads every launch, and moves with none
+    rep = run(field_log(tmp_path / "padded.xlsx", padded=True))
+    assert not rep.passed
+    assert rep.part_fraction("fieldlog") == 0
+    mean = next(c for c in rep.checks if c.name == "Field Log: Apogee mean")
+    assert not mean.passed and "typed" in mean.message and "B32" in mean.message, mean.message
+

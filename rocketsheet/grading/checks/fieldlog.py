@@ -26,6 +26,7 @@ from .fieldlog_cells import (column_named, conditional_cells, launch_cells, lead
                              read_size, wide_cells)
 from .fieldlog_kinds import paper_stat, statistic_kind, typed_statistic, typed_text
 from .. import trees as T
+from ..behaviour import shows_typed_number
 from ..context import uncredit
 from ..locate import Found
 from ..report import fmt, is_num
@@ -133,6 +134,7 @@ class FieldLog:
         return best[1] if best else None
 
     def run(self) -> None:
+        self.typed_stats = []            #: statistics typed in: the log earns nothing
         cands = self.candidates()
         found: dict = {}
         picked = set()           #: statistics over the launches a condition keeps
@@ -191,10 +193,10 @@ class FieldLog:
             required.discard((line, kind))
             self.wrong_column(x, key, kind, line, data)
         self.flag_notes()
-        typed = []
+        typed = self.typed_stats
         for key, stat in sorted(required):
             want = getattr(self.paper_stats[key], stat)
-            y = typed_statistic(self.ctx, want)
+            y = typed_statistic(self.ctx, want, [x for x, _, _ in cands])
             c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
                          False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
                          f"formula computing it over the {LABELS[key].lower()} of the "
@@ -202,7 +204,7 @@ class FieldLog:
             if y is not None:
                 c.diagnosis = "hard-coded: a typed statistic"
                 typed.append(f"{LABELS[key].lower()} {STAT_NAMES[stat]} ({cell_name(*y)})")
-        if typed:       # the statistics the paper reports typed in: the log earns nothing
+        if typed:       # statistics typed in: the log's answers are not its own
             uncredit(self.rep, PART, "the Field Log's " + ", ".join(typed) + " are "
                      "typed numbers, not computed over the launches")
 
@@ -468,6 +470,15 @@ class FieldLog:
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"
+        if shows_typed_number(self.program, x):     # =97.67+0*SUM(D4:D30)
+            c.passed = False
+            c.message = c.student_message = (
+                f"{label} ({cell_name(*x)}) shows {fmt(self.program.value(x))}, a number "
+                f"typed in its formula ({(self.program.formula(x) or '')[:60]}): it does not "
+                "move when the launches change, so it is typed, not computed over them.")
+            c.diagnosis = "hard-coded: a typed statistic"
+            self.typed_stats.append(f"{label.lower()} ({cell_name(*x)})")
+            return
         if not c.passed and mode == "misses" and key not in REQUIRED_KEYS:
             n = sum(1 for v in self.paper[key] if v is not None)
             why = (f"the {LABELS[key].lower()} range misses launch "

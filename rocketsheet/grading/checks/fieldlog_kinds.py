@@ -64,14 +64,20 @@ def paper_stat(stats, want) -> float:
     return getattr(stats, want)
 
 
-def typed_statistic(ctx, want):
-    """A number typed for a statistic, as a formula that reads no cell (=97.67) or in a
-    cell labelled as one, that shows the paper's value ``want`` to its digits and that no
-    formula reads (a launch's own value is data); None."""
+def typed_statistic(ctx, want, formulas=()):
+    """A number typed for a statistic, as a formula that reads no cell (=97.67), in a
+    cell labelled as one, or typed in one of ``formulas`` (=97.67+0*SUM(D4:D30)), that
+    shows the paper's value ``want`` to its digits and that no formula reads (a launch's
+    own value is data); None."""
+    from ..behaviour import shows_typed_number
     from ..byvalue import shown_equal, typed_numbers_of
     if not is_num(want):
         return None
     program = ctx.program
+    for x in formulas:
+        v = program.value(x)
+        if is_num(v) and shown_equal(float(v), float(want)) and shows_typed_number(program, x):
+            return x
     for x, v in typed_numbers_of(ctx):
         if not is_num(v) or not shown_equal(float(v), float(want)) or program.readers([x]):
             continue
@@ -86,6 +92,10 @@ def typed_text(program, typed) -> str:
     """The words a missing statistic's message adds for the cell typed in its place."""
     if typed is None:
         return ""
+    if program.reads(typed):
+        return (f" {cell_name(*typed)} holds {fmt(program.value(typed))}, a number typed in "
+                f"its formula ({(program.formula(typed) or '')[:60]}) that does not move with "
+                "the launches it reads: hard-coded, not computed.")
     return (f" {cell_name(*typed)} holds {fmt(program.value(typed))} typed, a number that "
             "reads no launch: hard-coded, not computed.")
 

@@ -376,7 +376,7 @@ def check(ctx, base) -> None:
         no_table(ctx, PART, TITLE, rubric.NUMERICAL_CHECKS,
                  "no time-step table found on any sheet: looked for a speed that adds "
                  "acceleration x Δt to itself row after row and a height that adds speed x Δt "
-                 "(formulas, in any layout; typed numbers are not a table).")
+                 "(formulas, in any layout; typed or pasted numbers are not a table).")
         return
     from ..curve import find_curve
     th = [ctx.program.value(x) if x is not None else None for x in t.column("thrust")]

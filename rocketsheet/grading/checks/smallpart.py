@@ -300,7 +300,7 @@ class SmallPart(byvalue.ByValue):
                 typed = self.typed_hits({attr: exp}) if key in self.TYPED_SLOTS else []
                 if typed:
                     _, y, v = typed[0]
-                    text = self.program.formula(y)
+                    text = (self.program.formula(y) or "")[:60]
                     c = self.add(f"{self.title}: {label}", y[0], cell_name(*y).split("!")[1],
                                  exp, v, False,
                                  f"{label}: {cell_name(*y)} holds the right answer as a typed "

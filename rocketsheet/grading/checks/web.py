@@ -67,6 +67,7 @@ def check(ctx, base) -> None:
         no_table(ctx, PART, TITLE, rubric.WEB_CHECKS, columns=COLUMNS, what=
                  "no Figure 31 time-step table found on any sheet: looked for a velocity that "
                  "adds acceleration x Δt to itself row after row and an altitude that adds "
-                 "velocity x Δt + 1/2 a Δt² (formulas, in any layout).")
+                 "velocity x Δt + 1/2 a Δt² (formulas, in any layout; typed or pasted numbers "
+                 "are not a table).")
         return
     Web(ctx, base, t).run()
