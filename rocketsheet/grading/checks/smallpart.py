@@ -452,7 +452,13 @@ class SmallPart(byvalue.ByValue):
         return ""
 
     def uncredit(self, typed) -> None:
-        what = ", ".join(typed) or "results"
+        def named(key):
+            x = self.cells.get(key) or self.suspects.get(key, (None,))[0]
+            if x is None:
+                return key
+            text = self.program.formula(x) or fmt(self.program.value(x))
+            return f"{key} {cell_name(*x)}: {text[:60]}"
+        what = "; ".join(named(k) for k in typed) or "results"
         reason = (f"the {self.title} results ({what}) do not move when their inputs move: "
                   "typed numbers, not the program's results")
         uncredit(self.rep, self.part, reason)
