@@ -430,7 +430,10 @@ def _root(part):
 def _uncredit(part, typed, reason: str = "") -> None:
     """A typed apogee: the part's numbers are not the program's, so it earns nothing."""
     cells = part.result_cells
-    what = ", ".join(f"{k.replace('_', ' ')} ({_name(cells[k])})" for k in typed)
+    prog = part.program
+    what = ", ".join(f"{k.replace('_', ' ')} ({_name(cells[k])}: "
+                     f"{(prog.formula(cells[k]) or fmt(prog.value(cells[k])))[:60]})"
+                     for k in typed)
     reason = reason or (f"the {what} do{'es' if len(typed) == 1 else ''} not move when the "
                         "inputs move: a typed number, not the table's result")
     uncredit(part.rep, part.part, reason)
