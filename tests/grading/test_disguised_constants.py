@@ -23,7 +23,7 @@ from openpyxl.workbook.defined_name import DefinedName
 
 from fm_appendix import appendix_apogee
 from handmade import FIG23, numerical_sheet
-from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
+from table1_log import FIRST, column, run, sample_sd, write_launches
 from rocketsheet.grading import Rubric, validate
 
 MO, MP, IMPULSE, TB, D, RHO, CD, G = 0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81
@@ -206,13 +206,7 @@ def field_log(path, typed=False, padded=False):
     wb = Workbook()
     ws = wb.active
     ws.title = "Flights"
-    for j, h in enumerate(HEADS):
-        ws.cell(FIRST - 1, 2 + j, h)
-    for i, row in enumerate(table1()):
-        ws.cell(FIRST + i, 1, i + 1)
-        for j, k in enumerate(KEYS):
-            ws.cell(FIRST + i, 2 + j, float(row[k]) if row[k] else row[k + "_flag"])
-    last = FIRST + 26
+    last = write_launches(ws)
     ws[f"A{last + 2}"], ws[f"A{last + 3}"], ws[f"A{last + 4}"] = "n", "mean", "std dev"
     shown = {"B": (97.67, 8.63), "C": (2.153, 0.202)}
     for c in "BCDE":

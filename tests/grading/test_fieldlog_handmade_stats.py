@@ -13,7 +13,7 @@ from __future__ import annotations
 import pytest
 from openpyxl import Workbook
 
-from table1_log import FIRST, HEADS, KEYS, column, run, sample_sd, table1
+from table1_log import FIRST, KEYS, column, run, sample_sd, table1, write_launches
 
 
 def write(path, *, sd_over_population: bool = False, one_count: bool = False,
@@ -21,13 +21,7 @@ def write(path, *, sd_over_population: bool = False, one_count: bool = False,
     wb = Workbook()
     ws = wb.active
     ws.title = "Launch data"
-    for j, h in enumerate(HEADS):
-        ws.cell(FIRST - 1, 2 + j, h)
-    for i, row in enumerate(table1()):
-        ws.cell(FIRST + i, 1, i + 1)
-        for j, k in enumerate(KEYS):
-            ws.cell(FIRST + i, 2 + j, float(row[k]) if row[k] else row[k + "_flag"])
-    last = FIRST + 26
+    last = write_launches(ws)
     n, mean, sd = last + 2, last + 3, last + 4
     for j in range(len(KEYS)):
         c = "BCDE"[j]

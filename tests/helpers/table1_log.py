@@ -35,3 +35,16 @@ def column(key: str, drop=()) -> list[float]:
 def sample_sd(xs) -> float:
     m = sum(xs) / len(xs)
     return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
+
+
+def write_launches(ws) -> int:
+    """Table 1 down columns B-E of ``ws`` from row FIRST (the launch number in A, a flagged
+    value as its text), headed by HEADS; the last launch row."""
+    for j, h in enumerate(HEADS):
+        ws.cell(FIRST - 1, 2 + j, h)
+    for i, row in enumerate(table1()):
+        ws.cell(FIRST + i, 1, i + 1)
+        for j, k in enumerate(KEYS):
+            ws.cell(FIRST + i, 2 + j, float(row[k]) if row[k] else row[k + "_flag"])
+    return FIRST + 26
+
