@@ -190,6 +190,9 @@ def test_an_acceleration_column_of_typed_numbers_earns_nothing(tmp_path):
     assert rep.part_fraction("numerical") == 0
     text = " ".join(c.message for c in rep.failed)
     assert "acceleration column" in text and "typed" in text, text
+    acc = next(c for c in rep.failed if c.name == "Numerical: Acceleration column")
+    assert "a column of typed numbers" in acc.message and "relative reference" not in \
+        acc.message, acc.message
 
 
 def test_an_apogee_pointing_at_an_empty_cell_is_a_slip_not_typed(tmp_path):

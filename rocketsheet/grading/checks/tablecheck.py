@@ -13,6 +13,8 @@ from __future__ import annotations
 from ...engine.address import cell_name, cell_ref
 from ...engine.values import XlErr
 from .. import diagnose as M
+from .. import trees as T
+from ..behaviour import COMPUTED_COLUMNS
 from ..context import link
 from ..report import fmt, is_num
 from ..roles import label_of
@@ -65,7 +67,6 @@ class Columns:
     def drag_subtracted(self) -> bool:
         """Whether the net force subtracts the drag column (a drag kept as a positive
         magnitude is then right), or adds it (then its sign must be the reference's)."""
-        from .. import trees as T
         t = self.t
         for m in [b[2] for b in t.blocks] or [t.n // 2]:
             net, drag = t.column("net")[m], t.column("drag")[m]
@@ -268,7 +269,6 @@ class Columns:
     def thrust_cutoff(self, vals, ref, p):
         """A thrust that stops at another time than the burn time: the time its IF compares
         with, and the typed input that holds it (the delay time, say)."""
-        from .. import trees as T
         thrust = list(getattr(ref, "thrust_n", []))
         times = list(ref.time_s)
         on = [times[j] for j, v in enumerate(vals[:len(thrust)]) if is_num(v) and v > 0]
@@ -302,7 +302,6 @@ class Columns:
     def typed_step(self, first_wrong=None):
         """A number typed in the time column's step instead of Δt: in its first rows, or in
         the first wrong one (a coast table that steps by a typed 0.1)."""
-        from .. import trees as T
         col = [x for x in self.t.column("time") if x is not None]
         for x in ([first_wrong] if first_wrong is not None else []) + col[1:4]:
             tree = self.program.tree(x)
@@ -318,7 +317,6 @@ class Columns:
     def structural_mistake(self, key, i):
         """Mistakes the cells themselves show: a relative reference to an input that moves
         down the rows, a number typed where the other rows refer to Δt."""
-        from .. import trees as T
         prog, t = self.program, self.t
         col = t.column(key)
         x = col[i] if 0 <= i < len(col) else None
@@ -343,6 +341,10 @@ class Columns:
                     return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*b)}, a column of "
                             f"typed zeros{' (' + head + ')' if head else ''}: the {what} is "
                             "left out (0 in every row, not computed)")
+                if (a[1], b[1]) == (y[1], x[1]):   # each row its own row's typed number
+                    return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*b)}, a column of "
+                            f"typed numbers: the {COMPUTED_COLUMNS.get(key, key)} is pasted or "
+                            "typed, not computed from the table's own columns")
                 lab = label_of(prog, a) or cell_name(*a)
                 short = cell_name(*a).split("!")[1]
                 return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*b)} where the row "
