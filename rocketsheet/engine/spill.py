@@ -87,13 +87,18 @@ class Spills:
     def _fixed_closure(self, sheet: str, row: int, col: int, fn):
         """A legacy array formula over the range (row, col):(r2, c2) the file stored: each
         cell its element of the result; a one-row or one-column result repeated across the
-        range, and #N/A past a larger result's edge, as Excel fills it."""
+        range, and #N/A past a larger result's edge, as Excel fills it. A stored range of
+        more than MAX_SPILL_CELLS cells (a crafted file's) is #SPILL! in the anchor, filling
+        nothing."""
         book = self.book
         _, _, r2, c2 = self.anchors[sheet][(row, col)]
         h, w = r2 - row + 1, c2 - col + 1
 
         def f(dr, dc):
             self.pending[sheet].discard((row, col))
+            self.ranges[sheet][(row, col)] = (row, col, row, col)
+            if h * w > MAX_SPILL_CELLS:
+                return XlErr(SPILL)
             self.ranges[sheet][(row, col)] = (row, col, r2, c2)
             rows = grid(fn(dr, dc))
             if not rows or not rows[0]:

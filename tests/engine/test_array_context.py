@@ -92,3 +92,17 @@ def test_google_arrayformula_is_its_argument_as_an_array(tmp_path):
     assert_cells(file_values(path, "T"), {"C1": 1.0, "C2": 82.0, "C3": 3.0, "D1": 2.0,
                                           "D2": 86.0})
 
+
+def test_an_array_formula_stored_over_the_whole_sheet_is_refused_quickly(tmp_path):
+    # a crafted file: {=1} entered over every cell of the sheet (17 billion cells); the
+    # anchor is #SPILL! (no engine here fills that many cells) and nothing else is filled
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "T"
+    ws["A1"] = ArrayFormula("A1:XFD1048576", "=1")
+    ws["A2"] = 5                                      # inside the stored range
+    path = tmp_path / "huge.xlsx"
+    wb.save(path)
+    got = file_values(path, "T")
+    assert got == {"A1": "#SPILL!"}, got
+
