@@ -16,6 +16,9 @@ included:
 * LibreOffice's recalculation of the same file (`soffice --convert-to xlsx`, every formula
   recalculated: the claim at dt 0.001 is at most half its time).
 
+An earlier build for ``--baseline`` or ``--also``: ``bash benchmarks/old_build.sh REV DIR``
+(not ``PYTHONPATH=tree``, which an editable install of this checkout overrides).
+
 Prints wall and CPU seconds (user + system of the process and its children: the steadier
 measure on a machine other work shares) and the ratios. The seconds belong to this machine
 and this run; the ratios are the claim.
