@@ -314,7 +314,7 @@ def shows_typed_number(prog, x) -> bool:
         return False
     tree = prog.tree(x)
     if tree is None:
-        return True
+        return not prog.is_formula(x)
     near = 1e-9 * abs(base)
     return any(abs(n - base) <= near for n in T.numbers(tree)) or any(
         not prog.is_formula(y) and is_num(prog.value(y)) and abs(prog.value(y) - base) <= near

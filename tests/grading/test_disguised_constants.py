@@ -205,7 +205,7 @@ def test_an_apogee_pointing_at_an_empty_cell_is_a_slip_not_typed(tmp_path):
 # -- the Field Log ------------------------------------------------------------------------
 
 
-def field_log(path, typed=False, padded=False):
+def field_log(path, typed=False, padded=False, listed=False):
     wb = Workbook()
     ws = wb.active
     ws.title = "Flights"
@@ -220,6 +220,11 @@ def field_log(path, typed=False, padded=False):
         elif padded and c in shown:      # the right digits, made to read the launches
             ws[f"{c}{last + 3}"], ws[f"{c}{last + 4}"] = (f"={x}+0*SUM({rng})"
                                                           for x in shown[c])
+        elif listed:                      # each launch's cell named, as some teams write
+            cells = ",".join(f"{c}{r}" for r in range(FIRST, last + 1))
+            ws[f"{c}{last + 3}"] = f"=AVERAGE({cells})"
+            ws[f"{c}{last + 4}"] = f"=STDEV({cells})"
+            ws[f"{c}{last + 5}"] = f"=MAX({cells})"
         else:
             ws[f"{c}{last + 3}"] = f"=AVERAGE({rng})"
             ws[f"{c}{last + 4}"] = f"=STDEV({rng})"
@@ -247,4 +252,12 @@ def test_typed_statistics_made_to_read_the_launches_earn_nothing(tmp_path):
     assert rep.part_fraction("fieldlog") == 0
     mean = next(c for c in rep.checks if c.name == "Field Log: Apogee mean")
     assert not mean.passed and "typed" in mean.message and "B32" in mean.message, mean.message
+
+
+def test_statistics_over_the_launch_cells_one_by_one_are_computed(tmp_path):
+    # =MAX(B3,B4,...,B29) equals one of the typed launches it reads: it still moves with
+    # them, so it is a statistic, not a typed number
+    rep = run(field_log(tmp_path / "listed.xlsx", listed=True))
+    assert rep.passed, [c.message for c in rep.failed]
+    assert rep.part_fraction("fieldlog") == 1
 

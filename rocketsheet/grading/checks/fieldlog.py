@@ -24,9 +24,8 @@ from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field
 from .. import rubric
 from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
                              read_size, wide_cells)
-from .fieldlog_kinds import paper_stat, statistic_kind, typed_statistic, typed_text
+from .fieldlog_kinds import frozen, paper_stat, statistic_kind, typed_statistic, typed_text
 from .. import trees as T
-from ..behaviour import shows_typed_number
 from ..context import uncredit
 from ..locate import Found
 from ..report import fmt, is_num
@@ -194,9 +193,10 @@ class FieldLog:
             self.wrong_column(x, key, kind, line, data)
         self.flag_notes()
         typed = self.typed_stats
+        still = [x for x, _, data in cands if frozen(self.program, x, data)] if required else []
         for key, stat in sorted(required):
             want = getattr(self.paper_stats[key], stat)
-            y = typed_statistic(self.ctx, want, [x for x, _, _ in cands])
+            y = typed_statistic(self.ctx, want, still)
             c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
                          False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
                          f"formula computing it over the {LABELS[key].lower()} of the "
@@ -470,7 +470,7 @@ class FieldLog:
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"
-        if shows_typed_number(self.program, x):     # =97.67+0*SUM(D4:D30)
+        if kind != "count" and frozen(self.program, x, data):     # =97.67+0*SUM(D4:D30)
             c.passed = False
             c.message = c.student_message = (
                 f"{label} ({cell_name(*x)}) shows {fmt(self.program.value(x))}, a number "

@@ -64,19 +64,29 @@ def paper_stat(stats, want) -> float:
     return getattr(stats, want)
 
 
-def typed_statistic(ctx, want, formulas=()):
+def frozen(program, x, data) -> bool:
+    """Whether statistic ``x`` keeps its value when every launch value it reads moves
+    (each x 1.1 + 1): a number typed in a formula that only seems to read the log."""
+    new = {y: float(program.value(y)) * 1.1 + 1.0 for y in data if is_num(program.value(y))}
+    if len(new) < 3 or not is_num(program.value(x)):
+        return False
+    vals = program.rerun({y: v for y, v in new.items() if not program.is_formula(y)},
+                         {y: v for y, v in new.items() if program.is_formula(y)}, want=[x])
+    return vals.get(x) == program.value(x)
+
+
+def typed_statistic(ctx, want, unmoved=()):
     """A number typed for a statistic, as a formula that reads no cell (=97.67), in a
-    cell labelled as one, or typed in one of ``formulas`` (=97.67+0*SUM(D4:D30)), that
-    shows the paper's value ``want`` to its digits and that no formula reads (a launch's
-    own value is data); None."""
-    from ..behaviour import shows_typed_number
+    cell labelled as one, or one of the ``unmoved`` formulas (statistics that keep their
+    value when the launches move: =97.67+0*SUM(D4:D30)), that shows the paper's value
+    ``want`` to its digits and that no formula reads (a launch's own value is data); None."""
     from ..byvalue import shown_equal, typed_numbers_of
     if not is_num(want):
         return None
     program = ctx.program
-    for x in formulas:
+    for x in unmoved:
         v = program.value(x)
-        if is_num(v) and shown_equal(float(v), float(want)) and shows_typed_number(program, x):
+        if is_num(v) and shown_equal(float(v), float(want)):
             return x
     for x, v in typed_numbers_of(ctx):
         if not is_num(v) or not shown_equal(float(v), float(want)) or program.readers([x]):
