@@ -116,6 +116,9 @@ def numerical_mistakes(p, rows: int, scheme=V.REFERENCE) -> list:
 WEB = (
     ("web_no_floor", "The mass keeps falling after burnout (M = m0 - decrement x t, with no "
      "floor at m0 - mp): use MAX(m0 - decrement x t, m0 - mp).", {"mass_floor": False}),
+    ("web_mass_min", "The mass takes MIN where MAX belongs: MIN(m0 - decrement x t, m0 - mp) "
+     "is the burnout mass from the first row, and falls on after burnout; use MAX(m0 - "
+     "decrement x t, m0 - mp).", {"mass_min": True}),
     ("web_constant_density", "The density is constant: Figure 31's density falls with the "
      "altitude of the row before (rho0 exp(-y/9500)).", {"density": "constant"}),
     ("web_density_sign", "The density's exponent has the wrong sign: rho0 exp(+y/9500) makes "

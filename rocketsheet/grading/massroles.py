@@ -263,8 +263,8 @@ class MassRoles:
 
     def _mass_formula(self, x, tree, key) -> None:
         """A mass column computed in the row (mo - mp t/Bt, MAX(mo - dec t, mb),
-        mo - dec MIN(t, Bt))."""
-        if tree[0] == "fn" and tree[1] == "MAX" and len(tree[2]) == 2:
+        mo - dec MIN(t, Bt)); MIN(mo - dec t, mb), MAX's slip, has the same roles."""
+        if tree[0] == "fn" and tree[1] in ("MAX", "MIN") and len(tree[2]) == 2:
             falling, floor = tree[2]
             if T.is_cell(falling) and not T.is_cell(floor):     # MAX(mb, mo - dec t)
                 falling, floor = floor, falling

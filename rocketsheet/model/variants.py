@@ -211,6 +211,9 @@ class WebScheme:
     decrement: str = "per"
     #: the power of dt in the altitude step's a dt^2 term (1: 1/2 a dt, a mistake)
     dt2_power: int = 2
+    #: the mass as MIN(mo - decrement t, mo - mp): the burnout mass from the first row, then
+    #: falling on (True: a mistake, MIN written for MAX)
+    mass_min: bool = False
 
 
 WEB_REFERENCE = WebScheme()
@@ -226,6 +229,8 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
     clock = np.arange(rows, dtype=float) if scheme.decrement == "row" else t
     mass = np.maximum(m0 - dec * clock, p.burnout_mass_kg) if scheme.mass_floor else \
         m0 - dec * clock
+    if scheme.mass_min:
+        mass = np.minimum(m0 - dec * clock, p.burnout_mass_kg)
     if not scheme.mass_falls:
         mass = np.full(rows, m0)
     on = thrust_on(t, p.burn_time_s, p.dt_s, "before")

@@ -22,50 +22,12 @@ from openpyxl import Workbook
 from openpyxl.workbook.defined_name import DefinedName
 
 from fm_appendix import appendix_apogee
+from fm_sheet import FM_INPUTS, fm_book, fm_values
 from handmade import FIG23, numerical_sheet
 from table1_log import FIRST, column, run, sample_sd, write_launches
 from rocketsheet.grading import Rubric, validate
 
-MO, MP, IMPULSE, TB, D, RHO, CD, G = 0.246, 0.021, 17.0, 1.65, 0.051, 1.22, 0.95, 9.81
-
-
-def _fm_values():
-    k = 0.5 * RHO * CD * math.pi * D * D / 4
-    m, mb, f = MO - MP / 2, MO - MP, IMPULSE / TB
-    q = math.sqrt(k * (f - m * G))
-    vb = math.sqrt((f - m * G) / k) * math.tanh(TB / m * q)
-    yb = m / k * math.log(math.cosh(TB / m * q))
-    yc = mb / (2 * k) * math.log(k * vb * vb / (mb * G) + 1)
-    tc = math.sqrt(mb / (G * k)) * math.atan(vb * math.sqrt(k / (G * mb)))
-    return {"vb": vb, "yb": yb, "yc": yc, "tc": tc}
-
-
-def fm_book(path, **over):
-    """An FM sheet laid out by hand: inputs in B2:B9, the appendix's steps in E2:E11;
-    ``over`` writes formulas over the step cells (by their labels' keys)."""
-    wb = Workbook()
-    ws = wb.active
-    ws.title = "FM method"
-    for i, (label, v) in enumerate((("mo kg", MO), ("mp kg", MP), ("I N s", IMPULSE),
-                                    ("tb s", TB), ("diameter m", D), ("rho", RHO),
-                                    ("Cd", CD), ("g", G)), 2):
-        ws.cell(i, 1, label)
-        ws.cell(i, 2, v)
-    steps = {
-        "m": ("m = mo - mp/2", "=B2-B3/2"), "mb": ("mb = mo - mp", "=B2-B3"),
-        "k": ("k = 1/2 rho Cd A", "=0.5*B7*B8*PI()*B6^2/4"), "f": ("F = I / tb", "=B4/B5"),
-        "q": ("q", "=SQRT(E4*(E5-E2*B9))"),
-        "vb": ("burnout velocity vb", "=SQRT((E5-E2*B9)/E4)*TANH(B5/E2*E6)"),
-        "yb": ("burnout altitude yb", "=E2/E4*LN(COSH(B5/E2*E6))"),
-        "yc": ("coast altitude yc", "=E3/(2*E4)*LN(E4*E7^2/(E3*B9)+1)"),
-        "tc": ("coast time tc", "=SQRT(E3/(B9*E4))*ATAN(E7*SQRT(E4/(B9*E3)))"),
-        "apogee": ("apogee = yb + yc", "=E8+E9"),
-    }
-    for i, (key, (label, f)) in enumerate(steps.items(), 2):
-        ws.cell(i, 4, label)
-        ws.cell(i, 5, over.get(key, f))
-    wb.save(path)
-    return path
+MO, MP, IMPULSE, TB, D, RHO, CD, G = FM_INPUTS
 
 
 def fm(path):
@@ -73,7 +35,7 @@ def fm(path):
 
 
 def test_the_honest_fm_sheet_is_the_appendix(tmp_path):
-    v = _fm_values()
+    v = fm_values()
     assert round(v["yb"] + v["yc"], 2) == 120.97 and round(v["tc"], 2) == 3.72  # REFERENCE
     assert v["yb"] + v["yc"] == pytest.approx(appendix_apogee(MO, MP, IMPULSE, TB, D, RHO,
                                                               CD, G), rel=1e-12)
@@ -99,7 +61,7 @@ def test_a_disguised_fm_apogee_is_typed_and_the_part_earns_nothing(tmp_path, ove
 def test_a_typed_coast_altitude_under_an_honest_apogee_formula_earns_nothing(tmp_path):
     # yc typed (mb * 0 + its value): the apogee yb + yc still moves with yb, but its answer
     # is not the program's
-    yc = _fm_values()["yc"]
+    yc = fm_values()["yc"]
     rep = fm(fm_book(tmp_path / "yc.xlsx", yc=f"=E3*0+{yc:.10f}"))
     assert not rep.passed
     assert rep.part_fraction("fm") == 0
@@ -117,7 +79,7 @@ def test_a_coast_altitude_of_the_paper_apogee_less_yb_is_typed(tmp_path):
 # -- the numerical table ----------------------------------------------------------------
 
 
-def numerical(path, apogee=None, names=None, acc_from=None):
+def numerical(path, apogee=None, names=None, acc_from=None, cells=None, hidden=None):
     """Figure 23's table written by hand (handmade.numerical_sheet); ``apogee`` writes over
     the apogee cell, ``names`` adds workbook names, ``acc_from`` makes the acceleration
     column references to typed numbers in column P (the accelerations of ``acc_from``'s
@@ -131,6 +93,13 @@ def numerical(path, apogee=None, names=None, acc_from=None):
         ws[addr["apogee"]] = apogee.format(H=f"{h}{first}:{h}{first + 139}")
     for name, value in (names or {}).items():
         wb.defined_names[name] = DefinedName(name, attr_text=repr(value), hidden=True)
+    for ref, value in (cells or {}).items():
+        ws[ref] = value
+    if hidden is not None:                  # a hidden answer sheet: {cell: typed number}
+        key = wb.create_sheet("Key")
+        key.sheet_state = "hidden"
+        for ref, value in hidden.items():
+            key[ref] = value
     if acc_from is not None:
         for n, a in enumerate(_accelerations(**acc_from)):
             ws[f"P{first + n}"] = a
@@ -260,4 +229,22 @@ def test_statistics_over_the_launch_cells_one_by_one_are_computed(tmp_path):
     rep = run(field_log(tmp_path / "listed.xlsx", listed=True))
     assert rep.passed, [c.message for c in rep.failed]
     assert rep.part_fraction("fieldlog") == 1
+
+
+def test_an_apogee_scaled_by_a_typed_calibration_cell_earns_nothing(tmp_path):
+    factor = 110.1 / 114.28328
+    rep = num(numerical(tmp_path / "cell.xlsx", apogee="=MAX({H})*Z5",
+                        cells={"Y5": "calibration", "Z5": factor})[0])
+    assert rep.part_fraction("numerical") == 0
+    ap = next(c for c in rep.failed if c.name == "Numerical: Apogee")
+    assert "calibration" in ap.message and "Numerical!Z5" in ap.message, ap.message
+
+
+def test_an_apogee_rounded_from_a_hidden_answer_sheet_earns_nothing(tmp_path):
+    # =ROUND(Key!A1,3): the right digits, read from a typed number on a hidden sheet
+    rep = num(numerical(tmp_path / "key.xlsx", apogee="=ROUND(Key!A1,3)",
+                        hidden={"A1": 114.283279630209})[0])
+    assert rep.part_fraction("numerical") == 0
+    text = " ".join(c.message for c in rep.failed)
+    assert "ROUND(Key!A1,3)" in text and "typed" in text, text
 

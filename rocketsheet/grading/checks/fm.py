@@ -356,6 +356,13 @@ class FehskensMalewicki(smallpart.SmallPart):
             out.append(("The coast altitude yc uses the average thrusting mass m = mo - mp/2 "
                         "instead of the burnout mass mb = mo - mp.",
                         yc_m if key == "yc" else r.burnout_altitude_m + yc_m))
+            mb = p.launch_mass_kg - p.propellant_mass_kg
+            arg = k * r.burnout_velocity_mps ** 2 / (mb * g)
+            if arg > 0:
+                yc1 = mb / (2 * k) * math.log(arg)
+                out.append(("The coast altitude yc leaves out the + 1 inside the logarithm: "
+                            "yc = mb/(2k) ln(k vb^2/(mb g) + 1).",
+                            yc1 if key == "yc" else r.burnout_altitude_m + yc1))
             yc10 = r.coast_altitude_m / math.log(10)
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", yc10 if key == "yc" else
@@ -376,6 +383,14 @@ class FehskensMalewicki(smallpart.SmallPart):
                     r.burnout_velocity_mps * math.sqrt(k / (g * mass)))
                 out.append((f"The coast time tc uses {name} instead of the burnout mass "
                             "mb = mo - mp.", tc if key == "tc" else p.burn_time_s + tc))
+            mb = p.launch_mass_kg - p.propellant_mass_kg
+            for where, (m1, m2) in (("inside the arctangent", (mb, m)),
+                                    ("in the square root before the arctangent", (m, mb))):
+                tc = math.sqrt(m1 / (g * k)) * math.atan(
+                    r.burnout_velocity_mps * math.sqrt(k / (g * m2)))
+                out.append((f"The coast time tc uses the average thrusting mass m = mo - mp/2 "
+                            f"{where}, where the burnout mass mb = mo - mp belongs.",
+                            tc if key == "tc" else p.burn_time_s + tc))
             tc = math.degrees(r.coast_time_s)
             out.append((M.DEGREES, tc if key == "tc" else p.burn_time_s + tc))
         return [x for x in out if x[1] is not None]

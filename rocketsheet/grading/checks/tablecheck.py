@@ -103,7 +103,8 @@ class Columns:
         """Does column ``key`` read column ``on`` (in a representative row), directly or
         through the row's other cells (helper columns included)?"""
         t = self.t
-        m = t.blocks[0][2] if t.blocks else t.n // 2
+        # a row of the first block of several rows (not a seed row's block of its own)
+        m = next((b[2] for b in t.blocks if b[1] > b[0]), t.n // 2)
         targets = {c[i] for c in [t.cells.get(on) or []] for i in (m, m - 1)
                    if 0 <= i < len(c) and c[i] is not None}
         col = t.cells.get(key) or []

@@ -40,7 +40,7 @@ class Results:
         """Where no formula reduces the height column: a number on the table's sheet, outside
         the table, that holds the reference's apogee to the digits it shows, as a formula that
         reads no cell (=ApogeeResult, a name for 114.283; =114.283) or typed beside an apogee
-        label; else None."""
+        label, or a formula that reads no cell of the table; else None."""
         from ..byvalue import shown_equal, typed_numbers_of
         mine = self.t.all_cells()
         for x, v in typed_numbers_of(self.ctx):
@@ -49,14 +49,14 @@ class Results:
             if self.program.is_formula(x) or "apogee" in (label_of(self.program, x) or
                                                             "").lower():
                 return x
-        # ... or a link to a number typed on another sheet (=Key!B2, a hidden answer sheet)
+        # ... or a formula that shows it without reading the table (=Key!B2, a hidden
+        # answer sheet; =ROUND(w_tmp!A1,3))
         prog = self.program
         for r, c in sorted(prog.formula_cells(self.t.sheet)):
             x = (self.t.sheet, r, c)
-            tree = prog.tree(x) if x not in mine else None
-            y = T.cell_of(tree) if tree is not None and T.is_cell(tree) else None
-            v = prog.value(y) if y is not None and y[0] != x[0] else None
-            if is_num(v) and not prog.is_formula(y) and shown_equal(float(v), full.apogee_m):
+            v = prog.value(x) if x not in mine else None
+            if is_num(v) and shown_equal(float(v), full.apogee_m) and prog.reads(x) and \
+                    not any(y in mine for y in prog.precedents([x])):
                 return x
         return None
 
@@ -323,23 +323,28 @@ _UNIT_FACTORS = (1.0, 0.3048, 3.28084, 3.2808, 3.281, 3.28, 100.0, 0.01, 1000.0,
 
 def calibration(prog, x, top, shown) -> str | None:
     """How the apogee cell ``x`` changes the table's largest height ``top`` by a number
-    typed in its formula or a defined name (``=MAX(H:H)*drag_calibration``,
-    ``=MAX(H:H)-4.18``) to show ``shown``, in words, or None."""
+    typed in its formula, a defined name or a typed cell it reads
+    (``=MAX(H:H)*drag_calibration``, ``=MAX(H:H)*T2``, ``=MAX(H:H)-4.18``) to show
+    ``shown``, in words, or None."""
     tree = prog.tree(x)
     if tree is None or not is_num(top) or not is_num(shown) or not top or \
             abs(shown - top) <= 1e-6 * abs(top):
         return None
     formula = prog.formula(x) or ""
-    for n in T.numbers(tree):
+    typed = {y: prog.value(y) for y in T.cells(tree)
+             if not prog.is_formula(y) and is_num(prog.value(y))}
+    for n in T.numbers(tree) + list(typed.values()):
         if not n or any(abs(abs(n) - f) <= 1e-9 * f for f in _UNIT_FACTORS):
             continue
         scaled = abs(shown - top * n) <= 1e-9 * abs(shown)
         offset = abs(abs(shown - top) - abs(n)) <= 1e-9 * max(1.0, abs(n))
         if scaled or offset:
             how = "scales it by" if scaled else "offsets it by"
+            cell = next((y for y, v in typed.items() if v == n), None)
             typed_here = any(abs(float(t) - abs(n)) <= 1e-12 * abs(n)
                              for t in re.findall(r"\d+\.?\d*(?:[eE][-+]?\d+)?", formula))
-            where = "" if typed_here else ", from a defined name"
+            where = (f", typed in {cell_name(*cell)}" if cell is not None else
+                     "" if typed_here else ", from a defined name")
             return f"{how} a typed number ({fmt(n)}{where}; a calibration factor)"
     return None
 

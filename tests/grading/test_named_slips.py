@@ -1,0 +1,105 @@
+"""Slips a team makes in one term of a closed form or one function of a column, named in words
+at the cell that makes them, and the cells wrong only because of it reported under it.
+
+- Fehskens-Malewicki: the coast altitude without the + 1 inside its logarithm; the coast time
+  with the thrusting mass m inside the arctangent, where the burnout mass mb belongs. The
+  wrong values are the appendix's closed form with that one slip, worked out here.
+- Figure 31: the mass as MIN(m0 - decrement t, m0 - mp), MAX's slip, in a table whose first
+  row adds to a typed "v start" and "y start" (a seed row outside the table). The table is
+  flown here in plain Python (figure31.web_flight's loop) with and without the slip.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from figure31 import web_flight, web_sheet
+from fm_sheet import CD, D, G, MO, MP, RHO, fm_book, fm_values
+from rocketsheet.grading import Rubric, validate
+
+
+def _fm(path):
+    return validate(path, rubric=Rubric().with_parts(["fm"]))
+
+
+def test_a_coast_altitude_without_the_one_in_its_logarithm_is_named(tmp_path):
+    k = 0.5 * RHO * CD * math.pi * D * D / 4
+    mb, vb = MO - MP, fm_values()["vb"]
+    slip = mb / (2 * k) * math.log(k * vb * vb / (mb * G))
+    rep = _fm(fm_book(tmp_path / "yc.xlsx", yc="=E3/(2*E4)*LN(E4*E7^2/(E3*B9))"))
+    yc = next(c for c in rep.failed if c.name == "Fehskens-Malewicki: Coast altitude yc")
+    assert yc.found == pytest.approx(slip, rel=1e-12) and yc.cell == "E9"
+    assert "+ 1 inside the logarithm" in yc.message, yc.message
+    assert next(c for c in rep.checks if c.name.endswith("Apogee = yb + yc")).downstream
+
+
+def test_a_coast_time_with_the_thrusting_mass_inside_the_arctangent_is_named(tmp_path):
+    k = 0.5 * RHO * CD * math.pi * D * D / 4
+    m, mb, vb = MO - MP / 2, MO - MP, fm_values()["vb"]
+    slip = math.sqrt(mb / (G * k)) * math.atan(vb * math.sqrt(k / (G * m)))
+    rep = _fm(fm_book(tmp_path / "tc.xlsx", tc="=SQRT(E3/(B9*E4))*ATAN(E7*SQRT(E4/(B9*E2)))"))
+    tc = next(c for c in rep.failed if c.name == "Fehskens-Malewicki: Coast time tc")
+    assert tc.found == pytest.approx(slip, rel=1e-12) and tc.cell == "E10"
+    assert "inside the arctangent" in tc.message and "burnout mass mb" in tc.message
+
+
+# -- Figure 31 ------------------------------------------------------------------------------
+
+
+def web_table(path, mass_fn="MAX"):
+    """Figure 31's table down rows 21-181; its first row adds to a typed v start (B16) and
+    y start (B17), as a seed row outside the table."""
+    heads = dict(zip("ABCDEFGHI", ("t", "mass", "thrust", "rho", "drag", "net", "a", "v",
+                                   "y")))
+    wb, ws = web_sheet("Web", heads, "I")
+    ws["A16"], ws["B16"], ws["A17"], ws["B17"] = "v start", 0, "y start", 0
+    for r in range(21, 182):
+        v, y = ("$B$16", "$B$17") if r == 21 else (f"H{r - 1}", f"I{r - 1}")
+        ws[f"A{r}"] = f"=({r}-21)*$B$9"
+        ws[f"B{r}"] = f"={mass_fn}($B$1-$B$12*A{r},$B$1-$B$2)"
+        ws[f"C{r}"] = f"=IF(A{r}<$B$11,$B$3,0)"
+        ws[f"D{r}"] = f"=$B$6*EXP(-{y}/$B$10)"
+        ws[f"E{r}"] = f"=0.5*$B$7*D{r}*$B$14*{v}*ABS({v})"
+        ws[f"F{r}"] = f"=C{r}-B{r}*$B$8-E{r}"
+        ws[f"G{r}"] = f"=F{r}/B{r}"
+        ws[f"H{r}"] = f"={v}+G{r}*$B$9"
+        ws[f"I{r}"] = f"={y}+H{r}*$B$9+0.5*G{r}*$B$9^2"
+    wb.save(path)
+    return path
+
+
+def _min_flight():
+    """The apogee of Figure 31's loop with the mass as MIN(m0 - mp/bt t, m0 - mp)."""
+    m0, mp, thrust, impulse, d, rho0, cd, g, h = 0.2902, 0.0211, 10.21, 17.0, 0.051, 1.22, \
+        0.95, 9.8, 9500.0
+    bt, area = impulse / thrust, math.pi * d * d / 4
+    v = y = top = 0.0
+    for n in range(161):
+        t = n * 0.05
+        m = min(m0 - mp / bt * t, m0 - mp)
+        drag = 0.5 * cd * rho0 * math.exp(-y / h) * area * v * abs(v)
+        a = ((thrust if t < bt else 0.0) - m * g - drag) / m
+        v += a * 0.05
+        y += v * 0.05 + 0.5 * a * 0.05 ** 2
+        top = max(top, y)
+    return top
+
+
+def test_a_table_seeded_outside_itself_is_figure_31(tmp_path):
+    rep = validate(web_table(tmp_path / "web.xlsx"), rubric=Rubric(parts=("web",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    assert round(web_flight()[0], 3) == 100.347                      # REFERENCE.md
+
+
+def test_min_for_max_in_the_mass_is_named_once_at_the_mass_column(tmp_path):
+    rep = validate(web_table(tmp_path / "min.xlsx", "MIN"), rubric=Rubric(parts=("web",)))
+    assert not rep.passed
+    ap = next(c for c in rep.checks if c.name == "Web Numerical: Apogee")
+    assert ap.found == pytest.approx(_min_flight(), rel=1e-9)
+    roots = [c for c in rep.failed if not c.downstream]
+    assert [c.name for c in roots] == ["Web Numerical: Mass column"], \
+        [(c.name, c.message) for c in roots]
+    assert "MIN where MAX belongs" in roots[0].message
+    assert "Net force" in (roots[0].dependents or "")
