@@ -27,7 +27,7 @@ from ..engine.address import cell_name
 from ..errors import InvalidInputs, NoSolution
 from ..model.solver import thrust_on
 from . import trees as T
-from .context import uncredit
+from .context import hidden_source, uncredit
 from .report import fmt, is_num
 
 #: other input sets each part is run on
@@ -433,7 +433,7 @@ def _uncredit(part, typed, reason: str = "") -> None:
     prog = part.program
     what = ", ".join(f"{k.replace('_', ' ')} ({_name(cells[k])}: "
                      f"{(prog.formula(cells[k]) or fmt(prog.value(cells[k])))[:60]})"
-                     for k in typed)
+                     + hidden_source(part.ctx, cells[k]) for k in typed)
     reason = reason or (f"the {what} do{'es' if len(typed) == 1 else ''} not move when the "
                         "inputs move: a typed number, not the table's result")
     uncredit(part.rep, part.part, reason)

@@ -148,6 +148,19 @@ def link(owner: Check, chk: Check, text: str) -> None:
     owner.__dict__.setdefault("_deps", []).append(text)
 
 
+def hidden_source(ctx, x) -> str:
+    """Words for a typed result ``x`` whose numbers sit on a sheet the file hides: " (read
+    from the hidden sheet 'Key')", else ""."""
+    hidden = getattr(ctx.wb, "hidden", None) or {}
+    if not hidden or x is None:
+        return ""
+    sheets = sorted({y[0] for y in ctx.program.precedents([x]) | {x} if y[0] in hidden})
+    if not sheets:
+        return ""
+    state = "very hidden" if any(hidden[t] == "veryHidden" for t in sheets) else "hidden"
+    return f" (read from the {state} sheet " + ", ".join(f"'{t}'" for t in sheets) + ")"
+
+
 def uncredit(report: Report, part: str, reason: str) -> None:
     """A part whose answers are typed, not its program's: every check of ``part`` that
     passed fails as downstream of that, with ``reason`` in words; it earns nothing."""

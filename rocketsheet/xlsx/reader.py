@@ -29,6 +29,8 @@ class WorkbookData:
     external_links: list = field(default_factory=list)  #: parts under xl/externalLinks/
     #: names defined for one sheet (localSheetId): (sheet title, NAME upper case) -> text
     local_names: dict = field(default_factory=dict)
+    #: the sheets the file hides: title -> "hidden" or "veryHidden"
+    hidden: dict = field(default_factory=dict)
 
     def sheet(self, title: str) -> SheetData | None:
         for t, s in self.sheets.items():
@@ -49,7 +51,7 @@ def read_workbook(path: str | Path, reader: str = "auto") -> WorkbookData:
     externals = [n for n in entries if n.startswith("xl/externalLinks/") and n.endswith(".xml")]
     macros = any(n.lower().endswith("vbaproject.bin") for n in entries)
     try:
-        sheets, names, local_names = _read_ooxml(path, set(entries), reader)
+        sheets, names, local_names, hidden = _read_ooxml(path, set(entries), reader)
     except UnreadableWorkbook:
         raise
     except XmlRefused:
@@ -62,7 +64,7 @@ def read_workbook(path: str | Path, reader: str = "auto") -> WorkbookData:
                                  ".xlsx") from None
     if not sheets:
         raise UnreadableWorkbook(f"{path.name} has no worksheets")
-    return WorkbookData(path, sheets, names, macros, externals, local_names)
+    return WorkbookData(path, sheets, names, macros, externals, local_names, hidden)
 
 
 def _parse_part(z: zipfile.ZipFile, name: str, start, end=None, text=None) -> None:
@@ -115,12 +117,15 @@ def _read_ooxml(path: Path, names: set, reader: str = "auto"):
         defined: dict[str, str] = {}
         local: dict = {}                  # (localSheetId, NAME) -> text
         every_sheet: list[str] = []       # localSheetId indexes every <sheet>, in order
+        hidden: dict = {}
         state = {"name": None, "buf": [], "local": None}
 
         def wb_start(tag, a):
             t = _local(tag)
             if t == "sheet":
                 every_sheet.append(a.get("name", ""))
+                if a.get("state") in ("hidden", "veryHidden"):
+                    hidden[a.get("name", "")] = a["state"]
                 rid = next((v for k, v in a.items() if _local(k) == "id"), None)
                 kind, target = rels.get(rid, ("", ""))
                 if kind == "worksheet" and target in names:
@@ -188,7 +193,7 @@ def _read_ooxml(path: Path, names: set, reader: str = "auto"):
     for (index, name), text in local.items():
         if index.isdigit() and int(index) < len(every_sheet):
             local_names[(every_sheet[int(index)], name)] = text
-    return sheets, defined, local_names
+    return sheets, defined, local_names, hidden
 
 
 #: The metadata type of Excel's dynamic arrays (XLDAPR: "dynamic array properties").

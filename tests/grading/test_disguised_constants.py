@@ -247,4 +247,5 @@ def test_an_apogee_rounded_from_a_hidden_answer_sheet_earns_nothing(tmp_path):
     assert rep.part_fraction("numerical") == 0
     text = " ".join(c.message for c in rep.failed)
     assert "ROUND(Key!A1,3)" in text and "typed" in text, text
+    assert "read from the hidden sheet 'Key'" in text, text
 

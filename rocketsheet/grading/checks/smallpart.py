@@ -17,7 +17,7 @@ from ...errors import InvalidInputs, NoSolution
 from .. import byvalue, sheetunits
 from .. import trees as T
 from ..behaviour import seed_of, shows_typed_number
-from ..context import link, uncredit
+from ..context import hidden_source, link, uncredit
 from ..locate import Found
 from ..report import fmt, is_num
 from ..resolve import celsius_gas_law
@@ -457,7 +457,7 @@ class SmallPart(byvalue.ByValue):
             if x is None:
                 return key
             text = self.program.formula(x) or fmt(self.program.value(x))
-            return f"{key} {cell_name(*x)}: {text[:60]}"
+            return f"{key} {cell_name(*x)}: {text[:60]}" + hidden_source(self.ctx, x)
         what = "; ".join(named(k) for k in typed) or "results"
         reason = (f"the {self.title} results ({what}) do not move when their inputs move: "
                   "typed numbers, not the program's results")
