@@ -183,8 +183,22 @@ class Decompose:
         return False
 
     def _thrust(self, x, tree, factor, unit, depth) -> bool:
-        """Thrust = impulse / burn time."""
-        return self._cell_over_cell(tree, "impulse", "burn_time", depth)
+        """Thrust = impulse / burn time; impulse x burn time, its slip, reads the same two
+        inputs (the impulse the larger number, N s against s), and the thrust cell is then
+        checked on its own as a derived parameter."""
+        if self._cell_over_cell(tree, "impulse", "burn_time", depth):
+            return True
+        num, den = T.factors(tree)
+        if len(num) != 2 or den or not all(T.is_cell(f) for f in num):
+            return False
+        a, b = (T.cell_of(f) for f in num)
+        va, vb = _num(self.p.value(a)), _num(self.p.value(b))
+        if not (va and vb and va > 0 and vb > 0):
+            return False
+        impulse, burn = (a, b) if va >= vb else (b, a)
+        self.assign("impulse", impulse, 1.0, "", depth + 1)
+        self.assign("burn_time", burn, 1.0, "", depth + 1)
+        return True
 
     def _burn_time(self, x, tree, factor, unit, depth) -> bool:
         """Burn time = impulse / thrust (Figure 31); or the burn in steps, Bt / Δt or

@@ -16,18 +16,15 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from ...engine.address import cell_name
-from ...engine.values import XlErr
 from ...errors import InvalidInputs, NoSolution
 from .. import behaviour
-from .. import diagnose as M
 from ..context import link
 from ..locate import Found, normalise
 from ..report import InputWarning, fmt, is_num
 from ..resolve import (IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M,
-                       cutoff_problems, density_problems, radius_problems, read)
+                       cutoff_problems, density_problems, own_sheet_inputs, radius_problems,
+                       read)
 from ..results import find_results
 from ..massroles import mass_factor
 from ..roles import RoleFinder, label_of
@@ -186,6 +183,8 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                 reading.cells[k] = [r]
                 reading.decided[k] = "label (not read by the table)"
                 break
+        self.elsewhere = own_sheet_inputs(ctx.program, labels, self.t.sheet,
+                                          self.t.all_cells(), reading, self.base)
         self.engine_mass = self._engine_for_propellant(reading, sheets)
         self.casing = None
         if self.kind == "web" and reading.cells.get("dry"):
@@ -249,7 +248,15 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                              + ")."))
         for r, unit, used, meant in getattr(self, "conversions", []):
             name = ROLE_NAMES.get(r.key, r.key)
-            si = "kg" if unit in ("g", "oz") else "s" if unit == "ms" else "m"
+            si = "kg" if unit in ("g", "oz", "kg") else "s" if unit in ("ms", "s") else "m"
+            if meant == 1.0:            # a number in SI divided as if it were in cm, g, ms
+                was = next(u for u, f in COMMON_UNITS[KIND_OF_ROLE[r.key]] + (("?", used),)
+                           if f == used)
+                problems.append((r, f"{r.label or name} ({cell_name(*r.cell)}) is {fmt(r.raw, si)}"
+                                 f", and the formulas convert it with /{fmt(1 / used)} as if it "
+                                 f"were in {was}: the {name.lower()} they use is "
+                                 f"{fmt(r.raw * used, si)}, {fmt(1 / used)} times too small."))
+                continue
             problems.append((r, f"{r.label or name} ({cell_name(*r.cell)}) is {fmt(r.raw)} "
                              f"{unit}, converted with /{fmt(1 / used)} to "
                              f"{fmt(r.raw * used, si)}: {fmt(r.raw)} {unit} is "
@@ -264,6 +271,7 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"inside its formulas while the {name} input "
                                  f"({cell_name(*r.cell)}) says {fmt(r.raw)}: the formulas "
                                  "should refer to the input cell."))
+        problems += getattr(self, "elsewhere", [])
         for r in reading.cells.get("scale_height") or ():
             h = r.si
             if h and not SCALE_HEIGHT_M[0] <= h <= SCALE_HEIGHT_M[1]:
@@ -351,6 +359,9 @@ class TablePart(tablecheck.Columns, tableresults.Results):
             if key == "area":
                 diag.append(("The diameter is used as the radius: the area is 4 times too "
                              "large.", math.pi * p.diameter_m ** 2))
+            if key == "thrust":
+                diag.append(("The thrust multiplies the impulse by the burn time (I x Bt): it "
+                             "is I / Bt.", p.total_impulse_ns * p.burn_time_s))
             casing = getattr(self, "casing", None)
             if key == "m0" and casing is not None:
                 diag.append((f"The starting mass leaves out the engine casing "
@@ -454,18 +465,17 @@ class TablePart(tablecheck.Columns, tableresults.Results):
 
 
 #: SI per unit of the units a measured input is commonly typed in, by role
-COMMON_UNITS = {"length": (("cm", 0.01), ("mm", 0.001), ("in", 0.0254)),
-                "mass": (("g", 0.001),), "time": (("ms", 0.001),)}
+COMMON_UNITS = {"length": (("cm", 0.01), ("mm", 0.001), ("in", 0.0254), ("m", 1.0)),
+                "mass": (("g", 0.001), ("kg", 1.0)), "time": (("ms", 0.001), ("s", 1.0))}
 KIND_OF_ROLE = {"diameter": "length", "radius": "length", "mp": "mass", "m0": "mass",
                 "mb": "mass", "rest": "mass", "payload": "mass", "dt": "time",
                 "burn_time": "time"}
 
 
 def wrong_conversions(reading, base) -> list:
-    """(Role, unit, factor used, factor meant) of each input the sheet converts from a common
-    unit (its own formula: 5.1 /1000) to a value far from the assignment's, while the typed
-    number in that unit (5.1 cm = 0.051 m) is the assignment's: the conversion factor is
-    wrong. The reference is then run on the value meant, as for a unit slip."""
+    """(Role, unit, factor used, factor meant) of each input the sheet converts (5.1 /1000,
+    0.051 /100) to a value far from the assignment's while the typed number in a common unit
+    (5.1 cm, 0.051 m) is the assignment's: the reference runs on the value meant."""
     from ..resolve import _assigned, _values
     out = []
     if reading is None or reading.imperial:
