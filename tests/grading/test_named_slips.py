@@ -15,8 +15,11 @@ import math
 
 import pytest
 
+from openpyxl import Workbook
+
 from figure31 import web_flight, web_sheet
 from fm_sheet import CD, D, G, MO, MP, RHO, fm_book, fm_values
+from handmade import FIG23, numerical_sheet
 from rocketsheet.grading import Rubric, validate
 
 
@@ -48,12 +51,16 @@ def test_a_coast_time_with_the_thrusting_mass_inside_the_arctangent_is_named(tmp
 # -- Figure 31 ------------------------------------------------------------------------------
 
 
-def web_table(path, mass_fn="MAX"):
+def web_table(path, mass_fn="MAX", g="$B$8"):
     """Figure 31's table down rows 21-181; its first row adds to a typed v start (B16) and
-    y start (B17), as a seed row outside the table."""
+    y start (B17), as a seed row outside the table; ``g``: the cell its forces read g from
+    (a Constants sheet's 9.81 where it is "Constants!$B$1")."""
     heads = dict(zip("ABCDEFGHI", ("t", "mass", "thrust", "rho", "drag", "net", "a", "v",
                                    "y")))
     wb, ws = web_sheet("Web", heads, "I")
+    if g.startswith("Constants!"):
+        const = wb.create_sheet("Constants")
+        const["A1"], const["B1"] = "g (m/s2)", 9.81
     ws["A16"], ws["B16"], ws["A17"], ws["B17"] = "v start", 0, "y start", 0
     for r in range(21, 182):
         v, y = ("$B$16", "$B$17") if r == 21 else (f"H{r - 1}", f"I{r - 1}")
@@ -62,7 +69,7 @@ def web_table(path, mass_fn="MAX"):
         ws[f"C{r}"] = f"=IF(A{r}<$B$11,$B$3,0)"
         ws[f"D{r}"] = f"=$B$6*EXP(-{y}/$B$10)"
         ws[f"E{r}"] = f"=0.5*$B$7*D{r}*$B$14*{v}*ABS({v})"
-        ws[f"F{r}"] = f"=C{r}-B{r}*$B$8-E{r}"
+        ws[f"F{r}"] = f"=C{r}-B{r}*{g}-E{r}"
         ws[f"G{r}"] = f"=F{r}/B{r}"
         ws[f"H{r}"] = f"={v}+G{r}*$B$9"
         ws[f"I{r}"] = f"={y}+H{r}*$B$9+0.5*G{r}*$B$9^2"
@@ -103,3 +110,49 @@ def test_min_for_max_in_the_mass_is_named_once_at_the_mass_column(tmp_path):
         [(c.name, c.message) for c in roots]
     assert "MIN where MAX belongs" in roots[0].message
     assert "Net force" in (roots[0].dependents or "")
+
+
+def test_a_table_reading_another_sheets_g_beside_its_own_is_named(tmp_path):
+    # the forces read Constants!B1 (9.81) while the Web sheet's own g input, B8 (9.8), is
+    # read by no formula: graded on the sheet's own g
+    rep = validate(web_table(tmp_path / "g.xlsx", g="Constants!$B$1"),
+                   rubric=Rubric(parts=("web",)))
+    assert not rep.passed
+    roots = [c for c in rep.failed if not c.downstream]
+    assert len(roots) == 1 and roots[0].cell == "B8", [(c.name, c.message) for c in roots]
+    assert "reads g from Constants!B1" in roots[0].message and "says 9.8" in roots[0].message
+
+
+# -- the numerical sheet's inputs -------------------------------------------------------
+
+
+def _numerical(path, **over):
+    """Figure 23's sheet written by hand (handmade.numerical_sheet), ``over`` written over
+    its input block's cells by their keys ({"thrust": formula})."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    addr = numerical_sheet(ws, params_at=(3, 1), table_at=(22, 1))
+    for key, text in over.items():
+        ws[addr[key].replace("$", "")] = text.format(**{k: v for k, v in addr.items()
+                                                         if isinstance(v, str)})
+    wb.save(path)
+    return validate(path, rubric=Rubric().with_parts(["numerical"]))
+
+
+def test_a_thrust_of_impulse_times_burn_time_is_named(tmp_path):
+    rep = _numerical(tmp_path / "t.xlsx", thrust="={impulse}*{bt}")
+    thrust = next(c for c in rep.failed if c.name == "Numerical: Thrust")
+    assert thrust.found == pytest.approx(FIG23["impulse"] * FIG23["bt"], rel=1e-12)
+    assert thrust.expected == pytest.approx(FIG23["impulse"] / FIG23["bt"], rel=1e-12)
+    assert "I x Bt" in thrust.message and not thrust.downstream
+
+
+def test_a_diameter_in_metres_divided_as_centimetres_is_named(tmp_path):
+    rep = _numerical(tmp_path / "d.xlsx", area="=PI()*({d}/100/2)^2")
+    assert not rep.passed
+    roots = [c for c in rep.failed if not c.downstream]
+    assert len(roots) == 1 and "as if it were in cm" in roots[0].message, \
+        [(c.name, c.message) for c in roots]
+    assert "Diameter (m)" in roots[0].message
+
