@@ -20,6 +20,8 @@ from openpyxl import Workbook
 from figure31 import web_flight, web_sheet
 from fm_sheet import CD, D, G, MO, MP, RHO, fm_book, fm_values
 from handmade import FIG23, numerical_sheet
+from rowtable import labelled
+from table1_log import FIRST, column, run, write_launches
 from rocketsheet.grading import Rubric, validate
 
 
@@ -155,4 +157,43 @@ def test_a_diameter_in_metres_divided_as_centimetres_is_named(tmp_path):
     assert len(roots) == 1 and "as if it were in cm" in roots[0].message, \
         [(c.name, c.message) for c in roots]
     assert "Diameter (m)" in roots[0].message
+
+
+# -- Figure 22 and Table 1 ------------------------------------------------------------------
+
+
+def test_eq_3_over_the_delay_time_is_named(tmp_path):
+    # Figure 22's inputs, the delay time among them; T = I / delay (17 / 5 = 3.4 N)
+    rows = [("Total impulse (N s)", 17.0), ("Thrust duration (s)", 1.65), ("Delay time (s)", 5.0),
+            ("Propellant mass (kg)", 0.025), ("g (m/s2)", 9.81), ("Drag factor d", 0.5),
+            ("Lift-off mass (kg)", 0.246), ("mb (kg)", "=B7-B4/2"), ("Wb (N)", "=B8*B5"),
+            ("T (N)", "=B1/B3"), ("Vmax (m/s)", "=((B10/B9)-1)*B5*B2"), ("Vavg (m/s)", "=B11/2"),
+            ("Sb (m)", "=B12*B2"), ("Sc (m)", "=B11^2/(2*B5)"), ("St (m)", "=B13+B14"),
+            ("S (m)", "=B6*B15")]
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Method 1"
+    labelled(ws, rows)
+    wb.save(tmp_path / "s.xlsx")
+    rep = validate(tmp_path / "s.xlsx", rubric=Rubric(parts=("simplified",)))
+    t = next(c for c in rep.failed if c.name == "Simplified: Eq 3 Thrust (T)")
+    assert t.found == pytest.approx(17.0 / 5.0) and "delay time" in t.message, t.message
+
+
+def test_a_rounded_mean_is_named(tmp_path):
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Log"
+    last = write_launches(ws)
+    rng = lambda c: f"{c}{FIRST}:{c}{last}"                  # noqa: E731
+    ws[f"B{last + 2}"], ws[f"B{last + 3}"] = f"=AVERAGE({rng('B')})", f"=STDEV({rng('B')})"
+    ws[f"C{last + 2}"] = f"=ROUND(AVERAGE({rng('C')}),1)"
+    ws[f"C{last + 3}"] = f"=STDEV({rng('C')})"
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"] = "mean", "standard deviation"
+    wb.save(tmp_path / "log.xlsx")
+    thrust = column("thrust_time_s")
+    assert round(sum(thrust) / len(thrust), 3) == 2.153            # REFERENCE.md, Table 1
+    rep = run(tmp_path / "log.xlsx")
+    mean = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
+    assert mean.found == 2.2 and "rounded to 1 decimal" in mean.message, mean.message
 

@@ -16,7 +16,6 @@ computed over the wrong column. Defined names are not required.
 
 from __future__ import annotations
 
-import statistics
 from collections import Counter
 
 from ...engine.address import cell_name, cell_ref
@@ -24,7 +23,8 @@ from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field
 from .. import rubric
 from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
                              read_size, wide_cells)
-from .fieldlog_kinds import frozen, paper_stat, statistic_kind, typed_statistic, typed_text
+from .fieldlog_kinds import (frozen, paper_stat, statistic_kind, typed_statistic, typed_text,
+                             usual_mistakes)
 from .. import trees as T
 from ..context import uncredit
 from ..locate import Found
@@ -452,21 +452,8 @@ class FieldLog:
                                                 if i + 1 not in which]), want)
         f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
         unit = "" if want == "count" else UNITS[key]
-        diag = []
         known = [v for v in self.paper[key] if v is not None]
-        if want == "mean" and known:
-            diag.append((f"The cell labelled as the mean computes the MEDIAN of the "
-                         f"{LABELS[key].lower()}s, not their AVERAGE.", statistics.median(known)))
-        if want == "stdev":
-            diag.append(("The field log uses the population standard deviation (STDEV.P) "
-                         "where the sample standard deviation (STDEV, STDEV.S) is asked.",
-                         statistics.pstdev(known)))
-            diag.append((f"The {LABELS[key].lower()} SD is the sample variance (VAR.S), the "
-                         "SD squared: the SD is its square root, SQRT(VAR.S(...)) or STDEV.S.",
-                         statistics.variance(known)))
-            diag.append((f"The {LABELS[key].lower()} SD is the population variance (VAR.P), "
-                         "the population SD squared: the sample SD STDEV.S is asked.",
-                         statistics.pvariance(known)))
+        diag = usual_mistakes(LABELS[key].lower(), want, known, expected)
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"

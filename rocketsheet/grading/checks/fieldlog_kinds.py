@@ -109,3 +109,30 @@ def typed_text(program, typed) -> str:
     return (f" {cell_name(*typed)} holds {fmt(program.value(typed))} typed, a number that "
             "reads no launch: hard-coded, not computed.")
 
+
+def usual_mistakes(what: str, want: str, known: list, expected) -> list:
+    """(text, value) of the usual mistakes behind a wrong statistic ``want`` of the launches'
+    ``what`` (apogee, thrust time) over Table 1's values ``known``: the median for the mean,
+    a population SD or a variance for the sample SD, and the statistic rounded."""
+    import statistics
+    out = []
+    if want == "mean" and known:
+        out.append((f"The cell labelled as the mean computes the MEDIAN of the {what}s, not "
+                    "their AVERAGE.", statistics.median(known)))
+    if want == "stdev" and len(known) > 1:
+        out += [("The field log uses the population standard deviation (STDEV.P) where the "
+                 "sample standard deviation (STDEV, STDEV.S) is asked.",
+                 statistics.pstdev(known)),
+                (f"The {what} SD is the sample variance (VAR.S), the SD squared: the SD is "
+                 "its square root, SQRT(VAR.S(...)) or STDEV.S.", statistics.variance(known)),
+                (f"The {what} SD is the population variance (VAR.P), the population SD "
+                 "squared: the sample SD STDEV.S is asked.", statistics.pvariance(known))]
+    if is_num(expected):
+        for n in (0, 1, 2):
+            if round(expected, n) != expected:
+                out.append((f"The {what} {'mean' if want == 'mean' else 'statistic'} is "
+                            f"rounded to {n} decimal{'' if n == 1 else 's'} (ROUND): keep "
+                            "every digit, and let the cell's format round what it shows.",
+                            round(expected, n)))
+    return out
+

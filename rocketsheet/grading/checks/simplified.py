@@ -366,6 +366,10 @@ class Simplified(smallpart.SmallPart):
                     (f"Eq 8 squares Vmax in mph (Eq 5, x {fmt(f)}) instead of Vmax in m/s: the "
                      f"units do not mix, and Sc comes out {fmt(f * f)} times what it is.",
                      v2 * f * f / (2 * p.g_mps2))]
+        if key == "thrust" and p.delay_time_s:
+            return [(f"Eq 3 divides the impulse by the delay time ({fmt(p.delay_time_s)} s) "
+                     "instead of the thrust duration (the burn time): T = I / Bt.",
+                     p.total_impulse_ns / p.delay_time_s)]
         if key == "sb":
             return [("Eq 7 multiplies the burnout speed Vmax by the burn time instead of the "
                      "average speed Vav = Vmax/2: Sb = Vav x Bt comes out twice what it is.",
