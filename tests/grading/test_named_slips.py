@@ -197,3 +197,25 @@ def test_a_rounded_mean_is_named(tmp_path):
     mean = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
     assert mean.found == 2.2 and "rounded to 1 decimal" in mean.message, mean.message
 
+
+def test_statistics_that_parse_the_flags_themselves_count_every_launch(tmp_path):
+    # one-cell array formulas over the raw apogee column, "82 C" read as 82 inside the
+    # formula: the paper's statistics of all 27 launches (REFERENCE.md: 97.67 m, 8.63 m)
+    from openpyxl.worksheet.formula import ArrayFormula
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Log"
+    last = write_launches(ws)
+    b, c = f"B{FIRST}:B{last}", f"C{FIRST}:C{last}"
+    parsed = f"IF(ISNUMBER({b}),{b},VALUE(LEFT({b},SEARCH(\" \",{b}))))"
+    ws[f"B{last + 2}"] = ArrayFormula(f"B{last + 2}", f"=AVERAGE({parsed})")
+    ws[f"B{last + 3}"] = ArrayFormula(f"B{last + 3}", f"=STDEV({parsed})")
+    ws[f"C{last + 2}"], ws[f"C{last + 3}"] = f"=AVERAGE({c})", f"=STDEV({c})"
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"] = "mean", "standard deviation"
+    wb.save(tmp_path / "parsed.xlsx")
+    rep = run(tmp_path / "parsed.xlsx")
+    assert rep.passed, [c.message for c in rep.failed]
+    found = {c.name: c.found for c in rep.checks}
+    assert round(found["Field Log: Apogee mean"], 2) == 97.67
+    assert round(found["Field Log: Apogee sample SD"], 2) == 8.63
+

@@ -66,6 +66,7 @@ class FieldLog:
         self.scale: dict = {}          #: statistic -> factor of the unit its launches are in
         #: statistics (AVERAGEA, STDEVA) that count the launches typed as text as 0
         self.text_as_zero: set = set()
+        self.parses_flags: set = set()    #: statistics that read "82 C" as 82 themselves
 
     def add(self, *args, **kw):
         kw.setdefault("category", PART)
@@ -233,7 +234,7 @@ class FieldLog:
             kind = statistic_kind(self.program, v / self.scale[x], data)
             if kind is not None and kind != "count":
                 return kind
-        return statistic_kind(self.program, v, data, x, self.text_as_zero)
+        return statistic_kind(self.program, v, data, x, self.text_as_zero, self.parses_flags)
 
     def data_check(self, found) -> None:
         """The launch data the required statistics read, against Table 1 as printed."""
@@ -247,8 +248,8 @@ class FieldLog:
             paper = self.paper[key]
             nums = [(y, prog.value(y)) for y in data]
             texts = [(y, v) for y, v in nums if isinstance(v, str) and leading_number(v)
-                     is not None]
-            values = [float(v) for _, v in nums if is_num(v)]
+                     is not None and x not in self.parses_flags]
+            values = [v for v in (self.number(y, x) for y in data) if v is not None]
             known = [v for v in paper if v is not None]
             if texts:
                 shown = ", ".join(f"'{v}' ({cell_name(*y)})" for y, v in texts[:3])
@@ -377,11 +378,19 @@ class FieldLog:
                  msg, diagnosis=f"the {LABELS[line].lower()} {STAT_NAMES[kind]} is computed "
                  f"over the wrong column ({LABELS[key]})")
 
-    def coverage(self, key, data):
+    def number(self, y, x=None):
+        """The launch value of cell ``y`` as statistic ``x`` reads it: a number, or a flagged
+        text's leading number where ``x`` parses the flags itself; else None."""
+        v = self.program.value(y)
+        if is_num(v):
+            return float(v)
+        return leading_number(v) if x in self.parses_flags and isinstance(v, str) else None
+
+    def coverage(self, key, data, x=None):
         """Which of Table 1's launches a statistic reads: ("all", ()); ("dropped",
         launches) when exactly the launches Table 1 flags with a letter are left out;
         ("misses", launches) when others are; ("other", ()) when the data differ."""
-        values = Counter(float(v) for v in (self.program.value(y) for y in data) if is_num(v))
+        values = Counter(v for v in (self.number(y, x) for y in data) if v is not None)
         paper = self.paper[key]
         missing = Counter(v for v in paper if v is not None) - values
         if values - Counter(v for v in paper if v is not None):
@@ -441,7 +450,7 @@ class FieldLog:
     def stat_check(self, key, want, kind, x, data) -> None:
         expected = paper_stat(self.paper_stats[key], want)
         label = f"{LABELS[key]} {STAT_NAMES[want]}"
-        mode, which = self.coverage(key, data)
+        mode, which = self.coverage(key, data, x)
         if mode in ("all", "dropped"):
             self.coverage_seen.setdefault(key, {}).setdefault(mode, []).append(
                 STAT_NAMES[want])

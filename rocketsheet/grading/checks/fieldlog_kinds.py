@@ -11,23 +11,31 @@ from ...model.fieldlog import statistics_of
 from ...engine.address import cell_name
 from ..report import fmt, is_num
 from ..roles import label_of
-from .fieldlog_cells import line_groups
+from .fieldlog_cells import leading_number, line_groups
 
 
-def statistic_kind(program, v, data, x=None, text_as_zero=None):
+def statistic_kind(program, v, data, x=None, text_as_zero=None, parses=None):
     """The statistic ("mean", "stdev", "count" ...) value ``v`` is of the numbers of
     ``data``; with the statistic's cell ``x``, by its function where no value matches (a
-    cell that AVERAGEA or STDEVA makes count text as 0 is added to ``text_as_zero``)."""
+    cell that AVERAGEA or STDEVA makes count text as 0 is added to ``text_as_zero``, one
+    that parses the flags in its own formula to ``parses``)."""
     nums = [float(n) for n in (program.value(y) for y in data) if is_num(n)]
     # ... or over the typed launches alone, where helper columns of the same rows are read
     # too (an SD as SQRT(SUM(dev^2)/(COUNT(x)-1)) reads the squared deviations and x)
     typed = [float(n) for y in data if not program.is_formula(y)
              for n in [program.value(y)] if is_num(n)]
+    # ... or over the flags parsed inside the statistic's own formula (AVERAGE(IF(ISNUMBER(x),
+    # x, VALUE(LEFT(x, 2)))) as an array formula): "82 C" counted as 82
+    parsed = [float(n) if is_num(n) else leading_number(n) for n in
+              (program.value(y) for y in data) if is_num(n) or isinstance(n, str)]
+    parsed = [n for n in parsed if n is not None]
     groups = [nums] + ([typed] if len(typed) < len(nums) else []) + \
-        line_groups(program, data, len(nums))
+        line_groups(program, data, len(nums)) + ([parsed] if len(parsed) > len(nums) else [])
     for values in groups:
         for kind, s in statistics_of(values).items():
             if abs(s - v) <= 1e-9 * max(1.0, abs(s)):
+                if values is parsed and parses is not None and x is not None:
+                    parses.add(x)          # the statistic reads "82 C" as 82 itself
                 return kind
     if x is None:
         return None
