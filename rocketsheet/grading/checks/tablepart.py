@@ -23,8 +23,8 @@ from ..context import link
 from ..locate import Found, normalise
 from ..report import InputWarning, fmt, is_num
 from ..resolve import (IMPERIAL_COLUMNS, PLAUSIBLE, ROLE_NAMES, SCALE_HEIGHT_M,
-                       cutoff_problems, density_problems, own_sheet_inputs, radius_problems,
-                       read)
+                       cutoff_problems, density_problems, radius_problems, read)
+from ..ownsheet import own_sheet_inputs
 from ..results import find_results
 from ..massroles import mass_factor
 from ..roles import RoleFinder, label_of

@@ -1,0 +1,56 @@
+"""A table that reads an input from another sheet while its own sheet holds that input
+under its label, unread: graded on its own sheet's input, and the slip named."""
+
+from __future__ import annotations
+
+import re
+
+from ..engine.address import cell_name
+from .locate import normalise
+from .report import fmt
+from .resolve import ROLE_NAMES, _values
+from .roles import Role
+from .vocabulary import ROLE_WORDS
+
+
+#: the roles a sheet's own labelled input may hold while its table reads another sheet's
+OWN_SHEET_ROLES = ("g", "rho", "cd", "diameter", "mp", "impulse", "burn_time", "dt")
+
+
+def own_sheet_inputs(program, labels, sheet, table_cells, rd, base) -> list:
+    """(the sheet's own Role, the message naming the slip) of each input the table reads from
+    another sheet (Numerical!B11's g of 9.81) while the table's own sheet holds that input
+    under its label, read by no formula, with another value (9.8): the table is graded on
+    its own sheet's input, and the slip is named."""
+    out = []
+    texts = {rc: v for rc, v in program.book.constants.get(sheet, {}).items()
+             if isinstance(v, str)}
+    for key in OWN_SHEET_ROLES:
+        have = rd.cells.get(key) or []
+        if len(have) != 1 or have[0].cell is None or have[0].cell[0] == sheet:
+            continue
+        rx = re.compile(rf"^(?:{ROLE_WORDS[key]})$")
+        # a label in the cell left of the number ("g" is a unit word to the label index)
+        beside = [(sheet, r, c + 1, t) for (r, c), t in sorted(texts.items())
+                  if rx.match(normalise(t)[0])]
+        for y in [(h.sheet, h.row, h.col, h.label) for h in labels.find(sheet, [ROLE_WORDS[key]])
+                  ] + beside:
+            y, label = y[:3], y[3]
+            v = program.value(y)
+            if y in table_cells or program.is_formula(y) or program.readers([y]) or \
+                    not isinstance(v, (int, float)) or isinstance(v, bool) or \
+                    abs(float(v) - have[0].raw) <= 1e-12 * max(1.0, abs(float(v))):
+                continue
+            r = Role(key, y, float(v), have[0].factor, have[0].unit, "label", label)
+            name = ROLE_NAMES.get(key, key).lower()
+            out.append((r, f"the table reads {name} from {cell_name(*have[0].cell)} "
+                        f"({fmt(have[0].raw)}) while this sheet's own {name} input "
+                        f"({cell_name(*y)}) says {fmt(float(v))} and no formula reads it: the "
+                        "formulas should refer to this sheet's input."))
+            rd.cells[key] = [r]
+            rd.decided[key] = "label (this sheet's own input)"
+            break
+    if out:
+        _values(rd, base)
+    return out
+
