@@ -219,3 +219,30 @@ def test_statistics_that_parse_the_flags_themselves_count_every_launch(tmp_path)
     assert round(found["Field Log: Apogee mean"], 2) == 97.67
     assert round(found["Field Log: Apogee sample SD"], 2) == 8.63
 
+
+@pytest.mark.parametrize("with_sd", [False, True], ids=["instead-of-the-sd", "beside-the-sd"])
+def test_a_standard_error_for_the_sd_is_named_and_one_beside_it_is_an_extra(tmp_path, with_sd):
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Log"
+    last = write_launches(ws)
+    for col in "BC":
+        rng = f"{col}{FIRST}:{col}{last}"
+        ws[f"{col}{last + 2}"] = f"=AVERAGE({rng})"
+        ws[f"{col}{last + 3}"] = f"=STDEV({rng})/SQRT(COUNT({rng}))" if col == "C" and \
+            not with_sd else f"=STDEV({rng})"
+        if with_sd:
+            ws[f"{col}{last + 4}"] = f"=STDEV({rng})/SQRT(COUNT({rng}))"
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"] = "mean", "standard deviation"
+    ws[f"A{last + 4}"] = "standard error"
+    wb.save(tmp_path / "se.xlsx")
+    rep = run(tmp_path / "se.xlsx")
+    thrust = column("thrust_time_s")
+    sd = (sum((t - sum(thrust) / len(thrust)) ** 2 for t in thrust) / (len(thrust) - 1)) ** 0.5
+    if with_sd:
+        assert rep.passed, [c.message for c in rep.failed]
+        return
+    c = next(c for c in rep.failed if c.name == "Field Log: Thrust Time sample SD")
+    assert c.found == pytest.approx(sd / math.sqrt(len(thrust)), rel=1e-12)
+    assert "standard error" in c.message, c.message
+

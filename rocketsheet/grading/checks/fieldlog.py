@@ -39,7 +39,8 @@ REQUIRED = (("apogee_m", "mean"), ("apogee_m", "stdev"), ("thrust_time_s", "mean
 REQUIRED_KEYS = {k for k, _ in REQUIRED}
 STAT_NAMES = {"count": "count", "mean": "mean", "stdev": "sample SD",
               "pstdev": "population SD", "minimum": "minimum", "maximum": "maximum",
-              "variance": "sample variance", "pvariance": "population variance"}
+              "variance": "sample variance", "pvariance": "population variance",
+              "sem": "standard error"}
 LABELS = {k: lab for k, lab, _ in COLUMNS}
 #: a variance where an SD is asked: the square root left out
 VARIANCES = ("variance", "pvariance")
@@ -181,7 +182,9 @@ class FieldLog:
                     continue                   # a variance beside the SD: not a statistic asked
                 want = "stdev"                 # the SD asked, squared
                 required.discard((key, "stdev"))
-            if kind == "pstdev" and key not in has_sample:
+            if kind == "sem" and key in has_sample:
+                continue                       # a standard error beside the SD: an extra
+            if kind in ("pstdev", "sem") and key not in has_sample:
                 want = "stdev"                 # the only SD: the sample SD was asked for
                 required.discard((key, "stdev"))
             required.discard((key, want))

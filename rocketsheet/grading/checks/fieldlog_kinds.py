@@ -37,6 +37,10 @@ def statistic_kind(program, v, data, x=None, text_as_zero=None, parses=None):
                 if values is parsed and parses is not None and x is not None:
                     parses.add(x)          # the statistic reads "82 C" as 82 itself
                 return kind
+    for values in groups:          # an SD over sqrt(n): the standard error of the mean
+        if len(values) > 1 and abs(statistics.stdev(values) / math.sqrt(len(values)) - v) <= \
+                1e-9 * max(1.0, abs(v)):
+            return "sem"
     if x is None:
         return None
     text = (program.formula(x) or "").upper()
@@ -134,7 +138,10 @@ def usual_mistakes(what: str, want: str, known: list, expected) -> list:
                 (f"The {what} SD is the sample variance (VAR.S), the SD squared: the SD is "
                  "its square root, SQRT(VAR.S(...)) or STDEV.S.", statistics.variance(known)),
                 (f"The {what} SD is the population variance (VAR.P), the population SD "
-                 "squared: the sample SD STDEV.S is asked.", statistics.pvariance(known))]
+                 "squared: the sample SD STDEV.S is asked.", statistics.pvariance(known)),
+                (f"The {what} SD is divided by the square root of n: that is the standard "
+                 "error of the mean, not the sample SD (STDEV.S).",
+                 statistics.stdev(known) / math.sqrt(len(known)))]
     if is_num(expected):
         for n in (0, 1, 2):
             if round(expected, n) != expected:
