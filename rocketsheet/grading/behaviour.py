@@ -151,7 +151,8 @@ def check_table(part, reading, p, cells) -> None:
                           want=want)
         ref = part.flight(q, rows, scheme)
         runs.append((q, subs, vals, ref))
-    typed = _typed(part, cells, runs)
+    column = typed_column(part) if runs else None
+    typed = _typed(part, cells, runs, column)
     record, ok_all, first_bad = _judge(part, runs, cells, hkey, rows)
     if runs and not ok_all:
         # the sheet's own inputs may not tell two schemes apart (a burn time that is a whole
@@ -172,7 +173,7 @@ def check_table(part, reading, p, cells) -> None:
                 break
     part.rep.input_sets[part.part] = record
     _verdict(part, runs, ok_all, first_bad, typed, limit_base,
-             _typed_constant(part, reading) if not ok_all and reading else "")
+             _typed_constant(part, reading) if not ok_all and reading else "", column)
     ap = part.checks.get("apogee")
     if ap is not None and (ap.diagnosis or "").startswith("hard-coded") and \
             not (typed and "apogee" in typed):
@@ -250,13 +251,14 @@ def _shown_inputs(q) -> dict:
             "total_impulse_ns": q.total_impulse_ns, "burn_time_s": q.burn_time_s}
 
 
-def _typed(part, cells, runs) -> list:
-    """The result cells (and the table) that do not move when the inputs move."""
+def _typed(part, cells, runs, column=None) -> list:
+    """The result cells (and the table) that do not move when the inputs move; ``column``:
+    the table's computed column of typed numbers (typed_column), if any."""
     prog = part.program
     out = []
     if not runs:
         return out
-    if typed_column(part) is not None:   # a computed column of typed numbers: a typed table
+    if column is not None:               # a computed column of typed numbers: a typed table
         return [k for k, x in cells.items() if k != "apogee_ft" and is_num(prog.value(x))]
     sp = [x for x in part.t.column("speed") if x is not None]
     table_moved = any(any(is_num(v.get(x)) and is_num(prog.value(x)) and
@@ -377,7 +379,8 @@ def _typed_constant(part, reading) -> str:
     return ""
 
 
-def _verdict(part, runs, ok_all, first_bad, typed, limit_base, why: str = "") -> None:
+def _verdict(part, runs, ok_all, first_bad, typed, limit_base, why: str = "",
+             col=None) -> None:
     title = part.title
     if not runs:
         c = part.add("behaviour", f"{title}: other inputs", part.t.sheet, None, None, None,
@@ -407,7 +410,6 @@ def _verdict(part, runs, ok_all, first_bad, typed, limit_base, why: str = "") ->
         if owner is not None and owner is not c:
             c.downstream = True               # explained by the mistake the table shows
     if typed and "apogee" in typed:
-        col = typed_column(part)
         _uncredit(part, typed, "" if col is None else (
             f"the {COMPUTED_COLUMNS[col[0]]} column ({_name(col[1])}: "
             f"{part.program.formula(col[1]) or fmt(part.program.value(col[1]))}) holds typed "

@@ -40,14 +40,10 @@ def value_index(program, report_sheets) -> dict:
     SMALL_SHEET_CELLS formulas) that read other cells and hold a number, by that number to 6
     digits (made once per workbook)."""
     index: dict = {}
-    for sheet in program.cells:
-        if sheet in report_sheets or len(program.cells[sheet]) > SMALL_SHEET_CELLS:
-            continue
-        for r, c in sorted(program.formula_cells(sheet)):
-            x = (sheet, r, c)
-            v = program.value(x)
-            if is_num(v) and v and program.reads(x):
-                index.setdefault(float(f"{float(v):.6g}"), []).append(x)
+    for x in small_part_formula_cells(program, report_sheets):
+        v = program.value(x)
+        if is_num(v) and v and program.reads(x):
+            index.setdefault(float(f"{float(v):.6g}"), []).append(x)
     return index
 
 

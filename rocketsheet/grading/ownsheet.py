@@ -7,7 +7,7 @@ import re
 
 from ..engine.address import cell_name
 from .locate import normalise
-from .report import fmt
+from .report import fmt, is_num
 from .resolve import ROLE_NAMES, _values
 from .roles import Role
 from .vocabulary import ROLE_WORDS
@@ -30,16 +30,15 @@ def own_sheet_inputs(program, labels, sheet, table_cells, rd, base) -> list:
         if len(have) != 1 or have[0].cell is None or have[0].cell[0] == sheet:
             continue
         rx = re.compile(rf"^(?:{ROLE_WORDS[key]})$")
-        # a label in the cell left of the number ("g" is a unit word to the label index)
-        beside = [(sheet, r, c + 1, t) for (r, c), t in sorted(texts.items())
+        found = [((h.sheet, h.row, h.col), h.label)
+                 for h in labels.find(sheet, [ROLE_WORDS[key]])]
+        # ... and a label in the cell left of a number ("g" is a unit word to the label index)
+        found += [((sheet, r, c + 1), t) for (r, c), t in sorted(texts.items())
                   if rx.match(normalise(t)[0])]
-        for y in [(h.sheet, h.row, h.col, h.label) for h in labels.find(sheet, [ROLE_WORDS[key]])
-                  ] + beside:
-            y, label = y[:3], y[3]
+        for y, label in found:
             v = program.value(y)
             if y in table_cells or program.is_formula(y) or program.readers([y]) or \
-                    not isinstance(v, (int, float)) or isinstance(v, bool) or \
-                    abs(float(v) - have[0].raw) <= 1e-12 * max(1.0, abs(float(v))):
+                    not is_num(v) or abs(float(v) - have[0].raw) <= 1e-12 * max(1.0, abs(v)):
                 continue
             r = Role(key, y, float(v), have[0].factor, have[0].unit, "label", label)
             name = ROLE_NAMES.get(key, key).lower()
@@ -53,4 +52,3 @@ def own_sheet_inputs(program, labels, sheet, table_cells, rd, base) -> list:
     if out:
         _values(rd, base)
     return out
-
