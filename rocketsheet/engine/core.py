@@ -301,8 +301,9 @@ class _Run:
     def _array_entry(self, title, r, c, text, ref):
         """A (legacy) array formula of one cell, ``{=SUM(--(A19:A138<B11))}``: its formula
         evaluated as an array, the cell showing the result's first element, as Excel and
-        LibreOffice show it. One over several cells, or a data table, is the reference
-        engine's."""
+        LibreOffice show it. One over several cells is an anchor that fills its range
+        (xlsx.reader.mark_fixed_arrays, engine.spill); a data table, or one with no range,
+        is the reference engine's."""
         why = "an array formula"
         if ref is not None and ref.replace("$", "").upper() == cell_ref(r, c):
             tree, unreadable = self._parsed(title, r, c, text)
