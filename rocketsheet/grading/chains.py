@@ -131,31 +131,46 @@ def find_chains(program) -> list:
             xs.append(x)
     chains = []
     after = succ.get
+    branches: list = []          # (cell, successor) passed over where a chain forks
     for p, xs in succ.items():
         if p in pred:
             continue                         # not a start: p is inside a chain
         for x in xs:
-            # no cell comes twice: each has one cell before it (pred), the walk takes a
-            # cell only after that one, and the start has none, so the first cell met again
-            # would need the one before it met again first
-            cells = [p, x]
-            append = cells.append
-            cur = x
-            options = after(cur)
-            while options is not None:
-                if len(options) == 1:
-                    cur = options[0]
-                else:
-                    cur = _next(program, cur, options)
-                    if cur is None:
-                        break
-                append(cur)
-                options = after(cur)
-            incs = [None]
-            incs += map(inc.__getitem__, cells[1:])      # the seed's is None
-            chains.append((cells, incs))
+            chains.append(_walk(program, p, x, after, inc, branches))
+    # a branch the walk passed over (a coast block that reads the speed two rows up, not the
+    # burn block's last): its own chain from the fork, which _merge may join on
+    while branches:
+        p, x = branches.pop()
+        chains.append(_walk(program, p, x, after, inc, branches))
     chains = _merge(program, chains)
     return [c for c in chains if len(c[0]) >= MIN_ROWS]
+
+
+def _walk(program, p, x, after, inc, branches) -> tuple:
+    """(cells, increments) of the chain from the seed ``p`` through ``x``, on along the
+    successors; at a fork the successor of the same shape goes on, and the others are
+    appended to ``branches``."""
+    # no cell comes twice: each has one cell before it (pred), the walk takes a cell only
+    # after that one, and the start has none, so the first cell met again would need the
+    # one before it met again first
+    cells = [p, x]
+    append = cells.append
+    cur = x
+    options = after(cur)
+    while options is not None:
+        if len(options) == 1:
+            nxt = options[0]
+        else:
+            nxt = _next(program, cur, options)
+            if nxt is None:
+                break
+            branches.extend((cur, o) for o in options if o != nxt)
+        cur = nxt
+        append(cur)
+        options = after(cur)
+    incs = [None]
+    incs += map(inc.__getitem__, cells[1:])      # the seed's is None
+    return cells, incs
 
 
 def _through_lag(program, p, memo: dict):
@@ -268,9 +283,10 @@ def _merge(program, chains) -> list:
             return (b[1] - a[1], b[2] - a[2]) if a[0] == b[0] else None
         d = Counter((b[1] - a[1], b[2] - a[2]) for a, b in zip(cells, cells[1:]) if a[0] == b[0])
         return d.most_common(1)[0][0] if d else None
-    starts = {}
+    starts, forks = {}, {}
     for i, (cells, _) in enumerate(chains):
         starts.setdefault(cells[0], i)
+        forks.setdefault(cells[1], i)    # a branch: its seed inside another chain
     merged, used = [], set()
     for i, (cells, incs) in enumerate(chains):
         if i in used:
@@ -286,14 +302,22 @@ def _merge(program, chains) -> list:
                 x = (last[0], last[1] + gap * st[0], last[2] + gap * st[1])
                 j = starts.get(x)
                 if j is not None and j not in used and j != i and step(chains[j][0]) == st:
-                    nxt = (j, gap)
+                    nxt = (j, gap, 0)
+                    break
+                j = forks.get(x)
+                if j is not None and j not in used and j != i and \
+                        chains[j][0][0] in cells[-4:] and step(chains[j][0][1:]) == st:
+                    nxt = (j, gap, 1)            # its seed is already in this chain
                     break
             if nxt is None:
                 break
-            j, gap = nxt
-            holes = [(last[0], last[1] + k * st[0], last[2] + k * st[1]) for k in range(1, gap)]
-            cells += holes + list(chains[j][0])
-            incs += [None] * len(holes) + list(chains[j][1])
+            j, gap, skip = nxt
+            # a branch goes on from the end as the walk goes on from a block's last cell to
+            # the next block's first: the rows between are no table's
+            holes = [] if skip else \
+                [(last[0], last[1] + k * st[0], last[2] + k * st[1]) for k in range(1, gap)]
+            cells += holes + list(chains[j][0][skip:])
+            incs += [None] * len(holes) + list(chains[j][1][skip:])
             used.add(j)
         used.add(i)
         merged.append((cells, incs))
