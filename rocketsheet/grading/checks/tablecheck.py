@@ -18,6 +18,7 @@ from ..behaviour import COMPUTED_COLUMNS
 from ..context import link
 from ..report import fmt, is_num
 from ..roles import label_of
+from .tablerows import _coasting, skipped_row, typed_unit_factor
 
 #: the row-0 cells a team may leave blank or type
 ROW0_FREE = ("thrust", "drag", "net", "acc", "mass", "time", "speed", "height", "alt", "rho")
@@ -187,7 +188,8 @@ class Columns:
         elif not prog.is_formula(cell):
             diag = f"{short} is a typed number ({fmt(v)}), not a formula: hard-coded"
         else:
-            diag = self.odd_formula(key, i - self.off)
+            diag = skipped_row(t, prog, key, i - self.off, ref) or \
+                self.odd_formula(key, i - self.off)
         if isinstance(v, XlErr):
             diag = (diag + "; " if diag else "") + f"{short} is {v}{ctx.error_reason(v, where)}"
         if diag is None and key == "time" and i > 0 and is_num(v) and is_num(vals[i - 1]):
@@ -227,7 +229,7 @@ class Columns:
         if diag is None and diagnose and key == "thrust":
             diag = self.thrust_cutoff(vals, ref, p)
         if diag is None and diagnose:
-            diag = self.structural_mistake(key, i - self.off)
+            diag = self.structural_mistake(key, i - self.off) or typed_unit_factor(prog, cell)
         if diag is None and diagnose:
             m = M.match_mistake(vals, expected, self.mistakes(p, rows), attr, ctx.tol)
             if m is not None:
@@ -434,12 +436,6 @@ def _what(key) -> str:
 
 def _compares(n) -> bool:
     return n[0] == "op" and n[1] in ("<", "<=", ">", ">=", "=")
-
-
-def _coasting(ref, i) -> bool:
-    """Whether the reference's row ``i`` is after the burn (no thrust)."""
-    thrust = getattr(ref, "thrust_n", None)
-    return thrust is not None and i < len(thrust) and float(thrust[i]) == 0.0
 
 
 def _factor(vals, expected, unit, bad):
