@@ -132,6 +132,7 @@ def unread_labelled_inputs(program, inputs: dict, base) -> list:
             inputs[role] = y
             break
     out += _unread_payload(program, inputs, base)
+    out += _other_sheets_input(program, inputs, base)
     return out
 
 
@@ -149,4 +150,50 @@ def _unread_payload(program, inputs: dict, base) -> list:
         return [("payload", x, y, f"the lift-off mass ({cell_name(*x)}, {fmt(program.value(x))}"
                  f") leaves out {label} ({cell_name(*y)}, {fmt(w)}), which no formula reads: "
                  "mo is the model's mass plus the payload.")]
+    return []
+
+
+def _other_sheets_input(program, inputs: dict, base) -> list:
+    """An input read from another sheet (the Simplified sheet's propellant in one formula)
+    while the part's own sheet, where most of its inputs are, has a number labelled as that
+    input, with another value, which the part's other formulas read or no formula reads: the
+    input is taken from the own sheet's cell, and the slip returned as
+    unread_labelled_inputs's are."""
+    from collections import Counter
+    from .derive import label_of
+    from .locate import words
+    from .vocabulary import names
+    sheets = Counter(x[0] for x in inputs.values())
+    if not sheets:
+        return []
+    home, n = sheets.most_common(1)[0]
+    if n < 3:
+        return []
+    for role in SMALL_PART_ROLES:
+        x = inputs.get(role)
+        if x is None or x[0] == home or program.is_formula(x) or not is_num(program.value(x)):
+            continue
+        v = float(program.value(x))
+        for (r, c), w in sorted(program.book.constants.get(home, {}).items()):
+            y = (home, r, c)
+            if not is_num(w) or float(w) == v or not plausible(role, float(w), base):
+                continue
+            label = label_of(program, y)
+            held = [k for k, z in inputs.items() if z == y]
+            if not names(role, words(label)) or \
+                    any(names(k, words(label)) for k in held):
+                continue
+            for k in held:                   # taken for another input its label is not
+                del inputs[k]
+            readers = sorted(z for z in program.readers([x]) if z[0] == home)
+            by = f"{cell_name(*readers[0])}" if readers else "a formula of this sheet"
+            lab = label_of(program, readers[0]) if readers else ""
+            name = ROLE_NAMES.get(role, role)
+            name = name if role == "cd" else name.lower()
+            inputs[role] = y
+            return [(role, x, y, f"{lab + ' (' + by + ')' if lab else by} reads the {name} "
+                     f"from {cell_name(*x)} ({fmt(v)}), another sheet's, while this sheet's "
+                     f"{label} ({cell_name(*y)}, {fmt(float(w))}) is "
+                     f"{'read by other formulas' if program.readers([y]) else 'read by no formula'}"
+                     f": a wrong input cell; it should refer to {cell_name(*y)}.")]
     return []
