@@ -7,11 +7,10 @@ maximum). Required are the statistics the paper reports: the mean and sample SD 
 apogee and of the thrust time; any other statistic present is checked too. Each is judged
 against Table 1 as the paper prints it (27 launches, the flagged values 82 C and 91 S counted
 as numbers), so a launch left out of the range, a flagged value typed as text (which AVERAGE
-skips), a data-entry error or a population SD is named. A statistic the paper does not report
-may keep or drop the launches Table 1 flags with a letter (11.9 P), so long as each column's
-statistics do the same; a note says which. A statistic in line with one column that reads
-another, or headed with one column's name in a summary block while it reads another, is
-computed over the wrong column. Defined names are not required.
+skips), a range one row too long, a data-entry error or a population SD is named. A statistic
+the paper does not report may keep or drop the launches Table 1 flags with a letter (11.9 P),
+so long as each column's statistics do the same; a note says which. A statistic in line with
+one column, or under its name in a summary block, that reads another is over the wrong one.
 """
 
 from __future__ import annotations
@@ -23,8 +22,8 @@ from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field
 from .. import rubric
 from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
                              parsed_from, read_size, wide_cells)
-from .fieldlog_kinds import (frozen, paper_stat, statistic_kind, typed_statistic, typed_text,
-                             usual_mistakes)
+from .fieldlog_kinds import (frozen, paper_stat, range_past_log, statistic_kind, typed_statistic,
+                             typed_text, usual_mistakes)
 from .. import trees as T
 from ..context import uncredit
 from ..locate import Found
@@ -483,6 +482,9 @@ class FieldLog:
                    f"{self.launches_text(key, which)}: {n - len(which)} launches, not {n}")
             c.message += f" The {why[4:]}."
             c.diagnosis = why
+        past = "" if c.passed or c.diagnosis else range_past_log(self.program, x, data)
+        if past:
+            c.message, c.diagnosis = f"{c.message} {past}", past
         if not c.passed and self.data_problem and kind == want:
             data = next((ch for ch in self.rep.checks if ch.name == f"{TITLE}: launch data"),
                         None)
@@ -495,4 +497,4 @@ def check(ctx, base) -> None:
     FieldLog(ctx, base).run()
 
 
-__all__ = ["check", "math"]
+__all__ = ["check"]

@@ -45,11 +45,13 @@ def statistic_kind(program, v, data, x=None, text_as_zero=None, parses=None):
     if x is None:
         return None
     text = (program.formula(x) or "").upper()
-    if nums and "MEDIAN(" in text and \
-            abs(statistics.median(nums) - v) <= 1e-9 * max(1.0, abs(v)):
-        # a median where the label asks for the mean is the mean, computed wrongly
-        words = (label_of(program, x) or "").lower()
-        return "mean" if "mean" in words or "average" in words else None
+    for fn, f in (("MEDIAN(", statistics.median), ("GEOMEAN(", statistics.geometric_mean),
+                  ("HARMEAN(", statistics.harmonic_mean)):
+        if nums and min(nums) > 0 and fn in text and abs(f(nums) - v) <= 1e-9 * max(1.0, abs(v)):
+            # a median (a geometric mean) where the label asks for the mean is the mean,
+            # computed wrongly
+            words = (label_of(program, x) or "").lower()
+            return "mean" if "mean" in words or "average" in words else None
     if any(fn + "(" in text for fn in ("AVERAGEA", "STDEVA", "STDEVPA", "VARA", "VARPA")):
         # AVERAGEA and STDEVA count a text cell ("82 C") as 0
         zeros = [float(n) if is_num(n) else 0.0 for n in
@@ -146,6 +148,13 @@ def usual_mistakes(what: str, want: str, known: list, expected) -> list:
     if want == "mean" and known:
         out.append((f"The cell labelled as the mean computes the MEDIAN of the {what}s, not "
                     "their AVERAGE.", statistics.median(known)))
+        if min(known) > 0:
+            out.append((f"The cell labelled as the mean computes the GEOMEAN, the geometric "
+                        f"mean, of the {what}s, not their AVERAGE (the arithmetic mean).",
+                        statistics.geometric_mean(known)))
+            out.append((f"The cell labelled as the mean computes the HARMEAN, the harmonic "
+                        f"mean, of the {what}s, not their AVERAGE (the arithmetic mean).",
+                        statistics.harmonic_mean(known)))
         out.append((f"The {what} mean is (MIN + MAX)/2, the midrange, not the AVERAGE of "
                     "the launches.", (min(known) + max(known)) / 2))
         out.append((f"The {what} mean divides the sum by COUNTA over a range that takes in a "
@@ -172,3 +181,26 @@ def usual_mistakes(what: str, want: str, known: list, expected) -> list:
                             round(expected, n)))
     return out
 
+
+
+def range_past_log(program, x, data) -> str:
+    """Why statistic ``x`` is wrong where a range it reads runs past the launches ``data``
+    and takes in a number that is no launch (the COUNT under the log): the words, or ""."""
+    from .. import trees as T
+    tree = program.tree(x) if program.is_formula(x) else None
+    if tree is None or not data:
+        return ""
+    mine = set(data)
+    for sh, r1, c1, r2, c2 in T.ranges(tree):
+        if (r2 - r1 + 1) * (c2 - c1 + 1) > 10_000:
+            continue
+        cells = [(sh, r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)]
+        inside = [y for y in cells if y not in mine]
+        extra = [y for y in inside if is_num(program.value(y))]
+        if extra and len(inside) <= 2 and any(y in mine for y in cells):
+            y = extra[0]
+            what = program.formula(y) or "typed"
+            return (f"The range of {cell_name(*x)} runs past the last launch and takes in "
+                    f"{cell_name(*y)} ({what}, {fmt(program.value(y))}), which is not a "
+                    "launch: the range is one row too long.")
+    return ""
