@@ -17,7 +17,7 @@ from ...errors import InvalidInputs, NoSolution
 from .. import byvalue, sheetunits
 from .. import trees as T
 from ..behaviour import seed_of, shows_typed_number, typed_when_inputs_match
-from ..context import hidden_source, link, uncredit
+from ..context import hidden_places, hidden_source, link, uncredit
 from ..locate import Found
 from ..ownsheet import unread_labelled_inputs
 from ..report import fmt, is_num
@@ -112,6 +112,10 @@ class SmallPart(byvalue.ByValue):
         self.folded_follow()
         if self.typed_slots:
             self.uncredit(self.typed_slots)
+        hidden = hidden_places(self.ctx, {x for _, x, _, _ in self.swapped})
+        if hidden:          # the visible inputs unread, typed ones read where nobody looks
+            uncredit(self.rep, self.part, f"the {self.title} results read their inputs from "
+                     f"{hidden}, not the inputs the sheet shows: inputs hidden from view")
 
     #: a sheet in consistent US units (slug, ft, lbf): set by run once its inputs are read
     imperial = False
