@@ -1,0 +1,208 @@
+"""Slips of one cell, written out by hand the way a team writes them, each named in words at
+the cell that makes it:
+
+* the first row of a coast table (stacked under the burn table, under its own heading) that
+  reads the speed two rows up, skipping the burn table's last row;
+* a typed 2.237 (m/s to mph) inside the drag formula;
+* a Fehskens-Malewicki mass that reads the Simplified sheet's propellant while the FM sheet
+  has its own;
+* a Field Log mean by GEOMEAN, and an SD whose range runs one row past the launches into
+  the COUNT under them;
+* Simplified results computed from a hidden column of typed inputs while the inputs the
+  sheet shows are read by no formula: the part earns nothing.
+
+The numbers compared are the paper's (REFERENCE.md: Figure 23, 114.283 m with t <= Bt; the
+appendix's 120.97 m; Table 1's 97.67 m) or worked out here in plain Python.
+"""
+
+from __future__ import annotations
+
+import statistics
+
+import pytest
+from openpyxl import Workbook
+
+from table1_log import FIRST, column, run, write_launches
+from template_fill import filled_and_edited
+from rocketsheet.grading import Rubric, validate
+
+# Figure 23's inputs (REFERENCE.md)
+M0, MP, D, RHO, CD, G, DT, IMPULSE, BT = 0.246, 0.021, 0.051, 1.22, 0.95, 9.81, 0.05, 17.0, 1.65
+BURN_ROWS, COAST_ROWS = 34, 100            # t = 0 .. 1.65 s, then 1.7 .. 6.65 s
+
+
+def stacked_numerical(path, *, back: int = 1, drag_factor: str = ""):
+    """A burn table (rows 16-49) and, under a COAST heading, a coast table (from row 52) whose
+    first row reads the burn table's row ``back`` rows from its end (1: the last, as it
+    should); ``drag_factor`` is written after each speed in the drag formula."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    for r, (label, v) in enumerate([
+            ("Launch mass (kg)", M0), ("Propellant (kg)", MP), ("Burnout mass (kg)", "=B2-B3"),
+            ("Diameter (m)", D), ("Area (m2)", "=PI()*(B5/2)^2"), ("Air density", RHO),
+            ("Cd", CD), ("g (m/s2)", G), ("dt (s)", DT), ("Impulse (Ns)", IMPULSE),
+            ("Burn time (s)", BT), ("Thrust (N)", "=B11/B12")], start=2):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    heads = ["t (s)", "Thrust (N)", "Drag (N)", "Net force (N)", "Mass (kg)", "a (m/s2)",
+             "V (m/s)", "H (m)"]
+    for c, h in enumerate(heads, 1):
+        ws.cell(15, c, h)
+    ws["A16"], ws["B16"], ws["C16"], ws["E16"], ws["G16"], ws["H16"] = 0, "=$B$13", 0, "=$B$2", 0, 0
+    ws["D16"], ws["F16"] = "=B16+C16-E16*$B$9", "=D16/E16"
+    last_burn = 16 + BURN_ROWS - 1
+    ws.cell(last_burn + 1, 1, "COAST (engine out)")
+    for c, h in enumerate(heads, 1):
+        ws.cell(last_burn + 2, c, h)
+    first_coast = last_burn + 3
+    rows = list(range(17, last_burn + 1)) + list(range(first_coast, first_coast + COAST_ROWS))
+    for r in rows:
+        p = r - 1 if r != first_coast else last_burn + 1 - back
+        coast = r >= first_coast
+        ws[f"A{r}"] = f"=A{last_burn if r == first_coast else r - 1}+$B$10"
+        ws[f"B{r}"] = 0 if coast else "=$B$13"
+        ws[f"C{r}"] = f"=-0.5*$B$7*$B$8*$B$6*(G{p}{drag_factor})^2"
+        ws[f"D{r}"] = f"=B{r}+C{r}-E{r}*$B$9"
+        ws[f"E{r}"] = "=$B$4" if coast else "=$B$2"
+        ws[f"F{r}"] = f"=D{r}/E{r}"
+        ws[f"G{r}"] = f"=G{p}+F{r}*$B$10"
+        ws[f"H{r}"] = f"=H{p}+G{r}*$B$10"
+    end = first_coast + COAST_ROWS - 1
+    for r, (label, f) in enumerate([
+            ("Apogee (m)", f"=MAX(H16:H{end})"), ("Max speed (m/s)", f"=MAX(G16:G{end})"),
+            ("Time of apogee (s)", f"=INDEX(A16:A{end},MATCH(MAX(H16:H{end}),H16:H{end},0))")],
+            start=2):
+        ws.cell(r, 11, label)
+        ws.cell(r, 12, f)
+    wb.save(path)
+    return path
+
+
+NUMERICAL = Rubric(parts=("numerical",))
+
+
+@pytest.mark.slow
+def test_a_coast_row_that_reads_two_rows_up_is_named_and_the_joined_table_passes(tmp_path):
+    good = validate(stacked_numerical(tmp_path / "good.xlsx"), rubric=NUMERICAL)
+    assert good.passed, [c.message for c in good.failed]
+    apogee = next(c for c in good.checks if c.name == "Numerical: Apogee")
+    assert round(apogee.found, 3) == 114.283                   # Figure 23, t <= Bt
+    bad = validate(stacked_numerical(tmp_path / "bad.xlsx", back=2), rubric=NUMERICAL)
+    assert not bad.passed
+    root = next(c for c in bad.failed if not c.downstream)
+    assert root.cell == "C52", root.message                   # the first coast row's drag
+    assert "first row of the coast block" in root.message
+    assert "reads G48" in root.message and "instead of G49, the previous row" in root.message
+
+
+def test_a_typed_mph_factor_inside_the_drag_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "mph.xlsx", drag_factor="*2.237"),
+                   rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Numerical: Drag column" and root.cell == "C18", root.message  # C17 reads V = 0
+    assert "typed 2.237, m/s to mph" in root.message and "a speed in mph" in root.message
+
+
+def fm_workbook(path, *, mass_mp: str = "B5"):
+    """A Fehskens-Malewicki sheet (the appendix's equations) beside a Simplified sheet whose
+    propellant (0.025 kg, Figure 22's) is not the FM sheet's (0.021 kg); the average
+    thrusting mass reads ``mass_mp``."""
+    wb = Workbook()
+    simp = wb.active
+    simp.title = "Simplified"
+    simp["A8"], simp["B8"] = "Propellant mass (kg)", 0.025
+    ws = wb.create_sheet("FM")
+    rows = [("Launch mass mo", M0), ("Propellant mp", MP), ("Diameter (cm)", 5.1),
+            ("rho", RHO), ("Cd", CD), ("g", G), ("Impulse", IMPULSE), ("Burn time tb", BT),
+            ("F average thrust", "=B10/B11"), ("m average thrusting mass", f"=B4-{mass_mp}/2"),
+            ("mb burnout mass", "=B4-B5"), ("A frontal area (m2)", "=PI()*(B6/200)^2"),
+            ("k = 1/2 rho Cd A", "=0.5*B7*B8*B15"),
+            ("tanh argument", "=B11/B13*SQRT(B16*(B12-B13*B9))"),
+            ("vb burnout velocity", "=SQRT((B12-B13*B9)/B16)*TANH(B17)"),
+            ("yb burnout altitude", "=B13/B16*LN(COSH(B17))"),
+            ("yc coast altitude", "=B14/(2*B16)*LN(B16*B18^2/(B14*B9)+1)"),
+            ("tc coast time", "=SQRT(B14/(B9*B16))*ATAN(B18*SQRT(B16/(B9*B14)))"),
+            ("Apogee yb + yc", "=B19+B20")]
+    for r, (label, v) in enumerate(rows, start=4):
+        ws.cell(r, 1, label)
+        ws.cell(r, 2, v)
+    wb.save(path)
+    return path
+
+
+FM = Rubric(parts=("fm",))
+
+
+def test_an_fm_mass_reading_another_sheets_propellant_is_named(tmp_path):
+    good = validate(fm_workbook(tmp_path / "good.xlsx"), rubric=FM)
+    assert good.passed, [c.message for c in good.failed]
+    apogee = next(c for c in good.checks if c.name.endswith("Apogee = yb + yc") or
+                  c.name.endswith("Apogee"))
+    assert round(apogee.found, 2) == 120.97                    # the appendix, 1.65 s
+    bad = validate(fm_workbook(tmp_path / "bad.xlsx", mass_mp="Simplified!B8"), rubric=FM)
+    inputs = next(c for c in bad.failed if c.name == "Fehskens-Malewicki: inputs")
+    assert "reads the propellant mass from Simplified!B8 (0.025), another sheet's" in \
+        inputs.message and "Propellant mp (FM!B5, 0.021)" in inputs.message, inputs.message
+    # judged on the FM sheet's own propellant: the burn phase is wrong, the coast is not
+    failed = {c.name.split(": ", 1)[1] for c in bad.failed}
+    assert "Burnout velocity vb" in failed and "Coast altitude yc" in failed
+
+
+def field_log(path, *, mean: str = "AVERAGE", sd_rows: int = 0):
+    """Table 1 with a COUNT under each column, the mean by ``mean`` and the sample SD over a
+    range ``sd_rows`` rows longer than the log."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    last = write_launches(ws)
+    for c in "BC":
+        ws[f"{c}{last + 1}"] = f"=COUNT({c}{FIRST}:{c}{last})"
+        ws[f"{c}{last + 3}"] = f"={mean}({c}{FIRST}:{c}{last})"
+        ws[f"{c}{last + 4}"] = f"=STDEV({c}{FIRST}:{c}{last + sd_rows})"
+    ws[f"A{last + 1}"], ws[f"A{last + 3}"], ws[f"A{last + 4}"] = "n", "Mean", "Sample SD"
+    wb.save(path)
+    return path
+
+
+def test_a_geometric_mean_is_named(tmp_path):
+    apogee = column("apogee_m")
+    assert round(sum(apogee) / len(apogee), 2) == 97.67      # Table 1
+    rep = run(field_log(tmp_path / "geo.xlsx", mean="GEOMEAN"))
+    bad = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
+    assert bad.found == pytest.approx(statistics.geometric_mean(apogee), rel=1e-9)
+    assert "GEOMEAN, the geometric mean" in bad.message
+
+
+def test_an_sd_range_that_runs_into_the_count_is_named(tmp_path):
+    rep = run(field_log(tmp_path / "past.xlsx", sd_rows=1))
+    bad = next(c for c in rep.failed if c.name == "Field Log: Apogee sample SD")
+    apogee = column("apogee_m")
+    assert bad.found == pytest.approx(statistics.stdev(apogee + [27.0]), rel=1e-9)
+    assert "runs past the last launch" in bad.message and "=COUNT(B3:B29)" in bad.message
+    assert "one row too long" in bad.message
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("hidden", [True, False], ids=["hidden", "shown"])
+def test_simplified_results_from_hidden_typed_inputs_earn_nothing(tmp_path, paper_template_file,
+                                                                  hidden):
+    """Figure 22's impulse and burn time typed again in column H, which the formulas read,
+    while the inputs the sheet shows (B6, B7) are changed and read by no formula."""
+    def edit(wb):
+        ws = wb["Simplified"]
+        ws["H6"], ws["H7"] = 17, 1.65
+        ws["B6"], ws["B7"] = 17.5, 1.8
+        ws["C21"], ws["C22"], ws["C26"] = "=H6/H7", "=((C21/C20)-1)*B11*H7", "=C24*H7"
+        ws.column_dimensions["H"].hidden = hidden
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=Rubric(parts=("simplified",)))
+    inputs = next(c for c in rep.failed if c.name == "Simplified: inputs")
+    assert "Total Impulse (Simplified!B6, 17.5) is read by no formula" in inputs.message
+    credited = [c for c in rep.checks if c.passed and c.weight > 0]
+    if hidden:
+        assert rep.score() == 0 and not credited
+        assert any("the hidden column H of 'Simplified'" in c.message for c in rep.failed)
+    else:                                 # a wrong input cell in plain view: a slip
+        assert rep.score() > 0 and credited
+        assert not any("hidden" in c.message for c in rep.checks)
