@@ -127,6 +127,7 @@ def read(roles, base, kind: str = "numerical") -> Reading:
         if f.get(key):
             rd.cells[key] = list(f[key])
     _one_burn_time(rd)
+    _one_thrust(rd)
     if f.get("drag_factor"):
         _drag_factors(f["drag_factor"], rd)
     parts = list(f.get("m0_part") or [])
@@ -227,6 +228,21 @@ def _one_burn_time(rd: Reading) -> None:
             rd.conflicts.append(("burn_time", keep, r))
 
 
+def _one_thrust(rd: Reading) -> None:
+    """One thrust where the table reads two typed numbers in that role, one of them the
+    impulse cell (a thrust column over the impulse while the burn time is I / T over the
+    thrust cell): the other is kept, and the impulse read as the thrust is a conflict the
+    report names."""
+    lst = rd.cells.get("thrust") or []
+    imp = {r.cell for r in rd.cells.get("impulse") or () if r.cell is not None}
+    keep = [r for r in lst if r.cell is not None and r.cell not in imp]
+    other = [r for r in lst if r.cell is not None and r.cell in imp]
+    if len(keep) != 1 or not other or abs(other[0].si - keep[0].si) <= 1e-9 * abs(keep[0].si):
+        return
+    rd.cells["thrust"] = keep
+    rd.conflicts.append(("thrust", keep[0], other[0]))
+
+
 def _sum(rd, key):
     lst = rd.cells.get(key)
     return sum(r.si for r in lst) if lst else None
@@ -300,6 +316,12 @@ def cutoff_problems(rd: Reading) -> list:
         return f"{cell_name(*r.cell)} ({r.label + ', ' if r.label else ''}{fmt(r.raw)})"
     out = []
     for key, keep, other in rd.conflicts:
+        if key == "thrust":
+            out.append((other, f"The thrust column reads {what(other)}, the impulse, where "
+                        f"the thrust {cell_name(*keep.cell)} ({fmt(keep.raw)} N) belongs: "
+                        "the engine's thrust is the impulse over the burn time, not the "
+                        "impulse itself."))
+            continue
         out.append((other, f"The thrust compares the time with {what(other)}"
                     + (", the impulse," if other.cell in imp else "")
                     + f" while the burn time the impulse is spread over is "
