@@ -206,3 +206,43 @@ def test_simplified_results_from_hidden_typed_inputs_earn_nothing(tmp_path, pape
     else:                                 # a wrong input cell in plain view: a slip
         assert rep.score() > 0 and credited
         assert not any("hidden" in c.message for c in rep.checks)
+
+
+@pytest.mark.slow
+def test_a_web_thrust_column_over_the_impulse_cell_is_named_at_the_thrust(tmp_path,
+                                                                        paper_template_file):
+    """Figure 31's inputs with the thrust typed (10.21 N) and the burn time I / T, as the web
+    tool takes them; the thrust column reads the impulse cell (17 N s) instead."""
+    def edit(wb):
+        w = wb["Web Numerical"]
+        w["B12"], w["B11"] = 10.21, "=B10/B12"
+        for r in range(27, 148):
+            w[f"E{r}"] = f"=IF(B{r}<$B$11,$B$10,0)"
+    rep = validate(filled_and_edited(paper_template_file, tmp_path, edit), "fast",
+                   rubric=Rubric(parts=("web",)))
+    root = next(c for c in rep.failed if not c.downstream)
+    assert "The thrust column reads Web Numerical!B10 (Impulse, 17), the impulse" in \
+        root.message and "Web Numerical!B12 (10.21 N)" in root.message, root.message
+
+
+def test_a_mean_of_parsed_flags_over_a_count_of_the_raw_line_is_named(tmp_path):
+    """The apogee mean as SUM of a helper line that parses "82 C" and "91 S" over COUNT of
+    the raw line, which skips them: 27 launches summed, 25 counted."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    last = write_launches(ws)
+    ws[f"B{FIRST + 6}"], ws[f"B{FIRST + 14}"] = "82 C", "91 S"   # as Table 1 prints them
+    for r in range(FIRST, last + 1):
+        ws[f"G{r}"] = f'=IF(ISTEXT(B{r}),--LEFT(B{r},LEN(B{r})-2),B{r})'
+    ws[f"A{last + 2}"], ws[f"B{last + 2}"] = "Apogee mean", \
+        f"=SUM(G{FIRST}:G{last})/COUNT(B{FIRST}:B{last})"
+    ws[f"A{last + 3}"], ws[f"B{last + 3}"] = "Apogee SD", f"=STDEV(G{FIRST}:G{last})"
+    wb.save(tmp_path / "count.xlsx")
+    rep = run(tmp_path / "count.xlsx")
+    apogee = column("apogee_m")
+    assert len(apogee) == 27
+    bad = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
+    assert bad.found == pytest.approx(sum(apogee) / 25, rel=1e-12)
+    assert "a COUNT that skips the 2 launches typed with a flag" in bad.message
+    assert not any("launches instead of" in c.message for c in rep.failed)

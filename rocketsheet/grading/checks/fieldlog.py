@@ -253,7 +253,7 @@ class FieldLog:
                      is not None and x not in self.parses_flags]
             values = [v for v in (self.number(y, x) for y in data) if v is not None]
             known = [v for v in paper if v is not None]
-            if texts:
+            if texts and len(values) <= len(known):    # (more: a raw line and its parsed copy)
                 shown = ", ".join(f"'{v}' ({cell_name(*y)})" for y, v in texts[:3])
                 how = (f"and {cell_name(*x)}'s AVERAGEA/STDEVA count them as 0" if
                        x in self.text_as_zero else "so they are skipped by the statistics "
@@ -278,7 +278,7 @@ class FieldLog:
                 problems.append(f"the {LABELS[key].lower()} statistics ({cell_name(*x)}) read "
                                 f"{len(values)} launches, not {len(known)}: the range misses "
                                 f"{where} ({fmt(list(missing)[0])}), missing from the range")
-            elif extra:
+            elif extra and not texts:
                 order = [prog.value(y) for y in data]
                 bad = next(((i, v) for i, (v, w) in enumerate(zip(order, paper))
                             if is_num(v) and w is not None and v != w), None)
@@ -463,7 +463,7 @@ class FieldLog:
         f = Found(x[0], x[1], x[2], "role", label_of(self.program, x))
         unit = "" if want == "count" else UNITS[key]
         known = [v for v in self.paper[key] if v is not None]
-        diag = usual_mistakes(LABELS[key].lower(), want, known, expected)
+        diag = usual_mistakes(LABELS[key].lower(), want, known, expected, len(self.flagged[key]))
         c = self.ctx.check_value(PART, TITLE, label, f, expected, unit, weight=self.W,
                                  diagnoses=diag)
         c.name = f"{TITLE}: {label}"

@@ -140,11 +140,17 @@ def typed_text(program, typed) -> str:
             "reads no launch: hard-coded, not computed.")
 
 
-def usual_mistakes(what: str, want: str, known: list, expected) -> list:
+def usual_mistakes(what: str, want: str, known: list, expected, flagged: int = 0) -> list:
     """(text, value) of the usual mistakes behind a wrong statistic ``want`` of the launches'
     ``what`` (apogee, thrust time) over Table 1's values ``known``: the median for the mean,
-    a population SD or a variance for the sample SD, and the statistic rounded."""
+    a population SD or a variance for the sample SD, and the statistic rounded; ``flagged``:
+    how many of the launches Table 1 prints with a flag ("82 C")."""
     out = []
+    if want == "mean" and known and 0 < flagged < len(known):
+        out.append((f"The {what} mean divides the sum of all {len(known)} launches by a COUNT "
+                    f"that skips the {flagged} launches typed with a flag as text: COUNT counts "
+                    f"numbers only, so n is {len(known) - flagged}; the sum and the count must "
+                    "cover the same launches.", math.fsum(known) / (len(known) - flagged)))
     if want == "mean" and known:
         out.append((f"The cell labelled as the mean computes the MEDIAN of the {what}s, not "
                     "their AVERAGE.", statistics.median(known)))
