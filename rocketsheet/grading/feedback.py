@@ -78,10 +78,13 @@ def mistakes(d: dict, no_expected: bool = False) -> list[dict]:
         diag = c.get("diagnosis") or c.get("message") or ""
         if no_expected:
             diag = strip_expected(diag)
-        if c.get("dependents"):
-            diag = f"{diag} {c['dependents']}" if diag else c["dependents"]
+        if c.get("dependents"):          # a diagnosis may end without its full stop
+            diag = f"{diag.rstrip()}{'' if diag.rstrip().endswith(('.', '!', '?')) else '.'} " \
+                f"{c['dependents']}" if diag else c["dependents"]
         out.append({"name": c.get("name", ""), "cell": _where(c), "found": show(c.get("found")),
-                    "expected": None if no_expected else show(c.get("expected")),
+                    # an input's check has no expected value: not "empty", which a cell is
+                    "expected": None if no_expected else "—" if c.get("expected") is None
+                    else show(c.get("expected")),
                     "diagnosis": diag})
     return out
 

@@ -39,3 +39,17 @@ def test_curve_sheet_feedback(tmp_path, motor_key_file):
     text = feedback.feedback_text(d)
     assert "Mistakes (1)" in text
     assert "Fehskens-Malewicki" in text          # parts by their titles, not their keys
+
+
+@pytest.mark.parametrize("diagnosis, joined", [
+    ("C56 reads G52, 2 rows back: it skips the row between",
+     "C56 reads G52, 2 rows back: it skips the row between. Wrong only because of it: Speed."),
+    ("The mass never falls.", "The mass never falls. Wrong only because of it: Speed.")])
+def test_a_mistakes_dependents_follow_its_diagnosis_as_a_sentence(diagnosis, joined):
+    """A diagnosis written without its full stop still ends before the list of the checks
+    wrong only because of it (the page showed '... the row between Wrong only ...')."""
+    rows = feedback.mistakes({"checks": [{"name": "Numerical: Drag column", "passed": False,
+                                          "diagnosis": diagnosis,
+                                          "dependents": "Wrong only because of it: Speed."}]})
+    assert rows[0]["diagnosis"] == joined
+    assert rows[0]["expected"] == "—"        # no expected value: not an "empty" cell
