@@ -43,7 +43,6 @@ def range_at(r1, c1, r2, c2, absolute, dr, dc):
     return a, b, c, d
 
 
-
 #: Functions whose result may be a reference (a Range) or an array: in a single-value place
 #: it is met with the formula's row or column (an array: its first element).
 RETURNS_REFERENCE = {"INDEX", "OFFSET", "INDIRECT", "SEQUENCE"}
@@ -98,6 +97,9 @@ class Compiler:
             return lambda dr, dc: v
         if k == "empty":
             return lambda dr, dc: None
+        if k == "arr":           # {1,2,3}: an array where one is read, else its first element
+            a = Array([list(r) for r in n[1]])
+            return (lambda dr, dc: a) if mode != "value" else (lambda dr, dc, v=a.rows[0][0]: v)
         if k == "err":
             code = n[1]
             return lambda dr, dc: XlErr(code)
@@ -468,10 +470,7 @@ def _union_parts(n):
     if n[0] != "fn":
         return None
     if n[1] == ",":
-        out = []
-        for part in n[2]:
-            out.extend(_union_parts(part) or [part])
-        return out
+        return [x for part in n[2] for x in (_union_parts(part) or [part])]
     if n[1] == " ":
         left, right = (_union_parts(x) for x in n[2])
         if left is None and right is None:

@@ -262,7 +262,7 @@ class _Parser:
             self._leave(False)
             return inner
         if kind == "op" and v == "{":
-            raise Unsupported("an array constant")
+            return self.array_constant()
         if kind == "op" and v == "@":
             return self.prefix()             # implicit intersection: our default anyway
         if kind == "num":
@@ -281,6 +281,38 @@ class _Parser:
             return self.call(v)
         raise FormulaError("not a valid formula: unexpected "
                            f"{'end' if kind == 'end' else repr(v)}")
+
+    def array_constant(self):
+        """``{1,2,3;4,5,6}`` after its brace: ("arr", rows), each row a tuple of numbers, text,
+        TRUE/FALSE and errors (XlErr), as Excel allows them (a sign only before a number;
+        every row as long as the first)."""
+        from .values import XlErr
+        rows, row = [], []
+        while True:
+            t = self.next()
+            sign = None
+            if t[0] == "op" and t[1] in ("-", "+"):
+                sign, t = t[1], self.next()
+            if t[0] == "num":
+                row.append(-t[1] if sign == "-" else t[1])
+            elif sign is None and t[0] in ("str", "bool"):
+                row.append(t[1])
+            elif sign is None and t[0] == "err":
+                row.append(XlErr(t[1]))
+            else:
+                raise FormulaError("not a valid formula: an array constant holds numbers, "
+                                   "text, TRUE/FALSE and errors only")
+            t = self.next()
+            if t[0] == "op" and t[1] in (";", "}"):
+                rows.append(tuple(row))
+                row = []
+                if t[1] == "}":
+                    break
+            elif not (t[0] == "op" and t[1] == ","):
+                raise FormulaError("not a valid formula: an array constant that does not end")
+        if len({len(r) for r in rows}) != 1:
+            raise FormulaError("not a valid formula: an array constant's rows differ in length")
+        return ("arr", tuple(rows))
 
     def call(self, name):
         self.expect("(")

@@ -238,6 +238,8 @@ def numbers(n, out=None) -> list:
         out = []
     if n[0] == "num":
         out.append(float(n[1]))
+    elif n[0] == "arr":          # {114.283, 5.25}: typed numbers as much as 114.283 is
+        out += [float(v) for row in n[1] for v in row if type(v) in (int, float)]
     elif n[0] == "un" and n[1] == "u-" and n[2][0] == "num":
         out.append(-float(n[2][1]))
         return out

@@ -30,7 +30,7 @@ def parse(text: str, row: int, col: int):
         tree = _engine_parse(text)
     except FormulaError as e:
         raise FormulaSubsetError(f"={text.lstrip('=')}: {e}") from None
-    if _has(tree, ("unsupported", "name", "external")):
+    if _has(tree, ("unsupported", "name", "external", "arr")):
         raise FormulaSubsetError(f"{text} is outside what the builder writes")
     return _relative(tree, row, col)
 

@@ -21,6 +21,8 @@ def count(*args):
         t = type(a)
         if t is Range:
             n += sum(1 for v in a.values() if type(v) is float)
+        elif t is Array:             # an array's numbers only, as a reference's
+            n += sum(1 for row in a.rows for v in row if type(v) is float)
         elif t is float or t is bool:
             n += 1
         elif t is str and type(text_to_number(a)) is float:
@@ -34,6 +36,8 @@ def counta(*args):
     for a in args:
         if type(a) is Range:
             n += sum(1 for v in a.values() if v is not None)
+        elif type(a) is Array:
+            n += sum(1 for row in a.rows for v in row if v is not None)
         else:
             n += 1
     return float(n)
