@@ -89,3 +89,45 @@ def test_burn_and_coast_tables_with_their_own_steps_pass(tmp_path):
     assert math.isclose(rep.apogee_found_m, apogee, rel_tol=1e-9)
     assert 100 < apogee < 120 and vmax > 45          # a flight like Figure 23's
     assert "two stated time steps" in " ".join(rep.notes)
+
+
+def _step_column_book(path):
+    """One table whose step column holds IF(t_prev < Bt, dt burn, dt coast), the time, speed
+    and height adding the row's own step: the same two steps in one table."""
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Numerical"
+    for ref, (label, v) in INPUTS.items():
+        ws[ref.replace("B", "A")], ws[ref] = label, v
+    ws["A12"], ws["B12"] = "k", "=0.5*B6*B5*PI()*(B4/2)^2"
+    ws["A13"], ws["B13"] = "Thrust (N)", "=B8/B9"
+    ws["A14"], ws["B14"] = "Burnout mass (kg)", "=B2-B3"
+    for c, head in zip("DEFGHIJKL", ("Step (s)", "Time", "Thrust", "Mass", "Drag", "Net",
+                                     "Acc", "Speed", "Height")):
+        ws[f"{c}4"] = head
+    first, rows = 5, BURN_ROWS + COAST_ROWS
+    for r in range(first, first + rows):
+        p = r - 1
+        ws[f"D{r}"] = None if r == first else f"=IF(E{p}<$B$9,$B$10,$B$11)"
+        ws[f"E{r}"] = 0 if r == first else f"=E{p}+D{r}"
+        ws[f"F{r}"] = f"=IF(E{r}<=$B$9,$B$13,0)"
+        ws[f"G{r}"] = f"=IF(E{r}<=$B$9,$B$2,$B$14)"
+        ws[f"H{r}"] = 0 if r == first else f"=-$B$12*K{p}^2"
+        ws[f"I{r}"] = f"=F{r}+H{r}-G{r}*$B$7"
+        ws[f"J{r}"] = f"=I{r}/G{r}"
+        ws[f"K{r}"] = 0 if r == first else f"=K{p}+J{r}*D{r}"
+        ws[f"L{r}"] = 0 if r == first else f"=L{p}+K{r}*D{r}"
+    end = first + rows - 1
+    ws["N3"], ws["N4"] = "Apogee (m)", f"=MAX(L{first}:L{end})"
+    ws["O3"], ws["O4"] = "Max speed (m/s)", f"=MAX(K{first}:K{end})"
+    wb.save(path)
+    return path
+
+
+def test_one_table_with_a_step_column_of_the_two_steps_passes(tmp_path):
+    apogee, _ = _flight()
+    rep = validate(_step_column_book(tmp_path / "steps.xlsx"),
+                   rubric=Rubric(parts=("numerical",)))
+    assert rep.passed, [c.message for c in rep.failed]
+    assert math.isclose(rep.apogee_found_m, apogee, rel_tol=1e-9)
+    assert "two stated time steps" in " ".join(rep.notes)

@@ -143,6 +143,9 @@ class Numerical(TablePart):
             if tree is None or [v for v in T.numbers(tree) if v not in (0.0, 1.0)]:
                 return None
         held = {y for x in col[-3:] for y in T.cells(self.program.tree(x)) if y not in mine}
+        # a step column of its own (IF(t < Bt, dt, dt_coast)): the inputs its cells read
+        held |= {z for y in list(held) if self.program.is_formula(y)
+                 for z in T.cells(self.program.tree(y)) if z not in mine}
         for y in sorted(held):
             v = self.program.value(y)
             if is_num(v) and not self.program.is_formula(y) and \
