@@ -121,9 +121,17 @@ class Decompose:
             self.assign(key, inner, factor * f, u or unit, depth + 1)
             return
         split = getattr(self, "_" + key, None)
+        rounded = _rounded(tree)
+        if split is not None and rounded is not None and split(x, rounded, factor, unit, depth):
+            # ROUND(I / T, 2): the input is what it rounds; the rounding, a slip, is named
+            v = _num(p.value(x))
+            self.roles.derived.setdefault(key, x)
+            self.roles.problems.append((Role(key, x, v or 0.0, factor, unit, "structure",
+                                             label_of(p, x)), _rounded_text(p, x, key)))
+            return
         if split is not None and split(x, tree, factor, unit, depth):
             self.roles.derived.setdefault("area" if key == "drag_factor" and (
-                _squared(tree) or _pi_left_out(tree)) else key, x)
+                _squared(tree) or _pi_left_out(tree) or _divisor_slip(tree, p)) else key, x)
             return
         # a formula this role does not decompose: the value it holds stands for the input
         v = _num(p.value(x))
@@ -248,6 +256,11 @@ class Decompose:
             # the area's own check names; the diameter is the input
             self.assign("diameter", next(iter(T.monomial(tree)[1])), 1.0, "", depth + 1)
             return True
+        slip = _divisor_slip(tree, self.p)
+        if inner is None and slip is not None:
+            # pi (D/2)^2 / 1000 of a diameter in cm: the diameter is the input, in its unit
+            self.assign("diameter", slip[0], slip[1], slip[2], depth + 1)
+            return True
         if inner is None:
             return False
         cell, halved, role_factor, length_unit = inner
@@ -279,7 +292,8 @@ class Decompose:
 
     def _drag_factor(self, x, tree, factor, unit, depth) -> bool:
         """A computed factor of the drag: an area (from a diameter) or a k cell."""
-        if _squared(tree) is not None or _pi_left_out(tree):
+        if _squared(tree) is not None or _pi_left_out(tree) or \
+                _divisor_slip(tree, self.p) is not None:
             return self._area(x, tree, factor, unit, depth)
         return self._k(x, tree, factor, unit, depth)
 
@@ -351,6 +365,52 @@ def _area_inside(tree):
             for shape, key in ((math.pi / 4, "diameter"), (math.pi, "radius")):
                 if abs(m[0] / (half * shape * f * f) - 1) <= 1e-3:
                     return sq[0], key, f, unit
+    return None
+
+
+#: functions that round a value to a number of decimals
+_ROUNDING = ("ROUND", "ROUNDUP", "ROUNDDOWN", "TRUNC")
+
+
+def _rounded(tree):
+    """The expression a ROUND(expr, n) (ROUNDDOWN, TRUNC) rounds to n >= 1 decimals, else
+    None (rounded to a whole number, it is a count: ROUND(Bt/dt, 0) steps)."""
+    if tree[0] == "fn" and tree[1].split(".")[-1].upper() in _ROUNDING and \
+            len(tree[2]) == 2 and tree[2][1][0] == "num" and float(tree[2][1][1]) >= 1 and \
+            not T.is_cell(tree[2][0]) and tree[2][0][0] != "num":
+        return tree[2][0]
+    return None
+
+
+def _rounded_text(program, x, key) -> str:
+    from ..engine.address import cell_name
+    from .report import fmt
+    from .resolve import ROLE_NAMES
+    name = ROLE_NAMES.get(key, key).lower()
+    return (f"The {name} ({cell_name(*x)}, {program.formula(x)}) is rounded: "
+            f"{fmt(program.value(x))} where the {name} is the unrounded value; keep every digit "
+            "(let the cell's format round what it shows), since the table computes with "
+            "what the cell holds.")
+
+
+def _divisor_slip(tree, program):
+    """(cell, factor to metres, unit) of an area pi (D/2)^2 / 10^n whose power of ten is not
+    its diameter's unit squared, where the diameter's value is plausible in cm or mm
+    (pi (D/2)^2 / 1000 of 5.1 cm), else None: the diameter is the input, the slip the area's
+    own check names."""
+    m = T.monomial(tree)
+    if m is None or len(m[1]) != 1 or list(m[1].values()) != [2.0] or m[0] <= 0:
+        return None
+    n = math.log10(m[0] * 4 / math.pi)
+    if abs(n - round(n)) > 1e-9 or round(n) >= 0 or round(n) in (-4, -6):
+        return None                         # not a power of ten, or metres, cm, mm
+    cell = next(iter(m[1]))
+    v = program.value(cell)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return None
+    for f, unit in ((0.01, "cm"), (0.001, "mm")):
+        if 0.02 <= v * f <= 0.2:            # a model rocket's body, 2 to 20 cm
+            return cell, f, unit
     return None
 
 

@@ -257,7 +257,12 @@ def parameter_mistakes(key: str, p, expected: float, casing=None) -> list:
                  math.pi * p.diameter_m ** 2),
                 ("The area leaves out pi: A = pi (d/2)^2, PI()*(d/2)^2.", p.diameter_m ** 2 / 4),
                 ("The area puts pi inside the square: (PI()*d/2)^2 is pi times too large; "
-                 "A = PI()*(d/2)^2.", math.pi ** 2 * p.diameter_m ** 2 / 4)]
+                 "A = PI()*(d/2)^2.", math.pi ** 2 * p.diameter_m ** 2 / 4)] + [
+                (f"The area of the diameter in cm divides its square by {div}: cm^2 to m^2 is "
+                 f"10000, so the area is " + (f"{10000 // div} times too large." if div < 10000
+                                              else f"{div // 10000} times too small."),
+                 math.pi * (p.diameter_m * 100) ** 2 / 4 / div)
+                for div in (100, 1000, 100000)]
     if key == "thrust":
         return [("The thrust multiplies the impulse by the burn time (I x Bt): it is I / Bt.",
                  p.total_impulse_ns * p.burn_time_s)]

@@ -236,7 +236,7 @@ class TablePart(tablecheck.Columns, tableresults.Results):
             self.add("inputs", f"{title}: inputs", self.t.sheet, None, None, None, False,
                      "no formula of the table reads the inputs yet: not programmed yet.")
             return
-        problems = []
+        problems = list(roles.problems)
         for r, unit, factor in reading.slips:
             name = ROLE_NAMES.get(r.key, r.key)
             meant = "kilograms" if unit == "g" else "seconds" if unit == "ms" else "metres"
