@@ -47,6 +47,10 @@ RESULTS = (("mo", "Lift-off mass of model (mo)", "launch_mass_kg", "kg"),
 #: display-only lines: checked where present, never failing the verdict where absent
 DISPLAY = ("vmax_mph",)
 
+#: the labels of Figure 22's drag factor d ("Drag effect factor "d"", "Estimated d")
+DRAG_FACTOR_WORDS = (r"(estimated )?(drag )?(effect )?factor( d)?( for drag)?|drag effect.*|"
+                     r"drag (effect )?factor.*|(estimated )?d( for drag| in equation 10.*)?")
+
 
 class Simplified(smallpart.SmallPart):
     part, title = PART, TITLE
@@ -281,12 +285,22 @@ class Simplified(smallpart.SmallPart):
                 cells["s"] = y
                 inputs["d"] = others[0]
                 break
+            m = T.monomial(t) if t is not None and not others else None
+            d = self._labelled(st[0], "d") if m is not None and m[1] == {st: 1.0} else None
+            if d is not None and 0 < m[0] < 1 and m[0] != prog.value(d):
+                # S = St x 0.5 typed while the sheet's d cell says 0.45: judged on the d cell
+                cells["s"], inputs["d"], self.typed_d = y, d, m[0]
+                break
         return cells, inputs
+
+    #: Eq 10's factor typed in its formula while the sheet's d cell is read by no formula
+    typed_d = None
 
     def _labelled(self, sheet, role):
         """A typed number labelled as ``role`` on ``sheet`` that no formula reads."""
         from ..vocabulary import ROLE_WORDS
-        for h in self.ctx.labels.find(sheet, [ROLE_WORDS[role]]):
+        words = DRAG_FACTOR_WORDS if role == "d" else ROLE_WORDS[role]
+        for h in self.ctx.labels.find(sheet, [words]):
             x = (h.sheet, h.row, h.col)
             if not self.program.is_formula(x) and is_num(self.program.value(x)) and \
                     not self.program.readers([x]):
@@ -388,15 +402,24 @@ class Simplified(smallpart.SmallPart):
             return [("Eq 6 halves the mph speed (Eq 5) instead of Vmax in m/s (Eq 4): Vav = "
                      "Vmax/2 in m/sec.", mph / 2 if is_num(mph) else None)]
         if key == "s" and p.drag_factor_d:
-            return [("Eq 10 divides St by the drag factor d instead of multiplying by it: "
-                     "S = St x d.", r.drag_free_apogee_m / p.drag_factor_d)]
+            d = getattr(self, "inputs", {}).get("d")
+            typed = [] if self.typed_d is None or d is None else [
+                (f"Eq 10 multiplies St by a typed {fmt(self.typed_d)} instead of referring to "
+                 f"the drag factor d ({cell_name(*d)}, {fmt(p.drag_factor_d)}), which no "
+                 "formula reads: S = St x d, with d from its cell.",
+                 r.drag_free_apogee_m * self.typed_d)]
+            return typed + [("Eq 10 divides St by the drag factor d instead of multiplying by "
+                             "it: S = St x d.", r.drag_free_apogee_m / p.drag_factor_d)]
         if key == "vmax":
             return [("Eq 4 divides the thrust by the burnout mass (kg) instead of the burnout "
                      "weight (N, Eq 2's mb x g): Vmax = (T/W - 1) x g x Bt.",
                      (r.thrust_n / r.burnout_mass_kg - 1) * p.g_mps2 * p.burn_time_s),
                     ("Eq 4 adds 1 to T/W where it subtracts it, a sign slip: Vmax = (T/W - 1) "
                      "x g x Bt.", (r.thrust_n / r.burnout_weight_n + 1) * p.g_mps2 *
-                     p.burn_time_s)]
+                     p.burn_time_s),
+                    ("Eq 4 leaves out the parentheses around T/W - 1, so only the 1 is "
+                     "multiplied by g x Bt: Vmax = (T/W - 1) x g x Bt.",
+                     r.thrust_n / r.burnout_weight_n - p.g_mps2 * p.burn_time_s)]
         if key == "sb":
             return [("Eq 7 multiplies the burnout speed Vmax by the burn time instead of the "
                      "average speed Vav = Vmax/2: Sb = Vav x Bt comes out twice what it is.",
