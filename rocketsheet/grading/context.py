@@ -153,13 +153,12 @@ def _cell_words(program, x, y) -> str:
     its column with its row against x's ("Speed (m/s), the previous row")."""
     from .derive import label_of
     text = label_of(program, y)
-    if text:
-        return text[:40]
     head = _heading(program, y)
-    if not head:
-        return ""
-    return head + ({0: ", this row", 1: ", the previous row"}.get(x[1] - y[1], "")
-                   if x[0] == y[0] else "")
+    row = {0: ", this row", 1: ", the previous row"}.get(x[1] - y[1], "") \
+        if x[0] == y[0] else ""
+    if text:             # a table's first row: its label is its column's heading
+        return text[:40] + (row if head and text.strip()[:40] == head.strip()[:40] else "")
+    return head + row if head else ""
 
 
 def _range_words(program, sheet, r1, c1, r2, c2) -> str:

@@ -18,7 +18,7 @@ from ..behaviour import COMPUTED_COLUMNS
 from ..context import link
 from ..report import fmt, is_num
 from ..roles import label_of
-from .tablerows import _coasting, skipped_row, typed_unit_factor
+from .tablerows import _coasting, previous_row_read, skipped_row, typed_unit_factor
 
 #: the row-0 cells a team may leave blank or type
 ROW0_FREE = ("thrust", "drag", "net", "acc", "mass", "time", "speed", "height", "alt", "rho")
@@ -188,8 +188,9 @@ class Columns:
         elif not prog.is_formula(cell):
             diag = f"{short} is a typed number ({fmt(v)}), not a formula: hard-coded"
         else:
-            diag = skipped_row(t, prog, key, i - self.off, ref) or \
-                self.odd_formula(key, i - self.off)
+            j = i - self.off
+            diag = skipped_row(t, prog, key, j, ref) or self.odd_formula(key, j) or \
+                (None if self.scheme_name else previous_row_read(t, prog, key, j))
         if isinstance(v, XlErr):
             diag = (diag + "; " if diag else "") + f"{short} is {v}{ctx.error_reason(v, where)}"
         if diag is None and key == "time" and i > 0 and is_num(v) and is_num(vals[i - 1]):
@@ -455,7 +456,7 @@ def _factor(vals, expected, unit, bad):
     return None
 
 
-__all__ = ["Columns", "ROW0_FREE", "np"]
+__all__ = ["Columns", "ROW0_FREE"]
 
 
 def _header(prog, cell, up: int = 40) -> str:

@@ -216,16 +216,17 @@ class Results:
                  found if is_num(found) else None, bool(ok), msg, weight=0.0,
                  diagnosis="feet conversion" if why else None)
 
-    def _short_range(self):
-        """(the words, the value it predicts) of an apogee cell whose MAX covers only the first
-        rows of the height column; else None."""
-        x = (getattr(self, "result_cells", None) or {}).get("apogee")
+    def _short_range(self, result="apogee"):
+        """(the words, the value it predicts) of a result cell (the apogee, the max speed)
+        whose MAX covers only the first rows of its column; else None."""
+        x = (getattr(self, "result_cells", None) or {}).get(result)
         tree = self.program.tree(x) if x is not None else None
         if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA", "LARGE") or \
                 not tree[2] or tree[2][0][0] != "ref":
             return None
         ref = tree[2][0]
-        key = "height" if "height" in self.t.cells else "alt"
+        key = "speed" if result == "max_speed" else "height" if "height" in self.t.cells \
+            else "alt"
         col = self.t.column(key)
         inside = [i for i, c in enumerate(col) if c is not None and c[0] == ref[1] and
                   ref[2] <= c[1] <= ref[4] and ref[3] <= c[2] <= ref[5]]
@@ -238,18 +239,19 @@ class Results:
         i = inside[-1]
         at = f" (t = {fmt(times[i], 's')})" if i < len(times) and is_num(times[i]) else ""
         span = f"{cell_name(*col[inside[0]])}:{cell_ref(col[i][1], col[i][2])}"
-        return (f"The apogee's {tree[1]} range ({span}) stops at {cell_name(*col[i])}{at}, "
-                "before the rocket reaches apogee: the range must cover every row of the "
-                "height column.", max(hs))
+        what, when = ("max speed", "burnout") if key == "speed" else ("apogee", "apogee")
+        return (f"The {what}'s {tree[1]} range ({span}) stops at {cell_name(*col[i])}{at}, "
+                f"before the rocket reaches {when}: the range must cover every row of the "
+                f"{key if key != 'alt' else 'altitude'} column.", max(hs))
 
     def summary_diagnoses(self, key, expected=None):
         tv = [t for t in self.values("time") if is_num(t)]
         out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
             is_num(expected) and len(tv) > 1 else []
+        short = self._short_range(key) if key in ("apogee", "max_speed") else None
+        if short is not None:
+            out.append(short)
         if key == "apogee":
-            short = self._short_range()
-            if short is not None:
-                out.append(short)
             hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
             last = next((h for h in reversed(hs) if is_num(h)), None)
             if last is not None:

@@ -1,5 +1,6 @@
-"""Mistakes one cell of a table shows: it reads a row other than the one before it, or it
-converts to feet or mph inside a formula that works in metres.
+"""Mistakes one cell of a table shows: it reads a row other than the one before it, it reads
+the previous row's value where the scheme takes its own row's, or it converts to feet or mph
+inside a formula that works in metres.
 
 A table cut into blocks (a burn table, then a coast table under its own heading) is one table
 joined through the first cell of each block: that cell must read the last row of the block
@@ -84,4 +85,33 @@ def typed_unit_factor(prog, x) -> str | None:
                 return (f"{cell_name(*x).split('!')[1]}'s formula multiplies by a typed "
                         f"{fmt(v)}, {what} ({prog.formula(x)}): {wrong}, where the formula "
                         "works in SI units")
+    return None
+
+
+#: (column, column it reads) that the reference scheme takes from the row's own values
+SAME_ROW = {("alt", "acc"), ("alt", "speed"), ("height", "speed"), ("speed", "acc"),
+            ("acc", "net"), ("acc", "mass"), ("net", "drag"), ("net", "thrust"),
+            ("net", "mass")}
+#: a column's quantity in words
+WORDS = {"acc": "acceleration", "speed": "speed", "alt": "altitude", "height": "height",
+         "net": "net force", "mass": "mass", "drag": "drag", "thrust": "thrust"}
+
+
+def previous_row_read(t, prog, key: str, i: int) -> str | None:
+    """Why cell ``i`` of column ``key`` is wrong where it reads another column's previous
+    row that the reference scheme takes from the row's own (Figure 31's 1/2 a dt^2 with the
+    acceleration of the row before); None otherwise."""
+    col = t.column(key)
+    x = col[i] if 0 <= i < len(col) else None
+    if x is None or not prog.is_formula(x) or i < 1:
+        return None
+    for k, cs in t.cells.items():
+        if (key, k) not in SAME_ROW or i >= len(cs) or cs[i - 1] is None or cs[i] is None:
+            continue
+        refs = T.cells(prog.tree(x))
+        if cs[i - 1] in refs and cs[i] not in refs:
+            y, own = cs[i - 1], cs[i]
+            return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*y).split('!')[1]}, the "
+                    f"previous row's {WORDS[k]}, where the {WORDS.get(key, key)} takes this "
+                    f"row's {WORDS[k]} ({cell_name(*own).split('!')[1]})")
     return None
