@@ -31,10 +31,13 @@ M0, MP, D, RHO, CD, G, DT, IMPULSE, BT = 0.246, 0.021, 0.051, 1.22, 0.95, 9.81, 
 BURN_ROWS, COAST_ROWS = 34, 100            # t = 0 .. 1.65 s, then 1.7 .. 6.65 s
 
 
-def stacked_numerical(path, *, back: int = 1, drag_factor: str = ""):
+def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_divisor: int = 0,
+                      max_speed_rows: int = 0):
     """A burn table (rows 16-49) and, under a COAST heading, a coast table (from row 52) whose
     first row reads the burn table's row ``back`` rows from its end (1: the last, as it
-    should); ``drag_factor`` is written after each speed in the drag formula."""
+    should); ``drag_factor`` is written after each speed in the drag formula; with
+    ``area_divisor`` the diameter is typed in cm and the area divides its square by that;
+    with ``max_speed_rows`` the max speed's MAX covers only that many rows."""
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
@@ -49,6 +52,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = ""):
              "V (m/s)", "H (m)"]
     for c, h in enumerate(heads, 1):
         ws.cell(15, c, h)
+    if area_divisor:
+        ws["A5"], ws["B5"], ws["B6"] = "Diameter (cm)", D * 100, f"=PI()*(B5/2)^2/{area_divisor}"
     ws["A16"], ws["B16"], ws["C16"], ws["E16"], ws["G16"], ws["H16"] = 0, "=$B$13", 0, "=$B$2", 0, 0
     ws["D16"], ws["F16"] = "=B16+C16-E16*$B$9", "=D16/E16"
     last_burn = 16 + BURN_ROWS - 1
@@ -70,7 +75,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = ""):
         ws[f"H{r}"] = f"=H{p}+G{r}*$B$10"
     end = first_coast + COAST_ROWS - 1
     for r, (label, f) in enumerate([
-            ("Apogee (m)", f"=MAX(H16:H{end})"), ("Max speed (m/s)", f"=MAX(G16:G{end})"),
+            ("Apogee (m)", f"=MAX(H16:H{end})"),
+            ("Max speed (m/s)", f"=MAX(G16:G{15 + max_speed_rows if max_speed_rows else end})"),
             ("Time of apogee (s)", f"=INDEX(A16:A{end},MATCH(MAX(H16:H{end}),H16:H{end},0))")],
             start=2):
         ws.cell(r, 11, label)
@@ -246,3 +252,113 @@ def test_a_mean_of_parsed_flags_over_a_count_of_the_raw_line_is_named(tmp_path):
     assert bad.found == pytest.approx(sum(apogee) / 25, rel=1e-12)
     assert "a COUNT that skips the 2 launches typed with a flag" in bad.message
     assert not any("launches instead of" in c.message for c in rep.failed)
+
+
+def test_an_area_of_a_diameter_in_cm_over_1000_is_named_at_the_area(tmp_path):
+    good = validate(stacked_numerical(tmp_path / "good.xlsx", area_divisor=10000),
+                    rubric=NUMERICAL)
+    assert good.passed, [c.message for c in good.failed]
+    bad = validate(stacked_numerical(tmp_path / "bad.xlsx", area_divisor=1000),
+                   rubric=NUMERICAL)
+    root = next(c for c in bad.failed if not c.downstream)
+    assert root.name == "Numerical: Area" and root.cell == "B6", root.message
+    assert root.found == pytest.approx(10 * 3.141592653589793 * D * D / 4, rel=1e-12)
+    assert "divides its square by 1000: cm^2 to m^2 is 10000" in root.message
+
+
+def test_a_max_speed_over_a_range_that_stops_before_burnout_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "short.xlsx", max_speed_rows=30),
+                   rubric=NUMERICAL)
+    bad = next(c for c in rep.failed if c.name == "Numerical: Max speed")
+    assert "range (Numerical!G16:G45) stops at Numerical!G45" in bad.message, bad.message
+    assert "before the rocket reaches burnout" in bad.message
+
+
+def _template_report(tmp_path, template, edit, part):
+    return validate(filled_and_edited(template, tmp_path, edit), "fast",
+                    rubric=Rubric(parts=(part,)))
+
+
+@pytest.mark.slow
+def test_a_rounded_web_burn_time_is_named(tmp_path, paper_template_file):
+    """The web tool's burn time I / T, rounded to 2 decimals (1.67 s for 1.66503 s)."""
+    def edit(wb):
+        w = wb["Web Numerical"]
+        w["B12"], w["B11"] = 10.21, "=ROUND(B10/B12,2)"
+    rep = _template_report(tmp_path, paper_template_file, edit, "web")
+    root = next(c for c in rep.failed if not c.downstream)
+    assert "The burn time (Web Numerical!B11, =ROUND(B10/B12,2)) is rounded: 1.67" in \
+        root.message, root.message
+
+
+@pytest.mark.slow
+def test_a_web_altitude_with_the_previous_rows_acceleration_is_named(tmp_path,
+                                                                     paper_template_file):
+    def edit(wb):
+        w = wb["Web Numerical"]
+        for r in range(28, 148):
+            w[f"J{r}"] = f"=J{r - 1}+I{r}*$B$20+0.5*H{r - 1}*$B$20^2"
+    rep = _template_report(tmp_path, paper_template_file, edit, "web")
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Web Numerical: Altitude column", root.message
+    assert "J28 reads H27, the previous row's acceleration, where the altitude takes this " \
+        "row's acceleration (H28)" in root.message, root.message
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("cells, eq, words", [
+    ({"C35": "=C32*0.5", "B12": 0.45}, "Eq 10",
+     "Eq 10 multiplies St by a typed 0.5 instead of referring to the drag factor d "
+     "(Simplified!B12, 0.45)"),
+    ({"C22": "=C21/C20-1*B11*B7"}, "Eq 4", "leaves out the parentheses around T/W - 1")],
+    ids=["eq10-typed-d", "eq4-parentheses"])
+def test_simplified_slips_are_named(tmp_path, paper_template_file, cells, eq, words):
+    def edit(wb):
+        for ref, v in cells.items():
+            wb["Simplified"][ref] = v
+    rep = _template_report(tmp_path, paper_template_file, edit, "simplified")
+    bad = next(c for c in rep.failed if c.name.startswith(f"Simplified: {eq}"))
+    assert words in bad.message, bad.message
+
+
+def _log_with(path, edit):
+    wb = Workbook()
+    ws = wb.active
+    ws.title = "Field Log"
+    last = write_launches(ws)
+    ws[f"A{last + 2}"], ws[f"A{last + 3}"] = "Apogee mean", "Apogee SD"
+    ws[f"A{last + 4}"], ws[f"A{last + 5}"] = "Thrust time mean", "Thrust time SD"
+    ws[f"B{last + 2}"], ws[f"B{last + 3}"] = f"=AVERAGE(B{FIRST}:B{last})", \
+        f"=STDEV(B{FIRST}:B{last})"
+    ws[f"B{last + 4}"], ws[f"B{last + 5}"] = f"=AVERAGE(C{FIRST}:C{last})", \
+        f"=STDEV(C{FIRST}:C{last})"
+    edit(ws, last)
+    wb.save(path)
+    return run(path)
+
+
+def test_a_launch_typed_as_text_is_named(tmp_path):
+    def edit(ws, last):
+        ws[f"B{FIRST}"] = "103"                      # launch 1, typed as text
+    rep = _log_with(tmp_path / "text.xlsx", edit)
+    data = next(c for c in rep.failed if c.name == "Field Log: launch data")
+    assert f"Launch 1's apogee (Field Log!B{FIRST}) is the text '103', not a number" in \
+        data.message, data.message
+
+
+def test_a_comma_for_the_colon_of_a_range_is_named(tmp_path):
+    def edit(ws, last):
+        ws[f"B{last + 4}"] = f"=AVERAGE(C{FIRST},C{last})"
+    rep = _log_with(tmp_path / "comma.xlsx", edit)
+    bad = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
+    assert f"a comma where the range needs a colon (C{FIRST}:C{FIRST + 26})" in bad.message
+    assert "only the first and last launches" in bad.message
+
+
+def test_a_mode_for_the_mean_is_named(tmp_path):
+    def edit(ws, last):
+        ws[f"B{last + 2}"] = f"=MODE(B{FIRST}:B{last})"
+    rep = _log_with(tmp_path / "mode.xlsx", edit)
+    bad = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
+    assert bad.found == statistics.mode(column("apogee_m"))
+    assert "computes the MODE" in bad.message

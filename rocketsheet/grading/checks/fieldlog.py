@@ -22,8 +22,8 @@ from ...model.fieldlog import COLUMNS, column_stats, field_log_stats, read_field
 from .. import rubric
 from .fieldlog_cells import (column_named, conditional_cells, launch_cells, leading_number,
                              parsed_from, read_size, wide_cells)
-from .fieldlog_kinds import (frozen, paper_stat, range_past_log, statistic_kind, typed_statistic,
-                             typed_text, usual_mistakes)
+from .fieldlog_kinds import (comma_for_colon, frozen, misses_text, paper_stat, range_past_log,
+                             statistic_kind, typed_statistic, typed_text, usual_mistakes)
 from .. import trees as T
 from ..context import uncredit
 from ..locate import Found
@@ -203,7 +203,8 @@ class FieldLog:
             c = self.add(f"{TITLE}: {LABELS[key]} {STAT_NAMES[stat]}", None, None, want, None,
                          False, f"{LABELS[key]} {STAT_NAMES[stat]}: not found (looked for a "
                          f"formula computing it over the {LABELS[key].lower()} of the "
-                         "launches)." + typed_text(self.program, y))
+                         "launches)." + (typed_text(self.program, y) or comma_for_colon(
+                             self.program, stat, [v for v in self.paper[key] if v is not None])))
             if y is not None:
                 c.diagnosis = "hard-coded: a typed statistic"
                 typed.append(f"{LABELS[key].lower()} {STAT_NAMES[stat]} ({cell_name(*y)})")
@@ -272,12 +273,8 @@ class FieldLog:
                                 "flagged rows dropped, while the paper's statistics count "
                                 f"them ({len(known)} launches)")
             elif missing and not extra:
-                seq = [i + 1 for i, v in enumerate(paper) if v is not None and
-                       v in missing][-1:]
-                where = f"launch {seq[0]}" if seq else "a launch"
-                problems.append(f"the {LABELS[key].lower()} statistics ({cell_name(*x)}) read "
-                                f"{len(values)} launches, not {len(known)}: the range misses "
-                                f"{where} ({fmt(list(missing)[0])}), missing from the range")
+                problems.append(misses_text(prog, LABELS[key].lower(), x, data, values, paper,
+                                            missing))
             elif extra and not texts:
                 order = [prog.value(y) for y in data]
                 bad = next(((i, v) for i, (v, w) in enumerate(zip(order, paper))

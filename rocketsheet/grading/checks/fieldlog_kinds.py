@@ -46,7 +46,7 @@ def statistic_kind(program, v, data, x=None, text_as_zero=None, parses=None):
         return None
     text = (program.formula(x) or "").upper()
     for fn, f in (("MEDIAN(", statistics.median), ("GEOMEAN(", statistics.geometric_mean),
-                  ("HARMEAN(", statistics.harmonic_mean)):
+                  ("HARMEAN(", statistics.harmonic_mean), ("MODE", statistics.mode)):
         if nums and min(nums) > 0 and fn in text and abs(f(nums) - v) <= 1e-9 * max(1.0, abs(v)):
             # a median (a geometric mean) where the label asks for the mean is the mean,
             # computed wrongly
@@ -154,6 +154,8 @@ def usual_mistakes(what: str, want: str, known: list, expected, flagged: int = 0
     if want == "mean" and known:
         out.append((f"The cell labelled as the mean computes the MEDIAN of the {what}s, not "
                     "their AVERAGE.", statistics.median(known)))
+        out.append((f"The cell labelled as the mean computes the MODE (the most frequent "
+                    f"value) of the {what}s, not their AVERAGE.", statistics.mode(known)))
         if min(known) > 0:
             out.append((f"The cell labelled as the mean computes the GEOMEAN, the geometric "
                         f"mean, of the {what}s, not their AVERAGE (the arithmetic mean).",
@@ -209,4 +211,58 @@ def range_past_log(program, x, data) -> str:
             return (f"The range of {cell_name(*x)} runs past the last launch and takes in "
                     f"{cell_name(*y)} ({what}, {fmt(program.value(y))}), which is not a "
                     "launch: the range is one row too long.")
+    return ""
+
+
+def misses_text(program, what, x, data, values, paper, missing) -> str:
+    """The words for statistic ``x`` over ``data`` that reads fewer launches than Table 1's
+    (``values`` of ``paper``, ``missing`` a Counter of those it lacks): a launch typed as
+    text ("103", which AVERAGE skips), else a range that misses it."""
+    known = [v for v in paper if v is not None]
+    for y in data:
+        v = program.value(y)
+        try:
+            n = float(v.strip()) if isinstance(v, str) else None
+        except ValueError:
+            n = None
+        if n is not None and n in missing:
+            i = next((i + 1 for i, w in enumerate(paper) if w == n), None)
+            return (f"launch {i}'s {what} ({cell_name(*y)}) is the text '{v}', not a number: "
+                    f"AVERAGE and STDEV skip text, so the {what} statistics ({cell_name(*x)}) "
+                    f"read {len(values)} launches, not {len(known)}; type it as a number")
+    seq = [i + 1 for i, v in enumerate(paper) if v is not None and v in missing][-1:]
+    where = f"launch {seq[0]}" if seq else "a launch"
+    return (f"the {what} statistics ({cell_name(*x)}) read {len(values)} launches, not "
+            f"{len(known)}: the range misses {where} ({fmt(list(missing)[0])}), missing from "
+            "the range")
+
+
+#: the functions of each statistic, as a team writes them
+_FUNCTIONS = {"mean": ("AVERAGE",), "stdev": ("STDEV", "STDEV.S")}
+
+
+def comma_for_colon(program, stat: str, launch_values) -> str:
+    """Words for a statistic ``stat`` written over a list of cells of the launches
+    (AVERAGE(B7,AB7): a comma for the colon of B7:AB7), else ""."""
+    from ...engine.address import cell_ref
+    from .. import trees as T
+    wanted = _FUNCTIONS.get(stat, ())
+    known = set(launch_values)
+    for sheet, cs in program.cells.items():
+        for r, c in cs:
+            x = (sheet, r, c)
+            t = program.tree(x) if program.is_formula(x) else None
+            if t is None or t[0] != "fn" or t[1].upper().split("_XLFN.")[-1] not in wanted or \
+                    len(t[2]) < 2 or len(t[2]) > 4 or not all(T.is_cell(a) for a in t[2]):
+                continue
+            cells = [T.cell_of(a) for a in t[2]]
+            if all(is_num(v := program.value(y)) and float(v) in known for y in cells):
+                a, b = cells[0], cells[-1]
+                ends = [float(program.value(a)), float(program.value(b))] == \
+                    [launch_values[0], launch_values[-1]]
+                return (f" {cell_name(*x)} ({program.formula(x)}) reads {len(cells)} cells, "
+                        f"not the range between them: a comma where the range needs a colon "
+                        f"({cell_ref(a[1], a[2])}:{cell_ref(b[1], b[2])}), so it takes only "
+                        + ("the first and last launches." if ends else
+                           f"{len(cells)} launches."))
     return ""
