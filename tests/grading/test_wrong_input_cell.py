@@ -93,10 +93,10 @@ def test_the_area_from_a_parachute_diameter_is_a_wrong_input_cell(tmp_path):
     assert area.expected == pytest.approx(math.pi * 0.0255 ** 2, rel=1e-12)
 
 
-def test_a_speed_from_the_previous_rows_acceleration_is_spelled_out_by_its_columns(tmp_path):
+def test_a_speed_from_the_previous_rows_acceleration_is_named(tmp_path):
     """V(n) = V(n-1) + a(n-1) dt with the drag from the previous row's speed: no stated
-    scheme and no named mistake; the report spells the speed's formula out, each table cell
-    it reads by its column's heading and its row ("the previous row")."""
+    scheme; the report names the speed's cell, the previous row's acceleration it reads and
+    the row's own it should (REFERENCE.md's scheme: V(n) = V(n-1) + a(n) dt)."""
     from handmade import edited, team_workbook
     from rocketsheet.grading import Rubric
     path = edited(team_workbook(tmp_path / "t.xlsx", params_at=(3, 1), table_at=(20, 1)),
@@ -104,9 +104,8 @@ def test_a_speed_from_the_previous_rows_acceleration_is_spelled_out_by_its_colum
                   before={"F22": "=F21+E22*$B$13", "E20": "Acceleration (m/s^2)"})
     rep = validate(path, rubric=Rubric(parts=("numerical",)))
     speed = next(c for c in rep.failed if c.name == "Numerical: Speed column")
-    assert not speed.downstream and "Its formula is =F22+E22*$B$13, over F22 (Velocity " \
-        "(m/s), the previous row), E22 (Acceleration (m/s^2), the previous row), B13 (Time " \
-        "step (s))." in speed.message, speed.message
+    assert not speed.downstream and "F23 reads E22, the previous row's acceleration, where " \
+        "the speed takes this row's acceleration (E23)." in speed.message, speed.message
 
 
 def test_a_max_speed_cell_over_the_acceleration_column_is_named(tmp_path):
