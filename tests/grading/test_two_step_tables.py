@@ -41,7 +41,8 @@ def _flight():
     return best, vmax
 
 
-def _book(path):
+def _inputs():
+    """A workbook whose Numerical sheet holds INPUTS and k, the thrust and the burnout mass."""
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
@@ -50,6 +51,11 @@ def _book(path):
     ws["A12"], ws["B12"] = "k", "=0.5*B6*B5*PI()*(B4/2)^2"
     ws["A13"], ws["B13"] = "Thrust (N)", "=B8/B9"
     ws["A14"], ws["B14"] = "Burnout mass (kg)", "=B2-B3"
+    return wb, ws
+
+
+def _book(path):
+    wb, ws = _inputs()
     first = 5
     for c, head in zip("EFGHIJK", ("Time", "Thrust", "Drag", "Net", "Acc", "Speed", "Height")):
         ws[f"{c}{first - 1}"] = head
@@ -94,14 +100,7 @@ def test_burn_and_coast_tables_with_their_own_steps_pass(tmp_path):
 def _step_column_book(path):
     """One table whose step column holds IF(t_prev < Bt, dt burn, dt coast), the time, speed
     and height adding the row's own step: the same two steps in one table."""
-    wb = Workbook()
-    ws = wb.active
-    ws.title = "Numerical"
-    for ref, (label, v) in INPUTS.items():
-        ws[ref.replace("B", "A")], ws[ref] = label, v
-    ws["A12"], ws["B12"] = "k", "=0.5*B6*B5*PI()*(B4/2)^2"
-    ws["A13"], ws["B13"] = "Thrust (N)", "=B8/B9"
-    ws["A14"], ws["B14"] = "Burnout mass (kg)", "=B2-B3"
+    wb, ws = _inputs()
     for c, head in zip("DEFGHIJKL", ("Step (s)", "Time", "Thrust", "Mass", "Drag", "Net",
                                      "Acc", "Speed", "Height")):
         ws[f"{c}4"] = head
