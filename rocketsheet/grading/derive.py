@@ -416,10 +416,11 @@ def _divisor_slip(tree, program):
 
 def _pi_left_out(tree) -> bool:
     """Whether an area formula is one cell squared times a number its slips give: (D/2)^2
-    or D^2/4 (pi left out), (PI()*D/2)^2 (pi inside the square): pi (D/2)^2 written wrong."""
+    or D^2/4 (pi left out), (PI()*D/2)^2 (pi inside the square), PI()*D^2/2 (over 2, not 4):
+    pi (D/2)^2 written wrong."""
     m = T.monomial(tree)
     return m is not None and len(m[1]) == 1 and list(m[1].values()) == [2.0] and \
-        any(abs(m[0] / c - 1) <= 1e-12 for c in (0.25, math.pi ** 2 / 4))
+        any(abs(m[0] / c - 1) <= 1e-12 for c in (0.25, math.pi ** 2 / 4, math.pi / 2))
 
 
 def _squared(tree):

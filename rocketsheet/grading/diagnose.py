@@ -83,6 +83,9 @@ NUMERICAL = (
      "while the engine burns.", {"burn_weight": False}, None),
     ("launch_weight", "The weight is the launch mass's in every row: after burnout it should "
      "be the burnout mass's.", {"launch_weight": True}, None),
+    ("burnout_weight", "The weight is the burnout mass's in every row: while the engine burns "
+     "it should be the launch mass's (weight = m g of the row's own mass).",
+     {"burnout_weight": True}, None),
     ("burnout_divisor", "The acceleration divides the net force by the burnout mass during the "
      "burn: while the engine burns the mass is the launch mass (a = F / mo).",
      {"divide_mass": "burnout"}, None),
@@ -257,7 +260,9 @@ def parameter_mistakes(key: str, p, expected: float, casing=None) -> list:
                  math.pi * p.diameter_m ** 2),
                 ("The area leaves out pi: A = pi (d/2)^2, PI()*(d/2)^2.", p.diameter_m ** 2 / 4),
                 ("The area puts pi inside the square: (PI()*d/2)^2 is pi times too large; "
-                 "A = PI()*(d/2)^2.", math.pi ** 2 * p.diameter_m ** 2 / 4)] + [
+                 "A = PI()*(d/2)^2.", math.pi ** 2 * p.diameter_m ** 2 / 4),
+                ("The area divides pi d^2 by 2 instead of 4: it is twice the cross-section, "
+                 "A = PI()*d^2/4.", math.pi * p.diameter_m ** 2 / 2)] + [
                 (f"The area of the diameter in cm divides its square by {div}: cm^2 to m^2 is "
                  f"10000, so the area is " + (f"{10000 // div} times too large." if div < 10000
                                               else f"{div // 10000} times too small."),
