@@ -28,9 +28,9 @@ The other switches are **mistakes** the diagnosis names by what they predict: ``
 (+1: drag pushes up, 0: left out), ``drag_power`` 1 (drag proportional to V), ``mass``
 "never" (not reduced at burnout) or "fig22" (mo - mp/2 after burnout), ``burn_weight`` False
 (gravity left out during the burn), ``launch_weight`` True (the weight of the launch mass in
-every row), ``gravity_added`` (g entered as
-negative and still subtracted), ``coast_gravity_added`` (the weight's sign reversed in the
-coast rows only: +m g after burnout).
+every row), ``burnout_weight`` True (of the burnout mass in every row), ``gravity_added`` (g
+entered as negative and still subtracted), ``coast_gravity_added`` (the weight's sign
+reversed in the coast rows only: +m g after burnout).
 
 NumPy only.
 """
@@ -57,6 +57,7 @@ class Scheme:
     drag_power: int = 2
     burn_weight: bool = True
     launch_weight: bool = False
+    burnout_weight: bool = False
     coast_dt: float | None = None
     #: with ``coast_dt``: "time" (the row after one before the burn time steps by dt) or
     #: "rows" (a burn table's rows step by dt while the next row still burns, a coast
@@ -110,6 +111,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
     thr, ms = thrust.tolist(), mass.tolist()
     div = [mb] * rows if scheme.divide_mass == "burnout" else \
         [m0] * rows if scheme.divide_mass == "launch" else ms
+    wms = [m0] * rows if scheme.launch_weight else [mb] * rows if scheme.burnout_weight else ms
     drag, net, acc, v, h = (np.zeros(rows) for _ in range(5))
     sign, power = scheme.drag_sign, scheme.drag_power
     opp = scheme.drag_opposes_motion      # -k V|V| against the motion, not -k V^2 down
@@ -120,7 +122,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
         for i in range(rows):
             d = (sign * k * vp * (abs(vp) if opp else vp) if power == 2 else
                  sign * k * (vp if opp else abs(vp))) if i or vp else 0.0
-            w = (m0 if scheme.launch_weight else ms[i]) * (
+            w = wms[i] * (
                 -g if coast_up and not on[i] else g)
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]
@@ -128,7 +130,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
             vn = vp + a * dt
             vp, hp = vn, hp + (vn if new_height else vp) * dt
     else:
-        w0 = (m0 if scheme.launch_weight else ms[0]) * g
+        w0 = wms[0] * g
         net[0] = thr[0] - (w0 if scheme.burn_weight or not on[0] else 0.0)
         acc[0] = net[0] / div[0]
         vp = hp = 0.0
@@ -137,7 +139,7 @@ def numerical_variant(p: Inputs, rows: int, scheme: Scheme = REFERENCE) -> Numer
         for i in range(1, rows):
             d = sign * k * vp * (abs(vp) if opp else vp) if power == 2 else \
                 sign * k * (vp if opp else abs(vp))
-            w = (m0 if scheme.launch_weight else ms[i]) * (
+            w = wms[i] * (
                 -g if coast_up and not on[i] else g)
             f = thr[i] - (w if scheme.burn_weight or not on[i] else 0.0) + d
             a = f / div[i]
