@@ -131,13 +131,26 @@ def label_overrules(program, cands, inputs) -> None:
     from ..vocabulary import roles_of
     moved = False
     for role, x in list(inputs.items()):
-        words = normalise(label_of(program, x))[0]
-        named = {_LABEL_ROLE.get(r) for r in roles_of(words)} - {None}
+        named = {_LABEL_ROLE.get(r) for r in roles_of(normalise(label_of(program, x))[0])}
+        if not named - {None}:       # a number typed beside the cell that converts it
+            named = {_LABEL_ROLE.get(r) for r in roles_of(_converted_label(program, x))}
+        named -= {None}
         if len(named) == 1 and role not in named and not named & set(inputs):
             inputs[named.pop()] = inputs.pop(role)
             moved = True
     if moved:
         labelled(program, cands, inputs)
+
+
+def _converted_label(program, x) -> str:
+    """The label words of the one cell that converts ``x`` (B5 = D5/100 beside "Propellant
+    mass mp"), else ""."""
+    readers = program.readers([x])
+    if len(readers) != 1:
+        return ""
+    y = next(iter(readers))
+    m = T.monomial(program.tree(y)) if program.tree(y) is not None else None
+    return normalise(label_of(program, y))[0] if m is not None and m[1] == {x: 1.0} else ""
 
 
 def labelled(program, cands, inputs) -> None:

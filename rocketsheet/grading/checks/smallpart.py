@@ -78,6 +78,12 @@ class SmallPart(byvalue.ByValue):
             if not converted and factor and assigned and abs(v / (assigned * factor) - 1) < 0.3:
                 slips.append((role, x, v, unit))
                 v = v / factor
+            raw = self.program.value(x)
+            if converted and factor and assigned and is_num(raw) and \
+                    abs(raw / (assigned * factor) - 1) < 0.3 and abs(v * factor / raw - 1) > 1e-6:
+                # 21 g converted by /100, not /1000: judged on the grams meant
+                slips.append((role, x, (raw, v), "conversion"))
+                v = raw / factor
             values[role] = v
         self.imperial = sheetunits.is_imperial(values)
         self.weights_of = {}             # mass roles typed as weights, W / g where read
@@ -240,6 +246,15 @@ class SmallPart(byvalue.ByValue):
             self.add(f"{title}: inputs", x[0], cell_name(*x).split("!")[1], None,
                      self.program.value(x), False, msg, diagnosis="wrong input cell: " + msg,
                      weight=self.weights["inputs"])
+        elif slips and slips[0][3] == "conversion":
+            role, x, (raw, v), _ = slips[0]
+            unit, factor = SLIPS[role]
+            name = "propellant" if role == "mp" else role.replace("_", " ")
+            msg = (f"The {name} typed in {unit} ({cell_name(*x)}, {fmt(raw)}) is converted to "
+                   f"{fmt(v)} (its conversion divides by {fmt(raw / v)}): {unit} to SI is "
+                   f"/{fmt(factor)}, so the {name} is {fmt(v * factor / raw)} times too large.")
+            self.add(f"{title}: inputs", x[0], cell_name(*x).split("!")[1], None, v, False,
+                     msg, diagnosis=msg, weight=self.weights["inputs"])
         elif slips:
             role, x, v, unit = slips[0]
             lab = label_of(self.program, x) or role
