@@ -32,12 +32,13 @@ BURN_ROWS, COAST_ROWS = 34, 100            # t = 0 .. 1.65 s, then 1.7 .. 6.65 s
 
 
 def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_divisor: int = 0,
-                      max_speed_rows: int = 0):
+                      max_speed_rows: int = 0, area: str = "", weight_mass: str = ""):
     """A burn table (rows 16-49) and, under a COAST heading, a coast table (from row 52) whose
     first row reads the burn table's row ``back`` rows from its end (1: the last, as it
     should); ``drag_factor`` is written after each speed in the drag formula; with
     ``area_divisor`` the diameter is typed in cm and the area divides its square by that;
-    with ``max_speed_rows`` the max speed's MAX covers only that many rows."""
+    with ``max_speed_rows`` the max speed's MAX covers only that many rows; ``area``: the
+    area's formula; ``weight_mass``: the cell every row's weight takes its mass from."""
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
@@ -52,6 +53,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
              "V (m/s)", "H (m)"]
     for c, h in enumerate(heads, 1):
         ws.cell(15, c, h)
+    if area:
+        ws["B6"] = area
     if area_divisor:
         ws["A5"], ws["B5"], ws["B6"] = "Diameter (cm)", D * 100, f"=PI()*(B5/2)^2/{area_divisor}"
     ws["A16"], ws["B16"], ws["C16"], ws["E16"], ws["G16"], ws["H16"] = 0, "=$B$13", 0, "=$B$2", 0, 0
@@ -68,7 +71,7 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
         ws[f"A{r}"] = f"=A{last_burn if r == first_coast else r - 1}+$B$10"
         ws[f"B{r}"] = 0 if coast else "=$B$13"
         ws[f"C{r}"] = f"=-0.5*$B$7*$B$8*$B$6*(G{p}{drag_factor})^2"
-        ws[f"D{r}"] = f"=B{r}+C{r}-E{r}*$B$9"
+        ws[f"D{r}"] = f"=B{r}+C{r}-{weight_mass or f'E{r}'}*$B$9"
         ws[f"E{r}"] = "=$B$4" if coast else "=$B$2"
         ws[f"F{r}"] = f"=D{r}/E{r}"
         ws[f"G{r}"] = f"=G{p}+F{r}*$B$10"
@@ -110,10 +113,11 @@ def test_a_typed_mph_factor_inside_the_drag_is_named(tmp_path):
     assert "typed 2.237, m/s to mph" in root.message and "a speed in mph" in root.message
 
 
-def fm_workbook(path, *, mass_mp: str = "B5"):
+def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0):
     """A Fehskens-Malewicki sheet (the appendix's equations) beside a Simplified sheet whose
     propellant (0.025 kg, Figure 22's) is not the FM sheet's (0.021 kg); the average
-    thrusting mass reads ``mass_mp``."""
+    thrusting mass reads ``mass_mp``; with ``grams_over`` the propellant is typed in grams
+    in D5 and B5 divides it by that."""
     wb = Workbook()
     simp = wb.active
     simp.title = "Simplified"
@@ -133,6 +137,8 @@ def fm_workbook(path, *, mass_mp: str = "B5"):
     for r, (label, v) in enumerate(rows, start=4):
         ws.cell(r, 1, label)
         ws.cell(r, 2, v)
+    if grams_over:
+        ws["B5"], ws["D5"] = f"=D5/{grams_over}", MP * 1000
     wb.save(path)
     return path
 
@@ -362,3 +368,55 @@ def test_a_mode_for_the_mean_is_named(tmp_path):
     bad = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
     assert bad.found == statistics.mode(column("apogee_m"))
     assert "computes the MODE" in bad.message
+
+
+def test_an_area_of_pi_d_squared_over_two_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "half.xlsx", area="=PI()*B5^2/2"),
+                   rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Numerical: Area", root.message
+    assert root.found == pytest.approx(3.141592653589793 * D * D / 2, rel=1e-12)
+    assert "divides pi d^2 by 2 instead of 4" in root.message
+
+
+def test_the_burnout_masss_weight_in_every_row_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "w.xlsx", weight_mass="$B$4"),
+                   rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Numerical: Net force column", root.message
+    assert root.found == pytest.approx(IMPULSE / BT - (M0 - MP) * G, rel=1e-12)   # row 0
+    assert "The weight is the burnout mass's in every row" in root.message
+
+
+def test_fm_grams_converted_by_100_are_named(tmp_path):
+    good = validate(fm_workbook(tmp_path / "good.xlsx", grams_over=1000), rubric=FM)
+    assert good.passed, [c.message for c in good.failed]
+    bad = validate(fm_workbook(tmp_path / "bad.xlsx", grams_over=100), rubric=FM)
+    inputs = next(c for c in bad.failed if c.name == "Fehskens-Malewicki: inputs")
+    assert "The propellant typed in g (FM!D5, 21) is converted to 0.21 (its conversion " \
+        "divides by 100): g to SI is /1000" in inputs.message, inputs.message
+
+
+@pytest.mark.slow
+def test_a_web_scale_height_other_than_the_tools_is_named(tmp_path, paper_template_file):
+    def edit(wb):
+        wb["Web Numerical"]["B17"] = 8500
+    rep = _template_report(tmp_path, paper_template_file, edit, "web")
+    bad = next(c for c in rep.failed if c.name == "Web Numerical: Scale height")
+    assert "The density's scale height H is 8500 m (Web Numerical!B17), where Figure 31's " \
+        "tool, which this part follows, uses 9500 m." in bad.message, bad.message
+
+
+def test_a_flag_the_parsing_misses_is_named_with_its_launch(tmp_path):
+    """A helper line that strips only " C": "91 S" (launch 15) parses to "" and AVERAGE
+    skips it."""
+    def edit(ws, last):
+        ws[f"B{FIRST + 6}"], ws[f"B{FIRST + 14}"] = "82 C", "91 S"   # as Table 1 prints them
+        for r in range(FIRST, last + 1):
+            ws[f"G{r}"] = f'=IFERROR(VALUE(SUBSTITUTE(B{r}," C","")),"")'
+        ws[f"B{last + 2}"], ws[f"B{last + 3}"] = f"=AVERAGE(G{FIRST}:G{last})", \
+            f"=STDEV(G{FIRST}:G{last})"
+    rep = _log_with(tmp_path / "flag.xlsx", edit)
+    data = next(c for c in rep.failed if c.name == "Field Log: launch data")
+    assert f"launch 15 (91 S) is left out, its cell Field Log!G{FIRST + 14} is empty" in \
+        data.message, data.message

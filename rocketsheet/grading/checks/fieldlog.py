@@ -274,7 +274,7 @@ class FieldLog:
                                 f"them ({len(known)} launches)")
             elif missing and not extra:
                 problems.append(misses_text(prog, LABELS[key].lower(), x, data, values, paper,
-                                            missing))
+                                            missing, lambda n: self.launches_text(key, [n])))
             elif extra and not texts:
                 order = [prog.value(y) for y in data]
                 bad = next(((i, v) for i, (v, w) in enumerate(zip(order, paper))

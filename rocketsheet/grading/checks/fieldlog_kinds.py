@@ -214,10 +214,12 @@ def range_past_log(program, x, data) -> str:
     return ""
 
 
-def misses_text(program, what, x, data, values, paper, missing) -> str:
+def misses_text(program, what, x, data, values, paper, missing, shown=str) -> str:
     """The words for statistic ``x`` over ``data`` that reads fewer launches than Table 1's
-    (``values`` of ``paper``, ``missing`` a Counter of those it lacks): a launch typed as
-    text ("103", which AVERAGE skips), else a range that misses it."""
+    (``values`` of ``paper``, ``missing`` a Counter of those it lacks; ``shown(n)``: launch n
+    as Table 1 prints it, "15 (91 S)"): a launch typed as text ("103", which AVERAGE skips),
+    a launch whose cell of a line of all 27 holds no number (a flag the parsing missed), else
+    a range that misses it."""
     known = [v for v in paper if v is not None]
     for y in data:
         v = program.value(y)
@@ -230,6 +232,16 @@ def misses_text(program, what, x, data, values, paper, missing) -> str:
             return (f"launch {i}'s {what} ({cell_name(*y)}) is the text '{v}', not a number: "
                     f"AVERAGE and STDEV skip text, so the {what} statistics ({cell_name(*x)}) "
                     f"read {len(values)} launches, not {len(known)}; type it as a number")
+    if len(data) == len(paper):           # one cell a launch: the one without a number
+        holes = [(i, y) for i, (y, w) in enumerate(zip(data, paper)) if w is not None and
+                 w in missing and not is_num(program.value(y))]
+        if holes:
+            i, y = holes[0]
+            v = program.value(y)
+            held = "is empty" if v is None or v == "" else f"holds {v!r}, not a number"
+            return (f"the {what} statistics ({cell_name(*x)}) read {len(values)} launches, "
+                    f"not {len(known)}: launch {shown(i + 1)} is left out, its cell "
+                    f"{cell_name(*y)} {held} (its value or flag is not parsed to a number)")
     seq = [i + 1 for i, v in enumerate(paper) if v is not None and v in missing][-1:]
     where = f"launch {seq[0]}" if seq else "a launch"
     return (f"the {what} statistics ({cell_name(*x)}) read {len(values)} launches, not "
