@@ -280,8 +280,9 @@ class TablePart(tablecheck.Columns, tableresults.Results):
                                  f"{fmt(h, 'm')}{where}: the air's is about 8 to 10 km "
                                  f"(Figure 31's tool: {fmt(9500.0, 'm')}), so the air density "
                                  f"falls {fmt(9500.0 / h)} times too fast with the height."))
-            elif h and abs(h / self.base.density_scale_height_m - 1) > 1e-9:
-                # a model constant of Figure 31's tool, not a team's own input
+            elif h and abs(h / self.base.density_scale_height_m - 1) > 1e-3:
+                # a model constant of Figure 31's tool, not a team's own input (to 0.1 %: H
+                # typed in feet converts to a hair off 9500 m)
                 problems.append((r, f"The density's scale height H is {fmt(h, 'm')}"
                                  f"{' (' + cell_name(*r.cell) + ')' if r.cell else ''}, where "
                                  f"Figure 31's tool, which this part follows, uses "
