@@ -261,8 +261,14 @@ def comma_for_colon(program, stat: str, launch_values) -> str:
     wanted = _FUNCTIONS.get(stat, ())
     known = set(launch_values)
     for sheet, cs in program.cells.items():
+        shapes = program.shape_keys.get(sheet) or {}
+        seen = set()
         for r, c in cs:
             x = (sheet, r, c)
+            sid = shapes.get((r, c))
+            if sid is not None and sid in seen:
+                continue             # a filled-down column: its first cell tells its form
+            seen.add(sid)
             t = program.tree(x) if program.is_formula(x) else None
             if t is None or t[0] != "fn" or t[1].upper().split("_XLFN.")[-1] not in wanted or \
                     len(t[2]) < 2 or len(t[2]) > 4 or not all(T.is_cell(a) for a in t[2]):

@@ -105,10 +105,10 @@ def previous_row_read(t, prog, key: str, i: int) -> str | None:
     x = col[i] if 0 <= i < len(col) else None
     if x is None or not prog.is_formula(x) or i < 1:
         return None
+    refs = T.cells(prog.tree(x))
     for k, cs in t.cells.items():
         if (key, k) not in SAME_ROW or i >= len(cs) or cs[i - 1] is None or cs[i] is None:
             continue
-        refs = T.cells(prog.tree(x))
         if cs[i - 1] in refs and cs[i] not in refs:
             y, own = cs[i - 1], cs[i]
             return (f"{cell_name(*x).split('!')[1]} reads {cell_name(*y).split('!')[1]}, the "
