@@ -419,7 +419,18 @@ class Simplified(smallpart.SmallPart):
                      p.burn_time_s),
                     ("Eq 4 leaves out the parentheses around T/W - 1, so only the 1 is "
                      "multiplied by g x Bt: Vmax = (T/W - 1) x g x Bt.",
-                     r.thrust_n / r.burnout_weight_n - p.g_mps2 * p.burn_time_s)]
+                     r.thrust_n / r.burnout_weight_n - p.g_mps2 * p.burn_time_s),
+                    ("Eq 4 multiplies by the burn time squared (Bt^2) instead of Bt: Vmax = "
+                     "(T/W - 1) x g x Bt.", (r.thrust_n / r.burnout_weight_n - 1) * p.g_mps2 *
+                     p.burn_time_s ** 2)]
+        if key == "wb" and p.drag_factor_d:
+            return [("Eq 2 multiplies the burnout mass by the drag factor d instead of g: the "
+                     "weight is W = mb x g.", r.burnout_mass_kg * p.drag_factor_d)]
+        if key == "st":
+            return [("Eq 9 is Sc alone: the burn distance Sb is not added (St = Sb + Sc).",
+                     r.coast_altitude_m),
+                    ("Eq 9 is Sb alone: the coasting distance Sc is not added (St = Sb + Sc).",
+                     r.burnout_altitude_m)]
         if key == "sb":
             return [("Eq 7 multiplies the burnout speed Vmax by the burn time instead of the "
                      "average speed Vav = Vmax/2: Sb = Vav x Bt comes out twice what it is.",
