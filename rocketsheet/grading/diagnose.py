@@ -83,6 +83,9 @@ NUMERICAL = (
      "while the engine burns.", {"burn_weight": False}, None),
     ("launch_weight", "The weight is the launch mass's in every row: after burnout it should "
      "be the burnout mass's.", {"launch_weight": True}, None),
+    ("drag_half_twice", "The drag applies the factor 1/2 twice (0.5 x 0.5 x Cd rho A V^2): it "
+     "is half what it should be, drag = 1/2 Cd rho A V^2.", {},
+     lambda p: p.replace(drag_coefficient=p.drag_coefficient / 2)),
     ("burnout_weight", "The weight is the burnout mass's in every row: while the engine burns "
      "it should be the launch mass's (weight = m g of the row's own mass).",
      {"burnout_weight": True}, None),
@@ -138,6 +141,8 @@ WEB = (
      "Figure 31's altitude is y + v dt + 1/2 a dt^2.", {"dt2_factor": -0.5}),
     ("web_half_term_dt", "The altitude step adds 1/2 a dt, not 1/2 a dt^2: the square on "
      "dt is missing (y + v dt + 1/2 a dt^2).", {"dt2_power": 1}),
+    ("web_half_term_g", "The altitude step adds 1/2 g dt^2 where Figure 31 adds 1/2 a dt^2: "
+     "the term takes gravity g instead of the row's acceleration a.", {"dt2_term": "g"}),
     ("web_decrement_times", "The mass decrement is the propellant mass times the burn time; "
      "Figure 31's decrement is mp / burn time (kg/s), so the propellant burns off over the "
      "burn.", {"decrement": "times"}),
@@ -254,7 +259,9 @@ def parameter_mistakes(key: str, p, expected: float, casing=None) -> list:
                  p.launch_mass_kg - p.propellant_mass_kg / 2),
                 ("The burnout mass subtracts the payload as well as the propellant: only the "
                  "propellant burns, mb = mo - mp.",
-                 p.launch_mass_kg - p.propellant_mass_kg - p.payload_mass_kg)]
+                 p.launch_mass_kg - p.propellant_mass_kg - p.payload_mass_kg),
+                ("The burnout mass adds the propellant to the launch mass instead of "
+                 "subtracting it: mb = mo - mp.", p.launch_mass_kg + p.propellant_mass_kg)]
     if key == "area":
         return [("The diameter is used as the radius: the area is 4 times too large.",
                  math.pi * p.diameter_m ** 2),
@@ -273,7 +280,10 @@ def parameter_mistakes(key: str, p, expected: float, casing=None) -> list:
                  p.total_impulse_ns * p.burn_time_s)]
     if key == "decrement":
         out = [("The mass decrement divides the propellant by the impulse: it is mp / burn "
-                "time (kg/s).", p.propellant_mass_kg / p.total_impulse_ns)]
+                "time (kg/s).", p.propellant_mass_kg / p.total_impulse_ns),
+               ("The mass decrement divides the propellant by the time step dt instead of the "
+                "burn time: all of it is gone after the first step; it is mp / burn time.",
+                p.propellant_mass_kg / p.dt_s)]
         if casing is not None:
             out.append(("The mass decrement divides the whole engine mass (casing + "
                         "propellant) by the burn time; only the propellant burns: mp / burn "

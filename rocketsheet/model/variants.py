@@ -218,6 +218,9 @@ class WebScheme:
     decrement: str = "per"
     #: the power of dt in the altitude step's a dt^2 term (1: 1/2 a dt, a mistake)
     dt2_power: int = 2
+    #: what the altitude step's 1/2 a dt^2 term multiplies: the row's acceleration "a", or
+    #: "g" (1/2 g dt^2, a mistake)
+    dt2_term: str = "a"
     #: the mass as MIN(mo - decrement t, mo - mp): the burnout mass from the first row, then
     #: falling on (True: a mistake, MIN written for MAX)
     mass_min: bool = False
@@ -257,7 +260,8 @@ def web_variant(p: Inputs, rows: int, scheme: WebScheme = WEB_REFERENCE):
         f = thr[i] - ms[i] * g - d
         a = f / ms[i] if ms[i] else math.inf
         vn = vp + a * dt
-        yn = yp + vn * dt + (scheme.dt2_factor * a * dt * (dt if scheme.dt2_power == 2 else 1.0)
+        at = g if scheme.dt2_term == "g" else a
+        yn = yp + vn * dt + (scheme.dt2_factor * at * dt * (dt if scheme.dt2_power == 2 else 1.0)
                              if scheme.dt2_factor else 0.0)
         rho[i], drag[i], net[i], acc[i], v[i], y[i] = r, d, f, a, vn, yn
         vp, yp = vn, yn
