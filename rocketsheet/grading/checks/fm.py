@@ -148,6 +148,12 @@ class FehskensMalewicki(smallpart.SmallPart):
         for x in sorted(prog.readers([best["yb"]])) if "yb" in best else ():
             if "yc" in best and best["yc"] in prog.reads(x) and len(prog.reads(x)) == 2:
                 best.setdefault("apogee", x)
+        for x in sorted(prog.readers([best["yb"]])) if "yb" in best and "yc" in best else ():
+            # yb + yc + tc: a sum over both altitudes and one other result, the apogee
+            # written wrong (judged, and its slip named, as the apogee)
+            if "apogee" not in best and best["yc"] in prog.reads(x) and \
+                    len(prog.reads(x)) == 3 and best.get("tc") in prog.reads(x):
+                best["apogee"] = x
         if "apogee" not in best and "yb" in best and "yc" in best:
             hit = _apogee_by_value(prog, best, skip)
             if hit is not None:
@@ -361,10 +367,21 @@ class FehskensMalewicki(smallpart.SmallPart):
                         (r.burnout_altitude_m + r.coast_altitude_m) / math.log(10)))
         if key == "vb":
             out += M.fm_vb_slips(p)
+        if key in ("vb", "yb"):                     # SQRT(k)*(F - mg) for SQRT(k (F - mg))
+            f = p.total_impulse_ns / p.burn_time_s
+            q = math.sqrt(k) * (f - m * g)
+            x = p.burn_time_s / m * q
+            out.append(("The tanh's argument takes SQRT(k) x (F - m g) where the square root "
+                        "belongs over the whole of k (F - m g): tb/m x SQRT(k (F - m g)).",
+                        math.sqrt((f - m * g) / k) * math.tanh(x) if key == "vb" else
+                        m / k * math.log(math.cosh(x)) if x < 700 else None))
         if key == "apogee":
             out.append(("The apogee is the coast altitude yc alone: the burnout altitude yb, "
                         "reached during the burn, is left out (apogee = yb + yc).",
                         r.coast_altitude_m))
+            out.append(("The apogee adds the coast time tc (seconds) to yb + yc: the apogee "
+                        "is an altitude, yb + yc.", r.burnout_altitude_m + r.coast_altitude_m +
+                        r.coast_time_s))
         if key == "yb":
             out.append(("The altitudes use LOG (base 10) instead of LN (the natural "
                         "logarithm).", r.burnout_altitude_m / math.log(10)))
