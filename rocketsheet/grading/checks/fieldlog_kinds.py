@@ -45,13 +45,18 @@ def statistic_kind(program, v, data, x=None, text_as_zero=None, parses=None):
     if x is None:
         return None
     text = (program.formula(x) or "").upper()
+    words = (label_of(program, x) or "").lower()
     for fn, f in (("MEDIAN(", statistics.median), ("GEOMEAN(", statistics.geometric_mean),
-                  ("HARMEAN(", statistics.harmonic_mean), ("MODE", statistics.mode)):
-        if nums and min(nums) > 0 and fn in text and abs(f(nums) - v) <= 1e-9 * max(1.0, abs(v)):
+                  ("HARMEAN(", statistics.harmonic_mean), ("MODE", statistics.mode),
+                  ("TRIMMEAN(", None)):
+        if nums and min(nums) > 0 and fn in text and (
+                f is None or abs(f(nums) - v) <= 1e-9 * max(1.0, abs(v))):
             # a median (a geometric mean) where the label asks for the mean is the mean,
             # computed wrongly
-            words = (label_of(program, x) or "").lower()
             return "mean" if "mean" in words or "average" in words else None
+    if nums and "AVEDEV(" in text and abs(avedev(nums) - v) <= 1e-9 * max(1.0, abs(v)):
+        # the mean absolute deviation where the label asks for the SD: the SD, wrongly
+        return "stdev" if any(w in words for w in ("sd", "dev", "std", "sigma")) else None
     if any(fn + "(" in text for fn in ("AVERAGEA", "STDEVA", "STDEVPA", "VARA", "VARPA")):
         # AVERAGEA and STDEVA count a text cell ("82 C") as 0
         zeros = [float(n) if is_num(n) else 0.0 for n in
@@ -156,6 +161,9 @@ def usual_mistakes(what: str, want: str, known: list, expected, flagged: int = 0
                     "their AVERAGE.", statistics.median(known)))
         out.append((f"The cell labelled as the mean computes the MODE (the most frequent "
                     f"value) of the {what}s, not their AVERAGE.", statistics.mode(known)))
+        out += [(f"The cell labelled as the mean is TRIMMEAN(..., {share:g}), which drops the "
+                 f"extreme launches: the mean is the AVERAGE of all of them.",
+                 trimmean(known, share)) for share in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5)]
         if min(known) > 0:
             out.append((f"The cell labelled as the mean computes the GEOMEAN, the geometric "
                         f"mean, of the {what}s, not their AVERAGE (the arithmetic mean).",
@@ -170,6 +178,8 @@ def usual_mistakes(what: str, want: str, known: list, expected, flagged: int = 0
                     "many; AVERAGE, or SUM over COUNT, counts the numbers only.",
                     math.fsum(known) / (len(known) + 1)))
     if want == "stdev" and len(known) > 1:
+        out.append((f"The {what} SD is AVEDEV, the mean absolute deviation, not the sample "
+                    "standard deviation (STDEV.S).", avedev(known)))
         out += [("The field log uses the population standard deviation (STDEV.P) where the "
                  "sample standard deviation (STDEV, STDEV.S) is asked.",
                  statistics.pstdev(known)),
@@ -284,3 +294,16 @@ def comma_for_colon(program, stat: str, launch_values) -> str:
                         + ("the first and last launches." if ends else
                            f"{len(cells)} launches."))
     return ""
+
+
+def avedev(xs) -> float:
+    """Excel's AVEDEV: the mean of the absolute deviations from the mean."""
+    m = math.fsum(xs) / len(xs)
+    return math.fsum(abs(x - m) for x in xs) / len(xs)
+
+
+def trimmean(xs, share: float) -> float:
+    """Excel's TRIMMEAN(xs, share): the mean without floor(n x share / 2) values at each end."""
+    k = int(len(xs) * share / 2 + 1e-12)
+    kept = sorted(xs)[k:len(xs) - k]
+    return math.fsum(kept) / len(kept)
