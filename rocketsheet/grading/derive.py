@@ -152,6 +152,26 @@ class Decompose:
             for _, c in cells:
                 self.assign("m0_part", c, factor, unit, depth + 1)
             return True
+        # dry + casing + 2*mp: a mass counted twice (by its label, the propellant); the parts
+        # once each, the slip named where the starting mass is checked
+        twice = [(T.monomial(t), t) for s, t in ts if s > 0 and not T.is_cell(t)]
+        twice = [(m, t) for m, t in twice if m is not None and len(m[1]) == 1 and
+                 list(m[1].values()) == [1.0] and m[0] in (2.0, 3.0)]
+        if len(ts) >= 2 and len(twice) == 1 and len(cells) == len(ts) - 1 and \
+                all(sg > 0 for sg, _ in cells):
+            (m, _), = twice
+            y = next(iter(m[1]))
+            if names("mp", normalise(label_of(self.p, y))[0]):
+                for _, c in cells + [(1, y)]:
+                    self.assign("m0_part", c, factor, unit, depth + 1)
+                from ..engine.address import cell_name
+                self.roles.problems.append((Role("m0", x, _num(self.p.value(x)) or 0.0,
+                                                 factor, unit, "structure", label_of(self.p, x)),
+                                            f"The starting mass ({cell_name(*x)}, "
+                                            f"{self.p.formula(x)}) counts the propellant "
+                                            f"{m[0]:g} times: the rocket holds it once, "
+                                            "m0 = dry mass + casing + propellant."))
+                return True
         return False
 
     def _mb(self, x, tree, factor, unit, depth) -> bool:

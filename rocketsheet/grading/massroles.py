@@ -214,12 +214,31 @@ class MassRoles:
             self._mass_branch(a, "m0")           # the same mass either way: never reduced
             self.roles.notes.append(("mass_not_reduced", T.cell_of(a)))
             return
-        if T.is_cell(a) and T.is_cell(b):
+        burning = self._burning_branch(parts[0])
+        if burning is not None:            # IF(t <= Bt, ...): the condition says which
+            if burning == 1:
+                a, b = b, a
+        elif T.is_cell(a) and T.is_cell(b):
             va, vb = _num(self.p.value(T.cell_of(a))), _num(self.p.value(T.cell_of(b)))
             if va is not None and vb is not None and va < vb:
                 a, b = b, a
         self._mass_branch(a, "m0")
         self._mass_branch(b, "mb")
+
+    def _burning_branch(self, cond):
+        """0 where the IF's first branch is the burning one (t <= Bt, t < Bt, Bt >= t), 1
+        where its second is (t > Bt), None where the condition is no comparison of the
+        table's time."""
+        cond = T.unwrap(cond)
+        if cond[0] != "op" or cond[1] not in ("<", "<=", ">", ">="):
+            return None
+        times = {x for x in self.t.column("time") if x is not None}
+        left, right = (T.cell_of(n) if T.is_cell(n) else None for n in (cond[2], cond[3]))
+        if left in times and right not in times:
+            return 0 if cond[1] in ("<", "<=") else 1
+        if right in times and left not in times:
+            return 0 if cond[1] in (">", ">=") else 1
+        return None
 
     def _mass_branch(self, branch, key) -> None:
         """One branch of the mass IF: a cell (the mass), or mo - mp t / Bt."""

@@ -126,6 +126,7 @@ def read(roles, base, kind: str = "numerical") -> Reading:
                 "radius", "g", "cd", "rho", "area", "k", "scale_height"):
         if f.get(key):
             rd.cells[key] = list(f[key])
+    _burn_time_not_dt(rd)
     _one_burn_time(rd)
     _one_thrust(rd)
     if f.get("drag_factor"):
@@ -228,6 +229,23 @@ def _one_burn_time(rd: Reading) -> None:
             rd.conflicts.append(("burn_time", keep, r))
 
 
+def _burn_time_not_dt(rd: Reading) -> None:
+    """A burn time read from the time step's own cell (a mass decrement mp / dt) beside the
+    burn time the thrust uses: that one is kept, and the time step read as the burn time is
+    a conflict the report names."""
+    lst = rd.cells.get("burn_time") or []
+    dts = {r.cell for r in rd.cells.get("dt") or () if r.cell is not None}
+    wrong = [r for r in lst if r.cell in dts]
+    keep = [r for r in lst if r.cell not in dts]
+    if wrong and (keep or rd.cells.get("impulse") and rd.cells.get("thrust")):
+        # (with no other burn time, the thrust's and the impulse's cells give it: I / T)
+        if keep:
+            rd.cells["burn_time"] = keep
+        else:
+            del rd.cells["burn_time"]
+        rd.conflicts.append(("burn_time_dt", keep[0] if keep else None, wrong[0]))
+
+
 def _one_thrust(rd: Reading) -> None:
     """One thrust where the table reads two typed numbers in that role, one of them the
     impulse cell (a thrust column over the impulse while the burn time is I / T over the
@@ -316,6 +334,12 @@ def cutoff_problems(rd: Reading) -> list:
         return f"{cell_name(*r.cell)} ({r.label + ', ' if r.label else ''}{fmt(r.raw)})"
     out = []
     for key, keep, other in rd.conflicts:
+        if key == "burn_time_dt":
+            bt = f" {cell_name(*keep.cell)} ({fmt(keep.raw)} s)" if keep else " (I / T)"
+            out.append((other, f"The mass decrement divides the propellant by the time step "
+                        f"dt, {what(other)}, instead of the burn time{bt}: all of it is gone "
+                        "after the first step; the decrement is mp / burn time."))
+            continue
         if key == "thrust":
             out.append((other, f"The thrust column reads {what(other)}, the impulse, where "
                         f"the thrust {cell_name(*keep.cell)} ({fmt(keep.raw)} N) belongs: "
