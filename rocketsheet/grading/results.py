@@ -14,6 +14,7 @@ import math
 
 from . import vocabulary
 from .locate import normalise
+from .report import is_num
 from .roles import label_of
 
 FT_PER_M = 3.28084
@@ -73,7 +74,10 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     top = max(idx, key=lambda i: hs[i]) if idx else None
     h_max = hs[top] if top is not None else None
     cand_h = sorted(readers["height"] | readers["feet"])
-    direct = [x for x in cand_h if _close(_num(program.value(x)), h_max)]
+    # a cell of a filled-down helper column (IF(V >= 0, H, "")) holds one row's height,
+    # not the apogee, unless it is a running maximum (it reads the cell above it)
+    direct = [x for x in cand_h if _close(_num(program.value(x)), h_max) and not (
+        _in_run(program, x) and (x[0], x[1] - 1, x[2]) not in program.reads(x))]
     # a helper column over the heights (an apex flag IF(v crosses 0, h, ""), an altitude
     # above sea level h + elevation) read whole by the apogee cell (MAX(N:N) - elevation)
     helpers = set(readers["height"])
@@ -158,15 +162,21 @@ def _last_of_runs(program, cells) -> list:
 
 def _typed_result(program, table, key, mine):
     """A result typed in as a number where its formula belongs, by its label on the table's
-    sheet: checked as a result (and named hard-coded)."""
-    import re
+    sheet, or a formula so labelled that reads no cell of the table (a Simplified result
+    times a typed ratio): checked as a result (a typed one, since it does not move with the
+    table's inputs)."""
     sd = program.wb.sheets[table.sheet]
     for (r, c), v in sorted(sd.constants.items()):
         x = (table.sheet, r, c)
         if isinstance(v, float) and x not in mine and _labelled(program, x, key) and \
                 normalise(label_of(program, x))[1] != "ft":
             return x
-    del re
+    for r, c in sorted(program.cells.get(table.sheet, {})):
+        x = (table.sheet, r, c)
+        if x not in mine and program.is_formula(x) and is_num(program.value(x)) and \
+                _labelled(program, x, key) and normalise(label_of(program, x))[1] != "ft" \
+                and not program.precedents([x]) & mine:
+            return x
     return None
 
 

@@ -32,13 +32,16 @@ BURN_ROWS, COAST_ROWS = 34, 100            # t = 0 .. 1.65 s, then 1.7 .. 6.65 s
 
 
 def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_divisor: int = 0,
-                      max_speed_rows: int = 0, area: str = "", weight_mass: str = ""):
+                      max_speed_rows: int = 0, area: str = "", weight_mass: str = "",
+                      drag_half: str = "-0.5", mass_if: str = ""):
     """A burn table (rows 16-49) and, under a COAST heading, a coast table (from row 52) whose
     first row reads the burn table's row ``back`` rows from its end (1: the last, as it
     should); ``drag_factor`` is written after each speed in the drag formula; with
     ``area_divisor`` the diameter is typed in cm and the area divides its square by that;
     with ``max_speed_rows`` the max speed's MAX covers only that many rows; ``area``: the
-    area's formula; ``weight_mass``: the cell every row's weight takes its mass from."""
+    area's formula; ``weight_mass``: the cell every row's weight takes its mass from;
+    ``drag_half``: the drag's 1/2 as typed; ``mass_if``: the burnout mass's formula, every
+    row's mass then IF(t <= Bt, mo, mb)."""
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
@@ -55,6 +58,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
         ws.cell(15, c, h)
     if area:
         ws["B6"] = area
+    if mass_if:
+        ws["B4"] = mass_if
     if area_divisor:
         ws["A5"], ws["B5"], ws["B6"] = "Diameter (cm)", D * 100, f"=PI()*(B5/2)^2/{area_divisor}"
     ws["A16"], ws["B16"], ws["C16"], ws["E16"], ws["G16"], ws["H16"] = 0, "=$B$13", 0, "=$B$2", 0, 0
@@ -70,9 +75,10 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
         coast = r >= first_coast
         ws[f"A{r}"] = f"=A{last_burn if r == first_coast else r - 1}+$B$10"
         ws[f"B{r}"] = 0 if coast else "=$B$13"
-        ws[f"C{r}"] = f"=-0.5*$B$7*$B$8*$B$6*(G{p}{drag_factor})^2"
+        ws[f"C{r}"] = f"={drag_half}*$B$7*$B$8*$B$6*(G{p}{drag_factor})^2"
         ws[f"D{r}"] = f"=B{r}+C{r}-{weight_mass or f'E{r}'}*$B$9"
-        ws[f"E{r}"] = "=$B$4" if coast else "=$B$2"
+        ws[f"E{r}"] = f"=IF(A{r}<=$B$12,$B$2,$B$4)" if mass_if else \
+            "=$B$4" if coast else "=$B$2"
         ws[f"F{r}"] = f"=D{r}/E{r}"
         ws[f"G{r}"] = f"=G{p}+F{r}*$B$10"
         ws[f"H{r}"] = f"=H{p}+G{r}*$B$10"
@@ -113,7 +119,8 @@ def test_a_typed_mph_factor_inside_the_drag_is_named(tmp_path):
     assert "typed 2.237, m/s to mph" in root.message and "a speed in mph" in root.message
 
 
-def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0):
+def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0,
+                tanh_arg: str = "=B11/B13*SQRT(B16*(B12-B13*B9))", apogee: str = "=B19+B20"):
     """A Fehskens-Malewicki sheet (the appendix's equations) beside a Simplified sheet whose
     propellant (0.025 kg, Figure 22's) is not the FM sheet's (0.021 kg); the average
     thrusting mass reads ``mass_mp``; with ``grams_over`` the propellant is typed in grams
@@ -128,12 +135,12 @@ def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0):
             ("F average thrust", "=B10/B11"), ("m average thrusting mass", f"=B4-{mass_mp}/2"),
             ("mb burnout mass", "=B4-B5"), ("A frontal area (m2)", "=PI()*(B6/200)^2"),
             ("k = 1/2 rho Cd A", "=0.5*B7*B8*B15"),
-            ("tanh argument", "=B11/B13*SQRT(B16*(B12-B13*B9))"),
+            ("tanh argument", tanh_arg),
             ("vb burnout velocity", "=SQRT((B12-B13*B9)/B16)*TANH(B17)"),
             ("yb burnout altitude", "=B13/B16*LN(COSH(B17))"),
             ("yc coast altitude", "=B14/(2*B16)*LN(B16*B18^2/(B14*B9)+1)"),
             ("tc coast time", "=SQRT(B14/(B9*B16))*ATAN(B18*SQRT(B16/(B9*B14)))"),
-            ("Apogee yb + yc", "=B19+B20")]
+            ("Apogee yb + yc", apogee)]
     for r, (label, v) in enumerate(rows, start=4):
         ws.cell(r, 1, label)
         ws.cell(r, 2, v)
@@ -316,8 +323,12 @@ def test_a_web_altitude_with_the_previous_rows_acceleration_is_named(tmp_path,
     ({"C35": "=C32*0.5", "B12": 0.45}, "Eq 10",
      "Eq 10 multiplies St by a typed 0.5 instead of referring to the drag factor d "
      "(Simplified!B12, 0.45)"),
-    ({"C22": "=C21/C20-1*B11*B7"}, "Eq 4", "leaves out the parentheses around T/W - 1")],
-    ids=["eq10-typed-d", "eq4-parentheses"])
+    ({"C22": "=C21/C20-1*B11*B7"}, "Eq 4", "leaves out the parentheses around T/W - 1"),
+    ({"C22": "=((C21/C20)-1)*B11*B7^2"}, "Eq 4", "multiplies by the burn time squared"),
+    ({"C20": "=C19*B12"}, "Eq 2", "multiplies the burnout mass by the drag factor d instead "
+     "of g"),
+    ({"C32": "=C29"}, "Eq 9", "Eq 9 is Sc alone: the burn distance Sb is not added")],
+    ids=["eq10-typed-d", "eq4-parentheses", "eq4-bt-squared", "eq2-times-d", "eq9-sc-alone"])
 def test_simplified_slips_are_named(tmp_path, paper_template_file, cells, eq, words):
     def edit(wb):
         for ref, v in cells.items():
@@ -420,3 +431,80 @@ def test_a_flag_the_parsing_misses_is_named_with_its_launch(tmp_path):
     data = next(c for c in rep.failed if c.name == "Field Log: launch data")
     assert f"launch 15 (91 S) is left out, its cell Field Log!G{FIRST + 14} is empty" in \
         data.message, data.message
+
+
+def test_the_drags_half_applied_twice_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "q.xlsx", drag_half="-0.5*0.5"),
+                   rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Numerical: Drag column", root.message
+    assert "The drag applies the factor 1/2 twice" in root.message
+
+
+def test_a_burnout_mass_that_adds_the_propellant_is_named_at_the_burnout_mass(tmp_path):
+    """Every row's mass IF(t <= Bt, mo, mb) with mb = mo + mp, larger than mo: the condition,
+    not the larger value, says which branch burns."""
+    rep = validate(stacked_numerical(tmp_path / "mb.xlsx", mass_if="=B2+B3"), rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert root.name == "Numerical: Burnout mass" and root.cell == "B4", root.message
+    assert root.found == pytest.approx(M0 + MP, rel=1e-12)
+    assert "adds the propellant to the launch mass instead of subtracting it" in root.message
+
+
+def test_numerical_results_that_read_no_table_cell_earn_the_part_nothing(tmp_path):
+    """The apogee, max speed and its time as another sheet's numbers times typed ratios,
+    beside a table that is right: the results do not move with the table's inputs."""
+    path = stacked_numerical(tmp_path / "x.xlsx")
+    from openpyxl import load_workbook
+    wb = load_workbook(path)
+    other = wb.create_sheet("Simplified")
+    other["A1"], other["B1"], other["A2"], other["B2"] = "S", 105.049, "Vmax", 56.6186
+    ws = wb["Numerical"]
+    ws["L2"], ws["L3"], ws["L4"] = "=Simplified!B1*1.0879", "=Simplified!B2*0.8263", "=L2/21.77"
+    wb.save(path)
+    rep = validate(path, rubric=NUMERICAL)
+    assert rep.score() == 0, [c.name for c in rep.checks if c.passed and c.weight]
+    typed = next(c for c in rep.failed if c.name == "Numerical: typed results")
+    assert "=Simplified!B1*1.0879" in typed.message and "do not move" in typed.message
+
+
+@pytest.mark.parametrize("kw, words", [
+    ({"tanh_arg": "=B11/B13*SQRT(B16)*(B12-B13*B9)"},
+     "The tanh's argument takes SQRT(k) x (F - m g)"),
+    ({"apogee": "=B19+B20+B21"}, "The apogee adds the coast time tc (seconds) to yb + yc")],
+    ids=["sqrt-k-only", "apogee-plus-tc"])
+def test_fm_slips_are_named(tmp_path, kw, words):
+    rep = validate(fm_workbook(tmp_path / "fm.xlsx", **kw), rubric=FM)
+    assert any(words in c.message for c in rep.failed if not c.downstream), \
+        [c.message for c in rep.failed]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("cells, words", [
+    ({"J27": "=I27*$B$20+0.5*$B$19*$B$20^2",
+      **{f"J{r}": f"=J{r - 1}+I{r}*$B$20+0.5*$B$19*$B$20^2" for r in range(28, 148)}},
+     "The altitude step adds 1/2 g dt^2 where Figure 31 adds 1/2 a dt^2"),
+    ({"A23": "Dry mass", "B23": 0.245, "A24": "Engine casing", "B24": 0.0241,
+      "B7": "=B23+B24+2*B8"}, "counts the propellant 2 times")],
+    ids=["half-g-dt2", "propellant-twice"])
+def test_web_slips_are_named(tmp_path, paper_template_file, cells, words):
+    def edit(wb):
+        for ref, v in cells.items():
+            wb["Web Numerical"][ref] = v
+    rep = _template_report(tmp_path, paper_template_file, edit, "web")
+    assert any(words in c.message for c in rep.failed if not c.downstream), \
+        [c.message for c in rep.failed if not c.downstream]
+
+
+@pytest.mark.parametrize("cell, formula, name, words", [
+    ("B", "=AVEDEV({r})", "Apogee sample SD", "AVEDEV, the mean absolute deviation"),
+    ("C", "=TRIMMEAN({r},0.2)", "Thrust Time mean", "TRIMMEAN(..., 0.2), which drops")],
+    ids=["avedev", "trimmean"])
+def test_other_functions_for_the_statistics_are_named(tmp_path, cell, formula, name, words):
+    def edit(ws, last):
+        rng = f"{cell}{FIRST}:{cell}{last}"
+        at = last + 3 if cell == "B" else last + 4
+        ws[f"B{at}"] = formula.format(r=rng)
+    rep = _log_with(tmp_path / "f.xlsx", edit)
+    bad = next(c for c in rep.failed if c.name == f"Field Log: {name}")
+    assert words in bad.message, bad.message
