@@ -40,6 +40,13 @@ def _same(a, b) -> bool:
     return a == b
 
 
+@pytest.fixture(autouse=True)
+def _fresh_factories(monkeypatch):
+    """A process compiles at most fuse.MAX_FACTORIES fused shapes: a worker that ran many
+    tests before these may have none left, so each starts from an empty cache."""
+    monkeypatch.setattr(fuse, "FACTORIES", {})
+
+
 def assert_fused_same(path, monkeypatch) -> int:
     """Both evaluations equal on every formula cell; the number of cells compared."""
     wb, slow = _evaluate(path, False, monkeypatch)
