@@ -114,8 +114,9 @@ def unread_labelled_inputs(program, inputs: dict, base) -> list:
     out = []
     for role in SMALL_PART_ROLES:
         x = inputs.get(role)
-        if x is None or program.is_formula(x) or names(role, words(label_of(program, x))):
-            continue
+        if x is None or program.is_formula(x) and program.reads(x) or \
+                names(role, words(label_of(program, x))):
+            continue                # (a formula of no cell, =10.21, is a typed number)
         v = program.value(x)
         if not is_num(v):
             continue
@@ -125,7 +126,8 @@ def unread_labelled_inputs(program, inputs: dict, base) -> list:
             name = ROLE_NAMES.get(role, role)
             name = name if role == "cd" else name.lower()
             read = label_of(program, x) or cell_name(*x)
-            out.append((role, x, y, f"the formulas read {read} ({cell_name(*x)}, {fmt(v)}) as "
+            typed = f"typed as {program.formula(x)}" if program.is_formula(x) else fmt(v)
+            out.append((role, x, y, f"the formulas read {read} ({cell_name(*x)}, {typed}) as "
                         f"the {name}, while this sheet's {label} ({cell_name(*y)}, "
                         f"{fmt(w)}) is read by no formula: a wrong input cell; they "
                         f"should refer to {cell_name(*y)}."))
