@@ -68,6 +68,9 @@ NUMERICAL = (
      None),
     ("drag_linear", "The drag uses the speed instead of the speed squared (drag "
      "proportional to V, not V^2).", {"drag_power": 1}, None),
+    ("drag_times_two", "The drag multiplies the speed by 2 (V*2) instead of taking its "
+     "square (V^2): drag = 1/2 Cd rho A V^2.", {"drag_power": 1},
+     lambda p: p.replace(drag_coefficient=2 * p.drag_coefficient)),
     ("diameter_as_radius", "The diameter is used as the radius: the area is 4 times too "
      "large.", {}, lambda p: p.replace(diameter_m=2 * p.diameter_m)),
     ("no_mass_drop", "The mass is not reduced at burnout: it stays the launch mass (mass "
