@@ -33,7 +33,8 @@ BURN_ROWS, COAST_ROWS = 34, 100            # t = 0 .. 1.65 s, then 1.7 .. 6.65 s
 
 def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_divisor: int = 0,
                       max_speed_rows: int = 0, area: str = "", weight_mass: str = "",
-                      drag_half: str = "-0.5", mass_if: str = ""):
+                      drag_half: str = "-0.5", mass_if: str = "", drag_power: str = "^2",
+                      max_speed_to: str = "G"):
     """A burn table (rows 16-49) and, under a COAST heading, a coast table (from row 52) whose
     first row reads the burn table's row ``back`` rows from its end (1: the last, as it
     should); ``drag_factor`` is written after each speed in the drag formula; with
@@ -41,7 +42,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
     with ``max_speed_rows`` the max speed's MAX covers only that many rows; ``area``: the
     area's formula; ``weight_mass``: the cell every row's weight takes its mass from;
     ``drag_half``: the drag's 1/2 as typed; ``mass_if``: the burnout mass's formula, every
-    row's mass then IF(t <= Bt, mo, mb)."""
+    row's mass then IF(t <= Bt, mo, mb); ``drag_power``: what follows the speed in the drag;
+    ``max_speed_to``: the last column the max speed's MAX reads."""
     wb = Workbook()
     ws = wb.active
     ws.title = "Numerical"
@@ -75,7 +77,7 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
         coast = r >= first_coast
         ws[f"A{r}"] = f"=A{last_burn if r == first_coast else r - 1}+$B$10"
         ws[f"B{r}"] = 0 if coast else "=$B$13"
-        ws[f"C{r}"] = f"={drag_half}*$B$7*$B$8*$B$6*(G{p}{drag_factor})^2"
+        ws[f"C{r}"] = f"={drag_half}*$B$7*$B$8*$B$6*(G{p}{drag_factor}){drag_power}"
         ws[f"D{r}"] = f"=B{r}+C{r}-{weight_mass or f'E{r}'}*$B$9"
         ws[f"E{r}"] = f"=IF(A{r}<=$B$12,$B$2,$B$4)" if mass_if else \
             "=$B$4" if coast else "=$B$2"
@@ -85,7 +87,8 @@ def stacked_numerical(path, *, back: int = 1, drag_factor: str = "", area_diviso
     end = first_coast + COAST_ROWS - 1
     for r, (label, f) in enumerate([
             ("Apogee (m)", f"=MAX(H16:H{end})"),
-            ("Max speed (m/s)", f"=MAX(G16:G{15 + max_speed_rows if max_speed_rows else end})"),
+            ("Max speed (m/s)",
+             f"=MAX(G16:{max_speed_to}{15 + max_speed_rows if max_speed_rows else end})"),
             ("Time of apogee (s)", f"=INDEX(A16:A{end},MATCH(MAX(H16:H{end}),H16:H{end},0))")],
             start=2):
         ws.cell(r, 11, label)
@@ -120,7 +123,8 @@ def test_a_typed_mph_factor_inside_the_drag_is_named(tmp_path):
 
 
 def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0,
-                tanh_arg: str = "=B11/B13*SQRT(B16*(B12-B13*B9))", apogee: str = "=B19+B20"):
+                tanh_arg: str = "=B11/B13*SQRT(B16*(B12-B13*B9))", apogee: str = "=B19+B20",
+                thrust: str = "=B10/B11"):
     """A Fehskens-Malewicki sheet (the appendix's equations) beside a Simplified sheet whose
     propellant (0.025 kg, Figure 22's) is not the FM sheet's (0.021 kg); the average
     thrusting mass reads ``mass_mp``; with ``grams_over`` the propellant is typed in grams
@@ -132,7 +136,7 @@ def fm_workbook(path, *, mass_mp: str = "B5", grams_over: int = 0,
     ws = wb.create_sheet("FM")
     rows = [("Launch mass mo", M0), ("Propellant mp", MP), ("Diameter (cm)", 5.1),
             ("rho", RHO), ("Cd", CD), ("g", G), ("Impulse", IMPULSE), ("Burn time tb", BT),
-            ("F average thrust", "=B10/B11"), ("m average thrusting mass", f"=B4-{mass_mp}/2"),
+            ("F average thrust", thrust), ("m average thrusting mass", f"=B4-{mass_mp}/2"),
             ("mb burnout mass", "=B4-B5"), ("A frontal area (m2)", "=PI()*(B6/200)^2"),
             ("k = 1/2 rho Cd A", "=0.5*B7*B8*B15"),
             ("tanh argument", tanh_arg),
@@ -508,3 +512,32 @@ def test_other_functions_for_the_statistics_are_named(tmp_path, cell, formula, n
     rep = _log_with(tmp_path / "f.xlsx", edit)
     bad = next(c for c in rep.failed if c.name == f"Field Log: {name}")
     assert words in bad.message, bad.message
+
+
+def test_a_drag_of_the_speed_times_two_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "v2.xlsx", drag_power="*2"), rubric=NUMERICAL)
+    root = next(c for c in rep.failed if not c.downstream)
+    assert "The drag multiplies the speed by 2 (V*2) instead of taking its square" in \
+        root.message, root.message
+
+
+def test_a_max_speed_over_the_speed_and_height_columns_is_named(tmp_path):
+    rep = validate(stacked_numerical(tmp_path / "wide.xlsx", max_speed_to="H"),
+                   rubric=NUMERICAL)
+    bad = next(c for c in rep.failed if c.name == "Numerical: Max speed")
+    assert "spans 2 columns, V (m/s) and H (m)" in bad.message, bad.message
+
+
+def test_an_fm_thrust_typed_as_a_formula_of_no_cell_is_named(tmp_path):
+    rep = validate(fm_workbook(tmp_path / "f.xlsx", thrust="=10.21"), rubric=FM)
+    inputs = next(c for c in rep.failed if c.name == "Fehskens-Malewicki: inputs")
+    assert "F average thrust (FM!B12, typed as =10.21)" in inputs.message, inputs.message
+    assert "Impulse (FM!B10, 17) is read by no formula" in inputs.message
+
+
+def test_an_sd_over_two_columns_is_named(tmp_path):
+    def edit(ws, last):
+        ws[f"B{last + 5}"] = f"=STDEV(C{FIRST}:D{last})"
+    rep = _log_with(tmp_path / "two.xlsx", edit)
+    bad = next(c for c in rep.failed if c.name == "Field Log: Thrust Time sample SD")
+    assert "spans 2 columns, Thrust Time (sec) and Coast Time (sec)" in bad.message, bad.message

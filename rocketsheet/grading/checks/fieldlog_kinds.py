@@ -212,6 +212,10 @@ def range_past_log(program, x, data) -> str:
     for sh, r1, c1, r2, c2 in T.ranges(tree):
         if (r2 - r1 + 1) * (c2 - c1 + 1) > 10_000:
             continue
+        wide = spans_lines(program, sh, r1, c1, r2, c2)
+        if wide:
+            return (f"The range of {cell_name(*x)} {wide}: a statistic of one column reads "
+                    "that column alone.")
         cells = [(sh, r, c) for r in range(r1, r2 + 1) for c in range(c1, c2 + 1)]
         inside = [y for y in cells if y not in mine]
         extra = [y for y in inside if is_num(program.value(y))]
@@ -307,3 +311,23 @@ def trimmean(xs, share: float) -> float:
     k = int(len(xs) * share / 2 + 1e-12)
     kept = sorted(xs)[k:len(xs) - k]
     return math.fsum(kept) / len(kept)
+
+
+def spans_lines(program, sh, r1, c1, r2, c2) -> str:
+    """Words for a range of two or more long lines (columns of 5 rows or more, or rows of 5
+    columns or more), with the heading of each ("spans 2 columns, Thrust Time (sec) and
+    Coast Time (sec)"), else ""."""
+    from ..context import _heading
+    from ..derive import label_of
+    if c2 > c1 and r2 - r1 >= 4:
+        heads = [_heading(program, (sh, r1, c)) or cell_name(sh, r1, c).split("!")[1]
+                 for c in range(c1, min(c2, c1 + 5) + 1)]
+        what = "columns"
+    elif r2 > r1 and c2 - c1 >= 4:
+        heads = [label_of(program, (sh, r, c1)) or cell_name(sh, r, c1).split("!")[1]
+                 for r in range(r1, min(r2, r1 + 5) + 1)]
+        what = "rows"
+    else:
+        return ""
+    return (f"({cell_name(sh, r1, c1).split('!')[1]}:{cell_name(sh, r2, c2).split('!')[1]}) "
+            f"spans {len(heads)} {what}, " + ", ".join(heads[:-1]) + " and " + heads[-1])

@@ -244,6 +244,29 @@ class Results:
                 f"before the rocket reaches {when}: the range must cover every row of the "
                 f"{key if key != 'alt' else 'altitude'} column.", max(hs))
 
+    def _wide_range(self, result):
+        """(the words, the value it predicts) of a result cell whose MAX reads several
+        columns (the speed, the height and the feet: the largest of them all); else None."""
+        from .fieldlog_kinds import spans_lines
+        x = (getattr(self, "result_cells", None) or {}).get(result)
+        tree = self.program.tree(x) if x is not None else None
+        if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA") or \
+                not tree[2] or tree[2][0][0] != "ref":
+            return None
+        _, sh, r1, c1, r2, c2, _ = tree[2][0]
+        sh = sh or x[0]
+        words = spans_lines(self.program, sh, min(r1, r2), min(c1, c2), max(r1, r2),
+                            max(c1, c2)) if (abs(r2 - r1) + 1) * (abs(c2 - c1) + 1) <= 50_000 \
+            else ""
+        if not words:
+            return None
+        vals = [v for r in range(min(r1, r2), max(r1, r2) + 1)
+                for c in range(min(c1, c2), max(c1, c2) + 1)
+                if is_num(v := self.program.value((sh, r, c)))]
+        what = {"max_speed": "max speed", "max_acc": "max acceleration"}.get(result, result)
+        return (f"The {what}'s {tree[1]} range {words}: it takes the largest number of them "
+                f"all, where the range must cover one column.", max(vals) if vals else None)
+
     def summary_diagnoses(self, key, expected=None):
         tv = [t for t in self.values("time") if is_num(t)]
         out = M.step_off(expected, tv[1] - tv[0]) if key == "apogee_time" and \
@@ -251,6 +274,9 @@ class Results:
         short = self._short_range(key) if key in ("apogee", "max_speed") else None
         if short is not None:
             out.append(short)
+        wide = self._wide_range(key) if key in ("apogee", "max_speed", "max_acc") else None
+        if wide is not None:
+            out.append(wide)
         if key == "apogee":
             hs = [h for h in self.values("height" if "height" in self.t.cells else "alt")]
             last = next((h for h in reversed(hs) if is_num(h)), None)
