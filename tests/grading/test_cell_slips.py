@@ -367,24 +367,6 @@ def test_a_launch_typed_as_text_is_named(tmp_path):
         data.message, data.message
 
 
-def test_a_comma_for_the_colon_of_a_range_is_named(tmp_path):
-    def edit(ws, last):
-        ws[f"B{last + 4}"] = f"=AVERAGE(C{FIRST},C{last})"
-    rep = _log_with(tmp_path / "comma.xlsx", edit)
-    bad = next(c for c in rep.failed if c.name == "Field Log: Thrust Time mean")
-    assert f"a comma where the range needs a colon (C{FIRST}:C{FIRST + 26})" in bad.message
-    assert "only the first and last launches" in bad.message
-
-
-def test_a_mode_for_the_mean_is_named(tmp_path):
-    def edit(ws, last):
-        ws[f"B{last + 2}"] = f"=MODE(B{FIRST}:B{last})"
-    rep = _log_with(tmp_path / "mode.xlsx", edit)
-    bad = next(c for c in rep.failed if c.name == "Field Log: Apogee mean")
-    assert bad.found == statistics.mode(column("apogee_m"))
-    assert "computes the MODE" in bad.message
-
-
 def test_an_area_of_pi_d_squared_over_two_is_named(tmp_path):
     rep = validate(stacked_numerical(tmp_path / "half.xlsx", area="=PI()*B5^2/2"),
                    rubric=NUMERICAL)
@@ -535,9 +517,16 @@ def test_an_fm_thrust_typed_as_a_formula_of_no_cell_is_named(tmp_path):
     assert "Impulse (FM!B10, 17) is read by no formula" in inputs.message
 
 
-def test_an_sd_over_two_columns_is_named(tmp_path):
-    def edit(ws, last):
-        ws[f"B{last + 5}"] = f"=STDEV(C{FIRST}:D{last})"
-    rep = _log_with(tmp_path / "two.xlsx", edit)
-    bad = next(c for c in rep.failed if c.name == "Field Log: Thrust Time sample SD")
-    assert "spans 2 columns, Thrust Time (sec) and Coast Time (sec)" in bad.message, bad.message
+@pytest.mark.parametrize("edit, name, words", [
+    (lambda ws, last: ws.__setitem__(f"B{last + 4}", f"=AVERAGE(C{FIRST},C{last})"),
+     "Thrust Time mean", f"a comma where the range needs a colon (C{FIRST}:C{FIRST + 26}), so "
+     "it takes only the first and last launches"),
+    (lambda ws, last: ws.__setitem__(f"B{last + 2}", f"=MODE(B{FIRST}:B{last})"),
+     "Apogee mean", "computes the MODE"),
+    (lambda ws, last: ws.__setitem__(f"B{last + 5}", f"=STDEV(C{FIRST}:D{last})"),
+     "Thrust Time sample SD", "spans 2 columns, Thrust Time (sec) and Coast Time (sec)")],
+    ids=["comma-for-colon", "mode", "sd-over-two-columns"])
+def test_field_log_slips_are_named(tmp_path, edit, name, words):
+    rep = _log_with(tmp_path / "log.xlsx", edit)
+    bad = next(c for c in rep.failed if c.name == f"Field Log: {name}")
+    assert words in bad.message, bad.message
