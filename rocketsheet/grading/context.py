@@ -300,3 +300,24 @@ def report_sheets(wb) -> set:
         if sd is not None and sd.constants.get((1, 1)) == heading:
             out.add(title)
     return out
+
+
+def spans_lines(program, sh, r1, c1, r2, c2) -> str:
+    """Words for a range of two or more long lines (columns of 5 rows or more, or rows of 5
+    columns or more), with the heading of each ("spans 2 columns, Thrust Time (sec) and
+    Coast Time (sec)"), else ""."""
+    from ..engine.address import cell_name
+    from .derive import label_of
+    if c2 > c1 and r2 - r1 >= 4:
+        heads = [_heading(program, (sh, r1, c)) or cell_name(sh, r1, c).split("!")[1]
+                 for c in range(c1, min(c2, c1 + 5) + 1)]
+        what = "columns"
+    elif r2 > r1 and c2 - c1 >= 4:
+        heads = [label_of(program, (sh, r, c1)) or cell_name(sh, r, c1).split("!")[1]
+                 for r in range(r1, min(r2, r1 + 5) + 1)]
+        what = "rows"
+    else:
+        return ""
+    return (f"({cell_name(sh, r1, c1).split('!')[1]}:{cell_name(sh, r2, c2).split('!')[1]}) "
+            f"spans {len(heads)} {what}, " + ", ".join(heads[:-1]) + " and " + heads[-1])
+

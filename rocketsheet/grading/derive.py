@@ -11,9 +11,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from ..engine.address import cell_name
 from . import trees as T
 from .locate import normalise
-from .resolve import g_in_feet
+from .report import fmt
+from .resolve import ROLE_NAMES, g_in_feet
 from .vocabulary import names
 
 CONVERSIONS = {1000.0: "1/1000", 100.0: "1/100", 3.28084: "ft", 3.2808399: "ft",
@@ -164,7 +166,6 @@ class Decompose:
             if names("mp", normalise(label_of(self.p, y))[0]):
                 for _, c in cells + [(1, y)]:
                     self.assign("m0_part", c, factor, unit, depth + 1)
-                from ..engine.address import cell_name
                 self.roles.problems.append((Role("m0", x, _num(self.p.value(x)) or 0.0,
                                                  factor, unit, "structure", label_of(self.p, x)),
                                             f"The starting mass ({cell_name(*x)}, "
@@ -403,9 +404,6 @@ def _rounded(tree):
 
 
 def _rounded_text(program, x, key) -> str:
-    from ..engine.address import cell_name
-    from .report import fmt
-    from .resolve import ROLE_NAMES
     name = ROLE_NAMES.get(key, key).lower()
     return (f"The {name} ({cell_name(*x)}, {program.formula(x)}) is rounded: "
             f"{fmt(program.value(x))} where the {name} is the unrounded value; keep every digit "

@@ -205,6 +205,7 @@ def range_past_log(program, x, data) -> str:
     """Why statistic ``x`` is wrong where a range it reads runs past the launches ``data``
     and takes in a number that is no launch (the COUNT under the log): the words, or ""."""
     from .. import trees as T
+    from ..context import spans_lines
     tree = program.tree(x) if program.is_formula(x) else None
     if tree is None or not data:
         return ""
@@ -311,23 +312,3 @@ def trimmean(xs, share: float) -> float:
     k = int(len(xs) * share / 2 + 1e-12)
     kept = sorted(xs)[k:len(xs) - k]
     return math.fsum(kept) / len(kept)
-
-
-def spans_lines(program, sh, r1, c1, r2, c2) -> str:
-    """Words for a range of two or more long lines (columns of 5 rows or more, or rows of 5
-    columns or more), with the heading of each ("spans 2 columns, Thrust Time (sec) and
-    Coast Time (sec)"), else ""."""
-    from ..context import _heading
-    from ..derive import label_of
-    if c2 > c1 and r2 - r1 >= 4:
-        heads = [_heading(program, (sh, r1, c)) or cell_name(sh, r1, c).split("!")[1]
-                 for c in range(c1, min(c2, c1 + 5) + 1)]
-        what = "columns"
-    elif r2 > r1 and c2 - c1 >= 4:
-        heads = [label_of(program, (sh, r, c1)) or cell_name(sh, r, c1).split("!")[1]
-                 for r in range(r1, min(r2, r1 + 5) + 1)]
-        what = "rows"
-    else:
-        return ""
-    return (f"({cell_name(sh, r1, c1).split('!')[1]}:{cell_name(sh, r2, c2).split('!')[1]}) "
-            f"spans {len(heads)} {what}, " + ", ".join(heads[:-1]) + " and " + heads[-1])

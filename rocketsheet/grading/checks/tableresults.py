@@ -247,7 +247,7 @@ class Results:
     def _wide_range(self, result):
         """(the words, the value it predicts) of a result cell whose MAX reads several
         columns (the speed, the height and the feet: the largest of them all); else None."""
-        from .fieldlog_kinds import spans_lines
+        from ..context import spans_lines
         x = (getattr(self, "result_cells", None) or {}).get(result)
         tree = self.program.tree(x) if x is not None else None
         if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA") or \
