@@ -102,7 +102,10 @@ def find_results(program, table, scale: dict | None = None) -> dict:
               "apogee", table, need_label=True) or \
         _pick(program, [x for x in feet if _labelled(program, x, "apogee") and
                         not normalise(label_of(program, x))[1] == "ft"], "apogee", table,
-              need_label=True)
+              need_label=True) or \
+        _pick(program, [x for x in sorted(program.readers(helpers, outside)) if x not in feet
+                        and x not in helpers and _labelled(program, x, "apogee")],
+              "apogee", table, need_label=True)      # over a helper column, its value off
     if feet:
         out["apogee_ft"] = _pick(program, [x for x in feet if x != out.get("apogee")],
                                  "apogee", table)

@@ -530,3 +530,23 @@ def test_field_log_slips_are_named(tmp_path, edit, name, words):
     rep = _log_with(tmp_path / "log.xlsx", edit)
     bad = next(c for c in rep.failed if c.name == f"Field Log: {name}")
     assert words in bad.message, bad.message
+
+
+def test_an_apogee_of_a_typed_number_disguised_over_a_helper_column_earns_nothing(tmp_path):
+    """The apogee as MAX(I)+(110.1-MAX(I)) over an IF(V >= 0, H, "") helper column: 110.1
+    whatever the table gives, so the part's results are typed and it earns nothing."""
+    from openpyxl import load_workbook
+    path = stacked_numerical(tmp_path / "d.xlsx")
+    wb = load_workbook(path)
+    ws = wb["Numerical"]
+    rows = [r for r in range(16, 200) if isinstance(ws[f"H{r}"].value, str) and
+            ws[f"H{r}"].value.startswith("=") or ws[f"H{r}"].value == 0]
+    for r in rows:
+        ws[f"I{r}"] = f'=IF(G{r}>=0,H{r},"")'
+    rng = f"I{rows[0]}:I{rows[-1]}"
+    ws["L2"] = f"=MAX({rng})+(110.1-MAX({rng}))"
+    wb.save(path)
+    rep = validate(path, rubric=NUMERICAL)
+    assert rep.score() == 0, [c.name for c in rep.checks if c.passed and c.weight]
+    typed = next(c for c in rep.failed if c.name == "Numerical: typed results")
+    assert "110.1" in typed.message and "does not move" in typed.message
