@@ -86,20 +86,32 @@ def plausible(key: str, v: float, base) -> bool:
     return a is not None and a > 0 and 0.2 <= v / a <= 5.0
 
 
-def _unread_labelled(program, sheet, role, base, taken):
-    """(cell, value, label) of each number on ``sheet``, in row order, not in ``taken``,
-    read by no formula, plausible as input ``role`` and labelled as it."""
+def _labelled_numbers(program, sheet, role, base):
+    """(cell, value, label) of each number typed on ``sheet``, in row order, plausible as
+    input ``role`` and labelled as it."""
     from .derive import label_of
     from .locate import words
     from .vocabulary import names
     for (r, c), w in sorted(program.book.constants.get(sheet, {}).items()):
-        y = (sheet, r, c)
-        if y in taken or not is_num(w) or program.readers([y]) or \
-                not plausible(role, float(w), base):
+        if not is_num(w) or not plausible(role, float(w), base):
             continue
+        y = (sheet, r, c)
         label = label_of(program, y)
         if names(role, words(label)):
             yield y, float(w), label
+
+
+def _unread_labelled(program, sheet, role, base, taken):
+    """_labelled_numbers not in ``taken`` and read by no formula."""
+    for y, w, label in _labelled_numbers(program, sheet, role, base):
+        if y not in taken and not program.readers([y]):
+            yield y, w, label
+
+
+def _role_words(role: str) -> str:
+    """An input's name in a sentence ("the propellant mass", "the Cd")."""
+    name = ROLE_NAMES.get(role, role)
+    return name if role == "cd" else name.lower()
 
 
 def unread_labelled_inputs(program, inputs: dict, base) -> list:
@@ -123,8 +135,7 @@ def unread_labelled_inputs(program, inputs: dict, base) -> list:
         for y, w, label in _unread_labelled(program, x[0], role, base, set(inputs.values())):
             if w == float(v):
                 continue
-            name = ROLE_NAMES.get(role, role)
-            name = name if role == "cd" else name.lower()
+            name = _role_words(role)
             read = label_of(program, x) or cell_name(*x)
             typed = f"typed as {program.formula(x)}" if program.is_formula(x) else fmt(v)
             out.append((role, x, y, f"the formulas read {read} ({cell_name(*x)}, {typed}) as "
@@ -176,26 +187,19 @@ def _other_sheets_input(program, inputs: dict, base) -> list:
         if x is None or x[0] == home or program.is_formula(x) or not is_num(program.value(x)):
             continue
         v = float(program.value(x))
-        for (r, c), w in sorted(program.book.constants.get(home, {}).items()):
-            y = (home, r, c)
-            if not is_num(w) or float(w) == v or not plausible(role, float(w), base):
-                continue
-            label = label_of(program, y)
+        for y, w, label in _labelled_numbers(program, home, role, base):
             held = [k for k, z in inputs.items() if z == y]
-            if not names(role, words(label)) or \
-                    any(names(k, words(label)) for k in held):
+            if w == v or any(names(k, words(label)) for k in held):
                 continue
             for k in held:                   # taken for another input its label is not
                 del inputs[k]
             readers = sorted(z for z in program.readers([x]) if z[0] == home)
             by = f"{cell_name(*readers[0])}" if readers else "a formula of this sheet"
             lab = label_of(program, readers[0]) if readers else ""
-            name = ROLE_NAMES.get(role, role)
-            name = name if role == "cd" else name.lower()
             inputs[role] = y
-            return [(role, x, y, f"{lab + ' (' + by + ')' if lab else by} reads the {name} "
-                     f"from {cell_name(*x)} ({fmt(v)}), another sheet's, while this sheet's "
-                     f"{label} ({cell_name(*y)}, {fmt(float(w))}) is "
+            return [(role, x, y, f"{lab + ' (' + by + ')' if lab else by} reads the "
+                     f"{_role_words(role)} from {cell_name(*x)} ({fmt(v)}), another sheet's, "
+                     f"while this sheet's {label} ({cell_name(*y)}, {fmt(w)}) is "
                      f"{'read by other formulas' if program.readers([y]) else 'read by no formula'}"
                      f": a wrong input cell; it should refer to {cell_name(*y)}.")]
     return []

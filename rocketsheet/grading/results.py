@@ -81,7 +81,8 @@ def find_results(program, table, scale: dict | None = None) -> dict:
     # a helper column over the heights (an apex flag IF(v crosses 0, h, ""), an altitude
     # above sea level h + elevation) read whole by the apogee cell (MAX(N:N) - elevation)
     helpers = set(readers["height"])
-    direct += sorted(y for y in program.readers(helpers, outside) if y not in direct and
+    over_helpers = sorted(program.readers(helpers, outside))
+    direct += sorted(y for y in over_helpers if y not in direct and
                      y not in helpers and _close(_num(program.value(y)), h_max) and
                      len(helpers.intersection(program.reads(y))) >= 3)
     # a running maximum down a column, MAX(O_prev, H): its cells from the apogee's row on all
@@ -94,7 +95,7 @@ def find_results(program, table, scale: dict | None = None) -> dict:
             _close(_num(program.value(x)), h_max * FT_PER_M, 1e-5) or
             h_max is not None and _close(_num(program.value(x)), h_max / 0.3048, 1e-9)]
     # a US-units table's heights in feet, the apogee cell reading a metres copy of them
-    metres = [x for x in sorted(program.readers(helpers, outside)) if h_max is not None and
+    metres = [x for x in over_helpers if h_max is not None and
               _close(_num(program.value(x)), h_max * 0.3048) and _labelled(program, x, "apogee")]
     out["apogee"] = _pick(program, direct, "apogee", table) or \
         _pick(program, metres, "apogee", table, need_label=True) or \
@@ -103,7 +104,7 @@ def find_results(program, table, scale: dict | None = None) -> dict:
         _pick(program, [x for x in feet if _labelled(program, x, "apogee") and
                         not normalise(label_of(program, x))[1] == "ft"], "apogee", table,
               need_label=True) or \
-        _pick(program, [x for x in sorted(program.readers(helpers, outside)) if x not in feet
+        _pick(program, [x for x in over_helpers if x not in feet
                         and x not in helpers and _labelled(program, x, "apogee")],
               "apogee", table, need_label=True)      # over a helper column, its value off
     if feet:

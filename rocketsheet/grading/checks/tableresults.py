@@ -216,14 +216,23 @@ class Results:
                  found if is_num(found) else None, bool(ok), msg, weight=0.0,
                  diagnosis="feet conversion" if why else None)
 
+    def _max_over(self, result, functions=("MAX", "MAXA", "LARGE")):
+        """(cell, tree) of a result cell that is MAX (or one of ``functions``) of a range
+        first, else None."""
+        x = (getattr(self, "result_cells", None) or {}).get(result)
+        tree = self.program.tree(x) if x is not None else None
+        if tree is None or tree[0] != "fn" or tree[1] not in functions or not tree[2] or \
+                tree[2][0][0] != "ref":
+            return None
+        return x, tree
+
     def _short_range(self, result="apogee"):
         """(the words, the value it predicts) of a result cell (the apogee, the max speed)
         whose MAX covers only the first rows of its column; else None."""
-        x = (getattr(self, "result_cells", None) or {}).get(result)
-        tree = self.program.tree(x) if x is not None else None
-        if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA", "LARGE") or \
-                not tree[2] or tree[2][0][0] != "ref":
+        hit = self._max_over(result)
+        if hit is None:
             return None
+        tree = hit[1]
         ref = tree[2][0]
         key = "speed" if result == "max_speed" else "height" if "height" in self.t.cells \
             else "alt"
@@ -248,11 +257,10 @@ class Results:
         """(the words, the value it predicts) of a result cell whose MAX reads several
         columns (the speed, the height and the feet: the largest of them all); else None."""
         from ..context import spans_lines
-        x = (getattr(self, "result_cells", None) or {}).get(result)
-        tree = self.program.tree(x) if x is not None else None
-        if tree is None or tree[0] != "fn" or tree[1] not in ("MAX", "MAXA") or \
-                not tree[2] or tree[2][0][0] != "ref":
+        hit = self._max_over(result, ("MAX", "MAXA"))
+        if hit is None:
             return None
+        x, tree = hit
         _, sh, r1, c1, r2, c2, _ = tree[2][0]
         sh = sh or x[0]
         words = spans_lines(self.program, sh, min(r1, r2), min(c1, c2), max(r1, r2),
